@@ -1,0 +1,116 @@
+//! The kernel's error type.
+//!
+//! Every fallible function in the crate returns `Result<_, Error>`. The
+//! discriminants are stable and are the numbers of the C status enum
+//! `dc_status` (see [`crate::capi`]), so a Rust error and a C status always
+//! mean the same thing. Numbers are never reused; new errors get new numbers.
+
+use core::fmt;
+
+/// Why an input was refused. Stable numbers, shared with `dc_status` in C.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Error {
+    /// A required pointer was NULL (C ABI only). `DC_STATUS_ERR_NULL_POINTER = 1`.
+    NullPointer = 1,
+    /// An input was NaN or infinite. `DC_STATUS_ERR_NON_FINITE = 2`.
+    NonFinite = 2,
+    /// A finite input lies outside its documented domain (a negative
+    /// stiffness, mass or radius, a damping fraction outside [0, 1), a
+    /// restitution outside (0, 1], ...). `DC_STATUS_ERR_OUT_OF_DOMAIN = 3`.
+    OutOfDomain = 3,
+    /// An enum value received from C is not one of the documented values.
+    /// `DC_STATUS_ERR_UNKNOWN_OPTION = 4`.
+    UnknownOption = 4,
+    /// A fixed capacity (contacts per particle, cell vertices, ...) would be
+    /// exceeded. `DC_STATUS_ERR_CAPACITY = 5`.
+    Capacity = 5,
+    /// Inputs are each valid but contradict each other (e.g. two array
+    /// lengths that must agree). `DC_STATUS_ERR_INCONSISTENT = 6`.
+    Inconsistent = 6,
+    /// The requested quantity has no solution for these inputs (e.g. no
+    /// positive tangential stiffness gives the requested Poisson ratio).
+    /// `DC_STATUS_ERR_NO_SOLUTION = 7`.
+    NoSolution = 7,
+}
+
+impl Error {
+    /// A short, static, human-readable description.
+    #[must_use]
+    pub const fn description(self) -> &'static str {
+        match self {
+            Error::NullPointer => "a required pointer is NULL",
+            Error::NonFinite => "an input is NaN or infinite",
+            Error::OutOfDomain => "an input is outside its documented domain",
+            Error::UnknownOption => "an option value is not one of the documented values",
+            Error::Capacity => "a fixed capacity would be exceeded",
+            Error::Inconsistent => "inputs contradict each other",
+            Error::NoSolution => "no solution exists for these inputs",
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.description())
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for Error {}
+
+/// Checks that `x` is finite and `x > 0`.
+#[inline]
+pub(crate) fn positive<T: crate::Real>(x: T) -> Result<T, Error> {
+    if !x.is_finite() {
+        Err(Error::NonFinite)
+    } else if x > T::ZERO {
+        Ok(x)
+    } else {
+        Err(Error::OutOfDomain)
+    }
+}
+
+/// Checks that `x` is finite and `x >= 0`.
+#[inline]
+pub(crate) fn non_negative<T: crate::Real>(x: T) -> Result<T, Error> {
+    if !x.is_finite() {
+        Err(Error::NonFinite)
+    } else if x >= T::ZERO {
+        Ok(x)
+    } else {
+        Err(Error::OutOfDomain)
+    }
+}
+
+/// Checks that `x` is finite.
+#[inline]
+pub(crate) fn finite<T: crate::Real>(x: T) -> Result<T, Error> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(Error::NonFinite)
+    }
+}
+
+/// Checks that `x` is finite and `lo <= x < hi`.
+#[inline]
+pub(crate) fn in_half_open<T: crate::Real>(x: T, lo: T, hi: T) -> Result<T, Error> {
+    if !x.is_finite() {
+        Err(Error::NonFinite)
+    } else if x >= lo && x < hi {
+        Ok(x)
+    } else {
+        Err(Error::OutOfDomain)
+    }
+}
+
+/// Checks that every component of `v` is finite.
+#[inline]
+pub(crate) fn finite_vec<T: crate::Real>(v: crate::Vec3<T>) -> Result<crate::Vec3<T>, Error> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::NonFinite)
+    }
+}

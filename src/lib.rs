@@ -1,0 +1,63 @@
+//! # demcontact
+//!
+//! A contact-law kernel for discrete element method (DEM) codes. The host
+//! code keeps particles, neighbour lists and time integration; it calls this
+//! kernel for the force and torque of each contact.
+//!
+//! ## Overview
+//!
+//! - [`real`]: the [`Real`] trait, implemented for `f32` and `f64`; the only
+//!   source of math functions (`libm`).
+//! - [`vector`]: [`Vec3`], a `#[repr(C)]` 3-vector.
+//! - [`geometry`]: pair and wall kinematics (overlap, normal, approach rate,
+//!   tangential velocity, relative rotation, effective radius and mass).
+//! - [`normal`], [`tangential`]: the pair laws.
+//! - [`damping`]: critical damping and restitution maps.
+//! - [`contact`]: composition of laws into a model, per-contact history.
+//! - [`calibration`]: time-step estimates and other helpers.
+//! - [`capi`] (feature `capi`): the C ABI declared in `include/demcontact.h`.
+//!
+//! ## Crate features
+//!
+//! - `std` (default): implements `std::error::Error` for [`Error`]. Nothing
+//!   else; without it the crate links neither `std` nor `alloc`.
+//! - `capi` (default): the `extern "C"` entry points. They are `no_std`; the
+//!   static and shared C libraries are built by the workspace package
+//!   `demcontact-capi`, which supplies the panic handler.
+//!
+//! ## Units
+//!
+//! SI throughout: m, kg, s, N, Pa, rad. Every function documents the units
+//! and domain of its arguments.
+//!
+//! ## Example
+//!
+//! ```
+//! use demcontact::normal::linear::LinearSpringDashpot;
+//! let law = LinearSpringDashpot::<f64>::new(1.0e4, 0.1, false).unwrap();
+//! // overlap 1e-5 m, approach rate 0.01 m/s, effective mass 1e-3 kg
+//! let f = law.force(1.0e-5, 0.01, 1.0e-3);
+//! assert!(f > 0.1);
+//! ```
+
+#![no_std]
+#![deny(missing_docs)]
+
+#[cfg(feature = "std")]
+extern crate std;
+
+pub mod calibration;
+#[cfg(feature = "capi")]
+pub mod capi;
+pub mod contact;
+pub mod damping;
+pub mod error;
+pub mod geometry;
+pub mod normal;
+pub mod real;
+pub mod tangential;
+pub mod vector;
+
+pub use error::Error;
+pub use real::Real;
+pub use vector::Vec3;
