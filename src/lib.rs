@@ -30,32 +30,16 @@
 //! SI throughout: m, kg, s, N, Pa, rad. Every function documents the units
 //! and domain of its arguments.
 //!
-//! ## Example
-//!
-//! ```
-//! use demcontact::normal::linear::LinearSpringDashpot;
-//! let law = LinearSpringDashpot::<f64>::new(1.0e4, 0.1, false).unwrap();
-//! // overlap 1e-5 m, approach rate 0.01 m/s, effective mass 1e-3 kg
-//! let f = law.force(1.0e-5, 0.01, 1.0e-3);
-//! assert!(f > 0.1);
-//! ```
-
 #![no_std]
 #![deny(missing_docs)]
 
 #[cfg(feature = "std")]
 extern crate std;
 
-pub mod calibration;
 #[cfg(feature = "capi")]
 pub mod capi;
-pub mod contact;
-pub mod damping;
 pub mod error;
-pub mod geometry;
-pub mod normal;
 pub mod real;
-pub mod tangential;
 pub mod vector;
 
 pub use error::Error;
