@@ -157,7 +157,7 @@ mod tests {
 
     #[test]
     fn products() {
-        let a = Vec3::new(1.0, 2.0, 3.0);
+        let a: Vec3<f64> = Vec3::new(1.0, 2.0, 3.0);
         let b = Vec3::new(-2.0, 0.5, 4.0);
         assert_eq!(a.dot(b), -2.0 + 1.0 + 12.0);
         let c = a.cross(b);
