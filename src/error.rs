@@ -1,7 +1,5 @@
 //! The kernel's error type.
 //!
-#![allow(dead_code)] // validators are used as laws are added
-
 //! Every fallible function in the crate returns `Result<_, Error>`. The
 //! discriminants are stable and are the numbers of the C status enum
 //! `dc_status` (see [`crate::capi`]), so a Rust error and a C status always

@@ -36,10 +36,16 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod calibration;
 #[cfg(feature = "capi")]
 pub mod capi;
+pub mod contact;
+pub mod damping;
 pub mod error;
+pub mod geometry;
+pub mod normal;
 pub mod real;
+pub mod tangential;
 pub mod vector;
 
 pub use error::Error;

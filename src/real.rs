@@ -195,9 +195,7 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(
-    f64, sqrt, cbrt, pow, exp, log, cos, sin, acos, atan2, hypot, fabs, fma, fmax, fmin
-);
+impl_real!(f64, sqrt, cbrt, pow, exp, log, cos, sin, acos, atan2, hypot, fabs, fma, fmax, fmin);
 impl_real!(
     f32, sqrtf, cbrtf, powf, expf, logf, cosf, sinf, acosf, atan2f, hypotf, fabsf, fmaf, fmaxf,
     fminf

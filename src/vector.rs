@@ -161,7 +161,10 @@ mod tests {
         let b = Vec3::new(-2.0, 0.5, 4.0);
         assert_eq!(a.dot(b), -2.0 + 1.0 + 12.0);
         let c = a.cross(b);
-        assert_eq!(c, Vec3::new(2.0 * 4.0 - 3.0 * 0.5, 3.0 * -2.0 - 4.0, 0.5 + 4.0));
+        assert_eq!(
+            c,
+            Vec3::new(2.0 * 4.0 - 3.0 * 0.5, 3.0 * -2.0 - 4.0, 0.5 + 4.0)
+        );
         assert!(c.dot(a).abs() < 1e-12 && c.dot(b).abs() < 1e-12);
         let n = Vec3::new(0.0, 0.0, 1.0);
         assert_eq!(a.reject(n), Vec3::new(1.0, 2.0, 0.0));

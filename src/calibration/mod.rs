@@ -1,0 +1,2 @@
+//! Helpers a DEM user needs around the laws: time-step estimates.
+pub mod timestep;

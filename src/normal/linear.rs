@@ -1,0 +1,142 @@
+//! Linear spring-dashpot normal force (seed 002 Eqs. 1-7; seed 001 Eqs. 3-4).
+//!
+//! `F_n = k_n delta + c_n v_n`, `c_n = zeta 2 sqrt(m* k_n)`, for
+//! `delta > 0`; zero otherwise. `zeta` is the fraction of critical damping.
+//!
+//! **Design choice** (MODEL.md L): near the end of a collision the dashpot
+//! can make the total force attractive. [`LinearSpringDashpot::clamp`]
+//! chooses between keeping that (unclamped: the closed-form restitution and
+//! duration of [`crate::damping`] hold exactly) and clamping the total force
+//! at zero (no attraction between dry grains; restitution then somewhat
+//! higher than the closed form, and the contact ends when the force reaches
+//! zero, before the overlap does).
+
+use crate::contact::NormalLaw;
+use crate::damping::critical_damping;
+use crate::error::{in_half_open, non_negative, Error};
+use crate::geometry::Contact;
+use crate::real::Real;
+
+/// A prepared linear spring-dashpot normal law.
+///
+/// Layout: `#[repr(C)]` with plain numeric fields only, so that any bit
+/// pattern is a valid value (the C ABI stores it inside `dc_model`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LinearSpringDashpot<T> {
+    /// Normal stiffness `k_n` (N/m), >= 0.
+    pub stiffness: T,
+    /// Fraction of critical damping `zeta`, in [0, 1).
+    pub damping_fraction: T,
+    /// Precomputed `2 zeta sqrt(k_n)` (N s / (m sqrt(kg))): `c_n` is this
+    /// times `sqrt(m*)`.
+    pub damping_factor: T,
+    /// 1: the total normal force is clamped at zero (never attractive);
+    /// 0: unclamped. Any other value is treated as 1.
+    pub clamp: u32,
+}
+
+impl<T: Real> LinearSpringDashpot<T> {
+    /// Prepares the law from the normal stiffness `k_n` (N/m, >= 0), the
+    /// damping fraction `zeta` (in [0, 1)) and the clamp choice.
+    ///
+    /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for a negative
+    /// stiffness or `zeta` outside [0, 1).
+    pub fn new(stiffness: T, damping_fraction: T, clamp: bool) -> Result<Self, Error> {
+        let k = non_negative(stiffness)?;
+        let zeta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
+        Ok(Self {
+            stiffness: k,
+            damping_fraction: zeta,
+            damping_factor: T::TWO * zeta * k.sqrt(),
+            clamp: u32::from(clamp),
+        })
+    }
+
+    /// Damping coefficient `c_n = zeta 2 sqrt(m* k_n)` (N s/m) for effective
+    /// mass `m*` (kg).
+    #[inline(always)]
+    #[must_use]
+    pub fn damping_coefficient(&self, effective_mass: T) -> T {
+        self.damping_factor * effective_mass.sqrt()
+    }
+
+    /// Normal force (N, positive repulsive) at overlap `delta` (m), approach
+    /// rate `v_n` (m/s, positive when approaching) and effective mass `m*`
+    /// (kg). Zero for `delta <= 0`.
+    ///
+    /// Domain: finite inputs, `m* > 0`. Never panics.
+    #[inline(always)]
+    #[must_use]
+    pub fn force(&self, overlap: T, approach_rate: T, effective_mass: T) -> T {
+        if overlap <= T::ZERO {
+            return T::ZERO;
+        }
+        let f = self.stiffness * overlap + self.damping_coefficient(effective_mass) * approach_rate;
+        if self.clamp != 0 {
+            f.max(T::ZERO)
+        } else {
+            f
+        }
+    }
+
+    /// The critical damping `2 sqrt(m* k_n)` (N s/m) of this spring.
+    #[inline]
+    #[must_use]
+    pub fn critical_damping(&self, effective_mass: T) -> T {
+        critical_damping(self.stiffness, effective_mass)
+    }
+}
+
+impl<T: Real> NormalLaw<T> for LinearSpringDashpot<T> {
+    #[inline(always)]
+    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> T {
+        self.force(c.overlap, c.approach_rate, c.effective_mass)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn checks<T: Real>(tol: f64) {
+        let law = LinearSpringDashpot::new(T::c(1e4), T::c(0.1), false).unwrap();
+        let m = T::c(1e-3);
+        // c_n = 0.1 * 2 sqrt(1e-3 * 1e4) = 0.2 sqrt(10)
+        let c = law.damping_coefficient(m).to_f64();
+        assert!((c - 0.2 * 10.0f64.sqrt()).abs() < tol * c);
+        let f = law.force(T::c(1e-5), T::c(0.01), m).to_f64();
+        let expect = 1e4 * 1e-5 + 0.2 * 10.0f64.sqrt() * 0.01;
+        assert!((f - expect).abs() < tol * expect);
+        // No contact, no force.
+        assert_eq!(law.force(T::ZERO, T::c(1.0), m), T::ZERO);
+        assert_eq!(law.force(T::c(-1e-6), T::c(1.0), m), T::ZERO);
+        // Separating fast: unclamped is attractive, clamped is zero.
+        let fu = law.force(T::c(1e-7), T::c(-1.0), m);
+        assert!(fu < T::ZERO);
+        let clamped = LinearSpringDashpot::new(T::c(1e4), T::c(0.1), true).unwrap();
+        assert_eq!(clamped.force(T::c(1e-7), T::c(-1.0), m), T::ZERO);
+        assert_eq!(
+            LinearSpringDashpot::new(T::c(-1.0), T::ZERO, false),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            LinearSpringDashpot::new(T::ONE, T::ONE, false),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            LinearSpringDashpot::new(T::ONE, T::c(f64::NAN), false),
+            Err(Error::NonFinite)
+        );
+    }
+
+    #[test]
+    fn force_f64() {
+        checks::<f64>(1e-14);
+    }
+
+    #[test]
+    fn force_f32() {
+        checks::<f32>(1e-6);
+    }
+}
