@@ -32,6 +32,10 @@ pub enum Error {
     /// positive tangential stiffness gives the requested Poisson ratio).
     /// `DC_STATUS_ERR_NO_SOLUTION = 7`.
     NoSolution = 7,
+    /// A prepared value passed in (a model, a particle state) was not
+    /// produced by its prepare or reset function, or was prepared for the
+    /// other precision. `DC_STATUS_ERR_NOT_PREPARED = 8`.
+    NotPrepared = 8,
 }
 
 impl Error {
@@ -46,6 +50,7 @@ impl Error {
             Error::Capacity => "a fixed capacity would be exceeded",
             Error::Inconsistent => "inputs contradict each other",
             Error::NoSolution => "no solution exists for these inputs",
+            Error::NotPrepared => "a prepared value was not produced by its prepare function",
         }
     }
 }

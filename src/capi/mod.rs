@@ -1,2 +1,239 @@
 //! The C ABI: the `extern "C"` entry points declared in
 //! `include/demcontact.h`. Conventions in `docs/C_API.md`.
+//!
+//! One file per family. Each entry point exists in double precision and as
+//! an `_f32` twin; both are thin wrappers around one generic function that
+//! checks every pointer and number, computes into locals, and writes the
+//! outputs only on success.
+//!
+//! The Rust structs that cross the boundary (`Vec3`, `Particle`, `Wall`,
+//! `Contact`, `ContactHistory`, `ContactForces`) are the kernel's own
+//! `#[repr(C)]` types; cbindgen names them `dc_vec3`, `dc_particle`, ... (and
+//! `..._f32`), see `cbindgen.toml`.
+
+pub mod calibration;
+pub mod geometry;
+pub mod model;
+
+use crate::error::Error;
+use crate::real::Real;
+use crate::vector::Vec3;
+
+/// Status returned by every fallible entry point. Stable numbers; see
+/// `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
+/// of the corresponding Rust [`Error`].
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    /// Success.
+    Ok = 0,
+    /// A required pointer is NULL.
+    ErrNullPointer = 1,
+    /// An input is NaN or infinite.
+    ErrNonFinite = 2,
+    /// A finite input is outside its documented domain.
+    ErrOutOfDomain = 3,
+    /// An enum value is not one of the documented constants.
+    ErrUnknownOption = 4,
+    /// A fixed capacity would be exceeded.
+    ErrCapacity = 5,
+    /// Inputs contradict each other.
+    ErrInconsistent = 6,
+    /// No solution exists for these inputs.
+    ErrNoSolution = 7,
+    /// A prepared model or state was not made by its prepare/reset function,
+    /// or is of the other precision.
+    ErrNotPrepared = 8,
+}
+
+impl From<Error> for Status {
+    #[inline(always)]
+    fn from(e: Error) -> Self {
+        match e {
+            Error::NullPointer => Status::ErrNullPointer,
+            Error::NonFinite => Status::ErrNonFinite,
+            Error::OutOfDomain => Status::ErrOutOfDomain,
+            Error::UnknownOption => Status::ErrUnknownOption,
+            Error::Capacity => Status::ErrCapacity,
+            Error::Inconsistent => Status::ErrInconsistent,
+            Error::NoSolution => Status::ErrNoSolution,
+            Error::NotPrepared => Status::ErrNotPrepared,
+        }
+    }
+}
+
+impl<T> From<Result<T, Error>> for Status {
+    #[inline(always)]
+    fn from(r: Result<T, Error>) -> Self {
+        match r {
+            Ok(_) => Status::Ok,
+            Err(e) => e.into(),
+        }
+    }
+}
+
+/// Major version of this header; see `dc_version`.
+pub const DC_VERSION_MAJOR: u32 = 0;
+/// Minor version of this header; see `dc_version`.
+pub const DC_VERSION_MINOR: u32 = 1;
+/// Patch version of this header; see `dc_version`.
+pub const DC_VERSION_PATCH: u32 = 0;
+
+/// The version string, NUL-terminated.
+const VERSION_STRING: &[u8] = concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes();
+
+/// Version of the linked library: `major * 10000 + minor * 100 + patch`.
+/// Compare with `DC_VERSION_MAJOR` etc. of the header the program was built
+/// against.
+#[unsafe(no_mangle)]
+pub extern "C" fn dc_version() -> u32 {
+    DC_VERSION_MAJOR * 10000 + DC_VERSION_MINOR * 100 + DC_VERSION_PATCH
+}
+
+/// Version of the linked library as a static NUL-terminated string
+/// ("major.minor.patch"). Never NULL; never free it.
+#[unsafe(no_mangle)]
+pub extern "C" fn dc_version_string() -> *const core::ffi::c_char {
+    VERSION_STRING.as_ptr().cast()
+}
+
+/// A static NUL-terminated English description of `status`. Any value is
+/// accepted; unknown values give "unknown status". Never NULL.
+#[unsafe(no_mangle)]
+pub extern "C" fn dc_status_description(status: u32) -> *const core::ffi::c_char {
+    let s: &'static [u8] = match status {
+        0 => b"success\0",
+        1 => b"a required pointer is NULL\0",
+        2 => b"an input is NaN or infinite\0",
+        3 => b"an input is outside its documented domain\0",
+        4 => b"an option value is not one of the documented values\0",
+        5 => b"a fixed capacity would be exceeded\0",
+        6 => b"inputs contradict each other\0",
+        7 => b"no solution exists for these inputs\0",
+        8 => b"a prepared value was not produced by its prepare function\0",
+        _ => b"unknown status\0",
+    };
+    s.as_ptr().cast()
+}
+
+/// Reads `*p`, or `Err(NullPointer)`.
+///
+/// # Safety
+/// `p` is NULL or points to a valid, aligned `T`.
+#[inline(always)]
+pub(crate) unsafe fn read<T: Copy>(p: *const T) -> Result<T, Error> {
+    if p.is_null() {
+        Err(Error::NullPointer)
+    } else {
+        // SAFETY: non-NULL, and valid and aligned by the caller's contract.
+        Ok(unsafe { *p })
+    }
+}
+
+/// Checks that `p` is not NULL.
+#[inline(always)]
+pub(crate) fn non_null<T>(p: *const T) -> Result<(), Error> {
+    if p.is_null() {
+        Err(Error::NullPointer)
+    } else {
+        Ok(())
+    }
+}
+
+/// Writes `v` to `*p` (which the caller checked with [`non_null`]).
+///
+/// # Safety
+/// `p` is non-NULL and points to valid, aligned, writable memory for a `T`.
+#[inline(always)]
+pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
+    // SAFETY: by the caller's contract.
+    unsafe { p.write(v) }
+}
+
+/// Runs `f`, which returns the value to store in `*out`, and stores it only
+/// on success: the pattern of every single-output entry point.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[inline(always)]
+pub(crate) unsafe fn output<T>(out: *mut T, f: impl FnOnce() -> Result<T, Error>) -> Status {
+    if out.is_null() {
+        return Status::ErrNullPointer;
+    }
+    match f() {
+        // SAFETY: non-NULL and valid by the caller's contract.
+        Ok(v) => {
+            unsafe { write(out, v) };
+            Status::Ok
+        }
+        Err(e) => e.into(),
+    }
+}
+
+/// `Ok` when all of `xs` are finite, branch-free: `0 * x` is 0 for finite
+/// `x` and NaN for NaN or infinity, so the sum is 0 exactly when all are
+/// finite.
+#[inline(always)]
+pub(crate) fn all_finite<T: Real>(xs: &[T]) -> Result<(), Error> {
+    let mut acc = T::ZERO;
+    for &x in xs {
+        acc += x * T::ZERO;
+    }
+    if acc == T::ZERO {
+        Ok(())
+    } else {
+        Err(Error::NonFinite)
+    }
+}
+
+/// The components of a vector, for [`all_finite`].
+#[inline(always)]
+pub(crate) fn comps<T: Real>(v: Vec3<T>) -> [T; 3] {
+    v.to_array()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn version_matches_cargo() {
+        let v = env!("CARGO_PKG_VERSION");
+        let parts: std::vec::Vec<u32> = v.split('.').map(|p| p.parse().unwrap()).collect();
+        assert_eq!(
+            parts,
+            [DC_VERSION_MAJOR, DC_VERSION_MINOR, DC_VERSION_PATCH]
+        );
+        let s = unsafe { core::ffi::CStr::from_ptr(dc_version_string()) };
+        assert_eq!(s.to_str().unwrap(), v);
+        assert_eq!(dc_version(), 100);
+    }
+
+    #[test]
+    fn status_numbers_match_errors() {
+        for e in [
+            Error::NullPointer,
+            Error::NonFinite,
+            Error::OutOfDomain,
+            Error::UnknownOption,
+            Error::Capacity,
+            Error::Inconsistent,
+            Error::NoSolution,
+            Error::NotPrepared,
+        ] {
+            assert_eq!(Status::from(e) as u32, e as u32);
+            let d = unsafe { core::ffi::CStr::from_ptr(dc_status_description(e as u32)) };
+            assert_eq!(d.to_str().unwrap(), e.description());
+        }
+        let d = unsafe { core::ffi::CStr::from_ptr(dc_status_description(9999)) };
+        assert_eq!(d.to_str().unwrap(), "unknown status");
+    }
+
+    #[test]
+    fn finiteness_check() {
+        assert!(all_finite(&[1.0, -1e308, 0.0]).is_ok());
+        assert_eq!(all_finite(&[1.0, f64::NAN]), Err(Error::NonFinite));
+        assert_eq!(all_finite(&[f32::INFINITY]), Err(Error::NonFinite));
+        assert_eq!(all_finite(&[f32::NEG_INFINITY, 1.0]), Err(Error::NonFinite));
+    }
+}

@@ -1,0 +1,1 @@
+//! Support crate of the C/C++ test harness; the tests are in `tests/`.

@@ -1,0 +1,146 @@
+//! C ABI: contact kinematics (`dc_contact_*`).
+
+use super::{output, read, Status};
+use crate::error::{finite_vec, Error};
+use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use crate::real::Real;
+
+/// Reads and validates a particle: finite fields, radius and mass > 0.
+///
+/// # Safety
+/// `p` is NULL or valid.
+#[inline(always)]
+pub(crate) unsafe fn particle<T: Real>(p: *const Particle<T>) -> Result<Particle<T>, Error> {
+    // SAFETY: forwarded contract.
+    let p = unsafe { read(p) }?;
+    p.validate()?;
+    Ok(p)
+}
+
+/// Reads and validates a wall, normalising its normal (which must be
+/// finite and non-zero).
+///
+/// # Safety
+/// `w` is NULL or valid.
+#[inline(always)]
+pub(crate) unsafe fn wall<T: Real>(w: *const Wall<T>) -> Result<Wall<T>, Error> {
+    // SAFETY: forwarded contract.
+    let w = unsafe { read(w) }?;
+    Wall::new(w.point, w.normal, w.velocity)
+}
+
+/// Checks a contact given by the host: finite fields, unit normal (to
+/// `1e-3` in the squared length, i.e. any normal computed in `f32` or
+/// better), positive effective radius and mass, non-negative lever arms.
+pub(crate) fn check_contact<T: Real>(c: &Contact<T>) -> Result<(), Error> {
+    super::all_finite(&[
+        c.overlap,
+        c.approach_rate,
+        c.effective_radius,
+        c.effective_mass,
+        c.lever_i,
+        c.lever_j,
+    ])?;
+    finite_vec(c.normal)?;
+    finite_vec(c.tangential_velocity)?;
+    finite_vec(c.relative_rotation)?;
+    if (c.normal.norm_squared() - T::ONE).abs() > T::c(1e-3)
+        || c.effective_radius <= T::ZERO
+        || c.effective_mass <= T::ZERO
+        || c.lever_i < T::ZERO
+        || c.lever_j < T::ZERO
+    {
+        return Err(Error::OutOfDomain);
+    }
+    Ok(())
+}
+
+unsafe fn pair<T: Real>(
+    i: *const Particle<T>,
+    j: *const Particle<T>,
+    out: *mut Contact<T>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || Ok(sphere_sphere(&particle(i)?, &particle(j)?))) }
+}
+
+unsafe fn with_wall<T: Real>(
+    i: *const Particle<T>,
+    w: *const Wall<T>,
+    out: *mut Contact<T>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || Ok(sphere_wall(&particle(i)?, &wall(w)?))) }
+}
+
+/// Kinematics of the contact between spheres `i` and `j` (unequal radii
+/// allowed): overlap (m, negative when apart), unit normal from `i` to `j`,
+/// approach rate (m/s), tangential relative velocity at the contact point
+/// (m/s, rotations included), relative rotation rate (rad/s), effective
+/// radius (m) and mass (kg), lever arms (m).
+///
+/// Coincident centres give the normal (0, 0, 1). Errors:
+/// `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE` (any field),
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0). `*out` is written
+/// only on success.
+///
+/// # Safety
+/// Non-NULL pointers must be valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_contact_sphere_sphere(
+    i: *const Particle<f64>,
+    j: *const Particle<f64>,
+    out: *mut Contact<f64>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { pair(i, j, out) }
+}
+
+/// Single-precision twin of `dc_contact_sphere_sphere`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_contact_sphere_sphere_f32(
+    i: *const Particle<f32>,
+    j: *const Particle<f32>,
+    out: *mut Contact<f32>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { pair(i, j, out) }
+}
+
+/// Kinematics of the contact between sphere `i` and a plane wall. The wall
+/// normal points into the particle side; it need not be of unit length (it
+/// is normalised) but must be non-zero. Effective radius and mass are the
+/// particle's; `lever_j` is 0.
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0, zero wall normal).
+/// `*out` is written only on success.
+///
+/// # Safety
+/// Non-NULL pointers must be valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_contact_sphere_wall(
+    i: *const Particle<f64>,
+    wall: *const Wall<f64>,
+    out: *mut Contact<f64>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { with_wall(i, wall, out) }
+}
+
+/// Single-precision twin of `dc_contact_sphere_wall`.
+///
+/// # Safety
+/// Non-NULL pointers must be valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_contact_sphere_wall_f32(
+    i: *const Particle<f32>,
+    wall: *const Wall<f32>,
+    out: *mut Contact<f32>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { with_wall(i, wall, out) }
+}

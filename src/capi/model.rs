@@ -1,0 +1,716 @@
+//! C ABI: the contact model descriptor (`dc_model_*`).
+//!
+//! A C host describes its scene once in a `dc_model_spec` (which law in each
+//! of the four slots, and each chosen law's parameters), calls
+//! `dc_model_prepare` to validate it and compute the derived constants, and
+//! then evaluates contacts with the prepared `dc_model`, which it owns (a
+//! plain value: no allocation, no free, copy it freely, share it between
+//! threads read-only).
+//!
+//! Per contact, evaluation dispatches once per slot on the law chosen (a
+//! well-predicted branch); it parses nothing and validates only the
+//! per-contact inputs.
+//!
+//! Adding a law: a kind constant, a spec struct in [`ModelSpec`], the
+//! prepared law in [`Prepared`] (plain numeric fields only: any bit pattern
+//! of a `dc_model` must be a valid `Prepared`), a validation arm in
+//! `prepare`, a dispatch arm in the slot's `impl`, field codes.
+
+use super::geometry::{check_contact, particle, wall};
+use super::{all_finite, comps, non_null, read, write, Status};
+use crate::contact::{ContactForces, ContactHistory, Model, NormalLaw, TangentialLaw};
+use crate::error::Error;
+use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use crate::normal::linear::LinearSpringDashpot;
+use crate::real::Real;
+use crate::tangential::spring::CoulombSpring;
+use crate::vector::Vec3;
+
+/// Normal slot: no normal force.
+pub const DC_NORMAL_NONE: u32 = 0;
+/// Normal slot: linear spring-dashpot (`dc_model_spec.linear_normal`).
+pub const DC_NORMAL_LINEAR: u32 = 1;
+/// Tangential slot: no friction.
+pub const DC_TANGENTIAL_NONE: u32 = 0;
+/// Tangential slot: incremental linear spring with Coulomb limit
+/// (`dc_model_spec.coulomb_spring`).
+pub const DC_TANGENTIAL_LINEAR_COULOMB: u32 = 1;
+/// Rolling slot: no rolling resistance.
+pub const DC_ROLLING_NONE: u32 = 0;
+/// Adhesion slot: no adhesion.
+pub const DC_ADHESION_NONE: u32 = 0;
+
+/// Field code written to `bad_field` by `dc_model_prepare`: no field (the
+/// error is not about one parameter, or success).
+pub const DC_FIELD_NONE: u32 = 0;
+/// Field code: `normal_law`.
+pub const DC_FIELD_NORMAL_LAW: u32 = 1;
+/// Field code: `tangential_law`.
+pub const DC_FIELD_TANGENTIAL_LAW: u32 = 2;
+/// Field code: `rolling_law`.
+pub const DC_FIELD_ROLLING_LAW: u32 = 3;
+/// Field code: `adhesion_law`.
+pub const DC_FIELD_ADHESION_LAW: u32 = 4;
+/// Field code: `linear_normal.stiffness`.
+pub const DC_FIELD_LINEAR_NORMAL_STIFFNESS: u32 = 10;
+/// Field code: `linear_normal.damping_fraction`.
+pub const DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION: u32 = 11;
+/// Field code: `linear_normal.clamp`.
+pub const DC_FIELD_LINEAR_NORMAL_CLAMP: u32 = 12;
+/// Field code: `coulomb_spring.stiffness`.
+pub const DC_FIELD_COULOMB_SPRING_STIFFNESS: u32 = 20;
+/// Field code: `coulomb_spring.friction`.
+pub const DC_FIELD_COULOMB_SPRING_FRICTION: u32 = 21;
+/// Field code: `coulomb_spring.damping_fraction`.
+pub const DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION: u32 = 22;
+
+/// Parameters of the linear spring-dashpot normal law.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LinearNormalSpec<T> {
+    /// Normal stiffness k_n (N/m), >= 0.
+    pub stiffness: T,
+    /// Fraction of critical damping zeta, in [0, 1).
+    pub damping_fraction: T,
+    /// 1: clamp the total normal force at zero (never attractive); 0: do not.
+    pub clamp: u32,
+}
+
+/// Parameters of the incremental tangential spring with Coulomb limit.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CoulombSpringSpec<T> {
+    /// Tangential stiffness k_t (N/m), > 0.
+    pub stiffness: T,
+    /// Coulomb friction coefficient mu, >= 0.
+    pub friction: T,
+    /// Fraction of critical tangential damping, in [0, 1); 0 for none.
+    pub damping_fraction: T,
+}
+
+/// A scene's contact model: the law in each slot (`DC_NORMAL_*`,
+/// `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+/// the chosen laws. Parameters of laws not chosen are ignored. A zeroed
+/// spec chooses no law in any slot.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ModelSpec<T> {
+    /// Normal law: a `DC_NORMAL_*` constant.
+    pub normal_law: u32,
+    /// Tangential law: a `DC_TANGENTIAL_*` constant.
+    pub tangential_law: u32,
+    /// Rolling law: a `DC_ROLLING_*` constant.
+    pub rolling_law: u32,
+    /// Adhesion law: a `DC_ADHESION_*` constant.
+    pub adhesion_law: u32,
+    /// Used when `normal_law == DC_NORMAL_LINEAR`.
+    pub linear_normal: LinearNormalSpec<T>,
+    /// Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
+    pub coulomb_spring: CoulombSpringSpec<T>,
+}
+
+/// Size of a prepared model in 8-byte words (512 bytes).
+pub const DC_MODEL_WORDS: usize = 64;
+
+/// A prepared double-precision contact model, filled by `dc_model_prepare`.
+/// Its contents are private: do not write them. A plain value: copy it, put
+/// it on the stack or in shared read-only memory.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct ModelF64 {
+    /// Private storage.
+    pub opaque: [u64; DC_MODEL_WORDS],
+}
+
+/// A prepared single-precision contact model, filled by
+/// `dc_model_prepare_f32`. Private contents, as `dc_model`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct ModelF32 {
+    /// Private storage.
+    pub opaque: [u64; DC_MODEL_WORDS],
+}
+
+/// The prepared model inside `dc_model`: tags and prepared laws, plain
+/// numeric fields only, so that any bit pattern is a valid value.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Prepared<T> {
+    magic: u32,
+    normal_law: u32,
+    tangential_law: u32,
+    rolling_law: u32,
+    adhesion_law: u32,
+    reserved: u32,
+    linear: LinearSpringDashpot<T>,
+    coulomb: CoulombSpring<T>,
+}
+
+/// The precision-specific side of the descriptor.
+pub(crate) trait Precision: Real {
+    /// The C storage type of a prepared model.
+    type Storage: Copy;
+    /// Marks a prepared model of this precision.
+    const MAGIC: u32;
+}
+
+impl Precision for f64 {
+    type Storage = ModelF64;
+    const MAGIC: u32 = 0x6463_6d64;
+}
+
+impl Precision for f32 {
+    type Storage = ModelF32;
+    const MAGIC: u32 = 0x6463_6d66;
+}
+
+const _: () = {
+    assert!(core::mem::size_of::<Prepared<f64>>() <= core::mem::size_of::<ModelF64>());
+    assert!(core::mem::align_of::<Prepared<f64>>() <= core::mem::align_of::<ModelF64>());
+    assert!(core::mem::size_of::<Prepared<f32>>() <= core::mem::size_of::<ModelF32>());
+};
+
+/// A parameter error: the status and the field it concerns.
+type FieldError = (Error, u32);
+
+fn field<T>(r: Result<T, Error>, code: u32) -> Result<T, FieldError> {
+    r.map_err(|e| (e, code))
+}
+
+/// Validates a spec and prepares the laws it chooses.
+pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, FieldError> {
+    let mut p = Prepared::<T> {
+        magic: T::MAGIC,
+        normal_law: spec.normal_law,
+        tangential_law: spec.tangential_law,
+        rolling_law: spec.rolling_law,
+        adhesion_law: spec.adhesion_law,
+        ..Default::default()
+    };
+    match spec.normal_law {
+        DC_NORMAL_NONE => {}
+        DC_NORMAL_LINEAR => {
+            let s = &spec.linear_normal;
+            field(
+                crate::error::non_negative(s.stiffness),
+                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
+            )?;
+            field(
+                crate::error::in_half_open(s.damping_fraction, T::ZERO, T::ONE),
+                DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION,
+            )?;
+            if s.clamp > 1 {
+                return Err((Error::UnknownOption, DC_FIELD_LINEAR_NORMAL_CLAMP));
+            }
+            p.linear = field(
+                LinearSpringDashpot::new(s.stiffness, s.damping_fraction, s.clamp == 1),
+                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
+            )?;
+        }
+        _ => return Err((Error::UnknownOption, DC_FIELD_NORMAL_LAW)),
+    }
+    match spec.tangential_law {
+        DC_TANGENTIAL_NONE => {}
+        DC_TANGENTIAL_LINEAR_COULOMB => {
+            let s = &spec.coulomb_spring;
+            field(
+                crate::error::positive(s.stiffness),
+                DC_FIELD_COULOMB_SPRING_STIFFNESS,
+            )?;
+            field(
+                crate::error::non_negative(s.friction),
+                DC_FIELD_COULOMB_SPRING_FRICTION,
+            )?;
+            field(
+                crate::error::in_half_open(s.damping_fraction, T::ZERO, T::ONE),
+                DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION,
+            )?;
+            p.coulomb = field(
+                CoulombSpring::new(s.stiffness, s.friction, s.damping_fraction),
+                DC_FIELD_COULOMB_SPRING_STIFFNESS,
+            )?;
+        }
+        _ => return Err((Error::UnknownOption, DC_FIELD_TANGENTIAL_LAW)),
+    }
+    if spec.rolling_law != DC_ROLLING_NONE {
+        return Err((Error::UnknownOption, DC_FIELD_ROLLING_LAW));
+    }
+    if spec.adhesion_law != DC_ADHESION_NONE {
+        return Err((Error::UnknownOption, DC_FIELD_ADHESION_LAW));
+    }
+    Ok(p)
+}
+
+impl<T: Precision> Prepared<T> {
+    /// Checks that this value came from `prepare` for this precision (the
+    /// host may pass any memory).
+    #[inline(always)]
+    fn check(&self) -> Result<(), Error> {
+        if self.magic != T::MAGIC
+            || self.normal_law > DC_NORMAL_LINEAR
+            || self.tangential_law > DC_TANGENTIAL_LINEAR_COULOMB
+            || self.rolling_law != DC_ROLLING_NONE
+            || self.adhesion_law != DC_ADHESION_NONE
+        {
+            Err(Error::NotPrepared)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// The composed model, dispatching per slot on the chosen law.
+    #[inline(always)]
+    fn model(&self) -> Model<NormalSlot<'_, T>, TangentialSlot<'_, T>, (), ()> {
+        Model {
+            normal: NormalSlot(self),
+            tangential: TangentialSlot(self),
+            rolling: (),
+            adhesion: (),
+        }
+    }
+}
+
+/// The normal slot of a prepared model.
+pub(crate) struct NormalSlot<'a, T>(&'a Prepared<T>);
+/// The tangential slot of a prepared model.
+pub(crate) struct TangentialSlot<'a, T>(&'a Prepared<T>);
+
+impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
+    #[inline(always)]
+    fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> T {
+        match self.0.normal_law {
+            DC_NORMAL_LINEAR => self.0.linear.normal_force(c, state),
+            _ => T::ZERO,
+        }
+    }
+}
+
+impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
+    #[inline(always)]
+    fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+        match self.0.tangential_law {
+            DC_TANGENTIAL_LINEAR_COULOMB => self.0.coulomb.tangential_force(c, f_n, h, dt),
+            _ => Vec3::ZERO,
+        }
+    }
+}
+
+/// Reinterprets C storage as a prepared model.
+///
+/// # Safety
+/// `m` is NULL or points to a valid, aligned storage value.
+#[inline(always)]
+unsafe fn prepared<'a, T: Precision>(m: *const T::Storage) -> Result<&'a Prepared<T>, Error> {
+    non_null(m)?;
+    // SAFETY: `Storage` is at least as large and aligned as `Prepared<T>`
+    // (checked at compile time above), and `Prepared<T>` has only integer
+    // and float fields, for which every bit pattern is valid.
+    let p = unsafe { &*m.cast::<Prepared<T>>() };
+    p.check()?;
+    Ok(p)
+}
+
+fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error> {
+    all_finite(&comps(h.tangential))?;
+    all_finite(&comps(h.rolling))?;
+    all_finite(&h.normal)
+}
+
+fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
+    crate::error::non_negative(dt)
+}
+
+unsafe fn prepare_c<T: Precision>(
+    spec: *const ModelSpec<T>,
+    out: *mut T::Storage,
+    bad_field: *mut u32,
+) -> Status {
+    let result = (|| {
+        // SAFETY: forwarded contract.
+        let spec = unsafe { read(spec) }.map_err(|e| (e, DC_FIELD_NONE))?;
+        non_null(out).map_err(|e| (e, DC_FIELD_NONE))?;
+        prepare(&spec)
+    })();
+    match result {
+        Ok(p) => {
+            // SAFETY: `out` is non-NULL and valid by contract; it is large
+            // and aligned enough for `Prepared<T>` (compile-time checks). The
+            // whole storage is zeroed first so no byte is left undefined.
+            unsafe {
+                core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::Storage>());
+                out.cast::<Prepared<T>>().write(p);
+            }
+            Status::Ok
+        }
+        Err((e, code)) => {
+            if !bad_field.is_null() {
+                // SAFETY: non-NULL and valid by contract.
+                unsafe { write(bad_field, code) };
+            }
+            e.into()
+        }
+    }
+}
+
+/// Evaluates with inputs checked, and writes history and output only on
+/// success.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[inline(always)]
+unsafe fn evaluate_c<T: Precision>(
+    model: *const T::Storage,
+    contact: impl FnOnce() -> Result<Contact<T>, Error>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    let run = || -> Result<(), Error> {
+        // SAFETY: forwarded contract.
+        let m = unsafe { prepared::<T>(model) }?;
+        non_null(out)?;
+        // SAFETY: forwarded contract.
+        let mut h = unsafe { read(history) }?;
+        check_history(&h)?;
+        let dt = check_dt(dt)?;
+        let c = contact()?;
+        let f = m.model().evaluate(&c, &mut h, dt);
+        // SAFETY: both non-NULL (checked) and valid by contract.
+        unsafe {
+            write(history, h);
+            write(out, f);
+        }
+        Ok(())
+    };
+    run().into()
+}
+
+/// Prepares a double-precision contact model from `spec`: validates every
+/// parameter of the chosen laws and computes their derived constants.
+///
+/// On success writes `*out` and returns `DC_STATUS_OK`; `*bad_field` is not
+/// touched. On error `*out` is untouched, and if `bad_field` is not NULL it
+/// receives the `DC_FIELD_*` code of the offending parameter
+/// (`DC_FIELD_NONE` when the error concerns no single field). Errors:
+/// `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
+/// `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_prepare(
+    spec: *const ModelSpec<f64>,
+    out: *mut ModelF64,
+    bad_field: *mut u32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { prepare_c(spec, out, bad_field) }
+}
+
+/// Single-precision twin of `dc_model_prepare`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_prepare_f32(
+    spec: *const ModelSpec<f32>,
+    out: *mut ModelF32,
+    bad_field: *mut u32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { prepare_c(spec, out, bad_field) }
+}
+
+/// The largest surface separation (m) at which the model interacts: the host's
+/// neighbour search must include pairs with `overlap > -range`. 0 without
+/// adhesion.
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_range(model: *const ModelF64, out: *mut f64) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { super::output(out, || Ok(prepared::<f64>(model)?.model().range())) }
+}
+
+/// Single-precision twin of `dc_model_range`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_range_f32(model: *const ModelF32, out: *mut f32) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { super::output(out, || Ok(prepared::<f32>(model)?.model().range())) }
+}
+
+/// Evaluates one contact whose kinematics the host computed (or got from
+/// `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`) over a step `dt`
+/// (s, >= 0): force on `i` and torques on both bodies in `*out`, history
+/// updated in place. What the evaluation does (zero forces and a reset
+/// history beyond the interaction range, the order of the slots) is in
+/// the Rust docs of `demcontact::contact`.
+///
+/// The contact must have finite fields, a unit normal (squared length
+/// within 1e-3 of 1), positive effective radius and mass, non-negative lever
+/// arms; the history finite (zero it for a new contact). Errors:
+/// `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`,
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN` (`dt < 0`, a bad
+/// contact). On error neither `*history` nor `*out` is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate(
+    model: *const ModelF64,
+    contact: *const Contact<f64>,
+    dt: f64,
+    history: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<f64>(model, || contact_from(contact), dt, history, out) }
+}
+
+/// Single-precision twin of `dc_model_evaluate`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_f32(
+    model: *const ModelF32,
+    contact: *const Contact<f32>,
+    dt: f32,
+    history: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<f32>(model, || contact_from(contact), dt, history, out) }
+}
+
+/// Kinematics and evaluation in one call for spheres `i` and `j`: as
+/// `dc_contact_sphere_sphere` followed by `dc_model_evaluate`. Errors are
+/// those of both; on error nothing is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pair(
+    model: *const ModelF64,
+    i: *const Particle<f64>,
+    j: *const Particle<f64>,
+    dt: f64,
+    history: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<f64>(model, || pair_from(i, j), dt, history, out) }
+}
+
+/// Single-precision twin of `dc_model_evaluate_pair`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pair_f32(
+    model: *const ModelF32,
+    i: *const Particle<f32>,
+    j: *const Particle<f32>,
+    dt: f32,
+    history: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<f32>(model, || pair_from(i, j), dt, history, out) }
+}
+
+/// Kinematics and evaluation in one call for sphere `i` and a wall: as
+/// `dc_contact_sphere_wall` followed by `dc_model_evaluate`. `torque_j` is
+/// zero. On error nothing is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_wall(
+    model: *const ModelF64,
+    i: *const Particle<f64>,
+    wall: *const Wall<f64>,
+    dt: f64,
+    history: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<f64>(model, || wall_from(i, wall), dt, history, out) }
+}
+
+/// Single-precision twin of `dc_model_evaluate_wall`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_wall_f32(
+    model: *const ModelF32,
+    i: *const Particle<f32>,
+    wall: *const Wall<f32>,
+    dt: f32,
+    history: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<f32>(model, || wall_from(i, wall), dt, history, out) }
+}
+
+#[inline(always)]
+unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Contact<T>, Error> {
+    // SAFETY: forwarded contract.
+    let c = unsafe { read(c) }?;
+    check_contact(&c)?;
+    Ok(c)
+}
+
+#[inline(always)]
+unsafe fn pair_from<T: Real>(
+    i: *const Particle<T>,
+    j: *const Particle<T>,
+) -> Result<Contact<T>, Error> {
+    // SAFETY: forwarded contract.
+    unsafe { Ok(sphere_sphere(&particle(i)?, &particle(j)?)) }
+}
+
+#[inline(always)]
+unsafe fn wall_from<T: Real>(
+    i: *const Particle<T>,
+    w: *const Wall<T>,
+) -> Result<Contact<T>, Error> {
+    // SAFETY: forwarded contract.
+    unsafe { Ok(sphere_wall(&particle(i)?, &wall(w)?)) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec() -> ModelSpec<f64> {
+        ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: LinearNormalSpec {
+                stiffness: 1e4,
+                damping_fraction: 0.2,
+                clamp: 0,
+            },
+            coulomb_spring: CoulombSpringSpec {
+                stiffness: 5e3,
+                friction: 0.5,
+                damping_fraction: 0.0,
+            },
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn descriptor_matches_generic_model() {
+        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut bad = 77;
+        assert_eq!(
+            unsafe { dc_model_prepare(&spec(), &mut m, &mut bad) },
+            Status::Ok
+        );
+        assert_eq!(bad, 77);
+        let direct = Model {
+            normal: LinearSpringDashpot::new(1e4, 0.2, false).unwrap(),
+            tangential: CoulombSpring::new(5e3, 0.5, 0.0).unwrap(),
+            rolling: (),
+            adhesion: (),
+        };
+        let a = Particle {
+            velocity: Vec3::new(0.1, 0.2, 0.0),
+            radius: 1e-3,
+            mass: 1e-3,
+            ..Default::default()
+        };
+        let b = Particle {
+            position: Vec3::new(1.99e-3, 0.0, 0.0),
+            ..a
+        };
+        let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
+        let mut out = ContactForces::default();
+        for _ in 0..3 {
+            let s = unsafe { dc_model_evaluate_pair(&m, &a, &b, 1e-5, &mut h1, &mut out) };
+            assert_eq!(s, Status::Ok);
+            let expect = direct.evaluate(&sphere_sphere(&a, &b), &mut h2, 1e-5);
+            assert_eq!(out, expect);
+            assert_eq!(h1, h2);
+        }
+    }
+
+    #[test]
+    fn prepare_names_the_bad_field() {
+        let mut m = ModelF64 { opaque: [0; 64] };
+        type Case = (fn(&mut ModelSpec<f64>), Status, u32);
+        let cases: [Case; 6] = [
+            (
+                |s| s.normal_law = 99,
+                Status::ErrUnknownOption,
+                DC_FIELD_NORMAL_LAW,
+            ),
+            (
+                |s| s.linear_normal.stiffness = -1.0,
+                Status::ErrOutOfDomain,
+                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
+            ),
+            (
+                |s| s.linear_normal.damping_fraction = 1.0,
+                Status::ErrOutOfDomain,
+                DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION,
+            ),
+            (
+                |s| s.linear_normal.clamp = 2,
+                Status::ErrUnknownOption,
+                DC_FIELD_LINEAR_NORMAL_CLAMP,
+            ),
+            (
+                |s| s.coulomb_spring.friction = f64::NAN,
+                Status::ErrNonFinite,
+                DC_FIELD_COULOMB_SPRING_FRICTION,
+            ),
+            (
+                |s| s.rolling_law = 5,
+                Status::ErrUnknownOption,
+                DC_FIELD_ROLLING_LAW,
+            ),
+        ];
+        for (edit, status, code) in cases {
+            let mut s = spec();
+            edit(&mut s);
+            let mut bad = 0;
+            assert_eq!(unsafe { dc_model_prepare(&s, &mut m, &mut bad) }, status);
+            assert_eq!(bad, code);
+            assert_eq!(m.opaque, [0; 64]);
+        }
+    }
+
+    #[test]
+    fn unprepared_model_is_refused() {
+        let m = ModelF64 { opaque: [0; 64] };
+        let mut out = 0.0;
+        assert_eq!(
+            unsafe { dc_model_range(&m, &mut out) },
+            Status::ErrNotPrepared
+        );
+        let mut m32 = ModelF32 { opaque: [0; 64] };
+        let s32 = ModelSpec::<f32>::default();
+        assert_eq!(
+            unsafe { dc_model_prepare_f32(&s32, &mut m32, core::ptr::null_mut()) },
+            Status::Ok
+        );
+        // An f32 model is not an f64 model.
+        let m64: &ModelF64 = unsafe { &*(&m32 as *const ModelF32).cast() };
+        assert_eq!(
+            unsafe { dc_model_range(m64, &mut out) },
+            Status::ErrNotPrepared
+        );
+    }
+}
