@@ -1,1 +1,157 @@
-fn main() {}
+//! Builds what the C/C++ tests need, the way a C user would:
+//!
+//! 1. `libdemcontact.a` from the `demcontact-capi` package, by a nested
+//!    `cargo build` into a target directory of its own under `OUT_DIR` (so it
+//!    never waits for the outer build's lock);
+//! 2. every `c/*.c` (C99) and `c/*.cpp` (C++17) into an executable linked
+//!    against `include/demcontact.h` and that library only, with
+//!    `-Wall -Wextra -Werror -pedantic`, once plainly and once under
+//!    `-fsanitize=address,undefined`;
+//! 3. header self-containment checks: the header alone, included twice, as
+//!    C99, C11, C++11 and C++17.
+//!
+//! A compile error fails the build, hence the test run. `tests/c_programs.rs`
+//! runs the executables; the list is generated into `OUT_DIR/c_tests.rs`.
+
+use std::env;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn main() {
+    let manifest = PathBuf::from(env::var_os("CARGO_MANIFEST_DIR").unwrap());
+    let root = manifest.parent().unwrap().to_path_buf();
+    let out = PathBuf::from(env::var_os("OUT_DIR").unwrap());
+    let include = root.join("include");
+
+    println!("cargo:rerun-if-changed=../src");
+    println!("cargo:rerun-if-changed=../capi-lib");
+    println!("cargo:rerun-if-changed=../include");
+    println!("cargo:rerun-if-changed=../Cargo.toml");
+    println!("cargo:rerun-if-changed=c");
+
+    let lib = build_library(&root, &out);
+
+    // Header checks.
+    let check = out.join("header_twice.c");
+    fs::write(
+        &check,
+        "#include \"demcontact.h\"\n#include \"demcontact.h\"\nint dc_header_check(void);\n\
+         int dc_header_check(void) { return DC_VERSION_MAJOR + (int)sizeof(dc_model); }\n",
+    )
+    .unwrap();
+    let check_cpp = out.join("header_twice.cpp");
+    fs::copy(&check, &check_cpp).unwrap();
+    for std in ["c99", "c11"] {
+        compile_only(&check, false, std, &include, &out);
+    }
+    for std in ["c++11", "c++17"] {
+        compile_only(&check_cpp, true, std, &include, &out);
+    }
+
+    // Test programs.
+    let mut sources: Vec<PathBuf> = fs::read_dir(manifest.join("c"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("c" | "cpp")))
+        .collect();
+    sources.sort();
+    let bin = out.join("bin");
+    fs::create_dir_all(&bin).unwrap();
+    let mut tests = String::new();
+    for src in &sources {
+        let stem = src.file_stem().unwrap().to_str().unwrap().to_string();
+        for sanitize in [false, true] {
+            let name = if sanitize {
+                format!("{stem}_sanitized")
+            } else {
+                stem.clone()
+            };
+            let exe = bin.join(&name);
+            link_program(src, &exe, sanitize, &include, &lib);
+            tests.push_str(&format!(
+                "#[test]\nfn {name}() {{ run_c_program({:?}, {sanitize}); }}\n",
+                exe.display().to_string()
+            ));
+        }
+    }
+    fs::write(out.join("c_tests.rs"), tests).unwrap();
+}
+
+/// Builds `libdemcontact.a` with a nested cargo and returns its path.
+fn build_library(root: &Path, out: &Path) -> PathBuf {
+    let cargo = env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let target_dir = out.join("lib-target");
+    let mut cmd = Command::new(cargo);
+    cmd.current_dir(root)
+        .args(["build", "--quiet", "-p", "demcontact-capi", "--target-dir"])
+        .arg(&target_dir);
+    // Under `cargo clippy`, do not lint the nested build.
+    cmd.env_remove("RUSTC_WORKSPACE_WRAPPER")
+        .env_remove("CLIPPY_ARGS");
+    let status = cmd.status().expect("run cargo for libdemcontact.a");
+    assert!(status.success(), "building libdemcontact.a failed");
+    let lib = target_dir.join("debug").join("libdemcontact.a");
+    assert!(lib.exists(), "missing {}", lib.display());
+    lib
+}
+
+fn compiler(cpp: bool) -> cc::Tool {
+    cc::Build::new()
+        .cpp(cpp)
+        .cargo_metadata(false)
+        .opt_level(1)
+        .get_compiler()
+}
+
+fn warnings(cmd: &mut Command) {
+    cmd.args(["-Wall", "-Wextra", "-Werror", "-pedantic"]);
+}
+
+fn compile_only(src: &Path, cpp: bool, std: &str, include: &Path, out: &Path) {
+    let mut cmd = compiler(cpp).to_command();
+    warnings(&mut cmd);
+    cmd.arg(format!("-std={std}"))
+        .arg("-I")
+        .arg(include)
+        .arg("-c")
+        .arg(src)
+        .arg("-o")
+        .arg(out.join(format!("header_{std}.o")));
+    run(cmd, &format!("header check ({std})"));
+}
+
+fn link_program(src: &Path, exe: &Path, sanitize: bool, include: &Path, lib: &Path) {
+    let cpp = src.extension().and_then(|e| e.to_str()) == Some("cpp");
+    let mut cmd = compiler(cpp).to_command();
+    warnings(&mut cmd);
+    cmd.arg(if cpp { "-std=c++17" } else { "-std=c99" })
+        .arg("-g")
+        .arg("-I")
+        .arg(include);
+    if sanitize {
+        cmd.args([
+            "-fsanitize=address,undefined",
+            "-fno-sanitize-recover=all",
+            "-fno-omit-frame-pointer",
+        ]);
+    }
+    cmd.arg(src)
+        .arg(lib)
+        .args(["-lpthread", "-ldl", "-lm"])
+        .arg("-o")
+        .arg(exe);
+    run(cmd, &format!("compile {}", src.display()));
+}
+
+fn run(mut cmd: Command, what: &str) {
+    let output = cmd.output().unwrap_or_else(|e| panic!("{what}: {e}"));
+    if !output.status.success() {
+        panic!(
+            "{what} failed:\n{:?}\n{}{}",
+            cmd,
+            String::from_utf8_lossy(&output.stdout),
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
+}
