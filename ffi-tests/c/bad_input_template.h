@@ -1,0 +1,259 @@
+/*
+ * The bad-input table, written once for both precisions: included by
+ * test_bad_input.c with REAL = double, SUF = (empty) and again with
+ * REAL = float, SUF = _f32. Every entry point is fed NULL pointers, NaN,
+ * infinity and out-of-domain values; each call must return the documented
+ * status and leave every output (and in/out argument) byte for byte as it
+ * was.
+ */
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+#define F(name) CAT(name, SUF)
+
+/* Calls `call`, expects `status`, and checks that the `size` bytes at `buf`
+ * did not change. */
+#define UNTOUCHED(call, status, buf)                                         \
+    do {                                                                     \
+        unsigned char before_[sizeof(*(buf))];                               \
+        memcpy(before_, (buf), sizeof(*(buf)));                              \
+        CHECK_STATUS(call, status);                                          \
+        CHECK(memcmp(before_, (buf), sizeof(*(buf))) == 0);                  \
+    } while (0)
+
+static int F(bad_input_suite)(void) {
+    const REAL nan_ = (REAL)NAN, inf_ = (REAL)INFINITY;
+    F(dc_particle) a, b, bad;
+    F(dc_wall) w, bad_wall;
+    F(dc_contact) c, bad_c;
+    F(dc_model_spec) spec, bad_spec;
+    F(dc_model) model, unprepared;
+    F(dc_history) hist, bad_hist;
+    F(dc_forces) out;
+    REAL x;
+    uint32_t field;
+    int failures_before = dc_failures;
+
+    memset(&a, 0, sizeof a);
+    a.radius = (REAL)1e-3;
+    a.mass = (REAL)1e-3;
+    b = a;
+    b.position.x = (REAL)1.9e-3;
+    memset(&w, 0, sizeof w);
+    w.normal.z = 1;
+    memset(&spec, 0, sizeof spec);
+    spec.normal_law = DC_NORMAL_LINEAR;
+    spec.linear_normal.stiffness = (REAL)1e4;
+    spec.linear_normal.damping_fraction = (REAL)0.1;
+    spec.tangential_law = DC_TANGENTIAL_LINEAR_COULOMB;
+    spec.coulomb_spring.stiffness = (REAL)5e3;
+    spec.coulomb_spring.friction = (REAL)0.5;
+    CHECK_STATUS(F(dc_model_prepare)(&spec, &model, NULL), DC_STATUS_OK);
+    memset(&unprepared, 0, sizeof unprepared);
+    CHECK_STATUS(F(dc_contact_sphere_sphere)(&a, &b, &c), DC_STATUS_OK);
+    memset(&hist, 0, sizeof hist);
+    hist.tangential.y = (REAL)1e-7;
+    memset(&out, 0x5a, sizeof out);
+    memset(&x, 0x5a, sizeof x);
+
+    /* dc_contact_sphere_sphere */
+    {
+        F(dc_contact) o;
+        memset(&o, 0x5a, sizeof o);
+        UNTOUCHED(F(dc_contact_sphere_sphere)(NULL, &b, &o), DC_STATUS_ERR_NULL_POINTER, &o);
+        UNTOUCHED(F(dc_contact_sphere_sphere)(&a, NULL, &o), DC_STATUS_ERR_NULL_POINTER, &o);
+        CHECK_STATUS(F(dc_contact_sphere_sphere)(&a, &b, NULL), DC_STATUS_ERR_NULL_POINTER);
+        bad = a; bad.position.y = nan_;
+        UNTOUCHED(F(dc_contact_sphere_sphere)(&bad, &b, &o), DC_STATUS_ERR_NON_FINITE, &o);
+        bad = a; bad.velocity.z = inf_;
+        UNTOUCHED(F(dc_contact_sphere_sphere)(&a, &bad, &o), DC_STATUS_ERR_NON_FINITE, &o);
+        bad = a; bad.angular_velocity.x = -inf_;
+        UNTOUCHED(F(dc_contact_sphere_sphere)(&bad, &b, &o), DC_STATUS_ERR_NON_FINITE, &o);
+        bad = a; bad.radius = (REAL)-1e-3;
+        UNTOUCHED(F(dc_contact_sphere_sphere)(&bad, &b, &o), DC_STATUS_ERR_OUT_OF_DOMAIN, &o);
+        bad = a; bad.mass = 0;
+        UNTOUCHED(F(dc_contact_sphere_sphere)(&a, &bad, &o), DC_STATUS_ERR_OUT_OF_DOMAIN, &o);
+        bad = a; bad.radius = nan_;
+        UNTOUCHED(F(dc_contact_sphere_sphere)(&bad, &b, &o), DC_STATUS_ERR_NON_FINITE, &o);
+
+        /* dc_contact_sphere_wall */
+        UNTOUCHED(F(dc_contact_sphere_wall)(NULL, &w, &o), DC_STATUS_ERR_NULL_POINTER, &o);
+        UNTOUCHED(F(dc_contact_sphere_wall)(&a, NULL, &o), DC_STATUS_ERR_NULL_POINTER, &o);
+        CHECK_STATUS(F(dc_contact_sphere_wall)(&a, &w, NULL), DC_STATUS_ERR_NULL_POINTER);
+        bad_wall = w; bad_wall.normal.z = 0;
+        UNTOUCHED(F(dc_contact_sphere_wall)(&a, &bad_wall, &o), DC_STATUS_ERR_OUT_OF_DOMAIN, &o);
+        bad_wall = w; bad_wall.point.x = nan_;
+        UNTOUCHED(F(dc_contact_sphere_wall)(&a, &bad_wall, &o), DC_STATUS_ERR_NON_FINITE, &o);
+        bad_wall = w; bad_wall.velocity.y = inf_;
+        UNTOUCHED(F(dc_contact_sphere_wall)(&a, &bad_wall, &o), DC_STATUS_ERR_NON_FINITE, &o);
+        bad = a; bad.mass = (REAL)-1;
+        UNTOUCHED(F(dc_contact_sphere_wall)(&bad, &w, &o), DC_STATUS_ERR_OUT_OF_DOMAIN, &o);
+    }
+
+    /* dc_model_prepare: every parameter, and the field it names */
+    {
+        F(dc_model) o;
+        memset(&o, 0x5a, sizeof o);
+        UNTOUCHED(F(dc_model_prepare)(NULL, &o, NULL), DC_STATUS_ERR_NULL_POINTER, &o);
+        CHECK_STATUS(F(dc_model_prepare)(&spec, NULL, NULL), DC_STATUS_ERR_NULL_POINTER);
+#define BAD_SPEC(edit, status, code)                                         \
+        do {                                                                 \
+            bad_spec = spec;                                                 \
+            edit;                                                            \
+            field = 999;                                                     \
+            UNTOUCHED(F(dc_model_prepare)(&bad_spec, &o, &field), status, &o); \
+            CHECK(field == (code));                                          \
+            UNTOUCHED(F(dc_model_prepare)(&bad_spec, &o, NULL), status, &o);  \
+        } while (0)
+        BAD_SPEC(bad_spec.normal_law = 77, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_NORMAL_LAW);
+        BAD_SPEC(bad_spec.tangential_law = 0xffffffffu, DC_STATUS_ERR_UNKNOWN_OPTION,
+                 DC_FIELD_TANGENTIAL_LAW);
+        BAD_SPEC(bad_spec.rolling_law = 3, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_ROLLING_LAW);
+        BAD_SPEC(bad_spec.adhesion_law = 9, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_ADHESION_LAW);
+        BAD_SPEC(bad_spec.linear_normal.stiffness = nan_, DC_STATUS_ERR_NON_FINITE,
+                 DC_FIELD_LINEAR_NORMAL_STIFFNESS);
+        BAD_SPEC(bad_spec.linear_normal.stiffness = -1, DC_STATUS_ERR_OUT_OF_DOMAIN,
+                 DC_FIELD_LINEAR_NORMAL_STIFFNESS);
+        BAD_SPEC(bad_spec.linear_normal.stiffness = inf_, DC_STATUS_ERR_NON_FINITE,
+                 DC_FIELD_LINEAR_NORMAL_STIFFNESS);
+        BAD_SPEC(bad_spec.linear_normal.damping_fraction = 1, DC_STATUS_ERR_OUT_OF_DOMAIN,
+                 DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION);
+        BAD_SPEC(bad_spec.linear_normal.damping_fraction = (REAL)-0.01,
+                 DC_STATUS_ERR_OUT_OF_DOMAIN, DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION);
+        BAD_SPEC(bad_spec.linear_normal.clamp = 2, DC_STATUS_ERR_UNKNOWN_OPTION,
+                 DC_FIELD_LINEAR_NORMAL_CLAMP);
+        BAD_SPEC(bad_spec.coulomb_spring.stiffness = 0, DC_STATUS_ERR_OUT_OF_DOMAIN,
+                 DC_FIELD_COULOMB_SPRING_STIFFNESS);
+        BAD_SPEC(bad_spec.coulomb_spring.friction = (REAL)-0.5, DC_STATUS_ERR_OUT_OF_DOMAIN,
+                 DC_FIELD_COULOMB_SPRING_FRICTION);
+        BAD_SPEC(bad_spec.coulomb_spring.friction = nan_, DC_STATUS_ERR_NON_FINITE,
+                 DC_FIELD_COULOMB_SPRING_FRICTION);
+        BAD_SPEC(bad_spec.coulomb_spring.damping_fraction = 2, DC_STATUS_ERR_OUT_OF_DOMAIN,
+                 DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION);
+#undef BAD_SPEC
+        /* Parameters of laws not chosen are ignored. */
+        bad_spec = spec;
+        bad_spec.tangential_law = DC_TANGENTIAL_NONE;
+        bad_spec.coulomb_spring.stiffness = nan_;
+        CHECK_STATUS(F(dc_model_prepare)(&bad_spec, &o, NULL), DC_STATUS_OK);
+    }
+
+    /* dc_model_range */
+    UNTOUCHED(F(dc_model_range)(NULL, &x), DC_STATUS_ERR_NULL_POINTER, &x);
+    CHECK_STATUS(F(dc_model_range)(&model, NULL), DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_model_range)(&unprepared, &x), DC_STATUS_ERR_NOT_PREPARED, &x);
+
+    /* dc_model_evaluate: pointers, dt, contact fields, history */
+#define EVAL_BAD(m, cp, dt, hp, status)                                      \
+    do {                                                                     \
+        F(dc_history) h_ = *(hp);                                            \
+        UNTOUCHED(F(dc_model_evaluate)(m, cp, dt, &h_, &out), status, &out); \
+        CHECK(memcmp(&h_, (hp), sizeof h_) == 0);                            \
+    } while (0)
+    EVAL_BAD(NULL, &c, (REAL)1e-6, &hist, DC_STATUS_ERR_NULL_POINTER);
+    EVAL_BAD(&model, NULL, (REAL)1e-6, &hist, DC_STATUS_ERR_NULL_POINTER);
+    EVAL_BAD(&unprepared, &c, (REAL)1e-6, &hist, DC_STATUS_ERR_NOT_PREPARED);
+    EVAL_BAD(&model, &c, nan_, &hist, DC_STATUS_ERR_NON_FINITE);
+    EVAL_BAD(&model, &c, inf_, &hist, DC_STATUS_ERR_NON_FINITE);
+    EVAL_BAD(&model, &c, (REAL)-1e-6, &hist, DC_STATUS_ERR_OUT_OF_DOMAIN);
+    UNTOUCHED(F(dc_model_evaluate)(&model, &c, (REAL)1e-6, NULL, &out),
+              DC_STATUS_ERR_NULL_POINTER, &out);
+    UNTOUCHED(F(dc_model_evaluate)(&model, &c, (REAL)1e-6, &hist, NULL),
+              DC_STATUS_ERR_NULL_POINTER, &hist);
+    bad_c = c; bad_c.overlap = nan_;
+    EVAL_BAD(&model, &bad_c, (REAL)1e-6, &hist, DC_STATUS_ERR_NON_FINITE);
+    bad_c = c; bad_c.tangential_velocity.x = inf_;
+    EVAL_BAD(&model, &bad_c, (REAL)1e-6, &hist, DC_STATUS_ERR_NON_FINITE);
+    bad_c = c; bad_c.relative_rotation.z = nan_;
+    EVAL_BAD(&model, &bad_c, (REAL)1e-6, &hist, DC_STATUS_ERR_NON_FINITE);
+    bad_c = c; bad_c.normal.x = 2;
+    EVAL_BAD(&model, &bad_c, (REAL)1e-6, &hist, DC_STATUS_ERR_OUT_OF_DOMAIN);
+    bad_c = c; bad_c.effective_mass = (REAL)-1e-3;
+    EVAL_BAD(&model, &bad_c, (REAL)1e-6, &hist, DC_STATUS_ERR_OUT_OF_DOMAIN);
+    bad_c = c; bad_c.effective_radius = 0;
+    EVAL_BAD(&model, &bad_c, (REAL)1e-6, &hist, DC_STATUS_ERR_OUT_OF_DOMAIN);
+    bad_c = c; bad_c.lever_i = (REAL)-1e-4;
+    EVAL_BAD(&model, &bad_c, (REAL)1e-6, &hist, DC_STATUS_ERR_OUT_OF_DOMAIN);
+    bad_hist = hist; bad_hist.tangential.z = nan_;
+    EVAL_BAD(&model, &c, (REAL)1e-6, &bad_hist, DC_STATUS_ERR_NON_FINITE);
+    bad_hist = hist; bad_hist.normal[1] = inf_;
+    EVAL_BAD(&model, &c, (REAL)1e-6, &bad_hist, DC_STATUS_ERR_NON_FINITE);
+    bad_hist = hist; bad_hist.rolling.x = -inf_;
+    EVAL_BAD(&model, &c, (REAL)1e-6, &bad_hist, DC_STATUS_ERR_NON_FINITE);
+#undef EVAL_BAD
+
+    /* dc_model_evaluate_pair and dc_model_evaluate_wall */
+    {
+        F(dc_history) h = hist;
+        UNTOUCHED(F(dc_model_evaluate_pair)(NULL, &a, &b, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &out);
+        UNTOUCHED(F(dc_model_evaluate_pair)(&model, NULL, &b, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &out);
+        UNTOUCHED(F(dc_model_evaluate_pair)(&model, &a, NULL, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &h);
+        bad = a; bad.position.x = nan_;
+        UNTOUCHED(F(dc_model_evaluate_pair)(&model, &bad, &b, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NON_FINITE, &h);
+        bad = b; bad.radius = (REAL)-1;
+        UNTOUCHED(F(dc_model_evaluate_pair)(&model, &a, &bad, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_OUT_OF_DOMAIN, &out);
+        UNTOUCHED(F(dc_model_evaluate_pair)(&model, &a, &b, nan_, &h, &out),
+                  DC_STATUS_ERR_NON_FINITE, &h);
+        UNTOUCHED(F(dc_model_evaluate_wall)(&model, &a, NULL, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &out);
+        UNTOUCHED(F(dc_model_evaluate_wall)(&model, NULL, &w, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &h);
+        bad_wall = w; bad_wall.normal.z = 0;
+        UNTOUCHED(F(dc_model_evaluate_wall)(&model, &a, &bad_wall, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_OUT_OF_DOMAIN, &out);
+        bad_wall = w; bad_wall.normal.y = nan_;
+        UNTOUCHED(F(dc_model_evaluate_wall)(&model, &a, &bad_wall, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NON_FINITE, &h);
+        UNTOUCHED(F(dc_model_evaluate_wall)(&unprepared, &a, &w, (REAL)1e-6, &h, &out),
+                  DC_STATUS_ERR_NOT_PREPARED, &out);
+        CHECK(memcmp(&h, &hist, sizeof h) == 0);
+    }
+
+    /* Scalar helpers */
+    UNTOUCHED(F(dc_restitution_from_damping_fraction)(nan_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    UNTOUCHED(F(dc_restitution_from_damping_fraction)(inf_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    UNTOUCHED(F(dc_restitution_from_damping_fraction)((REAL)-0.1, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_restitution_from_damping_fraction)(1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    CHECK_STATUS(F(dc_restitution_from_damping_fraction)((REAL)0.1, NULL),
+                 DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_damping_fraction_from_restitution)(0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_damping_fraction_from_restitution)((REAL)-0.5, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_damping_fraction_from_restitution)((REAL)1.5, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_damping_fraction_from_restitution)(nan_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_damping_fraction_from_restitution)((REAL)0.5, NULL),
+                 DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_linear_contact_duration)(-1, 1, 0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_linear_contact_duration)(1, 0, 0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_linear_contact_duration)(1, 1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_linear_contact_duration)(inf_, 1, 0, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    UNTOUCHED(F(dc_linear_contact_duration)(1, nan_, 0, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_linear_contact_duration)(1, 1, 0, NULL), DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_timestep_cundall_strack)(-1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_cundall_strack)(1, 0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_cundall_strack)(nan_, 1, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_timestep_cundall_strack)(1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_timestep_tsuji)(1, -1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_tsuji)(inf_, 1, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_timestep_tsuji)(1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_timestep_rayleigh)(-1, 1, 1, (REAL)0.3, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_rayleigh)(1, 0, 1, (REAL)0.3, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_rayleigh)(1, 1, -1, (REAL)0.3, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_rayleigh)(1, 1, 1, (REAL)0.6, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_rayleigh)(1, 1, 1, -1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_rayleigh)(1, 1, 1, nan_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_timestep_rayleigh)(1, 1, 1, (REAL)0.3, NULL), DC_STATUS_ERR_NULL_POINTER);
+
+    return dc_failures - failures_before;
+}
+
+#undef UNTOUCHED
+#undef F
+#undef CAT
+#undef CAT_
