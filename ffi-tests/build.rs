@@ -29,6 +29,7 @@ fn main() {
     println!("cargo:rerun-if-changed=../include");
     println!("cargo:rerun-if-changed=../Cargo.toml");
     println!("cargo:rerun-if-changed=c");
+    println!("cargo:rerun-if-changed=../README.md");
 
     let lib = build_library(&root, &out);
 
@@ -56,6 +57,8 @@ fn main() {
         .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("c" | "cpp")))
         .collect();
     sources.sort();
+    // The README's C example is a test program too, so it cannot rot.
+    sources.push(readme_example(&root, &out));
     let bin = out.join("bin");
     fs::create_dir_all(&bin).unwrap();
     let mut tests = String::new();
@@ -76,6 +79,16 @@ fn main() {
         }
     }
     fs::write(out.join("c_tests.rs"), tests).unwrap();
+}
+
+/// Extracts the first ```c block of README.md into `OUT_DIR`.
+fn readme_example(root: &Path, out: &Path) -> PathBuf {
+    let readme = fs::read_to_string(root.join("README.md")).unwrap();
+    let start = readme.find("```c\n").expect("README.md has a ```c block") + 5;
+    let len = readme[start..].find("```").unwrap();
+    let path = out.join("readme_example.c");
+    fs::write(&path, &readme[start..start + len]).unwrap();
+    path
 }
 
 /// Builds `libdemcontact.a` with a nested cargo and returns its path.
