@@ -110,6 +110,22 @@ pub(crate) fn in_half_open<T: crate::Real>(x: T, lo: T, hi: T) -> Result<T, Erro
     }
 }
 
+/// `Ok` when all of `xs` are finite, branch-free: `0 * x` is 0 for finite
+/// `x` and NaN for NaN or infinity, so the sum is 0 exactly when all are
+/// finite.
+#[inline(always)]
+pub(crate) fn all_finite<T: crate::Real>(xs: &[T]) -> Result<(), Error> {
+    let mut acc = T::ZERO;
+    for &x in xs {
+        acc += x * T::ZERO;
+    }
+    if acc == T::ZERO {
+        Ok(())
+    } else {
+        Err(Error::NonFinite)
+    }
+}
+
 /// Checks that every component of `v` is finite.
 #[inline]
 pub(crate) fn finite_vec<T: crate::Real>(v: crate::Vec3<T>) -> Result<crate::Vec3<T>, Error> {

@@ -32,7 +32,7 @@
 //! that normal: finite, never NaN. A zero wall normal is refused when the
 //! wall is built ([`Wall::new`]).
 
-use crate::error::{finite_vec, positive, Error};
+use crate::error::{all_finite, finite_vec, Error};
 use crate::real::Real;
 use crate::vector::Vec3;
 
@@ -61,13 +61,29 @@ pub struct Particle<T> {
 impl<T: Real> Particle<T> {
     /// Checks that every field is finite and that radius and mass are
     /// positive. `Err(NonFinite)` or `Err(OutOfDomain)` otherwise.
+    #[inline(always)]
     pub fn validate(&self) -> Result<(), Error> {
-        finite_vec(self.position)?;
-        finite_vec(self.velocity)?;
-        finite_vec(self.angular_velocity)?;
-        positive(self.radius)?;
-        positive(self.mass)?;
-        Ok(())
+        // One branch-free finiteness test over all eleven numbers, then one
+        // domain test: this runs on every C ABI call.
+        let (x, v, w) = (self.position, self.velocity, self.angular_velocity);
+        all_finite(&[
+            x.x,
+            x.y,
+            x.z,
+            v.x,
+            v.y,
+            v.z,
+            w.x,
+            w.y,
+            w.z,
+            self.radius,
+            self.mass,
+        ])?;
+        if (self.radius > T::ZERO) & (self.mass > T::ZERO) {
+            Ok(())
+        } else {
+            Err(Error::OutOfDomain)
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 //! C ABI: contact kinematics (`dc_contact_*`).
 
 use super::{output, read, Status};
-use crate::error::{finite_vec, Error};
+use crate::error::Error;
 use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use crate::real::Real;
 
@@ -33,6 +33,7 @@ pub(crate) unsafe fn wall<T: Real>(w: *const Wall<T>) -> Result<Wall<T>, Error> 
 /// `1e-3` in the squared length, i.e. any normal computed in `f32` or
 /// better), positive effective radius and mass, non-negative lever arms.
 pub(crate) fn check_contact<T: Real>(c: &Contact<T>) -> Result<(), Error> {
+    let (n, vt, w) = (c.normal, c.tangential_velocity, c.relative_rotation);
     super::all_finite(&[
         c.overlap,
         c.approach_rate,
@@ -40,19 +41,26 @@ pub(crate) fn check_contact<T: Real>(c: &Contact<T>) -> Result<(), Error> {
         c.effective_mass,
         c.lever_i,
         c.lever_j,
+        n.x,
+        n.y,
+        n.z,
+        vt.x,
+        vt.y,
+        vt.z,
+        w.x,
+        w.y,
+        w.z,
     ])?;
-    finite_vec(c.normal)?;
-    finite_vec(c.tangential_velocity)?;
-    finite_vec(c.relative_rotation)?;
-    if (c.normal.norm_squared() - T::ONE).abs() > T::c(1e-3)
-        || c.effective_radius <= T::ZERO
-        || c.effective_mass <= T::ZERO
-        || c.lever_i < T::ZERO
-        || c.lever_j < T::ZERO
+    if ((n.norm_squared() - T::ONE).abs() <= T::c(1e-3))
+        & (c.effective_radius > T::ZERO)
+        & (c.effective_mass > T::ZERO)
+        & (c.lever_i >= T::ZERO)
+        & (c.lever_j >= T::ZERO)
     {
-        return Err(Error::OutOfDomain);
+        Ok(())
+    } else {
+        Err(Error::OutOfDomain)
     }
-    Ok(())
 }
 
 unsafe fn pair<T: Real>(

@@ -15,9 +15,8 @@ pub mod calibration;
 pub mod geometry;
 pub mod model;
 
+pub(crate) use crate::error::all_finite;
 use crate::error::Error;
-use crate::real::Real;
-use crate::vector::Vec3;
 
 /// Status returned by every fallible entry point. Stable numbers; see
 /// `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
@@ -168,28 +167,6 @@ pub(crate) unsafe fn output<T>(out: *mut T, f: impl FnOnce() -> Result<T, Error>
         }
         Err(e) => e.into(),
     }
-}
-
-/// `Ok` when all of `xs` are finite, branch-free: `0 * x` is 0 for finite
-/// `x` and NaN for NaN or infinity, so the sum is 0 exactly when all are
-/// finite.
-#[inline(always)]
-pub(crate) fn all_finite<T: Real>(xs: &[T]) -> Result<(), Error> {
-    let mut acc = T::ZERO;
-    for &x in xs {
-        acc += x * T::ZERO;
-    }
-    if acc == T::ZERO {
-        Ok(())
-    } else {
-        Err(Error::NonFinite)
-    }
-}
-
-/// The components of a vector, for [`all_finite`].
-#[inline(always)]
-pub(crate) fn comps<T: Real>(v: Vec3<T>) -> [T; 3] {
-    v.to_array()
 }
 
 #[cfg(test)]

@@ -17,7 +17,7 @@
 //! `prepare`, a dispatch arm in the slot's `impl`, field codes.
 
 use super::geometry::{check_contact, particle, wall};
-use super::{all_finite, comps, non_null, read, write, Status};
+use super::{all_finite, non_null, read, write, Status};
 use crate::contact::{ContactForces, ContactHistory, Model, NormalLaw, TangentialLaw};
 use crate::error::Error;
 use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
@@ -310,10 +310,10 @@ unsafe fn prepared<'a, T: Precision>(m: *const T::Storage) -> Result<&'a Prepare
     Ok(p)
 }
 
+#[inline(always)]
 fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error> {
-    all_finite(&comps(h.tangential))?;
-    all_finite(&comps(h.rolling))?;
-    all_finite(&h.normal)
+    let (t, r) = (h.tangential, h.rolling);
+    all_finite(&[t.x, t.y, t.z, r.x, r.y, r.z, h.normal[0], h.normal[1]])
 }
 
 fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
