@@ -110,16 +110,13 @@ pub(crate) fn in_half_open<T: crate::Real>(x: T, lo: T, hi: T) -> Result<T, Erro
     }
 }
 
-/// `Ok` when all of `xs` are finite, branch-free: `0 * x` is 0 for finite
-/// `x` and NaN for NaN or infinity, so the sum is 0 exactly when all are
-/// finite.
+/// `Ok` when all of `xs` are finite, branch-free: `x - x` is 0 for finite
+/// `x` and NaN for NaN or infinity, and the comparisons are combined with a
+/// bitwise and (no floating-point dependency chain, one branch at the end).
 #[inline(always)]
 pub(crate) fn all_finite<T: crate::Real>(xs: &[T]) -> Result<(), Error> {
-    let mut acc = T::ZERO;
-    for &x in xs {
-        acc += x * T::ZERO;
-    }
-    if acc == T::ZERO {
+    let ok = xs.iter().fold(true, |ok, &x| ok & ((x - x) == T::ZERO));
+    if ok {
         Ok(())
     } else {
         Err(Error::NonFinite)

@@ -187,7 +187,7 @@ pub fn effective_mass<T: Real>(m_i: T, m_j: T) -> T {
 ///
 /// Domain: finite fields, positive radii and masses (see
 /// [`Particle::validate`]); not checked here.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn sphere_sphere<T: Real>(i: &Particle<T>, j: &Particle<T>) -> Contact<T> {
     let dx = j.position - i.position;
@@ -225,7 +225,7 @@ pub fn sphere_sphere<T: Real>(i: &Particle<T>, j: &Particle<T>) -> Contact<T> {
 /// from the wall plane; a centre behind the wall (`s < 0`) gives an overlap
 /// larger than the radius, still finite. Effective radius and mass are the
 /// particle's.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn sphere_wall<T: Real>(i: &Particle<T>, wall: &Wall<T>) -> Contact<T> {
     let s = (i.position - wall.point).dot(wall.normal);

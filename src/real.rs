@@ -107,8 +107,7 @@ pub trait Real:
 
 macro_rules! impl_real {
     ($t:ty, $sqrt:ident, $cbrt:ident, $pow:ident, $exp:ident, $log:ident, $cos:ident,
-     $sin:ident, $acos:ident, $atan2:ident, $hypot:ident, $fabs:ident, $fma:ident,
-     $fmax:ident, $fmin:ident) => {
+     $sin:ident, $acos:ident, $atan2:ident, $hypot:ident, $fabs:ident, $fma:ident) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -183,23 +182,31 @@ macro_rules! impl_real {
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
+            // max and min are written here rather than taken from libm:
+            // libm's are out-of-line calls, and these are the same IEEE
+            // `maxNum` / `minNum` semantics (a NaN operand yields the other).
             #[inline(always)]
             fn max(self, other: Self) -> Self {
-                libm::$fmax(self, other)
+                if self.is_nan() || self < other {
+                    other
+                } else {
+                    self
+                }
             }
             #[inline(always)]
             fn min(self, other: Self) -> Self {
-                libm::$fmin(self, other)
+                if self.is_nan() || self > other {
+                    other
+                } else {
+                    self
+                }
             }
         }
     };
 }
 
-impl_real!(f64, sqrt, cbrt, pow, exp, log, cos, sin, acos, atan2, hypot, fabs, fma, fmax, fmin);
-impl_real!(
-    f32, sqrtf, cbrtf, powf, expf, logf, cosf, sinf, acosf, atan2f, hypotf, fabsf, fmaf, fmaxf,
-    fminf
-);
+impl_real!(f64, sqrt, cbrt, pow, exp, log, cos, sin, acos, atan2, hypot, fabs, fma);
+impl_real!(f32, sqrtf, cbrtf, powf, expf, logf, cosf, sinf, acosf, atan2f, hypotf, fabsf, fmaf);
 
 #[cfg(test)]
 mod tests {
@@ -216,6 +223,11 @@ mod tests {
         assert!(T::c(-1.0).sqrt().to_f64().is_nan());
         assert!(!(T::ONE / T::ZERO).is_finite());
         assert_eq!(T::c(f64::NAN).max(T::ONE).to_f64(), 1.0);
+        assert_eq!(T::ONE.max(T::c(f64::NAN)).to_f64(), 1.0);
+        assert_eq!(T::c(f64::NAN).min(T::ONE).to_f64(), 1.0);
+        assert_eq!(T::ONE.min(T::c(f64::NAN)).to_f64(), 1.0);
+        assert_eq!(T::ONE.max(T::TWO).to_f64(), 2.0);
+        assert_eq!(T::ONE.min(T::TWO).to_f64(), 1.0);
     }
 
     #[test]
