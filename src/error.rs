@@ -114,6 +114,7 @@ pub(crate) fn in_half_open<T: crate::Real>(x: T, lo: T, hi: T) -> Result<T, Erro
 /// `x` and NaN for NaN or infinity, and the comparisons are combined with a
 /// bitwise and (no floating-point dependency chain, one branch at the end).
 #[inline(always)]
+#[allow(clippy::eq_op)] // `x - x` is the finiteness test, not a mistake
 pub(crate) fn all_finite<T: crate::Real>(xs: &[T]) -> Result<(), Error> {
     let ok = xs.iter().fold(true, |ok, &x| ok & ((x - x) == T::ZERO));
     if ok {
