@@ -46,6 +46,7 @@ pub mod geometry;
 pub mod normal;
 pub mod real;
 pub mod tangential;
+pub mod truncated_sphere;
 pub mod vector;
 
 pub use error::Error;

@@ -1,0 +1,573 @@
+//! Per-particle state and the two passes of the extended truncated-sphere
+//! model (seed 000, Eqs. 1, 6-13).
+//!
+//! Pass 1, [`particle_pass`], runs once per particle per step: from the
+//! particle's contact distances `r_i`, the host's contact ids, the optional
+//! Voronoi face areas and the cell volume, it finds the truncated-sphere
+//! radius `R`, the mean contact pressure `P` and, per contact, the force
+//! estimate `F_i = P S_i` (Eq. 1). Pass 2, [`pair_force`], runs once per
+//! particle pair and combines the two particles' estimates of their common
+//! contact into one equal and opposite force. A wall contact appears only
+//! in its particle's pass 1, with the distance to the wall plane; its
+//! estimate is the force and needs no pair step.
+
+use super::params::{Params, SingleContactRadius, VoronoiExtension};
+use super::pressure::{mean_pressure, PressureBranch};
+use super::radius::{
+    cubic_parameter, radius_closed_form, radius_single, radius_two, Extrapolation,
+};
+use crate::error::Error;
+use crate::real::Real;
+use crate::vector::Vec3;
+
+/// Most contacts one particle may have in one call of [`particle_pass`]
+/// (and so in the `X_c` record). 32 is well above the 12-16 neighbours of
+/// a dense packing of equal spheres and the 15-20 faces of their Voronoi
+/// cells. More gives [`Error::Capacity`]. The active-contact set is a
+/// 32-bit mask, so the capacity cannot grow without changing that type.
+pub const CAPACITY: usize = 32;
+
+/// Smallest accepted contact distance relative to `R_p0`: `r_i >=
+/// 0.01 R_p0`. Below it (99 % engineering strain) the model has no
+/// meaning, and two planes near the centre would drive Eq. 10 towards
+/// infinity; the pass returns [`Error::OutOfDomain`].
+pub const MIN_DISTANCE_RATIO: f64 = 0.01;
+
+/// How the radius `R` is currently obtained.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum RadiusRegime {
+    /// Before `X_c`: Eq. 7 (`R_p0`, Eq. 10 or Eq. 11 by contact count)
+    /// over the contacts whose plane cuts the sphere.
+    #[default]
+    TruncatedSphere = 0,
+    /// From the step at which `X >= X_c` on: Eq. 13 over the recorded
+    /// contacts. Kept until [`ParticleState::reset`].
+    Extrapolated = 1,
+}
+
+/// The per-particle state the host stores, one per particle, and passes to
+/// every [`particle_pass`] of that particle.
+///
+/// Plain `#[repr(C)]` data with a fixed size (the C structs
+/// `dc_ts_state` / `dc_ts_state_f32` have this layout). It holds the
+/// regime, the last radius (the start of the next step's contact search)
+/// and, from `X_c` on, the record of the contacts present then: the host's
+/// contact ids, their last distances, and the extrapolation base of
+/// Eq. 13. Lengths are in units of `R_p0` of the [`Params`] it is used
+/// with; use one state with one parameter set. A new or [reset]
+/// (ParticleState::reset) state is the undeformed particle.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParticleState<T> {
+    recorded_ids: [u64; CAPACITY],
+    recorded_distances: [T; CAPACITY],
+    extrapolation: Extrapolation<T>,
+    radius: T,
+    regime: u32,
+    recorded: u32,
+}
+
+impl<T: Real> Default for ParticleState<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<T: Real> ParticleState<T> {
+    /// The state of an undeformed particle: regime
+    /// [`RadiusRegime::TruncatedSphere`], no record, `R = R_p0`.
+    #[must_use]
+    pub fn new() -> Self {
+        Self {
+            recorded_ids: [0; CAPACITY],
+            recorded_distances: [T::ZERO; CAPACITY],
+            extrapolation: Extrapolation {
+                a_c: T::ZERO,
+                b_c: T::ZERO,
+                radius_c: T::ZERO,
+                dr_da: T::ZERO,
+                dr_db: T::ZERO,
+            },
+            radius: T::ONE,
+            regime: RadiusRegime::TruncatedSphere as u32,
+            recorded: 0,
+        }
+    }
+
+    /// Returns the state to [`ParticleState::new`] (a new particle, or one
+    /// the host declares undeformed again, e.g. after full unloading).
+    pub fn reset(&mut self) {
+        *self = Self::new();
+    }
+
+    /// The current regime.
+    #[must_use]
+    pub fn regime(&self) -> RadiusRegime {
+        if self.regime == RadiusRegime::Extrapolated as u32 {
+            RadiusRegime::Extrapolated
+        } else {
+            RadiusRegime::TruncatedSphere
+        }
+    }
+
+    /// The host ids of the contacts recorded at `X_c` (empty before).
+    #[must_use]
+    pub fn recorded_ids(&self) -> &[u64] {
+        let n = (self.recorded as usize).min(CAPACITY);
+        &self.recorded_ids[..n]
+    }
+
+    /// The last distances of the recorded contacts, relative to `R_p0`
+    /// (same order as [`ParticleState::recorded_ids`]).
+    #[must_use]
+    pub fn recorded_distance_ratios(&self) -> &[T] {
+        let n = (self.recorded as usize).min(CAPACITY);
+        &self.recorded_distances[..n]
+    }
+
+    /// The Eq. 13 base point (units of `R_p0`), once extrapolating.
+    #[must_use]
+    pub fn extrapolation(&self) -> Option<Extrapolation<T>> {
+        match self.regime() {
+            RadiusRegime::Extrapolated => Some(self.extrapolation),
+            RadiusRegime::TruncatedSphere => None,
+        }
+    }
+
+    /// The radius of the last pass relative to `R_p0` (1 for a new state).
+    #[must_use]
+    pub fn radius_ratio(&self) -> T {
+        self.radius
+    }
+
+    /// Whether this value can be a state made by this module: known regime,
+    /// record count within the capacity (and zero before `X_c`), finite
+    /// numbers. The C entry points check it because C can pass any bytes;
+    /// Rust code cannot build an inconsistent state.
+    #[must_use]
+    pub fn is_consistent(&self) -> bool {
+        let e = &self.extrapolation;
+        let regime_ok = match self.regime {
+            0 => self.recorded == 0,
+            1 => self.recorded >= 3 && self.recorded as usize <= CAPACITY,
+            _ => false,
+        };
+        regime_ok
+            && self.radius.is_finite()
+            && self.radius >= T::ZERO
+            && [e.a_c, e.b_c, e.radius_c, e.dr_da, e.dr_db]
+                .iter()
+                .all(|v| v.is_finite())
+            && self.recorded_distances.iter().all(|v| v.is_finite())
+    }
+}
+
+/// The contacts of one particle, as the host gives them to [`particle_pass`].
+#[derive(Clone, Copy, Debug)]
+pub struct Contacts<'a, T> {
+    /// `r_i` (m): distance from the particle's centre to the contact plane
+    /// (for a wall, to the wall plane); see [`contact_distances`]. Each
+    /// finite and at least `0.01 R_p0`. A contact whose plane does not cut
+    /// the truncated sphere (`r_i >= R`) is allowed: it gets zero force.
+    pub distances: &'a [T],
+    /// The host's id of each contact (any `u64`, unique within this
+    /// particle's list and stable from step to step, e.g. the neighbour's
+    /// particle index, or a wall index with the top bit set). Used only to
+    /// recognise recorded contacts past `X_c`.
+    pub ids: &'a [u64],
+    /// The area (m^2) of the Voronoi face of each contact, each finite and
+    /// `>= 0`; `None` for no face cap. Ignored when the Voronoi extension
+    /// is off.
+    pub face_areas: Option<&'a [T]>,
+}
+
+/// What [`particle_pass`] found for the particle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParticleOutput<T> {
+    /// Truncated-sphere radius `R` (m).
+    pub radius: T,
+    /// Mean contact pressure `P` (Pa), Eq. 2 (or `H` without the Voronoi
+    /// extension).
+    pub pressure: T,
+    /// `X` of Eq. 11 for the contacts counted in `A` and `B` (0 when fewer
+    /// than 3 are counted).
+    pub x: T,
+    /// The regime after this pass.
+    pub regime: RadiusRegime,
+    /// The branch of Eq. 2 the cell volume is in.
+    pub branch: PressureBranch,
+    /// Contacts counted in `A` and `B` (the `n_c` of Eq. 7; past `X_c`, the
+    /// number of recorded contacts).
+    pub counted: u32,
+    /// Contacts with a positive area (`r_i < R`).
+    pub loaded: u32,
+    /// Contacts whose area is the Voronoi face area (Eq. 6 capped).
+    pub face_capped: u32,
+}
+
+/// Pass 1 for one particle: radius, pressure and the force estimate of
+/// each contact (seed 000, Eqs. 1-13).
+///
+/// Inputs: the prepared `params`, the particle's `state` (updated), its
+/// `contacts`, its Voronoi `cell_volume` V (m^3, finite and `> 0`; ignored
+/// when the Voronoi extension is off). Outputs: `forces[i]` (N, `>= 0`),
+/// the estimate `F_i = P S_i` for contact i, and, if given, `areas[i]`
+/// (m^2), the contact area `S_i`. All slices must have the length of
+/// `contacts.distances`.
+///
+/// What it does:
+/// 1. Before `X_c`: a contact counts in `A`, `B` (Eqs. 8, 9) while its
+///    plane cuts the sphere, `r_i < R`. Starting from the contacts with
+///    `r_i` below the previous step's `R`, contacts are added while the new
+///    `R` reaches them; a contact added at `r_i = R` leaves `R` unchanged,
+///    so onset is continuous. `R` is `R_p0` (or Eq. 7, by option) for one
+///    contact, Eq. 10 for two, Eq. 11 for three or more.
+/// 2. The first time `X >= X_c` (Eq. 12) with at least three counted
+///    contacts, those contacts are recorded (ids and distances) and `R`
+///    follows Eq. 13 from then on, with `A` and `B` over the recorded
+///    contacts only. A recorded contact the host no longer lists keeps its
+///    last distance; a recorded contact's distance enters `A` and `B`
+///    capped at `R_c` (see `docs/TRUNCATED_SPHERE.md`, "Unloading").
+///    Contacts that were not recorded get a force (`r_i < R`) but do not
+///    enter `A` and `B`. `R` is clamped at 0.
+/// 3. `S_i = pi (R^2 - r_i^2)` for `r_i < R`, else 0 (Eq. 6), capped by the
+///    face area when face areas are given and the Voronoi extension is on.
+/// 4. `P` from Eq. 2 with `V / V_s`, or `H` without the Voronoi extension.
+///
+/// Errors (nothing is written, `state` unchanged): [`Error::Capacity`] for
+/// more than [`CAPACITY`] contacts; [`Error::Inconsistent`] when slice
+/// lengths differ; [`Error::NonFinite`] for a NaN or infinite distance,
+/// face area or (Voronoi on) cell volume; [`Error::OutOfDomain`] for a
+/// distance below [`MIN_DISTANCE_RATIO`] `R_p0`, a negative face area or a
+/// cell volume `<= 0`.
+pub fn particle_pass<T: Real>(
+    params: &Params<T>,
+    state: &mut ParticleState<T>,
+    contacts: Contacts<'_, T>,
+    cell_volume: T,
+    forces: &mut [T],
+    areas: Option<&mut [T]>,
+) -> Result<ParticleOutput<T>, Error> {
+    let n = contacts.distances.len();
+    if n > CAPACITY {
+        return Err(Error::Capacity);
+    }
+    let faces = match (params.voronoi, contacts.face_areas) {
+        (VoronoiExtension::On, Some(f)) => Some(f),
+        _ => None,
+    };
+    if contacts.ids.len() != n
+        || forces.len() != n
+        || contacts.face_areas.is_some_and(|f| f.len() != n)
+        || areas.as_ref().is_some_and(|a| a.len() != n)
+    {
+        return Err(Error::Inconsistent);
+    }
+    let min_rho = T::c(MIN_DISTANCE_RATIO);
+    let mut rho = [T::ZERO; CAPACITY];
+    for (slot, &r) in rho.iter_mut().zip(contacts.distances) {
+        if !r.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        *slot = r * params.inv_radius;
+        if *slot < min_rho {
+            return Err(Error::OutOfDomain);
+        }
+    }
+    if let Some(f) = faces {
+        for &s in f {
+            if !s.is_finite() {
+                return Err(Error::NonFinite);
+            }
+            if s < T::ZERO {
+                return Err(Error::OutOfDomain);
+            }
+        }
+    }
+    let volume_ratio = match params.voronoi {
+        VoronoiExtension::On => {
+            if !cell_volume.is_finite() {
+                return Err(Error::NonFinite);
+            }
+            if cell_volume <= T::ZERO {
+                return Err(Error::OutOfDomain);
+            }
+            cell_volume * params.inv_solid_volume
+        }
+        VoronoiExtension::Off => T::ONE,
+    };
+    let rho = &rho[..n];
+    // Validation done: nothing below fails, so `state` may be updated in place.
+
+    let (radius, x, counted) = match state.regime() {
+        RadiusRegime::TruncatedSphere => truncated_sphere_radius(params, state, rho, contacts.ids),
+        RadiusRegime::Extrapolated => extrapolated_radius(params, state, rho, contacts.ids),
+    };
+    state.radius = radius;
+
+    let (pressure, branch) = match params.voronoi {
+        VoronoiExtension::On => mean_pressure(params, volume_ratio),
+        VoronoiExtension::Off => (params.hardness, PressureBranch::Hardness),
+    };
+
+    let inv_r0_sq = params.inv_radius * params.inv_radius;
+    let mut loaded = 0;
+    let mut face_capped = 0;
+    let mut areas = areas;
+    for i in 0..n {
+        let rho_i = rho[i];
+        let mut s = if rho_i < radius {
+            loaded += 1;
+            T::PI * (radius - rho_i) * (radius + rho_i)
+        } else {
+            T::ZERO
+        };
+        if let Some(f) = faces {
+            let cap = f[i] * inv_r0_sq;
+            if s > cap {
+                s = cap;
+                face_capped += 1;
+            }
+        }
+        let area = s * params.radius_sq;
+        forces[i] = pressure * area;
+        if let Some(a) = areas.as_deref_mut() {
+            a[i] = area;
+        }
+    }
+
+    Ok(ParticleOutput {
+        radius: radius * params.radius,
+        pressure,
+        x,
+        regime: state.regime(),
+        branch,
+        counted,
+        loaded,
+        face_capped,
+    })
+}
+
+/// Sums of Eqs. 8 and 9 over the contacts in `mask` (units of `R_p0`).
+#[inline]
+fn masked_sums<T: Real>(params: &Params<T>, rho: &[T], mask: u32) -> (u32, T, T) {
+    let mut count = 0;
+    let mut s1 = T::ZERO;
+    let mut s3 = T::ZERO;
+    for (i, &r) in rho.iter().enumerate() {
+        if mask & (1 << i) != 0 {
+            count += 1;
+            s1 += r;
+            s3 += r * r * r;
+        }
+    }
+    (
+        count,
+        params.a_factor * s1,
+        T::c(4.0) + params.b_factor * s3,
+    )
+}
+
+/// Bit i set where `rho[i] < radius`.
+#[inline]
+fn inside<T: Real>(rho: &[T], radius: T) -> u32 {
+    let mut mask = 0;
+    for (i, &r) in rho.iter().enumerate() {
+        if r < radius {
+            mask |= 1 << i;
+        }
+    }
+    mask
+}
+
+/// Step 1 (and the switch of step 2) of [`particle_pass`]; returns
+/// `(R / R_p0, X, counted)`.
+fn truncated_sphere_radius<T: Real>(
+    params: &Params<T>,
+    state: &mut ParticleState<T>,
+    rho: &[T],
+    ids: &[u64],
+) -> (T, T, u32) {
+    let mut mask = inside(rho, state.radius);
+    let mut radius = T::ONE;
+    let mut x = T::ZERO;
+    let mut counted = 0;
+    // Each round adds at least one contact, so at most n + 1 rounds.
+    for _ in 0..=rho.len() {
+        let (count, a, b) = masked_sums(params, rho, mask);
+        counted = count;
+        x = T::ZERO;
+        radius = match count {
+            0 => T::ONE,
+            1 => match params.single_contact {
+                SingleContactRadius::Initial => T::ONE,
+                SingleContactRadius::Cubic => radius_single(a, b),
+            },
+            2 => radius_two(a, b),
+            _ => {
+                let excess = T::from_usize(count as usize - 2);
+                x = cubic_parameter(excess, a, b);
+                if x >= params.x_c {
+                    record(params, state, rho, ids, mask, excess, a);
+                    return extrapolated_radius(params, state, rho, ids);
+                }
+                radius_closed_form(excess, a, b)
+            }
+        };
+        let added = inside(rho, radius) & !mask;
+        if added == 0 {
+            break;
+        }
+        mask |= added;
+    }
+    (radius, x, counted)
+}
+
+/// Writes the `X_c` record: the contacts in `mask` and the Eq. 13 base.
+fn record<T: Real>(
+    params: &Params<T>,
+    state: &mut ParticleState<T>,
+    rho: &[T],
+    ids: &[u64],
+    mask: u32,
+    excess: T,
+    a: T,
+) {
+    let mut k = 0;
+    for (i, (&r, &id)) in rho.iter().zip(ids).enumerate() {
+        if mask & (1 << i) != 0 && k < CAPACITY {
+            state.recorded_ids[k] = id;
+            state.recorded_distances[k] = r;
+            k += 1;
+        }
+    }
+    state.recorded = k as u32;
+    state.extrapolation = Extrapolation::at_limit(excess, a, params.x_c, params.t_c);
+    state.regime = RadiusRegime::Extrapolated as u32;
+}
+
+/// Step 2 of [`particle_pass`]: updates the recorded distances from the
+/// contacts the host still lists and evaluates Eq. 13; returns
+/// `(R / R_p0, X, counted)`.
+fn extrapolated_radius<T: Real>(
+    params: &Params<T>,
+    state: &mut ParticleState<T>,
+    rho: &[T],
+    ids: &[u64],
+) -> (T, T, u32) {
+    let recorded = (state.recorded as usize).min(CAPACITY);
+    for (i, (&r, &id)) in rho.iter().zip(ids).enumerate() {
+        // Hosts usually keep their order: try the same position first.
+        let found = if i < recorded && state.recorded_ids[i] == id {
+            Some(i)
+        } else {
+            state.recorded_ids[..recorded].iter().position(|&k| k == id)
+        };
+        if let Some(k) = found {
+            state.recorded_distances[k] = r;
+        }
+    }
+    let e = state.extrapolation;
+    let mut s1 = T::ZERO;
+    let mut s3 = T::ZERO;
+    for &r in &state.recorded_distances[..recorded] {
+        let r = r.min(e.radius_c);
+        s1 += r;
+        s3 += r * r * r;
+    }
+    let a = params.a_factor * s1;
+    let b = T::c(4.0) + params.b_factor * s3;
+    let excess = T::from_usize(recorded.max(3) - 2);
+    let radius = e.radius(a, b).max(T::ZERO);
+    (radius, cubic_parameter(excess, a, b), recorded as u32)
+}
+
+/// How the two estimates of one contact become one pair force (a **design
+/// choice**, MODEL.md T).
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CombineRule {
+    /// `(F_p + F_q) / 2` (default): symmetric, continuous, and exact when
+    /// both estimates agree (equal particles in a symmetric packing).
+    #[default]
+    Mean = 0,
+    /// `min(F_p, F_q)`: the contact carries what the weaker side allows
+    /// (zero while one side's sphere does not reach the plane).
+    Min = 1,
+    /// `max(F_p, F_q)`: the stiffer side decides.
+    Max = 2,
+}
+
+/// Pass 2 for one contact between particles p and q: one force magnitude
+/// (N) from the two estimates of [`particle_pass`] (each `>= 0`, N).
+/// Non-negative for non-negative inputs; continuous in both for every rule.
+#[inline]
+#[must_use]
+pub fn pair_force<T: Real>(estimate_p: T, estimate_q: T, rule: CombineRule) -> T {
+    match rule {
+        CombineRule::Mean => T::HALF * (estimate_p + estimate_q),
+        CombineRule::Min => estimate_p.min(estimate_q),
+        CombineRule::Max => estimate_p.max(estimate_q),
+    }
+}
+
+/// [`pair_force`] as the two equal and opposite vectors (N): with `normal`
+/// the unit vector from p's centre to q's, p gets `-F normal` and q gets
+/// `+F normal` (the contact pushes them apart). Returns `(on_p, on_q)`.
+#[inline]
+#[must_use]
+pub fn pair_force_vectors<T: Real>(
+    estimate_p: T,
+    estimate_q: T,
+    normal: Vec3<T>,
+    rule: CombineRule,
+) -> (Vec3<T>, Vec3<T>) {
+    let f = pair_force(estimate_p, estimate_q, rule);
+    let on_q = normal * f;
+    (-on_q, on_q)
+}
+
+/// Where the contact plane between two particles lies (a **design
+/// choice**, MODEL.md T), for [`contact_distances`].
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ContactPlane {
+    /// Radical (power) plane (default): `r_p = (d^2 + R_p0^2 - R_q0^2) /
+    /// (2 d)`. The plane of the radical Voronoi tessellation, so the
+    /// contact plane is the face the cells share; both particles see the
+    /// same plane.
+    #[default]
+    Radical = 0,
+    /// Mid-plane `r_p = r_q = d / 2`: the ordinary Voronoi bisector,
+    /// ignores the radii (equal to `Radical` for equal radii).
+    Bisector = 1,
+    /// Plane dividing `d` in the ratio of the radii, `r_p = d R_p0 /
+    /// (R_p0 + R_q0)`: both spheres are cut by the same fraction.
+    RadiusRatio = 2,
+}
+
+/// Distances `(r_p, r_q)` (m) from the centres of particles p and q to
+/// their contact plane, with `r_p + r_q = d`. `d` is the centre distance
+/// (m), `radius_p`, `radius_q` the initial radii `R_p0`, `R_q0` (m).
+///
+/// `Radical`: `r_p = d/2 + (R_p0 - R_q0)(R_p0 + R_q0) / (2 d)` (the same as
+/// `(d^2 + R_p0^2 - R_q0^2) / (2 d)`, without forming `d^2`). `r_p` can be
+/// negative when a small sphere overlaps a big one deeply (`d^2 <
+/// R_q0^2 - R_p0^2`); [`particle_pass`] refuses it. `d <= 0` (coincident
+/// centres) or NaN returns `(0, 0)`, which the pass refuses too.
+#[inline]
+#[must_use]
+pub fn contact_distances<T: Real>(d: T, radius_p: T, radius_q: T, plane: ContactPlane) -> (T, T) {
+    if d.partial_cmp(&T::ZERO) != Some(core::cmp::Ordering::Greater) {
+        return (T::ZERO, T::ZERO);
+    }
+    let r_p = match plane {
+        ContactPlane::Radical => {
+            T::HALF * d + (radius_p - radius_q) * (radius_p + radius_q) / (T::TWO * d)
+        }
+        ContactPlane::Bisector => T::HALF * d,
+        ContactPlane::RadiusRatio => d * radius_p / (radius_p + radius_q),
+    };
+    (r_p, d - r_p)
+}

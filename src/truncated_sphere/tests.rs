@@ -1,0 +1,733 @@
+//! Whole-model tests of the truncated-sphere module: hydrostatic loading of
+//! the four rows of seed 000 Table 1, f32 against f64, and the edges.
+
+extern crate std;
+use super::*;
+use crate::error::Error;
+use crate::real::Real;
+use std::vec::Vec;
+
+/// Seed 000, Table 1: (name, R_p0 (m), H (Pa), kappa (Pa), phi_0).
+const TABLE1: [(&str, f64, f64, f64, f64); 4] = [
+    ("MCC (P)", 0.469e-3, 97.9e6, 6.25e9, 0.105),
+    ("MCC (NP)", 0.469e-3, 97.9e6, 6.25e9, 0.0),
+    ("MCC/LAC (P)", 0.522e-3, 53.1e6, 4.17e9, 0.179),
+    ("MCC/LAC (NP)", 0.522e-3, 53.1e6, 4.17e9, 0.0),
+];
+
+fn params<T: Real>(row: usize, options: Options) -> Params<T> {
+    let (_, r0, h, k, phi) = TABLE1[row];
+    Params::new(
+        Material::new(T::c(r0), T::c(phi), T::c(h), T::c(k)),
+        options,
+    )
+    .unwrap()
+}
+
+/// One point of a hydrostatic sweep.
+#[derive(Clone, Copy, Debug)]
+struct Point {
+    strain: f64,
+    force: f64,
+    radius: f64,
+    out: ParticleOutput<f64>,
+}
+
+/// Hydrostatic loading from strain 0 to `max_strain` in `steps` equal steps.
+fn sweep(p: &Params<f64>, max_strain: f64, steps: usize) -> Vec<Point> {
+    let r0 = p.radius();
+    let mut state = ParticleState::new();
+    (0..=steps)
+        .map(|i| {
+            let strain = max_strain * i as f64 / steps as f64;
+            let (out, force) = hydrostatic_load(p, &mut state, r0 * (1.0 - strain)).unwrap();
+            Point {
+                strain,
+                force,
+                radius: out.radius,
+                out,
+            }
+        })
+        .collect()
+}
+
+/// Index of the first point satisfying `f`.
+fn first(points: &[Point], f: impl Fn(&Point) -> bool) -> usize {
+    points.iter().position(f).expect("switch not reached")
+}
+
+/// The step into `k` is not a jump: its change is at most three times the
+/// larger change of the neighbouring steps.
+fn assert_no_jump(points: &[Point], k: usize, what: &str) {
+    let d = |i: usize| (points[i].force - points[i - 1].force).abs();
+    let around = d(k - 1).max(d(k + 1));
+    assert!(
+        d(k) <= 3.0 * around,
+        "{what}: jump {:e} N at strain {} against {:e} N per step around",
+        d(k),
+        points[k].strain,
+        around
+    );
+}
+
+#[test]
+fn hydrostatic_switches_fall_where_predicted() {
+    let steps = 30_000;
+    let h = 0.3 / steps as f64;
+    for (row, &(name, r0, ..)) in TABLE1.iter().enumerate() {
+        let p = params::<f64>(row, Options::default());
+        let pts = sweep(&p, 0.3, steps);
+
+        // Predicted switch strains (cube cell V = 8 r^3).
+        let e_v1 = 1.0 - (p.v1() / 8.0).cbrt() / r0;
+        let e_c = 1.0 - p.r_c() / r0;
+        let e_v2 = 1.0 - (p.v2() / 8.0).cbrt() / r0;
+
+        let k_v1 = first(&pts, |q| q.out.branch != PressureBranch::Hardness);
+        let k_c = first(&pts, |q| q.out.regime == RadiusRegime::Extrapolated);
+        let k_face = first(&pts, |q| q.out.face_capped > 0);
+        let k_v2 = first(&pts, |q| q.out.branch == PressureBranch::Bulk);
+
+        for (k, e, what) in [(k_v1, e_v1, "V1"), (k_c, e_c, "X_c"), (k_v2, e_v2, "V2")] {
+            assert!(
+                pts[k].strain >= e - 1e-12 && pts[k].strain < e + h + 1e-12,
+                "{name}: {what} at strain {} but predicted {e}",
+                pts[k].strain
+            );
+            assert_no_jump(&pts, k, what);
+        }
+        assert_no_jump(&pts, k_face, "face");
+        // Order: V1, X_c, face, V2 (seed 000, Fig. 2 and Eq. 14).
+        assert!(k_v1 < k_c && k_c < k_face && k_face < k_v2, "{name}: order");
+        assert_eq!(pts[k_face].out.face_capped, 6);
+
+        // At X_c the truncated sphere has R = sqrt(2) r.
+        let r_at_c = r0 * (1.0 - pts[k_c].strain);
+        assert!((pts[k_c].radius / r_at_c - core::f64::consts::SQRT_2).abs() < 1e-3);
+
+        // The face switch lies near r_m (Eq. 14): within 3 % of xi where
+        // lambda is Eq. 15 (P rows), within xi where the floor H/kappa
+        // replaces it (NP rows, phi_0 = 0).
+        let r_face = 1.0 - pts[k_face].strain;
+        let gap = (r_face - p.r_m() / r0).abs();
+        let allowed = if p.lambda() > p.elastic_lambda() {
+            0.03
+        } else {
+            1.0
+        } * p.xi();
+        assert!(
+            gap <= allowed + h,
+            "{name}: face switch {r_face} vs r_m {}",
+            p.r_m() / r0
+        );
+
+        // The radius is smooth across X_c: its slope per step agrees on both sides.
+        let dr = |i: usize| pts[i].radius - pts[i - 1].radius;
+        assert!(
+            (dr(k_c + 1) / dr(k_c - 1) - 1.0).abs() < 1e-2,
+            "{name}: dR kink at X_c"
+        );
+
+        // Monotone: every step of compression raises the force.
+        assert_eq!(pts[0].force, 0.0);
+        for w in pts.windows(2) {
+            assert!(
+                w[1].force > w[0].force,
+                "{name}: not monotone at {}",
+                w[1].strain
+            );
+        }
+    }
+}
+
+#[test]
+fn hydrostatic_force_is_continuous_across_each_switch() {
+    // Straddle each predicted switch by +-1e-9 R_p0, carrying the state.
+    for row in 0..4 {
+        let p = params::<f64>(row, Options::default());
+        let r0 = p.radius();
+        for r_switch in [(p.v1() / 8.0).cbrt(), p.r_c(), (p.v2() / 8.0).cbrt()] {
+            let mut state = ParticleState::new();
+            for i in 0..=100 {
+                // Load to just before the switch.
+                let r = r0 + (r_switch + 1e-9 * r0 - r0) * i as f64 / 100.0;
+                hydrostatic_load(&p, &mut state, r).unwrap();
+            }
+            let (_, before) = hydrostatic_load(&p, &mut state, r_switch + 1e-9 * r0).unwrap();
+            let (_, after) = hydrostatic_load(&p, &mut state, r_switch - 1e-9 * r0).unwrap();
+            assert!(after > before && (after - before) / before < 1e-6);
+        }
+    }
+}
+
+#[test]
+fn f32_with_si_inputs_agrees_with_f64_over_the_hydrostatic_curve() {
+    // Relative 1e-4, plus the force of four f32 rounding steps of R - r
+    // near first contact: there the area pi (R^2 - r^2) ~ 2 pi R_p0^2
+    // (strain), and r (rounded to f32, then divided by R_p0) and R (from
+    // Eq. 11) each carry about one rounding of 2^-24, so no f32 evaluation
+    // can do better than about 1e-7 / strain (relative) there.
+    for row in 0..4 {
+        let p64 = params::<f64>(row, Options::default());
+        let p32 = params::<f32>(row, Options::default());
+        let r0 = p64.radius();
+        let floor =
+            4.0 * 2.0 * core::f64::consts::PI * r0 * r0 * p64.hardness() * f32::EPSILON as f64;
+        let mut s64 = ParticleState::<f64>::new();
+        let mut s32 = ParticleState::<f32>::new();
+        let mut worst_beyond_2_percent = 0.0f64;
+        for i in 0..=3000 {
+            let strain = i as f64 * 1e-4;
+            let r = r0 * (1.0 - strain);
+            let (o64, f64_) = hydrostatic_load(&p64, &mut s64, r).unwrap();
+            let (o32, f32_) = hydrostatic_load(&p32, &mut s32, r as f32).unwrap();
+            let f32_ = f32_ as f64;
+            assert!(f32_.is_finite() && f32_ >= 0.0);
+            assert!(
+                (f32_ - f64_).abs() <= 1e-4 * f64_ + floor,
+                "row {row}, strain {strain}: {f32_} vs {f64_}"
+            );
+            assert!(((o32.pressure as f64) - o64.pressure).abs() <= 1e-5 * o64.pressure);
+            if strain >= 2e-2 {
+                worst_beyond_2_percent = worst_beyond_2_percent.max((f32_ - f64_).abs() / f64_);
+            }
+        }
+        // Away from first contact the agreement is far inside 1e-4.
+        assert!(
+            worst_beyond_2_percent < 2e-5,
+            "row {row}: {worst_beyond_2_percent:e}"
+        );
+    }
+}
+
+/// A particle's contacts given as arrays (ids 0..n).
+fn pass<T: Real>(
+    p: &Params<T>,
+    state: &mut ParticleState<T>,
+    distances: &[T],
+    faces: Option<&[T]>,
+    volume: T,
+) -> Result<(ParticleOutput<T>, [T; CAPACITY]), Error> {
+    let n = distances.len();
+    let ids: [u64; CAPACITY] = core::array::from_fn(|i| i as u64);
+    let mut forces = [T::ZERO; CAPACITY];
+    let out = particle_pass(
+        p,
+        state,
+        Contacts {
+            distances,
+            ids: &ids[..n],
+            face_areas: faces,
+        },
+        volume,
+        &mut forces[..n],
+        None,
+    )?;
+    Ok((out, forces))
+}
+
+#[test]
+fn any_contact_count_up_to_capacity() {
+    let p = params::<f64>(0, Options::default());
+    let r0 = p.radius();
+    for n in 1..=CAPACITY {
+        for &ratio in &[0.99, 0.9, 0.8] {
+            let mut state = ParticleState::new();
+            let d = std::vec![ratio * r0; n];
+            let (out, forces) = pass(&p, &mut state, &d, None, 10.0 * p.solid_volume()).unwrap();
+            assert_eq!(out.counted as usize, n);
+            assert!(out.radius.is_finite() && out.radius > 0.0);
+            for &f in &forces[..n] {
+                assert!(f.is_finite() && f > 0.0, "n = {n}, r = {ratio}: {f}");
+            }
+            // Equal contacts get equal forces.
+            assert!(forces[..n].iter().all(|&f| f == forces[0]));
+        }
+    }
+    // One more than the capacity is refused and changes nothing.
+    let mut state = ParticleState::new();
+    hydrostatic_load(&p, &mut state, 0.9 * r0).unwrap();
+    let before = state;
+    let d = [0.9 * r0; CAPACITY + 1];
+    let ids = [0u64; CAPACITY + 1];
+    let mut forces = [-1.0; CAPACITY + 1];
+    let err = particle_pass(
+        &p,
+        &mut state,
+        Contacts {
+            distances: &d,
+            ids: &ids,
+            face_areas: None,
+        },
+        1.0,
+        &mut forces,
+        None,
+    );
+    assert_eq!(err, Err(Error::Capacity));
+    assert_eq!(state, before);
+    assert!(forces.iter().all(|&f| f == -1.0));
+}
+
+#[test]
+fn a_third_contact_arrives_without_a_jump() {
+    // n_c - 2 = 1 is small against A ~ 9: the cubic term barely matters at
+    // onset. Two contacts at 0.85 R_p0; a third plane approaches from
+    // outside and crosses R.
+    for single in [SingleContactRadius::Initial, SingleContactRadius::Cubic] {
+        let p = params::<f64>(
+            1,
+            Options {
+                single_contact: single,
+                ..Options::default()
+            },
+        );
+        let r0 = p.radius();
+        let mut state = ParticleState::new();
+        let mut last: Option<(f64, f64)> = None;
+        for i in 0..=2000 {
+            let r3 = r0 * (1.2 - 0.3 * i as f64 / 2000.0);
+            let (out, f) = pass(
+                &p,
+                &mut state,
+                &[0.85 * r0, 0.85 * r0, r3],
+                None,
+                p.v1() * 2.0,
+            )
+            .unwrap();
+            assert!(f[0].is_finite() && f[2] >= 0.0);
+            if let Some((f0, f2)) = last {
+                assert!(
+                    (f[0] - f0).abs() < 2e-3 * f0,
+                    "first contact jumps at r3 = {}",
+                    r3 / r0
+                );
+                assert!(
+                    (f[2] - f2).abs() < 2e-3 * f[0],
+                    "third contact jumps at r3 = {}",
+                    r3 / r0
+                );
+            }
+            if r3 < 0.9 * r0 {
+                assert_eq!(out.counted, 3);
+            }
+            last = Some((f[0], f[2]));
+        }
+    }
+}
+
+#[test]
+fn second_contact_onset_depends_on_the_single_contact_rule() {
+    // Seed rule R = R_p0 for one contact: when the second plane crosses
+    // r = R_p0, R jumps to Eq. 10 with r_2 = R_p0. The Eq. 7 rule is
+    // continuous.
+    let p = params::<f64>(1, Options::default());
+    let lambda = p.lambda();
+    let r_two = radius_two((3.0 + lambda) * 1.9, 4.0 + (1.0 + lambda) * 1.729);
+    let predicted = (r_two * r_two - 0.81) / (1.0 - 0.81) - 1.0;
+    assert!(
+        predicted > 0.02 && predicted < 0.03,
+        "documented as 2.4 %: {predicted}"
+    );
+    for (single, max_jump) in [
+        (SingleContactRadius::Initial, predicted * 1.001),
+        (SingleContactRadius::Cubic, 1e-6),
+    ] {
+        let p = params::<f64>(
+            1,
+            Options {
+                single_contact: single,
+                ..Options::default()
+            },
+        );
+        let r0 = p.radius();
+        let mut state = ParticleState::new();
+        let mut worst = 0.0f64;
+        let mut last = None;
+        for i in 0..=100_000 {
+            let r2 = r0 * (1.01 - 0.02 * i as f64 / 100_000.0);
+            let (_, f) = pass(&p, &mut state, &[0.9 * r0, r2], None, 1.0).unwrap();
+            if let Some(l) = last {
+                worst = worst.max((f[0] - l) / l);
+                worst = worst.max((l - f[0]) / l);
+            }
+            last = Some(f[0]);
+        }
+        assert!(worst < max_jump, "{single:?}: {worst:e}");
+        if single == SingleContactRadius::Initial {
+            assert!(worst > predicted * 0.999, "the seed rule's jump: {worst:e}");
+        }
+    }
+}
+
+#[test]
+fn x_just_below_two_and_far_past_it() {
+    // A fresh state meeting a strongly compressed configuration (X > 2 on
+    // the first call) switches at once, with a finite base point.
+    let p = params::<f64>(0, Options::default());
+    let r0 = p.radius();
+    for &ratio in &[0.78, 0.7, 0.5, 0.2] {
+        let mut state = ParticleState::new();
+        let (out, f) = hydrostatic_load(&p, &mut state, ratio * r0).unwrap();
+        assert_eq!(out.regime, RadiusRegime::Extrapolated);
+        assert!(f.is_finite() && f > 0.0 && out.x > 1.9);
+    }
+    // X approaching 2 inside the closed form: R stays finite and tends to
+    // the double root A / (3 (n_c - 2)).
+    let (m, a) = (4.0, 24.0);
+    for &d in &[1e-6, 1e-10, 1e-14, 0.0] {
+        let b = (2.0 - d) * a * a * a / (54.0 * m * m);
+        let r = radius_closed_form(m, a, b);
+        assert!(r.is_finite() && r <= a / (3.0 * m) && r > 0.99 * a / (3.0 * m));
+        let r32 = radius_closed_form(m as f32, a as f32, b as f32);
+        assert!(r32.is_finite() && r32 <= 2.0 + 1e-6);
+    }
+}
+
+#[test]
+fn porosity_towards_zero() {
+    // Around the porosity where Eq. 15 meets H/kappa, lambda and the whole
+    // curve change continuously.
+    let (_, r0, h, k, _) = TABLE1[0];
+    let mut last: Option<f64> = None;
+    for i in 0..=40 {
+        let phi = i as f64 * 1e-4;
+        let p = Params::new(Material::new(r0, phi, h, k), Options::default()).unwrap();
+        assert!(p.lambda() >= p.elastic_lambda());
+        let mut state = ParticleState::new();
+        let mut f = 0.0;
+        for j in 0..=250 {
+            f = hydrostatic_load(&p, &mut state, r0 * (1.0 - 0.25 * j as f64 / 250.0))
+                .unwrap()
+                .1;
+            assert!(f.is_finite() && f >= 0.0);
+        }
+        if let Some(l) = last {
+            assert!((f - l).abs() < 2e-2 * l, "phi = {phi}: {f} after {l}");
+        }
+        last = Some(f);
+    }
+}
+
+#[test]
+fn volume_exactly_at_v1_and_v2() {
+    for row in 0..4 {
+        let p = params::<f64>(row, Options::default());
+        let r = 0.95 * p.radius();
+        let d = [r; 6];
+        let mut s = ParticleState::new();
+        let (o1, _) = pass(&p, &mut s, &d, None, p.v1()).unwrap();
+        assert_eq!(o1.pressure, p.hardness());
+        let (o2, _) = pass(&p, &mut s, &d, None, p.v2()).unwrap();
+        assert!((o2.pressure / (3.0 * p.hardness()) - 1.0).abs() < 1e-12);
+        let p32 = params::<f32>(row, Options::default());
+        let mut s32 = ParticleState::new();
+        let (o1, _) = pass(&p32, &mut s32, &[r as f32; 6], None, p32.v1()).unwrap();
+        assert!((o1.pressure / p32.hardness() - 1.0).abs() < 1e-6);
+        let (o2, _) = pass(&p32, &mut s32, &[r as f32; 6], None, p32.v2()).unwrap();
+        assert!((o2.pressure / (3.0 * p32.hardness()) - 1.0).abs() < 1e-5);
+    }
+}
+
+#[test]
+fn a_recorded_contact_opens_after_x_c() {
+    // Hydrostatic loading past X_c, then contact 5 moves away until its
+    // plane leaves the sphere, then the host drops it.
+    let p = params::<f64>(0, Options::default());
+    let r0 = p.radius();
+    let r = 0.785 * r0; // past r_c = 0.7916 R_p0, before the face cap
+    let mut state = ParticleState::new();
+    for i in 0..=100 {
+        hydrostatic_load(&p, &mut state, r0 - (r0 - r) * i as f64 / 100.0).unwrap();
+    }
+    assert_eq!(state.regime(), RadiusRegime::Extrapolated);
+    assert_eq!(state.recorded_ids(), &[0, 1, 2, 3, 4, 5]);
+    let volume = 8.0 * r * r * r;
+    let ids = [0u64, 1, 2, 3, 4, 5];
+    let mut last: Option<[f64; 6]> = None;
+    let mut opened = false;
+    for i in 0..=4000 {
+        let r5 = r + 0.6 * r0 * i as f64 / 4000.0;
+        let mut d = [r; 6];
+        d[5] = r5;
+        let mut f = [0.0; 6];
+        let out = particle_pass(
+            &p,
+            &mut state,
+            Contacts {
+                distances: &d,
+                ids: &ids,
+                face_areas: None,
+            },
+            volume,
+            &mut f,
+            None,
+        )
+        .unwrap();
+        assert!(f.iter().all(|v| v.is_finite() && *v >= 0.0));
+        if let Some(l) = last {
+            for c in 0..6 {
+                assert!(
+                    (f[c] - l[c]).abs() <= 2e-3 * l[0],
+                    "contact {c} jumps at r5 = {}",
+                    r5 / r0
+                );
+            }
+        }
+        if f[5] == 0.0 {
+            opened = true;
+            assert!(r5 >= out.radius);
+        }
+        last = Some(f);
+    }
+    assert!(opened);
+    // The host drops contact 5: the others do not change.
+    let mut f = [0.0; 5];
+    particle_pass(
+        &p,
+        &mut state,
+        Contacts {
+            distances: &[r; 5],
+            ids: &ids[..5],
+            face_areas: None,
+        },
+        volume,
+        &mut f,
+        None,
+    )
+    .unwrap();
+    let l = last.unwrap();
+    for c in 0..5 {
+        assert!((f[c] - l[c]).abs() <= 1e-12 * l[c]);
+    }
+}
+
+#[test]
+fn load_reversal_is_finite_non_negative_and_continuous() {
+    for row in 0..4 {
+        let p = params::<f64>(row, Options::default());
+        let r0 = p.radius();
+        let mut state = ParticleState::new();
+        let steps = 3000;
+        let path = (0..=steps)
+            .map(|i| 0.27 * i as f64 / steps as f64)
+            .chain((0..=steps).rev().map(|i| 0.27 * i as f64 / steps as f64))
+            .chain((0..=steps / 2).map(|i| 0.27 * i as f64 / steps as f64));
+        let mut last: Option<(f64, f64)> = None;
+        let mut loading_force_at_9 = 0.0;
+        let mut unloading_force_at_9 = f64::NAN;
+        for (k, strain) in path.enumerate() {
+            let (_, f) = hydrostatic_load(&p, &mut state, r0 * (1.0 - strain)).unwrap();
+            assert!(f.is_finite() && f >= 0.0);
+            if let Some((ls, lf)) = last {
+                // The force changes by at most what the local slope allows.
+                let slope_bound = 2e4 * lf.max(1.0) * (strain - ls).abs();
+                assert!(
+                    (f - lf).abs() <= slope_bound,
+                    "row {row}: jump at strain {strain}"
+                );
+            }
+            // Strain 0.09 is step 1000 of loading and of unloading.
+            if k == 1000 {
+                loading_force_at_9 = f;
+            } else if k == 2 * steps + 1 - 1000 {
+                unloading_force_at_9 = f;
+            }
+            last = Some((strain, f));
+        }
+        // Before X_c the model is reversible; past it the extrapolated branch
+        // is kept, which lies below the loading curve on the way back.
+        assert!(unloading_force_at_9 < loading_force_at_9, "row {row}");
+        assert_eq!(state.regime(), RadiusRegime::Extrapolated);
+    }
+    // Reversal before X_c retraces the loading curve exactly.
+    let p = params::<f64>(0, Options::default());
+    let r0 = p.radius();
+    let mut state = ParticleState::new();
+    let (_, up) = hydrostatic_load(&p, &mut state, 0.9 * r0).unwrap();
+    hydrostatic_load(&p, &mut state, 0.85 * r0).unwrap();
+    let (_, down) = hydrostatic_load(&p, &mut state, 0.9 * r0).unwrap();
+    assert_eq!(up, down);
+}
+
+#[test]
+fn without_voronoi_extension_pressure_is_hardness_and_no_cap() {
+    let p = params::<f64>(
+        0,
+        Options {
+            voronoi: VoronoiExtension::Off,
+            ..Options::default()
+        },
+    );
+    let mut state = ParticleState::new();
+    let r0 = p.radius();
+    let mut last = 0.0;
+    for i in 0..=300 {
+        let r = r0 * (1.0 - 0.3 * i as f64 / 300.0);
+        // The cell volume is ignored: even NaN is accepted.
+        let (out, f) = pass(&p, &mut state, &[r; 6], Some(&[1e-12; 6]), f64::NAN).unwrap();
+        assert_eq!(out.pressure, p.hardness());
+        assert_eq!(out.face_capped, 0);
+        assert!(f[0] >= last);
+        last = f[0];
+    }
+}
+
+#[test]
+fn refuses_bad_inputs_and_leaves_everything_unchanged() {
+    let p = params::<f64>(0, Options::default());
+    let r0 = p.radius();
+    let mut state = ParticleState::new();
+    hydrostatic_load(&p, &mut state, 0.9 * r0).unwrap();
+    let before = state;
+    let ids = [0u64, 1, 2];
+    type Case<'a> = (&'a [f64], &'a [u64], Option<&'a [f64]>, f64, Error);
+    let cases: [Case; 7] = [
+        (
+            &[0.9 * r0, f64::NAN, r0],
+            &ids,
+            None,
+            1e-9,
+            Error::NonFinite,
+        ),
+        (
+            &[0.9 * r0, 0.001 * r0, r0],
+            &ids,
+            None,
+            1e-9,
+            Error::OutOfDomain,
+        ),
+        (&[0.9 * r0, -r0, r0], &ids, None, 1e-9, Error::OutOfDomain),
+        (&[0.9 * r0; 3], &ids[..2], None, 1e-9, Error::Inconsistent),
+        (
+            &[0.9 * r0; 3],
+            &ids,
+            Some(&[1e-7, -1e-7, 1e-7]),
+            1e-9,
+            Error::OutOfDomain,
+        ),
+        (&[0.9 * r0; 3], &ids, None, 0.0, Error::OutOfDomain),
+        (&[0.9 * r0; 3], &ids, None, f64::INFINITY, Error::NonFinite),
+    ];
+    for (d, i, faces, v, e) in cases {
+        let mut f = [-1.0; 3];
+        let mut a = [-1.0; 3];
+        let r = particle_pass(
+            &p,
+            &mut state,
+            Contacts {
+                distances: d,
+                ids: i,
+                face_areas: faces,
+            },
+            v,
+            &mut f,
+            Some(&mut a),
+        );
+        assert_eq!(r, Err(e));
+        assert_eq!(state, before);
+        assert!(f.iter().chain(&a).all(|&x| x == -1.0));
+    }
+}
+
+#[test]
+fn areas_output_and_face_cap() {
+    let p = params::<f64>(0, Options::default());
+    let r0 = p.radius();
+    let r = 0.9 * r0;
+    let mut state = ParticleState::new();
+    let ids = [0u64, 1];
+    let mut f = [0.0; 2];
+    let mut a = [0.0; 2];
+    let cap = 0.1 * r0 * r0;
+    let out = particle_pass(
+        &p,
+        &mut state,
+        Contacts {
+            distances: &[r, r],
+            ids: &ids,
+            face_areas: Some(&[cap, 10.0 * r0 * r0]),
+        },
+        4.0 * p.solid_volume(),
+        &mut f,
+        Some(&mut a),
+    )
+    .unwrap();
+    let circle = core::f64::consts::PI * (out.radius * out.radius - r * r);
+    assert!((a[0] / cap - 1.0).abs() < 1e-15);
+    assert!((a[1] / circle - 1.0).abs() < 1e-14);
+    assert_eq!(out.face_capped, 1);
+    assert!((f[1] / (p.hardness() * circle) - 1.0).abs() < 1e-14);
+    // Eq. 10 for two contacts.
+    let (aa, bb) = (
+        (3.0 + p.lambda()) * 1.8,
+        4.0 + (1.0 + p.lambda()) * 2.0 * 0.729,
+    );
+    assert!((out.radius / r0 / (bb / aa).sqrt() - 1.0).abs() < 1e-14);
+}
+
+#[test]
+fn pair_combination_rules_and_contact_planes() {
+    assert_eq!(pair_force(2.0, 4.0, CombineRule::Mean), 3.0);
+    assert_eq!(pair_force(2.0, 4.0, CombineRule::Min), 2.0);
+    assert_eq!(pair_force(2.0, 4.0, CombineRule::Max), 4.0);
+    assert_eq!(pair_force(0.0f32, 0.0, CombineRule::Mean), 0.0);
+    let n = crate::vector::Vec3::new(0.0, 0.6, 0.8);
+    let (on_p, on_q) = pair_force_vectors(1.0, 3.0, n, CombineRule::Mean);
+    assert_eq!(on_q, n * 2.0);
+    assert_eq!(on_p + on_q, crate::vector::Vec3::ZERO);
+
+    let (d, rp, rq) = (0.9e-3, 0.5e-3, 0.45e-3);
+    let (a, b) = contact_distances(d, rp, rq, ContactPlane::Radical);
+    assert!((a - (d * d + rp * rp - rq * rq) / (2.0 * d)).abs() < 1e-18);
+    assert!((a + b - d).abs() < 1e-18);
+    // Radical plane: equal power a^2 - R_p^2 = b^2 - R_q^2; swapping swaps.
+    assert!((a * a - rp * rp - (b * b - rq * rq)).abs() < 1e-18);
+    let (b2, a2) = contact_distances(d, rq, rp, ContactPlane::Radical);
+    assert!((a2 - a).abs() < 1e-18 && (b2 - b).abs() < 1e-18);
+    assert_eq!(
+        contact_distances(d, rp, rq, ContactPlane::Bisector),
+        (d / 2.0, d / 2.0)
+    );
+    let (a, _) = contact_distances(d, rp, rq, ContactPlane::RadiusRatio);
+    assert!((a / d - rp / (rp + rq)).abs() < 1e-15);
+    // Equal radii: all planes coincide.
+    for plane in [
+        ContactPlane::Radical,
+        ContactPlane::Bisector,
+        ContactPlane::RadiusRatio,
+    ] {
+        let (a, b) = contact_distances(1e-3f32, 5e-4, 5e-4, plane);
+        assert_eq!((a, b), (5e-4, 5e-4));
+    }
+    assert_eq!(
+        contact_distances(0.0, rp, rq, ContactPlane::Radical),
+        (0.0, 0.0)
+    );
+    assert_eq!(
+        contact_distances(f64::NAN, rp, rq, ContactPlane::Radical),
+        (0.0, 0.0)
+    );
+}
+
+#[test]
+fn state_reset_and_consistency() {
+    let p = params::<f32>(0, Options::default());
+    let mut state = ParticleState::<f32>::new();
+    assert!(state.is_consistent());
+    hydrostatic_load(&p, &mut state, 0.75 * p.radius()).unwrap();
+    assert_eq!(state.regime(), RadiusRegime::Extrapolated);
+    assert!(state.is_consistent() && state.extrapolation().is_some());
+    state.reset();
+    assert_eq!(state, ParticleState::new());
+    assert!(state.extrapolation().is_none() && state.recorded_ids().is_empty());
+    // The C layout: ids first, no padding surprises.
+    assert_eq!(
+        core::mem::size_of::<ParticleState<f64>>(),
+        32 * 8 + 32 * 8 + 5 * 8 + 8 + 8
+    );
+    assert_eq!(
+        core::mem::size_of::<ParticleState<f32>>(),
+        32 * 8 + 32 * 4 + 5 * 4 + 4 + 8
+    );
+    assert_eq!(core::mem::align_of::<ParticleState<f32>>(), 8);
+}
