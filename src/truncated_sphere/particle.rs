@@ -55,8 +55,8 @@ pub enum RadiusRegime {
 /// and, from `X_c` on, the record of the contacts present then: the host's
 /// contact ids, their last distances, and the extrapolation base of
 /// Eq. 13. Lengths are in units of `R_p0` of the [`Params`] it is used
-/// with; use one state with one parameter set. A new or [reset]
-/// (ParticleState::reset) state is the undeformed particle.
+/// with; use one state with one parameter set. A new or reset
+/// ([`ParticleState::reset`]) state is the undeformed particle.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParticleState<T> {
