@@ -145,8 +145,10 @@ pub struct Params<T> {
     pub(crate) r_c_ratio: T,
     pub(crate) r_m_ratio: T,
     pub(crate) xi: T,
-    pub(crate) voronoi: VoronoiExtension,
-    pub(crate) single_contact: SingleContactRadius,
+    /// The options as their `u32` numbers: every field of `Params` is plain
+    /// numeric data, so the C ABI can keep it in opaque storage and check it.
+    pub(crate) voronoi: u32,
+    pub(crate) single_contact: u32,
 }
 
 /// Eq. 15 of seed 000: `lambda = 1/(1 - phi_0) - (3 - 2 sqrt 2) -
@@ -241,8 +243,8 @@ impl<T: Real> Params<T> {
             r_c_ratio: c(r_c),
             r_m_ratio: c(r_m),
             xi: c(xi),
-            voronoi: options.voronoi,
-            single_contact: options.single_contact,
+            voronoi: options.voronoi as u32,
+            single_contact: options.single_contact as u32,
         })
     }
 
@@ -263,8 +265,30 @@ impl<T: Real> Params<T> {
     #[must_use]
     pub fn options(&self) -> Options {
         Options {
-            voronoi: self.voronoi,
-            single_contact: self.single_contact,
+            voronoi: self.voronoi(),
+            single_contact: self.single_contact(),
+        }
+    }
+
+    /// Whether the Voronoi extension is on.
+    #[inline]
+    #[must_use]
+    pub fn voronoi(&self) -> VoronoiExtension {
+        if self.voronoi == VoronoiExtension::Off as u32 {
+            VoronoiExtension::Off
+        } else {
+            VoronoiExtension::On
+        }
+    }
+
+    /// The single-contact radius rule.
+    #[inline]
+    #[must_use]
+    pub fn single_contact(&self) -> SingleContactRadius {
+        if self.single_contact == SingleContactRadius::Cubic as u32 {
+            SingleContactRadius::Cubic
+        } else {
+            SingleContactRadius::Initial
         }
     }
 

@@ -253,7 +253,7 @@ pub fn particle_pass<T: Real>(
     if n > CAPACITY {
         return Err(Error::Capacity);
     }
-    let faces = match (params.voronoi, contacts.face_areas) {
+    let faces = match (params.voronoi(), contacts.face_areas) {
         (VoronoiExtension::On, Some(f)) => Some(f),
         _ => None,
     };
@@ -285,7 +285,7 @@ pub fn particle_pass<T: Real>(
             }
         }
     }
-    let volume_ratio = match params.voronoi {
+    let volume_ratio = match params.voronoi() {
         VoronoiExtension::On => {
             if !cell_volume.is_finite() {
                 return Err(Error::NonFinite);
@@ -306,7 +306,7 @@ pub fn particle_pass<T: Real>(
     };
     state.radius = radius;
 
-    let (pressure, branch) = match params.voronoi {
+    let (pressure, branch) = match params.voronoi() {
         VoronoiExtension::On => mean_pressure(params, volume_ratio),
         VoronoiExtension::Off => (params.hardness, PressureBranch::Hardness),
     };
@@ -400,7 +400,7 @@ fn truncated_sphere_radius<T: Real>(
         x = T::ZERO;
         radius = match count {
             0 => T::ONE,
-            1 => match params.single_contact {
+            1 => match params.single_contact() {
                 SingleContactRadius::Initial => T::ONE,
                 SingleContactRadius::Cubic => radius_single(a, b),
             },
