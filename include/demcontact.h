@@ -119,6 +119,142 @@
 #define DC_MODEL_WORDS 64
 
 /**
+ * Most contacts per particle in one `dc_ts_particle_pass` (and in the
+ * `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
+ */
+#define DC_TS_CAPACITY CAPACITY
+
+/**
+ * Seed value of `dc_ts_spec.alpha`.
+ */
+#define DC_TS_SEED_ALPHA 5.0
+
+/**
+ * Seed value of `dc_ts_spec.beta`.
+ */
+#define DC_TS_SEED_BETA 3.0
+
+/**
+ * `dc_ts_spec.voronoi`: Eq. 2 pressure from the cell volume and the
+ * face-area cap (default).
+ */
+#define DC_TS_VORONOI_ON 0
+
+/**
+ * `dc_ts_spec.voronoi`: `P = H`, no face cap, cell volume ignored.
+ */
+#define DC_TS_VORONOI_OFF 1
+
+/**
+ * `dc_ts_spec.single_contact`: `R = R_p0` for one contact (seed, default).
+ */
+#define DC_TS_SINGLE_CONTACT_INITIAL 0
+
+/**
+ * `dc_ts_spec.single_contact`: Eq. 7 with `n_c = 1` (continuous onset of
+ * the second contact).
+ */
+#define DC_TS_SINGLE_CONTACT_CUBIC 1
+
+/**
+ * `dc_ts_pair_force` rule: mean of the two estimates (default).
+ */
+#define DC_TS_COMBINE_MEAN 0
+
+/**
+ * `dc_ts_pair_force` rule: the smaller estimate.
+ */
+#define DC_TS_COMBINE_MIN 1
+
+/**
+ * `dc_ts_pair_force` rule: the larger estimate.
+ */
+#define DC_TS_COMBINE_MAX 2
+
+/**
+ * `dc_ts_contact_distances` plane: radical (power) plane (default).
+ */
+#define DC_TS_PLANE_RADICAL 0
+
+/**
+ * `dc_ts_contact_distances` plane: mid-plane `d / 2`.
+ */
+#define DC_TS_PLANE_BISECTOR 1
+
+/**
+ * `dc_ts_contact_distances` plane: divides `d` in the ratio of the radii.
+ */
+#define DC_TS_PLANE_RADIUS_RATIO 2
+
+/**
+ * `dc_ts_output.regime`: before `X_c`, radius from Eq. 7.
+ */
+#define DC_TS_REGIME_TRUNCATED_SPHERE 0
+
+/**
+ * `dc_ts_output.regime`: past `X_c`, radius extrapolated (Eq. 13).
+ */
+#define DC_TS_REGIME_EXTRAPOLATED 1
+
+/**
+ * `dc_ts_output.branch`: `V >= V1`, `P = H`.
+ */
+#define DC_TS_BRANCH_HARDNESS 0
+
+/**
+ * `dc_ts_output.branch`: `V2 < V < V1`, interpolated pressure.
+ */
+#define DC_TS_BRANCH_INTERPOLATED 1
+
+/**
+ * `dc_ts_output.branch`: `V <= V2`, `P = kappa (1 - V / V_s)`.
+ */
+#define DC_TS_BRANCH_BULK 2
+
+/**
+ * Size of `dc_ts_params` in 8-byte words (256 bytes).
+ */
+#define DC_TS_PARAMS_WORDS 32
+
+/**
+ * Size of `dc_ts_state` and `dc_ts_state_f32` in 8-byte words (576 bytes).
+ */
+#define DC_TS_STATE_WORDS 72
+
+/**
+ * Seed value of the pressure-interpolation exponent alpha (seed 000, sec. 2).
+ */
+#define SEED_ALPHA 5.0
+
+/**
+ * Seed value of the pressure-to-hardness ratio beta at `V2` (seed 000, sec. 2).
+ */
+#define SEED_BETA 3.0
+
+/**
+ * Largest accepted alpha. Beyond it `(V1 - V)^alpha` is numerically a step
+ * function; the limit keeps every derived value finite in `f64`.
+ */
+#define MAX_ALPHA 64.0
+
+/**
+ * Most contacts one particle may have in one call of [`particle_pass`]
+ * (and so in the `X_c` record). 32 is well above the 12-16 neighbours of
+ * a dense packing of equal spheres and the 15-20 faces of their Voronoi
+ * cells. More gives [`Error::Capacity`]. The active-contact set is a
+ * 32-bit mask, so the capacity cannot grow without changing that type.
+ */
+#define CAPACITY 32
+
+/**
+ * Smallest accepted contact distance relative to `R_p0`: `r_i >=
+ * 0.01 R_p0`. Below it (99 % engineering strain) the model has no
+ * meaning, and two planes near the centre would drive Eq. 10 towards
+ * infinity; the pass returns [`Error::OutOfDomain`].
+ */
+#define MIN_DISTANCE_RATIO 0.01
+
+/**
  * Status returned by every fallible entry point. Stable numbers; see
  * `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
  * of the corresponding Rust [`Error`].
@@ -654,6 +790,327 @@ typedef struct dc_forces_f32 {
   float normal_force;
 } dc_forces_f32;
 
+/**
+ * Inputs of one particle type (SI). Domain: `radius > 0`,
+ * `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
+ * `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
+ * `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
+ * `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
+ */
+typedef struct dc_ts_spec {
+  /**
+   * Initial radius R_p0 (m).
+   */
+  double radius;
+  /**
+   * Initial porosity phi_0 (-).
+   */
+  double porosity;
+  /**
+   * Effective hardness H (Pa).
+   */
+  double hardness;
+  /**
+   * Bulk modulus kappa of the dense material (Pa).
+   */
+  double bulk_modulus;
+  /**
+   * Pressure-interpolation exponent alpha (-).
+   */
+  double alpha;
+  /**
+   * Pressure-to-hardness ratio beta at V2 (-).
+   */
+  double beta;
+  /**
+   * A `DC_TS_VORONOI_*` constant.
+   */
+  uint32_t voronoi;
+  /**
+   * A `DC_TS_SINGLE_CONTACT_*` constant.
+   */
+  uint32_t single_contact;
+} dc_ts_spec;
+
+/**
+ * Prepared double-precision parameters, filled by `dc_ts_prepare`.
+ * Private contents: do not write them.
+ */
+typedef struct dc_ts_params {
+  /**
+   * Private storage.
+   */
+  uint64_t opaque[DC_TS_PARAMS_WORDS];
+} dc_ts_params;
+
+/**
+ * Single-precision twin of `dc_ts_spec`.
+ */
+typedef struct dc_ts_spec_f32 {
+  /**
+   * Initial radius R_p0 (m).
+   */
+  float radius;
+  /**
+   * Initial porosity phi_0 (-).
+   */
+  float porosity;
+  /**
+   * Effective hardness H (Pa).
+   */
+  float hardness;
+  /**
+   * Bulk modulus kappa of the dense material (Pa).
+   */
+  float bulk_modulus;
+  /**
+   * Pressure-interpolation exponent alpha (-).
+   */
+  float alpha;
+  /**
+   * Pressure-to-hardness ratio beta at V2 (-).
+   */
+  float beta;
+  /**
+   * A `DC_TS_VORONOI_*` constant.
+   */
+  uint32_t voronoi;
+  /**
+   * A `DC_TS_SINGLE_CONTACT_*` constant.
+   */
+  uint32_t single_contact;
+} dc_ts_spec_f32;
+
+/**
+ * Prepared single-precision parameters, filled by `dc_ts_prepare_f32`.
+ */
+typedef struct dc_ts_params_f32 {
+  /**
+   * Private storage.
+   */
+  uint64_t opaque[DC_TS_PARAMS_WORDS];
+} dc_ts_params_f32;
+
+/**
+ * Every derived value of a prepared parameter set (seed 000).
+ */
+typedef struct dc_ts_derived {
+  /**
+   * Solid volume V_s = (1 - phi_0) (4/3) pi R_p0^3 (m^3).
+   */
+  double solid_volume;
+  /**
+   * V1 (m^3), Eq. 4.
+   */
+  double v1;
+  /**
+   * V2 (m^3), Eq. 3.
+   */
+  double v2;
+  /**
+   * K of Eq. 5 (Pa m^(-3 alpha)); always double (too large for float).
+   */
+  double k_si;
+  /**
+   * K in the relative volume V/V_s (Pa); always double.
+   */
+  double k_relative;
+  /**
+   * lambda in use (Eq. 15 with the floor H/kappa) (-).
+   */
+  double lambda;
+  /**
+   * Eq. 15 before the floor (-).
+   */
+  double lambda_eq15;
+  /**
+   * X_c, Eq. 12 (-).
+   */
+  double x_c;
+  /**
+   * R/Y at X_c, 4 sqrt(2) / (3 + lambda) (-).
+   */
+  double t_c;
+  /**
+   * r_c (m): contact distance of hydrostatic loading at X_c.
+   */
+  double r_c;
+  /**
+   * r_m = (V_s / 8)^(1/3) (m), Eq. 14.
+   */
+  double r_m;
+  /**
+   * xi = (r_c - r_m) / R_p0 (-), Eq. 16.
+   */
+  double xi;
+} dc_ts_derived;
+
+/**
+ * Single-precision twin of `dc_ts_derived` (`k_si`, `k_relative` stay
+ * double).
+ */
+typedef struct dc_ts_derived_f32 {
+  /**
+   * Solid volume V_s (m^3).
+   */
+  float solid_volume;
+  /**
+   * V1 (m^3).
+   */
+  float v1;
+  /**
+   * V2 (m^3).
+   */
+  float v2;
+  /**
+   * Padding, 0.
+   */
+  float reserved;
+  /**
+   * K of Eq. 5 (Pa m^(-3 alpha)), double.
+   */
+  double k_si;
+  /**
+   * K in the relative volume (Pa), double.
+   */
+  double k_relative;
+  /**
+   * lambda in use (-).
+   */
+  float lambda;
+  /**
+   * Eq. 15 before the floor (-).
+   */
+  float lambda_eq15;
+  /**
+   * X_c (-).
+   */
+  float x_c;
+  /**
+   * R/Y at X_c (-).
+   */
+  float t_c;
+  /**
+   * r_c (m).
+   */
+  float r_c;
+  /**
+   * r_m (m).
+   */
+  float r_m;
+  /**
+   * xi (-).
+   */
+  float xi;
+  /**
+   * Padding, 0.
+   */
+  float reserved2;
+} dc_ts_derived_f32;
+
+/**
+ * Per-particle state (double precision), set by `dc_ts_state_reset` and
+ * updated by `dc_ts_particle_pass`: regime, last radius, and from `X_c`
+ * on the record of the contacts present then (the host's ids). Private
+ * contents: do not write them.
+ */
+typedef struct dc_ts_state {
+  /**
+   * Private storage.
+   */
+  uint64_t opaque[DC_TS_STATE_WORDS];
+} dc_ts_state;
+
+/**
+ * Per-particle state (single precision), as `dc_ts_state`.
+ */
+typedef struct dc_ts_state_f32 {
+  /**
+   * Private storage.
+   */
+  uint64_t opaque[DC_TS_STATE_WORDS];
+} dc_ts_state_f32;
+
+/**
+ * What `dc_ts_particle_pass` found for the particle.
+ */
+typedef struct dc_ts_output {
+  /**
+   * Truncated-sphere radius R (m).
+   */
+  double radius;
+  /**
+   * Mean contact pressure P (Pa).
+   */
+  double pressure;
+  /**
+   * X of Eq. 11 for the counted contacts (0 with fewer than 3).
+   */
+  double x;
+  /**
+   * A `DC_TS_REGIME_*` constant (after this pass).
+   */
+  uint32_t regime;
+  /**
+   * A `DC_TS_BRANCH_*` constant.
+   */
+  uint32_t branch;
+  /**
+   * Contacts counted in A and B (n_c of Eq. 7).
+   */
+  uint32_t counted;
+  /**
+   * Contacts with a positive area.
+   */
+  uint32_t loaded;
+  /**
+   * Contacts whose area is their face area.
+   */
+  uint32_t face_capped;
+  /**
+   * Padding, 0.
+   */
+  uint32_t reserved;
+} dc_ts_output;
+
+/**
+ * Single-precision twin of `dc_ts_output`.
+ */
+typedef struct dc_ts_output_f32 {
+  /**
+   * Truncated-sphere radius R (m).
+   */
+  float radius;
+  /**
+   * Mean contact pressure P (Pa).
+   */
+  float pressure;
+  /**
+   * X of Eq. 11 for the counted contacts.
+   */
+  float x;
+  /**
+   * A `DC_TS_REGIME_*` constant.
+   */
+  uint32_t regime;
+  /**
+   * A `DC_TS_BRANCH_*` constant.
+   */
+  uint32_t branch;
+  /**
+   * Contacts counted in A and B.
+   */
+  uint32_t counted;
+  /**
+   * Contacts with a positive area.
+   */
+  uint32_t loaded;
+  /**
+   * Contacts whose area is their face area.
+   */
+  uint32_t face_capped;
+} dc_ts_output_f32;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -954,6 +1411,152 @@ enum dc_status dc_model_evaluate_wall(const struct dc_model *model, const struct
  * Non-NULL pointers valid and aligned.
  */
 enum dc_status dc_model_evaluate_wall_f32(const struct dc_model_f32 *model, const struct dc_particle_f32 *i, const struct dc_wall_f32 *wall, float dt, struct dc_history_f32 *history, struct dc_forces_f32 *out);
+
+/**
+ * Validates `spec` and prepares the truncated-sphere parameters of one
+ * particle type (every derived value of seed 000 computed once).
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
+ * `DC_STATUS_ERR_UNKNOWN_OPTION` (`voronoi`, `single_contact`). `*out` is
+ * written only on success.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_ts_prepare(const struct dc_ts_spec *spec, struct dc_ts_params *out);
+
+/**
+ * Single-precision twin of `dc_ts_prepare` (constants computed in double,
+ * then rounded).
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_ts_prepare_f32(const struct dc_ts_spec_f32 *spec, struct dc_ts_params_f32 *out);
+
+/**
+ * Every derived value of prepared parameters (V_s, V1, V2, K, lambda,
+ * X_c, r_c, r_m, xi, ...; see `dc_ts_derived`).
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_ts_derived_values(const struct dc_ts_params *params, struct dc_ts_derived *out);
+
+/**
+ * Single-precision twin of `dc_ts_derived_values`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_ts_derived_values_f32(const struct dc_ts_params_f32 *params, struct dc_ts_derived_f32 *out);
+
+/**
+ * Sets `*state` to an undeformed particle (no record, `R = R_p0`). Use
+ * for every new particle, and to forget a particle's history.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`.
+ *
+ * # Safety
+ * `state` NULL or valid and aligned.
+ */
+enum dc_status dc_ts_state_reset(struct dc_ts_state *state);
+
+/**
+ * Single-precision twin of `dc_ts_state_reset`.
+ *
+ * # Safety
+ * `state` NULL or valid and aligned.
+ */
+enum dc_status dc_ts_state_reset_f32(struct dc_ts_state_f32 *state);
+
+/**
+ * Pass 1 for one particle: truncated-sphere radius, mean pressure and the
+ * force estimate of each of its `n = distances_len` contacts (seed 000,
+ * Eqs. 1-13). `n <= DC_TS_CAPACITY`.
+ *
+ * - `distances[i]`: distance r_i (m) from the centre to contact i's plane
+ *   (`dc_ts_contact_distances`; for a wall, to the wall plane), finite,
+ *   `>= 0.01 R_p0`.
+ * - `ids[i]` (`ids_len == n`): the host's id of contact i, unique within
+ *   the particle and stable between steps.
+ * - `face_areas` (m^2, finite, `>= 0`): NULL with length 0 for no face
+ *   cap, else `face_areas_len == n`. Ignored with `DC_TS_VORONOI_OFF`.
+ * - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (ignored
+ *   with `DC_TS_VORONOI_OFF`).
+ * - `forces` (`forces_len == n`): the estimate F_i (N, `>= 0`).
+ * - `areas`: NULL with length 0, or `areas_len == n`: contact areas (m^2).
+ * - `out`: may be NULL; else the particle's radius, pressure, regime, ...
+ *
+ * `*state` is updated. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+ * `DC_STATUS_ERR_NOT_PREPARED` (params or state), `DC_STATUS_ERR_CAPACITY`,
+ * `DC_STATUS_ERR_INCONSISTENT` (lengths), `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
+ * alias each other (inputs are copied first).
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for their stated lengths.
+ */
+enum dc_status dc_ts_particle_pass(const struct dc_ts_params *params, struct dc_ts_state *state, const double *distances, size_t distances_len, const uint64_t *ids, size_t ids_len, const double *face_areas, size_t face_areas_len, double cell_volume, double *forces, size_t forces_len, double *areas, size_t areas_len, struct dc_ts_output *out);
+
+/**
+ * Single-precision twin of `dc_ts_particle_pass`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for their stated lengths.
+ */
+enum dc_status dc_ts_particle_pass_f32(const struct dc_ts_params_f32 *params, struct dc_ts_state_f32 *state, const float *distances, size_t distances_len, const uint64_t *ids, size_t ids_len, const float *face_areas, size_t face_areas_len, float cell_volume, float *forces, size_t forces_len, float *areas, size_t areas_len, struct dc_ts_output_f32 *out);
+
+/**
+ * Pass 2 for one particle pair: the pair force magnitude (N) from the two
+ * estimates (N, finite, `>= 0`) by `rule`, a `DC_TS_COMBINE_*` constant.
+ * The force on p is `-F n`, on q `+F n`, with n the unit vector from p to
+ * q.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
+ * `DC_STATUS_ERR_UNKNOWN_OPTION`.
+ *
+ * # Safety
+ * `out` NULL or valid.
+ */
+enum dc_status dc_ts_pair_force(double estimate_p, double estimate_q, uint32_t rule, double *out);
+
+/**
+ * Single-precision twin of `dc_ts_pair_force`.
+ *
+ * # Safety
+ * `out` NULL or valid.
+ */
+enum dc_status dc_ts_pair_force_f32(float estimate_p, float estimate_q, uint32_t rule, float *out);
+
+/**
+ * Distances r_p, r_q (m) from the centres of particles p and q (centre
+ * distance `d` > 0, initial radii > 0, all m) to their contact plane,
+ * `r_p + r_q = d`; `plane` a `DC_TS_PLANE_*` constant. The radical plane
+ * gives `r_p = (d^2 + R_p0^2 - R_q0^2) / (2 d)`, which is negative for a
+ * very deep overlap of unequal spheres (then `dc_ts_particle_pass`
+ * refuses it).
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_UNKNOWN_OPTION`. Outputs
+ * written only on success.
+ *
+ * # Safety
+ * Non-NULL pointers valid.
+ */
+enum dc_status dc_ts_contact_distances(double d, double radius_p, double radius_q, uint32_t plane, double *r_p, double *r_q);
+
+/**
+ * Single-precision twin of `dc_ts_contact_distances`.
+ *
+ * # Safety
+ * Non-NULL pointers valid.
+ */
+enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius_q, uint32_t plane, float *r_p, float *r_q);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -14,6 +14,7 @@
 pub mod calibration;
 pub mod geometry;
 pub mod model;
+pub mod truncated_sphere;
 
 pub(crate) use crate::error::all_finite;
 use crate::error::Error;

@@ -1,0 +1,1012 @@
+//! C ABI: the extended truncated-sphere model (`dc_ts_*`, seed 000).
+//!
+//! A C host fills a `dc_ts_spec` per particle type and calls
+//! `dc_ts_prepare` once; keeps one `dc_ts_state` per particle (set with
+//! `dc_ts_state_reset`); per step calls `dc_ts_particle_pass` for every
+//! particle, then `dc_ts_pair_force` for every particle pair (wall
+//! contacts need no pair step). The physics, options and edge behaviour are
+//! in `docs/TRUNCATED_SPHERE.md` and the Rust docs of
+//! `demcontact::truncated_sphere`.
+//!
+//! `dc_ts_params` and `dc_ts_state` are opaque fixed-size values owned by
+//! the host (no allocation): copy them freely. Their contents are plain
+//! numbers, so any bytes are safe to pass; the entry points check them and
+//! return `DC_STATUS_ERR_NOT_PREPARED` for a value their prepare or reset
+//! function did not make.
+//!
+//! The structs are written out for each precision (cbindgen does not
+//! expand macros), with their C names, and converted to the kernel's
+//! generic types here.
+#![allow(non_camel_case_types)]
+
+use super::{non_null, output, read, write, Status};
+use crate::error::{non_negative, positive, Error};
+use crate::real::Real;
+use crate::truncated_sphere::{
+    contact_distances, pair_force, particle_pass, CombineRule, ContactPlane, Contacts, Material,
+    Options, Params, ParticleOutput, ParticleState, SingleContactRadius, VoronoiExtension,
+    CAPACITY,
+};
+
+/// Most contacts per particle in one `dc_ts_particle_pass` (and in the
+/// `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
+pub const DC_TS_CAPACITY: usize = CAPACITY;
+/// Seed value of `dc_ts_spec.alpha`.
+pub const DC_TS_SEED_ALPHA: f64 = 5.0;
+/// Seed value of `dc_ts_spec.beta`.
+pub const DC_TS_SEED_BETA: f64 = 3.0;
+/// `dc_ts_spec.voronoi`: Eq. 2 pressure from the cell volume and the
+/// face-area cap (default).
+pub const DC_TS_VORONOI_ON: u32 = 0;
+/// `dc_ts_spec.voronoi`: `P = H`, no face cap, cell volume ignored.
+pub const DC_TS_VORONOI_OFF: u32 = 1;
+/// `dc_ts_spec.single_contact`: `R = R_p0` for one contact (seed, default).
+pub const DC_TS_SINGLE_CONTACT_INITIAL: u32 = 0;
+/// `dc_ts_spec.single_contact`: Eq. 7 with `n_c = 1` (continuous onset of
+/// the second contact).
+pub const DC_TS_SINGLE_CONTACT_CUBIC: u32 = 1;
+/// `dc_ts_pair_force` rule: mean of the two estimates (default).
+pub const DC_TS_COMBINE_MEAN: u32 = 0;
+/// `dc_ts_pair_force` rule: the smaller estimate.
+pub const DC_TS_COMBINE_MIN: u32 = 1;
+/// `dc_ts_pair_force` rule: the larger estimate.
+pub const DC_TS_COMBINE_MAX: u32 = 2;
+/// `dc_ts_contact_distances` plane: radical (power) plane (default).
+pub const DC_TS_PLANE_RADICAL: u32 = 0;
+/// `dc_ts_contact_distances` plane: mid-plane `d / 2`.
+pub const DC_TS_PLANE_BISECTOR: u32 = 1;
+/// `dc_ts_contact_distances` plane: divides `d` in the ratio of the radii.
+pub const DC_TS_PLANE_RADIUS_RATIO: u32 = 2;
+/// `dc_ts_output.regime`: before `X_c`, radius from Eq. 7.
+pub const DC_TS_REGIME_TRUNCATED_SPHERE: u32 = 0;
+/// `dc_ts_output.regime`: past `X_c`, radius extrapolated (Eq. 13).
+pub const DC_TS_REGIME_EXTRAPOLATED: u32 = 1;
+/// `dc_ts_output.branch`: `V >= V1`, `P = H`.
+pub const DC_TS_BRANCH_HARDNESS: u32 = 0;
+/// `dc_ts_output.branch`: `V2 < V < V1`, interpolated pressure.
+pub const DC_TS_BRANCH_INTERPOLATED: u32 = 1;
+/// `dc_ts_output.branch`: `V <= V2`, `P = kappa (1 - V / V_s)`.
+pub const DC_TS_BRANCH_BULK: u32 = 2;
+
+/// Size of `dc_ts_params` in 8-byte words (256 bytes).
+pub const DC_TS_PARAMS_WORDS: usize = 32;
+/// Size of `dc_ts_state` and `dc_ts_state_f32` in 8-byte words (576 bytes).
+pub const DC_TS_STATE_WORDS: usize = 72;
+
+/// Inputs of one particle type (SI). Domain: `radius > 0`,
+/// `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
+/// `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
+/// `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
+/// `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dc_ts_spec {
+    /// Initial radius R_p0 (m).
+    pub radius: f64,
+    /// Initial porosity phi_0 (-).
+    pub porosity: f64,
+    /// Effective hardness H (Pa).
+    pub hardness: f64,
+    /// Bulk modulus kappa of the dense material (Pa).
+    pub bulk_modulus: f64,
+    /// Pressure-interpolation exponent alpha (-).
+    pub alpha: f64,
+    /// Pressure-to-hardness ratio beta at V2 (-).
+    pub beta: f64,
+    /// A `DC_TS_VORONOI_*` constant.
+    pub voronoi: u32,
+    /// A `DC_TS_SINGLE_CONTACT_*` constant.
+    pub single_contact: u32,
+}
+
+/// Single-precision twin of `dc_ts_spec`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dc_ts_spec_f32 {
+    /// Initial radius R_p0 (m).
+    pub radius: f32,
+    /// Initial porosity phi_0 (-).
+    pub porosity: f32,
+    /// Effective hardness H (Pa).
+    pub hardness: f32,
+    /// Bulk modulus kappa of the dense material (Pa).
+    pub bulk_modulus: f32,
+    /// Pressure-interpolation exponent alpha (-).
+    pub alpha: f32,
+    /// Pressure-to-hardness ratio beta at V2 (-).
+    pub beta: f32,
+    /// A `DC_TS_VORONOI_*` constant.
+    pub voronoi: u32,
+    /// A `DC_TS_SINGLE_CONTACT_*` constant.
+    pub single_contact: u32,
+}
+
+/// Prepared double-precision parameters, filled by `dc_ts_prepare`.
+/// Private contents: do not write them.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct dc_ts_params {
+    /// Private storage.
+    pub opaque: [u64; DC_TS_PARAMS_WORDS],
+}
+
+/// Prepared single-precision parameters, filled by `dc_ts_prepare_f32`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct dc_ts_params_f32 {
+    /// Private storage.
+    pub opaque: [u64; DC_TS_PARAMS_WORDS],
+}
+
+/// Per-particle state (double precision), set by `dc_ts_state_reset` and
+/// updated by `dc_ts_particle_pass`: regime, last radius, and from `X_c`
+/// on the record of the contacts present then (the host's ids). Private
+/// contents: do not write them.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct dc_ts_state {
+    /// Private storage.
+    pub opaque: [u64; DC_TS_STATE_WORDS],
+}
+
+/// Per-particle state (single precision), as `dc_ts_state`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct dc_ts_state_f32 {
+    /// Private storage.
+    pub opaque: [u64; DC_TS_STATE_WORDS],
+}
+
+/// Every derived value of a prepared parameter set (seed 000).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dc_ts_derived {
+    /// Solid volume V_s = (1 - phi_0) (4/3) pi R_p0^3 (m^3).
+    pub solid_volume: f64,
+    /// V1 (m^3), Eq. 4.
+    pub v1: f64,
+    /// V2 (m^3), Eq. 3.
+    pub v2: f64,
+    /// K of Eq. 5 (Pa m^(-3 alpha)); always double (too large for float).
+    pub k_si: f64,
+    /// K in the relative volume V/V_s (Pa); always double.
+    pub k_relative: f64,
+    /// lambda in use (Eq. 15 with the floor H/kappa) (-).
+    pub lambda: f64,
+    /// Eq. 15 before the floor (-).
+    pub lambda_eq15: f64,
+    /// X_c, Eq. 12 (-).
+    pub x_c: f64,
+    /// R/Y at X_c, 4 sqrt(2) / (3 + lambda) (-).
+    pub t_c: f64,
+    /// r_c (m): contact distance of hydrostatic loading at X_c.
+    pub r_c: f64,
+    /// r_m = (V_s / 8)^(1/3) (m), Eq. 14.
+    pub r_m: f64,
+    /// xi = (r_c - r_m) / R_p0 (-), Eq. 16.
+    pub xi: f64,
+}
+
+/// Single-precision twin of `dc_ts_derived` (`k_si`, `k_relative` stay
+/// double).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dc_ts_derived_f32 {
+    /// Solid volume V_s (m^3).
+    pub solid_volume: f32,
+    /// V1 (m^3).
+    pub v1: f32,
+    /// V2 (m^3).
+    pub v2: f32,
+    /// Padding, 0.
+    pub reserved: f32,
+    /// K of Eq. 5 (Pa m^(-3 alpha)), double.
+    pub k_si: f64,
+    /// K in the relative volume (Pa), double.
+    pub k_relative: f64,
+    /// lambda in use (-).
+    pub lambda: f32,
+    /// Eq. 15 before the floor (-).
+    pub lambda_eq15: f32,
+    /// X_c (-).
+    pub x_c: f32,
+    /// R/Y at X_c (-).
+    pub t_c: f32,
+    /// r_c (m).
+    pub r_c: f32,
+    /// r_m (m).
+    pub r_m: f32,
+    /// xi (-).
+    pub xi: f32,
+    /// Padding, 0.
+    pub reserved2: f32,
+}
+
+/// What `dc_ts_particle_pass` found for the particle.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dc_ts_output {
+    /// Truncated-sphere radius R (m).
+    pub radius: f64,
+    /// Mean contact pressure P (Pa).
+    pub pressure: f64,
+    /// X of Eq. 11 for the counted contacts (0 with fewer than 3).
+    pub x: f64,
+    /// A `DC_TS_REGIME_*` constant (after this pass).
+    pub regime: u32,
+    /// A `DC_TS_BRANCH_*` constant.
+    pub branch: u32,
+    /// Contacts counted in A and B (n_c of Eq. 7).
+    pub counted: u32,
+    /// Contacts with a positive area.
+    pub loaded: u32,
+    /// Contacts whose area is their face area.
+    pub face_capped: u32,
+    /// Padding, 0.
+    pub reserved: u32,
+}
+
+/// Single-precision twin of `dc_ts_output`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dc_ts_output_f32 {
+    /// Truncated-sphere radius R (m).
+    pub radius: f32,
+    /// Mean contact pressure P (Pa).
+    pub pressure: f32,
+    /// X of Eq. 11 for the counted contacts.
+    pub x: f32,
+    /// A `DC_TS_REGIME_*` constant.
+    pub regime: u32,
+    /// A `DC_TS_BRANCH_*` constant.
+    pub branch: u32,
+    /// Contacts counted in A and B.
+    pub counted: u32,
+    /// Contacts with a positive area.
+    pub loaded: u32,
+    /// Contacts whose area is their face area.
+    pub face_capped: u32,
+}
+
+/// The prepared parameters inside `dc_ts_params`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+struct Prepared<T> {
+    magic: u32,
+    reserved: u32,
+    params: Params<T>,
+}
+
+/// The precision-specific C types.
+trait Precision: Real {
+    type Spec: Copy;
+    type Storage: Copy;
+    type State: Copy;
+    type Derived;
+    type PassOutput;
+    const MAGIC: u32;
+    fn material(s: &Self::Spec) -> (Material<Self>, u32, u32);
+    fn derived(p: &Params<Self>) -> Self::Derived;
+    fn output(o: &ParticleOutput<Self>) -> Self::PassOutput;
+}
+
+macro_rules! precision {
+    ($t:ty, $spec:ty, $storage:ty, $state:ty, $derived:ident, $output:ident, $magic:expr) => {
+        #[allow(clippy::needless_update)] // the f32 twins have padding fields
+        impl Precision for $t {
+            type Spec = $spec;
+            type Storage = $storage;
+            type State = $state;
+            type Derived = $derived;
+            type PassOutput = $output;
+            const MAGIC: u32 = $magic;
+            fn material(s: &$spec) -> (Material<$t>, u32, u32) {
+                let m = Material {
+                    radius: s.radius,
+                    porosity: s.porosity,
+                    hardness: s.hardness,
+                    bulk_modulus: s.bulk_modulus,
+                    alpha: s.alpha,
+                    beta: s.beta,
+                };
+                (m, s.voronoi, s.single_contact)
+            }
+            fn derived(p: &Params<$t>) -> $derived {
+                $derived {
+                    solid_volume: p.solid_volume(),
+                    v1: p.v1(),
+                    v2: p.v2(),
+                    k_si: p.k_si(),
+                    k_relative: p.k_relative(),
+                    lambda: p.lambda(),
+                    lambda_eq15: p.lambda_eq15(),
+                    x_c: p.x_c(),
+                    t_c: p.t_c(),
+                    r_c: p.r_c(),
+                    r_m: p.r_m(),
+                    xi: p.xi(),
+                    ..Default::default()
+                }
+            }
+            fn output(o: &ParticleOutput<$t>) -> $output {
+                $output {
+                    radius: o.radius,
+                    pressure: o.pressure,
+                    x: o.x,
+                    regime: o.regime as u32,
+                    branch: o.branch as u32,
+                    counted: o.counted,
+                    loaded: o.loaded,
+                    face_capped: o.face_capped,
+                    ..Default::default()
+                }
+            }
+        }
+    };
+}
+
+precision!(
+    f64,
+    dc_ts_spec,
+    dc_ts_params,
+    dc_ts_state,
+    dc_ts_derived,
+    dc_ts_output,
+    0x6463_7464
+);
+precision!(
+    f32,
+    dc_ts_spec_f32,
+    dc_ts_params_f32,
+    dc_ts_state_f32,
+    dc_ts_derived_f32,
+    dc_ts_output_f32,
+    0x6463_7466
+);
+
+const _: () = {
+    use core::mem::{align_of, size_of};
+    assert!(size_of::<Prepared<f64>>() <= size_of::<dc_ts_params>());
+    assert!(size_of::<Prepared<f32>>() <= size_of::<dc_ts_params_f32>());
+    assert!(align_of::<Prepared<f64>>() <= align_of::<dc_ts_params>());
+    assert!(size_of::<ParticleState<f64>>() <= size_of::<dc_ts_state>());
+    assert!(size_of::<ParticleState<f32>>() <= size_of::<dc_ts_state_f32>());
+    assert!(align_of::<ParticleState<f64>>() <= align_of::<dc_ts_state>());
+    assert!(align_of::<ParticleState<f32>>() <= align_of::<dc_ts_state_f32>());
+};
+
+fn options(voronoi: u32, single_contact: u32) -> Result<Options, Error> {
+    let voronoi = match voronoi {
+        DC_TS_VORONOI_ON => VoronoiExtension::On,
+        DC_TS_VORONOI_OFF => VoronoiExtension::Off,
+        _ => return Err(Error::UnknownOption),
+    };
+    let single_contact = match single_contact {
+        DC_TS_SINGLE_CONTACT_INITIAL => SingleContactRadius::Initial,
+        DC_TS_SINGLE_CONTACT_CUBIC => SingleContactRadius::Cubic,
+        _ => return Err(Error::UnknownOption),
+    };
+    Ok(Options {
+        voronoi,
+        single_contact,
+    })
+}
+
+/// Reads prepared parameters from C storage and checks the tag.
+///
+/// # Safety
+/// `p` is NULL or points to a valid, aligned storage value.
+unsafe fn prepared<T: Precision>(p: *const T::Storage) -> Result<Params<T>, Error> {
+    non_null(p)?;
+    // SAFETY: the storage is large and aligned enough (compile-time checks
+    // above) and `Prepared<T>` has only integer and float fields, for which
+    // every bit pattern is valid.
+    let p = unsafe { p.cast::<Prepared<T>>().read() };
+    if p.magic != T::MAGIC || p.params.voronoi > 1 || p.params.single_contact > 1 {
+        return Err(Error::NotPrepared);
+    }
+    Ok(p.params)
+}
+
+unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) -> Status {
+    let run = || -> Result<Prepared<T>, Error> {
+        // SAFETY: forwarded contract.
+        let spec = unsafe { read(spec) }?;
+        non_null(out)?;
+        let (material, voronoi, single) = T::material(&spec);
+        let params = Params::new(material, options(voronoi, single)?)?;
+        Ok(Prepared {
+            magic: T::MAGIC,
+            reserved: 0,
+            params,
+        })
+    };
+    match run() {
+        Ok(p) => {
+            // SAFETY: `out` is non-NULL (checked) and valid by contract, and
+            // large and aligned enough; zeroed first so no byte is undefined.
+            unsafe {
+                core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::Storage>());
+                out.cast::<Prepared<T>>().write(p);
+            }
+            Status::Ok
+        }
+        Err(e) => e.into(),
+    }
+}
+
+unsafe fn reset_c<T: Precision>(state: *mut T::State) -> Status {
+    if state.is_null() {
+        return Status::ErrNullPointer;
+    }
+    // SAFETY: non-NULL, valid by contract, large and aligned enough.
+    unsafe {
+        core::ptr::write_bytes(state.cast::<u8>(), 0, core::mem::size_of::<T::State>());
+        state.cast::<ParticleState<T>>().write(ParticleState::new());
+    }
+    Status::Ok
+}
+
+/// Copies a C buffer of `len` values into `dst` (`len <= dst.len()`):
+/// `None` for a NULL buffer of length 0.
+///
+/// # Safety
+/// `src` is NULL or valid for `len` reads.
+unsafe fn copy_in<V: Copy>(src: *const V, len: usize, dst: &mut [V]) -> Result<bool, Error> {
+    if src.is_null() {
+        return if len == 0 {
+            Ok(false)
+        } else {
+            Err(Error::NullPointer)
+        };
+    }
+    for (i, d) in dst.iter_mut().take(len).enumerate() {
+        // SAFETY: `i < len` and `src` is valid for `len` reads by contract.
+        *d = unsafe { src.add(i).read() };
+    }
+    Ok(true)
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn pass_c<T: Precision>(
+    params: *const T::Storage,
+    state: *mut T::State,
+    distances: *const T,
+    distances_len: usize,
+    ids: *const u64,
+    ids_len: usize,
+    face_areas: *const T,
+    face_areas_len: usize,
+    cell_volume: T,
+    forces: *mut T,
+    forces_len: usize,
+    areas: *mut T,
+    areas_len: usize,
+    out: *mut T::PassOutput,
+) -> Status {
+    let n = distances_len;
+    let mut r = [T::ZERO; CAPACITY];
+    let mut id = [0u64; CAPACITY];
+    let mut faces = [T::ZERO; CAPACITY];
+    let mut f = [T::ZERO; CAPACITY];
+    let mut a = [T::ZERO; CAPACITY];
+    let mut run = || -> Result<(ParticleState<T>, ParticleOutput<T>, bool), Error> {
+        // SAFETY (whole closure): forwarded contract; every buffer is read
+        // into a local copy, so C buffers that alias each other are harmless.
+        let p = unsafe { prepared::<T>(params) }?;
+        non_null(state)?;
+        // SAFETY: non-NULL, valid and aligned by contract; plain numbers.
+        let mut s = unsafe { state.cast::<ParticleState<T>>().read() };
+        if !s.is_consistent() {
+            return Err(Error::NotPrepared);
+        }
+        if n > CAPACITY {
+            return Err(Error::Capacity);
+        }
+        if ids_len != n
+            || forces_len != n
+            || (face_areas_len != 0 && face_areas_len != n)
+            || (areas_len != 0 && areas_len != n)
+        {
+            return Err(Error::Inconsistent);
+        }
+        if (forces.is_null() && n > 0) || (areas.is_null() && areas_len > 0) {
+            return Err(Error::NullPointer);
+        }
+        unsafe { copy_in(distances, n, &mut r) }?;
+        unsafe { copy_in(ids, n, &mut id) }?;
+        let has_faces = unsafe { copy_in(face_areas, face_areas_len, &mut faces) }? && n > 0;
+        let contacts = Contacts {
+            distances: &r[..n],
+            ids: &id[..n],
+            face_areas: if has_faces { Some(&faces[..n]) } else { None },
+        };
+        let want_areas = !areas.is_null() && areas_len == n && n > 0;
+        let o = particle_pass(
+            &p,
+            &mut s,
+            contacts,
+            cell_volume,
+            &mut f[..n],
+            if want_areas { Some(&mut a[..n]) } else { None },
+        )?;
+        Ok((s, o, want_areas))
+    };
+    match run() {
+        Ok((s, o, want_areas)) => {
+            // SAFETY: pointers checked above and valid by contract.
+            unsafe {
+                state.cast::<ParticleState<T>>().write(s);
+                for i in 0..n {
+                    forces.add(i).write(f[i]);
+                    if want_areas {
+                        areas.add(i).write(a[i]);
+                    }
+                }
+                if !out.is_null() {
+                    write(out, T::output(&o));
+                }
+            }
+            Status::Ok
+        }
+        Err(e) => e.into(),
+    }
+}
+
+fn combine_rule(rule: u32) -> Result<CombineRule, Error> {
+    match rule {
+        DC_TS_COMBINE_MEAN => Ok(CombineRule::Mean),
+        DC_TS_COMBINE_MIN => Ok(CombineRule::Min),
+        DC_TS_COMBINE_MAX => Ok(CombineRule::Max),
+        _ => Err(Error::UnknownOption),
+    }
+}
+
+fn plane(plane: u32) -> Result<ContactPlane, Error> {
+    match plane {
+        DC_TS_PLANE_RADICAL => Ok(ContactPlane::Radical),
+        DC_TS_PLANE_BISECTOR => Ok(ContactPlane::Bisector),
+        DC_TS_PLANE_RADIUS_RATIO => Ok(ContactPlane::RadiusRatio),
+        _ => Err(Error::UnknownOption),
+    }
+}
+
+fn pair_c<T: Real>(p: T, q: T, rule: u32) -> Result<T, Error> {
+    Ok(pair_force(
+        non_negative(p)?,
+        non_negative(q)?,
+        combine_rule(rule)?,
+    ))
+}
+
+unsafe fn distances_c<T: Real>(
+    d: T,
+    radius_p: T,
+    radius_q: T,
+    plane_kind: u32,
+    r_p: *mut T,
+    r_q: *mut T,
+) -> Status {
+    let run = || -> Result<(T, T), Error> {
+        non_null(r_p)?;
+        non_null(r_q)?;
+        let d = positive(d)?;
+        let rp = positive(radius_p)?;
+        let rq = positive(radius_q)?;
+        Ok(contact_distances(d, rp, rq, plane(plane_kind)?))
+    };
+    match run() {
+        Ok((a, b)) => {
+            // SAFETY: both non-NULL (checked) and valid by contract.
+            unsafe {
+                write(r_p, a);
+                write(r_q, b);
+            }
+            Status::Ok
+        }
+        Err(e) => e.into(),
+    }
+}
+
+/// Validates `spec` and prepares the truncated-sphere parameters of one
+/// particle type (every derived value of seed 000 computed once).
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
+/// `DC_STATUS_ERR_UNKNOWN_OPTION` (`voronoi`, `single_contact`). `*out` is
+/// written only on success.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_prepare(spec: *const dc_ts_spec, out: *mut dc_ts_params) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { prepare_c::<f64>(spec, out) }
+}
+
+/// Single-precision twin of `dc_ts_prepare` (constants computed in double,
+/// then rounded).
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_prepare_f32(
+    spec: *const dc_ts_spec_f32,
+    out: *mut dc_ts_params_f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { prepare_c::<f32>(spec, out) }
+}
+
+/// Every derived value of prepared parameters (V_s, V1, V2, K, lambda,
+/// X_c, r_c, r_m, xi, ...; see `dc_ts_derived`).
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_derived_values(
+    params: *const dc_ts_params,
+    out: *mut dc_ts_derived,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || Ok(f64::derived(&prepared::<f64>(params)?))) }
+}
+
+/// Single-precision twin of `dc_ts_derived_values`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_derived_values_f32(
+    params: *const dc_ts_params_f32,
+    out: *mut dc_ts_derived_f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || Ok(f32::derived(&prepared::<f32>(params)?))) }
+}
+
+/// Sets `*state` to an undeformed particle (no record, `R = R_p0`). Use
+/// for every new particle, and to forget a particle's history.
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`.
+///
+/// # Safety
+/// `state` NULL or valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_state_reset(state: *mut dc_ts_state) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { reset_c::<f64>(state) }
+}
+
+/// Single-precision twin of `dc_ts_state_reset`.
+///
+/// # Safety
+/// `state` NULL or valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { reset_c::<f32>(state) }
+}
+
+/// Pass 1 for one particle: truncated-sphere radius, mean pressure and the
+/// force estimate of each of its `n = distances_len` contacts (seed 000,
+/// Eqs. 1-13). `n <= DC_TS_CAPACITY`.
+///
+/// - `distances[i]`: distance r_i (m) from the centre to contact i's plane
+///   (`dc_ts_contact_distances`; for a wall, to the wall plane), finite,
+///   `>= 0.01 R_p0`.
+/// - `ids[i]` (`ids_len == n`): the host's id of contact i, unique within
+///   the particle and stable between steps.
+/// - `face_areas` (m^2, finite, `>= 0`): NULL with length 0 for no face
+///   cap, else `face_areas_len == n`. Ignored with `DC_TS_VORONOI_OFF`.
+/// - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (ignored
+///   with `DC_TS_VORONOI_OFF`).
+/// - `forces` (`forces_len == n`): the estimate F_i (N, `>= 0`).
+/// - `areas`: NULL with length 0, or `areas_len == n`: contact areas (m^2).
+/// - `out`: may be NULL; else the particle's radius, pressure, regime, ...
+///
+/// `*state` is updated. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+/// `DC_STATUS_ERR_NOT_PREPARED` (params or state), `DC_STATUS_ERR_CAPACITY`,
+/// `DC_STATUS_ERR_INCONSISTENT` (lengths), `DC_STATUS_ERR_NON_FINITE`,
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
+/// alias each other (inputs are copied first).
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned for their stated lengths.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_particle_pass(
+    params: *const dc_ts_params,
+    state: *mut dc_ts_state,
+    distances: *const f64,
+    distances_len: usize,
+    ids: *const u64,
+    ids_len: usize,
+    face_areas: *const f64,
+    face_areas_len: usize,
+    cell_volume: f64,
+    forces: *mut f64,
+    forces_len: usize,
+    areas: *mut f64,
+    areas_len: usize,
+    out: *mut dc_ts_output,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        pass_c::<f64>(
+            params,
+            state,
+            distances,
+            distances_len,
+            ids,
+            ids_len,
+            face_areas,
+            face_areas_len,
+            cell_volume,
+            forces,
+            forces_len,
+            areas,
+            areas_len,
+            out,
+        )
+    }
+}
+
+/// Single-precision twin of `dc_ts_particle_pass`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned for their stated lengths.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_particle_pass_f32(
+    params: *const dc_ts_params_f32,
+    state: *mut dc_ts_state_f32,
+    distances: *const f32,
+    distances_len: usize,
+    ids: *const u64,
+    ids_len: usize,
+    face_areas: *const f32,
+    face_areas_len: usize,
+    cell_volume: f32,
+    forces: *mut f32,
+    forces_len: usize,
+    areas: *mut f32,
+    areas_len: usize,
+    out: *mut dc_ts_output_f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        pass_c::<f32>(
+            params,
+            state,
+            distances,
+            distances_len,
+            ids,
+            ids_len,
+            face_areas,
+            face_areas_len,
+            cell_volume,
+            forces,
+            forces_len,
+            areas,
+            areas_len,
+            out,
+        )
+    }
+}
+
+/// Pass 2 for one particle pair: the pair force magnitude (N) from the two
+/// estimates (N, finite, `>= 0`) by `rule`, a `DC_TS_COMBINE_*` constant.
+/// The force on p is `-F n`, on q `+F n`, with n the unit vector from p to
+/// q.
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
+/// `DC_STATUS_ERR_UNKNOWN_OPTION`.
+///
+/// # Safety
+/// `out` NULL or valid.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_pair_force(
+    estimate_p: f64,
+    estimate_q: f64,
+    rule: u32,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || pair_c(estimate_p, estimate_q, rule)) }
+}
+
+/// Single-precision twin of `dc_ts_pair_force`.
+///
+/// # Safety
+/// `out` NULL or valid.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_pair_force_f32(
+    estimate_p: f32,
+    estimate_q: f32,
+    rule: u32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || pair_c(estimate_p, estimate_q, rule)) }
+}
+
+/// Distances r_p, r_q (m) from the centres of particles p and q (centre
+/// distance `d` > 0, initial radii > 0, all m) to their contact plane,
+/// `r_p + r_q = d`; `plane` a `DC_TS_PLANE_*` constant. The radical plane
+/// gives `r_p = (d^2 + R_p0^2 - R_q0^2) / (2 d)`, which is negative for a
+/// very deep overlap of unequal spheres (then `dc_ts_particle_pass`
+/// refuses it).
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_UNKNOWN_OPTION`. Outputs
+/// written only on success.
+///
+/// # Safety
+/// Non-NULL pointers valid.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_contact_distances(
+    d: f64,
+    radius_p: f64,
+    radius_q: f64,
+    plane: u32,
+    r_p: *mut f64,
+    r_q: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { distances_c(d, radius_p, radius_q, plane, r_p, r_q) }
+}
+
+/// Single-precision twin of `dc_ts_contact_distances`.
+///
+/// # Safety
+/// Non-NULL pointers valid.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_ts_contact_distances_f32(
+    d: f32,
+    radius_p: f32,
+    radius_q: f32,
+    plane: u32,
+    r_p: *mut f32,
+    r_q: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { distances_c(d, radius_p, radius_q, plane, r_p, r_q) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec() -> dc_ts_spec {
+        dc_ts_spec {
+            radius: 0.469e-3,
+            porosity: 0.105,
+            hardness: 97.9e6,
+            bulk_modulus: 6.25e9,
+            alpha: DC_TS_SEED_ALPHA,
+            beta: DC_TS_SEED_BETA,
+            voronoi: DC_TS_VORONOI_ON,
+            single_contact: DC_TS_SINGLE_CONTACT_INITIAL,
+        }
+    }
+
+    #[test]
+    fn prepare_pass_and_errors() {
+        let mut params = dc_ts_params {
+            opaque: [0; DC_TS_PARAMS_WORDS],
+        };
+        let mut state = dc_ts_state {
+            opaque: [7; DC_TS_STATE_WORDS],
+        };
+        let zero = params;
+        unsafe {
+            // Not prepared, not reset.
+            let mut d = dc_ts_derived::default();
+            assert_eq!(dc_ts_derived_values(&zero, &mut d), Status::ErrNotPrepared);
+            let bad = dc_ts_spec {
+                voronoi: 2,
+                ..spec()
+            };
+            assert_eq!(dc_ts_prepare(&bad, &mut params), Status::ErrUnknownOption);
+            let bad = dc_ts_spec {
+                porosity: 1.0,
+                ..spec()
+            };
+            assert_eq!(dc_ts_prepare(&bad, &mut params), Status::ErrOutOfDomain);
+            assert_eq!(params.opaque, zero.opaque);
+            assert_eq!(dc_ts_prepare(&spec(), &mut params), Status::Ok);
+            assert_eq!(dc_ts_derived_values(&params, &mut d), Status::Ok);
+            assert!((d.x_c - 1.952207).abs() < 1e-6);
+
+            let r = [0.8 * 0.469e-3; 6];
+            let ids = [1u64, 2, 3, 4, 5, 6];
+            let mut f = [0.0; 6];
+            let mut o = dc_ts_output::default();
+            let run = |state: &mut dc_ts_state, f: &mut [f64; 6], o: &mut dc_ts_output| {
+                dc_ts_particle_pass(
+                    &params,
+                    state,
+                    r.as_ptr(),
+                    6,
+                    ids.as_ptr(),
+                    6,
+                    core::ptr::null(),
+                    0,
+                    1e-9,
+                    f.as_mut_ptr(),
+                    6,
+                    core::ptr::null_mut(),
+                    0,
+                    o,
+                )
+            };
+            assert_eq!(run(&mut state, &mut f, &mut o), Status::ErrNotPrepared);
+            assert_eq!(f, [0.0; 6]);
+            assert_eq!(dc_ts_state_reset(&mut state), Status::Ok);
+            assert_eq!(run(&mut state, &mut f, &mut o), Status::Ok);
+            assert!(f[0] > 0.0 && o.counted == 6);
+            assert_eq!(
+                dc_ts_particle_pass(
+                    &params,
+                    &mut state,
+                    r.as_ptr(),
+                    6,
+                    core::ptr::null(),
+                    6,
+                    core::ptr::null(),
+                    0,
+                    1e-9,
+                    f.as_mut_ptr(),
+                    6,
+                    core::ptr::null_mut(),
+                    0,
+                    core::ptr::null_mut(),
+                ),
+                Status::ErrNullPointer
+            );
+            let mut out = 0.0;
+            assert_eq!(
+                dc_ts_pair_force(1.0, 3.0, DC_TS_COMBINE_MEAN, &mut out),
+                Status::Ok
+            );
+            assert_eq!(out, 2.0);
+            assert_eq!(
+                dc_ts_pair_force(1.0, -3.0, 0, &mut out),
+                Status::ErrOutOfDomain
+            );
+            assert_eq!(
+                dc_ts_pair_force(1.0, 3.0, 9, &mut out),
+                Status::ErrUnknownOption
+            );
+            let (mut a, mut b) = (0.0, 0.0);
+            assert_eq!(
+                dc_ts_contact_distances(1e-3, 5e-4, 5e-4, 0, &mut a, &mut b),
+                Status::Ok
+            );
+            assert_eq!((a, b), (5e-4, 5e-4));
+            assert_eq!(
+                dc_ts_contact_distances(0.0, 5e-4, 5e-4, 0, &mut a, &mut b),
+                Status::ErrOutOfDomain
+            );
+            // An f32 model handed to the f64 entry point is not prepared.
+            let mut p32 = dc_ts_params_f32 {
+                opaque: [0; DC_TS_PARAMS_WORDS],
+            };
+            let s32 = dc_ts_spec_f32 {
+                radius: 0.469e-3,
+                porosity: 0.105,
+                hardness: 97.9e6,
+                bulk_modulus: 6.25e9,
+                alpha: 5.0,
+                beta: 3.0,
+                voronoi: 0,
+                single_contact: 0,
+            };
+            assert_eq!(dc_ts_prepare_f32(&s32, &mut p32), Status::Ok);
+            let as64 = dc_ts_params { opaque: p32.opaque };
+            assert_eq!(dc_ts_derived_values(&as64, &mut d), Status::ErrNotPrepared);
+        }
+    }
+}
