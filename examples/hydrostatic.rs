@@ -41,6 +41,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut curves = Vec::new();
     for &(name, r0, h, kappa, phi) in &TABLE1 {
         let params = Params::new(Material::new(r0, phi, h, kappa), Options::default())?;
+        let params32 = Params::new(
+            Material::new(r0 as f32, phi as f32, h as f32, kappa as f32),
+            Options::default(),
+        )?;
+        let mut state32 = ParticleState::<f32>::new();
+        let (mut worst32, mut worst32_beyond_2) = (0.0f64, 0.0f64);
         let mut state = ParticleState::new();
         let mut points = Vec::new();
         let mut switches = Vec::new();
@@ -49,6 +55,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let strain = MAX_STRAIN * i as f64 / STEPS as f64;
             let r = r0 * (1.0 - strain);
             let (out, force) = hydrostatic_load(&params, &mut state, r)?;
+            let (_, force32) = hydrostatic_load(&params32, &mut state32, r as f32)?;
+            if force > 0.0 {
+                let e = (force32 as f64 / force - 1.0).abs();
+                worst32 = worst32.max(e);
+                if strain >= 0.02 {
+                    worst32_beyond_2 = worst32_beyond_2.max(e);
+                }
+            }
             let now = (out.branch, out.regime, out.face_capped);
             if let Some(l) = last {
                 if l != now {
@@ -78,7 +92,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         println!(
             "{name}: lambda = {:.7}, X_c = {:.6}, r_c/R_p0 = {:.5}, r_m/R_p0 = {:.5}, xi = {:.5}, \
-             F(30 %) = {:.1} N, switches at strain {:?}",
+             F(30 %) = {:.1} N, switches at strain {:?}, f32 vs f64: max rel. {worst32:.1e} \
+             (from 2 % strain: {worst32_beyond_2:.1e})",
             params.lambda(),
             params.x_c(),
             params.r_c() / r0,
