@@ -116,8 +116,9 @@ static void check_row(const row *w) {
             CHECK(forces[0] > last_force);
         }
         last_force = forces[0];
-        /* float: 1e-4 relative, plus four roundings of R - r near first contact. */
-        floor32 = 4.0 * 2.0 * 3.141592653589793 * w->radius * w->radius * w->hardness * 1.1920929e-7;
+        /* float: 1e-4 relative, plus the force of one rounding of r to float
+         * (2^-24 r), which dominates near first contact. */
+        floor32 = 1.5 * 2.0 * 3.141592653589793 * w->radius * w->radius * w->hardness * 5.9604645e-8;
         CHECK(fabs((double)forces32[0] - forces[0]) <= 1e-4 * forces[0] + floor32);
 
         if (k_v1 < 0 && out.branch != DC_TS_BRANCH_HARDNESS) k_v1 = i;

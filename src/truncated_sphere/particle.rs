@@ -266,7 +266,15 @@ pub fn particle_pass<T: Real>(
     }
     let min_rho = T::c(MIN_DISTANCE_RATIO);
     let mut rho = [T::ZERO; CAPACITY];
-    for (slot, &r) in rho.iter_mut().zip(contacts.distances) {
+    // Compression e_i = 1 - rho_i, formed as (R_p0 - r_i) / R_p0 (exact
+    // subtraction near R_p0), so that R - r_i = u + e_i (u = R/R_p0 - 1)
+    // keeps full relative precision at small strain.
+    let mut compression = [T::ZERO; CAPACITY];
+    for ((slot, e), &r) in rho
+        .iter_mut()
+        .zip(compression.iter_mut())
+        .zip(contacts.distances)
+    {
         if !r.is_finite() {
             return Err(Error::NonFinite);
         }
@@ -274,6 +282,7 @@ pub fn particle_pass<T: Real>(
         if *slot < min_rho {
             return Err(Error::OutOfDomain);
         }
+        *e = (params.radius - r) * params.inv_radius;
     }
     if let Some(f) = faces {
         for &s in f {
@@ -297,13 +306,17 @@ pub fn particle_pass<T: Real>(
         }
         VoronoiExtension::Off => T::ONE,
     };
-    let rho = &rho[..n];
+    let d = Distances {
+        rho: &rho[..n],
+        compression: &compression[..n],
+    };
     // Validation done: nothing below fails, so `state` may be updated in place.
 
-    let (radius, x, counted) = match state.regime() {
-        RadiusRegime::TruncatedSphere => truncated_sphere_radius(params, state, rho, contacts.ids),
-        RadiusRegime::Extrapolated => extrapolated_radius(params, state, rho, contacts.ids),
+    let (gap, x, counted) = match state.regime() {
+        RadiusRegime::TruncatedSphere => truncated_sphere_radius(params, state, d, contacts.ids),
+        RadiusRegime::Extrapolated => extrapolated_radius(params, state, d, contacts.ids),
     };
+    let radius = T::ONE + gap;
     state.radius = radius;
 
     let (pressure, branch) = match params.voronoi() {
@@ -316,10 +329,11 @@ pub fn particle_pass<T: Real>(
     let mut face_capped = 0;
     let mut areas = areas;
     for i in 0..n {
-        let rho_i = rho[i];
-        let mut s = if rho_i < radius {
+        // R - r_i and R + r_i in units of R_p0.
+        let depth = gap + d.compression[i];
+        let mut s = if depth > T::ZERO {
             loaded += 1;
-            T::PI * (radius - rho_i) * (radius + rho_i)
+            T::PI * depth * (radius + d.rho[i])
         } else {
             T::ZERO
         };
@@ -349,32 +363,76 @@ pub fn particle_pass<T: Real>(
     })
 }
 
-/// Sums of Eqs. 8 and 9 over the contacts in `mask` (units of `R_p0`).
+/// The contact distances of one pass in units of `R_p0`: `rho_i` and the
+/// compression `e_i = 1 - rho_i` (computed from `R_p0 - r_i`).
+#[derive(Clone, Copy)]
+struct Distances<'a, T> {
+    rho: &'a [T],
+    compression: &'a [T],
+}
+
+/// Eqs. 8 and 9 over the contacts of a mask (units of `R_p0`), and the
+/// value of Eq. 7 at `R = R_p0`, `F0 = 2 (n_c - 2) - A + B`, computed from
+/// the compressions as `-2 lambda E1 + (1 + lambda)(3 E2 - E3)` with
+/// `Ek = sum e_i^k` (exact algebra, no cancellation at small strain).
+struct Sums<T> {
+    count: u32,
+    a: T,
+    b: T,
+    f0: T,
+}
+
 #[inline]
-fn masked_sums<T: Real>(params: &Params<T>, rho: &[T], mask: u32) -> (u32, T, T) {
+fn masked_sums<T: Real>(params: &Params<T>, d: Distances<'_, T>, mask: u32) -> Sums<T> {
     let mut count = 0;
-    let mut s1 = T::ZERO;
-    let mut s3 = T::ZERO;
-    for (i, &r) in rho.iter().enumerate() {
+    let (mut s1, mut s3) = (T::ZERO, T::ZERO);
+    let (mut e1, mut e2, mut e3) = (T::ZERO, T::ZERO, T::ZERO);
+    for (i, (&r, &e)) in d.rho.iter().zip(d.compression).enumerate() {
         if mask & (1 << i) != 0 {
             count += 1;
             s1 += r;
             s3 += r * r * r;
+            e1 += e;
+            e2 += e * e;
+            e3 += e * e * e;
         }
     }
-    (
+    Sums {
         count,
-        params.a_factor * s1,
-        T::c(4.0) + params.b_factor * s3,
-    )
+        a: params.a_factor * s1,
+        b: T::c(4.0) + params.b_factor * s3,
+        f0: params.b_factor * (T::c(3.0) * e2 - e3) - T::TWO * params.lambda * e1,
+    }
 }
 
-/// Bit i set where `rho[i] < radius`.
+/// One Newton step on Eq. 7 written in `u = R - 1` (units of `R_p0`):
+/// `F(1 + u) = F0 + (6m - 2A) u + (6m - A) u^2 + 2m u^3`, `m = n_c - 2`.
+/// With the accurate `F0` of [`Sums`] this gives `u` (and so `R - r_i =
+/// u + e_i`) to full relative precision even where `u` and `e_i` are tiny,
+/// which the closed form alone cannot in `f32` (`R ~ 1`). Returns the
+/// closed-form `u` unchanged if `dF/dR` is not negative (off the branch).
 #[inline]
-fn inside<T: Real>(rho: &[T], radius: T) -> u32 {
+fn polish<T: Real>(sums: &Sums<T>, radius: T) -> T {
+    let two_m = T::TWO * (T::from_usize(sums.count as usize) - T::TWO);
+    let f1 = T::c(3.0) * two_m - T::TWO * sums.a;
+    let f2 = T::c(3.0) * two_m - sums.a;
+    let u = radius - T::ONE;
+    let f = sums.f0 + u * (f1 + u * (f2 + u * two_m));
+    let df = f1 + u * (T::TWO * f2 + T::c(3.0) * two_m * u);
+    if df < T::ZERO {
+        u - f / df
+    } else {
+        u
+    }
+}
+
+/// Bit i set where the plane of contact i cuts the sphere `R = 1 + gap`
+/// (`R - rho_i = gap + e_i > 0`).
+#[inline]
+fn inside<T: Real>(d: Distances<'_, T>, gap: T) -> u32 {
     let mut mask = 0;
-    for (i, &r) in rho.iter().enumerate() {
-        if r < radius {
+    for (i, &e) in d.compression.iter().enumerate() {
+        if gap + e > T::ZERO {
             mask |= 1 << i;
         }
     }
@@ -382,46 +440,49 @@ fn inside<T: Real>(rho: &[T], radius: T) -> u32 {
 }
 
 /// Step 1 (and the switch of step 2) of [`particle_pass`]; returns
-/// `(R / R_p0, X, counted)`.
+/// `(R / R_p0 - 1, X, counted)`.
 fn truncated_sphere_radius<T: Real>(
     params: &Params<T>,
     state: &mut ParticleState<T>,
-    rho: &[T],
+    d: Distances<'_, T>,
     ids: &[u64],
 ) -> (T, T, u32) {
-    let mut mask = inside(rho, state.radius);
-    let mut radius = T::ONE;
+    let mut mask = inside(d, state.radius - T::ONE);
+    let mut gap = T::ZERO;
     let mut x = T::ZERO;
     let mut counted = 0;
     // Each round adds at least one contact, so at most n + 1 rounds.
-    for _ in 0..=rho.len() {
-        let (count, a, b) = masked_sums(params, rho, mask);
-        counted = count;
+    for _ in 0..=d.rho.len() {
+        let sums = masked_sums(params, d, mask);
+        let (a, b) = (sums.a, sums.b);
+        counted = sums.count;
         x = T::ZERO;
-        radius = match count {
-            0 => T::ONE,
+        let radius = match sums.count {
+            0 => None,
             1 => match params.single_contact() {
-                SingleContactRadius::Initial => T::ONE,
-                SingleContactRadius::Cubic => radius_single(a, b),
+                SingleContactRadius::Initial => None,
+                SingleContactRadius::Cubic => Some(radius_single(a, b)),
             },
-            2 => radius_two(a, b),
+            2 => Some(radius_two(a, b)),
             _ => {
-                let excess = T::from_usize(count as usize - 2);
+                let excess = T::from_usize(sums.count as usize - 2);
                 x = cubic_parameter(excess, a, b);
                 if x >= params.x_c {
-                    record(params, state, rho, ids, mask, excess, a);
-                    return extrapolated_radius(params, state, rho, ids);
+                    record(params, state, d.rho, ids, mask, excess, a);
+                    return extrapolated_radius(params, state, d, ids);
                 }
-                radius_closed_form(excess, a, b)
+                Some(radius_closed_form(excess, a, b))
             }
         };
-        let added = inside(rho, radius) & !mask;
+        // R = R_p0 exactly (gap 0) without contacts or by the seed's rule.
+        gap = radius.map_or(T::ZERO, |r| polish(&sums, r));
+        let added = inside(d, gap) & !mask;
         if added == 0 {
             break;
         }
         mask |= added;
     }
-    (radius, x, counted)
+    (gap, x, counted)
 }
 
 /// Writes the `X_c` record: the contacts in `mask` and the Eq. 13 base.
@@ -449,15 +510,15 @@ fn record<T: Real>(
 
 /// Step 2 of [`particle_pass`]: updates the recorded distances from the
 /// contacts the host still lists and evaluates Eq. 13; returns
-/// `(R / R_p0, X, counted)`.
+/// `(R / R_p0 - 1, X, counted)`.
 fn extrapolated_radius<T: Real>(
     params: &Params<T>,
     state: &mut ParticleState<T>,
-    rho: &[T],
+    d: Distances<'_, T>,
     ids: &[u64],
 ) -> (T, T, u32) {
     let recorded = (state.recorded as usize).min(CAPACITY);
-    for (i, (&r, &id)) in rho.iter().zip(ids).enumerate() {
+    for (i, (&r, &id)) in d.rho.iter().zip(ids).enumerate() {
         // Hosts usually keep their order: try the same position first.
         let found = if i < recorded && state.recorded_ids[i] == id {
             Some(i)
@@ -480,7 +541,11 @@ fn extrapolated_radius<T: Real>(
     let b = T::c(4.0) + params.b_factor * s3;
     let excess = T::from_usize(recorded.max(3) - 2);
     let radius = e.radius(a, b).max(T::ZERO);
-    (radius, cubic_parameter(excess, a, b), recorded as u32)
+    (
+        radius - T::ONE,
+        cubic_parameter(excess, a, b),
+        recorded as u32,
+    )
 }
 
 /// How the two estimates of one contact become one pair force (a **design

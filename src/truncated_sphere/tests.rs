@@ -162,39 +162,64 @@ fn hydrostatic_force_is_continuous_across_each_switch() {
 
 #[test]
 fn f32_with_si_inputs_agrees_with_f64_over_the_hydrostatic_curve() {
-    // Relative 1e-4, plus the force of four f32 rounding steps of R - r
-    // near first contact: there the area pi (R^2 - r^2) ~ 2 pi R_p0^2
-    // (strain), and r (rounded to f32, then divided by R_p0) and R (from
-    // Eq. 11) each carry about one rounding of 2^-24, so no f32 evaluation
-    // can do better than about 1e-7 / strain (relative) there.
+    // Two comparisons at every 0.01 % of strain from 0 to 30 %:
+    // - the same input (f64 evaluated at the f32 value of r): the kernel's
+    //   own f32 error, within 1e-4 relative everywhere;
+    // - the SI input rounded to f32: near first contact the area is
+    //   pi (R^2 - r^2) ~ 2 pi R_p0^2 (strain), so the rounding of r itself
+    //   (2^-24 r) moves it by ~6e-8 / strain relative, which no f32
+    //   evaluation can undo: allowed as an absolute floor of one rounding.
     for row in 0..4 {
         let p64 = params::<f64>(row, Options::default());
         let p32 = params::<f32>(row, Options::default());
+        // f64 with exactly the f32 inputs (material and r).
+        let m = p32.material();
+        let widen = |x: f32| x as f64;
+        let p64_same = Params::new(
+            Material {
+                radius: widen(m.radius),
+                porosity: widen(m.porosity),
+                hardness: widen(m.hardness),
+                bulk_modulus: widen(m.bulk_modulus),
+                alpha: widen(m.alpha),
+                beta: widen(m.beta),
+            },
+            Options::default(),
+        )
+        .unwrap();
         let r0 = p64.radius();
-        let floor =
-            4.0 * 2.0 * core::f64::consts::PI * r0 * r0 * p64.hardness() * f32::EPSILON as f64;
+        let one_rounding = 2.0 * core::f64::consts::PI * r0 * r0 * p64.hardness() * 2f64.powi(-24);
         let mut s64 = ParticleState::<f64>::new();
+        let mut same64 = ParticleState::<f64>::new();
         let mut s32 = ParticleState::<f32>::new();
-        let mut worst_beyond_2_percent = 0.0f64;
+        let (mut worst_same, mut worst_beyond_2_percent) = (0.0f64, 0.0f64);
         for i in 0..=3000 {
             let strain = i as f64 * 1e-4;
             let r = r0 * (1.0 - strain);
             let (o64, f64_) = hydrostatic_load(&p64, &mut s64, r).unwrap();
+            let (_, same) = hydrostatic_load(&p64_same, &mut same64, r as f32 as f64).unwrap();
             let (o32, f32_) = hydrostatic_load(&p32, &mut s32, r as f32).unwrap();
             let f32_ = f32_ as f64;
             assert!(f32_.is_finite() && f32_ >= 0.0);
             assert!(
-                (f32_ - f64_).abs() <= 1e-4 * f64_ + floor,
+                (f32_ - same).abs() <= 1e-4 * same,
+                "row {row}, strain {strain}: {f32_} vs {same} (same input)"
+            );
+            assert!(
+                (f32_ - f64_).abs() <= 1e-4 * f64_ + 1.5 * one_rounding,
                 "row {row}, strain {strain}: {f32_} vs {f64_}"
             );
             assert!(((o32.pressure as f64) - o64.pressure).abs() <= 1e-5 * o64.pressure);
+            if same > 0.0 {
+                worst_same = worst_same.max((f32_ - same).abs() / same);
+            }
             if strain >= 2e-2 {
                 worst_beyond_2_percent = worst_beyond_2_percent.max((f32_ - f64_).abs() / f64_);
             }
         }
-        // Away from first contact the agreement is far inside 1e-4.
+        assert!(worst_same < 2e-5, "row {row}: {worst_same:e}");
         assert!(
-            worst_beyond_2_percent < 2e-5,
+            worst_beyond_2_percent < 1e-5,
             "row {row}: {worst_beyond_2_percent:e}"
         );
     }
