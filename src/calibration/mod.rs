@@ -1,2 +1,14 @@
-//! Helpers a DEM user needs around the laws: time-step estimates.
+//! Helpers a DEM user needs around the laws, before and after a run:
+//!
+//! - [`voigt`]: contact stiffnesses for a target bulk response and back
+//!   (Voigt micro-macro relations, seed 002);
+//! - [`timestep`]: stable time steps for each law (seed 001 sec. 3.2 and
+//!   the stability of the explicit integrators);
+//! - [`compression`]: Heckel and Kawakita analysis of a compression curve
+//!   (seed 001 Eqs. 11-13).
+//!
+//! `docs/CALIBRATION.md` describes them together, with their domains and
+//! what each assumes.
+pub mod compression;
 pub mod timestep;
+pub mod voigt;

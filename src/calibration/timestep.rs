@@ -1,10 +1,20 @@
-//! Time-step estimates (seed 001 sec. 3.2).
+//! Time-step estimates (seed 001 sec. 3.2), one for each law.
 //!
-//! Each returns a characteristic time; the host multiplies it by a safety
-//! fraction of its choosing (seed 001 and common practice: 0.1 to 0.2 of the
-//! Rayleigh or Cundall-Strack step).
+//! Each returns a characteristic time; unless it says otherwise the host
+//! multiplies it by a safety fraction of its choosing (seed 001 and common
+//! practice: 0.1 to 0.2 of the Rayleigh or Cundall-Strack step), since each
+//! estimate looks at one contact of one particle, while a particle in a
+//! packing has several contacts in series and parallel.
+//!
+//! | law | function | what it looks at |
+//! |---|---|---|
+//! | linear, undamped | [`cundall_strack`], [`tsuji`] | `sqrt(m / k)` |
+//! | linear spring-dashpot | [`linear_critical`] | stability of the explicit step with the dashpot |
+//! | Hertz | [`hertz_impact`] | a fraction of the contact duration at an impact speed |
+//! | Hertz | [`hertz_local`] | [`linear_critical`] with the tangent stiffness at an overlap |
+//! | any elastic law | [`rayleigh`] | Rayleigh wave crossing a particle |
 
-use crate::error::{positive, Error};
+use crate::error::{in_half_open, positive, Error};
 use crate::real::Real;
 
 /// Cundall-Strack critical step `dt_crit = 2 sqrt(m / k)` (s) of an undamped
@@ -56,6 +66,144 @@ pub fn rayleigh<T: Real>(
     Ok(T::PI * r * (rho / g).sqrt() / (T::c(0.1631) * nu + T::c(0.8766)))
 }
 
+/// Critical step of the linear spring-dashpot integrated explicitly,
+/// `dt_crit = (2 / omega0) (sqrt(1 + zeta^2) - zeta)` (s),
+/// `omega0 = sqrt(k / m*)`, for stiffness `k` (N/m), effective mass `m*`
+/// (kg) and damping fraction `zeta` (MODEL.md L; the classical stability
+/// limit of the central-difference scheme with viscous damping, e.g.
+/// Belytschko, Liu & Moran, *Nonlinear Finite Elements*, sec. 6.2).
+///
+/// Assumes: the integrator is central differences / leapfrog, or velocity
+/// Verlet whose force evaluation sees the half-step velocity
+/// `v_(n+1/2)`, so that the dashpot lags half a step behind the spring.
+/// Then the amplification matrix of `x'' + 2 zeta omega0 x' + omega0^2 x = 0`
+/// has spectral radius <= 1 exactly for `omega0 dt <= 2 (sqrt(1 + zeta^2) -
+/// zeta)`. (A dashpot evaluated at the centred velocity
+/// `(v_(n-1/2) + v_(n+1/2)) / 2` leaves the limit at `2 / omega0` for any
+/// `zeta`; this estimate is then on the safe side.) Damping lowers the
+/// limit: by 10 % at `zeta = 0.1`, 38 % at `zeta = 0.5`. At `zeta = 0` the
+/// result is [`cundall_strack`] of `m*`.
+///
+/// One contact: use the pair's `m*` (a wall: the particle's mass) and apply
+/// a safety fraction for several contacts per particle.
+/// Domain: `m*, k > 0`, `0 <= zeta < 1` (the linear law's domain);
+/// `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+pub fn linear_critical<T: Real>(
+    effective_mass: T,
+    stiffness: T,
+    damping_fraction: T,
+) -> Result<T, Error> {
+    let m = positive(effective_mass)?;
+    let k = positive(stiffness)?;
+    let zeta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
+    // sqrt(1 + zeta^2) - zeta = 1 / (sqrt(1 + zeta^2) + zeta), without the
+    // cancellation.
+    Ok(T::TWO * (m / k).sqrt() / ((T::ONE + zeta * zeta).sqrt() + zeta))
+}
+
+/// Maximal overlap of a head-on elastic Hertz impact at relative normal
+/// speed `v` (m/s), `delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)` (m)
+/// (MODEL.md H, from energy conservation with seed 001 Eq. 5), for
+/// effective modulus `E*` (Pa), radius `R*` (m) and mass `m*` (kg).
+///
+/// Computed as `R* (15 (m* / R*^3) (v^2 / E*) / 16)^(2/5)`, whose factors
+/// stay in range in f32 for SI inputs.
+/// Assumes: undamped Hertz contact. Domain: all four > 0;
+/// `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+pub fn hertz_max_overlap<T: Real>(
+    effective_modulus: T,
+    effective_radius: T,
+    effective_mass: T,
+    impact_speed: T,
+) -> Result<T, Error> {
+    let e = positive(effective_modulus)?;
+    let r = positive(effective_radius)?;
+    let m = positive(effective_mass)?;
+    let v = positive(impact_speed)?;
+    let group = T::c(15.0 / 16.0) * (m / (r * r * r)) * (v * v / e);
+    Ok(r * group.powf(T::c(0.4)))
+}
+
+/// Duration of a head-on elastic Hertz impact at relative normal speed `v`
+/// (m/s), `t_c = 2.9432752 delta_max / v` (s) (MODEL.md H), with
+/// `delta_max` from [`hertz_max_overlap`]. (The constant is
+/// `2 Gamma(2/5) Gamma(1/2) / ((5/2) Gamma(9/10))`, twice the time integral
+/// of the approach from 0 to `delta_max`.)
+///
+/// Assumes: undamped Hertz contact (damping shortens the rebound slightly).
+/// Domain: as [`hertz_max_overlap`].
+pub fn hertz_contact_duration<T: Real>(
+    effective_modulus: T,
+    effective_radius: T,
+    effective_mass: T,
+    impact_speed: T,
+) -> Result<T, Error> {
+    let d = hertz_max_overlap(
+        effective_modulus,
+        effective_radius,
+        effective_mass,
+        impact_speed,
+    )?;
+    Ok(T::c(2.9432752) * d / impact_speed)
+}
+
+/// Time step for Hertz contacts as a fraction of the contact duration at
+/// the largest expected impact speed `v` (m/s): `fraction * t_c` (s), with
+/// `t_c` from [`hertz_contact_duration`].
+///
+/// Assumes: the fastest collision in the scene is head-on at `v` (faster
+/// impacts are stiffer and shorter: `t_c ~ v^(-1/5)`); the fraction sets
+/// how many steps resolve one collision (`1 / fraction`); common practice
+/// is 20 to 50 steps (fraction 0.05 to 0.02). For comparison, the local
+/// critical step at `delta_max` ([`hertz_local`], undamped) is
+/// `sqrt(32/15) / 2.9432752 = 0.496` of `t_c`: a fraction of 0.02 keeps a
+/// factor 25 below it.
+/// Domain: as [`hertz_max_overlap`], `0 < fraction <= 1`.
+pub fn hertz_impact<T: Real>(
+    effective_modulus: T,
+    effective_radius: T,
+    effective_mass: T,
+    impact_speed: T,
+    fraction: T,
+) -> Result<T, Error> {
+    let f = positive(fraction)?;
+    if f > T::ONE {
+        return Err(Error::OutOfDomain);
+    }
+    Ok(f * hertz_contact_duration(
+        effective_modulus,
+        effective_radius,
+        effective_mass,
+        impact_speed,
+    )?)
+}
+
+/// Local critical step of a Hertz contact at overlap `delta` (m):
+/// [`linear_critical`] with the tangent stiffness
+/// `k = dF/d(delta) = 2 E* sqrt(R* delta)` (N/m) and damping fraction
+/// `zeta` (the zeta-of-critical damping with the local stiffness).
+///
+/// Assumes: the contact behaves, over a few steps, like a linear spring
+/// with its current tangent stiffness (frozen coefficients). The stiffness
+/// grows with the overlap, so evaluate at the largest overlap expected
+/// (for an impact at speed `v`: [`hertz_max_overlap`]). Apply a safety
+/// fraction as for [`linear_critical`].
+/// Domain: `E*, R*, m*, delta > 0`, `0 <= zeta < 1`; `Err(OutOfDomain)` /
+/// `Err(NonFinite)` otherwise.
+pub fn hertz_local<T: Real>(
+    effective_modulus: T,
+    effective_radius: T,
+    effective_mass: T,
+    overlap: T,
+    damping_fraction: T,
+) -> Result<T, Error> {
+    let e = positive(effective_modulus)?;
+    let r = positive(effective_radius)?;
+    let d = positive(overlap)?;
+    let k = T::TWO * e * (r * d).sqrt();
+    linear_critical(effective_mass, k, damping_fraction)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,10 +232,105 @@ mod tests {
     #[test]
     fn check_values_f64() {
         checks::<f64>(1e-6);
+        laws::<f64>(1e-6, 1e-13);
     }
 
     #[test]
     fn check_values_f32() {
         checks::<f32>(2e-6);
+        laws::<f32>(2e-6, 1e-6);
+    }
+
+    fn laws<T: Real>(tol: f64, exact: f64) {
+        let rel = |a: T, b: f64| ((a.to_f64() - b) / b).abs();
+        // Undamped: the Cundall-Strack step of m*.
+        let cs = cundall_strack(T::c(1e-3), T::c(1e4)).unwrap();
+        let lc = linear_critical(T::c(1e-3), T::c(1e4), T::ZERO).unwrap();
+        assert!(rel(lc, cs.to_f64()) < exact);
+        // zeta = 0.1: factor sqrt(1.01) - 0.1 = 0.904987562.
+        let lc = linear_critical(T::c(1e-3), T::c(1e4), T::c(0.1)).unwrap();
+        assert!(rel(lc, 6.324555e-4 * (1.01f64.sqrt() - 0.1)) < tol);
+        assert_eq!(
+            linear_critical(T::c(1e-3), T::c(1e4), T::ONE),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            linear_critical(T::c(1e-3), T::ZERO, T::ZERO),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            linear_critical(T::c(f64::NAN), T::ONE, T::ZERO),
+            Err(Error::NonFinite)
+        );
+        // MODEL.md H: E* = 1e8, R* = 1e-3, m* = 1e-3, v = 1.
+        let (e, r, m) = (T::c(1e8), T::c(1e-3), T::c(1e-3));
+        let d = hertz_max_overlap(e, r, m, T::ONE).unwrap();
+        assert!(rel(d, 1.544502e-4) < tol, "{d:?}");
+        let tc = hertz_contact_duration(e, r, m, T::ONE).unwrap();
+        assert!(rel(tc, 4.545895e-4) < tol, "{tc:?}");
+        let dt = hertz_impact(e, r, m, T::ONE, T::c(0.02)).unwrap();
+        assert!(rel(dt, 0.02 * 4.545895e-4) < tol);
+        // The local step at delta_max is sqrt(32/15) delta_max / v, for any
+        // parameters (energy balance), i.e. 0.496 t_c.
+        for &(e, r, m, v) in &[(1e8, 1e-3, 1e-3, 1.0), (7e10, 2e-5, 3e-13, 0.05)] {
+            let (e, r, m, v) = (T::c(e), T::c(r), T::c(m), T::c(v));
+            let d = hertz_max_overlap(e, r, m, v).unwrap();
+            let local = hertz_local(e, r, m, d, T::ZERO).unwrap();
+            let tc = hertz_contact_duration(e, r, m, v).unwrap();
+            assert!(
+                rel(local, (32.0f64 / 15.0).sqrt() * d.to_f64() / v.to_f64())
+                    < 10.0 * exact.max(1e-12)
+            );
+            assert!(rel(local / tc, (32.0f64 / 15.0).sqrt() / 2.9432752) < 10.0 * exact.max(1e-12));
+        }
+        assert_eq!(
+            hertz_impact(e, r, m, T::ONE, T::c(1.5)),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            hertz_impact(e, r, m, T::ONE, T::ZERO),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            hertz_impact(e, r, m, T::ZERO, T::c(0.1)),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            hertz_local(e, r, m, T::ZERO, T::ZERO),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            hertz_local(e, T::c(f64::INFINITY), m, r, T::ZERO),
+            Err(Error::NonFinite)
+        );
+    }
+
+    /// Leapfrog with the dashpot at the lagged half-step velocity, the
+    /// scheme [`linear_critical`] assumes, run 1 % below and 1 % above the
+    /// limit: bounded below, growing above.
+    #[test]
+    fn linear_critical_is_the_stability_limit() {
+        let (m, k): (f64, f64) = (1e-3, 1e4);
+        let omega = (k / m).sqrt();
+        for &zeta in &[0.0, 0.05, 0.2, 0.5, 0.9] {
+            let dt_crit = linear_critical(m, k, zeta).unwrap();
+            let run = |dt: f64| {
+                let (mut x, mut v) = (1e-6, 0.0);
+                let mut peak: f64 = 0.0;
+                for _ in 0..20_000 {
+                    v += dt * (-omega * omega * x - 2.0 * zeta * omega * v);
+                    x += dt * v;
+                    peak = peak.max(x.abs());
+                    if peak > 1.0 {
+                        break;
+                    }
+                }
+                peak
+            };
+            let below = run(0.99 * dt_crit);
+            let above = run(1.01 * dt_crit);
+            assert!(below < 1e-5, "zeta {zeta}: {below}");
+            assert!(above > 1.0, "zeta {zeta}: {above}");
+        }
     }
 }
