@@ -300,6 +300,368 @@ typedef enum dc_status {
 } dc_status;
 
 /**
+ * An isotropic packing of equal spheres: the micro-structural inputs of
+ * the Voigt relations.
+ *
+ * Construct it with [`Packing::new`] or [`Packing::from_counts`], which
+ * validate, or fill the fields (as a C caller does): every function of
+ * this module checks the packing again and refuses an invalid one with
+ * the errors of [`Packing::new`].
+ */
+typedef struct dc_packing {
+  /**
+   * Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
+   * seed 002 Eq. 25), > 0.
+   */
+  double coordination_number;
+  /**
+   * Porosity `e` (void volume / total volume), in `[0, 1)`.
+   */
+  double porosity;
+  /**
+   * Particle radius `r` (m), > 0 (the mean radius for a polydisperse
+   * packing, as in seed 002).
+   */
+  double radius;
+} dc_packing;
+
+/**
+ * An isotropic packing of equal spheres: the micro-structural inputs of
+ * the Voigt relations.
+ *
+ * Construct it with [`Packing::new`] or [`Packing::from_counts`], which
+ * validate, or fill the fields (as a C caller does): every function of
+ * this module checks the packing again and refuses an invalid one with
+ * the errors of [`Packing::new`].
+ */
+typedef struct dc_packing_f32 {
+  /**
+   * Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
+   * seed 002 Eq. 25), > 0.
+   */
+  float coordination_number;
+  /**
+   * Porosity `e` (void volume / total volume), in `[0, 1)`.
+   */
+  float porosity;
+  /**
+   * Particle radius `r` (m), > 0 (the mean radius for a polydisperse
+   * packing, as in seed 002).
+   */
+  float radius;
+} dc_packing_f32;
+
+/**
+ * Isotropic elastic moduli of the assembly.
+ */
+typedef struct dc_elastic_moduli {
+  /**
+   * Young's modulus `E` (Pa).
+   */
+  double youngs_modulus;
+  /**
+   * Poisson ratio `nu` (dimensionless).
+   */
+  double poisson_ratio;
+  /**
+   * Bulk modulus `K` (Pa).
+   */
+  double bulk_modulus;
+  /**
+   * Shear modulus `G` (Pa).
+   */
+  double shear_modulus;
+} dc_elastic_moduli;
+
+/**
+ * Isotropic elastic moduli of the assembly.
+ */
+typedef struct dc_elastic_moduli_f32 {
+  /**
+   * Young's modulus `E` (Pa).
+   */
+  float youngs_modulus;
+  /**
+   * Poisson ratio `nu` (dimensionless).
+   */
+  float poisson_ratio;
+  /**
+   * Bulk modulus `K` (Pa).
+   */
+  float bulk_modulus;
+  /**
+   * Shear modulus `G` (Pa).
+   */
+  float shear_modulus;
+} dc_elastic_moduli_f32;
+
+/**
+ * Contact stiffnesses of the linear law.
+ */
+typedef struct dc_contact_stiffness {
+  /**
+   * Normal stiffness `k_n` (N/m), > 0.
+   */
+  double normal;
+  /**
+   * Tangential stiffness `k_t` (N/m), >= 0.
+   */
+  double tangential;
+} dc_contact_stiffness;
+
+/**
+ * Contact stiffnesses of the linear law.
+ */
+typedef struct dc_contact_stiffness_f32 {
+  /**
+   * Normal stiffness `k_n` (N/m), > 0.
+   */
+  float normal;
+  /**
+   * Tangential stiffness `k_t` (N/m), >= 0.
+   */
+  float tangential;
+} dc_contact_stiffness_f32;
+
+/**
+ * The dimensionless groups of seed 002 Eqs. 33-36.
+ *
+ * With `a = n_c (1 - e) k_n / (pi r)` (Pa):
+ * `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
+ * The Voigt relations predict, with `x = k_t / k_n`:
+ * `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
+ * `bulk = 1`, `shear = (2 + 3x) / 10`.
+ *
+ * Source: the seed's text gives Eqs. 33-36 in full (their symbols
+ * survived); nothing here is reconstructed. The seed introduces them to put
+ * assemblies of different coordination number and porosity on one diagram.
+ */
+typedef struct dc_dimensionless_groups {
+  /**
+   * `2 pi E r / (n_c (1 - e) k_n)` (Eq. 33).
+   */
+  double youngs;
+  /**
+   * `nu` (Eq. 34).
+   */
+  double poisson;
+  /**
+   * `6 pi K r / (n_c (1 - e) k_n)` (Eq. 35).
+   */
+  double bulk;
+  /**
+   * `2 pi G r / (n_c (1 - e) k_n)` (Eq. 36).
+   */
+  double shear;
+} dc_dimensionless_groups;
+
+/**
+ * The dimensionless groups of seed 002 Eqs. 33-36.
+ *
+ * With `a = n_c (1 - e) k_n / (pi r)` (Pa):
+ * `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
+ * The Voigt relations predict, with `x = k_t / k_n`:
+ * `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
+ * `bulk = 1`, `shear = (2 + 3x) / 10`.
+ *
+ * Source: the seed's text gives Eqs. 33-36 in full (their symbols
+ * survived); nothing here is reconstructed. The seed introduces them to put
+ * assemblies of different coordination number and porosity on one diagram.
+ */
+typedef struct dc_dimensionless_groups_f32 {
+  /**
+   * `2 pi E r / (n_c (1 - e) k_n)` (Eq. 33).
+   */
+  float youngs;
+  /**
+   * `nu` (Eq. 34).
+   */
+  float poisson;
+  /**
+   * `6 pi K r / (n_c (1 - e) k_n)` (Eq. 35).
+   */
+  float bulk;
+  /**
+   * `2 pi G r / (n_c (1 - e) k_n)` (Eq. 36).
+   */
+  float shear;
+} dc_dimensionless_groups_f32;
+
+/**
+ * The result of a Heckel fit.
+ */
+typedef struct dc_heckel_fit {
+  /**
+   * Heckel parameter `K` (1/Pa): slope of `ln(1 / (1 - D))` on `P`.
+   */
+  double slope;
+  /**
+   * Intercept `A` (dimensionless).
+   */
+  double intercept;
+  /**
+   * Standard error of `K` (1/Pa).
+   */
+  double slope_se;
+  /**
+   * Standard error of `A`.
+   */
+  double intercept_se;
+  /**
+   * Yield pressure `P_y = 1 / K` (Pa).
+   */
+  double yield_pressure;
+  /**
+   * Standard error of `P_y` (Pa), `se(K) / K^2` (first order).
+   */
+  double yield_pressure_se;
+  /**
+   * Coefficient of determination of the Heckel plot, in `[0, 1]` (1 when
+   * all transformed values are equal and fitted exactly).
+   */
+  double r_squared;
+  /**
+   * Number of points used (those in the pressure range).
+   */
+  size_t points;
+} dc_heckel_fit;
+
+/**
+ * The result of a Heckel fit.
+ */
+typedef struct dc_heckel_fit_f32 {
+  /**
+   * Heckel parameter `K` (1/Pa): slope of `ln(1 / (1 - D))` on `P`.
+   */
+  float slope;
+  /**
+   * Intercept `A` (dimensionless).
+   */
+  float intercept;
+  /**
+   * Standard error of `K` (1/Pa).
+   */
+  float slope_se;
+  /**
+   * Standard error of `A`.
+   */
+  float intercept_se;
+  /**
+   * Yield pressure `P_y = 1 / K` (Pa).
+   */
+  float yield_pressure;
+  /**
+   * Standard error of `P_y` (Pa), `se(K) / K^2` (first order).
+   */
+  float yield_pressure_se;
+  /**
+   * Coefficient of determination of the Heckel plot, in `[0, 1]` (1 when
+   * all transformed values are equal and fitted exactly).
+   */
+  float r_squared;
+  /**
+   * Number of points used (those in the pressure range).
+   */
+  size_t points;
+} dc_heckel_fit_f32;
+
+/**
+ * The result of a Kawakita fit.
+ */
+typedef struct dc_kawakita_fit {
+  /**
+   * `a`: maximal degree of compression (dimensionless), `1 / slope`.
+   */
+  double a;
+  /**
+   * `b` (1/Pa), `slope / intercept`; `1 / b` is the pressure at which
+   * `C = a / 2`.
+   */
+  double b;
+  /**
+   * Standard error of `a`, `se(slope) / slope^2` (first order).
+   */
+  double a_se;
+  /**
+   * Standard error of `b` (1/Pa), first-order propagation from the
+   * slope, the intercept and their covariance.
+   */
+  double b_se;
+  /**
+   * Slope `1 / a` of `P / C` on `P` (dimensionless).
+   */
+  double slope;
+  /**
+   * Intercept `1 / (a b)` of `P / C` on `P` (Pa).
+   */
+  double intercept;
+  /**
+   * Standard error of the slope.
+   */
+  double slope_se;
+  /**
+   * Standard error of the intercept (Pa).
+   */
+  double intercept_se;
+  /**
+   * Coefficient of determination of the linear form, in `[0, 1]`.
+   */
+  double r_squared;
+  /**
+   * Number of points used (those in the pressure range with `P > 0`).
+   */
+  size_t points;
+} dc_kawakita_fit;
+
+/**
+ * The result of a Kawakita fit.
+ */
+typedef struct dc_kawakita_fit_f32 {
+  /**
+   * `a`: maximal degree of compression (dimensionless), `1 / slope`.
+   */
+  float a;
+  /**
+   * `b` (1/Pa), `slope / intercept`; `1 / b` is the pressure at which
+   * `C = a / 2`.
+   */
+  float b;
+  /**
+   * Standard error of `a`, `se(slope) / slope^2` (first order).
+   */
+  float a_se;
+  /**
+   * Standard error of `b` (1/Pa), first-order propagation from the
+   * slope, the intercept and their covariance.
+   */
+  float b_se;
+  /**
+   * Slope `1 / a` of `P / C` on `P` (dimensionless).
+   */
+  float slope;
+  /**
+   * Intercept `1 / (a b)` of `P / C` on `P` (Pa).
+   */
+  float intercept;
+  /**
+   * Standard error of the slope.
+   */
+  float slope_se;
+  /**
+   * Standard error of the intercept (Pa).
+   */
+  float intercept_se;
+  /**
+   * Coefficient of determination of the linear form, in `[0, 1]`.
+   */
+  float r_squared;
+  /**
+   * Number of points used (those in the pressure range with `P > 0`).
+   */
+  size_t points;
+} dc_kawakita_fit_f32;
+
+/**
  * A 3-vector `(x, y, z)` in the host's global frame; units are those of the
  * quantity it holds (m, m/s, rad/s, N, N m).
  */
@@ -1254,6 +1616,490 @@ enum dc_status dc_timestep_rayleigh(double radius, double density, double youngs
  * `out` is NULL or valid for writes.
  */
 enum dc_status dc_timestep_rayleigh_f32(float radius, float density, float youngs_modulus, float poisson_ratio, float *out);
+
+/**
+ * Packing of `contacts` contacts between `particles` equal spheres of
+ * radius `radius` in a volume `volume` (seed 002 Eqs. 20, 21, 25):
+ * coordination number `2 contacts / particles`, porosity
+ * `1 - particles (4/3) pi radius^3 / volume`.
+ *
+ * - `contacts`, `particles`: counts, >= 1.
+ * - `volume`: volume of the assembly (m^3), > 0.
+ * - `radius`: particle radius (m), > 0.
+ * - `out`: the packing.
+ *
+ * Errors: `DC_STATUS_ERR_OUT_OF_DOMAIN` (a zero count, non-positive
+ * volume or radius), `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_INCONSISTENT` (the spheres fill `volume` or more).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_packing_from_counts(size_t contacts, size_t particles, double volume, double radius, struct dc_packing *out);
+
+/**
+ * Single-precision twin of `dc_packing_from_counts`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_packing_from_counts_f32(size_t contacts, size_t particles, float volume, float radius, struct dc_packing_f32 *out);
+
+/**
+ * Voigt elastic moduli of an isotropic packing of equal spheres with
+ * linear contacts (seed 002 Eqs. 17, 22-24):
+ * `K = n_c (1 - e) k_n / (6 pi r)`,
+ * `G = n_c (1 - e) (2 k_n + 3 k_t) / (20 pi r)`,
+ * `E = n_c (1 - e) k_n (2 k_n + 3 k_t) / (2 pi r (4 k_n + k_t))`,
+ * `nu = (k_n - k_t) / (4 k_n + k_t)`. Upper estimates: sticking contacts,
+ * no moments, uniform strain.
+ *
+ * - `packing`: coordination number > 0, porosity in [0, 1), radius (m) > 0.
+ * - `normal_stiffness`: k_n (N/m), > 0.
+ * - `tangential_stiffness`: k_t (N/m), >= 0.
+ * - `out`: E (Pa), nu, K (Pa), G (Pa).
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_moduli(const struct dc_packing *packing, double normal_stiffness, double tangential_stiffness, struct dc_elastic_moduli *out);
+
+/**
+ * Single-precision twin of `dc_voigt_moduli`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_moduli_f32(const struct dc_packing_f32 *packing, float normal_stiffness, float tangential_stiffness, struct dc_elastic_moduli_f32 *out);
+
+/**
+ * Contact stiffnesses k_n, k_t whose Voigt moduli (`dc_voigt_moduli`) are
+ * the target Young's modulus and Poisson ratio:
+ * `k_t / k_n = (1 - 4 nu) / (1 + nu)`,
+ * `k_n = 2 pi r E (4 + x) / (n_c (1 - e) (2 + 3 x))`, `x = k_t / k_n`.
+ *
+ * - `packing`: as in `dc_voigt_moduli`.
+ * - `youngs_modulus`: E (Pa), > 0.
+ * - `poisson_ratio`: nu; attainable range (-1, 1/4] (1/4 gives k_t = 0).
+ * - `out`: k_n, k_t (N/m).
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (E <= 0, bad packing),
+ * `DC_STATUS_ERR_NO_SOLUTION` (nu outside (-1, 1/4]: no k_t >= 0).
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_stiffness_from_youngs_poisson(const struct dc_packing *packing, double youngs_modulus, double poisson_ratio, struct dc_contact_stiffness *out);
+
+/**
+ * Single-precision twin of `dc_voigt_stiffness_from_youngs_poisson`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_stiffness_from_youngs_poisson_f32(const struct dc_packing_f32 *packing, float youngs_modulus, float poisson_ratio, struct dc_contact_stiffness_f32 *out);
+
+/**
+ * Contact stiffnesses k_n, k_t whose Voigt moduli are the target bulk and
+ * shear moduli: `k_n = 6 pi r K / (n_c (1 - e))`,
+ * `k_t = 4 pi r (5 G - 3 K) / (3 n_c (1 - e))`.
+ *
+ * - `packing`: as in `dc_voigt_moduli`.
+ * - `bulk_modulus`: K (Pa), > 0.
+ * - `shear_modulus`: G (Pa), > 0; attainable G >= 3 K / 5.
+ * - `out`: k_n, k_t (N/m).
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_NO_SOLUTION`
+ * (G < 3 K / 5, beyond 8 ulp of rounding).
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_stiffness_from_bulk_shear(const struct dc_packing *packing, double bulk_modulus, double shear_modulus, struct dc_contact_stiffness *out);
+
+/**
+ * Single-precision twin of `dc_voigt_stiffness_from_bulk_shear`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_stiffness_from_bulk_shear_f32(const struct dc_packing_f32 *packing, float bulk_modulus, float shear_modulus, struct dc_contact_stiffness_f32 *out);
+
+/**
+ * The dimensionless groups of seed 002 Eqs. 33-36 of moduli (measured or
+ * from `dc_voigt_moduli`) with normal stiffness k_n, `a = n_c (1 - e) k_n /
+ * (pi r)`: `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`,
+ * `shear = 2 G / a`. Compare with `dc_voigt_predicted_groups`.
+ *
+ * - `packing`: as in `dc_voigt_moduli`.
+ * - `normal_stiffness`: k_n (N/m), > 0.
+ * - `moduli`: E, nu, K, G (any finite values).
+ * - `out`: the four groups.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_dimensionless_groups(const struct dc_packing *packing, double normal_stiffness, const struct dc_elastic_moduli *moduli, struct dc_dimensionless_groups *out);
+
+/**
+ * Single-precision twin of `dc_voigt_dimensionless_groups`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_dimensionless_groups_f32(const struct dc_packing_f32 *packing, float normal_stiffness, const struct dc_elastic_moduli_f32 *moduli, struct dc_dimensionless_groups_f32 *out);
+
+/**
+ * Voigt prediction of the groups of `dc_voigt_dimensionless_groups`
+ * (right-hand sides of seed 002 Eqs. 33-36) for `x = k_t / k_n`:
+ * `(2 + 3x) / (4 + x)`, `(1 - x) / (4 + x)`, `1`, `(2 + 3x) / 10`.
+ *
+ * - `stiffness_ratio`: x, >= 0.
+ * - `out`: the four groups.
+ *
+ * Errors: `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_predicted_groups(double stiffness_ratio, struct dc_dimensionless_groups *out);
+
+/**
+ * Single-precision twin of `dc_voigt_predicted_groups`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_voigt_predicted_groups_f32(float stiffness_ratio, struct dc_dimensionless_groups_f32 *out);
+
+/**
+ * Critical step of the explicitly integrated linear spring-dashpot,
+ * `(2 / omega0) (sqrt(1 + zeta^2) - zeta)`, `omega0 = sqrt(k / m*)`.
+ * Assumes central differences / leapfrog, or velocity Verlet whose force
+ * sees the half-step velocity (the dashpot lags half a step); one contact.
+ * Apply a safety fraction.
+ *
+ * - `effective_mass`: m* (kg), > 0 (a wall: the particle's mass).
+ * - `stiffness`: k (N/m), > 0.
+ * - `damping_fraction`: zeta, in [0, 1).
+ * - `out`: critical time step (s).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_linear_critical(double effective_mass, double stiffness, double damping_fraction, double *out);
+
+/**
+ * Single-precision twin of `dc_timestep_linear_critical`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_linear_critical_f32(float effective_mass, float stiffness, float damping_fraction, float *out);
+
+/**
+ * Maximal overlap of a head-on elastic Hertz impact,
+ * `delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)`.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `effective_mass`: m* (kg), > 0.
+ * - `impact_speed`: relative normal speed v (m/s), > 0.
+ * - `out`: delta_max (m).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_max_overlap(double effective_modulus, double effective_radius, double effective_mass, double impact_speed, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_max_overlap`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_max_overlap_f32(float effective_modulus, float effective_radius, float effective_mass, float impact_speed, float *out);
+
+/**
+ * Duration of a head-on elastic Hertz impact, `t_c = 2.9432752 delta_max / v`.
+ *
+ * - Arguments as in `dc_hertz_max_overlap`.
+ * - `out`: t_c (s).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_contact_duration(double effective_modulus, double effective_radius, double effective_mass, double impact_speed, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_contact_duration`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_contact_duration_f32(float effective_modulus, float effective_radius, float effective_mass, float impact_speed, float *out);
+
+/**
+ * Time step for Hertz contacts: `fraction * t_c` at the largest expected
+ * impact speed (`t_c` of `dc_hertz_contact_duration`). Common practice:
+ * 20 to 50 steps per collision (fraction 0.05 to 0.02).
+ *
+ * - Arguments as in `dc_hertz_max_overlap`, and
+ * - `fraction`: in (0, 1].
+ * - `out`: time step (s).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_hertz_impact(double effective_modulus, double effective_radius, double effective_mass, double impact_speed, double fraction, double *out);
+
+/**
+ * Single-precision twin of `dc_timestep_hertz_impact`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_hertz_impact_f32(float effective_modulus, float effective_radius, float effective_mass, float impact_speed, float fraction, float *out);
+
+/**
+ * Local critical step of a Hertz contact at an overlap: the step of
+ * `dc_timestep_linear_critical` with the tangent stiffness
+ * `2 E* sqrt(R* delta)` (frozen coefficients). Evaluate at the largest
+ * expected overlap; apply a safety fraction.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `effective_mass`: m* (kg), > 0.
+ * - `overlap`: delta (m), > 0.
+ * - `damping_fraction`: zeta, in [0, 1).
+ * - `out`: critical time step (s).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_hertz_local(double effective_modulus, double effective_radius, double effective_mass, double overlap, double damping_fraction, double *out);
+
+/**
+ * Single-precision twin of `dc_timestep_hertz_local`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_hertz_local_f32(float effective_modulus, float effective_radius, float effective_mass, float overlap, float damping_fraction, float *out);
+
+/**
+ * Heckel transform `ln(1 / (1 - D))` of a relative density (seed 001 Eq. 11).
+ *
+ * - `relative_density`: D, in (0, 1).
+ * - `out`: the transform.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_transform(double relative_density, double *out);
+
+/**
+ * Single-precision twin of `dc_heckel_transform`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_transform_f32(float relative_density, float *out);
+
+/**
+ * Relative density of the Heckel model, `D = 1 - exp(-(K P + A))`.
+ *
+ * - `slope`: K (1/Pa), finite.
+ * - `intercept`: A, finite.
+ * - `pressure`: P (Pa), >= 0.
+ * - `out`: D (may be <= 0 where `K P + A <= 0`).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_density(double slope, double intercept, double pressure, double *out);
+
+/**
+ * Single-precision twin of `dc_heckel_density`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_density_f32(float slope, float intercept, float pressure, float *out);
+
+/**
+ * Degree of compression `C = (h0 - h) / h0` (seed 001 Eq. 12).
+ *
+ * - `initial_height`: h0 (m), > 0.
+ * - `height`: h (m), >= 0.
+ * - `out`: C (negative if the bed expanded).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_degree_of_compression(double initial_height, double height, double *out);
+
+/**
+ * Single-precision twin of `dc_degree_of_compression`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_degree_of_compression_f32(float initial_height, float height, float *out);
+
+/**
+ * Degree of compression of the Kawakita model, `C = a b P / (1 + b P)`
+ * (seed 001 Eq. 12).
+ *
+ * - `a`: in (0, 1].
+ * - `b`: (1/Pa), > 0.
+ * - `pressure`: P (Pa), >= 0.
+ * - `out`: C.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_kawakita_compression(double a, double b, double pressure, double *out);
+
+/**
+ * Single-precision twin of `dc_kawakita_compression`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_kawakita_compression_f32(float a, float b, float pressure, float *out);
+
+/**
+ * Heckel fit (seed 001 Eq. 11): least squares of `ln(1 / (1 - D))` on P
+ * over the points with `p_min <= P <= p_max`; slope K, intercept A, yield
+ * pressure 1/K, standard errors, R^2.
+ *
+ * - `pressure`, `pressure_len`: P_i (Pa).
+ * - `relative_density`, `relative_density_len`: D_i, in (0, 1) in range.
+ * - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+ * - `out`: the fit.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+ * or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+ * `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+ * range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+ * (fewer than 3 usable points, one pressure only, or unphysical fitted
+ * parameters).
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_fit_density(const double *pressure, size_t pressure_len, const double *relative_density, size_t relative_density_len, double p_min, double p_max, struct dc_heckel_fit *out);
+
+/**
+ * Single-precision twin of `dc_heckel_fit_density`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_fit_density_f32(const float *pressure, size_t pressure_len, const float *relative_density, size_t relative_density_len, float p_min, float p_max, struct dc_heckel_fit_f32 *out);
+
+/**
+ * Heckel fit (seed 001 Eq. 11) from bed heights, with `D = h_s / h`.
+ *
+ * - `pressure`, `pressure_len`: P_i (Pa).
+ * - `height`, `height_len`: bed heights h_i (m), > h_s in range.
+ * - `solid_height`: h_s (m), > 0: bed height at zero porosity.
+ * - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+ * - `out`: the fit.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+ * or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+ * `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+ * range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+ * (fewer than 3 usable points, one pressure only, or unphysical fitted
+ * parameters).
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_fit_height(const double *pressure, size_t pressure_len, const double *height, size_t height_len, double solid_height, double p_min, double p_max, struct dc_heckel_fit *out);
+
+/**
+ * Single-precision twin of `dc_heckel_fit_height`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_heckel_fit_height_f32(const float *pressure, size_t pressure_len, const float *height, size_t height_len, float solid_height, float p_min, float p_max, struct dc_heckel_fit_f32 *out);
+
+/**
+ * Kawakita fit (seed 001 Eqs. 12-13): least squares of `P / C` on P,
+ * `C = (h0 - h) / h0`, over the points with `p_min <= P <= p_max` and
+ * `P > 0`; a, b, the line, standard errors, R^2.
+ *
+ * - `pressure`, `pressure_len`: P_i (Pa).
+ * - `height`, `height_len`: bed heights h_i (m), in (0, h0) in range.
+ * - `initial_height`: h0 (m), > 0.
+ * - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+ * - `out`: the fit.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+ * or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+ * `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+ * range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+ * (fewer than 3 usable points, one pressure only, or unphysical fitted
+ * parameters).
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_kawakita_fit_height(const double *pressure, size_t pressure_len, const double *height, size_t height_len, double initial_height, double p_min, double p_max, struct dc_kawakita_fit *out);
+
+/**
+ * Single-precision twin of `dc_kawakita_fit_height`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_kawakita_fit_height_f32(const float *pressure, size_t pressure_len, const float *height, size_t height_len, float initial_height, float p_min, float p_max, struct dc_kawakita_fit_f32 *out);
+
+/**
+ * Kawakita fit (seed 001 Eqs. 12-13) from relative densities, with
+ * `C = 1 - D0 / D`.
+ *
+ * - `pressure`, `pressure_len`: P_i (Pa).
+ * - `relative_density`, `relative_density_len`: D_i, in (D0, 1] in range.
+ * - `initial_density`: D0, in (0, 1).
+ * - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+ * - `out`: the fit.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+ * or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+ * `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+ * range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+ * (fewer than 3 usable points, one pressure only, or unphysical fitted
+ * parameters).
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_kawakita_fit_density(const double *pressure, size_t pressure_len, const double *relative_density, size_t relative_density_len, double initial_density, double p_min, double p_max, struct dc_kawakita_fit *out);
+
+/**
+ * Single-precision twin of `dc_kawakita_fit_density`.
+ *
+ * # Safety
+ * Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+ */
+enum dc_status dc_kawakita_fit_density_f32(const float *pressure, size_t pressure_len, const float *relative_density, size_t relative_density_len, float initial_density, float p_min, float p_max, struct dc_kawakita_fit_f32 *out);
 
 /**
  * Kinematics of the contact between spheres `i` and `j` (unequal radii

@@ -36,7 +36,9 @@ use crate::real::Real;
 /// the Voigt relations.
 ///
 /// Construct it with [`Packing::new`] or [`Packing::from_counts`], which
-/// validate; the functions of this module take a validated packing.
+/// validate, or fill the fields (as a C caller does): every function of
+/// this module checks the packing again and refuses an invalid one with
+/// the errors of [`Packing::new`].
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Packing<T> {
