@@ -2102,6 +2102,179 @@ enum dc_status dc_kawakita_fit_density(const double *pressure, size_t pressure_l
 enum dc_status dc_kawakita_fit_density_f32(const float *pressure, size_t pressure_len, const float *relative_density, size_t relative_density_len, float initial_density, float p_min, float p_max, struct dc_kawakita_fit_f32 *out);
 
 /**
+ * Yield speed of the Thornton-Ning law,
+ * `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))`: head-on impacts slower than
+ * this stay elastic.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `yield_pressure`: p_y (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `effective_mass`: m* (kg), > 0.
+ * - `out`: v_y (m/s).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_yield_velocity(double effective_modulus, double yield_pressure, double effective_radius, double effective_mass, double *out);
+
+/**
+ * Single-precision twin of `dc_thornton_ning_yield_velocity`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_yield_velocity_f32(float effective_modulus, float yield_pressure, float effective_radius, float effective_mass, float *out);
+
+/**
+ * Restitution of a head-on Thornton-Ning impact (closed form, MODEL.md TN):
+ * with `r = v_y / v_i`,
+ * `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2/6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`;
+ * 1 for `v_i <= v_y`. Assumes no maximal plastic overlap is reached.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `yield_pressure`: p_y (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `effective_mass`: m* (kg), > 0.
+ * - `impact_speed`: v_i (m/s), >= 0.
+ * - `out`: e, in (0, 1].
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_restitution(double effective_modulus, double yield_pressure, double effective_radius, double effective_mass, double impact_speed, double *out);
+
+/**
+ * Single-precision twin of `dc_thornton_ning_restitution`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_restitution_f32(float effective_modulus, float yield_pressure, float effective_radius, float effective_mass, float impact_speed, float *out);
+
+/**
+ * The Thornton-Ning closed form as a function of `r = v_y / v_i` alone
+ * (1 for `r >= 1`).
+ *
+ * - `speed_ratio`: r, > 0.
+ * - `out`: e, in (0, 1].
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_restitution_from_speed_ratio(double speed_ratio, double *out);
+
+/**
+ * Single-precision twin of `dc_thornton_ning_restitution_from_speed_ratio`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_restitution_from_speed_ratio_f32(float speed_ratio, float *out);
+
+/**
+ * Inverse of `dc_thornton_ning_restitution_from_speed_ratio` on (0, 1]:
+ * the ratio `r = v_y / v_i` that gives restitution `e` (1 for `e = 1`).
+ *
+ * - `restitution`: e, in (0, 1].
+ * - `out`: r, in (0, 1].
+ *
+ * Errors: also `DC_STATUS_ERR_NO_SOLUTION` when r would be below the
+ * smallest normal number (e below about 4e-10 in f32, 1.5e-77 in f64).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_speed_ratio_from_restitution(double restitution, double *out);
+
+/**
+ * Single-precision twin of `dc_thornton_ning_speed_ratio_from_restitution`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_speed_ratio_from_restitution_f32(float restitution, float *out);
+
+/**
+ * Yield pressure p_y for which a head-on Thornton-Ning impact at `v_i` has
+ * restitution `e` (valid for that speed only; for `e = 1` the smallest p_y
+ * that keeps the impact elastic).
+ *
+ * - `restitution`: e, in (0, 1].
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `effective_mass`: m* (kg), > 0.
+ * - `impact_speed`: v_i (m/s), > 0.
+ * - `out`: p_y (Pa).
+ *
+ * Errors: also `DC_STATUS_ERR_NO_SOLUTION` as in
+ * `dc_thornton_ning_speed_ratio_from_restitution`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_yield_pressure_from_restitution(double restitution, double effective_modulus, double effective_radius, double effective_mass, double impact_speed, double *out);
+
+/**
+ * Single-precision twin of `dc_thornton_ning_yield_pressure_from_restitution`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_yield_pressure_from_restitution_f32(float restitution, float effective_modulus, float effective_radius, float effective_mass, float impact_speed, float *out);
+
+/**
+ * Maximal overlap of a head-on Thornton-Ning impact, from energy balance on
+ * the loading curve (Hertz to delta_y, then linear with slope pi p_y R*).
+ * Assumes no maximal plastic overlap is reached.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `yield_pressure`: p_y (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `effective_mass`: m* (kg), > 0.
+ * - `impact_speed`: v (m/s), > 0.
+ * - `out`: delta_max (m).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_max_overlap(double effective_modulus, double yield_pressure, double effective_radius, double effective_mass, double impact_speed, double *out);
+
+/**
+ * Single-precision twin of `dc_thornton_ning_max_overlap`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_thornton_ning_max_overlap_f32(float effective_modulus, float yield_pressure, float effective_radius, float effective_mass, float impact_speed, float *out);
+
+/**
+ * Critical step of a head-on Thornton-Ning impact at speed v: the undamped
+ * linear step with the stiffest tangent of the impact, at the start of
+ * unloading, which equals the Hertz tangent `2 E* sqrt(R* delta_max)` at
+ * the impact's `delta_max` (`dc_thornton_ning_max_overlap`). Apply a safety
+ * fraction.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `yield_pressure`: p_y (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `effective_mass`: m* (kg), > 0.
+ * - `impact_speed`: v (m/s), > 0, the fastest expected impact.
+ * - `out`: critical time step (s).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_thornton_ning_impact(double effective_modulus, double yield_pressure, double effective_radius, double effective_mass, double impact_speed, double *out);
+
+/**
+ * Single-precision twin of `dc_timestep_thornton_ning_impact`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_timestep_thornton_ning_impact_f32(float effective_modulus, float yield_pressure, float effective_radius, float effective_mass, float impact_speed, float *out);
+
+/**
  * Kinematics of the contact between spheres `i` and `j` (unequal radii
  * allowed): overlap (m, negative when apart), unit normal from `i` to `j`,
  * approach rate (m/s), tangential relative velocity at the contact point

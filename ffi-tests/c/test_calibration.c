@@ -36,24 +36,28 @@
 #define TOL 1e-6
 #define RT_TOL 1e-12
 #define FIT_TOL 1e-9
+#define TINY_E 1e-80 /* a restitution whose speed ratio is below DBL_MIN */
 #include "test_calibration.c"
 #undef REAL
 #undef SUF
 #undef TOL
 #undef RT_TOL
 #undef FIT_TOL
+#undef TINY_E
 
 #define REAL float
 #define SUF _f32
 #define TOL 2e-6
 #define RT_TOL 1e-5
 #define FIT_TOL 2e-4
+#define TINY_E 1e-30 /* ... below FLT_MIN */
 #include "test_calibration.c"
 #undef REAL
 #undef SUF
 #undef TOL
 #undef RT_TOL
 #undef FIT_TOL
+#undef TINY_E
 
 int main(void) {
     int f64_failures = calibration_suite();
@@ -183,6 +187,43 @@ static int F(calibration_suite)(void) {
     CHECK_CLOSE(kf.slope, 2.0, FIT_TOL);
     CHECK_CLOSE(kf.intercept, 2e7, FIT_TOL);
     CHECK(kf.points == NPTS);
+
+    /* ---- Thornton-Ning: MODEL.md TN check values (E* = 1e9, p_y = 1e8,
+     * R* = 1e-3; m* = 1e-3) */
+    {
+        REAL vy, r, py;
+        CHECK_STATUS(F(dc_thornton_ning_yield_velocity)((REAL)1e9, (REAL)1e8, (REAL)1e-3,
+                                                        (REAL)1e-3, &vy),
+                     DC_STATUS_OK);
+        CHECK_CLOSE(vy, sqrt(pow(3.14159265358979323846, 5) * 1e31 / 3e34), TOL);
+        CHECK_STATUS(F(dc_thornton_ning_restitution)((REAL)1e9, (REAL)1e8, (REAL)1e-3, (REAL)1e-3,
+                                                     10 * vy, &x),
+                     DC_STATUS_OK);
+        CHECK_CLOSE(x, 0.6585583, TOL);
+        CHECK_STATUS(F(dc_thornton_ning_restitution)((REAL)1e9, (REAL)1e8, (REAL)1e-3, (REAL)1e-3,
+                                                     vy / 2, &x),
+                     DC_STATUS_OK);
+        CHECK(x == 1);
+        CHECK_STATUS(F(dc_thornton_ning_restitution_from_speed_ratio)((REAL)0.1, &x), DC_STATUS_OK);
+        CHECK_CLOSE(x, 0.6585583, TOL);
+        CHECK_STATUS(F(dc_thornton_ning_speed_ratio_from_restitution)(x, &r), DC_STATUS_OK);
+        CHECK_CLOSE(r, 0.1, 100 * RT_TOL);
+        CHECK_STATUS(F(dc_thornton_ning_yield_pressure_from_restitution)(
+                         (REAL)0.6585583, (REAL)1e9, (REAL)1e-3, (REAL)1e-3, 10 * vy, &py),
+                     DC_STATUS_OK);
+        CHECK_CLOSE(py, 1e8, 100 * TOL);
+        /* sqrt(5.375) v_y reaches 2 delta_y, where F_p = 12.919282 N and
+         * delta_p = 5.730121e-6 m: unloading slope 1.5 F_p / (delta_max - delta_p). */
+        CHECK_STATUS(F(dc_thornton_ning_max_overlap)((REAL)1e9, (REAL)1e8, (REAL)1e-3, (REAL)1e-3,
+                                                     (REAL)sqrt(5.375) * vy, &x),
+                     DC_STATUS_OK);
+        CHECK_CLOSE(x, 2 * 2.467401e-5, TOL);
+        CHECK_STATUS(F(dc_timestep_thornton_ning_impact)((REAL)1e9, (REAL)1e8, (REAL)1e-3,
+                                                         (REAL)1e-3, (REAL)sqrt(5.375) * vy, &x),
+                     DC_STATUS_OK);
+        CHECK_CLOSE(x, 2 * sqrt(1e-3 / (1.5 * 12.919282 / (2 * 2.467401e-5 - 5.730121e-6))),
+                    5 * TOL);
+    }
 
     /* ---- Bad-input table: every call must fail with the documented status
      * and leave its output as it was. */
@@ -332,6 +373,59 @@ static int F(calibration_suite)(void) {
     UNTOUCHED(F(dc_timestep_hertz_local)(1, 0, 1, 1, 0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
     UNTOUCHED(F(dc_timestep_hertz_local)(1, 1, nan_, 1, 0, &x), DC_STATUS_ERR_NON_FINITE, &x);
     CHECK_STATUS(F(dc_timestep_hertz_local)(1, 1, 1, 1, 0, NULL), DC_STATUS_ERR_NULL_POINTER);
+
+    /* Thornton-Ning restitution, inverse, overlap and step */
+    UNTOUCHED(F(dc_thornton_ning_yield_velocity)(0, 1, 1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_yield_velocity)(1, -1, 1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN,
+              &x);
+    UNTOUCHED(F(dc_thornton_ning_yield_velocity)(1, 1, nan_, 1, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    UNTOUCHED(F(dc_thornton_ning_yield_velocity)(1, 1, 1, inf_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_thornton_ning_yield_velocity)(1, 1, 1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_thornton_ning_restitution)(1, 1, 1, 1, -1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN,
+              &x);
+    UNTOUCHED(F(dc_thornton_ning_restitution)(1, 1, 1, 0, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_restitution)(1, 1, 1, 1, nan_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_thornton_ning_restitution)(1, 1, 1, 1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_thornton_ning_restitution_from_speed_ratio)(0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN,
+              &x);
+    UNTOUCHED(F(dc_thornton_ning_restitution_from_speed_ratio)(inf_, &x),
+              DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_thornton_ning_restitution_from_speed_ratio)((REAL)0.5, NULL),
+                 DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_thornton_ning_speed_ratio_from_restitution)(0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN,
+              &x);
+    UNTOUCHED(F(dc_thornton_ning_speed_ratio_from_restitution)((REAL)1.01, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_speed_ratio_from_restitution)(nan_, &x),
+              DC_STATUS_ERR_NON_FINITE, &x);
+    UNTOUCHED(F(dc_thornton_ning_speed_ratio_from_restitution)((REAL)TINY_E, &x),
+              DC_STATUS_ERR_NO_SOLUTION, &x);
+    CHECK_STATUS(F(dc_thornton_ning_speed_ratio_from_restitution)((REAL)0.5, NULL),
+                 DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_thornton_ning_yield_pressure_from_restitution)((REAL)0.5, 1, 1, 1, 0, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_yield_pressure_from_restitution)(2, 1, 1, 1, 1, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_yield_pressure_from_restitution)((REAL)0.5, -1, 1, 1, 1, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_yield_pressure_from_restitution)((REAL)0.5, 1, inf_, 1, 1, &x),
+              DC_STATUS_ERR_NON_FINITE, &x);
+    UNTOUCHED(F(dc_thornton_ning_yield_pressure_from_restitution)((REAL)TINY_E, 1, 1, 1, 1, &x),
+              DC_STATUS_ERR_NO_SOLUTION, &x);
+    CHECK_STATUS(F(dc_thornton_ning_yield_pressure_from_restitution)((REAL)0.5, 1, 1, 1, 1, NULL),
+                 DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_thornton_ning_max_overlap)(1, 1, 1, 1, 0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_max_overlap)(1, 0, 1, 1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_thornton_ning_max_overlap)(nan_, 1, 1, 1, 1, &x), DC_STATUS_ERR_NON_FINITE, &x);
+    CHECK_STATUS(F(dc_thornton_ning_max_overlap)(1, 1, 1, 1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+    UNTOUCHED(F(dc_timestep_thornton_ning_impact)(1, 1, 1, 1, -1, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_thornton_ning_impact)(1, 1, -1, 1, 1, &x),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+    UNTOUCHED(F(dc_timestep_thornton_ning_impact)(1, inf_, 1, 1, 1, &x), DC_STATUS_ERR_NON_FINITE,
+              &x);
+    CHECK_STATUS(F(dc_timestep_thornton_ning_impact)(1, 1, 1, 1, 1, NULL),
+                 DC_STATUS_ERR_NULL_POINTER);
 
     /* Compression closed forms */
     UNTOUCHED(F(dc_heckel_transform)(1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);

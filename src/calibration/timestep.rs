@@ -12,6 +12,7 @@
 //! | linear spring-dashpot | [`linear_critical`] | stability of the explicit step with the dashpot |
 //! | Hertz | [`hertz_impact`] | a fraction of the contact duration at an impact speed |
 //! | Hertz | [`hertz_local`] | [`linear_critical`] with the tangent stiffness at an overlap |
+//! | Thornton-Ning | [`thornton_ning_impact`] | the stiffest point of an impact at a speed: unloading from `delta_max` |
 //! | any elastic law | [`rayleigh`] | Rayleigh wave crossing a particle |
 
 use crate::error::{in_half_open, positive, Error};
@@ -204,6 +205,90 @@ pub fn hertz_local<T: Real>(
     linear_critical(effective_mass, k, damping_fraction)
 }
 
+/// Maximal overlap (m) of a head-on Thornton-Ning impact at relative
+/// normal speed `v` (m/s), from energy balance on the loading curve
+/// (MODEL.md TN) for effective modulus `E*` (Pa), yield pressure `p_y`
+/// (Pa), effective radius `R*` (m) and mass `m*` (kg).
+///
+/// In units of the yield overlap `delta_y = (pi p_y / (2 E*))^2 R*` and of
+/// `F_y delta_y`, the loading work is `(2/5) x^(5/2)` up to `x = 1` (Hertz)
+/// and `2/5 + (x - 1) + (3/4)(x - 1)^2` beyond (the plastic stiffness
+/// `pi p_y R*` is `(3/2) F_y / delta_y`), and the kinetic energy
+/// `(1/2) m* v^2` is `(2/5) (v / v_y)^2` with the yield speed `v_y` of
+/// [`crate::calibration::restitution::thornton_ning_yield_velocity`]. So
+/// `x = (v / v_y)^(4/5)` for `v <= v_y`, else
+/// `x = 1 + 2c / (1 + sqrt(1 + 3c))`, `c = (2/5)((v / v_y)^2 - 1)`.
+///
+/// Assumes: undamped, no maximal plastic overlap reached. Domain: all
+/// > 0; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+pub fn thornton_ning_max_overlap<T: Real>(
+    effective_modulus: T,
+    yield_pressure: T,
+    effective_radius: T,
+    effective_mass: T,
+    impact_speed: T,
+) -> Result<T, Error> {
+    let vy = crate::calibration::restitution::thornton_ning_yield_velocity(
+        effective_modulus,
+        yield_pressure,
+        effective_radius,
+        effective_mass,
+    )?;
+    let v = positive(impact_speed)?;
+    let yield_overlap =
+        (T::PI * yield_pressure / (T::TWO * effective_modulus)).sq() * effective_radius;
+    let s = v / vy;
+    let x = if s <= T::ONE {
+        s.powf(T::c(0.8))
+    } else {
+        let c = T::c(0.4) * (s * s - T::ONE);
+        T::ONE + T::TWO * c / (T::ONE + (T::ONE + T::c(3.0) * c).sqrt())
+    };
+    Ok(yield_overlap * x)
+}
+
+/// Critical step of a head-on Thornton-Ning impact at relative normal
+/// speed `v` (m/s): [`linear_critical`] (undamped) with the stiffest
+/// tangent of the impact, at the start of unloading from
+/// `delta_max` ([`thornton_ning_max_overlap`]).
+///
+/// The unloading curve `F = F_p ((delta - delta_p) / (delta_max -
+/// delta_p))^(3/2)` has the slope `(3/2) F_p / (delta_max - delta_p) =
+/// 2 E* a_p` there, and with the loading curve of the law
+/// `a_p^2 = (2 F_p + F_y) / (2 pi p_y) = R* delta_max`: the slope is the
+/// Hertz tangent `2 E* sqrt(R* delta_max)` at the same overlap, so the
+/// step is [`hertz_local`] at `delta_max`. The loading stiffness is lower
+/// (`pi p_y R*` in the plastic range). A plastic impact reaches a larger
+/// overlap than an elastic one at the same speed, so this step is shorter
+/// than the Hertz one of [`hertz_local`] at Hertz's `delta_max`.
+///
+/// Assumes: undamped law (its dissipation is plastic), the fastest impact
+/// is head-on at `v`, no maximal plastic overlap reached; apply a safety
+/// fraction. Domain: all > 0; `Err(OutOfDomain)` / `Err(NonFinite)`
+/// otherwise.
+pub fn thornton_ning_impact<T: Real>(
+    effective_modulus: T,
+    yield_pressure: T,
+    effective_radius: T,
+    effective_mass: T,
+    impact_speed: T,
+) -> Result<T, Error> {
+    let d = thornton_ning_max_overlap(
+        effective_modulus,
+        yield_pressure,
+        effective_radius,
+        effective_mass,
+        impact_speed,
+    )?;
+    hertz_local(
+        effective_modulus,
+        effective_radius,
+        effective_mass,
+        d,
+        T::ZERO,
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -303,6 +388,34 @@ mod tests {
             hertz_local(e, T::c(f64::INFINITY), m, r, T::ZERO),
             Err(Error::NonFinite)
         );
+    }
+
+    /// The loading work of the Thornton-Ning curve (MODEL.md TN),
+    /// integrated numerically up to `thornton_ning_max_overlap`, is the
+    /// kinetic energy of the impact.
+    #[test]
+    fn thornton_ning_max_overlap_balances_energy() {
+        let (e, py, r, m) = (1e9f64, 1e8, 1e-3, 1e-3);
+        let dy = (core::f64::consts::PI * py / (2.0 * e)).powi(2) * r;
+        let fy = 4.0 / 3.0 * e * r.sqrt() * dy.powf(1.5);
+        let load = |d: f64| {
+            if d <= dy {
+                4.0 / 3.0 * e * r.sqrt() * d.powf(1.5)
+            } else {
+                fy + core::f64::consts::PI * py * r * (d - dy)
+            }
+        };
+        for &v in &[0.1, 0.5, 2.0, 10.0] {
+            let d = thornton_ning_max_overlap(e, py, r, m, v).unwrap();
+            let n = 200_000;
+            let h = d / n as f64;
+            // Midpoint rule.
+            let work: f64 = (0..n).map(|i| load((i as f64 + 0.5) * h) * h).sum();
+            assert!(
+                ((work - 0.5 * m * v * v) / (0.5 * m * v * v)).abs() < 1e-8,
+                "{v}: {work}"
+            );
+        }
     }
 
     /// Leapfrog with the dashpot at the lagged half-step velocity, the

@@ -1,5 +1,6 @@
-//! C ABI: damping maps, time-step estimates, Voigt micro-macro relations
-//! and compression analysis (`crate::calibration`, `crate::damping`).
+//! C ABI: damping maps, time-step estimates, Voigt micro-macro relations,
+//! compression analysis and restitution maps (`crate::calibration`,
+//! `crate::damping`).
 //!
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
@@ -13,6 +14,7 @@
 
 use super::{output, read, Status};
 use crate::calibration::compression::{self, HeckelFit, KawakitaFit};
+use crate::calibration::restitution;
 use crate::calibration::timestep;
 use crate::calibration::voigt::{
     self, ContactStiffness, DimensionlessGroups, ElasticModuli, Packing,
@@ -1260,6 +1262,393 @@ pub unsafe extern "C" fn dc_kawakita_fit_density_f32(
                 initial_density,
                 p_min,
                 p_max,
+            )
+        })
+    }
+}
+
+/// Yield speed of the Thornton-Ning law,
+/// `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))`: head-on impacts slower than
+/// this stay elastic.
+///
+/// - `effective_modulus`: E* (Pa), > 0.
+/// - `yield_pressure`: p_y (Pa), > 0.
+/// - `effective_radius`: R* (m), > 0.
+/// - `effective_mass`: m* (kg), > 0.
+/// - `out`: v_y (m/s).
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_yield_velocity(
+    effective_modulus: f64,
+    yield_pressure: f64,
+    effective_radius: f64,
+    effective_mass: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning_yield_velocity(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+            )
+        })
+    }
+}
+
+/// Single-precision twin of `dc_thornton_ning_yield_velocity`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_yield_velocity_f32(
+    effective_modulus: f32,
+    yield_pressure: f32,
+    effective_radius: f32,
+    effective_mass: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning_yield_velocity(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+            )
+        })
+    }
+}
+
+/// Restitution of a head-on Thornton-Ning impact (closed form, MODEL.md TN):
+/// with `r = v_y / v_i`,
+/// `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2/6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`;
+/// 1 for `v_i <= v_y`. Assumes no maximal plastic overlap is reached.
+///
+/// - `effective_modulus`: E* (Pa), > 0.
+/// - `yield_pressure`: p_y (Pa), > 0.
+/// - `effective_radius`: R* (m), > 0.
+/// - `effective_mass`: m* (kg), > 0.
+/// - `impact_speed`: v_i (m/s), >= 0.
+/// - `out`: e, in (0, 1].
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_restitution(
+    effective_modulus: f64,
+    yield_pressure: f64,
+    effective_radius: f64,
+    effective_mass: f64,
+    impact_speed: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+                impact_speed,
+            )
+        })
+    }
+}
+
+/// Single-precision twin of `dc_thornton_ning_restitution`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_restitution_f32(
+    effective_modulus: f32,
+    yield_pressure: f32,
+    effective_radius: f32,
+    effective_mass: f32,
+    impact_speed: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+                impact_speed,
+            )
+        })
+    }
+}
+
+/// The Thornton-Ning closed form as a function of `r = v_y / v_i` alone
+/// (1 for `r >= 1`).
+///
+/// - `speed_ratio`: r, > 0.
+/// - `out`: e, in (0, 1].
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio(
+    speed_ratio: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning_from_speed_ratio(speed_ratio)
+        })
+    }
+}
+
+/// Single-precision twin of `dc_thornton_ning_restitution_from_speed_ratio`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio_f32(
+    speed_ratio: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning_from_speed_ratio(speed_ratio)
+        })
+    }
+}
+
+/// Inverse of `dc_thornton_ning_restitution_from_speed_ratio` on (0, 1]:
+/// the ratio `r = v_y / v_i` that gives restitution `e` (1 for `e = 1`).
+///
+/// - `restitution`: e, in (0, 1].
+/// - `out`: r, in (0, 1].
+///
+/// Errors: also `DC_STATUS_ERR_NO_SOLUTION` when r would be below the
+/// smallest normal number (e below about 4e-10 in f32, 1.5e-77 in f64).
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution(
+    restitution: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || restitution::thornton_ning_speed_ratio(restitution)) }
+}
+
+/// Single-precision twin of `dc_thornton_ning_speed_ratio_from_restitution`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution_f32(
+    restitution: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || restitution::thornton_ning_speed_ratio(restitution)) }
+}
+
+/// Yield pressure p_y for which a head-on Thornton-Ning impact at `v_i` has
+/// restitution `e` (valid for that speed only; for `e = 1` the smallest p_y
+/// that keeps the impact elastic).
+///
+/// - `restitution`: e, in (0, 1].
+/// - `effective_modulus`: E* (Pa), > 0.
+/// - `effective_radius`: R* (m), > 0.
+/// - `effective_mass`: m* (kg), > 0.
+/// - `impact_speed`: v_i (m/s), > 0.
+/// - `out`: p_y (Pa).
+///
+/// Errors: also `DC_STATUS_ERR_NO_SOLUTION` as in
+/// `dc_thornton_ning_speed_ratio_from_restitution`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution(
+    restitution: f64,
+    effective_modulus: f64,
+    effective_radius: f64,
+    effective_mass: f64,
+    impact_speed: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning_yield_pressure(
+                restitution,
+                effective_modulus,
+                effective_radius,
+                effective_mass,
+                impact_speed,
+            )
+        })
+    }
+}
+
+/// Single-precision twin of `dc_thornton_ning_yield_pressure_from_restitution`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution_f32(
+    restitution: f32,
+    effective_modulus: f32,
+    effective_radius: f32,
+    effective_mass: f32,
+    impact_speed: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::thornton_ning_yield_pressure(
+                restitution,
+                effective_modulus,
+                effective_radius,
+                effective_mass,
+                impact_speed,
+            )
+        })
+    }
+}
+
+/// Maximal overlap of a head-on Thornton-Ning impact, from energy balance on
+/// the loading curve (Hertz to delta_y, then linear with slope pi p_y R*).
+/// Assumes no maximal plastic overlap is reached.
+///
+/// - `effective_modulus`: E* (Pa), > 0.
+/// - `yield_pressure`: p_y (Pa), > 0.
+/// - `effective_radius`: R* (m), > 0.
+/// - `effective_mass`: m* (kg), > 0.
+/// - `impact_speed`: v (m/s), > 0.
+/// - `out`: delta_max (m).
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_max_overlap(
+    effective_modulus: f64,
+    yield_pressure: f64,
+    effective_radius: f64,
+    effective_mass: f64,
+    impact_speed: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            timestep::thornton_ning_max_overlap(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+                impact_speed,
+            )
+        })
+    }
+}
+
+/// Single-precision twin of `dc_thornton_ning_max_overlap`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_thornton_ning_max_overlap_f32(
+    effective_modulus: f32,
+    yield_pressure: f32,
+    effective_radius: f32,
+    effective_mass: f32,
+    impact_speed: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            timestep::thornton_ning_max_overlap(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+                impact_speed,
+            )
+        })
+    }
+}
+
+/// Critical step of a head-on Thornton-Ning impact at speed v: the undamped
+/// linear step with the stiffest tangent of the impact, at the start of
+/// unloading, which equals the Hertz tangent `2 E* sqrt(R* delta_max)` at
+/// the impact's `delta_max` (`dc_thornton_ning_max_overlap`). Apply a safety
+/// fraction.
+///
+/// - `effective_modulus`: E* (Pa), > 0.
+/// - `yield_pressure`: p_y (Pa), > 0.
+/// - `effective_radius`: R* (m), > 0.
+/// - `effective_mass`: m* (kg), > 0.
+/// - `impact_speed`: v (m/s), > 0, the fastest expected impact.
+/// - `out`: critical time step (s).
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_timestep_thornton_ning_impact(
+    effective_modulus: f64,
+    yield_pressure: f64,
+    effective_radius: f64,
+    effective_mass: f64,
+    impact_speed: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            timestep::thornton_ning_impact(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+                impact_speed,
+            )
+        })
+    }
+}
+
+/// Single-precision twin of `dc_timestep_thornton_ning_impact`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_timestep_thornton_ning_impact_f32(
+    effective_modulus: f32,
+    yield_pressure: f32,
+    effective_radius: f32,
+    effective_mass: f32,
+    impact_speed: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            timestep::thornton_ning_impact(
+                effective_modulus,
+                yield_pressure,
+                effective_radius,
+                effective_mass,
+                impact_speed,
             )
         })
     }

@@ -1,0 +1,322 @@
+//! Coefficient of restitution of a head-on impact for the normal laws, and
+//! the inverse maps to each law's dissipation parameter.
+//!
+//! | law | restitution | inverse |
+//! |---|---|---|
+//! | linear spring-dashpot | [`linear`] (closed form) | [`linear_damping_fraction`] |
+//! | Thornton-Ning | [`thornton_ning`] (closed form) | [`thornton_ning_speed_ratio`], [`thornton_ning_yield_pressure`] |
+//!
+//! The linear entries call [`crate::damping`], where the maps live.
+//!
+//! Thornton-Ning (MODEL.md TN; Thornton 1997, J. Appl. Mech. 64, 383): an
+//! elastic-perfectly plastic head-on impact at relative speed `v_i` above
+//! the yield speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` rebounds
+//! with, for `r = v_y / v_i`,
+//! `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2 / 6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`,
+//! and with `e = 1` for `v_i <= v_y`. `e` depends on `r` alone and grows
+//! monotonically from 0 (`r -> 0`) to 1 (`r = 1`), so the inverse is a
+//! one-dimensional root; it is found in `q = r^(1/4)`, in which `e` is close
+//! to linear near 0 (`e ~ 1.185 q` there). The closed form holds for the law
+//! without a maximal plastic overlap, or with one the impact does not
+//! reach; the law is undamped.
+//!
+//! The closed form and `v_y` are written here, where the law's file may
+//! also hold them (`ThorntonNing::restitution`, `yield_velocity`): the same
+//! formulas, to be merged into one.
+
+use crate::error::{non_negative, positive, Error};
+use crate::real::Real;
+
+/// Restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped
+/// linear spring-dashpot with damping fraction `zeta` (seed 002 Eq. 7):
+/// [`crate::damping::restitution_from_damping_fraction`], whose domain and
+/// errors it shares (`0 <= zeta < 1`).
+///
+/// Assumes: the unclamped law (the clamped one rebounds somewhat faster),
+/// independent of impact speed, stiffness and mass.
+pub fn linear<T: Real>(damping_fraction: T) -> Result<T, Error> {
+    crate::damping::restitution_from_damping_fraction(damping_fraction)
+}
+
+/// Damping fraction `zeta = -ln e / sqrt(pi^2 + ln^2 e)` of the unclamped
+/// linear spring-dashpot that gives restitution `e`:
+/// [`crate::damping::damping_fraction_from_restitution`] (`0 < e <= 1`).
+pub fn linear_damping_fraction<T: Real>(restitution: T) -> Result<T, Error> {
+    crate::damping::damping_fraction_from_restitution(restitution)
+}
+
+/// Yield speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` (m/s) of the
+/// Thornton-Ning law (MODEL.md TN): the head-on impact speed below which
+/// the contact stays elastic, for effective modulus `E*` (Pa), yield
+/// pressure `p_y` (Pa), effective radius `R*` (m) and mass `m*` (kg).
+///
+/// Computed as `sqrt(pi^5 / 30) (p_y / E*)^2 R* sqrt(p_y R* / m*)`, whose
+/// factors stay in range in f32 for SI inputs.
+/// Domain: all > 0; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+pub fn thornton_ning_yield_velocity<T: Real>(
+    effective_modulus: T,
+    yield_pressure: T,
+    effective_radius: T,
+    effective_mass: T,
+) -> Result<T, Error> {
+    let e = positive(effective_modulus)?;
+    let p = positive(yield_pressure)?;
+    let r = positive(effective_radius)?;
+    let m = positive(effective_mass)?;
+    let s = p / e;
+    Ok((T::PI.powf(T::c(5.0)) / T::c(30.0)).sqrt() * s * s * r * (p * r / m).sqrt())
+}
+
+/// Thornton-Ning restitution as a function of `r = v_y / v_i` alone (see
+/// the module docs): the closed form for `0 < r < 1`, 1 for `r >= 1`.
+///
+/// Domain: `r > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+pub fn thornton_ning_from_speed_ratio<T: Real>(speed_ratio: T) -> Result<T, Error> {
+    let r = positive(speed_ratio)?;
+    Ok(tn_closed_form(r))
+}
+
+/// The closed form for `r > 0` (1 for `r >= 1`).
+fn tn_closed_form<T: Real>(r: T) -> T {
+    if r >= T::ONE {
+        return T::ONE;
+    }
+    let r2 = r * r;
+    let lead = (T::c(6.0) * T::c(3.0).sqrt() / T::c(5.0)).sqrt();
+    let tail = r / (r + T::TWO * (T::c(1.2) - r2 / T::c(5.0)).sqrt());
+    (lead * (T::ONE - r2 / T::c(6.0)).sqrt() * tail.sqrt().sqrt()).min(T::ONE)
+}
+
+/// Thornton-Ning restitution of a head-on impact at relative normal speed
+/// `v_i` (m/s): the closed form of the module docs with `r = v_y / v_i`
+/// ([`thornton_ning_yield_velocity`]); 1 for `v_i <= v_y`.
+///
+/// Assumes: head-on impact, no maximal plastic overlap reached, undamped.
+/// Domain: `E*, p_y, R*, m* > 0`, `v_i >= 0`; `Err(OutOfDomain)` /
+/// `Err(NonFinite)` otherwise.
+pub fn thornton_ning<T: Real>(
+    effective_modulus: T,
+    yield_pressure: T,
+    effective_radius: T,
+    effective_mass: T,
+    impact_speed: T,
+) -> Result<T, Error> {
+    let vy = thornton_ning_yield_velocity(
+        effective_modulus,
+        yield_pressure,
+        effective_radius,
+        effective_mass,
+    )?;
+    let v = non_negative(impact_speed)?;
+    if v <= vy {
+        return Ok(T::ONE);
+    }
+    Ok(tn_closed_form(vy / v))
+}
+
+/// The speed ratio `r = v_y / v_i` in `(0, 1]` at which the Thornton-Ning
+/// impact has restitution `e` (inverse of [`thornton_ning_from_speed_ratio`]
+/// on `(0, 1]`): bisection in `q = r^(1/4)` to the precision of `T`.
+/// `e = 1` gives `r = 1` (every `v_i <= v_y` is elastic; this is the
+/// fastest such impact).
+///
+/// Domain: `0 < e <= 1`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise;
+/// `Err(NoSolution)` when `e` is so small that `r` is below the smallest
+/// normal number of `T` (`e` below about 4e-10 in f32, 1.5e-77 in f64).
+pub fn thornton_ning_speed_ratio<T: Real>(restitution: T) -> Result<T, Error> {
+    let e = positive(restitution)?;
+    if e > T::ONE {
+        return Err(Error::OutOfDomain);
+    }
+    if e == T::ONE {
+        return Ok(T::ONE);
+    }
+    // e(q) increases with q; e(0) = 0 < e < 1 = e(1).
+    let (mut lo, mut hi) = (T::ZERO, T::ONE);
+    for _ in 0..256 {
+        let mid = T::HALF * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        let m2 = mid * mid;
+        if tn_closed_form(m2 * m2) < e {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let q = T::HALF * (lo + hi);
+    let q2 = q * q;
+    let r = q2 * q2;
+    if r >= T::MIN_POSITIVE && r.is_finite() {
+        Ok(r)
+    } else {
+        Err(Error::NoSolution)
+    }
+}
+
+/// Yield pressure `p_y` (Pa) for which a head-on Thornton-Ning impact at
+/// `v_i` (m/s) has restitution `e`: `r` from [`thornton_ning_speed_ratio`],
+/// `v_y = r v_i`, then `p_y / E* = (30 m* v_y^2 / (pi^5 R*^3 E*))^(1/5)`
+/// (the inverse of [`thornton_ning_yield_velocity`], written in ratios that
+/// stay in range in f32). For `e = 1` it is the smallest `p_y` that keeps
+/// the impact elastic.
+///
+/// Assumes: as [`thornton_ning`]; the restitution of this law depends on
+/// the impact speed, so the result holds for `v_i` only.
+/// Domain: `0 < e <= 1`, `E*, R*, m*, v_i > 0`; `Err(OutOfDomain)` /
+/// `Err(NonFinite)` otherwise; `Err(NoSolution)` as in
+/// [`thornton_ning_speed_ratio`].
+pub fn thornton_ning_yield_pressure<T: Real>(
+    restitution: T,
+    effective_modulus: T,
+    effective_radius: T,
+    effective_mass: T,
+    impact_speed: T,
+) -> Result<T, Error> {
+    let e = positive(effective_modulus)?;
+    let r = positive(effective_radius)?;
+    let m = positive(effective_mass)?;
+    let v = positive(impact_speed)?;
+    let ratio = thornton_ning_speed_ratio(restitution)?;
+    let vy = ratio * v;
+    let group = T::c(30.0) / T::PI.powf(T::c(5.0)) * (m / (r * r * r)) * (vy * vy / e);
+    let p = e * group.powf(T::c(0.2));
+    if p > T::ZERO && p.is_finite() {
+        Ok(p)
+    } else {
+        Err(Error::NoSolution)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rel<T: Real>(a: T, b: f64) -> f64 {
+        ((a.to_f64() - b) / b).abs()
+    }
+
+    fn checks<T: Real>(tol: f64, round_trip: f64) {
+        // MODEL.md L through the linear entries.
+        assert!(rel(linear(T::c(0.1)).unwrap(), 0.7292476) < tol);
+        assert!(rel(linear_damping_fraction(T::c(0.5)).unwrap(), 0.2154538) < tol);
+        // MODEL.md TN: v_i = 10 v_y gives e = 0.6585583.
+        assert!(
+            rel(
+                thornton_ning_from_speed_ratio(T::c(0.1)).unwrap(),
+                0.6585583
+            ) < tol
+        );
+        let (es, py, rs, ms) = (T::c(1e9), T::c(1e8), T::c(1e-3), T::c(1e-3));
+        let vy = thornton_ning_yield_velocity(es, py, rs, ms).unwrap();
+        // v_y^2 = pi^5 (1e8)^5 (1e-3)^3 / (30 (1e9)^4 1e-3).
+        let vy_exact = (core::f64::consts::PI.powi(5) * 1e40 * 1e-9 / (30.0 * 1e36 * 1e-3)).sqrt();
+        assert!(rel(vy, vy_exact) < tol, "{vy:?}");
+        let e = thornton_ning(es, py, rs, ms, T::c(10.0) * vy).unwrap();
+        assert!(rel(e, 0.6585583) < tol, "{e:?}");
+        // Continuous at the yield speed, elastic below.
+        assert!(
+            rel(
+                thornton_ning_from_speed_ratio(T::c(1.0 - 1e-4)).unwrap(),
+                1.0
+            ) < 1e-3
+        );
+        assert_eq!(
+            thornton_ning(es, py, rs, ms, T::c(0.5) * vy).unwrap(),
+            T::ONE
+        );
+        assert_eq!(thornton_ning(es, py, rs, ms, T::ZERO).unwrap(), T::ONE);
+        assert_eq!(thornton_ning_from_speed_ratio(T::c(3.0)).unwrap(), T::ONE);
+
+        // Inverse: round trips over six decades of r.
+        for &r in &[0.999, 0.5, 0.1, 0.01, 1e-3, 1e-5, 1e-6] {
+            let e = thornton_ning_from_speed_ratio(T::c(r)).unwrap();
+            let back = thornton_ning_speed_ratio(e).unwrap();
+            // de/dr vanishes at r = 1 (1 - e = 0.24 (1 - r)^2 there), so
+            // near it r is only as well determined as e allows.
+            let allowed = if r > 0.9 {
+                1e3 * round_trip
+            } else {
+                round_trip
+            };
+            assert!(rel(back, r) < allowed, "{r}: {back:?}");
+            let again = thornton_ning_from_speed_ratio(back).unwrap();
+            assert!(rel(again, e.to_f64()) < 4.0 * T::EPSILON.to_f64());
+        }
+        assert_eq!(thornton_ning_speed_ratio(T::ONE).unwrap(), T::ONE);
+        // The yield pressure that gives e = 0.6585583 at v_i = 10 v_y is p_y.
+        let p = thornton_ning_yield_pressure(T::c(0.6585583), es, rs, ms, T::c(10.0) * vy).unwrap();
+        assert!(rel(p, 1e8) < 100.0 * tol, "{p:?}");
+        let target = T::c(0.8);
+        let v = T::c(3.0);
+        let p = thornton_ning_yield_pressure(target, es, rs, ms, v).unwrap();
+        let e = thornton_ning(es, p, rs, ms, v).unwrap();
+        assert!(rel(e, 0.8) < 10.0 * round_trip, "{e:?}");
+
+        // Domains.
+        assert_eq!(thornton_ning_speed_ratio(T::ZERO), Err(Error::OutOfDomain));
+        assert_eq!(
+            thornton_ning_speed_ratio(T::c(1.01)),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            thornton_ning_speed_ratio(T::c(f64::NAN)),
+            Err(Error::NonFinite)
+        );
+        assert_eq!(
+            thornton_ning_from_speed_ratio(T::ZERO),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            thornton_ning(es, py, rs, ms, T::c(-1.0)),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            thornton_ning(T::ZERO, py, rs, ms, T::ONE),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            thornton_ning_yield_velocity(es, py, T::c(f64::INFINITY), ms),
+            Err(Error::NonFinite)
+        );
+        assert_eq!(
+            thornton_ning_yield_pressure(T::c(0.5), es, rs, ms, T::ZERO),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            thornton_ning_yield_pressure(T::c(1.5), es, rs, ms, T::ONE),
+            Err(Error::OutOfDomain)
+        );
+    }
+
+    #[test]
+    fn check_values_and_inverse_f64() {
+        checks::<f64>(5e-7, 1e-12);
+    }
+
+    #[test]
+    fn check_values_and_inverse_f32() {
+        checks::<f32>(2e-6, 1e-5);
+    }
+
+    #[test]
+    fn speed_ratio_limits() {
+        // e ~ 1.185 q for small q = r^(1/4): e = 1e-3 needs r ~ 5e-13.
+        let r = thornton_ning_speed_ratio(1e-3f64).unwrap();
+        assert!(r > 1e-13 && r < 1e-11, "{r}");
+        assert!(rel(thornton_ning_from_speed_ratio(r).unwrap(), 1e-3) < 1e-12);
+        // f32: below e = 4e-10, r would be subnormal: no solution.
+        assert_eq!(thornton_ning_speed_ratio(1e-30f32), Err(Error::NoSolution));
+        assert_eq!(thornton_ning_speed_ratio(1e-10f32), Err(Error::NoSolution));
+        assert!(thornton_ning_speed_ratio(1e-9f32).is_ok());
+        // The closed form is monotone on a fine grid.
+        let mut prev = 0.0;
+        for i in 1..=10_000 {
+            let e = thornton_ning_from_speed_ratio(i as f64 / 10_000.0).unwrap();
+            assert!(e > prev);
+            prev = e;
+        }
+        assert_eq!(prev, 1.0);
+    }
+}
