@@ -11,7 +11,8 @@
 //! - [`vector`]: [`Vec3`], a `#[repr(C)]` 3-vector.
 //! - [`geometry`]: pair and wall kinematics (overlap, normal, approach rate,
 //!   tangential velocity, relative rotation, effective radius and mass).
-//! - [`normal`], [`tangential`]: the pair laws.
+//! - [`material`]: elastic constants and the effective moduli `E*`, `G*`.
+//! - [`normal`], [`tangential`], [`rolling`], [`adhesion`]: the pair laws.
 //! - [`damping`]: critical damping and restitution maps.
 //! - [`contact`]: composition of laws into a model, per-contact history.
 //! - [`calibration`]: time-step estimates and other helpers.
@@ -36,6 +37,7 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod adhesion;
 pub mod calibration;
 #[cfg(feature = "capi")]
 pub mod capi;
@@ -43,8 +45,10 @@ pub mod contact;
 pub mod damping;
 pub mod error;
 pub mod geometry;
+pub mod material;
 pub mod normal;
 pub mod real;
+pub mod rolling;
 pub mod tangential;
 pub mod truncated_sphere;
 pub mod vector;

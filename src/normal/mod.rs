@@ -4,4 +4,11 @@
 //! Every law is a prepared, validated value (constructor returning
 //! `Result<_, Error>`) whose evaluation does no validation and never panics.
 //! Every law implements [`crate::contact::NormalLaw`].
+//!
+//! - [`linear`]: linear spring-dashpot.
+//! - [`hertz`]: Hertz, with two damping forms and their restitution maps.
+//! - [`thornton_ning`]: truncated Hertz for elastic-perfectly plastic
+//!   spheres, with a maximal plastic overlap.
+pub mod hertz;
 pub mod linear;
+pub mod thornton_ning;

@@ -3,6 +3,10 @@
 //! the current tangent plane, and the radial return onto the Coulomb cone.
 //!
 //! Every law implements [`crate::contact::TangentialLaw`].
+//!
+//! - [`spring`]: linear incremental spring (displacement history).
+//! - [`mindlin`]: Mindlin-Deresiewicz stiffness (force history).
+pub mod mindlin;
 pub mod spring;
 
 use crate::real::Real;

@@ -1,0 +1,166 @@
+//! Linear reversible adhesion with a cut-off separation (seed 001
+//! sec. 3.2.1, "granular Bond number"; MODEL.md CO).
+//!
+//! **Reconstructed**: seed 001 gives only the ingredients (a cohesive
+//! stiffness, a cut-off distance, the Bond number `Bo = F_c,max / (m g)`).
+//! MODEL.md rebuilds the law as: an attraction of constant magnitude `f_0`
+//! while the surfaces touch (`delta > 0`), falling linearly with the
+//! surface separation `s = -delta` as `f_0 - k_c s` up to the cut-off
+//! `s_c = f_0 / k_c`, zero beyond:
+//!
+//! ```text
+//! F_adh = f_0                 delta > 0
+//!         f_0 - k_c (-delta)  -s_c < delta <= 0
+//!         0                   delta <= -s_c
+//! ```
+//!
+//! The force is continuous at contact (`f_0` on both sides) and at the
+//! cut-off (zero on both sides), and reversible: approach and separation
+//! follow the same curve, no energy is dissipated. `f_0` is given directly
+//! or as `Bo m g` ([`LinearAdhesion::from_bond_number`]); the cut-off may be
+//! given instead of `k_c` ([`LinearAdhesion::with_cutoff`]).
+
+use crate::contact::AdhesionLaw;
+use crate::error::{non_negative, positive, Error};
+use crate::geometry::Contact;
+use crate::real::Real;
+
+/// A prepared linear adhesion law.
+///
+/// Layout: `#[repr(C)]`, plain numeric fields only.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LinearAdhesion<T> {
+    /// Attraction in contact `f_0` (N), >= 0.
+    pub max_force: T,
+    /// Cohesive stiffness `k_c` (N/m), > 0.
+    pub stiffness: T,
+    /// Precomputed cut-off separation `s_c = f_0 / k_c` (m): the range.
+    pub cutoff: T,
+}
+
+impl<T: Real> LinearAdhesion<T> {
+    /// Prepares the law from `f_0` (N, >= 0) and `k_c` (N/m, > 0).
+    ///
+    /// `Err(NonFinite)` for NaN/inf (also a cut-off `f_0 / k_c` that
+    /// overflows), `Err(OutOfDomain)` otherwise out of domain.
+    pub fn new(max_force: T, stiffness: T) -> Result<Self, Error> {
+        let f0 = non_negative(max_force)?;
+        let k = positive(stiffness)?;
+        let cutoff = f0 / k;
+        if !cutoff.is_finite() {
+            return Err(Error::NonFinite);
+        }
+        Ok(Self {
+            max_force: f0,
+            stiffness: k,
+            cutoff,
+        })
+    }
+
+    /// Prepares the law from `f_0` (N, > 0) and the cut-off separation
+    /// `s_c` (m, > 0): `k_c = f_0 / s_c`. Errors as [`LinearAdhesion::new`].
+    pub fn with_cutoff(max_force: T, cutoff: T) -> Result<Self, Error> {
+        let f0 = positive(max_force)?;
+        let s = positive(cutoff)?;
+        let law = Self::new(f0, f0 / s)?;
+        Ok(Self { cutoff: s, ..law })
+    }
+
+    /// Prepares the law from the granular Bond number `Bo` (>= 0), the mass
+    /// `m` (kg, > 0) of the particle it refers to, the gravitational
+    /// acceleration `g` (m/s^2, > 0) and `k_c` (N/m, > 0):
+    /// `f_0 = Bo m g`. For unequal particles the caller chooses the
+    /// reference mass (the law's `f_0` is the same for every pair).
+    /// Errors as [`LinearAdhesion::new`].
+    pub fn from_bond_number(
+        bond_number: T,
+        mass: T,
+        gravity: T,
+        stiffness: T,
+    ) -> Result<Self, Error> {
+        let bo = non_negative(bond_number)?;
+        let m = positive(mass)?;
+        let g = positive(gravity)?;
+        Self::new(bo * m * g, stiffness)
+    }
+
+    /// Attraction magnitude (N, >= 0) at overlap `delta` (m; negative is a
+    /// gap): see the module docs. Never panics.
+    #[inline(always)]
+    #[must_use]
+    pub fn force(&self, overlap: T) -> T {
+        if overlap > T::ZERO {
+            self.max_force
+        } else {
+            (self.max_force + self.stiffness * overlap).max(T::ZERO)
+        }
+    }
+}
+
+impl<T: Real> AdhesionLaw<T> for LinearAdhesion<T> {
+    #[inline(always)]
+    fn range(&self) -> T {
+        self.cutoff
+    }
+    #[inline(always)]
+    fn adhesion_force(&self, c: &Contact<T>) -> T {
+        self.force(c.overlap)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn checks<T: Real>(tol: f64) {
+        let rel = |a: T, b: f64| ((a.to_f64() - b) / b).abs();
+        // MODEL.md CO: Bo = 10, m = 1e-6 kg, g = 9.81, k_c = 1 N/m:
+        // f_0 = 9.81e-5 N, s_c = 9.81e-5 m, force at s_c/2 = 4.905e-5 N.
+        let law =
+            LinearAdhesion::from_bond_number(T::c(10.0), T::c(1e-6), T::c(9.81), T::ONE).unwrap();
+        assert!(rel(law.max_force, 9.81e-5) < tol);
+        assert!(rel(law.range(), 9.81e-5) < tol);
+        assert!(rel(law.force(-law.range() * T::HALF), 4.905e-5) < tol);
+        // Continuous at contact and at the cut-off; zero beyond.
+        assert_eq!(law.force(T::ZERO), law.max_force);
+        assert_eq!(law.force(T::c(1e-6)), law.max_force);
+        assert!(law.force(-law.range()).to_f64() <= tol * 9.81e-5);
+        assert_eq!(law.force(-law.range() * T::TWO), T::ZERO);
+        // The cut-off form is the same law.
+        let same = LinearAdhesion::with_cutoff(T::c(9.81e-5), T::c(9.81e-5)).unwrap();
+        assert!(rel(same.stiffness, 1.0) < tol);
+        assert_eq!(same.range(), T::c(9.81e-5));
+        // Domain.
+        assert_eq!(
+            LinearAdhesion::new(T::ONE, T::ZERO),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            LinearAdhesion::new(T::c(-1.0), T::ONE),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            LinearAdhesion::from_bond_number(T::ONE, T::ZERO, T::ONE, T::ONE),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            LinearAdhesion::with_cutoff(T::ONE, T::c(f64::NAN)),
+            Err(Error::NonFinite)
+        );
+        assert_eq!(
+            LinearAdhesion::new(T::MAX, T::c(1e-3)),
+            Err(Error::NonFinite)
+        );
+    }
+
+    #[test]
+    fn check_values_f64() {
+        checks::<f64>(1e-12);
+    }
+
+    #[test]
+    fn check_values_f32() {
+        checks::<f32>(1e-6);
+    }
+}
