@@ -37,6 +37,15 @@
 //! 3. While the surfaces touch (`overlap > 0`), the tangential and rolling
 //!    laws update their histories; when apart (inside the adhesion range)
 //!    they act not and their histories are reset.
+//!
+//!    **The normal force they see** (Coulomb limit `mu |F|`, rolling limit
+//!    `mu_r |F|`) is the normal law's contact force `F_contact`, before the
+//!    adhesion is subtracted: the compression carried across the interface.
+//!    An adhesive pull presses the surfaces together and raises it (the
+//!    elastic repulsion balances load plus adhesion), so it is the force
+//!    that sets the friction limit, as in the DMT picture; the net force
+//!    `F_contact - F_adh` can vanish or turn negative while the surfaces are
+//!    firmly stuck.
 //! 4. Force on `i` is `-F n + F_t`; `j` receives the opposite. Torques:
 //!    `T_i = (l_i n) x F_t + M_r`, `T_j = (l_j n) x F_t - M_r`.
 
@@ -152,7 +161,9 @@ pub struct ContactForces<T> {
     pub force: Vec3<T>,
     /// Torque on `i` about its centre (N m).
     pub torque_i: Vec3<T>,
-    /// Torque on `j` about its centre (N m); zero for a wall.
+    /// Torque on `j` about its centre (N m). For a wall (lever arm 0) it is
+    /// the reaction `-M_r` of the rolling torque, which a wall that does not
+    /// rotate can ignore; zero without a rolling law.
     pub torque_j: Vec3<T>,
     /// Tangential part of `force` (N).
     pub tangential_force: Vec3<T>,

@@ -528,7 +528,9 @@ pub unsafe extern "C" fn dc_model_evaluate_pair_f32(
 
 /// Kinematics and evaluation in one call for sphere `i` and a wall: as
 /// `dc_contact_sphere_wall` followed by `dc_model_evaluate`. `torque_j` is
-/// zero. On error nothing is written.
+/// the reaction `-M_r` of the rolling torque on the wall (zero without a
+/// rolling law), which a wall that does not rotate ignores. On error nothing
+/// is written.
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
