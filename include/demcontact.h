@@ -27,6 +27,211 @@
 #define DC_VERSION_PATCH 0
 
 /**
+ * Normal slot: Hertz (`dc_model_spec.hertz`).
+ */
+#define DC_NORMAL_HERTZ 2
+
+/**
+ * Normal slot: Thornton-Ning truncated Hertz with maximal plastic overlap
+ * (`dc_model_spec.thornton_ning`). History: `normal[0]` the largest
+ * overlap reached, `normal[1]` the plastic overlap (m).
+ */
+#define DC_NORMAL_THORNTON_NING 3
+
+/**
+ * Tangential slot: Mindlin-Deresiewicz, force history
+ * (`dc_model_spec.mindlin`). History: the stored tangential force (N).
+ */
+#define DC_TANGENTIAL_MINDLIN 2
+
+/**
+ * Rolling slot: constant torque (`dc_model_spec.constant_torque`).
+ */
+#define DC_ROLLING_CONSTANT_TORQUE 1
+
+/**
+ * Rolling slot: elastic-plastic spring-dashpot (`dc_model_spec.epsd`).
+ * History: the stored spring torque (N m) in `rolling`.
+ */
+#define DC_ROLLING_EPSD 2
+
+/**
+ * Adhesion slot: linear reversible adhesion with cut-off
+ * (`dc_model_spec.linear_adhesion`).
+ */
+#define DC_ADHESION_LINEAR 1
+
+/**
+ * Hertz damping form: none (`damping_parameter` ignored).
+ */
+#define DC_HERTZ_DAMPING_NONE 0
+
+/**
+ * Hertz damping form: `damping_parameter` is the fraction `zeta >= 0` of
+ * the critical damping of the local stiffness `2 E* sqrt(R* delta)`.
+ */
+#define DC_HERTZ_DAMPING_CRITICAL_FRACTION 1
+
+/**
+ * Hertz damping form: `damping_parameter` is Tsuji's `alpha >= 0`,
+ * `c_n = alpha sqrt(m* F_e / delta)`.
+ */
+#define DC_HERTZ_DAMPING_TSUJI 2
+
+/**
+ * Hertz damping form: `damping_parameter` is the restitution `e` in
+ * (0, 1]; the critical fraction that gives it exactly (for the chosen
+ * `clamp`) is computed when the model is prepared.
+ * `DC_STATUS_ERR_NO_SOLUTION` if unattainable (unclamped, below about
+ * 1e-3).
+ */
+#define DC_HERTZ_DAMPING_RESTITUTION 3
+
+/**
+ * Hertz damping form: `damping_parameter` is the restitution `e` in
+ * (0, 1], converted to Tsuji's `alpha` by Tsuji's calibration (Marshall's
+ * polynomial fit; within 0.002 of `e` for `e >= 0.1`, unclamped).
+ */
+#define DC_HERTZ_DAMPING_TSUJI_RESTITUTION 4
+
+/**
+ * Field code: `hertz.effective_modulus`.
+ */
+#define DC_FIELD_HERTZ_EFFECTIVE_MODULUS 30
+
+/**
+ * Field code: `hertz.damping_form`.
+ */
+#define DC_FIELD_HERTZ_DAMPING_FORM 31
+
+/**
+ * Field code: `hertz.damping_parameter`.
+ */
+#define DC_FIELD_HERTZ_DAMPING_PARAMETER 32
+
+/**
+ * Field code: `hertz.clamp`.
+ */
+#define DC_FIELD_HERTZ_CLAMP 33
+
+/**
+ * Field code: `thornton_ning.effective_modulus`.
+ */
+#define DC_FIELD_THORNTON_NING_EFFECTIVE_MODULUS 40
+
+/**
+ * Field code: `thornton_ning.yield_pressure`.
+ */
+#define DC_FIELD_THORNTON_NING_YIELD_PRESSURE 41
+
+/**
+ * Field code: `thornton_ning.max_plastic_overlap`.
+ */
+#define DC_FIELD_THORNTON_NING_MAX_PLASTIC_OVERLAP 42
+
+/**
+ * Field code: `mindlin.effective_shear_modulus`.
+ */
+#define DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS 50
+
+/**
+ * Field code: `mindlin.friction`.
+ */
+#define DC_FIELD_MINDLIN_FRICTION 51
+
+/**
+ * Field code: `mindlin.damping_fraction`.
+ */
+#define DC_FIELD_MINDLIN_DAMPING_FRACTION 52
+
+/**
+ * Field code: `mindlin.rescale`.
+ */
+#define DC_FIELD_MINDLIN_RESCALE 53
+
+/**
+ * Field code: `constant_torque.rolling_friction`.
+ */
+#define DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION 60
+
+/**
+ * Field code: `constant_torque.dimensionless`.
+ */
+#define DC_FIELD_CONSTANT_TORQUE_DIMENSIONLESS 61
+
+/**
+ * Field code: `constant_torque.regularisation_rate`.
+ */
+#define DC_FIELD_CONSTANT_TORQUE_REGULARISATION_RATE 62
+
+/**
+ * Field code: `constant_torque.inertia_factor` (also for
+ * `DC_STATUS_ERR_INCONSISTENT`: it and `regularisation_rate` both zero).
+ */
+#define DC_FIELD_CONSTANT_TORQUE_INERTIA_FACTOR 63
+
+/**
+ * Field code: `epsd.rolling_friction`.
+ */
+#define DC_FIELD_EPSD_ROLLING_FRICTION 70
+
+/**
+ * Field code: `epsd.normal_stiffness`.
+ */
+#define DC_FIELD_EPSD_NORMAL_STIFFNESS 71
+
+/**
+ * Field code: `epsd.damping_fraction`.
+ */
+#define DC_FIELD_EPSD_DAMPING_FRACTION 72
+
+/**
+ * Field code: `epsd.inertia_factor` (also for
+ * `DC_STATUS_ERR_INCONSISTENT`: zero with a non-zero damping fraction).
+ */
+#define DC_FIELD_EPSD_INERTIA_FACTOR 73
+
+/**
+ * Field code: `linear_adhesion.max_force`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_MAX_FORCE 80
+
+/**
+ * Field code: `linear_adhesion.stiffness`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_STIFFNESS 81
+
+/**
+ * Field code: `linear_adhesion.cutoff`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_CUTOFF 82
+
+/**
+ * Field code: `linear_adhesion.bond_number`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_BOND_NUMBER 83
+
+/**
+ * Field code: `linear_adhesion.reference_mass`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_REFERENCE_MASS 84
+
+/**
+ * Field code: `linear_adhesion.gravity`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_GRAVITY 85
+
+/**
+ * Field code: `linear_adhesion.from_bond_number`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_FROM_BOND_NUMBER 86
+
+/**
+ * Field code: `linear_adhesion.from_cutoff`.
+ */
+#define DC_FIELD_LINEAR_ADHESION_FROM_CUTOFF 87
+
+/**
  * Normal slot: no normal force.
  */
 #define DC_NORMAL_NONE 0
@@ -222,6 +427,11 @@
 #define DC_TS_STATE_WORDS 72
 
 /**
+ * `t_c v / delta_max` of an undamped Hertz impact: `2.9432752` (MODEL.md H).
+ */
+#define HERTZ_DURATION_FACTOR 2.9432752
+
+/**
  * Seed value of the pressure-interpolation exponent alpha (seed 000, sec. 2).
  */
 #define SEED_ALPHA 5.0
@@ -298,6 +508,279 @@ typedef enum dc_status {
    */
   DC_STATUS_ERR_NOT_PREPARED = 8,
 } dc_status;
+
+/**
+ * A prepared double-precision contact model, filled by `dc_model_prepare`.
+ * Its contents are private: do not write them. A plain value: copy it, put
+ * it on the stack or in shared read-only memory.
+ */
+typedef struct dc_model {
+  /**
+   * Private storage.
+   */
+  uint64_t opaque[DC_MODEL_WORDS];
+} dc_model;
+
+/**
+ * A 3-vector `(x, y, z)` in the host's global frame; units are those of the
+ * quantity it holds (m, m/s, rad/s, N, N m).
+ */
+typedef struct dc_vec3 {
+  /**
+   * x component.
+   */
+  double x;
+  /**
+   * y component.
+   */
+  double y;
+  /**
+   * z component.
+   */
+  double z;
+} dc_vec3;
+
+/**
+ * One side (`i` or `j`) of `n` contacts as a structure of arrays: element
+ * `k` of each array belongs to contact `k`. Every pointer points to `n`
+ * elements (NULL only for `n == 0`).
+ */
+typedef struct dc_bodies {
+  /**
+   * Centre positions (m).
+   */
+  const struct dc_vec3 *position;
+  /**
+   * Centre velocities (m/s).
+   */
+  const struct dc_vec3 *velocity;
+  /**
+   * Angular velocities (rad/s).
+   */
+  const struct dc_vec3 *angular_velocity;
+  /**
+   * Radii (m), > 0.
+   */
+  const double *radius;
+  /**
+   * Masses (kg), > 0.
+   */
+  const double *mass;
+} dc_bodies;
+
+/**
+ * What the host stores per contact pair and passes back each step.
+ *
+ * Start a new contact with the zero value (`Default`, or zeroed memory in
+ * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+ */
+typedef struct dc_history {
+  /**
+   * Tangential history: the spring displacement (m) for
+   * [`crate::tangential::spring::CoulombSpring`], or the stored force (N)
+   * for force-form laws. In the current tangent plane after each step.
+   */
+  struct dc_vec3 tangential;
+  /**
+   * Rolling history: the stored spring torque (N m) of rolling laws that
+   * have one; zero otherwise.
+   */
+  struct dc_vec3 rolling;
+  /**
+   * The normal law's state (e.g. the largest overlap reached, m); zero
+   * for memoryless laws.
+   */
+  double normal[2];
+} dc_history;
+
+/**
+ * Forces and torques of one contact.
+ *
+ * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+ */
+typedef struct dc_forces {
+  /**
+   * Force on `i` (N); `j` (not a wall) receives `-force`.
+   */
+  struct dc_vec3 force;
+  /**
+   * Torque on `i` about its centre (N m).
+   */
+  struct dc_vec3 torque_i;
+  /**
+   * Torque on `j` about its centre (N m). For a wall (lever arm 0) it is
+   * the reaction `-M_r` of the rolling torque, which a wall that does not
+   * rotate can ignore; zero without a rolling law.
+   */
+  struct dc_vec3 torque_j;
+  /**
+   * Tangential part of `force` (N).
+   */
+  struct dc_vec3 tangential_force;
+  /**
+   * Signed normal force (N), positive repulsive: `force . n = -normal_force`
+   * up to the tangential part.
+   */
+  double normal_force;
+} dc_forces;
+
+/**
+ * A prepared single-precision contact model, filled by
+ * `dc_model_prepare_f32`. Private contents, as `dc_model`.
+ */
+typedef struct dc_model_f32 {
+  /**
+   * Private storage.
+   */
+  uint64_t opaque[DC_MODEL_WORDS];
+} dc_model_f32;
+
+/**
+ * A 3-vector `(x, y, z)` in the host's global frame; units are those of the
+ * quantity it holds (m, m/s, rad/s, N, N m).
+ */
+typedef struct dc_vec3_f32 {
+  /**
+   * x component.
+   */
+  float x;
+  /**
+   * y component.
+   */
+  float y;
+  /**
+   * z component.
+   */
+  float z;
+} dc_vec3_f32;
+
+/**
+ * One side (`i` or `j`) of `n` contacts as a structure of arrays: element
+ * `k` of each array belongs to contact `k`. Every pointer points to `n`
+ * elements (NULL only for `n == 0`).
+ */
+typedef struct dc_bodies_f32 {
+  /**
+   * Centre positions (m).
+   */
+  const struct dc_vec3_f32 *position;
+  /**
+   * Centre velocities (m/s).
+   */
+  const struct dc_vec3_f32 *velocity;
+  /**
+   * Angular velocities (rad/s).
+   */
+  const struct dc_vec3_f32 *angular_velocity;
+  /**
+   * Radii (m), > 0.
+   */
+  const float *radius;
+  /**
+   * Masses (kg), > 0.
+   */
+  const float *mass;
+} dc_bodies_f32;
+
+/**
+ * What the host stores per contact pair and passes back each step.
+ *
+ * Start a new contact with the zero value (`Default`, or zeroed memory in
+ * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+ */
+typedef struct dc_history_f32 {
+  /**
+   * Tangential history: the spring displacement (m) for
+   * [`crate::tangential::spring::CoulombSpring`], or the stored force (N)
+   * for force-form laws. In the current tangent plane after each step.
+   */
+  struct dc_vec3_f32 tangential;
+  /**
+   * Rolling history: the stored spring torque (N m) of rolling laws that
+   * have one; zero otherwise.
+   */
+  struct dc_vec3_f32 rolling;
+  /**
+   * The normal law's state (e.g. the largest overlap reached, m); zero
+   * for memoryless laws.
+   */
+  float normal[2];
+} dc_history_f32;
+
+/**
+ * Forces and torques of one contact.
+ *
+ * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+ */
+typedef struct dc_forces_f32 {
+  /**
+   * Force on `i` (N); `j` (not a wall) receives `-force`.
+   */
+  struct dc_vec3_f32 force;
+  /**
+   * Torque on `i` about its centre (N m).
+   */
+  struct dc_vec3_f32 torque_i;
+  /**
+   * Torque on `j` about its centre (N m). For a wall (lever arm 0) it is
+   * the reaction `-M_r` of the rolling torque, which a wall that does not
+   * rotate can ignore; zero without a rolling law.
+   */
+  struct dc_vec3_f32 torque_j;
+  /**
+   * Tangential part of `force` (N).
+   */
+  struct dc_vec3_f32 tangential_force;
+  /**
+   * Signed normal force (N), positive repulsive: `force . n = -normal_force`
+   * up to the tangential part.
+   */
+  float normal_force;
+} dc_forces_f32;
+
+/**
+ * A plane wall: the particle side is the half-space the normal points into.
+ *
+ * The wall may translate with `velocity`; it does not rotate. Its mass and
+ * radius are infinite (effective radius and mass of a particle-wall contact
+ * are the particle's).
+ */
+typedef struct dc_wall {
+  /**
+   * Any point on the plane (m).
+   */
+  struct dc_vec3 point;
+  /**
+   * Unit normal pointing from the wall into the particle side.
+   */
+  struct dc_vec3 normal;
+  /**
+   * Translational velocity of the wall (m/s).
+   */
+  struct dc_vec3 velocity;
+} dc_wall;
+
+/**
+ * A plane wall: the particle side is the half-space the normal points into.
+ *
+ * The wall may translate with `velocity`; it does not rotate. Its mass and
+ * radius are infinite (effective radius and mass of a particle-wall contact
+ * are the particle's).
+ */
+typedef struct dc_wall_f32 {
+  /**
+   * Any point on the plane (m).
+   */
+  struct dc_vec3_f32 point;
+  /**
+   * Unit normal pointing from the wall into the particle side.
+   */
+  struct dc_vec3_f32 normal;
+  /**
+   * Translational velocity of the wall (m/s).
+   */
+  struct dc_vec3_f32 velocity;
+} dc_wall_f32;
 
 /**
  * An isotropic packing of equal spheres: the micro-structural inputs of
@@ -662,25 +1145,6 @@ typedef struct dc_kawakita_fit_f32 {
 } dc_kawakita_fit_f32;
 
 /**
- * A 3-vector `(x, y, z)` in the host's global frame; units are those of the
- * quantity it holds (m, m/s, rad/s, N, N m).
- */
-typedef struct dc_vec3 {
-  /**
-   * x component.
-   */
-  double x;
-  /**
-   * y component.
-   */
-  double y;
-  /**
-   * z component.
-   */
-  double z;
-} dc_vec3;
-
-/**
  * A spherical particle as the host sees it at one instant.
  */
 typedef struct dc_particle {
@@ -749,25 +1213,6 @@ typedef struct dc_contact {
    */
   double lever_j;
 } dc_contact;
-
-/**
- * A 3-vector `(x, y, z)` in the host's global frame; units are those of the
- * quantity it holds (m, m/s, rad/s, N, N m).
- */
-typedef struct dc_vec3_f32 {
-  /**
-   * x component.
-   */
-  float x;
-  /**
-   * y component.
-   */
-  float y;
-  /**
-   * z component.
-   */
-  float z;
-} dc_vec3_f32;
 
 /**
  * A spherical particle as the host sees it at one instant.
@@ -840,50 +1285,6 @@ typedef struct dc_contact_f32 {
 } dc_contact_f32;
 
 /**
- * A plane wall: the particle side is the half-space the normal points into.
- *
- * The wall may translate with `velocity`; it does not rotate. Its mass and
- * radius are infinite (effective radius and mass of a particle-wall contact
- * are the particle's).
- */
-typedef struct dc_wall {
-  /**
-   * Any point on the plane (m).
-   */
-  struct dc_vec3 point;
-  /**
-   * Unit normal pointing from the wall into the particle side.
-   */
-  struct dc_vec3 normal;
-  /**
-   * Translational velocity of the wall (m/s).
-   */
-  struct dc_vec3 velocity;
-} dc_wall;
-
-/**
- * A plane wall: the particle side is the half-space the normal points into.
- *
- * The wall may translate with `velocity`; it does not rotate. Its mass and
- * radius are infinite (effective radius and mass of a particle-wall contact
- * are the particle's).
- */
-typedef struct dc_wall_f32 {
-  /**
-   * Any point on the plane (m).
-   */
-  struct dc_vec3_f32 point;
-  /**
-   * Unit normal pointing from the wall into the particle side.
-   */
-  struct dc_vec3_f32 normal;
-  /**
-   * Translational velocity of the wall (m/s).
-   */
-  struct dc_vec3_f32 velocity;
-} dc_wall_f32;
-
-/**
  * Parameters of the linear spring-dashpot normal law.
  */
 typedef struct dc_linear_normal_spec {
@@ -920,6 +1321,161 @@ typedef struct dc_coulomb_spring_spec {
 } dc_coulomb_spring_spec;
 
 /**
+ * Parameters of the Hertz normal law
+ * `F = (4/3) E* sqrt(R*) delta^(3/2) + c_n v_n`.
+ */
+typedef struct dc_hertz_spec {
+  /**
+   * Effective Young's modulus E* (Pa), > 0.
+   */
+  double effective_modulus;
+  /**
+   * A `DC_HERTZ_DAMPING_*` constant.
+   */
+  uint32_t damping_form;
+  /**
+   * zeta, alpha or e, as `damping_form` says.
+   */
+  double damping_parameter;
+  /**
+   * 1: clamp the total normal force at zero (never attractive); 0: do not.
+   */
+  uint32_t clamp;
+} dc_hertz_spec;
+
+/**
+ * Parameters of the Thornton-Ning law.
+ */
+typedef struct dc_thornton_ning_spec {
+  /**
+   * Effective Young's modulus E* (Pa), > 0.
+   */
+  double effective_modulus;
+  /**
+   * Yield pressure p_y (Pa), > 0.
+   */
+  double yield_pressure;
+  /**
+   * Maximal plastic overlap (m), > 0; 0 for unlimited plastic
+   * deformation.
+   */
+  double max_plastic_overlap;
+} dc_thornton_ning_spec;
+
+/**
+ * Parameters of the Mindlin-Deresiewicz tangential law
+ * (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+ */
+typedef struct dc_mindlin_spec {
+  /**
+   * Effective shear modulus G* (Pa), > 0.
+   */
+  double effective_shear_modulus;
+  /**
+   * Coulomb friction coefficient mu, >= 0.
+   */
+  double friction;
+  /**
+   * Fraction of critical tangential damping, in [0, 1); 0 for none.
+   */
+  double damping_fraction;
+  /**
+   * 1: scale the stored force with the contact radius when it shrinks;
+   * 0: keep it.
+   */
+  uint32_t rescale;
+} dc_mindlin_spec;
+
+/**
+ * Parameters of the constant-torque rolling law
+ * `M_r = -mu_r |F_n| w_hat`.
+ */
+typedef struct dc_constant_torque_spec {
+  /**
+   * mu_r (m) if `dimensionless` is 0, mu_r / R* if 1; >= 0.
+   */
+  double rolling_friction;
+  /**
+   * 0: `rolling_friction` is a length; 1: it is dimensionless.
+   */
+  uint32_t dimensionless;
+  /**
+   * Smoothing rate w_0 (rad/s), >= 0; 0 turns the smooth ramp off.
+   */
+  double regularisation_rate;
+  /**
+   * Inertia factor kappa >= 0 of the sign-safe cap
+   * `|M_r| <= kappa m* R*^2 |w_r| / dt` (0.4 is safe for solid spheres);
+   * 0 turns it off. Not both zero.
+   */
+  double inertia_factor;
+} dc_constant_torque_spec;
+
+/**
+ * Parameters of the elastic-plastic spring-dashpot rolling law.
+ */
+typedef struct dc_epsd_spec {
+  /**
+   * Dimensionless rolling friction mu_r / R*, >= 0.
+   */
+  double rolling_friction;
+  /**
+   * Normal stiffness k_n (N/m), > 0: k_r = 2.25 k_n mu_r'^2 R*^2.
+   */
+  double normal_stiffness;
+  /**
+   * Fraction of critical rolling damping, in [0, 1).
+   */
+  double damping_fraction;
+  /**
+   * Inertia factor kappa >= 0: rolling inertia kappa m* R*^2 (5.6 for
+   * two equal solid spheres, 1.4 for a sphere on a wall); > 0 when the
+   * damping fraction is.
+   */
+  double inertia_factor;
+} dc_epsd_spec;
+
+/**
+ * Parameters of the linear reversible adhesion with cut-off.
+ */
+typedef struct dc_linear_adhesion_spec {
+  /**
+   * Attraction in contact f_0 (N), >= 0; used when `from_bond_number` is
+   * 0 (> 0 when `from_cutoff` is 1).
+   */
+  double max_force;
+  /**
+   * Cohesive stiffness k_c (N/m), > 0; used when `from_cutoff` is 0.
+   */
+  double stiffness;
+  /**
+   * Cut-off separation s_c (m), > 0; used when `from_cutoff` is 1.
+   */
+  double cutoff;
+  /**
+   * Granular Bond number Bo, >= 0 (> 0 when `from_cutoff` is 1); used
+   * when `from_bond_number` is 1: f_0 = Bo m g.
+   */
+  double bond_number;
+  /**
+   * The mass m (kg, > 0) the Bond number refers to.
+   */
+  double reference_mass;
+  /**
+   * Gravitational acceleration g (m/s^2, > 0).
+   */
+  double gravity;
+  /**
+   * 0: f_0 is `max_force`; 1: f_0 is `bond_number reference_mass gravity`.
+   */
+  uint32_t from_bond_number;
+  /**
+   * 0: the slope is `stiffness`; 1: it is `f_0 / cutoff`.
+   */
+  uint32_t from_cutoff;
+} dc_linear_adhesion_spec;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
  * the chosen laws. Parameters of laws not chosen are ignored. A zeroed
@@ -950,19 +1506,31 @@ typedef struct dc_model_spec {
    * Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
    */
   struct dc_coulomb_spring_spec coulomb_spring;
-} dc_model_spec;
-
-/**
- * A prepared double-precision contact model, filled by `dc_model_prepare`.
- * Its contents are private: do not write them. A plain value: copy it, put
- * it on the stack or in shared read-only memory.
- */
-typedef struct dc_model {
   /**
-   * Private storage.
+   * Used when `normal_law == DC_NORMAL_HERTZ`.
    */
-  uint64_t opaque[DC_MODEL_WORDS];
-} dc_model;
+  struct dc_hertz_spec hertz;
+  /**
+   * Used when `normal_law == DC_NORMAL_THORNTON_NING`.
+   */
+  struct dc_thornton_ning_spec thornton_ning;
+  /**
+   * Used when `tangential_law == DC_TANGENTIAL_MINDLIN`.
+   */
+  struct dc_mindlin_spec mindlin;
+  /**
+   * Used when `rolling_law == DC_ROLLING_CONSTANT_TORQUE`.
+   */
+  struct dc_constant_torque_spec constant_torque;
+  /**
+   * Used when `rolling_law == DC_ROLLING_EPSD`.
+   */
+  struct dc_epsd_spec epsd;
+  /**
+   * Used when `adhesion_law == DC_ADHESION_LINEAR`.
+   */
+  struct dc_linear_adhesion_spec linear_adhesion;
+} dc_model_spec;
 
 /**
  * Parameters of the linear spring-dashpot normal law.
@@ -1001,6 +1569,161 @@ typedef struct dc_coulomb_spring_spec_f32 {
 } dc_coulomb_spring_spec_f32;
 
 /**
+ * Parameters of the Hertz normal law
+ * `F = (4/3) E* sqrt(R*) delta^(3/2) + c_n v_n`.
+ */
+typedef struct dc_hertz_spec_f32 {
+  /**
+   * Effective Young's modulus E* (Pa), > 0.
+   */
+  float effective_modulus;
+  /**
+   * A `DC_HERTZ_DAMPING_*` constant.
+   */
+  uint32_t damping_form;
+  /**
+   * zeta, alpha or e, as `damping_form` says.
+   */
+  float damping_parameter;
+  /**
+   * 1: clamp the total normal force at zero (never attractive); 0: do not.
+   */
+  uint32_t clamp;
+} dc_hertz_spec_f32;
+
+/**
+ * Parameters of the Thornton-Ning law.
+ */
+typedef struct dc_thornton_ning_spec_f32 {
+  /**
+   * Effective Young's modulus E* (Pa), > 0.
+   */
+  float effective_modulus;
+  /**
+   * Yield pressure p_y (Pa), > 0.
+   */
+  float yield_pressure;
+  /**
+   * Maximal plastic overlap (m), > 0; 0 for unlimited plastic
+   * deformation.
+   */
+  float max_plastic_overlap;
+} dc_thornton_ning_spec_f32;
+
+/**
+ * Parameters of the Mindlin-Deresiewicz tangential law
+ * (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+ */
+typedef struct dc_mindlin_spec_f32 {
+  /**
+   * Effective shear modulus G* (Pa), > 0.
+   */
+  float effective_shear_modulus;
+  /**
+   * Coulomb friction coefficient mu, >= 0.
+   */
+  float friction;
+  /**
+   * Fraction of critical tangential damping, in [0, 1); 0 for none.
+   */
+  float damping_fraction;
+  /**
+   * 1: scale the stored force with the contact radius when it shrinks;
+   * 0: keep it.
+   */
+  uint32_t rescale;
+} dc_mindlin_spec_f32;
+
+/**
+ * Parameters of the constant-torque rolling law
+ * `M_r = -mu_r |F_n| w_hat`.
+ */
+typedef struct dc_constant_torque_spec_f32 {
+  /**
+   * mu_r (m) if `dimensionless` is 0, mu_r / R* if 1; >= 0.
+   */
+  float rolling_friction;
+  /**
+   * 0: `rolling_friction` is a length; 1: it is dimensionless.
+   */
+  uint32_t dimensionless;
+  /**
+   * Smoothing rate w_0 (rad/s), >= 0; 0 turns the smooth ramp off.
+   */
+  float regularisation_rate;
+  /**
+   * Inertia factor kappa >= 0 of the sign-safe cap
+   * `|M_r| <= kappa m* R*^2 |w_r| / dt` (0.4 is safe for solid spheres);
+   * 0 turns it off. Not both zero.
+   */
+  float inertia_factor;
+} dc_constant_torque_spec_f32;
+
+/**
+ * Parameters of the elastic-plastic spring-dashpot rolling law.
+ */
+typedef struct dc_epsd_spec_f32 {
+  /**
+   * Dimensionless rolling friction mu_r / R*, >= 0.
+   */
+  float rolling_friction;
+  /**
+   * Normal stiffness k_n (N/m), > 0: k_r = 2.25 k_n mu_r'^2 R*^2.
+   */
+  float normal_stiffness;
+  /**
+   * Fraction of critical rolling damping, in [0, 1).
+   */
+  float damping_fraction;
+  /**
+   * Inertia factor kappa >= 0: rolling inertia kappa m* R*^2 (5.6 for
+   * two equal solid spheres, 1.4 for a sphere on a wall); > 0 when the
+   * damping fraction is.
+   */
+  float inertia_factor;
+} dc_epsd_spec_f32;
+
+/**
+ * Parameters of the linear reversible adhesion with cut-off.
+ */
+typedef struct dc_linear_adhesion_spec_f32 {
+  /**
+   * Attraction in contact f_0 (N), >= 0; used when `from_bond_number` is
+   * 0 (> 0 when `from_cutoff` is 1).
+   */
+  float max_force;
+  /**
+   * Cohesive stiffness k_c (N/m), > 0; used when `from_cutoff` is 0.
+   */
+  float stiffness;
+  /**
+   * Cut-off separation s_c (m), > 0; used when `from_cutoff` is 1.
+   */
+  float cutoff;
+  /**
+   * Granular Bond number Bo, >= 0 (> 0 when `from_cutoff` is 1); used
+   * when `from_bond_number` is 1: f_0 = Bo m g.
+   */
+  float bond_number;
+  /**
+   * The mass m (kg, > 0) the Bond number refers to.
+   */
+  float reference_mass;
+  /**
+   * Gravitational acceleration g (m/s^2, > 0).
+   */
+  float gravity;
+  /**
+   * 0: f_0 is `max_force`; 1: f_0 is `bond_number reference_mass gravity`.
+   */
+  uint32_t from_bond_number;
+  /**
+   * 0: the slope is `stiffness`; 1: it is `f_0 / cutoff`.
+   */
+  uint32_t from_cutoff;
+} dc_linear_adhesion_spec_f32;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
  * the chosen laws. Parameters of laws not chosen are ignored. A zeroed
@@ -1031,126 +1754,31 @@ typedef struct dc_model_spec_f32 {
    * Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
    */
   struct dc_coulomb_spring_spec_f32 coulomb_spring;
+  /**
+   * Used when `normal_law == DC_NORMAL_HERTZ`.
+   */
+  struct dc_hertz_spec_f32 hertz;
+  /**
+   * Used when `normal_law == DC_NORMAL_THORNTON_NING`.
+   */
+  struct dc_thornton_ning_spec_f32 thornton_ning;
+  /**
+   * Used when `tangential_law == DC_TANGENTIAL_MINDLIN`.
+   */
+  struct dc_mindlin_spec_f32 mindlin;
+  /**
+   * Used when `rolling_law == DC_ROLLING_CONSTANT_TORQUE`.
+   */
+  struct dc_constant_torque_spec_f32 constant_torque;
+  /**
+   * Used when `rolling_law == DC_ROLLING_EPSD`.
+   */
+  struct dc_epsd_spec_f32 epsd;
+  /**
+   * Used when `adhesion_law == DC_ADHESION_LINEAR`.
+   */
+  struct dc_linear_adhesion_spec_f32 linear_adhesion;
 } dc_model_spec_f32;
-
-/**
- * A prepared single-precision contact model, filled by
- * `dc_model_prepare_f32`. Private contents, as `dc_model`.
- */
-typedef struct dc_model_f32 {
-  /**
-   * Private storage.
-   */
-  uint64_t opaque[DC_MODEL_WORDS];
-} dc_model_f32;
-
-/**
- * What the host stores per contact pair and passes back each step.
- *
- * Start a new contact with the zero value (`Default`, or zeroed memory in
- * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
- */
-typedef struct dc_history {
-  /**
-   * Tangential history: the spring displacement (m) for
-   * [`crate::tangential::spring::CoulombSpring`], or the stored force (N)
-   * for force-form laws. In the current tangent plane after each step.
-   */
-  struct dc_vec3 tangential;
-  /**
-   * Rolling history: the stored spring torque (N m) of rolling laws that
-   * have one; zero otherwise.
-   */
-  struct dc_vec3 rolling;
-  /**
-   * The normal law's state (e.g. the largest overlap reached, m); zero
-   * for memoryless laws.
-   */
-  double normal[2];
-} dc_history;
-
-/**
- * Forces and torques of one contact.
- *
- * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
- */
-typedef struct dc_forces {
-  /**
-   * Force on `i` (N); `j` (not a wall) receives `-force`.
-   */
-  struct dc_vec3 force;
-  /**
-   * Torque on `i` about its centre (N m).
-   */
-  struct dc_vec3 torque_i;
-  /**
-   * Torque on `j` about its centre (N m); zero for a wall.
-   */
-  struct dc_vec3 torque_j;
-  /**
-   * Tangential part of `force` (N).
-   */
-  struct dc_vec3 tangential_force;
-  /**
-   * Signed normal force (N), positive repulsive: `force . n = -normal_force`
-   * up to the tangential part.
-   */
-  double normal_force;
-} dc_forces;
-
-/**
- * What the host stores per contact pair and passes back each step.
- *
- * Start a new contact with the zero value (`Default`, or zeroed memory in
- * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
- */
-typedef struct dc_history_f32 {
-  /**
-   * Tangential history: the spring displacement (m) for
-   * [`crate::tangential::spring::CoulombSpring`], or the stored force (N)
-   * for force-form laws. In the current tangent plane after each step.
-   */
-  struct dc_vec3_f32 tangential;
-  /**
-   * Rolling history: the stored spring torque (N m) of rolling laws that
-   * have one; zero otherwise.
-   */
-  struct dc_vec3_f32 rolling;
-  /**
-   * The normal law's state (e.g. the largest overlap reached, m); zero
-   * for memoryless laws.
-   */
-  float normal[2];
-} dc_history_f32;
-
-/**
- * Forces and torques of one contact.
- *
- * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
- */
-typedef struct dc_forces_f32 {
-  /**
-   * Force on `i` (N); `j` (not a wall) receives `-force`.
-   */
-  struct dc_vec3_f32 force;
-  /**
-   * Torque on `i` about its centre (N m).
-   */
-  struct dc_vec3_f32 torque_i;
-  /**
-   * Torque on `j` about its centre (N m); zero for a wall.
-   */
-  struct dc_vec3_f32 torque_j;
-  /**
-   * Tangential part of `force` (N).
-   */
-  struct dc_vec3_f32 tangential_force;
-  /**
-   * Signed normal force (N), positive repulsive: `force . n = -normal_force`
-   * up to the tangential part.
-   */
-  float normal_force;
-} dc_forces_f32;
 
 /**
  * Inputs of one particle type (SI). Domain: `radius > 0`,
@@ -1495,6 +2123,62 @@ const char *dc_version_string(void);
  * accepted; unknown values give "unknown status". Never NULL.
  */
 const char *dc_status_description(uint32_t status);
+
+/**
+ * Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
+ * step `dt` (s, >= 0): contact `k` is between body `k` of `i` and body `k`
+ * of `j`, with history `histories[k]` (updated in place) and result
+ * `out[k]`. Identical to `n` calls of `dc_model_evaluate_pair`.
+ *
+ * Every array holds `n` elements; NULL arrays are accepted only with
+ * `n == 0`. `histories` and `out` must not overlap the inputs.
+ * `bad_index` may be NULL.
+ *
+ * Whole-call errors write nothing and leave `*bad_index` untouched:
+ * `DC_STATUS_ERR_NULL_POINTER` (`model`, or with `n > 0` any array or
+ * `i`, `j`), `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`. Then the contacts are evaluated
+ * in order, and the first contact `k` with a bad input (a body: non-finite,
+ * radius or mass <= 0; its history: non-finite) stops the batch with that
+ * status: contacts `0..k` are evaluated and written, contact `k` and the
+ * rest are untouched, and `*bad_index = k`. A host can fix contact `k` and
+ * resume from it. `n == 0` is a valid empty batch.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements.
+ */
+enum dc_status dc_model_evaluate_pairs(const struct dc_model *model, const struct dc_bodies *i, const struct dc_bodies *j, size_t n, double dt, struct dc_history *histories, struct dc_forces *out, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_pairs`.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements.
+ */
+enum dc_status dc_model_evaluate_pairs_f32(const struct dc_model_f32 *model, const struct dc_bodies_f32 *i, const struct dc_bodies_f32 *j, size_t n, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, size_t *bad_index);
+
+/**
+ * Evaluates `n` sphere-wall contacts over the step `dt` (s, >= 0):
+ * contact `k` is between body `k` of `i` and the wall `walls[k]`
+ * (`n_walls == n`) or the one wall `walls[0]` (`n_walls == 1`, validated
+ * once). Identical to `n` calls of `dc_model_evaluate_wall`.
+ *
+ * Any other `n_walls` gives `DC_STATUS_ERR_INCONSISTENT` (a whole-call
+ * error, like a bad shared wall). Otherwise as `dc_model_evaluate_pairs`,
+ * with a bad per-contact wall reported by its index.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+ */
+enum dc_status dc_model_evaluate_walls(const struct dc_model *model, const struct dc_bodies *i, const struct dc_wall *walls, size_t n_walls, size_t n, double dt, struct dc_history *histories, struct dc_forces *out, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_walls`.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+ */
+enum dc_status dc_model_evaluate_walls_f32(const struct dc_model_f32 *model, const struct dc_bodies_f32 *i, const struct dc_wall_f32 *walls, size_t n_walls, size_t n, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, size_t *bad_index);
 
 /**
  * Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
@@ -2416,7 +3100,9 @@ enum dc_status dc_model_evaluate_pair_f32(const struct dc_model_f32 *model, cons
 /**
  * Kinematics and evaluation in one call for sphere `i` and a wall: as
  * `dc_contact_sphere_wall` followed by `dc_model_evaluate`. `torque_j` is
- * zero. On error nothing is written.
+ * the reaction `-M_r` of the rolling torque on the wall (zero without a
+ * rolling law), which a wall that does not rotate ignores. On error nothing
+ * is written.
  *
  * # Safety
  * Non-NULL pointers valid and aligned.

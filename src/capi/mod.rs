@@ -11,7 +11,9 @@
 //! `#[repr(C)]` types; cbindgen names them `dc_vec3`, `dc_particle`, ... (and
 //! `..._f32`), see `cbindgen.toml`.
 
+pub mod batch;
 pub mod calibration;
+pub mod classic_laws;
 pub mod geometry;
 pub mod model;
 pub mod truncated_sphere;

@@ -16,13 +16,27 @@
 //! of a `dc_model` must be a valid `Prepared`), a validation arm in
 //! `prepare`, a dispatch arm in the slot's `impl`, field codes.
 
+use super::classic_laws::{
+    prepare_constant_torque, prepare_epsd, prepare_hertz, prepare_linear_adhesion, prepare_mindlin,
+    prepare_thornton_ning, ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec,
+    MindlinSpec, ThorntonNingSpec, DC_ADHESION_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING,
+    DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
+};
 use super::geometry::{check_contact, particle, wall};
 use super::{all_finite, non_null, read, write, Status};
-use crate::contact::{ContactForces, ContactHistory, Model, NormalLaw, TangentialLaw};
+use crate::adhesion::linear::LinearAdhesion;
+use crate::contact::{
+    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+};
 use crate::error::Error;
 use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use crate::normal::hertz::Hertz;
 use crate::normal::linear::LinearSpringDashpot;
+use crate::normal::thornton_ning::ThorntonNing;
 use crate::real::Real;
+use crate::rolling::constant_torque::ConstantTorque;
+use crate::rolling::epsd::Epsd;
+use crate::tangential::mindlin::Mindlin;
 use crate::tangential::spring::CoulombSpring;
 use crate::vector::Vec3;
 
@@ -107,6 +121,18 @@ pub struct ModelSpec<T> {
     pub linear_normal: LinearNormalSpec<T>,
     /// Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
     pub coulomb_spring: CoulombSpringSpec<T>,
+    /// Used when `normal_law == DC_NORMAL_HERTZ`.
+    pub hertz: HertzSpec<T>,
+    /// Used when `normal_law == DC_NORMAL_THORNTON_NING`.
+    pub thornton_ning: ThorntonNingSpec<T>,
+    /// Used when `tangential_law == DC_TANGENTIAL_MINDLIN`.
+    pub mindlin: MindlinSpec<T>,
+    /// Used when `rolling_law == DC_ROLLING_CONSTANT_TORQUE`.
+    pub constant_torque: ConstantTorqueSpec<T>,
+    /// Used when `rolling_law == DC_ROLLING_EPSD`.
+    pub epsd: EpsdSpec<T>,
+    /// Used when `adhesion_law == DC_ADHESION_LINEAR`.
+    pub linear_adhesion: LinearAdhesionSpec<T>,
 }
 
 /// Size of a prepared model in 8-byte words (512 bytes).
@@ -144,6 +170,12 @@ pub(crate) struct Prepared<T> {
     reserved: u32,
     linear: LinearSpringDashpot<T>,
     coulomb: CoulombSpring<T>,
+    hertz: Hertz<T>,
+    thornton_ning: ThorntonNing<T>,
+    mindlin: Mindlin<T>,
+    constant_torque: ConstantTorque<T>,
+    epsd: Epsd<T>,
+    adhesion: LinearAdhesion<T>,
 }
 
 /// The precision-specific side of the descriptor.
@@ -171,9 +203,10 @@ const _: () = {
 };
 
 /// A parameter error: the status and the field it concerns.
-type FieldError = (Error, u32);
+pub(crate) type FieldError = (Error, u32);
 
-fn field<T>(r: Result<T, Error>, code: u32) -> Result<T, FieldError> {
+/// Attaches the field code `code` to an error.
+pub(crate) fn field<T>(r: Result<T, Error>, code: u32) -> Result<T, FieldError> {
     r.map_err(|e| (e, code))
 }
 
@@ -207,6 +240,8 @@ pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, 
                 DC_FIELD_LINEAR_NORMAL_STIFFNESS,
             )?;
         }
+        DC_NORMAL_HERTZ => p.hertz = prepare_hertz(&spec.hertz)?,
+        DC_NORMAL_THORNTON_NING => p.thornton_ning = prepare_thornton_ning(&spec.thornton_ning)?,
         _ => return Err((Error::UnknownOption, DC_FIELD_NORMAL_LAW)),
     }
     match spec.tangential_law {
@@ -230,13 +265,21 @@ pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, 
                 DC_FIELD_COULOMB_SPRING_STIFFNESS,
             )?;
         }
+        DC_TANGENTIAL_MINDLIN => p.mindlin = prepare_mindlin(&spec.mindlin)?,
         _ => return Err((Error::UnknownOption, DC_FIELD_TANGENTIAL_LAW)),
     }
-    if spec.rolling_law != DC_ROLLING_NONE {
-        return Err((Error::UnknownOption, DC_FIELD_ROLLING_LAW));
+    match spec.rolling_law {
+        DC_ROLLING_NONE => {}
+        DC_ROLLING_CONSTANT_TORQUE => {
+            p.constant_torque = prepare_constant_torque(&spec.constant_torque)?
+        }
+        DC_ROLLING_EPSD => p.epsd = prepare_epsd(&spec.epsd)?,
+        _ => return Err((Error::UnknownOption, DC_FIELD_ROLLING_LAW)),
     }
-    if spec.adhesion_law != DC_ADHESION_NONE {
-        return Err((Error::UnknownOption, DC_FIELD_ADHESION_LAW));
+    match spec.adhesion_law {
+        DC_ADHESION_NONE => {}
+        DC_ADHESION_LINEAR => p.adhesion = prepare_linear_adhesion(&spec.linear_adhesion)?,
+        _ => return Err((Error::UnknownOption, DC_FIELD_ADHESION_LAW)),
     }
     Ok(p)
 }
@@ -247,10 +290,10 @@ impl<T: Precision> Prepared<T> {
     #[inline(always)]
     fn check(&self) -> Result<(), Error> {
         if self.magic != T::MAGIC
-            || self.normal_law > DC_NORMAL_LINEAR
-            || self.tangential_law > DC_TANGENTIAL_LINEAR_COULOMB
-            || self.rolling_law != DC_ROLLING_NONE
-            || self.adhesion_law != DC_ADHESION_NONE
+            || self.normal_law > DC_NORMAL_THORNTON_NING
+            || self.tangential_law > DC_TANGENTIAL_MINDLIN
+            || self.rolling_law > DC_ROLLING_EPSD
+            || self.adhesion_law > DC_ADHESION_LINEAR
         {
             Err(Error::NotPrepared)
         } else {
@@ -260,12 +303,15 @@ impl<T: Precision> Prepared<T> {
 
     /// The composed model, dispatching per slot on the chosen law.
     #[inline(always)]
-    fn model(&self) -> Model<NormalSlot<'_, T>, TangentialSlot<'_, T>, (), ()> {
+    pub(crate) fn model(
+        &self,
+    ) -> Model<NormalSlot<'_, T>, TangentialSlot<'_, T>, RollingSlot<'_, T>, AdhesionSlot<'_, T>>
+    {
         Model {
             normal: NormalSlot(self),
             tangential: TangentialSlot(self),
-            rolling: (),
-            adhesion: (),
+            rolling: RollingSlot(self),
+            adhesion: AdhesionSlot(self),
         }
     }
 }
@@ -274,12 +320,18 @@ impl<T: Precision> Prepared<T> {
 pub(crate) struct NormalSlot<'a, T>(&'a Prepared<T>);
 /// The tangential slot of a prepared model.
 pub(crate) struct TangentialSlot<'a, T>(&'a Prepared<T>);
+/// The rolling slot of a prepared model.
+pub(crate) struct RollingSlot<'a, T>(&'a Prepared<T>);
+/// The adhesion slot of a prepared model.
+pub(crate) struct AdhesionSlot<'a, T>(&'a Prepared<T>);
 
 impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
     #[inline(always)]
     fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> T {
         match self.0.normal_law {
             DC_NORMAL_LINEAR => self.0.linear.normal_force(c, state),
+            DC_NORMAL_HERTZ => self.0.hertz.normal_force(c, state),
+            DC_NORMAL_THORNTON_NING => self.0.thornton_ning.normal_force(c, state),
             _ => T::ZERO,
         }
     }
@@ -290,7 +342,36 @@ impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
     fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
         match self.0.tangential_law {
             DC_TANGENTIAL_LINEAR_COULOMB => self.0.coulomb.tangential_force(c, f_n, h, dt),
+            DC_TANGENTIAL_MINDLIN => self.0.mindlin.tangential_force(c, f_n, h, dt),
             _ => Vec3::ZERO,
+        }
+    }
+}
+
+impl<T: Real> RollingLaw<T> for RollingSlot<'_, T> {
+    #[inline(always)]
+    fn rolling_torque(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+        match self.0.rolling_law {
+            DC_ROLLING_CONSTANT_TORQUE => self.0.constant_torque.rolling_torque(c, f_n, h, dt),
+            DC_ROLLING_EPSD => self.0.epsd.rolling_torque(c, f_n, h, dt),
+            _ => Vec3::ZERO,
+        }
+    }
+}
+
+impl<T: Real> AdhesionLaw<T> for AdhesionSlot<'_, T> {
+    #[inline(always)]
+    fn range(&self) -> T {
+        match self.0.adhesion_law {
+            DC_ADHESION_LINEAR => self.0.adhesion.range(),
+            _ => T::ZERO,
+        }
+    }
+    #[inline(always)]
+    fn adhesion_force(&self, c: &Contact<T>) -> T {
+        match self.0.adhesion_law {
+            DC_ADHESION_LINEAR => self.0.adhesion.adhesion_force(c),
+            _ => T::ZERO,
         }
     }
 }
@@ -300,7 +381,9 @@ impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
 /// # Safety
 /// `m` is NULL or points to a valid, aligned storage value.
 #[inline(always)]
-unsafe fn prepared<'a, T: Precision>(m: *const T::Storage) -> Result<&'a Prepared<T>, Error> {
+pub(crate) unsafe fn prepared<'a, T: Precision>(
+    m: *const T::Storage,
+) -> Result<&'a Prepared<T>, Error> {
     non_null(m)?;
     // SAFETY: `Storage` is at least as large and aligned as `Prepared<T>`
     // (checked at compile time above), and `Prepared<T>` has only integer
@@ -310,13 +393,15 @@ unsafe fn prepared<'a, T: Precision>(m: *const T::Storage) -> Result<&'a Prepare
     Ok(p)
 }
 
+/// Checks that every number of a history is finite.
 #[inline(always)]
-fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error> {
+pub(crate) fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error> {
     let (t, r) = (h.tangential, h.rolling);
     all_finite(&[t.x, t.y, t.z, r.x, r.y, r.z, h.normal[0], h.normal[1]])
 }
 
-fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
+/// Checks a time step: finite, >= 0.
+pub(crate) fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
     crate::error::non_negative(dt)
 }
 

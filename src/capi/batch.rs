@@ -1,0 +1,674 @@
+//! C ABI: batch evaluation of many contacts in one call
+//! (`dc_model_evaluate_pairs`, `dc_model_evaluate_walls` and their `_f32`
+//! twins).
+//!
+//! The inputs come as a structure of arrays, `dc_bodies`: one array per
+//! quantity (positions, velocities, angular velocities, radii, masses),
+//! element `k` of every array belonging to contact `k`; the histories and
+//! outputs are arrays of `dc_history` / `dc_forces`, also indexed by contact.
+//! Each contact is validated by the rules of `dc_model_evaluate_pair`
+//! (`dc_model_evaluate_wall`) and evaluated the same way: the results are
+//! identical to `n` single calls.
+//!
+//! **Errors and what is written.** Checks that concern the whole call (the
+//! model, `dt`, a NULL array with `n > 0`, the wall count) come first: on
+//! such an error nothing is written and `*bad_index` is untouched. Then the
+//! contacts are evaluated in order; the first contact `k` that fails its
+//! checks stops the batch: contacts `0..k` have been evaluated (their
+//! histories and outputs written), contact `k` and those after it are
+//! untouched, `*bad_index = k` (if `bad_index` is not NULL) and its status
+//! is returned. A host can fix contact `k` and resume from there. On success
+//! `*bad_index` is untouched.
+
+use super::model::{check_dt, check_history, prepared, Precision};
+use super::Status;
+use crate::contact::{ContactForces, ContactHistory};
+use crate::error::Error;
+use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use crate::real::Real;
+use crate::vector::Vec3;
+
+/// One side (`i` or `j`) of `n` contacts as a structure of arrays: element
+/// `k` of each array belongs to contact `k`. Every pointer points to `n`
+/// elements (NULL only for `n == 0`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct Bodies<T> {
+    /// Centre positions (m).
+    pub position: *const Vec3<T>,
+    /// Centre velocities (m/s).
+    pub velocity: *const Vec3<T>,
+    /// Angular velocities (rad/s).
+    pub angular_velocity: *const Vec3<T>,
+    /// Radii (m), > 0.
+    pub radius: *const T,
+    /// Masses (kg), > 0.
+    pub mass: *const T,
+}
+
+impl<T: Real> Bodies<T> {
+    fn check(&self) -> Result<(), Error> {
+        if self.position.is_null()
+            || self.velocity.is_null()
+            || self.angular_velocity.is_null()
+            || self.radius.is_null()
+            || self.mass.is_null()
+        {
+            Err(Error::NullPointer)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Body `k`, validated.
+    ///
+    /// # Safety
+    /// Every array has more than `k` elements.
+    #[inline(always)]
+    unsafe fn particle(&self, k: usize) -> Result<Particle<T>, Error> {
+        // SAFETY: by the caller's contract.
+        let p = unsafe {
+            Particle {
+                position: *self.position.add(k),
+                velocity: *self.velocity.add(k),
+                angular_velocity: *self.angular_velocity.add(k),
+                radius: *self.radius.add(k),
+                mass: *self.mass.add(k),
+            }
+        };
+        p.validate()?;
+        Ok(p)
+    }
+}
+
+/// The shared loop: whole-call checks (`check`, only for `n > 0`, returns
+/// what the contacts share), then contact by contact, stopping at the
+/// first bad one.
+///
+/// # Safety
+/// Non-NULL pointers valid for `n` elements; `contact(_, k)` reads only
+/// element `k` of arrays of `n`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn run<T: Precision, S>(
+    model: *const T::Storage,
+    n: usize,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+    check: impl FnOnce() -> Result<S, Error>,
+    contact: impl Fn(&S, usize) -> Result<Contact<T>, Error>,
+) -> Status {
+    let setup = || -> Result<_, Error> {
+        // SAFETY: forwarded contract.
+        let m = unsafe { prepared::<T>(model) }?;
+        let dt = check_dt(dt)?;
+        if n == 0 {
+            return Ok(None);
+        }
+        if histories.is_null() || out.is_null() {
+            return Err(Error::NullPointer);
+        }
+        Ok(Some((m, dt, check()?)))
+    };
+    let (m, dt, shared) = match setup() {
+        Ok(Some(v)) => v,
+        Ok(None) => return Status::Ok,
+        Err(e) => return e.into(),
+    };
+    let model = m.model();
+    for k in 0..n {
+        let one = || -> Result<(), Error> {
+            let c = contact(&shared, k)?;
+            // SAFETY: `histories` and `out` hold `n > k` elements.
+            let mut h = unsafe { *histories.add(k) };
+            check_history(&h)?;
+            let f = model.evaluate(&c, &mut h, dt);
+            // SAFETY: as above.
+            unsafe {
+                histories.add(k).write(h);
+                out.add(k).write(f);
+            }
+            Ok(())
+        };
+        if let Err(e) = one() {
+            if !bad_index.is_null() {
+                // SAFETY: non-NULL and valid by contract.
+                unsafe { bad_index.write(k) };
+            }
+            return e.into();
+        }
+    }
+    Status::Ok
+}
+
+/// Reads a non-NULL `dc_bodies` and checks its arrays are not NULL.
+///
+/// # Safety
+/// `b` is NULL or valid.
+unsafe fn bodies<T: Real>(b: *const Bodies<T>) -> Result<Bodies<T>, Error> {
+    // SAFETY: forwarded contract.
+    let b = unsafe { super::read(b) }?;
+    b.check()?;
+    Ok(b)
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn pairs<T: Precision>(
+    model: *const T::Storage,
+    i: *const Bodies<T>,
+    j: *const Bodies<T>,
+    n: usize,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: forwarded contract; the closures read element k < n.
+    unsafe {
+        run(
+            model,
+            n,
+            dt,
+            histories,
+            out,
+            bad_index,
+            || Ok((bodies(i)?, bodies(j)?)),
+            |(bi, bj), k| Ok(sphere_sphere(&bi.particle(k)?, &bj.particle(k)?)),
+        )
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn walls<T: Precision>(
+    model: *const T::Storage,
+    i: *const Bodies<T>,
+    walls: *const Wall<T>,
+    n_walls: usize,
+    n: usize,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+) -> Status {
+    let check = || -> Result<_, Error> {
+        // SAFETY: forwarded contract.
+        let bi = unsafe { bodies(i) }?;
+        super::non_null(walls)?;
+        if n_walls != 1 && n_walls != n {
+            return Err(Error::Inconsistent);
+        }
+        // One shared wall is validated once; a bad shared wall is a
+        // whole-call error.
+        let shared = if n_walls == 1 {
+            // SAFETY: non-NULL, one element.
+            let w = unsafe { *walls };
+            Some(Wall::new(w.point, w.normal, w.velocity)?)
+        } else {
+            None
+        };
+        Ok((bi, shared))
+    };
+    // SAFETY: forwarded contract; the closure reads element k < n.
+    unsafe {
+        run(
+            model,
+            n,
+            dt,
+            histories,
+            out,
+            bad_index,
+            check,
+            |(bi, shared), k| {
+                let w = match shared {
+                    Some(w) => *w,
+                    None => {
+                        let w = *walls.add(k);
+                        Wall::new(w.point, w.normal, w.velocity)?
+                    }
+                };
+                Ok(sphere_wall(&bi.particle(k)?, &w))
+            },
+        )
+    }
+}
+
+/// Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
+/// step `dt` (s, >= 0): contact `k` is between body `k` of `i` and body `k`
+/// of `j`, with history `histories[k]` (updated in place) and result
+/// `out[k]`. Identical to `n` calls of `dc_model_evaluate_pair`.
+///
+/// Every array holds `n` elements; NULL arrays are accepted only with
+/// `n == 0`. `histories` and `out` must not overlap the inputs.
+/// `bad_index` may be NULL.
+///
+/// Whole-call errors write nothing and leave `*bad_index` untouched:
+/// `DC_STATUS_ERR_NULL_POINTER` (`model`, or with `n > 0` any array or
+/// `i`, `j`), `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`. Then the contacts are evaluated
+/// in order, and the first contact `k` with a bad input (a body: non-finite,
+/// radius or mass <= 0; its history: non-finite) stops the batch with that
+/// status: contacts `0..k` are evaluated and written, contact `k` and the
+/// rest are untouched, and `*bad_index = k`. A host can fix contact `k` and
+/// resume from it. `n == 0` is a valid empty batch.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pairs(
+    model: *const super::model::ModelF64,
+    i: *const Bodies<f64>,
+    j: *const Bodies<f64>,
+    n: usize,
+    dt: f64,
+    histories: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { pairs(model, i, j, n, dt, histories, out, bad_index) }
+}
+
+/// Single-precision twin of `dc_model_evaluate_pairs`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pairs_f32(
+    model: *const super::model::ModelF32,
+    i: *const Bodies<f32>,
+    j: *const Bodies<f32>,
+    n: usize,
+    dt: f32,
+    histories: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { pairs(model, i, j, n, dt, histories, out, bad_index) }
+}
+
+/// Evaluates `n` sphere-wall contacts over the step `dt` (s, >= 0):
+/// contact `k` is between body `k` of `i` and the wall `walls[k]`
+/// (`n_walls == n`) or the one wall `walls[0]` (`n_walls == 1`, validated
+/// once). Identical to `n` calls of `dc_model_evaluate_wall`.
+///
+/// Any other `n_walls` gives `DC_STATUS_ERR_INCONSISTENT` (a whole-call
+/// error, like a bad shared wall). Otherwise as `dc_model_evaluate_pairs`,
+/// with a bad per-contact wall reported by its index.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_walls(
+    model: *const super::model::ModelF64,
+    i: *const Bodies<f64>,
+    walls: *const Wall<f64>,
+    n_walls: usize,
+    n: usize,
+    dt: f64,
+    histories: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { self::walls(model, i, walls, n_walls, n, dt, histories, out, bad_index) }
+}
+
+/// Single-precision twin of `dc_model_evaluate_walls`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_walls_f32(
+    model: *const super::model::ModelF32,
+    i: *const Bodies<f32>,
+    walls: *const Wall<f32>,
+    n_walls: usize,
+    n: usize,
+    dt: f32,
+    histories: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { self::walls(model, i, walls, n_walls, n, dt, histories, out, bad_index) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::capi::classic_laws::{
+        HertzSpec, MindlinSpec, DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ,
+        DC_TANGENTIAL_MINDLIN,
+    };
+    use crate::capi::model::{
+        dc_model_evaluate_pair, dc_model_evaluate_wall, dc_model_prepare, dc_model_prepare_f32,
+        ModelF32, ModelF64, ModelSpec,
+    };
+    use std::vec;
+    use std::vec::Vec;
+
+    fn spec<T: Real>() -> ModelSpec<T> {
+        ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_MINDLIN,
+            hertz: HertzSpec {
+                effective_modulus: T::c(1e8),
+                damping_form: DC_HERTZ_DAMPING_CRITICAL_FRACTION,
+                damping_parameter: T::c(0.1),
+                clamp: 0,
+            },
+            mindlin: MindlinSpec {
+                effective_shear_modulus: T::c(4e7),
+                friction: T::c(0.5),
+                damping_fraction: T::ZERO,
+                rescale: 0,
+            },
+            ..Default::default()
+        }
+    }
+
+    /// Owned arrays behind a `dc_bodies`.
+    struct Soa<T> {
+        x: Vec<Vec3<T>>,
+        v: Vec<Vec3<T>>,
+        w: Vec<Vec3<T>>,
+        r: Vec<T>,
+        m: Vec<T>,
+    }
+
+    impl<T: Real> Soa<T> {
+        fn new(ps: &[Particle<T>]) -> Self {
+            Self {
+                x: ps.iter().map(|p| p.position).collect(),
+                v: ps.iter().map(|p| p.velocity).collect(),
+                w: ps.iter().map(|p| p.angular_velocity).collect(),
+                r: ps.iter().map(|p| p.radius).collect(),
+                m: ps.iter().map(|p| p.mass).collect(),
+            }
+        }
+        fn view(&self) -> Bodies<T> {
+            Bodies {
+                position: self.x.as_ptr(),
+                velocity: self.v.as_ptr(),
+                angular_velocity: self.w.as_ptr(),
+                radius: self.r.as_ptr(),
+                mass: self.m.as_ptr(),
+            }
+        }
+    }
+
+    fn bodies<T: Real>(n: usize) -> (Vec<Particle<T>>, Vec<Particle<T>>) {
+        let c = T::c;
+        let i: Vec<_> = (0..n)
+            .map(|k| Particle {
+                position: Vec3::new(c(0.0), c(1e-5 * k as f64), c(0.0)),
+                velocity: Vec3::new(c(0.1), c(0.01 * k as f64), c(0.0)),
+                angular_velocity: Vec3::new(c(0.0), c(0.0), c(k as f64)),
+                radius: c(1e-3),
+                mass: c(1e-5),
+            })
+            .collect();
+        let j: Vec<_> = (0..n)
+            .map(|k| Particle {
+                position: Vec3::new(c(2.49e-3 - 1e-6 * k as f64), c(0.0), c(0.0)),
+                velocity: Vec3::new(c(-0.1), c(0.0), c(0.02)),
+                angular_velocity: Vec3::new(c(1.0), c(0.0), c(0.0)),
+                radius: c(1.5e-3),
+                mass: c(3e-5),
+            })
+            .collect();
+        (i, j)
+    }
+
+    #[test]
+    fn batch_equals_single_calls_and_stops_at_the_bad_contact() {
+        let n = 8;
+        let mut m = ModelF64 { opaque: [0; 64] };
+        assert_eq!(
+            unsafe { dc_model_prepare(&spec(), &mut m, core::ptr::null_mut()) },
+            Status::Ok
+        );
+        let (pi, mut pj) = bodies::<f64>(n);
+        let (si, sj) = (Soa::new(&pi), Soa::new(&pj));
+        let mut hist = vec![ContactHistory::default(); n];
+        let mut out = vec![ContactForces::default(); n];
+        let mut hist1 = hist.clone();
+        let mut bad = 99usize;
+        for _ in 0..3 {
+            let s = unsafe {
+                dc_model_evaluate_pairs(
+                    &m,
+                    &si.view(),
+                    &sj.view(),
+                    n,
+                    1e-5,
+                    hist.as_mut_ptr(),
+                    out.as_mut_ptr(),
+                    &mut bad,
+                )
+            };
+            assert_eq!(s, Status::Ok);
+            for k in 0..n {
+                let mut o = ContactForces::default();
+                let s = unsafe {
+                    dc_model_evaluate_pair(&m, &pi[k], &pj[k], 1e-5, &mut hist1[k], &mut o)
+                };
+                assert_eq!(s, Status::Ok);
+                assert_eq!(o, out[k]);
+                assert_eq!(hist1[k], hist[k]);
+            }
+        }
+        assert_eq!(bad, 99);
+        // Contact 5 has a negative radius: 0..5 written, 5.. untouched.
+        pj[5].radius = -1.0;
+        let sj = Soa::new(&pj);
+        let before = hist.clone();
+        let mut out2 = vec![ContactForces::default(); n];
+        let s = unsafe {
+            dc_model_evaluate_pairs(
+                &m,
+                &si.view(),
+                &sj.view(),
+                n,
+                1e-5,
+                hist.as_mut_ptr(),
+                out2.as_mut_ptr(),
+                &mut bad,
+            )
+        };
+        assert_eq!(s, Status::ErrOutOfDomain);
+        assert_eq!(bad, 5);
+        for k in 0..n {
+            assert_eq!(hist[k] != before[k], k < 5, "{k}");
+            assert_eq!(out2[k] != ContactForces::default(), k < 5, "{k}");
+        }
+        // A non-finite history is reported by its index too.
+        pj[5].radius = 1.5e-3;
+        let sj = Soa::new(&pj);
+        hist[2].tangential.x = f64::NAN;
+        let s = unsafe {
+            dc_model_evaluate_pairs(
+                &m,
+                &si.view(),
+                &sj.view(),
+                n,
+                1e-5,
+                hist.as_mut_ptr(),
+                out2.as_mut_ptr(),
+                &mut bad,
+            )
+        };
+        assert_eq!((s, bad), (Status::ErrNonFinite, 2));
+        hist[2].tangential.x = 0.0;
+        // Whole-call errors: nothing written, bad_index untouched.
+        bad = 77;
+        let snapshot = hist.clone();
+        let mut view = si.view();
+        view.mass = core::ptr::null();
+        let cases = [
+            (
+                unsafe {
+                    dc_model_evaluate_pairs(
+                        &m,
+                        &view,
+                        &sj.view(),
+                        n,
+                        1e-5,
+                        hist.as_mut_ptr(),
+                        out2.as_mut_ptr(),
+                        &mut bad,
+                    )
+                },
+                Status::ErrNullPointer,
+            ),
+            (
+                unsafe {
+                    dc_model_evaluate_pairs(
+                        &m,
+                        &si.view(),
+                        &sj.view(),
+                        n,
+                        -1e-5,
+                        hist.as_mut_ptr(),
+                        out2.as_mut_ptr(),
+                        &mut bad,
+                    )
+                },
+                Status::ErrOutOfDomain,
+            ),
+            (
+                unsafe {
+                    dc_model_evaluate_pairs(
+                        &ModelF64 { opaque: [0; 64] },
+                        &si.view(),
+                        &sj.view(),
+                        n,
+                        1e-5,
+                        hist.as_mut_ptr(),
+                        out2.as_mut_ptr(),
+                        &mut bad,
+                    )
+                },
+                Status::ErrNotPrepared,
+            ),
+            (
+                unsafe {
+                    dc_model_evaluate_pairs(
+                        &m,
+                        &si.view(),
+                        &sj.view(),
+                        n,
+                        1e-5,
+                        core::ptr::null_mut(),
+                        out2.as_mut_ptr(),
+                        &mut bad,
+                    )
+                },
+                Status::ErrNullPointer,
+            ),
+        ];
+        for (k, (got, expect)) in cases.into_iter().enumerate() {
+            assert_eq!(got, expect, "case {k}");
+        }
+        assert_eq!(bad, 77);
+        assert_eq!(hist, snapshot);
+        // An empty batch with NULL arrays is fine.
+        let s = unsafe {
+            dc_model_evaluate_pairs(
+                &m,
+                core::ptr::null(),
+                core::ptr::null(),
+                0,
+                1e-5,
+                core::ptr::null_mut(),
+                core::ptr::null_mut(),
+                core::ptr::null_mut(),
+            )
+        };
+        assert_eq!(s, Status::Ok);
+    }
+
+    #[test]
+    fn wall_batch_shared_and_per_contact() {
+        let n = 5;
+        let mut m = ModelF32 { opaque: [0; 64] };
+        assert_eq!(
+            unsafe { dc_model_prepare_f32(&spec(), &mut m, core::ptr::null_mut()) },
+            Status::Ok
+        );
+        let (mut pi, _) = bodies::<f32>(n);
+        for (k, p) in pi.iter_mut().enumerate() {
+            p.position.z = 0.99e-3 - 1e-6 * k as f32;
+        }
+        let si = Soa::new(&pi);
+        let wall = Wall {
+            point: Vec3::ZERO,
+            normal: Vec3::new(0.0, 0.0, 2.0),
+            velocity: Vec3::new(0.01, 0.0, 0.0),
+        };
+        let walls = vec![wall; n];
+        let mut h_shared = vec![ContactHistory::default(); n];
+        let mut h_each = h_shared.clone();
+        let mut out_shared = vec![ContactForces::default(); n];
+        let mut out_each = out_shared.clone();
+        let mut bad = 0usize;
+        let call = |walls: &[Wall<f32>],
+                    h: &mut [ContactHistory<f32>],
+                    o: &mut [ContactForces<f32>],
+                    bad: &mut usize| unsafe {
+            dc_model_evaluate_walls_f32(
+                &m,
+                &si.view(),
+                walls.as_ptr(),
+                walls.len(),
+                n,
+                1e-5,
+                h.as_mut_ptr(),
+                o.as_mut_ptr(),
+                bad,
+            )
+        };
+        assert_eq!(
+            call(&walls[..1], &mut h_shared, &mut out_shared, &mut bad),
+            Status::Ok
+        );
+        assert_eq!(
+            call(&walls, &mut h_each, &mut out_each, &mut bad),
+            Status::Ok
+        );
+        assert_eq!(out_shared, out_each);
+        let mut h1 = ContactHistory::default();
+        let mut o1 = ContactForces::default();
+        let s = unsafe {
+            crate::capi::model::dc_model_evaluate_wall_f32(
+                &m, &pi[3], &wall, 1e-5, &mut h1, &mut o1,
+            )
+        };
+        assert_eq!(s, Status::Ok);
+        assert_eq!(o1, out_each[3]);
+        // Two walls for five contacts contradict; a zero wall normal in
+        // contact 4 is reported by index.
+        assert_eq!(
+            call(&walls[..2], &mut h_each, &mut out_each, &mut bad),
+            Status::ErrInconsistent
+        );
+        let mut bad_walls = walls.clone();
+        bad_walls[4].normal = Vec3::ZERO;
+        assert_eq!(
+            call(&bad_walls, &mut h_each, &mut out_each, &mut bad),
+            Status::ErrOutOfDomain
+        );
+        assert_eq!(bad, 4);
+        bad = 9;
+        assert_eq!(
+            call(&bad_walls[4..], &mut h_each, &mut out_each, &mut bad),
+            Status::ErrOutOfDomain
+        );
+        assert_eq!(bad, 9, "a bad shared wall is a whole-call error");
+        // Same through the f64 single entry point, for completeness.
+        let _ = dc_model_evaluate_wall;
+    }
+}
