@@ -48,6 +48,12 @@
 //!    firmly stuck.
 //! 4. Force on `i` is `-F n + F_t`; `j` receives the opposite. Torques:
 //!    `T_i = (l_i n) x F_t + M_r`, `T_j = (l_j n) x F_t - M_r`.
+//!
+//! When neither the tangential nor the rolling slot holds a law (their
+//! `is_active` is `false`, as for `()`), steps 3 and 4 reduce to the force
+//! `-F n` with zero tangential force and torques, and the arithmetic of the
+//! torques is skipped: a model with a normal law only costs what that law
+//! costs.
 
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -74,6 +80,15 @@ pub trait TangentialLaw<T: Real> {
         history: &mut Vec3<T>,
         dt: T,
     ) -> Vec3<T>;
+
+    /// `false` when the law is "none" and its force is always zero: the
+    /// model then skips the tangential force, the torques and this slot's
+    /// history. `true` by default; a law selected at run time (the C
+    /// descriptor) answers for the law it holds.
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        true
+    }
 }
 
 /// A rolling-resistance law: a torque opposing relative rotation.
@@ -88,6 +103,12 @@ pub trait RollingLaw<T: Real> {
         history: &mut Vec3<T>,
         dt: T,
     ) -> Vec3<T>;
+
+    /// `false` when the law is "none" (see [`TangentialLaw::is_active`]).
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        true
+    }
 }
 
 /// An adhesion law: an attraction that may reach beyond contact.
@@ -112,12 +133,20 @@ impl<T: Real> TangentialLaw<T> for () {
     fn tangential_force(&self, _: &Contact<T>, _: T, _: &mut Vec3<T>, _: T) -> Vec3<T> {
         Vec3::ZERO
     }
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        false
+    }
 }
 
 impl<T: Real> RollingLaw<T> for () {
     #[inline(always)]
     fn rolling_torque(&self, _: &Contact<T>, _: T, _: &mut Vec3<T>, _: T) -> Vec3<T> {
         Vec3::ZERO
+    }
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        false
     }
 }
 
@@ -220,6 +249,18 @@ impl<N, Tg, Ro, Ad> Model<N, Tg, Ro, Ad> {
         }
         let f_contact = self.normal.normal_force(c, &mut history.normal);
         let f_n = f_contact - self.adhesion.adhesion_force(c);
+        if !(self.tangential.is_active() || self.rolling.is_active()) {
+            // A normal force only: no tangential force, no torques.
+            if c.overlap <= T::ZERO {
+                history.tangential = Vec3::ZERO;
+                history.rolling = Vec3::ZERO;
+            }
+            return ContactForces {
+                force: c.normal * (-f_n),
+                normal_force: f_n,
+                ..Default::default()
+            };
+        }
         let (f_t, m_r) = if c.overlap > T::ZERO {
             (
                 self.tangential
@@ -341,6 +382,46 @@ mod tests {
         // Torque from friction at the bottom of the sphere: (l n) x F_t
         // with n = -z, F_t along -x gives a torque along +y... sign check:
         assert!(out.torque_i.y > 0.0);
+    }
+
+    #[test]
+    fn normal_only_shortcut_matches_the_general_path() {
+        // A frictionless spring is active but gives no force: the general
+        // path, which must agree with the normal-only shortcut.
+        let general = Model {
+            normal: LinearSpringDashpot::new(1e4, 0.2, false).unwrap(),
+            tangential: CoulombSpring::new(5e3, 0.0, 0.0).unwrap(),
+            rolling: (),
+            adhesion: (),
+        };
+        let shortcut = Model {
+            normal: general.normal,
+            tangential: (),
+            rolling: (),
+            adhesion: (),
+        };
+        assert!(general.tangential.is_active());
+        assert!(!TangentialLaw::<f64>::is_active(&shortcut.tangential));
+        let a = Particle {
+            velocity: Vec3::new(0.1, 0.3, 0.0),
+            angular_velocity: Vec3::new(0.0, 0.0, 5.0),
+            radius: 1e-3,
+            mass: 1e-3,
+            ..Default::default()
+        };
+        let b = Particle {
+            position: Vec3::new(1.98e-3, 1e-4, 0.0),
+            ..a
+        };
+        let c = sphere_sphere(&a, &b);
+        let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
+        let f1 = general.evaluate(&c, &mut h1, 1e-5);
+        let f2 = shortcut.evaluate(&c, &mut h2, 1e-5);
+        assert_eq!(f1.force, f2.force);
+        assert_eq!(f1.normal_force, f2.normal_force);
+        assert_eq!(f1.torque_i.norm(), 0.0);
+        assert_eq!(f2.torque_i, Vec3::ZERO);
+        assert_eq!(h2, ContactHistory::default());
     }
 
     #[test]

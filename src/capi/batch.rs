@@ -20,11 +20,13 @@
 //! is returned. A host can fix contact `k` and resume from there. On success
 //! `*bad_index` is untouched.
 
-use super::model::{check_dt, check_history, prepared, Precision};
+use super::model::{check_dt, check_history, prepared, Deferred, Precision};
 use super::Status;
-use crate::contact::{ContactForces, ContactHistory};
+use crate::contact::{
+    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+};
 use crate::error::Error;
-use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use crate::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
 use crate::real::Real;
 use crate::vector::Vec3;
 
@@ -60,14 +62,14 @@ impl<T: Real> Bodies<T> {
         }
     }
 
-    /// Body `k`, validated.
+    /// Body `k`, as read (validate it with [`Particle::validate`]).
     ///
     /// # Safety
     /// Every array has more than `k` elements.
     #[inline(always)]
-    unsafe fn particle(&self, k: usize) -> Result<Particle<T>, Error> {
+    unsafe fn particle(&self, k: usize) -> Particle<T> {
         // SAFETY: by the caller's contract.
-        let p = unsafe {
+        unsafe {
             Particle {
                 position: *self.position.add(k),
                 velocity: *self.velocity.add(k),
@@ -75,22 +77,71 @@ impl<T: Real> Bodies<T> {
                 radius: *self.radius.add(k),
                 mass: *self.mass.add(k),
             }
+        }
+    }
+}
+
+/// Where the contacts of a batch come from.
+trait Contacts<T> {
+    /// Contact `k`: its kinematics and the verdict on its inputs.
+    ///
+    /// # Safety
+    /// `k` is below the arrays' length.
+    unsafe fn contact(&self, k: usize) -> Deferred<T>;
+}
+
+/// Pairs: body `k` of `i` against body `k` of `j`.
+struct Pairs<T> {
+    i: Bodies<T>,
+    j: Bodies<T>,
+}
+
+impl<T: Real> Contacts<T> for Pairs<T> {
+    #[inline(always)]
+    unsafe fn contact(&self, k: usize) -> Deferred<T> {
+        // SAFETY: forwarded contract.
+        let (a, b) = unsafe { (self.i.particle(k), self.j.particle(k)) };
+        (sphere_sphere(&a, &b), a.validate().and(b.validate()))
+    }
+}
+
+/// Walls: body `k` of `i` against wall `k`, or against one shared wall
+/// (validated and normalised once).
+struct Walls<T> {
+    i: Bodies<T>,
+    walls: *const Wall<T>,
+    shared: Option<Wall<T>>,
+}
+
+impl<T: Real> Contacts<T> for Walls<T> {
+    #[inline(always)]
+    unsafe fn contact(&self, k: usize) -> Deferred<T> {
+        let (w, wall_ok) = match self.shared {
+            Some(w) => (w, Ok(())),
+            None => {
+                // SAFETY: forwarded contract (`n` walls).
+                let w = unsafe { *self.walls.add(k) };
+                match Wall::new(w.point, w.normal, w.velocity) {
+                    Ok(unit) => (unit, Ok(())),
+                    Err(e) => (w, Err(e)),
+                }
+            }
         };
-        p.validate()?;
-        Ok(p)
+        // SAFETY: forwarded contract.
+        let a = unsafe { self.i.particle(k) };
+        (sphere_wall(&a, &w), a.validate().and(wall_ok))
     }
 }
 
 /// The shared loop: whole-call checks (`check`, only for `n > 0`, returns
-/// what the contacts share), then contact by contact, stopping at the
-/// first bad one.
+/// the contacts' source), then contact by contact, stopping at the first
+/// bad one.
 ///
 /// # Safety
-/// Non-NULL pointers valid for `n` elements; `contact(_, k)` reads only
-/// element `k` of arrays of `n`.
+/// Non-NULL pointers valid for `n` elements; the source reads element `k`
+/// of arrays of `n`.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-unsafe fn run<T: Precision, S>(
+unsafe fn run<T: Precision, S: Contacts<T>>(
     model: *const T::Storage,
     n: usize,
     dt: T,
@@ -98,7 +149,6 @@ unsafe fn run<T: Precision, S>(
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
     check: impl FnOnce() -> Result<S, Error>,
-    contact: impl Fn(&S, usize) -> Result<Contact<T>, Error>,
 ) -> Status {
     let setup = || -> Result<_, Error> {
         // SAFETY: forwarded contract.
@@ -112,33 +162,69 @@ unsafe fn run<T: Precision, S>(
         }
         Ok(Some((m, dt, check()?)))
     };
-    let (m, dt, shared) = match setup() {
+    let (m, dt, contacts) = match setup() {
         Ok(Some(v)) => v,
         Ok(None) => return Status::Ok,
         Err(e) => return e.into(),
     };
-    let model = m.model();
-    for k in 0..n {
-        let one = || -> Result<(), Error> {
-            let c = contact(&shared, k)?;
-            // SAFETY: `histories` and `out` hold `n > k` elements.
-            let mut h = unsafe { *histories.add(k) };
-            check_history(&h)?;
-            let f = model.evaluate(&c, &mut h, dt);
-            // SAFETY: as above.
-            unsafe {
-                histories.add(k).write(h);
-                out.add(k).write(f);
-            }
-            Ok(())
+    // The loop is compiled twice: for a model with a normal law only, with
+    // the other slots compiled out (what a Hertz-only scene runs: within a
+    // few per cent of a loop written for Hertz alone, `benches/laws.rs`),
+    // and for any other model, every slot dispatching on its law.
+    let full = m.model();
+    if m.normal_only() {
+        let normal_only = Model {
+            normal: full.normal,
+            tangential: (),
+            rolling: (),
+            adhesion: (),
         };
-        if let Err(e) = one() {
+        // SAFETY: forwarded contract.
+        unsafe { each(&normal_only, &contacts, n, dt, histories, out, bad_index) }
+    } else {
+        // SAFETY: forwarded contract.
+        unsafe { each(&full, &contacts, n, dt, histories, out, bad_index) }
+    }
+}
+
+/// Evaluates contacts `0..n` in order, stopping at the first bad one (its
+/// index to `*bad_index`). One function per model shape.
+///
+/// # Safety
+/// Every array holds `n` elements; `bad_index` is NULL or valid.
+#[inline(never)]
+unsafe fn each<T: Precision, S: Contacts<T>, No, Tg, Ro, Ad>(
+    model: &Model<No, Tg, Ro, Ad>,
+    contacts: &S,
+    n: usize,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+) -> Status
+where
+    No: NormalLaw<T>,
+    Tg: TangentialLaw<T>,
+    Ro: RollingLaw<T>,
+    Ad: AdhesionLaw<T>,
+{
+    for k in 0..n {
+        // SAFETY: `k < n`, and every array holds `n` elements (the contract
+        // of the entry points).
+        let (c, inputs) = unsafe { contacts.contact(k) };
+        // SAFETY: as above.
+        let h = unsafe { &mut *histories.add(k) };
+        if let Err(e) = inputs.and(check_history(h)) {
             if !bad_index.is_null() {
                 // SAFETY: non-NULL and valid by contract.
                 unsafe { bad_index.write(k) };
             }
             return e.into();
         }
+        // Everything is checked: the laws update the history in place.
+        let f = model.evaluate(&c, h, dt);
+        // SAFETY: as above.
+        unsafe { out.add(k).write(f) };
     }
     Status::Ok
 }
@@ -165,18 +251,14 @@ unsafe fn pairs<T: Precision>(
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: forwarded contract; the closures read element k < n.
+    // SAFETY: forwarded contract; the source reads element k < n.
     unsafe {
-        run(
-            model,
-            n,
-            dt,
-            histories,
-            out,
-            bad_index,
-            || Ok((bodies(i)?, bodies(j)?)),
-            |(bi, bj), k| Ok(sphere_sphere(&bi.particle(k)?, &bj.particle(k)?)),
-        )
+        run(model, n, dt, histories, out, bad_index, || {
+            Ok(Pairs {
+                i: bodies(i)?,
+                j: bodies(j)?,
+            })
+        })
     }
 }
 
@@ -208,30 +290,14 @@ unsafe fn walls<T: Precision>(
         } else {
             None
         };
-        Ok((bi, shared))
+        Ok(Walls {
+            i: bi,
+            walls,
+            shared,
+        })
     };
-    // SAFETY: forwarded contract; the closure reads element k < n.
-    unsafe {
-        run(
-            model,
-            n,
-            dt,
-            histories,
-            out,
-            bad_index,
-            check,
-            |(bi, shared), k| {
-                let w = match shared {
-                    Some(w) => *w,
-                    None => {
-                        let w = *walls.add(k);
-                        Wall::new(w.point, w.normal, w.velocity)?
-                    }
-                };
-                Ok(sphere_wall(&bi.particle(k)?, &w))
-            },
-        )
-    }
+    // SAFETY: forwarded contract; the source reads element k < n.
+    unsafe { run(model, n, dt, histories, out, bad_index, check) }
 }
 
 /// Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the

@@ -22,7 +22,7 @@ use super::classic_laws::{
     MindlinSpec, ThorntonNingSpec, DC_ADHESION_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING,
     DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
 };
-use super::geometry::{check_contact, particle, wall};
+use super::geometry::check_contact;
 use super::{all_finite, non_null, read, write, Status};
 use crate::adhesion::linear::LinearAdhesion;
 use crate::contact::{
@@ -289,16 +289,24 @@ impl<T: Precision> Prepared<T> {
     /// host may pass any memory).
     #[inline(always)]
     fn check(&self) -> Result<(), Error> {
-        if self.magic != T::MAGIC
-            || self.normal_law > DC_NORMAL_THORNTON_NING
-            || self.tangential_law > DC_TANGENTIAL_MINDLIN
-            || self.rolling_law > DC_ROLLING_EPSD
-            || self.adhesion_law > DC_ADHESION_LINEAR
+        if (self.magic != T::MAGIC)
+            | (self.normal_law > DC_NORMAL_THORNTON_NING)
+            | (self.tangential_law > DC_TANGENTIAL_MINDLIN)
+            | (self.rolling_law > DC_ROLLING_EPSD)
+            | (self.adhesion_law > DC_ADHESION_LINEAR)
         {
             Err(Error::NotPrepared)
         } else {
             Ok(())
         }
+    }
+
+    /// `true` when only the normal slot holds a law.
+    #[inline(always)]
+    pub(crate) fn normal_only(&self) -> bool {
+        (self.tangential_law == DC_TANGENTIAL_NONE)
+            & (self.rolling_law == DC_ROLLING_NONE)
+            & (self.adhesion_law == DC_ADHESION_NONE)
     }
 
     /// The composed model, dispatching per slot on the chosen law.
@@ -341,21 +349,64 @@ impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
     #[inline(always)]
     fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
         match self.0.tangential_law {
-            DC_TANGENTIAL_LINEAR_COULOMB => self.0.coulomb.tangential_force(c, f_n, h, dt),
-            DC_TANGENTIAL_MINDLIN => self.0.mindlin.tangential_force(c, f_n, h, dt),
+            DC_TANGENTIAL_LINEAR_COULOMB => tangential_out_of_line(&self.0.coulomb, c, f_n, h, dt),
+            DC_TANGENTIAL_MINDLIN => tangential_out_of_line(&self.0.mindlin, c, f_n, h, dt),
             _ => Vec3::ZERO,
         }
     }
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        self.0.tangential_law != DC_TANGENTIAL_NONE
+    }
+}
+
+/// The tangential law `law`, called out of line: the laws of the slots
+/// other than the normal one are compiled once each, outside the entry
+/// points, so that the code of a model that has none of them stays short.
+/// The evaluation is bound by the latency of its square roots and
+/// divisions; the processor overlaps one contact's chain with the next
+/// contact's only when the code in between is short enough, and a slot's
+/// law inlined into every entry point, used or not, lengthens it (measured
+/// in `benches/laws.rs`, group `hertz_only`). A scene that uses the law pays
+/// one call.
+#[inline(never)]
+fn tangential_out_of_line<T: Real, L: TangentialLaw<T>>(
+    law: &L,
+    c: &Contact<T>,
+    f_n: T,
+    h: &mut Vec3<T>,
+    dt: T,
+) -> Vec3<T> {
+    law.tangential_force(c, f_n, h, dt)
+}
+
+/// The rolling law `law`, called out of line (see
+/// [`tangential_out_of_line`]).
+#[inline(never)]
+fn rolling_out_of_line<T: Real, L: RollingLaw<T>>(
+    law: &L,
+    c: &Contact<T>,
+    f_n: T,
+    h: &mut Vec3<T>,
+    dt: T,
+) -> Vec3<T> {
+    law.rolling_torque(c, f_n, h, dt)
 }
 
 impl<T: Real> RollingLaw<T> for RollingSlot<'_, T> {
     #[inline(always)]
     fn rolling_torque(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
         match self.0.rolling_law {
-            DC_ROLLING_CONSTANT_TORQUE => self.0.constant_torque.rolling_torque(c, f_n, h, dt),
-            DC_ROLLING_EPSD => self.0.epsd.rolling_torque(c, f_n, h, dt),
+            DC_ROLLING_CONSTANT_TORQUE => {
+                rolling_out_of_line(&self.0.constant_torque, c, f_n, h, dt)
+            }
+            DC_ROLLING_EPSD => rolling_out_of_line(&self.0.epsd, c, f_n, h, dt),
             _ => Vec3::ZERO,
         }
+    }
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        self.0.rolling_law != DC_ROLLING_NONE
     }
 }
 
@@ -437,34 +488,50 @@ unsafe fn prepare_c<T: Precision>(
     }
 }
 
+/// A contact's kinematics computed from its inputs as read, and the
+/// verdict on those inputs. The kinematics are pure and never panic, finite
+/// or NaN for any numbers, so they may be computed before the verdict is
+/// looked at; doing so starts the longest dependency chain of an evaluation
+/// (a square root and a division, then the law's square roots) while the
+/// checks run.
+pub(crate) type Deferred<T> = (Contact<T>, Result<(), Error>);
+
 /// Evaluates with inputs checked, and writes history and output only on
 /// success.
+///
+/// Order: the NULL checks; the kinematics and the verdict on the contact's
+/// inputs ([`Deferred`]); the model (prepared for this precision); the
+/// history and `dt`. Only when everything passed do the laws run, updating
+/// the history in place (a law writes only the part it keeps), and the
+/// output is written.
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
 #[inline(always)]
 unsafe fn evaluate_c<T: Precision>(
     model: *const T::Storage,
-    contact: impl FnOnce() -> Result<Contact<T>, Error>,
+    contact: impl FnOnce() -> Result<Deferred<T>, Error>,
     dt: T,
     history: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
 ) -> Status {
     let run = || -> Result<(), Error> {
-        // SAFETY: forwarded contract.
-        let m = unsafe { prepared::<T>(model) }?;
+        non_null(model)?;
         non_null(out)?;
-        // SAFETY: forwarded contract.
-        let mut h = unsafe { read(history) }?;
-        check_history(&h)?;
-        let dt = check_dt(dt)?;
-        let c = contact()?;
-        let f = m.model().evaluate(&c, &mut h, dt);
-        // SAFETY: both non-NULL (checked) and valid by contract.
-        unsafe {
-            write(history, h);
-            write(out, f);
-        }
+        non_null(history)?;
+        let (c, inputs) = contact()?;
+        inputs?;
+        // SAFETY: non-NULL, valid by contract; `Storage` is large and
+        // aligned enough for `Prepared<T>`.
+        let m = unsafe { &*model.cast::<Prepared<T>>() };
+        m.check()?;
+        // SAFETY: non-NULL, valid by contract.
+        let h = unsafe { &mut *history };
+        check_history(h).and(check_dt(dt).map(|_| ()))?;
+        // Everything is checked: the laws update the history in place.
+        let f = m.model().evaluate(&c, h, dt);
+        // SAFETY: non-NULL (checked) and valid by contract.
+        unsafe { write(out, f) };
         Ok(())
     };
     run().into()
@@ -650,29 +717,34 @@ pub unsafe extern "C" fn dc_model_evaluate_wall_f32(
 }
 
 #[inline(always)]
-unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Contact<T>, Error> {
+unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Deferred<T>, Error> {
     // SAFETY: forwarded contract.
     let c = unsafe { read(c) }?;
-    check_contact(&c)?;
-    Ok(c)
+    Ok((c, check_contact(&c)))
 }
 
 #[inline(always)]
 unsafe fn pair_from<T: Real>(
     i: *const Particle<T>,
     j: *const Particle<T>,
-) -> Result<Contact<T>, Error> {
+) -> Result<Deferred<T>, Error> {
     // SAFETY: forwarded contract.
-    unsafe { Ok(sphere_sphere(&particle(i)?, &particle(j)?)) }
+    let (a, b) = unsafe { (read(i)?, read(j)?) };
+    Ok((sphere_sphere(&a, &b), a.validate().and(b.validate())))
 }
 
 #[inline(always)]
 unsafe fn wall_from<T: Real>(
     i: *const Particle<T>,
     w: *const Wall<T>,
-) -> Result<Contact<T>, Error> {
+) -> Result<Deferred<T>, Error> {
     // SAFETY: forwarded contract.
-    unsafe { Ok(sphere_wall(&particle(i)?, &wall(w)?)) }
+    let (a, w) = unsafe { (read(i)?, read(w)?) };
+    let (w, wall_ok) = match Wall::new(w.point, w.normal, w.velocity) {
+        Ok(unit) => (unit, Ok(())),
+        Err(e) => (w, Err(e)),
+    };
+    Ok((sphere_wall(&a, &w), a.validate().and(wall_ok)))
 }
 
 #[cfg(test)]
