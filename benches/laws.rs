@@ -20,7 +20,10 @@
 //! criterion's time per iteration divided by 1024 is the cost per contact.
 //! Run: `cargo bench --bench laws -- --warm-up-time 1 --measurement-time 3`.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+// Each case owns its buffers on the heap (it lives in a boxed closure).
+#![allow(clippy::useless_vec)]
+
+use criterion::{black_box, Criterion, Throughput};
 use demcontact::adhesion::linear::LinearAdhesion;
 use demcontact::capi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
 use demcontact::capi::classic_laws::{
@@ -138,6 +141,7 @@ fn spec<T: Real>(normal: u32, tangential: u32, rolling: u32, adhesion_law: u32) 
 }
 
 /// Structure-of-arrays copy of one side of the pairs.
+#[derive(Clone)]
 struct Soa<T> {
     x: Vec<Vec3<T>>,
     v: Vec<Vec3<T>>,
@@ -167,37 +171,47 @@ impl<T: Real> Soa<T> {
     }
 }
 
-fn bench_rust<T: Real, No, Tg, Ro, Ad>(
-    c: &mut Criterion,
-    group: &str,
+/// One benchmark: a pass over the 1024 contacts.
+struct Case {
+    group: &'static str,
+    id: String,
+    run: Box<dyn FnMut()>,
+}
+
+fn add(cases: &mut Vec<Case>, group: &'static str, id: String, run: impl FnMut() + 'static) {
+    cases.push(Case {
+        group,
+        id,
+        run: Box::new(run),
+    });
+}
+
+fn rust_case<T: Real, No, Tg, Ro, Ad>(
+    cases: &mut Vec<Case>,
+    group: &'static str,
     precision: &str,
     model: Model<No, Tg, Ro, Ad>,
 ) where
-    No: NormalLaw<T>,
-    Tg: TangentialLaw<T>,
-    Ro: RollingLaw<T>,
-    Ad: AdhesionLaw<T>,
+    No: NormalLaw<T> + 'static,
+    Tg: TangentialLaw<T> + 'static,
+    Ro: RollingLaw<T> + 'static,
+    Ad: AdhesionLaw<T> + 'static,
 {
     let pairs = pairs::<T>();
-    let mut hist = [ContactHistory::<T>::default(); N];
-    let mut out = [ContactForces::<T>::default(); N];
-    let mut g = c.benchmark_group(group);
-    g.throughput(Throughput::Elements(N as u64));
-    g.bench_function(BenchmarkId::new("rust", precision), |b| {
-        b.iter(|| {
-            for ((p, h), o) in pairs.iter().zip(hist.iter_mut()).zip(out.iter_mut()) {
-                let contact = sphere_sphere(black_box(&p.0), black_box(&p.1));
-                *o = model.evaluate(&contact, h, black_box(T::c(DT)));
-            }
-            black_box(&out);
-        })
+    let mut hist = vec![ContactHistory::<T>::default(); N];
+    let mut out = vec![ContactForces::<T>::default(); N];
+    add(cases, group, format!("rust/{precision}"), move || {
+        for ((p, h), o) in pairs.iter().zip(hist.iter_mut()).zip(out.iter_mut()) {
+            let contact = sphere_sphere(black_box(&p.0), black_box(&p.1));
+            *o = model.evaluate(&contact, h, black_box(T::c(DT)));
+        }
+        black_box(&out);
     });
-    g.finish();
 }
 
 /// The descriptor paths for one precision.
 trait Descriptor: Real {
-    type M;
+    type M: Copy + 'static;
     fn prepare(spec: &ModelSpec<Self>) -> Self::M;
     unsafe fn call(
         m: &Self::M,
@@ -298,61 +312,62 @@ impl Descriptor for f32 {
     }
 }
 
-fn bench_c<T: Descriptor>(c: &mut Criterion, group: &str, precision: &str, spec: ModelSpec<T>) {
+fn c_cases<T: Descriptor>(
+    cases: &mut Vec<Case>,
+    group: &'static str,
+    precision: &str,
+    spec: ModelSpec<T>,
+) {
     let model = T::prepare(&spec);
+    let single = pairs::<T>();
+    let mut hist = vec![ContactHistory::<T>::default(); N];
+    let mut out = vec![ContactForces::<T>::default(); N];
+    add(cases, group, format!("c_call/{precision}"), move || {
+        for ((p, h), o) in single.iter().zip(hist.iter_mut()).zip(out.iter_mut()) {
+            let s = unsafe { T::call(black_box(&model), &p.0, &p.1, h, o) };
+            black_box(s);
+        }
+        black_box(&out);
+    });
     let pairs = pairs::<T>();
     let (si, sj) = (
         Soa::new(pairs.iter().map(|p| &p.0)),
         Soa::new(pairs.iter().map(|p| &p.1)),
     );
-    let mut hist = [ContactHistory::<T>::default(); N];
-    let mut out = [ContactForces::<T>::default(); N];
-    let mut g = c.benchmark_group(group);
-    g.throughput(Throughput::Elements(N as u64));
-    g.bench_function(BenchmarkId::new("c_call", precision), |b| {
-        b.iter(|| {
-            for ((p, h), o) in pairs.iter().zip(hist.iter_mut()).zip(out.iter_mut()) {
-                let s = unsafe { T::call(black_box(&model), &p.0, &p.1, h, o) };
-                black_box(s);
-            }
-            black_box(&out);
-        })
+    let mut hist = vec![ContactHistory::<T>::default(); N];
+    let mut out = vec![ContactForces::<T>::default(); N];
+    add(cases, group, format!("c_batch/{precision}"), move || {
+        let s = unsafe {
+            T::batch(
+                black_box(&model),
+                &si.view(),
+                &sj.view(),
+                &mut hist,
+                &mut out,
+            )
+        };
+        assert_eq!(s, Status::Ok);
+        black_box(&out);
     });
-    g.bench_function(BenchmarkId::new("c_batch", precision), |b| {
-        b.iter(|| {
-            let s = unsafe {
-                T::batch(
-                    black_box(&model),
-                    &si.view(),
-                    &sj.view(),
-                    &mut hist,
-                    &mut out,
-                )
-            };
-            assert_eq!(s, Status::Ok);
-            black_box(&out);
-        })
-    });
-    g.finish();
 }
 
 fn all_paths<T: Descriptor, No, Tg, Ro, Ad>(
-    c: &mut Criterion,
-    group: &str,
+    c: &mut Vec<Case>,
+    group: &'static str,
     precision: &str,
     model: Model<No, Tg, Ro, Ad>,
     spec: ModelSpec<T>,
 ) where
-    No: NormalLaw<T>,
-    Tg: TangentialLaw<T>,
-    Ro: RollingLaw<T>,
-    Ad: AdhesionLaw<T>,
+    No: NormalLaw<T> + 'static,
+    Tg: TangentialLaw<T> + 'static,
+    Ro: RollingLaw<T> + 'static,
+    Ad: AdhesionLaw<T> + 'static,
 {
-    bench_rust(c, group, precision, model);
-    bench_c(c, group, precision, spec);
+    rust_case(c, group, precision, model);
+    c_cases(c, group, precision, spec);
 }
 
-fn combinations<T: Descriptor>(c: &mut Criterion, p: &str) {
+fn combinations<T: Descriptor>(c: &mut Vec<Case>, p: &str) {
     let none = || ();
     all_paths(
         c,
@@ -579,7 +594,7 @@ unsafe fn hertz_only_pairs(
     Status::Ok
 }
 
-fn hertz_only(c: &mut Criterion) {
+fn hertz_only(cases: &mut Vec<Case>) {
     let law = hertz::<f64>();
     let model = f64::prepare(&spec::<f64>(DC_NORMAL_HERTZ, 0, 0, 0));
     let pairs = pairs::<f64>();
@@ -587,10 +602,10 @@ fn hertz_only(c: &mut Criterion) {
         Soa::new(pairs.iter().map(|p| &p.0)),
         Soa::new(pairs.iter().map(|p| &p.1)),
     );
-    let mut hist = [ContactHistory::<f64>::default(); N];
-    let mut out = [ContactForces::<f64>::default(); N];
+    let mut hist = vec![ContactHistory::<f64>::default(); N];
+    let mut out = vec![ContactForces::<f64>::default(); N];
     // The two paths give the same results.
-    let mut out2 = out;
+    let mut out2 = out.clone();
     for k in 0..N {
         unsafe {
             assert_eq!(
@@ -611,64 +626,98 @@ fn hertz_only(c: &mut Criterion) {
         }
     }
     assert_eq!(out, out2);
-    let mut g = c.benchmark_group("hertz_only");
-    g.throughput(Throughput::Elements(N as u64));
-    g.bench_function("descriptor_call", |b| {
-        b.iter(|| {
-            for ((p, h), o) in pairs.iter().zip(hist.iter_mut()).zip(out.iter_mut()) {
-                black_box(unsafe { f64::call(black_box(&model), &p.0, &p.1, h, o) });
-            }
-            black_box(&out);
-        })
+    let (p1, mut h1, mut o1) = (pairs.clone(), hist.clone(), out.clone());
+    add(cases, "hertz_only", "descriptor_call".into(), move || {
+        for ((p, h), o) in p1.iter().zip(h1.iter_mut()).zip(o1.iter_mut()) {
+            black_box(unsafe { f64::call(black_box(&model), &p.0, &p.1, h, o) });
+        }
+        black_box(&o1);
     });
-    g.bench_function("purpose_call", |b| {
-        b.iter(|| {
-            for ((p, h), o) in pairs.iter().zip(hist.iter_mut()).zip(out.iter_mut()) {
-                black_box(unsafe {
-                    hertz_only_pair(black_box(&law), &p.0, &p.1, black_box(DT), h, o)
-                });
-            }
-            black_box(&out);
-        })
+    let (p2, mut h2, mut o2) = (pairs, hist.clone(), out.clone());
+    add(cases, "hertz_only", "purpose_call".into(), move || {
+        for ((p, h), o) in p2.iter().zip(h2.iter_mut()).zip(o2.iter_mut()) {
+            black_box(unsafe { hertz_only_pair(black_box(&law), &p.0, &p.1, black_box(DT), h, o) });
+        }
+        black_box(&o2);
     });
-    g.bench_function("descriptor_batch", |b| {
-        b.iter(|| {
-            let s = unsafe {
-                f64::batch(
-                    black_box(&model),
-                    &si.view(),
-                    &sj.view(),
-                    &mut hist,
-                    &mut out,
-                )
-            };
-            black_box(s);
-        })
+    let (si3, sj3) = (si.clone(), sj.clone());
+    let (mut h3, mut o3) = (hist.clone(), out.clone());
+    add(cases, "hertz_only", "descriptor_batch".into(), move || {
+        let s = unsafe {
+            f64::batch(
+                black_box(&model),
+                &si3.view(),
+                &sj3.view(),
+                &mut h3,
+                &mut o3,
+            )
+        };
+        black_box(s);
     });
-    g.bench_function("purpose_batch", |b| {
-        b.iter(|| {
-            let s = unsafe {
-                hertz_only_pairs(
-                    black_box(&law),
-                    &si.view(),
-                    &sj.view(),
-                    black_box(N),
-                    black_box(DT),
-                    hist.as_mut_ptr(),
-                    out.as_mut_ptr(),
-                )
-            };
-            black_box(s);
-        })
+    add(cases, "hertz_only", "purpose_batch".into(), move || {
+        let s = unsafe {
+            hertz_only_pairs(
+                black_box(&law),
+                &si.view(),
+                &sj.view(),
+                black_box(N),
+                black_box(DT),
+                hist.as_mut_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        black_box(s);
     });
-    g.finish();
 }
 
-fn benches(c: &mut Criterion) {
-    hertz_only(c);
-    combinations::<f64>(c, "f64");
-    combinations::<f32>(c, "f32");
+fn all_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    hertz_only(&mut cases);
+    combinations::<f64>(&mut cases, "f64");
+    combinations::<f32>(&mut cases, "f32");
+    cases
 }
 
-criterion_group!(laws, benches);
-criterion_main!(laws);
+/// `DC_BENCH_MIN_ROUNDS=r`: instead of criterion, time every case once
+/// per round, interleaved, for `r` rounds, and print the least time per
+/// contact of each (ns) as a Markdown table. The minimum over interleaved
+/// rounds is the estimate that survives a shared, loaded machine, where
+/// criterion's medians mostly measure the other jobs.
+fn min_table(cases: &mut [Case], rounds: usize) {
+    const PASSES: u32 = 8;
+    let mut best = vec![f64::MAX; cases.len()];
+    for _ in 0..rounds {
+        for (case, b) in cases.iter_mut().zip(best.iter_mut()) {
+            let t = std::time::Instant::now();
+            for _ in 0..PASSES {
+                (case.run)();
+            }
+            let ns = t.elapsed().as_secs_f64() * 1e9 / (f64::from(PASSES) * N as f64);
+            *b = b.min(ns);
+        }
+    }
+    println!("| group | case | ns per contact (least of {rounds} rounds) |");
+    println!("|---|---|---|");
+    for (case, b) in cases.iter().zip(best) {
+        println!("| {} | {} | {:.1} |", case.group, case.id, b);
+    }
+}
+
+fn main() {
+    let mut cases = all_cases();
+    if let Some(rounds) = std::env::var("DC_BENCH_MIN_ROUNDS")
+        .ok()
+        .and_then(|r| r.parse().ok())
+    {
+        min_table(&mut cases, rounds);
+        return;
+    }
+    let mut c = Criterion::default().configure_from_args();
+    for case in &mut cases {
+        let mut g = c.benchmark_group(case.group);
+        g.throughput(Throughput::Elements(N as u64));
+        g.bench_function(case.id.as_str(), |b| b.iter(|| (case.run)()));
+        g.finish();
+    }
+    c.final_summary();
+}

@@ -549,6 +549,23 @@ mod tests {
     }
 
     #[test]
+    fn critical_fraction_map_matches_the_published_approximation() {
+        // The damping of the Hertz-Mindlin model as LAMMPS
+        // (`coeff_restitution`) and EDEM write it, 2 sqrt(5/6) beta
+        // sqrt(m* S_n) with beta the linear law's -ln e / sqrt(pi^2 + ln^2 e),
+        // is the critical fraction zeta = sqrt(5/6) zeta_linear(e): known to
+        // reproduce e closely for the unclamped law, it agrees with the exact
+        // map here.
+        for &e in &[0.1f64, 0.3, 0.5, 0.7, 0.9, 0.95] {
+            let zeta = damping_fraction_from_restitution(e, false).unwrap();
+            let l = e.ln();
+            let approx =
+                (5.0f64 / 6.0).sqrt() * -l / (core::f64::consts::PI.powi(2) + l * l).sqrt();
+            assert!(rel(zeta, approx) < 2e-3, "{e}: {zeta} {approx}");
+        }
+    }
+
+    #[test]
     fn restitution_round_trip() {
         for &clamp in &[false, true] {
             for &e in &[0.05, 0.2, 0.5, 0.8, 0.99, 1.0] {
