@@ -20,13 +20,15 @@
 //! is returned. A host can fix contact `k` and resume from there. On success
 //! `*bad_index` is untouched.
 
-use super::model::{check_dt, check_history, prepared, Deferred, Precision};
+use super::model::{
+    check_dt, check_history, pair_deferred, prepared, wall_deferred, Deferred, Precision,
+};
 use super::Status;
 use crate::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
 use crate::error::Error;
-use crate::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
+use crate::geometry::{sphere_wall, Particle, Wall};
 use crate::real::Real;
 use crate::vector::Vec3;
 
@@ -101,7 +103,7 @@ impl<T: Real> Contacts<T> for Pairs<T> {
     unsafe fn contact(&self, k: usize) -> Deferred<T> {
         // SAFETY: forwarded contract.
         let (a, b) = unsafe { (self.i.particle(k), self.j.particle(k)) };
-        (sphere_sphere(&a, &b), a.validate().and(b.validate()))
+        pair_deferred(&a, &b)
     }
 }
 
@@ -116,20 +118,13 @@ struct Walls<T> {
 impl<T: Real> Contacts<T> for Walls<T> {
     #[inline(always)]
     unsafe fn contact(&self, k: usize) -> Deferred<T> {
-        let (w, wall_ok) = match self.shared {
-            Some(w) => (w, Ok(())),
-            None => {
-                // SAFETY: forwarded contract (`n` walls).
-                let w = unsafe { *self.walls.add(k) };
-                match Wall::new(w.point, w.normal, w.velocity) {
-                    Ok(unit) => (unit, Ok(())),
-                    Err(e) => (w, Err(e)),
-                }
-            }
-        };
         // SAFETY: forwarded contract.
         let a = unsafe { self.i.particle(k) };
-        (sphere_wall(&a, &w), a.validate().and(wall_ok))
+        match self.shared {
+            Some(w) => (sphere_wall(&a, &w), a.validate()),
+            // SAFETY: forwarded contract (`n` walls).
+            None => wall_deferred(&a, unsafe { &*self.walls.add(k) }),
+        }
     }
 }
 

@@ -730,7 +730,7 @@ unsafe fn pair_from<T: Real>(
 ) -> Result<Deferred<T>, Error> {
     // SAFETY: forwarded contract.
     let (a, b) = unsafe { (read(i)?, read(j)?) };
-    Ok((sphere_sphere(&a, &b), a.validate().and(b.validate())))
+    Ok(pair_deferred(&a, &b))
 }
 
 #[inline(always)]
@@ -740,11 +740,25 @@ unsafe fn wall_from<T: Real>(
 ) -> Result<Deferred<T>, Error> {
     // SAFETY: forwarded contract.
     let (a, w) = unsafe { (read(i)?, read(w)?) };
+    Ok(wall_deferred(&a, &w))
+}
+
+/// The kinematics of spheres `a` and `b` as given, and the verdict on them
+/// (one combined check).
+#[inline(always)]
+pub(crate) fn pair_deferred<T: Real>(a: &Particle<T>, b: &Particle<T>) -> Deferred<T> {
+    (sphere_sphere(a, b), a.validate().and(b.validate()))
+}
+
+/// The kinematics of sphere `a` against the wall `w` as the host gave it
+/// (normal not necessarily of unit length), and the verdict on both.
+#[inline(always)]
+pub(crate) fn wall_deferred<T: Real>(a: &Particle<T>, w: &Wall<T>) -> Deferred<T> {
     let (w, wall_ok) = match Wall::new(w.point, w.normal, w.velocity) {
         Ok(unit) => (unit, Ok(())),
-        Err(e) => (w, Err(e)),
+        Err(e) => (*w, Err(e)),
     };
-    Ok((sphere_wall(&a, &w), a.validate().and(wall_ok)))
+    (sphere_wall(a, &w), a.validate().and(wall_ok))
 }
 
 #[cfg(test)]
