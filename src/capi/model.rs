@@ -521,10 +521,8 @@ unsafe fn evaluate_c<T: Precision>(
         non_null(history)?;
         let (c, inputs) = contact()?;
         inputs?;
-        // SAFETY: non-NULL, valid by contract; `Storage` is large and
-        // aligned enough for `Prepared<T>`.
-        let m = unsafe { &*model.cast::<Prepared<T>>() };
-        m.check()?;
+        // SAFETY: forwarded contract.
+        let m = unsafe { prepared::<T>(model) }?;
         // SAFETY: non-NULL, valid by contract.
         let h = unsafe { &mut *history };
         check_history(h).and(check_dt(dt).map(|_| ()))?;
