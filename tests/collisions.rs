@@ -7,9 +7,7 @@ use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
 use demcontact::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
-use demcontact::normal::hertz::{
-    restitution_from_alpha, Hertz, HertzDamping, HERTZ_DURATION_FACTOR,
-};
+use demcontact::normal::hertz::{restitution_from_alpha, Hertz, HertzDamping};
 use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::Vec3;
@@ -161,8 +159,9 @@ fn hertz_head_on_duration_and_restitution() {
         demcontact::geometry::effective_mass(a.mass, b.mass),
     );
     let dmax = law.max_overlap(r_star, m_star, v).unwrap();
-    let tc = HERTZ_DURATION_FACTOR * dmax / v;
-    assert_eq!(law.contact_duration(r_star, m_star, v).unwrap(), tc);
+    // MODEL.md H: t_c = 2.9432752 delta_max / v.
+    let tc = 2.9432752 * dmax / v;
+    assert!(rel(law.contact_duration(r_star, m_star, v).unwrap(), tc) < 1e-15);
     let out = collide(&hertz_only(law), a, Some(b), None, tc / 4000.0, 0.0);
     let b = out.b.unwrap();
     assert!(

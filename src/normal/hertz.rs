@@ -189,39 +189,38 @@ impl<T: Real> Hertz<T> {
 
     /// Largest overlap of an undamped head-on impact at relative speed `v`
     /// (m/s): `delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)` (m)
-    /// (MODEL.md H).
-    ///
-    /// Domain: `R*, m* > 0`, `v >= 0`; `Err(OutOfDomain)` / `Err(NonFinite)`
-    /// otherwise. Written as `R* (15 m* v^2 / (16 E* R*^3))^(2/5)` so that f32
-    /// neither overflows nor underflows for SI inputs.
+    /// (MODEL.md H), with this law's `E*`:
+    /// [`crate::calibration::timestep::hertz_max_overlap`], whose domain
+    /// (`R*, m*, v > 0`) and errors it shares.
     pub fn max_overlap(
         &self,
         effective_radius: T,
         effective_mass: T,
         speed: T,
     ) -> Result<T, Error> {
-        let r = positive(effective_radius)?;
-        let m = positive(effective_mass)?;
-        let v = non_negative(speed)?;
-        let ratio = T::c(15.0 / 16.0) * (m / (self.effective_modulus * r * r)) * (v * v / r);
-        Ok(r * ratio.powf(T::c(0.4)))
+        crate::calibration::timestep::hertz_max_overlap(
+            self.effective_modulus,
+            effective_radius,
+            effective_mass,
+            speed,
+        )
     }
 
     /// Duration of an undamped head-on impact at relative speed `v` (m/s):
-    /// `t_c = 2.9432752 delta_max / v` (s) (MODEL.md H).
-    ///
-    /// Domain: `R*, m* > 0`, `v > 0`; `Err(OutOfDomain)` / `Err(NonFinite)`
-    /// otherwise.
+    /// `t_c = 2.9432752 delta_max / v` (s) (MODEL.md H), with this law's
+    /// `E*`: [`crate::calibration::timestep::hertz_contact_duration`], whose
+    /// domain (`R*, m*, v > 0`) and errors it shares.
     pub fn contact_duration(
         &self,
         effective_radius: T,
         effective_mass: T,
         speed: T,
     ) -> Result<T, Error> {
-        let v = positive(speed)?;
-        Ok(
-            T::c(HERTZ_DURATION_FACTOR) * self.max_overlap(effective_radius, effective_mass, v)?
-                / v,
+        crate::calibration::timestep::hertz_contact_duration(
+            self.effective_modulus,
+            effective_radius,
+            effective_mass,
+            speed,
         )
     }
 }
@@ -237,9 +236,6 @@ impl<T: Real> NormalLaw<T> for Hertz<T> {
         )
     }
 }
-
-/// `t_c v / delta_max` of an undamped Hertz impact: `2.9432752` (MODEL.md H).
-pub const HERTZ_DURATION_FACTOR: f64 = 2.943_275_2;
 
 /// Step of the dimensionless integration (in units of
 /// `sqrt(m* / k) delta_s^(-1/4)`, about 1/6400 of an undamped impact).

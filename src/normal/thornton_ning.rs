@@ -201,27 +201,26 @@ impl<T: Real> ThorntonNing<T> {
     }
 
     /// Impact speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` (m/s) below
-    /// which a head-on impact stays elastic (MODEL.md TN), computed as
-    /// `sqrt(pi^5 / 30) (p_y / E*)^2 sqrt(p_y R*^3 / m*)` so that f32 does not
-    /// overflow. Domain: `R*, m* > 0`; `Err(OutOfDomain)` / `Err(NonFinite)`
-    /// otherwise.
+    /// which a head-on impact stays elastic (MODEL.md TN), with this law's
+    /// `E*` and `p_y`: [`crate::calibration::restitution::thornton_ning_yield_velocity`]
+    /// (written so that f32 does not overflow), whose domain (`R*, m* > 0`)
+    /// and errors it shares.
     pub fn yield_velocity(&self, effective_radius: T, effective_mass: T) -> Result<T, Error> {
-        let r = positive(effective_radius)?;
-        let m = positive(effective_mass)?;
-        let s = self.yield_pressure / self.effective_modulus;
-        Ok((T::PI.powf(T::c(5.0)) / T::c(30.0)).sqrt()
-            * s
-            * s
-            * (self.yield_pressure * r / m).sqrt()
-            * r)
+        crate::calibration::restitution::thornton_ning_yield_velocity(
+            self.effective_modulus,
+            self.yield_pressure,
+            effective_radius,
+            effective_mass,
+        )
     }
 
     /// Coefficient of restitution of a head-on impact at relative speed
     /// `v_i` (m/s), closed form (Thornton 1997, J. Appl. Mech. 64, 383;
-    /// MODEL.md TN): with `r = v_y / v_i`,
-    /// `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2 / 6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`;
-    /// 1 for `v_i <= v_y`. Exact for this law without maximal plastic
-    /// overlap (and with one the impact does not reach).
+    /// MODEL.md TN), with this law's `E*` and `p_y`:
+    /// [`crate::calibration::restitution::thornton_ning`]; 1 for
+    /// `v_i <= v_y`. Exact for this law without maximal plastic overlap (or
+    /// with one the impact does not reach): a test checks it against the
+    /// law's own loading and unloading work.
     ///
     /// Domain: `v_i >= 0`, `R*, m* > 0`; `Err(OutOfDomain)` /
     /// `Err(NonFinite)` otherwise.
@@ -231,19 +230,13 @@ impl<T: Real> ThorntonNing<T> {
         effective_radius: T,
         effective_mass: T,
     ) -> Result<T, Error> {
-        let vy = self.yield_velocity(effective_radius, effective_mass)?;
-        let v = crate::error::non_negative(impact_speed)?;
-        if v <= vy {
-            return Ok(T::ONE);
-        }
-        let r = vy / v;
-        let r2 = r * r;
-        let six_fifths = T::c(1.2);
-        Ok((T::c(6.0) * T::c(3.0).sqrt() / T::c(5.0)).sqrt()
-            * (T::ONE - r2 / T::c(6.0)).sqrt()
-            * (r / (r + T::TWO * (six_fifths - r2 / T::c(5.0)).sqrt()))
-                .sqrt()
-                .sqrt())
+        crate::calibration::restitution::thornton_ning(
+            self.effective_modulus,
+            self.yield_pressure,
+            effective_radius,
+            effective_mass,
+            impact_speed,
+        )
     }
 }
 
