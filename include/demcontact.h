@@ -427,11 +427,6 @@
 #define DC_TS_STATE_WORDS 72
 
 /**
- * `t_c v / delta_max` of an undamped Hertz impact: `2.9432752` (MODEL.md H).
- */
-#define HERTZ_DURATION_FACTOR 2.9432752
-
-/**
  * Seed value of the pressure-interpolation exponent alpha (seed 000, sec. 2).
  */
 #define SEED_ALPHA 5.0
