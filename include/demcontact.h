@@ -427,39 +427,6 @@
 #define DC_TS_STATE_WORDS 72
 
 /**
- * Seed value of the pressure-interpolation exponent alpha (seed 000, sec. 2).
- */
-#define SEED_ALPHA 5.0
-
-/**
- * Seed value of the pressure-to-hardness ratio beta at `V2` (seed 000, sec. 2).
- */
-#define SEED_BETA 3.0
-
-/**
- * Largest accepted alpha. Beyond it `(V1 - V)^alpha` is numerically a step
- * function; the limit keeps every derived value finite in `f64`.
- */
-#define MAX_ALPHA 64.0
-
-/**
- * Most contacts one particle may have in one call of [`particle_pass`]
- * (and so in the `X_c` record). 32 is well above the 12-16 neighbours of
- * a dense packing of equal spheres and the 15-20 faces of their Voronoi
- * cells. More gives [`Error::Capacity`]. The active-contact set is a
- * 32-bit mask, so the capacity cannot grow without changing that type.
- */
-#define CAPACITY 32
-
-/**
- * Smallest accepted contact distance relative to `R_p0`: `r_i >=
- * 0.01 R_p0`. Below it (99 % engineering strain) the model has no
- * meaning, and two planes near the centre would drive Eq. 10 towards
- * infinity; the pass returns [`Error::OutOfDomain`].
- */
-#define MIN_DISTANCE_RATIO 0.01
-
-/**
  * Status returned by every fallible entry point. Stable numbers; see
  * `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
  * of the corresponding Rust [`Error`].

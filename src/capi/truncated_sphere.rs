@@ -30,7 +30,8 @@ use crate::truncated_sphere::{
 
 /// Most contacts per particle in one `dc_ts_particle_pass` (and in the
 /// `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
-pub const DC_TS_CAPACITY: usize = CAPACITY;
+pub const DC_TS_CAPACITY: usize = 32;
+const _: () = assert!(DC_TS_CAPACITY == CAPACITY);
 /// Seed value of `dc_ts_spec.alpha`.
 pub const DC_TS_SEED_ALPHA: f64 = 5.0;
 /// Seed value of `dc_ts_spec.beta`.
