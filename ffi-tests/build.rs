@@ -31,6 +31,14 @@ fn main() {
     println!("cargo:rerun-if-changed=c");
     println!("cargo:rerun-if-changed=../README.md");
 
+    // While the header is being regenerated (`DC_BLESS=1`), the committed
+    // one may be stale: compile no C, so the regeneration test can run.
+    println!("cargo:rerun-if-env-changed=DC_BLESS");
+    if env::var_os("DC_BLESS").is_some() {
+        fs::write(out.join("c_tests.rs"), "").unwrap();
+        return;
+    }
+
     let lib = build_library(&root, &out);
 
     // Header checks.

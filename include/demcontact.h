@@ -327,7 +327,7 @@
  * Most contacts per particle in one `dc_ts_particle_pass` (and in the
  * `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
  */
-#define DC_TS_CAPACITY CAPACITY
+#define DC_TS_CAPACITY 32
 
 /**
  * Seed value of `dc_ts_spec.alpha`.
