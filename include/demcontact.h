@@ -2921,6 +2921,75 @@ enum dc_status dc_timestep_thornton_ning_impact(double effective_modulus, double
 enum dc_status dc_timestep_thornton_ning_impact_f32(float effective_modulus, float yield_pressure, float effective_radius, float effective_mass, float impact_speed, float *out);
 
 /**
+ * Restitution of a head-on impact under the Hertz law damped with a
+ * fraction of critical damping on the local stiffness `2 E* sqrt(R* delta)`
+ * (integrated numerically, relative error below 1e-5; independent of speed,
+ * stiffness and mass).
+ *
+ * - `damping_fraction`: zeta, >= 0.
+ * - `clamp`: 1 if the total normal force is clamped at zero, 0 if not;
+ *   other values give `DC_STATUS_ERR_UNKNOWN_OPTION`.
+ * - `out`: e, in [0, 1].
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_restitution(double damping_fraction, uint32_t clamp, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_restitution`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_restitution_f32(float damping_fraction, uint32_t clamp, float *out);
+
+/**
+ * Inverse of `dc_hertz_restitution`: the damping fraction that gives
+ * restitution `e` (exact to the integration error).
+ *
+ * - `restitution`: e, in (0, 1].
+ * - `clamp`: 1 clamped, 0 unclamped.
+ * - `out`: zeta, >= 0.
+ *
+ * Errors: also `DC_STATUS_ERR_NO_SOLUTION` when no damping gives so small
+ * a restitution (unclamped: e below about 1e-3).
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_damping_fraction_from_restitution(double restitution, uint32_t clamp, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_damping_fraction_from_restitution`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_damping_fraction_from_restitution_f32(float restitution, uint32_t clamp, float *out);
+
+/**
+ * Tsuji's damping parameter `alpha` for restitution `e`, by Marshall's
+ * polynomial fit of the unclamped law (within 0.002 in e for
+ * 0.1 <= e <= 1).
+ *
+ * - `restitution`: e, in (0, 1].
+ * - `out`: alpha, >= 0.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_tsuji_alpha_from_restitution(double restitution, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_tsuji_alpha_from_restitution`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_tsuji_alpha_from_restitution_f32(float restitution, float *out);
+
+/**
  * Kinematics of the contact between spheres `i` and `j` (unequal radii
  * allowed): overlap (m, negative when apart), unit normal from `i` to `j`,
  * approach rate (m/s), tangential relative velocity at the contact point

@@ -204,6 +204,35 @@ static int F(calibration_suite)(void) {
                                                      vy / 2, &x),
                      DC_STATUS_OK);
         CHECK(x == 1);
+        /* Hertz: undamped is elastic; the damped map and its inverse agree;
+         * the clamp flag is checked; Tsuji's fit is within 0.002 in e. */
+        {
+            REAL e = 0, zeta = 0, alpha = 0, e_t = 0, e_before = 7;
+            CHECK_STATUS(F(dc_hertz_restitution)(0, 0, &e), DC_STATUS_OK);
+            CHECK_CLOSE(e, 1.0, 1e-4);
+            CHECK_STATUS(F(dc_hertz_restitution)((REAL)0.2, 0, &e), DC_STATUS_OK);
+            CHECK(e > (REAL)0.3 && e < (REAL)0.9);
+            CHECK_STATUS(F(dc_hertz_damping_fraction_from_restitution)(e, 0, &zeta), DC_STATUS_OK);
+            CHECK_CLOSE(zeta, 0.2, 1e-3);
+            CHECK_STATUS(F(dc_hertz_tsuji_alpha_from_restitution)(e, &alpha), DC_STATUS_OK);
+            CHECK_STATUS(F(dc_hertz_restitution)(alpha / (REAL)sqrt(6.0), 0, &e_t), DC_STATUS_OK);
+            CHECK(fabs((double)(e_t - e)) < 0.002);
+            e = e_before;
+            UNTOUCHED(F(dc_hertz_restitution)((REAL)0.2, 2, &e), DC_STATUS_ERR_UNKNOWN_OPTION, &e);
+            UNTOUCHED(F(dc_hertz_restitution)((REAL)-0.2, 0, &e), DC_STATUS_ERR_OUT_OF_DOMAIN, &e);
+            UNTOUCHED(F(dc_hertz_restitution)(nan_, 1, &e), DC_STATUS_ERR_NON_FINITE, &e);
+            CHECK_STATUS(F(dc_hertz_restitution)((REAL)0.2, 0, NULL), DC_STATUS_ERR_NULL_POINTER);
+            UNTOUCHED(F(dc_hertz_damping_fraction_from_restitution)(0, 0, &e),
+                      DC_STATUS_ERR_OUT_OF_DOMAIN, &e);
+            UNTOUCHED(F(dc_hertz_damping_fraction_from_restitution)((REAL)1.5, 1, &e),
+                      DC_STATUS_ERR_OUT_OF_DOMAIN, &e);
+            UNTOUCHED(F(dc_hertz_damping_fraction_from_restitution)((REAL)0.5, 9, &e),
+                      DC_STATUS_ERR_UNKNOWN_OPTION, &e);
+            UNTOUCHED(F(dc_hertz_tsuji_alpha_from_restitution)(inf_, &e), DC_STATUS_ERR_NON_FINITE,
+                      &e);
+            UNTOUCHED(F(dc_hertz_tsuji_alpha_from_restitution)(-1, &e), DC_STATUS_ERR_OUT_OF_DOMAIN,
+                      &e);
+        }
         CHECK_STATUS(F(dc_thornton_ning_restitution_from_speed_ratio)((REAL)0.1, &x), DC_STATUS_OK);
         CHECK_CLOSE(x, 0.6585583, TOL);
         CHECK_STATUS(F(dc_thornton_ning_speed_ratio_from_restitution)(x, &r), DC_STATUS_OK);

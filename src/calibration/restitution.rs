@@ -5,8 +5,11 @@
 //! |---|---|---|
 //! | linear spring-dashpot | [`linear`] (closed form) | [`linear_damping_fraction`] |
 //! | Thornton-Ning | [`thornton_ning`] (closed form) | [`thornton_ning_speed_ratio`], [`thornton_ning_yield_pressure`] |
+//! | Hertz, damped | [`hertz`] (integrated, exact to 1e-5) | [`hertz_damping_fraction`], [`hertz_tsuji_alpha`] (Tsuji's fit) |
 //!
-//! The linear entries call [`crate::damping`], where the maps live.
+//! The linear entries call [`crate::damping`], the Hertz entries
+//! [`crate::normal::hertz`], where those maps live; the Thornton-Ning law
+//! calls the closed form written here.
 //!
 //! Thornton-Ning (MODEL.md TN; Thornton 1997, J. Appl. Mech. 64, 383): an
 //! elastic-perfectly plastic head-on impact at relative speed `v_i` above
@@ -20,9 +23,9 @@
 //! without a maximal plastic overlap, or with one the impact does not
 //! reach; the law is undamped.
 //!
-//! The closed form and `v_y` are written here, where the law's file may
-//! also hold them (`ThorntonNing::restitution`, `yield_velocity`): the same
-//! formulas, to be merged into one.
+//! Hertz has no closed form: the dimensionless damped impact depends on the
+//! damping parameter alone, and [`crate::normal::hertz::restitution_from_alpha`]
+//! integrates it.
 
 use crate::error::{non_negative, positive, Error};
 use crate::real::Real;
@@ -43,6 +46,34 @@ pub fn linear<T: Real>(damping_fraction: T) -> Result<T, Error> {
 /// [`crate::damping::damping_fraction_from_restitution`] (`0 < e <= 1`).
 pub fn linear_damping_fraction<T: Real>(restitution: T) -> Result<T, Error> {
     crate::damping::damping_fraction_from_restitution(restitution)
+}
+
+/// Restitution of a head-on impact under the Hertz law damped with a
+/// fraction `zeta` of critical damping on the local stiffness
+/// `2 E* sqrt(R* delta)` (Tsuji's `alpha = sqrt(6) zeta`), clamped (no
+/// attractive force) or not: [`crate::normal::hertz::restitution_from_alpha`].
+/// Independent of speed, stiffness and mass.
+///
+/// Domain: `zeta >= 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+pub fn hertz<T: Real>(damping_fraction: T, clamp: bool) -> Result<T, Error> {
+    let zeta = non_negative(damping_fraction)?;
+    crate::normal::hertz::restitution_from_alpha(zeta * T::c(6.0).sqrt(), clamp)
+}
+
+/// Damping fraction `zeta` of the damped Hertz law that gives restitution
+/// `e` (inverse of [`hertz`]): [`crate::normal::hertz::damping_fraction_from_restitution`],
+/// whose domain and errors it shares (`0 < e <= 1`; `Err(NoSolution)` where
+/// the unclamped law cannot rebound so little).
+pub fn hertz_damping_fraction<T: Real>(restitution: T, clamp: bool) -> Result<T, Error> {
+    crate::normal::hertz::damping_fraction_from_restitution(restitution, clamp)
+}
+
+/// Tsuji's `alpha` for restitution `e` by Marshall's polynomial fit (the
+/// calibration used by many DEM codes; within 0.002 in `e` for
+/// `0.1 <= e <= 1`): [`crate::normal::hertz::tsuji_alpha_from_restitution`].
+/// Domain: `0 < e <= 1`.
+pub fn hertz_tsuji_alpha<T: Real>(restitution: T) -> Result<T, Error> {
+    crate::normal::hertz::tsuji_alpha_from_restitution(restitution)
 }
 
 /// Yield speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` (m/s) of the
@@ -192,6 +223,30 @@ pub fn thornton_ning_yield_pressure<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn hertz_round_trip_and_limits() {
+        for clamp in [false, true] {
+            let e1 = hertz(0.0f64, clamp).unwrap();
+            assert!((e1 - 1.0).abs() < 1e-4);
+            for zeta in [0.05f64, 0.2, 0.5] {
+                let e = hertz(zeta, clamp).unwrap();
+                assert!(e > 0.0 && e < 1.0);
+                let back = hertz_damping_fraction(e, clamp).unwrap();
+                assert!((back - zeta).abs() < 1e-4 * zeta.max(0.1), "{zeta} {back}");
+            }
+        }
+        // More damping, less rebound.
+        assert!(hertz(0.3f64, false).unwrap() < hertz(0.1, false).unwrap());
+        assert_eq!(hertz(-0.1f64, false), Err(Error::OutOfDomain));
+        assert_eq!(
+            hertz_damping_fraction(1.5f32, false),
+            Err(Error::OutOfDomain)
+        );
+        let alpha = hertz_tsuji_alpha(0.5f64).unwrap();
+        let e = hertz(alpha / 6.0f64.sqrt(), false).unwrap();
+        assert!((e - 0.5).abs() < 0.002);
+    }
 
     fn rel<T: Real>(a: T, b: f64) -> f64 {
         ((a.to_f64() - b) / b).abs()

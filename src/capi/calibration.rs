@@ -1653,3 +1653,130 @@ pub unsafe extern "C" fn dc_timestep_thornton_ning_impact_f32(
         })
     }
 }
+
+fn clamp_flag(clamp: u32) -> Result<bool, crate::Error> {
+    match clamp {
+        0 => Ok(false),
+        1 => Ok(true),
+        _ => Err(crate::Error::UnknownOption),
+    }
+}
+
+/// Restitution of a head-on impact under the Hertz law damped with a
+/// fraction of critical damping on the local stiffness `2 E* sqrt(R* delta)`
+/// (integrated numerically, relative error below 1e-5; independent of speed,
+/// stiffness and mass).
+///
+/// - `damping_fraction`: zeta, >= 0.
+/// - `clamp`: 1 if the total normal force is clamped at zero, 0 if not;
+///   other values give `DC_STATUS_ERR_UNKNOWN_OPTION`.
+/// - `out`: e, in [0, 1].
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_hertz_restitution(
+    damping_fraction: f64,
+    clamp: u32,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::hertz(damping_fraction, clamp_flag(clamp)?)
+        })
+    }
+}
+
+/// Single-precision twin of `dc_hertz_restitution`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_hertz_restitution_f32(
+    damping_fraction: f32,
+    clamp: u32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::hertz(damping_fraction, clamp_flag(clamp)?)
+        })
+    }
+}
+
+/// Inverse of `dc_hertz_restitution`: the damping fraction that gives
+/// restitution `e` (exact to the integration error).
+///
+/// - `restitution`: e, in (0, 1].
+/// - `clamp`: 1 clamped, 0 unclamped.
+/// - `out`: zeta, >= 0.
+///
+/// Errors: also `DC_STATUS_ERR_NO_SOLUTION` when no damping gives so small
+/// a restitution (unclamped: e below about 1e-3).
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution(
+    restitution: f64,
+    clamp: u32,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::hertz_damping_fraction(restitution, clamp_flag(clamp)?)
+        })
+    }
+}
+
+/// Single-precision twin of `dc_hertz_damping_fraction_from_restitution`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution_f32(
+    restitution: f32,
+    clamp: u32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        output(out, || {
+            restitution::hertz_damping_fraction(restitution, clamp_flag(clamp)?)
+        })
+    }
+}
+
+/// Tsuji's damping parameter `alpha` for restitution `e`, by Marshall's
+/// polynomial fit of the unclamped law (within 0.002 in e for
+/// 0.1 <= e <= 1).
+///
+/// - `restitution`: e, in (0, 1].
+/// - `out`: alpha, >= 0.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution(
+    restitution: f64,
+    out: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || restitution::hertz_tsuji_alpha(restitution)) }
+}
+
+/// Single-precision twin of `dc_hertz_tsuji_alpha_from_restitution`.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution_f32(
+    restitution: f32,
+    out: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { output(out, || restitution::hertz_tsuji_alpha(restitution)) }
+}
