@@ -48,6 +48,7 @@ pub mod real;
 pub mod tangential;
 pub mod truncated_sphere;
 pub mod vector;
+pub mod voronoi;
 
 pub use error::Error;
 pub use real::Real;

@@ -1,0 +1,2303 @@
+//! One particle's cell: a convex polyhedron built by clipping a cube with
+//! one half-space per neighbour and per wall.
+//!
+//! ## Planes
+//!
+//! All geometry is computed relative to the particle centre `x_p` and in
+//! units of the host's `cutoff` `L`, so coordinates are of order one
+//! whatever the SI magnitudes (f32 neither overflows nor underflows) and the
+//! rounding of a cell is relative to its own size, not to its position in
+//! the domain.
+//!
+//! - Neighbour `q` at centre distance `d = |x_q - x_p|` with unit direction
+//!   `n = (x_q - x_p) / d` gives the half-space `n . (x - x_p) <= h` with
+//!   - [`Tessellation::Voronoi`]: the perpendicular bisector, `h = d / 2`;
+//!   - [`Tessellation::Radical`]: the radical (power) plane, the points of
+//!     equal power `|x - x_p|^2 - R_p^2 = |x - x_q|^2 - R_q^2`, at
+//!     `h = (d^2 + R_p^2 - R_q^2) / (2 d)` (seed 000, remark after Eq. 16;
+//!     Gellatly and Finney 1982), evaluated as
+//!     `h = (d + (R_p - R_q)(R_p + R_q) / d) / 2` so that equal radii give
+//!     exactly `d / 2`. `h` may be negative (a large neighbour overlapping a
+//!     small particle): the cell then does not contain the particle centre,
+//!     and may be empty.
+//! - A wall (a [`Wall`] of [`crate::geometry`]: a point and a normal
+//!   pointing into the particle side) gives the half-space on the side its
+//!   normal points into; its plane is the wall plane itself.
+//! - The starting cube has half-width `L` (the `cutoff`), centred on the
+//!   particle. Its faces survive only when the neighbours and walls do not
+//!   close the cell within it; [`Cell::touches_bound`] says so, and such a
+//!   cell is never reported complete.
+//!
+//! ## Representation
+//!
+//! The cell is stored through its dual: every vertex of the polyhedron is a
+//! triangle of three planes (the faces meeting there), with its position
+//! and the three triangles across its edges. A vertex where more than three
+//! faces meet is several triangles at one position (zero-length edges),
+//! which needs no special case anywhere. Clipping by a plane removes the
+//! connected set of vertices strictly outside it, walks the boundary of
+//! that set once and replaces it by one new vertex per boundary edge (on
+//! the old edge, by linear interpolation of the signed distances), all on
+//! the new face. Face areas and centroids come from the fan of each face's
+//! vertices around the foot of the perpendicular from the particle centre;
+//! the volume from the divergence theorem, `V = sum_f h_f A_f / 3`.
+//!
+//! ## Robustness
+//!
+//! - A vertex is outside a plane only if its signed distance exceeds
+//!   [`Cell::tolerance`] (`32 eps L`; `7.1e-15 L` in f64, `3.8e-6 L` in
+//!   f32). A plane that cuts off nothing beyond that (a duplicate
+//!   neighbour, a plane through a vertex, edge or face, a plane coplanar
+//!   with a wall) leaves the cell unchanged and gets no face. The volume
+//!   this ignores is below `tolerance x` (the face area it would have had).
+//! - The removed set is grown from the vertex farthest outside, so it is
+//!   connected; if rounding leaves kept vertices enclosed by removed ones
+//!   (possible only for vertices within rounding of the plane) they are
+//!   removed too, so that the boundary is one cycle and the result is
+//!   always a closed, consistently oriented polyhedron. A cut that still
+//!   cannot be made consistent is skipped and counted
+//!   ([`Cell::degenerate_cuts`]); none of the tests, lattices included,
+//!   produces one.
+//! - Neighbours and walls are processed nearest plane first, in a total
+//!   order of the planes themselves (offset, then normal, then input
+//!   index). The result is therefore the same, bit for bit, for any order
+//!   of the input lists; of two inputs giving the same plane, the one
+//!   listed first gets the face and the other none.
+//! - The volume is never negative and nothing is NaN for finite input: an
+//!   empty cell has volume 0 and no faces.
+//! - A neighbour at the particle's own centre (the host passing the
+//!   particle itself) is ignored in [`Tessellation::Voronoi`] and in
+//!   [`Tessellation::Radical`] when its radius is not larger; a larger
+//!   coincident radical neighbour empties the cell (its power is lower
+//!   everywhere).
+//!
+//! ## Capacities
+//!
+//! - [`MAX_FACES`] = 128 faces present at once (neighbours, walls and the
+//!   surviving faces of the starting cube), hence [`MAX_VERTICES`] = 252
+//!   vertices (a polyhedron with `F` faces and simple vertices has
+//!   `2 F - 4`). A radical cell of the largest particle in a packing with
+//!   radius ratio 4 has about 60 faces.
+//! - [`MAX_INPUTS`] = 65535 neighbours plus walls per call. Of the planes
+//!   within reach of the starting cube, the nearest 256 are sorted; further
+//!   ones (rare: a small cutoff has few) are tried after them in input
+//!   order, so only they can break the bitwise order independence.
+//!
+//! Exceeding a capacity gives [`Error::Capacity`].
+
+use crate::error::{finite_vec, non_negative, positive, Error};
+use crate::geometry::Wall;
+use crate::real::Real;
+use crate::vector::Vec3;
+
+/// Most faces a cell can have at any stage of its construction.
+pub const MAX_FACES: usize = 128;
+/// Most vertices a cell can have: `2 MAX_FACES - 4`.
+pub const MAX_VERTICES: usize = 2 * MAX_FACES - 4;
+/// Most neighbours plus walls accepted in one call.
+pub const MAX_INPUTS: usize = u16::MAX as usize;
+/// Candidate planes sorted before clipping; see the module docs.
+const MAX_SORTED: usize = 256;
+/// Slots of the index-addressed arrays: every `u8` index is in bounds.
+const SLOTS: usize = 256;
+/// `source` of the starting cube's planes.
+const BOUND: u16 = u16::MAX;
+
+/// Marks of vertices during a cut.
+const KEPT: u8 = 0;
+const REMOVED: u8 = 1;
+const REACHED: u8 = 2;
+const FREE: u8 = 3;
+
+/// How the plane between the particle and a neighbour is placed.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Tessellation {
+    /// Plain Voronoi: the perpendicular bisector, `h = d / 2`. Radii are
+    /// ignored (they may be anything finite and non-negative).
+    #[default]
+    Voronoi = 0,
+    /// Radical (power, Laguerre) cell: `h = (d^2 + R_p^2 - R_q^2) / (2 d)`.
+    /// Equal radii give the plain Voronoi cell.
+    Radical = 1,
+}
+
+/// What a face of the cell is shared with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FaceSource {
+    /// The neighbour at this index of the neighbour list.
+    Neighbour(usize),
+    /// The wall at this index of the wall list.
+    Wall(usize),
+    /// A face of the starting cube: the cell is not closed by its
+    /// neighbours and walls within the cutoff.
+    Bound,
+}
+
+/// One face of a cell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Face<T> {
+    /// What the face is shared with.
+    pub source: FaceSource,
+    /// Area (m^2), >= 0. A face can have zero area when its plane only
+    /// touches the cell along an edge beyond the tolerance.
+    pub area: T,
+    /// Centroid of the face relative to the particle centre (m). For a face
+    /// of zero area, the mean of its vertices.
+    pub centroid: Vec3<T>,
+    /// Unit normal pointing out of the cell.
+    pub normal: Vec3<T>,
+    /// Signed distance from the particle centre to the face plane along
+    /// `normal` (m): `h` above; the `r_i` of seed 000 (Eq. 6).
+    pub distance: T,
+    /// Distance between the particle's and the neighbour's centres (m);
+    /// 0 for walls and cube faces.
+    pub centre_distance: T,
+    /// Radius of the neighbour (m); 0 for walls and cube faces.
+    pub neighbour_radius: T,
+    /// Number of vertices of the face (>= 3), a vertex where more than
+    /// three faces meet counted once per extra face.
+    pub vertices: usize,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Plane<T> {
+    /// Unit outward normal.
+    n: Vec3<T>,
+    /// Offset: the plane is `n . x = h` (x relative, in units of L).
+    h: T,
+    /// Centre distance of a neighbour (units of L); 0 otherwise.
+    d: T,
+    /// Radius of a neighbour (units of L); 0 otherwise.
+    r: T,
+    /// Input index (neighbours, then walls) or `BOUND`.
+    source: u16,
+    /// Vertices on this face; 0 for a free slot.
+    degree: u16,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Vertex<T> {
+    /// Position relative to the particle centre (units of L).
+    pos: Vec3<T>,
+    /// The three planes meeting here, counter-clockwise seen from outside.
+    /// The fourth entry is padding so that a corner index masked with `& 3`
+    /// is always in bounds.
+    p: [u8; 4],
+    /// `a[i]`: the vertex across the edge between planes `p[i+1]` and
+    /// `p[i+2]` (indices mod 3). Going counter-clockwise around face
+    /// `p[i]`, the vertex after this one is `a[i+1]`.
+    a: [u8; 4],
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Edge<T> {
+    /// Position of the new vertex on this edge.
+    pos: Vec3<T>,
+    /// The edge is `x -> y` in the removed vertex.
+    x: u8,
+    y: u8,
+    /// The kept vertex across the edge.
+    kept: u8,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Key<T> {
+    h: T,
+    id: u16,
+}
+
+#[inline(always)]
+fn next3(i: usize) -> usize {
+    if i >= 2 {
+        0
+    } else {
+        i + 1
+    }
+}
+
+#[inline(always)]
+fn prev3(i: usize) -> usize {
+    if i == 0 {
+        2
+    } else {
+        i - 1
+    }
+}
+
+/// The cell of one particle, with the storage its construction needs.
+///
+/// A `Cell` is a plain value of fixed size (about 45 KB in f64, 30 KB in
+/// f32) that the caller owns and reuses for any number of particles: build
+/// it once with [`Cell::new`] (per thread), then call [`Cell::compute`] per
+/// particle and read the results until the next call. Nothing is
+/// allocated.
+#[derive(Clone)]
+pub struct Cell<T> {
+    valid: bool,
+    empty: bool,
+    tessellation: Tessellation,
+    centre: Vec3<T>,
+    radius: T,
+    scale: T,
+    volume: T,
+    surface: T,
+    r2max: T,
+    degenerate: u32,
+    n_inputs_neighbours: usize,
+    n_vert: usize,
+    n_planes: usize,
+    n_live: usize,
+    n_free: usize,
+    vert: [Vertex<T>; SLOTS],
+    planes: [Plane<T>; SLOTS],
+    free: [u8; SLOTS],
+    area: [T; SLOTS],
+    centroid: [Vec3<T>; SLOTS],
+    // Scratch of one cut.
+    s: [T; SLOTS],
+    mark: [u8; SLOTS],
+    list: [u8; SLOTS],
+    queue: [u8; SLOTS],
+    edges: [Edge<T>; SLOTS],
+    order: [Key<T>; MAX_SORTED],
+}
+
+impl<T: Real> Default for Cell<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<T: Real> core::fmt::Debug for Cell<T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Cell")
+            .field("volume", &self.volume())
+            .field("faces", &self.face_count())
+            .field("vertices", &self.vertex_count())
+            .finish()
+    }
+}
+
+/// Total order of candidate planes: offset, then normal, then input index.
+#[inline]
+fn key_less<T: Real>(a: &Key<T>, b: &Key<T>, na: impl Fn(u16) -> Vec3<T>) -> bool {
+    if a.h != b.h {
+        return a.h < b.h;
+    }
+    if a.id == b.id {
+        return false;
+    }
+    let (u, v) = (na(a.id), na(b.id));
+    for (x, y) in [(u.x, v.x), (u.y, v.y), (u.z, v.z)] {
+        if x != y {
+            return x < y;
+        }
+    }
+    a.id < b.id
+}
+
+/// Restores the heap property below `i` in `heap[..len]`, where `before(a,
+/// b)` means `a` belongs nearer the root than `b`.
+fn sift_down<T: Copy>(heap: &mut [T], len: usize, mut i: usize, before: &impl Fn(&T, &T) -> bool) {
+    let len = len.min(heap.len());
+    loop {
+        let l = 2 * i + 1;
+        if l >= len {
+            return;
+        }
+        let r = l + 1;
+        let c = match (heap.get(l), heap.get(r)) {
+            (Some(hl), Some(hr)) if r < len && before(hr, hl) => r,
+            _ => l,
+        };
+        match (heap.get(c), heap.get(i)) {
+            (Some(hc), Some(hi)) if before(hc, hi) => heap.swap(c, i),
+            _ => return,
+        }
+        i = c;
+    }
+}
+
+fn heapify<T: Copy>(heap: &mut [T], len: usize, before: &impl Fn(&T, &T) -> bool) {
+    let len = len.min(heap.len());
+    for i in (0..len / 2).rev() {
+        sift_down(heap, len, i, before);
+    }
+}
+
+/// The plane of an input, or `None` when it cannot cut (a coincident
+/// neighbour that is ignored). `Err` for invalid input.
+struct Inputs<'a, T, F> {
+    tessellation: Tessellation,
+    centre: Vec3<T>,
+    radius: T,
+    inv: T,
+    count: usize,
+    neighbour: F,
+    walls: &'a [Wall<T>],
+}
+
+/// What an input contributes: a plane, nothing, or an empty cell.
+enum Half<T> {
+    Plane(Plane<T>),
+    Ignore,
+    Empties,
+}
+
+impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
+    fn half(&self, id: usize) -> Result<Half<T>, Error> {
+        if id < self.count {
+            let (c, r) = (self.neighbour)(id).ok_or(Error::Inconsistent)?;
+            finite_vec(c)?;
+            non_negative(r)?;
+            let rel = (c - self.centre) * self.inv;
+            let d2 = rel.norm_squared();
+            if !d2.is_finite() {
+                // Farther than any plane can matter.
+                return Ok(Half::Ignore);
+            }
+            if d2 < T::MIN_POSITIVE {
+                return Ok(match self.tessellation {
+                    Tessellation::Radical if r > self.radius => Half::Empties,
+                    _ => Half::Ignore,
+                });
+            }
+            let d = d2.sqrt();
+            let n = rel * (T::ONE / d);
+            let h = match self.tessellation {
+                Tessellation::Voronoi => d * T::HALF,
+                Tessellation::Radical => {
+                    let rp = self.radius * self.inv;
+                    let rq = r * self.inv;
+                    let shift = (rp - rq) * ((rp + rq) / d);
+                    if shift.is_finite() {
+                        (d + shift) * T::HALF
+                    } else if rp > rq {
+                        T::MAX
+                    } else {
+                        -T::MAX
+                    }
+                }
+            };
+            Ok(Half::Plane(Plane {
+                n,
+                h,
+                d,
+                r: r * self.inv,
+                source: id as u16,
+                degree: 0,
+            }))
+        } else {
+            let w = self.walls.get(id - self.count).ok_or(Error::Inconsistent)?;
+            let w = Wall::new(w.point, w.normal, Vec3::ZERO)?;
+            // The cell is on the side the wall normal points into: outward
+            // normal of the cell is -normal.
+            let n = -w.normal;
+            let h = n.dot(w.point - self.centre) * self.inv;
+            let h = if h.is_finite() {
+                h
+            } else if n.dot(w.point - self.centre) > T::ZERO {
+                T::MAX
+            } else {
+                -T::MAX
+            };
+            Ok(Half::Plane(Plane {
+                n,
+                h,
+                d: T::ZERO,
+                r: T::ZERO,
+                source: id as u16,
+                degree: 0,
+            }))
+        }
+    }
+
+    fn normal(&self, id: u16) -> Vec3<T> {
+        match self.half(id as usize) {
+            Ok(Half::Plane(p)) => p.n,
+            _ => Vec3::ZERO,
+        }
+    }
+}
+
+impl<T: Real> Cell<T> {
+    /// An empty cell with all storage zeroed. Large: keep it and reuse it.
+    #[must_use]
+    pub fn new() -> Self {
+        Self {
+            valid: false,
+            empty: true,
+            tessellation: Tessellation::Voronoi,
+            centre: Vec3::ZERO,
+            radius: T::ZERO,
+            scale: T::ONE,
+            volume: T::ZERO,
+            surface: T::ZERO,
+            r2max: T::ZERO,
+            degenerate: 0,
+            n_inputs_neighbours: 0,
+            n_vert: 0,
+            n_planes: 0,
+            n_live: 0,
+            n_free: 0,
+            vert: [Vertex::default(); SLOTS],
+            planes: [Plane::default(); SLOTS],
+            free: [0; SLOTS],
+            area: [T::ZERO; SLOTS],
+            centroid: [Vec3::ZERO; SLOTS],
+            s: [T::ZERO; SLOTS],
+            mark: [KEPT; SLOTS],
+            list: [0; SLOTS],
+            queue: [0; SLOTS],
+            edges: [Edge::default(); SLOTS],
+            order: [Key::default(); MAX_SORTED],
+        }
+    }
+
+    /// The classification tolerance in units of the cutoff: `32 eps`.
+    #[inline(always)]
+    fn tol() -> T {
+        T::c(32.0) * T::EPSILON
+    }
+
+    /// The classification tolerance (m) of the last computed cell:
+    /// `32 eps cutoff`. Vertices within it of a plane count as on the
+    /// plane.
+    #[must_use]
+    pub fn tolerance(&self) -> T {
+        Self::tol() * self.scale
+    }
+
+    /// Computes the cell of the particle at `centre` with radius `radius`
+    /// from its neighbours (centres `centres[k]`, radii `radii[k]`) and
+    /// `walls`.
+    ///
+    /// - `tessellation`: bisector or radical planes (see the module docs).
+    /// - `centre` (m), `radius` (m, >= 0; used only by
+    ///   [`Tessellation::Radical`]).
+    /// - `centres`, `radii`: the neighbours, in any order, duplicates and
+    ///   the particle itself allowed. `radii` must have the length of
+    ///   `centres`, or be empty in [`Tessellation::Voronoi`].
+    /// - `walls`: plane walls; the cell lies on the side their normals
+    ///   point into. The normals need not be unit vectors.
+    /// - `cutoff` (m, > 0): the host's promise that every particle whose
+    ///   centre lies within `cutoff` of `centre` is listed. It sets the
+    ///   starting cube (half-width `cutoff`), the unit of the internal
+    ///   coordinates and the tolerance, and is what [`Cell::is_complete`]
+    ///   compares with. Choose it near the security distance (about
+    ///   `3 R` in a dense monodisperse packing): a much larger one only
+    ///   loosens the tolerance.
+    ///
+    /// Errors: [`Error::NonFinite`] for any non-finite input,
+    /// [`Error::OutOfDomain`] for a negative radius, a cutoff <= 0 or a zero
+    /// wall normal, [`Error::Inconsistent`] for mismatched lengths,
+    /// [`Error::Capacity`] beyond [`MAX_INPUTS`] inputs or [`MAX_FACES`]
+    /// faces. After an error the cell is empty (volume 0, no faces).
+    #[allow(clippy::too_many_arguments)]
+    pub fn compute(
+        &mut self,
+        tessellation: Tessellation,
+        centre: Vec3<T>,
+        radius: T,
+        centres: &[Vec3<T>],
+        radii: &[T],
+        walls: &[Wall<T>],
+        cutoff: T,
+    ) -> Result<(), Error> {
+        let n = centres.len();
+        if radii.len() != n && !(radii.is_empty() && tessellation == Tessellation::Voronoi) {
+            self.valid = false;
+            return Err(Error::Inconsistent);
+        }
+        self.compute_with(
+            tessellation,
+            centre,
+            radius,
+            n,
+            |k| {
+                let c = *centres.get(k)?;
+                Some((c, radii.get(k).copied().unwrap_or(T::ZERO)))
+            },
+            walls,
+            cutoff,
+        )
+    }
+
+    /// As [`Cell::compute`], with the neighbours read through
+    /// `neighbour(k)` for `k < count`, which returns the centre and radius
+    /// of neighbour `k`, or `None` (giving [`Error::Inconsistent`]), e.g. to
+    /// read the host's global arrays through an index list. It is called
+    /// once or twice per neighbour.
+    #[allow(clippy::too_many_arguments)]
+    pub fn compute_with<F>(
+        &mut self,
+        tessellation: Tessellation,
+        centre: Vec3<T>,
+        radius: T,
+        count: usize,
+        neighbour: F,
+        walls: &[Wall<T>],
+        cutoff: T,
+    ) -> Result<(), Error>
+    where
+        F: Fn(usize) -> Option<(Vec3<T>, T)>,
+    {
+        self.valid = false;
+        let r = self.build(
+            tessellation,
+            centre,
+            radius,
+            count,
+            neighbour,
+            walls,
+            cutoff,
+        );
+        match r {
+            Ok(()) => {
+                self.valid = true;
+                Ok(())
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn build<F>(
+        &mut self,
+        tessellation: Tessellation,
+        centre: Vec3<T>,
+        radius: T,
+        count: usize,
+        neighbour: F,
+        walls: &[Wall<T>],
+        cutoff: T,
+    ) -> Result<(), Error>
+    where
+        F: Fn(usize) -> Option<(Vec3<T>, T)>,
+    {
+        finite_vec(centre)?;
+        non_negative(radius)?;
+        positive(cutoff)?;
+        if cutoff < T::MIN_POSITIVE {
+            return Err(Error::OutOfDomain);
+        }
+        let total = count.checked_add(walls.len()).ok_or(Error::Capacity)?;
+        if total > MAX_INPUTS {
+            return Err(Error::Capacity);
+        }
+        let inputs = Inputs {
+            tessellation,
+            centre,
+            radius,
+            inv: T::ONE / cutoff,
+            count,
+            neighbour,
+            walls,
+        };
+        self.tessellation = tessellation;
+        self.centre = centre;
+        self.radius = radius;
+        self.scale = cutoff;
+        self.n_inputs_neighbours = count;
+        self.degenerate = 0;
+        self.init_cube();
+
+        // Pass 1: validate every input; keep the candidate planes that can
+        // reach the cube, the nearest MAX_SORTED of them in `order`.
+        let reach = T::c(1.75); // > sqrt(3), the cube's corner distance
+        let normal = |id: u16| inputs.normal(id);
+        let less = |a: &Key<T>, b: &Key<T>| key_less(a, b, normal);
+        let greater = |a: &Key<T>, b: &Key<T>| key_less(b, a, normal);
+        let mut len = 0usize;
+        let mut overflow = false;
+        let mut emptied = false;
+        for id in 0..total {
+            let plane = match inputs.half(id)? {
+                Half::Plane(p) => p,
+                Half::Ignore => continue,
+                Half::Empties => {
+                    emptied = true;
+                    continue;
+                }
+            };
+            if plane.h >= reach {
+                continue;
+            }
+            let key = Key {
+                h: plane.h,
+                id: id as u16,
+            };
+            if len < MAX_SORTED {
+                if let Some(slot) = self.order.get_mut(len) {
+                    *slot = key;
+                }
+                len += 1;
+                if len == MAX_SORTED {
+                    heapify(&mut self.order, len, &greater);
+                }
+            } else {
+                overflow = true;
+                if let Some(top) = self.order.first_mut() {
+                    if less(&key, top) {
+                        *top = key;
+                        sift_down(&mut self.order, len, 0, &greater);
+                    }
+                }
+            }
+        }
+        if emptied {
+            self.set_empty();
+            return Ok(());
+        }
+        // The largest key kept: inputs beyond it were not sorted.
+        let threshold = if overflow {
+            self.order.first().copied()
+        } else {
+            None
+        };
+
+        // Pass 2: clip, nearest plane first, until no plane can reach the
+        // cell.
+        heapify(&mut self.order, len, &less);
+        let mut exhausted = true;
+        while len > 0 {
+            let key = match self.order.first().copied() {
+                Some(k) => k,
+                None => break,
+            };
+            len -= 1;
+            self.order.swap(0, len);
+            sift_down(&mut self.order, len, 0, &less);
+            if key.h.sq() > self.r2max && key.h > T::ZERO {
+                exhausted = false;
+                break;
+            }
+            if let Half::Plane(p) = inputs.half(key.id as usize)? {
+                if self.cut(p)? {
+                    exhausted = false;
+                    break;
+                }
+            }
+        }
+        // Pass 3 (only after an overflow of the sorted set): the rest, in
+        // input order.
+        if let (true, Some(th)) = (exhausted, threshold) {
+            for id in 0..total {
+                if let Half::Plane(p) = inputs.half(id)? {
+                    let key = Key {
+                        h: p.h,
+                        id: id as u16,
+                    };
+                    if p.h >= reach || !less(&th, &key) {
+                        continue;
+                    }
+                    if p.h.sq() > self.r2max && p.h > T::ZERO {
+                        continue;
+                    }
+                    if self.cut(p)? {
+                        break;
+                    }
+                }
+            }
+        }
+        if !self.empty {
+            self.finish();
+        }
+        Ok(())
+    }
+
+    fn set_empty(&mut self) {
+        self.empty = true;
+        self.n_vert = 0;
+        self.n_live = 0;
+        self.n_planes = 0;
+        self.n_free = 0;
+        self.volume = T::ZERO;
+        self.surface = T::ZERO;
+        self.r2max = T::ZERO;
+    }
+
+    /// The starting cube `[-1, 1]^3` (units of the cutoff).
+    fn init_cube(&mut self) {
+        self.empty = false;
+        self.volume = T::ZERO;
+        self.surface = T::ZERO;
+        self.n_free = 0;
+        self.n_planes = 6;
+        self.n_live = 6;
+        self.n_vert = 8;
+        self.r2max = T::c(3.0);
+        for (k, p) in self.planes.iter_mut().take(6).enumerate() {
+            let sign = if k % 2 == 0 { T::ONE } else { -T::ONE };
+            let mut n = Vec3::ZERO;
+            match k / 2 {
+                0 => n.x = sign,
+                1 => n.y = sign,
+                _ => n.z = sign,
+            }
+            *p = Plane {
+                n,
+                h: T::ONE,
+                d: T::ZERO,
+                r: T::ZERO,
+                source: BOUND,
+                degree: 4,
+            };
+        }
+        for (id, v) in self.vert.iter_mut().take(8).enumerate() {
+            let b = [id & 1, (id >> 1) & 1, (id >> 2) & 1];
+            let coord = |bit: usize| if bit == 1 { T::ONE } else { -T::ONE };
+            // Plane of axis k on this vertex's side: 2k for +, 2k+1 for -.
+            let pl = |k: usize| (2 * k + 1 - b[k]) as u8;
+            let positive = (b[0] + b[1] + b[2]) % 2 == 1;
+            let axes = if positive { [0, 1, 2] } else { [0, 2, 1] };
+            let mut p = [0u8; 4];
+            let mut a = [0u8; 4];
+            for (i, &k) in axes.iter().enumerate() {
+                p[i] = pl(k);
+                a[i] = (id ^ (1 << k)) as u8;
+            }
+            *v = Vertex {
+                pos: Vec3::new(coord(b[0]), coord(b[1]), coord(b[2])),
+                p,
+                a,
+            };
+        }
+        for m in self.mark.iter_mut() {
+            *m = KEPT;
+        }
+    }
+
+    /// Clips the cell by `n . x <= h`. Returns `Ok(true)` when the cell
+    /// became empty.
+    fn cut(&mut self, pl: Plane<T>) -> Result<bool, Error> {
+        let n = self.n_vert.min(MAX_VERTICES);
+        let tol = Self::tol();
+        let mut smax = -T::MAX;
+        let mut smin = T::MAX;
+        let (mut imax, mut imin) = (0u8, 0u8);
+        for (t, (v, s)) in self.vert.iter().zip(self.s.iter_mut()).take(n).enumerate() {
+            let d = pl.n.dot(v.pos) - pl.h;
+            *s = d;
+            if d > smax {
+                smax = d;
+                imax = t as u8;
+            }
+            if d < smin {
+                smin = d;
+                imin = t as u8;
+            }
+        }
+        if smax <= tol {
+            return Ok(false);
+        }
+        if smin > tol {
+            self.set_empty();
+            return Ok(true);
+        }
+        self.apply(pl, imax, imin)?;
+        Ok(false)
+    }
+
+    /// The second half of [`Cell::cut`], with the signed distances of the
+    /// vertices in `s`, `imax` outside and `imin` inside the plane.
+    fn apply(&mut self, pl: Plane<T>, imax: u8, imin: u8) -> Result<(), Error> {
+        let n = self.n_vert.min(MAX_VERTICES);
+        let tol = Self::tol();
+        // The connected set of vertices outside, grown from the farthest.
+        self.mark[imax as usize] = REMOVED;
+        self.list[0] = imax;
+        let mut len = 1usize;
+        let mut head = 0usize;
+        while head < len {
+            let t = self.list[head & 0xff] as usize;
+            head += 1;
+            for i in 0..3 {
+                let u = self.vert[t].a[i] as usize;
+                if self.mark[u] != REMOVED && self.s[u] > tol {
+                    self.mark[u] = REMOVED;
+                    self.list[len & 0xff] = u as u8;
+                    len += 1;
+                }
+            }
+        }
+        let mut boundary = self.walk(n, len);
+        if boundary.is_none() {
+            // Enclosed kept vertices: remove what is not connected to the
+            // innermost vertex, then try once more.
+            len = self.fill_holes(n, len, imin);
+            boundary = self.walk(n, len);
+        }
+        let l = match boundary {
+            Some(l) => l,
+            None => {
+                for k in 0..len {
+                    let t = self.list[k & 0xff] as usize;
+                    self.mark[t] = KEPT;
+                }
+                self.degenerate += 1;
+                return Ok(());
+            }
+        };
+        self.replace(n, len, l, pl)?;
+        let mut r2 = T::ZERO;
+        for v in self.vert.iter().take(self.n_vert) {
+            r2 = r2.max(v.pos.norm_squared());
+        }
+        self.r2max = r2;
+        Ok(())
+    }
+
+    /// Walks the boundary of the removed set `list[..len]` once, filling
+    /// `edges` with the new vertices; `Some(number of edges)` when the
+    /// boundary is a single cycle of at least three edges.
+    fn walk(&mut self, n: usize, len: usize) -> Option<usize> {
+        let mut count = 0usize;
+        let mut start = None;
+        for k in 0..len {
+            let t = self.list[k & 0xff] as usize;
+            for i in 0..3 {
+                if self.mark[self.vert[t].a[i] as usize] != REMOVED {
+                    count += 1;
+                    if start.is_none() {
+                        start = Some((t, i));
+                    }
+                }
+            }
+        }
+        let (t0, i0) = start?;
+        let (mut t, mut i) = (t0, i0);
+        let mut l = 0usize;
+        loop {
+            if l >= count || l >= SLOTS {
+                return None;
+            }
+            let v = self.vert[t];
+            let x = v.p[next3(i) & 3];
+            let y = v.p[prev3(i) & 3];
+            let u = v.a[i & 3] as usize;
+            let (st, su) = (self.s[t], self.s[u]);
+            let pu = self.vert[u].pos;
+            let den = st - su;
+            let g = if den > T::ZERO {
+                (-su / den).max(T::ZERO).min(T::ONE)
+            } else {
+                T::ZERO
+            };
+            self.edges[l & 0xff] = Edge {
+                pos: pu + (v.pos - pu) * g,
+                x,
+                y,
+                kept: u as u8,
+            };
+            l += 1;
+            // Turn around plane y through removed vertices to the next
+            // boundary edge, which leaves y.
+            let mut c = t;
+            let mut k = prev3(i);
+            let mut steps = 0usize;
+            let (nt, ni) = loop {
+                let e = prev3(k);
+                let nb = self.vert[c].a[e & 3] as usize;
+                if self.mark[nb] != REMOVED {
+                    break (c, e);
+                }
+                c = nb;
+                let w = self.vert[c];
+                k = (0..3).find(|&j| w.p[j] == y)?;
+                steps += 1;
+                if steps > n {
+                    return None;
+                }
+            };
+            if nt == t0 && ni == i0 {
+                break;
+            }
+            t = nt;
+            i = ni;
+        }
+        if l == count && l >= 3 {
+            Some(l)
+        } else {
+            None
+        }
+    }
+
+    /// Adds to the removed set every kept vertex not connected (through
+    /// kept vertices) to the innermost one, `imin`. Returns the new length
+    /// of the removed list.
+    fn fill_holes(&mut self, n: usize, mut len: usize, imin: u8) -> usize {
+        self.mark[imin as usize] = REACHED;
+        self.queue[0] = imin;
+        let (mut head, mut qlen) = (0usize, 1usize);
+        while head < qlen {
+            let t = self.queue[head & 0xff] as usize;
+            head += 1;
+            for i in 0..3 {
+                let u = self.vert[t].a[i] as usize;
+                if self.mark[u] == KEPT {
+                    self.mark[u] = REACHED;
+                    self.queue[qlen & 0xff] = u as u8;
+                    qlen += 1;
+                }
+            }
+        }
+        for t in 0..n {
+            match self.mark[t & 0xff] {
+                KEPT => {
+                    self.mark[t & 0xff] = REMOVED;
+                    self.list[len & 0xff] = t as u8;
+                    len += 1;
+                }
+                REACHED => self.mark[t & 0xff] = KEPT,
+                _ => {}
+            }
+        }
+        len
+    }
+
+    /// Replaces the removed vertices `list[..len]` by the `l` new vertices
+    /// in `edges`, all on the new plane `pl`.
+    fn replace(&mut self, n: usize, len: usize, l: usize, pl: Plane<T>) -> Result<(), Error> {
+        let new_n = n + l - len.min(n + l);
+        if new_n > MAX_VERTICES {
+            return Err(Error::Capacity);
+        }
+        // Planes losing all their vertices free their slots.
+        for k in 0..len {
+            let t = self.list[k & 0xff] as usize;
+            for i in 0..3 {
+                let p = self.vert[t].p[i] as usize;
+                let deg = &mut self.planes[p].degree;
+                *deg = deg.saturating_sub(1);
+                if *deg == 0 {
+                    self.free[self.n_free & 0xff] = p as u8;
+                    self.n_free += 1;
+                    self.n_live -= 1;
+                }
+            }
+        }
+        if self.n_live >= MAX_FACES {
+            return Err(Error::Capacity);
+        }
+        let q = if self.n_free > 0 {
+            self.n_free -= 1;
+            self.free[self.n_free & 0xff] as usize
+        } else {
+            self.n_planes += 1;
+            self.n_planes - 1
+        } & 0xff;
+        self.n_live += 1;
+        self.planes[q] = Plane {
+            degree: l as u16,
+            ..pl
+        };
+        let list = self.list;
+        let slot = |k: usize| -> usize {
+            if k < len {
+                list[k & 0xff] as usize
+            } else {
+                (n + k - len) & 0xff
+            }
+        };
+        for k in 0..l {
+            let e = self.edges[k & 0xff];
+            let sk = slot(k);
+            let next = slot(if k + 1 == l { 0 } else { k + 1 });
+            let prev = slot(if k == 0 { l - 1 } else { k - 1 });
+            self.vert[sk] = Vertex {
+                pos: e.pos,
+                p: [q as u8, e.x, e.y, 0],
+                a: [e.kept, next as u8, prev as u8, 0],
+            };
+            self.mark[sk] = KEPT;
+            self.planes[e.x as usize].degree += 1;
+            self.planes[e.y as usize].degree += 1;
+            let u = e.kept as usize;
+            let w = self.vert[u];
+            if let Some(m) = (0..3).find(|&m| w.p[next3(m) & 3] == e.y && w.p[prev3(m) & 3] == e.x)
+            {
+                self.vert[u].a[m & 3] = sk as u8;
+            }
+        }
+        if l >= len {
+            self.n_vert = n + l - len;
+            return Ok(());
+        }
+        // Fewer new vertices than removed ones: move the last vertices into
+        // the holes.
+        for k in l..len {
+            self.mark[list[k & 0xff] as usize] = FREE;
+        }
+        let mut end = n;
+        for k in l..len {
+            let h = list[k & 0xff] as usize;
+            while end > 0 && self.mark[(end - 1) & 0xff] == FREE {
+                end -= 1;
+            }
+            if h >= end {
+                continue;
+            }
+            let m = (end - 1) & 0xff;
+            let v = self.vert[m];
+            self.vert[h] = v;
+            self.mark[h] = KEPT;
+            self.mark[m] = FREE;
+            end -= 1;
+            for j in 0..3 {
+                let nb = v.a[j] as usize;
+                let (from, to) = (v.p[next3(j) & 3], v.p[prev3(j) & 3]);
+                let w = self.vert[nb];
+                if let Some(c) = (0..3).find(|&c| {
+                    w.p[next3(c) & 3] == to && w.p[prev3(c) & 3] == from && w.a[c & 3] as usize == m
+                }) {
+                    self.vert[nb].a[c & 3] = h as u8;
+                }
+            }
+        }
+        while end > 0 && self.mark[(end - 1) & 0xff] == FREE {
+            end -= 1;
+        }
+        for m in self.mark.iter_mut().skip(end).take(n - end.min(n)) {
+            *m = KEPT;
+        }
+        self.n_vert = end;
+        Ok(())
+    }
+
+    /// Face areas, centroids and the volume.
+    fn finish(&mut self) {
+        let np = self.n_planes.min(SLOTS);
+        for k in 0..np {
+            self.area[k & 0xff] = T::ZERO;
+            self.centroid[k & 0xff] = Vec3::ZERO;
+        }
+        // Fan of each face around the foot of the perpendicular from the
+        // centre, o = h n: triangle (o, v_t, v_next) has signed area
+        // n . (w_t x w_next) / 2 with w = v - o, centroid o + (w_t +
+        // w_next) / 3. `centroid` accumulates area-weighted sums first.
+        let nv = self.n_vert.min(MAX_VERTICES);
+        for t in 0..nv {
+            let v = self.vert[t & 0xff];
+            for i in 0..3 {
+                let p = v.p[i] as usize;
+                let u = v.a[next3(i) & 3] as usize;
+                let pl = self.planes[p];
+                let o = pl.n * pl.h;
+                let wt = v.pos - o;
+                let wu = self.vert[u].pos - o;
+                let a = pl.n.dot(wt.cross(wu)) * T::HALF;
+                self.area[p] += a;
+                self.centroid[p] += (wt + wu) * a;
+            }
+        }
+        let third = T::ONE / T::c(3.0);
+        let mut volume = T::ZERO;
+        let mut degenerate_face = false;
+        for k in 0..np {
+            let pl = self.planes[k & 0xff];
+            if pl.degree == 0 {
+                continue;
+            }
+            let a = self.area[k & 0xff];
+            volume += pl.h * a;
+            if a > T::ZERO {
+                self.centroid[k & 0xff] = pl.n * pl.h + self.centroid[k & 0xff] * (third / a);
+            } else {
+                degenerate_face = true;
+                self.centroid[k & 0xff] = Vec3::ZERO;
+            }
+        }
+        if degenerate_face {
+            // Zero-area faces: the mean of their vertices.
+            for t in 0..nv {
+                let v = self.vert[t & 0xff];
+                for i in 0..3 {
+                    let p = v.p[i] as usize;
+                    let deg = self.planes[p].degree;
+                    if self.area[p] <= T::ZERO && deg > 0 {
+                        self.centroid[p] += v.pos * (T::ONE / T::from_usize(deg as usize));
+                    }
+                }
+            }
+        }
+        let l = self.scale;
+        let mut surface = T::ZERO;
+        for k in 0..np {
+            let a = self.area[k & 0xff].max(T::ZERO) * l * l;
+            self.area[k & 0xff] = a;
+            self.centroid[k & 0xff] = self.centroid[k & 0xff] * l;
+            if self.planes[k & 0xff].degree > 0 {
+                surface += a;
+            }
+        }
+        self.volume = (volume * third).max(T::ZERO) * l * l * l;
+        self.surface = surface;
+    }
+
+    /// `true` when the last [`Cell::compute`] succeeded.
+    #[must_use]
+    pub fn is_valid(&self) -> bool {
+        self.valid
+    }
+
+    /// `true` when the cell is empty (after an error, or when the
+    /// particle's power is higher everywhere than some neighbour's, or when
+    /// walls exclude it).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        !self.valid || self.empty
+    }
+
+    /// Volume of the cell (m^3), >= 0.
+    #[must_use]
+    pub fn volume(&self) -> T {
+        if self.is_empty() {
+            T::ZERO
+        } else {
+            self.volume
+        }
+    }
+
+    /// Total area of the cell's faces (m^2).
+    #[must_use]
+    pub fn surface_area(&self) -> T {
+        if self.is_empty() {
+            T::ZERO
+        } else {
+            self.surface
+        }
+    }
+
+    /// Number of faces (with a bounding-cube face counted as a face).
+    #[must_use]
+    pub fn face_count(&self) -> usize {
+        if self.is_empty() {
+            0
+        } else {
+            self.n_live
+        }
+    }
+
+    /// Number of vertices (triangles of the dual: a vertex where `k > 3`
+    /// faces meet counts `k - 2` times).
+    #[must_use]
+    pub fn vertex_count(&self) -> usize {
+        if self.is_empty() {
+            0
+        } else {
+            self.n_vert
+        }
+    }
+
+    /// The vertices relative to the particle centre (m).
+    pub fn vertices(&self) -> impl Iterator<Item = Vec3<T>> + '_ {
+        let l = self.scale;
+        self.vert
+            .iter()
+            .take(self.vertex_count())
+            .map(move |v| v.pos * l)
+    }
+
+    /// Largest distance from the particle centre to a vertex (m); 0 for an
+    /// empty cell.
+    #[must_use]
+    pub fn max_vertex_distance(&self) -> T {
+        if self.is_empty() {
+            T::ZERO
+        } else {
+            self.r2max.sqrt() * self.scale
+        }
+    }
+
+    /// `true` when a face of the starting cube survived: the neighbours and
+    /// walls within the cutoff do not close the cell.
+    #[must_use]
+    pub fn touches_bound(&self) -> bool {
+        !self.is_empty() && self.live_planes().any(|(_, p)| p.source == BOUND)
+    }
+
+    /// Clipping steps skipped because rounding made the cut inconsistent
+    /// (see the module docs); 0 in every case the tests know.
+    #[must_use]
+    pub fn degenerate_cuts(&self) -> u32 {
+        self.degenerate
+    }
+
+    /// The centre distance (m) within which every particle of radius at
+    /// most `max_radius` must have been listed for this to be the true
+    /// cell: `r_max + sqrt(r_max^2 + max_radius^2 - R_p^2)` (radical) or
+    /// `2 r_max` (Voronoi), `r_max` the [`Cell::max_vertex_distance`].
+    /// 0 for an empty cell (more neighbours cannot make it non-empty).
+    #[must_use]
+    pub fn security_distance(&self, max_radius: T) -> T {
+        if self.is_empty() {
+            return T::ZERO;
+        }
+        let r = self.max_vertex_distance();
+        match self.tessellation {
+            Tessellation::Voronoi => r * T::TWO,
+            Tessellation::Radical => {
+                let l = self.scale;
+                let (rr, a, b) = (r / l, max_radius / l, self.radius / l);
+                (rr + (rr * rr + a * a - b * b).max(T::ZERO).sqrt()) * l
+            }
+        }
+    }
+
+    /// `true` when this is the true cell given that every particle within
+    /// the cutoff is listed and none unlisted is larger than `max_radius`
+    /// (m): no face of the starting cube survived and
+    /// [`Cell::security_distance`] does not exceed the cutoff.
+    #[must_use]
+    pub fn is_complete(&self, max_radius: T) -> bool {
+        self.valid && !self.touches_bound() && self.security_distance(max_radius) <= self.scale
+    }
+
+    /// `sum_e l_e / max(sin theta_e, 0.1)` over the edges (m): `l_e` the
+    /// edge length, `theta_e` the angle between the normals of its two
+    /// faces. Used by the error estimate of [`super::linear`].
+    pub(crate) fn edge_weight(&self) -> T {
+        let mut sum = T::ZERO;
+        let floor = T::c(0.1);
+        for t in 0..self.vertex_count().min(MAX_VERTICES) {
+            let v = self.vert[t & 0xff];
+            for i in 0..3 {
+                let u = self.vert[v.a[i] as usize];
+                let l = (u.pos - v.pos).norm();
+                let nf = self.planes[v.p[next3(i) & 3] as usize].n;
+                let ng = self.planes[v.p[prev3(i) & 3] as usize].n;
+                sum += l / nf.cross(ng).norm().max(floor);
+            }
+        }
+        // Every edge was seen from both ends.
+        sum * T::HALF * self.scale
+    }
+
+    fn live_planes(&self) -> impl Iterator<Item = (usize, Plane<T>)> + '_ {
+        self.planes
+            .iter()
+            .take(self.n_planes.min(SLOTS))
+            .copied()
+            .enumerate()
+            .filter(|(_, p)| p.degree > 0)
+    }
+
+    /// The faces, in no particular order.
+    pub fn faces(&self) -> impl Iterator<Item = Face<T>> + '_ {
+        let valid = !self.is_empty();
+        let l = self.scale;
+        let nn = self.n_inputs_neighbours;
+        self.live_planes()
+            .filter(move |_| valid)
+            .map(move |(k, p)| Face {
+                source: if p.source == BOUND {
+                    FaceSource::Bound
+                } else if (p.source as usize) < nn {
+                    FaceSource::Neighbour(p.source as usize)
+                } else {
+                    FaceSource::Wall(p.source as usize - nn)
+                },
+                area: self.area[k & 0xff],
+                centroid: self.centroid[k & 0xff],
+                normal: p.n,
+                distance: p.h * l,
+                centre_distance: p.d * l,
+                neighbour_radius: p.r * l,
+                vertices: p.degree as usize,
+            })
+    }
+
+    /// The particle centre of the last computation (m).
+    #[must_use]
+    pub fn centre(&self) -> Vec3<T> {
+        self.centre
+    }
+
+    /// The particle radius of the last computation (m).
+    #[must_use]
+    pub fn radius(&self) -> T {
+        self.radius
+    }
+
+    /// The cutoff of the last computation (m).
+    #[must_use]
+    pub fn cutoff(&self) -> T {
+        self.scale
+    }
+
+    /// The tessellation of the last computation.
+    #[must_use]
+    pub fn tessellation(&self) -> Tessellation {
+        self.tessellation
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::needless_range_loop)] // pairs (i, j) read clearer by index
+pub(crate) mod tests {
+    use super::*;
+    use std::vec::Vec;
+
+    /// splitmix64: a deterministic generator for test inputs.
+    pub(crate) struct Rng(pub u64);
+    impl Rng {
+        pub(crate) fn next_u64(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^ (z >> 31)
+        }
+        pub(crate) fn uniform(&mut self) -> f64 {
+            (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    pub(crate) fn v<T: Real>(x: f64, y: f64, z: f64) -> Vec3<T> {
+        Vec3::new(T::c(x), T::c(y), T::c(z))
+    }
+
+    pub(crate) fn wall<T: Real>(p: [f64; 3], n: [f64; 3]) -> Wall<T> {
+        Wall {
+            point: v(p[0], p[1], p[2]),
+            normal: v(n[0], n[1], n[2]),
+            velocity: Vec3::ZERO,
+        }
+    }
+
+    /// The six walls of the box [lo, hi]^3, normals pointing inside.
+    pub(crate) fn box_walls<T: Real>(lo: [f64; 3], hi: [f64; 3]) -> [Wall<T>; 6] {
+        [
+            wall(lo, [1.0, 0.0, 0.0]),
+            wall(hi, [-1.0, 0.0, 0.0]),
+            wall(lo, [0.0, 1.0, 0.0]),
+            wall(hi, [0.0, -1.0, 0.0]),
+            wall(lo, [0.0, 0.0, 1.0]),
+            wall(hi, [0.0, 0.0, -1.0]),
+        ]
+    }
+
+    fn close(a: f64, b: f64, tol: f64) -> bool {
+        (a - b).abs() <= tol * b.abs().max(1e-300)
+    }
+
+    /// Every edge seen from both ends, with the planes in reverse order, and
+    /// plane degrees equal to the number of vertices on each plane.
+    fn check_topology<T: Real>(cell: &Cell<T>) {
+        let n = cell.n_vert;
+        let mut deg = [0u16; SLOTS];
+        for t in 0..n {
+            let v = cell.vert[t];
+            for i in 0..3 {
+                deg[v.p[i] as usize] += 1;
+                let u = v.a[i] as usize;
+                assert!(u < n, "dangling edge");
+                let w = cell.vert[u];
+                let (x, y) = (v.p[next3(i)], v.p[prev3(i)]);
+                let back = (0..3)
+                    .filter(|&j| w.a[j] as usize == t && w.p[next3(j)] == y && w.p[prev3(j)] == x);
+                assert_eq!(back.count(), 1, "edge {t}.{i} not mirrored");
+            }
+        }
+        for (k, p) in cell.planes.iter().take(cell.n_planes).enumerate() {
+            assert_eq!(p.degree, deg[k], "degree of plane {k}");
+        }
+    }
+
+    /// Every vertex inside every half-space, every face vertex on its plane.
+    fn check_structure<T: Real>(cell: &Cell<T>, tol: f64) {
+        check_topology(cell);
+        let l = cell.cutoff().to_f64();
+        for f in cell.faces() {
+            for p in cell.vertices() {
+                let s = f.normal.dot(p).to_f64() - f.distance.to_f64();
+                assert!(s <= tol * l, "vertex outside a face plane by {s}");
+            }
+        }
+        // Euler: triangles of the dual = 2 F - 4.
+        assert_eq!(cell.vertex_count(), 2 * cell.face_count() - 4);
+    }
+
+    /// The 26 neighbours of a simple cubic lattice of spacing 2 r.
+    fn cubic<T: Real>(r: f64, c: [f64; 3]) -> Vec<Vec3<T>> {
+        let mut out = Vec::new();
+        for i in -1i32..=1 {
+            for j in -1i32..=1 {
+                for k in -1i32..=1 {
+                    if (i, j, k) != (0, 0, 0) {
+                        out.push(v(
+                            c[0] + 2.0 * r * i as f64,
+                            c[1] + 2.0 * r * j as f64,
+                            c[2] + 2.0 * r * k as f64,
+                        ));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn cube_lattice<T: Real>(tol: f64, r: f64, c: [f64; 3]) {
+        let mut cell = Cell::<T>::new();
+        let nb = cubic::<T>(r, c);
+        for tess in [Tessellation::Voronoi, Tessellation::Radical] {
+            let radii = std::vec![T::c(r); nb.len()];
+            cell.compute(
+                tess,
+                v(c[0], c[1], c[2]),
+                T::c(r),
+                &nb,
+                &radii,
+                &[],
+                T::c(4.0 * r),
+            )
+            .unwrap();
+            assert!(
+                close(cell.volume().to_f64(), 8.0 * r * r * r, tol),
+                "{:?}",
+                cell.volume()
+            );
+            assert_eq!(cell.face_count(), 6);
+            assert_eq!(cell.degenerate_cuts(), 0);
+            assert!(close(cell.surface_area().to_f64(), 24.0 * r * r, tol));
+            for f in cell.faces() {
+                let FaceSource::Neighbour(k) = f.source else {
+                    panic!("{:?}", f.source)
+                };
+                assert!(close(f.area.to_f64(), 4.0 * r * r, tol));
+                // Face-sharing neighbours are the six at distance 2 r.
+                let d = (nb[k] - v(c[0], c[1], c[2])).norm().to_f64();
+                assert!(close(d, 2.0 * r, tol));
+                assert!(close(f.distance.to_f64(), r, tol));
+                let expect = f.normal * T::c(r);
+                assert!((f.centroid - expect).norm().to_f64() < tol * r);
+                assert_eq!(f.vertices, 4);
+            }
+            check_structure(&cell, 1e-5);
+            assert!(close(
+                cell.max_vertex_distance().to_f64(),
+                3f64.sqrt() * r,
+                tol
+            ));
+            assert!(!cell.touches_bound());
+            // Security distance 2 sqrt(3) r < 4 r: complete.
+            assert!(cell.is_complete(T::c(r)));
+        }
+    }
+
+    // Small particles far from the origin: the coordinates are exactly
+    // representable, so the differences are exact and the error is the
+    // kernel's, relative to the cell size, not to the position.
+    const SMALL: f64 = 1.0 / 8192.0;
+
+    #[test]
+    fn cube_lattice_f64() {
+        cube_lattice::<f64>(1e-14, 1.0, [0.0; 3]);
+        cube_lattice::<f64>(1e-14, SMALL, [0.25, -2.0, 5.0]);
+        cube_lattice::<f64>(1e-14, 1e-9, [0.0; 3]);
+    }
+
+    #[test]
+    fn cube_lattice_f32() {
+        cube_lattice::<f32>(2e-6, 1.0, [0.0; 3]);
+        cube_lattice::<f32>(2e-6, SMALL, [1.0 / 128.0, 0.0, -1.0 / 128.0]);
+        // SI scale without overflow or underflow: 1 um and 1 km cells.
+        cube_lattice::<f32>(2e-6, 1e-6, [0.0; 3]);
+        cube_lattice::<f32>(2e-6, 1e3, [0.0; 3]);
+    }
+
+    fn fcc_bcc<T: Real>(tol: f64) {
+        let a = 1.3;
+        let mut cell = Cell::<T>::new();
+        // fcc: cubic cell of side a, 4 sites; neighbours up to two shells.
+        let mut fcc = Vec::new();
+        let mut bcc = Vec::new();
+        for i in -2i32..=2 {
+            for j in -2i32..=2 {
+                for k in -2i32..=2 {
+                    let (x, y, z) = (i as f64 * a / 2.0, j as f64 * a / 2.0, k as f64 * a / 2.0);
+                    if (i, j, k) != (0, 0, 0) && (i + j + k) % 2 == 0 {
+                        fcc.push(v::<T>(x, y, z));
+                    }
+                    let same = (i % 2 == 0) == (j % 2 == 0) && (j % 2 == 0) == (k % 2 == 0);
+                    if (i, j, k) != (0, 0, 0) && same {
+                        bcc.push(v::<T>(x, y, z));
+                    }
+                }
+            }
+        }
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::ZERO,
+            &fcc,
+            &[],
+            &[],
+            T::c(2.0 * a),
+        )
+        .unwrap();
+        // Rhombic dodecahedron: V = a^3 / 4, 12 rhombi of area sqrt(2) a^2 / 8.
+        assert!(close(cell.volume().to_f64(), a * a * a / 4.0, tol));
+        assert_eq!(cell.face_count(), 12);
+        for f in cell.faces() {
+            assert!(close(f.area.to_f64(), 2f64.sqrt() * a * a / 8.0, tol));
+        }
+        check_structure(&cell, 1e-5);
+        assert!(cell.is_complete(T::ZERO));
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::ZERO,
+            &bcc,
+            &[],
+            &[],
+            T::c(2.0 * a),
+        )
+        .unwrap();
+        // Truncated octahedron: V = a^3 / 2, 6 squares a^2 / 8 and 8
+        // hexagons 3 sqrt(3) a^2 / 16.
+        assert!(close(cell.volume().to_f64(), a * a * a / 2.0, tol));
+        assert_eq!(cell.face_count(), 14);
+        let (mut squares, mut hexagons) = (0, 0);
+        for f in cell.faces() {
+            if f.vertices == 4 {
+                squares += 1;
+                assert!(close(f.area.to_f64(), a * a / 8.0, tol));
+            } else {
+                hexagons += 1;
+                assert_eq!(f.vertices, 6);
+                assert!(close(
+                    f.area.to_f64(),
+                    3.0 * 3f64.sqrt() * a * a / 16.0,
+                    tol
+                ));
+            }
+        }
+        assert_eq!((squares, hexagons), (6, 8));
+        check_structure(&cell, 1e-5);
+        assert_eq!(cell.degenerate_cuts(), 0);
+    }
+
+    #[test]
+    fn fcc_bcc_f64() {
+        fcc_bcc::<f64>(1e-14);
+    }
+
+    #[test]
+    fn fcc_bcc_f32() {
+        fcc_bcc::<f32>(2e-6);
+    }
+
+    /// Random spheres in a walled box; every cell computed from all others.
+    pub(crate) struct Scene {
+        pub(crate) centres: Vec<[f64; 3]>,
+        pub(crate) radii: Vec<f64>,
+        pub(crate) lo: [f64; 3],
+        pub(crate) hi: [f64; 3],
+    }
+
+    pub(crate) fn random_scene(seed: u64, n: usize, poly: bool) -> Scene {
+        let mut rng = Rng(seed);
+        let lo = [0.0, -1.0, 2.0];
+        let hi = [3.0, 1.5, 4.0];
+        let mut centres = Vec::new();
+        let mut radii = Vec::new();
+        for _ in 0..n {
+            let p = [
+                lo[0] + (hi[0] - lo[0]) * rng.uniform(),
+                lo[1] + (hi[1] - lo[1]) * rng.uniform(),
+                lo[2] + (hi[2] - lo[2]) * rng.uniform(),
+            ];
+            centres.push(p);
+            radii.push(if poly {
+                0.05 + 0.2 * rng.uniform()
+            } else {
+                0.1
+            });
+        }
+        Scene {
+            centres,
+            radii,
+            lo,
+            hi,
+        }
+    }
+
+    pub(crate) fn scene_cell<T: Real>(
+        cell: &mut Cell<T>,
+        sc: &Scene,
+        i: usize,
+        tess: Tessellation,
+        order: Option<&[usize]>,
+    ) -> Vec<usize> {
+        let ids: Vec<usize> = match order {
+            Some(o) => o.iter().copied().filter(|&j| j != i).collect(),
+            None => (0..sc.centres.len()).filter(|&j| j != i).collect(),
+        };
+        let c: Vec<Vec3<T>> = ids
+            .iter()
+            .map(|&j| {
+                let p = sc.centres[j];
+                v(p[0], p[1], p[2])
+            })
+            .collect();
+        let r: Vec<T> = ids.iter().map(|&j| T::c(sc.radii[j])).collect();
+        let p = sc.centres[i];
+        cell.compute(
+            tess,
+            v(p[0], p[1], p[2]),
+            T::c(sc.radii[i]),
+            &c,
+            &r,
+            &box_walls::<T>(sc.lo, sc.hi),
+            T::c(10.0),
+        )
+        .unwrap();
+        ids
+    }
+
+    fn tiles_box<T: Real>(tess: Tessellation, poly: bool, tol: f64, area_tol: f64) {
+        let sc = random_scene(7, 120, poly);
+        let mut cell = Cell::<T>::new();
+        let n = sc.centres.len();
+        let mut total = 0.0;
+        let mut areas = std::vec![std::vec![0.0f64; n]; n];
+        for i in 0..n {
+            let ids = scene_cell(&mut cell, &sc, i, tess, None);
+            assert!(!cell.touches_bound());
+            assert_eq!(cell.degenerate_cuts(), 0);
+            check_structure(&cell, 1e-5);
+            total += cell.volume().to_f64();
+            let mut sum = Vec3::<f64>::ZERO;
+            for f in cell.faces() {
+                let nf = Vec3::new(
+                    f.normal.x.to_f64(),
+                    f.normal.y.to_f64(),
+                    f.normal.z.to_f64(),
+                );
+                sum += nf * f.area.to_f64();
+                if let FaceSource::Neighbour(k) = f.source {
+                    areas[i][ids[k]] = f.area.to_f64();
+                }
+            }
+            // A closed surface: sum of A n vanishes.
+            assert!(sum.norm() <= area_tol * cell.surface_area().to_f64());
+        }
+        let vbox = (0..3).map(|k| sc.hi[k] - sc.lo[k]).product::<f64>();
+        assert!(close(total, vbox, tol), "sum {total} box {vbox}");
+        // The face between i and j has one area seen from both sides.
+        for i in 0..n {
+            for j in 0..i {
+                assert!((areas[i][j] - areas[j][i]).abs() <= area_tol, "{i} {j}");
+            }
+        }
+    }
+
+    #[test]
+    fn random_cells_tile_the_box_f64() {
+        tiles_box::<f64>(Tessellation::Voronoi, false, 1e-13, 1e-13);
+        tiles_box::<f64>(Tessellation::Radical, true, 1e-13, 1e-13);
+    }
+
+    #[test]
+    fn random_cells_tile_the_box_f32() {
+        tiles_box::<f32>(Tessellation::Voronoi, false, 1e-5, 2e-5);
+        tiles_box::<f32>(Tessellation::Radical, true, 1e-5, 2e-5);
+    }
+
+    fn order_and_duplicates<T: Real>() {
+        let sc = random_scene(11, 60, true);
+        let mut a = Cell::<T>::new();
+        let mut b = Cell::<T>::new();
+        let n = sc.centres.len();
+        let mut rng = Rng(5);
+        for i in 0..n {
+            let ids_a = scene_cell(&mut a, &sc, i, Tessellation::Radical, None);
+            // A shuffled list with every neighbour listed twice.
+            let mut order: Vec<usize> = (0..n).chain(0..n).collect();
+            for k in (1..order.len()).rev() {
+                order.swap(k, (rng.next_u64() % (k as u64 + 1)) as usize);
+            }
+            let ids_b = scene_cell(&mut b, &sc, i, Tessellation::Radical, Some(&order));
+            // Bitwise the same volume and faces.
+            assert_eq!(a.volume(), b.volume());
+            assert_eq!(a.face_count(), b.face_count());
+            let mut fa: Vec<(usize, T)> = a
+                .faces()
+                .filter_map(|f| match f.source {
+                    FaceSource::Neighbour(k) => Some((ids_a[k], f.area)),
+                    _ => None,
+                })
+                .collect();
+            let mut fb: Vec<(usize, T)> = b
+                .faces()
+                .filter_map(|f| match f.source {
+                    FaceSource::Neighbour(k) => Some((ids_b[k], f.area)),
+                    _ => None,
+                })
+                .collect();
+            fa.sort_by_key(|x| x.0);
+            fb.sort_by_key(|x| x.0);
+            assert_eq!(fa, fb);
+            // Of two copies, the one listed first has the face.
+            for f in b.faces() {
+                if let FaceSource::Neighbour(k) = f.source {
+                    let first = ids_b.iter().position(|&j| j == ids_b[k]).unwrap();
+                    assert_eq!(first, k);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn order_and_duplicate_independence_f64() {
+        order_and_duplicates::<f64>();
+    }
+
+    #[test]
+    fn order_and_duplicate_independence_f32() {
+        order_and_duplicates::<f32>();
+    }
+
+    fn degenerate<T: Real>(tol: f64) {
+        let r = 0.5;
+        let mut cell = Cell::<T>::new();
+        let nb = cubic::<T>(r, [0.0; 3]);
+        // A wall on the plane of the +x face, a wall touching the particle on
+        // the other side... the bisectors and the walls coincide.
+        let walls = [
+            wall::<T>([r, 0.0, 0.0], [-1.0, 0.0, 0.0]),
+            wall::<T>([0.0, -r, 0.0], [0.0, 1.0, 0.0]),
+        ];
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &nb,
+            &[],
+            &walls,
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(close(cell.volume().to_f64(), 1.0, tol));
+        assert_eq!(cell.face_count(), 6);
+        assert_eq!(cell.degenerate_cuts(), 0);
+        // A wall tilted by 1e-12 (f64) / 1e-6 (f32) against a face plane: the
+        // volume changes by less than the tilt.
+        let eps = if tol < 1e-10 { 1e-12 } else { 1e-6 };
+        let tilted = [wall::<T>([r, 0.0, 0.0], [-1.0, eps, 0.0])];
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &nb,
+            &[],
+            &tilted,
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!((cell.volume().to_f64() - 1.0).abs() <= 4.0 * eps + tol);
+        check_structure(&cell, 1e-5);
+        // Neighbours whose planes are nearly those of the faces.
+        let mut near = nb.clone();
+        for k in 0..6 {
+            let mut p = [0.0; 3];
+            p[k / 2] = if k % 2 == 0 { 2.0 * r } else { -2.0 * r };
+            p[(k / 2 + 1) % 3] += eps * (k as f64 + 1.0);
+            near.push(v(p[0], p[1], p[2]));
+        }
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &near,
+            &[],
+            &[],
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!((cell.volume().to_f64() - 1.0).abs() <= 8.0 * eps + tol);
+        check_structure(&cell, 1e-5);
+        assert_eq!(cell.degenerate_cuts(), 0);
+        // Particle touching a wall, walls through vertices and edges.
+        let walls = [
+            wall::<T>([0.0, 0.0, -r], [0.0, 0.0, 1.0]),
+            wall::<T>([r, r, 0.0], [-1.0, -1.0, 0.0]),
+            wall::<T>([r, r, r], [-1.0, -1.0, -1.0]),
+        ];
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &nb,
+            &[],
+            &walls,
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(close(cell.volume().to_f64(), 1.0, tol));
+        assert_eq!(cell.face_count(), 6);
+        // A wall cutting the cube in half through the centre; the particle's
+        // centre on the wall.
+        let half = [wall::<T>([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])];
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &nb,
+            &[],
+            &half,
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(close(cell.volume().to_f64(), 0.5, tol));
+        // Centre outside the wall: the cell is what lies inside.
+        let beyond = [wall::<T>([0.0, 0.0, 0.25], [0.0, 0.0, 1.0])];
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &nb,
+            &[],
+            &beyond,
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(close(cell.volume().to_f64(), 0.25, tol));
+        let gone = [wall::<T>([0.0, 0.0, 0.5], [0.0, 0.0, 1.0])];
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &nb,
+            &[],
+            &gone,
+            T::c(2.0),
+        )
+        .unwrap();
+        assert_eq!(cell.volume(), T::ZERO);
+        let far = [wall::<T>([0.0, 0.0, 0.7], [0.0, 0.0, 1.0])];
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::c(r),
+            &nb,
+            &[],
+            &far,
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(cell.is_empty());
+        assert_eq!(cell.volume(), T::ZERO);
+        assert_eq!(cell.faces().count(), 0);
+        // The particle itself in its neighbour list is ignored; a larger
+        // coincident radical neighbour empties the cell, a smaller one is
+        // ignored.
+        let mut with_self = nb.clone();
+        with_self.push(Vec3::ZERO);
+        let mut radii = std::vec![T::c(r); with_self.len()];
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            T::c(r),
+            &with_self,
+            &radii,
+            &[],
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(close(cell.volume().to_f64(), 1.0, tol));
+        radii[26] = T::c(2.0 * r);
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            T::c(r),
+            &with_self,
+            &radii,
+            &[],
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(cell.is_empty());
+        radii[26] = T::c(0.5 * r);
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            T::c(r),
+            &with_self,
+            &radii,
+            &[],
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(close(cell.volume().to_f64(), 1.0, tol));
+        // A big neighbour engulfing a small particle: the radical plane lies
+        // behind the centre; the cell is empty.
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            T::c(0.1),
+            &[v(0.3, 0.0, 0.0)],
+            &[T::c(1.0)],
+            &box_walls::<T>([-1.0; 3], [1.0; 3]),
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(cell.is_empty());
+        // Behind the centre but not engulfing: h = (0.09 + 0.01 - 0.16) / 0.6
+        // = -0.1; the cell is the slab [-1, -0.1] of the box.
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            T::c(0.1),
+            &[v(0.3, 0.0, 0.0)],
+            &[T::c(0.4)],
+            &box_walls::<T>([-1.0; 3], [1.0; 3]),
+            T::c(2.0),
+        )
+        .unwrap();
+        assert!(close(cell.volume().to_f64(), 4.0 * 0.9, tol));
+        for f in cell.faces() {
+            assert!(f.area.to_f64().is_finite() && f.centroid.is_finite());
+        }
+    }
+
+    #[test]
+    fn degenerate_f64() {
+        degenerate::<f64>(1e-14);
+    }
+
+    #[test]
+    fn degenerate_f32() {
+        degenerate::<f32>(2e-6);
+    }
+
+    /// Jittered lattices: every vertex of the exact lattice is shared by 4
+    /// (fcc: 6) or 8 (cubic) cells, so nearly every cut is nearly
+    /// degenerate.
+    fn jittered_lattices<T: Real>(tol: f64) {
+        let mut cell = Cell::<T>::new();
+        for (lattice, jitter) in [
+            (0, 0.0),
+            (0, 1e-15),
+            (0, 1e-12),
+            (0, 1e-9),
+            (1, 0.0),
+            (1, 1e-13),
+            (1, 1e-7),
+        ] {
+            let mut rng = Rng(17 + lattice);
+            let mut pts = Vec::new();
+            let m = 5;
+            for i in 0..m {
+                for j in 0..m {
+                    for k in 0..m {
+                        if lattice == 1 && (i + j + k) % 2 == 1 {
+                            continue;
+                        }
+                        let mut p = [i as f64 + 0.5, j as f64 + 0.5, k as f64 + 0.5];
+                        for c in p.iter_mut() {
+                            *c += jitter * (rng.uniform() - 0.5);
+                        }
+                        pts.push(p);
+                    }
+                }
+            }
+            let walls = box_walls::<T>([0.0; 3], [m as f64; 3]);
+            let all: Vec<Vec3<T>> = pts.iter().map(|p| v(p[0], p[1], p[2])).collect();
+            let mut total = 0.0;
+            let mut areas = std::vec![std::vec![0.0f64; pts.len()]; pts.len()];
+            for (i, p) in all.iter().enumerate() {
+                cell.compute(
+                    Tessellation::Voronoi,
+                    *p,
+                    T::ZERO,
+                    &all,
+                    &[],
+                    &walls,
+                    T::c(3.0),
+                )
+                .unwrap();
+                assert_eq!(
+                    cell.degenerate_cuts(),
+                    0,
+                    "lattice {lattice} jitter {jitter}"
+                );
+                check_structure(&cell, 1e-5);
+                total += cell.volume().to_f64();
+                for f in cell.faces() {
+                    if let FaceSource::Neighbour(k) = f.source {
+                        areas[i][k] = f.area.to_f64();
+                    }
+                }
+            }
+            let vbox = (m * m * m) as f64;
+            assert!(
+                close(total, vbox, tol),
+                "lattice {lattice} jitter {jitter}: {total}"
+            );
+            for i in 0..pts.len() {
+                for j in 0..i {
+                    assert!((areas[i][j] - areas[j][i]).abs() <= tol * 10.0, "{i} {j}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn jittered_lattices_f64() {
+        jittered_lattices::<f64>(1e-13);
+    }
+
+    #[test]
+    fn jittered_lattices_f32() {
+        jittered_lattices::<f32>(1e-5);
+    }
+
+    #[test]
+    fn inconsistent_classification_is_repaired() {
+        // Rounding could classify the cube's six vertices other than two
+        // opposite corners as outside: the kept set is then two pieces and
+        // the boundary two cycles. The cut keeps the piece with the
+        // innermost vertex and removes the other; the result is still a
+        // closed polyhedron.
+        let mut cell = Cell::<f64>::new();
+        cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.0, &[], &[], &[], 1.0)
+            .unwrap();
+        cell.init_cube();
+        let n = Vec3::new(1.0, 1.0, 1.0) * (1.0 / 3f64.sqrt());
+        let pl = Plane {
+            n,
+            h: 0.0,
+            d: 0.0,
+            r: 0.0,
+            source: 0,
+            degree: 0,
+        };
+        for (t, s) in cell.s.iter_mut().take(8).enumerate() {
+            *s = match t {
+                0 => -1.0,
+                7 => -0.5,
+                _ => 1e-3 * (t as f64),
+            };
+        }
+        cell.apply(pl, 6, 0).unwrap();
+        assert_eq!(cell.degenerate_cuts(), 0);
+        cell.finish();
+        // Vertex 7 (+,+,+) went with the removed set: what remains is the
+        // corner tetrahedron-like piece at (-,-,-) plus the new face.
+        assert_eq!(cell.vertex_count(), 2 * cell.face_count() - 4);
+        check_topology(&cell);
+        assert!(cell.volume() > 0.0 && cell.volume() < 8.0);
+        assert!(cell.vertices().all(|p| p.x < 0.9 || p.y < 0.9 || p.z < 0.9));
+    }
+
+    #[test]
+    fn bound_and_completeness() {
+        let mut cell = Cell::<f64>::new();
+        // Alone: the cube of half-width cutoff, not complete.
+        cell.compute(
+            Tessellation::Voronoi,
+            v(1.0, 2.0, 3.0),
+            0.5,
+            &[],
+            &[],
+            &[],
+            1.5,
+        )
+        .unwrap();
+        assert!(close(cell.volume(), 27.0, 1e-14));
+        assert!(cell.touches_bound());
+        assert!(!cell.is_complete(0.5));
+        assert!(cell.faces().all(|f| f.source == FaceSource::Bound));
+        // The six face neighbours of the cubic lattice only: a cube of side
+        // 1, r_max = sqrt(3)/2, security distance sqrt(3) < 2.
+        let six: Vec<Vec3<f64>> = cubic::<f64>(0.5, [0.0; 3])
+            .into_iter()
+            .filter(|p| p.norm() < 1.1)
+            .collect();
+        assert_eq!(six.len(), 6);
+        cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &six, &[], &[], 2.0)
+            .unwrap();
+        assert!(close(cell.volume(), 1.0, 1e-14));
+        assert!(close(cell.security_distance(0.5), 3f64.sqrt(), 1e-14));
+        assert!(cell.is_complete(0.5));
+        // With a cutoff below the security distance it is not.
+        cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &six, &[], &[], 1.5)
+            .unwrap();
+        assert!(!cell.is_complete(0.5));
+        // Radical: larger unlisted particles need a longer list.
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            0.5,
+            &six,
+            &[0.5; 6],
+            &[],
+            2.0,
+        )
+        .unwrap();
+        let r = 3f64.sqrt() / 2.0;
+        assert!(close(cell.security_distance(0.5), 2.0 * r, 1e-14));
+        let big: f64 = 1.0;
+        let expect = r + (r * r + big * big - 0.25).sqrt();
+        assert!(close(cell.security_distance(big), expect, 1e-14));
+        assert!(!cell.is_complete(big));
+    }
+
+    #[test]
+    fn errors() {
+        let mut cell = Cell::<f64>::new();
+        let ok = [v::<f64>(1.0, 0.0, 0.0)];
+        assert_eq!(
+            cell.compute(
+                Tessellation::Voronoi,
+                v(f64::NAN, 0.0, 0.0),
+                0.5,
+                &ok,
+                &[],
+                &[],
+                1.0
+            ),
+            Err(Error::NonFinite)
+        );
+        assert!(cell.is_empty());
+        assert_eq!(
+            cell.compute(
+                Tessellation::Voronoi,
+                Vec3::ZERO,
+                0.5,
+                &[v(f64::INFINITY, 0.0, 0.0)],
+                &[],
+                &[],
+                1.0
+            ),
+            Err(Error::NonFinite)
+        );
+        assert_eq!(
+            cell.compute(
+                Tessellation::Radical,
+                Vec3::ZERO,
+                -0.5,
+                &ok,
+                &[0.5],
+                &[],
+                1.0
+            ),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            cell.compute(
+                Tessellation::Radical,
+                Vec3::ZERO,
+                0.5,
+                &ok,
+                &[-0.5],
+                &[],
+                1.0
+            ),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &ok, &[], &[], 0.0),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            cell.compute(Tessellation::Radical, Vec3::ZERO, 0.5, &ok, &[], &[], 1.0),
+            Err(Error::Inconsistent)
+        );
+        assert_eq!(
+            cell.compute(
+                Tessellation::Voronoi,
+                Vec3::ZERO,
+                0.5,
+                &ok,
+                &[],
+                &[wall([0.0; 3], [0.0; 3])],
+                1.0
+            ),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            cell.compute_with(
+                Tessellation::Voronoi,
+                Vec3::ZERO,
+                0.5,
+                3,
+                |_| None,
+                &[],
+                1.0
+            ),
+            Err(Error::Inconsistent)
+        );
+        assert_eq!(cell.volume(), 0.0);
+        assert_eq!(cell.faces().count(), 0);
+    }
+
+    #[test]
+    fn capacity() {
+        // 200 neighbours on a sphere: every one would be a face.
+        let mut pts = Vec::new();
+        let k = 200;
+        for i in 0..k {
+            let z = 1.0 - 2.0 * (i as f64 + 0.5) / k as f64;
+            let t = i as f64 * 2.399_963_229_728_653;
+            let s = (1.0 - z * z).sqrt();
+            pts.push(v::<f64>(s * t.cos(), s * t.sin(), z));
+        }
+        let mut cell = Cell::<f64>::new();
+        assert_eq!(
+            cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.0, &pts, &[], &[], 1.0),
+            Err(Error::Capacity)
+        );
+        assert!(cell.is_empty());
+        // 120 fit.
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            0.0,
+            &pts[..120],
+            &[],
+            &[],
+            1.0,
+        )
+        .unwrap();
+        assert!(cell.face_count() >= 100, "{}", cell.face_count());
+        check_structure(&cell, 1e-9);
+    }
+
+    #[test]
+    fn many_inputs_beyond_the_sorted_set() {
+        // 2000 random neighbours; the nearest 256 are sorted, the rest tried
+        // after. The cell must equal the one from the 300 nearest alone.
+        let mut rng = Rng(3);
+        let mut pts: Vec<Vec3<f64>> = (0..2000)
+            .map(|_| {
+                v(
+                    rng.uniform() * 2.0 - 1.0,
+                    rng.uniform() * 2.0 - 1.0,
+                    rng.uniform() * 2.0 - 1.0,
+                )
+            })
+            .collect();
+        let mut cell = Cell::<f64>::new();
+        cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.0, &pts, &[], &[], 2.0)
+            .unwrap();
+        let v_all = cell.volume();
+        pts.sort_by(|a, b| a.norm().partial_cmp(&b.norm()).unwrap());
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            0.0,
+            &pts[..300],
+            &[],
+            &[],
+            2.0,
+        )
+        .unwrap();
+        assert!(close(cell.volume(), v_all, 1e-13));
+        assert!(cell.is_complete(0.0));
+    }
+}
