@@ -98,6 +98,8 @@ pub const MAX_VERTICES: usize = 2 * MAX_FACES - 4;
 pub const MAX_INPUTS: usize = u16::MAX as usize;
 /// Candidate planes sorted before clipping; see the module docs.
 const MAX_SORTED: usize = 256;
+/// Buckets of the counting sort of candidate planes (a power of two).
+const BUCKETS: usize = 64;
 /// Slots of the index-addressed arrays: every `u8` index is in bounds.
 const SLOTS: usize = 256;
 /// `source` of the starting cube's planes.
@@ -176,18 +178,37 @@ struct Plane<T> {
     degree: u16,
 }
 
+/// The combinatorics of one vertex; its position is in `Cell::px, py, pz`
+/// (structure of arrays, so that the signed distances of all vertices from
+/// a plane are computed in one vectorised pass).
 #[derive(Clone, Copy, Debug, Default)]
-struct Vertex<T> {
-    /// Position relative to the particle centre (units of L).
-    pos: Vec3<T>,
-    /// The three planes meeting here, counter-clockwise seen from outside.
-    /// The fourth entry is padding so that a corner index masked with `& 3`
-    /// is always in bounds.
+struct Vertex {
+    /// `p[..3]`: the three planes meeting here, counter-clockwise seen from
+    /// outside. `p[3]` packs the back corners: bits `2i, 2i+1` hold the
+    /// corner of vertex `a[i]` whose opposite edge is this vertex's edge
+    /// opposite `i` (so `a[i]`'s `a[back(i)]` is this vertex). Four entries
+    /// also make every corner index masked with `& 3` in bounds.
     p: [u8; 4],
     /// `a[i]`: the vertex across the edge between planes `p[i+1]` and
     /// `p[i+2]` (indices mod 3). Going counter-clockwise around face
     /// `p[i]`, the vertex after this one is `a[i+1]`.
     a: [u8; 4],
+}
+
+impl Vertex {
+    /// The corner of `a[i]` facing back to this vertex.
+    #[inline(always)]
+    fn back(&self, i: usize) -> usize {
+        ((self.p[3] >> (2 * (i & 3))) & 3) as usize
+    }
+
+    /// Sets `a[i] = to`, whose corner `back` faces back to this vertex.
+    #[inline(always)]
+    fn link(&mut self, i: usize, to: u8, back: usize) {
+        let shift = 2 * (i & 3);
+        self.a[i & 3] = to;
+        self.p[3] = (self.p[3] & !(3u8 << shift)) | (((back & 3) as u8) << shift);
+    }
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -197,14 +218,37 @@ struct Edge<T> {
     /// The edge is `x -> y` in the removed vertex.
     x: u8,
     y: u8,
-    /// The kept vertex across the edge.
+    /// The kept vertex across the edge, and its corner facing the edge.
     kept: u8,
+    kept_corner: u8,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
 struct Key<T> {
+    /// The plane offset, copied for a compact sort.
     h: T,
-    id: u16,
+    /// Index of the plane in `Cell::cand`.
+    slot: u8,
+}
+
+/// `max` and `min` for values known not to be NaN, inlined (the
+/// NaN-aware [`Real::max`] is a libm call).
+#[inline(always)]
+fn fmax<T: Real>(a: T, b: T) -> T {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+#[inline(always)]
+fn fmin<T: Real>(a: T, b: T) -> T {
+    if a < b {
+        a
+    } else {
+        b
+    }
 }
 
 #[inline(always)]
@@ -249,7 +293,12 @@ pub struct Cell<T> {
     n_planes: usize,
     n_live: usize,
     n_free: usize,
-    vert: [Vertex<T>; SLOTS],
+    vert: [Vertex; SLOTS],
+    px: [T; SLOTS],
+    py: [T; SLOTS],
+    pz: [T; SLOTS],
+    /// The vertex farthest from the centre, at `sqrt(r2max)`.
+    far: usize,
     planes: [Plane<T>; SLOTS],
     free: [u8; SLOTS],
     area: [T; SLOTS],
@@ -261,6 +310,8 @@ pub struct Cell<T> {
     queue: [u8; SLOTS],
     edges: [Edge<T>; SLOTS],
     order: [Key<T>; MAX_SORTED],
+    sorted: [Key<T>; MAX_SORTED],
+    cand: [Plane<T>; MAX_SORTED],
 }
 
 impl<T: Real> Default for Cell<T> {
@@ -280,54 +331,43 @@ impl<T: Real> core::fmt::Debug for Cell<T> {
 }
 
 /// Total order of candidate planes: offset, then normal, then input index.
+/// Inputs are finite (validated) and offsets are never NaN, so this is a
+/// total order and the sorts that use it cannot panic.
 #[inline]
-fn key_less<T: Real>(a: &Key<T>, b: &Key<T>, na: impl Fn(u16) -> Vec3<T>) -> bool {
-    if a.h != b.h {
-        return a.h < b.h;
-    }
-    if a.id == b.id {
-        return false;
-    }
-    let (u, v) = (na(a.id), na(b.id));
-    for (x, y) in [(u.x, v.x), (u.y, v.y), (u.z, v.z)] {
-        if x != y {
-            return x < y;
+fn key_order_planes<T: Real>(a: &Plane<T>, b: &Plane<T>) -> core::cmp::Ordering {
+    use core::cmp::Ordering;
+    let f = |x: T, y: T| {
+        if x < y {
+            Ordering::Less
+        } else if x > y {
+            Ordering::Greater
+        } else {
+            Ordering::Equal
         }
-    }
-    a.id < b.id
+    };
+    f(a.h, b.h)
+        .then_with(|| f(a.n.x, b.n.x))
+        .then_with(|| f(a.n.y, b.n.y))
+        .then_with(|| f(a.n.z, b.n.z))
+        .then_with(|| a.source.cmp(&b.source))
 }
 
-/// Restores the heap property below `i` in `heap[..len]`, where `before(a,
-/// b)` means `a` belongs nearer the root than `b`.
-fn sift_down<T: Copy>(heap: &mut [T], len: usize, mut i: usize, before: &impl Fn(&T, &T) -> bool) {
-    let len = len.min(heap.len());
-    loop {
-        let l = 2 * i + 1;
-        if l >= len {
-            return;
-        }
-        let r = l + 1;
-        let c = match (heap.get(l), heap.get(r)) {
-            (Some(hl), Some(hr)) if r < len && before(hr, hl) => r,
-            _ => l,
-        };
-        match (heap.get(c), heap.get(i)) {
-            (Some(hc), Some(hi)) if before(hc, hi) => heap.swap(c, i),
-            _ => return,
-        }
-        i = c;
+#[inline]
+fn key_order<T: Real>(
+    a: &Key<T>,
+    b: &Key<T>,
+    cand: &[Plane<T>; MAX_SORTED],
+) -> core::cmp::Ordering {
+    if a.h < b.h {
+        core::cmp::Ordering::Less
+    } else if a.h > b.h {
+        core::cmp::Ordering::Greater
+    } else {
+        key_order_planes(&cand[a.slot as usize], &cand[b.slot as usize])
     }
 }
 
-fn heapify<T: Copy>(heap: &mut [T], len: usize, before: &impl Fn(&T, &T) -> bool) {
-    let len = len.min(heap.len());
-    for i in (0..len / 2).rev() {
-        sift_down(heap, len, i, before);
-    }
-}
-
-/// The plane of an input, or `None` when it cannot cut (a coincident
-/// neighbour that is ignored). `Err` for invalid input.
+/// The inputs of one computation, and the plane each one gives.
 struct Inputs<'a, T, F> {
     tessellation: Tessellation,
     centre: Vec3<T>,
@@ -338,38 +378,50 @@ struct Inputs<'a, T, F> {
     walls: &'a [Wall<T>],
 }
 
-/// What an input contributes: a plane, nothing, or an empty cell.
-enum Half<T> {
-    Plane(Plane<T>),
-    Ignore,
-    Empties,
-}
-
 impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
-    fn half(&self, id: usize) -> Result<Half<T>, Error> {
+    /// The half-space of input `id` (neighbours first, then walls), after
+    /// validating the input. An input that cannot cut gets `h = T::MAX`
+    /// (beyond any cell); one that empties the cell (a coincident larger
+    /// radical neighbour) gets `h = -T::MAX`, which the first cut turns
+    /// into an empty cell.
+    #[inline(always)]
+    fn plane(&self, id: usize) -> Result<Plane<T>, Error> {
+        let mut plane = Plane {
+            n: Vec3::new(T::ZERO, T::ZERO, T::ONE),
+            h: T::MAX,
+            d: T::ZERO,
+            r: T::ZERO,
+            source: id as u16,
+            degree: 0,
+        };
         if id < self.count {
             let (c, r) = (self.neighbour)(id).ok_or(Error::Inconsistent)?;
             finite_vec(c)?;
             non_negative(r)?;
             let rel = (c - self.centre) * self.inv;
             let d2 = rel.norm_squared();
-            if !d2.is_finite() {
-                // Farther than any plane can matter.
-                return Ok(Half::Ignore);
+            let rp = self.radius * self.inv;
+            let rq = r * self.inv;
+            // Beyond twice the cube's corner distance a plane no nearer
+            // than the bisector cannot reach the cube (an overflowed
+            // distance is infinite and lands here too).
+            let far = d2 >= T::c(4.0 * 3.0625) || !d2.is_finite();
+            if far && (self.tessellation == Tessellation::Voronoi || rp >= rq) {
+                return Ok(plane);
             }
             if d2 < T::MIN_POSITIVE {
-                return Ok(match self.tessellation {
-                    Tessellation::Radical if r > self.radius => Half::Empties,
-                    _ => Half::Ignore,
-                });
+                if self.tessellation == Tessellation::Radical && r > self.radius {
+                    plane.h = -T::MAX;
+                }
+                return Ok(plane);
             }
             let d = d2.sqrt();
-            let n = rel * (T::ONE / d);
-            let h = match self.tessellation {
+            plane.n = rel * (T::ONE / d);
+            plane.d = d;
+            plane.r = rq;
+            plane.h = match self.tessellation {
                 Tessellation::Voronoi => d * T::HALF,
                 Tessellation::Radical => {
-                    let rp = self.radius * self.inv;
-                    let rq = r * self.inv;
                     let shift = (rp - rq) * ((rp + rq) / d);
                     if shift.is_finite() {
                         (d + shift) * T::HALF
@@ -380,44 +432,24 @@ impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
                     }
                 }
             };
-            Ok(Half::Plane(Plane {
-                n,
-                h,
-                d,
-                r: r * self.inv,
-                source: id as u16,
-                degree: 0,
-            }))
         } else {
             let w = self.walls.get(id - self.count).ok_or(Error::Inconsistent)?;
             let w = Wall::new(w.point, w.normal, Vec3::ZERO)?;
-            // The cell is on the side the wall normal points into: outward
-            // normal of the cell is -normal.
-            let n = -w.normal;
-            let h = n.dot(w.point - self.centre) * self.inv;
-            let h = if h.is_finite() {
+            // The cell is on the side the wall normal points into; its
+            // outward normal is the opposite.
+            plane.n = -w.normal;
+            let h = plane.n.dot(w.point - self.centre) * self.inv;
+            plane.h = if h.is_finite() {
                 h
-            } else if n.dot(w.point - self.centre) > T::ZERO {
+            } else if h > T::ZERO {
                 T::MAX
             } else {
+                // NaN (an overflowed difference) or -inf: the particle is
+                // infinitely far on the outside.
                 -T::MAX
             };
-            Ok(Half::Plane(Plane {
-                n,
-                h,
-                d: T::ZERO,
-                r: T::ZERO,
-                source: id as u16,
-                degree: 0,
-            }))
         }
-    }
-
-    fn normal(&self, id: u16) -> Vec3<T> {
-        match self.half(id as usize) {
-            Ok(Half::Plane(p)) => p.n,
-            _ => Vec3::ZERO,
-        }
+        Ok(plane)
     }
 }
 
@@ -442,6 +474,10 @@ impl<T: Real> Cell<T> {
             n_live: 0,
             n_free: 0,
             vert: [Vertex::default(); SLOTS],
+            px: [T::ZERO; SLOTS],
+            py: [T::ZERO; SLOTS],
+            pz: [T::ZERO; SLOTS],
+            far: 0,
             planes: [Plane::default(); SLOTS],
             free: [0; SLOTS],
             area: [T::ZERO; SLOTS],
@@ -452,6 +488,8 @@ impl<T: Real> Cell<T> {
             queue: [0; SLOTS],
             edges: [Edge::default(); SLOTS],
             order: [Key::default(); MAX_SORTED],
+            sorted: [Key::default(); MAX_SORTED],
+            cand: [Plane::default(); MAX_SORTED],
         }
     }
 
@@ -604,79 +642,131 @@ impl<T: Real> Cell<T> {
         self.init_cube();
 
         // Pass 1: validate every input; keep the candidate planes that can
-        // reach the cube, the nearest MAX_SORTED of them in `order`.
+        // reach the cube, the nearest MAX_SORTED of them in `cand`.
         let reach = T::c(1.75); // > sqrt(3), the cube's corner distance
-        let normal = |id: u16| inputs.normal(id);
-        let less = |a: &Key<T>, b: &Key<T>| key_less(a, b, normal);
-        let greater = |a: &Key<T>, b: &Key<T>| key_less(b, a, normal);
         let mut len = 0usize;
         let mut overflow = false;
-        let mut emptied = false;
         for id in 0..total {
-            let plane = match inputs.half(id)? {
-                Half::Plane(p) => p,
-                Half::Ignore => continue,
-                Half::Empties => {
-                    emptied = true;
-                    continue;
-                }
-            };
+            let plane = inputs.plane(id)?;
             if plane.h >= reach {
                 continue;
             }
+            if len < MAX_SORTED {
+                self.cand[len & 0xff] = plane;
+                self.order[len & 0xff] = Key {
+                    h: plane.h,
+                    slot: len as u8,
+                };
+                len += 1;
+                continue;
+            }
+            // More candidates than sorted slots (rare): keep the nearest.
+            let (order, cand) = (&mut self.order, &mut self.cand);
+            let cmp = |a: &Key<T>, b: &Key<T>| key_order(a, b, cand);
+            if !overflow {
+                overflow = true;
+                order.sort_unstable_by(cmp);
+            }
+            let last = order[MAX_SORTED - 1];
             let key = Key {
                 h: plane.h,
-                id: id as u16,
+                slot: last.slot,
             };
-            if len < MAX_SORTED {
-                if let Some(slot) = self.order.get_mut(len) {
-                    *slot = key;
-                }
-                len += 1;
-                if len == MAX_SORTED {
-                    heapify(&mut self.order, len, &greater);
-                }
-            } else {
-                overflow = true;
-                if let Some(top) = self.order.first_mut() {
-                    if less(&key, top) {
-                        *top = key;
-                        sift_down(&mut self.order, len, 0, &greater);
-                    }
+            let new_plane_first = plane.h < last.h
+                || (plane.h == last.h
+                    && key_order_planes(&plane, &cand[last.slot as usize]).is_lt());
+            if new_plane_first {
+                cand[last.slot as usize] = plane;
+                let cmp = |a: &Key<T>, b: &Key<T>| key_order(a, b, cand);
+                let at = order[..MAX_SORTED - 1].partition_point(|k| cmp(k, &key).is_lt());
+                order.copy_within(at..MAX_SORTED - 1, at + 1);
+                if let Some(k) = order.get_mut(at) {
+                    *k = key;
                 }
             }
         }
-        if emptied {
-            self.set_empty();
-            return Ok(());
-        }
-        // The largest key kept: inputs beyond it were not sorted.
+        // The farthest kept plane: inputs beyond it were not sorted.
         let threshold = if overflow {
-            self.order.first().copied()
+            Some(self.cand[self.order[MAX_SORTED - 1].slot as usize])
         } else {
             None
         };
 
         // Pass 2: clip, nearest plane first, until no plane can reach the
-        // cell.
-        heapify(&mut self.order, len, &less);
-        let mut exhausted = true;
-        while len > 0 {
-            let key = match self.order.first().copied() {
-                Some(k) => k,
-                None => break,
-            };
-            len -= 1;
-            self.order.swap(0, len);
-            sift_down(&mut self.order, len, 0, &less);
-            if key.h.sq() > self.r2max && key.h > T::ZERO {
-                exhausted = false;
-                break;
+        // cell. A counting sort into buckets of the offset (bucket 0: h <=
+        // 0), each bucket sorted by insertion when it is reached: the same
+        // total order as a full sort, at linear cost, and the buckets beyond
+        // the cell are never sorted.
+        let len = len.min(MAX_SORTED);
+        let width = reach / T::from_usize(BUCKETS - 1);
+        let inv_width = T::ONE / width;
+        let bucket = |h: T| -> usize {
+            if h <= T::ZERO {
+                0
+            } else {
+                // h < reach, so the quotient is below BUCKETS - 1.
+                let b = (h * inv_width).to_f64() as usize + 1;
+                if b >= BUCKETS {
+                    BUCKETS - 1
+                } else {
+                    b
+                }
             }
-            if let Half::Plane(p) = inputs.half(key.id as usize)? {
-                if self.cut(p)? {
+        };
+        let mut start = [0u16; BUCKETS + 1];
+        for key in self.order.iter().take(len) {
+            let b = bucket(key.h);
+            start[(b + 1) & (BUCKETS - 1 + BUCKETS)] += 1;
+        }
+        for b in 0..BUCKETS {
+            start[b + 1] += start[b];
+        }
+        let mut fill = start;
+        for k in 0..len {
+            let key = self.order[k & 0xff];
+            let b = bucket(key.h);
+            let at = fill[b & (BUCKETS - 1)] as usize;
+            fill[b & (BUCKETS - 1)] += 1;
+            self.sorted[at & 0xff] = key;
+        }
+        let mut exhausted = true;
+        'buckets: for b in 0..BUCKETS {
+            let (lo, hi) = (start[b] as usize, start[b + 1] as usize);
+            if lo == hi {
+                continue;
+            }
+            if b > 0 {
+                let floor = width * T::from_usize(b - 1);
+                if floor.sq() > self.r2max {
                     exhausted = false;
                     break;
+                }
+            }
+            // Insertion sort of the bucket.
+            for k in lo + 1..hi {
+                let key = self.sorted[k & 0xff];
+                let mut j = k;
+                while j > lo {
+                    let prev = self.sorted[(j - 1) & 0xff];
+                    if key_order(&key, &prev, &self.cand).is_lt() {
+                        self.sorted[j & 0xff] = prev;
+                        j -= 1;
+                    } else {
+                        break;
+                    }
+                }
+                self.sorted[j & 0xff] = key;
+            }
+            for k in lo..hi {
+                let key = self.sorted[k & 0xff];
+                if key.h > T::ZERO && key.h.sq() > self.r2max {
+                    exhausted = false;
+                    break 'buckets;
+                }
+                let p = self.cand[key.slot as usize];
+                if self.cut(p)? {
+                    exhausted = false;
+                    break 'buckets;
                 }
             }
         }
@@ -684,20 +774,15 @@ impl<T: Real> Cell<T> {
         // input order.
         if let (true, Some(th)) = (exhausted, threshold) {
             for id in 0..total {
-                if let Half::Plane(p) = inputs.half(id)? {
-                    let key = Key {
-                        h: p.h,
-                        id: id as u16,
-                    };
-                    if p.h >= reach || !less(&th, &key) {
-                        continue;
-                    }
-                    if p.h.sq() > self.r2max && p.h > T::ZERO {
-                        continue;
-                    }
-                    if self.cut(p)? {
-                        break;
-                    }
+                let p = inputs.plane(id)?;
+                if p.h >= reach || !key_order_planes(&th, &p).is_lt() {
+                    continue;
+                }
+                if p.h > T::ZERO && p.h.sq() > self.r2max {
+                    continue;
+                }
+                if self.cut(p)? {
+                    break;
                 }
             }
         }
@@ -756,13 +841,25 @@ impl<T: Real> Cell<T> {
             let mut a = [0u8; 4];
             for (i, &k) in axes.iter().enumerate() {
                 p[i] = pl(k);
+                // Across the edge opposite the plane of axis k: the vertex
+                // on the other side of that axis.
                 a[i] = (id ^ (1 << k)) as u8;
             }
-            *v = Vertex {
-                pos: Vec3::new(coord(b[0]), coord(b[1]), coord(b[2])),
-                p,
-                a,
-            };
+            *v = Vertex { p, a };
+            self.px[id] = coord(b[0]);
+            self.py[id] = coord(b[1]);
+            self.pz[id] = coord(b[2]);
+        }
+        self.far = 0;
+        // Back corners: the neighbour across the edge opposite the plane of
+        // axis k has its own plane of axis k at the corner facing back.
+        for id in 0..8 {
+            let v = self.vert[id];
+            for i in 0..3 {
+                let w = self.vert[v.a[i] as usize];
+                let j = (0..3).find(|&j| w.p[j] / 2 == v.p[i] / 2).unwrap_or(0);
+                self.vert[id].link(i, v.a[i], j);
+            }
         }
         for m in self.mark.iter_mut() {
             *m = KEPT;
@@ -771,41 +868,43 @@ impl<T: Real> Cell<T> {
 
     /// Clips the cell by `n . x <= h`. Returns `Ok(true)` when the cell
     /// became empty.
+    ///
+    /// Every vertex's signed distance is computed in one branch-free pass
+    /// (cheaper than climbing towards the farthest vertex, whose branches
+    /// are unpredictable, and free of special cases for ties).
     fn cut(&mut self, pl: Plane<T>) -> Result<bool, Error> {
         let n = self.n_vert.min(MAX_VERTICES);
-        let tol = Self::tol();
-        let mut smax = -T::MAX;
-        let mut smin = T::MAX;
-        let (mut imax, mut imin) = (0u8, 0u8);
-        for (t, (v, s)) in self.vert.iter().zip(self.s.iter_mut()).take(n).enumerate() {
-            let d = pl.n.dot(v.pos) - pl.h;
-            *s = d;
-            if d > smax {
-                smax = d;
-                imax = t as u8;
-            }
-            if d < smin {
-                smin = d;
-                imin = t as u8;
-            }
+        if n == 0 {
+            return Ok(true);
         }
+        let tol = Self::tol();
+        let (nx, ny, nz, h) = (pl.n.x, pl.n.y, pl.n.z, pl.h);
+        let coords = self.px.iter().zip(self.py.iter()).zip(self.pz.iter());
+        for (d, ((&x, &y), &z)) in self.s.iter_mut().zip(coords).take(n) {
+            *d = nx * x + ny * y + nz * z - h;
+        }
+        // Two running maxima halve the dependency chain.
+        let (mut m0, mut m1) = (-T::MAX, -T::MAX);
+        for d in self.s.chunks_exact(2).take(n / 2) {
+            m0 = fmax(m0, d[0]);
+            m1 = fmax(m1, d[1]);
+        }
+        if n % 2 == 1 {
+            m0 = fmax(m0, self.s[(n - 1) & 0xff]);
+        }
+        let smax = fmax(m0, m1);
         if smax <= tol {
             return Ok(false);
         }
-        if smin > tol {
-            self.set_empty();
-            return Ok(true);
-        }
-        self.apply(pl, imax, imin)?;
-        Ok(false)
+        let imax = self.s.iter().take(n).position(|&d| d == smax).unwrap_or(0);
+        self.apply(pl, imax as u8)
     }
 
-    /// The second half of [`Cell::cut`], with the signed distances of the
-    /// vertices in `s`, `imax` outside and `imin` inside the plane.
-    fn apply(&mut self, pl: Plane<T>, imax: u8, imin: u8) -> Result<(), Error> {
+    /// The second half of [`Cell::cut`]: `imax` is outside the plane.
+    fn apply(&mut self, pl: Plane<T>, imax: u8) -> Result<bool, Error> {
         let n = self.n_vert.min(MAX_VERTICES);
         let tol = Self::tol();
-        // The connected set of vertices outside, grown from the farthest.
+        // The connected set of vertices outside.
         self.mark[imax as usize] = REMOVED;
         self.list[0] = imax;
         let mut len = 1usize;
@@ -813,8 +912,9 @@ impl<T: Real> Cell<T> {
         while head < len {
             let t = self.list[head & 0xff] as usize;
             head += 1;
+            let v = self.vert[t];
             for i in 0..3 {
-                let u = self.vert[t].a[i] as usize;
+                let u = v.a[i] as usize;
                 if self.mark[u] != REMOVED && self.s[u] > tol {
                     self.mark[u] = REMOVED;
                     self.list[len & 0xff] = u as u8;
@@ -822,11 +922,27 @@ impl<T: Real> Cell<T> {
                 }
             }
         }
+        if len >= n {
+            for k in 0..len.min(SLOTS) {
+                let t = self.list[k] as usize;
+                self.mark[t] = KEPT;
+            }
+            self.set_empty();
+            return Ok(true);
+        }
         let mut boundary = self.walk(n, len);
         if boundary.is_none() {
             // Enclosed kept vertices: remove what is not connected to the
             // innermost vertex, then try once more.
-            len = self.fill_holes(n, len, imin);
+            let mut imin = 0usize;
+            let mut smin = T::MAX;
+            for (t, &st) in self.s.iter().take(n).enumerate() {
+                if st < smin {
+                    smin = st;
+                    imin = t;
+                }
+            }
+            len = self.fill_holes(n, len, imin as u8);
             boundary = self.walk(n, len);
         }
         let l = match boundary {
@@ -837,16 +953,46 @@ impl<T: Real> Cell<T> {
                     self.mark[t] = KEPT;
                 }
                 self.degenerate += 1;
-                return Ok(());
+                return Ok(false);
             }
         };
+        // The cell only shrinks: r_max changes only if its vertex went.
+        let far_removed = self.mark[self.far & 0xff] == REMOVED;
         self.replace(n, len, l, pl)?;
-        let mut r2 = T::ZERO;
-        for v in self.vert.iter().take(self.n_vert) {
-            r2 = r2.max(v.pos.norm_squared());
+        if far_removed {
+            self.bounds();
         }
-        self.r2max = r2;
-        Ok(())
+        Ok(false)
+    }
+
+    /// Position of vertex `t`.
+    #[inline(always)]
+    fn pos(&self, t: usize) -> Vec3<T> {
+        let t = t & 0xff;
+        Vec3::new(self.px[t], self.py[t], self.pz[t])
+    }
+
+    #[inline(always)]
+    fn set_pos(&mut self, t: usize, p: Vec3<T>) {
+        let t = t & 0xff;
+        self.px[t] = p.x;
+        self.py[t] = p.y;
+        self.pz[t] = p.z;
+    }
+
+    /// `r2max` and `far`, the farthest vertex.
+    fn bounds(&mut self) {
+        let mut r2 = -T::ONE;
+        let mut far = 0;
+        for t in 0..self.n_vert.min(MAX_VERTICES) {
+            let d = self.pos(t).norm_squared();
+            if d > r2 {
+                r2 = d;
+                far = t;
+            }
+        }
+        self.r2max = fmax(r2, T::ZERO);
+        self.far = far;
     }
 
     /// Walks the boundary of the removed set `list[..len]` once, filling
@@ -857,8 +1003,9 @@ impl<T: Real> Cell<T> {
         let mut start = None;
         for k in 0..len {
             let t = self.list[k & 0xff] as usize;
+            let v = self.vert[t];
             for i in 0..3 {
-                if self.mark[self.vert[t].a[i] as usize] != REMOVED {
+                if self.mark[v.a[i] as usize] != REMOVED {
                     count += 1;
                     if start.is_none() {
                         start = Some((t, i));
@@ -873,49 +1020,49 @@ impl<T: Real> Cell<T> {
             if l >= count || l >= SLOTS {
                 return None;
             }
-            let v = self.vert[t];
-            let x = v.p[next3(i) & 3];
-            let y = v.p[prev3(i) & 3];
+            let v = self.vert[t & 0xff];
             let u = v.a[i & 3] as usize;
-            let (st, su) = (self.s[t], self.s[u]);
-            let pu = self.vert[u].pos;
+            let (st, su) = (self.s[t & 0xff], self.s[u]);
+            let pu = self.pos(u);
             let den = st - su;
             let g = if den > T::ZERO {
-                (-su / den).max(T::ZERO).min(T::ONE)
+                fmin(fmax(-su / den, T::ZERO), T::ONE)
             } else {
                 T::ZERO
             };
             self.edges[l & 0xff] = Edge {
-                pos: pu + (v.pos - pu) * g,
-                x,
-                y,
+                pos: pu + (self.pos(t) - pu) * g,
+                x: v.p[next3(i) & 3],
+                y: v.p[prev3(i) & 3],
                 kept: u as u8,
+                kept_corner: v.back(i) as u8,
             };
             l += 1;
-            // Turn around plane y through removed vertices to the next
-            // boundary edge, which leaves y.
+            // Turn around plane y (at corner prev3(i) of t) through removed
+            // vertices to the next boundary edge, which leaves y: the edge
+            // opposite corner next3(i) here, next3(j) in a vertex entered
+            // through its corner j.
             let mut c = t;
-            let mut k = prev3(i);
+            let mut e = next3(i);
             let mut steps = 0usize;
-            let (nt, ni) = loop {
-                let e = prev3(k);
-                let nb = self.vert[c].a[e & 3] as usize;
+            loop {
+                let w = self.vert[c & 0xff];
+                let nb = w.a[e & 3] as usize;
                 if self.mark[nb] != REMOVED {
-                    break (c, e);
+                    break;
                 }
+                e = next3(w.back(e));
                 c = nb;
-                let w = self.vert[c];
-                k = (0..3).find(|&j| w.p[j] == y)?;
                 steps += 1;
                 if steps > n {
                     return None;
                 }
-            };
-            if nt == t0 && ni == i0 {
+            }
+            if c == t0 && e == i0 {
                 break;
             }
-            t = nt;
-            i = ni;
+            t = c;
+            i = e;
         }
         if l == count && l >= 3 {
             Some(l)
@@ -974,7 +1121,7 @@ impl<T: Real> Cell<T> {
                 if *deg == 0 {
                     self.free[self.n_free & 0xff] = p as u8;
                     self.n_free += 1;
-                    self.n_live -= 1;
+                    self.n_live = self.n_live.saturating_sub(1);
                 }
             }
         }
@@ -1001,25 +1148,24 @@ impl<T: Real> Cell<T> {
                 (n + k - len) & 0xff
             }
         };
+        // New vertex k is (q, x_k, y_k): across its edge opposite corner 0
+        // the kept vertex, opposite corner 1 (edge y_k -> q) the next new
+        // vertex, which has that edge opposite its corner 2, and vice versa.
+        const NEW_BACKS: u8 = (2 << 2) | (1 << 4);
         for k in 0..l {
             let e = self.edges[k & 0xff];
             let sk = slot(k);
             let next = slot(if k + 1 == l { 0 } else { k + 1 });
             let prev = slot(if k == 0 { l - 1 } else { k - 1 });
             self.vert[sk] = Vertex {
-                pos: e.pos,
-                p: [q as u8, e.x, e.y, 0],
+                p: [q as u8, e.x, e.y, NEW_BACKS | (e.kept_corner & 3)],
                 a: [e.kept, next as u8, prev as u8, 0],
             };
+            self.set_pos(sk, e.pos);
             self.mark[sk] = KEPT;
             self.planes[e.x as usize].degree += 1;
             self.planes[e.y as usize].degree += 1;
-            let u = e.kept as usize;
-            let w = self.vert[u];
-            if let Some(m) = (0..3).find(|&m| w.p[next3(m) & 3] == e.y && w.p[prev3(m) & 3] == e.x)
-            {
-                self.vert[u].a[m & 3] = sk as u8;
-            }
+            self.vert[e.kept as usize].link(e.kept_corner as usize, sk as u8, 0);
         }
         if l >= len {
             self.n_vert = n + l - len;
@@ -1042,18 +1188,17 @@ impl<T: Real> Cell<T> {
             let m = (end - 1) & 0xff;
             let v = self.vert[m];
             self.vert[h] = v;
+            let pm = self.pos(m);
+            self.set_pos(h, pm);
+            if self.far == m {
+                self.far = h;
+            }
             self.mark[h] = KEPT;
             self.mark[m] = FREE;
             end -= 1;
             for j in 0..3 {
                 let nb = v.a[j] as usize;
-                let (from, to) = (v.p[next3(j) & 3], v.p[prev3(j) & 3]);
-                let w = self.vert[nb];
-                if let Some(c) = (0..3).find(|&c| {
-                    w.p[next3(c) & 3] == to && w.p[prev3(c) & 3] == from && w.a[c & 3] as usize == m
-                }) {
-                    self.vert[nb].a[c & 3] = h as u8;
-                }
+                self.vert[nb].a[v.back(j) & 3] = h as u8;
             }
         }
         while end > 0 && self.mark[(end - 1) & 0xff] == FREE {
@@ -1085,8 +1230,8 @@ impl<T: Real> Cell<T> {
                 let u = v.a[next3(i) & 3] as usize;
                 let pl = self.planes[p];
                 let o = pl.n * pl.h;
-                let wt = v.pos - o;
-                let wu = self.vert[u].pos - o;
+                let wt = self.pos(t) - o;
+                let wu = self.pos(u) - o;
                 let a = pl.n.dot(wt.cross(wu)) * T::HALF;
                 self.area[p] += a;
                 self.centroid[p] += (wt + wu) * a;
@@ -1117,7 +1262,7 @@ impl<T: Real> Cell<T> {
                     let p = v.p[i] as usize;
                     let deg = self.planes[p].degree;
                     if self.area[p] <= T::ZERO && deg > 0 {
-                        self.centroid[p] += v.pos * (T::ONE / T::from_usize(deg as usize));
+                        self.centroid[p] += self.pos(t) * (T::ONE / T::from_usize(deg as usize));
                     }
                 }
             }
@@ -1194,10 +1339,7 @@ impl<T: Real> Cell<T> {
     /// The vertices relative to the particle centre (m).
     pub fn vertices(&self) -> impl Iterator<Item = Vec3<T>> + '_ {
         let l = self.scale;
-        self.vert
-            .iter()
-            .take(self.vertex_count())
-            .map(move |v| v.pos * l)
+        (0..self.vertex_count()).map(move |t| self.pos(t) * l)
     }
 
     /// Largest distance from the particle centre to a vertex (m); 0 for an
@@ -1264,8 +1406,7 @@ impl<T: Real> Cell<T> {
         for t in 0..self.vertex_count().min(MAX_VERTICES) {
             let v = self.vert[t & 0xff];
             for i in 0..3 {
-                let u = self.vert[v.a[i] as usize];
-                let l = (u.pos - v.pos).norm();
+                let l = (self.pos(v.a[i] as usize) - self.pos(t)).norm();
                 let nf = self.planes[v.p[next3(i) & 3] as usize].n;
                 let ng = self.planes[v.p[prev3(i) & 3] as usize].n;
                 sum += l / nf.cross(ng).norm().max(floor);
@@ -1399,6 +1540,9 @@ pub(crate) mod tests {
                 let back = (0..3)
                     .filter(|&j| w.a[j] as usize == t && w.p[next3(j)] == y && w.p[prev3(j)] == x);
                 assert_eq!(back.count(), 1, "edge {t}.{i} not mirrored");
+                let j = v.back(i);
+                assert_eq!(w.a[j] as usize, t, "back corner of {t}.{i}");
+                assert_eq!(w.back(j), i, "back corner of the back corner");
             }
         }
         for (k, p) in cell.planes.iter().take(cell.n_planes).enumerate() {
@@ -2083,7 +2227,7 @@ pub(crate) mod tests {
                 _ => 1e-3 * (t as f64),
             };
         }
-        cell.apply(pl, 6, 0).unwrap();
+        cell.apply(pl, 6).unwrap();
         assert_eq!(cell.degenerate_cuts(), 0);
         cell.finish();
         // Vertex 7 (+,+,+) went with the removed set: what remains is the
