@@ -223,3 +223,254 @@ impl<T: Real> LinearVolume<T> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Wall;
+    use crate::voronoi::cell::tests::{box_walls, random_scene, v, Rng, Scene};
+    use std::vec::Vec;
+
+    /// Cell of particle `i` of a scene from explicit positions and radii.
+    fn cell_of<T: Real>(
+        cell: &mut Cell<T>,
+        tess: Tessellation,
+        pos: &[Vec3<T>],
+        radii: &[T],
+        walls: &[Wall<T>],
+        i: usize,
+    ) {
+        cell.compute(tess, pos[i], radii[i], pos, radii, walls, T::c(10.0))
+            .unwrap();
+    }
+
+    fn scene_t<T: Real>(sc: &Scene) -> (Vec<Vec3<T>>, Vec<T>, [Wall<T>; 6]) {
+        (
+            sc.centres.iter().map(|p| v(p[0], p[1], p[2])).collect(),
+            sc.radii.iter().map(|&r| T::c(r)).collect(),
+            box_walls(sc.lo, sc.hi),
+        )
+    }
+
+    #[test]
+    fn cube_closed_form() {
+        // Cubic lattice, spacing 2 r: moving the +x neighbour by dx moves
+        // the +x face by dx / 2 (dV/dx_j = A/2 = 2 r^2 along x); moving it
+        // sideways turns the face about its centre (no first-order change).
+        let r = 0.5;
+        let mut pos = std::vec![v::<f64>(0.0, 0.0, 0.0)];
+        for k in 0..3 {
+            for s in [-1.0, 1.0] {
+                let mut p = [0.0; 3];
+                p[k] = 2.0 * r * s;
+                pos.push(v(p[0], p[1], p[2]));
+            }
+        }
+        let radii = std::vec![r; pos.len()];
+        let mut cell = Cell::<f64>::new();
+        cell_of(&mut cell, Tessellation::Voronoi, &pos, &radii, &[], 0);
+        let lin = LinearVolume::new(&cell);
+        assert!((lin.volume - 1.0).abs() < 1e-14);
+        assert!(lin.particle.norm() < 1e-14);
+        for f in cell.faces() {
+            let g = f.volume_gradient(Tessellation::Voronoi);
+            assert!((g.position - f.normal * (2.0 * r * r)).norm() < 1e-14);
+            assert_eq!(g.radius, 0.0);
+        }
+        // Radical with equal radii: growing R_p by dR moves every face out
+        // by R_p dR / d = dR / 2, so dV/dR_p = 6 A / 2 = 3 (= 6 r), and
+        // dV/dR_j = -A R_j / d = -r per face.
+        cell_of(&mut cell, Tessellation::Radical, &pos, &radii, &[], 0);
+        let lin = LinearVolume::new(&cell);
+        assert!((lin.particle_radius - 6.0 * r).abs() < 1e-14);
+        for f in cell.faces() {
+            let g = f.volume_gradient(Tessellation::Radical);
+            assert!((g.radius + r).abs() < 1e-14);
+        }
+    }
+
+    /// Central differences of the exact volume against the gradients, for
+    /// the particle, every face neighbour and every wall of several cells.
+    fn finite_differences<T: Real>(step: f64, tol: f64) {
+        let sc = random_scene(31, 60, true);
+        let (pos, radii, walls) = scene_t::<T>(&sc);
+        let mut cell = Cell::<T>::new();
+        let mut probe = Cell::<T>::new();
+        let h = T::c(step);
+        for tess in [Tessellation::Voronoi, Tessellation::Radical] {
+            for i in (0..pos.len()).step_by(7) {
+                cell_of(&mut cell, tess, &pos, &radii, &walls, i);
+                let lin = LinearVolume::new(&cell);
+                let scale = cell.surface_area().to_f64();
+                let mut fd = |moved: &[Vec3<T>], rr: &[T], ww: &[Wall<T>]| {
+                    cell_of(&mut probe, tess, moved, rr, ww, i);
+                    probe.volume().to_f64()
+                };
+                let axis = |k: usize| match k {
+                    0 => v::<T>(1.0, 0.0, 0.0),
+                    1 => v::<T>(0.0, 1.0, 0.0),
+                    _ => v::<T>(0.0, 0.0, 1.0),
+                };
+                let check = |what: &str, fd: f64, g: f64| {
+                    assert!(
+                        (fd - g).abs() <= tol * scale,
+                        "{what}: fd {fd} gradient {g}"
+                    );
+                };
+                for k in 0..3 {
+                    let mut p = pos.clone();
+                    p[i] += axis(k) * h;
+                    let up = fd(&p, &radii, &walls);
+                    p[i] = pos[i] - axis(k) * h;
+                    let down = fd(&p, &radii, &walls);
+                    let g = [lin.particle.x, lin.particle.y, lin.particle.z][k].to_f64();
+                    check("particle", (up - down) / (2.0 * step), g);
+                }
+                if tess == Tessellation::Radical {
+                    let mut rr = radii.clone();
+                    rr[i] += h;
+                    let up = fd(&pos, &rr, &walls);
+                    rr[i] = radii[i] - h;
+                    let down = fd(&pos, &rr, &walls);
+                    check(
+                        "particle radius",
+                        (up - down) / (2.0 * step),
+                        lin.particle_radius.to_f64(),
+                    );
+                }
+                let faces: Vec<Face<T>> = cell.faces().collect();
+                for f in &faces {
+                    let g = f.volume_gradient(tess);
+                    match f.source {
+                        FaceSource::Neighbour(j) => {
+                            for k in 0..3 {
+                                let mut p = pos.clone();
+                                p[j] += axis(k) * h;
+                                let up = fd(&p, &radii, &walls);
+                                p[j] = pos[j] - axis(k) * h;
+                                let down = fd(&p, &radii, &walls);
+                                let gk = [g.position.x, g.position.y, g.position.z][k].to_f64();
+                                check("neighbour", (up - down) / (2.0 * step), gk);
+                            }
+                            let mut rr = radii.clone();
+                            rr[j] += h;
+                            let up = fd(&pos, &rr, &walls);
+                            rr[j] = radii[j] - h;
+                            let down = fd(&pos, &rr, &walls);
+                            check(
+                                "neighbour radius",
+                                (up - down) / (2.0 * step),
+                                g.radius.to_f64(),
+                            );
+                        }
+                        FaceSource::Wall(w) => {
+                            for k in 0..3 {
+                                let mut ww = walls;
+                                ww[w].point += axis(k) * h;
+                                let up = fd(&pos, &radii, &ww);
+                                ww[w].point = walls[w].point - axis(k) * h;
+                                let down = fd(&pos, &radii, &ww);
+                                let gk = [g.position.x, g.position.y, g.position.z][k].to_f64();
+                                check("wall", (up - down) / (2.0 * step), gk);
+                            }
+                        }
+                        FaceSource::Bound => panic!("bounded cell"),
+                    }
+                }
+                // Translating everything changes nothing.
+                let mut sum = lin.particle;
+                for f in &faces {
+                    sum += f.volume_gradient(tess).position;
+                }
+                assert!(sum.norm().to_f64() <= tol * scale);
+            }
+        }
+    }
+
+    #[test]
+    fn gradients_match_finite_differences_f64() {
+        finite_differences::<f64>(1e-6, 1e-8);
+    }
+
+    #[test]
+    fn gradients_match_finite_differences_f32() {
+        finite_differences::<f32>(2e-3, 2e-3);
+    }
+
+    /// The error estimate bounds the true error of the linearised volume
+    /// when every particle and wall moves at random by up to `amp`.
+    #[test]
+    fn error_estimate_bounds_the_error() {
+        let sc = random_scene(21, 120, true);
+        let (pos, radii, walls) = scene_t::<f64>(&sc);
+        let mut cell = Cell::<f64>::new();
+        let mut exact = Cell::<f64>::new();
+        let mut rng = Rng(9);
+        let mut ratios = Vec::new();
+        let (mut err_small, mut change_small) = (0.0, 0.0);
+        for tess in [Tessellation::Voronoi, Tessellation::Radical] {
+            for i in 0..pos.len() {
+                cell_of(&mut cell, tess, &pos, &radii, &walls, i);
+                let lin = LinearVolume::new(&cell);
+                let faces: Vec<Face<f64>> = cell.faces().collect();
+                for &amp in &[1e-4, 1e-3, 1e-2, 3e-2] {
+                    let mut jitter = || {
+                        v::<f64>(
+                            rng.uniform() - 0.5,
+                            rng.uniform() - 0.5,
+                            rng.uniform() - 0.5,
+                        ) * (2.0 * amp)
+                    };
+                    let dx: Vec<Vec3<f64>> = pos.iter().map(|_| jitter()).collect();
+                    let dw: Vec<Vec3<f64>> = walls.iter().map(|_| jitter()).collect();
+                    let dr: Vec<f64> = pos.iter().map(|_| (rng.uniform() - 0.5) * amp).collect();
+                    let moved: Vec<Vec3<f64>> = pos.iter().zip(&dx).map(|(p, d)| *p + *d).collect();
+                    let grown: Vec<f64> = radii.iter().zip(&dr).map(|(r, d)| r + d).collect();
+                    let mut w2 = walls;
+                    for (w, d) in w2.iter_mut().zip(&dw) {
+                        w.point += *d;
+                    }
+                    let partners = faces.iter().map(|f| {
+                        let g = f.volume_gradient(tess);
+                        match f.source {
+                            FaceSource::Neighbour(k) => (g, dx[k], dr[k]),
+                            FaceSource::Wall(k) => (g, dw[k], 0.0),
+                            FaceSource::Bound => (g, Vec3::ZERO, 0.0),
+                        }
+                    });
+                    let pred = lin.predict(dx[i], dr[i], partners);
+                    cell_of(&mut exact, tess, &moved, &grown, &w2, i);
+                    let err = (exact.volume() - pred.volume).abs();
+                    assert!(
+                        err <= pred.error,
+                        "cell {i}, amplitude {amp}: error {err:e} > estimate {:e}",
+                        pred.error
+                    );
+                    ratios.push(err / pred.error);
+                    if amp <= 1e-3 {
+                        err_small += err;
+                        change_small += (exact.volume() - lin.volume).abs();
+                    }
+                }
+            }
+        }
+        // For small motions the first-order model removes nearly all of the
+        // change.
+        assert!(
+            err_small < 0.01 * change_small,
+            "{err_small:e} vs {change_small:e}"
+        );
+        ratios.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        // Not uselessly loose either: the median error is within 1000 of
+        // the estimate.
+        assert!(
+            ratios[ratios.len() / 2] > 1e-3,
+            "{}",
+            ratios[ratios.len() / 2]
+        );
+        // Recompute displacement: K delta^2 reaches the tolerance there.
+        let lin = LinearVolume::new(&cell);
+        let d = lin.recompute_displacement(1e-9);
+        assert!((lin.curvature * d * d - 1e-9).abs() < 1e-20);
+    }
+}
