@@ -222,6 +222,39 @@
 #define DC_TS_STATE_WORDS 72
 
 /**
+ * Tessellation option: plain Voronoi cells (bisector planes; radii
+ * ignored).
+ */
+#define DC_VORONOI_PLAIN 0
+
+/**
+ * Tessellation option: radical (power, Laguerre) cells (planes of equal
+ * power `|x - x_i|^2 - R_i^2`).
+ */
+#define DC_VORONOI_RADICAL 1
+
+/**
+ * Most faces a cell can have at any stage of its construction; beyond it
+ * `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
+ */
+#define DC_VORONOI_MAX_FACES 128
+
+/**
+ * Most vertices a cell can have (`2 DC_VORONOI_MAX_FACES - 4`).
+ */
+#define DC_VORONOI_MAX_VERTICES 252
+
+/**
+ * Most neighbours plus walls per call.
+ */
+#define DC_VORONOI_MAX_INPUTS 65535
+
+/**
+ * Size of a workspace in 8-byte words (64 KiB).
+ */
+#define DC_VORONOI_WORKSPACE_WORDS 8192
+
+/**
  * Seed value of the pressure-interpolation exponent alpha (seed 000, sec. 2).
  */
 #define SEED_ALPHA 5.0
@@ -253,6 +286,21 @@
  * infinity; the pass returns [`Error::OutOfDomain`].
  */
 #define MIN_DISTANCE_RATIO 0.01
+
+/**
+ * Most faces a cell can have at any stage of its construction.
+ */
+#define MAX_FACES 128
+
+/**
+ * Most vertices a cell can have: `2 MAX_FACES - 4`.
+ */
+#define MAX_VERTICES ((2 * MAX_FACES) - 4)
+
+/**
+ * Most neighbours plus walls accepted in one call.
+ */
+#define MAX_INPUTS (size_t)UINT16_MAX
 
 /**
  * Status returned by every fallible entry point. Stable numbers; see
@@ -1473,6 +1521,202 @@ typedef struct dc_ts_output_f32 {
   uint32_t face_capped;
 } dc_ts_output_f32;
 
+/**
+ * Scratch storage of `dc_voronoi_cell_compute` and its `_f32` twin: one
+ * per thread, reused for every particle. Its contents are meaningless
+ * between calls; it needs no initialisation and holds no resources. Large
+ * (64 KiB): allocate it once rather than on a small stack.
+ */
+typedef struct dc_voronoi_workspace {
+  /**
+   * Private storage.
+   */
+  uint64_t opaque[DC_VORONOI_WORKSPACE_WORDS];
+} dc_voronoi_workspace;
+
+/**
+ * One particle's cell as a whole (double precision).
+ */
+typedef struct dc_voronoi_cell {
+  /**
+   * Volume V (m^3), >= 0.
+   */
+  double volume;
+  /**
+   * Total face area (m^2).
+   */
+  double surface_area;
+  /**
+   * Largest distance from the particle centre to a vertex (m).
+   */
+  double max_vertex_distance;
+  /**
+   * Centre distance (m) within which every particle of radius up to
+   * `max_radius` must have been listed for this to be the true cell.
+   */
+  double security_distance;
+  /**
+   * K (m) of the linearisation's error estimate `K delta^2`.
+   */
+  double curvature;
+  /**
+   * dV/dx of the particle's own centre (m^2).
+   */
+  struct dc_vec3 dvolume_dposition;
+  /**
+   * dV/dR of the particle's own radius (m^2); 0 for `DC_VORONOI_PLAIN`.
+   */
+  double dvolume_dradius;
+  /**
+   * Number of faces.
+   */
+  uint32_t faces;
+  /**
+   * 1 when this is the true cell: no face of the starting cube survived
+   * and `security_distance <= cutoff`; 0 otherwise.
+   */
+  uint32_t complete;
+  /**
+   * 1 when the cell is empty (volume 0, no faces).
+   */
+  uint32_t empty;
+  /**
+   * 1 when a face of the starting cube (half-width `cutoff`) survived:
+   * the listed neighbours and walls do not close the cell.
+   */
+  uint32_t touches_bound;
+} dc_voronoi_cell;
+
+/**
+ * The face a cell shares with one neighbour or wall (double precision).
+ * All zero (and `centroid` the particle centre) when `shared` is 0.
+ */
+typedef struct dc_voronoi_face {
+  /**
+   * Area (m^2), >= 0.
+   */
+  double area;
+  /**
+   * Signed distance from the particle centre to the face plane (m), the
+   * r_i of the truncated-sphere model.
+   */
+  double distance;
+  /**
+   * Centroid of the face (m, global coordinates).
+   */
+  struct dc_vec3 centroid;
+  /**
+   * Unit normal pointing out of the cell.
+   */
+  struct dc_vec3 normal;
+  /**
+   * dV/dx of the neighbour's centre, or of the wall's point (m^2).
+   */
+  struct dc_vec3 dvolume_dposition;
+  /**
+   * dV/dR of the neighbour's radius (m^2); 0 for walls and
+   * `DC_VORONOI_PLAIN`.
+   */
+  double dvolume_dradius;
+  /**
+   * 1 when the partner shares a face with the cell, 0 otherwise (also
+   * for a duplicate listed after its first copy).
+   */
+  uint32_t shared;
+  /**
+   * Number of vertices of the face.
+   */
+  uint32_t vertices;
+} dc_voronoi_face;
+
+/**
+ * Single-precision twin of `dc_voronoi_cell`.
+ */
+typedef struct dc_voronoi_cell_f32 {
+  /**
+   * Volume V (m^3), >= 0.
+   */
+  float volume;
+  /**
+   * Total face area (m^2).
+   */
+  float surface_area;
+  /**
+   * Largest distance from the particle centre to a vertex (m).
+   */
+  float max_vertex_distance;
+  /**
+   * See `dc_voronoi_cell`.
+   */
+  float security_distance;
+  /**
+   * K (m) of the linearisation's error estimate `K delta^2`.
+   */
+  float curvature;
+  /**
+   * dV/dx of the particle's own centre (m^2).
+   */
+  struct dc_vec3_f32 dvolume_dposition;
+  /**
+   * dV/dR of the particle's own radius (m^2).
+   */
+  float dvolume_dradius;
+  /**
+   * Number of faces.
+   */
+  uint32_t faces;
+  /**
+   * See `dc_voronoi_cell`.
+   */
+  uint32_t complete;
+  /**
+   * 1 when the cell is empty.
+   */
+  uint32_t empty;
+  /**
+   * See `dc_voronoi_cell`.
+   */
+  uint32_t touches_bound;
+} dc_voronoi_cell_f32;
+
+/**
+ * Single-precision twin of `dc_voronoi_face`.
+ */
+typedef struct dc_voronoi_face_f32 {
+  /**
+   * Area (m^2), >= 0.
+   */
+  float area;
+  /**
+   * Signed distance from the particle centre to the face plane (m).
+   */
+  float distance;
+  /**
+   * Centroid of the face (m, global coordinates).
+   */
+  struct dc_vec3_f32 centroid;
+  /**
+   * Unit normal pointing out of the cell.
+   */
+  struct dc_vec3_f32 normal;
+  /**
+   * dV/dx of the neighbour's centre, or of the wall's point (m^2).
+   */
+  struct dc_vec3_f32 dvolume_dposition;
+  /**
+   * dV/dR of the neighbour's radius (m^2).
+   */
+  float dvolume_dradius;
+  /**
+   * 1 when the partner shares a face with the cell.
+   */
+  uint32_t shared;
+  /**
+   * Number of vertices of the face.
+   */
+  uint32_t vertices;
+} dc_voronoi_face_f32;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -2576,6 +2820,87 @@ enum dc_status dc_ts_contact_distances(double d, double radius_p, double radius_
  * Non-NULL pointers valid.
  */
 enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius_q, uint32_t plane, float *r_p, float *r_q);
+
+/**
+ * Computes the cell of one particle and, per neighbour and per wall, the
+ * face it shares with the cell.
+ *
+ * - `workspace`: scratch storage, one per thread (any contents).
+ * - `tessellation`: `DC_VORONOI_PLAIN` or `DC_VORONOI_RADICAL`.
+ * - `centre` (m), `radius` (m, >= 0): the particle.
+ * - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
+ *   host's particle arrays; `radii` may be NULL with `n_radii == 0` for
+ *   `DC_VORONOI_PLAIN`, else `n_radii == n_positions`.
+ * - `neighbours`, `n_neighbours`: indices into `positions` of the
+ *   neighbours, in any order (duplicates and the particle itself are
+ *   harmless). NULL with `n_neighbours == 0` means that every entry of
+ *   `positions` is a neighbour (a gathered list).
+ * - `walls`, `n_walls`: plane walls (`dc_wall`, normal into the particle
+ *   side, any length but non-zero; `velocity` is ignored).
+ * - `cutoff` (m, > 0): every particle whose centre is within `cutoff` of
+ *   `centre` is listed. It is the half-width of the starting cube and the
+ *   length unit of the tolerance (`32 eps cutoff`).
+ * - `max_radius` (m, >= 0): the largest radius of a particle that may be
+ *   unlisted, for `complete` and `security_distance`.
+ * - `cell`: the cell as a whole.
+ * - `neighbour_faces`, `n_neighbour_faces`: one entry per neighbour (per
+ *   entry of `neighbours`, or of `positions` when `neighbours` is NULL), or
+ *   NULL with 0 for none.
+ * - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`,
+ * `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
+ * (a negative radius, `cutoff <= 0`, a zero wall normal),
+ * `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
+ * `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
+ * `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces). Outputs
+ * are written only on success.
+ *
+ * # Safety
+ * Non-NULL pointers valid for their lengths and aligned.
+ */
+enum dc_status dc_voronoi_cell_compute(struct dc_voronoi_workspace *workspace, uint32_t tessellation, const struct dc_vec3 *centre, double radius, const struct dc_vec3 *positions, size_t n_positions, const double *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall *walls, size_t n_walls, double cutoff, double max_radius, struct dc_voronoi_cell *cell, struct dc_voronoi_face *neighbour_faces, size_t n_neighbour_faces, struct dc_voronoi_face *wall_faces, size_t n_wall_faces);
+
+/**
+ * Single-precision twin of `dc_voronoi_cell_compute` (the same workspace
+ * type).
+ *
+ * # Safety
+ * Non-NULL pointers valid for their lengths and aligned.
+ */
+enum dc_status dc_voronoi_cell_compute_f32(struct dc_voronoi_workspace *workspace, uint32_t tessellation, const struct dc_vec3_f32 *centre, float radius, const struct dc_vec3_f32 *positions, size_t n_positions, const float *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall_f32 *walls, size_t n_walls, float cutoff, float max_radius, struct dc_voronoi_cell_f32 *cell, struct dc_voronoi_face_f32 *neighbour_faces, size_t n_neighbour_faces, struct dc_voronoi_face_f32 *wall_faces, size_t n_wall_faces);
+
+/**
+ * The linearised volume of a cell computed by `dc_voronoi_cell_compute`,
+ * after the particle moved by `particle_displacement` (m) and changed its
+ * radius by `particle_radius_change` (m), and its neighbours and walls
+ * moved by `neighbour_displacements` and `wall_displacements` (m; radius
+ * changes `neighbour_radius_changes`, m, or NULL with 0 for none), all
+ * since that computation:
+ * `V = V0 + sum of dvolume_dposition . displacement + dvolume_dradius
+ * dR`. `*error` is the estimate `curvature delta^2` (m^3), `delta` the
+ * largest displacement of a face partner relative to the particle (plus
+ * radius changes): recompute the cell exactly when it exceeds the host's
+ * tolerance.
+ *
+ * `neighbour_faces` and `wall_faces` are the arrays that computation
+ * wrote (entries with `shared == 0` are skipped); the displacement arrays
+ * have the same lengths. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+ * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths).
+ * Outputs are written only on success.
+ *
+ * # Safety
+ * Non-NULL pointers valid for their lengths and aligned.
+ */
+enum dc_status dc_voronoi_volume_linear(const struct dc_voronoi_cell *cell, const struct dc_vec3 *particle_displacement, double particle_radius_change, const struct dc_voronoi_face *neighbour_faces, size_t n_neighbour_faces, const struct dc_vec3 *neighbour_displacements, size_t n_neighbour_displacements, const double *neighbour_radius_changes, size_t n_neighbour_radius_changes, const struct dc_voronoi_face *wall_faces, size_t n_wall_faces, const struct dc_vec3 *wall_displacements, size_t n_wall_displacements, double *volume, double *error);
+
+/**
+ * Single-precision twin of `dc_voronoi_volume_linear`.
+ *
+ * # Safety
+ * Non-NULL pointers valid for their lengths and aligned.
+ */
+enum dc_status dc_voronoi_volume_linear_f32(const struct dc_voronoi_cell_f32 *cell, const struct dc_vec3_f32 *particle_displacement, float particle_radius_change, const struct dc_voronoi_face_f32 *neighbour_faces, size_t n_neighbour_faces, const struct dc_vec3_f32 *neighbour_displacements, size_t n_neighbour_displacements, const float *neighbour_radius_changes, size_t n_neighbour_radius_changes, const struct dc_voronoi_face_f32 *wall_faces, size_t n_wall_faces, const struct dc_vec3_f32 *wall_displacements, size_t n_wall_displacements, float *volume, float *error);
 
 #ifdef __cplusplus
 }  // extern "C"

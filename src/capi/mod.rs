@@ -15,6 +15,7 @@ pub mod calibration;
 pub mod geometry;
 pub mod model;
 pub mod truncated_sphere;
+pub mod voronoi;
 
 pub(crate) use crate::error::all_finite;
 use crate::error::Error;

@@ -271,16 +271,21 @@ fn prev3(i: usize) -> usize {
 
 /// The cell of one particle, with the storage its construction needs.
 ///
-/// A `Cell` is a plain value of fixed size (about 45 KB in f64, 30 KB in
+/// A `Cell` is a plain value of fixed size (about 47 KB in f64, 31 KB in
 /// f32) that the caller owns and reuses for any number of particles: build
 /// it once with [`Cell::new`] (per thread), then call [`Cell::compute`] per
 /// particle and read the results until the next call. Nothing is
 /// allocated.
+///
+/// Every field is an integer or a float (flags are `u8`, the tessellation
+/// a `u32`), so any bit pattern is a valid `Cell`, and a computation writes
+/// every field it later reads: the C ABI uses host memory of any content
+/// as a `Cell` without initialising it.
 #[derive(Clone)]
 pub struct Cell<T> {
-    valid: bool,
-    empty: bool,
-    tessellation: Tessellation,
+    valid: u8,
+    empty: u8,
+    radical: u32,
     centre: Vec3<T>,
     radius: T,
     scale: T,
@@ -458,9 +463,9 @@ impl<T: Real> Cell<T> {
     #[must_use]
     pub fn new() -> Self {
         Self {
-            valid: false,
-            empty: true,
-            tessellation: Tessellation::Voronoi,
+            valid: 0,
+            empty: 1,
+            radical: 0,
             centre: Vec3::ZERO,
             radius: T::ZERO,
             scale: T::ONE,
@@ -545,7 +550,7 @@ impl<T: Real> Cell<T> {
     ) -> Result<(), Error> {
         let n = centres.len();
         if radii.len() != n && !(radii.is_empty() && tessellation == Tessellation::Voronoi) {
-            self.valid = false;
+            self.valid = 0;
             return Err(Error::Inconsistent);
         }
         self.compute_with(
@@ -581,7 +586,7 @@ impl<T: Real> Cell<T> {
     where
         F: Fn(usize) -> Option<(Vec3<T>, T)>,
     {
-        self.valid = false;
+        self.valid = 0;
         let r = self.build(
             tessellation,
             centre,
@@ -593,7 +598,7 @@ impl<T: Real> Cell<T> {
         );
         match r {
             Ok(()) => {
-                self.valid = true;
+                self.valid = 1;
                 Ok(())
             }
             Err(e) => Err(e),
@@ -633,7 +638,7 @@ impl<T: Real> Cell<T> {
             neighbour,
             walls,
         };
-        self.tessellation = tessellation;
+        self.radical = (tessellation == Tessellation::Radical) as u32;
         self.centre = centre;
         self.radius = radius;
         self.scale = cutoff;
@@ -786,14 +791,14 @@ impl<T: Real> Cell<T> {
                 }
             }
         }
-        if !self.empty {
+        if self.empty == 0 {
             self.finish();
         }
         Ok(())
     }
 
     fn set_empty(&mut self) {
-        self.empty = true;
+        self.empty = 1;
         self.n_vert = 0;
         self.n_live = 0;
         self.n_planes = 0;
@@ -805,7 +810,7 @@ impl<T: Real> Cell<T> {
 
     /// The starting cube `[-1, 1]^3` (units of the cutoff).
     fn init_cube(&mut self) {
-        self.empty = false;
+        self.empty = 0;
         self.volume = T::ZERO;
         self.surface = T::ZERO;
         self.n_free = 0;
@@ -1284,7 +1289,7 @@ impl<T: Real> Cell<T> {
     /// `true` when the last [`Cell::compute`] succeeded.
     #[must_use]
     pub fn is_valid(&self) -> bool {
-        self.valid
+        self.valid == 1
     }
 
     /// `true` when the cell is empty (after an error, or when the
@@ -1292,7 +1297,7 @@ impl<T: Real> Cell<T> {
     /// walls exclude it).
     #[must_use]
     pub fn is_empty(&self) -> bool {
-        !self.valid || self.empty
+        self.valid != 1 || self.empty != 0
     }
 
     /// Volume of the cell (m^3), >= 0.
@@ -1378,7 +1383,7 @@ impl<T: Real> Cell<T> {
             return T::ZERO;
         }
         let r = self.max_vertex_distance();
-        match self.tessellation {
+        match self.tessellation() {
             Tessellation::Voronoi => r * T::TWO,
             Tessellation::Radical => {
                 let l = self.scale;
@@ -1394,7 +1399,7 @@ impl<T: Real> Cell<T> {
     /// [`Cell::security_distance`] does not exceed the cutoff.
     #[must_use]
     pub fn is_complete(&self, max_radius: T) -> bool {
-        self.valid && !self.touches_bound() && self.security_distance(max_radius) <= self.scale
+        self.is_valid() && !self.touches_bound() && self.security_distance(max_radius) <= self.scale
     }
 
     /// `sum_e l_e / max(sin theta_e, 0.1)` over the edges (m): `l_e` the
@@ -1471,7 +1476,11 @@ impl<T: Real> Cell<T> {
     /// The tessellation of the last computation.
     #[must_use]
     pub fn tessellation(&self) -> Tessellation {
-        self.tessellation
+        if self.radical == 1 {
+            Tessellation::Radical
+        } else {
+            Tessellation::Voronoi
+        }
     }
 }
 

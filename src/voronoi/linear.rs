@@ -257,7 +257,7 @@ mod tests {
         // Cubic lattice, spacing 2 r: moving the +x neighbour by dx moves
         // the +x face by dx / 2 (dV/dx_j = A/2 = 2 r^2 along x); moving it
         // sideways turns the face about its centre (no first-order change).
-        let r = 0.5;
+        let r = 0.3;
         let mut pos = std::vec![v::<f64>(0.0, 0.0, 0.0)];
         for k in 0..3 {
             for s in [-1.0, 1.0] {
@@ -270,7 +270,7 @@ mod tests {
         let mut cell = Cell::<f64>::new();
         cell_of(&mut cell, Tessellation::Voronoi, &pos, &radii, &[], 0);
         let lin = LinearVolume::new(&cell);
-        assert!((lin.volume - 1.0).abs() < 1e-14);
+        assert!((lin.volume - 8.0 * r * r * r).abs() < 1e-14);
         assert!(lin.particle.norm() < 1e-14);
         for f in cell.faces() {
             let g = f.volume_gradient(Tessellation::Voronoi);
@@ -278,14 +278,14 @@ mod tests {
             assert_eq!(g.radius, 0.0);
         }
         // Radical with equal radii: growing R_p by dR moves every face out
-        // by R_p dR / d = dR / 2, so dV/dR_p = 6 A / 2 = 3 (= 6 r), and
-        // dV/dR_j = -A R_j / d = -r per face.
+        // by R_p dR / d = dR / 2, so dV/dR_p = 6 A / 2 = 12 r^2, and
+        // dV/dR_j = -A R_j / d = -2 r^2 per face.
         cell_of(&mut cell, Tessellation::Radical, &pos, &radii, &[], 0);
         let lin = LinearVolume::new(&cell);
-        assert!((lin.particle_radius - 6.0 * r).abs() < 1e-14);
+        assert!((lin.particle_radius - 12.0 * r * r).abs() < 1e-14);
         for f in cell.faces() {
             let g = f.volume_gradient(Tessellation::Radical);
-            assert!((g.radius + r).abs() < 1e-14);
+            assert!((g.radius + 2.0 * r * r).abs() < 1e-14);
         }
     }
 

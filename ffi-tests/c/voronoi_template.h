@@ -1,0 +1,204 @@
+/*
+ * Tests of dc_voronoi_*, written once for both precisions: included by
+ * test_voronoi.c with REAL = double, SUF = (empty) and again with
+ * REAL = float, SUF = _f32.
+ */
+#define VCAT_(a, b) a##b
+#define VCAT(a, b) VCAT_(a, b)
+#define V(name) VCAT(name, SUF)
+
+/* Calls `call`, expects `status`, and checks that the bytes at `buf` did not
+ * change. */
+#define V_UNTOUCHED(call, status, buf, size)                                 \
+    do {                                                                     \
+        static unsigned char before_[size];                                  \
+        memcpy(before_, (buf), (size));                                      \
+        CHECK_STATUS(call, status);                                          \
+        CHECK(memcmp(before_, (buf), (size)) == 0);                          \
+    } while (0)
+
+static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
+    int failures_before = dc_failures;
+    const REAL r = (REAL)0.5e-3; /* 0.5 mm spheres on a cubic lattice */
+    V(dc_vec3) pos[27], centre, moved[27], disp[27], zero;
+    REAL radii[27];
+    uint32_t ids[26];
+    V(dc_voronoi_cell) cell, cell2;
+    V(dc_voronoi_face) faces[26], faces2[27], wall_faces[1];
+    V(dc_wall) wall;
+    size_t k, n = 0;
+    int i, j, l, shared = 0;
+    REAL v_lin, err;
+
+    memset(&zero, 0, sizeof zero);
+    for (i = -1; i <= 1; i++)
+        for (j = -1; j <= 1; j++)
+            for (l = -1; l <= 1; l++) {
+                pos[n].x = (REAL)(2 * i) * r;
+                pos[n].y = (REAL)(2 * j) * r;
+                pos[n].z = (REAL)(2 * l) * r;
+                radii[n] = r;
+                n++;
+            }
+    centre = pos[13]; /* (0, 0, 0) */
+    for (k = 0, n = 0; k < 27; k++)
+        if (k != 13) ids[n++] = (uint32_t)k;
+
+    /* Indexed neighbours: a cube of side 2 r with six faces of area 4 r^2. */
+    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27, radii, 27,
+                                            ids, 26, NULL, 0, 4 * r, r, &cell, faces, 26, NULL, 0),
+                 DC_STATUS_OK);
+    CHECK_CLOSE(cell.volume, 8.0 * r * r * r, tol);
+    CHECK_CLOSE(cell.surface_area, 24.0 * r * r, tol);
+    CHECK(cell.faces == 6 && cell.complete == 1 && cell.empty == 0 && cell.touches_bound == 0);
+    CHECK_CLOSE(cell.max_vertex_distance, sqrt(3.0) * r, tol);
+    for (k = 0; k < 26; k++) {
+        if (!faces[k].shared) {
+            CHECK(faces[k].area == 0);
+            continue;
+        }
+        shared++;
+        CHECK_CLOSE(faces[k].area, 4.0 * r * r, tol);
+        CHECK_CLOSE(faces[k].distance, r, tol);
+        CHECK(faces[k].vertices == 4);
+        /* dV/dx_j = (A/d)(x_j - c) = 2 r^2 n. */
+        CHECK_CLOSE(faces[k].dvolume_dposition.x, 2.0 * r * r * faces[k].normal.x, tol);
+        CHECK(fabs(faces[k].centroid.x - r * faces[k].normal.x) < tol * r);
+    }
+    CHECK(shared == 6);
+
+    /* Gathered neighbours (NULL index list, the particle itself included and
+     * ignored) and radical planes with equal radii: the same cell. */
+    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_RADICAL, &centre, r, pos, 27, radii, 27,
+                                            NULL, 0, NULL, 0, 4 * r, r, &cell2, faces2, 27, NULL, 0),
+                 DC_STATUS_OK);
+    CHECK_CLOSE(cell2.volume, cell.volume, tol);
+    CHECK(faces2[13].shared == 0);
+    /* dV/dR_p = sum A R_p / d = 6 (4 r^2) r / (2 r) = 12 r^2. */
+    CHECK_CLOSE(cell2.dvolume_dradius, 12.0 * r * r, tol);
+    CHECK_CLOSE(faces2[14].dvolume_dradius, -2.0 * r * r, tol);
+
+    /* A wall through the centre, normal +z: half the cube. */
+    memset(&wall, 0, sizeof wall);
+    wall.normal.z = 1;
+    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27, NULL, 0,
+                                            ids, 26, &wall, 1, 4 * r, r, &cell2, NULL, 0,
+                                            wall_faces, 1),
+                 DC_STATUS_OK);
+    CHECK_CLOSE(cell2.volume, 4.0 * r * r * r, tol);
+    CHECK(wall_faces[0].shared == 1);
+    CHECK_CLOSE(wall_faces[0].area, 4.0 * r * r, tol);
+    CHECK_CLOSE(wall_faces[0].normal.z, -1.0, tol);
+
+    /* Linearised volume: a compression by 0.1 % plus an irregular pattern of
+     * 1e-4 r; compare with the exact cell of the moved neighbours. */
+    for (k = 0; k < 27; k++) {
+        int m = (int)k;
+        disp[k].x = (REAL)(-1e-3 * pos[k].x + 1e-4 * r * (double)((m * 7) % 5 - 2));
+        disp[k].y = (REAL)(-1e-3 * pos[k].y + 1e-4 * r * (double)((m * 3) % 7 - 3));
+        disp[k].z = (REAL)(-1e-3 * pos[k].z + 1e-4 * r * (double)((m * 5) % 3 - 1));
+        moved[k].x = pos[k].x + disp[k].x;
+        moved[k].y = pos[k].y + disp[k].y;
+        moved[k].z = pos[k].z + disp[k].z;
+    }
+    {
+        V(dc_vec3) nd[26];
+        for (k = 0; k < 26; k++) nd[k] = disp[ids[k]];
+        CHECK_STATUS(V(dc_voronoi_volume_linear)(&cell, &disp[13], 0, faces, 26, nd, 26, NULL, 0,
+                                                 NULL, 0, NULL, 0, &v_lin, &err),
+                     DC_STATUS_OK);
+    }
+    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN, &moved[13], r, moved, 27, NULL,
+                                            0, ids, 26, NULL, 0, 4 * r, r, &cell2, NULL, 0, NULL,
+                                            0),
+                 DC_STATUS_OK);
+    CHECK(err > 0);
+    CHECK(fabs((double)v_lin - (double)cell2.volume) <= (double)err + tol * (double)cell.volume);
+    /* ... and it captures the first-order change. */
+    CHECK(fabs((double)v_lin - (double)cell2.volume) <
+          0.1 * fabs((double)cell2.volume - (double)cell.volume) + tol * (double)cell.volume);
+
+    /* Radical: a coincident larger neighbour empties the cell. */
+    {
+        V(dc_vec3) c1[1];
+        REAL big[1];
+        c1[0] = centre;
+        big[0] = 2 * r;
+        CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_RADICAL, &centre, r, c1, 1, big, 1,
+                                                NULL, 0, NULL, 0, 4 * r, r, &cell2, faces2, 1,
+                                                NULL, 0),
+                     DC_STATUS_OK);
+        CHECK(cell2.empty == 1 && cell2.volume == 0 && cell2.faces == 0 && faces2[0].shared == 0);
+    }
+
+    /* Bad input: the documented status, and every output untouched. */
+    {
+        const REAL nan_ = (REAL)NAN;
+        V(dc_vec3) bad = centre;
+        REAL bad_radii[27];
+        uint32_t bad_ids[26];
+        memcpy(bad_radii, radii, sizeof radii);
+        memcpy(bad_ids, ids, sizeof ids);
+        memset(&cell2, 0x5a, sizeof cell2);
+        memset(faces2, 0x5a, sizeof faces2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(NULL, 0, &centre, r, pos, 27, NULL, 0, ids, 26,
+                                               NULL, 0, 4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_NULL_POINTER, faces2, sizeof faces2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, NULL, r, pos, 27, NULL, 0, ids, 26, NULL, 0,
+                                               4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_NULL_POINTER, &cell2, sizeof cell2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, NULL, 27, NULL, 0, ids, 26, NULL,
+                                               0, 4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_NULL_POINTER, &cell2, sizeof cell2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
+                                               0, 4 * r, r, NULL, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_NULL_POINTER, faces2, sizeof faces2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 7, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
+                                               0, 4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_UNKNOWN_OPTION, &cell2, sizeof cell2);
+        bad.y = nan_;
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &bad, r, pos, 27, NULL, 0, ids, 26, NULL, 0,
+                                               4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_NON_FINITE, faces2, sizeof faces2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
+                                               0, nan_, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_NON_FINITE, &cell2, sizeof cell2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
+                                               0, 0, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_OUT_OF_DOMAIN, &cell2, sizeof cell2);
+        bad_radii[5] = -r;
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 1, &centre, r, pos, 27, bad_radii, 27, ids, 26,
+                                               NULL, 0, 4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_OUT_OF_DOMAIN, faces2, sizeof faces2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 1, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
+                                               0, 4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_INCONSISTENT, &cell2, sizeof cell2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
+                                               0, 4 * r, r, &cell2, faces2, 25, NULL, 0),
+                    DC_STATUS_ERR_INCONSISTENT, faces2, sizeof faces2);
+        bad_ids[3] = 27;
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, pos, 27, NULL, 0, bad_ids, 26,
+                                               NULL, 0, 4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_INCONSISTENT, faces2, sizeof faces2);
+        memset(&wall, 0, sizeof wall);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, pos, 27, NULL, 0, ids, 26,
+                                               &wall, 1, 4 * r, r, &cell2, faces2, 26, NULL, 0),
+                    DC_STATUS_ERR_OUT_OF_DOMAIN, &cell2, sizeof cell2);
+        v_lin = err = (REAL)7;
+        V_UNTOUCHED(V(dc_voronoi_volume_linear)(&cell, &zero, 0, faces, 26, disp, 25, NULL, 0,
+                                                NULL, 0, NULL, 0, &v_lin, &err),
+                    DC_STATUS_ERR_INCONSISTENT, &v_lin, sizeof v_lin);
+        V_UNTOUCHED(V(dc_voronoi_volume_linear)(NULL, &zero, 0, faces, 26, disp, 26, NULL, 0,
+                                                NULL, 0, NULL, 0, &v_lin, &err),
+                    DC_STATUS_ERR_NULL_POINTER, &err, sizeof err);
+        V_UNTOUCHED(V(dc_voronoi_volume_linear)(&cell, &zero, nan_, faces, 26, disp, 26, NULL, 0,
+                                                NULL, 0, NULL, 0, &v_lin, &err),
+                    DC_STATUS_ERR_NON_FINITE, &v_lin, sizeof v_lin);
+    }
+    return dc_failures - failures_before;
+}
+
+#undef V
+#undef VCAT
+#undef VCAT_
+#undef V_UNTOUCHED

@@ -1,0 +1,784 @@
+//! C ABI: one particle's Voronoi or radical cell and its linearised volume
+//! (`dc_voronoi_*`).
+//!
+//! A host calls `dc_voronoi_cell_compute` once per particle whenever it
+//! wants the exact cell (every step, or only at recomputations), with a
+//! workspace it owns (one per thread, any contents, never initialised or
+//! freed), the particle, its neighbours as indices into the host's own
+//! position and radius arrays (or as gathered arrays), and its walls. It
+//! gets the volume and, per neighbour and per wall, the shared face with
+//! the derivatives of the volume; between recomputations
+//! `dc_voronoi_volume_linear` turns the partners' displacements into the
+//! first-order volume and an error estimate. The Rust docs of
+//! `demcontact::voronoi` have the equations and tolerances;
+//! `docs/VORONOI.md` the validation and costs.
+//!
+//! The exported structs are written out once per precision (cbindgen sees
+//! them by these names); the generic code fills them through [`Out`].
+
+use super::{all_finite, non_null, read, write, Status};
+use crate::error::{finite_vec, non_negative, Error};
+use crate::geometry::Wall;
+use crate::real::Real;
+use crate::vector::Vec3;
+use crate::voronoi::{
+    Cell, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES, MAX_INPUTS,
+    MAX_VERTICES,
+};
+
+/// Tessellation option: plain Voronoi cells (bisector planes; radii
+/// ignored).
+pub const DC_VORONOI_PLAIN: u32 = 0;
+/// Tessellation option: radical (power, Laguerre) cells (planes of equal
+/// power `|x - x_i|^2 - R_i^2`).
+pub const DC_VORONOI_RADICAL: u32 = 1;
+/// Most faces a cell can have at any stage of its construction; beyond it
+/// `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
+pub const DC_VORONOI_MAX_FACES: u32 = 128;
+/// Most vertices a cell can have (`2 DC_VORONOI_MAX_FACES - 4`).
+pub const DC_VORONOI_MAX_VERTICES: u32 = 252;
+/// Most neighbours plus walls per call.
+pub const DC_VORONOI_MAX_INPUTS: u32 = 65535;
+/// Size of a workspace in 8-byte words (64 KiB).
+pub const DC_VORONOI_WORKSPACE_WORDS: usize = 8192;
+
+/// Scratch storage of `dc_voronoi_cell_compute` and its `_f32` twin: one
+/// per thread, reused for every particle. Its contents are meaningless
+/// between calls; it needs no initialisation and holds no resources. Large
+/// (64 KiB): allocate it once rather than on a small stack.
+#[repr(C)]
+#[allow(non_camel_case_types)]
+pub struct dc_voronoi_workspace {
+    /// Private storage.
+    pub opaque: [u64; DC_VORONOI_WORKSPACE_WORDS],
+}
+
+const _: () = {
+    assert!(DC_VORONOI_MAX_FACES as usize == MAX_FACES);
+    assert!(DC_VORONOI_MAX_VERTICES as usize == MAX_VERTICES);
+    assert!(DC_VORONOI_MAX_INPUTS as usize == MAX_INPUTS);
+    assert!(core::mem::size_of::<Cell<f64>>() <= core::mem::size_of::<dc_voronoi_workspace>());
+    assert!(core::mem::size_of::<Cell<f32>>() <= core::mem::size_of::<dc_voronoi_workspace>());
+    assert!(core::mem::align_of::<Cell<f64>>() <= core::mem::align_of::<dc_voronoi_workspace>());
+    assert!(core::mem::align_of::<Cell<f32>>() <= core::mem::align_of::<dc_voronoi_workspace>());
+};
+
+/// One particle's cell as a whole (double precision).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct dc_voronoi_cell {
+    /// Volume V (m^3), >= 0.
+    pub volume: f64,
+    /// Total face area (m^2).
+    pub surface_area: f64,
+    /// Largest distance from the particle centre to a vertex (m).
+    pub max_vertex_distance: f64,
+    /// Centre distance (m) within which every particle of radius up to
+    /// `max_radius` must have been listed for this to be the true cell.
+    pub security_distance: f64,
+    /// K (m) of the linearisation's error estimate `K delta^2`.
+    pub curvature: f64,
+    /// dV/dx of the particle's own centre (m^2).
+    pub dvolume_dposition: Vec3<f64>,
+    /// dV/dR of the particle's own radius (m^2); 0 for `DC_VORONOI_PLAIN`.
+    pub dvolume_dradius: f64,
+    /// Number of faces.
+    pub faces: u32,
+    /// 1 when this is the true cell: no face of the starting cube survived
+    /// and `security_distance <= cutoff`; 0 otherwise.
+    pub complete: u32,
+    /// 1 when the cell is empty (volume 0, no faces).
+    pub empty: u32,
+    /// 1 when a face of the starting cube (half-width `cutoff`) survived:
+    /// the listed neighbours and walls do not close the cell.
+    pub touches_bound: u32,
+}
+
+/// Single-precision twin of `dc_voronoi_cell`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct dc_voronoi_cell_f32 {
+    /// Volume V (m^3), >= 0.
+    pub volume: f32,
+    /// Total face area (m^2).
+    pub surface_area: f32,
+    /// Largest distance from the particle centre to a vertex (m).
+    pub max_vertex_distance: f32,
+    /// See `dc_voronoi_cell`.
+    pub security_distance: f32,
+    /// K (m) of the linearisation's error estimate `K delta^2`.
+    pub curvature: f32,
+    /// dV/dx of the particle's own centre (m^2).
+    pub dvolume_dposition: Vec3<f32>,
+    /// dV/dR of the particle's own radius (m^2).
+    pub dvolume_dradius: f32,
+    /// Number of faces.
+    pub faces: u32,
+    /// See `dc_voronoi_cell`.
+    pub complete: u32,
+    /// 1 when the cell is empty.
+    pub empty: u32,
+    /// See `dc_voronoi_cell`.
+    pub touches_bound: u32,
+}
+
+/// The face a cell shares with one neighbour or wall (double precision).
+/// All zero (and `centroid` the particle centre) when `shared` is 0.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct dc_voronoi_face {
+    /// Area (m^2), >= 0.
+    pub area: f64,
+    /// Signed distance from the particle centre to the face plane (m), the
+    /// r_i of the truncated-sphere model.
+    pub distance: f64,
+    /// Centroid of the face (m, global coordinates).
+    pub centroid: Vec3<f64>,
+    /// Unit normal pointing out of the cell.
+    pub normal: Vec3<f64>,
+    /// dV/dx of the neighbour's centre, or of the wall's point (m^2).
+    pub dvolume_dposition: Vec3<f64>,
+    /// dV/dR of the neighbour's radius (m^2); 0 for walls and
+    /// `DC_VORONOI_PLAIN`.
+    pub dvolume_dradius: f64,
+    /// 1 when the partner shares a face with the cell, 0 otherwise (also
+    /// for a duplicate listed after its first copy).
+    pub shared: u32,
+    /// Number of vertices of the face.
+    pub vertices: u32,
+}
+
+/// Single-precision twin of `dc_voronoi_face`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct dc_voronoi_face_f32 {
+    /// Area (m^2), >= 0.
+    pub area: f32,
+    /// Signed distance from the particle centre to the face plane (m).
+    pub distance: f32,
+    /// Centroid of the face (m, global coordinates).
+    pub centroid: Vec3<f32>,
+    /// Unit normal pointing out of the cell.
+    pub normal: Vec3<f32>,
+    /// dV/dx of the neighbour's centre, or of the wall's point (m^2).
+    pub dvolume_dposition: Vec3<f32>,
+    /// dV/dR of the neighbour's radius (m^2).
+    pub dvolume_dradius: f32,
+    /// 1 when the partner shares a face with the cell.
+    pub shared: u32,
+    /// Number of vertices of the face.
+    pub vertices: u32,
+}
+
+/// The fields of `dc_voronoi_cell` for either precision.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct CellData<T> {
+    volume: T,
+    surface_area: T,
+    max_vertex_distance: T,
+    security_distance: T,
+    curvature: T,
+    dvolume_dposition: Vec3<T>,
+    dvolume_dradius: T,
+    faces: u32,
+    complete: u32,
+    empty: u32,
+    touches_bound: u32,
+}
+
+/// The fields of `dc_voronoi_face` for either precision.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct FaceData<T> {
+    area: T,
+    distance: T,
+    centroid: Vec3<T>,
+    normal: Vec3<T>,
+    dvolume_dposition: Vec3<T>,
+    dvolume_dradius: T,
+    shared: u32,
+    vertices: u32,
+}
+
+/// The C structs of one precision.
+pub(crate) trait Out: Real {
+    type Cell: Copy;
+    type Face: Copy;
+    fn cell(c: CellData<Self>) -> Self::Cell;
+    fn face(f: FaceData<Self>) -> Self::Face;
+    fn read_cell(c: &Self::Cell) -> CellData<Self>;
+    fn read_face(f: &Self::Face) -> FaceData<Self>;
+}
+
+macro_rules! impl_out {
+    ($t:ty, $cell:ident, $face:ident) => {
+        impl Out for $t {
+            type Cell = $cell;
+            type Face = $face;
+            #[inline(always)]
+            fn cell(c: CellData<$t>) -> $cell {
+                $cell {
+                    volume: c.volume,
+                    surface_area: c.surface_area,
+                    max_vertex_distance: c.max_vertex_distance,
+                    security_distance: c.security_distance,
+                    curvature: c.curvature,
+                    dvolume_dposition: c.dvolume_dposition,
+                    dvolume_dradius: c.dvolume_dradius,
+                    faces: c.faces,
+                    complete: c.complete,
+                    empty: c.empty,
+                    touches_bound: c.touches_bound,
+                }
+            }
+            #[inline(always)]
+            fn face(f: FaceData<$t>) -> $face {
+                $face {
+                    area: f.area,
+                    distance: f.distance,
+                    centroid: f.centroid,
+                    normal: f.normal,
+                    dvolume_dposition: f.dvolume_dposition,
+                    dvolume_dradius: f.dvolume_dradius,
+                    shared: f.shared,
+                    vertices: f.vertices,
+                }
+            }
+            #[inline(always)]
+            fn read_cell(c: &$cell) -> CellData<$t> {
+                CellData {
+                    volume: c.volume,
+                    surface_area: c.surface_area,
+                    max_vertex_distance: c.max_vertex_distance,
+                    security_distance: c.security_distance,
+                    curvature: c.curvature,
+                    dvolume_dposition: c.dvolume_dposition,
+                    dvolume_dradius: c.dvolume_dradius,
+                    faces: c.faces,
+                    complete: c.complete,
+                    empty: c.empty,
+                    touches_bound: c.touches_bound,
+                }
+            }
+            #[inline(always)]
+            fn read_face(f: &$face) -> FaceData<$t> {
+                FaceData {
+                    area: f.area,
+                    distance: f.distance,
+                    centroid: f.centroid,
+                    normal: f.normal,
+                    dvolume_dposition: f.dvolume_dposition,
+                    dvolume_dradius: f.dvolume_dradius,
+                    shared: f.shared,
+                    vertices: f.vertices,
+                }
+            }
+        }
+    };
+}
+
+impl_out!(f64, dc_voronoi_cell, dc_voronoi_face);
+impl_out!(f32, dc_voronoi_cell_f32, dc_voronoi_face_f32);
+
+/// A buffer of `n` elements: NULL only with `n == 0`.
+fn buffer<T>(p: *const T, n: usize) -> Result<(), Error> {
+    if p.is_null() && n > 0 {
+        Err(Error::NullPointer)
+    } else {
+        Ok(())
+    }
+}
+
+/// An optional output buffer: NULL with length 0, or exactly `expected`
+/// elements.
+fn out_buffer<T>(p: *mut T, n: usize, expected: usize) -> Result<bool, Error> {
+    match (p.is_null(), n) {
+        (true, 0) => Ok(false),
+        (true, _) => Err(Error::NullPointer),
+        (false, 0) => Ok(false),
+        (false, n) if n == expected => Ok(true),
+        _ => Err(Error::Inconsistent),
+    }
+}
+
+/// # Safety
+/// Every non-NULL pointer is valid for its documented length and aligned.
+#[allow(clippy::too_many_arguments)]
+unsafe fn cell_compute<T: Out>(
+    workspace: *mut dc_voronoi_workspace,
+    tessellation: u32,
+    centre: *const Vec3<T>,
+    radius: T,
+    positions: *const Vec3<T>,
+    n_positions: usize,
+    radii: *const T,
+    n_radii: usize,
+    neighbours: *const u32,
+    n_neighbours: usize,
+    walls: *const Wall<T>,
+    n_walls: usize,
+    cutoff: T,
+    max_radius: T,
+    cell_out: *mut T::Cell,
+    neighbour_faces: *mut T::Face,
+    n_neighbour_faces: usize,
+    wall_faces: *mut T::Face,
+    n_wall_faces: usize,
+) -> Result<(), Error> {
+    non_null(workspace)?;
+    non_null(cell_out)?;
+    // SAFETY: NULL checked by `read`; valid and aligned by the contract.
+    let centre = unsafe { read(centre) }?;
+    buffer(positions, n_positions)?;
+    buffer(radii, n_radii)?;
+    buffer(neighbours, n_neighbours)?;
+    buffer(walls, n_walls)?;
+    let tess = match tessellation {
+        DC_VORONOI_PLAIN => Tessellation::Voronoi,
+        DC_VORONOI_RADICAL => Tessellation::Radical,
+        _ => return Err(Error::UnknownOption),
+    };
+    if n_radii != n_positions && !(n_radii == 0 && tess == Tessellation::Voronoi) {
+        return Err(Error::Inconsistent);
+    }
+    let indexed = !neighbours.is_null();
+    if !indexed && n_neighbours > 0 {
+        return Err(Error::NullPointer);
+    }
+    let count = if indexed { n_neighbours } else { n_positions };
+    let write_neighbours = out_buffer(neighbour_faces, n_neighbour_faces, count)?;
+    let write_walls = out_buffer(wall_faces, n_wall_faces, n_walls)?;
+    non_negative(max_radius)?;
+    // SAFETY: the buffers hold the documented number of elements (NULL
+    // only when empty, checked above).
+    let (positions, radii, ids, walls) = unsafe {
+        (
+            slice(positions, n_positions),
+            slice(radii, n_radii),
+            slice(neighbours, n_neighbours),
+            slice(walls, n_walls),
+        )
+    };
+    // SAFETY: non-NULL, aligned for `Cell<T>` (compile-time check) and large
+    // enough; every bit pattern is a valid `Cell` (see its docs).
+    let cell = unsafe { &mut *(workspace as *mut Cell<T>) };
+    let neighbour = |k: usize| {
+        let j = if indexed { *ids.get(k)? as usize } else { k };
+        Some((*positions.get(j)?, radii.get(j).copied().unwrap_or(T::ZERO)))
+    };
+    cell.compute_with(tess, centre, radius, count, neighbour, walls, cutoff)?;
+
+    // Outputs, now that nothing can fail.
+    let lin = LinearVolume::new(cell);
+    let info = CellData {
+        volume: cell.volume(),
+        surface_area: cell.surface_area(),
+        max_vertex_distance: cell.max_vertex_distance(),
+        security_distance: cell.security_distance(max_radius),
+        curvature: lin.curvature,
+        dvolume_dposition: lin.particle,
+        dvolume_dradius: lin.particle_radius,
+        faces: cell.face_count() as u32,
+        complete: cell.is_complete(max_radius) as u32,
+        empty: cell.is_empty() as u32,
+        touches_bound: cell.touches_bound() as u32,
+    };
+    // SAFETY: checked non-NULL; valid by the contract.
+    unsafe { write(cell_out, T::cell(info)) };
+    let none = T::face(FaceData {
+        centroid: centre,
+        ..Default::default()
+    });
+    if write_neighbours {
+        for k in 0..count {
+            // SAFETY: `count` elements, checked above.
+            unsafe { write(neighbour_faces.add(k), none) };
+        }
+    }
+    if write_walls {
+        for k in 0..n_walls {
+            // SAFETY: `n_walls` elements, checked above.
+            unsafe { write(wall_faces.add(k), none) };
+        }
+    }
+    for f in cell.faces() {
+        let (out, k) = match f.source {
+            FaceSource::Neighbour(k) if write_neighbours && k < count => (neighbour_faces, k),
+            FaceSource::Wall(k) if write_walls && k < n_walls => (wall_faces, k),
+            _ => continue,
+        };
+        let g = f.volume_gradient(tess);
+        let data = FaceData {
+            area: f.area,
+            distance: f.distance,
+            centroid: centre + f.centroid,
+            normal: f.normal,
+            dvolume_dposition: g.position,
+            dvolume_dradius: g.radius,
+            shared: 1,
+            vertices: f.vertices as u32,
+        };
+        // SAFETY: k below the checked length of `out`.
+        unsafe { write(out.add(k), T::face(data)) };
+    }
+    Ok(())
+}
+
+/// A slice from a checked (pointer, length) pair; empty for NULL.
+///
+/// # Safety
+/// `p` is NULL (then `n == 0`) or valid for `n` reads.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
+    if p.is_null() || n == 0 {
+        &[]
+    } else {
+        // SAFETY: by the caller's contract.
+        unsafe { core::slice::from_raw_parts(p, n) }
+    }
+}
+
+/// # Safety
+/// Every non-NULL pointer is valid for its documented length and aligned.
+#[allow(clippy::too_many_arguments)]
+unsafe fn volume_linear<T: Out>(
+    cell: *const T::Cell,
+    particle_displacement: *const Vec3<T>,
+    particle_radius_change: T,
+    neighbour_faces: *const T::Face,
+    n_neighbour_faces: usize,
+    neighbour_displacements: *const Vec3<T>,
+    n_neighbour_displacements: usize,
+    neighbour_radius_changes: *const T,
+    n_neighbour_radius_changes: usize,
+    wall_faces: *const T::Face,
+    n_wall_faces: usize,
+    wall_displacements: *const Vec3<T>,
+    n_wall_displacements: usize,
+    volume: *mut T,
+    error: *mut T,
+) -> Result<(), Error> {
+    non_null(volume)?;
+    non_null(error)?;
+    // SAFETY: NULL checked by `read`; valid by the contract.
+    let c = T::read_cell(unsafe { &read(cell)? });
+    let dp = unsafe { read(particle_displacement) }?;
+    buffer(neighbour_faces, n_neighbour_faces)?;
+    buffer(neighbour_displacements, n_neighbour_displacements)?;
+    buffer(neighbour_radius_changes, n_neighbour_radius_changes)?;
+    buffer(wall_faces, n_wall_faces)?;
+    buffer(wall_displacements, n_wall_displacements)?;
+    if n_neighbour_displacements != n_neighbour_faces
+        || (n_neighbour_radius_changes != 0 && n_neighbour_radius_changes != n_neighbour_faces)
+        || n_wall_displacements != n_wall_faces
+    {
+        return Err(Error::Inconsistent);
+    }
+    // SAFETY: lengths checked above.
+    let (nf, nd, nr, wf, wd) = unsafe {
+        (
+            slice(neighbour_faces, n_neighbour_faces),
+            slice(neighbour_displacements, n_neighbour_displacements),
+            slice(neighbour_radius_changes, n_neighbour_radius_changes),
+            slice(wall_faces, n_wall_faces),
+            slice(wall_displacements, n_wall_displacements),
+        )
+    };
+    all_finite(&[
+        c.volume,
+        c.curvature,
+        c.dvolume_dradius,
+        particle_radius_change,
+    ])?;
+    finite_vec(c.dvolume_dposition)?;
+    finite_vec(dp)?;
+    let partner = |f: &T::Face, d: Vec3<T>, dr: T| -> Result<_, Error> {
+        let f = T::read_face(f);
+        finite_vec(f.dvolume_dposition)?;
+        finite_vec(d)?;
+        all_finite(&[f.dvolume_dradius, dr])?;
+        Ok((f.shared != 0).then_some((
+            VolumeGradient {
+                position: f.dvolume_dposition,
+                radius: f.dvolume_dradius,
+            },
+            d,
+            dr,
+        )))
+    };
+    // Validate everything before the sum (the sum itself cannot fail).
+    for (k, (f, d)) in nf.iter().zip(nd).enumerate() {
+        partner(f, *d, nr.get(k).copied().unwrap_or(T::ZERO))?;
+    }
+    for (f, d) in wf.iter().zip(wd) {
+        partner(f, *d, T::ZERO)?;
+    }
+    let lin = LinearVolume {
+        volume: c.volume,
+        particle: c.dvolume_dposition,
+        particle_radius: c.dvolume_dradius,
+        curvature: c.curvature,
+    };
+    let neighbours =
+        nf.iter().zip(nd).enumerate().filter_map(|(k, (f, d))| {
+            partner(f, *d, nr.get(k).copied().unwrap_or(T::ZERO)).ok()?
+        });
+    let walls = wf
+        .iter()
+        .zip(wd)
+        .filter_map(|(f, d)| partner(f, *d, T::ZERO).ok()?);
+    let p = lin.predict(dp, particle_radius_change, neighbours.chain(walls));
+    // SAFETY: checked non-NULL; valid by the contract.
+    unsafe {
+        write(volume, p.volume);
+        write(error, p.error);
+    }
+    Ok(())
+}
+
+/// Computes the cell of one particle and, per neighbour and per wall, the
+/// face it shares with the cell.
+///
+/// - `workspace`: scratch storage, one per thread (any contents).
+/// - `tessellation`: `DC_VORONOI_PLAIN` or `DC_VORONOI_RADICAL`.
+/// - `centre` (m), `radius` (m, >= 0): the particle.
+/// - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
+///   host's particle arrays; `radii` may be NULL with `n_radii == 0` for
+///   `DC_VORONOI_PLAIN`, else `n_radii == n_positions`.
+/// - `neighbours`, `n_neighbours`: indices into `positions` of the
+///   neighbours, in any order (duplicates and the particle itself are
+///   harmless). NULL with `n_neighbours == 0` means that every entry of
+///   `positions` is a neighbour (a gathered list).
+/// - `walls`, `n_walls`: plane walls (`dc_wall`, normal into the particle
+///   side, any length but non-zero; `velocity` is ignored).
+/// - `cutoff` (m, > 0): every particle whose centre is within `cutoff` of
+///   `centre` is listed. It is the half-width of the starting cube and the
+///   length unit of the tolerance (`32 eps cutoff`).
+/// - `max_radius` (m, >= 0): the largest radius of a particle that may be
+///   unlisted, for `complete` and `security_distance`.
+/// - `cell`: the cell as a whole.
+/// - `neighbour_faces`, `n_neighbour_faces`: one entry per neighbour (per
+///   entry of `neighbours`, or of `positions` when `neighbours` is NULL), or
+///   NULL with 0 for none.
+/// - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`,
+/// `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
+/// (a negative radius, `cutoff <= 0`, a zero wall normal),
+/// `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
+/// `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
+/// `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces). Outputs
+/// are written only on success.
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_voronoi_cell_compute(
+    workspace: *mut dc_voronoi_workspace,
+    tessellation: u32,
+    centre: *const Vec3<f64>,
+    radius: f64,
+    positions: *const Vec3<f64>,
+    n_positions: usize,
+    radii: *const f64,
+    n_radii: usize,
+    neighbours: *const u32,
+    n_neighbours: usize,
+    walls: *const Wall<f64>,
+    n_walls: usize,
+    cutoff: f64,
+    max_radius: f64,
+    cell: *mut dc_voronoi_cell,
+    neighbour_faces: *mut dc_voronoi_face,
+    n_neighbour_faces: usize,
+    wall_faces: *mut dc_voronoi_face,
+    n_wall_faces: usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        cell_compute::<f64>(
+            workspace,
+            tessellation,
+            centre,
+            radius,
+            positions,
+            n_positions,
+            radii,
+            n_radii,
+            neighbours,
+            n_neighbours,
+            walls,
+            n_walls,
+            cutoff,
+            max_radius,
+            cell,
+            neighbour_faces,
+            n_neighbour_faces,
+            wall_faces,
+            n_wall_faces,
+        )
+    }
+    .into()
+}
+
+/// Single-precision twin of `dc_voronoi_cell_compute` (the same workspace
+/// type).
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
+    workspace: *mut dc_voronoi_workspace,
+    tessellation: u32,
+    centre: *const Vec3<f32>,
+    radius: f32,
+    positions: *const Vec3<f32>,
+    n_positions: usize,
+    radii: *const f32,
+    n_radii: usize,
+    neighbours: *const u32,
+    n_neighbours: usize,
+    walls: *const Wall<f32>,
+    n_walls: usize,
+    cutoff: f32,
+    max_radius: f32,
+    cell: *mut dc_voronoi_cell_f32,
+    neighbour_faces: *mut dc_voronoi_face_f32,
+    n_neighbour_faces: usize,
+    wall_faces: *mut dc_voronoi_face_f32,
+    n_wall_faces: usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        cell_compute::<f32>(
+            workspace,
+            tessellation,
+            centre,
+            radius,
+            positions,
+            n_positions,
+            radii,
+            n_radii,
+            neighbours,
+            n_neighbours,
+            walls,
+            n_walls,
+            cutoff,
+            max_radius,
+            cell,
+            neighbour_faces,
+            n_neighbour_faces,
+            wall_faces,
+            n_wall_faces,
+        )
+    }
+    .into()
+}
+
+/// The linearised volume of a cell computed by `dc_voronoi_cell_compute`,
+/// after the particle moved by `particle_displacement` (m) and changed its
+/// radius by `particle_radius_change` (m), and its neighbours and walls
+/// moved by `neighbour_displacements` and `wall_displacements` (m; radius
+/// changes `neighbour_radius_changes`, m, or NULL with 0 for none), all
+/// since that computation:
+/// `V = V0 + sum of dvolume_dposition . displacement + dvolume_dradius
+/// dR`. `*error` is the estimate `curvature delta^2` (m^3), `delta` the
+/// largest displacement of a face partner relative to the particle (plus
+/// radius changes): recompute the cell exactly when it exceeds the host's
+/// tolerance.
+///
+/// `neighbour_faces` and `wall_faces` are the arrays that computation
+/// wrote (entries with `shared == 0` are skipped); the displacement arrays
+/// have the same lengths. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths).
+/// Outputs are written only on success.
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_voronoi_volume_linear(
+    cell: *const dc_voronoi_cell,
+    particle_displacement: *const Vec3<f64>,
+    particle_radius_change: f64,
+    neighbour_faces: *const dc_voronoi_face,
+    n_neighbour_faces: usize,
+    neighbour_displacements: *const Vec3<f64>,
+    n_neighbour_displacements: usize,
+    neighbour_radius_changes: *const f64,
+    n_neighbour_radius_changes: usize,
+    wall_faces: *const dc_voronoi_face,
+    n_wall_faces: usize,
+    wall_displacements: *const Vec3<f64>,
+    n_wall_displacements: usize,
+    volume: *mut f64,
+    error: *mut f64,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        volume_linear::<f64>(
+            cell,
+            particle_displacement,
+            particle_radius_change,
+            neighbour_faces,
+            n_neighbour_faces,
+            neighbour_displacements,
+            n_neighbour_displacements,
+            neighbour_radius_changes,
+            n_neighbour_radius_changes,
+            wall_faces,
+            n_wall_faces,
+            wall_displacements,
+            n_wall_displacements,
+            volume,
+            error,
+        )
+    }
+    .into()
+}
+
+/// Single-precision twin of `dc_voronoi_volume_linear`.
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_voronoi_volume_linear_f32(
+    cell: *const dc_voronoi_cell_f32,
+    particle_displacement: *const Vec3<f32>,
+    particle_radius_change: f32,
+    neighbour_faces: *const dc_voronoi_face_f32,
+    n_neighbour_faces: usize,
+    neighbour_displacements: *const Vec3<f32>,
+    n_neighbour_displacements: usize,
+    neighbour_radius_changes: *const f32,
+    n_neighbour_radius_changes: usize,
+    wall_faces: *const dc_voronoi_face_f32,
+    n_wall_faces: usize,
+    wall_displacements: *const Vec3<f32>,
+    n_wall_displacements: usize,
+    volume: *mut f32,
+    error: *mut f32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        volume_linear::<f32>(
+            cell,
+            particle_displacement,
+            particle_radius_change,
+            neighbour_faces,
+            n_neighbour_faces,
+            neighbour_displacements,
+            n_neighbour_displacements,
+            neighbour_radius_changes,
+            n_neighbour_radius_changes,
+            wall_faces,
+            n_wall_faces,
+            wall_displacements,
+            n_wall_displacements,
+            volume,
+            error,
+        )
+    }
+    .into()
+}
