@@ -222,16 +222,24 @@
 #define DC_TS_STATE_WORDS 72
 
 /**
- * Tessellation option: plain Voronoi cells (bisector planes; radii
- * ignored).
+ * Option (no bit set): plain Voronoi cells (bisector planes; radii
+ * ignored), no error estimate.
  */
 #define DC_VORONOI_PLAIN 0
 
 /**
- * Tessellation option: radical (power, Laguerre) cells (planes of equal
- * power `|x - x_i|^2 - R_i^2`).
+ * Option bit: radical (power, Laguerre) cells (planes of equal power
+ * `|x - x_i|^2 - R_i^2`) instead of plain Voronoi cells.
  */
 #define DC_VORONOI_RADICAL 1
+
+/**
+ * Option bit: also compute `curvature`, the coefficient of the error
+ * estimate of `dc_voronoi_volume_linear` (one pass over the cell's edges,
+ * about 6 % of the cost of a cell). Without it `curvature` is 0 and so is
+ * the error that `dc_voronoi_volume_linear` reports.
+ */
+#define DC_VORONOI_ERROR_ESTIMATE 2
 
 /**
  * Most faces a cell can have at any stage of its construction; beyond it
@@ -1556,7 +1564,8 @@ typedef struct dc_voronoi_cell {
    */
   double security_distance;
   /**
-   * K (m) of the linearisation's error estimate `K delta^2`.
+   * K (m) of the linearisation's error estimate `K delta^2`; 0 unless
+   * computed with `DC_VORONOI_ERROR_ESTIMATE`.
    */
   double curvature;
   /**
@@ -1650,7 +1659,8 @@ typedef struct dc_voronoi_cell_f32 {
    */
   float security_distance;
   /**
-   * K (m) of the linearisation's error estimate `K delta^2`.
+   * K (m) of the error estimate; 0 unless computed with
+   * `DC_VORONOI_ERROR_ESTIMATE`.
    */
   float curvature;
   /**
@@ -2826,7 +2836,8 @@ enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius
  * face it shares with the cell.
  *
  * - `workspace`: scratch storage, one per thread (any contents).
- * - `tessellation`: `DC_VORONOI_PLAIN` or `DC_VORONOI_RADICAL`.
+ * - `options`: `DC_VORONOI_PLAIN` (0), or a bitwise or of
+ *   `DC_VORONOI_RADICAL` and `DC_VORONOI_ERROR_ESTIMATE`.
  * - `centre` (m), `radius` (m, >= 0): the particle.
  * - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
  *   host's particle arrays; `radii` may be NULL with `n_radii == 0` for
@@ -2848,7 +2859,8 @@ enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius
  *   NULL with 0 for none.
  * - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
  *
- * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`,
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`
+ * (an option bit not listed above),
  * `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
  * (a negative radius, `cutoff <= 0`, a zero wall normal),
  * `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
@@ -2859,7 +2871,7 @@ enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius
  * # Safety
  * Non-NULL pointers valid for their lengths and aligned.
  */
-enum dc_status dc_voronoi_cell_compute(struct dc_voronoi_workspace *workspace, uint32_t tessellation, const struct dc_vec3 *centre, double radius, const struct dc_vec3 *positions, size_t n_positions, const double *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall *walls, size_t n_walls, double cutoff, double max_radius, struct dc_voronoi_cell *cell, struct dc_voronoi_face *neighbour_faces, size_t n_neighbour_faces, struct dc_voronoi_face *wall_faces, size_t n_wall_faces);
+enum dc_status dc_voronoi_cell_compute(struct dc_voronoi_workspace *workspace, uint32_t options, const struct dc_vec3 *centre, double radius, const struct dc_vec3 *positions, size_t n_positions, const double *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall *walls, size_t n_walls, double cutoff, double max_radius, struct dc_voronoi_cell *cell, struct dc_voronoi_face *neighbour_faces, size_t n_neighbour_faces, struct dc_voronoi_face *wall_faces, size_t n_wall_faces);
 
 /**
  * Single-precision twin of `dc_voronoi_cell_compute` (the same workspace
@@ -2868,7 +2880,7 @@ enum dc_status dc_voronoi_cell_compute(struct dc_voronoi_workspace *workspace, u
  * # Safety
  * Non-NULL pointers valid for their lengths and aligned.
  */
-enum dc_status dc_voronoi_cell_compute_f32(struct dc_voronoi_workspace *workspace, uint32_t tessellation, const struct dc_vec3_f32 *centre, float radius, const struct dc_vec3_f32 *positions, size_t n_positions, const float *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall_f32 *walls, size_t n_walls, float cutoff, float max_radius, struct dc_voronoi_cell_f32 *cell, struct dc_voronoi_face_f32 *neighbour_faces, size_t n_neighbour_faces, struct dc_voronoi_face_f32 *wall_faces, size_t n_wall_faces);
+enum dc_status dc_voronoi_cell_compute_f32(struct dc_voronoi_workspace *workspace, uint32_t options, const struct dc_vec3_f32 *centre, float radius, const struct dc_vec3_f32 *positions, size_t n_positions, const float *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall_f32 *walls, size_t n_walls, float cutoff, float max_radius, struct dc_voronoi_cell_f32 *cell, struct dc_voronoi_face_f32 *neighbour_faces, size_t n_neighbour_faces, struct dc_voronoi_face_f32 *wall_faces, size_t n_wall_faces);
 
 /**
  * The linearised volume of a cell computed by `dc_voronoi_cell_compute`,
@@ -2881,7 +2893,8 @@ enum dc_status dc_voronoi_cell_compute_f32(struct dc_voronoi_workspace *workspac
  * dR`. `*error` is the estimate `curvature delta^2` (m^3), `delta` the
  * largest displacement of a face partner relative to the particle (plus
  * radius changes): recompute the cell exactly when it exceeds the host's
- * tolerance.
+ * tolerance. `*error` is 0 when the cell was computed without
+ * `DC_VORONOI_ERROR_ESTIMATE`.
  *
  * `neighbour_faces` and `wall_faces` are the arrays that computation
  * wrote (entries with `shared == 0` are skipped); the displacement arrays

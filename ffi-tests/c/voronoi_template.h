@@ -45,9 +45,11 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
         if (k != 13) ids[n++] = (uint32_t)k;
 
     /* Indexed neighbours: a cube of side 2 r with six faces of area 4 r^2. */
-    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27, radii, 27,
-                                            ids, 26, NULL, 0, 4 * r, r, &cell, faces, 26, NULL, 0),
+    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN | DC_VORONOI_ERROR_ESTIMATE,
+                                            &centre, r, pos, 27, radii, 27, ids, 26, NULL, 0,
+                                            4 * r, r, &cell, faces, 26, NULL, 0),
                  DC_STATUS_OK);
+    CHECK(cell.curvature > 0);
     CHECK_CLOSE(cell.volume, 8.0 * r * r * r, tol);
     CHECK_CLOSE(cell.surface_area, 24.0 * r * r, tol);
     CHECK(cell.faces == 6 && cell.complete == 1 && cell.empty == 0 && cell.touches_bound == 0);
@@ -73,6 +75,11 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
                                             NULL, 0, NULL, 0, 4 * r, r, &cell2, faces2, 27, NULL, 0),
                  DC_STATUS_OK);
     CHECK_CLOSE(cell2.volume, cell.volume, tol);
+    CHECK(cell2.curvature == 0); /* not asked for */
+    /* By symmetry the particle's own gradient vanishes. */
+    CHECK(fabs(cell2.dvolume_dposition.x) + fabs(cell2.dvolume_dposition.y) +
+              fabs(cell2.dvolume_dposition.z) <
+          tol * r * r);
     CHECK(faces2[13].shared == 0);
     /* dV/dR_p = sum A R_p / d = 6 (4 r^2) r / (2 r) = 12 r^2. */
     CHECK_CLOSE(cell2.dvolume_dradius, 12.0 * r * r, tol);

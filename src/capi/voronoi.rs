@@ -26,12 +26,17 @@ use crate::voronoi::{
     MAX_VERTICES,
 };
 
-/// Tessellation option: plain Voronoi cells (bisector planes; radii
-/// ignored).
+/// Option (no bit set): plain Voronoi cells (bisector planes; radii
+/// ignored), no error estimate.
 pub const DC_VORONOI_PLAIN: u32 = 0;
-/// Tessellation option: radical (power, Laguerre) cells (planes of equal
-/// power `|x - x_i|^2 - R_i^2`).
+/// Option bit: radical (power, Laguerre) cells (planes of equal power
+/// `|x - x_i|^2 - R_i^2`) instead of plain Voronoi cells.
 pub const DC_VORONOI_RADICAL: u32 = 1;
+/// Option bit: also compute `curvature`, the coefficient of the error
+/// estimate of `dc_voronoi_volume_linear` (one pass over the cell's edges,
+/// about 6 % of the cost of a cell). Without it `curvature` is 0 and so is
+/// the error that `dc_voronoi_volume_linear` reports.
+pub const DC_VORONOI_ERROR_ESTIMATE: u32 = 2;
 /// Most faces a cell can have at any stage of its construction; beyond it
 /// `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
 pub const DC_VORONOI_MAX_FACES: u32 = 128;
@@ -77,7 +82,8 @@ pub struct dc_voronoi_cell {
     /// Centre distance (m) within which every particle of radius up to
     /// `max_radius` must have been listed for this to be the true cell.
     pub security_distance: f64,
-    /// K (m) of the linearisation's error estimate `K delta^2`.
+    /// K (m) of the linearisation's error estimate `K delta^2`; 0 unless
+    /// computed with `DC_VORONOI_ERROR_ESTIMATE`.
     pub curvature: f64,
     /// dV/dx of the particle's own centre (m^2).
     pub dvolume_dposition: Vec3<f64>,
@@ -108,7 +114,8 @@ pub struct dc_voronoi_cell_f32 {
     pub max_vertex_distance: f32,
     /// See `dc_voronoi_cell`.
     pub security_distance: f32,
-    /// K (m) of the linearisation's error estimate `K delta^2`.
+    /// K (m) of the error estimate; 0 unless computed with
+    /// `DC_VORONOI_ERROR_ESTIMATE`.
     pub curvature: f32,
     /// dV/dx of the particle's own centre (m^2).
     pub dvolume_dposition: Vec3<f32>,
@@ -309,7 +316,7 @@ fn out_buffer<T>(p: *mut T, n: usize, expected: usize) -> Result<bool, Error> {
 #[allow(clippy::too_many_arguments)]
 unsafe fn cell_compute<T: Out>(
     workspace: *mut dc_voronoi_workspace,
-    tessellation: u32,
+    options: u32,
     centre: *const Vec3<T>,
     radius: T,
     positions: *const Vec3<T>,
@@ -336,10 +343,13 @@ unsafe fn cell_compute<T: Out>(
     buffer(radii, n_radii)?;
     buffer(neighbours, n_neighbours)?;
     buffer(walls, n_walls)?;
-    let tess = match tessellation {
-        DC_VORONOI_PLAIN => Tessellation::Voronoi,
-        DC_VORONOI_RADICAL => Tessellation::Radical,
-        _ => return Err(Error::UnknownOption),
+    if options & !(DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE) != 0 {
+        return Err(Error::UnknownOption);
+    }
+    let tess = if options & DC_VORONOI_RADICAL != 0 {
+        Tessellation::Radical
+    } else {
+        Tessellation::Voronoi
     };
     if n_radii != n_positions && !(n_radii == 0 && tess == Tessellation::Voronoi) {
         return Err(Error::Inconsistent);
@@ -371,23 +381,8 @@ unsafe fn cell_compute<T: Out>(
     };
     cell.compute_with(tess, centre, radius, count, neighbour, walls, cutoff)?;
 
-    // Outputs, now that nothing can fail.
-    let lin = LinearVolume::new(cell);
-    let info = CellData {
-        volume: cell.volume(),
-        surface_area: cell.surface_area(),
-        max_vertex_distance: cell.max_vertex_distance(),
-        security_distance: cell.security_distance(max_radius),
-        curvature: lin.curvature,
-        dvolume_dposition: lin.particle,
-        dvolume_dradius: lin.particle_radius,
-        faces: cell.face_count() as u32,
-        complete: cell.is_complete(max_radius) as u32,
-        empty: cell.is_empty() as u32,
-        touches_bound: cell.touches_bound() as u32,
-    };
-    // SAFETY: checked non-NULL; valid by the contract.
-    unsafe { write(cell_out, T::cell(info)) };
+    // Outputs, now that nothing can fail: the faces (summing the particle's
+    // own derivatives on the way), then the cell.
     let none = T::face(FaceData {
         centroid: centre,
         ..Default::default()
@@ -404,13 +399,17 @@ unsafe fn cell_compute<T: Out>(
             unsafe { write(wall_faces.add(k), none) };
         }
     }
+    let mut particle = Vec3::ZERO;
+    let mut particle_radius = T::ZERO;
     for f in cell.faces() {
+        let (g, gp) = f.volume_gradients(tess, radius);
+        particle += gp.position;
+        particle_radius += gp.radius;
         let (out, k) = match f.source {
             FaceSource::Neighbour(k) if write_neighbours && k < count => (neighbour_faces, k),
             FaceSource::Wall(k) if write_walls && k < n_walls => (wall_faces, k),
             _ => continue,
         };
-        let g = f.volume_gradient(tess);
         let data = FaceData {
             area: f.area,
             distance: f.distance,
@@ -424,6 +423,26 @@ unsafe fn cell_compute<T: Out>(
         // SAFETY: k below the checked length of `out`.
         unsafe { write(out.add(k), T::face(data)) };
     }
+    let curvature = if options & DC_VORONOI_ERROR_ESTIMATE != 0 {
+        LinearVolume::curvature_of(cell)
+    } else {
+        T::ZERO
+    };
+    let info = CellData {
+        volume: cell.volume(),
+        surface_area: cell.surface_area(),
+        max_vertex_distance: cell.max_vertex_distance(),
+        security_distance: cell.security_distance(max_radius),
+        curvature,
+        dvolume_dposition: particle,
+        dvolume_dradius: particle_radius,
+        faces: cell.face_count() as u32,
+        complete: cell.is_complete(max_radius) as u32,
+        empty: cell.is_empty() as u32,
+        touches_bound: cell.touches_bound() as u32,
+    };
+    // SAFETY: checked non-NULL; valid by the contract.
+    unsafe { write(cell_out, T::cell(info)) };
     Ok(())
 }
 
@@ -542,7 +561,8 @@ unsafe fn volume_linear<T: Out>(
 /// face it shares with the cell.
 ///
 /// - `workspace`: scratch storage, one per thread (any contents).
-/// - `tessellation`: `DC_VORONOI_PLAIN` or `DC_VORONOI_RADICAL`.
+/// - `options`: `DC_VORONOI_PLAIN` (0), or a bitwise or of
+///   `DC_VORONOI_RADICAL` and `DC_VORONOI_ERROR_ESTIMATE`.
 /// - `centre` (m), `radius` (m, >= 0): the particle.
 /// - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
 ///   host's particle arrays; `radii` may be NULL with `n_radii == 0` for
@@ -564,7 +584,8 @@ unsafe fn volume_linear<T: Out>(
 ///   NULL with 0 for none.
 /// - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
 ///
-/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`,
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`
+/// (an option bit not listed above),
 /// `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
 /// (a negative radius, `cutoff <= 0`, a zero wall normal),
 /// `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
@@ -577,7 +598,7 @@ unsafe fn volume_linear<T: Out>(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_voronoi_cell_compute(
     workspace: *mut dc_voronoi_workspace,
-    tessellation: u32,
+    options: u32,
     centre: *const Vec3<f64>,
     radius: f64,
     positions: *const Vec3<f64>,
@@ -600,7 +621,7 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute(
     unsafe {
         cell_compute::<f64>(
             workspace,
-            tessellation,
+            options,
             centre,
             radius,
             positions,
@@ -631,7 +652,7 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
     workspace: *mut dc_voronoi_workspace,
-    tessellation: u32,
+    options: u32,
     centre: *const Vec3<f32>,
     radius: f32,
     positions: *const Vec3<f32>,
@@ -654,7 +675,7 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
     unsafe {
         cell_compute::<f32>(
             workspace,
-            tessellation,
+            options,
             centre,
             radius,
             positions,
@@ -687,7 +708,8 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
 /// dR`. `*error` is the estimate `curvature delta^2` (m^3), `delta` the
 /// largest displacement of a face partner relative to the particle (plus
 /// radius changes): recompute the cell exactly when it exceeds the host's
-/// tolerance.
+/// tolerance. `*error` is 0 when the cell was computed without
+/// `DC_VORONOI_ERROR_ESTIMATE`.
 ///
 /// `neighbour_faces` and `wall_faces` are the arrays that computation
 /// wrote (entries with `shared == 0` are skipped); the displacement arrays

@@ -100,6 +100,9 @@ pub const MAX_INPUTS: usize = u16::MAX as usize;
 const MAX_SORTED: usize = 256;
 /// Buckets of the counting sort of candidate planes (a power of two).
 const BUCKETS: usize = 64;
+/// Plane slots are below `MAX_FACES`, a power of two: masking an index
+/// with this keeps every access in bounds.
+const PLANE_MASK: usize = MAX_FACES - 1;
 /// Slots of the index-addressed arrays: every `u8` index is in bounds.
 const SLOTS: usize = 256;
 /// `source` of the starting cube's planes.
@@ -225,8 +228,8 @@ struct Edge<T> {
 
 #[derive(Clone, Copy, Debug, Default)]
 struct Key<T> {
-    /// The plane offset, copied for a compact sort.
-    h: T,
+    /// The candidate's key, copied for a compact sort.
+    key: T,
     /// Index of the plane in `Cell::cand`.
     slot: u8,
 }
@@ -304,10 +307,11 @@ pub struct Cell<T> {
     pz: [T; SLOTS],
     /// The vertex farthest from the centre, at `sqrt(r2max)`.
     far: usize,
-    planes: [Plane<T>; SLOTS],
-    free: [u8; SLOTS],
-    area: [T; SLOTS],
-    centroid: [Vec3<T>; SLOTS],
+    /// Indexed by `u8 & PLANE_MASK` (`n_planes <= MAX_FACES`).
+    planes: [Plane<T>; MAX_FACES],
+    free: [u8; MAX_FACES],
+    area: [T; MAX_FACES],
+    centroid: [Vec3<T>; MAX_FACES],
     // Scratch of one cut.
     s: [T; SLOTS],
     mark: [u8; SLOTS],
@@ -316,7 +320,7 @@ pub struct Cell<T> {
     edges: [Edge<T>; SLOTS],
     order: [Key<T>; MAX_SORTED],
     sorted: [Key<T>; MAX_SORTED],
-    cand: [Plane<T>; MAX_SORTED],
+    cand: [Cand<T>; MAX_SORTED],
 }
 
 impl<T: Real> Default for Cell<T> {
@@ -335,43 +339,6 @@ impl<T: Real> core::fmt::Debug for Cell<T> {
     }
 }
 
-/// Total order of candidate planes: offset, then normal, then input index.
-/// Inputs are finite (validated) and offsets are never NaN, so this is a
-/// total order and the sorts that use it cannot panic.
-#[inline]
-fn key_order_planes<T: Real>(a: &Plane<T>, b: &Plane<T>) -> core::cmp::Ordering {
-    use core::cmp::Ordering;
-    let f = |x: T, y: T| {
-        if x < y {
-            Ordering::Less
-        } else if x > y {
-            Ordering::Greater
-        } else {
-            Ordering::Equal
-        }
-    };
-    f(a.h, b.h)
-        .then_with(|| f(a.n.x, b.n.x))
-        .then_with(|| f(a.n.y, b.n.y))
-        .then_with(|| f(a.n.z, b.n.z))
-        .then_with(|| a.source.cmp(&b.source))
-}
-
-#[inline]
-fn key_order<T: Real>(
-    a: &Key<T>,
-    b: &Key<T>,
-    cand: &[Plane<T>; MAX_SORTED],
-) -> core::cmp::Ordering {
-    if a.h < b.h {
-        core::cmp::Ordering::Less
-    } else if a.h > b.h {
-        core::cmp::Ordering::Greater
-    } else {
-        key_order_planes(&cand[a.slot as usize], &cand[b.slot as usize])
-    }
-}
-
 /// The inputs of one computation, and the plane each one gives.
 struct Inputs<'a, T, F> {
     tessellation: Tessellation,
@@ -383,68 +350,173 @@ struct Inputs<'a, T, F> {
     walls: &'a [Wall<T>],
 }
 
-impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
-    /// The half-space of input `id` (neighbours first, then walls), after
-    /// validating the input. An input that cannot cut gets `h = T::MAX`
-    /// (beyond any cell); one that empties the cell (a coincident larger
-    /// radical neighbour) gets `h = -T::MAX`, which the first cut turns
+/// A candidate half-space, as little computed as sorting needs: the
+/// plane itself ([`Cand::plane`]) is made only for the candidates that are
+/// tried.
+#[derive(Clone, Copy, Debug, Default)]
+struct Cand<T> {
+    /// Neighbour: centre relative to the particle (units of L). Wall: unit
+    /// outward normal.
+    v: Vec3<T>,
+    /// Neighbour: `|v|^2`. Wall: the plane offset h.
+    a: T,
+    /// Neighbour: `R_p^2 - R_q^2` (radical) or 0, units of L^2.
+    shift: T,
+    /// Neighbour radius (units of L); 0 for a wall.
+    r: T,
+    /// Sort key `h |h|`: increasing with the plane offset h, and computed
+    /// without a square root.
+    key: T,
+    /// Input index (neighbours, then walls).
+    source: u16,
+    /// 1 for a wall.
+    wall: u8,
+}
+
+impl<T: Real> Cand<T> {
+    /// The half-space `n . x <= h`. A coincident neighbour that empties the
+    /// cell (`key = -T::MAX`) gets `h = -T::MAX`, which the first cut turns
     /// into an empty cell.
-    #[inline(always)]
-    fn plane(&self, id: usize) -> Result<Plane<T>, Error> {
+    #[inline]
+    fn plane(&self) -> Plane<T> {
         let mut plane = Plane {
-            n: Vec3::new(T::ZERO, T::ZERO, T::ONE),
-            h: T::MAX,
+            n: self.v,
+            h: self.a,
             d: T::ZERO,
             r: T::ZERO,
-            source: id as u16,
+            source: self.source,
             degree: 0,
         };
+        if self.wall == 1 {
+            return plane;
+        }
+        if self.key == -T::MAX {
+            plane.n = Vec3::new(T::ZERO, T::ZERO, T::ONE);
+            plane.h = -T::MAX;
+            return plane;
+        }
+        let d = self.a.sqrt();
+        let inv = T::ONE / d;
+        plane.n = self.v * inv;
+        plane.d = d;
+        plane.r = self.r;
+        let h = (d + self.shift * inv) * T::HALF;
+        plane.h = if h.is_finite() {
+            h
+        } else if self.shift > T::ZERO {
+            T::MAX
+        } else {
+            -T::MAX
+        };
+        plane
+    }
+
+    /// The unit normal, for breaking ties of the key.
+    fn normal(&self) -> Vec3<T> {
+        if self.wall == 1 || self.a < T::MIN_POSITIVE {
+            self.v
+        } else {
+            self.v * (T::ONE / self.a.sqrt())
+        }
+    }
+}
+
+/// Total order of candidates: key (the plane offset), then normal, then
+/// input index. Inputs are finite (validated) and keys never NaN, so this is
+/// a total order and the sorts that use it cannot panic.
+#[inline]
+fn cand_order<T: Real>(a: &Cand<T>, b: &Cand<T>) -> core::cmp::Ordering {
+    use core::cmp::Ordering;
+    let f = |x: T, y: T| {
+        if x < y {
+            Ordering::Less
+        } else if x > y {
+            Ordering::Greater
+        } else {
+            Ordering::Equal
+        }
+    };
+    f(a.key, b.key)
+        .then_with(|| {
+            let (u, v) = (a.normal(), b.normal());
+            f(u.x, v.x).then(f(u.y, v.y)).then(f(u.z, v.z))
+        })
+        .then_with(|| a.source.cmp(&b.source))
+}
+
+#[inline]
+fn key_order<T: Real>(a: &Key<T>, b: &Key<T>, cand: &[Cand<T>; MAX_SORTED]) -> core::cmp::Ordering {
+    if a.key < b.key {
+        core::cmp::Ordering::Less
+    } else if a.key > b.key {
+        core::cmp::Ordering::Greater
+    } else {
+        cand_order(&cand[a.slot as usize], &cand[b.slot as usize])
+    }
+}
+
+impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
+    /// Validates input `id` (neighbours first, then walls) and returns its
+    /// candidate, or `None` when it cannot cut: beyond reach of the
+    /// starting cube, or a coincident neighbour that is ignored.
+    #[inline(always)]
+    fn candidate(&self, id: usize) -> Result<Option<Cand<T>>, Error> {
+        // Twice the cube's corner distance sqrt(3), and its square: a
+        // plane beyond it cannot reach the cube.
+        let reach2 = T::c(3.0625);
         if id < self.count {
             let (c, r) = (self.neighbour)(id).ok_or(Error::Inconsistent)?;
             finite_vec(c)?;
             non_negative(r)?;
             let rel = (c - self.centre) * self.inv;
             let d2 = rel.norm_squared();
-            let rp = self.radius * self.inv;
             let rq = r * self.inv;
-            // Beyond twice the cube's corner distance a plane no nearer
-            // than the bisector cannot reach the cube (an overflowed
-            // distance is infinite and lands here too).
-            let far = d2 >= T::c(4.0 * 3.0625) || !d2.is_finite();
-            if far && (self.tessellation == Tessellation::Voronoi || rp >= rq) {
-                return Ok(plane);
-            }
-            if d2 < T::MIN_POSITIVE {
-                if self.tessellation == Tessellation::Radical && r > self.radius {
-                    plane.h = -T::MAX;
-                }
-                return Ok(plane);
-            }
-            let d = d2.sqrt();
-            plane.n = rel * (T::ONE / d);
-            plane.d = d;
-            plane.r = rq;
-            plane.h = match self.tessellation {
-                Tessellation::Voronoi => d * T::HALF,
+            let shift = match self.tessellation {
+                Tessellation::Voronoi => T::ZERO,
                 Tessellation::Radical => {
-                    let shift = (rp - rq) * ((rp + rq) / d);
-                    if shift.is_finite() {
-                        (d + shift) * T::HALF
-                    } else if rp > rq {
-                        T::MAX
-                    } else {
-                        -T::MAX
-                    }
+                    let rp = self.radius * self.inv;
+                    (rp - rq) * (rp + rq)
                 }
             };
+            if !d2.is_finite() || (d2 >= T::c(4.0) * reach2 && shift >= T::ZERO) {
+                // Farther than twice the reach and no nearer than the
+                // bisector (an overflowed distance lands here too).
+                return Ok(None);
+            }
+            if d2 < T::MIN_POSITIVE {
+                // At the particle's own centre.
+                if self.tessellation == Tessellation::Radical && r > self.radius {
+                    return Ok(Some(Cand {
+                        key: -T::MAX,
+                        source: id as u16,
+                        ..Default::default()
+                    }));
+                }
+                return Ok(None);
+            }
+            // h = (d^2 + shift) / (2 d), so h |h| = m |m| / (4 d^2).
+            let m = d2 + shift;
+            let key = m * m.abs() / (T::c(4.0) * d2);
+            if key >= reach2 {
+                return Ok(None);
+            }
+            Ok(Some(Cand {
+                v: rel,
+                a: d2,
+                shift,
+                r: rq,
+                key,
+                source: id as u16,
+                wall: 0,
+            }))
         } else {
             let w = self.walls.get(id - self.count).ok_or(Error::Inconsistent)?;
             let w = Wall::new(w.point, w.normal, Vec3::ZERO)?;
             // The cell is on the side the wall normal points into; its
             // outward normal is the opposite.
-            plane.n = -w.normal;
-            let h = plane.n.dot(w.point - self.centre) * self.inv;
-            plane.h = if h.is_finite() {
+            let n = -w.normal;
+            let h = n.dot(w.point - self.centre) * self.inv;
+            let h = if h.is_finite() {
                 h
             } else if h > T::ZERO {
                 T::MAX
@@ -453,8 +525,20 @@ impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
                 // infinitely far on the outside.
                 -T::MAX
             };
+            let key = h * h.abs();
+            if key >= reach2 {
+                return Ok(None);
+            }
+            Ok(Some(Cand {
+                v: n,
+                a: h,
+                shift: T::ZERO,
+                r: T::ZERO,
+                key,
+                source: id as u16,
+                wall: 1,
+            }))
         }
-        Ok(plane)
     }
 }
 
@@ -483,10 +567,10 @@ impl<T: Real> Cell<T> {
             py: [T::ZERO; SLOTS],
             pz: [T::ZERO; SLOTS],
             far: 0,
-            planes: [Plane::default(); SLOTS],
-            free: [0; SLOTS],
-            area: [T::ZERO; SLOTS],
-            centroid: [Vec3::ZERO; SLOTS],
+            planes: [Plane::default(); MAX_FACES],
+            free: [0; MAX_FACES],
+            area: [T::ZERO; MAX_FACES],
+            centroid: [Vec3::ZERO; MAX_FACES],
             s: [T::ZERO; SLOTS],
             mark: [KEPT; SLOTS],
             list: [0; SLOTS],
@@ -494,7 +578,7 @@ impl<T: Real> Cell<T> {
             edges: [Edge::default(); SLOTS],
             order: [Key::default(); MAX_SORTED],
             sorted: [Key::default(); MAX_SORTED],
-            cand: [Plane::default(); MAX_SORTED],
+            cand: [Cand::default(); MAX_SORTED],
         }
     }
 
@@ -646,20 +730,20 @@ impl<T: Real> Cell<T> {
         self.degenerate = 0;
         self.init_cube();
 
-        // Pass 1: validate every input; keep the candidate planes that can
-        // reach the cube, the nearest MAX_SORTED of them in `cand`.
-        let reach = T::c(1.75); // > sqrt(3), the cube's corner distance
+        // Pass 1: validate every input; keep the candidates that can reach
+        // the cube, the nearest MAX_SORTED of them in `cand`.
+        let reach2 = T::c(3.0625);
         let mut len = 0usize;
         let mut overflow = false;
         for id in 0..total {
-            let plane = inputs.plane(id)?;
-            if plane.h >= reach {
-                continue;
-            }
+            let c = match inputs.candidate(id)? {
+                Some(c) => c,
+                None => continue,
+            };
             if len < MAX_SORTED {
-                self.cand[len & 0xff] = plane;
+                self.cand[len & 0xff] = c;
                 self.order[len & 0xff] = Key {
-                    h: plane.h,
+                    key: c.key,
                     slot: len as u8,
                 };
                 len += 1;
@@ -667,30 +751,26 @@ impl<T: Real> Cell<T> {
             }
             // More candidates than sorted slots (rare): keep the nearest.
             let (order, cand) = (&mut self.order, &mut self.cand);
-            let cmp = |a: &Key<T>, b: &Key<T>| key_order(a, b, cand);
             if !overflow {
                 overflow = true;
-                order.sort_unstable_by(cmp);
+                order.sort_unstable_by(|a, b| key_order(a, b, cand));
             }
             let last = order[MAX_SORTED - 1];
-            let key = Key {
-                h: plane.h,
-                slot: last.slot,
-            };
-            let new_plane_first = plane.h < last.h
-                || (plane.h == last.h
-                    && key_order_planes(&plane, &cand[last.slot as usize]).is_lt());
-            if new_plane_first {
-                cand[last.slot as usize] = plane;
-                let cmp = |a: &Key<T>, b: &Key<T>| key_order(a, b, cand);
-                let at = order[..MAX_SORTED - 1].partition_point(|k| cmp(k, &key).is_lt());
+            if cand_order(&c, &cand[last.slot as usize]).is_lt() {
+                cand[last.slot as usize] = c;
+                let key = Key {
+                    key: c.key,
+                    slot: last.slot,
+                };
+                let at =
+                    order[..MAX_SORTED - 1].partition_point(|k| key_order(k, &key, cand).is_lt());
                 order.copy_within(at..MAX_SORTED - 1, at + 1);
                 if let Some(k) = order.get_mut(at) {
                     *k = key;
                 }
             }
         }
-        // The farthest kept plane: inputs beyond it were not sorted.
+        // The farthest kept candidate: inputs beyond it were not sorted.
         let threshold = if overflow {
             Some(self.cand[self.order[MAX_SORTED - 1].slot as usize])
         } else {
@@ -698,19 +778,19 @@ impl<T: Real> Cell<T> {
         };
 
         // Pass 2: clip, nearest plane first, until no plane can reach the
-        // cell. A counting sort into buckets of the offset (bucket 0: h <=
-        // 0), each bucket sorted by insertion when it is reached: the same
-        // total order as a full sort, at linear cost, and the buckets beyond
-        // the cell are never sorted.
+        // cell. A counting sort into buckets of the key (bucket 0: h <= 0),
+        // each bucket sorted by insertion when it is reached: the same total
+        // order as a full sort, at linear cost, and the buckets beyond the
+        // cell are never sorted.
         let len = len.min(MAX_SORTED);
-        let width = reach / T::from_usize(BUCKETS - 1);
+        let width = reach2 / T::from_usize(BUCKETS - 1);
         let inv_width = T::ONE / width;
-        let bucket = |h: T| -> usize {
-            if h <= T::ZERO {
+        let bucket = |key: T| -> usize {
+            if key <= T::ZERO {
                 0
             } else {
-                // h < reach, so the quotient is below BUCKETS - 1.
-                let b = (h * inv_width).to_f64() as usize + 1;
+                // key < reach2, so the quotient is below BUCKETS - 1.
+                let b = (key * inv_width).to_f64() as usize + 1;
                 if b >= BUCKETS {
                     BUCKETS - 1
                 } else {
@@ -720,7 +800,7 @@ impl<T: Real> Cell<T> {
         };
         let mut start = [0u16; BUCKETS + 1];
         for key in self.order.iter().take(len) {
-            let b = bucket(key.h);
+            let b = bucket(key.key);
             start[(b + 1) & (BUCKETS - 1 + BUCKETS)] += 1;
         }
         for b in 0..BUCKETS {
@@ -729,7 +809,7 @@ impl<T: Real> Cell<T> {
         let mut fill = start;
         for k in 0..len {
             let key = self.order[k & 0xff];
-            let b = bucket(key.h);
+            let b = bucket(key.key);
             let at = fill[b & (BUCKETS - 1)] as usize;
             fill[b & (BUCKETS - 1)] += 1;
             self.sorted[at & 0xff] = key;
@@ -740,12 +820,9 @@ impl<T: Real> Cell<T> {
             if lo == hi {
                 continue;
             }
-            if b > 0 {
-                let floor = width * T::from_usize(b - 1);
-                if floor.sq() > self.r2max {
-                    exhausted = false;
-                    break;
-                }
+            if b > 0 && width * T::from_usize(b - 1) > self.r2max {
+                exhausted = false;
+                break;
             }
             // Insertion sort of the bucket.
             for k in lo + 1..hi {
@@ -764,12 +841,12 @@ impl<T: Real> Cell<T> {
             }
             for k in lo..hi {
                 let key = self.sorted[k & 0xff];
-                if key.h > T::ZERO && key.h.sq() > self.r2max {
+                if key.key > self.r2max {
                     exhausted = false;
                     break 'buckets;
                 }
-                let p = self.cand[key.slot as usize];
-                if self.cut(p)? {
+                let p = self.cand[key.slot as usize].plane();
+                if self.cut(&p)? {
                     exhausted = false;
                     break 'buckets;
                 }
@@ -779,14 +856,14 @@ impl<T: Real> Cell<T> {
         // input order.
         if let (true, Some(th)) = (exhausted, threshold) {
             for id in 0..total {
-                let p = inputs.plane(id)?;
-                if p.h >= reach || !key_order_planes(&th, &p).is_lt() {
+                let c = match inputs.candidate(id)? {
+                    Some(c) => c,
+                    None => continue,
+                };
+                if !cand_order(&th, &c).is_lt() || c.key > self.r2max {
                     continue;
                 }
-                if p.h > T::ZERO && p.h.sq() > self.r2max {
-                    continue;
-                }
-                if self.cut(p)? {
+                if self.cut(&c.plane())? {
                     break;
                 }
             }
@@ -877,7 +954,7 @@ impl<T: Real> Cell<T> {
     /// Every vertex's signed distance is computed in one branch-free pass
     /// (cheaper than climbing towards the farthest vertex, whose branches
     /// are unpredictable, and free of special cases for ties).
-    fn cut(&mut self, pl: Plane<T>) -> Result<bool, Error> {
+    fn cut(&mut self, pl: &Plane<T>) -> Result<bool, Error> {
         let n = self.n_vert.min(MAX_VERTICES);
         if n == 0 {
             return Ok(true);
@@ -906,24 +983,36 @@ impl<T: Real> Cell<T> {
     }
 
     /// The second half of [`Cell::cut`]: `imax` is outside the plane.
-    fn apply(&mut self, pl: Plane<T>, imax: u8) -> Result<bool, Error> {
+    fn apply(&mut self, pl: &Plane<T>, imax: u8) -> Result<bool, Error> {
         let n = self.n_vert.min(MAX_VERTICES);
         let tol = Self::tol();
-        // The connected set of vertices outside.
+        // The connected set of vertices outside. An edge to a vertex inside
+        // (which is never removed) is a boundary edge: counted, and the
+        // first one is where the walk starts.
         self.mark[imax as usize] = REMOVED;
         self.list[0] = imax;
         let mut len = 1usize;
         let mut head = 0usize;
+        let mut count = 0usize;
+        let mut start = (0usize, 0usize);
         while head < len {
             let t = self.list[head & 0xff] as usize;
             head += 1;
             let v = self.vert[t];
             for i in 0..3 {
                 let u = v.a[i] as usize;
-                if self.mark[u] != REMOVED && self.s[u] > tol {
+                if self.mark[u] == REMOVED {
+                    continue;
+                }
+                if self.s[u] > tol {
                     self.mark[u] = REMOVED;
                     self.list[len & 0xff] = u as u8;
                     len += 1;
+                } else {
+                    if count == 0 {
+                        start = (t, i);
+                    }
+                    count += 1;
                 }
             }
         }
@@ -935,7 +1024,7 @@ impl<T: Real> Cell<T> {
             self.set_empty();
             return Ok(true);
         }
-        let mut boundary = self.walk(n, len);
+        let mut boundary = self.walk(n, count, start);
         if boundary.is_none() {
             // Enclosed kept vertices: remove what is not connected to the
             // innermost vertex, then try once more.
@@ -948,7 +1037,9 @@ impl<T: Real> Cell<T> {
                 }
             }
             len = self.fill_holes(n, len, imin as u8);
-            boundary = self.walk(n, len);
+            boundary = self
+                .boundary(len)
+                .and_then(|(count, start)| self.walk(n, count, start));
         }
         let l = match boundary {
             Some(l) => l,
@@ -985,25 +1076,27 @@ impl<T: Real> Cell<T> {
         self.pz[t] = p.z;
     }
 
-    /// `r2max` and `far`, the farthest vertex.
+    /// `r2max` and `far`, the farthest vertex: the largest squared
+    /// distance in a branch-free pass, then its index.
     fn bounds(&mut self) {
-        let mut r2 = -T::ONE;
-        let mut far = 0;
-        for t in 0..self.n_vert.min(MAX_VERTICES) {
-            let d = self.pos(t).norm_squared();
-            if d > r2 {
-                r2 = d;
-                far = t;
-            }
+        let n = self.n_vert.min(MAX_VERTICES);
+        let mut r2 = T::ZERO;
+        for (d, ((&x, &y), &z)) in self
+            .s
+            .iter_mut()
+            .zip(self.px.iter().zip(self.py.iter()).zip(self.pz.iter()))
+            .take(n)
+        {
+            *d = x * x + y * y + z * z;
+            r2 = fmax(r2, *d);
         }
-        self.r2max = fmax(r2, T::ZERO);
-        self.far = far;
+        self.far = self.s.iter().take(n).position(|&d| d == r2).unwrap_or(0);
+        self.r2max = r2;
     }
 
-    /// Walks the boundary of the removed set `list[..len]` once, filling
-    /// `edges` with the new vertices; `Some(number of edges)` when the
-    /// boundary is a single cycle of at least three edges.
-    fn walk(&mut self, n: usize, len: usize) -> Option<usize> {
+    /// The number of boundary edges of the removed set `list[..len]` and
+    /// the first of them, or `None` when there is none.
+    fn boundary(&self, len: usize) -> Option<(usize, (usize, usize))> {
         let mut count = 0usize;
         let mut start = None;
         for k in 0..len {
@@ -1018,7 +1111,18 @@ impl<T: Real> Cell<T> {
                 }
             }
         }
-        let (t0, i0) = start?;
+        Some((count, start?))
+    }
+
+    /// Walks the boundary of the removed set once from its edge `start`
+    /// (vertex, corner), filling `edges` with the new vertices; `Some(number
+    /// of edges)` when the boundary is a single cycle of all its `count`
+    /// edges, at least three.
+    fn walk(&mut self, n: usize, count: usize, start: (usize, usize)) -> Option<usize> {
+        if count == 0 {
+            return None;
+        }
+        let (t0, i0) = start;
         let (mut t, mut i) = (t0, i0);
         let mut l = 0usize;
         loop {
@@ -1111,7 +1215,7 @@ impl<T: Real> Cell<T> {
 
     /// Replaces the removed vertices `list[..len]` by the `l` new vertices
     /// in `edges`, all on the new plane `pl`.
-    fn replace(&mut self, n: usize, len: usize, l: usize, pl: Plane<T>) -> Result<(), Error> {
+    fn replace(&mut self, n: usize, len: usize, l: usize, pl: &Plane<T>) -> Result<(), Error> {
         let new_n = n + l - len.min(n + l);
         if new_n > MAX_VERTICES {
             return Err(Error::Capacity);
@@ -1121,10 +1225,10 @@ impl<T: Real> Cell<T> {
             let t = self.list[k & 0xff] as usize;
             for i in 0..3 {
                 let p = self.vert[t].p[i] as usize;
-                let deg = &mut self.planes[p].degree;
+                let deg = &mut self.planes[p & PLANE_MASK].degree;
                 *deg = deg.saturating_sub(1);
                 if *deg == 0 {
-                    self.free[self.n_free & 0xff] = p as u8;
+                    self.free[self.n_free & PLANE_MASK] = p as u8;
                     self.n_free += 1;
                     self.n_live = self.n_live.saturating_sub(1);
                 }
@@ -1135,15 +1239,15 @@ impl<T: Real> Cell<T> {
         }
         let q = if self.n_free > 0 {
             self.n_free -= 1;
-            self.free[self.n_free & 0xff] as usize
+            self.free[self.n_free & PLANE_MASK] as usize
         } else {
             self.n_planes += 1;
             self.n_planes - 1
-        } & 0xff;
+        } & PLANE_MASK;
         self.n_live += 1;
         self.planes[q] = Plane {
             degree: l as u16,
-            ..pl
+            ..*pl
         };
         let list = self.list;
         let slot = |k: usize| -> usize {
@@ -1168,8 +1272,8 @@ impl<T: Real> Cell<T> {
             };
             self.set_pos(sk, e.pos);
             self.mark[sk] = KEPT;
-            self.planes[e.x as usize].degree += 1;
-            self.planes[e.y as usize].degree += 1;
+            self.planes[e.x as usize & PLANE_MASK].degree += 1;
+            self.planes[e.y as usize & PLANE_MASK].degree += 1;
             self.vert[e.kept as usize].link(e.kept_corner as usize, sk as u8, 0);
         }
         if l >= len {
@@ -1217,72 +1321,67 @@ impl<T: Real> Cell<T> {
     }
 
     /// Face areas, centroids and the volume.
+    ///
+    /// Each face is walked once around its vertices (from vertex `t` with
+    /// the face at corner `i`, the next vertex is `a[i+1]`, where the face
+    /// is at the corner after the back corner), summing the fan around the
+    /// foot of the perpendicular from the centre, `o = h n`: triangle
+    /// `(o, v_t, v_next)` has signed area `n . (w_t x w_next) / 2` with
+    /// `w = v - o` and centroid `o + (w_t + w_next) / 3`.
     fn finish(&mut self) {
-        let np = self.n_planes.min(SLOTS);
-        for k in 0..np {
-            self.area[k & 0xff] = T::ZERO;
-            self.centroid[k & 0xff] = Vec3::ZERO;
-        }
-        // Fan of each face around the foot of the perpendicular from the
-        // centre, o = h n: triangle (o, v_t, v_next) has signed area
-        // n . (w_t x w_next) / 2 with w = v - o, centroid o + (w_t +
-        // w_next) / 3. `centroid` accumulates area-weighted sums first.
+        let np = self.n_planes.min(MAX_FACES);
         let nv = self.n_vert.min(MAX_VERTICES);
+        // A vertex and corner on every face.
+        let mut first = [(0u8, 0u8); MAX_FACES];
         for t in 0..nv {
             let v = self.vert[t & 0xff];
             for i in 0..3 {
-                let p = v.p[i] as usize;
-                let u = v.a[next3(i) & 3] as usize;
-                let pl = self.planes[p];
-                let o = pl.n * pl.h;
-                let wt = self.pos(t) - o;
-                let wu = self.pos(u) - o;
-                let a = pl.n.dot(wt.cross(wu)) * T::HALF;
-                self.area[p] += a;
-                self.centroid[p] += (wt + wu) * a;
+                first[v.p[i] as usize & PLANE_MASK] = (t as u8, i as u8);
             }
         }
         let third = T::ONE / T::c(3.0);
-        let mut volume = T::ZERO;
-        let mut degenerate_face = false;
-        for k in 0..np {
-            let pl = self.planes[k & 0xff];
-            if pl.degree == 0 {
-                continue;
-            }
-            let a = self.area[k & 0xff];
-            volume += pl.h * a;
-            if a > T::ZERO {
-                self.centroid[k & 0xff] = pl.n * pl.h + self.centroid[k & 0xff] * (third / a);
-            } else {
-                degenerate_face = true;
-                self.centroid[k & 0xff] = Vec3::ZERO;
-            }
-        }
-        if degenerate_face {
-            // Zero-area faces: the mean of their vertices.
-            for t in 0..nv {
-                let v = self.vert[t & 0xff];
-                for i in 0..3 {
-                    let p = v.p[i] as usize;
-                    let deg = self.planes[p].degree;
-                    if self.area[p] <= T::ZERO && deg > 0 {
-                        self.centroid[p] += self.pos(t) * (T::ONE / T::from_usize(deg as usize));
-                    }
-                }
-            }
-        }
         let l = self.scale;
+        let mut volume = T::ZERO;
         let mut surface = T::ZERO;
         for k in 0..np {
-            let a = self.area[k & 0xff].max(T::ZERO) * l * l;
-            self.area[k & 0xff] = a;
-            self.centroid[k & 0xff] = self.centroid[k & 0xff] * l;
-            if self.planes[k & 0xff].degree > 0 {
-                surface += a;
+            let k = k & PLANE_MASK;
+            let pl = self.planes[k];
+            if pl.degree == 0 {
+                self.area[k] = T::ZERO;
+                self.centroid[k] = Vec3::ZERO;
+                continue;
             }
+            let o = pl.n * pl.h;
+            let (t0, i0) = first[k];
+            let (mut t, mut i) = (t0 as usize, i0 as usize);
+            let mut wt = self.pos(t) - o;
+            let (mut area, mut moment, mut sum) = (T::ZERO, Vec3::ZERO, Vec3::ZERO);
+            for _ in 0..pl.degree {
+                let v = self.vert[t & 0xff];
+                let e = next3(i);
+                let u = v.a[e & 3] as usize;
+                let wu = self.pos(u) - o;
+                let a = pl.n.dot(wt.cross(wu)) * T::HALF;
+                area += a;
+                moment += (wt + wu) * a;
+                sum += wt;
+                i = next3(v.back(e));
+                t = u;
+                wt = wu;
+            }
+            volume += pl.h * area;
+            let w = if area > T::ZERO {
+                moment * (third / area)
+            } else {
+                // A face of zero area: the mean of its vertices.
+                sum * (T::ONE / T::from_usize(pl.degree as usize))
+            };
+            self.centroid[k] = (o + w) * l;
+            let a = fmax(area, T::ZERO) * l * l;
+            self.area[k] = a;
+            surface += a;
         }
-        self.volume = (volume * third).max(T::ZERO) * l * l * l;
+        self.volume = fmax(volume * third, T::ZERO) * l * l * l;
         self.surface = surface;
     }
 
@@ -1406,25 +1505,28 @@ impl<T: Real> Cell<T> {
     /// edge length, `theta_e` the angle between the normals of its two
     /// faces. Used by the error estimate of [`super::linear`].
     pub(crate) fn edge_weight(&self) -> T {
+        // l / sin(theta) = sqrt(l^2 / (1 - cos^2 theta)), with sin^2 theta
+        // at least 0.01. Every edge is seen from both ends: halve the sum.
         let mut sum = T::ZERO;
-        let floor = T::c(0.1);
+        let floor = T::c(0.01);
         for t in 0..self.vertex_count().min(MAX_VERTICES) {
             let v = self.vert[t & 0xff];
+            let pt = self.pos(t);
             for i in 0..3 {
-                let l = (self.pos(v.a[i] as usize) - self.pos(t)).norm();
-                let nf = self.planes[v.p[next3(i) & 3] as usize].n;
-                let ng = self.planes[v.p[prev3(i) & 3] as usize].n;
-                sum += l / nf.cross(ng).norm().max(floor);
+                let l2 = (self.pos(v.a[i] as usize) - pt).norm_squared();
+                let nf = self.planes[v.p[next3(i) & 3] as usize & PLANE_MASK].n;
+                let ng = self.planes[v.p[prev3(i) & 3] as usize & PLANE_MASK].n;
+                let c = nf.dot(ng);
+                sum += (l2 / fmax(T::ONE - c * c, floor)).sqrt();
             }
         }
-        // Every edge was seen from both ends.
         sum * T::HALF * self.scale
     }
 
     fn live_planes(&self) -> impl Iterator<Item = (usize, Plane<T>)> + '_ {
         self.planes
             .iter()
-            .take(self.n_planes.min(SLOTS))
+            .take(self.n_planes.min(MAX_FACES))
             .copied()
             .enumerate()
             .filter(|(_, p)| p.degree > 0)
@@ -1445,8 +1547,8 @@ impl<T: Real> Cell<T> {
                 } else {
                     FaceSource::Wall(p.source as usize - nn)
                 },
-                area: self.area[k & 0xff],
-                centroid: self.centroid[k & 0xff],
+                area: self.area[k & PLANE_MASK],
+                centroid: self.centroid[k & PLANE_MASK],
                 normal: p.n,
                 distance: p.h * l,
                 centre_distance: p.d * l,
@@ -2236,7 +2338,7 @@ pub(crate) mod tests {
                 _ => 1e-3 * (t as f64),
             };
         }
-        cell.apply(pl, 6).unwrap();
+        cell.apply(&pl, 6).unwrap();
         assert_eq!(cell.degenerate_cuts(), 0);
         cell.finish();
         // Vertex 7 (+,+,+) went with the removed set: what remains is the

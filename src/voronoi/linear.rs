@@ -80,6 +80,37 @@ pub struct VolumeGradient<T> {
 }
 
 impl<T: Real> Face<T> {
+    /// [`Face::volume_gradient`] together with this face's share of the
+    /// particle's own derivatives (`(A / d) (c - x_p)` and `A R_p / d` for
+    /// a neighbour, `A n` for a face of the starting cube, which moves with
+    /// the particle; zero for a wall). `particle_radius` is `R_p` (m).
+    #[must_use]
+    pub fn volume_gradients(
+        &self,
+        tessellation: Tessellation,
+        particle_radius: T,
+    ) -> (VolumeGradient<T>, VolumeGradient<T>) {
+        let partner = self.volume_gradient(tessellation);
+        let own = match self.source {
+            FaceSource::Neighbour(_) if self.centre_distance > T::ZERO => {
+                let k = self.area / self.centre_distance;
+                VolumeGradient {
+                    position: self.centroid * k,
+                    radius: match tessellation {
+                        Tessellation::Voronoi => T::ZERO,
+                        Tessellation::Radical => k * particle_radius,
+                    },
+                }
+            }
+            FaceSource::Bound => VolumeGradient {
+                position: self.normal * self.area,
+                radius: T::ZERO,
+            },
+            _ => VolumeGradient::default(),
+        };
+        (partner, own)
+    }
+
     /// The derivatives of the volume of the cell this face belongs to with
     /// respect to the position and radius of the face's partner (module
     /// docs): `(A / d) (x_j - c)` and `-A R_j / d` for a neighbour,
@@ -148,34 +179,34 @@ impl<T: Real> LinearVolume<T> {
         let tessellation = cell.tessellation();
         let mut particle = Vec3::ZERO;
         let mut particle_radius = T::ZERO;
+        for f in cell.faces() {
+            let (_, own) = f.volume_gradients(tessellation, cell.radius());
+            particle += own.position;
+            particle_radius += own.radius;
+        }
+        Self {
+            volume: cell.volume(),
+            particle,
+            particle_radius,
+            curvature: Self::curvature_of(cell),
+        }
+    }
+
+    /// `K` of the error estimate of `cell` (m): `sum_e l_e / max(sin
+    /// theta_e, 0.1) + S / h_min` (module docs).
+    #[must_use]
+    pub fn curvature_of(cell: &Cell<T>) -> T {
         let mut h_min = T::MAX;
         for f in cell.faces() {
-            match f.source {
-                FaceSource::Neighbour(_) if f.centre_distance > T::ZERO => {
-                    let k = f.area / f.centre_distance;
-                    particle += f.centroid * k;
-                    if tessellation == Tessellation::Radical {
-                        particle_radius += k * cell.radius();
-                    }
-                }
-                FaceSource::Bound => particle += f.normal * f.area,
-                _ => {}
-            }
             if f.area > T::ZERO {
                 h_min = h_min.min(f.distance.abs());
             }
         }
         let s = cell.surface_area();
-        let curvature = if h_min > T::ZERO && h_min < T::MAX {
+        if h_min > T::ZERO && h_min < T::MAX {
             cell.edge_weight() + s / h_min
         } else {
             cell.edge_weight()
-        };
-        Self {
-            volume: cell.volume(),
-            particle,
-            particle_radius,
-            curvature,
         }
     }
 
