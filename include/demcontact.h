@@ -234,10 +234,9 @@
 #define DC_VORONOI_RADICAL 1
 
 /**
- * Option bit: also compute `curvature`, the coefficient of the error
- * estimate of `dc_voronoi_volume_linear` (one pass over the cell's edges,
- * about 6 % of the cost of a cell). Without it `curvature` is 0 and so is
- * the error that `dc_voronoi_volume_linear` reports.
+ * Option bit: also compute the faces' `edge_weight` and `extent`, which
+ * the error estimate of `dc_voronoi_volume_linear` needs (one more walk
+ * around every face, about 6 % of the cost of a cell).
  */
 #define DC_VORONOI_ERROR_ESTIMATE 2
 
@@ -1564,11 +1563,6 @@ typedef struct dc_voronoi_cell {
    */
   double security_distance;
   /**
-   * K (m) of the linearisation's error estimate `K delta^2`; 0 unless
-   * computed with `DC_VORONOI_ERROR_ESTIMATE`.
-   */
-  double curvature;
-  /**
    * dV/dx of the particle's own centre (m^2).
    */
   struct dc_vec3 dvolume_dposition;
@@ -1594,6 +1588,11 @@ typedef struct dc_voronoi_cell {
    * the listed neighbours and walls do not close the cell.
    */
   uint32_t touches_bound;
+  /**
+   * 1 when computed with `DC_VORONOI_ERROR_ESTIMATE` (the faces'
+   * `edge_weight` and `extent` are set).
+   */
+  uint32_t error_weights;
 } dc_voronoi_cell;
 
 /**
@@ -1628,6 +1627,21 @@ typedef struct dc_voronoi_face {
    */
   double dvolume_dradius;
   /**
+   * Distance between the particle's and the neighbour's centres (m); 0
+   * for walls.
+   */
+  double centre_distance;
+  /**
+   * Sum over the face's edges of `l (1 + |cos theta|) / sin theta` (m),
+   * for the error estimate; 0 unless `DC_VORONOI_ERROR_ESTIMATE`.
+   */
+  double edge_weight;
+  /**
+   * Largest distance from the centroid to a vertex of the face (m); 0
+   * unless `DC_VORONOI_ERROR_ESTIMATE`.
+   */
+  double extent;
+  /**
    * 1 when the partner shares a face with the cell, 0 otherwise (also
    * for a duplicate listed after its first copy).
    */
@@ -1659,11 +1673,6 @@ typedef struct dc_voronoi_cell_f32 {
    */
   float security_distance;
   /**
-   * K (m) of the error estimate; 0 unless computed with
-   * `DC_VORONOI_ERROR_ESTIMATE`.
-   */
-  float curvature;
-  /**
    * dV/dx of the particle's own centre (m^2).
    */
   struct dc_vec3_f32 dvolume_dposition;
@@ -1687,6 +1696,10 @@ typedef struct dc_voronoi_cell_f32 {
    * See `dc_voronoi_cell`.
    */
   uint32_t touches_bound;
+  /**
+   * See `dc_voronoi_cell`.
+   */
+  uint32_t error_weights;
 } dc_voronoi_cell_f32;
 
 /**
@@ -1717,6 +1730,18 @@ typedef struct dc_voronoi_face_f32 {
    * dV/dR of the neighbour's radius (m^2).
    */
   float dvolume_dradius;
+  /**
+   * See `dc_voronoi_face`.
+   */
+  float centre_distance;
+  /**
+   * See `dc_voronoi_face`.
+   */
+  float edge_weight;
+  /**
+   * See `dc_voronoi_face`.
+   */
+  float extent;
   /**
    * 1 when the partner shares a face with the cell.
    */
@@ -2890,16 +2915,19 @@ enum dc_status dc_voronoi_cell_compute_f32(struct dc_voronoi_workspace *workspac
  * changes `neighbour_radius_changes`, m, or NULL with 0 for none), all
  * since that computation:
  * `V = V0 + sum of dvolume_dposition . displacement + dvolume_dradius
- * dR`. `*error` is the estimate `curvature delta^2` (m^3), `delta` the
- * largest displacement of a face partner relative to the particle (plus
- * radius changes): recompute the cell exactly when it exceeds the host's
- * tolerance. `*error` is 0 when the cell was computed without
- * `DC_VORONOI_ERROR_ESTIMATE`.
+ * dR`. `*error` (m^3) is the estimate of `|V_exact - V|` (second order in
+ * the displacements relative to the particle; equations in the Rust docs
+ * of `demcontact::voronoi::linear`): recompute the cell exactly when it
+ * exceeds the host's tolerance. `error` may be NULL; when it is not, the
+ * cell must have been computed with `DC_VORONOI_ERROR_ESTIMATE`.
  *
  * `neighbour_faces` and `wall_faces` are the arrays that computation
  * wrote (entries with `shared == 0` are skipped); the displacement arrays
- * have the same lengths. Errors: `DC_STATUS_ERR_NULL_POINTER`,
- * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths).
+ * have the same lengths. Pass every face (zero displacement for a fixed
+ * partner): one left out is taken as fixed but is missing from the error
+ * estimate. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+ * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths, or
+ * `error` without `DC_VORONOI_ERROR_ESTIMATE`).
  * Outputs are written only on success.
  *
  * # Safety

@@ -49,7 +49,7 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
                                             &centre, r, pos, 27, radii, 27, ids, 26, NULL, 0,
                                             4 * r, r, &cell, faces, 26, NULL, 0),
                  DC_STATUS_OK);
-    CHECK(cell.curvature > 0);
+    CHECK(cell.error_weights == 1);
     CHECK_CLOSE(cell.volume, 8.0 * r * r * r, tol);
     CHECK_CLOSE(cell.surface_area, 24.0 * r * r, tol);
     CHECK(cell.faces == 6 && cell.complete == 1 && cell.empty == 0 && cell.touches_bound == 0);
@@ -62,6 +62,11 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
         shared++;
         CHECK_CLOSE(faces[k].area, 4.0 * r * r, tol);
         CHECK_CLOSE(faces[k].distance, r, tol);
+        CHECK_CLOSE(faces[k].centre_distance, 2.0 * r, tol);
+        /* Four edges of length 2 r at right angles: W = 8 r; the corners
+         * are sqrt(2) r from the centroid. */
+        CHECK_CLOSE(faces[k].edge_weight, 8.0 * r, tol);
+        CHECK_CLOSE(faces[k].extent, sqrt(2.0) * r, tol);
         CHECK(faces[k].vertices == 4);
         /* dV/dx_j = (A/d)(x_j - c) = 2 r^2 n. */
         CHECK_CLOSE(faces[k].dvolume_dposition.x, 2.0 * r * r * faces[k].normal.x, tol);
@@ -75,7 +80,8 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
                                             NULL, 0, NULL, 0, 4 * r, r, &cell2, faces2, 27, NULL, 0),
                  DC_STATUS_OK);
     CHECK_CLOSE(cell2.volume, cell.volume, tol);
-    CHECK(cell2.curvature == 0); /* not asked for */
+    CHECK(cell2.error_weights == 0); /* not asked for */
+    CHECK(faces2[14].edge_weight == 0 && faces2[14].extent == 0);
     /* By symmetry the particle's own gradient vanishes. */
     CHECK(fabs(cell2.dvolume_dposition.x) + fabs(cell2.dvolume_dposition.y) +
               fabs(cell2.dvolume_dposition.z) <
@@ -201,6 +207,18 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
         V_UNTOUCHED(V(dc_voronoi_volume_linear)(&cell, &zero, nan_, faces, 26, disp, 26, NULL, 0,
                                                 NULL, 0, NULL, 0, &v_lin, &err),
                     DC_STATUS_ERR_NON_FINITE, &v_lin, sizeof v_lin);
+        /* An error estimate needs a cell computed with the estimate. */
+        CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27, NULL,
+                                                0, ids, 26, NULL, 0, 4 * r, r, &cell2, NULL, 0,
+                                                NULL, 0),
+                     DC_STATUS_OK);
+        V_UNTOUCHED(V(dc_voronoi_volume_linear)(&cell2, &zero, 0, NULL, 0, NULL, 0, NULL, 0,
+                                                NULL, 0, NULL, 0, &v_lin, &err),
+                    DC_STATUS_ERR_INCONSISTENT, &v_lin, sizeof v_lin);
+        CHECK_STATUS(V(dc_voronoi_volume_linear)(&cell2, &zero, 0, NULL, 0, NULL, 0, NULL, 0,
+                                                 NULL, 0, NULL, 0, &v_lin, NULL),
+                     DC_STATUS_OK);
+        CHECK_CLOSE(v_lin, 8.0 * r * r * r, tol);
     }
     return dc_failures - failures_before;
 }

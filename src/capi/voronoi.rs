@@ -22,8 +22,8 @@ use crate::geometry::Wall;
 use crate::real::Real;
 use crate::vector::Vec3;
 use crate::voronoi::{
-    Cell, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES, MAX_INPUTS,
-    MAX_VERTICES,
+    Cell, FacePartner, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES,
+    MAX_INPUTS, MAX_VERTICES,
 };
 
 /// Option (no bit set): plain Voronoi cells (bisector planes; radii
@@ -32,10 +32,9 @@ pub const DC_VORONOI_PLAIN: u32 = 0;
 /// Option bit: radical (power, Laguerre) cells (planes of equal power
 /// `|x - x_i|^2 - R_i^2`) instead of plain Voronoi cells.
 pub const DC_VORONOI_RADICAL: u32 = 1;
-/// Option bit: also compute `curvature`, the coefficient of the error
-/// estimate of `dc_voronoi_volume_linear` (one pass over the cell's edges,
-/// about 6 % of the cost of a cell). Without it `curvature` is 0 and so is
-/// the error that `dc_voronoi_volume_linear` reports.
+/// Option bit: also compute the faces' `edge_weight` and `extent`, which
+/// the error estimate of `dc_voronoi_volume_linear` needs (one more walk
+/// around every face, about 6 % of the cost of a cell).
 pub const DC_VORONOI_ERROR_ESTIMATE: u32 = 2;
 /// Most faces a cell can have at any stage of its construction; beyond it
 /// `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
@@ -82,9 +81,6 @@ pub struct dc_voronoi_cell {
     /// Centre distance (m) within which every particle of radius up to
     /// `max_radius` must have been listed for this to be the true cell.
     pub security_distance: f64,
-    /// K (m) of the linearisation's error estimate `K delta^2`; 0 unless
-    /// computed with `DC_VORONOI_ERROR_ESTIMATE`.
-    pub curvature: f64,
     /// dV/dx of the particle's own centre (m^2).
     pub dvolume_dposition: Vec3<f64>,
     /// dV/dR of the particle's own radius (m^2); 0 for `DC_VORONOI_PLAIN`.
@@ -99,6 +95,9 @@ pub struct dc_voronoi_cell {
     /// 1 when a face of the starting cube (half-width `cutoff`) survived:
     /// the listed neighbours and walls do not close the cell.
     pub touches_bound: u32,
+    /// 1 when computed with `DC_VORONOI_ERROR_ESTIMATE` (the faces'
+    /// `edge_weight` and `extent` are set).
+    pub error_weights: u32,
 }
 
 /// Single-precision twin of `dc_voronoi_cell`.
@@ -114,9 +113,6 @@ pub struct dc_voronoi_cell_f32 {
     pub max_vertex_distance: f32,
     /// See `dc_voronoi_cell`.
     pub security_distance: f32,
-    /// K (m) of the error estimate; 0 unless computed with
-    /// `DC_VORONOI_ERROR_ESTIMATE`.
-    pub curvature: f32,
     /// dV/dx of the particle's own centre (m^2).
     pub dvolume_dposition: Vec3<f32>,
     /// dV/dR of the particle's own radius (m^2).
@@ -129,6 +125,8 @@ pub struct dc_voronoi_cell_f32 {
     pub empty: u32,
     /// See `dc_voronoi_cell`.
     pub touches_bound: u32,
+    /// See `dc_voronoi_cell`.
+    pub error_weights: u32,
 }
 
 /// The face a cell shares with one neighbour or wall (double precision).
@@ -151,6 +149,15 @@ pub struct dc_voronoi_face {
     /// dV/dR of the neighbour's radius (m^2); 0 for walls and
     /// `DC_VORONOI_PLAIN`.
     pub dvolume_dradius: f64,
+    /// Distance between the particle's and the neighbour's centres (m); 0
+    /// for walls.
+    pub centre_distance: f64,
+    /// Sum over the face's edges of `l (1 + |cos theta|) / sin theta` (m),
+    /// for the error estimate; 0 unless `DC_VORONOI_ERROR_ESTIMATE`.
+    pub edge_weight: f64,
+    /// Largest distance from the centroid to a vertex of the face (m); 0
+    /// unless `DC_VORONOI_ERROR_ESTIMATE`.
+    pub extent: f64,
     /// 1 when the partner shares a face with the cell, 0 otherwise (also
     /// for a duplicate listed after its first copy).
     pub shared: u32,
@@ -175,6 +182,12 @@ pub struct dc_voronoi_face_f32 {
     pub dvolume_dposition: Vec3<f32>,
     /// dV/dR of the neighbour's radius (m^2).
     pub dvolume_dradius: f32,
+    /// See `dc_voronoi_face`.
+    pub centre_distance: f32,
+    /// See `dc_voronoi_face`.
+    pub edge_weight: f32,
+    /// See `dc_voronoi_face`.
+    pub extent: f32,
     /// 1 when the partner shares a face with the cell.
     pub shared: u32,
     /// Number of vertices of the face.
@@ -188,13 +201,13 @@ pub(crate) struct CellData<T> {
     surface_area: T,
     max_vertex_distance: T,
     security_distance: T,
-    curvature: T,
     dvolume_dposition: Vec3<T>,
     dvolume_dradius: T,
     faces: u32,
     complete: u32,
     empty: u32,
     touches_bound: u32,
+    error_weights: u32,
 }
 
 /// The fields of `dc_voronoi_face` for either precision.
@@ -206,6 +219,9 @@ pub(crate) struct FaceData<T> {
     normal: Vec3<T>,
     dvolume_dposition: Vec3<T>,
     dvolume_dradius: T,
+    centre_distance: T,
+    edge_weight: T,
+    extent: T,
     shared: u32,
     vertices: u32,
 }
@@ -232,13 +248,13 @@ macro_rules! impl_out {
                     surface_area: c.surface_area,
                     max_vertex_distance: c.max_vertex_distance,
                     security_distance: c.security_distance,
-                    curvature: c.curvature,
                     dvolume_dposition: c.dvolume_dposition,
                     dvolume_dradius: c.dvolume_dradius,
                     faces: c.faces,
                     complete: c.complete,
                     empty: c.empty,
                     touches_bound: c.touches_bound,
+                    error_weights: c.error_weights,
                 }
             }
             #[inline(always)]
@@ -250,6 +266,9 @@ macro_rules! impl_out {
                     normal: f.normal,
                     dvolume_dposition: f.dvolume_dposition,
                     dvolume_dradius: f.dvolume_dradius,
+                    centre_distance: f.centre_distance,
+                    edge_weight: f.edge_weight,
+                    extent: f.extent,
                     shared: f.shared,
                     vertices: f.vertices,
                 }
@@ -261,13 +280,13 @@ macro_rules! impl_out {
                     surface_area: c.surface_area,
                     max_vertex_distance: c.max_vertex_distance,
                     security_distance: c.security_distance,
-                    curvature: c.curvature,
                     dvolume_dposition: c.dvolume_dposition,
                     dvolume_dradius: c.dvolume_dradius,
                     faces: c.faces,
                     complete: c.complete,
                     empty: c.empty,
                     touches_bound: c.touches_bound,
+                    error_weights: c.error_weights,
                 }
             }
             #[inline(always)]
@@ -279,6 +298,9 @@ macro_rules! impl_out {
                     normal: f.normal,
                     dvolume_dposition: f.dvolume_dposition,
                     dvolume_dradius: f.dvolume_dradius,
+                    centre_distance: f.centre_distance,
+                    edge_weight: f.edge_weight,
+                    extent: f.extent,
                     shared: f.shared,
                     vertices: f.vertices,
                 }
@@ -381,6 +403,10 @@ unsafe fn cell_compute<T: Out>(
     };
     cell.compute_with(tess, centre, radius, count, neighbour, walls, cutoff)?;
 
+    let estimate = options & DC_VORONOI_ERROR_ESTIMATE != 0;
+    if estimate {
+        cell.compute_error_weights();
+    }
     // Outputs, now that nothing can fail: the faces (summing the particle's
     // own derivatives on the way), then the cell.
     let none = T::face(FaceData {
@@ -417,29 +443,27 @@ unsafe fn cell_compute<T: Out>(
             normal: f.normal,
             dvolume_dposition: g.position,
             dvolume_dradius: g.radius,
+            centre_distance: f.centre_distance,
+            edge_weight: f.edge_weight,
+            extent: f.extent,
             shared: 1,
             vertices: f.vertices as u32,
         };
         // SAFETY: k below the checked length of `out`.
         unsafe { write(out.add(k), T::face(data)) };
     }
-    let curvature = if options & DC_VORONOI_ERROR_ESTIMATE != 0 {
-        LinearVolume::curvature_of(cell)
-    } else {
-        T::ZERO
-    };
     let info = CellData {
         volume: cell.volume(),
         surface_area: cell.surface_area(),
         max_vertex_distance: cell.max_vertex_distance(),
         security_distance: cell.security_distance(max_radius),
-        curvature,
         dvolume_dposition: particle,
         dvolume_dradius: particle_radius,
         faces: cell.face_count() as u32,
         complete: cell.is_complete(max_radius) as u32,
         empty: cell.is_empty() as u32,
         touches_bound: cell.touches_bound() as u32,
+        error_weights: estimate as u32,
     };
     // SAFETY: checked non-NULL; valid by the contract.
     unsafe { write(cell_out, T::cell(info)) };
@@ -480,7 +504,6 @@ unsafe fn volume_linear<T: Out>(
     error: *mut T,
 ) -> Result<(), Error> {
     non_null(volume)?;
-    non_null(error)?;
     // SAFETY: NULL checked by `read`; valid by the contract.
     let c = T::read_cell(unsafe { &read(cell)? });
     let dp = unsafe { read(particle_displacement) }?;
@@ -492,6 +515,7 @@ unsafe fn volume_linear<T: Out>(
     if n_neighbour_displacements != n_neighbour_faces
         || (n_neighbour_radius_changes != 0 && n_neighbour_radius_changes != n_neighbour_faces)
         || n_wall_displacements != n_wall_faces
+        || (!error.is_null() && c.error_weights != 1)
     {
         return Err(Error::Inconsistent);
     }
@@ -505,54 +529,76 @@ unsafe fn volume_linear<T: Out>(
             slice(wall_displacements, n_wall_displacements),
         )
     };
-    all_finite(&[
-        c.volume,
-        c.curvature,
-        c.dvolume_dradius,
-        particle_radius_change,
-    ])?;
+    all_finite(&[c.volume, c.dvolume_dradius, particle_radius_change])?;
     finite_vec(c.dvolume_dposition)?;
     finite_vec(dp)?;
-    let partner = |f: &T::Face, d: Vec3<T>, dr: T| -> Result<_, Error> {
+    let partner = |f: &T::Face, d: Vec3<T>, dr: T, source: FaceSource| -> Result<_, Error> {
         let f = T::read_face(f);
         finite_vec(f.dvolume_dposition)?;
+        finite_vec(f.normal)?;
         finite_vec(d)?;
-        all_finite(&[f.dvolume_dradius, dr])?;
+        all_finite(&[
+            f.dvolume_dradius,
+            f.area,
+            f.centre_distance,
+            f.distance,
+            f.edge_weight,
+            f.extent,
+            dr,
+        ])?;
         Ok((f.shared != 0).then_some((
-            VolumeGradient {
-                position: f.dvolume_dposition,
-                radius: f.dvolume_dradius,
+            FacePartner {
+                source,
+                gradient: VolumeGradient {
+                    position: f.dvolume_dposition,
+                    radius: f.dvolume_dradius,
+                },
+                area: f.area,
+                normal: f.normal,
+                centre_distance: f.centre_distance,
+                distance: f.distance,
+                edge_weight: f.edge_weight,
+                extent: f.extent,
             },
             d,
             dr,
         )))
     };
-    // Validate everything before the sum (the sum itself cannot fail).
-    for (k, (f, d)) in nf.iter().zip(nd).enumerate() {
-        partner(f, *d, nr.get(k).copied().unwrap_or(T::ZERO))?;
-    }
-    for (f, d) in wf.iter().zip(wd) {
-        partner(f, *d, T::ZERO)?;
-    }
+    let radius_change = |k: usize| nr.get(k).copied().unwrap_or(T::ZERO);
     let lin = LinearVolume {
         volume: c.volume,
         particle: c.dvolume_dposition,
         particle_radius: c.dvolume_dradius,
-        curvature: c.curvature,
     };
-    let neighbours =
-        nf.iter().zip(nd).enumerate().filter_map(|(k, (f, d))| {
-            partner(f, *d, nr.get(k).copied().unwrap_or(T::ZERO)).ok()?
-        });
+    // One pass: an invalid entry is remembered and skipped, and the result
+    // is then discarded (outputs are written only on success).
+    let bad = core::cell::Cell::new(None);
+    let check = |r: Result<Option<_>, Error>| match r {
+        Ok(x) => x,
+        Err(e) => {
+            bad.set(Some(e));
+            None
+        }
+    };
+    let neighbours = nf.iter().zip(nd).enumerate().filter_map(|(k, (f, d))| {
+        check(partner(f, *d, radius_change(k), FaceSource::Neighbour(k)))
+    });
     let walls = wf
         .iter()
         .zip(wd)
-        .filter_map(|(f, d)| partner(f, *d, T::ZERO).ok()?);
+        .enumerate()
+        .filter_map(|(k, (f, d))| check(partner(f, *d, T::ZERO, FaceSource::Wall(k))));
     let p = lin.predict(dp, particle_radius_change, neighbours.chain(walls));
-    // SAFETY: checked non-NULL; valid by the contract.
+    if let Some(e) = bad.get() {
+        return Err(e);
+    }
+    // SAFETY: checked non-NULL (error: when not NULL); valid by the
+    // contract.
     unsafe {
         write(volume, p.volume);
-        write(error, p.error);
+        if !error.is_null() {
+            write(error, p.error);
+        }
     }
     Ok(())
 }
@@ -705,16 +751,19 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
 /// changes `neighbour_radius_changes`, m, or NULL with 0 for none), all
 /// since that computation:
 /// `V = V0 + sum of dvolume_dposition . displacement + dvolume_dradius
-/// dR`. `*error` is the estimate `curvature delta^2` (m^3), `delta` the
-/// largest displacement of a face partner relative to the particle (plus
-/// radius changes): recompute the cell exactly when it exceeds the host's
-/// tolerance. `*error` is 0 when the cell was computed without
-/// `DC_VORONOI_ERROR_ESTIMATE`.
+/// dR`. `*error` (m^3) is the estimate of `|V_exact - V|` (second order in
+/// the displacements relative to the particle; equations in the Rust docs
+/// of `demcontact::voronoi::linear`): recompute the cell exactly when it
+/// exceeds the host's tolerance. `error` may be NULL; when it is not, the
+/// cell must have been computed with `DC_VORONOI_ERROR_ESTIMATE`.
 ///
 /// `neighbour_faces` and `wall_faces` are the arrays that computation
 /// wrote (entries with `shared == 0` are skipped); the displacement arrays
-/// have the same lengths. Errors: `DC_STATUS_ERR_NULL_POINTER`,
-/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths).
+/// have the same lengths. Pass every face (zero displacement for a fixed
+/// partner): one left out is taken as fixed but is missing from the error
+/// estimate. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths, or
+/// `error` without `DC_VORONOI_ERROR_ESTIMATE`).
 /// Outputs are written only on success.
 ///
 /// # Safety

@@ -163,6 +163,15 @@ pub struct Face<T> {
     /// Number of vertices of the face (>= 3), a vertex where more than
     /// three faces meet counted once per extra face.
     pub vertices: usize,
+    /// `W = sum over the face's edges of l (1 + |cos theta|) / sin theta`
+    /// (m; `theta` the angle between the normals of the two faces of the
+    /// edge, `sin theta` at least 0.1): how fast the face's area changes
+    /// when the faces move (see [`super::linear`]). 0 unless
+    /// [`Cell::compute_error_weights`] was called for this cell.
+    pub edge_weight: T,
+    /// Largest distance from the centroid to a vertex of the face (m); 0
+    /// unless [`Cell::compute_error_weights`] was called.
+    pub extent: T,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -312,6 +321,11 @@ pub struct Cell<T> {
     free: [u8; MAX_FACES],
     area: [T; MAX_FACES],
     centroid: [Vec3<T>; MAX_FACES],
+    /// Error weights of the linearisation ([`Cell::compute_error_weights`]),
+    /// valid when `weights == 1`.
+    weights: u8,
+    weight: [T; MAX_FACES],
+    extent: [T; MAX_FACES],
     // Scratch of one cut.
     s: [T; SLOTS],
     mark: [u8; SLOTS],
@@ -571,6 +585,9 @@ impl<T: Real> Cell<T> {
             free: [0; MAX_FACES],
             area: [T::ZERO; MAX_FACES],
             centroid: [Vec3::ZERO; MAX_FACES],
+            weights: 0,
+            weight: [T::ZERO; MAX_FACES],
+            extent: [T::ZERO; MAX_FACES],
             s: [T::ZERO; SLOTS],
             mark: [KEPT; SLOTS],
             list: [0; SLOTS],
@@ -728,6 +745,7 @@ impl<T: Real> Cell<T> {
         self.scale = cutoff;
         self.n_inputs_neighbours = count;
         self.degenerate = 0;
+        self.weights = 0;
         self.init_cube();
 
         // Pass 1: validate every input; keep the candidates that can reach
@@ -1320,6 +1338,18 @@ impl<T: Real> Cell<T> {
         Ok(())
     }
 
+    /// A vertex, and the corner of the face there, on every face.
+    fn first_vertices(&self) -> [(u8, u8); MAX_FACES] {
+        let mut first = [(0u8, 0u8); MAX_FACES];
+        for t in 0..self.n_vert.min(MAX_VERTICES) {
+            let v = self.vert[t & 0xff];
+            for i in 0..3 {
+                first[v.p[i] as usize & PLANE_MASK] = (t as u8, i as u8);
+            }
+        }
+        first
+    }
+
     /// Face areas, centroids and the volume.
     ///
     /// Each face is walked once around its vertices (from vertex `t` with
@@ -1330,15 +1360,7 @@ impl<T: Real> Cell<T> {
     /// `w = v - o` and centroid `o + (w_t + w_next) / 3`.
     fn finish(&mut self) {
         let np = self.n_planes.min(MAX_FACES);
-        let nv = self.n_vert.min(MAX_VERTICES);
-        // A vertex and corner on every face.
-        let mut first = [(0u8, 0u8); MAX_FACES];
-        for t in 0..nv {
-            let v = self.vert[t & 0xff];
-            for i in 0..3 {
-                first[v.p[i] as usize & PLANE_MASK] = (t as u8, i as u8);
-            }
-        }
+        let first = self.first_vertices();
         let third = T::ONE / T::c(3.0);
         let l = self.scale;
         let mut volume = T::ZERO;
@@ -1501,26 +1523,53 @@ impl<T: Real> Cell<T> {
         self.is_valid() && !self.touches_bound() && self.security_distance(max_radius) <= self.scale
     }
 
-    /// `sum_e l_e / max(sin theta_e, 0.1)` over the edges (m): `l_e` the
-    /// edge length, `theta_e` the angle between the normals of its two
-    /// faces. Used by the error estimate of [`super::linear`].
-    pub(crate) fn edge_weight(&self) -> T {
-        // l / sin(theta) = sqrt(l^2 / (1 - cos^2 theta)), with sin^2 theta
-        // at least 0.01. Every edge is seen from both ends: halve the sum.
-        let mut sum = T::ZERO;
-        let floor = T::c(0.01);
-        for t in 0..self.vertex_count().min(MAX_VERTICES) {
-            let v = self.vert[t & 0xff];
-            let pt = self.pos(t);
-            for i in 0..3 {
-                let l2 = (self.pos(v.a[i] as usize) - pt).norm_squared();
-                let nf = self.planes[v.p[next3(i) & 3] as usize & PLANE_MASK].n;
-                let ng = self.planes[v.p[prev3(i) & 3] as usize & PLANE_MASK].n;
-                let c = nf.dot(ng);
-                sum += (l2 / fmax(T::ONE - c * c, floor)).sqrt();
-            }
+    /// Computes, for every face, the weights of the error estimate of the
+    /// linearised volume: [`Face::edge_weight`] and [`Face::extent`]. One
+    /// more walk around every face (about 6 % of the cost of the cell);
+    /// the faces report zeros until this is called, and again after the
+    /// next [`Cell::compute`].
+    pub fn compute_error_weights(&mut self) {
+        if self.is_empty() {
+            return;
         }
-        sum * T::HALF * self.scale
+        let l = self.scale;
+        let floor = T::c(0.01); // sin^2 theta >= 0.01
+        let first = self.first_vertices();
+        for k in 0..self.n_planes.min(MAX_FACES) {
+            let k = k & PLANE_MASK;
+            let pl = self.planes[k];
+            self.weight[k] = T::ZERO;
+            self.extent[k] = T::ZERO;
+            if pl.degree == 0 {
+                continue;
+            }
+            let (t0, i0) = first[k];
+            let (mut t, mut i) = (t0 as usize, i0 as usize);
+            let c = self.centroid[k] * (T::ONE / l);
+            let (mut w, mut rho2) = (T::ZERO, T::ZERO);
+            let mut pt = self.pos(t);
+            for _ in 0..pl.degree {
+                let v = self.vert[t & 0xff];
+                let e = next3(i);
+                let u = v.a[e & 3] as usize;
+                let pu = self.pos(u);
+                // The edge t -> u lies between this face and the face at
+                // corner prev3(i) of t. l (1 + |c|) / sin = sqrt(l^2 (1 +
+                // |c|)^2 / (1 - c^2)).
+                let other = self.planes[v.p[prev3(i) & 3] as usize & PLANE_MASK].n;
+                let cos = pl.n.dot(other).abs();
+                let l2 = (pu - pt).norm_squared();
+                let f = T::ONE + cos;
+                w += (l2 * f * f / fmax(T::ONE - cos * cos, floor)).sqrt();
+                rho2 = fmax(rho2, (pt - c).norm_squared());
+                i = next3(v.back(e));
+                t = u;
+                pt = pu;
+            }
+            self.weight[k] = w * l;
+            self.extent[k] = rho2.sqrt() * l;
+        }
+        self.weights = 1;
     }
 
     fn live_planes(&self) -> impl Iterator<Item = (usize, Plane<T>)> + '_ {
@@ -1553,6 +1602,16 @@ impl<T: Real> Cell<T> {
                 distance: p.h * l,
                 centre_distance: p.d * l,
                 neighbour_radius: p.r * l,
+                edge_weight: if self.weights == 1 {
+                    self.weight[k & PLANE_MASK]
+                } else {
+                    T::ZERO
+                },
+                extent: if self.weights == 1 {
+                    self.extent[k & PLANE_MASK]
+                } else {
+                    T::ZERO
+                },
                 vertices: p.degree as usize,
             })
     }

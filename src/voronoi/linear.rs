@@ -43,29 +43,61 @@
 //! ## Error and when to recompute
 //!
 //! The error of the linearisation is of second order in the displacements
-//! relative to the particle. It has two sources: the edges of each face
-//! move within the face plane at `(u_g - u_f cos theta) / sin theta` (faces
-//! `f`, `g` meeting at dihedral angle with normals at angle `theta`), so the
-//! faces' areas change while they move; and the planes' normals turn, which
-//! moves them at second order by `|dx|^2 / d`. With `delta` the largest
-//! relative displacement of a face partner (`|dx_j - dx_p| + |dR_j| +
-//! |dR_p|`, walls `|dw - dx_p|`), both are bounded by
+//! relative to the particle (translating everything together changes
+//! nothing, so work in the particle's frame: partner `f` moves by `r_f =
+//! dx_f - dx_p`). Write `V(t)` for the volume along the motion; the error
+//! is `V''/2` at second order, and `V''` has two parts.
 //!
-//! `|V - V_lin| <= K delta^2`, `K = sum_e l_e / max(sin theta_e, 0.1) + S / h_min`
+//! - The faces' areas change while they move. An edge between faces `f`
+//!   and `g` (normals at angle `theta`) moves within face `f` at
+//!   `(u_g - u_f cos theta) / sin theta`, so the boundary part of `V''` is
+//!   `sum_e l_e [2 u_f u_g - (u_f^2 + u_g^2) cos theta] / sin theta`. With
+//!   `u_bar_f` the largest normal displacement over face `f` and
+//!   `2 u_f u_g <= u_f^2 + u_g^2` this is at most `sum_f W_f u_bar_f^2`,
+//!   `W_f = sum over the edges of f of l_e (1 + |cos theta_e|) / sin
+//!   theta_e` ([`Face::edge_weight`], with `sin theta >= 0.1`).
+//!   `u_bar_f = |u_f(c_f)| + |R terms| + |r_perp| rho_f / d_f`: the
+//!   displacement at the centroid plus the turn of the plane, `r_perp / d`,
+//!   over the face's extent `rho_f` ([`Face::extent`]).
+//! - The planes themselves move at second order. The plane between `x_p`
+//!   and `x_j + t r` has its normal `n(t)` turn at `n' = r_perp / d` and
+//!   `n'' = -(2 r_n r_perp + |r_perp|^2 n) / d^2` (`r_n = r . n`), and its
+//!   foot moves along it; a point of the face at in-plane offset `y` from
+//!   the foot moves at second order by `zeta'' = (|r_perp|^2 + 2 |y| |r_n|
+//!   |r_perp| / d) / d` for the bisector. The radical plane, at
+//!   `h = (D + Delta / D) / 2` with `D = |d + t r|` and `Delta = R_p^2 -
+//!   R_j^2`, adds `Delta (2 r_n^2 - |r_perp|^2) / (2 D^3)`, bounded with
+//!   `kappa = |Delta| / d^2 = |2 h / d - 1|`, and radius changes add
+//!   `(dR_p^2 + dR_j^2 + 2 (|dR_p| + |dR_j|) |r_n|) / d`. Integrated over
+//!   the face: `P_f = (A_f / d_f) [(1 + kappa) |r_perp|^2 + 2 rho_f |r_n|
+//!   |r_perp| / d_f + kappa r_n^2 + (radius terms)]`. A purely radial
+//!   motion of a bisector gives 0, as it must. Walls do not turn.
 //!
-//! where the sum runs over the edges of the cell (length `l_e`), `S` is the
-//! surface area and `h_min` the smallest face distance. [`LinearVolume`]
-//! stores `K` ([`LinearVolume::curvature`]); the host recomputes the cell
-//! exactly when `K delta^2` exceeds its tolerance
-//! ([`LinearVolume::recompute_displacement`] gives the `delta` at which it
-//! does). The tests check `K delta^2` against the true error of random
-//! displacements of packed cells. Faces that appear after the exact
+//! So the estimate, exact at second order for a uniformly compressed cube
+//! (`3 e^2 V` for a strain `e`), is
+//!
+//! `|V - V_lin| <~ E = 1/2 sum_f (W_f u_bar_f^2 + P_f)`
+//!
+//! ([`VolumePrediction::error`]; call [`Cell::compute_error_weights`] at
+//! the exact computation, otherwise `W_f = rho_f = 0` and only part of the
+//! second term remains). The host recomputes the cell exactly when `E`
+//! exceeds its tolerance. The tests check `E` against the true error of
+//! random and of compressive motions. Faces that appear after the exact
 //! computation (a neighbour not sharing a face then) start at a vertex and
 //! grow with the cube of the approach; they are not in the estimate.
 
 use super::cell::{Cell, Face, FaceSource, Tessellation};
 use crate::real::Real;
 use crate::vector::Vec3;
+
+#[inline(always)]
+fn fmax<T: Real>(a: T, b: T) -> T {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
 
 /// Derivatives of a cell's volume with respect to the position and radius
 /// of one face partner (a neighbour or a wall).
@@ -77,6 +109,30 @@ pub struct VolumeGradient<T> {
     /// `dV/dR` of the neighbour's radius (m^2); 0 for walls and for
     /// [`Tessellation::Voronoi`].
     pub radius: T,
+}
+
+/// What the linearised volume needs of one face: the derivatives, and the
+/// geometry of the error estimate. Made by [`Face::partner`] at the exact
+/// computation; a host keeps it (or the C `dc_voronoi_face`) until the
+/// next one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FacePartner<T> {
+    /// What the face is shared with.
+    pub source: FaceSource,
+    /// The derivatives of the volume ([`Face::volume_gradient`]).
+    pub gradient: VolumeGradient<T>,
+    /// Area (m^2).
+    pub area: T,
+    /// Unit outward normal.
+    pub normal: Vec3<T>,
+    /// Centre distance of a neighbour (m); 0 for walls and cube faces.
+    pub centre_distance: T,
+    /// Signed distance from the particle centre to the face plane (m).
+    pub distance: T,
+    /// [`Face::edge_weight`] (m).
+    pub edge_weight: T,
+    /// [`Face::extent`] (m).
+    pub extent: T,
 }
 
 impl<T: Real> Face<T> {
@@ -140,13 +196,27 @@ impl<T: Real> Face<T> {
             FaceSource::Bound => VolumeGradient::default(),
         }
     }
+
+    /// What [`LinearVolume::predict`] needs of this face.
+    #[must_use]
+    pub fn partner(&self, tessellation: Tessellation) -> FacePartner<T> {
+        FacePartner {
+            source: self.source,
+            gradient: self.volume_gradient(tessellation),
+            area: self.area,
+            normal: self.normal,
+            centre_distance: self.centre_distance,
+            distance: self.distance,
+            edge_weight: self.edge_weight,
+            extent: self.extent,
+        }
+    }
 }
 
 /// The first-order model of one cell's volume, taken from an exact cell.
 ///
-/// The per-partner derivatives come from [`Face::volume_gradient`]; the
-/// host keeps them (per face partner) with this value until the next exact
-/// computation.
+/// The per-partner data come from [`Face::partner`]; the host keeps them
+/// with this value until the next exact computation.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LinearVolume<T> {
@@ -157,9 +227,6 @@ pub struct LinearVolume<T> {
     /// `dV/dR_p` of the particle's own radius (m^2); 0 for
     /// [`Tessellation::Voronoi`].
     pub particle_radius: T,
-    /// `K` of the error estimate `|V - V_lin| <= K delta^2` (m), see the
-    /// module docs.
-    pub curvature: T,
 }
 
 /// A linearised volume and its estimated error.
@@ -167,7 +234,7 @@ pub struct LinearVolume<T> {
 pub struct VolumePrediction<T> {
     /// `V0 + sum of gradient . displacement` (m^3), clamped at 0.
     pub volume: T,
-    /// Estimated absolute error `K delta^2` (m^3).
+    /// The error estimate `E` of the module docs (m^3).
     pub error: T,
 }
 
@@ -188,34 +255,17 @@ impl<T: Real> LinearVolume<T> {
             volume: cell.volume(),
             particle,
             particle_radius,
-            curvature: Self::curvature_of(cell),
-        }
-    }
-
-    /// `K` of the error estimate of `cell` (m): `sum_e l_e / max(sin
-    /// theta_e, 0.1) + S / h_min` (module docs).
-    #[must_use]
-    pub fn curvature_of(cell: &Cell<T>) -> T {
-        let mut h_min = T::MAX;
-        for f in cell.faces() {
-            if f.area > T::ZERO {
-                h_min = h_min.min(f.distance.abs());
-            }
-        }
-        let s = cell.surface_area();
-        if h_min > T::ZERO && h_min < T::MAX {
-            cell.edge_weight() + s / h_min
-        } else {
-            cell.edge_weight()
         }
     }
 
     /// The linearised volume after the particle moved by
     /// `particle_displacement` (m) and its radius changed by
-    /// `particle_radius_change` (m), and each face partner `k` with
-    /// gradient `partners[k].0` moved by `partners[k].1` (m) and changed
-    /// its radius by `partners[k].2` (m; 0 for walls), all since the exact
-    /// computation. Partners not listed are taken as fixed.
+    /// `particle_radius_change` (m), and each face partner moved by
+    /// `displacement` (m) and changed its radius by `radius_change` (m; 0
+    /// for walls), all since the exact computation, given as `(partner,
+    /// displacement, radius_change)`. Pass every face of the cell (a fixed
+    /// partner with zero displacement): a face left out is taken as fixed
+    /// in the volume but is missing from the error estimate.
     #[must_use]
     pub fn predict<I>(
         &self,
@@ -224,33 +274,43 @@ impl<T: Real> LinearVolume<T> {
         partners: I,
     ) -> VolumePrediction<T>
     where
-        I: IntoIterator<Item = (VolumeGradient<T>, Vec3<T>, T)>,
+        I: IntoIterator<Item = (FacePartner<T>, Vec3<T>, T)>,
     {
         let mut v = self.volume
             + self.particle.dot(particle_displacement)
             + self.particle_radius * particle_radius_change;
-        let mut delta = T::ZERO;
-        for (g, dx, dr) in partners {
-            v += g.position.dot(dx) + g.radius * dr;
-            delta = delta.max((dx - particle_displacement).norm() + dr.abs());
+        let mut twice_error = T::ZERO;
+        let drp = particle_radius_change.abs();
+        for (f, dx, dr) in partners {
+            v += f.gradient.position.dot(dx) + f.gradient.radius * dr;
+            if f.source == FaceSource::Bound || f.area <= T::ZERO {
+                continue;
+            }
+            // In the particle's frame.
+            let r = dx - particle_displacement;
+            let u_c = f.gradient.position.dot(r) / f.area;
+            let mut u_bar = u_c.abs();
+            if f.centre_distance > T::ZERO {
+                let d = f.centre_distance;
+                let r_n = r.dot(f.normal).abs();
+                let r_perp2 = fmax(r.norm_squared() - r_n * r_n, T::ZERO);
+                let r_perp = r_perp2.sqrt();
+                let drj = dr.abs();
+                u_bar += (f.gradient.radius * dr).abs() / f.area + drp + r_perp * f.extent / d;
+                let kappa = (T::TWO * f.distance / d - T::ONE).abs();
+                twice_error += f.area / d
+                    * ((T::ONE + kappa) * r_perp2
+                        + T::TWO * f.extent * r_n * r_perp / d
+                        + kappa * r_n * r_n
+                        + drp * drp
+                        + drj * drj
+                        + T::TWO * (drp + drj) * r_n);
+            }
+            twice_error += f.edge_weight * u_bar * u_bar;
         }
-        delta += particle_radius_change.abs();
         VolumePrediction {
-            volume: v.max(T::ZERO),
-            error: self.curvature * delta * delta,
-        }
-    }
-
-    /// The relative displacement `delta` (m) at which the estimated error
-    /// `K delta^2` reaches `tolerance` (m^3): recompute exactly once the
-    /// partners have moved this far relative to the particle. Infinite
-    /// (`T::MAX`) for a cell with `K = 0` (empty).
-    #[must_use]
-    pub fn recompute_displacement(&self, tolerance: T) -> T {
-        if self.curvature > T::ZERO {
-            (tolerance.max(T::ZERO) / self.curvature).sqrt()
-        } else {
-            T::MAX
+            volume: if v > T::ZERO { v } else { T::ZERO },
+            error: twice_error * T::HALF,
         }
     }
 }
@@ -429,7 +489,8 @@ mod tests {
     }
 
     /// The error estimate bounds the true error of the linearised volume
-    /// when every particle and wall moves at random by up to `amp`.
+    /// when every particle and wall moves at random by up to `amp`, and
+    /// when the whole packing is compressed.
     #[test]
     fn error_estimate_bounds_the_error() {
         let sc = random_scene(21, 120, true);
@@ -439,22 +500,50 @@ mod tests {
         let mut rng = Rng(9);
         let mut ratios = Vec::new();
         let (mut err_small, mut change_small) = (0.0, 0.0);
+        let centre = v::<f64>(1.5, 0.25, 3.0);
         for tess in [Tessellation::Voronoi, Tessellation::Radical] {
             for i in 0..pos.len() {
                 cell_of(&mut cell, tess, &pos, &radii, &walls, i);
+                cell.compute_error_weights();
                 let lin = LinearVolume::new(&cell);
                 let faces: Vec<Face<f64>> = cell.faces().collect();
-                for &amp in &[1e-4, 1e-3, 1e-2, 3e-2] {
+                // Random motions, then a compression by `amp` towards the
+                // box centre with 10 % of it at random on top.
+                for (case, &amp) in [1e-4, 1e-3, 1e-2, 3e-2, 1e-3, 1e-2].iter().enumerate() {
+                    let compress = case >= 4;
+                    let noise = if compress { 0.1 * amp } else { amp };
                     let mut jitter = || {
                         v::<f64>(
                             rng.uniform() - 0.5,
                             rng.uniform() - 0.5,
                             rng.uniform() - 0.5,
-                        ) * (2.0 * amp)
+                        ) * (2.0 * noise)
                     };
-                    let dx: Vec<Vec3<f64>> = pos.iter().map(|_| jitter()).collect();
-                    let dw: Vec<Vec3<f64>> = walls.iter().map(|_| jitter()).collect();
-                    let dr: Vec<f64> = pos.iter().map(|_| (rng.uniform() - 0.5) * amp).collect();
+                    let dx: Vec<Vec3<f64>> = pos
+                        .iter()
+                        .map(|p| {
+                            let j = jitter();
+                            if compress {
+                                (centre - *p) * amp + j
+                            } else {
+                                j
+                            }
+                        })
+                        .collect();
+                    let dw: Vec<Vec3<f64>> = walls
+                        .iter()
+                        .map(|w| {
+                            let j = jitter();
+                            if compress {
+                                (centre - w.point).reject(w.normal * -1.0) * 0.0
+                                    + w.normal * (w.normal.dot(centre - w.point) * amp)
+                                    + j
+                            } else {
+                                j
+                            }
+                        })
+                        .collect();
+                    let dr: Vec<f64> = pos.iter().map(|_| (rng.uniform() - 0.5) * noise).collect();
                     let moved: Vec<Vec3<f64>> = pos.iter().zip(&dx).map(|(p, d)| *p + *d).collect();
                     let grown: Vec<f64> = radii.iter().zip(&dr).map(|(r, d)| r + d).collect();
                     let mut w2 = walls;
@@ -462,11 +551,11 @@ mod tests {
                         w.point += *d;
                     }
                     let partners = faces.iter().map(|f| {
-                        let g = f.volume_gradient(tess);
+                        let p = f.partner(tess);
                         match f.source {
-                            FaceSource::Neighbour(k) => (g, dx[k], dr[k]),
-                            FaceSource::Wall(k) => (g, dw[k], 0.0),
-                            FaceSource::Bound => (g, Vec3::ZERO, 0.0),
+                            FaceSource::Neighbour(k) => (p, dx[k], dr[k]),
+                            FaceSource::Wall(k) => (p, dw[k], 0.0),
+                            FaceSource::Bound => (p, dx[i], 0.0),
                         }
                     });
                     let pred = lin.predict(dx[i], dr[i], partners);
@@ -474,11 +563,11 @@ mod tests {
                     let err = (exact.volume() - pred.volume).abs();
                     assert!(
                         err <= pred.error,
-                        "cell {i}, amplitude {amp}: error {err:e} > estimate {:e}",
+                        "cell {i}, case {case}: error {err:e} > estimate {:e}",
                         pred.error
                     );
                     ratios.push(err / pred.error);
-                    if amp <= 1e-3 {
+                    if amp <= 1e-3 && !compress {
                         err_small += err;
                         change_small += (exact.volume() - lin.volume).abs();
                     }
@@ -492,16 +581,52 @@ mod tests {
             "{err_small:e} vs {change_small:e}"
         );
         ratios.sort_by(|a, b| a.partial_cmp(b).unwrap());
-        // Not uselessly loose either: the median error is within 1000 of
-        // the estimate.
-        assert!(
-            ratios[ratios.len() / 2] > 1e-3,
-            "{}",
-            ratios[ratios.len() / 2]
-        );
-        // Recompute displacement: K delta^2 reaches the tolerance there.
+        // Not uselessly loose either.
+        let median = ratios[ratios.len() / 2];
+        assert!(median > 0.02, "median error / estimate {median}");
+    }
+
+    #[test]
+    fn compressed_cube_estimate_is_exact_at_second_order() {
+        // Cubic lattice compressed by a strain e: V = V0 (1 - e)^3, so the
+        // error of the linear model is 3 e^2 V0 - e^3 V0, and the estimate
+        // is 3 e^2 V0.
+        let r = 0.5;
+        let e = 1e-3;
+        let mut pos = std::vec![v::<f64>(0.0, 0.0, 0.0)];
+        for i in -1i32..=1 {
+            for j in -1i32..=1 {
+                for k in -1i32..=1 {
+                    if (i, j, k) != (0, 0, 0) {
+                        pos.push(v(
+                            2.0 * r * i as f64,
+                            2.0 * r * j as f64,
+                            2.0 * r * k as f64,
+                        ));
+                    }
+                }
+            }
+        }
+        let radii = std::vec![r; pos.len()];
+        let mut cell = Cell::<f64>::new();
+        cell_of(&mut cell, Tessellation::Voronoi, &pos, &radii, &[], 0);
+        cell.compute_error_weights();
         let lin = LinearVolume::new(&cell);
-        let d = lin.recompute_displacement(1e-9);
-        assert!((lin.curvature * d * d - 1e-9).abs() < 1e-20);
+        let partners = cell.faces().map(|f| {
+            let FaceSource::Neighbour(k) = f.source else {
+                panic!()
+            };
+            (f.partner(Tessellation::Voronoi), pos[k] * -e, 0.0)
+        });
+        let pred = lin.predict(Vec3::ZERO, 0.0, partners);
+        let v0 = 8.0 * r * r * r;
+        assert!((pred.volume - v0 * (1.0 - 3.0 * e)).abs() < 1e-14);
+        assert!(
+            (pred.error - 3.0 * e * e * v0).abs() < 1e-12 * e * e * v0,
+            "{}",
+            pred.error
+        );
+        let actual = v0 * (1.0 - e).powi(3);
+        assert!((actual - pred.volume).abs() <= pred.error);
     }
 }

@@ -41,4 +41,4 @@ pub mod cell;
 pub mod linear;
 
 pub use cell::{Cell, Face, FaceSource, Tessellation, MAX_FACES, MAX_INPUTS, MAX_VERTICES};
-pub use linear::{LinearVolume, VolumeGradient, VolumePrediction};
+pub use linear::{FacePartner, LinearVolume, VolumeGradient, VolumePrediction};
