@@ -44,7 +44,12 @@ fn packing(poly: bool) -> Packing {
     let m = 6; // 6^3 cells, 864 sites; plus a layer to reach ~1000
     let mut s = 7u64;
     let mut x = Vec::new();
-    let basis = [[0.0, 0.0, 0.0], [0.5, 0.5, 0.0], [0.5, 0.0, 0.5], [0.0, 0.5, 0.5]];
+    let basis = [
+        [0.0, 0.0, 0.0],
+        [0.5, 0.5, 0.0],
+        [0.5, 0.0, 0.5],
+        [0.0, 0.5, 0.5],
+    ];
     for i in 0..m {
         for j in 0..m {
             for k in 0..=m {
@@ -67,7 +72,13 @@ fn packing(poly: bool) -> Packing {
     }
     let n = x.len();
     let r: Vec<f64> = (0..n)
-        .map(|_| if poly { 0.25 + 0.25 * uniform(&mut s) } else { 0.5 })
+        .map(|_| {
+            if poly {
+                0.25 + 0.25 * uniform(&mut s)
+            } else {
+                0.5
+            }
+        })
         .collect();
     let l = [m as f64 * a, m as f64 * a, (m as f64 + 0.5) * a];
     let w = |p: [f64; 3], n: [f64; 3]| Wall {
@@ -84,7 +95,11 @@ fn packing(poly: bool) -> Packing {
         w(l, [0.0, 0.0, -1.0]),
     ];
     let rmax = r.iter().cloned().fold(0.0, f64::max);
-    let tess = if poly { Tessellation::Radical } else { Tessellation::Voronoi };
+    let tess = if poly {
+        Tessellation::Radical
+    } else {
+        Tessellation::Voronoi
+    };
     let mut cell = Cell::<f64>::new();
     let mut ids = Vec::new();
     let mut cutoff = Vec::new();
@@ -124,11 +139,10 @@ fn packing(poly: bool) -> Packing {
 }
 
 fn rust_cells<T: Real>(p: &Packing, tess: Tessellation, cell: &mut Cell<T>) -> f64 {
-    let x: Vec<Vec3<T>> = p
-        .x
-        .iter()
-        .map(|v| Vec3::new(T::c(v.x), T::c(v.y), T::c(v.z)))
-        .collect();
+    let x: Vec<Vec3<T>> =
+        p.x.iter()
+            .map(|v| Vec3::new(T::c(v.x), T::c(v.y), T::c(v.z)))
+            .collect();
     let r: Vec<T> = p.r.iter().map(|&v| T::c(v)).collect();
     let walls: Vec<Wall<T>> = p
         .walls
@@ -218,7 +232,13 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(c_cells(&poly, DC_VORONOI_RADICAL, ws)))
     });
     g.bench_function("c_f64_radical_faces_error_estimate", |b| {
-        b.iter(|| black_box(c_cells(&poly, DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE, ws)))
+        b.iter(|| {
+            black_box(c_cells(
+                &poly,
+                DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE,
+                ws,
+            ))
+        })
     });
     // The linearised update of every cell, from faces stored once.
     let stored: Vec<(LinearVolume<f64>, Vec<Face<f64>>)> = poly
