@@ -243,8 +243,9 @@ struct Key<T> {
     slot: u8,
 }
 
-/// `max` and `min` for values known not to be NaN, inlined (the
-/// NaN-aware [`Real::max`] is a libm call).
+/// `max` and `min` for values known not to be NaN: one `maxsd`/`minsd`,
+/// which the branch-free scans over all vertices need ([`Real::max`] also
+/// handles NaN, at the cost of a second comparison).
 #[inline(always)]
 fn fmax<T: Real>(a: T, b: T) -> T {
     if a > b {
@@ -283,8 +284,7 @@ fn prev3(i: usize) -> usize {
 
 /// The cell of one particle, with the storage its construction needs.
 ///
-/// A `Cell` is a plain value of fixed size (about 47 KB in f64, 31 KB in
-/// f32) that the caller owns and reuses for any number of particles: build
+/// A `Cell` is a plain value of fixed size (57 KB in f64, 30 KB in f32) that the caller owns and reuses for any number of particles: build
 /// it once with [`Cell::new`] (per thread), then call [`Cell::compute`] per
 /// particle and read the results until the next call. Nothing is
 /// allocated.
@@ -489,7 +489,19 @@ impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
                 Tessellation::Voronoi => T::ZERO,
                 Tessellation::Radical => {
                     let rp = self.radius * self.inv;
-                    (rp - rq) * (rp + rq)
+                    let shift = (rp - rq) * (rp + rq);
+                    if shift.is_finite() {
+                        shift
+                    } else if rp > rq {
+                        // Radii beyond the range of T in units of the
+                        // cutoff: keep the sign, never 0 * inf = NaN, so
+                        // that keys stay totally ordered.
+                        T::MAX
+                    } else if rp < rq {
+                        -T::MAX
+                    } else {
+                        T::ZERO
+                    }
                 }
             };
             if !d2.is_finite() || (d2 >= T::c(4.0) * reach2 && shift >= T::ZERO) {
@@ -819,7 +831,7 @@ impl<T: Real> Cell<T> {
         let mut start = [0u16; BUCKETS + 1];
         for key in self.order.iter().take(len) {
             let b = bucket(key.key);
-            start[(b + 1) & (BUCKETS - 1 + BUCKETS)] += 1;
+            start[(b + 1).min(BUCKETS)] += 1;
         }
         for b in 0..BUCKETS {
             start[b + 1] += start[b];
@@ -2548,6 +2560,42 @@ pub(crate) mod tests {
         );
         assert_eq!(cell.volume(), 0.0);
         assert_eq!(cell.faces().count(), 0);
+    }
+
+    #[test]
+    fn extreme_radii_stay_ordered() {
+        // Radii far beyond the cutoff's scale (their squares overflow f32 in
+        // units of the cutoff): equal ones still give the bisector, a larger
+        // coincident one still empties the cell; nothing is NaN.
+        // 3e38 / 0.5 overflows f32.
+        let mut cell = Cell::<f32>::new();
+        let nb: Vec<Vec3<f32>> = cubic::<f32>(0.125, [0.0; 3]);
+        let big = 3e38f32;
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            big,
+            &nb,
+            &std::vec![big; 26],
+            &[],
+            0.5,
+        )
+        .unwrap();
+        assert!((cell.volume() - 0.015625).abs() < 1e-7, "{}", cell.volume());
+        assert_eq!(cell.face_count(), 6);
+        let mut radii = std::vec![0.125f32; 26];
+        radii[0] = big;
+        cell.compute(
+            Tessellation::Radical,
+            Vec3::ZERO,
+            0.125,
+            &nb,
+            &radii,
+            &[],
+            0.5,
+        )
+        .unwrap();
+        assert!(cell.is_empty());
     }
 
     #[test]

@@ -90,15 +90,6 @@ use super::cell::{Cell, Face, FaceSource, Tessellation};
 use crate::real::Real;
 use crate::vector::Vec3;
 
-#[inline(always)]
-fn fmax<T: Real>(a: T, b: T) -> T {
-    if a > b {
-        a
-    } else {
-        b
-    }
-}
-
 /// Derivatives of a cell's volume with respect to the position and radius
 /// of one face partner (a neighbour or a wall).
 #[repr(C)]
@@ -293,7 +284,7 @@ impl<T: Real> LinearVolume<T> {
             if f.centre_distance > T::ZERO {
                 let d = f.centre_distance;
                 let r_n = r.dot(f.normal).abs();
-                let r_perp2 = fmax(r.norm_squared() - r_n * r_n, T::ZERO);
+                let r_perp2 = (r.norm_squared() - r_n * r_n).max(T::ZERO);
                 let r_perp = r_perp2.sqrt();
                 let drj = dr.abs();
                 u_bar += (f.gradient.radius * dr).abs() / f.area + drp + r_perp * f.extent / d;
