@@ -294,8 +294,11 @@ struct VoroCell {
 };
 
 // voro++: every cell with its neighbours and face areas, and the time per
-// cell of that loop.
-std::vector<VoroCell> run_voro(const Packing& p, int repeats, double* us_per_cell) {
+// cell of that loop. `between(rep)` runs after each timed pass, so that the
+// kernel's passes interleave with voro++'s and a change of the machine's
+// load affects both alike.
+template <class F>
+std::vector<VoroCell> run_voro(const Packing& p, int repeats, double* us_per_cell, F between) {
     const int n = (int)p.x.size();
     int blocks = std::max(1, (int)std::round(std::cbrt(n / 5.0)));
     std::vector<VoroCell> out(n);
@@ -322,6 +325,7 @@ std::vector<VoroCell> run_voro(const Packing& p, int repeats, double* us_per_cel
                     }
                 } while (vl.inc());
             times.push_back((cpu_seconds() - t0) / n);
+            between(rep);
         }
     };
     if (p.radical) {
@@ -458,56 +462,58 @@ Stats compare(const Packing& p, Kernel& k, const std::vector<VoroCell>& vc) {
     return st;
 }
 
-// Time per cell of the kernel on prepared lists (f64 and f32), and with the
-// neighbour gathering from a grid included.
-void time_kernel(const Packing& p, Kernel& k, int repeats, double* f64_us, double* f32_us,
-                 double* gather_us, double* estimate_us, double* f32_volume_error) {
-    const int n = (int)p.x.size();
-    size_t longest = 0;
-    for (const auto& l : k.lists) longest = std::max(longest, l.size());
-    std::vector<dc_voronoi_face> faces(longest);
+// Time per cell of one pass of the kernel over every cell, on prepared lists:
+// f64, f64 with the error estimate, f32, and f64 with the neighbour
+// gathering from a grid included (built once per pass, as a host would per
+// step).
+struct KernelTimer {
+    const Packing& p;
+    Kernel& k;
+    std::vector<dc_voronoi_face> faces;
     dc_voronoi_face wf[6];
-    std::vector<double> t64, t32, tg;
-    for (int rep = 0; rep < repeats; rep++) {
-        double t0 = cpu_seconds();
-        for (int i = 0; i < n; i++) {
-            dc_voronoi_cell c;
-            k.cell(i, &c, faces.data(), wf);
-        }
-        t64.push_back((cpu_seconds() - t0) / n);
-    }
-    // With the error estimate of the linearisation.
-    std::vector<double> te;
-    k.options |= DC_VORONOI_ERROR_ESTIMATE;
-    for (int rep = 0; rep < repeats; rep++) {
-        double t0 = cpu_seconds();
-        for (int i = 0; i < n; i++) {
-            dc_voronoi_cell c;
-            k.cell(i, &c, faces.data(), wf);
-        }
-        te.push_back((cpu_seconds() - t0) / n);
-    }
-    k.options &= ~(uint32_t)DC_VORONOI_ERROR_ESTIMATE;
-    *estimate_us = 1e6 * median(te);
-    // f32: the same packing in single precision.
-    std::vector<dc_vec3_f32> x32(n);
-    std::vector<float> r32(n);
-    std::vector<dc_wall_f32> w32(6);
-    for (int i = 0; i < n; i++) {
-        x32[i] = dc_vec3_f32{(float)p.x[i].x, (float)p.x[i].y, (float)p.x[i].z};
-        r32[i] = (float)p.r[i];
-    }
-    for (int w = 0; w < 6; w++) {
-        w32[w].point = dc_vec3_f32{(float)k.walls[w].point.x, (float)k.walls[w].point.y,
-                                   (float)k.walls[w].point.z};
-        w32[w].normal = dc_vec3_f32{(float)k.walls[w].normal.x, (float)k.walls[w].normal.y,
-                                    (float)k.walls[w].normal.z};
-        w32[w].velocity = dc_vec3_f32{0, 0, 0};
-    }
-    std::vector<dc_voronoi_face_f32> f32f(longest);
+    std::vector<dc_vec3_f32> x32;
+    std::vector<float> r32;
+    std::vector<dc_wall_f32> w32;
+    std::vector<dc_voronoi_face_f32> f32f;
     dc_voronoi_face_f32 wf32[6];
-    *f32_volume_error = 0;
-    for (int rep = 0; rep < repeats; rep++) {
+    std::vector<double> t64, te, t32, tg;
+    double f32_volume_error = 0;
+    KernelTimer(const Packing& p_, Kernel& k_) : p(p_), k(k_) {
+        const int n = (int)p.x.size();
+        size_t longest = 0;
+        for (const auto& l : k.lists) longest = std::max(longest, l.size());
+        faces.resize(longest);
+        f32f.resize(longest);
+        x32.resize(n);
+        r32.resize(n);
+        w32.resize(6);
+        for (int i = 0; i < n; i++) {
+            x32[i] = dc_vec3_f32{(float)p.x[i].x, (float)p.x[i].y, (float)p.x[i].z};
+            r32[i] = (float)p.r[i];
+        }
+        for (int w = 0; w < 6; w++) {
+            w32[w].point = dc_vec3_f32{(float)k.walls[w].point.x, (float)k.walls[w].point.y,
+                                       (float)k.walls[w].point.z};
+            w32[w].normal = dc_vec3_f32{(float)k.walls[w].normal.x, (float)k.walls[w].normal.y,
+                                        (float)k.walls[w].normal.z};
+            w32[w].velocity = dc_vec3_f32{0, 0, 0};
+        }
+    }
+    double pass64(uint32_t extra) {
+        const int n = (int)p.x.size();
+        uint32_t o = k.options;
+        k.options |= extra;
+        double t0 = cpu_seconds();
+        for (int i = 0; i < n; i++) {
+            dc_voronoi_cell c;
+            k.cell(i, &c, faces.data(), wf);
+        }
+        double t = (cpu_seconds() - t0) / n;
+        k.options = o;
+        return t;
+    }
+    double pass32(bool check) {
+        const int n = (int)p.x.size();
         double t0 = cpu_seconds();
         for (int i = 0; i < n; i++) {
             dc_voronoi_cell_f32 c;
@@ -515,18 +521,17 @@ void time_kernel(const Packing& p, Kernel& k, int repeats, double* f64_us, doubl
                                         r32.data(), n, k.lists[i].data(), k.lists[i].size(),
                                         w32.data(), 6, (float)k.cutoff[i], (float)k.rmax, &c,
                                         f32f.data(), k.lists[i].size(), wf32, 6);
-            if (rep == 0) {
+            if (check) {
                 dc_voronoi_cell c64;
                 k.cell(i, &c64, nullptr, nullptr);
-                *f32_volume_error =
-                    std::max(*f32_volume_error, std::fabs(c.volume - c64.volume) / c64.volume);
+                f32_volume_error =
+                    std::max(f32_volume_error, std::fabs(c.volume - c64.volume) / c64.volume);
             }
         }
-        t32.push_back((cpu_seconds() - t0) / n);
+        return (cpu_seconds() - t0) / n;
     }
-    // With the neighbour search: the grid built once per pass, as a host
-    // would per step.
-    for (int rep = 0; rep < repeats; rep++) {
+    double pass_gather() {
+        const int n = (int)p.x.size();
         double t0 = cpu_seconds();
         double cmax = *std::max_element(k.cutoff.begin(), k.cutoff.end());
         Grid g(p.L, cmax, p.x);
@@ -535,12 +540,15 @@ void time_kernel(const Packing& p, Kernel& k, int repeats, double* f64_us, doubl
             dc_voronoi_cell c;
             k.cell(i, &c, faces.data(), wf);
         }
-        tg.push_back((cpu_seconds() - t0) / n);
+        return (cpu_seconds() - t0) / n;
     }
-    *f64_us = 1e6 * median(t64);
-    *f32_us = 1e6 * median(t32);
-    *gather_us = 1e6 * median(tg);
-}
+    void all(int rep) {
+        t64.push_back(pass64(0));
+        te.push_back(pass64(DC_VORONOI_ERROR_ESTIMATE));
+        t32.push_back(pass32(rep == 0));
+        tg.push_back(pass_gather());
+    }
+};
 
 // The linearised volume on a compression of `p`: every step, positions and
 // walls move affinely towards the centre by a strain of 2e-4 plus a random
@@ -662,12 +670,14 @@ int main(int argc, char** argv) {
     };
     std::vector<Timing> timing;
     for (const Packing& p : packings) {
-        double voro_us;
-        std::vector<VoroCell> vc = run_voro(p, repeats, &voro_us);
-        double vsum = 0;
-        for (const VoroCell& v : vc) vsum += v.volume;
         Kernel k(p, p.name[0] == 'r' ? 2.5 : 1.5, ws);
         k.complete_all();
+        KernelTimer kt(p, k);
+        double voro_us;
+        std::vector<VoroCell> vc =
+            run_voro(p, repeats, &voro_us, [&](int rep) { kt.all(rep); });
+        double vsum = 0;
+        for (const VoroCell& v : vc) vsum += v.volume;
         Stats st = compare(p, k, vc);
         double vbox = p.L * p.L * p.L;
         std::printf("| %s | %.3f | %.2f | %.1f | %d | %.1e | %.1e | %d | %.1e | %.1e |\n", p.name,
@@ -682,11 +692,15 @@ int main(int argc, char** argv) {
         Timing t;
         t.voro = voro_us;
         t.faces = st.faces;
-        time_kernel(p, k, repeats, &t.f64, &t.f32, &t.gather, &t.estimate, &t.f32err);
+        t.f64 = 1e6 * median(kt.t64);
+        t.estimate = 1e6 * median(kt.te);
+        t.f32 = 1e6 * median(kt.t32);
+        t.gather = 1e6 * median(kt.tg);
+        t.f32err = kt.f32_volume_error;
         timing.push_back(t);
     }
     std::printf("\ntime per full cell (volume, every face area and neighbour), median of %d "
-                "passes, thread CPU time\n",
+                "interleaved passes, thread CPU time\n",
                 repeats);
     std::printf("| packing | voro++ (us) | kernel f64 (us) | ratio | with error estimate "
                 "(us) | with neighbour search (us) | ratio | kernel f32 (us) | f32 max dV/V |\n"

@@ -233,6 +233,8 @@ struct Edge<T> {
     /// The kept vertex across the edge, and its corner facing the edge.
     kept: u8,
     kept_corner: u8,
+    /// Where the new vertex goes.
+    slot: u8,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -1175,6 +1177,7 @@ impl<T: Real> Cell<T> {
                 y: v.p[prev3(i) & 3],
                 kept: u as u8,
                 kept_corner: v.back(i) as u8,
+                slot: 0,
             };
             l += 1;
             // Turn around plane y (at corner prev3(i) of t) through removed
@@ -1279,23 +1282,25 @@ impl<T: Real> Cell<T> {
             degree: l as u16,
             ..*pl
         };
-        let list = self.list;
-        let slot = |k: usize| -> usize {
-            if k < len {
-                list[k & 0xff] as usize
+        // The slot of new vertex k: a removed one while they last, then
+        // new ones at the end.
+        for k in 0..l {
+            self.edges[k & 0xff].slot = if k < len {
+                self.list[k & 0xff]
             } else {
-                (n + k - len) & 0xff
-            }
-        };
+                (n + k - len) as u8
+            };
+        }
+        let slot = |edges: &[Edge<T>; SLOTS], k: usize| edges[k & 0xff].slot as usize;
         // New vertex k is (q, x_k, y_k): across its edge opposite corner 0
         // the kept vertex, opposite corner 1 (edge y_k -> q) the next new
         // vertex, which has that edge opposite its corner 2, and vice versa.
         const NEW_BACKS: u8 = (2 << 2) | (1 << 4);
         for k in 0..l {
             let e = self.edges[k & 0xff];
-            let sk = slot(k);
-            let next = slot(if k + 1 == l { 0 } else { k + 1 });
-            let prev = slot(if k == 0 { l - 1 } else { k - 1 });
+            let sk = e.slot as usize;
+            let next = slot(&self.edges, if k + 1 == l { 0 } else { k + 1 });
+            let prev = slot(&self.edges, if k == 0 { l - 1 } else { k - 1 });
             self.vert[sk] = Vertex {
                 p: [q as u8, e.x, e.y, NEW_BACKS | (e.kept_corner & 3)],
                 a: [e.kept, next as u8, prev as u8, 0],
@@ -1313,11 +1318,12 @@ impl<T: Real> Cell<T> {
         // Fewer new vertices than removed ones: move the last vertices into
         // the holes.
         for k in l..len {
-            self.mark[list[k & 0xff] as usize] = FREE;
+            let h = self.list[k & 0xff] as usize;
+            self.mark[h] = FREE;
         }
         let mut end = n;
         for k in l..len {
-            let h = list[k & 0xff] as usize;
+            let h = self.list[k & 0xff] as usize;
             while end > 0 && self.mark[(end - 1) & 0xff] == FREE {
                 end -= 1;
             }
