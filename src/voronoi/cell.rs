@@ -1032,20 +1032,20 @@ impl<T: Real> Cell<T> {
             head += 1;
             let v = self.vert[t];
             for i in 0..3 {
+                // Branch-free: append u unconditionally and advance the
+                // length only when it is outside and new.
                 let u = v.a[i] as usize;
-                if self.mark[u] == REMOVED {
-                    continue;
+                let removed = self.mark[u] == REMOVED;
+                let outside = self.s[u] > tol;
+                let add = !removed & outside;
+                self.list[len & 0xff] = u as u8;
+                len += add as usize;
+                self.mark[u] |= add as u8; // KEPT (0) -> REMOVED (1)
+                let boundary = !removed & !outside;
+                if boundary && count == 0 {
+                    start = (t, i);
                 }
-                if self.s[u] > tol {
-                    self.mark[u] = REMOVED;
-                    self.list[len & 0xff] = u as u8;
-                    len += 1;
-                } else {
-                    if count == 0 {
-                        start = (t, i);
-                    }
-                    count += 1;
-                }
+                count += boundary as usize;
             }
         }
         if len >= n {
