@@ -522,9 +522,15 @@ impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
                 }
                 return Ok(None);
             }
-            // h = (d^2 + shift) / (2 d), so h |h| = m |m| / (4 d^2).
-            let m = d2 + shift;
-            let key = m * m.abs() / (T::c(4.0) * d2);
+            // h = (d^2 + shift) / (2 d), so h |h| = m |m| / (4 d^2); d^2 / 4
+            // for the bisector.
+            let key = match self.tessellation {
+                Tessellation::Voronoi => d2 * T::c(0.25),
+                Tessellation::Radical => {
+                    let m = d2 + shift;
+                    m * m.abs() / (T::c(4.0) * d2)
+                }
+            };
             if key >= reach2 {
                 return Ok(None);
             }
