@@ -425,33 +425,32 @@ unsafe fn cell_compute<T: Out>(
             unsafe { write(wall_faces.add(k), none) };
         }
     }
-    let mut particle = Vec3::ZERO;
-    let mut particle_radius = T::ZERO;
-    for f in cell.faces() {
-        let (g, gp) = f.volume_gradients(tess, radius);
-        particle += gp.position;
-        particle_radius += gp.radius;
-        let (out, k) = match f.source {
-            FaceSource::Neighbour(k) if write_neighbours && k < count => (neighbour_faces, k),
-            FaceSource::Wall(k) if write_walls && k < n_walls => (wall_faces, k),
-            _ => continue,
-        };
-        let data = FaceData {
-            area: f.area,
-            distance: f.distance,
-            centroid: centre + f.centroid,
-            normal: f.normal,
-            dvolume_dposition: g.position,
-            dvolume_dradius: g.radius,
-            centre_distance: f.centre_distance,
-            edge_weight: f.edge_weight,
-            extent: f.extent,
-            shared: 1,
-            vertices: f.vertices as u32,
-        };
-        // SAFETY: k below the checked length of `out`.
-        unsafe { write(out.add(k), T::face(data)) };
+    if write_neighbours || write_walls {
+        for f in cell.faces() {
+            let (out, k) = match f.source {
+                FaceSource::Neighbour(k) if write_neighbours && k < count => (neighbour_faces, k),
+                FaceSource::Wall(k) if write_walls && k < n_walls => (wall_faces, k),
+                _ => continue,
+            };
+            let g = f.volume_gradient(tess);
+            let data = FaceData {
+                area: f.area,
+                distance: f.distance,
+                centroid: centre + f.centroid,
+                normal: f.normal,
+                dvolume_dposition: g.position,
+                dvolume_dradius: g.radius,
+                centre_distance: f.centre_distance,
+                edge_weight: f.edge_weight,
+                extent: f.extent,
+                shared: 1,
+                vertices: f.vertices as u32,
+            };
+            // SAFETY: k below the checked length of `out`.
+            unsafe { write(out.add(k), T::face(data)) };
+        }
     }
+    let (particle, particle_radius) = cell.particle_gradient();
     let info = CellData {
         volume: cell.volume(),
         surface_area: cell.surface_area(),

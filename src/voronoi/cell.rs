@@ -306,6 +306,8 @@ pub struct Cell<T> {
     volume: T,
     surface: T,
     r2max: T,
+    /// Set by `finish`: 1 when a face of the starting cube survived.
+    bound: u8,
     degenerate: u32,
     n_inputs_neighbours: usize,
     n_vert: usize,
@@ -590,6 +592,7 @@ impl<T: Real> Cell<T> {
             volume: T::ZERO,
             surface: T::ZERO,
             r2max: T::ZERO,
+            bound: 0,
             degenerate: 0,
             n_inputs_neighbours: 0,
             n_vert: 0,
@@ -1389,6 +1392,7 @@ impl<T: Real> Cell<T> {
         let l = self.scale;
         let mut volume = T::ZERO;
         let mut surface = T::ZERO;
+        let mut bound = 0u8;
         for k in 0..np {
             let k = k & PLANE_MASK;
             let pl = self.planes[k];
@@ -1426,9 +1430,13 @@ impl<T: Real> Cell<T> {
             let a = fmax(area, T::ZERO) * l * l;
             self.area[k] = a;
             surface += a;
+            if pl.source == BOUND {
+                bound = 1;
+            }
         }
         self.volume = fmax(volume * third, T::ZERO) * l * l * l;
         self.surface = surface;
+        self.bound = bound;
     }
 
     /// `true` when the last [`Cell::compute`] succeeded.
@@ -1507,7 +1515,38 @@ impl<T: Real> Cell<T> {
     /// walls within the cutoff do not close the cell.
     #[must_use]
     pub fn touches_bound(&self) -> bool {
-        !self.is_empty() && self.live_planes().any(|(_, p)| p.source == BOUND)
+        !self.is_empty() && self.bound == 1
+    }
+
+    /// The derivatives of the volume with respect to the particle's own
+    /// centre (m^2) and radius (m^2; 0 for [`Tessellation::Voronoi`]):
+    /// `sum over neighbour faces of (A / d) (c - x_p)` plus `A n` over the
+    /// faces of the starting cube, and `sum A R_p / d` (see
+    /// [`super::linear`]). Zero for an empty cell.
+    #[must_use]
+    pub fn particle_gradient(&self) -> (Vec3<T>, T) {
+        if self.is_empty() {
+            return (Vec3::ZERO, T::ZERO);
+        }
+        let l = self.scale;
+        let (mut own, mut own_radius) = (Vec3::ZERO, T::ZERO);
+        for (k, pl) in self.live_planes() {
+            let k = k & PLANE_MASK;
+            if pl.source == BOUND {
+                own += pl.n * self.area[k];
+            } else if pl.d > T::ZERO {
+                // area in m^2, d in units of L: A / d in m^2 / L.
+                let kd = self.area[k] / pl.d;
+                own += self.centroid[k] * kd;
+                own_radius += kd;
+            }
+        }
+        let own = own * (T::ONE / l);
+        if self.radical == 1 {
+            (own, own_radius * self.radius / l)
+        } else {
+            (own, T::ZERO)
+        }
     }
 
     /// Clipping steps skipped because rounding made the cut inconsistent

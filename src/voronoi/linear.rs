@@ -127,37 +127,6 @@ pub struct FacePartner<T> {
 }
 
 impl<T: Real> Face<T> {
-    /// [`Face::volume_gradient`] together with this face's share of the
-    /// particle's own derivatives (`(A / d) (c - x_p)` and `A R_p / d` for
-    /// a neighbour, `A n` for a face of the starting cube, which moves with
-    /// the particle; zero for a wall). `particle_radius` is `R_p` (m).
-    #[must_use]
-    pub fn volume_gradients(
-        &self,
-        tessellation: Tessellation,
-        particle_radius: T,
-    ) -> (VolumeGradient<T>, VolumeGradient<T>) {
-        let partner = self.volume_gradient(tessellation);
-        let own = match self.source {
-            FaceSource::Neighbour(_) if self.centre_distance > T::ZERO => {
-                let k = self.area / self.centre_distance;
-                VolumeGradient {
-                    position: self.centroid * k,
-                    radius: match tessellation {
-                        Tessellation::Voronoi => T::ZERO,
-                        Tessellation::Radical => k * particle_radius,
-                    },
-                }
-            }
-            FaceSource::Bound => VolumeGradient {
-                position: self.normal * self.area,
-                radius: T::ZERO,
-            },
-            _ => VolumeGradient::default(),
-        };
-        (partner, own)
-    }
-
     /// The derivatives of the volume of the cell this face belongs to with
     /// respect to the position and radius of the face's partner (module
     /// docs): `(A / d) (x_j - c)` and `-A R_j / d` for a neighbour,
@@ -234,14 +203,7 @@ impl<T: Real> LinearVolume<T> {
     /// or failed one gives zeros).
     #[must_use]
     pub fn new(cell: &Cell<T>) -> Self {
-        let tessellation = cell.tessellation();
-        let mut particle = Vec3::ZERO;
-        let mut particle_radius = T::ZERO;
-        for f in cell.faces() {
-            let (_, own) = f.volume_gradients(tessellation, cell.radius());
-            particle += own.position;
-            particle_radius += own.radius;
-        }
+        let (particle, particle_radius) = cell.particle_gradient();
         Self {
             volume: cell.volume(),
             particle,
