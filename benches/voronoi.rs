@@ -1,9 +1,9 @@
 //! Cost of one particle's Voronoi / radical cell, from Rust and through the
 //! C ABI, in f64 and f32, and of the linearised volume update.
 //!
-//! Packing: 1000 spheres (radius 0.5) on a face-centred cubic lattice at
+//! Packing: 936 spheres (radius 0.5) on a face-centred cubic lattice at
 //! packing fraction 0.60, every centre moved at random by up to 0.1, in a
-//! walled box; the polydisperse case draws radii uniformly in [0.25, 0.5]
+//! walled box (12.8 faces per cell); the polydisperse case draws radii uniformly in [0.25, 0.5]
 //! (radical planes). Each particle gets the neighbours within
 //! `1.6 (R_i + R_max)`, widened until its cell is complete. One iteration
 //! computes every cell; criterion's time per element is the cost per cell.
@@ -41,7 +41,7 @@ fn packing(poly: bool) -> Packing {
     // fcc with cubic cell a: 4 spheres of radius 0.5 per a^3 at fraction
     // 0.60 gives a^3 = 4 (pi / 6) / 0.6.
     let a = (4.0 * std::f64::consts::PI / 6.0 / 0.6).cbrt();
-    let m = 6; // 6^3 cells, 864 sites; plus a layer to reach ~1000
+    let m = 6; // 6^3 cubic cells (864 sites) plus a layer of 72
     let mut s = 7u64;
     let mut x = Vec::new();
     let basis = [
@@ -209,6 +209,33 @@ fn bench(c: &mut Criterion) {
     let mono = packing(false);
     let poly = packing(true);
     let n = mono.x.len() as u64;
+    for (name, p, tess) in [
+        ("monodisperse", &mono, Tessellation::Voronoi),
+        ("polydisperse", &poly, Tessellation::Radical),
+    ] {
+        let mut cell = Cell::<f64>::new();
+        let (mut faces, mut listed) = (0usize, 0usize);
+        for (i, list) in p.ids.iter().enumerate() {
+            cell.compute_with(
+                tess,
+                p.x[i],
+                p.r[i],
+                list.len(),
+                |k| Some((p.x[list[k] as usize], p.r[list[k] as usize])),
+                &p.walls,
+                p.cutoff[i],
+            )
+            .unwrap();
+            faces += cell.face_count();
+            listed += list.len();
+        }
+        eprintln!(
+            "{name} packing: {} cells, {:.1} faces and {:.1} listed neighbours per cell",
+            p.x.len(),
+            faces as f64 / p.x.len() as f64,
+            listed as f64 / p.x.len() as f64
+        );
+    }
     let mut g = c.benchmark_group("voronoi_cell");
     g.throughput(Throughput::Elements(n));
     let mut c64 = Box::new(Cell::<f64>::new());

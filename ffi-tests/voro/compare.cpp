@@ -403,6 +403,7 @@ struct Kernel {
 struct Stats {
     double max_volume = 0, max_area = 0, sum_error = 0, faces = 0, listed = 0;
     int set_mismatch = 0;
+    unsigned max_faces = 0;
 };
 
 Stats compare(const Packing& p, Kernel& k, const std::vector<VoroCell>& vc) {
@@ -419,6 +420,7 @@ Stats compare(const Packing& p, Kernel& k, const std::vector<VoroCell>& vc) {
                 (int)s, c.complete);
         total += c.volume;
         st.faces += c.faces;
+        st.max_faces = std::max(st.max_faces, c.faces);
         st.listed += (double)k.lists[i].size();
         const VoroCell& v = vc[i];
         double dv = std::fabs(c.volume - v.volume) / v.volume;
@@ -662,9 +664,9 @@ int main(int argc, char** argv) {
                 "(poly, %d)\n",
                 z1, it1, z2, it2);
 
-    std::printf("\n| packing | phi | faces/cell | listed/cell | widened | max dV/V | max dA/S | "
-                "set mismatches | sum V/box - 1 (kernel) | sum V/box - 1 (voro++) |\n"
-                "|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("\n| packing | phi | faces/cell | most faces | listed/cell | widened | max dV/V | "
+                "max dA/S | set mismatches | sum V/box - 1 (kernel) | sum V/box - 1 (voro++) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|\n");
     struct Timing {
         double voro, f64, f32, gather, estimate, f32err, faces;
     };
@@ -680,9 +682,10 @@ int main(int argc, char** argv) {
         for (const VoroCell& v : vc) vsum += v.volume;
         Stats st = compare(p, k, vc);
         double vbox = p.L * p.L * p.L;
-        std::printf("| %s | %.3f | %.2f | %.1f | %d | %.1e | %.1e | %d | %.1e | %.1e |\n", p.name,
-                    p.fraction(), st.faces, st.listed, k.widened, st.max_volume, st.max_area,
-                    st.set_mismatch, st.sum_error, std::fabs(vsum - vbox) / vbox);
+        std::printf("| %s | %.3f | %.2f | %u | %.1f | %d | %.1e | %.1e | %d | %.1e | %.1e |\n",
+                    p.name, p.fraction(), st.faces, st.max_faces, st.listed, k.widened,
+                    st.max_volume, st.max_area, st.set_mismatch, st.sum_error,
+                    std::fabs(vsum - vbox) / vbox);
         REQUIRE(st.max_volume <= 1e-10, "%s: volume differs by %.3e", p.name, st.max_volume);
         REQUIRE(st.max_area <= 1e-10, "%s: face area differs by %.3e S", p.name, st.max_area);
         REQUIRE(st.set_mismatch == 0, "%s: %d face-sharing neighbours differ", p.name,

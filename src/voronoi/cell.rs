@@ -76,8 +76,9 @@
 //! - [`MAX_FACES`] = 128 faces present at once (neighbours, walls and the
 //!   surviving faces of the starting cube), hence [`MAX_VERTICES`] = 252
 //!   vertices (a polyhedron with `F` faces and simple vertices has
-//!   `2 F - 4`). A radical cell of the largest particle in a packing with
-//!   radius ratio 4 has about 60 faces.
+//!   `2 F - 4`). Jammed packings with radius ratio 2 have at most about 22
+//!   faces per cell; the large spheres of a bidisperse packing with ratio
+//!   4, about 70 (`docs/VORONOI.md`).
 //! - [`MAX_INPUTS`] = 65535 neighbours plus walls per call. Of the planes
 //!   within reach of the starting cube, the nearest 256 are sorted; further
 //!   ones (rare: a small cutoff has few) are tried after them in input
