@@ -52,6 +52,7 @@ pub mod rolling;
 pub mod tangential;
 pub mod truncated_sphere;
 pub mod vector;
+pub mod voronoi;
 
 pub use error::Error;
 pub use real::Real;

@@ -17,6 +17,7 @@ pub mod classic_laws;
 pub mod geometry;
 pub mod model;
 pub mod truncated_sphere;
+pub mod voronoi;
 
 pub(crate) use crate::error::all_finite;
 use crate::error::Error;
