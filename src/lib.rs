@@ -15,7 +15,13 @@
 //! - [`normal`], [`tangential`], [`rolling`], [`adhesion`]: the pair laws.
 //! - [`damping`]: critical damping and restitution maps.
 //! - [`contact`]: composition of laws into a model, per-contact history.
-//! - [`calibration`]: time-step estimates and other helpers.
+//! - [`truncated_sphere`]: the extended truncated-sphere model with Voronoi
+//!   extension for confined compression at high relative density (seed 000):
+//!   prepared particle parameters, per-particle state and pass, pair step.
+//! - [`voronoi`]: one particle's Voronoi or radical (power) cell by plane
+//!   clipping, with walls, and the linearised volume update.
+//! - [`calibration`]: time-step estimates, restitution maps for every normal
+//!   law, Voigt micro-macro relations, Heckel and Kawakita fits.
 //! - [`capi`] (feature `capi`): the C ABI declared in `include/demcontact.h`.
 //!
 //! ## Crate features

@@ -12,7 +12,7 @@
 //! per-contact inputs.
 //!
 //! Adding a law: a kind constant, a spec struct in [`ModelSpec`], the
-//! prepared law in [`Prepared`] (plain numeric fields only: any bit pattern
+//! prepared law in `Prepared` (plain numeric fields only: any bit pattern
 //! of a `dc_model` must be a valid `Prepared`), a validation arm in
 //! `prepare`, a dispatch arm in the slot's `impl`, field codes.
 

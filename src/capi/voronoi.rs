@@ -14,7 +14,7 @@
 //! `docs/VORONOI.md` the validation and costs.
 //!
 //! The exported structs are written out once per precision (cbindgen sees
-//! them by these names); the generic code fills them through [`Out`].
+//! them by these names); the generic code fills them through `Out`.
 
 use super::{all_finite, non_null, read, write, Status};
 use crate::error::{finite_vec, non_negative, Error};
