@@ -605,7 +605,9 @@ pub unsafe extern "C" fn dc_model_range_f32(model: *const ModelF32, out: *mut f3
 ///
 /// The contact must have finite fields, a unit normal (squared length
 /// within 1e-3 of 1), positive effective radius and mass, non-negative lever
-/// arms; the history finite (zero it for a new contact). Errors:
+/// arms; the history finite (zero it for a new contact). On entry the normal
+/// is made exactly unit and the tangential velocity orthogonal to it (its
+/// normal component is dropped). Errors:
 /// `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`,
 /// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN` (`dt < 0`, a bad
 /// contact). On error neither `*history` nor `*out` is written.
@@ -714,11 +716,21 @@ pub unsafe extern "C" fn dc_model_evaluate_wall_f32(
     unsafe { evaluate_c::<f32>(model, || wall_from(i, wall), dt, history, out) }
 }
 
+/// Reads and checks a host-computed contact, then makes its normal exactly
+/// unit and its tangential velocity orthogonal to it: the check admits
+/// normals off unit length by up to 1e-3 in the square (e.g. computed in
+/// f32), and the tangential laws rely on both (an incremental history
+/// must stay in the tangent plane).
 #[inline(always)]
 unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Deferred<T>, Error> {
     // SAFETY: forwarded contract.
-    let c = unsafe { read(c) }?;
-    Ok((c, check_contact(&c)))
+    let mut c = unsafe { read(c) }?;
+    let verdict = check_contact(&c);
+    // Past the check |n|^2 is within 1e-3 of 1, so the division is safe; a
+    // contact that fails it is never evaluated (its values may be NaN).
+    c.normal = c.normal * (T::ONE / c.normal.norm());
+    c.tangential_velocity = c.tangential_velocity.reject(c.normal);
+    Ok((c, verdict))
 }
 
 #[inline(always)]
@@ -861,6 +873,42 @@ mod tests {
             assert_eq!(bad, code);
             assert_eq!(m.opaque, [0; 64]);
         }
+    }
+
+    #[test]
+    fn host_normal_off_unit_keeps_history_tangent() {
+        // Regression: a host normal with |n|^2 = 1 - 1e-4 (accepted) made
+        // the history rotation keep a stored displacement parallel to the
+        // normal (its in-plane part is then h.n (1 - |n|^2), not noise), so
+        // the "tangential" force pointed along the normal.
+        let mut m = ModelF64 { opaque: [0; 64] };
+        assert_eq!(
+            unsafe { dc_model_prepare(&spec(), &mut m, core::ptr::null_mut()) },
+            Status::Ok
+        );
+        let s = (1.0f64 - 1e-4).sqrt();
+        let c = Contact {
+            overlap: 1e-5,
+            normal: Vec3::new(0.0, 0.0, s),
+            tangential_velocity: Vec3::new(0.0, 0.0, 0.01),
+            effective_radius: 5e-4,
+            effective_mass: 5e-4,
+            lever_i: 1e-3,
+            lever_j: 1e-3,
+            ..Default::default()
+        };
+        let mut h = ContactHistory {
+            tangential: Vec3::new(0.0, 0.0, 1e-6),
+            ..Default::default()
+        };
+        let mut out = ContactForces::default();
+        assert_eq!(
+            unsafe { dc_model_evaluate(&m, &c, 1e-6, &mut h, &mut out) },
+            Status::Ok
+        );
+        assert_eq!(out.tangential_force, Vec3::ZERO);
+        assert_eq!(h.tangential, Vec3::ZERO);
+        assert!((out.normal_force - 0.1).abs() < 1e-12);
     }
 
     #[test]
