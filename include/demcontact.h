@@ -2179,7 +2179,8 @@ enum dc_status dc_model_evaluate_walls_f32(const struct dc_model_f32 *model, con
  * Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
  *
  * - `damping_fraction`: fraction of critical damping zeta, in [0, 1).
- * - `out`: restitution e, in (0, 1].
+ * - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
+ *   about 0.99999, 0.9995 in the f32 twin).
  *
  * # Safety
  * `out` is NULL or valid for writes.
@@ -3056,7 +3057,9 @@ enum dc_status dc_model_range_f32(const struct dc_model_f32 *model, float *out);
  *
  * The contact must have finite fields, a unit normal (squared length
  * within 1e-3 of 1), positive effective radius and mass, non-negative lever
- * arms; the history finite (zero it for a new contact). Errors:
+ * arms; the history finite (zero it for a new contact). On entry the normal
+ * is made exactly unit and the tangential velocity orthogonal to it (its
+ * normal component is dropped). Errors:
  * `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`,
  * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN` (`dt < 0`, a bad
  * contact). On error neither `*history` nor `*out` is written.

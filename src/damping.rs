@@ -8,7 +8,7 @@
 //! maps hold for the unclamped law (the total normal force may become
 //! attractive near the end of the contact).
 
-use crate::error::{in_half_open, positive, Error};
+use crate::error::{in_half_open, positive, positive_result, Error};
 use crate::real::Real;
 
 /// Critical damping coefficient `c_cr = 2 sqrt(m* k)` (N s/m) of a
@@ -25,7 +25,9 @@ pub fn critical_damping<T: Real>(stiffness: T, effective_mass: T) -> T {
 /// unclamped linear spring-dashpot with damping fraction `zeta`.
 ///
 /// Domain: `0 <= zeta < 1` (`Err(OutOfDomain)` outside, `Err(NonFinite)` for
-/// NaN/inf). Result in `(0, 1]`; 1 at `zeta = 0`.
+/// NaN/inf). Result in `[0, 1]`; 1 at `zeta = 0`; it underflows to 0 for
+/// `zeta` above about 0.99999 in f64 and 0.9995 in f32 (restitution below
+/// 1e-308 resp. 1e-45).
 pub fn restitution_from_damping_fraction<T: Real>(zeta: T) -> Result<T, Error> {
     let zeta = in_half_open(zeta, T::ZERO, T::ONE)?;
     Ok((-T::PI * zeta / (T::ONE - zeta * zeta).sqrt()).exp())
@@ -49,7 +51,9 @@ pub fn damping_fraction_from_restitution<T: Real>(e: T) -> Result<T, Error> {
 /// Contact duration `t_c = pi / (omega0 sqrt(1 - zeta^2))`,
 /// `omega0 = sqrt(k / m*)` (s), of the unclamped linear spring-dashpot.
 ///
-/// Domain: `k > 0` (N/m), `m* > 0` (kg), `0 <= zeta < 1`; errors as above.
+/// Domain: `k > 0` (N/m), `m* > 0` (kg), `0 <= zeta < 1`; errors as above,
+/// and `Err(OutOfDomain)` when `k / m*` is so large or small that the
+/// duration is not a finite positive number.
 pub fn linear_contact_duration<T: Real>(
     stiffness: T,
     effective_mass: T,
@@ -59,7 +63,7 @@ pub fn linear_contact_duration<T: Real>(
     let m = positive(effective_mass)?;
     let zeta = in_half_open(zeta, T::ZERO, T::ONE)?;
     let omega0 = (k / m).sqrt();
-    Ok(T::PI / (omega0 * (T::ONE - zeta * zeta).sqrt()))
+    positive_result(T::PI / (omega0 * (T::ONE - zeta * zeta).sqrt()))
 }
 
 #[cfg(test)]

@@ -88,6 +88,18 @@ pub(crate) fn non_negative<T: crate::Real>(x: T) -> Result<T, Error> {
     }
 }
 
+/// Checks a computed result that must be finite and positive (a time, a
+/// duration): `Err(OutOfDomain)` when inputs that are each valid make it
+/// overflow to infinity, underflow to zero or (as `inf * 0`) NaN.
+#[inline]
+pub(crate) fn positive_result<T: crate::Real>(x: T) -> Result<T, Error> {
+    if x.is_finite() && x > T::ZERO {
+        Ok(x)
+    } else {
+        Err(Error::OutOfDomain)
+    }
+}
+
 /// Checks that `x` is finite.
 #[inline]
 pub(crate) fn finite<T: crate::Real>(x: T) -> Result<T, Error> {

@@ -15,7 +15,7 @@
 //! | Thornton-Ning | [`thornton_ning_impact`] | the stiffest point of an impact at a speed: unloading from `delta_max` |
 //! | any elastic law | [`rayleigh`] | Rayleigh wave crossing a particle |
 
-use crate::error::{in_half_open, positive, Error};
+use crate::error::{in_half_open, positive, positive_result, Error};
 use crate::real::Real;
 
 /// Cundall-Strack critical step `dt_crit = 2 sqrt(m / k)` (s) of an undamped
@@ -24,22 +24,24 @@ use crate::real::Real;
 ///
 /// Assumes: a linear spring, no damping, one contact per particle. Apply a
 /// safety fraction for several contacts and damping.
-/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise, and
+/// `Err(OutOfDomain)` when `m / k` over- or underflows the result.
 pub fn cundall_strack<T: Real>(mass: T, stiffness: T) -> Result<T, Error> {
     let m = positive(mass)?;
     let k = positive(stiffness)?;
-    Ok(T::TWO * (m / k).sqrt())
+    positive_result(T::TWO * (m / k).sqrt())
 }
 
 /// Tsuji et al.'s step `T / 10` with `T = 2 pi sqrt(m / k)` (s), the
 /// undamped oscillation period of a mass `m` (kg) on a spring `k` (N/m).
 ///
 /// Assumes: a linear spring; ten steps resolve one period.
-/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise, and
+/// `Err(OutOfDomain)` when `m / k` over- or underflows the result.
 pub fn tsuji<T: Real>(mass: T, stiffness: T) -> Result<T, Error> {
     let m = positive(mass)?;
     let k = positive(stiffness)?;
-    Ok(T::TWO * T::PI * (m / k).sqrt() / T::c(10.0))
+    positive_result(T::TWO * T::PI * (m / k).sqrt() / T::c(10.0))
 }
 
 /// Rayleigh step `dt_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766)` (s),
@@ -49,7 +51,8 @@ pub fn tsuji<T: Real>(mass: T, stiffness: T) -> Result<T, Error> {
 ///
 /// Assumes: elastic (Hertzian) contacts; the smallest particle sets the step.
 /// Domain: `R, rho, E > 0`, `-1 < nu <= 0.5`; `Err(OutOfDomain)` /
-/// `Err(NonFinite)` otherwise.
+/// `Err(NonFinite)` otherwise, and `Err(OutOfDomain)` when the inputs over-
+/// or underflow the result.
 pub fn rayleigh<T: Real>(
     radius: T,
     density: T,
@@ -64,7 +67,7 @@ pub fn rayleigh<T: Real>(
         return Err(Error::OutOfDomain);
     }
     let g = e / (T::TWO * (T::ONE + nu));
-    Ok(T::PI * r * (rho / g).sqrt() / (T::c(0.1631) * nu + T::c(0.8766)))
+    positive_result(T::PI * r * (rho / g).sqrt() / (T::c(0.1631) * nu + T::c(0.8766)))
 }
 
 /// Critical step of the linear spring-dashpot integrated explicitly,
@@ -310,6 +313,20 @@ mod tests {
         );
         assert_eq!(
             rayleigh(T::ONE, T::ONE, T::ONE, T::c(-1.0)),
+            Err(Error::OutOfDomain)
+        );
+    }
+
+    #[test]
+    fn rayleigh_overflow_is_an_error_not_nan() {
+        // Regression: pi R overflowed to inf while sqrt(rho / G) underflowed
+        // to 0, and inf * 0 = NaN came back as Ok.
+        assert_eq!(rayleigh(5.7e307, 5e-324, 4.0, 0.0), Err(Error::OutOfDomain));
+        assert_eq!(cundall_strack(1e300, 1e-300), Err(Error::OutOfDomain));
+        assert_eq!(tsuji(1e-300f64, 1e300), Err(Error::OutOfDomain));
+        assert_eq!(cundall_strack(1e30f32, 1e-30), Err(Error::OutOfDomain));
+        assert_eq!(
+            crate::damping::linear_contact_duration(1e-300, 1e300, 0.0),
             Err(Error::OutOfDomain)
         );
     }

@@ -5,8 +5,9 @@
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
 //! NULL pointer), `DC_STATUS_ERR_NON_FINITE` for NaN/inf input,
-//! `DC_STATUS_ERR_OUT_OF_DOMAIN` for input outside the stated domain, and
-//! where a function says so `DC_STATUS_ERR_NO_SOLUTION` or
+//! `DC_STATUS_ERR_OUT_OF_DOMAIN` for input outside the stated domain (and,
+//! for the time steps, for inputs each in their domain whose result would
+//! overflow or underflow), and where a function says so `DC_STATUS_ERR_NO_SOLUTION` or
 //! `DC_STATUS_ERR_INCONSISTENT`.
 //!
 //! Arrays (the compression fits) are passed as a pointer followed by its
@@ -47,7 +48,8 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
 /// Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
 ///
 /// - `damping_fraction`: fraction of critical damping zeta, in [0, 1).
-/// - `out`: restitution e, in (0, 1].
+/// - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
+///   about 0.99999, 0.9995 in the f32 twin).
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
