@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Property tests at CI strength: every property of tests/properties/ over
+# 100000 random cases in each precision (PROPTEST_CASES overrides; the plain
+# `cargo test` runs 256). Release build: about 40 s on 2 cores.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PROPTEST_CASES="${PROPTEST_CASES:-100000}"
+echo "property tests, PROPTEST_CASES=$PROPTEST_CASES"
+cargo test --release --test properties
