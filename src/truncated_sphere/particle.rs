@@ -327,27 +327,30 @@ pub fn particle_pass<T: Real>(
     let inv_r0_sq = params.inv_radius * params.inv_radius;
     let mut loaded = 0;
     let mut face_capped = 0;
-    let mut areas = areas;
-    for i in 0..n {
+    // Iterators, not indices: the lengths are equal (checked above), and
+    // the per-particle path then has no bounds check that could panic.
+    let mut faces = faces.map(|f| f.iter());
+    let mut areas = areas.map(|a| a.iter_mut());
+    for ((force, &e), &rho_i) in forces.iter_mut().zip(d.compression).zip(d.rho) {
         // R - r_i and R + r_i in units of R_p0.
-        let depth = gap + d.compression[i];
+        let depth = gap + e;
         let mut s = if depth > T::ZERO {
             loaded += 1;
-            T::PI * depth * (radius + d.rho[i])
+            T::PI * depth * (radius + rho_i)
         } else {
             T::ZERO
         };
-        if let Some(f) = faces {
-            let cap = f[i] * inv_r0_sq;
+        if let Some(&f) = faces.as_mut().and_then(|f| f.next()) {
+            let cap = f * inv_r0_sq;
             if s > cap {
                 s = cap;
                 face_capped += 1;
             }
         }
         let area = s * params.radius_sq;
-        forces[i] = pressure * area;
-        if let Some(a) = areas.as_deref_mut() {
-            a[i] = area;
+        *force = pressure * area;
+        if let Some(a) = areas.as_mut().and_then(|a| a.next()) {
+            *a = area;
         }
     }
 
