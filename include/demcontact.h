@@ -3245,8 +3245,9 @@ enum dc_status dc_ts_pair_force_f32(float estimate_p, float estimate_q, uint32_t
  * refuses it).
  *
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
- * `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_UNKNOWN_OPTION`. Outputs
- * written only on success.
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (also when the inputs are so far apart in
+ * magnitude that the distances overflow), `DC_STATUS_ERR_UNKNOWN_OPTION`.
+ * Outputs written only on success.
  *
  * # Safety
  * Non-NULL pointers valid.

@@ -593,7 +593,14 @@ unsafe fn distances_c<T: Real>(
         let d = positive(d)?;
         let rp = positive(radius_p)?;
         let rq = positive(radius_q)?;
-        Ok(contact_distances(d, rp, rq, plane(plane_kind)?))
+        let (a, b) = contact_distances(d, rp, rq, plane(plane_kind)?);
+        // Inputs each finite and positive can still overflow the radical
+        // plane ((R_p - R_q)(R_p + R_q) / 2d): refuse rather than return inf.
+        if a.is_finite() && b.is_finite() {
+            Ok((a, b))
+        } else {
+            Err(Error::OutOfDomain)
+        }
     };
     match run() {
         Ok((a, b)) => {
@@ -840,8 +847,9 @@ pub unsafe extern "C" fn dc_ts_pair_force_f32(
 /// refuses it).
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
-/// `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_UNKNOWN_OPTION`. Outputs
-/// written only on success.
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (also when the inputs are so far apart in
+/// magnitude that the distances overflow), `DC_STATUS_ERR_UNKNOWN_OPTION`.
+/// Outputs written only on success.
 ///
 /// # Safety
 /// Non-NULL pointers valid.
@@ -890,6 +898,29 @@ mod tests {
             voronoi: DC_TS_VORONOI_ON,
             single_contact: DC_TS_SINGLE_CONTACT_INITIAL,
         }
+    }
+
+    #[test]
+    fn contact_distances_overflow_is_an_error() {
+        // Regression (found by fuzzing): finite positive inputs whose
+        // radical plane overflows returned OK with r_p = inf.
+        let (mut a, mut b) = (7.0, 7.0);
+        let (mut a32, mut b32) = (7.0f32, 7.0f32);
+        unsafe {
+            assert_eq!(
+                dc_ts_contact_distances(1e-310, 1.0, 0.5, 0, &mut a, &mut b),
+                Status::ErrOutOfDomain
+            );
+            assert_eq!(
+                dc_ts_contact_distances(1.0, 1e300, 1e-3, 0, &mut a, &mut b),
+                Status::ErrOutOfDomain
+            );
+            assert_eq!(
+                dc_ts_contact_distances_f32(1e-30, 1e5, 1.0, 0, &mut a32, &mut b32),
+                Status::ErrOutOfDomain
+            );
+        }
+        assert_eq!((a, b, a32, b32), (7.0, 7.0, 7.0, 7.0));
     }
 
     #[test]
