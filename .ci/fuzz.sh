@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# A short fuzzing run of the C ABI (fuzz/, cargo-fuzz on the nightly
+# toolchain, AddressSanitizer and debug assertions on): every target in
+# fuzz/fuzz_targets for an equal share of FUZZ_SECONDS (default 60 in
+# total). Any crash, sanitizer report, panic or failed check fails the run;
+# the input that caused it is left in fuzz/artifacts/<target>/.
+set -euo pipefail
+cd "$(dirname "$0")/../fuzz"
+total="${FUZZ_SECONDS:-60}"
+
+if ! cargo +nightly --version >/dev/null 2>&1; then
+    echo "fuzz: the nightly toolchain is required (cargo +nightly)" >&2
+    exit 1
+fi
+if ! cargo fuzz --version >/dev/null 2>&1; then
+    echo "fuzz: installing cargo-fuzz"
+    cargo install cargo-fuzz --locked
+fi
+
+targets=$(cargo fuzz list)
+count=$(echo "$targets" | wc -w)
+each=$(( total / count ))
+[ "$each" -ge 1 ] || each=1
+echo "fuzz: $count targets, $each s each"
+cargo +nightly fuzz build
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+for t in $targets; do
+    echo "=== fuzz $t"
+    # -rss_limit_mb: the ASan build of a no-alloc kernel stays far below it.
+    rc=0
+    cargo +nightly fuzz run "$t" -- -max_total_time="$each" -rss_limit_mb=4096 \
+        -print_final_stats=1 >"$log" 2>&1 || rc=$?
+    grep -E "stat::number_of_executed_units|^Done" "$log" || true
+    if [ "$rc" -ne 0 ]; then
+        tail -n 60 "$log" >&2
+        echo "fuzz: $t failed (exit $rc); the input is in fuzz/artifacts/$t/" >&2
+        exit 1
+    fi
+done
+echo "fuzz: no findings"

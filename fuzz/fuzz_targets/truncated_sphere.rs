@@ -1,0 +1,225 @@
+//! The truncated-sphere model: `dc_ts_prepare`, `dc_ts_derived_values`,
+//! `dc_ts_state_reset`, `dc_ts_particle_pass`, `dc_ts_pair_force`,
+//! `dc_ts_contact_distances` and their `_f32` twins, on decoded specs,
+//! garbage parameters and states (random bytes), NULL pointers and
+//! buffer lengths that disagree, over sequences of passes.
+#![no_main]
+
+use demcontact::capi::truncated_sphere::*;
+use demcontact::capi::Status;
+use demcontact_fuzz::*;
+use libfuzzer_sys::fuzz_target;
+
+macro_rules! run {
+    ($t:ty, $spec:ident, $params:ident, $state:ident, $derived:ident, $output:ident,
+     $prep:ident, $values:ident, $reset:ident, $pass:ident, $pair:ident, $dist:ident,
+     $inp:expr) => {{
+        let inp = &mut $inp;
+        let radius = inp.real(1e-6, 1.0);
+        let hardness = inp.real(1e5, 1e10);
+        let spec = $spec {
+            radius: radius as $t,
+            porosity: inp.real(0.0, 0.9) as $t,
+            hardness: hardness as $t,
+            bulk_modulus: (hardness * inp.real(4.0, 1e4)) as $t,
+            alpha: inp.real(1.0, 64.0) as $t,
+            beta: inp.real(1.01, 3.5) as $t,
+            voronoi: inp.option(2),
+            single_contact: inp.option(2),
+        };
+        let nulls = inp.u32();
+        let mut params: $params = filled(0x3c);
+        let before = Snapshot::new(vec![bytes_of(&params)]);
+        let s = unsafe {
+            $prep(
+                ptr_or_null(&spec, nulls & 1 != 0),
+                mut_or_null(&mut params, nulls & 2 != 0),
+            )
+        };
+        before.check(stringify!($prep), s, vec![bytes_of(&params)]);
+        let good = s == Status::Ok;
+        if !good || inp.one_in(8) {
+            // Garbage parameters: any bytes.
+            for w in params.opaque.iter_mut() {
+                *w = if inp.one_in(2) { inp.u64() } else { 0 };
+            }
+        }
+        let trusted_params = good && inp.in_domain;
+
+        let mut derived: $derived = filled(0xa5);
+        let before = Snapshot::new(vec![bytes_of(&derived)]);
+        let s = unsafe {
+            $values(
+                ptr_or_null(&params, nulls & 4 != 0),
+                mut_or_null(&mut derived, nulls & 8 != 0),
+            )
+        };
+        before.check(stringify!($values), s, vec![bytes_of(&derived)]);
+
+        let mut state: $state = filled(0x77);
+        if !inp.one_in(8) {
+            let s = unsafe { $reset(mut_or_null(&mut state, nulls & 16 != 0)) };
+            assert!(s == Status::Ok || nulls & 16 != 0);
+        } else {
+            for w in state.opaque.iter_mut() {
+                *w = inp.u64();
+            }
+        }
+
+        // A few passes over the same particle.
+        let passes = 1 + inp.u8() % 4;
+        for _ in 0..passes {
+            let n = usize::from(inp.u8()) % (DC_TS_CAPACITY + 3);
+            let dist: Vec<$t> = (0..n)
+                .map(|_| (radius * inp.real(0.005, 1.2)) as $t)
+                .collect();
+            let ids: Vec<u64> = (0..n).map(|_| u64::from(inp.u8() % 40)).collect();
+            let faces: Vec<$t> = (0..n)
+                .map(|_| (radius * radius * inp.real(1e-6, 8.0)) as $t)
+                .collect();
+            let volume = (radius * radius * radius * inp.real(0.5, 20.0)) as $t;
+            let with_faces = if inp.one_in(2) { n } else { 0 };
+            let with_areas = if inp.one_in(2) { n } else { 0 };
+            let nl = inp.len(DC_TS_CAPACITY + 2, n);
+            let il = inp.len(DC_TS_CAPACITY + 2, n);
+            let fl = inp.len(DC_TS_CAPACITY + 2, with_faces);
+            let ol = inp.len(DC_TS_CAPACITY + 2, n);
+            let al = inp.len(DC_TS_CAPACITY + 2, with_areas);
+            // Buffers as long as the lengths claim (lying is the caller's
+            // undefined behaviour, not the kernel's).
+            let pad = |v: &[$t], len: usize| -> Vec<$t> {
+                (0..len).map(|k| v.get(k).copied().unwrap_or(1.0)).collect()
+            };
+            let dist_b = pad(&dist, nl);
+            let ids_b: Vec<u64> = (0..il).map(|k| ids.get(k).copied().unwrap_or(99)).collect();
+            let faces_b = pad(&faces, fl);
+            let mut forces: Vec<$t> = vec![filled(0x5a); ol];
+            let mut areas: Vec<$t> = vec![filled(0x6b); al];
+            let mut output: $output = filled(0x4d);
+            let pn = inp.u8();
+            let buf = |b: &[$t], null: bool| {
+                if null || b.is_empty() && pn & 128 != 0 {
+                    core::ptr::null()
+                } else {
+                    b.as_ptr()
+                }
+            };
+            let before = Snapshot::new(vec![
+                bytes_of(&state),
+                forces.iter().flat_map(|x| x.to_le_bytes()).collect(),
+                areas.iter().flat_map(|x| x.to_le_bytes()).collect(),
+                bytes_of(&output),
+            ]);
+            let s = unsafe {
+                $pass(
+                    ptr_or_null(&params, pn & 1 != 0),
+                    mut_or_null(&mut state, pn & 2 != 0),
+                    buf(&dist_b, pn & 4 != 0),
+                    nl,
+                    if pn & 8 != 0 {
+                        core::ptr::null()
+                    } else {
+                        ids_b.as_ptr()
+                    },
+                    il,
+                    buf(&faces_b, pn & 16 != 0),
+                    fl,
+                    volume,
+                    if pn & 32 != 0 {
+                        core::ptr::null_mut()
+                    } else {
+                        forces.as_mut_ptr()
+                    },
+                    ol,
+                    if pn & 64 != 0 {
+                        core::ptr::null_mut()
+                    } else {
+                        areas.as_mut_ptr()
+                    },
+                    al,
+                    if inp.one_in(4) {
+                        core::ptr::null_mut()
+                    } else {
+                        &mut output
+                    },
+                )
+            };
+            before.check(
+                stringify!($pass),
+                s,
+                vec![
+                    bytes_of(&state),
+                    forces.iter().flat_map(|x| x.to_le_bytes()).collect(),
+                    areas.iter().flat_map(|x| x.to_le_bytes()).collect(),
+                    bytes_of(&output),
+                ],
+            );
+            if s == Status::Ok && trusted_params && inp.in_domain {
+                for f in &forces {
+                    assert!(f.is_finite() && *f >= 0.0, "force {f}");
+                }
+            }
+        }
+
+        // Pair step and contact planes.
+        let (fp, fq) = (inp.real(0.0, 1e6) as $t, inp.real(0.0, 1e6) as $t);
+        let mut f: $t = filled(0xa5);
+        let before = Snapshot::new(vec![bytes_of(&f)]);
+        let s = unsafe { $pair(fp, fq, inp.option(3), mut_or_null(&mut f, nulls & 32 != 0)) };
+        before.check(stringify!($pair), s, vec![bytes_of(&f)]);
+        let (mut rp, mut rq): ($t, $t) = (filled(0xa5), filled(0x5a));
+        let before = Snapshot::new(vec![bytes_of(&rp), bytes_of(&rq)]);
+        let d = (radius * inp.real(0.01, 3.0)) as $t;
+        let s = unsafe {
+            $dist(
+                d,
+                radius as $t,
+                (radius * inp.real(0.01, 100.0)) as $t,
+                inp.option(3),
+                mut_or_null(&mut rp, nulls & 64 != 0),
+                mut_or_null(&mut rq, nulls & 128 != 0),
+            )
+        };
+        before.check(stringify!($dist), s, vec![bytes_of(&rp), bytes_of(&rq)]);
+        if s == Status::Ok {
+            assert!(rp.is_finite() && rq.is_finite());
+        }
+    }};
+}
+
+fuzz_target!(|data: &[u8]| {
+    let mut inp = Input::new(data);
+    if inp.one_in(2) {
+        run!(
+            f64,
+            dc_ts_spec,
+            dc_ts_params,
+            dc_ts_state,
+            dc_ts_derived,
+            dc_ts_output,
+            dc_ts_prepare,
+            dc_ts_derived_values,
+            dc_ts_state_reset,
+            dc_ts_particle_pass,
+            dc_ts_pair_force,
+            dc_ts_contact_distances,
+            inp
+        );
+    } else {
+        run!(
+            f32,
+            dc_ts_spec_f32,
+            dc_ts_params_f32,
+            dc_ts_state_f32,
+            dc_ts_derived_f32,
+            dc_ts_output_f32,
+            dc_ts_prepare_f32,
+            dc_ts_derived_values_f32,
+            dc_ts_state_reset_f32,
+            dc_ts_particle_pass_f32,
+            dc_ts_pair_force_f32,
+            dc_ts_contact_distances_f32,
+            inp
+        );
+    }
+});

@@ -1,0 +1,196 @@
+//! Decoding fuzzer bytes into C ABI arguments, and the checks every target
+//! makes.
+//!
+//! Every number is drawn either from the documented domain (so that the
+//! interesting, accepted paths are reached) or as a hostile value (any bit
+//! pattern, NaN, infinities, zero, negative, subnormal, huge). Pointers are
+//! NULL or point to a local. Whenever a call returns a status other than
+//! `DC_STATUS_OK`, every output and in/out argument must be byte for byte
+//! as it was ([`Snapshot`]); a status must be one of the documented values;
+//! an accepted call on in-domain input must give finite outputs.
+
+use demcontact::capi::Status;
+
+/// Reads the fuzzer's bytes; past the end it yields zeros.
+pub struct Input<'a> {
+    data: &'a [u8],
+    /// Cleared by any hostile draw: outputs of an accepted call are then
+    /// not required to be finite.
+    pub in_domain: bool,
+}
+
+impl<'a> Input<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        Self {
+            data,
+            in_domain: true,
+        }
+    }
+
+    pub fn u8(&mut self) -> u8 {
+        match self.data.split_first() {
+            Some((&b, rest)) => {
+                self.data = rest;
+                b
+            }
+            None => 0,
+        }
+    }
+
+    pub fn u32(&mut self) -> u32 {
+        u32::from_le_bytes([self.u8(), self.u8(), self.u8(), self.u8()])
+    }
+
+    pub fn u64(&mut self) -> u64 {
+        u64::from(self.u32()) | (u64::from(self.u32()) << 32)
+    }
+
+    /// A byte buffer of `n` bytes.
+    pub fn bytes(&mut self, n: usize) -> Vec<u8> {
+        (0..n).map(|_| self.u8()).collect()
+    }
+
+    /// True with probability about `1/k`.
+    pub fn one_in(&mut self, k: u8) -> bool {
+        self.u8() % k == 0
+    }
+
+    /// A length in `0..=max`, sometimes the given `preferred` one.
+    pub fn len(&mut self, max: usize, preferred: usize) -> usize {
+        if self.one_in(4) {
+            usize::from(self.u8()) % (max + 1)
+        } else {
+            preferred
+        }
+    }
+
+    /// An option constant: mostly one of `0..count`, sometimes any `u32`.
+    pub fn option(&mut self, count: u32) -> u32 {
+        if self.one_in(8) {
+            self.in_domain = false;
+            self.u32()
+        } else {
+            self.u32() % count.max(1)
+        }
+    }
+
+    /// An `f64`: log-uniform in `[lo, hi]` (`lo > 0`) or exactly `lo` or
+    /// `hi`, or one time in eight a hostile value.
+    pub fn real(&mut self, lo: f64, hi: f64) -> f64 {
+        match self.u8() % 16 {
+            0 | 1 => self.hostile(),
+            2 => lo,
+            3 => hi,
+            _ => {
+                let t = f64::from(self.u32()) / f64::from(u32::MAX);
+                if lo > 0.0 {
+                    (lo.ln() + t * (hi.ln() - lo.ln())).exp().clamp(lo, hi)
+                } else {
+                    lo + t * (hi - lo)
+                }
+            }
+        }
+    }
+
+    /// A value no documented domain should silently accept as ordinary.
+    pub fn hostile(&mut self) -> f64 {
+        self.in_domain = false;
+        match self.u8() % 12 {
+            0 => f64::NAN,
+            1 => f64::INFINITY,
+            2 => f64::NEG_INFINITY,
+            3 => 0.0,
+            4 => -0.0,
+            5 => -1.0,
+            6 => f64::MAX,
+            7 => -f64::MAX,
+            8 => f64::MIN_POSITIVE / 4.0,
+            9 => 1e-300,
+            10 => 1e300,
+            _ => f64::from_bits(self.u64()),
+        }
+    }
+
+    /// A vector with components in `[-hi, hi]` (zero one time in four).
+    pub fn vector(&mut self, hi: f64) -> [f64; 3] {
+        let mut v = [0.0; 3];
+        for c in &mut v {
+            if !self.one_in(4) {
+                let s = if self.one_in(2) { -1.0 } else { 1.0 };
+                *c = s * self.real(hi * 1e-12, hi);
+            }
+        }
+        v
+    }
+}
+
+/// The bytes of a value, to compare before and after a call.
+pub fn bytes_of<T>(v: &T) -> Vec<u8> {
+    // SAFETY: every value compared here is a plain #[repr(C)] struct or
+    // number array, initialised by the target (fully, padding included:
+    // each starts from zeroed or filled memory).
+    unsafe { core::slice::from_raw_parts((v as *const T).cast::<u8>(), size_of::<T>()).to_vec() }
+}
+
+/// Byte images of the outputs of one call, taken before it.
+pub struct Snapshot(Vec<Vec<u8>>);
+
+impl Snapshot {
+    pub fn new(parts: Vec<Vec<u8>>) -> Self {
+        Self(parts)
+    }
+
+    /// After the call: a documented status, and on error every output as
+    /// it was.
+    pub fn check(&self, what: &str, status: Status, now: Vec<Vec<u8>>) {
+        assert!(
+            (status as u32) <= 8,
+            "{what}: undocumented status {}",
+            status as u32
+        );
+        if status != Status::Ok {
+            for (k, (before, after)) in self.0.iter().zip(&now).enumerate() {
+                assert!(
+                    before == after,
+                    "{what}: output {k} written although status {status:?}"
+                );
+            }
+        }
+    }
+}
+
+/// Fills a value's bytes with a pattern (so that an unwanted write shows).
+pub fn filled<T: Copy>(byte: u8) -> T {
+    let mut v = core::mem::MaybeUninit::<T>::uninit();
+    // SAFETY: T is a plain C struct or number: any byte pattern is a value.
+    unsafe {
+        core::ptr::write_bytes(v.as_mut_ptr(), byte, 1);
+        v.assume_init()
+    }
+}
+
+/// `p` or NULL.
+pub fn ptr_or_null<T>(p: &T, null: bool) -> *const T {
+    if null {
+        core::ptr::null()
+    } else {
+        p
+    }
+}
+
+/// `p` or NULL, mutable.
+pub fn mut_or_null<T>(p: &mut T, null: bool) -> *mut T {
+    if null {
+        core::ptr::null_mut()
+    } else {
+        p
+    }
+}
+
+/// `finite!(a, b, ...)`: every expression is finite (numbers and `Vec3`s).
+#[macro_export]
+macro_rules! finite {
+    ($($x:expr),* $(,)?) => {
+        true $(&& ($x).is_finite())*
+    };
+}
