@@ -8,7 +8,9 @@
 //!    `-Wall -Wextra -Werror -pedantic`, once plainly and once under
 //!    `-fsanitize=address,undefined`;
 //! 3. header self-containment checks: the header alone, included twice, as
-//!    C99, C11, C++11 and C++17.
+//!    C99, C11, C++11 and C++17;
+//! 4. two canaries (`canary/*.c`, a heap overflow and a signed overflow)
+//!    with the sanitizer flags, which the tests require to be caught.
 //!
 //! A compile error fails the build, hence the test run. `tests/c_programs.rs`
 //! runs the executables; the list is generated into `OUT_DIR/c_tests.rs`.
@@ -29,6 +31,7 @@ fn main() {
     println!("cargo:rerun-if-changed=../include");
     println!("cargo:rerun-if-changed=../Cargo.toml");
     println!("cargo:rerun-if-changed=c");
+    println!("cargo:rerun-if-changed=canary");
     println!("cargo:rerun-if-changed=../README.md");
 
     let lib = build_library(&root, &out);
@@ -77,6 +80,21 @@ fn main() {
                 exe.display().to_string()
             ));
         }
+    }
+    // Canaries: programs with a deliberate memory error and a deliberate
+    // undefined behaviour, built with the sanitizer flags of the test
+    // programs; the tests require them to be stopped by the sanitizer.
+    for (stem, report) in [
+        ("asan_canary", "AddressSanitizer"),
+        ("ubsan_canary", "runtime error"),
+    ] {
+        let src = manifest.join("canary").join(format!("{stem}.c"));
+        let exe = bin.join(stem);
+        link_program(&src, &exe, true, &include, &lib);
+        tests.push_str(&format!(
+            "#[test]\nfn {stem}_is_caught() {{ run_canary({:?}, {report:?}); }}\n",
+            exe.display().to_string()
+        ));
     }
     fs::write(out.join("c_tests.rs"), tests).unwrap();
 }
