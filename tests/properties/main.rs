@@ -57,6 +57,7 @@ mod gen;
 mod geometry;
 mod helpers;
 mod linear;
+mod truncated_sphere;
 
 use demcontact::Real;
 
