@@ -2182,6 +2182,8 @@ enum dc_status dc_model_evaluate_walls_f32(const struct dc_model_f32 *model, con
  * - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
  *   about 0.99999, 0.9995 in the f32 twin).
  *
+ * Accuracy: the closed form to a few eps; non-increasing in zeta.
+ *
  * # Safety
  * `out` is NULL or valid for writes.
  */
@@ -2200,6 +2202,9 @@ enum dc_status dc_restitution_from_damping_fraction_f32(float damping_fraction, 
  *
  * - `restitution`: coefficient of restitution e, in (0, 1].
  * - `out`: damping fraction zeta, in [0, 1).
+ *
+ * Accuracy: inverse of `dc_restitution_from_damping_fraction` to
+ * 64 eps / (1 - zeta) (absolute) over e in [1e-6, 1].
  *
  * # Safety
  * `out` is NULL or valid for writes.
@@ -2222,6 +2227,9 @@ enum dc_status dc_damping_fraction_from_restitution_f32(float restitution, float
  * - `damping_fraction`: zeta, in [0, 1).
  * - `out`: contact duration (s).
  *
+ * Accuracy: the closed form to 8 eps; a result that would overflow or
+ * underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ *
  * # Safety
  * `out` is NULL or valid for writes.
  */
@@ -2242,6 +2250,9 @@ enum dc_status dc_linear_contact_duration_f32(float stiffness, float effective_m
  * - `stiffness`: contact stiffness k (N/m), > 0.
  * - `out`: critical time step (s); apply a safety fraction.
  *
+ * Accuracy: the closed form to 8 eps; a result that would overflow or
+ * underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ *
  * # Safety
  * `out` is NULL or valid for writes.
  */
@@ -2261,6 +2272,9 @@ enum dc_status dc_timestep_cundall_strack_f32(float mass, float stiffness, float
  * - `mass`: particle mass m (kg), > 0.
  * - `stiffness`: contact stiffness k (N/m), > 0.
  * - `out`: time step (s).
+ *
+ * Accuracy: the closed form to 8 eps; a result that would overflow or
+ * underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
  *
  * # Safety
  * `out` is NULL or valid for writes.
@@ -2283,6 +2297,10 @@ enum dc_status dc_timestep_tsuji_f32(float mass, float stiffness, float *out);
  * - `youngs_modulus`: Young's modulus E (Pa), > 0.
  * - `poisson_ratio`: Poisson ratio nu, in (-1, 0.5].
  * - `out`: Rayleigh time step (s); apply a safety fraction.
+ *
+ * Accuracy: the closed form to 16 eps (R 1e-6 to 1 m, E 1e5 to 1e12 Pa);
+ * a result that would overflow or underflow is
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN`.
  *
  * # Safety
  * `out` is NULL or valid for writes.
@@ -2966,6 +2984,12 @@ enum dc_status dc_timestep_thornton_ning_impact_f32(float effective_modulus, flo
  * `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0). `*out` is written
  * only on success.
  *
+ * Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, centres within
+ * 10 (R_i + R_j) of the origin, speeds to 1e3 m/s. There: normal unit
+ * to 4 eps, overlap to 8 eps (max |x| + R_i + R_j), `v_t . n` to 8 eps
+ * |v| (eps = 2.2e-16; 1.2e-7 in the `_f32` twin, pass positions relative
+ * to a local origin).
+ *
  * # Safety
  * Non-NULL pointers must be valid and aligned.
  */
@@ -2988,6 +3012,12 @@ enum dc_status dc_contact_sphere_sphere_f32(const struct dc_particle_f32 *i, con
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
  * `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0, zero wall normal).
  * `*out` is written only on success.
+ *
+ * Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, centres within
+ * 10 (R_i + R_j) of the origin, speeds to 1e3 m/s. There: normal unit
+ * to 4 eps, overlap to 8 eps (max |x| + R_i + R_j), `v_t . n` to 8 eps
+ * |v| (eps = 2.2e-16; 1.2e-7 in the `_f32` twin, pass positions relative
+ * to a local origin).
  *
  * # Safety
  * Non-NULL pointers must be valid and aligned.
@@ -3013,6 +3043,9 @@ enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const
  * `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
  * `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
  * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ *
+ * Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
+ * 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.
  *
  * # Safety
  * Non-NULL pointers valid and aligned.
@@ -3064,6 +3097,14 @@ enum dc_status dc_model_range_f32(const struct dc_model_f32 *model, float *out);
  * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN` (`dt < 0`, a bad
  * contact). On error neither `*history` nor `*out` is written.
  *
+ * Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+ * 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+ * stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+ * (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+ * law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+ * the force terms of the double result. Outside it (finite input):
+ * finite, defined results, never NaN.
+ *
  * # Safety
  * Non-NULL pointers valid and aligned.
  */
@@ -3081,6 +3122,14 @@ enum dc_status dc_model_evaluate_f32(const struct dc_model_f32 *model, const str
  * Kinematics and evaluation in one call for spheres `i` and `j`: as
  * `dc_contact_sphere_sphere` followed by `dc_model_evaluate`. Errors are
  * those of both; on error nothing is written.
+ *
+ * Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+ * 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+ * stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+ * (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+ * law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+ * the force terms of the double result. Outside it (finite input):
+ * finite, defined results, never NaN.
  *
  * # Safety
  * Non-NULL pointers valid and aligned.
@@ -3101,6 +3150,14 @@ enum dc_status dc_model_evaluate_pair_f32(const struct dc_model_f32 *model, cons
  * the reaction `-M_r` of the rolling torque on the wall (zero without a
  * rolling law), which a wall that does not rotate ignores. On error nothing
  * is written.
+ *
+ * Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+ * 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+ * stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+ * (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+ * law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+ * the force terms of the double result. Outside it (finite input):
+ * finite, defined results, never NaN.
  *
  * # Safety
  * Non-NULL pointers valid and aligned.
@@ -3200,6 +3257,12 @@ enum dc_status dc_ts_state_reset_f32(struct dc_ts_state_f32 *state);
  * `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
  * alias each other (inputs are copied first).
  *
+ * Accurate domain (docs/DOMAIN.md): R_p0 1e-6 to 1 m, H 1e5 to 1e9 Pa,
+ * kappa / H 4 to 1e4, distances 0.5 to 1.1 R_p0. There: finite forces
+ * >= 0, H <= P <= kappa, continuous across V1, X_c, the face cap and V2;
+ * the `_f32` twin within (1e-4 + 64 eps kappa / P) of the double result
+ * plus 64 eps 2 pi R_p0^2 P.
+ *
  * # Safety
  * Non-NULL pointers valid and aligned for their stated lengths.
  */
@@ -3222,6 +3285,8 @@ enum dc_status dc_ts_particle_pass_f32(const struct dc_ts_params_f32 *params, st
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
  * `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
  * `DC_STATUS_ERR_UNKNOWN_OPTION`.
+ *
+ * Exactly symmetric in p and q; between the two estimates.
  *
  * # Safety
  * `out` NULL or valid.
@@ -3248,6 +3313,8 @@ enum dc_status dc_ts_pair_force_f32(float estimate_p, float estimate_q, uint32_t
  * `DC_STATUS_ERR_OUT_OF_DOMAIN` (also when the inputs are so far apart in
  * magnitude that the distances overflow), `DC_STATUS_ERR_UNKNOWN_OPTION`.
  * Outputs written only on success.
+ *
+ * Accuracy: r_p + r_q = d to 4 eps; swapping p and q swaps the result.
  *
  * # Safety
  * Non-NULL pointers valid.

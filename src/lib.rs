@@ -31,6 +31,14 @@
 //! SI throughout: m, kg, s, N, Pa, rad. Every function documents the units
 //! and domain of its arguments.
 //!
+//! ## Domain and accuracy
+//!
+//! `docs/DOMAIN.md` gives, for every function and C entry point, the input
+//! ranges over which results are accurate (radii 1e-6 to 1 m, stiffness
+//! 1e2 to 1e12 N/m, overlaps 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, Young's
+//! moduli 1e5 to 1e12 Pa, in f64 and f32), what happens outside them, and
+//! the accuracy promised, each a property-tested statement.
+//!
 #![no_std]
 #![deny(missing_docs)]
 

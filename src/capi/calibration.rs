@@ -51,6 +51,8 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
 /// - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
 ///   about 0.99999, 0.9995 in the f32 twin).
 ///
+/// Accuracy: the closed form to a few eps; non-increasing in zeta.
+///
 /// # Safety
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -87,6 +89,9 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction_f32(
 ///
 /// - `restitution`: coefficient of restitution e, in (0, 1].
 /// - `out`: damping fraction zeta, in [0, 1).
+///
+/// Accuracy: inverse of `dc_restitution_from_damping_fraction` to
+/// 64 eps / (1 - zeta) (absolute) over e in [1e-6, 1].
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -126,6 +131,9 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution_f32(
 /// - `effective_mass`: effective mass m* (kg), > 0.
 /// - `damping_fraction`: zeta, in [0, 1).
 /// - `out`: contact duration (s).
+///
+/// Accuracy: the closed form to 8 eps; a result that would overflow or
+/// underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -169,6 +177,9 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
 /// - `stiffness`: contact stiffness k (N/m), > 0.
 /// - `out`: critical time step (s); apply a safety fraction.
 ///
+/// Accuracy: the closed form to 8 eps; a result that would overflow or
+/// underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+///
 /// # Safety
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -209,6 +220,9 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
 /// - `stiffness`: contact stiffness k (N/m), > 0.
 /// - `out`: time step (s).
 ///
+/// Accuracy: the closed form to 8 eps; a result that would overflow or
+/// underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+///
 /// # Safety
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -234,6 +248,10 @@ pub unsafe extern "C" fn dc_timestep_tsuji_f32(mass: f32, stiffness: f32, out: *
 /// - `youngs_modulus`: Young's modulus E (Pa), > 0.
 /// - `poisson_ratio`: Poisson ratio nu, in (-1, 0.5].
 /// - `out`: Rayleigh time step (s); apply a safety fraction.
+///
+/// Accuracy: the closed form to 16 eps (R 1e-6 to 1 m, E 1e5 to 1e12 Pa);
+/// a result that would overflow or underflow is
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN`.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.

@@ -92,6 +92,12 @@ unsafe fn with_wall<T: Real>(
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0). `*out` is written
 /// only on success.
 ///
+/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, centres within
+/// 10 (R_i + R_j) of the origin, speeds to 1e3 m/s. There: normal unit
+/// to 4 eps, overlap to 8 eps (max |x| + R_i + R_j), `v_t . n` to 8 eps
+/// |v| (eps = 2.2e-16; 1.2e-7 in the `_f32` twin, pass positions relative
+/// to a local origin).
+///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned.
 #[unsafe(no_mangle)]
@@ -126,6 +132,12 @@ pub unsafe extern "C" fn dc_contact_sphere_sphere_f32(
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0, zero wall normal).
 /// `*out` is written only on success.
+///
+/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, centres within
+/// 10 (R_i + R_j) of the origin, speeds to 1e3 m/s. There: normal unit
+/// to 4 eps, overlap to 8 eps (max |x| + R_i + R_j), `v_t . n` to 8 eps
+/// |v| (eps = 2.2e-16; 1.2e-7 in the `_f32` twin, pass positions relative
+/// to a local origin).
 ///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned.

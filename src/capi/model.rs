@@ -546,6 +546,9 @@ unsafe fn evaluate_c<T: Precision>(
 /// `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
 /// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
 ///
+/// Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
+/// 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.
+///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
 #[unsafe(no_mangle)]
@@ -612,6 +615,14 @@ pub unsafe extern "C" fn dc_model_range_f32(model: *const ModelF32, out: *mut f3
 /// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN` (`dt < 0`, a bad
 /// contact). On error neither `*history` nor `*out` is written.
 ///
+/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+/// 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+/// stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+/// (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+/// law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+/// the force terms of the double result. Outside it (finite input):
+/// finite, defined results, never NaN.
+///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
 #[unsafe(no_mangle)]
@@ -645,6 +656,14 @@ pub unsafe extern "C" fn dc_model_evaluate_f32(
 /// Kinematics and evaluation in one call for spheres `i` and `j`: as
 /// `dc_contact_sphere_sphere` followed by `dc_model_evaluate`. Errors are
 /// those of both; on error nothing is written.
+///
+/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+/// 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+/// stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+/// (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+/// law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+/// the force terms of the double result. Outside it (finite input):
+/// finite, defined results, never NaN.
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
@@ -683,6 +702,14 @@ pub unsafe extern "C" fn dc_model_evaluate_pair_f32(
 /// the reaction `-M_r` of the rolling torque on the wall (zero without a
 /// rolling law), which a wall that does not rotate ignores. On error nothing
 /// is written.
+///
+/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+/// 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+/// stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+/// (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+/// law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+/// the force terms of the double result. Outside it (finite input):
+/// finite, defined results, never NaN.
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.

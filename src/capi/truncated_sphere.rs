@@ -720,6 +720,12 @@ pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> S
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
 /// alias each other (inputs are copied first).
 ///
+/// Accurate domain (docs/DOMAIN.md): R_p0 1e-6 to 1 m, H 1e5 to 1e9 Pa,
+/// kappa / H 4 to 1e4, distances 0.5 to 1.1 R_p0. There: finite forces
+/// >= 0, H <= P <= kappa, continuous across V1, X_c, the face cap and V2;
+/// the `_f32` twin within (1e-4 + 64 eps kappa / P) of the double result
+/// plus 64 eps 2 pi R_p0^2 P.
+///
 /// # Safety
 /// Non-NULL pointers valid and aligned for their stated lengths.
 #[unsafe(no_mangle)]
@@ -811,6 +817,8 @@ pub unsafe extern "C" fn dc_ts_particle_pass_f32(
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
 /// `DC_STATUS_ERR_UNKNOWN_OPTION`.
 ///
+/// Exactly symmetric in p and q; between the two estimates.
+///
 /// # Safety
 /// `out` NULL or valid.
 #[unsafe(no_mangle)]
@@ -850,6 +858,8 @@ pub unsafe extern "C" fn dc_ts_pair_force_f32(
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (also when the inputs are so far apart in
 /// magnitude that the distances overflow), `DC_STATUS_ERR_UNKNOWN_OPTION`.
 /// Outputs written only on success.
+///
+/// Accuracy: r_p + r_q = d to 4 eps; swapping p and q swaps the result.
 ///
 /// # Safety
 /// Non-NULL pointers valid.
