@@ -3258,8 +3258,9 @@ enum dc_status dc_ts_state_reset_f32(struct dc_ts_state_f32 *state);
  * alias each other (inputs are copied first).
  *
  * Accurate domain (docs/DOMAIN.md): R_p0 1e-6 to 1 m, H 1e5 to 1e9 Pa,
- * kappa / H 4 to 1e4, distances 0.5 to 1.1 R_p0. There: finite forces
- * >= 0, H <= P <= kappa, continuous across V1, X_c, the face cap and V2;
+ * kappa / H 4 to 1e4, distances 0.5 to 1.1 R_p0. There: finite,
+ * non-negative forces, H <= P <= kappa, continuous across V1, X_c, the
+ * face cap and V2;
  * the `_f32` twin within (1e-4 + 64 eps kappa / P) of the double result
  * plus 64 eps 2 pi R_p0^2 P.
  *

@@ -206,6 +206,9 @@ fn dispatch_module(symbol: &str) -> Option<String> {
     Some(prefix)
 }
 
+/// A function: its symbol and its instructions, each with its relocation.
+type Function = (String, Vec<(Insn, Option<String>)>);
+
 /// Registers a call may overwrite (System V x86-64).
 const CALLER_SAVED: [&str; 9] = ["rax", "rcx", "rdx", "rsi", "rdi", "r8", "r9", "r10", "r11"];
 
@@ -242,7 +245,7 @@ fn pointer_in(insns: &[(Insn, Option<String>)], at: usize, r: &str) -> Option<Po
 /// Any other call through a register is an unknown (indirect) call.
 fn parse(disassembly: &str) -> Graph {
     // Functions and their instructions, each with its relocation.
-    let mut functions: Vec<(String, Vec<(Insn, Option<String>)>)> = Vec::new();
+    let mut functions: Vec<Function> = Vec::new();
     for line in disassembly.lines() {
         if let Some(sym) = relocation_symbol(line) {
             if let Some(last) = functions.last_mut().and_then(|f| f.1.last_mut()) {

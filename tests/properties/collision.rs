@@ -104,7 +104,7 @@ fn collision() -> impl Strategy<Value = Collision> {
         (in_range(RADIUS), in_range(DENSITY)),
         direction(),
         0.0..=1.0f64,
-        (0.0..=1.5f64, 0.0..=6.28f64),
+        (0.0..=1.5f64, 0.0..=std::f64::consts::TAU),
         (vector(1.0), vector(1.0)),
         0.0..1.0f64,
     )

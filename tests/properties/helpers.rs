@@ -24,7 +24,7 @@ fn restitution_map<T: Real>(z: &(f64, f64)) -> Result<(), TestCaseError> {
     prop_assert!(e1 >= T::ZERO && e1 <= T::ONE && e2 <= e1, "{e1:?} {e2:?}");
     let back = damping_fraction_from_restitution(e1).unwrap().to_f64();
     let z = z1.to_f64();
-    prop_assert!(back >= 0.0 && back < 1.0);
+    prop_assert!((0.0..1.0).contains(&back));
     let tol = 64.0 * eps::<T>() / (1.0 - z);
     prop_assert!((back - z).abs() <= tol, "{z} -> {back}");
     Ok(())

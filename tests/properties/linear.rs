@@ -188,7 +188,7 @@ property!(monotone_loading, loading(), loading_is_monotone);
 /// single-precision accuracy of the model evaluation, relative to the size
 /// of the terms (`k delta + |c v_n|` for the normal force; that plus the
 /// spring and dashpot terms for the tangential force).
-fn f32_accuracy<T: Real>(k: &Case) -> Result<(), TestCaseError> {
+fn f32_accuracy(k: &Case) -> Result<(), TestCaseError> {
     let (a, b) = k.pair.particles::<f32>();
     let c32 = sphere_sphere(&a, &b);
     if c32.overlap <= 0.0 {
@@ -242,4 +242,4 @@ fn f32_accuracy<T: Real>(k: &Case) -> Result<(), TestCaseError> {
     );
     Ok(())
 }
-property!(f64 only: f32_matches_f64, case(Gap::Touching), f32_accuracy);
+property!(once: f32_matches_f64, case(Gap::Touching), f32_accuracy);

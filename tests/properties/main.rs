@@ -24,7 +24,9 @@ mod common;
 /// Instantiates a property for both precisions: `property!(name, strategy,
 /// body)` makes the tests `name::in_f64` and `name::in_f32`, each calling
 /// `body::<T>(&input)` (returning `Result<(), TestCaseError>`) on inputs
-/// drawn from `strategy`. `property!(f64 only: ...)` makes only `in_f64`.
+/// drawn from `strategy`. `property!(once: ...)` makes one test `name::run`
+/// calling a non-generic `body(&input)` (for comparisons of the two
+/// precisions, and f64-only checks).
 macro_rules! property {
     ($name:ident, $strategy:expr, $body:ident) => {
         mod $name {
@@ -38,13 +40,13 @@ macro_rules! property {
             }
         }
     };
-    (f64 only: $name:ident, $strategy:expr, $body:ident) => {
+    (once: $name:ident, $strategy:expr, $body:ident) => {
         mod $name {
             #[allow(unused_imports)]
             use super::*;
             proptest::proptest! {
                 #[test]
-                fn in_f64(input in $strategy) { $body::<f64>(&input)?; }
+                fn run(input in $strategy) { $body(&input)?; }
             }
         }
     };

@@ -275,7 +275,7 @@ property!(
 /// replayed in 64 sub-steps, and no sub-step may carry more than a quarter
 /// of the sub-steps' total variation (a jump keeps its whole size in one
 /// sub-step however fine they are; a kink does not).
-fn hydrostatic_is_continuous<T: Real>(c: &(Material64, f64)) -> Result<(), TestCaseError> {
+fn hydrostatic_is_continuous(c: &(Material64, f64)) -> Result<(), TestCaseError> {
     let params = c.0.params::<f64>();
     let radius = c.0.radius;
     let steps = 600;
@@ -317,11 +317,10 @@ fn hydrostatic_is_continuous<T: Real>(c: &(Material64, f64)) -> Result<(), TestC
             "jump in step {k}: one sub-step {biggest} of {variation}"
         );
     }
-    let _ = T::ZERO;
     Ok(())
 }
 property!(
-    f64 only: hydrostatic_continuous_across_switches,
+    once: hydrostatic_continuous_across_switches,
     (material(), 0.05..=0.45f64),
     hydrostatic_is_continuous
 );
@@ -332,7 +331,7 @@ property!(
 /// conditioning of the bulk branch: `P = kappa (1 - V/V_s)` loses `eps
 /// kappa / P` relative to cancellation (up to `eps kappa / (beta H)`, 1e-3
 /// in f32 for kappa = 1e4 H).
-fn f32_accuracy<T: Real>(c: &(Material64, Vec<Pass>)) -> Result<(), TestCaseError> {
+fn f32_accuracy(c: &(Material64, Vec<Pass>)) -> Result<(), TestCaseError> {
     let mut m = c.0.clone();
     m.radius = m.radius as f32 as f64;
     let (p32, p64) = (m.params::<f32>(), m.params::<f64>());
@@ -366,11 +365,10 @@ fn f32_accuracy<T: Real>(c: &(Material64, Vec<Pass>)) -> Result<(), TestCaseErro
             );
         }
     }
-    let _ = T::ZERO;
     Ok(())
 }
 property!(
-    f64 only: f32_matches_f64,
+    once: f32_matches_f64,
     (material(), prop::collection::vec(pass(), 1..4)),
     f32_accuracy
 );
