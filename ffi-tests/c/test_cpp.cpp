@@ -1,9 +1,10 @@
 // The header from C++17: a prepared model shared read-only by several
 // threads gives results identical to the serial run, and every pair obeys
-// Newton's third law.
+// Newton's third law; the same for the truncated-sphere per-particle pass.
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <thread>
 #include <vector>
@@ -52,6 +53,28 @@ void evaluate_range(const dc_model* model, const std::vector<Pair>* pairs, std::
             if (dc_model_evaluate_pair(model, &p.i, &p.j, 1e-6, &(*hist)[k], &(*out)[k]) !=
                 DC_STATUS_OK) {
                 (*out)[k].normal_force = NAN;
+            }
+        }
+    }
+}
+
+// Truncated-sphere per-particle pass: particle p compressed hydrostatically
+// to a strain growing with p and the step, with its own state.
+void ts_range(const dc_ts_params* params, std::size_t begin, std::size_t end, std::size_t n,
+              std::vector<dc_ts_state>* states, std::vector<std::array<double, 6>>* forces) {
+    const uint64_t ids[6] = {1, 2, 3, 4, 5, 6};
+    for (int step = 1; step <= 20; ++step) {
+        for (std::size_t p = begin; p < end; ++p) {
+            const double strain = 0.3 * step / 20.0 * static_cast<double>(p + 1) /
+                                  static_cast<double>(n);
+            const double r = 0.469e-3 * (1.0 - strain);
+            std::array<double, 6> dist, faces;
+            dist.fill(r);
+            faces.fill(4.0 * r * r);
+            if (dc_ts_particle_pass(params, &(*states)[p], dist.data(), 6, ids, 6, faces.data(), 6,
+                                    8.0 * r * r * r, (*forces)[p].data(), 6, nullptr, 0,
+                                    nullptr) != DC_STATUS_OK) {
+                (*forces)[p][0] = NAN;
             }
         }
     }
@@ -107,6 +130,38 @@ int main() {
         CHECK(std::fabs(f1.torque_j.z - f2.torque_i.z) <= 1e-15 * scale);
     }
     CHECK(touching == static_cast<int>(n));
+
+    // Truncated sphere: 400 particles, 4 threads sharing the parameters.
+    {
+        dc_ts_spec ts;
+        std::memset(&ts, 0, sizeof ts);
+        ts.radius = 0.469e-3;
+        ts.porosity = 0.105;
+        ts.hardness = 97.9e6;
+        ts.bulk_modulus = 6.25e9;
+        ts.alpha = DC_TS_SEED_ALPHA;
+        ts.beta = DC_TS_SEED_BETA;
+        ts.voronoi = DC_TS_VORONOI_ON;
+        ts.single_contact = DC_TS_SINGLE_CONTACT_INITIAL;
+        dc_ts_params params;
+        CHECK(dc_ts_prepare(&ts, &params) == DC_STATUS_OK);
+        const std::size_t np = 400;
+        dc_ts_state fresh;
+        CHECK(dc_ts_state_reset(&fresh) == DC_STATUS_OK);
+        std::vector<dc_ts_state> s_serial(np, fresh), s_parallel(np, fresh);
+        std::vector<std::array<double, 6>> f_serial(np), f_parallel(np);
+        ts_range(&params, 0, np, np, &s_serial, &f_serial);
+        std::array<std::thread, 4> ts_threads;
+        for (std::size_t t = 0; t < ts_threads.size(); ++t) {
+            ts_threads[t] = std::thread(ts_range, &params, t * np / 4, (t + 1) * np / 4, np,
+                                        &s_parallel, &f_parallel);
+        }
+        for (auto& t : ts_threads) t.join();
+        CHECK(std::memcmp(s_serial.data(), s_parallel.data(), np * sizeof(dc_ts_state)) == 0);
+        CHECK(std::memcmp(f_serial.data(), f_parallel.data(), np * sizeof(f_serial[0])) == 0);
+        CHECK(f_serial[np - 1][0] > 0.0);
+        std::printf("%zu truncated-sphere particles on 4 threads identical to serial\n", np);
+    }
     std::printf("%zu contacts on 4 threads identical to serial; Newton's third law holds\n", n);
     if (failures) {
         std::fprintf(stderr, "%d check(s) failed\n", failures);
