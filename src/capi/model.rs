@@ -657,13 +657,8 @@ pub unsafe extern "C" fn dc_model_evaluate_f32(
 /// `dc_contact_sphere_sphere` followed by `dc_model_evaluate`. Errors are
 /// those of both; on error nothing is written.
 ///
-/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
-/// 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
-/// stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
-/// (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
-/// law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
-/// the force terms of the double result. Outside it (finite input):
-/// finite, defined results, never NaN.
+/// Accurate domain and accuracy: those of `dc_model_evaluate`, with the
+/// kinematics of `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`.
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
@@ -703,13 +698,8 @@ pub unsafe extern "C" fn dc_model_evaluate_pair_f32(
 /// rolling law), which a wall that does not rotate ignores. On error nothing
 /// is written.
 ///
-/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
-/// 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
-/// stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
-/// (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
-/// law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
-/// the force terms of the double result. Outside it (finite input):
-/// finite, defined results, never NaN.
+/// Accurate domain and accuracy: those of `dc_model_evaluate`, with the
+/// kinematics of `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`.
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
