@@ -105,7 +105,7 @@ macro_rules! run {
         // Which model to evaluate with.
         let good = s == Status::Ok;
         let model: $model = match inp.u8() % 6 {
-            0 | 1 | 2 if good => prepared,
+            0..=2 if good => prepared,
             3 => {
                 let mut m: $model = filled(0);
                 for w in m.opaque.iter_mut() {

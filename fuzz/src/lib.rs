@@ -52,7 +52,7 @@ impl<'a> Input<'a> {
 
     /// True with probability about `1/k`.
     pub fn one_in(&mut self, k: u8) -> bool {
-        self.u8() % k == 0
+        self.u8().is_multiple_of(k)
     }
 
     /// A length in `0..=max`, sometimes the given `preferred` one.
