@@ -100,6 +100,18 @@ pub(crate) fn positive_result<T: crate::Real>(x: T) -> Result<T, Error> {
     }
 }
 
+/// Checks a computed result that must be finite (of any sign):
+/// `Err(OutOfDomain)` when inputs that are each valid make it overflow or
+/// NaN.
+#[inline]
+pub(crate) fn finite_result<T: crate::Real>(x: T) -> Result<T, Error> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(Error::OutOfDomain)
+    }
+}
+
 /// Checks that `x` is finite.
 #[inline]
 pub(crate) fn finite<T: crate::Real>(x: T) -> Result<T, Error> {

@@ -62,29 +62,32 @@ pub fn heckel_transform<T: Real>(relative_density: T) -> Result<T, Error> {
 /// `A` (both finite; a fitted line need not give `K P + A > 0` everywhere,
 /// so the result may be <= 0 at low pressure).
 ///
-/// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `P < 0`.
+/// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `P < 0` and when
+/// `K P + A` is so negative that `D` overflows.
 pub fn heckel_density<T: Real>(slope: T, intercept: T, pressure: T) -> Result<T, Error> {
     let k = finite(slope)?;
     let a = finite(intercept)?;
     let p = crate::error::non_negative(pressure)?;
-    Ok(T::ONE - (-(k * p + a)).exp())
+    crate::error::finite_result(T::ONE - (-(k * p + a)).exp())
 }
 
 /// Degree of compression `C = (h0 - h) / h0` (seed 001 Eq. 12; engineering
 /// strain of the bed) from the initial bed height `h0` (m, > 0) and the bed
 /// height `h` (m, >= 0). Negative when the bed has expanded (`h > h0`).
 ///
-/// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `h0 <= 0`, `h < 0`.
+/// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `h0 <= 0`, `h < 0`,
+/// and when `h / h0` overflows.
 pub fn degree_of_compression<T: Real>(initial_height: T, height: T) -> Result<T, Error> {
     let h0 = positive(initial_height)?;
     let h = crate::error::non_negative(height)?;
-    Ok((h0 - h) / h0)
+    crate::error::finite_result((h0 - h) / h0)
 }
 
 /// Degree of compression of the Kawakita model, `C = a b P / (1 + b P)`
 /// (seed 001 Eq. 12), for `a` in `(0, 1]`, `b` (1/Pa, > 0), `P` (Pa, >= 0).
 ///
 /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` outside the domains.
+/// When `b P` overflows the result is its limit `a`.
 pub fn kawakita_compression<T: Real>(a: T, b: T, pressure: T) -> Result<T, Error> {
     let a = positive(a)?;
     if a > T::ONE {
@@ -93,7 +96,12 @@ pub fn kawakita_compression<T: Real>(a: T, b: T, pressure: T) -> Result<T, Error
     let b = positive(b)?;
     let p = crate::error::non_negative(pressure)?;
     let bp = b * p;
-    Ok(a * bp / (T::ONE + bp))
+    // b P may overflow: then C = a (the limit), not inf / inf.
+    if bp.is_finite() {
+        Ok(a * bp / (T::ONE + bp))
+    } else {
+        Ok(a)
+    }
 }
 
 /// An ordinary least-squares line `y = slope x + intercept`.
@@ -431,6 +439,20 @@ pub fn kawakita_fit_density<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn overflowing_compression_values_are_an_error_not_inf() {
+        // Regression (property helpers_never_nan_or_inf): D = 1 - exp(710)
+        // came back as -inf, (h0 - h) / h0 as -inf, and a b P / (1 + b P)
+        // with b P = inf as NaN.
+        assert_eq!(heckel_density(-1.0, 0.0, 1e3), Err(Error::OutOfDomain));
+        assert_eq!(
+            degree_of_compression(1e-300, 1e300),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(kawakita_compression(0.5, 1e300, 1e300), Ok(0.5));
+        assert_eq!(kawakita_compression(0.5f32, 1e30, 1e30), Ok(0.5));
+    }
 
     fn rel<T: Real>(a: T, b: f64) -> f64 {
         ((a.to_f64() - b) / b).abs()

@@ -52,7 +52,8 @@ pub fn linear_damping_fraction<T: Real>(restitution: T) -> Result<T, Error> {
 ///
 /// Computed as `sqrt(pi^5 / 30) (p_y / E*)^2 R* sqrt(p_y R* / m*)`, whose
 /// factors stay in range in f32 for SI inputs.
-/// Domain: all > 0; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+/// Domain: all > 0; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise, and
+/// `Err(OutOfDomain)` when the speed over- or underflows.
 pub fn thornton_ning_yield_velocity<T: Real>(
     effective_modulus: T,
     yield_pressure: T,
@@ -64,7 +65,11 @@ pub fn thornton_ning_yield_velocity<T: Real>(
     let r = positive(effective_radius)?;
     let m = positive(effective_mass)?;
     let s = p / e;
-    Ok((T::PI.powf(T::c(5.0)) / T::c(30.0)).sqrt() * s * s * r * (p * r / m).sqrt())
+    // Each input in its domain, the product may still overflow or
+    // underflow: OutOfDomain rather than inf or 0.
+    crate::error::positive_result(
+        (T::PI.powf(T::c(5.0)) / T::c(30.0)).sqrt() * s * s * r * (p * r / m).sqrt(),
+    )
 }
 
 /// Thornton-Ning restitution as a function of `r = v_y / v_i` alone (see

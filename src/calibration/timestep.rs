@@ -14,6 +14,10 @@
 //! | Hertz | [`hertz_local`] | [`linear_critical`] with the tangent stiffness at an overlap |
 //! | Thornton-Ning | [`thornton_ning_impact`] | the stiffest point of an impact at a speed: unloading from `delta_max` |
 //! | any elastic law | [`rayleigh`] | Rayleigh wave crossing a particle |
+//!
+//! Inputs that are each in their domain but so far apart in magnitude that
+//! a result would overflow, underflow to zero or become NaN give
+//! `Err(OutOfDomain)`, never a non-finite `Ok` (docs/DOMAIN.md).
 
 use crate::error::{in_half_open, positive, positive_result, Error};
 use crate::real::Real;
@@ -102,7 +106,7 @@ pub fn linear_critical<T: Real>(
     let zeta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
     // sqrt(1 + zeta^2) - zeta = 1 / (sqrt(1 + zeta^2) + zeta), without the
     // cancellation.
-    Ok(T::TWO * (m / k).sqrt() / ((T::ONE + zeta * zeta).sqrt() + zeta))
+    positive_result(T::TWO * (m / k).sqrt() / ((T::ONE + zeta * zeta).sqrt() + zeta))
 }
 
 /// Maximal overlap of a head-on elastic Hertz impact at relative normal
@@ -125,7 +129,7 @@ pub fn hertz_max_overlap<T: Real>(
     let m = positive(effective_mass)?;
     let v = positive(impact_speed)?;
     let group = T::c(15.0 / 16.0) * (m / (r * r * r)) * (v * v / e);
-    Ok(r * group.powf(T::c(0.4)))
+    positive_result(r * group.powf(T::c(0.4)))
 }
 
 /// Duration of a head-on elastic Hertz impact at relative normal speed `v`
@@ -148,7 +152,7 @@ pub fn hertz_contact_duration<T: Real>(
         effective_mass,
         impact_speed,
     )?;
-    Ok(T::c(2.9432752) * d / impact_speed)
+    positive_result(T::c(2.9432752) * d / impact_speed)
 }
 
 /// Time step for Hertz contacts as a fraction of the contact duration at
@@ -174,12 +178,14 @@ pub fn hertz_impact<T: Real>(
     if f > T::ONE {
         return Err(Error::OutOfDomain);
     }
-    Ok(f * hertz_contact_duration(
-        effective_modulus,
-        effective_radius,
-        effective_mass,
-        impact_speed,
-    )?)
+    positive_result(
+        f * hertz_contact_duration(
+            effective_modulus,
+            effective_radius,
+            effective_mass,
+            impact_speed,
+        )?,
+    )
 }
 
 /// Local critical step of a Hertz contact at overlap `delta` (m):
@@ -247,7 +253,7 @@ pub fn thornton_ning_max_overlap<T: Real>(
         let c = T::c(0.4) * (s * s - T::ONE);
         T::ONE + T::TWO * c / (T::ONE + (T::ONE + T::c(3.0) * c).sqrt())
     };
-    Ok(yield_overlap * x)
+    positive_result(yield_overlap * x)
 }
 
 /// Critical step of a head-on Thornton-Ning impact at relative normal
@@ -315,6 +321,30 @@ mod tests {
             rayleigh(T::ONE, T::ONE, T::ONE, T::c(-1.0)),
             Err(Error::OutOfDomain)
         );
+    }
+
+    #[test]
+    fn impact_estimates_overflow_is_an_error_not_nan() {
+        // Regression (property helpers_never_nan_or_inf): v / v_y squared
+        // overflowed f32 and the Thornton-Ning overlap came back as
+        // inf / inf = NaN; p_y = f64::MAX gave an infinite yield speed.
+        assert_eq!(
+            thornton_ning_max_overlap(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.25672828),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            thornton_ning_impact(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.25672828),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            crate::calibration::restitution::thornton_ning_yield_velocity(1.0, f64::MAX, 1.0, 1.0),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            hertz_max_overlap(1e-300, 1e-300, 1e300, 1e300),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(linear_critical(1e300, 1e-300, 0.0), Err(Error::OutOfDomain));
     }
 
     #[test]

@@ -177,12 +177,31 @@ pub fn moduli<T: Real>(
     let a = p.factor();
     let two_three = T::TWO * kn + T::c(3.0) * kt;
     let four_one = T::c(4.0) * kn + kt;
-    Ok(ElasticModuli {
+    let m = ElasticModuli {
         youngs_modulus: a * kn / (T::TWO * four_one) * two_three,
         poisson_ratio: (kn - kt) / four_one,
         bulk_modulus: a * kn / T::c(6.0),
         shear_modulus: a * two_three / T::c(20.0),
-    })
+    };
+    finite_fields(
+        m,
+        &[
+            m.youngs_modulus,
+            m.poisson_ratio,
+            m.bulk_modulus,
+            m.shear_modulus,
+        ],
+    )
+}
+
+/// `Ok(v)` when every one of `fields` (of `v`) is finite; `Err(OutOfDomain)`
+/// when inputs each in their domain made one overflow (or `inf / inf`).
+fn finite_fields<S, T: Real>(v: S, fields: &[T]) -> Result<S, Error> {
+    if fields.iter().all(|x| x.is_finite()) {
+        Ok(v)
+    } else {
+        Err(Error::OutOfDomain)
+    }
 }
 
 /// Contact stiffnesses `k_n`, `k_t` whose Voigt moduli are the target
@@ -283,12 +302,13 @@ pub fn dimensionless_groups<T: Real>(
     let k = finite(moduli.bulk_modulus)?;
     let g = finite(moduli.shear_modulus)?;
     let a = p.factor() * kn;
-    Ok(DimensionlessGroups {
+    let d = DimensionlessGroups {
         youngs: T::TWO * e / a,
         poisson: nu,
         bulk: T::c(6.0) * k / a,
         shear: T::TWO * g / a,
-    })
+    };
+    finite_fields(d, &[d.youngs, d.poisson, d.bulk, d.shear])
 }
 
 /// The Voigt prediction of the dimensionless groups (right-hand sides of
@@ -300,17 +320,39 @@ pub fn predicted_groups<T: Real>(stiffness_ratio: T) -> Result<DimensionlessGrou
     let x = non_negative(stiffness_ratio)?;
     let four_x = T::c(4.0) + x;
     let two_three = T::TWO + T::c(3.0) * x;
-    Ok(DimensionlessGroups {
+    let d = DimensionlessGroups {
         youngs: two_three / four_x,
         poisson: (T::ONE - x) / four_x,
         bulk: T::ONE,
         shear: two_three / T::c(10.0),
-    })
+    };
+    finite_fields(d, &[d.youngs, d.poisson, d.bulk, d.shear])
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn overflowing_moduli_are_an_error_not_inf() {
+        // Regression (property helpers_never_nan_or_inf): valid inputs far
+        // apart in magnitude returned infinite moduli or groups as Ok.
+        let p = Packing::new(6.0, 0.4, 1e-300).unwrap();
+        assert_eq!(moduli(&p, 1e300, 1e300), Err(Error::OutOfDomain));
+        let m = ElasticModuli {
+            youngs_modulus: 1e300,
+            poisson_ratio: 0.1,
+            bulk_modulus: 1.0,
+            shear_modulus: 1.0,
+        };
+        let q = Packing::new(6.0, 0.4, 1.0).unwrap();
+        assert_eq!(
+            dimensionless_groups(&q, 1e-300, &m),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(predicted_groups(f64::MAX), Err(Error::OutOfDomain));
+        assert_eq!(predicted_groups(f32::MAX), Err(Error::OutOfDomain));
+    }
 
     fn rel<T: Real>(a: T, b: f64) -> f64 {
         ((a.to_f64() - b) / b).abs()

@@ -5,9 +5,10 @@
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
 //! NULL pointer), `DC_STATUS_ERR_NON_FINITE` for NaN/inf input,
-//! `DC_STATUS_ERR_OUT_OF_DOMAIN` for input outside the stated domain (and,
-//! for the time steps, for inputs each in their domain whose result would
-//! overflow or underflow), and where a function says so `DC_STATUS_ERR_NO_SOLUTION` or
+//! `DC_STATUS_ERR_OUT_OF_DOMAIN` for input outside the stated domain (and
+//! for inputs each in their domain whose result would overflow, become NaN,
+//! or underflow to zero where it must be positive), and where a function
+//! says so `DC_STATUS_ERR_NO_SOLUTION` or
 //! `DC_STATUS_ERR_INCONSISTENT`.
 //!
 //! Arrays (the compression fits) are passed as a pointer followed by its
