@@ -52,6 +52,7 @@ macro_rules! property {
     };
 }
 
+mod calibration;
 mod capi;
 mod collision;
 mod coulomb;
