@@ -1,10 +1,15 @@
-//! The damping maps and time-step helpers (`dc_restitution_*`,
-//! `dc_damping_fraction_*`, `dc_linear_contact_duration`,
-//! `dc_timestep_*`, `_f32` twins), and `dc_status_description`, on any
-//! numbers and NULL outputs: a documented status, `*out` untouched on
-//! error, and a finite, non-negative result on success (for any input).
+//! Every calibration entry point (damping maps, time steps, Hertz and
+//! Thornton-Ning impact helpers, Voigt relations, compression transforms
+//! and fits; `_f32` twins) and `dc_status_description`, on any numbers,
+//! NULL pointers and array lengths: a documented status, outputs untouched
+//! on error, and finite results on success (for any input; non-negative
+//! where the quantity is).
 #![no_main]
 
+use demcontact::calibration::compression::{HeckelFit, KawakitaFit};
+use demcontact::calibration::voigt::{
+    ContactStiffness, DimensionlessGroups, ElasticModuli, Packing,
+};
 use demcontact::capi::calibration::*;
 use demcontact::capi::{dc_status_description, Status};
 use demcontact_fuzz::*;
@@ -20,6 +25,200 @@ macro_rules! call {
         if s == Status::Ok {
             assert!(out.is_finite() && out >= 0.0, "{}: {out}", stringify!($f));
         }
+    }};
+}
+
+/// A call with a scalar output of any sign: finite on success.
+macro_rules! call_signed {
+    ($t:ty, $inp:expr, $f:ident($($arg:expr),*)) => {{
+        let null = $inp.one_in(16);
+        let mut out: $t = filled(0xa5);
+        let before = Snapshot::new(vec![bytes_of(&out)]);
+        let s = unsafe { $f($($arg as $t,)* mut_or_null(&mut out, null)) };
+        before.check(stringify!($f), s, vec![bytes_of(&out)]);
+        if s == Status::Ok {
+            assert!(out.is_finite(), "{}: {out}", stringify!($f));
+        }
+    }};
+}
+
+/// A call with a struct output: every listed field finite on success.
+macro_rules! call_struct {
+    ($ty:ty, $inp:expr, [$($field:ident),*], $f:ident($($arg:expr),*)) => {{
+        let null = $inp.one_in(16);
+        let mut out: $ty = filled(0xa5);
+        let before = Snapshot::new(vec![bytes_of(&out)]);
+        let s = unsafe { $f($($arg,)* mut_or_null(&mut out, null)) };
+        before.check(stringify!($f), s, vec![bytes_of(&out)]);
+        if s == Status::Ok {
+            $(assert!(out.$field.is_finite(), "{}: {}", stringify!($f), stringify!($field));)*
+        }
+    }};
+}
+
+/// The Hertz, Thornton-Ning, Voigt and compression helpers of one
+/// precision; the names of the entry points are passed in.
+macro_rules! run_more {
+    ($t:ty, $inp:expr, $lin:ident, $hmax:ident, $hdur:ident, $himp:ident, $hloc:ident,
+     $tnv:ident, $tnr:ident, $tnrs:ident, $tnsr:ident, $tnyp:ident, $tnmax:ident, $tnimp:ident,
+     $htr:ident, $hden:ident, $deg:ident, $kaw:ident, $hfd:ident, $hfh:ident, $kfh:ident,
+     $kfd:ident, $pack:ident, $vmod:ident, $vyp:ident, $vbs:ident, $vgr:ident, $vpred:ident) => {{
+        let inp = &mut $inp;
+        let e = inp.real(1e5, 1e12);
+        let py = e * inp.real(1e-5, 1e-1);
+        let r = inp.real(1e-6, 1.0);
+        let m = inp.real(1e-15, 1e5);
+        let v = inp.real(1e-3, 1e3);
+        let zeta = inp.real(0.0, 0.99);
+        let k = inp.real(1e2, 1e12);
+        let frac = inp.real(1e-3, 1.0);
+        let d = inp.real(1e-9, 0.1) * r;
+        let rest = inp.real(1e-3, 1.0);
+        let ratio = inp.real(1e-3, 10.0);
+        call!($t, inp, $lin(m, k, zeta));
+        call!($t, inp, $hmax(e, r, m, v));
+        call!($t, inp, $hdur(e, r, m, v));
+        call!($t, inp, $himp(e, r, m, v, frac));
+        call!($t, inp, $hloc(e, r, m, d, zeta));
+        call!($t, inp, $tnv(e, py, r, m));
+        call!($t, inp, $tnr(e, py, r, m, v));
+        call!($t, inp, $tnrs(ratio));
+        call!($t, inp, $tnsr(rest));
+        call!($t, inp, $tnyp(rest, e, r, m, v));
+        call!($t, inp, $tnmax(e, py, r, m, v));
+        call!($t, inp, $tnimp(e, py, r, m, v));
+        // Compression.
+        let dens = inp.real(1e-3, 1.0);
+        let (kk, aa, p) = (
+            inp.real(1e-12, 1e-6),
+            inp.real(0.0, 2.0),
+            inp.real(0.0, 1e9),
+        );
+        call!($t, inp, $htr(dens));
+        call_signed!($t, inp, $hden(kk, aa, p));
+        let (h0, h) = (inp.real(1e-3, 1.0), inp.real(1e-4, 1.0));
+        call_signed!($t, inp, $deg(h0, h));
+        call!($t, inp, $kaw(inp.real(0.01, 1.0), inp.real(1e-9, 1e-5), p));
+        let n = usize::from(inp.u8() % 16);
+        let xs: Vec<$t> = (0..n).map(|_| inp.real(1e3, 1e9) as $t).collect();
+        let ys: Vec<$t> = (0..n).map(|_| inp.real(1e-3, 1.0) as $t).collect();
+        let (nx, ny) = (inp.len(18, n), inp.len(18, n));
+        let xb: Vec<$t> = (0..nx).map(|k| xs.get(k).copied().unwrap_or(1.0)).collect();
+        let yb: Vec<$t> = (0..ny).map(|k| ys.get(k).copied().unwrap_or(0.5)).collect();
+        let nulls = inp.u8();
+        let xp = if nulls & 1 != 0 {
+            core::ptr::null()
+        } else {
+            xb.as_ptr()
+        };
+        let yp = if nulls & 2 != 0 {
+            core::ptr::null()
+        } else {
+            yb.as_ptr()
+        };
+        let (lo, hi) = (inp.real(0.0, 1e6) as $t, inp.real(1e6, 1e10) as $t);
+        let h_ref = inp.real(1e-3, 1.0) as $t;
+        call_struct!(
+            HeckelFit<$t>,
+            inp,
+            [
+                slope,
+                intercept,
+                slope_se,
+                intercept_se,
+                yield_pressure,
+                yield_pressure_se,
+                r_squared
+            ],
+            $hfd(xp, nx, yp, ny, lo, hi)
+        );
+        call_struct!(
+            HeckelFit<$t>,
+            inp,
+            [
+                slope,
+                intercept,
+                slope_se,
+                intercept_se,
+                yield_pressure,
+                yield_pressure_se,
+                r_squared
+            ],
+            $hfh(xp, nx, yp, ny, h_ref, lo, hi)
+        );
+        call_struct!(
+            KawakitaFit<$t>,
+            inp,
+            [a, b, a_se, b_se, slope, intercept, slope_se, intercept_se],
+            $kfh(xp, nx, yp, ny, h_ref, lo, hi)
+        );
+        call_struct!(
+            KawakitaFit<$t>,
+            inp,
+            [a, b, a_se, b_se, slope, intercept, slope_se, intercept_se],
+            $kfd(xp, nx, yp, ny, h_ref, lo, hi)
+        );
+        // Voigt.
+        let contacts = usize::from(inp.u8()) * 7;
+        let particles = usize::from(inp.u8()) + 1;
+        let vol = (inp.real(1.0, 1e3) * r * r * r) as $t;
+        call_struct!(
+            Packing<$t>,
+            inp,
+            [coordination_number, porosity, radius],
+            $pack(contacts, particles, vol, r as $t)
+        );
+        let packing = Packing::<$t> {
+            coordination_number: inp.real(1.0, 14.0) as $t,
+            porosity: inp.real(0.0, 0.9) as $t,
+            radius: r as $t,
+        };
+        let pp = if nulls & 4 != 0 {
+            core::ptr::null()
+        } else {
+            &packing as *const Packing<$t>
+        };
+        call_struct!(
+            ElasticModuli<$t>,
+            inp,
+            [youngs_modulus, poisson_ratio, bulk_modulus, shear_modulus],
+            $vmod(pp, k as $t, (k * inp.real(0.0, 1.0)) as $t)
+        );
+        call_struct!(
+            ContactStiffness<$t>,
+            inp,
+            [normal, tangential],
+            $vyp(pp, e as $t, inp.real(-1.0, 0.25) as $t)
+        );
+        call_struct!(
+            ContactStiffness<$t>,
+            inp,
+            [normal, tangential],
+            $vbs(pp, e as $t, (e * inp.real(0.1, 1.0)) as $t)
+        );
+        let moduli = ElasticModuli::<$t> {
+            youngs_modulus: e as $t,
+            poisson_ratio: inp.real(-1.0, 0.5) as $t,
+            bulk_modulus: inp.real(1e5, 1e12) as $t,
+            shear_modulus: inp.real(1e5, 1e12) as $t,
+        };
+        let mp = if nulls & 8 != 0 {
+            core::ptr::null()
+        } else {
+            &moduli as *const ElasticModuli<$t>
+        };
+        call_struct!(
+            DimensionlessGroups<$t>,
+            inp,
+            [youngs, poisson, bulk, shear],
+            $vgr(pp, k as $t, mp)
+        );
+        call_struct!(
+            DimensionlessGroups<$t>,
+            inp,
+            [youngs, poisson, bulk, shear],
+            $vpred(ratio as $t)
+        );
     }};
 }
 
@@ -65,5 +264,65 @@ fuzz_target!(|data: &[u8]| {
         dc_timestep_cundall_strack_f32,
         dc_timestep_tsuji_f32,
         dc_timestep_rayleigh_f32
+    );
+    run_more!(
+        f64,
+        inp,
+        dc_timestep_linear_critical,
+        dc_hertz_max_overlap,
+        dc_hertz_contact_duration,
+        dc_timestep_hertz_impact,
+        dc_timestep_hertz_local,
+        dc_thornton_ning_yield_velocity,
+        dc_thornton_ning_restitution,
+        dc_thornton_ning_restitution_from_speed_ratio,
+        dc_thornton_ning_speed_ratio_from_restitution,
+        dc_thornton_ning_yield_pressure_from_restitution,
+        dc_thornton_ning_max_overlap,
+        dc_timestep_thornton_ning_impact,
+        dc_heckel_transform,
+        dc_heckel_density,
+        dc_degree_of_compression,
+        dc_kawakita_compression,
+        dc_heckel_fit_density,
+        dc_heckel_fit_height,
+        dc_kawakita_fit_height,
+        dc_kawakita_fit_density,
+        dc_packing_from_counts,
+        dc_voigt_moduli,
+        dc_voigt_stiffness_from_youngs_poisson,
+        dc_voigt_stiffness_from_bulk_shear,
+        dc_voigt_dimensionless_groups,
+        dc_voigt_predicted_groups
+    );
+    run_more!(
+        f32,
+        inp,
+        dc_timestep_linear_critical_f32,
+        dc_hertz_max_overlap_f32,
+        dc_hertz_contact_duration_f32,
+        dc_timestep_hertz_impact_f32,
+        dc_timestep_hertz_local_f32,
+        dc_thornton_ning_yield_velocity_f32,
+        dc_thornton_ning_restitution_f32,
+        dc_thornton_ning_restitution_from_speed_ratio_f32,
+        dc_thornton_ning_speed_ratio_from_restitution_f32,
+        dc_thornton_ning_yield_pressure_from_restitution_f32,
+        dc_thornton_ning_max_overlap_f32,
+        dc_timestep_thornton_ning_impact_f32,
+        dc_heckel_transform_f32,
+        dc_heckel_density_f32,
+        dc_degree_of_compression_f32,
+        dc_kawakita_compression_f32,
+        dc_heckel_fit_density_f32,
+        dc_heckel_fit_height_f32,
+        dc_kawakita_fit_height_f32,
+        dc_kawakita_fit_density_f32,
+        dc_packing_from_counts_f32,
+        dc_voigt_moduli_f32,
+        dc_voigt_stiffness_from_youngs_poisson_f32,
+        dc_voigt_stiffness_from_bulk_shear_f32,
+        dc_voigt_dimensionless_groups_f32,
+        dc_voigt_predicted_groups_f32
     );
 });
