@@ -450,3 +450,42 @@ mod truncated_sphere {
         super::truncated_sphere_ends::<f32>();
     }
 }
+
+// ---- calibration helpers ----
+
+/// Young's moduli 1e5 and 1e12 Pa, radii 1e-6 and 1 m, speeds 1e-3 and
+/// 1e3 m/s: Hertz impact overlap and duration, Thornton-Ning restitution
+/// (exactly 1 at zero speed), Voigt contact stiffness from (E, nu): finite,
+/// positive and, for Voigt, inverted back to E.
+fn calibration_ends<T: Real>() {
+    use demcontact::calibration::restitution::thornton_ning;
+    use demcontact::calibration::timestep::{hertz_contact_duration, hertz_max_overlap};
+    use demcontact::calibration::voigt::{moduli, stiffness_from_youngs_poisson, Packing};
+    for e in [YOUNGS_MODULUS.0, YOUNGS_MODULUS.1] {
+        for r in [RADIUS.0, RADIUS.1] {
+            let m = sphere_mass(r, 2500.0) / 2.0;
+            for v in [1e-3, SPEED.1] {
+                let (et, rt, mt, vt) = (T::c(e), T::c(r / 2.0), T::c(m), T::c(v));
+                let d = hertz_max_overlap(et, rt, mt, vt).unwrap();
+                let t = hertz_contact_duration(et, rt, mt, vt).unwrap();
+                assert!(d.is_finite() && d > T::ZERO && t.is_finite() && t > T::ZERO);
+                let rest = thornton_ning(et, T::c(1e-3 * e), rt, mt, vt).unwrap();
+                assert!(rest > T::ZERO && rest <= T::ONE, "e = {rest:?}");
+            }
+            let at_rest = thornton_ning(T::c(e), T::c(1e-3 * e), T::c(r), T::c(m), T::ZERO);
+            assert_eq!(at_rest, Ok(T::ONE));
+            let p = Packing::new(T::c(6.0), T::c(0.4), T::c(r)).unwrap();
+            let s = stiffness_from_youngs_poisson(&p, T::c(e), T::c(0.2)).unwrap();
+            assert!(s.normal.is_finite() && s.normal > T::ZERO && s.tangential >= T::ZERO);
+            let back = moduli(&p, s.normal, s.tangential).unwrap().youngs_modulus;
+            assert!(
+                (back.to_f64() - e).abs() <= 1e3 * eps::<T>() * e,
+                "{back:?} vs {e}"
+            );
+        }
+    }
+}
+extreme!(
+    calibration_youngs_modulus_radius_and_speed_ends,
+    calibration_ends
+);

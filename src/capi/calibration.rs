@@ -410,6 +410,9 @@ pub unsafe extern "C" fn dc_voigt_moduli_f32(
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (E <= 0, bad packing),
 /// `DC_STATUS_ERR_NO_SOLUTION` (nu outside (-1, 1/4]: no k_t >= 0).
 ///
+/// Accuracy: inverts `dc_voigt_moduli` to 1e3 eps of k_n (k_n 1e2 to
+/// 1e12 N/m, k_t / k_n 0 to 1, n_c 3 to 14, porosity 0.25 to 0.6).
+///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -458,6 +461,9 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson_f32(
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_NO_SOLUTION`
 /// (G < 3 K / 5, beyond 8 ulp of rounding).
+///
+/// Accuracy: inverts `dc_voigt_moduli` to 1e3 eps of k_n (ranges as
+/// `dc_voigt_stiffness_from_youngs_poisson`).
 ///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
@@ -633,6 +639,9 @@ pub unsafe extern "C" fn dc_timestep_linear_critical_f32(
 /// - `impact_speed`: relative normal speed v (m/s), > 0.
 /// - `out`: delta_max (m).
 ///
+/// Accuracy: the energy balance (8/15) E* sqrt(R*) delta^(5/2) = m* v^2 / 2
+/// to 64 eps over E* 1e5 to 1e12 Pa, R* 1e-6 to 1 m, v 1e-3 to 1e3 m/s.
+///
 /// # Safety
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -685,6 +694,8 @@ pub unsafe extern "C" fn dc_hertz_max_overlap_f32(
 ///
 /// - Arguments as in `dc_hertz_max_overlap`.
 /// - `out`: t_c (s).
+///
+/// Accuracy: 2.9432752 delta_max / v to 16 eps.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -1456,6 +1467,9 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio_f32(
 ///
 /// Errors: also `DC_STATUS_ERR_NO_SOLUTION` when r would be below the
 /// smallest normal number (e below about 4e-10 in f32, 1.5e-77 in f64).
+///
+/// Accuracy: inverts `dc_thornton_ning_restitution_from_speed_ratio` to
+/// 1e4 eps relative (speed ratios 1e-3 and up).
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
