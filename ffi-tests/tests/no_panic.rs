@@ -8,8 +8,15 @@
 //! relocations), and walks it from every exported `dc_*` function. The
 //! test fails if any of them reaches a function whose symbol names a panic
 //! (`core::panicking::*`, `panic_bounds_check`, `rust_begin_unwind`, ...)
-//! or makes an indirect call (whose target the graph cannot see). It prints
-//! the chain of calls that leads there.
+//! or makes an indirect call whose target it cannot resolve. It prints the
+//! chain of calls that leads there.
+//!
+//! Calls through a register are resolved by following the function's
+//! control flow back to where the register was set: a load from the GOT, a
+//! `lea` of a function (a function pointer chosen in Rust), a register
+//! copy or conditional move of those, or a load of libm's run-time CPU
+//! dispatch pointer (`select_once!`: any function of that module). Anything
+//! else (a pointer from memory or from the caller) counts as unresolved.
 //!
 //! Why this and not the `no-panic` crate: `#[no_panic]` works by a link
 //! error and must annotate each function in the kernel's sources (a
@@ -36,6 +43,8 @@ const HOT_PATHS: &[&str] = &[
     "dc_model_evaluate",
     "dc_model_evaluate_pair",
     "dc_model_evaluate_wall",
+    "dc_model_evaluate_pairs",
+    "dc_model_evaluate_walls",
     "dc_ts_particle_pass",
     "dc_ts_pair_force",
     "dc_ts_contact_distances",
@@ -86,17 +95,29 @@ fn target_symbol(line: &str) -> Option<String> {
     Some(name.trim_end_matches("@plt").to_string())
 }
 
-/// The symbol of a relocation line ("\t\t\t20: R_X86_64_PLT32\tsym-0x4"):
-/// in an object file, a call's target is its relocation. Section symbols
-/// (`.text.name`) stand for the function of that section.
-fn relocation_symbol(line: &str) -> Option<String> {
-    if !line.contains("R_X86_64_") {
-        return None;
-    }
-    let sym = line.rsplit('\t').next()?.trim();
+/// The type and symbol of a relocation line
+/// ("\t\t\t20: R_X86_64_PLT32\tsym-0x4"): in an object file, a call's
+/// target is its relocation. Section symbols (`.text.name`) stand for the
+/// function of that section.
+fn relocation(line: &str) -> Option<Reloc> {
+    let at = line.find("R_X86_64_")?;
+    let mut parts = line[at..].split('\t');
+    let kind = parts.next()?.trim().to_string();
+    let sym = parts.next()?.trim();
     let sym = sym.split(['+', '-']).next()?;
     let sym = sym.strip_prefix(".text.").unwrap_or(sym);
-    Some(sym.trim_end_matches("@plt").to_string())
+    Some(Reloc {
+        kind,
+        symbol: sym.trim_end_matches("@plt").to_string(),
+    })
+}
+
+/// A relocation: its type (`R_X86_64_PLT32`, `..._GOTPCREL`, ...) and
+/// symbol.
+#[derive(Clone)]
+struct Reloc {
+    kind: String,
+    symbol: String,
 }
 
 /// The 64-bit register an AT&T register operand (`%eax`, `%r9d`, ...)
@@ -135,8 +156,14 @@ enum Insn {
     Memory(bool),
     /// `call *%reg` / `jmp *%reg`.
     Register(&'static str, bool),
-    /// `mov X(%rip), %reg`: loads a pointer named by the relocation.
+    /// `mov X(%rip), %reg`: loads the pointer stored at the relocation's
+    /// symbol (the GOT entry of a function, or a dispatch static).
     Load(&'static str),
+    /// `lea X(%rip), %reg`: the address of the relocation's symbol.
+    Address(&'static str),
+    /// `mov %src, %dst` (`cond` false) or `cmovCC %src, %dst` (`cond`
+    /// true: `dst` keeps its value or gets `src`'s).
+    Copy(&'static str, &'static str, bool),
     /// Anything else; the register it writes, if any.
     Other(Option<&'static str>),
 }
@@ -164,9 +191,23 @@ fn classify(insn: &str) -> Insn {
         // Restores the caller's value at an exit; not a new pointer.
         return Insn::Other(None);
     }
-    if mnemonic.starts_with("mov") && operands.starts_with("0x0(%rip)") {
-        if let Some(r) = dest {
-            return Insn::Load(r);
+    if let Some(r) = dest {
+        let src = operands.split(',').next().unwrap_or("");
+        if operands.starts_with("0x0(%rip)") {
+            if mnemonic.starts_with("mov") {
+                return Insn::Load(r);
+            }
+            if mnemonic.starts_with("lea") {
+                return Insn::Address(r);
+            }
+        }
+        if let Some(from) = register(src) {
+            if mnemonic == "mov" || mnemonic == "movq" {
+                return Insn::Copy(from, r, false);
+            }
+            if mnemonic.starts_with("cmov") {
+                return Insn::Copy(from, r, true);
+            }
         }
     }
     Insn::Other(dest)
@@ -181,61 +222,138 @@ enum Pointer {
     AnyOf(String),
 }
 
-/// The module prefix (legacy mangling `_ZN<len><ident>...`) of a libm
-/// dispatch static `.data._ZN4libm...<len><fn>4FUNC17h...E`: everything
-/// before the function's own segment.
+/// The module path of a libm dispatch static, as the run of mangled
+/// identifiers (`<len><ident>...`) that every function of that module
+/// contains: `4libm4math4arch3x863fma` for the static
+/// `.data._ZN4libm4math4arch3x863fma3fma4FUNC17h...E` (legacy mangling),
+/// `17compiler_builtins4math9libm_math4arch3x863fma` for compiler-builtins'
+/// copy `_RNvNv...Cs<hash>_17compiler_builtins...3fma4FUNC.llvm.<n>` (v0
+/// mangling). `None` for any other symbol.
 fn dispatch_module(symbol: &str) -> Option<String> {
     let s = symbol.strip_prefix(".data.").unwrap_or(symbol);
-    if !s.starts_with("_ZN4libm") {
+    if !s.contains("libm") {
         return None;
     }
     let end = s.find("4FUNC")?;
+    // Where the identifiers start: after `_ZN` (legacy) or after the crate
+    // disambiguator `Cs<hash>_` (v0).
+    let start = if s.starts_with("_ZN") {
+        3
+    } else {
+        let cs = s.find("Cs")?;
+        cs + s[cs..].find('_')? + 1
+    };
     let mut segments = Vec::new();
-    let mut rest = &s[3..end];
+    let mut rest = &s[start..end];
     while !rest.is_empty() {
         let digits = rest.chars().take_while(|c| c.is_ascii_digit()).count();
         let len: usize = rest[..digits].parse().ok()?;
-        segments.push(&rest[digits..digits + len]);
+        segments.push(rest.get(digits..digits + len)?);
         rest = &rest[digits + len..];
     }
     segments.pop()?; // the function holding the static
-    let mut prefix = String::from("_ZN");
-    for seg in segments {
-        prefix.push_str(&format!("{}{seg}", seg.len()));
+    if segments.is_empty() {
+        return None;
     }
-    Some(prefix)
+    Some(
+        segments
+            .iter()
+            .map(|seg| format!("{}{seg}", seg.len()))
+            .collect(),
+    )
 }
 
-/// A function: its symbol and its instructions, each with its relocation.
-type Function = (String, Vec<(Insn, Option<String>)>);
+/// A function: its symbol and its instructions.
+type Function = (String, Vec<Ins>);
 
 /// Registers a call may overwrite (System V x86-64).
 const CALLER_SAVED: [&str; 9] = ["rax", "rcx", "rdx", "rsi", "rdi", "r8", "r9", "r10", "r11"];
 
-/// The pointer register `r` holds at instruction `at`: found by walking
-/// back to the instruction that last wrote it. A rip-relative load with a
-/// relocation names it; any other write, or a call in between that
-/// overwrites a caller-saved `r`, makes it unknown.
-fn pointer_in(insns: &[(Insn, Option<String>)], at: usize, r: &str) -> Option<Pointer> {
-    for (insn, reloc) in insns[..at].iter().rev() {
-        match insn {
-            Insn::Load(d) if *d == r => {
-                let sym = reloc.as_ref()?;
-                return Some(match dispatch_module(sym) {
-                    Some(m) => Pointer::AnyOf(m),
-                    None => Pointer::Function(sym.clone()),
-                });
-            }
-            Insn::Other(Some(d)) if *d == r => return None,
-            Insn::Direct(_, true) | Insn::Memory(true) | Insn::Register(_, true)
-                if CALLER_SAVED.contains(&r) =>
-            {
-                return None
-            }
-            _ => {}
+/// One instruction of a function: what it is, its relocation, and the
+/// function-internal address a direct jump goes to.
+struct Ins {
+    addr: u64,
+    insn: Insn,
+    reloc: Option<Reloc>,
+    jump_to: Option<u64>,
+    falls_through: bool,
+}
+
+/// The predecessors of each instruction (fall-through and direct jumps
+/// inside the function).
+fn predecessors(insns: &[Ins]) -> Vec<Vec<usize>> {
+    let index: BTreeMap<u64, usize> = insns.iter().enumerate().map(|(i, x)| (x.addr, i)).collect();
+    let mut preds = vec![Vec::new(); insns.len()];
+    for (i, x) in insns.iter().enumerate() {
+        if x.falls_through && i + 1 < insns.len() {
+            preds[i + 1].push(i);
+        }
+        if let Some(t) = x.jump_to.and_then(|a| index.get(&a)) {
+            preds[*t].push(i);
         }
     }
-    None
+    preds
+}
+
+/// The pointers register `r` may hold when instruction `at` executes:
+/// every path back through the function's control flow to the instruction
+/// that last wrote `r`. A load from the GOT names a function; a load from a
+/// libm dispatch static, any function of its module; `lea` of a symbol,
+/// that symbol; a register copy, what the source held there (a conditional
+/// move: either). Any other write, a call on the way that overwrites a
+/// caller-saved `r`, or reaching the function's entry (a pointer from the
+/// caller) on any path makes it unknown (`None`).
+fn pointer_in(
+    insns: &[Ins],
+    preds: &[Vec<usize>],
+    at: usize,
+    r: &'static str,
+) -> Option<Vec<Pointer>> {
+    let mut found = Vec::new();
+    // (instruction, register): look for the last write of the register
+    // before the instruction executes.
+    let mut seen = BTreeSet::new();
+    let mut work = vec![(at, r)];
+    while let Some((i, reg)) = work.pop() {
+        if preds[i].is_empty() {
+            return None; // the entry: the register comes from the caller
+        }
+        for &p in &preds[i] {
+            if !seen.insert((p, reg)) {
+                continue;
+            }
+            let x = &insns[p];
+            match &x.insn {
+                Insn::Load(d) if *d == reg => {
+                    let rel = x.reloc.as_ref()?;
+                    if let Some(m) = dispatch_module(&rel.symbol) {
+                        found.push(Pointer::AnyOf(m));
+                    } else if rel.kind.contains("GOTPCREL") {
+                        found.push(Pointer::Function(rel.symbol.clone()));
+                    } else {
+                        return None;
+                    }
+                }
+                Insn::Address(d) if *d == reg => {
+                    found.push(Pointer::Function(x.reloc.as_ref()?.symbol.clone()));
+                }
+                Insn::Copy(from, d, cond) if *d == reg => {
+                    work.push((p, from));
+                    if *cond {
+                        work.push((p, reg));
+                    }
+                }
+                Insn::Other(Some(d)) if *d == reg => return None,
+                Insn::Direct(_, true) | Insn::Memory(true) | Insn::Register(_, true)
+                    if CALLER_SAVED.contains(&reg) =>
+                {
+                    return None
+                }
+                _ => work.push((p, reg)),
+            }
+        }
+    }
+    Some(found)
 }
 
 /// The call graph of `objdump -dr` output of a static library: direct
@@ -247,17 +365,36 @@ fn parse(disassembly: &str) -> Graph {
     // Functions and their instructions, each with its relocation.
     let mut functions: Vec<Function> = Vec::new();
     for line in disassembly.lines() {
-        if let Some(sym) = relocation_symbol(line) {
+        if let Some(rel) = relocation(line) {
             if let Some(last) = functions.last_mut().and_then(|f| f.1.last_mut()) {
-                last.1 = Some(sym);
+                last.reloc = Some(rel);
             }
             continue;
         }
         if line.ends_with(">:") && !line.starts_with(' ') {
             // "0000000000012340 <symbol>:"
             functions.push((target_symbol(line).unwrap_or_default(), Vec::new()));
-        } else if let (Some(f), Some(insn)) = (functions.last_mut(), line.split('\t').nth(1)) {
-            f.1.push((classify(insn), None));
+        } else if let (Some(f), Some(text)) = (functions.last_mut(), line.split('\t').nth(1)) {
+            // "  1a2b:\tjne    1b3c <f+0x1b3c>"
+            let hex = |t: &str| u64::from_str_radix(t.trim(), 16).ok();
+            let Some(addr) = line.split(':').next().and_then(hex) else {
+                continue;
+            };
+            let mnemonic = text.split_whitespace().next().unwrap_or("");
+            let jump_to = if mnemonic.starts_with('j') {
+                text.split_whitespace().nth(1).and_then(hex)
+            } else {
+                None
+            };
+            let falls_through =
+                !matches!(mnemonic, "jmp" | "ret" | "ud2") && !mnemonic.starts_with("ret");
+            f.1.push(Ins {
+                addr,
+                insn: classify(text),
+                reloc: None,
+                jump_to,
+                falls_through,
+            });
         }
     }
 
@@ -266,32 +403,41 @@ fn parse(disassembly: &str) -> Graph {
     let mut indirect = BTreeSet::new();
     for (f, insns) in &functions {
         let edges = calls.entry(f.clone()).or_default();
-        for (i, (insn, reloc)) in insns.iter().enumerate() {
+        let preds = predecessors(insns);
+        for (i, Ins { insn, reloc, .. }) in insns.iter().enumerate() {
             match insn {
                 Insn::Direct(named, _) => {
-                    if let Some(c) = reloc.clone().or_else(|| named.clone()) {
+                    let target = reloc.as_ref().map(|r| r.symbol.clone());
+                    if let Some(c) = target.or_else(|| named.clone()) {
                         if &c != f {
                             edges.insert(c);
                         }
                     }
                 }
                 Insn::Memory(is_call) => match reloc {
-                    Some(c) => {
-                        edges.insert(c.clone());
+                    // Through the GOT: the function the entry holds.
+                    Some(r) if r.kind.contains("GOTPCREL") => {
+                        edges.insert(r.symbol.clone());
                     }
-                    None => {
+                    _ => {
                         if *is_call {
                             indirect.insert(f.clone());
                         }
                     }
                 },
                 Insn::Register(r, is_call) => {
-                    match pointer_in(insns, i, r) {
-                        Some(Pointer::Function(c)) => {
-                            edges.insert(c);
-                        }
-                        Some(Pointer::AnyOf(m)) => {
-                            dispatch.entry(f.clone()).or_default().insert(m);
+                    match pointer_in(insns, &preds, i, r) {
+                        Some(pointers) => {
+                            for p in pointers {
+                                match p {
+                                    Pointer::Function(c) => {
+                                        edges.insert(c);
+                                    }
+                                    Pointer::AnyOf(m) => {
+                                        dispatch.entry(f.clone()).or_default().insert(m);
+                                    }
+                                }
+                            }
                         }
                         // An unknown `jmp *%reg` is a jump table inside the
                         // function; an unknown call is indirect.
@@ -310,7 +456,7 @@ fn parse(disassembly: &str) -> Graph {
     let names: Vec<String> = calls.keys().cloned().collect();
     for (f, modules) in dispatch {
         for m in modules {
-            for c in names.iter().filter(|c| c.starts_with(&m) && **c != f) {
+            for c in names.iter().filter(|c| c.contains(m.as_str()) && **c != f) {
                 calls.entry(f.clone()).or_default().insert(c.clone());
             }
         }
