@@ -14,8 +14,12 @@
 //! | Hertz | [`hertz_local`] | [`linear_critical`] with the tangent stiffness at an overlap |
 //! | Thornton-Ning | [`thornton_ning_impact`] | the stiffest point of an impact at a speed: unloading from `delta_max` |
 //! | any elastic law | [`rayleigh`] | Rayleigh wave crossing a particle |
+//!
+//! Inputs that are each in their domain but so far apart in magnitude that
+//! a result would overflow, underflow to zero or become NaN give
+//! `Err(OutOfDomain)`, never a non-finite `Ok` (docs/DOMAIN.md).
 
-use crate::error::{in_half_open, positive, Error};
+use crate::error::{in_half_open, positive, positive_result, Error};
 use crate::real::Real;
 
 /// Cundall-Strack critical step `dt_crit = 2 sqrt(m / k)` (s) of an undamped
@@ -24,22 +28,24 @@ use crate::real::Real;
 ///
 /// Assumes: a linear spring, no damping, one contact per particle. Apply a
 /// safety fraction for several contacts and damping.
-/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise, and
+/// `Err(OutOfDomain)` when `m / k` over- or underflows the result.
 pub fn cundall_strack<T: Real>(mass: T, stiffness: T) -> Result<T, Error> {
     let m = positive(mass)?;
     let k = positive(stiffness)?;
-    Ok(T::TWO * (m / k).sqrt())
+    positive_result(T::TWO * (m / k).sqrt())
 }
 
 /// Tsuji et al.'s step `T / 10` with `T = 2 pi sqrt(m / k)` (s), the
 /// undamped oscillation period of a mass `m` (kg) on a spring `k` (N/m).
 ///
 /// Assumes: a linear spring; ten steps resolve one period.
-/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+/// Domain: `m, k > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise, and
+/// `Err(OutOfDomain)` when `m / k` over- or underflows the result.
 pub fn tsuji<T: Real>(mass: T, stiffness: T) -> Result<T, Error> {
     let m = positive(mass)?;
     let k = positive(stiffness)?;
-    Ok(T::TWO * T::PI * (m / k).sqrt() / T::c(10.0))
+    positive_result(T::TWO * T::PI * (m / k).sqrt() / T::c(10.0))
 }
 
 /// Rayleigh step `dt_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766)` (s),
@@ -49,7 +55,8 @@ pub fn tsuji<T: Real>(mass: T, stiffness: T) -> Result<T, Error> {
 ///
 /// Assumes: elastic (Hertzian) contacts; the smallest particle sets the step.
 /// Domain: `R, rho, E > 0`, `-1 < nu <= 0.5`; `Err(OutOfDomain)` /
-/// `Err(NonFinite)` otherwise.
+/// `Err(NonFinite)` otherwise, and `Err(OutOfDomain)` when the inputs over-
+/// or underflow the result.
 pub fn rayleigh<T: Real>(
     radius: T,
     density: T,
@@ -64,7 +71,7 @@ pub fn rayleigh<T: Real>(
         return Err(Error::OutOfDomain);
     }
     let g = e / (T::TWO * (T::ONE + nu));
-    Ok(T::PI * r * (rho / g).sqrt() / (T::c(0.1631) * nu + T::c(0.8766)))
+    positive_result(T::PI * r * (rho / g).sqrt() / (T::c(0.1631) * nu + T::c(0.8766)))
 }
 
 /// Critical step of the linear spring-dashpot integrated explicitly,
@@ -99,7 +106,7 @@ pub fn linear_critical<T: Real>(
     let zeta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
     // sqrt(1 + zeta^2) - zeta = 1 / (sqrt(1 + zeta^2) + zeta), without the
     // cancellation.
-    Ok(T::TWO * (m / k).sqrt() / ((T::ONE + zeta * zeta).sqrt() + zeta))
+    positive_result(T::TWO * (m / k).sqrt() / ((T::ONE + zeta * zeta).sqrt() + zeta))
 }
 
 /// Maximal overlap of a head-on elastic Hertz impact at relative normal
@@ -122,7 +129,7 @@ pub fn hertz_max_overlap<T: Real>(
     let m = positive(effective_mass)?;
     let v = positive(impact_speed)?;
     let group = T::c(15.0 / 16.0) * (m / (r * r * r)) * (v * v / e);
-    Ok(r * group.powf(T::c(0.4)))
+    positive_result(r * group.powf(T::c(0.4)))
 }
 
 /// Duration of a head-on elastic Hertz impact at relative normal speed `v`
@@ -145,7 +152,7 @@ pub fn hertz_contact_duration<T: Real>(
         effective_mass,
         impact_speed,
     )?;
-    Ok(T::c(2.9432752) * d / impact_speed)
+    positive_result(T::c(2.9432752) * d / impact_speed)
 }
 
 /// Time step for Hertz contacts as a fraction of the contact duration at
@@ -171,12 +178,14 @@ pub fn hertz_impact<T: Real>(
     if f > T::ONE {
         return Err(Error::OutOfDomain);
     }
-    Ok(f * hertz_contact_duration(
-        effective_modulus,
-        effective_radius,
-        effective_mass,
-        impact_speed,
-    )?)
+    positive_result(
+        f * hertz_contact_duration(
+            effective_modulus,
+            effective_radius,
+            effective_mass,
+            impact_speed,
+        )?,
+    )
 }
 
 /// Local critical step of a Hertz contact at overlap `delta` (m):
@@ -244,7 +253,7 @@ pub fn thornton_ning_max_overlap<T: Real>(
         let c = T::c(0.4) * (s * s - T::ONE);
         T::ONE + T::TWO * c / (T::ONE + (T::ONE + T::c(3.0) * c).sqrt())
     };
-    Ok(yield_overlap * x)
+    positive_result(yield_overlap * x)
 }
 
 /// Critical step of a head-on Thornton-Ning impact at relative normal
@@ -310,6 +319,44 @@ mod tests {
         );
         assert_eq!(
             rayleigh(T::ONE, T::ONE, T::ONE, T::c(-1.0)),
+            Err(Error::OutOfDomain)
+        );
+    }
+
+    #[test]
+    fn impact_estimates_overflow_is_an_error_not_nan() {
+        // Regression (property helpers_never_nan_or_inf): v / v_y squared
+        // overflowed f32 and the Thornton-Ning overlap came back as
+        // inf / inf = NaN; p_y = f64::MAX gave an infinite yield speed.
+        assert_eq!(
+            thornton_ning_max_overlap(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.25672828),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            thornton_ning_impact(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.25672828),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            crate::calibration::restitution::thornton_ning_yield_velocity(1.0, f64::MAX, 1.0, 1.0),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            hertz_max_overlap(1e-300, 1e-300, 1e300, 1e300),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(linear_critical(1e300, 1e-300, 0.0), Err(Error::OutOfDomain));
+    }
+
+    #[test]
+    fn rayleigh_overflow_is_an_error_not_nan() {
+        // Regression: pi R overflowed to inf while sqrt(rho / G) underflowed
+        // to 0, and inf * 0 = NaN came back as Ok.
+        assert_eq!(rayleigh(5.7e307, 5e-324, 4.0, 0.0), Err(Error::OutOfDomain));
+        assert_eq!(cundall_strack(1e300, 1e-300), Err(Error::OutOfDomain));
+        assert_eq!(tsuji(1e-300f64, 1e300), Err(Error::OutOfDomain));
+        assert_eq!(cundall_strack(1e30f32, 1e-30), Err(Error::OutOfDomain));
+        assert_eq!(
+            crate::damping::linear_contact_duration(1e-300, 1e300, 0.0),
             Err(Error::OutOfDomain)
         );
     }

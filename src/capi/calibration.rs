@@ -5,8 +5,10 @@
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
 //! NULL pointer), `DC_STATUS_ERR_NON_FINITE` for NaN/inf input,
-//! `DC_STATUS_ERR_OUT_OF_DOMAIN` for input outside the stated domain, and
-//! where a function says so `DC_STATUS_ERR_NO_SOLUTION` or
+//! `DC_STATUS_ERR_OUT_OF_DOMAIN` for input outside the stated domain (and
+//! for inputs each in their domain whose result would overflow, become NaN,
+//! or underflow to zero where it must be positive), and where a function
+//! says so `DC_STATUS_ERR_NO_SOLUTION` or
 //! `DC_STATUS_ERR_INCONSISTENT`.
 //!
 //! Arrays (the compression fits) are passed as a pointer followed by its
@@ -47,7 +49,10 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
 /// Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
 ///
 /// - `damping_fraction`: fraction of critical damping zeta, in [0, 1).
-/// - `out`: restitution e, in (0, 1].
+/// - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
+///   about 0.99999, 0.9995 in the f32 twin).
+///
+/// Accuracy: the closed form to a few eps; non-increasing in zeta.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -85,6 +90,9 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction_f32(
 ///
 /// - `restitution`: coefficient of restitution e, in (0, 1].
 /// - `out`: damping fraction zeta, in [0, 1).
+///
+/// Accuracy: inverse of `dc_restitution_from_damping_fraction` to
+/// 64 eps / (1 - zeta) (absolute) over e in [1e-6, 1].
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -124,6 +132,9 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution_f32(
 /// - `effective_mass`: effective mass m* (kg), > 0.
 /// - `damping_fraction`: zeta, in [0, 1).
 /// - `out`: contact duration (s).
+///
+/// Accuracy: the closed form to 8 eps; a result that would overflow or
+/// underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -167,6 +178,9 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
 /// - `stiffness`: contact stiffness k (N/m), > 0.
 /// - `out`: critical time step (s); apply a safety fraction.
 ///
+/// Accuracy: the closed form to 8 eps; a result that would overflow or
+/// underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+///
 /// # Safety
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -207,6 +221,9 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
 /// - `stiffness`: contact stiffness k (N/m), > 0.
 /// - `out`: time step (s).
 ///
+/// Accuracy: the closed form to 8 eps; a result that would overflow or
+/// underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+///
 /// # Safety
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -232,6 +249,10 @@ pub unsafe extern "C" fn dc_timestep_tsuji_f32(mass: f32, stiffness: f32, out: *
 /// - `youngs_modulus`: Young's modulus E (Pa), > 0.
 /// - `poisson_ratio`: Poisson ratio nu, in (-1, 0.5].
 /// - `out`: Rayleigh time step (s); apply a safety fraction.
+///
+/// Accuracy: the closed form to 16 eps (R 1e-6 to 1 m, E 1e5 to 1e12 Pa);
+/// a result that would overflow or underflow is
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN`.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -389,6 +410,9 @@ pub unsafe extern "C" fn dc_voigt_moduli_f32(
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (E <= 0, bad packing),
 /// `DC_STATUS_ERR_NO_SOLUTION` (nu outside (-1, 1/4]: no k_t >= 0).
 ///
+/// Accuracy: inverts `dc_voigt_moduli` to 1e3 eps of k_n (k_n 1e2 to
+/// 1e12 N/m, k_t / k_n 0 to 1, n_c 3 to 14, porosity 0.25 to 0.6).
+///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -437,6 +461,9 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson_f32(
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_NO_SOLUTION`
 /// (G < 3 K / 5, beyond 8 ulp of rounding).
+///
+/// Accuracy: inverts `dc_voigt_moduli` to 1e3 eps of k_n (ranges as
+/// `dc_voigt_stiffness_from_youngs_poisson`).
 ///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
@@ -612,6 +639,9 @@ pub unsafe extern "C" fn dc_timestep_linear_critical_f32(
 /// - `impact_speed`: relative normal speed v (m/s), > 0.
 /// - `out`: delta_max (m).
 ///
+/// Accuracy: the energy balance (8/15) E* sqrt(R*) delta^(5/2) = m* v^2 / 2
+/// to 64 eps over E* 1e5 to 1e12 Pa, R* 1e-6 to 1 m, v 1e-3 to 1e3 m/s.
+///
 /// # Safety
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
@@ -664,6 +694,8 @@ pub unsafe extern "C" fn dc_hertz_max_overlap_f32(
 ///
 /// - Arguments as in `dc_hertz_max_overlap`.
 /// - `out`: t_c (s).
+///
+/// Accuracy: 2.9432752 delta_max / v to 16 eps.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -1435,6 +1467,9 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio_f32(
 ///
 /// Errors: also `DC_STATUS_ERR_NO_SOLUTION` when r would be below the
 /// smallest normal number (e below about 4e-10 in f32, 1.5e-77 in f64).
+///
+/// Accuracy: inverts `dc_thornton_ning_restitution_from_speed_ratio` to
+/// 1e4 eps relative (speed ratios 1e-3 and up).
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.

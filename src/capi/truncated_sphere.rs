@@ -594,7 +594,14 @@ unsafe fn distances_c<T: Real>(
         let d = positive(d)?;
         let rp = positive(radius_p)?;
         let rq = positive(radius_q)?;
-        Ok(contact_distances(d, rp, rq, plane(plane_kind)?))
+        let (a, b) = contact_distances(d, rp, rq, plane(plane_kind)?);
+        // Inputs each finite and positive can still overflow the radical
+        // plane ((R_p - R_q)(R_p + R_q) / 2d): refuse rather than return inf.
+        if a.is_finite() && b.is_finite() {
+            Ok((a, b))
+        } else {
+            Err(Error::OutOfDomain)
+        }
     };
     match run() {
         Ok((a, b)) => {
@@ -714,6 +721,13 @@ pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> S
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
 /// alias each other (inputs are copied first).
 ///
+/// Accurate domain (docs/DOMAIN.md): R_p0 1e-6 to 1 m, H 1e5 to 1e9 Pa,
+/// kappa / H 4 to 1e4, distances 0.5 to 1.1 R_p0. There: finite,
+/// non-negative forces, H <= P <= kappa, continuous across V1, X_c, the
+/// face cap and V2;
+/// the `_f32` twin within (1e-4 + 64 eps kappa / P) of the double result
+/// plus 64 eps 2 pi R_p0^2 P.
+///
 /// # Safety
 /// Non-NULL pointers valid and aligned for their stated lengths.
 #[unsafe(no_mangle)]
@@ -805,6 +819,8 @@ pub unsafe extern "C" fn dc_ts_particle_pass_f32(
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
 /// `DC_STATUS_ERR_UNKNOWN_OPTION`.
 ///
+/// Exactly symmetric in p and q; between the two estimates.
+///
 /// # Safety
 /// `out` NULL or valid.
 #[unsafe(no_mangle)]
@@ -841,8 +857,11 @@ pub unsafe extern "C" fn dc_ts_pair_force_f32(
 /// refuses it).
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
-/// `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_UNKNOWN_OPTION`. Outputs
-/// written only on success.
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (also when the inputs are so far apart in
+/// magnitude that the distances overflow), `DC_STATUS_ERR_UNKNOWN_OPTION`.
+/// Outputs written only on success.
+///
+/// Accuracy: r_p + r_q = d to 4 eps; swapping p and q swaps the result.
 ///
 /// # Safety
 /// Non-NULL pointers valid.
@@ -891,6 +910,29 @@ mod tests {
             voronoi: DC_TS_VORONOI_ON,
             single_contact: DC_TS_SINGLE_CONTACT_INITIAL,
         }
+    }
+
+    #[test]
+    fn contact_distances_overflow_is_an_error() {
+        // Regression (found by fuzzing): finite positive inputs whose
+        // radical plane overflows returned OK with r_p = inf.
+        let (mut a, mut b) = (7.0, 7.0);
+        let (mut a32, mut b32) = (7.0f32, 7.0f32);
+        unsafe {
+            assert_eq!(
+                dc_ts_contact_distances(1e-310, 1.0, 0.5, 0, &mut a, &mut b),
+                Status::ErrOutOfDomain
+            );
+            assert_eq!(
+                dc_ts_contact_distances(1.0, 1e300, 1e-3, 0, &mut a, &mut b),
+                Status::ErrOutOfDomain
+            );
+            assert_eq!(
+                dc_ts_contact_distances_f32(1e-30, 1e5, 1.0, 0, &mut a32, &mut b32),
+                Status::ErrOutOfDomain
+            );
+        }
+        assert_eq!((a, b, a32, b32), (7.0, 7.0, 7.0, 7.0));
     }
 
     #[test]
