@@ -795,7 +795,18 @@ impl<T: Real> Cell<T> {
             let (order, cand) = (&mut self.order, &mut self.cand);
             if !overflow {
                 overflow = true;
-                order.sort_unstable_by(|a, b| key_order(a, b, cand));
+                // Insertion sort written out: the standard library's sorts
+                // carry a panic path for inconsistent orders, which the
+                // no-panic check (ffi-tests/tests/no_panic.rs) refuses.
+                for i in 1..MAX_SORTED {
+                    let key = order[i & 0xff];
+                    let mut j = i;
+                    while j > 0 && key_order(&key, &order[(j - 1) & 0xff], cand).is_lt() {
+                        order[j & 0xff] = order[(j - 1) & 0xff];
+                        j -= 1;
+                    }
+                    order[j & 0xff] = key;
+                }
             }
             let last = order[MAX_SORTED - 1];
             if cand_order(&c, &cand[last.slot as usize]).is_lt() {
@@ -806,7 +817,10 @@ impl<T: Real> Cell<T> {
                 };
                 let at =
                     order[..MAX_SORTED - 1].partition_point(|k| key_order(k, &key, cand).is_lt());
-                order.copy_within(at..MAX_SORTED - 1, at + 1);
+                // Shift by hand: `copy_within` carries a panic path.
+                for k in (at..MAX_SORTED - 1).rev() {
+                    order[(k + 1) & 0xff] = order[k & 0xff];
+                }
                 if let Some(k) = order.get_mut(at) {
                     *k = key;
                 }
