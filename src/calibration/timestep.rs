@@ -329,11 +329,11 @@ mod tests {
         // overflowed f32 and the Thornton-Ning overlap came back as
         // inf / inf = NaN; p_y = f64::MAX gave an infinite yield speed.
         assert_eq!(
-            thornton_ning_max_overlap(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.25672828),
+            thornton_ning_max_overlap(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.2567283),
             Err(Error::OutOfDomain)
         );
         assert_eq!(
-            thornton_ning_impact(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.25672828),
+            thornton_ning_impact(1.0f32, 0.4717147, 4.732257e-15, 0.06560817, 0.2567283),
             Err(Error::OutOfDomain)
         );
         assert_eq!(

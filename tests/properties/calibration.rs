@@ -33,7 +33,7 @@ fn group_fields<T: Real>(g: &DimensionlessGroups<T>) -> [T; 4] {
 /// Any bit patterns: every helper returns finite values or an error, never
 /// a panic, an infinity or NaN. (Half the numbers are drawn from the
 /// domain, so that the accepted paths are reached too.)
-fn helpers_total<T: Real>(x: &Vec<f64>) -> Result<(), TestCaseError> {
+fn helpers_total<T: Real>(x: &[f64]) -> Result<(), TestCaseError> {
     let v: Vec<T> = x.iter().map(|&b| T::c(b)).collect();
     let one = |r: Result<T, Error>| total(r.map(|x| vec![x]));
     prop_assert!(one(restitution::linear(v[0])));
