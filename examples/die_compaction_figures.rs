@@ -1,0 +1,501 @@
+//! Figures and comparison numbers of the die-compaction demo (seed 000,
+//! sections 4 and 5, Figs. 7 and 8) from the CSVs the C host
+//! `demo/die_compaction.c` writes; `demo/run.sh` runs both.
+//!
+//! Reads `docs/die_compaction/<case>.csv` for the four cases of Table 1
+//! (missing files are skipped) and `docs/die_compaction/mcc-p_mass1e6.csv`
+//! (the mass-scaling check), writes
+//!
+//! - `docs/die_compaction_pressure.svg`: punch pressure against bed height,
+//!   the zero-porosity heights as dotted vertical lines (cf. Fig. 7);
+//! - `docs/die_compaction_coordination.svg`: mean coordination number
+//!   against bed height, with the seed's 4.5 and 9 (cf. Fig. 8);
+//! - `docs/die_compaction_regimes.svg`: the fraction of particles in each
+//!   regime of the model;
+//! - `docs/die_compaction_scaling.svg`: pressure and kinetic energy / work
+//!   for two mass scalings of MCC (P);
+//!
+//! and prints the numbers `docs/DIE_COMPACTION.md` quotes.
+//!
+//! `cargo run --example die_compaction_figures`
+
+use plotters::prelude::*;
+use std::collections::HashMap;
+use std::error::Error;
+
+const DIR: &str = "docs/die_compaction";
+const CASES: [(&str, &str); 4] = [
+    ("mcc-p", "MCC (P)"),
+    ("mcc-np", "MCC (NP)"),
+    ("lac-p", "MCC/LAC (P)"),
+    ("lac-np", "MCC/LAC (NP)"),
+];
+
+/// One CSV: its columns by name and the header values.
+struct Run {
+    label: String,
+    cols: HashMap<String, Vec<f64>>,
+    meta: HashMap<String, f64>,
+}
+
+impl Run {
+    fn read(path: &str, label: &str) -> Result<Run, Box<dyn Error>> {
+        let text = std::fs::read_to_string(path)?;
+        let mut names: Vec<String> = Vec::new();
+        let mut cols: HashMap<String, Vec<f64>> = HashMap::new();
+        let mut meta = HashMap::new();
+        for line in text.lines() {
+            if let Some(comment) = line.strip_prefix('#') {
+                // key=value pairs written by the host.
+                for (key, value) in comment.split_whitespace().filter_map(|w| w.split_once('=')) {
+                    if let Ok(v) = value.parse::<f64>() {
+                        meta.insert(key.to_string(), v);
+                    }
+                }
+            } else if names.is_empty() {
+                names = line.split(',').map(str::to_string).collect();
+            } else {
+                for (name, value) in names.iter().zip(line.split(',')) {
+                    cols.entry(name.clone())
+                        .or_default()
+                        .push(value.trim().parse()?);
+                }
+            }
+        }
+        Ok(Run {
+            label: label.to_string(),
+            cols,
+            meta,
+        })
+    }
+
+    fn col(&self, name: &str) -> &[f64] {
+        self.cols.get(name).map_or(&[], |v| v.as_slice())
+    }
+
+    /// (height, column) pairs.
+    fn series(&self, name: &str) -> Vec<(f64, f64)> {
+        self.col("height_mm")
+            .iter()
+            .copied()
+            .zip(self.col(name).iter().copied())
+            .collect()
+    }
+
+    /// The first height (mm) at which `name` reaches `level` during the
+    /// compression (rows go from high to low beds), linearly interpolated.
+    fn height_at(&self, name: &str, level: f64) -> Option<f64> {
+        let s = self.series(name);
+        s.windows(2).find_map(|w| {
+            let ((h0, y0), (h1, y1)) = (w[0], w[1]);
+            (y0 < level && y1 >= level).then(|| h0 + (level - y0) / (y1 - y0) * (h1 - h0))
+        })
+    }
+
+    /// The value of `name` at height `h` (mm), linearly interpolated.
+    fn value_at(&self, name: &str, h: f64) -> Option<f64> {
+        let s = self.series(name);
+        s.windows(2).find_map(|w| {
+            let ((h0, y0), (h1, y1)) = (w[0], w[1]);
+            (h0 >= h && h1 <= h).then(|| y0 + (h - h0) / (h1 - h0) * (y1 - y0))
+        })
+    }
+
+    /// Zero-porosity height of the case's model (mm): N V_s / A, with
+    /// V_s = (1 - phi_0) V_p0 (= V_p0 for the (NP) cases).
+    fn zero_porosity(&self) -> f64 {
+        self.meta
+            .get("zero_porosity_height_m")
+            .copied()
+            .unwrap_or(f64::NAN)
+            * 1e3
+    }
+}
+
+/// Labels of a log axis: 0.01, 0.1, 1, 10, 100 or 1e-5.
+fn log_label(v: &f64) -> String {
+    let e = v.log10().round() as i32;
+    match e {
+        0..=3 => format!("{}", 10_i64.pow(e as u32)),
+        -2..=-1 => format!("{}", 10f64.powi(e)),
+        _ => format!("1e{e}"),
+    }
+}
+
+fn style(k: usize) -> (RGBColor, bool) {
+    // MCC red, MCC/LAC blue; (P) solid, (NP) dashed.
+    let colour = if k < 2 {
+        RGBColor(200, 30, 30)
+    } else {
+        RGBColor(30, 60, 200)
+    };
+    (colour, k % 2 == 1)
+}
+
+fn legend_line(colour: RGBColor, dashed: bool) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| {
+        let pts = if dashed {
+            vec![(x, y), (x + 8, y)]
+        } else {
+            vec![(x, y), (x + 20, y)]
+        };
+        PathElement::new(pts, colour.stroke_width(2))
+    }
+}
+
+/// Curves of `name` against height, one per run.
+fn draw_curves<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    runs: &[(usize, Run)],
+    name: &str,
+) -> Result<(), Box<dyn Error>>
+where
+    DB::ErrorType: 'static,
+{
+    for (k, run) in runs {
+        let (colour, dashed) = style(*k);
+        let pts = run.series(name);
+        if dashed {
+            chart
+                .draw_series(DashedLineSeries::new(pts, 8, 5, colour.stroke_width(2)))?
+                .label(run.label.as_str())
+                .legend(legend_line(colour, true));
+        } else {
+            chart
+                .draw_series(LineSeries::new(pts, colour.stroke_width(2)))?
+                .label(run.label.as_str())
+                .legend(legend_line(colour, false));
+        }
+    }
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let runs: Vec<(usize, Run)> = CASES
+        .iter()
+        .enumerate()
+        .filter_map(|(k, (file, label))| {
+            Run::read(&format!("{DIR}/{file}.csv"), label)
+                .ok()
+                .map(|r| (k, r))
+        })
+        .collect();
+    if runs.is_empty() {
+        return Err(format!("no CSV in {DIR}: run demo/run.sh first").into());
+    }
+    let h_max = runs
+        .iter()
+        .flat_map(|(_, r)| r.col("height_mm").iter().copied())
+        .fold(0.0, f64::max);
+    let h_min = runs
+        .iter()
+        .map(|(_, r)| {
+            r.zero_porosity()
+                .min(r.col("height_mm").iter().copied().fold(f64::MAX, f64::min))
+        })
+        .fold(f64::MAX, f64::min);
+    let x_range = (h_min - 0.2).max(0.0)..(h_max + 0.1);
+
+    // Pressure against bed height (cf. seed Fig. 7).
+    {
+        let root =
+            SVGBackend::new("docs/die_compaction_pressure.svg", (900, 640)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let p_max = runs
+            .iter()
+            .flat_map(|(_, r)| r.col("pressure_upper_mpa").iter().copied())
+            .fold(0.0, f64::max);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "Die compaction, seed 000 scene: upper punch pressure (DEM through demcontact.h)",
+                ("sans-serif", 19),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x_range.clone(), 0.0..p_max * 1.05)?;
+        chart
+            .configure_mesh()
+            .x_desc("bed height (mm)")
+            .y_desc("upper punch pressure (MPa)")
+            .draw()?;
+        draw_curves(&mut chart, &runs, "pressure_upper_mpa")?;
+        for (k, run) in &runs {
+            let (colour, _) = style(*k);
+            let h0 = run.zero_porosity();
+            chart.draw_series(DottedLineSeries::new(
+                vec![(h0, 0.0), (h0, p_max * 1.05)],
+                2,
+                6,
+                move |c| Circle::new(c, 1, colour.filled()),
+            ))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        root.draw(&Text::new(
+            "dotted: zero-porosity height of each case (N V_s / A; V_s = V_p0 for NP)",
+            (80, 615),
+            ("sans-serif", 14),
+        ))?;
+        root.present()?;
+    }
+
+    // Coordination number against bed height (cf. seed Fig. 8).
+    {
+        let root =
+            SVGBackend::new("docs/die_compaction_coordination.svg", (900, 640)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let z_max = runs
+            .iter()
+            .flat_map(|(_, r)| r.col("coordination").iter().copied())
+            .fold(0.0, f64::max);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "Die compaction: mean coordination number (particle-particle contacts)",
+                ("sans-serif", 19),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(50)
+            .build_cartesian_2d(x_range.clone(), 0.0..z_max * 1.05)?;
+        chart
+            .configure_mesh()
+            .x_desc("bed height (mm)")
+            .y_desc("mean coordination number")
+            .draw()?;
+        draw_curves(&mut chart, &runs, "coordination")?;
+        chart.draw_series(DashedLineSeries::new(
+            vec![(x_range.start, 4.5), (x_range.end, 4.5)],
+            6,
+            6,
+            BLACK.stroke_width(1),
+        ))?;
+        chart.draw_series(DottedLineSeries::new(
+            vec![(x_range.start, 9.0), (x_range.end, 9.0)],
+            2,
+            6,
+            |c| Circle::new(c, 1, BLACK.filled()),
+        ))?;
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        root.draw(&Text::new(
+            "dashed: 4.5 (jamming, seed 000 sec. 5.2); dotted: 9 (incipient elastic)",
+            (80, 615),
+            ("sans-serif", 14),
+        ))?;
+        root.present()?;
+    }
+
+    // Fractions of particles in each regime.
+    {
+        let root =
+            SVGBackend::new("docs/die_compaction_regimes.svg", (900, 640)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "Die compaction: particles past X_c (solid) and in the bulk branch V <= V2 (dashed)",
+                ("sans-serif", 19),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(50)
+            .build_cartesian_2d(x_range.clone(), 0.0..1.02)?;
+        chart
+            .configure_mesh()
+            .x_desc("bed height (mm)")
+            .y_desc("fraction of particles")
+            .draw()?;
+        for (k, run) in &runs {
+            let (colour, _) = style(*k);
+            chart
+                .draw_series(LineSeries::new(
+                    run.series("frac_extrapolated"),
+                    colour
+                        .mix(if k % 2 == 0 { 1.0 } else { 0.5 })
+                        .stroke_width(2),
+                ))?
+                .label(run.label.as_str())
+                .legend(legend_line(colour, false));
+            chart.draw_series(DashedLineSeries::new(
+                run.series("frac_bulk"),
+                8,
+                5,
+                colour
+                    .mix(if k % 2 == 0 { 1.0 } else { 0.5 })
+                    .stroke_width(2),
+            ))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        root.present()?;
+    }
+
+    // Mass-scaling check.
+    let check = Run::read(&format!("{DIR}/mcc-p_mass1e6.csv"), "MCC (P), mass x 1e6");
+    let main_run = runs.iter().find(|(k, _)| *k == 0).map(|(_, r)| r);
+    if let (Ok(check), Some(main_run)) = (&check, main_run) {
+        let root =
+            SVGBackend::new("docs/die_compaction_scaling.svg", (1100, 500)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let (left, right) = root.split_horizontally(550);
+        let scale_of = |r: &Run| r.meta.get("mass_scale").copied().unwrap_or(f64::NAN);
+        let pairs = [
+            (main_run, RGBColor(200, 30, 30), false),
+            (check, RGBColor(0, 0, 0), true),
+        ];
+        let mut chart = ChartBuilder::on(&left)
+            .caption("MCC (P): pressure, two mass scalings", ("sans-serif", 17))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x_range.clone(), (1e-2..400.0).log_scale())?;
+        chart
+            .configure_mesh()
+            .x_desc("bed height (mm)")
+            .y_desc("upper punch pressure (MPa)")
+            .y_label_formatter(&log_label)
+            .draw()?;
+        for (run, colour, dashed) in pairs {
+            let pts: Vec<_> = run
+                .series("pressure_upper_mpa")
+                .into_iter()
+                .filter(|p| p.1 > 1e-2)
+                .collect();
+            let label = format!("mass x {:.0e}", scale_of(run));
+            if dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(pts, 6, 4, colour.stroke_width(2)))?
+                    .label(label)
+                    .legend(legend_line(colour, true));
+            } else {
+                chart
+                    .draw_series(LineSeries::new(pts, colour.stroke_width(2)))?
+                    .label(label)
+                    .legend(legend_line(colour, false));
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        let mut chart = ChartBuilder::on(&right)
+            .caption(
+                "kinetic energy / work done by the punch",
+                ("sans-serif", 17),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x_range.clone(), (1e-7..10.0).log_scale())?;
+        chart
+            .configure_mesh()
+            .x_desc("bed height (mm)")
+            .y_desc("kinetic energy / work")
+            .y_label_formatter(&log_label)
+            .draw()?;
+        for (run, colour, dashed) in pairs {
+            let pts: Vec<_> = run
+                .col("height_mm")
+                .iter()
+                .zip(run.col("kinetic_j").iter().zip(run.col("work_j")))
+                .filter(|(_, (_, w))| **w > 0.0)
+                .map(|(h, (e, w))| (*h, (e / w).max(1e-7)))
+                .collect();
+            let label = format!("mass x {:.0e}", scale_of(run));
+            if dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(pts, 6, 4, colour.stroke_width(2)))?
+                    .label(label)
+                    .legend(legend_line(colour, true));
+            } else {
+                chart
+                    .draw_series(LineSeries::new(pts, colour.stroke_width(2)))?
+                    .label(label)
+                    .legend(legend_line(colour, false));
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        root.present()?;
+
+        // Largest pressure difference between the scalings above 1 MPa.
+        let mut worst: (f64, f64) = (0.0, 0.0);
+        for (h, p) in main_run.series("pressure_upper_mpa") {
+            if p < 1.0 {
+                continue;
+            }
+            if let Some(q) = check.value_at("pressure_upper_mpa", h) {
+                let rel = (q - p).abs() / p;
+                if rel > worst.0 {
+                    worst = (rel, h);
+                }
+            }
+        }
+        println!(
+            "mass scaling: mass x {:.0e} against x {:.0e}: largest relative pressure difference above 1 MPa {:.1} % (at {:.2} mm)",
+            scale_of(main_run),
+            scale_of(check),
+            worst.0 * 100.0,
+            worst.1
+        );
+    }
+
+    // The numbers of docs/DIE_COMPACTION.md.
+    println!(
+        "{:<14} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8} {:>8}",
+        "case",
+        "h0 mm",
+        "h@1MPa",
+        "h@5MPa",
+        "h@Z4.5",
+        "P@Z4.5",
+        "h@Z9",
+        "P@Z9",
+        "h@100MPa",
+        "h_end",
+        "h_zero"
+    );
+    for (_, r) in &runs {
+        let f = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.2}"));
+        let h_z45 = r.height_at("coordination", 4.5);
+        let h_z9 = r.height_at("coordination", 9.0);
+        println!(
+            "{:<14} {:>8.2} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8.2} {:>8.2}",
+            r.label,
+            r.col("height_mm").first().copied().unwrap_or(f64::NAN),
+            f(r.height_at("pressure_upper_mpa", 1.0)),
+            f(r.height_at("pressure_upper_mpa", 5.0)),
+            f(h_z45),
+            f(h_z45.and_then(|h| r.value_at("pressure_upper_mpa", h))),
+            f(h_z9),
+            f(h_z9.and_then(|h| r.value_at("pressure_upper_mpa", h))),
+            f(r.height_at("pressure_upper_mpa", 100.0)),
+            r.col("height_mm").last().copied().unwrap_or(f64::NAN),
+            r.zero_porosity(),
+        );
+    }
+    println!("wrote docs/die_compaction_{{pressure,coordination,regimes,scaling}}.svg");
+    Ok(())
+}
