@@ -10,7 +10,9 @@
 //! 3. header self-containment checks: the header alone, included twice, as
 //!    C99, C11, C++11 and C++17;
 //! 4. two canaries (`canary/*.c`, a heap overflow and a signed overflow)
-//!    with the sanitizer flags, which the tests require to be caught.
+//!    with the sanitizer flags, which the tests require to be caught;
+//! 5. the die-compaction demo host `demo/die_compaction.c` (plain and
+//!    sanitized), which `tests/die_compaction.rs` runs on a small case.
 //!
 //! A compile error fails the build, hence the test run. `tests/c_programs.rs`
 //! runs the executables; the list is generated into `OUT_DIR/c_tests.rs`.
@@ -105,6 +107,23 @@ fn main() {
         ));
     }
     fs::write(out.join("c_tests.rs"), tests).unwrap();
+
+    // The die-compaction demo host, built the same way (plain and
+    // sanitized); tests/die_compaction.rs runs it on a small case.
+    println!("cargo:rerun-if-changed=../demo");
+    let demo = root.join("demo").join("die_compaction.c");
+    for (sanitize, var) in [
+        (false, "DC_DIE_COMPACTION"),
+        (true, "DC_DIE_COMPACTION_SANITIZED"),
+    ] {
+        let exe = bin.join(if sanitize {
+            "die_compaction_sanitized"
+        } else {
+            "die_compaction"
+        });
+        link_program(&demo, &exe, sanitize, &include, &lib);
+        println!("cargo:rustc-env={var}={}", exe.display());
+    }
 }
 
 /// Extracts the first ```c block of README.md into `OUT_DIR`.
