@@ -1,37 +1,38 @@
 /*
  * Die compaction of granules with the extended truncated-sphere model
  * (seed 000, sections 4 and 5): a complete DEM host in C99 that uses
- * demcontact through include/demcontact.h only.
+ * demcontact through include/demcontact.h only. docs/DIE_COMPACTION.md
+ * explains the choices and compares the results with the seed.
  *
- * Scene: monodisperse spheres in a cylindrical die (diameter 11.3 mm), a
- * stationary lower punch (z = 0) and an upper punch (z = h) moving down at
- * constant speed. Two phases: the particles, placed at random with random
- * velocities, settle under gravity below a lid; then the upper punch
- * compresses the bed until the punch pressure reaches a limit.
+ * Scene: equal spheres in a cylindrical die (diameter 11.3 mm), a fixed
+ * lower punch (z = 0) and an upper punch (z = h) moving down at constant
+ * speed. Two phases: particles placed at random with random velocities
+ * settle under gravity below a lid; then the upper punch compresses the
+ * bed until the punch pressure reaches a limit.
  *
  * Who does what:
- *   kernel  contact kinematics (dc_contact_sphere_sphere / _wall), the
+ *   kernel  contact kinematics (dc_contact_sphere_sphere / _wall); the
  *           tangential spring with Coulomb limit and the damping
- *           (dc_model_evaluate), the truncated-sphere normal force
- *           (dc_ts_particle_pass per particle, dc_ts_pair_force per pair),
+ *           (dc_model_evaluate); the truncated-sphere normal force
+ *           (dc_ts_particle_pass per particle, dc_ts_pair_force per pair);
  *           the Voronoi cells (dc_voronoi_cell_compute) and their
  *           linearised volumes (dc_voronoi_volume_linear);
- *   host    particles, neighbour lists (a cell grid with a Verlet skin),
- *           contact histories, walls, time integration, output.
+ *   host    particles, neighbour lists (cell grid, Verlet skin), contact
+ *           histories, walls, time integration, output.
  *
  * One step (function `step`):
- *   1. neighbour lists: rebuilt when a particle moved by half the skin;
- *      histories are carried over, every cell is recomputed exactly;
- *   2. cells: each particle's volume is the linearised update of its last
- *      exact cell; the cell is recomputed when the kernel's error estimate
- *      exceeds the tolerance, or when a new contact has no face yet;
+ *   1. lists: rebuilt when a particle has moved by half the skin; contact
+ *      histories carried over; every cell recomputed exactly;
+ *   2. cells: each volume is the linearised update of the particle's last
+ *      exact cell, recomputed exactly when the kernel's error estimate
+ *      exceeds the tolerance or a new contact has no face yet;
  *   3. per-particle pass: distances, ids and face areas of the particle's
  *      contacts (neighbours and walls) -> one force estimate per contact;
  *   4. per-pair step: the two estimates -> the normal force; with the
- *      kinematics -> tangential force, damping, torques (dc_model_evaluate);
- *   5. integration (semi-implicit Euler), punch motion, bookkeeping.
+ *      kinematics -> friction, damping, torques (dc_model_evaluate);
+ *   5. integration (semi-implicit Euler) and the punch.
  *
- * Units: SI throughout. Usage: die_compaction --help.
+ * SI units throughout. Usage: die_compaction --help.
  */
 #include <math.h>
 #include <stdint.h>
@@ -42,12 +43,12 @@
 
 #include "demcontact.h"
 
-/* ------------------------------------------------------------------ */
-/* Small helpers                                                        */
-/* ------------------------------------------------------------------ */
-
 #define PI 3.14159265358979323846
 #define GRAVITY 9.81
+
+/* ------------------------------------------------------------------ */
+/* Helpers                                                              */
+/* ------------------------------------------------------------------ */
 
 static dc_vec3 vec(double x, double y, double z) {
     dc_vec3 v;
@@ -60,10 +61,11 @@ static dc_vec3 add(dc_vec3 a, dc_vec3 b) { return vec(a.x + b.x, a.y + b.y, a.z 
 static dc_vec3 sub(dc_vec3 a, dc_vec3 b) { return vec(a.x - b.x, a.y - b.y, a.z - b.z); }
 static dc_vec3 scale(dc_vec3 a, double s) { return vec(a.x * s, a.y * s, a.z * s); }
 static double dot(dc_vec3 a, dc_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-static double norm(dc_vec3 a) { return sqrt(dot(a, a)); }
+static double dist2(dc_vec3 a, dc_vec3 b) { return dot(sub(a, b), sub(a, b)); }
+static double max2(double a, double b) { return a > b ? a : b; }
 
-/* Every kernel call returns a status; a failure here is a bug in the host
- * (or an input outside the model's domain): report it and stop. */
+/* Every kernel call returns a status. A failure is a host bug or an input
+ * outside the model's domain: report it and stop. */
 static void fail(const char *call, int line, dc_status s) {
     fprintf(stderr, "\ndie_compaction.c:%d: %s: %s\n", line, call, dc_status_description((uint32_t)s));
     exit(2);
@@ -82,19 +84,19 @@ static void *xcalloc(size_t n, size_t size) {
     }
     return p;
 }
+#define ALLOC(p, n) ((p) = xcalloc((size_t)(n), sizeof *(p)))
 
-/* splitmix64: a reproducible random stream. */
+/* splitmix64: a reproducible random stream in [0, 1). */
 static uint64_t rng_state = 1;
 static double uniform(void) {
     uint64_t z = (rng_state += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (double)(z >> 11) * (1.0 / 9007199254740992.0);
+    return (double)((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
 }
 
 /* ------------------------------------------------------------------ */
-/* The four cases of seed 000, Table 1 (density: Table 2, effective)    */
+/* The scene of seed 000: Table 1, densities from Table 2, section 4    */
 /* ------------------------------------------------------------------ */
 
 typedef struct {
@@ -114,128 +116,109 @@ static const material CASES[4] = {
     {"lac-np", 0.522e-3, 662, 53.1e6, 4.17e9, 0.0, 1270.0},
 };
 
-/* Seed 000, section 4: tangential spring 100 N/mm, friction 0.5
- * (particle-particle) and 0.1 (particle-wall), damping fraction 0.3. */
-#define TANGENTIAL_STIFFNESS 1.0e5
-#define FRICTION_PP 0.5
-#define FRICTION_PW 0.1
+#define TANGENTIAL_STIFFNESS 1.0e5 /* N/m (100 N/mm) */
+#define FRICTION_PP 0.5            /* particle-particle */
+#define FRICTION_PW 0.1            /* particle-wall */
 #define DAMPING_FRACTION 0.3
 
 /* A contact enters the per-particle pass when its plane lies within
- * REACH * max(R_p0, R) of the centre, R the particle's truncated-sphere
- * radius at the previous step: the truncated sphere grows past R_p0 where
- * it has few contacts (Eq. 10: +0.5 % at 10 % strain with two; the run
- * reports the largest R / R_p0), and the margin covers one step's growth.
- * Planes the sphere does not reach get zero force, so the margin changes
- * nothing but the cost. */
+ * REACH max(R_p0, R) of the centre, R the particle's truncated-sphere
+ * radius at the previous step: R grows past R_p0 where a particle has few
+ * contacts (Eq. 10), and the margin covers one step's growth. Planes the
+ * sphere does not reach get zero force, so the margin costs time only. */
 #define REACH 1.02
 
-/* Contact ids given to the pass: the neighbour's index, or a wall index
- * with the top bit set. Walls: 0 lower punch, 1 upper punch, 2 die. */
-#define WALL_ID(w) ((UINT64_C(1) << 63) | (uint64_t)(w))
+/* Most neighbours in one particle's list (scratch buffer sizes). */
+#define MAX_LIST 4096
+
+/* Contact ids in the pass: the neighbour's index, or a wall index with the
+ * top bit set. */
 #define N_WALLS 3
-#define LOWER 0
-#define UPPER 1
-#define DIE 2
+enum { LOWER, UPPER, DIE };
+#define WALL_ID(w) ((UINT64_C(1) << 63) | (uint64_t)(w))
 
 /* ------------------------------------------------------------------ */
 /* Host data                                                            */
 /* ------------------------------------------------------------------ */
 
 typedef struct {
-    /* options */
     const material *mat;
     int n;
-    double die_radius;    /* m */
-    double mass_scale;    /* inertia factor of the compression */
-    double settle_scale;  /* inertia factor of the settling */
-    double punch_speed;   /* m/s */
-    double stop_pressure; /* Pa */
-    double dt_factor;     /* time step as a fraction of the critical step */
-    int die_planes;       /* M: the die wall is a circumscribed M-gon for the cells */
-    double vol_tol;       /* relative linearisation error that triggers an exact cell */
-    double out_every;     /* m of punch travel between CSV rows */
+    double die_radius, mass_scale, settle_scale, punch_speed, stop_pressure, dt_factor, vol_tol, out_every;
+    int die_planes;
     unsigned seed;
     const char *csv;
-    int check; /* 1: exit non-zero when an invariant fails */
+    int check;
 } options;
+
+/* One entry of particle i's neighbour list: neighbour j. */
+typedef struct {
+    uint32_t j;
+    int rev;            /* index of the entry j -> i */
+    double est;         /* i's force estimate for this contact this step (N) */
+    double face;        /* area of i's cell face with j at the last exact cell; 0: none */
+    int seen;           /* j was within reach, or had a face, at the last exact cell */
+    dc_history history; /* the pair's contact history; kept in the i < j entry */
+} entry;
 
 typedef struct {
     int n;
-    double R, m_real, m, inertia, grav_mass; /* grav_mass: the mass gravity acts on */
+    double R, m_real, m, inertia, weight; /* m, inertia: scaled; weight: gravity force (N) */
     dc_vec3 *x, *v, *w, *f, *t;
     double *radii;
 
     /* Contact model. */
-    dc_ts_params ts_cells; /* Voronoi extension on (compression) */
-    dc_ts_params ts_plain; /* P = H, no cells (settling) */
+    dc_ts_params ts_cells, ts_plain; /* Voronoi extension on / off (P = H) */
     const dc_ts_params *ts;
     dc_ts_derived derived;
-    dc_ts_state *state; /* one per particle (the model's per-particle history) */
+    dc_ts_state *state; /* per particle: the model's history */
     dc_ts_output *out;
-    dc_model pp, pw;    /* tangential + damping, particle-particle and -wall */
-    double k_pp, k_pw;  /* stiffness behind the damping (see make_models) */
+    double *reach;      /* per particle: REACH max(R_p0, R) */
+    dc_model pp, pw;    /* friction and damping: particle-particle, -wall */
+    double k_pp, k_pw;
 
     /* Die and punches. */
     double Rd, h, vh; /* die radius, upper punch height and velocity */
-    int M;            /* die planes for the cells */
-    double poly_area; /* area of the circumscribed M-gon */
+    int M;            /* the die seen by the cells: circumscribed M-gon */
+    double west[N_WALLS], *wall_est; /* wall estimates: n x N_WALLS */
+    dc_history *wall_history;        /* n x N_WALLS */
 
-    /* Neighbour lists (CSR): particle i's entries are start[i]..start[i+1]-1,
-     * sorted by neighbour index. Per entry k (i -> j): */
+    /* Neighbour lists (CSR): particle i's entries are list[start[i] ..
+     * start[i+1]-1], sorted by j; j is listed when closer than
+     * max(built_i, built_j). */
     int *start;
-    uint32_t *nbr;          /* j */
-    int *rev;               /* the entry j -> i */
-    double *est;            /* i's force estimate for this contact (N), this step */
-    dc_history *hist;       /* contact history, kept in the entry with i < j */
-    dc_voronoi_face *face;  /* the face of i's cell with j (exact cell; shared or not) */
-    unsigned char *seen;    /* j was within reach when i's cell was computed */
-    double *farea;          /* area of that face, 0 if not shared (hot copy) */
-    /* The shared faces only, packed at the front of i's range (nsh[i] of
-     * them): what the linearised volume needs, with x_j at the exact cell. */
-    int *nsh;
-    dc_voronoi_face *sface;
-    uint32_t *sj;
-    dc_vec3 *sxref;
+    entry *list;
     size_t cap;
-    double *rad;            /* per particle: list radius wanted at the next build */
-    double *built;          /* per particle: list radius of the current build (with skin) */
-    double skin, max_disp;  /* skin; largest displacement since the build */
-    dc_vec3 *xbuild;        /* positions at the last list build */
-    int *bin_start, *bin_list;
+    double *rad, *built; /* list radius wanted next; of the current build */
+    double skin, max_disp;
+    dc_vec3 *xbuild;
 
-    /* Walls in the per-particle pass: distance and estimate per wall. */
-    double (*wdist)[N_WALLS], (*west)[N_WALLS];
-    dc_history (*whist)[N_WALLS];
-
-    /* Cells. */
+    /* Cells. Per particle: the last exact cell, and for the linearised
+     * volume its shared faces with the partners' positions then (packed in
+     * i's range of the list arrays), its wall faces (max_walls slots). */
     int use_cells;
     dc_voronoi_workspace *ws;
     dc_voronoi_cell *cell;
-    double *vol;          /* current (linearised) volume */
-    dc_vec3 *xcell;       /* x_i when its cell was computed */
-    double *hcell;        /* h when its cell was computed */
-    int max_walls, *nvw;  /* per particle: number of planes given to the cell */
-    dc_wall *vw;          /* the planes (n * max_walls) */
-    dc_voronoi_face *vwf; /* their faces */
-    unsigned char *vwkind;
-    int *nsw;             /* the shared wall faces, packed as above */
-    dc_voronoi_face *swf;
-    unsigned char *swkind;
-    double *reach;        /* contact reach of the pass: CONTACT_RANGE max(R_p0, R) */
+    double *vol, *hcell;
+    dc_vec3 *xcell;
+    int *nfaces, *nwall_faces, max_walls;
+    dc_voronoi_face *faces, *wall_faces, *face_buf, *wall_buf;
+    uint32_t *face_j;
+    dc_vec3 *face_x, *disp, *wall_disp;
+    uint32_t *idx;
+    unsigned char *wall_kind, *kind_buf;
+    dc_wall *planes;
 
     /* Statistics. */
-    long steps, exact_cells, rebuilds;
+    long steps, exact_cells, rebuilds, escaped, dropped;
     double work, max_radius_ratio;
-    long escaped, dropped;
 } scene;
 
 /* ------------------------------------------------------------------ */
-/* Contact model: truncated sphere (normal), linear spring + Coulomb    */
+/* Contact model                                                        */
 /* ------------------------------------------------------------------ */
 
-static void make_models(scene *s, const options *o) {
-    const material *mt = o->mat;
+static void make_models(scene *s, const material *mt) {
     dc_ts_spec ts;
     dc_model_spec spec;
     uint32_t bad = DC_FIELD_NONE;
@@ -251,21 +234,20 @@ static void make_models(scene *s, const options *o) {
     ts.voronoi = DC_TS_VORONOI_ON;
     DC(dc_ts_prepare(&ts, &s->ts_cells));
     DC(dc_ts_derived_values(&s->ts_cells, &s->derived));
-    /* Settling: P = H, no cells, and the (NP) lambda for both (P) and (NP),
-     * so that the two start from the same packing (under gravity lambda
-     * only moves R by parts in 1e7). */
+    /* Settling: no cells (P = H) and the (NP) lambda for (P) and (NP)
+     * alike, so both compress the same packing (under gravity lambda moves
+     * R by parts in 1e7). */
     ts.voronoi = DC_TS_VORONOI_OFF;
     ts.porosity = 0.0;
     DC(dc_ts_prepare(&ts, &s->ts_plain));
 
-    /* The kernel's model descriptor gives the tangential spring, its
-     * Coulomb limit and the damping. Its normal slot carries the
-     * truncated-sphere force: a linear slot of stiffness k fed with the
-     * overlap F_ts / k returns F_ts + c v_n (clamped at 0), c = 2 zeta
-     * sqrt(m* k). k only sets the damping: the small-strain stiffness of
-     * the truncated sphere, pi H R_p0 for a pair (S ~ pi R_p0 delta) and
-     * 2 pi H R_p0 for a wall (S ~ 2 pi R_p0 delta). The Coulomb limit and
-     * the rolling law see this normal force. */
+    /* The model descriptor gives friction (tangential spring, Coulomb
+     * limit) and damping. Its normal slot carries the truncated-sphere
+     * force F: a linear slot of stiffness k fed the overlap F / k returns
+     * F + c v_n (clamped at 0), c = 2 zeta sqrt(m* k), and the Coulomb
+     * limit sees that force. k sets the damping only: the truncated
+     * sphere's small-strain stiffness, pi H R_p0 for a pair (S = pi R_p0
+     * delta) and 2 pi H R_p0 for a wall (S = 2 pi R_p0 delta). */
     s->k_pp = PI * mt->hardness * mt->radius;
     s->k_pw = 2.0 * PI * mt->hardness * mt->radius;
     memset(&spec, 0, sizeof spec);
@@ -277,16 +259,10 @@ static void make_models(scene *s, const options *o) {
     spec.coulomb_spring.damping_fraction = DAMPING_FRACTION;
     spec.linear_normal.stiffness = s->k_pp;
     spec.coulomb_spring.friction = FRICTION_PP;
-    if (dc_model_prepare(&spec, &s->pp, &bad) != DC_STATUS_OK) {
-        fprintf(stderr, "bad model field %u\n", (unsigned)bad);
-        exit(2);
-    }
+    DC(dc_model_prepare(&spec, &s->pp, &bad)); /* on error, bad names the field */
     spec.linear_normal.stiffness = s->k_pw;
     spec.coulomb_spring.friction = FRICTION_PW;
-    if (dc_model_prepare(&spec, &s->pw, &bad) != DC_STATUS_OK) {
-        fprintf(stderr, "bad model field %u\n", (unsigned)bad);
-        exit(2);
-    }
+    DC(dc_model_prepare(&spec, &s->pw, &bad));
 }
 
 static dc_particle particle(const scene *s, int i) {
@@ -299,8 +275,8 @@ static dc_particle particle(const scene *s, int i) {
     return p;
 }
 
-/* The wall planes of the contacts: punches, and for the die the tangent
- * plane of the cylinder at the point nearest to the particle. */
+/* The wall of a contact: a punch, or the die's tangent plane at the point
+ * of the cylinder nearest to the particle. */
 static dc_wall contact_wall(const scene *s, int i, int w) {
     dc_wall wall;
     memset(&wall, 0, sizeof wall);
@@ -312,7 +288,7 @@ static dc_wall contact_wall(const scene *s, int i, int w) {
         wall.velocity = vec(0, 0, s->vh);
     } else {
         double rho = hypot(s->x[i].x, s->x[i].y);
-        dc_vec3 e = rho > 0 ? vec(s->x[i].x / rho, s->x[i].y / rho, 0) : vec(1, 0, 0);
+        dc_vec3 e = rho > 0.0 ? vec(s->x[i].x / rho, s->x[i].y / rho, 0) : vec(1, 0, 0);
         wall.point = scale(e, s->Rd);
         wall.normal = scale(e, -1.0);
     }
@@ -326,125 +302,99 @@ static double wall_distance(const scene *s, int i, int w) {
 }
 
 /* ------------------------------------------------------------------ */
-/* Neighbour lists with history transfer                                */
+/* Neighbour lists and history storage                                  */
 /* ------------------------------------------------------------------ */
 
-static int cmp_u32(const void *a, const void *b) {
-    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+static int cmp_entry(const void *a, const void *b) {
+    uint32_t x = ((const entry *)a)->j, y = ((const entry *)b)->j;
     return (x > y) - (x < y);
 }
 
-/* Builds the lists: j is in i's list (and i in j's) when their centre
- * distance is below max(rad_i, rad_j) + skin; a cell grid of bin size
- * max(rad) + skin finds them. Histories of pairs present in both the old
- * and the new list are carried over. */
+static int bin(double v, double lo, double size, int nb) {
+    int k = (int)floor((v - lo) / size);
+    return k < 0 ? 0 : (k >= nb ? nb - 1 : k);
+}
+
+/* Builds the lists with a cell grid (bin size: the largest list radius).
+ * A pair present before and after keeps its contact history: both lists
+ * are sorted by j, so one merge per particle finds it. */
 static void build_lists(scene *s) {
+    entry *old = s->list;
+    int *old_start = s->start, i, nx, nz, *bin_of, *count, *order, *fill;
     double b = 0.0;
     size_t used = 0;
-    int i, nx, nz, nbins;
-    int *bin_of, *count, *order;
-    int *old_start = s->start;
-    uint32_t *old_nbr = s->nbr;
-    dc_history *old_hist = s->hist;
 
+    for (i = 0; i < s->n; i++) b = max2(b, s->built[i] = s->rad[i] + s->skin);
+    nx = (int)ceil(2.0 * s->Rd / b);
+    nz = (int)ceil((s->h + s->R) / b);
+    ALLOC(bin_of, s->n);
+    ALLOC(count, nx * nx * nz + 1);
+    ALLOC(fill, nx * nx * nz);
+    ALLOC(order, s->n);
     for (i = 0; i < s->n; i++) {
-        s->built[i] = s->rad[i] + s->skin;
-        if (s->built[i] > b) b = s->built[i];
-    }
-    nx = (int)ceil(2.0 * s->Rd / b) > 0 ? (int)ceil(2.0 * s->Rd / b) : 1;
-    nz = (int)ceil((s->h + s->R) / b) > 0 ? (int)ceil((s->h + s->R) / b) : 1;
-    nbins = nx * nx * nz;
-    bin_of = xcalloc((size_t)s->n, sizeof *bin_of);
-    count = xcalloc((size_t)nbins + 1, sizeof *count);
-    order = xcalloc((size_t)s->n, sizeof *order);
-
-#define BIN(v, lo, nb) ((int)floor(((v) - (lo)) / b) < 0 ? 0 : ((int)floor(((v) - (lo)) / b) >= (nb) ? (nb) - 1 : (int)floor(((v) - (lo)) / b)))
-    for (i = 0; i < s->n; i++) {
-        int bx = BIN(s->x[i].x, -s->Rd, nx), by = BIN(s->x[i].y, -s->Rd, nx), bz = BIN(s->x[i].z, 0.0, nz);
-        bin_of[i] = (bz * nx + by) * nx + bx;
+        bin_of[i] = (bin(s->x[i].z, 0.0, b, nz) * nx + bin(s->x[i].y, -s->Rd, b, nx)) * nx + bin(s->x[i].x, -s->Rd, b, nx);
         count[bin_of[i] + 1]++;
     }
-    for (i = 0; i < nbins; i++) count[i + 1] += count[i];
-    {
-        int *fill = xcalloc((size_t)nbins, sizeof *fill);
-        for (i = 0; i < s->n; i++) order[count[bin_of[i]] + fill[bin_of[i]]++] = i;
-        free(fill);
-    }
+    for (i = 0; i < nx * nx * nz; i++) count[i + 1] += count[i];
+    for (i = 0; i < s->n; i++) order[count[bin_of[i]] + fill[bin_of[i]]++] = i;
 
-    s->start = xcalloc((size_t)s->n + 1, sizeof *s->start);
-    s->nbr = xcalloc(s->cap, sizeof *s->nbr);
+    ALLOC(s->start, s->n + 1);
+    ALLOC(s->list, s->cap);
     for (i = 0; i < s->n; i++) {
-        int b0 = bin_of[i], bx = b0 % nx, by = (b0 / nx) % nx, bz = b0 / (nx * nx), dx, dy, dz;
+        int bx = bin_of[i] % nx, by = bin_of[i] / nx % nx, bz = bin_of[i] / (nx * nx), dx, dy, dz, q, k;
         s->start[i] = (int)used;
         for (dz = -1; dz <= 1; dz++)
             for (dy = -1; dy <= 1; dy++)
                 for (dx = -1; dx <= 1; dx++) {
-                    int cx = bx + dx, cy = by + dy, cz = bz + dz, c, q;
+                    int cx = bx + dx, cy = by + dy, cz = bz + dz, c;
                     if (cx < 0 || cy < 0 || cz < 0 || cx >= nx || cy >= nx || cz >= nz) continue;
                     c = (cz * nx + cy) * nx + cx;
                     for (q = count[c]; q < count[c + 1]; q++) {
                         int j = order[q];
-                        double r = s->built[i] > s->built[j] ? s->built[i] : s->built[j];
-                        if (j == i || norm(sub(s->x[j], s->x[i])) >= r) continue;
+                        double r = max2(s->built[i], s->built[j]);
+                        if (j == i || dist2(s->x[j], s->x[i]) >= r * r) continue;
                         if (used == s->cap) {
                             s->cap *= 2;
-                            s->nbr = realloc(s->nbr, s->cap * sizeof *s->nbr);
-                            if (!s->nbr) exit(2);
+                            s->list = realloc(s->list, s->cap * sizeof *s->list);
+                            if (!s->list) exit(2);
                         }
-                        s->nbr[used++] = (uint32_t)j;
+                        memset(&s->list[used], 0, sizeof *s->list);
+                        s->list[used++].j = (uint32_t)j;
                     }
                 }
-        qsort(s->nbr + s->start[i], used - (size_t)s->start[i], sizeof *s->nbr, cmp_u32);
+        qsort(s->list + s->start[i], used - (size_t)s->start[i], sizeof *s->list, cmp_entry);
+        if (old) { /* history transfer */
+            int a = old_start[i];
+            for (k = s->start[i]; k < (int)used; k++) {
+                while (a < old_start[i + 1] && old[a].j < s->list[k].j) a++;
+                if (a < old_start[i + 1] && old[a].j == s->list[k].j) s->list[k].history = old[a].history;
+            }
+        }
     }
     s->start[s->n] = (int)used;
-#undef BIN
-
-    /* Per-entry arrays, sized to the (possibly grown) capacity. */
-    s->hist = xcalloc(s->cap, sizeof *s->hist);
-    free(s->rev);
-    free(s->est);
-    free(s->face);
-    free(s->seen);
-    free(s->farea);
-    free(s->sface);
-    free(s->sj);
-    free(s->sxref);
-    s->rev = xcalloc(s->cap, sizeof *s->rev);
-    s->est = xcalloc(s->cap, sizeof *s->est);
-    s->face = xcalloc(s->cap, sizeof *s->face);
-    s->seen = xcalloc(s->cap, sizeof *s->seen);
-    s->farea = xcalloc(s->cap, sizeof *s->farea);
-    s->sface = xcalloc(s->cap, sizeof *s->sface);
-    s->sj = xcalloc(s->cap, sizeof *s->sj);
-    s->sxref = xcalloc(s->cap, sizeof *s->sxref);
-
-    for (i = 0; i < s->n; i++) {
+    for (i = 0; i < s->n; i++) { /* reverse entries, by bisection in j's list */
         int k;
         for (k = s->start[i]; k < s->start[i + 1]; k++) {
-            /* The reverse entry, by bisection in j's sorted list. */
-            int j = (int)s->nbr[k], lo = s->start[j], hi = s->start[j + 1] - 1;
+            int j = (int)s->list[k].j, lo = s->start[j], hi = s->start[j + 1] - 1;
             while (lo < hi) {
                 int mid = (lo + hi) / 2;
-                if (s->nbr[mid] < (uint32_t)i) lo = mid + 1;
+                if (s->list[mid].j < (uint32_t)i) lo = mid + 1;
                 else hi = mid;
             }
-            s->rev[k] = lo;
-        }
-        /* History storage: a contact keeps its tangential spring across
-         * rebuilds. Both lists are sorted, so one merge finds the pairs. */
-        if (old_start) {
-            int a = old_start[i], ae = old_start[i + 1];
-            for (k = s->start[i]; k < s->start[i + 1]; k++) {
-                while (a < ae && old_nbr[a] < s->nbr[k]) a++;
-                if (a < ae && old_nbr[a] == s->nbr[k]) s->hist[k] = old_hist[a];
-            }
+            s->list[k].rev = lo;
         }
     }
+    free(s->faces); /* packed shared faces: at most one per entry */
+    free(s->face_j);
+    free(s->face_x);
+    ALLOC(s->faces, s->cap);
+    ALLOC(s->face_j, s->cap);
+    ALLOC(s->face_x, s->cap);
+    free(old);
     free(old_start);
-    free(old_nbr);
-    free(old_hist);
     free(bin_of);
     free(count);
+    free(fill);
     free(order);
     for (i = 0; i < s->n; i++) s->xbuild[i] = s->x[i];
     s->max_disp = 0.0;
@@ -455,134 +405,119 @@ static void build_lists(scene *s) {
 /* Cells: exact computation and linearised update                       */
 /* ------------------------------------------------------------------ */
 
-/* The planes that bound particle i's cell: the punches and the die as a
+/* The planes of particle i's cell: the punches, and the die as the
  * circumscribed M-gon (planes tangent to the cylinder at the angles
- * 2 pi k / M). Every cell sees the same polygon, so the cells tile the
- * prism exactly; the prism is larger than the cylinder by the factor
- * M tan(pi / M) / pi. Only planes closer than `cutoff` can cut a complete
- * cell (its vertices lie within cutoff / 2), so only those are given. */
-static void cell_planes(scene *s, int i, double cutoff) {
-    dc_wall *vw = s->vw + (size_t)i * s->max_walls;
-    unsigned char *kind = s->vwkind + (size_t)i * s->max_walls;
+ * 2 pi k / M). All cells see the same polygon, so they tile the prism;
+ * its area is M tan(pi / M) / pi times the die's. A complete cell lies
+ * within cutoff / 2 of the centre, so only planes closer than `cutoff`
+ * are given. */
+static int cell_planes(scene *s, int i, double cutoff) {
+    unsigned char *kind = s->kind_buf;
     int n = 0, k;
-    memset(vw, 0, sizeof *vw * (size_t)s->max_walls);
-    vw[n].normal = vec(0, 0, 1);
+    memset(s->planes, 0, sizeof *s->planes * (size_t)s->max_walls);
+    s->planes[n].normal = vec(0, 0, 1);
     kind[n++] = LOWER;
-    vw[n].point = vec(0, 0, s->h);
-    vw[n].normal = vec(0, 0, -1);
+    s->planes[n].point = vec(0, 0, s->h);
+    s->planes[n].normal = vec(0, 0, -1);
     kind[n++] = UPPER;
     for (k = 0; k < s->M; k++) {
-        double a = 2.0 * PI * k / s->M;
-        dc_vec3 e = vec(cos(a), sin(a), 0);
+        dc_vec3 e = vec(cos(2.0 * PI * k / s->M), sin(2.0 * PI * k / s->M), 0);
         if (s->Rd - dot(e, s->x[i]) >= cutoff) continue;
-        if (n == s->max_walls) {
-            fprintf(stderr, "too many die planes near particle %d\n", i);
-            exit(2);
-        }
-        vw[n].point = scale(e, s->Rd);
-        vw[n].normal = scale(e, -1.0);
+        s->planes[n].point = scale(e, s->Rd);
+        s->planes[n].normal = scale(e, -1.0);
         kind[n++] = DIE;
     }
-    s->nvw[i] = n;
+    return n;
 }
 
-/* The cutoff the lists guarantee now for particle i: every particle
- * within it of i is listed (i's list radius less twice the largest
- * displacement since the build). */
+/* The cutoff the lists guarantee now around particle i: its list radius
+ * less twice the largest displacement since the build. */
 static double guaranteed_cutoff(const scene *s, int i) { return s->built[i] - 2.0 * s->max_disp; }
 
-/* Exact cell of particle i; returns the kernel's `complete` flag. */
+/* Exact cell of particle i; returns the kernel's `complete` flag. Keeps
+ * what the pass and the linearised volume need: face areas per entry, the
+ * shared faces with the partners' positions, the shared wall faces. */
 static int compute_cell(scene *s, int i, double cutoff) {
-    const int a = s->start[i], cnt = s->start[i + 1] - s->start[i];
+    const int a = s->start[i], cnt = s->start[i + 1] - a;
     const size_t wo = (size_t)i * s->max_walls;
-    const double near2 = 4.0 * s->reach[i] * s->reach[i];
+    const int np = cell_planes(s, i, cutoff); /* into s->planes, s->kind_buf */
+    const double reach2 = 4.0 * s->reach[i] * s->reach[i];
     int k, n = 0;
-    cell_planes(s, i, cutoff);
+
+    if (cnt > MAX_LIST) fail("neighbour list longer than MAX_LIST", __LINE__, DC_STATUS_ERR_CAPACITY);
+    for (k = 0; k < cnt; k++) s->idx[k] = s->list[a + k].j; /* the kernel takes an index array */
     DC(dc_voronoi_cell_compute(s->ws, DC_VORONOI_RADICAL, &s->x[i], s->R, s->x, (size_t)s->n, s->radii,
-                               (size_t)s->n, s->nbr + a, (size_t)cnt, s->vw + wo, (size_t)s->nvw[i], cutoff,
-                               s->R, &s->cell[i], s->face + a, (size_t)cnt, s->vwf + wo,
-                               (size_t)s->nvw[i]));
+                               (size_t)s->n, s->idx, (size_t)cnt, s->planes, (size_t)np, cutoff, s->R, &s->cell[i],
+                               s->face_buf, (size_t)cnt, s->wall_buf, (size_t)np));
     s->vol[i] = s->cell[i].volume;
     s->xcell[i] = s->x[i];
     s->hcell[i] = s->h;
-    /* Keep what the linearised volume needs: the shared faces and the
-     * partners' positions now. */
-    for (k = a; k < a + cnt; k++) {
-        dc_vec3 d = sub(s->x[s->nbr[k]], s->x[i]);
-        s->farea[k] = s->face[k].shared ? s->face[k].area : 0.0;
-        /* A neighbour within reach without a face is known: no recompute
-         * for it (seen); one that comes within reach later is new. */
-        s->seen[k] = dot(d, d) < near2 || s->face[k].shared;
-        if (!s->face[k].shared) continue;
-        s->sface[a + n] = s->face[k];
-        s->sj[a + n] = s->nbr[k];
-        s->sxref[a + n] = s->x[s->nbr[k]];
-        n++;
+    for (k = 0; k < cnt; k++) {
+        entry *e = &s->list[a + k];
+        e->face = s->face_buf[k].shared ? s->face_buf[k].area : 0.0;
+        e->seen = s->face_buf[k].shared || dist2(s->x[e->j], s->x[i]) < reach2;
+        if (!s->face_buf[k].shared) continue;
+        s->faces[a + n] = s->face_buf[k];
+        s->face_j[a + n] = e->j;
+        s->face_x[a + n++] = s->x[e->j];
     }
-    s->nsh[i] = n;
-    for (k = 0, n = 0; k < s->nvw[i]; k++) {
-        if (!s->vwf[wo + k].shared) continue;
-        s->swf[wo + n] = s->vwf[wo + k];
-        s->swkind[wo + n] = s->vwkind[wo + k];
-        n++;
+    s->nfaces[i] = n;
+    for (k = 0, n = 0; k < np; k++) {
+        if (!s->wall_buf[k].shared) continue;
+        s->wall_faces[wo + n] = s->wall_buf[k];
+        s->wall_kind[wo + n++] = s->kind_buf[k];
     }
-    s->nsw[i] = n;
+    s->nwall_faces[i] = n;
     s->exact_cells++;
     return s->cell[i].complete != 0;
 }
 
 /* Linearised volume of particle i's cell from the displacements of the
- * particle, its face partners and the upper punch since the exact cell;
+ * particle, its face partners and the upper punch since its exact cell;
  * returns the kernel's error estimate (m^3). */
-static double update_volume(scene *s, int i, dc_vec3 *scratch, dc_vec3 *wscratch) {
+static double update_volume(scene *s, int i) {
     const int a = s->start[i];
     const size_t wo = (size_t)i * s->max_walls;
-    dc_vec3 dx = sub(s->x[i], s->xcell[i]);
+    const dc_vec3 dx = sub(s->x[i], s->xcell[i]);
     double err;
     int k;
-    for (k = 0; k < s->nsh[i]; k++) scratch[k] = sub(s->x[s->sj[a + k]], s->sxref[a + k]);
-    for (k = 0; k < s->nsw[i]; k++)
-        wscratch[k] = s->swkind[wo + k] == UPPER ? vec(0, 0, s->h - s->hcell[i]) : vec(0, 0, 0);
-    DC(dc_voronoi_volume_linear(&s->cell[i], &dx, 0.0, s->sface + a, (size_t)s->nsh[i], scratch,
-                                (size_t)s->nsh[i], NULL, 0, s->swf + wo, (size_t)s->nsw[i], wscratch,
-                                (size_t)s->nsw[i], &s->vol[i], &err));
+    for (k = 0; k < s->nfaces[i]; k++) s->disp[k] = sub(s->x[s->face_j[a + k]], s->face_x[a + k]);
+    for (k = 0; k < s->nwall_faces[i]; k++)
+        s->wall_disp[k] = vec(0, 0, s->wall_kind[wo + k] == UPPER ? s->h - s->hcell[i] : 0.0);
+    DC(dc_voronoi_volume_linear(&s->cell[i], &dx, 0.0, s->faces + a, (size_t)s->nfaces[i], s->disp,
+                                (size_t)s->nfaces[i], NULL, 0, s->wall_faces + wo, (size_t)s->nwall_faces[i],
+                                s->wall_disp, (size_t)s->nwall_faces[i], &s->vol[i], &err));
     return err;
 }
 
-/* Wall face area of particle i's cell for contact wall w (for the die:
- * all its faces on the polygon). */
+/* Face area of particle i's cell on wall w (the die: all its polygon faces). */
 static double wall_face(const scene *s, int i, int w) {
     const size_t wo = (size_t)i * s->max_walls;
-    double a = 0.0;
+    double area = 0.0;
     int k;
-    for (k = 0; k < s->nsw[i]; k++)
-        if (s->swkind[wo + k] == w) a += s->swf[wo + k].area;
-    return a;
+    for (k = 0; k < s->nwall_faces[i]; k++)
+        if (s->wall_kind[wo + k] == w) area += s->wall_faces[wo + k].area;
+    return area;
 }
 
-/* Rebuilds the lists and recomputes every cell exactly. Each particle's
- * list radius follows its cell: 1.1 times the cell's security distance
- * (the centre distance within which every particle must be listed for the
- * cell to be exact), at least twice the contact reach; a cell that comes
- * out incomplete widens its radius and the lists are built again. */
+/* Rebuilds the lists and recomputes every cell exactly. Each particle asks
+ * for a list radius of 1.1 times its cell's security distance (within which
+ * every particle must be listed for the cell to be exact), at least twice
+ * its contact reach; an incomplete cell widens its radius, and the lists
+ * are built again. */
 static void rebuild(scene *s) {
-    for (;;) {
-        int i, complete = 1;
+    int i, complete;
+    for (i = 0; i < s->n; i++) s->rad[i] = max2(2.0 * s->reach[i], s->use_cells ? 1.1 * s->cell[i].security_distance : 0.0);
+    do {
         build_lists(s);
-        if (!s->use_cells) return;
-        for (i = 0; i < s->n; i++)
+        complete = 1;
+        for (i = 0; i < s->n && s->use_cells; i++)
             if (!compute_cell(s, i, s->built[i])) {
-                s->rad[i] *= 1.25;
+                s->cell[i].security_distance = 1.25 * s->built[i] / 1.1;
+                s->rad[i] = 1.25 * s->built[i];
                 complete = 0;
             }
-        if (complete) break;
-    }
-}
-
-/* The list radius particle i asks for at the next build. */
-static void want_radius(scene *s, int i) {
-    double want = s->use_cells ? 1.1 * s->cell[i].security_distance : 0.0;
-    s->rad[i] = want > 2.0 * s->reach[i] ? want : 2.0 * s->reach[i];
+    } while (!complete);
 }
 
 /* ------------------------------------------------------------------ */
@@ -594,27 +529,23 @@ static void want_radius(scene *s, int i) {
 static void particle_pass(scene *s, int i) {
     double dist[DC_TS_CAPACITY], area[DC_TS_CAPACITY], force[DC_TS_CAPACITY];
     uint64_t ids[DC_TS_CAPACITY];
-    int slot[DC_TS_CAPACITY], nc = 0, k, w;
-    const double reach = s->reach[i], reach2 = 4.0 * reach * reach;
+    int slot[DC_TS_CAPACITY], nc = 0, k, q, w;
+    const double reach = s->reach[i];
     const int room = DC_TS_CAPACITY - N_WALLS;
 
     for (k = s->start[i]; k < s->start[i + 1]; k++) {
-        dc_vec3 dv = sub(s->x[s->nbr[k]], s->x[i]);
-        double d2 = dot(dv, dv), r_i, r_j;
-        int q;
-        s->est[k] = 0.0;
-        if (d2 >= reach2) continue;
-        /* The contact plane (radical plane; d/2 for equal radii). */
+        entry *e = &s->list[k];
+        double d2 = dist2(s->x[e->j], s->x[i]), r_i, r_j;
+        e->est = 0.0;
+        if (d2 >= 4.0 * reach * reach) continue;
+        /* The contact plane: radical plane (d / 2 for equal radii). */
         DC(dc_ts_contact_distances(sqrt(d2), s->R, s->R, DC_TS_PLANE_RADICAL, &r_i, &r_j));
-        /* Keep the `room` nearest planes, sorted (insertion); beyond the
-         * kernel's capacity the farthest planes, which the sphere is the
-         * least likely to reach, are left out (counted in `dropped`). */
-        if (nc == room && r_i >= dist[nc - 1]) {
-            s->dropped++;
-            continue;
-        }
+        /* Keep the `room` nearest planes, sorted; past the kernel's
+         * capacity the farthest, which the sphere is least likely to
+         * reach, are left out and counted. */
         if (nc == room) {
             s->dropped++;
+            if (r_i >= dist[nc - 1]) continue;
             nc--;
         }
         for (q = nc; q > 0 && dist[q - 1] > r_i; q--) {
@@ -624,17 +555,16 @@ static void particle_pass(scene *s, int i) {
             slot[q] = slot[q - 1];
         }
         dist[q] = r_i;
-        ids[q] = s->nbr[k];
-        area[q] = s->farea[k];
+        ids[q] = e->j;
+        area[q] = e->face;
         slot[q] = k;
         nc++;
     }
     for (w = 0; w < N_WALLS; w++) {
         double r = wall_distance(s, i, w);
-        s->wdist[i][w] = r;
-        s->west[i][w] = 0.0;
+        s->wall_est[i * N_WALLS + w] = 0.0;
         if (r >= reach) continue;
-        dist[nc] = r > 0.01 * s->R ? r : 0.01 * s->R;
+        dist[nc] = max2(r, 0.01 * s->R); /* the pass's domain: r >= 0.01 R_p0 */
         ids[nc] = WALL_ID(w);
         area[nc] = s->use_cells ? wall_face(s, i, w) : 0.0;
         slot[nc++] = -1 - w;
@@ -643,13 +573,11 @@ static void particle_pass(scene *s, int i) {
                            s->use_cells ? (size_t)nc : 0, s->use_cells ? s->vol[i] : 1.0, force, (size_t)nc, NULL,
                            0, &s->out[i]));
     for (k = 0; k < nc; k++) {
-        if (slot[k] >= 0) s->est[slot[k]] = force[k];
-        else s->west[i][-1 - slot[k]] = force[k];
+        if (slot[k] >= 0) s->list[slot[k]].est = force[k];
+        else s->wall_est[i * N_WALLS - 1 - slot[k]] = force[k];
     }
-    /* The truncated sphere may grow past R_p0 (Eqs. 10, 13): the next
-     * pass must see every plane it can reach. */
-    s->reach[i] = REACH * (s->out[i].radius > s->R ? s->out[i].radius : s->R);
-    if (s->out[i].radius / s->R > s->max_radius_ratio) s->max_radius_ratio = s->out[i].radius / s->R;
+    s->reach[i] = REACH * max2(s->out[i].radius, s->R);
+    s->max_radius_ratio = max2(s->max_radius_ratio, s->out[i].radius / s->R);
 }
 
 typedef struct {
@@ -657,28 +585,30 @@ typedef struct {
     int pairs, wall_contacts;
 } step_stats;
 
-/* Per-pair step: normal force from the two estimates, then kinematics,
- * tangential force, damping and torques from the kernel's model. */
+/* Per-pair step: the normal force from the two estimates, then
+ * kinematics, friction, damping and torques from the model descriptor. */
 static void contact_forces(scene *s, double dt, step_stats *st) {
     int i, k, w;
     for (i = 0; i < s->n; i++) {
         dc_particle a = particle(s, i);
         for (k = s->start[i]; k < s->start[i + 1]; k++) {
-            int j = (int)s->nbr[k];
+            entry *e = &s->list[k];
+            const double back = s->list[e->rev].est;
+            int j = (int)e->j;
             double F;
             dc_particle b;
             dc_contact c;
             dc_forces fo;
-            if (j < i) continue; /* each pair once, history in the i < j entry */
-            if (s->est[k] <= 0.0 && s->est[s->rev[k]] <= 0.0) {
-                memset(&s->hist[k], 0, sizeof s->hist[k]); /* no contact: history restarts */
+            if (j < i) continue; /* each pair once: the i < j entry */
+            if (e->est <= 0.0 && back <= 0.0) {
+                memset(&e->history, 0, sizeof e->history); /* no contact: start afresh */
                 continue;
             }
-            DC(dc_ts_pair_force(s->est[k], s->est[s->rev[k]], DC_TS_COMBINE_MEAN, &F));
+            DC(dc_ts_pair_force(e->est, back, DC_TS_COMBINE_MEAN, &F));
             b = particle(s, j);
             DC(dc_contact_sphere_sphere(&a, &b, &c));
             c.overlap = F / s->k_pp; /* the normal slot returns F (+ damping) */
-            DC(dc_model_evaluate(&s->pp, &c, dt, &s->hist[k], &fo));
+            DC(dc_model_evaluate(&s->pp, &c, dt, &e->history, &fo));
             s->f[i] = add(s->f[i], fo.force);
             s->f[j] = sub(s->f[j], fo.force);
             s->t[i] = add(s->t[i], fo.torque_i);
@@ -686,17 +616,19 @@ static void contact_forces(scene *s, double dt, step_stats *st) {
             st->pairs++;
         }
         for (w = 0; w < N_WALLS; w++) {
+            const double F = s->wall_est[i * N_WALLS + w]; /* a wall's estimate is its force */
+            dc_history *hist = &s->wall_history[i * N_WALLS + w];
             dc_wall wall;
             dc_contact c;
             dc_forces fo;
-            if (s->west[i][w] <= 0.0) {
-                memset(&s->whist[i][w], 0, sizeof s->whist[i][w]);
+            if (F <= 0.0) {
+                memset(hist, 0, sizeof *hist);
                 continue;
             }
             wall = contact_wall(s, i, w);
             DC(dc_contact_sphere_wall(&a, &wall, &c));
-            c.overlap = s->west[i][w] / s->k_pw;
-            DC(dc_model_evaluate(&s->pw, &c, dt, &s->whist[i][w], &fo));
+            c.overlap = F / s->k_pw;
+            DC(dc_model_evaluate(&s->pw, &c, dt, hist, &fo));
             s->f[i] = add(s->f[i], fo.force);
             s->t[i] = add(s->t[i], fo.torque_i);
             if (w == UPPER) st->upper -= fo.force.z;
@@ -706,35 +638,26 @@ static void contact_forces(scene *s, double dt, step_stats *st) {
     }
 }
 
-static void step(scene *s, const options *o, double dt, step_stats *st, dc_vec3 *scratch, dc_vec3 *wscratch) {
+static void step(scene *s, const options *o, double dt, step_stats *st) {
     int i;
 
-    /* 1. Lists (and all cells) when a particle moved by half the skin. */
-    if (2.0 * s->max_disp > s->skin) {
-        for (i = 0; i < s->n; i++) want_radius(s, i);
-        rebuild(s);
-    }
+    /* 1. Lists (and all cells) once a particle has moved by half the skin. */
+    if (2.0 * s->max_disp > s->skin) rebuild(s);
 
-    /* 2. Cells: linearised volume; exact when the estimate exceeds the
-     *    tolerance or a contact appeared that has no face yet. */
+    /* 2. Cells: the linearised volume, or an exact cell when the error
+     *    estimate exceeds the tolerance where the volume matters (below V1,
+     *    where P depends on it, or past X_c, where the face areas cap the
+     *    contacts), or when a neighbour came within reach that had no face. */
     if (s->use_cells) {
-        int wider = 0;
         const double tol = o->vol_tol * s->derived.solid_volume;
+        int wider = 0;
         for (i = 0; i < s->n; i++) {
-            const double near2 = 4.0 * s->reach[i] * s->reach[i];
-            /* The volume matters only below V1 (above it P = H) and, for
-             * the face areas, past X_c. */
-            const double err = update_volume(s, i, scratch, wscratch);
-            int k, exact = err > tol && (s->vol[i] - err < s->derived.v1 ||
-                                         s->out[i].regime == DC_TS_REGIME_EXTRAPOLATED);
-            for (k = s->start[i]; k < s->start[i + 1] && !exact; k++) {
-                dc_vec3 d;
-                if (s->seen[k]) continue;
-                d = sub(s->x[s->nbr[k]], s->x[i]);
-                exact = dot(d, d) < near2;
-            }
+            const double err = update_volume(s, i), reach2 = 4.0 * s->reach[i] * s->reach[i];
+            int k, exact = err > tol && (s->vol[i] - err < s->derived.v1 || s->out[i].regime == DC_TS_REGIME_EXTRAPOLATED);
+            for (k = s->start[i]; k < s->start[i + 1] && !exact; k++)
+                exact = !s->list[k].seen && dist2(s->x[s->list[k].j], s->x[i]) < reach2;
             if (exact && !compute_cell(s, i, guaranteed_cutoff(s, i))) {
-                s->rad[i] = 1.25 * s->built[i];
+                s->cell[i].security_distance = 1.25 * s->built[i] / 1.1;
                 wider = 1;
             }
         }
@@ -750,16 +673,13 @@ static void step(scene *s, const options *o, double dt, step_stats *st, dc_vec3 
     memset(st, 0, sizeof *st);
     contact_forces(s, dt, st);
 
-    /* 5. Integration (semi-implicit Euler) and the punch. */
+    /* 5. Integration and the punch. */
     for (i = 0; i < s->n; i++) {
-        s->f[i].z -= s->grav_mass * GRAVITY;
+        s->f[i].z -= s->weight;
         s->v[i] = add(s->v[i], scale(s->f[i], dt / s->m));
         s->w[i] = add(s->w[i], scale(s->t[i], dt / s->inertia));
         s->x[i] = add(s->x[i], scale(s->v[i], dt));
-        {
-            dc_vec3 d = sub(s->x[i], s->xbuild[i]);
-            if (dot(d, d) > s->max_disp * s->max_disp) s->max_disp = sqrt(dot(d, d));
-        }
+        s->max_disp = max2(s->max_disp, sqrt(dist2(s->x[i], s->xbuild[i])));
         if (hypot(s->x[i].x, s->x[i].y) > s->Rd || s->x[i].z < 0.0 || s->x[i].z > s->h) s->escaped++;
     }
     s->work += st->upper * (-s->vh) * dt;
@@ -767,14 +687,39 @@ static void step(scene *s, const options *o, double dt, step_stats *st, dc_vec3 
     s->steps++;
 }
 
+/* Time step of the compression: the Cundall-Strack step 2 sqrt(m / k) times
+ * dt_factor, for a particle with 14 contacts of stiffness
+ *   4 pi H R_p0        truncated sphere: pi H R_p0 at small strain; a
+ *                      particle's contacts are coupled through R (Eq. 7),
+ *                      and near X_c its stiffest mode (all planes moving
+ *                      together) reaches 3.4 times that (6 contacts);
+ * + k_t                tangential spring;
+ * + kappa V_s^(1/3) q  the pressure's response to the cell volume,
+ *                      kappa S^2 / V_s for a face S <= 4 r_m^2 =
+ *                      4 (V_s / 8)^(2/3), times q = (dP/dV) / (kappa / V_s):
+ *                      0 above V1, s^(alpha - 1) in the interpolation
+ *                      (s = (V1 - V) / (V1 - V2), Eq. 2), 1 below V2;
+ * q the largest over the particles. The caller never lets the step grow. */
+static double stable_step(const scene *s, const options *o) {
+    const double v1 = s->derived.v1, v2 = s->derived.v2;
+    double q = 0.0, k, dt;
+    int i;
+    for (i = 0; i < s->n; i++)
+        q = max2(q, s->vol[i] <= v2 ? 1.0 : (s->vol[i] < v1 ? pow((v1 - s->vol[i]) / (v1 - v2), DC_TS_SEED_ALPHA - 1.0) : 0.0));
+    k = 14.0 * (4.0 * PI * o->mat->hardness * s->R + TANGENTIAL_STIFFNESS + o->mat->bulk_modulus * cbrt(s->derived.solid_volume) * q);
+    DC(dc_timestep_cundall_strack(s->m, k, &dt));
+    return o->dt_factor * dt;
+}
+
 /* ------------------------------------------------------------------ */
 /* Output                                                               */
 /* ------------------------------------------------------------------ */
 
-typedef struct {
-    double height, p_upper, p_lower, z_pp, z_all, rattlers, extrapolated, capped, hardness, interpolated, bulk,
-        kinetic, volume_rel, max_radius;
-} row;
+#define N_COLUMNS 15
+static const char *COLUMNS =
+    "height_mm,pressure_upper_mpa,pressure_lower_mpa,coordination,coordination_walls,frac_no_contact,"
+    "frac_extrapolated,frac_face_capped,frac_hardness,frac_interpolated,frac_bulk,kinetic_j,work_j,"
+    "volume_sum_rel,max_radius_ratio,dt_s,steps,exact_cells";
 
 static double kinetic_energy(const scene *s) {
     double e = 0.0;
@@ -783,120 +728,65 @@ static double kinetic_energy(const scene *s) {
     return e;
 }
 
-static row measure(const scene *s, const step_stats *st, double p_upper, double p_lower) {
-    row r;
-    int i, loaded = 0;
-    double vsum = 0.0;
-    memset(&r, 0, sizeof r);
-    r.height = s->h;
-    r.p_upper = p_upper;
-    r.p_lower = p_lower;
+/* One CSV row; returns 0 if a value is not finite. */
+static int write_row(FILE *csv, const scene *s, const step_stats *st, double p_upper, double p_lower, double dt) {
+    double r[N_COLUMNS] = {0}, vsum = 0.0, rmax = 0.0;
+    int i;
     for (i = 0; i < s->n; i++) {
         const dc_ts_output *o = &s->out[i];
-        if (o->loaded == 0) r.rattlers += 1;
-        if (o->regime == DC_TS_REGIME_EXTRAPOLATED) r.extrapolated += 1;
-        if (o->face_capped > 0) r.capped += 1;
-        if (o->branch == DC_TS_BRANCH_HARDNESS) r.hardness += 1;
-        if (o->branch == DC_TS_BRANCH_INTERPOLATED) r.interpolated += 1;
-        if (o->branch == DC_TS_BRANCH_BULK) r.bulk += 1;
-        loaded += (int)o->loaded;
+        r[5] += o->loaded == 0;
+        r[6] += o->regime == DC_TS_REGIME_EXTRAPOLATED;
+        r[7] += o->face_capped > 0;
+        r[8] += o->branch == DC_TS_BRANCH_HARDNESS;
+        r[9] += o->branch == DC_TS_BRANCH_INTERPOLATED;
+        r[10] += o->branch == DC_TS_BRANCH_BULK;
         vsum += s->vol[i];
-        if (o->radius / s->R > r.max_radius) r.max_radius = o->radius / s->R;
+        rmax = max2(rmax, o->radius / s->R);
     }
-    r.z_pp = 2.0 * st->pairs / s->n;
-    r.z_all = (double)(2 * st->pairs + st->wall_contacts) / s->n;
-    (void)loaded;
-    r.rattlers /= s->n;
-    r.extrapolated /= s->n;
-    r.capped /= s->n;
-    r.hardness /= s->n;
-    r.interpolated /= s->n;
-    r.bulk /= s->n;
-    r.kinetic = kinetic_energy(s);
-    r.volume_rel = s->use_cells ? vsum / (s->poly_area * s->h) - 1.0 : 0.0;
-    return r;
-}
-
-static int row_finite(const row *r) {
-    const double *p = &r->height;
-    size_t k;
-    for (k = 0; k < sizeof *r / sizeof(double); k++)
-        if (!isfinite(p[k])) return 0;
+    for (i = 5; i <= 10; i++) r[i] /= s->n;
+    r[0] = s->h * 1e3;
+    r[1] = p_upper * 1e-6;
+    r[2] = p_lower * 1e-6;
+    r[3] = 2.0 * st->pairs / s->n;
+    r[4] = (2.0 * st->pairs + st->wall_contacts) / s->n;
+    r[11] = kinetic_energy(s);
+    r[12] = s->work;
+    r[13] = vsum / (s->M * s->Rd * s->Rd * tan(PI / s->M) * s->h) - 1.0;
+    r[14] = rmax;
+    for (i = 0; i < N_COLUMNS; i++)
+        if (!isfinite(r[i])) return 0;
+    fprintf(csv, "%.5f,%.6g,%.6g,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6g,%.6g,%.3e,%.4f,%.4g,%ld,%ld\n", r[0], r[1],
+            r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9], r[10], r[11], r[12], r[13], r[14], dt, s->steps,
+            s->exact_cells);
     return 1;
 }
 
+static void progress(const char *name, const char *phase, const scene *s, double p, double z, double t0) {
+    static double last = -1.0;
+    const double now = (double)clock() / CLOCKS_PER_SEC;
+    if (now - last < 0.5) return;
+    last = now;
+    fprintf(stderr, "\r[%s] %-8s h = %6.3f mm  P = %7.2f MPa  Z = %5.2f  steps %7ld  exact cells %8ld  %4.0f s ", name,
+            phase, s->h * 1e3, p * 1e-6, z, s->steps, s->exact_cells, now - t0);
+    fflush(stderr);
+}
+
 /* ------------------------------------------------------------------ */
-/* Setup: random placement, settling                                    */
+/* Options                                                              */
 /* ------------------------------------------------------------------ */
-
-static void place_particles(scene *s, double column) {
-    const double rmax = s->Rd - 1.001 * s->R;
-    int i = 0;
-    long tries = 0;
-    while (i < s->n) {
-        double a = 2.0 * PI * uniform(), r = rmax * sqrt(uniform());
-        dc_vec3 p = vec(r * cos(a), r * sin(a), s->R * 1.001 + (column - 2.002 * s->R) * uniform());
-        int j, ok = 1;
-        for (j = 0; j < i && ok; j++) ok = norm(sub(p, s->x[j])) > 2.002 * s->R;
-        if (++tries > 1000L * s->n) {
-            fprintf(stderr, "cannot place %d particles in the column\n", s->n);
-            exit(2);
-        }
-        if (!ok) continue;
-        s->x[i] = p;
-        /* Random initial velocities, each component in +-0.05 m/s. */
-        s->v[i] = vec(0.1 * (uniform() - 0.5), 0.1 * (uniform() - 0.5), 0.1 * (uniform() - 0.5));
-        i++;
-    }
-}
-
-static double critical_step(double mass, double stiffness) {
-    double dt;
-    DC(dc_timestep_cundall_strack(mass, stiffness, &dt));
-    return dt;
-}
-
-/* Time step of the compression: the Cundall-Strack step 2 sqrt(m / k) times
- * dt_factor, for a particle with 14 contacts of stiffness
- *   4 pi H R_p0        truncated sphere: pi H R_p0 at small strain
- *                      (S ~ pi R_p0 delta); the contacts of one particle are
- *                      coupled through R (Eq. 7) and near X_c the stiffest
- *                      mode (all planes moving together) reaches 3.4 times
- *                      that (6 contacts, Eq. 7 differentiated numerically),
- * + k_t                tangential spring,
- * + kappa V_s^(1/3) q  the pressure's response to the cell volume,
- *                      kappa S^2 / V_s with the face area S <= 4 r_m^2 =
- *                      4 (V_s / 8)^(2/3), scaled by q = dP/dV / (kappa / V_s):
- *                      0 above V1, s^(alpha - 1) in the interpolation
- *                      (s = (V1 - V) / (V1 - V2), Eq. 2), 1 below V2,
- * q the largest over the particles. The step only ever shrinks. */
-static double stable_step(const scene *s, const options *o) {
-    const double v1 = s->derived.v1, v2 = s->derived.v2;
-    double q = 0.0, k;
-    int i;
-    for (i = 0; i < s->n; i++) {
-        double v = s->vol[i];
-        if (v <= v2) q = 1.0;
-        else if (v < v1 && pow((v1 - v) / (v1 - v2), DC_TS_SEED_ALPHA - 1.0) > q)
-            q = pow((v1 - v) / (v1 - v2), DC_TS_SEED_ALPHA - 1.0);
-    }
-    k = 14.0 * (4.0 * PI * o->mat->hardness * s->R + TANGENTIAL_STIFFNESS +
-                o->mat->bulk_modulus * cbrt(s->derived.solid_volume) * q);
-    return o->dt_factor * critical_step(s->m, k);
-}
 
 static void usage(void) {
     printf("die_compaction: seed 000 confined compression through demcontact.h\n"
-           "  --case NAME          mcc-p (default), mcc-np, lac-p, lac-np (seed 000 Table 1)\n"
+           "  --case NAME          mcc-p (default), mcc-np, lac-p, lac-np (seed 000, Table 1)\n"
            "  --particles N        number of particles (default: Table 1)\n"
            "  --die-diameter D     m (default 11.3e-3)\n"
            "  --mass-scale S       inertia factor in compression (default 1e7)\n"
-           "  --settle-scale S     inertia factor in settling (default 1000)\n"
-           "  --punch-speed V      m/s (default 4.17e-4 = 25 mm/min, the experiment's)\n"
+           "  --settle-scale S     inertia and weight factor in settling (default 1000)\n"
+           "  --punch-speed V      m/s (default 4.1667e-4: the experiment's 25 mm/min)\n"
            "  --stop-pressure P    Pa (default 300e6)\n"
-           "  --dt-factor F        fraction of the critical step (default 0.5)\n"
-           "  --die-planes M       polygon of the die for the cells (default 96)\n"
-           "  --volume-tolerance T linearisation error / V_s that triggers an exact cell (default 1e-4)\n"
+           "  --dt-factor F        fraction of the Cundall-Strack step (default 0.5)\n"
+           "  --die-planes M       the die as an M-gon for the cells (default 96)\n"
+           "  --volume-tolerance T linearisation error / V_s that calls for an exact cell (default 1e-4)\n"
            "  --output-every H     m of punch travel between CSV rows (default 1e-5)\n"
            "  --seed K             random seed (default 1)\n"
            "  --csv FILE           output (default die_compaction_<case>.csv)\n"
@@ -904,7 +794,7 @@ static void usage(void) {
 }
 
 static void parse(int argc, char **argv, options *o) {
-    int i;
+    int i, k;
     memset(o, 0, sizeof *o);
     o->mat = &CASES[0];
     o->die_radius = 0.5 * 11.3e-3;
@@ -918,28 +808,19 @@ static void parse(int argc, char **argv, options *o) {
     o->out_every = 1e-5;
     o->seed = 1;
     for (i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        int k, known = 1;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : "";
         if (!strcmp(a, "--help")) {
             usage();
             exit(0);
-        } else if (!strcmp(a, "--check")) {
+        }
+        if (!strcmp(a, "--check")) {
             o->check = 1;
             continue;
         }
-        if (!v) {
-            fprintf(stderr, "%s needs a value\n", a);
-            exit(2);
-        }
         i++;
         if (!strcmp(a, "--case")) {
-            o->mat = NULL;
-            for (k = 0; k < 4; k++)
+            for (o->mat = NULL, k = 0; k < 4; k++)
                 if (!strcmp(v, CASES[k].name)) o->mat = &CASES[k];
-            if (!o->mat) {
-                fprintf(stderr, "unknown case %s\n", v);
-                exit(2);
-            }
         } else if (!strcmp(a, "--particles")) o->n = atoi(v);
         else if (!strcmp(a, "--die-diameter")) o->die_radius = 0.5 * atof(v);
         else if (!strcmp(a, "--mass-scale")) o->mass_scale = atof(v);
@@ -952,41 +833,31 @@ static void parse(int argc, char **argv, options *o) {
         else if (!strcmp(a, "--output-every")) o->out_every = atof(v);
         else if (!strcmp(a, "--seed")) o->seed = (unsigned)atoi(v);
         else if (!strcmp(a, "--csv")) o->csv = v;
-        else known = 0;
-        if (!known) {
-            fprintf(stderr, "unknown option %s (see --help)\n", a);
+        else o->mat = NULL;
+        if (!o->mat || !*v) {
+            fprintf(stderr, "bad option %s %s (see --help)\n", a, v);
             exit(2);
         }
     }
     if (o->n <= 0) o->n = o->mat->particles;
-}
-
-static void progress(const options *o, const char *phase, const scene *s, double p, double z, double t0) {
-    static double last = -1.0;
-    double now = (double)clock() / CLOCKS_PER_SEC;
-    if (now - last < 0.5) return;
-    last = now;
-    fprintf(stderr, "\r[%s] %-8s h = %6.3f mm  P = %7.2f MPa  Z = %5.2f  steps %8ld  exact cells %8ld  %5.0f s ",
-            o->mat->name, phase, s->h * 1e3, p * 1e-6, z, s->steps, s->exact_cells, now - t0);
-    fflush(stderr);
+    if (o->die_planes < 8) o->die_planes = 8;
 }
 
 /* ------------------------------------------------------------------ */
-/* main                                                                 */
+/* main: setup, settling, compression, final checks                     */
 /* ------------------------------------------------------------------ */
 
 int main(int argc, char **argv) {
     options o;
     scene sc, *s = &sc;
     step_stats st;
-    dc_vec3 *scratch, *wscratch;
-    char csv_name[256];
+    char csv_name[512];
     FILE *csv;
-    double vp, column, dt, t0 = (double)clock() / CLOCKS_PER_SEC, die_area, next_row, p_acc = 0.0, pl_acc = 0.0;
-    double h_np, h_p, h_start, voidage, last_p = 0.0, vmin = 1e300;
+    const double t0 = (double)clock() / CLOCKS_PER_SEC;
+    double vp, column, dt, die_area, next_row, p_acc = 0.0, pl_acc = 0.0, h_zero, h_start, voidage, last_p = 0.0,
+                                                vmin = 1e300, settle_cpu, top = 0.0, vsum = 0.0, prism;
     long acc = 0, settle_steps;
-    double settle_cpu;
-    int i, failures = 0;
+    int i, failures = 0, placed = 0, complete = 1;
 
     parse(argc, argv, &o);
     rng_state = 0x5EED0000u + o.seed;
@@ -995,106 +866,101 @@ int main(int argc, char **argv) {
     s->R = o.mat->radius;
     s->Rd = o.die_radius;
     s->M = o.die_planes;
-    s->poly_area = s->M * s->Rd * s->Rd * tan(PI / s->M);
+    s->max_walls = 2 + s->M;
     vp = 4.0 / 3.0 * PI * s->R * s->R * s->R;
     s->m_real = o.mat->density * vp;
     die_area = PI * s->Rd * s->Rd;
-    make_models(s, &o);
+    prism = s->M * s->Rd * s->Rd * tan(PI / s->M);
+    make_models(s, o.mat);
 
-    s->x = xcalloc((size_t)s->n, sizeof *s->x);
-    s->v = xcalloc((size_t)s->n, sizeof *s->v);
-    s->w = xcalloc((size_t)s->n, sizeof *s->w);
-    s->f = xcalloc((size_t)s->n, sizeof *s->f);
-    s->t = xcalloc((size_t)s->n, sizeof *s->t);
-    s->radii = xcalloc((size_t)s->n, sizeof *s->radii);
-    s->state = xcalloc((size_t)s->n, sizeof *s->state);
-    s->out = xcalloc((size_t)s->n, sizeof *s->out);
-    s->xbuild = xcalloc((size_t)s->n, sizeof *s->xbuild);
-    s->wdist = xcalloc((size_t)s->n, sizeof *s->wdist);
-    s->west = xcalloc((size_t)s->n, sizeof *s->west);
-    s->whist = xcalloc((size_t)s->n, sizeof *s->whist);
-    s->cell = xcalloc((size_t)s->n, sizeof *s->cell);
-    s->vol = xcalloc((size_t)s->n, sizeof *s->vol);
-    s->xcell = xcalloc((size_t)s->n, sizeof *s->xcell);
-    s->hcell = xcalloc((size_t)s->n, sizeof *s->hcell);
-    s->nvw = xcalloc((size_t)s->n, sizeof *s->nvw);
-    s->max_walls = 2 + s->M;
-    s->vw = xcalloc((size_t)s->n * s->max_walls, sizeof *s->vw);
-    s->vwf = xcalloc((size_t)s->n * s->max_walls, sizeof *s->vwf);
-    s->vwkind = xcalloc((size_t)s->n * s->max_walls, sizeof *s->vwkind);
-    s->nsw = xcalloc((size_t)s->n, sizeof *s->nsw);
-    s->swf = xcalloc((size_t)s->n * s->max_walls, sizeof *s->swf);
-    s->swkind = xcalloc((size_t)s->n * s->max_walls, sizeof *s->swkind);
-    s->nsh = xcalloc((size_t)s->n, sizeof *s->nsh);
-    s->reach = xcalloc((size_t)s->n, sizeof *s->reach);
-    s->rad = xcalloc((size_t)s->n, sizeof *s->rad);
-    s->built = xcalloc((size_t)s->n, sizeof *s->built);
-    s->ws = xcalloc(1, sizeof *s->ws); /* 64 KiB: one per thread */
+    ALLOC(s->x, s->n);
+    ALLOC(s->v, s->n);
+    ALLOC(s->w, s->n);
+    ALLOC(s->f, s->n);
+    ALLOC(s->t, s->n);
+    ALLOC(s->radii, s->n);
+    ALLOC(s->state, s->n);
+    ALLOC(s->out, s->n);
+    ALLOC(s->reach, s->n);
+    ALLOC(s->wall_est, s->n * N_WALLS);
+    ALLOC(s->wall_history, s->n * N_WALLS);
+    ALLOC(s->rad, s->n);
+    ALLOC(s->built, s->n);
+    ALLOC(s->xbuild, s->n);
+    ALLOC(s->cell, s->n);
+    ALLOC(s->vol, s->n);
+    ALLOC(s->hcell, s->n);
+    ALLOC(s->xcell, s->n);
+    ALLOC(s->nfaces, s->n);
+    ALLOC(s->nwall_faces, s->n);
+    ALLOC(s->wall_faces, (size_t)s->n * s->max_walls);
+    ALLOC(s->wall_kind, (size_t)s->n * s->max_walls);
+    ALLOC(s->wall_buf, s->max_walls);
+    ALLOC(s->wall_disp, s->max_walls);
+    ALLOC(s->planes, s->max_walls);
+    ALLOC(s->kind_buf, s->max_walls);
+    ALLOC(s->face_buf, MAX_LIST);
+    ALLOC(s->disp, MAX_LIST);
+    ALLOC(s->idx, MAX_LIST);
+    ALLOC(s->ws, 1); /* 64 KiB of scratch: one per thread */
     s->cap = (size_t)s->n * 64;
-    scratch = xcalloc(4096, sizeof *scratch);
-    wscratch = xcalloc((size_t)s->max_walls, sizeof *wscratch);
     for (i = 0; i < s->n; i++) {
         s->radii[i] = s->R;
         s->reach[i] = REACH * s->R;
         DC(dc_ts_state_reset(&s->state[i]));
     }
+    /* Zero-porosity height of the case's model: N V_s / A, V_s = (1 - phi_0)
+     * V_p0 (= V_p0 for (NP)); the dotted lines of Fig. 7. */
+    h_zero = s->n * s->derived.solid_volume / die_area;
 
-    /* Zero-porosity heights: all solid volume in the die (Fig. 7's dotted
-     * lines): N V_s / A with V_s = (1 - phi_0) V_p0; for (NP) V_s = V_p0. */
-    h_p = s->n * s->derived.solid_volume / die_area;
-    h_np = s->n * vp / die_area;
-
-    /* ---- Settling: random positions (solid fraction 0.3) and velocities,
-     * gravity, a lid above; no cells (P = H: every cell is far above V1 in
-     * a loose packing, checked below). Inertia scaled by settle_scale with
-     * gravity acting on the scaled mass: free fall is unchanged, contacts
-     * ring sqrt(settle_scale) times slower. */
+    /* ---- Settling. Random positions (solid fraction 0.3 in a column) and
+     * velocities (+-0.05 m/s per component), gravity, the upper punch as a
+     * lid. No cells: P = H, which the cells would give too (every cell of
+     * the loose packing is above V1; the smallest V / V1 is reported).
+     * Inertia and weight scaled by settle_scale: free fall is unchanged,
+     * contacts ring sqrt(settle_scale) times slower. */
     column = s->n * vp / (0.3 * PI * (s->Rd - s->R) * (s->Rd - s->R));
     s->h = column;
-    place_particles(s, column);
+    while (placed < s->n) {
+        const double a = 2.0 * PI * uniform(), r = (s->Rd - 1.001 * s->R) * sqrt(uniform());
+        const dc_vec3 p = vec(r * cos(a), r * sin(a), s->R * 1.001 + (column - 2.002 * s->R) * uniform());
+        int j, ok = 1;
+        for (j = 0; j < placed && ok; j++) ok = dist2(p, s->x[j]) > 4.008 * s->R * s->R;
+        if (!ok) continue;
+        s->x[placed] = p;
+        s->v[placed++] = vec(0.1 * (uniform() - 0.5), 0.1 * (uniform() - 0.5), 0.1 * (uniform() - 0.5));
+    }
     s->m = o.settle_scale * s->m_real;
     s->inertia = 0.4 * s->m * s->R * s->R;
-    s->grav_mass = s->m;
+    s->weight = s->m * GRAVITY;
     s->ts = &s->ts_plain;
-    s->use_cells = 0;
     s->skin = 1.0 * s->R; /* fast particles: a wide skin, few rebuilds */
-    for (i = 0; i < s->n; i++) s->rad[i] = 2.0 * REACH * s->R;
-    dt = 0.2 * critical_step(s->m, s->k_pw + TANGENTIAL_STIFFNESS);
+    DC(dc_timestep_cundall_strack(s->m, s->k_pw + TANGENTIAL_STIFFNESS, &dt));
+    dt *= 0.2;
     rebuild(s);
     for (;;) {
-        double vmax = 0.0;
-        step(s, &o, dt, &st, scratch, wscratch);
-        for (i = 0; i < s->n; i++)
-            if (norm(s->v[i]) > vmax) vmax = norm(s->v[i]);
-        progress(&o, "settle", s, 0.0, 2.0 * st.pairs / s->n, t0);
-        /* Settled: after the free-fall time of the column, once no
-         * particle moves faster than 1 mm/s. */
-        if (s->steps * dt > sqrt(2.0 * column / GRAVITY) && vmax < 1e-3) break;
-        if (s->steps * dt > 2.0) break;
+        double v2max = 0.0;
+        step(s, &o, dt, &st);
+        for (i = 0; i < s->n; i++) v2max = max2(v2max, dot(s->v[i], s->v[i]));
+        progress(o.mat->name, "settle", s, 0.0, 2.0 * st.pairs / s->n, t0);
+        /* Settled: past the free-fall time of the column, no particle
+         * faster than 1 mm/s (or 2 s of settling). */
+        if ((s->steps * dt > sqrt(2.0 * column / GRAVITY) && v2max < 1e-6) || s->steps * dt > 2.0) break;
     }
     settle_steps = s->steps;
     settle_cpu = (double)clock() / CLOCKS_PER_SEC - t0;
-    {
-        double top = 0.0;
-        for (i = 0; i < s->n; i++)
-            if (s->x[i].z > top) top = s->x[i].z;
-        h_start = top + s->R;
-        voidage = 1.0 - s->n * vp / (die_area * h_start);
-    }
     for (i = 0; i < s->n; i++) {
-        if (s->out[i].regime != DC_TS_REGIME_TRUNCATED_SPHERE) {
-            fprintf(stderr, "particle %d past X_c after settling\n", i);
-            failures++;
-        }
-        DC(dc_ts_state_reset(&s->state[i])); /* start the compression undeformed */
-        s->reach[i] = REACH * s->R;
+        top = max2(top, s->x[i].z);
+        if (s->out[i].regime != DC_TS_REGIME_TRUNCATED_SPHERE) failures++; /* nothing may reach X_c */
+        DC(dc_ts_state_reset(&s->state[i]));                                /* compress undeformed particles */
     }
+    h_start = top + s->R;
+    voidage = 1.0 - s->n * vp / (die_area * h_start);
 
-    /* ---- Compression: cells on, the upper punch from just above the bed
-     * down at punch_speed. Inertia scaled by mass_scale; gravity stays the
-     * weight the bed settled under (settle_scale times the real weight),
-     * so the settled contacts do not spring open when the masses change.
-     * Time step: stable_step. */
+    /* ---- Compression. Cells on; the upper punch from the top of the bed
+     * down at punch_speed. Inertia scaled by mass_scale; the weight stays
+     * what the bed settled under, so the settled contacts do not spring
+     * open. Time step: stable_step, never growing. */
     s->m = o.mass_scale * s->m_real;
     s->inertia = 0.4 * s->m * s->R * s->R;
     for (i = 0; i < s->n; i++) s->v[i] = s->w[i] = vec(0, 0, 0);
@@ -1102,11 +968,10 @@ int main(int argc, char **argv) {
     s->vh = -o.punch_speed;
     s->ts = &s->ts_cells;
     s->use_cells = 1;
-    for (i = 0; i < s->n; i++) s->rad[i] = 3.0 * s->R;
     s->skin = 0.3 * s->R;
+    for (i = 0; i < s->n; i++) s->cell[i].security_distance = 3.0 * s->R / 1.1;
     rebuild(s);
-    for (i = 0; i < s->n; i++)
-        if (s->vol[i] / s->derived.v1 < vmin) vmin = s->vol[i] / s->derived.v1;
+    for (i = 0; i < s->n; i++) vmin = fmin(vmin, s->vol[i] / s->derived.v1);
     dt = stable_step(s, &o);
 
     if (o.csv) snprintf(csv_name, sizeof csv_name, "%s", o.csv);
@@ -1120,68 +985,50 @@ int main(int argc, char **argv) {
     fprintf(csv, "# die compaction (seed 000) case=%s particles=%d radius_m=%g hardness_pa=%g bulk_modulus_pa=%g "
                  "porosity=%g density_kg_m3=%g\n",
             o.mat->name, s->n, s->R, o.mat->hardness, o.mat->bulk_modulus, o.mat->porosity, o.mat->density);
-    fprintf(csv, "# die_diameter_m=%g die_planes=%d mass_scale=%g settle_scale=%g punch_speed_m_s=%g dt_factor=%g volume_tolerance=%g "
-                 "settled_height_m=%g voidage=%.4f\n",
-            2 * s->Rd, s->M, o.mass_scale, o.settle_scale, o.punch_speed, o.dt_factor, o.vol_tol, h_start, voidage);
-    fprintf(csv, "# zero_porosity_height_m=%g (N V_s / A; V_s = (1 - phi_0) V_p0) solid_height_np_m=%g (N V_p0 / A)\n",
-            h_p, h_np);
-    fprintf(csv, "height_mm,pressure_upper_mpa,pressure_lower_mpa,coordination,coordination_walls,frac_no_contact,"
-                 "frac_extrapolated,frac_face_capped,frac_hardness,frac_interpolated,frac_bulk,kinetic_j,work_j,"
-                 "volume_sum_rel,max_radius_ratio,dt_s,steps,exact_cells\n");
+    fprintf(csv, "# die_diameter_m=%g die_planes=%d mass_scale=%g settle_scale=%g punch_speed_m_s=%g dt_factor=%g "
+                 "volume_tolerance=%g settled_height_m=%g voidage=%.4f zero_porosity_height_m=%g\n",
+            2 * s->Rd, s->M, o.mass_scale, o.settle_scale, o.punch_speed, o.dt_factor, o.vol_tol, h_start, voidage,
+            h_zero);
+    fprintf(csv, "%s\n", COLUMNS);
 
-    next_row = s->h - o.out_every;
-    for (;;) {
-        double dt_now = stable_step(s, &o);
-        if (dt_now < dt) dt = dt_now;
-        step(s, &o, dt, &st, scratch, wscratch);
+    for (next_row = s->h - o.out_every;;) {
+        dt = fmin(dt, stable_step(s, &o));
+        step(s, &o, dt, &st);
         p_acc += st.upper / die_area;
         pl_acc += st.lower / die_area;
         acc++;
-        progress(&o, "compress", s, st.upper / die_area, 2.0 * st.pairs / s->n, t0);
-        if (s->h <= next_row) {
-            row r = measure(s, &st, p_acc / acc, pl_acc / acc);
-            if (!row_finite(&r)) {
-                fprintf(stderr, "\nnon-finite value at h = %g\n", s->h);
-                failures++;
-                break;
-            }
-            fprintf(csv, "%.5f,%.6g,%.6g,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6g,%.6g,%.3e,%.4f,%.4g,%ld,%ld\n",
-                    r.height * 1e3, r.p_upper * 1e-6, r.p_lower * 1e-6, r.z_pp, r.z_all, r.rattlers, r.extrapolated,
-                    r.capped, r.hardness, r.interpolated, r.bulk, r.kinetic, s->work, r.volume_rel, r.max_radius, dt, s->steps,
-                    s->exact_cells);
-            next_row -= o.out_every;
-            last_p = r.p_upper;
-            p_acc = pl_acc = 0.0;
-            acc = 0;
-            if (last_p >= o.stop_pressure || s->h < 0.8 * h_p) break;
+        progress(o.mat->name, "compress", s, st.upper / die_area, 2.0 * st.pairs / s->n, t0);
+        if (s->h > next_row) continue;
+        /* A row: pressures averaged since the last row, the rest now. */
+        last_p = p_acc / acc;
+        if (!write_row(csv, s, &st, last_p, pl_acc / acc, dt)) {
+            fprintf(stderr, "\nnon-finite value at h = %g m\n", s->h);
+            failures++;
+            break;
         }
+        next_row -= o.out_every;
+        p_acc = pl_acc = 0.0;
+        acc = 0;
+        if (last_p >= o.stop_pressure || s->h < 0.8 * h_zero) break;
     }
     fclose(csv);
 
-    /* Final checks: every cell exact, their volumes against the prism. */
-    {
-        double vsum = 0.0, max_built = 0.0;
-        int complete = 1;
-        for (i = 0; i < s->n; i++)
-            if (s->built[i] > max_built) max_built = s->built[i];
-        for (i = 0; i < s->n; i++) {
-            complete &= compute_cell(s, i, guaranteed_cutoff(s, i));
-            vsum += s->vol[i];
-        }
-        fprintf(stderr, "\n");
-        printf("case=%s particles=%d settle_steps=%ld compress_steps=%ld dt=%.4g settled_height_mm=%.4f voidage=%.4f "
-               "min_V_over_V1_start=%.4f final_height_mm=%.4f final_pressure_mpa=%.2f zero_porosity_mm=%.4f,%.4f "
-               "list_radius_R=%.3f list_entries=%.1f escaped=%ld dropped_planes=%ld max_R_ratio=%.5f exact_cells=%ld rebuilds=%ld cells_complete=%d "
-               "volume_sum_vs_prism=%.6e volume_sum_vs_cylinder=%.6e kinetic_over_work=%.3e settle_cpu_s=%.1f cpu_s=%.1f\n",
-               o.mat->name, s->n, settle_steps, s->steps - settle_steps, dt, h_start * 1e3, voidage, vmin, s->h * 1e3,
-               last_p * 1e-6, h_p * 1e3, h_np * 1e3, max_built / s->R, (double)s->start[s->n] / s->n, s->escaped, s->dropped, s->max_radius_ratio, s->exact_cells, s->rebuilds,
-               complete, vsum / (s->poly_area * s->h) - 1.0, vsum / (die_area * s->h) - 1.0,
-               kinetic_energy(s) / s->work, settle_cpu, (double)clock() / CLOCKS_PER_SEC - t0);
-        if (o.check) {
-            if (s->escaped) failures++;
-            if (!complete || fabs(vsum / (s->poly_area * s->h) - 1.0) > 1e-9) failures++;
-        }
+    /* Final checks: every cell exact; their volumes against the prism. */
+    for (i = 0; i < s->n; i++) {
+        complete &= compute_cell(s, i, guaranteed_cutoff(s, i));
+        vsum += s->vol[i];
     }
+    fprintf(stderr, "\n");
+    printf("case=%s particles=%d settle_steps=%ld compress_steps=%ld final_dt=%.4g settled_height_mm=%.4f "
+           "voidage=%.4f min_V_over_V1_start=%.4f final_height_mm=%.4f final_pressure_mpa=%.2f "
+           "zero_porosity_mm=%.4f list_entries=%.1f escaped=%ld dropped_planes=%ld max_R_ratio=%.5f "
+           "exact_cells=%ld rebuilds=%ld cells_complete=%d volume_sum_vs_prism=%.6e volume_sum_vs_cylinder=%.6e "
+           "kinetic_over_work=%.3e settle_cpu_s=%.1f cpu_s=%.1f\n",
+           o.mat->name, s->n, settle_steps, s->steps - settle_steps, dt, h_start * 1e3, voidage, vmin, s->h * 1e3,
+           last_p * 1e-6, h_zero * 1e3, (double)s->start[s->n] / s->n, s->escaped, s->dropped, s->max_radius_ratio,
+           s->exact_cells, s->rebuilds, complete, vsum / (prism * s->h) - 1.0, vsum / (die_area * s->h) - 1.0,
+           kinetic_energy(s) / s->work, settle_cpu, (double)clock() / CLOCKS_PER_SEC - t0);
     printf("wrote %s\n", csv_name);
+    if (s->escaped || !complete || fabs(vsum / (prism * s->h) - 1.0) > 1e-9) failures++;
     return o.check && failures ? 1 : 0;
 }
