@@ -119,6 +119,8 @@ static const material CASES[4] = {
 #define TANGENTIAL_STIFFNESS 1.0e5 /* N/m (100 N/mm) */
 #define FRICTION_PP 0.5            /* particle-particle */
 #define FRICTION_PW 0.1            /* particle-wall */
+#define ROLLING_PP 1.0e-6          /* rolling friction, a length (m): particle-particle */
+#define ROLLING_PW 0.2e-6          /* particle-wall */
 #define DAMPING_FRACTION 0.3
 
 /* A contact enters the per-particle pass when its plane lies within
@@ -242,10 +244,10 @@ static void make_models(scene *s, const material *mt) {
     DC(dc_ts_prepare(&ts, &s->ts_plain));
 
     /* The model descriptor gives friction (tangential spring, Coulomb
-     * limit) and damping. Its normal slot carries the truncated-sphere
+     * limit), rolling resistance (constant torque mu_r |F_n|) and damping. Its normal slot carries the truncated-sphere
      * force F: a linear slot of stiffness k fed the overlap F / k returns
      * F + c v_n (clamped at 0), c = 2 zeta sqrt(m* k), and the Coulomb
-     * limit sees that force. k sets the damping only: the truncated
+     * limit and the rolling torque see that force. k sets the damping only: the truncated
      * sphere's small-strain stiffness, pi H R_p0 for a pair (S = pi R_p0
      * delta) and 2 pi H R_p0 for a wall (S = 2 pi R_p0 delta). */
     s->k_pp = PI * mt->hardness * mt->radius;
@@ -257,11 +259,16 @@ static void make_models(scene *s, const material *mt) {
     spec.tangential_law = DC_TANGENTIAL_LINEAR_COULOMB;
     spec.coulomb_spring.stiffness = TANGENTIAL_STIFFNESS;
     spec.coulomb_spring.damping_fraction = DAMPING_FRACTION;
+    spec.rolling_law = DC_ROLLING_CONSTANT_TORQUE;
+    spec.constant_torque.dimensionless = 0;
+    spec.constant_torque.inertia_factor = 0.4; /* never reverses the rolling within a step */
     spec.linear_normal.stiffness = s->k_pp;
     spec.coulomb_spring.friction = FRICTION_PP;
+    spec.constant_torque.rolling_friction = ROLLING_PP;
     DC(dc_model_prepare(&spec, &s->pp, &bad)); /* on error, bad names the field */
     spec.linear_normal.stiffness = s->k_pw;
     spec.coulomb_spring.friction = FRICTION_PW;
+    spec.constant_torque.rolling_friction = ROLLING_PW;
     DC(dc_model_prepare(&spec, &s->pw, &bad));
 }
 
@@ -446,7 +453,7 @@ static int compute_cell(scene *s, int i, double cutoff) {
 
     if (cnt > MAX_LIST) fail("neighbour list longer than MAX_LIST", __LINE__, DC_STATUS_ERR_CAPACITY);
     for (k = 0; k < cnt; k++) s->idx[k] = s->list[a + k].j; /* the kernel takes an index array */
-    DC(dc_voronoi_cell_compute(s->ws, DC_VORONOI_RADICAL, &s->x[i], s->R, s->x, (size_t)s->n, s->radii,
+    DC(dc_voronoi_cell_compute(s->ws, DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE, &s->x[i], s->R, s->x, (size_t)s->n, s->radii,
                                (size_t)s->n, s->idx, (size_t)cnt, s->planes, (size_t)np, cutoff, s->R, &s->cell[i],
                                s->face_buf, (size_t)cnt, s->wall_buf, (size_t)np));
     s->vol[i] = s->cell[i].volume;
@@ -939,13 +946,13 @@ int main(int argc, char **argv) {
     dt *= 0.2;
     rebuild(s);
     for (;;) {
-        double v2max = 0.0;
+        double v2 = 0.0;
         step(s, &o, dt, &st);
-        for (i = 0; i < s->n; i++) v2max = max2(v2max, dot(s->v[i], s->v[i]));
+        for (i = 0; i < s->n; i++) v2 += dot(s->v[i], s->v[i]) / s->n;
         progress(o.mat->name, "settle", s, 0.0, 2.0 * st.pairs / s->n, t0);
-        /* Settled: past the free-fall time of the column, no particle
-         * faster than 1 mm/s (or 2 s of settling). */
-        if ((s->steps * dt > sqrt(2.0 * column / GRAVITY) && v2max < 1e-6) || s->steps * dt > 2.0) break;
+        /* Settled: past the free-fall time of the column, once the rms
+         * speed is below 1 mm/s (or after 2 s). */
+        if ((s->steps * dt > sqrt(2.0 * column / GRAVITY) && v2 < 1e-6) || s->steps * dt > 2.0) break;
     }
     settle_steps = s->steps;
     settle_cpu = (double)clock() / CLOCKS_PER_SEC - t0;
