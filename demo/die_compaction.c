@@ -212,7 +212,7 @@ typedef struct {
     dc_wall *planes;
 
     /* Statistics. */
-    long steps, exact_cells, rebuilds, escaped, dropped;
+    long steps, exact_cells, exact_at_rebuilds, rebuilds, widened, escaped, dropped;
     double work, max_radius_ratio;
 } scene;
 
@@ -518,12 +518,15 @@ static void rebuild(scene *s) {
     do {
         build_lists(s);
         complete = 1;
-        for (i = 0; i < s->n && s->use_cells; i++)
+        for (i = 0; i < s->n && s->use_cells; i++) {
+            s->exact_at_rebuilds++;
             if (!compute_cell(s, i, s->built[i])) {
                 s->cell[i].security_distance = 1.25 * s->built[i] / 1.1;
                 s->rad[i] = 1.25 * s->built[i];
+                s->widened++;
                 complete = 0;
             }
+        }
     } while (!complete);
 }
 
@@ -665,6 +668,7 @@ static void step(scene *s, const options *o, double dt, step_stats *st) {
                 exact = !s->list[k].seen && dist2(s->x[s->list[k].j], s->x[i]) < reach2;
             if (exact && !compute_cell(s, i, guaranteed_cutoff(s, i))) {
                 s->cell[i].security_distance = 1.25 * s->built[i] / 1.1;
+                s->widened++;
                 wider = 1;
             }
         }
@@ -863,7 +867,7 @@ int main(int argc, char **argv) {
     const double t0 = (double)clock() / CLOCKS_PER_SEC;
     double vp, column, dt, die_area, next_row, p_acc = 0.0, pl_acc = 0.0, h_zero, h_start, voidage, last_p = 0.0,
                                                 vmin = 1e300, settle_cpu, top = 0.0, vsum = 0.0, prism;
-    long acc = 0, settle_steps;
+    long acc = 0, settle_steps, settle_rebuilds;
     int i, failures = 0, placed = 0, complete = 1;
 
     parse(argc, argv, &o);
@@ -955,6 +959,7 @@ int main(int argc, char **argv) {
         if ((s->steps * dt > sqrt(2.0 * column / GRAVITY) && v2 < 1e-6) || s->steps * dt > 2.0) break;
     }
     settle_steps = s->steps;
+    settle_rebuilds = s->rebuilds;
     settle_cpu = (double)clock() / CLOCKS_PER_SEC - t0;
     for (i = 0; i < s->n; i++) {
         top = max2(top, s->x[i].z);
@@ -1029,11 +1034,11 @@ int main(int argc, char **argv) {
     printf("case=%s particles=%d settle_steps=%ld compress_steps=%ld final_dt=%.4g settled_height_mm=%.4f "
            "voidage=%.4f min_V_over_V1_start=%.4f final_height_mm=%.4f final_pressure_mpa=%.2f "
            "zero_porosity_mm=%.4f list_entries=%.1f escaped=%ld dropped_planes=%ld max_R_ratio=%.5f "
-           "exact_cells=%ld rebuilds=%ld cells_complete=%d volume_sum_vs_prism=%.6e volume_sum_vs_cylinder=%.6e "
+           "exact_cells=%ld exact_at_rebuilds=%ld rebuilds=%ld widened=%ld cells_complete=%d volume_sum_vs_prism=%.6e volume_sum_vs_cylinder=%.6e "
            "kinetic_over_work=%.3e settle_cpu_s=%.1f cpu_s=%.1f\n",
            o.mat->name, s->n, settle_steps, s->steps - settle_steps, dt, h_start * 1e3, voidage, vmin, s->h * 1e3,
            last_p * 1e-6, h_zero * 1e3, (double)s->start[s->n] / s->n, s->escaped, s->dropped, s->max_radius_ratio,
-           s->exact_cells, s->rebuilds, complete, vsum / (prism * s->h) - 1.0, vsum / (die_area * s->h) - 1.0,
+           s->exact_cells, s->exact_at_rebuilds, s->rebuilds - settle_rebuilds, s->widened, complete, vsum / (prism * s->h) - 1.0, vsum / (die_area * s->h) - 1.0,
            kinetic_energy(s) / s->work, settle_cpu, (double)clock() / CLOCKS_PER_SEC - t0);
     printf("wrote %s\n", csv_name);
     if (s->escaped || !complete || fabs(vsum / (prism * s->h) - 1.0) > 1e-9) failures++;

@@ -7,7 +7,8 @@
 #   4. draws the figures (cargo run --release --example die_compaction_figures).
 # CSVs go to docs/die_compaction/, figures to docs/.
 #
-# Usage: demo/run.sh            all four cases and the scaling check (~4 min on 2 cores)
+# Usage: demo/run.sh            all four cases and the scaling check (about 2 min
+#                               of wall time on 2 free cores, 4 min of CPU)
 #        demo/run.sh mcc-p ...  only the named cases, then the figures
 set -eu
 cd "$(dirname "$0")/.."
@@ -17,9 +18,10 @@ mkdir -p target/demo docs/die_compaction
 cc -O2 -std=c99 -Wall -Wextra -Werror -pedantic -Iinclude demo/die_compaction.c \
     target/release/libdemcontact.a -lpthread -ldl -lm -o target/demo/die_compaction
 
-# job name: case and extra options (the check runs MCC (P) 10x less scaled).
+# Jobs: a case name, or <case>_mass1e6 for the mass-scaling check (masses
+# scaled by 1e6 instead of 1e7: three times the steps, so it starts first).
 if [ $# -eq 0 ]; then
-    set -- mcc-p mcc-np lac-p lac-np mcc-p_mass1e6
+    set -- mcc-p_mass1e6 mcc-p mcc-np lac-p lac-np
 fi
 
 start() { # $1: job name; runs in the background, progress in target/demo/$1.log

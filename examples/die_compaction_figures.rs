@@ -205,6 +205,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         let root =
             SVGBackend::new("docs/die_compaction_pressure.svg", (900, 640)).into_drawing_area();
         root.fill(&WHITE)?;
+        let (root, note) = root.split_vertically(605);
         let p_max = runs
             .iter()
             .flat_map(|(_, r)| r.col("pressure_upper_mpa").iter().copied())
@@ -240,12 +241,12 @@ fn main() -> Result<(), Box<dyn Error>> {
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()?;
-        root.draw(&Text::new(
+        note.draw(&Text::new(
             "dotted: zero-porosity height of each case (N V_s / A; V_s = V_p0 for NP)",
-            (80, 615),
+            (80, 8),
             ("sans-serif", 14),
         ))?;
-        root.present()?;
+        note.present()?;
     }
 
     // Coordination number against bed height (cf. seed Fig. 8).
@@ -253,6 +254,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         let root =
             SVGBackend::new("docs/die_compaction_coordination.svg", (900, 640)).into_drawing_area();
         root.fill(&WHITE)?;
+        let (root, note) = root.split_vertically(605);
         let z_max = runs
             .iter()
             .flat_map(|(_, r)| r.col("coordination").iter().copied())
@@ -290,12 +292,12 @@ fn main() -> Result<(), Box<dyn Error>> {
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()?;
-        root.draw(&Text::new(
+        note.draw(&Text::new(
             "dashed: 4.5 (jamming, seed 000 sec. 5.2); dotted: 9 (incipient elastic)",
-            (80, 615),
+            (80, 8),
             ("sans-serif", 14),
         ))?;
-        root.present()?;
+        note.present()?;
     }
 
     // Fractions of particles in each regime.
@@ -318,23 +320,28 @@ fn main() -> Result<(), Box<dyn Error>> {
             .y_desc("fraction of particles")
             .draw()?;
         for (k, run) in &runs {
-            let (colour, _) = style(*k);
+            let (base, _) = style(*k);
+            // (NP) lighter: blended with white.
+            let light = |c: u8| (c as f64 + 0.55 * (255.0 - c as f64)) as u8;
+            let colour = if k % 2 == 0 {
+                base
+            } else {
+                RGBColor(light(base.0), light(base.1), light(base.2))
+            };
             chart
                 .draw_series(LineSeries::new(
                     run.series("frac_extrapolated"),
-                    colour
-                        .mix(if k % 2 == 0 { 1.0 } else { 0.5 })
-                        .stroke_width(2),
+                    colour.stroke_width(2),
                 ))?
                 .label(run.label.as_str())
-                .legend(legend_line(colour, false));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                });
             chart.draw_series(DashedLineSeries::new(
                 run.series("frac_bulk"),
                 8,
                 5,
-                colour
-                    .mix(if k % 2 == 0 { 1.0 } else { 0.5 })
-                    .stroke_width(2),
+                colour.stroke_width(2),
             ))?;
         }
         chart
@@ -440,26 +447,43 @@ fn main() -> Result<(), Box<dyn Error>> {
             .draw()?;
         root.present()?;
 
-        // Largest pressure difference between the scalings above 1 MPa.
-        let mut worst: (f64, f64) = (0.0, 0.0);
-        for (h, p) in main_run.series("pressure_upper_mpa") {
-            if p < 1.0 {
-                continue;
-            }
-            if let Some(q) = check.value_at("pressure_upper_mpa", h) {
-                let rel = (q - p).abs() / p;
-                if rel > worst.0 {
-                    worst = (rel, h);
+        // Differences between the scalings: pressure at equal height
+        // (largest relative, above 1 and above 10 MPa) and height at equal
+        // pressure.
+        for floor in [1.0, 10.0] {
+            let mut worst: (f64, f64) = (0.0, 0.0);
+            for (h, p) in main_run.series("pressure_upper_mpa") {
+                if p < floor {
+                    continue;
+                }
+                if let Some(q) = check.value_at("pressure_upper_mpa", h) {
+                    let rel = (q - p).abs() / p;
+                    if rel > worst.0 {
+                        worst = (rel, h);
+                    }
                 }
             }
+            println!(
+                "mass scaling x {:.0e} against x {:.0e}: largest relative pressure difference above {floor} MPa: {:.1} % (at {:.2} mm)",
+                scale_of(main_run),
+                scale_of(check),
+                worst.0 * 100.0,
+                worst.1
+            );
         }
-        println!(
-            "mass scaling: mass x {:.0e} against x {:.0e}: largest relative pressure difference above 1 MPa {:.1} % (at {:.2} mm)",
-            scale_of(main_run),
-            scale_of(check),
-            worst.0 * 100.0,
-            worst.1
-        );
+        for p in [1.0, 10.0, 100.0, 300.0] {
+            let f = |r: &Run| {
+                r.height_at("pressure_upper_mpa", p)
+                    .map_or("-".to_string(), |h| format!("{h:.3}"))
+            };
+            println!(
+                "mass scaling: height (mm) at {p} MPa: x {:.0e} {}, x {:.0e} {}",
+                scale_of(main_run),
+                f(main_run),
+                scale_of(check),
+                f(check)
+            );
+        }
     }
 
     // The numbers of docs/DIE_COMPACTION.md.

@@ -149,24 +149,22 @@ fn check(o: &Outcome, stop_mpa: f64) {
     }
 }
 
+// The paths come from build.rs, which compiles no C while the header is
+// being regenerated (DC_BLESS).
 #[test]
 fn die_compaction_small_case() {
-    let o = run(
-        env!("DC_DIE_COMPACTION"),
-        "die_compaction_small",
-        "200e6",
-        false,
-    );
+    let Some(exe) = option_env!("DC_DIE_COMPACTION") else {
+        return;
+    };
+    let o = run(exe, "die_compaction_small", "200e6", false);
     check(&o, 200.0);
 }
 
 #[test]
 fn die_compaction_small_case_sanitized() {
-    let o = run(
-        env!("DC_DIE_COMPACTION_SANITIZED"),
-        "die_compaction_small_sanitized",
-        "50e6",
-        true,
-    );
+    let Some(exe) = option_env!("DC_DIE_COMPACTION_SANITIZED") else {
+        return;
+    };
+    let o = run(exe, "die_compaction_small_sanitized", "50e6", true);
     check(&o, 50.0);
 }
