@@ -176,13 +176,13 @@ typedef struct {
     dc_ts_state *state; /* per particle: the model's history */
     dc_ts_output *out;
     double *reach;      /* per particle: REACH max(R_p0, R) */
-    dc_model pp, pw;    /* friction and damping: particle-particle, -wall */
-    double k_pp, k_pw;
+    dc_model pp, pw;    /* friction, rolling, damping: particle-particle, -wall */
+    double k_pp, k_pw;  /* stiffness of their normal slots (see make_models) */
 
     /* Die and punches. */
     double Rd, h, vh; /* die radius, upper punch height and velocity */
     int M;            /* the die seen by the cells: circumscribed M-gon */
-    double west[N_WALLS], *wall_est; /* wall estimates: n x N_WALLS */
+    double *wall_est;                /* wall estimates (N): n x N_WALLS */
     dc_history *wall_history;        /* n x N_WALLS */
 
     /* Neighbour lists (CSR): particle i's entries are list[start[i] ..
