@@ -1,0 +1,204 @@
+//! The contacts every path evaluates, in the layouts the paths read, and
+//! one loop per path over them.
+
+use crate::floor::{FloorFn, FloorParams};
+use crate::laws::Precision;
+use demcontact::capi::batch::Bodies;
+use demcontact::capi::Status;
+use demcontact::contact::{
+    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+};
+use demcontact::geometry::{sphere_sphere, Particle};
+use demcontact::{Real, Vec3};
+
+/// Contacts per benchmark iteration.
+pub const N: usize = 1024;
+/// Time step (s).
+pub const DT: f64 = 1e-6;
+
+/// `n` unequal pairs (radii 1 and 1.5 mm, density 2500 kg/m^3), overlaps
+/// from 1e-6 to 1e-5 m (0.17 % to 1.7 % of the effective radius), sliding
+/// at up to 0.2 m/s and rolling: every pair touches.
+#[must_use]
+pub fn bench_pairs<T: Real>(n: usize) -> Vec<(Particle<T>, Particle<T>)> {
+    (0..n)
+        .map(|k| {
+            let s = k as f64 / n as f64;
+            let c = |x: f64| T::c(x);
+            let i = Particle {
+                position: Vec3::new(c(0.0), c(0.0), c(0.0)),
+                velocity: Vec3::new(c(0.1 * s), c(-0.05), c(0.02)),
+                angular_velocity: Vec3::new(c(2.0), c(3.0 * s), c(-1.0)),
+                radius: c(1e-3),
+                mass: c(1.047e-5),
+            };
+            let j = Particle {
+                position: Vec3::new(c(2.5e-3 - 1e-6 * (1.0 + 9.0 * s)), c(1e-5 * s), c(0.0)),
+                velocity: Vec3::new(c(-0.1), c(0.0), c(0.01 * s)),
+                angular_velocity: Vec3::new(c(-1.0), c(0.5), c(2.0 * s)),
+                radius: c(1.5e-3),
+                mass: c(3.534e-5),
+            };
+            (i, j)
+        })
+        .collect()
+}
+
+/// One side of the contacts as a structure of arrays (`dc_bodies`).
+#[derive(Clone, Debug)]
+pub struct Soa<T> {
+    /// Positions (m).
+    pub x: Vec<Vec3<T>>,
+    /// Velocities (m/s).
+    pub v: Vec<Vec3<T>>,
+    /// Angular velocities (rad/s).
+    pub w: Vec<Vec3<T>>,
+    /// Radii (m).
+    pub r: Vec<T>,
+    /// Masses (kg).
+    pub m: Vec<T>,
+}
+
+impl<T: Real> Soa<T> {
+    /// The arrays of `ps`.
+    #[must_use]
+    pub fn new<'a>(ps: impl Iterator<Item = &'a Particle<T>> + Clone) -> Self {
+        Self {
+            x: ps.clone().map(|p| p.position).collect(),
+            v: ps.clone().map(|p| p.velocity).collect(),
+            w: ps.clone().map(|p| p.angular_velocity).collect(),
+            r: ps.clone().map(|p| p.radius).collect(),
+            m: ps.map(|p| p.mass).collect(),
+        }
+    }
+
+    /// The `dc_bodies` view.
+    #[must_use]
+    pub fn view(&self) -> Bodies<T> {
+        Bodies {
+            position: self.x.as_ptr(),
+            velocity: self.v.as_ptr(),
+            angular_velocity: self.w.as_ptr(),
+            radius: self.r.as_ptr(),
+            mass: self.m.as_ptr(),
+        }
+    }
+}
+
+/// A set of contacts with their histories and outputs.
+#[derive(Clone, Debug)]
+pub struct Set<T> {
+    /// The pairs, as an array of structures (single calls, Rust).
+    pub pairs: Vec<(Particle<T>, Particle<T>)>,
+    /// Side `i` as arrays (batch, floor).
+    pub i: Soa<T>,
+    /// Side `j` as arrays.
+    pub j: Soa<T>,
+    /// One history per contact.
+    pub histories: Vec<ContactHistory<T>>,
+    /// One output per contact.
+    pub out: Vec<ContactForces<T>>,
+}
+
+impl<T: Precision> Set<T> {
+    /// The set of `pairs`, with zero histories.
+    #[must_use]
+    pub fn new(pairs: Vec<(Particle<T>, Particle<T>)>) -> Self {
+        let n = pairs.len();
+        Self {
+            i: Soa::new(pairs.iter().map(|p| &p.0)),
+            j: Soa::new(pairs.iter().map(|p| &p.1)),
+            pairs,
+            histories: vec![ContactHistory::default(); n],
+            out: vec![ContactForces::default(); n],
+        }
+    }
+
+    /// Contacts in the set.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// `true` for an empty set.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+
+    /// Rust, generic model, inlined: kinematics and evaluation per pair.
+    #[inline]
+    pub fn rust<No, Tg, Ro, Ad>(&mut self, model: &Model<No, Tg, Ro, Ad>, dt: T)
+    where
+        No: NormalLaw<T>,
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Ad: AdhesionLaw<T>,
+    {
+        for ((p, h), o) in self
+            .pairs
+            .iter()
+            .zip(self.histories.iter_mut())
+            .zip(self.out.iter_mut())
+        {
+            let c = sphere_sphere(&p.0, &p.1);
+            *o = model.evaluate(&c, h, dt);
+        }
+    }
+
+    /// C ABI, one `dc_model_evaluate_pair` call per contact. Returns the
+    /// number of failed calls (0).
+    #[inline]
+    pub fn c_call(&mut self, m: &T::Prepared, dt: T) -> usize {
+        let mut failed = 0;
+        for ((p, h), o) in self
+            .pairs
+            .iter()
+            .zip(self.histories.iter_mut())
+            .zip(self.out.iter_mut())
+        {
+            // SAFETY: valid references.
+            let s = unsafe { T::call(m, &p.0, &p.1, dt, h, o) };
+            failed += usize::from(s != Status::Ok);
+        }
+        failed
+    }
+
+    /// C ABI batch, `dc_model_evaluate_pairs` over the whole set.
+    #[inline]
+    pub fn c_batch(&mut self, m: &T::Prepared, dt: T) -> Status {
+        let (i, j) = (self.i.view(), self.j.view());
+        let mut bad = usize::MAX;
+        // SAFETY: every array holds `len()` elements.
+        unsafe {
+            T::batch(
+                m,
+                &i,
+                &j,
+                self.len(),
+                dt,
+                self.histories.as_mut_ptr(),
+                self.out.as_mut_ptr(),
+                &mut bad,
+            )
+        }
+    }
+
+    /// A hand-written C floor over the whole set; returns its count.
+    #[inline]
+    pub fn floor(&mut self, f: FloorFn<T>, p: &FloorParams<T>, dt: T) -> usize {
+        let (i, j) = (self.i.view(), self.j.view());
+        // SAFETY: every array holds `len()` elements.
+        unsafe {
+            f(
+                p,
+                &i,
+                &j,
+                self.len(),
+                dt,
+                self.histories.as_mut_ptr(),
+                self.out.as_mut_ptr(),
+            )
+        }
+    }
+}

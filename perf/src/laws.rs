@@ -1,0 +1,407 @@
+//! The four law combinations of the report, their parameters, and every way
+//! of evaluating them: the generic Rust model, the C descriptor (one call
+//! per contact, batch), the hand-written C floor.
+
+use crate::floor::{self, FloorFn, FloorParams};
+use demcontact::capi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
+use demcontact::capi::classic_laws::{
+    EpsdSpec, HertzSpec, MindlinSpec, ThorntonNingSpec, DC_HERTZ_DAMPING_CRITICAL_FRACTION,
+    DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
+};
+use demcontact::capi::model::{
+    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
+    CoulombSpringSpec, LinearNormalSpec, ModelF32, ModelF64, ModelSpec, DC_NORMAL_LINEAR,
+    DC_TANGENTIAL_LINEAR_COULOMB,
+};
+use demcontact::capi::Status;
+use demcontact::contact::{
+    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+};
+use demcontact::geometry::Particle;
+use demcontact::normal::hertz::{Hertz, HertzDamping};
+use demcontact::normal::linear::LinearSpringDashpot;
+use demcontact::normal::thornton_ning::ThorntonNing;
+use demcontact::rolling::epsd::Epsd;
+use demcontact::tangential::mindlin::Mindlin;
+use demcontact::tangential::spring::CoulombSpring;
+use demcontact::Real;
+
+/// A law combination of the report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Law {
+    /// Linear spring-dashpot + incremental Coulomb spring.
+    LinearCoulomb,
+    /// Hertz (critical-fraction damping) + Mindlin.
+    HertzMindlin,
+    /// Hertz + Mindlin + EPSD rolling resistance (a history of its own).
+    HertzMindlinRolling,
+    /// Thornton-Ning (elastic-plastic, history) + Mindlin.
+    ThorntonNingMindlin,
+}
+
+impl Law {
+    /// Every combination, in report order.
+    pub const ALL: [Law; 4] = [
+        Law::LinearCoulomb,
+        Law::HertzMindlin,
+        Law::HertzMindlinRolling,
+        Law::ThorntonNingMindlin,
+    ];
+
+    /// The benchmark group name.
+    #[must_use]
+    pub fn id(self) -> &'static str {
+        match self {
+            Law::LinearCoulomb => "linear_coulomb",
+            Law::HertzMindlin => "hertz_mindlin",
+            Law::HertzMindlinRolling => "hertz_mindlin_rolling",
+            Law::ThorntonNingMindlin => "thornton_ning_mindlin",
+        }
+    }
+
+    /// The name in the report.
+    #[must_use]
+    pub fn title(self) -> &'static str {
+        match self {
+            Law::LinearCoulomb => "linear + Coulomb",
+            Law::HertzMindlin => "Hertz + Mindlin",
+            Law::HertzMindlinRolling => "Hertz + Mindlin + rolling (EPSD)",
+            Law::ThorntonNingMindlin => "Thornton-Ning + Mindlin",
+        }
+    }
+}
+
+/// Parameters (SI): glass-like spheres of radius 1 and 1.5 mm.
+pub mod params {
+    /// Linear normal stiffness (N/m).
+    pub const LINEAR_K: f64 = 1e4;
+    /// Normal damping fraction (linear and Hertz).
+    pub const NORMAL_ZETA: f64 = 0.2;
+    /// Coulomb spring stiffness (N/m).
+    pub const SPRING_K: f64 = 5e3;
+    /// Friction coefficient.
+    pub const MU: f64 = 0.4;
+    /// Tangential damping fraction.
+    pub const TANGENTIAL_ZETA: f64 = 0.2;
+    /// Effective Young's modulus (Pa).
+    pub const E_STAR: f64 = 1e8;
+    /// Effective shear modulus (Pa).
+    pub const G_STAR: f64 = 4e7;
+    /// Thornton-Ning yield pressure (Pa).
+    pub const YIELD_PRESSURE: f64 = 2e6;
+    /// EPSD: dimensionless rolling friction, normal stiffness (N/m),
+    /// damping fraction, inertia factor.
+    pub const EPSD: [f64; 4] = [0.1, 1e4, 0.3, 5.6];
+}
+
+/// The laws as Rust values.
+#[must_use]
+pub fn linear<T: Real>() -> LinearSpringDashpot<T> {
+    LinearSpringDashpot::new(T::c(params::LINEAR_K), T::c(params::NORMAL_ZETA), false).unwrap()
+}
+/// See [`linear`].
+#[must_use]
+pub fn spring<T: Real>() -> CoulombSpring<T> {
+    CoulombSpring::new(
+        T::c(params::SPRING_K),
+        T::c(params::MU),
+        T::c(params::TANGENTIAL_ZETA),
+    )
+    .unwrap()
+}
+/// See [`linear`].
+#[must_use]
+pub fn hertz<T: Real>() -> Hertz<T> {
+    Hertz::new(
+        T::c(params::E_STAR),
+        HertzDamping::CriticalFraction(T::c(params::NORMAL_ZETA)),
+        false,
+    )
+    .unwrap()
+}
+/// See [`linear`].
+#[must_use]
+pub fn mindlin<T: Real>() -> Mindlin<T> {
+    Mindlin::new(
+        T::c(params::G_STAR),
+        T::c(params::MU),
+        T::c(params::TANGENTIAL_ZETA),
+        false,
+    )
+    .unwrap()
+}
+/// See [`linear`].
+#[must_use]
+pub fn epsd<T: Real>() -> Epsd<T> {
+    let [mu, k, eta, kappa] = params::EPSD;
+    Epsd::new(T::c(mu), T::c(k), T::c(eta), T::c(kappa)).unwrap()
+}
+/// See [`linear`].
+#[must_use]
+pub fn thornton_ning<T: Real>() -> ThorntonNing<T> {
+    ThorntonNing::new(T::c(params::E_STAR), T::c(params::YIELD_PRESSURE), None).unwrap()
+}
+
+/// The descriptor spec of a law combination.
+#[must_use]
+pub fn spec<T: Real>(law: Law) -> ModelSpec<T> {
+    let [mu_r, k_r, eta, kappa] = params::EPSD;
+    let mut s = ModelSpec::<T> {
+        linear_normal: LinearNormalSpec {
+            stiffness: T::c(params::LINEAR_K),
+            damping_fraction: T::c(params::NORMAL_ZETA),
+            clamp: 0,
+        },
+        coulomb_spring: CoulombSpringSpec {
+            stiffness: T::c(params::SPRING_K),
+            friction: T::c(params::MU),
+            damping_fraction: T::c(params::TANGENTIAL_ZETA),
+        },
+        hertz: HertzSpec {
+            effective_modulus: T::c(params::E_STAR),
+            damping_form: DC_HERTZ_DAMPING_CRITICAL_FRACTION,
+            damping_parameter: T::c(params::NORMAL_ZETA),
+            clamp: 0,
+        },
+        thornton_ning: ThorntonNingSpec {
+            effective_modulus: T::c(params::E_STAR),
+            yield_pressure: T::c(params::YIELD_PRESSURE),
+            max_plastic_overlap: T::ZERO,
+        },
+        mindlin: MindlinSpec {
+            effective_shear_modulus: T::c(params::G_STAR),
+            friction: T::c(params::MU),
+            damping_fraction: T::c(params::TANGENTIAL_ZETA),
+            rescale: 0,
+        },
+        epsd: EpsdSpec {
+            rolling_friction: T::c(mu_r),
+            normal_stiffness: T::c(k_r),
+            damping_fraction: T::c(eta),
+            inertia_factor: T::c(kappa),
+        },
+        ..Default::default()
+    };
+    let (n, t, r) = match law {
+        Law::LinearCoulomb => (DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB, 0),
+        Law::HertzMindlin => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, 0),
+        Law::HertzMindlinRolling => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, DC_ROLLING_EPSD),
+        Law::ThorntonNingMindlin => (DC_NORMAL_THORNTON_NING, DC_TANGENTIAL_MINDLIN, 0),
+    };
+    s.normal_law = n;
+    s.tangential_law = t;
+    s.rolling_law = r;
+    s
+}
+
+/// The floor's constants, taken from the prepared Rust laws.
+#[must_use]
+pub fn floor_params<T: Real>() -> FloorParams<T> {
+    let (l, s, h, m, e, tn) = (
+        linear::<T>(),
+        spring::<T>(),
+        hertz::<T>(),
+        mindlin::<T>(),
+        epsd::<T>(),
+        thornton_ning::<T>(),
+    );
+    FloorParams {
+        lin_k: l.stiffness,
+        lin_df: l.damping_factor,
+        cs_k: s.stiffness,
+        cs_k_inv: T::ONE / s.stiffness,
+        cs_mu: s.friction,
+        cs_df: s.damping_factor,
+        hz_sf: h.stiffness_factor,
+        hz_df: h.damping_factor,
+        md_sf: m.stiffness_factor,
+        md_df: m.damping_factor,
+        md_mu: m.friction,
+        ep_mu: e.rolling_friction,
+        ep_sf: e.stiffness_factor,
+        ep_df: e.damping_factor,
+        tn_e: tn.effective_modulus,
+        tn_ys: tn.yield_strain,
+        tn_yff: tn.yield_force_factor,
+        tn_pf: tn.plastic_factor,
+        tn_sf: tn.stiffness_factor,
+        tn_max: tn.max_plastic_overlap,
+        lin_clamp: l.clamp,
+        hz_clamp: h.clamp,
+        md_rescale: m.rescale,
+        pad: 0,
+    }
+}
+
+/// Something done with the generic Rust model of a law combination (the
+/// models have different types).
+pub trait WithModel<T: Real> {
+    /// The result.
+    type Out;
+    /// Uses the model.
+    fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>) -> Self::Out
+    where
+        No: NormalLaw<T>,
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Ad: AdhesionLaw<T>;
+}
+
+/// Calls `f` with the generic Rust model of `law`.
+pub fn rust_model<T: Real, F: WithModel<T>>(law: Law, f: F) -> F::Out {
+    match law {
+        Law::LinearCoulomb => f.with(Model {
+            normal: linear::<T>(),
+            tangential: spring::<T>(),
+            rolling: (),
+            adhesion: (),
+        }),
+        Law::HertzMindlin => f.with(Model {
+            normal: hertz::<T>(),
+            tangential: mindlin::<T>(),
+            rolling: (),
+            adhesion: (),
+        }),
+        Law::HertzMindlinRolling => f.with(Model {
+            normal: hertz::<T>(),
+            tangential: mindlin::<T>(),
+            rolling: epsd::<T>(),
+            adhesion: (),
+        }),
+        Law::ThorntonNingMindlin => f.with(Model {
+            normal: thornton_ning::<T>(),
+            tangential: mindlin::<T>(),
+            rolling: (),
+            adhesion: (),
+        }),
+    }
+}
+
+/// The precision-specific entry points.
+pub trait Precision: Real {
+    /// `dc_model` or `dc_model_f32`.
+    type Prepared: Copy;
+    /// "f64" or "f32".
+    const NAME: &'static str;
+    /// `dc_model_prepare[_f32]`; panics on a bad spec.
+    fn prepare(spec: &ModelSpec<Self>) -> Self::Prepared;
+    /// `dc_model_evaluate_pair[_f32]`.
+    ///
+    /// # Safety
+    /// As the C function.
+    unsafe fn call(
+        m: *const Self::Prepared,
+        i: *const Particle<Self>,
+        j: *const Particle<Self>,
+        dt: Self,
+        h: *mut ContactHistory<Self>,
+        out: *mut ContactForces<Self>,
+    ) -> Status;
+    /// `dc_model_evaluate_pairs[_f32]`.
+    ///
+    /// # Safety
+    /// As the C function.
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn batch(
+        m: *const Self::Prepared,
+        i: *const Bodies<Self>,
+        j: *const Bodies<Self>,
+        n: usize,
+        dt: Self,
+        h: *mut ContactHistory<Self>,
+        out: *mut ContactForces<Self>,
+        bad: *mut usize,
+    ) -> Status;
+    /// The floor of a law, plain or with the kernel's checks.
+    fn floor_fn(law: Law, checked: bool) -> FloorFn<Self>;
+}
+
+impl Precision for f64 {
+    type Prepared = ModelF64;
+    const NAME: &'static str = "f64";
+    fn prepare(spec: &ModelSpec<f64>) -> ModelF64 {
+        let mut m = ModelF64 { opaque: [0; 64] };
+        let s = unsafe { dc_model_prepare(spec, &mut m, core::ptr::null_mut()) };
+        assert_eq!(s, Status::Ok);
+        m
+    }
+    unsafe fn call(
+        m: *const ModelF64,
+        i: *const Particle<f64>,
+        j: *const Particle<f64>,
+        dt: f64,
+        h: *mut ContactHistory<f64>,
+        out: *mut ContactForces<f64>,
+    ) -> Status {
+        unsafe { dc_model_evaluate_pair(m, i, j, dt, h, out) }
+    }
+    unsafe fn batch(
+        m: *const ModelF64,
+        i: *const Bodies<f64>,
+        j: *const Bodies<f64>,
+        n: usize,
+        dt: f64,
+        h: *mut ContactHistory<f64>,
+        out: *mut ContactForces<f64>,
+        bad: *mut usize,
+    ) -> Status {
+        unsafe { dc_model_evaluate_pairs(m, i, j, n, dt, h, out, bad) }
+    }
+    fn floor_fn(law: Law, checked: bool) -> FloorFn<f64> {
+        match (law, checked) {
+            (Law::LinearCoulomb, false) => floor::floor_linear_coulomb_f64,
+            (Law::HertzMindlin, false) => floor::floor_hertz_mindlin_f64,
+            (Law::HertzMindlinRolling, false) => floor::floor_hertz_mindlin_rolling_f64,
+            (Law::ThorntonNingMindlin, false) => floor::floor_thornton_ning_mindlin_f64,
+            (Law::LinearCoulomb, true) => floor::floor_linear_coulomb_f64_checked,
+            (Law::HertzMindlin, true) => floor::floor_hertz_mindlin_f64_checked,
+            (Law::HertzMindlinRolling, true) => floor::floor_hertz_mindlin_rolling_f64_checked,
+            (Law::ThorntonNingMindlin, true) => floor::floor_thornton_ning_mindlin_f64_checked,
+        }
+    }
+}
+
+impl Precision for f32 {
+    type Prepared = ModelF32;
+    const NAME: &'static str = "f32";
+    fn prepare(spec: &ModelSpec<f32>) -> ModelF32 {
+        let mut m = ModelF32 { opaque: [0; 64] };
+        let s = unsafe { dc_model_prepare_f32(spec, &mut m, core::ptr::null_mut()) };
+        assert_eq!(s, Status::Ok);
+        m
+    }
+    unsafe fn call(
+        m: *const ModelF32,
+        i: *const Particle<f32>,
+        j: *const Particle<f32>,
+        dt: f32,
+        h: *mut ContactHistory<f32>,
+        out: *mut ContactForces<f32>,
+    ) -> Status {
+        unsafe { dc_model_evaluate_pair_f32(m, i, j, dt, h, out) }
+    }
+    unsafe fn batch(
+        m: *const ModelF32,
+        i: *const Bodies<f32>,
+        j: *const Bodies<f32>,
+        n: usize,
+        dt: f32,
+        h: *mut ContactHistory<f32>,
+        out: *mut ContactForces<f32>,
+        bad: *mut usize,
+    ) -> Status {
+        unsafe { dc_model_evaluate_pairs_f32(m, i, j, n, dt, h, out, bad) }
+    }
+    fn floor_fn(law: Law, checked: bool) -> FloorFn<f32> {
+        match (law, checked) {
+            (Law::LinearCoulomb, false) => floor::floor_linear_coulomb_f32,
+            (Law::HertzMindlin, false) => floor::floor_hertz_mindlin_f32,
+            (Law::HertzMindlinRolling, false) => floor::floor_hertz_mindlin_rolling_f32,
+            (Law::ThorntonNingMindlin, false) => floor::floor_thornton_ning_mindlin_f32,
+            (Law::LinearCoulomb, true) => floor::floor_linear_coulomb_f32_checked,
+            (Law::HertzMindlin, true) => floor::floor_hertz_mindlin_f32_checked,
+            (Law::HertzMindlinRolling, true) => floor::floor_hertz_mindlin_rolling_f32_checked,
+            (Law::ThorntonNingMindlin, true) => floor::floor_thornton_ning_mindlin_f32_checked,
+        }
+    }
+}

@@ -1,0 +1,255 @@
+//! The peer benchmark's packing, for the kernel's own host loop: the fcc
+//! lattice of `perf/lammps/in.granular` (10192 spheres of diameter 1 mm,
+//! nearest neighbours 0.995 mm apart, periodic box), its half neighbour list
+//! (12 contacts per sphere), and a host's pair loop around the batch call:
+//! gather into structure-of-arrays chunks, one batch call per chunk,
+//! scatter of forces and torques to both spheres.
+
+use crate::data::Soa;
+use crate::floor::{FloorFn, FloorParams};
+use crate::laws::Precision;
+use demcontact::capi::Status;
+use demcontact::contact::{ContactForces, ContactHistory};
+use demcontact::geometry::Particle;
+use demcontact::Vec3;
+
+/// Contacts per batch call in the host loop.
+pub const CHUNK: usize = 256;
+
+/// Spheres, contacts and the host's arrays.
+#[derive(Clone, Debug)]
+pub struct Packing<T> {
+    /// The spheres.
+    pub particles: Vec<Particle<T>>,
+    /// Contact pairs `(i, j)` with the periodic image shift of `j` (m).
+    pub pairs: Vec<(u32, u32, Vec3<T>)>,
+    /// One history per contact.
+    pub histories: Vec<ContactHistory<T>>,
+    /// Accumulated forces (N), one per sphere.
+    pub force: Vec<Vec3<T>>,
+    /// Accumulated torques (N m), one per sphere.
+    pub torque: Vec<Vec3<T>>,
+    gi: Soa<T>,
+    gj: Soa<T>,
+    out: Vec<ContactForces<T>>,
+}
+
+fn uniform(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+impl<T: Precision> Packing<T> {
+    /// The LAMMPS packing: fcc, cubic cell 1.407 mm, 14 x 14 x 13 cells,
+    /// diameter 1 mm, density 2500 kg/m^3, random velocities (about
+    /// 0.1 m/s) and angular velocities (about 100 rad/s).
+    #[must_use]
+    pub fn lammps() -> Self {
+        let a = 1.407e-3;
+        let cells = [14usize, 14, 13];
+        let basis = [
+            [0.0, 0.0, 0.0],
+            [0.5, 0.5, 0.0],
+            [0.5, 0.0, 0.5],
+            [0.0, 0.5, 0.5],
+        ];
+        let mut x = Vec::new();
+        for i in 0..cells[0] {
+            for j in 0..cells[1] {
+                for k in 0..cells[2] {
+                    for b in basis {
+                        x.push([
+                            (i as f64 + b[0]) * a,
+                            (j as f64 + b[1]) * a,
+                            (k as f64 + b[2]) * a,
+                        ]);
+                    }
+                }
+            }
+        }
+        let l = [
+            cells[0] as f64 * a,
+            cells[1] as f64 * a,
+            cells[2] as f64 * a,
+        ];
+        let r = 0.5e-3;
+        let mass = 2500.0 * 4.0 / 3.0 * core::f64::consts::PI * r * r * r;
+        let mut s = 4_928_459u64;
+        let mut g = |scale: f64| {
+            Vec3::new(
+                T::c(scale * (2.0 * uniform(&mut s) - 1.0)),
+                T::c(scale * (2.0 * uniform(&mut s) - 1.0)),
+                T::c(scale * (2.0 * uniform(&mut s) - 1.0)),
+            )
+        };
+        let particles: Vec<_> = x
+            .iter()
+            .map(|p| Particle {
+                position: Vec3::new(T::c(p[0]), T::c(p[1]), T::c(p[2])),
+                velocity: g(0.17),
+                angular_velocity: g(170.0),
+                radius: T::c(r),
+                mass: T::c(mass),
+            })
+            .collect();
+        // Half neighbour list by cell binning (cells of one lattice
+        // constant), minimum image.
+        let cut2 = (1.0e-3f64).powi(2);
+        let mut bins = vec![Vec::new(); cells[0] * cells[1] * cells[2]];
+        let bin = |p: &[f64; 3]| -> [usize; 3] {
+            [0, 1, 2].map(|d| ((p[d] / a).floor() as usize).min(cells[d] - 1))
+        };
+        for (n, p) in x.iter().enumerate() {
+            let b = bin(p);
+            bins[(b[0] * cells[1] + b[1]) * cells[2] + b[2]].push(n);
+        }
+        let mut pairs = Vec::new();
+        for (n, p) in x.iter().enumerate() {
+            let b = bin(p);
+            for di in [cells[0] - 1, 0, 1] {
+                for dj in [cells[1] - 1, 0, 1] {
+                    for dk in [cells[2] - 1, 0, 1] {
+                        let c = [
+                            (b[0] + di) % cells[0],
+                            (b[1] + dj) % cells[1],
+                            (b[2] + dk) % cells[2],
+                        ];
+                        for &m in &bins[(c[0] * cells[1] + c[1]) * cells[2] + c[2]] {
+                            if m <= n {
+                                continue;
+                            }
+                            let mut d = [0.0; 3];
+                            let mut shift = [0.0; 3];
+                            for q in 0..3 {
+                                d[q] = x[m][q] - p[q];
+                                shift[q] = -(d[q] / l[q]).round() * l[q];
+                                d[q] += shift[q];
+                            }
+                            if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < cut2 {
+                                pairs.push((
+                                    n as u32,
+                                    m as u32,
+                                    Vec3::new(T::c(shift[0]), T::c(shift[1]), T::c(shift[2])),
+                                ));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let np = particles.len();
+        let nc = pairs.len();
+        let empty = Soa {
+            x: vec![Vec3::ZERO; CHUNK],
+            v: vec![Vec3::ZERO; CHUNK],
+            w: vec![Vec3::ZERO; CHUNK],
+            r: vec![T::ZERO; CHUNK],
+            m: vec![T::ZERO; CHUNK],
+        };
+        Self {
+            particles,
+            pairs,
+            histories: vec![ContactHistory::default(); nc],
+            force: vec![Vec3::ZERO; np],
+            torque: vec![Vec3::ZERO; np],
+            gi: empty.clone(),
+            gj: empty,
+            out: vec![ContactForces::default(); CHUNK],
+        }
+    }
+
+    /// One step of a host's pair loop with `evaluate` on each chunk
+    /// (`(i, j, n, histories, out)`): zero the accumulators, gather, evaluate,
+    /// scatter. Returns `false` if a chunk failed.
+    #[inline]
+    fn step(
+        &mut self,
+        mut evaluate: impl FnMut(
+            &demcontact::capi::batch::Bodies<T>,
+            &demcontact::capi::batch::Bodies<T>,
+            usize,
+            *mut ContactHistory<T>,
+            *mut ContactForces<T>,
+        ) -> bool,
+    ) -> bool {
+        self.force.iter_mut().for_each(|f| *f = Vec3::ZERO);
+        self.torque.iter_mut().for_each(|t| *t = Vec3::ZERO);
+        let mut ok = true;
+        let (bi, bj) = (self.gi.view(), self.gj.view());
+        for (c, (pairs, hist)) in self
+            .pairs
+            .chunks(CHUNK)
+            .zip(self.histories.chunks_mut(CHUNK))
+            .enumerate()
+        {
+            let _ = c;
+            for (k, &(i, j, shift)) in pairs.iter().enumerate() {
+                let (a, b) = (&self.particles[i as usize], &self.particles[j as usize]);
+                self.gi.x[k] = a.position;
+                self.gi.v[k] = a.velocity;
+                self.gi.w[k] = a.angular_velocity;
+                self.gi.r[k] = a.radius;
+                self.gi.m[k] = a.mass;
+                self.gj.x[k] = b.position + shift;
+                self.gj.v[k] = b.velocity;
+                self.gj.w[k] = b.angular_velocity;
+                self.gj.r[k] = b.radius;
+                self.gj.m[k] = b.mass;
+            }
+            ok &= evaluate(
+                &bi,
+                &bj,
+                pairs.len(),
+                hist.as_mut_ptr(),
+                self.out.as_mut_ptr(),
+            );
+            for (o, &(i, j, _)) in self.out.iter().zip(pairs) {
+                let (i, j) = (i as usize, j as usize);
+                self.force[i] += o.force;
+                self.force[j] -= o.force;
+                self.torque[i] += o.torque_i;
+                self.torque[j] += o.torque_j;
+            }
+        }
+        ok
+    }
+
+    /// One host step with the kernel's batch entry point.
+    pub fn step_kernel(&mut self, m: &T::Prepared, dt: T) -> bool {
+        self.step(|i, j, n, h, o| {
+            let mut bad = 0;
+            // SAFETY: the chunk arrays hold at least `n` elements.
+            unsafe { T::batch(m, i, j, n, dt, h, o, &mut bad) == Status::Ok }
+        })
+    }
+
+    /// One host step with a hand-written floor.
+    pub fn step_floor(&mut self, f: FloorFn<T>, p: &FloorParams<T>, dt: T) -> bool {
+        // SAFETY: the chunk arrays hold at least `n` elements.
+        self.step(|i, j, n, h, o| unsafe { f(p, i, j, n, dt, h, o) == n })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::laws::{spec, Law};
+
+    #[test]
+    fn every_sphere_has_twelve_contacts() {
+        let mut p = Packing::<f64>::lammps();
+        assert_eq!(p.particles.len(), 10192);
+        assert_eq!(p.pairs.len(), 10192 * 6);
+        let m = f64::prepare(&spec::<f64>(Law::HertzMindlinRolling));
+        assert!(p.step_kernel(&m, 1e-8));
+        // Every contact pushes: all normal forces repulsive, and the net force
+        // on the whole packing vanishes (third law through the scatter).
+        let total = p.force.iter().fold(Vec3::ZERO, |s, f| s + *f);
+        let scale = p.force.iter().map(|f| f.norm()).fold(0.0, f64::max);
+        assert!(scale > 0.0 && total.norm() < 1e-9 * scale * 10192.0);
+        assert!(p.histories.iter().all(|h| h.tangential.norm() > 0.0));
+    }
+}
