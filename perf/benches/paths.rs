@@ -35,10 +35,10 @@ impl<T: Precision> WithModel<T> for RustBench<'_, '_> {
     type Out = ();
     fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>)
     where
-        No: NormalLaw<T>,
-        Tg: TangentialLaw<T>,
-        Ro: RollingLaw<T>,
-        Ad: AdhesionLaw<T>,
+        No: NormalLaw<T> + 'static,
+        Tg: TangentialLaw<T> + 'static,
+        Ro: RollingLaw<T> + 'static,
+        Ad: AdhesionLaw<T> + 'static,
     {
         let mut set = Set::<T>::new(bench_pairs::<T>(N));
         let mut g = self.c.benchmark_group(self.law.id());

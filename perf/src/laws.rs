@@ -241,10 +241,10 @@ pub trait WithModel<T: Real> {
     /// Uses the model.
     fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>) -> Self::Out
     where
-        No: NormalLaw<T>,
-        Tg: TangentialLaw<T>,
-        Ro: RollingLaw<T>,
-        Ad: AdhesionLaw<T>;
+        No: NormalLaw<T> + 'static,
+        Tg: TangentialLaw<T> + 'static,
+        Ro: RollingLaw<T> + 'static,
+        Ad: AdhesionLaw<T> + 'static;
 }
 
 /// Calls `f` with the generic Rust model of `law`.

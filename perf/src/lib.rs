@@ -16,6 +16,7 @@ pub mod estimates;
 pub mod floor;
 pub mod laws;
 pub mod packing;
+pub mod voronoi_errors;
 
 #[cfg(test)]
 mod tests;

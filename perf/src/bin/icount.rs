@@ -28,10 +28,10 @@ impl<T: Precision> WithModel<T> for Rust<'_, T> {
     type Out = ();
     fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>)
     where
-        No: NormalLaw<T>,
-        Tg: TangentialLaw<T>,
-        Ro: RollingLaw<T>,
-        Ad: AdhesionLaw<T>,
+        No: NormalLaw<T> + 'static,
+        Tg: TangentialLaw<T> + 'static,
+        Ro: RollingLaw<T> + 'static,
+        Ad: AdhesionLaw<T> + 'static,
     {
         let set = self.0;
         perf_measured_region(&mut || set.rust(black_box(&model), T::c(DT)), self.1);

@@ -1,1 +1,623 @@
-fn main() {}
+//! Writes `docs/PERFORMANCE.md` and `docs/performance.svg` from one run of
+//! `perf/report.sh`: criterion's medians (`target/criterion`), the
+//! instruction counts, the LAMMPS and voro++ figures of the same run, and
+//! the error sweeps, which it computes itself.
+//!
+//! Usage: `perf-report --criterion DIR --out-md FILE --out-svg FILE
+//! [--icount FILE] [--lammps FILE] [--voro FILE] [--env FILE]`.
+
+use demcontact::Vec3;
+use demcontact_perf::errors::{
+    closed_form_f32_error, law_f32_error, newton_error, ts_pass_f32_error, LawError,
+    OVERLAP_RATIOS, SWEEP_STEPS,
+};
+use demcontact_perf::estimates::{read, Estimate};
+use demcontact_perf::laws::Law;
+use demcontact_perf::voronoi_errors;
+use plotters::prelude::*;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// The paths timed per law, with their column titles.
+const PATHS: [(&str, &str); 5] = [
+    ("rust_inlined", "Rust, inlined"),
+    ("c_call", "C, one call per contact"),
+    ("c_batch", "C batch"),
+    ("c_floor", "hand-written C floor"),
+    ("c_floor_checked", "floor + the kernel's checks"),
+];
+const PRECISIONS: [&str; 2] = ["f64", "f32"];
+
+struct Inputs {
+    criterion: PathBuf,
+    icount: BTreeMap<(String, String, String), f64>,
+    lammps: BTreeMap<String, (f64, u64, u64)>,
+    voro: Option<String>,
+    env: BTreeMap<String, String>,
+}
+
+impl Inputs {
+    fn time(&self, id: &str) -> Option<Estimate> {
+        read(&self.criterion, id)
+    }
+    fn ns(&self, id: &str) -> Option<f64> {
+        self.time(id).map(|e| e.median)
+    }
+    fn instr(&self, law: &str, path: &str, prec: &str) -> Option<f64> {
+        self.icount
+            .get(&(law.to_string(), path.to_string(), prec.to_string()))
+            .copied()
+    }
+    fn env(&self, key: &str) -> String {
+        self.env.get(key).cloned().unwrap_or_else(|| "?".into())
+    }
+}
+
+fn parse_args() -> (Inputs, PathBuf, PathBuf) {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut map = BTreeMap::new();
+    for pair in args.chunks(2) {
+        assert!(
+            pair.len() == 2 && pair[0].starts_with("--"),
+            "usage: perf-report --criterion DIR --out-md FILE --out-svg FILE \
+             [--icount FILE] [--lammps FILE] [--voro FILE] [--env FILE]"
+        );
+        map.insert(pair[0].trim_start_matches("--").to_string(), pair[1].clone());
+    }
+    let text = |k: &str| map.get(k).and_then(|p| fs::read_to_string(p).ok());
+    let mut icount = BTreeMap::new();
+    for line in text("icount").unwrap_or_default().lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() == 5 && f[0] == "icount" {
+            if let Ok(v) = f[4].parse() {
+                icount.insert((f[1].into(), f[2].into(), f[3].into()), v);
+            }
+        }
+    }
+    let mut lammps = BTreeMap::new();
+    for line in text("lammps").unwrap_or_default().lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() == 5 && f[0] == "lammps" {
+            if let (Ok(ns), Ok(c), Ok(s)) = (f[2].parse(), f[3].parse(), f[4].parse()) {
+                lammps.insert(f[1].to_string(), (ns, c, s));
+            }
+        }
+    }
+    let mut env = BTreeMap::new();
+    for line in text("env").unwrap_or_default().lines() {
+        if let Some((k, v)) = line.split_once(':') {
+            env.insert(k.trim().to_string(), v.trim().to_string());
+        }
+    }
+    let get = |k: &str| PathBuf::from(map.get(k).unwrap_or_else(|| panic!("--{k} is required")));
+    (
+        Inputs {
+            criterion: get("criterion"),
+            icount,
+            lammps,
+            voro: text("voro"),
+            env,
+        },
+        get("out-md"),
+        get("out-svg"),
+    )
+}
+
+fn f(x: Option<f64>, digits: usize) -> String {
+    x.map_or("-".into(), |v| format!("{v:.digits$}"))
+}
+
+fn e(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else {
+        format!("{x:.1e}")
+    }
+}
+
+fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    Some(a? / b?)
+}
+
+fn verdict(ok: Option<bool>) -> &'static str {
+    match ok {
+        Some(true) => "**met**",
+        Some(false) => "**missed**",
+        None => "not measured",
+    }
+}
+
+/// One point of the figure.
+struct Point {
+    family: usize,
+    label: String,
+    error: f64,
+    cost: f64,
+}
+
+/// Where the exact paths sit on the error axis: the f64 unit roundoff.
+const EXACT: f64 = f64::EPSILON;
+
+/// The voro++ comparison's table of times per cell: `(packing, voro++ us,
+/// kernel us)`.
+fn voro_times(text: &str) -> Vec<(String, f64, f64)> {
+    let mut rows = Vec::new();
+    let mut in_table = false;
+    for line in text.lines() {
+        if line.starts_with("time per full cell") {
+            in_table = true;
+            continue;
+        }
+        if in_table {
+            let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+            if cells.len() > 4 && !cells[1].is_empty() && !cells[1].starts_with("packing") {
+                if let (Ok(v), Ok(k)) = (cells[2].parse(), cells[3].parse()) {
+                    rows.push((cells[1].to_string(), v, k));
+                }
+            } else if line.trim().is_empty() && !rows.is_empty() {
+                break;
+            }
+        }
+    }
+    rows
+}
+
+#[allow(clippy::too_many_lines)]
+fn main() {
+    let (inp, out_md, out_svg) = parse_args();
+    let mut md = String::new();
+    let mut points: Vec<Point> = Vec::new();
+    let w = &mut md;
+
+    // ---- errors (computed here) ----
+    let local = Vec3::new(0.0, 0.0, 0.0);
+    let far = Vec3::new(0.1, 0.05, 0.02);
+    let errs: Vec<(Law, LawError, LawError)> = Law::ALL
+        .iter()
+        .map(|&l| (l, law_f32_error(l, local), law_f32_error(l, far)))
+        .collect();
+    let (newton64, newton32) = newton_error(1e-12, 1e-6);
+    let (loose64, _) = newton_error(1e-8, 1e-4);
+    let cf32 = closed_form_f32_error();
+    let pass32 = ts_pass_f32_error();
+    let vor = voronoi_errors::linearised_error();
+
+    // ---- header ----
+    let _ = writeln!(w, "# Performance\n");
+    let _ = writeln!(
+        w,
+        "Generated by `perf/report.sh` (do not edit by hand) on {}, in {}.\n",
+        inp.env("date"),
+        inp.env("duration")
+    );
+    let _ = writeln!(
+        w,
+        "Machine: {}, {} cores, load average {} at the start and {} at the end \
+         (the machine is shared: absolute figures move from run to run by tens \
+         of percent; compare figures of one run, and use the instruction \
+         counts, which do not move). Rust: {}. C: {}, `-O3 -fno-math-errno` for \
+         the baseline x86-64 target, as the Rust code (no `-march=native`). \
+         Criterion: {}, median of the samples; release profile, \
+         `codegen-units = 1`.\n",
+        inp.env("cpu"),
+        inp.env("cores"),
+        inp.env("load_start"),
+        inp.env("load_end"),
+        inp.env("rustc"),
+        inp.env("cc"),
+        inp.env("criterion")
+    );
+
+    // ---- targets summary ----
+    let hmr = Law::HertzMindlinRolling.id();
+    let batch_ratios: Vec<(String, Option<f64>)> = Law::ALL
+        .iter()
+        .flat_map(|l| {
+            PRECISIONS.iter().map(move |p| {
+                (
+                    format!("{} {p}", l.title()),
+                    (l.id().to_string(), p.to_string()),
+                )
+            })
+        })
+        .map(|(name, (l, p))| {
+            (
+                name,
+                ratio(
+                    inp.ns(&format!("{l}/c_batch/{p}")),
+                    inp.ns(&format!("{l}/c_floor/{p}")),
+                ),
+            )
+        })
+        .collect();
+    let worst_batch = batch_ratios
+        .iter()
+        .filter_map(|(n, r)| r.map(|r| (n.clone(), r)))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    let lammps_hmr = inp.lammps.get("hertz_mindlin_rolling").map(|v| v.0);
+    let batch_hmr = inp.ns(&format!("{hmr}/c_batch/f64"));
+    let host_hmr = inp.ns("host_loop/kernel_batch/f64");
+    let overheads: Vec<(String, Option<f64>, Option<f64>)> = Law::ALL
+        .iter()
+        .flat_map(|l| PRECISIONS.iter().map(move |p| (*l, *p)))
+        .map(|(l, p)| {
+            let id = l.id();
+            (
+                format!("{} {p}", l.title()),
+                inp.ns(&format!("{id}/c_call/{p}"))
+                    .zip(inp.ns(&format!("{id}/rust_inlined/{p}")))
+                    .map(|(a, b)| a - b),
+                inp.instr(id, "c_call", p)
+                    .zip(inp.instr(id, "rust_inlined", p))
+                    .map(|(a, b)| a - b),
+            )
+        })
+        .collect();
+    let worst_overhead = overheads
+        .iter()
+        .filter_map(|(n, t, _)| t.map(|t| (n.clone(), t)))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    let voro = inp.voro.as_deref().map(voro_times).unwrap_or_default();
+
+    let _ = writeln!(w, "## Targets\n");
+    let _ = writeln!(w, "| target | measured in this run | |\n|---|---|---|");
+    let _ = writeln!(
+        w,
+        "| every batch path within 1.15x of its hand-written C floor | worst: {} | {} |",
+        worst_batch
+            .as_ref()
+            .map_or("-".into(), |(n, r)| format!("{r:.2}x ({n})")),
+        verdict(worst_batch.as_ref().map(|(_, r)| *r <= 1.15))
+    );
+    let _ = writeln!(
+        w,
+        "| Hertz + Mindlin + rolling, batch from C, >= 4x cheaper per contact than LAMMPS | \
+         LAMMPS {} ns / batch {} ns = {}x; with the host's gather and scatter on the same packing: {}x | {} |",
+        f(lammps_hmr, 1),
+        f(batch_hmr, 1),
+        f(ratio(lammps_hmr, batch_hmr), 2),
+        f(ratio(lammps_hmr, host_hmr), 2),
+        verdict(ratio(lammps_hmr, batch_hmr).map(|r| r >= 4.0))
+    );
+    let vor_ratio = voro
+        .iter()
+        .map(|(_, v, k)| k / v)
+        .max_by(f64::total_cmp);
+    let _ = writeln!(
+        w,
+        "| a full Voronoi cell at most half of voro++'s time, identical results | {} | {} |",
+        vor_ratio.map_or("not measured in this run".into(), |r| format!(
+            "worst packing: kernel / voro++ = {r:.2}"
+        )),
+        verdict(vor_ratio.map(|r| r <= 0.5))
+    );
+    let _ = writeln!(
+        w,
+        "| C single-call overhead over inlined Rust under 2 ns | worst: {} | {} |\n",
+        worst_overhead
+            .as_ref()
+            .map_or("-".into(), |(n, t)| format!("{t:.1} ns ({n})")),
+        verdict(worst_overhead.as_ref().map(|(_, t)| *t < 2.0))
+    );
+    let _ = writeln!(w, "{}\n", include_str!("../../notes/targets.md").trim());
+
+    // ---- cost per contact ----
+    let _ = writeln!(w, "## Cost per contact\n");
+    let _ = writeln!(w, "{}\n", include_str!("../../notes/paths.md").trim());
+    let _ = writeln!(
+        w,
+        "Median ns per contact (95 % interval of the median in brackets for the batch and the floor):\n"
+    );
+    let mut head = String::from("| law | precision |");
+    for (_, t) in PATHS {
+        let _ = write!(head, " {t} |");
+    }
+    let _ = writeln!(w, "{head} batch / floor |");
+    let _ = writeln!(w, "|---|---|{}---|", "---|".repeat(PATHS.len()));
+    for l in Law::ALL {
+        for p in PRECISIONS {
+            let mut row = format!("| {} | {p} |", l.title());
+            for (path, _) in PATHS {
+                let est = inp.time(&format!("{}/{path}/{p}", l.id()));
+                let cell = match est {
+                    Some(x) if path == "c_batch" || path == "c_floor" => {
+                        format!("{:.1} [{:.1}, {:.1}]", x.median, x.lower, x.upper)
+                    }
+                    Some(x) => format!("{:.1}", x.median),
+                    None => "-".into(),
+                };
+                let _ = write!(row, " {cell} |");
+            }
+            let r = ratio(
+                inp.ns(&format!("{}/c_batch/{p}", l.id())),
+                inp.ns(&format!("{}/c_floor/{p}", l.id())),
+            );
+            let _ = writeln!(row, " {} |", f(r, 2));
+            let _ = write!(w, "{row}");
+        }
+    }
+    let _ = writeln!(
+        w,
+        "\nInstructions per contact (callgrind, `perf-icount`; exact and \
+         repeatable, unlike the times):\n"
+    );
+    let _ = writeln!(w, "{head} batch / floor |");
+    let _ = writeln!(w, "|---|---|{}---|", "---|".repeat(PATHS.len()));
+    for l in Law::ALL {
+        for p in PRECISIONS {
+            let mut row = format!("| {} | {p} |", l.title());
+            for (path, _) in PATHS {
+                let _ = write!(row, " {} |", f(inp.instr(l.id(), path, p), 0));
+            }
+            let r = ratio(
+                inp.instr(l.id(), "c_batch", p),
+                inp.instr(l.id(), "c_floor", p),
+            );
+            let _ = writeln!(row, " {} |", f(r, 2));
+            let _ = write!(w, "{row}");
+        }
+    }
+    let _ = writeln!(
+        w,
+        "\nC single-call overhead over inlined Rust (`c_call - rust_inlined`, \
+         same contacts, same layout):\n"
+    );
+    let _ = writeln!(w, "| law | ns per contact | instructions per contact |\n|---|---|---|");
+    for (n, t, i) in &overheads {
+        let _ = writeln!(w, "| {n} | {} | {} |", f(*t, 1), f(*i, 0));
+    }
+    let _ = writeln!(w);
+
+    // ---- LAMMPS ----
+    let _ = writeln!(w, "## Against LAMMPS\n");
+    let _ = writeln!(w, "{}\n", include_str!("../../notes/lammps.md").trim());
+    if inp.lammps.is_empty() {
+        let _ = writeln!(w, "`lmp` was not found in this run: no LAMMPS figures.\n");
+    } else {
+        let _ = writeln!(
+            w,
+            "| law | LAMMPS Pair time (ns per contact per step) | kernel C batch, 1024 hot contacts (ns) | LAMMPS / kernel | host loop: gather + batch + scatter on the LAMMPS packing (ns) | LAMMPS / host loop |\n|---|---|---|---|---|---|"
+        );
+        for (name, title) in [
+            ("linear_coulomb", Law::LinearCoulomb.title()),
+            ("hertz_mindlin_rolling", Law::HertzMindlinRolling.title()),
+        ] {
+            let lm = inp.lammps.get(name).map(|v| v.0);
+            let kb = inp.ns(&format!("{name}/c_batch/f64"));
+            let host = if name == "hertz_mindlin_rolling" {
+                host_hmr
+            } else {
+                None
+            };
+            let _ = writeln!(
+                w,
+                "| {title} | {} | {} | {} | {} | {} |",
+                f(lm, 1),
+                f(kb, 1),
+                f(ratio(lm, kb), 2),
+                f(host, 1),
+                f(ratio(lm, host), 2)
+            );
+        }
+        let (_, c, s) = inp.lammps.values().next().copied().unwrap_or((0.0, 0, 0));
+        let _ = writeln!(
+            w,
+            "\nLAMMPS: {c} contacts, {s} timed steps; host loop: the same {c} contacts, the \
+             hand-written floor in the same loop takes {} ns per contact.\n",
+            f(inp.ns("host_loop/c_floor/f64"), 1)
+        );
+    }
+
+    // ---- accuracy ----
+    let _ = writeln!(w, "## Accuracy: f32 against f64\n");
+    let _ = writeln!(
+        w,
+        "Normwise relative error of the force on `i` (`|F32 - F64| / |F64|`) and \
+         of the torque on `i`, through the C batch, over a sweep of 32 contacts per \
+         overlap (approach rates +-1e-3 to +-0.3 m/s, sliding 1e-3 to 0.3 m/s, \
+         rotation to 300 rad/s, random directions, radii 1 and 1.5 mm), each \
+         evaluated for {SWEEP_STEPS} steps of 1 us with its history (stick turning into \
+         slip). The f32 inputs are the f64 inputs rounded, as a host storing \
+         f32 has them, so the error includes the rounding of the positions: \
+         it grows with the distance of the contact from the origin (one \
+         column near the origin, one at 0.1 m) and as the overlap shrinks \
+         (the overlap is a difference of nearly equal lengths).\n"
+    );
+    let mut h = String::from("| law | origin |");
+    for r in OVERLAP_RATIOS {
+        let _ = write!(h, " force, delta = {r:.0e} R* | torque, {r:.0e} R* |");
+    }
+    let _ = writeln!(w, "{h}");
+    let _ = writeln!(w, "|---|---|{}", "---|---|".repeat(OVERLAP_RATIOS.len()));
+    for (l, near, farr) in &errs {
+        for (o, er) in [("0", near), ("0.1 m", farr)] {
+            let mut row = format!("| {} | {o} |", l.title());
+            for &(_, fe, te) in &er.by_overlap {
+                let _ = write!(row, " {} | {} |", e(fe), e(te));
+            }
+            let _ = writeln!(w, "{row}");
+        }
+    }
+    let _ = writeln!(
+        w,
+        "\nThe figure uses the largest force error near the origin over overlaps from \
+         1e-4 R* up (realistic DEM overlaps are 1e-4 to 1e-2 of the radius).\n"
+    );
+
+    // ---- truncated sphere ----
+    let _ = writeln!(w, "## Truncated sphere (seed 000)\n");
+    let pass64 = inp.ns("truncated_sphere/pass_per_contact/f64");
+    let pass32t = inp.ns("truncated_sphere/pass_per_contact/f32");
+    let cf = inp.ns("ts_radius/closed_form/f64");
+    let nt = inp.ns("ts_radius/newton_tight/f64");
+    let nl = inp.ns("ts_radius/newton_loose/f64");
+    let cf32t = inp.ns("ts_radius/closed_form/f32");
+    let nt32 = inp.ns("ts_radius/newton_tight/f32");
+    let _ = writeln!(
+        w,
+        "The per-particle pass (`particle_pass`, MCC (P) of Table 1, 12 contacts \
+         before `X_c`, face areas given) per contact, and the radius of Eq. 7 \
+         per solve along hydrostatic loading (strain 0.1 % to `X_c`, steps of \
+         1e-4): the closed-form cubic against a Newton iteration warm-started \
+         from the previous step's radius. Errors against the f64 closed form.\n"
+    );
+    let _ = writeln!(
+        w,
+        "| what | ns | error (max relative) | Newton iterations (mean) |\n|---|---|---|---|"
+    );
+    let _ = writeln!(w, "| pass per contact, f64 (closed form) | {} | reference | - |", f(pass64, 1));
+    let _ = writeln!(w, "| pass per contact, f32 | {} | {} (force, hydrostatic path to 25 % strain) | - |", f(pass32t, 1), e(pass32));
+    let _ = writeln!(w, "| radius solve, closed form, f64 | {} | reference | - |", f(cf, 1));
+    let _ = writeln!(w, "| radius solve, Newton tol 1e-12, f64 | {} | {} | {:.2} |", f(nt, 1), e(newton64.max), newton64.mean_iterations);
+    let _ = writeln!(w, "| radius solve, Newton tol 1e-8, f64 | {} | {} | {:.2} |", f(nl, 1), e(loose64.max), loose64.mean_iterations);
+    let _ = writeln!(w, "| radius solve, closed form, f32 | {} | {} | - |", f(cf32t, 1), e(cf32));
+    let _ = writeln!(w, "| radius solve, Newton tol 1e-6, f32 | {} | {} | {:.2} |\n", f(nt32, 1), e(newton32.max), newton32.mean_iterations);
+    let _ = writeln!(w, "{}\n", include_str!("../../notes/truncated_sphere.md").trim());
+
+    // ---- Voronoi ----
+    let _ = writeln!(w, "## Voronoi cell\n");
+    let cell64 = inp.ns("voronoi/cell/f64");
+    let cell32 = inp.ns("voronoi/cell/f32");
+    let lin = inp.ns("voronoi/linear_update/f64");
+    if cell64.is_none() && voro.is_empty() {
+        let _ = writeln!(w, "Not measured in this run (the Voronoi module is not built in).\n");
+    } else {
+        let _ = writeln!(
+            w,
+            "| what | us per cell |\n|---|---|\n| kernel, full cell, f64 (criterion) | {} |\n| kernel, full cell, f32 (criterion) | {} |\n| linearised volume update, f64 (criterion) | {} |",
+            f(cell64.map(|v| v / 1e3), 2),
+            f(cell32.map(|v| v / 1e3), 2),
+            f(lin.map(|v| v / 1e3), 3)
+        );
+        if !voro.is_empty() {
+            let _ = writeln!(
+                w,
+                "\nAgainst voro++ in one program (`ffi-tests/voro/compare.cpp`, thread CPU time, \
+                 the same cells, results checked identical to 1e-10):\n\n| packing | voro++ (us) | kernel (us) | kernel / voro++ |\n|---|---|---|---|"
+            );
+            for (p, v, k) in &voro {
+                let _ = writeln!(w, "| {p} | {v:.2} | {k:.2} | {:.2} |", k / v);
+            }
+        }
+        if let Some(v) = &vor {
+            let _ = writeln!(
+                w,
+                "\nLinearised volume against the exact cell, as a function of the steps since \
+                 the last exact computation ({}):\n\n| steps | max relative error | median relative error |\n|---|---|---|",
+                v.description
+            );
+            for (s, mx, med) in &v.by_steps {
+                let _ = writeln!(w, "| {s} | {} | {} |", e(*mx), e(*med));
+            }
+        }
+        let _ = writeln!(w);
+    }
+
+    // ---- figure points ----
+    for l in Law::ALL {
+        let (_, near, _) = errs.iter().find(|x| x.0 == l).unwrap();
+        if let Some(c) = inp.ns(&format!("{}/c_batch/f64", l.id())) {
+            points.push(Point { family: 0, label: format!("{} f64", l.title()), error: EXACT, cost: c });
+        }
+        if let Some(c) = inp.ns(&format!("{}/c_batch/f32", l.id())) {
+            points.push(Point { family: 1, label: format!("{} f32", l.title()), error: near.max_force.max(EXACT), cost: c });
+        }
+    }
+    if let Some(c) = pass64 {
+        points.push(Point { family: 2, label: "truncated sphere, closed form f64".into(), error: EXACT, cost: c });
+        if let (Some(cf), Some(nt)) = (cf, nt) {
+            points.push(Point { family: 2, label: "truncated sphere, Newton 1e-12".into(), error: newton64.max.max(EXACT), cost: c + (nt - cf) / 12.0 });
+        }
+        if let (Some(cf), Some(nl)) = (cf, nl) {
+            points.push(Point { family: 2, label: "truncated sphere, Newton 1e-8".into(), error: loose64.max.max(EXACT), cost: c + (nl - cf) / 12.0 });
+        }
+    }
+    if let Some(c) = pass32t {
+        points.push(Point { family: 2, label: "truncated sphere f32".into(), error: pass32.max(EXACT), cost: c });
+    }
+    if let Some(c) = cell64 {
+        points.push(Point { family: 3, label: "Voronoi cell, exact (per cell)".into(), error: EXACT, cost: c });
+    }
+    if let (Some(c), Some(v)) = (lin, &vor) {
+        for (s, mx, _) in &v.by_steps {
+            points.push(Point { family: 3, label: format!("Voronoi linearised, {s} steps"), error: mx.max(EXACT), cost: c });
+        }
+    }
+    let _ = writeln!(w, "## Cost against error\n");
+    let _ = writeln!(
+        w,
+        "![cost per contact against error](performance.svg)\n\n\
+         One point per law and per approximation: the C batch per contact (f64 \
+         and f32) for the contact laws, the truncated-sphere pass per contact \
+         (the Newton points: the pass with the warm-started Newton solve in \
+         place of the closed form, i.e. the pass plus the difference of the \
+         two solves shared by the particle's 12 contacts), the Voronoi cell \
+         per cell. The exact paths (f64, closed form, exact cell) are the \
+         reference of the error axis and sit at the f64 unit roundoff, \
+         2.2e-16.\n"
+    );
+    let _ = writeln!(w, "| point | error | ns |\n|---|---|---|");
+    for p in &points {
+        let _ = writeln!(w, "| {} | {} | {:.1} |", p.label, if p.error == EXACT { "reference".into() } else { e(p.error) }, p.cost);
+    }
+    let _ = writeln!(w);
+    let _ = writeln!(w, "{}", include_str!("../../notes/reproduce.md").trim());
+
+    fs::write(&out_md, md).expect("write the report");
+    figure(&points, &out_svg);
+    println!("wrote {} and {}", out_md.display(), out_svg.display());
+}
+
+fn figure(points: &[Point], out: &Path) {
+    let root = SVGBackend::new(out, (900, 600)).into_drawing_area();
+    root.fill(&WHITE).unwrap();
+    let (ymin, ymax) = points.iter().fold((f64::MAX, 0.0f64), |(a, b), p| (a.min(p.cost), b.max(p.cost)));
+    let (ymin, ymax) = if points.is_empty() { (1.0, 10.0) } else { (ymin / 2.0, ymax * 2.0) };
+    let mut chart = ChartBuilder::on(&root)
+        .caption("demcontact: cost per contact against error", ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((1e-17f64..1.0f64).log_scale(), (ymin..ymax).log_scale())
+        .unwrap();
+    chart
+        .configure_mesh()
+        .x_desc("max relative error against the exact path (exact paths at 2.2e-16)")
+        .y_desc("ns per contact (Voronoi: per cell)")
+        .x_label_formatter(&|x| format!("{x:.0e}"))
+        .draw()
+        .unwrap();
+    let colours = [BLUE, RED, GREEN, MAGENTA];
+    let names = ["contact laws, C batch f64", "contact laws, C batch f32", "truncated sphere", "Voronoi"];
+    for (fam, (c, name)) in colours.iter().zip(names).enumerate() {
+        let pts: Vec<&Point> = points.iter().filter(|p| p.family == fam).collect();
+        if pts.is_empty() {
+            continue;
+        }
+        let c = *c;
+        chart
+            .draw_series(pts.iter().map(|p| Circle::new((p.error, p.cost), 5, c.filled())))
+            .unwrap()
+            .label(name)
+            .legend(move |(x, y)| Circle::new((x, y), 5, c.filled()));
+        for p in pts {
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    p.label.clone(),
+                    (p.error * 1.6, p.cost * 1.03),
+                    ("sans-serif", 11).into_font().color(&c),
+                )))
+                .unwrap();
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .unwrap();
+    root.present().unwrap();
+}

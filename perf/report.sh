@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# The speed/accuracy report: runs every benchmark of the perf crate (Rust,
+# C ABI single call and batch, hand-written C floors, host loop, truncated
+# sphere, Voronoi cell), the instruction counts under callgrind (when
+# valgrind is installed), the LAMMPS peer (when `lmp` is installed) and the
+# voro++ comparison (when voro++ is installed), then writes
+# docs/PERFORMANCE.md and docs/performance.svg.
+#
+# Usage: perf/report.sh            (about 10 minutes on 2 cores)
+# Environment: DC_PERF_MEASURE (criterion measurement time in s, default 3),
+# DC_PERF_WARMUP (default 1), DC_LAMMPS_STEPS (default 400).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+start=$(date +%s)
+work=$root/target/perf-report
+rm -rf "$work"
+mkdir -p "$work"
+export CRITERION_HOME=$work/criterion
+measure=${DC_PERF_MEASURE:-3}
+warmup=${DC_PERF_WARMUP:-1}
+log() { printf '\n=== %s\n' "$*" >&2; }
+
+{
+    echo "date: $(date -u '+%Y-%m-%d %H:%M UTC')"
+    echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')"
+    echo "cores: $(nproc)"
+    echo "load_start: $(cut -d' ' -f1 /proc/loadavg)"
+    echo "rustc: $(rustc --version)"
+    echo "cc: $(cc --version | head -1)"
+    echo "criterion: warm-up ${warmup} s, measurement ${measure} s"
+} > "$work/env.txt"
+
+log "build"
+cargo build --release -p demcontact-perf --bins
+cargo bench -p demcontact-perf --bench paths --no-run
+
+log "benchmarks (criterion)"
+cargo bench -p demcontact-perf --bench paths -- \
+    --warm-up-time "$warmup" --measurement-time "$measure" --noplot
+
+log "LAMMPS peer"
+perf/lammps/run.sh "${DC_LAMMPS_STEPS:-400}" > "$work/lammps.txt" || true
+cat "$work/lammps.txt" >&2
+
+log "voro++ comparison"
+if [ -f ffi-tests/voro/compare.cpp ] && echo '#include <voro++/voro++.hh>' | c++ -x c++ -fsyntax-only - 2>/dev/null; then
+    cargo build --release -p demcontact-capi
+    c++ -std=c++17 -O2 -Iinclude ffi-tests/voro/compare.cpp target/release/libdemcontact.a \
+        -lvoro++ -lpthread -ldl -lm -o "$work/voro_compare"
+    "$work/voro_compare" > "$work/voro.txt" || echo "# voro++ comparison failed" >&2
+    cat "$work/voro.txt" >&2
+else
+    echo "# voro++ (or its comparison program) not available: skipped" >&2
+fi
+
+log "instruction counts (callgrind)"
+if command -v valgrind >/dev/null; then
+    laws="linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_ning_mindlin"
+    for law in $laws; do
+        for path in rust_inlined c_call c_batch c_floor c_floor_checked; do
+            for prec in f64 f32; do
+                out=$(valgrind --tool=callgrind --toggle-collect=perf_measured_region \
+                    --callgrind-out-file=/dev/null target/release/perf-icount "$law" "$path" "$prec" 20 2>&1)
+                ir=$(echo "$out" | awk '/Collected :/ {print $NF}')
+                n=$(echo "$out" | awk '/^contacts / {print $2}')
+                echo "icount $law $path $prec $(awk -v i="$ir" -v n="$n" 'BEGIN {printf "%.1f", i / (20 * n)}')"
+            done
+        done
+    done > "$work/icount.txt"
+    for path in kernel_batch c_floor; do
+        out=$(valgrind --tool=callgrind --toggle-collect=perf_measured_region \
+            --callgrind-out-file=/dev/null target/release/perf-icount host_loop "$path" f64 2 2>&1)
+        ir=$(echo "$out" | awk '/Collected :/ {print $NF}')
+        n=$(echo "$out" | awk '/^contacts / {print $2}')
+        echo "icount host_loop $path f64 $(awk -v i="$ir" -v n="$n" 'BEGIN {printf "%.1f", i / (2 * n)}')"
+    done >> "$work/icount.txt"
+else
+    echo "# valgrind not found: no instruction counts" >&2
+    : > "$work/icount.txt"
+fi
+
+{
+    echo "load_end: $(cut -d' ' -f1 /proc/loadavg)"
+    echo "duration: $(( ($(date +%s) - start) / 60 )) min $(( ($(date +%s) - start) % 60 )) s"
+} >> "$work/env.txt"
+
+log "report"
+args=(--criterion "$CRITERION_HOME" --out-md docs/PERFORMANCE.md --out-svg docs/performance.svg
+      --icount "$work/icount.txt" --lammps "$work/lammps.txt" --env "$work/env.txt")
+[ -s "$work/voro.txt" ] && args+=(--voro "$work/voro.txt")
+target/release/perf-report "${args[@]}"
