@@ -35,13 +35,26 @@ log "build"
 cargo build --release -p demcontact-perf --bins
 cargo bench -p demcontact-perf --bench paths --no-run
 
+log "LAMMPS peer (before the benchmarks)"
+perf/lammps/run.sh "${DC_LAMMPS_STEPS:-400}" > "$work/lammps.txt" || true
+cat "$work/lammps.txt" >&2
+
 log "benchmarks (criterion)"
 cargo bench -p demcontact-perf --bench paths -- \
     --warm-up-time "$warmup" --measurement-time "$measure" --noplot
 
-log "LAMMPS peer"
-perf/lammps/run.sh "${DC_LAMMPS_STEPS:-400}" > "$work/lammps.txt" || true
+log "LAMMPS peer (after the benchmarks)"
+perf/lammps/run.sh "${DC_LAMMPS_STEPS:-400}" >> "$work/lammps.txt" || true
 cat "$work/lammps.txt" >&2
+
+log "interleaved A/B ratios"
+for law in linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_ning_mindlin; do
+    for prec in f64 f32; do
+        target/release/perf-ab "$law" "$prec" c_floor c_batch 3000
+        target/release/perf-ab "$law" "$prec" rust_inlined c_call 3000
+    done
+done > "$work/ab.txt"
+cat "$work/ab.txt" >&2
 
 log "voro++ comparison"
 if [ -f ffi-tests/voro/compare.cpp ] && echo '#include <voro++/voro++.hh>' | c++ -x c++ -fsyntax-only - 2>/dev/null; then
@@ -87,6 +100,6 @@ fi
 
 log "report"
 args=(--criterion "$CRITERION_HOME" --out-md docs/PERFORMANCE.md --out-svg docs/performance.svg
-      --icount "$work/icount.txt" --lammps "$work/lammps.txt" --env "$work/env.txt")
+      --icount "$work/icount.txt" --ab "$work/ab.txt" --lammps "$work/lammps.txt" --env "$work/env.txt")
 [ -s "$work/voro.txt" ] && args+=(--voro "$work/voro.txt")
 target/release/perf-report "${args[@]}"

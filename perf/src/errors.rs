@@ -26,6 +26,8 @@ pub struct LawError {
     pub max_torque: f64,
     /// Median force error over overlaps from 1e-4 R* up.
     pub median_force: f64,
+    /// Median torque error over overlaps from 1e-4 R* up.
+    pub median_torque: f64,
     /// Contact evaluations compared.
     pub samples: usize,
 }
@@ -126,6 +128,7 @@ pub fn law_f32_error(law: Law, origin: Vec3<f64>) -> LawError {
     let m32 = f32::prepare(&spec::<f32>(law));
     let mut e = LawError::default();
     let mut realistic = Vec::new();
+    let mut realistic_t = Vec::new();
     for (k, &ratio) in OVERLAP_RATIOS.iter().enumerate() {
         let pairs = sweep_pairs(ratio, origin, 17 + k as u64);
         let p32: Vec<_> = pairs.iter().map(|(a, b)| (to_f32(a), to_f32(b))).collect();
@@ -145,6 +148,9 @@ pub fn law_f32_error(law: Law, origin: Vec3<f64>) -> LawError {
                 }
                 if let Some(x) = rel(a.torque_i, b.torque_i) {
                     tmax = tmax.max(x);
+                    if ratio >= 1e-4 {
+                        realistic_t.push(x);
+                    }
                 }
             }
         }
@@ -156,6 +162,11 @@ pub fn law_f32_error(law: Law, origin: Vec3<f64>) -> LawError {
     }
     realistic.sort_by(f64::total_cmp);
     e.median_force = realistic.get(realistic.len() / 2).copied().unwrap_or(0.0);
+    realistic_t.sort_by(f64::total_cmp);
+    e.median_torque = realistic_t
+        .get(realistic_t.len() / 2)
+        .copied()
+        .unwrap_or(0.0);
     e
 }
 

@@ -178,9 +178,21 @@ fn probe_epsd_far() {
     let m32 = f32::prepare(&spec::<f32>(law));
     let pairs = sweep_pairs(1e-3, Vec3::new(0.1, 0.05, 0.02), 19);
     let c = |p: &Particle<f64>| Particle {
-        position: Vec3::new(p.position.x as f32, p.position.y as f32, p.position.z as f32),
-        velocity: Vec3::new(p.velocity.x as f32, p.velocity.y as f32, p.velocity.z as f32),
-        angular_velocity: Vec3::new(p.angular_velocity.x as f32, p.angular_velocity.y as f32, p.angular_velocity.z as f32),
+        position: Vec3::new(
+            p.position.x as f32,
+            p.position.y as f32,
+            p.position.z as f32,
+        ),
+        velocity: Vec3::new(
+            p.velocity.x as f32,
+            p.velocity.y as f32,
+            p.velocity.z as f32,
+        ),
+        angular_velocity: Vec3::new(
+            p.angular_velocity.x as f32,
+            p.angular_velocity.y as f32,
+            p.angular_velocity.z as f32,
+        ),
         radius: p.radius as f32,
         mass: p.mass as f32,
     };
@@ -192,9 +204,18 @@ fn probe_epsd_far() {
         s32.c_batch(&m32, DT as f32);
         for k in 0..s64.len() {
             let (a, b) = (s32.out[k].torque_i, s64.out[k].torque_i);
-            let d = Vec3::new(a.x as f64 - b.x, a.y as f64 - b.y, a.z as f64 - b.z).norm() / b.norm();
+            let d =
+                Vec3::new(a.x as f64 - b.x, a.y as f64 - b.y, a.z as f64 - b.z).norm() / b.norm();
             if d > 0.1 {
-                println!("step {step} k {k} err {d:.2e} t32 {:?} t64 {:?} h32 {:?} h64 {:?} fn {} {}", a, b, s32.histories[k].rolling, s64.histories[k].rolling, s32.out[k].normal_force, s64.out[k].normal_force);
+                println!(
+                    "step {step} k {k} err {d:.2e} t32 {:?} t64 {:?} h32 {:?} h64 {:?} fn {} {}",
+                    a,
+                    b,
+                    s32.histories[k].rolling,
+                    s64.histories[k].rolling,
+                    s32.out[k].normal_force,
+                    s64.out[k].normal_force
+                );
             }
         }
     }

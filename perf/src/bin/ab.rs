@@ -45,7 +45,10 @@ fn runner<T: Precision + 'static>(law: Law, path: &str) -> Runner<'static> {
         "rust_inlined" => rust_model(law, Rust(set)),
         "c_call" => Box::new(move || assert_eq!(set.c_call(black_box(&m), T::c(DT)), 0)),
         "c_batch" => Box::new(move || {
-            assert_eq!(set.c_batch(black_box(&m), T::c(DT)), demcontact::capi::Status::Ok);
+            assert_eq!(
+                set.c_batch(black_box(&m), T::c(DT)),
+                demcontact::capi::Status::Ok
+            );
         }),
         "c_floor" | "c_floor_checked" => {
             let f = T::floor_fn(law, path == "c_floor_checked");
@@ -82,7 +85,10 @@ fn run<T: Precision + 'static>(law: Law, a: &str, b: &str, rounds: usize) -> [f6
             ra();
             (t1.elapsed(), t1 - t0)
         };
-        let (x, y) = (x.as_secs_f64() * 1e9 / N as f64, y.as_secs_f64() * 1e9 / N as f64);
+        let (x, y) = (
+            x.as_secs_f64() * 1e9 / N as f64,
+            y.as_secs_f64() * 1e9 / N as f64,
+        );
         ratio.push(y / x);
         diff.push(y - x);
         ta.push(x);
@@ -100,7 +106,10 @@ fn run<T: Precision + 'static>(law: Law, a: &str, b: &str, rounds: usize) -> [f6
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    assert!(args.len() == 6, "usage: perf-ab <law> <f64|f32> <path A> <path B> <rounds>");
+    assert!(
+        args.len() == 6,
+        "usage: perf-ab <law> <f64|f32> <path A> <path B> <rounds>"
+    );
     let law = *Law::ALL
         .iter()
         .find(|l| l.id() == args[1])

@@ -33,7 +33,8 @@ const PRECISIONS: [&str; 2] = ["f64", "f32"];
 struct Inputs {
     criterion: PathBuf,
     icount: BTreeMap<(String, String, String), f64>,
-    lammps: BTreeMap<String, (f64, u64, u64)>,
+    lammps: BTreeMap<String, Vec<(f64, u64, u64)>>,
+    ab: BTreeMap<(String, String, String), [f64; 6]>,
     voro: Option<String>,
     env: BTreeMap<String, String>,
 }
@@ -50,6 +51,20 @@ impl Inputs {
             .get(&(law.to_string(), path.to_string(), prec.to_string()))
             .copied()
     }
+    /// Interleaved A/B result of `b` against `a`: ratio, q25, q75,
+    /// difference (ns), time of a, time of b.
+    fn ab(&self, law: &str, prec: &str, a: &str, b: &str) -> Option<[f64; 6]> {
+        self.ab
+            .get(&(law.to_string(), prec.to_string(), format!("{a}/{b}")))
+            .copied()
+    }
+    /// The fastest of the LAMMPS runs of `name` (the least disturbed by
+    /// the machine's other load; the conservative choice for the kernel).
+    fn lammps(&self, name: &str) -> Option<f64> {
+        self.lammps
+            .get(name)
+            .and_then(|v| v.iter().map(|x| x.0).min_by(f64::total_cmp))
+    }
     fn env(&self, key: &str) -> String {
         self.env.get(key).cloned().unwrap_or_else(|| "?".into())
     }
@@ -62,9 +77,12 @@ fn parse_args() -> (Inputs, PathBuf, PathBuf) {
         assert!(
             pair.len() == 2 && pair[0].starts_with("--"),
             "usage: perf-report --criterion DIR --out-md FILE --out-svg FILE \
-             [--icount FILE] [--lammps FILE] [--voro FILE] [--env FILE]"
+             [--icount FILE] [--ab FILE] [--lammps FILE] [--voro FILE] [--env FILE]"
         );
-        map.insert(pair[0].trim_start_matches("--").to_string(), pair[1].clone());
+        map.insert(
+            pair[0].trim_start_matches("--").to_string(),
+            pair[1].clone(),
+        );
     }
     let text = |k: &str| map.get(k).and_then(|p| fs::read_to_string(p).ok());
     let mut icount = BTreeMap::new();
@@ -81,7 +99,23 @@ fn parse_args() -> (Inputs, PathBuf, PathBuf) {
         let f: Vec<&str> = line.split_whitespace().collect();
         if f.len() == 5 && f[0] == "lammps" {
             if let (Ok(ns), Ok(c), Ok(s)) = (f[2].parse(), f[3].parse(), f[4].parse()) {
-                lammps.insert(f[1].to_string(), (ns, c, s));
+                lammps
+                    .entry(f[1].to_string())
+                    .or_insert_with(Vec::new)
+                    .push((ns, c, s));
+            }
+        }
+    }
+    let mut ab = BTreeMap::new();
+    for line in text("ab").unwrap_or_default().lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() == 11 && f[0] == "ab" {
+            let v: Vec<f64> = f[5..].iter().filter_map(|x| x.parse().ok()).collect();
+            if v.len() == 6 {
+                ab.insert(
+                    (f[1].into(), f[2].into(), format!("{}/{}", f[3], f[4])),
+                    [v[0], v[1], v[2], v[3], v[4], v[5]],
+                );
             }
         }
     }
@@ -97,6 +131,7 @@ fn parse_args() -> (Inputs, PathBuf, PathBuf) {
             criterion: get("criterion"),
             icount,
             lammps,
+            ab,
             voro: text("voro"),
             env,
         },
@@ -212,23 +247,18 @@ fn main() {
 
     // ---- targets summary ----
     let hmr = Law::HertzMindlinRolling.id();
-    let batch_ratios: Vec<(String, Option<f64>)> = Law::ALL
+    // The ratios of the targets come from the interleaved A/B runs (see
+    // "How the ratios are measured"); criterion's medians are the costs.
+    let combos: Vec<(Law, &str)> = Law::ALL
         .iter()
-        .flat_map(|l| {
-            PRECISIONS.iter().map(move |p| {
-                (
-                    format!("{} {p}", l.title()),
-                    (l.id().to_string(), p.to_string()),
-                )
-            })
-        })
-        .map(|(name, (l, p))| {
+        .flat_map(|l| PRECISIONS.iter().map(move |p| (*l, *p)))
+        .collect();
+    let batch_ratios: Vec<(String, Option<f64>)> = combos
+        .iter()
+        .map(|&(l, p)| {
             (
-                name,
-                ratio(
-                    inp.ns(&format!("{l}/c_batch/{p}")),
-                    inp.ns(&format!("{l}/c_floor/{p}")),
-                ),
+                format!("{} {p}", l.title()),
+                inp.ab(l.id(), p, "c_floor", "c_batch").map(|r| r[0]),
             )
         })
         .collect();
@@ -236,19 +266,16 @@ fn main() {
         .iter()
         .filter_map(|(n, r)| r.map(|r| (n.clone(), r)))
         .max_by(|a, b| a.1.total_cmp(&b.1));
-    let lammps_hmr = inp.lammps.get("hertz_mindlin_rolling").map(|v| v.0);
+    let lammps_hmr = inp.lammps("hertz_mindlin_rolling");
     let batch_hmr = inp.ns(&format!("{hmr}/c_batch/f64"));
     let host_hmr = inp.ns("host_loop/kernel_batch/f64");
-    let overheads: Vec<(String, Option<f64>, Option<f64>)> = Law::ALL
+    let overheads: Vec<(String, Option<f64>, Option<f64>)> = combos
         .iter()
-        .flat_map(|l| PRECISIONS.iter().map(move |p| (*l, *p)))
-        .map(|(l, p)| {
+        .map(|&(l, p)| {
             let id = l.id();
             (
                 format!("{} {p}", l.title()),
-                inp.ns(&format!("{id}/c_call/{p}"))
-                    .zip(inp.ns(&format!("{id}/rust_inlined/{p}")))
-                    .map(|(a, b)| a - b),
+                inp.ab(id, p, "rust_inlined", "c_call").map(|r| r[3]),
                 inp.instr(id, "c_call", p)
                     .zip(inp.instr(id, "rust_inlined", p))
                     .map(|(a, b)| a - b),
@@ -281,10 +308,7 @@ fn main() {
         f(ratio(lammps_hmr, host_hmr), 2),
         verdict(ratio(lammps_hmr, batch_hmr).map(|r| r >= 4.0))
     );
-    let vor_ratio = voro
-        .iter()
-        .map(|(_, v, k)| k / v)
-        .max_by(f64::total_cmp);
+    let vor_ratio = voro.iter().map(|(_, v, k)| k / v).max_by(f64::total_cmp);
     let _ = writeln!(
         w,
         "| a full Voronoi cell at most half of voro++'s time, identical results | {} | {} |",
@@ -302,6 +326,15 @@ fn main() {
         verdict(worst_overhead.as_ref().map(|(_, t)| *t < 2.0))
     );
     let _ = writeln!(w, "{}\n", include_str!("../../notes/targets.md").trim());
+    let _ = writeln!(
+        w,
+        "Batch / floor per combination (interleaved): {}.\n",
+        batch_ratios
+            .iter()
+            .map(|(n, r)| format!("{n} {}", f(*r, 2)))
+            .collect::<Vec<_>>()
+            .join("; ")
+    );
 
     // ---- cost per contact ----
     let _ = writeln!(w, "## Cost per contact\n");
@@ -359,14 +392,30 @@ fn main() {
             let _ = write!(w, "{row}");
         }
     }
+    let _ = writeln!(w, "\n### The ratios, interleaved\n");
+    let _ = writeln!(w, "{}\n", include_str!("../../notes/ab.md").trim());
     let _ = writeln!(
         w,
-        "\nC single-call overhead over inlined Rust (`c_call - rust_inlined`, \
-         same contacts, same layout):\n"
+        "| law | precision | floor (ns) | batch (ns) | batch / floor [quartiles] | Rust inlined (ns) | C call (ns) | call - Rust (ns) | call - Rust (instructions) |\n|---|---|---|---|---|---|---|---|---|"
     );
-    let _ = writeln!(w, "| law | ns per contact | instructions per contact |\n|---|---|---|");
-    for (n, t, i) in &overheads {
-        let _ = writeln!(w, "| {n} | {} | {} |", f(*t, 1), f(*i, 0));
+    for (&(l, p), (_, _, instr)) in combos.iter().zip(&overheads) {
+        let bf = inp.ab(l.id(), p, "c_floor", "c_batch");
+        let rc = inp.ab(l.id(), p, "rust_inlined", "c_call");
+        let _ = writeln!(
+            w,
+            "| {} | {p} | {} | {} | {} | {} | {} | {} | {} |",
+            l.title(),
+            f(bf.map(|r| r[4]), 1),
+            f(bf.map(|r| r[5]), 1),
+            bf.map_or("-".into(), |r| format!(
+                "{:.3} [{:.3}, {:.3}]",
+                r[0], r[1], r[2]
+            )),
+            f(rc.map(|r| r[4]), 1),
+            f(rc.map(|r| r[5]), 1),
+            f(rc.map(|r| r[3]), 1),
+            f(*instr, 0)
+        );
     }
     let _ = writeln!(w);
 
@@ -384,7 +433,7 @@ fn main() {
             ("linear_coulomb", Law::LinearCoulomb.title()),
             ("hertz_mindlin_rolling", Law::HertzMindlinRolling.title()),
         ] {
-            let lm = inp.lammps.get(name).map(|v| v.0);
+            let lm = inp.lammps(name);
             let kb = inp.ns(&format!("{name}/c_batch/f64"));
             let host = if name == "hertz_mindlin_rolling" {
                 host_hmr
@@ -401,12 +450,35 @@ fn main() {
                 f(ratio(lm, host), 2)
             );
         }
-        let (_, c, s) = inp.lammps.values().next().copied().unwrap_or((0.0, 0, 0));
+        let (_, c, s) = inp
+            .lammps
+            .values()
+            .next()
+            .and_then(|v| v.first().copied())
+            .unwrap_or((0.0, 0, 0));
+        let runs = inp
+            .lammps
+            .iter()
+            .map(|(k, v)| {
+                format!(
+                    "{k}: {}",
+                    v.iter()
+                        .map(|x| format!("{:.1}", x.0))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("; ");
         let _ = writeln!(
             w,
-            "\nLAMMPS: {c} contacts, {s} timed steps; host loop: the same {c} contacts, the \
-             hand-written floor in the same loop takes {} ns per contact.\n",
-            f(inp.ns("host_loop/c_floor/f64"), 1)
+            "\nLAMMPS: {c} contacts, {s} timed steps, run before and after the kernel's \
+             benchmarks ({runs} ns); the table takes the faster run. Host loop: the same {c} \
+             contacts; the hand-written floor in the same loop takes {} ns per contact; \
+             instructions per contact: kernel host loop {}, floor host loop {}.\n",
+            f(inp.ns("host_loop/c_floor/f64"), 1),
+            f(inp.instr("host_loop", "kernel_batch", "f64"), 0),
+            f(inp.instr("host_loop", "c_floor", "f64"), 0)
         );
     }
 
@@ -427,19 +499,38 @@ fn main() {
     );
     let mut h = String::from("| law | origin |");
     for r in OVERLAP_RATIOS {
-        let _ = write!(h, " force, delta = {r:.0e} R* | torque, {r:.0e} R* |");
+        let _ = write!(h, " delta = {r:.0e} R* |");
     }
-    let _ = writeln!(w, "{h}");
-    let _ = writeln!(w, "|---|---|{}", "---|---|".repeat(OVERLAP_RATIOS.len()));
+    let _ = writeln!(w, "Largest force error by overlap:\n\n{h}");
+    let _ = writeln!(w, "|---|---|{}", "---|".repeat(OVERLAP_RATIOS.len()));
     for (l, near, farr) in &errs {
         for (o, er) in [("0", near), ("0.1 m", farr)] {
             let mut row = format!("| {} | {o} |", l.title());
-            for &(_, fe, te) in &er.by_overlap {
-                let _ = write!(row, " {} | {} |", e(fe), e(te));
+            for &(_, fe, _) in &er.by_overlap {
+                let _ = write!(row, " {} |", e(fe));
             }
             let _ = writeln!(w, "{row}");
         }
     }
+    let _ = writeln!(
+        w,
+        "\nOver the realistic overlaps (1e-4 to 1e-2 R*):\n\n| law | origin | force, max | force, median | torque on i, max | torque on i, median | evaluations |\n|---|---|---|---|---|---|---|"
+    );
+    for (l, near, farr) in &errs {
+        for (o, er) in [("0", near), ("0.1 m", farr)] {
+            let _ = writeln!(
+                w,
+                "| {} | {o} | {} | {} | {} | {} | {} |",
+                l.title(),
+                e(er.max_force),
+                e(er.median_force),
+                e(er.max_torque),
+                e(er.median_torque),
+                er.samples
+            );
+        }
+    }
+    let _ = writeln!(w, "\n{}\n", include_str!("../../notes/f32.md").trim());
     let _ = writeln!(
         w,
         "\nThe figure uses the largest force error near the origin over overlaps from \
@@ -467,14 +558,54 @@ fn main() {
         w,
         "| what | ns | error (max relative) | Newton iterations (mean) |\n|---|---|---|---|"
     );
-    let _ = writeln!(w, "| pass per contact, f64 (closed form) | {} | reference | - |", f(pass64, 1));
-    let _ = writeln!(w, "| pass per contact, f32 | {} | {} (force, hydrostatic path to 25 % strain) | - |", f(pass32t, 1), e(pass32));
-    let _ = writeln!(w, "| radius solve, closed form, f64 | {} | reference | - |", f(cf, 1));
-    let _ = writeln!(w, "| radius solve, Newton tol 1e-12, f64 | {} | {} | {:.2} |", f(nt, 1), e(newton64.max), newton64.mean_iterations);
-    let _ = writeln!(w, "| radius solve, Newton tol 1e-8, f64 | {} | {} | {:.2} |", f(nl, 1), e(loose64.max), loose64.mean_iterations);
-    let _ = writeln!(w, "| radius solve, closed form, f32 | {} | {} | - |", f(cf32t, 1), e(cf32));
-    let _ = writeln!(w, "| radius solve, Newton tol 1e-6, f32 | {} | {} | {:.2} |\n", f(nt32, 1), e(newton32.max), newton32.mean_iterations);
-    let _ = writeln!(w, "{}\n", include_str!("../../notes/truncated_sphere.md").trim());
+    let _ = writeln!(
+        w,
+        "| pass per contact, f64 (closed form) | {} | reference | - |",
+        f(pass64, 1)
+    );
+    let _ = writeln!(
+        w,
+        "| pass per contact, f32 | {} | {} (force, hydrostatic path to 25 % strain) | - |",
+        f(pass32t, 1),
+        e(pass32)
+    );
+    let _ = writeln!(
+        w,
+        "| radius solve, closed form, f64 | {} | reference | - |",
+        f(cf, 1)
+    );
+    let _ = writeln!(
+        w,
+        "| radius solve, Newton tol 1e-12, f64 | {} | {} | {:.2} |",
+        f(nt, 1),
+        e(newton64.max),
+        newton64.mean_iterations
+    );
+    let _ = writeln!(
+        w,
+        "| radius solve, Newton tol 1e-8, f64 | {} | {} | {:.2} |",
+        f(nl, 1),
+        e(loose64.max),
+        loose64.mean_iterations
+    );
+    let _ = writeln!(
+        w,
+        "| radius solve, closed form, f32 | {} | {} | - |",
+        f(cf32t, 1),
+        e(cf32)
+    );
+    let _ = writeln!(
+        w,
+        "| radius solve, Newton tol 1e-6, f32 | {} | {} | {:.2} |\n",
+        f(nt32, 1),
+        e(newton32.max),
+        newton32.mean_iterations
+    );
+    let _ = writeln!(
+        w,
+        "{}\n",
+        include_str!("../../notes/truncated_sphere.md").trim()
+    );
 
     // ---- Voronoi ----
     let _ = writeln!(w, "## Voronoi cell\n");
@@ -482,7 +613,10 @@ fn main() {
     let cell32 = inp.ns("voronoi/cell/f32");
     let lin = inp.ns("voronoi/linear_update/f64");
     if cell64.is_none() && voro.is_empty() {
-        let _ = writeln!(w, "Not measured in this run (the Voronoi module is not built in).\n");
+        let _ = writeln!(
+            w,
+            "Not measured in this run (the Voronoi module is not built in).\n"
+        );
     } else {
         let _ = writeln!(
             w,
@@ -519,30 +653,70 @@ fn main() {
     for l in Law::ALL {
         let (_, near, _) = errs.iter().find(|x| x.0 == l).unwrap();
         if let Some(c) = inp.ns(&format!("{}/c_batch/f64", l.id())) {
-            points.push(Point { family: 0, label: format!("{} f64", l.title()), error: EXACT, cost: c });
+            points.push(Point {
+                family: 0,
+                label: format!("{} f64", l.title()),
+                error: EXACT,
+                cost: c,
+            });
         }
         if let Some(c) = inp.ns(&format!("{}/c_batch/f32", l.id())) {
-            points.push(Point { family: 1, label: format!("{} f32", l.title()), error: near.max_force.max(EXACT), cost: c });
+            points.push(Point {
+                family: 1,
+                label: format!("{} f32", l.title()),
+                error: near.max_force.max(EXACT),
+                cost: c,
+            });
         }
     }
     if let Some(c) = pass64 {
-        points.push(Point { family: 2, label: "truncated sphere, closed form f64".into(), error: EXACT, cost: c });
+        points.push(Point {
+            family: 2,
+            label: "truncated sphere, closed form f64".into(),
+            error: EXACT,
+            cost: c,
+        });
         if let (Some(cf), Some(nt)) = (cf, nt) {
-            points.push(Point { family: 2, label: "truncated sphere, Newton 1e-12".into(), error: newton64.max.max(EXACT), cost: c + (nt - cf) / 12.0 });
+            points.push(Point {
+                family: 2,
+                label: "truncated sphere, Newton 1e-12".into(),
+                error: newton64.max.max(EXACT),
+                cost: c + (nt - cf) / 12.0,
+            });
         }
         if let (Some(cf), Some(nl)) = (cf, nl) {
-            points.push(Point { family: 2, label: "truncated sphere, Newton 1e-8".into(), error: loose64.max.max(EXACT), cost: c + (nl - cf) / 12.0 });
+            points.push(Point {
+                family: 2,
+                label: "truncated sphere, Newton 1e-8".into(),
+                error: loose64.max.max(EXACT),
+                cost: c + (nl - cf) / 12.0,
+            });
         }
     }
     if let Some(c) = pass32t {
-        points.push(Point { family: 2, label: "truncated sphere f32".into(), error: pass32.max(EXACT), cost: c });
+        points.push(Point {
+            family: 2,
+            label: "truncated sphere f32".into(),
+            error: pass32.max(EXACT),
+            cost: c,
+        });
     }
     if let Some(c) = cell64 {
-        points.push(Point { family: 3, label: "Voronoi cell, exact (per cell)".into(), error: EXACT, cost: c });
+        points.push(Point {
+            family: 3,
+            label: "Voronoi cell, exact (per cell)".into(),
+            error: EXACT,
+            cost: c,
+        });
     }
     if let (Some(c), Some(v)) = (lin, &vor) {
         for (s, mx, _) in &v.by_steps {
-            points.push(Point { family: 3, label: format!("Voronoi linearised, {s} steps"), error: mx.max(EXACT), cost: c });
+            points.push(Point {
+                family: 3,
+                label: format!("Voronoi linearised, {s} steps"),
+                error: mx.max(EXACT),
+                cost: c,
+            });
         }
     }
     let _ = writeln!(w, "## Cost against error\n");
@@ -560,7 +734,17 @@ fn main() {
     );
     let _ = writeln!(w, "| point | error | ns |\n|---|---|---|");
     for p in &points {
-        let _ = writeln!(w, "| {} | {} | {:.1} |", p.label, if p.error == EXACT { "reference".into() } else { e(p.error) }, p.cost);
+        let _ = writeln!(
+            w,
+            "| {} | {} | {:.1} |",
+            p.label,
+            if p.error == EXACT {
+                "reference".into()
+            } else {
+                e(p.error)
+            },
+            p.cost
+        );
     }
     let _ = writeln!(w);
     let _ = writeln!(w, "{}", include_str!("../../notes/reproduce.md").trim());
@@ -573,10 +757,19 @@ fn main() {
 fn figure(points: &[Point], out: &Path) {
     let root = SVGBackend::new(out, (900, 600)).into_drawing_area();
     root.fill(&WHITE).unwrap();
-    let (ymin, ymax) = points.iter().fold((f64::MAX, 0.0f64), |(a, b), p| (a.min(p.cost), b.max(p.cost)));
-    let (ymin, ymax) = if points.is_empty() { (1.0, 10.0) } else { (ymin / 2.0, ymax * 2.0) };
+    let (ymin, ymax) = points.iter().fold((f64::MAX, 0.0f64), |(a, b), p| {
+        (a.min(p.cost), b.max(p.cost))
+    });
+    let (ymin, ymax) = if points.is_empty() {
+        (1.0, 10.0)
+    } else {
+        (ymin / 2.0, ymax * 2.0)
+    };
     let mut chart = ChartBuilder::on(&root)
-        .caption("demcontact: cost per contact against error", ("sans-serif", 20))
+        .caption(
+            "demcontact: cost per contact against error",
+            ("sans-serif", 20),
+        )
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(70)
@@ -590,7 +783,12 @@ fn figure(points: &[Point], out: &Path) {
         .draw()
         .unwrap();
     let colours = [BLUE, RED, GREEN, MAGENTA];
-    let names = ["contact laws, C batch f64", "contact laws, C batch f32", "truncated sphere", "Voronoi"];
+    let names = [
+        "contact laws, C batch f64",
+        "contact laws, C batch f32",
+        "truncated sphere",
+        "Voronoi",
+    ];
     for (fam, (c, name)) in colours.iter().zip(names).enumerate() {
         let pts: Vec<&Point> = points.iter().filter(|p| p.family == fam).collect();
         if pts.is_empty() {
@@ -598,7 +796,10 @@ fn figure(points: &[Point], out: &Path) {
         }
         let c = *c;
         chart
-            .draw_series(pts.iter().map(|p| Circle::new((p.error, p.cost), 5, c.filled())))
+            .draw_series(
+                pts.iter()
+                    .map(|p| Circle::new((p.error, p.cost), 5, c.filled())),
+            )
             .unwrap()
             .label(name)
             .legend(move |(x, y)| Circle::new((x, y), 5, c.filled()));
