@@ -199,6 +199,30 @@ fn voro_times(text: &str) -> Vec<(String, f64, f64)> {
     rows
 }
 
+/// The voro++ comparison's linearised-volume table: its title line, rows
+/// `(steps, strain, median err/V, max err/V)`, and the line with the costs.
+fn voro_linear(text: &str) -> Option<(String, Vec<(u32, f64, f64, f64)>, String)> {
+    let start = text.find("linearised volume on a compression")?;
+    let rest = &text[start..];
+    let title = rest.lines().next()?.trim().to_string();
+    let mut rows = Vec::new();
+    let mut cost = String::new();
+    for line in rest.lines().skip(1) {
+        let c: Vec<&str> = line.split('|').map(str::trim).collect();
+        if c.len() > 5 {
+            if let (Ok(s), Ok(e), Ok(med), Ok(max)) =
+                (c[1].parse(), c[2].parse(), c[3].parse(), c[4].parse())
+            {
+                rows.push((s, e, med, max));
+            }
+        } else if line.starts_with("linear update") {
+            cost = line.trim().to_string();
+            break;
+        }
+    }
+    Some((title, rows, cost))
+}
+
 #[allow(clippy::too_many_lines)]
 fn main() {
     let (inp, out_md, out_svg) = parse_args();
@@ -301,11 +325,14 @@ fn main() {
     let _ = writeln!(
         w,
         "| Hertz + Mindlin + rolling, batch from C, >= 4x cheaper per contact than LAMMPS | \
-         LAMMPS {} ns / batch {} ns = {}x; with the host's gather and scatter on the same packing: {}x | {} |",
+         LAMMPS {} ns / batch {} ns = {}x; with the host's gather and scatter on the same packing: {}x \
+         (the hand-written floor in the same host loop: {}x; the floor alone: {}x) | {} |",
         f(lammps_hmr, 1),
         f(batch_hmr, 1),
         f(ratio(lammps_hmr, batch_hmr), 2),
         f(ratio(lammps_hmr, host_hmr), 2),
+        f(ratio(lammps_hmr, inp.ns("host_loop/c_floor/f64")), 2),
+        f(ratio(lammps_hmr, inp.ns(&format!("{hmr}/c_floor/f64"))), 2),
         verdict(ratio(lammps_hmr, batch_hmr).map(|r| r >= 4.0))
     );
     let vor_ratio = voro.iter().map(|(_, v, k)| k / v).max_by(f64::total_cmp);
@@ -635,6 +662,16 @@ fn main() {
                 let _ = writeln!(w, "| {p} | {v:.2} | {k:.2} | {:.2} |", k / v);
             }
         }
+        if let Some((title, rows, cost)) = inp.voro.as_deref().and_then(voro_linear) {
+            let _ = writeln!(
+                w,
+                "\nThe comparison program's own sweep ({title}; strain steps as in its table): {cost}.\n\n\
+                 | steps | strain | median error / V | max error / V |\n|---|---|---|---|"
+            );
+            for (st, strain, med, max) in rows {
+                let _ = writeln!(w, "| {st} | {} | {} | {} |", e(strain), e(med), e(max));
+            }
+        }
         if let Some(v) = &vor {
             let _ = writeln!(
                 w,
@@ -754,6 +791,28 @@ fn main() {
     println!("wrote {} and {}", out_md.display(), out_svg.display());
 }
 
+/// Label heights for `pts` that do not overlap: points whose errors lie
+/// within a decade are stacked at least one text line apart (on the log
+/// axis from `ymin` to `ymax`, 500 px high).
+fn label_heights(pts: &[&Point], ymin: f64, ymax: f64) -> Vec<f64> {
+    let step = 10f64.powf(13.0 / 500.0 * (ymax / ymin).log10());
+    let mut order: Vec<usize> = (0..pts.len()).collect();
+    order.sort_by(|&a, &b| pts[a].cost.total_cmp(&pts[b].cost));
+    let mut y = vec![0.0; pts.len()];
+    let mut placed: Vec<(f64, f64)> = Vec::new();
+    for &k in &order {
+        let mut h = pts[k].cost * 1.03;
+        for &(e, ph) in &placed {
+            if (pts[k].error / e).log10().abs() < 1.0 && h < ph * step {
+                h = ph * step;
+            }
+        }
+        placed.push((pts[k].error, h));
+        y[k] = h;
+    }
+    y
+}
+
 fn figure(points: &[Point], out: &Path) {
     let root = SVGBackend::new(out, (900, 600)).into_drawing_area();
     root.fill(&WHITE).unwrap();
@@ -803,11 +862,11 @@ fn figure(points: &[Point], out: &Path) {
             .unwrap()
             .label(name)
             .legend(move |(x, y)| Circle::new((x, y), 5, c.filled()));
-        for p in pts {
+        for (p, y) in pts.iter().zip(label_heights(&pts, ymin, ymax)) {
             chart
                 .draw_series(std::iter::once(Text::new(
                     p.label.clone(),
-                    (p.error * 1.6, p.cost * 1.03),
+                    (p.error * 1.6, y),
                     ("sans-serif", 11).into_font().color(&c),
                 )))
                 .unwrap();
