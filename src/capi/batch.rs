@@ -165,11 +165,11 @@ unsafe fn run<T: Precision, S: Contacts<T>>(
     // The loop is compiled twice: for a model with a normal law only, with
     // the other slots compiled out (what a Hertz-only scene runs: within a
     // few per cent of a loop written for Hertz alone, `benches/laws.rs`),
-    // and for any other model, every slot dispatching on its law.
-    let full = m.model();
+    // and for any other model, every slot dispatching on its law, the laws
+    // inlined into the loop.
     if m.normal_only() {
         let normal_only = Model {
-            normal: full.normal,
+            normal: m.model().normal,
             tangential: (),
             rolling: (),
             adhesion: (),
@@ -178,7 +178,17 @@ unsafe fn run<T: Precision, S: Contacts<T>>(
         unsafe { each(&normal_only, &contacts, n, dt, histories, out, bad_index) }
     } else {
         // SAFETY: forwarded contract.
-        unsafe { each(&full, &contacts, n, dt, histories, out, bad_index) }
+        unsafe {
+            each(
+                &m.model_inlined(),
+                &contacts,
+                n,
+                dt,
+                histories,
+                out,
+                bad_index,
+            )
+        }
     }
 }
 

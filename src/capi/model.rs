@@ -322,14 +322,39 @@ impl<T: Precision> Prepared<T> {
             adhesion: AdhesionSlot(self),
         }
     }
+
+    /// As [`Prepared::model`], with the tangential and rolling laws inlined
+    /// into the caller: for the batch loop, which is compiled separately
+    /// for normal-only models and pays for the out-of-line calls on every
+    /// contact of the others (about 5 ns per contact with a tangential and
+    /// a rolling law, `perf/`).
+    #[inline(always)]
+    pub(crate) fn model_inlined(
+        &self,
+    ) -> Model<
+        NormalSlot<'_, T>,
+        TangentialSlot<'_, T, true>,
+        RollingSlot<'_, T, true>,
+        AdhesionSlot<'_, T>,
+    > {
+        Model {
+            normal: NormalSlot(self),
+            tangential: TangentialSlot(self),
+            rolling: RollingSlot(self),
+            adhesion: AdhesionSlot(self),
+        }
+    }
 }
 
 /// The normal slot of a prepared model.
 pub(crate) struct NormalSlot<'a, T>(&'a Prepared<T>);
-/// The tangential slot of a prepared model.
-pub(crate) struct TangentialSlot<'a, T>(&'a Prepared<T>);
-/// The rolling slot of a prepared model.
-pub(crate) struct RollingSlot<'a, T>(&'a Prepared<T>);
+/// The tangential slot of a prepared model. `INLINE`: the law is inlined
+/// into the caller instead of called out of line (see
+/// [`tangential_out_of_line`] and [`Prepared::model_inlined`]).
+pub(crate) struct TangentialSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
+/// The rolling slot of a prepared model (`INLINE` as for the tangential
+/// slot).
+pub(crate) struct RollingSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
 /// The adhesion slot of a prepared model.
 pub(crate) struct AdhesionSlot<'a, T>(&'a Prepared<T>);
 
@@ -345,12 +370,18 @@ impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
     }
 }
 
-impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
+impl<T: Real, const INLINE: bool> TangentialLaw<T> for TangentialSlot<'_, T, INLINE> {
     #[inline(always)]
     fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
-        match self.0.tangential_law {
-            DC_TANGENTIAL_LINEAR_COULOMB => tangential_out_of_line(&self.0.coulomb, c, f_n, h, dt),
-            DC_TANGENTIAL_MINDLIN => tangential_out_of_line(&self.0.mindlin, c, f_n, h, dt),
+        match (self.0.tangential_law, INLINE) {
+            (DC_TANGENTIAL_LINEAR_COULOMB, true) => self.0.coulomb.tangential_force(c, f_n, h, dt),
+            (DC_TANGENTIAL_MINDLIN, true) => self.0.mindlin.tangential_force(c, f_n, h, dt),
+            (DC_TANGENTIAL_LINEAR_COULOMB, false) => {
+                tangential_out_of_line(&self.0.coulomb, c, f_n, h, dt)
+            }
+            (DC_TANGENTIAL_MINDLIN, false) => {
+                tangential_out_of_line(&self.0.mindlin, c, f_n, h, dt)
+            }
             _ => Vec3::ZERO,
         }
     }
@@ -393,14 +424,18 @@ fn rolling_out_of_line<T: Real, L: RollingLaw<T>>(
     law.rolling_torque(c, f_n, h, dt)
 }
 
-impl<T: Real> RollingLaw<T> for RollingSlot<'_, T> {
+impl<T: Real, const INLINE: bool> RollingLaw<T> for RollingSlot<'_, T, INLINE> {
     #[inline(always)]
     fn rolling_torque(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
-        match self.0.rolling_law {
-            DC_ROLLING_CONSTANT_TORQUE => {
+        match (self.0.rolling_law, INLINE) {
+            (DC_ROLLING_CONSTANT_TORQUE, true) => {
+                self.0.constant_torque.rolling_torque(c, f_n, h, dt)
+            }
+            (DC_ROLLING_EPSD, true) => self.0.epsd.rolling_torque(c, f_n, h, dt),
+            (DC_ROLLING_CONSTANT_TORQUE, false) => {
                 rolling_out_of_line(&self.0.constant_torque, c, f_n, h, dt)
             }
-            DC_ROLLING_EPSD => rolling_out_of_line(&self.0.epsd, c, f_n, h, dt),
+            (DC_ROLLING_EPSD, false) => rolling_out_of_line(&self.0.epsd, c, f_n, h, dt),
             _ => Vec3::ZERO,
         }
     }
