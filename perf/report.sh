@@ -48,7 +48,7 @@ perf/lammps/run.sh "${DC_LAMMPS_STEPS:-400}" >> "$work/lammps.txt" || true
 cat "$work/lammps.txt" >&2
 
 log "interleaved A/B ratios"
-for law in linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_ning_mindlin; do
+for law in hertz linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_ning_mindlin; do
     for prec in f64 f32; do
         target/release/perf-ab "$law" "$prec" c_floor c_batch 3000
         target/release/perf-ab "$law" "$prec" rust_inlined c_call 3000
@@ -69,7 +69,7 @@ fi
 
 log "instruction counts (callgrind)"
 if command -v valgrind >/dev/null; then
-    laws="linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_ning_mindlin"
+    laws="hertz linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_ning_mindlin"
     for law in $laws; do
         for path in rust_inlined c_call c_batch c_floor c_floor_checked; do
             for prec in f64 f32; do

@@ -41,6 +41,8 @@ FLOOR_DECLARE(double, _f64)
 FLOOR_DECLARE(float, _f32)
 
 #define FLOOR_PROTOS(REAL, S, C)                                                         \
+    size_t floor_hertz##S##C(const floor_params##S *, const floor_bodies##S *,           \
+        const floor_bodies##S *, size_t, REAL, floor_history##S *, floor_forces##S *);    \
     size_t floor_linear_coulomb##S##C(const floor_params##S *, const floor_bodies##S *,  \
         const floor_bodies##S *, size_t, REAL, floor_history##S *, floor_forces##S *);    \
     size_t floor_hertz_mindlin##S##C(const floor_params##S *, const floor_bodies##S *,   \

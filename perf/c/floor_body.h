@@ -232,6 +232,28 @@ static inline int H_(ok)(const B *bi, const B *bj, const H *h, size_t k) {
 #define FLOOR_ARGS const P *restrict p, const B *restrict bi, const B *restrict bj, size_t n, R dt, \
     H *restrict h, F *restrict out
 
+/* A normal force only (no tangential or rolling law): the kernel skips the
+ * torques. */
+size_t FN(floor_hertz)(FLOOR_ARGS) {
+    (void)dt;
+    for (size_t k = 0; k < n; k++) {
+        CHECK_CONTACT(k)
+        H_(kin) c = H_(kinematics)(bi, bj, k);
+        F o;
+        memset(&o, 0, sizeof o);
+        if (c.overlap <= (R)0) {
+            memset(&h[k], 0, sizeof h[k]);
+            out[k] = o;
+            continue;
+        }
+        R fn = H_(hertz)(p, &c);
+        o.force = H_(v_mul)(c.normal, -fn);
+        o.normal_force = fn;
+        out[k] = o;
+    }
+    return n;
+}
+
 size_t FN(floor_linear_coulomb)(FLOOR_ARGS) {
     FLOOR_LOOP(H_(linear)(p, &c), H_(coulomb)(p, &c, fc, &hk->tangential, dt),
                H_(v_new)(0, 0, 0))

@@ -93,11 +93,11 @@ macro_rules! floors {
     };
 }
 
-floors!(f64: floor_linear_coulomb_f64, floor_hertz_mindlin_f64,
+floors!(f64: floor_hertz_f64, floor_hertz_f64_checked, floor_linear_coulomb_f64, floor_hertz_mindlin_f64,
     floor_hertz_mindlin_rolling_f64, floor_thornton_ning_mindlin_f64,
     floor_linear_coulomb_f64_checked, floor_hertz_mindlin_f64_checked,
     floor_hertz_mindlin_rolling_f64_checked, floor_thornton_ning_mindlin_f64_checked);
-floors!(f32: floor_linear_coulomb_f32, floor_hertz_mindlin_f32,
+floors!(f32: floor_hertz_f32, floor_hertz_f32_checked, floor_linear_coulomb_f32, floor_hertz_mindlin_f32,
     floor_hertz_mindlin_rolling_f32, floor_thornton_ning_mindlin_f32,
     floor_linear_coulomb_f32_checked, floor_hertz_mindlin_f32_checked,
     floor_hertz_mindlin_rolling_f32_checked, floor_thornton_ning_mindlin_f32_checked);

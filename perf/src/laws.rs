@@ -29,6 +29,8 @@ use demcontact::Real;
 /// A law combination of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Law {
+    /// Hertz (critical-fraction damping) alone: a normal force, no torques.
+    Hertz,
     /// Linear spring-dashpot + incremental Coulomb spring.
     LinearCoulomb,
     /// Hertz (critical-fraction damping) + Mindlin.
@@ -41,7 +43,8 @@ pub enum Law {
 
 impl Law {
     /// Every combination, in report order.
-    pub const ALL: [Law; 4] = [
+    pub const ALL: [Law; 5] = [
+        Law::Hertz,
         Law::LinearCoulomb,
         Law::HertzMindlin,
         Law::HertzMindlinRolling,
@@ -52,6 +55,7 @@ impl Law {
     #[must_use]
     pub fn id(self) -> &'static str {
         match self {
+            Law::Hertz => "hertz",
             Law::LinearCoulomb => "linear_coulomb",
             Law::HertzMindlin => "hertz_mindlin",
             Law::HertzMindlinRolling => "hertz_mindlin_rolling",
@@ -63,6 +67,7 @@ impl Law {
     #[must_use]
     pub fn title(self) -> &'static str {
         match self {
+            Law::Hertz => "Hertz alone",
             Law::LinearCoulomb => "linear + Coulomb",
             Law::HertzMindlin => "Hertz + Mindlin",
             Law::HertzMindlinRolling => "Hertz + Mindlin + rolling (EPSD)",
@@ -183,6 +188,7 @@ pub fn spec<T: Real>(law: Law) -> ModelSpec<T> {
         ..Default::default()
     };
     let (n, t, r) = match law {
+        Law::Hertz => (DC_NORMAL_HERTZ, 0, 0),
         Law::LinearCoulomb => (DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB, 0),
         Law::HertzMindlin => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, 0),
         Law::HertzMindlinRolling => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, DC_ROLLING_EPSD),
@@ -250,6 +256,12 @@ pub trait WithModel<T: Real> {
 /// Calls `f` with the generic Rust model of `law`.
 pub fn rust_model<T: Real, F: WithModel<T>>(law: Law, f: F) -> F::Out {
     match law {
+        Law::Hertz => f.with(Model {
+            normal: hertz::<T>(),
+            tangential: (),
+            rolling: (),
+            adhesion: (),
+        }),
         Law::LinearCoulomb => f.with(Model {
             normal: linear::<T>(),
             tangential: spring::<T>(),
@@ -349,6 +361,8 @@ impl Precision for f64 {
     }
     fn floor_fn(law: Law, checked: bool) -> FloorFn<f64> {
         match (law, checked) {
+            (Law::Hertz, false) => floor::floor_hertz_f64,
+            (Law::Hertz, true) => floor::floor_hertz_f64_checked,
             (Law::LinearCoulomb, false) => floor::floor_linear_coulomb_f64,
             (Law::HertzMindlin, false) => floor::floor_hertz_mindlin_f64,
             (Law::HertzMindlinRolling, false) => floor::floor_hertz_mindlin_rolling_f64,
@@ -394,6 +408,8 @@ impl Precision for f32 {
     }
     fn floor_fn(law: Law, checked: bool) -> FloorFn<f32> {
         match (law, checked) {
+            (Law::Hertz, false) => floor::floor_hertz_f32,
+            (Law::Hertz, true) => floor::floor_hertz_f32_checked,
             (Law::LinearCoulomb, false) => floor::floor_linear_coulomb_f32,
             (Law::HertzMindlin, false) => floor::floor_hertz_mindlin_f32,
             (Law::HertzMindlinRolling, false) => floor::floor_hertz_mindlin_rolling_f32,

@@ -137,11 +137,13 @@ fn floors_match<T: Precision>(tol: f64) {
             .iter()
             .filter(|o| o.normal_force == T::ZERO)
             .count();
-        assert!(
-            slipping > 0 && slipping + apart < n,
-            "{}: {slipping} slipping",
-            law.id()
-        );
+        if law != Law::Hertz {
+            assert!(
+                slipping > 0 && slipping + apart < n,
+                "{}: {slipping} slipping",
+                law.id()
+            );
+        }
         assert!(apart > 0);
         if law == Law::ThorntonNingMindlin {
             assert!(kernel.histories.iter().any(|h| h.normal[1] > T::ZERO));

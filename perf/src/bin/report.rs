@@ -199,9 +199,12 @@ fn voro_times(text: &str) -> Vec<(String, f64, f64)> {
     rows
 }
 
+/// Title, rows `(steps, strain, median, max)` and cost line.
+type VoroLinear = (String, Vec<(u32, f64, f64, f64)>, String);
+
 /// The voro++ comparison's linearised-volume table: its title line, rows
 /// `(steps, strain, median err/V, max err/V)`, and the line with the costs.
-fn voro_linear(text: &str) -> Option<(String, Vec<(u32, f64, f64, f64)>, String)> {
+fn voro_linear(text: &str) -> Option<VoroLinear> {
     let start = text.find("linearised volume on a compression")?;
     let rest = &text[start..];
     let title = rest.lines().next()?.trim().to_string();
