@@ -35,16 +35,30 @@ log "build"
 cargo build --release -p demcontact-perf --bins
 cargo bench -p demcontact-perf --bench paths --no-run
 
-log "LAMMPS peer (before the benchmarks)"
-perf/lammps/run.sh "${DC_LAMMPS_STEPS:-400}" > "$work/lammps.txt" || true
+# LAMMPS, then the kernel's host loop on the same packing right after it
+# (the same statistic: total time per contact per step), so that both see
+# about the same load. Run once before and once after the benchmarks.
+peer_round() {
+    local steps=${DC_LAMMPS_STEPS:-400}
+    perf/lammps/run.sh "$steps" | sed "s/^/round $1 /" >> "$work/lammps.txt" || true
+    for law in linear_coulomb hertz_mindlin_rolling; do
+        for path in kernel_batch c_floor; do
+            target/release/perf-host "$law" "$path" "$steps" | sed "s/^/round $1 /" >> "$work/lammps.txt"
+        done
+    done
+}
+
+log "LAMMPS peer and host loop (before the benchmarks)"
+: > "$work/lammps.txt"
+peer_round 1
 cat "$work/lammps.txt" >&2
 
 log "benchmarks (criterion)"
 cargo bench -p demcontact-perf --bench paths -- \
     --warm-up-time "$warmup" --measurement-time "$measure" --noplot
 
-log "LAMMPS peer (after the benchmarks)"
-perf/lammps/run.sh "${DC_LAMMPS_STEPS:-400}" >> "$work/lammps.txt" || true
+log "LAMMPS peer and host loop (after the benchmarks)"
+peer_round 2
 cat "$work/lammps.txt" >&2
 
 log "interleaved A/B ratios"

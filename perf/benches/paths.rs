@@ -6,10 +6,10 @@
 //!   the kernel's input checks (`c_floor_checked`), f64 and f32, over the
 //!   same 1024 contacts with their histories (kinematics from positions and
 //!   velocities, history update, force and torques on both bodies);
-//! - `host_loop`: a host's whole pair loop on the LAMMPS packing (gather,
-//!   batch, scatter), Hertz + Mindlin + rolling;
 //! - `truncated_sphere`: the per-particle pass per contact, and the radius
-//!   solve (closed form, warm-started Newton) per solve.
+//!   solve (closed form, warm-started Newton) per solve;
+//! - `voronoi`: the cell of every particle of a packing per cell, f64 and
+//!   f32, and the linearised volume update per cell.
 //!
 //! Throughput is in contacts (solves), so criterion's time per element is
 //! the cost per contact.
@@ -23,7 +23,6 @@ use demcontact::Real;
 use demcontact_perf::data::{bench_pairs, Set, DT, N};
 use demcontact_perf::errors::{hydrostatic_path, ts_params};
 use demcontact_perf::laws::{floor_params, rust_model, spec, Law, Precision, WithModel};
-use demcontact_perf::packing::Packing;
 
 struct RustBench<'a, 'c> {
     c: &'a mut Criterion<criterion::measurement::WallTime>,
@@ -81,23 +80,6 @@ fn law_paths<T: Precision>(c: &mut Criterion, law: Law) {
             b.iter(|| black_box(set.floor(f, black_box(&p), T::c(DT))))
         });
     }
-    g.finish();
-}
-
-fn host_loop(c: &mut Criterion) {
-    let law = Law::HertzMindlinRolling;
-    let m = f64::prepare(&spec::<f64>(law));
-    let p = floor_params::<f64>();
-    let mut packing = Packing::<f64>::lammps();
-    let mut g = c.benchmark_group("host_loop");
-    g.throughput(Throughput::Elements(packing.pairs.len() as u64));
-    g.bench_function(BenchmarkId::new("kernel_batch", "f64"), |b| {
-        b.iter(|| assert!(packing.step_kernel(black_box(&m), 1e-8)))
-    });
-    let f = f64::floor_fn(law, false);
-    g.bench_function(BenchmarkId::new("c_floor", "f64"), |b| {
-        b.iter(|| assert!(packing.step_floor(f, black_box(&p), 1e-8)))
-    });
     g.finish();
 }
 
@@ -191,15 +173,78 @@ fn ts_radius(c: &mut Criterion) {
     g.finish();
 }
 
+/// The Voronoi cell of every particle of a packing (cost per cell), and the
+/// linearised volume update of every cell from stored faces.
+fn voronoi_cells(c: &mut Criterion) {
+    use demcontact::voronoi::{Cell, Face, FaceSource, LinearVolume};
+    use demcontact_perf::voronoi::Packing;
+    let p = Packing::new(6, true);
+    let n = p.x.len();
+    let mut g = c.benchmark_group("voronoi");
+    g.throughput(Throughput::Elements(n as u64));
+    let (x64, r64, w64) = p.arrays::<f64>();
+    let mut c64 = Box::new(Cell::<f64>::new());
+    g.bench_function(BenchmarkId::new("cell", "f64"), |b| {
+        b.iter(|| {
+            let mut v = 0.0;
+            for i in 0..n {
+                p.cell_in(i, &x64, &r64, &w64, &mut c64).unwrap();
+                v += c64.volume();
+            }
+            v
+        })
+    });
+    let (x32, r32, w32) = p.arrays::<f32>();
+    let mut c32 = Box::new(Cell::<f32>::new());
+    g.bench_function(BenchmarkId::new("cell", "f32"), |b| {
+        b.iter(|| {
+            let mut v = 0.0f32;
+            for i in 0..n {
+                p.cell_in(i, &x32, &r32, &w32, &mut c32).unwrap();
+                v += c32.volume();
+            }
+            v
+        })
+    });
+    let stored: Vec<(LinearVolume<f64>, Vec<Face<f64>>)> = (0..n)
+        .map(|i| {
+            p.cell(i, &mut c64).unwrap();
+            c64.compute_error_weights();
+            (LinearVolume::new(&c64), c64.faces().collect())
+        })
+        .collect();
+    let dx: Vec<demcontact::Vec3<f64>> = (0..n)
+        .map(|k| demcontact::Vec3::new(1e-4 * (k % 7) as f64, -1e-4 * (k % 5) as f64, 2e-5))
+        .collect();
+    g.bench_function(BenchmarkId::new("linear_update", "f64"), |b| {
+        b.iter(|| {
+            let mut total = 0.0;
+            for (i, (lin, faces)) in stored.iter().enumerate() {
+                let partners = faces.iter().map(|f| {
+                    let d = match f.source {
+                        FaceSource::Neighbour(k) => dx[p.ids[i][k] as usize],
+                        _ => demcontact::Vec3::ZERO,
+                    };
+                    (f.partner(p.tessellation), d, 0.0)
+                });
+                let q = lin.predict(dx[i], 0.0, partners);
+                total += q.volume + q.error;
+            }
+            black_box(total)
+        })
+    });
+    g.finish();
+}
+
 fn main() {
     let mut c = Criterion::default().configure_from_args();
     for law in Law::ALL {
         law_paths::<f64>(&mut c, law);
         law_paths::<f32>(&mut c, law);
     }
-    host_loop(&mut c);
     ts_pass::<f64>(&mut c);
     ts_pass::<f32>(&mut c);
     ts_radius(&mut c);
+    voronoi_cells(&mut c);
     c.final_summary();
 }

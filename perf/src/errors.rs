@@ -109,6 +109,17 @@ fn to_f32(p: &Particle<f64>) -> Particle<f32> {
     }
 }
 
+fn to_f64(p: &Particle<f32>) -> Particle<f64> {
+    let v = |a: Vec3<f32>| Vec3::new(f64::from(a.x), f64::from(a.y), f64::from(a.z));
+    Particle {
+        position: v(p.position),
+        velocity: v(p.velocity),
+        angular_velocity: v(p.angular_velocity),
+        radius: f64::from(p.radius),
+        mass: f64::from(p.mass),
+    }
+}
+
 fn rel(a: Vec3<f32>, b: Vec3<f64>) -> Option<f64> {
     let nb = b.norm();
     if nb == 0.0 {
@@ -122,8 +133,11 @@ fn rel(a: Vec3<f32>, b: Vec3<f64>) -> Option<f64> {
 /// contact evaluated [`SWEEP_STEPS`] times with its history, f32 inputs the
 /// f64 inputs rounded (as a host storing f32 would have them), `i` centred
 /// at `origin` (m).
+///
+/// With `same_inputs`, the f64 path gets the rounded inputs too, so that
+/// the error is the arithmetic's alone.
 #[must_use]
-pub fn law_f32_error(law: Law, origin: Vec3<f64>) -> LawError {
+pub fn law_f32_error(law: Law, origin: Vec3<f64>, same_inputs: bool) -> LawError {
     let m64 = f64::prepare(&spec::<f64>(law));
     let m32 = f32::prepare(&spec::<f32>(law));
     let mut e = LawError::default();
@@ -132,6 +146,11 @@ pub fn law_f32_error(law: Law, origin: Vec3<f64>) -> LawError {
     for (k, &ratio) in OVERLAP_RATIOS.iter().enumerate() {
         let pairs = sweep_pairs(ratio, origin, 17 + k as u64);
         let p32: Vec<_> = pairs.iter().map(|(a, b)| (to_f32(a), to_f32(b))).collect();
+        let pairs = if same_inputs {
+            p32.iter().map(|(a, b)| (to_f64(a), to_f64(b))).collect()
+        } else {
+            pairs
+        };
         let mut s64 = Set::<f64>::new(pairs);
         let mut s32 = Set::<f32>::new(p32);
         let (mut fmax, mut tmax) = (0.0f64, 0.0f64);

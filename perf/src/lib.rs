@@ -8,6 +8,8 @@
 //! - [`errors`]: the error sweeps (f32 against f64, Newton against the
 //!   closed-form cubic, linearised against exact Voronoi volumes);
 //! - [`packing`]: the LAMMPS packing and a host pair loop around the batch;
+//! - [`voronoi`]: the Voronoi packing, and the linearised volume against the
+//!   exact cell;
 //! - [`estimates`]: reading criterion's results.
 
 pub mod data;
@@ -16,7 +18,7 @@ pub mod estimates;
 pub mod floor;
 pub mod laws;
 pub mod packing;
-pub mod voronoi_errors;
+pub mod voronoi;
 
 #[cfg(test)]
 mod tests;
