@@ -254,8 +254,8 @@ pub fn linearised_error(p: &Packing) -> VoronoiError {
             .map(|i| (p.x[i] - centre) * (scale - 1.0) + jitter[i] * k)
             .collect();
         let mut moved = p.clone();
-        for i in 0..n {
-            moved.x[i] = p.x[i] + disp[i];
+        for (x, d) in moved.x.iter_mut().zip(&disp) {
+            *x += *d;
         }
         let wall_disp: Vec<Vec3<f64>> = p
             .walls
@@ -263,7 +263,7 @@ pub fn linearised_error(p: &Packing) -> VoronoiError {
             .map(|w| (w.point - centre) * (scale - 1.0))
             .collect();
         for (w, d) in moved.walls.iter_mut().zip(&wall_disp) {
-            w.point = w.point + *d;
+            w.point += *d;
         }
         let mut errs = Vec::new();
         for (i, (lin, faces)) in stored.iter().enumerate() {
