@@ -15,6 +15,7 @@ use demcontact_perf::estimates::{read, Estimate};
 use demcontact_perf::laws::Law;
 use demcontact_perf::voronoi;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::fs;
@@ -204,9 +205,17 @@ struct Point {
 /// Where the exact paths sit on the error axis: the f64 unit roundoff.
 const EXACT: f64 = f64::EPSILON;
 
-/// The voro++ comparison's table of times per cell: `(packing, voro++ us,
-/// kernel us)`.
-fn voro_times(text: &str) -> Vec<(String, f64, f64)> {
+/// One row of the voro++ comparison's table of times per cell.
+struct VoroRow {
+    packing: String,
+    voro: f64,
+    kernel: f64,
+    with_search: Option<f64>,
+    f32_kernel: Option<f64>,
+}
+
+/// The voro++ comparison's table of times per cell (us).
+fn voro_times(text: &str) -> Vec<VoroRow> {
     let mut rows = Vec::new();
     let mut in_table = false;
     for line in text.lines() {
@@ -218,7 +227,13 @@ fn voro_times(text: &str) -> Vec<(String, f64, f64)> {
             let cells: Vec<&str> = line.split('|').map(str::trim).collect();
             if cells.len() > 4 && !cells[1].is_empty() && !cells[1].starts_with("packing") {
                 if let (Ok(v), Ok(k)) = (cells[2].parse(), cells[3].parse()) {
-                    rows.push((cells[1].to_string(), v, k));
+                    rows.push(VoroRow {
+                        packing: cells[1].to_string(),
+                        voro: v,
+                        kernel: k,
+                        with_search: cells.get(6).and_then(|c| c.parse().ok()),
+                        f32_kernel: cells.get(8).and_then(|c| c.parse().ok()),
+                    });
                 }
             } else if line.trim().is_empty() && !rows.is_empty() {
                 break;
@@ -329,11 +344,6 @@ fn main() {
         .iter()
         .filter_map(|(n, r)| r.map(|r| (n.clone(), r)))
         .max_by(|a, b| a.1.total_cmp(&b.1));
-    let lammps_hmr = inp
-        .rounds()
-        .into_iter()
-        .filter_map(|r| inp.peer(r, hmr, "lammps"))
-        .min_by(f64::total_cmp);
     let batch_hmr = inp.ns(&format!("{hmr}/c_batch/f64"));
     let overheads: Vec<(String, Option<f64>, Option<f64>)> = combos
         .iter()
@@ -370,21 +380,34 @@ fn main() {
         w,
         "| Hertz + Mindlin + rolling, batch from C, >= 4x cheaper per contact than LAMMPS | \
          host loop on the LAMMPS packing, run right after LAMMPS: LAMMPS / kernel = {}x \
-         (best round; the hand-written floor in the same loop: {}x); LAMMPS / kernel batch \
-         on 1024 hot contacts (criterion): {}x | {} |",
+         (best round; the hand-written floor in the same loop: {}x) | {} |",
         f(best_host.map(|b| b.1), 2),
         f(best_floor.map(|b| b.1), 2),
-        f(ratio(lammps_hmr, batch_hmr), 2),
         verdict(best_host.map(|b| b.1 >= 4.0))
     );
-    let vor_ratio = voro.iter().map(|(_, v, k)| k / v).max_by(f64::total_cmp);
+    let vor_ratio = voro
+        .iter()
+        .map(|r| r.kernel / r.voro)
+        .max_by(f64::total_cmp);
+    let vor_search = voro
+        .iter()
+        .filter_map(|r| Some(r.with_search? / r.voro))
+        .max_by(f64::total_cmp);
     let _ = writeln!(
         w,
         "| a full Voronoi cell at most half of voro++'s time, identical results | {} | {} |",
         vor_ratio.map_or("not measured in this run".into(), |r| format!(
-            "worst packing: kernel / voro++ = {r:.2}"
+            "worst packing: kernel / voro++ = {r:.2} (with a neighbour search, which voro++ \
+             does and the kernel leaves to the host: {})",
+            f(vor_search, 2)
         )),
-        verdict(vor_ratio.map(|r| r <= 0.5))
+        verdict(vor_ratio.map(|r| {
+            r <= 0.5
+                && inp
+                    .voro
+                    .as_deref()
+                    .is_some_and(|t| t.contains("all checks passed"))
+        }))
     );
     let _ = writeln!(
         w,
@@ -545,9 +568,10 @@ fn main() {
          evaluated for {SWEEP_STEPS} steps of 1 us with its history (stick turning into \
          slip). The f32 inputs are the f64 inputs rounded, as a host storing \
          f32 has them, so the error includes the rounding of the positions: \
-         it grows with the distance of the contact from the origin (one \
-         column near the origin, one at 0.1 m) and as the overlap shrinks \
-         (the overlap is a difference of nearly equal lengths).\n"
+         it grows with the distance of the contact from the origin (rows \
+         \"0\", near the origin, and \"0.1 m\"); the rows \"0, same inputs\" \
+         feed both precisions the same f32 numbers. It also grows as the overlap \
+         shrinks (the overlap is a difference of nearly equal lengths).\n"
     );
     let mut h = String::from("| law | origin |");
     for r in OVERLAP_RATIOS {
@@ -682,10 +706,26 @@ fn main() {
             let _ = writeln!(
                 w,
                 "\nAgainst voro++ in one program (`ffi-tests/voro/compare.cpp`, thread CPU time, \
-                 the same cells, results checked identical to 1e-10):\n\n| packing | voro++ (us) | kernel (us) | kernel / voro++ |\n|---|---|---|---|"
+                 the same cells, every volume and face area compared to 1e-10; {}):\n\n\
+                 | packing | voro++ (us) | kernel f64 (us) | kernel / voro++ | kernel + grid neighbour search (us) | ratio | kernel f32 (us) |\n|---|---|---|---|---|---|---|",
+                if inp.voro.as_deref().is_some_and(|t| t.contains("all checks passed")) {
+                    "all checks passed"
+                } else {
+                    "**the checks did not all pass**"
+                }
             );
-            for (p, v, k) in &voro {
-                let _ = writeln!(w, "| {p} | {v:.2} | {k:.2} | {:.2} |", k / v);
+            for r in &voro {
+                let _ = writeln!(
+                    w,
+                    "| {} | {:.2} | {:.2} | {:.2} | {} | {} | {} |",
+                    r.packing,
+                    r.voro,
+                    r.kernel,
+                    r.kernel / r.voro,
+                    f(r.with_search, 2),
+                    f(r.with_search.map(|x| x / r.voro), 2),
+                    f(r.f32_kernel, 2)
+                );
             }
         }
         if let Some((title, rows, cost)) = inp.voro.as_deref().and_then(voro_linear) {
@@ -715,7 +755,12 @@ fn main() {
     // ---- figure points ----
     for l in Law::ALL {
         let near = &errs.iter().find(|x| x.0 == l).unwrap().1;
-        if let Some(c) = inp.ns(&format!("{}/c_batch/f64", l.id())) {
+        let batch = |p: &str| {
+            inp.ab(l.id(), p, "c_floor", "c_batch")
+                .map(|r| r[5])
+                .or_else(|| inp.ns(&format!("{}/c_batch/{p}", l.id())))
+        };
+        if let Some(c) = batch("f64") {
             points.push(Point {
                 family: 0,
                 label: format!("{} f64", l.title()),
@@ -723,7 +768,7 @@ fn main() {
                 cost: c,
             });
         }
-        if let Some(c) = inp.ns(&format!("{}/c_batch/f32", l.id())) {
+        if let Some(c) = batch("f32") {
             points.push(Point {
                 family: 1,
                 label: format!("{} f32", l.title()),
@@ -776,7 +821,11 @@ fn main() {
         for (s, mx, _) in &v.by_steps {
             points.push(Point {
                 family: 3,
-                label: format!("Voronoi linearised, {s} steps"),
+                label: if *s == 1 {
+                    "Voronoi linearised, 1 step".to_string()
+                } else {
+                    format!("Voronoi linearised, {s} steps")
+                },
                 error: mx.max(EXACT),
                 cost: c,
             });
@@ -787,7 +836,8 @@ fn main() {
         w,
         "![cost per contact against error](performance.svg)\n\n\
          One point per law and per approximation: the C batch per contact (f64 \
-         and f32) for the contact laws, the truncated-sphere pass per contact \
+         and f32; the median single pass of the interleaved runs, steadier than \
+         criterion's medians on this machine) for the contact laws, the truncated-sphere pass per contact \
          (the Newton points: the pass with the warm-started Newton solve in \
          place of the closed form, i.e. the pass plus the difference of the \
          two solves shared by the particle's 12 contacts), the Voronoi cell \
@@ -817,9 +867,14 @@ fn main() {
     println!("wrote {} and {}", out_md.display(), out_svg.display());
 }
 
-/// Label heights for `pts` that do not overlap: points whose errors lie
-/// within a decade are stacked at least one text line apart (on the log
-/// axis from `ymin` to `ymax`, 500 px high).
+/// Points with at least this error get their label on their left (the
+/// right half of the figure), the others on their right.
+const LEFT_OF: f64 = 1e-9;
+
+/// Label heights for `pts` that do not overlap: labels on the same side
+/// of points whose errors lie within 3.5 decades (about a label's width)
+/// are stacked at least one text line apart (on the log axis from `ymin`
+/// to `ymax`, 500 px high).
 fn label_heights(pts: &[&Point], ymin: f64, ymax: f64) -> Vec<f64> {
     let step = 10f64.powf(13.0 / 500.0 * (ymax / ymin).log10());
     let mut order: Vec<usize> = (0..pts.len()).collect();
@@ -829,7 +884,8 @@ fn label_heights(pts: &[&Point], ymin: f64, ymax: f64) -> Vec<f64> {
     for &k in &order {
         let mut h = pts[k].cost * 1.03;
         for &(e, ph) in &placed {
-            if (pts[k].error / e).log10().abs() < 1.0 && h < ph * step {
+            let same_side = (pts[k].error >= LEFT_OF) == (e >= LEFT_OF);
+            if same_side && (pts[k].error / e).log10().abs() < 3.5 && h < ph * step {
                 h = ph * step;
             }
         }
@@ -889,11 +945,16 @@ fn figure(points: &[Point], out: &Path) {
             .label(name)
             .legend(move |(x, y)| Circle::new((x, y), 5, c.filled()));
         for (p, y) in pts.iter().zip(label_heights(&pts, ymin, ymax)) {
+            let (x, pos) = if p.error >= LEFT_OF {
+                (p.error / 1.6, Pos::new(HPos::Right, VPos::Top))
+            } else {
+                (p.error * 1.6, Pos::new(HPos::Left, VPos::Top))
+            };
             chart
                 .draw_series(std::iter::once(Text::new(
                     p.label.clone(),
-                    (p.error * 1.6, y),
-                    ("sans-serif", 11).into_font().color(&c),
+                    (x, y),
+                    ("sans-serif", 11).into_font().color(&c).pos(pos),
                 )))
                 .unwrap();
         }
