@@ -74,21 +74,57 @@ static inline H_(kin) H_(kinematics)(const B *bi, const B *bj, size_t k) {
     return c;
 }
 
-/* src/tangential/mod.rs */
+/* src/tangential/mod.rs: rotation into the tangent plane and radial return,
+ * with the kernel's unit-scale branches for vectors whose square underflows
+ * (cold, out of line). */
+
+static V H_(rotate_tiny)(V h, V n) __attribute__((cold, noinline));
+static V H_(rotate_tiny)(V h, V n) {
+    R s = H_(r_max)(H_(r_max)(H_(r_abs)(h.x), H_(r_abs)(h.y)), H_(r_abs)(h.z));
+    V u = H_(v_new)(h.x / s, h.y / s, h.z / s);
+    R len2 = H_(v_dot)(u, u);
+    V p = H_(v_reject)(u, n);
+    R p2 = H_(v_dot)(p, p);
+    if (p2 >= MINPOS && p2 > EPS * len2) return H_(v_mul)(p, SQRT(len2 / p2) * s);
+    return H_(v_new)(0, 0, 0);
+}
+
 static inline V H_(rotate)(V h, V n) {
     R len2 = H_(v_dot)(h, h);
     V p = H_(v_reject)(h, n);
     R p2 = H_(v_dot)(p, p);
-    if (p2 > EPS * len2 && p2 >= MINPOS) return H_(v_mul)(p, SQRT(len2 / p2));
-    return H_(v_new)(0, 0, 0);
+    if (p2 >= MINPOS) {
+        if (p2 > EPS * len2) return H_(v_mul)(p, SQRT(len2 / p2));
+        return H_(v_new)(0, 0, 0);
+    }
+    if (h.x == (R)0 && h.y == (R)0 && h.z == (R)0) return H_(v_new)(0, 0, 0);
+    return H_(rotate_tiny)(h, n);
+}
+
+static int H_(cap_tiny)(V *f, R limit) __attribute__((cold, noinline));
+static int H_(cap_tiny)(V *f, R limit) {
+    R s = H_(r_max)(H_(r_max)(H_(r_abs)(f->x), H_(r_abs)(f->y)), H_(r_abs)(f->z));
+    V u = H_(v_new)(f->x / s, f->y / s, f->z / s);
+    R l = limit / s;
+    R u2 = H_(v_dot)(u, u);
+    if (u2 > l * l) {
+        *f = H_(v_mul)(u, limit / SQRT(u2));
+        return 1;
+    }
+    return 0;
 }
 
 static inline int H_(cap)(V *f, R limit) {
     R f2 = H_(v_dot)(*f, *f);
     if (f2 > limit * limit) {
-        *f = H_(v_mul)(*f, limit / SQRT(f2));
-        return 1;
+        if (f2 >= MINPOS) {
+            *f = H_(v_mul)(*f, limit / SQRT(f2));
+            return 1;
+        }
+        return H_(cap_tiny)(f, limit);
     }
+    if (f2 < MINPOS && !(f->x == (R)0 && f->y == (R)0 && f->z == (R)0))
+        return H_(cap_tiny)(f, limit);
     return 0;
 }
 
