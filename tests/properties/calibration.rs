@@ -263,10 +263,23 @@ fn impacts<T: Real>(c: &Impact) -> Result<(), TestCaseError> {
         let back = restitution::thornton_ning_speed_ratio(rest)
             .unwrap()
             .to_f64();
+        // The inverse reproduces the restitution (well conditioned) ...
+        let e_back = restitution::thornton_ning_from_speed_ratio(T::c(back))
+            .unwrap()
+            .to_f64();
         prop_assert!(
-            (back - ratio).abs() <= 1e4 * eps::<T>() * ratio.max(1e-3),
-            "{ratio} -> {back}"
+            (e_back - rest.to_f64()).abs() <= 64.0 * eps::<T>(),
+            "{ratio} -> {back}: e {} vs {e_back}",
+            rest.to_f64()
         );
+        // ... and the ratio where e(r) is not flat: de/dr vanishes at r = 1,
+        // so near it a rounding of e moves r by far more than a rounding.
+        if ratio < 0.99 {
+            prop_assert!(
+                (back - ratio).abs() <= 1e4 * eps::<T>() * ratio.max(1e-3),
+                "{ratio} -> {back}"
+            );
+        }
     }
     Ok(())
 }
