@@ -45,9 +45,11 @@ pub fn rotate_into_tangent_plane<T: Real>(h: Vec3<T>, n: Vec3<T>) -> Vec3<T> {
 
 /// [`rotate_into_tangent_plane`] for a non-zero `h` whose in-plane part
 /// has a square below the smallest normal number: `h` is divided by its
-/// largest component, rotated, and scaled back. Out of line: rare.
-#[cold]
-#[inline(never)]
+/// largest component, rotated, and scaled back. Rare, but inlined: a
+/// call in the middle of the contact loop, even one never taken, slowed the
+/// batch loop by up to 30 ns per contact (f32 Hertz + Mindlin + rolling,
+/// `perf/`), the caller's live values having to survive it.
+#[inline(always)]
 fn rotate_tiny<T: Real>(h: Vec3<T>, n: Vec3<T>) -> Vec3<T> {
     let s = h.x.abs().max(h.y.abs()).max(h.z.abs());
     // s > 0 (h is not zero), and each |component| / s <= 1: no overflow.
@@ -87,9 +89,9 @@ pub fn coulomb_cap<T: Real>(f: Vec3<T>, limit: T) -> (Vec3<T>, bool) {
 }
 
 /// [`coulomb_cap`] for a non-zero `f` whose square is below the smallest
-/// normal number: compared and scaled at unit scale. Out of line: rare.
-#[cold]
-#[inline(never)]
+/// normal number: compared and scaled at unit scale. Rare, but inlined
+/// (see [`rotate_tiny`]).
+#[inline(always)]
 fn cap_tiny<T: Real>(f: Vec3<T>, limit: T) -> (Vec3<T>, bool) {
     let s = f.x.abs().max(f.y.abs()).max(f.z.abs());
     // s > 0 (f is not zero); limit / s may be large but not NaN.
