@@ -48,7 +48,8 @@ pub fn rotate_into_tangent_plane<T: Real>(h: Vec3<T>, n: Vec3<T>) -> Vec3<T> {
 /// largest component, rotated, and scaled back. Rare, but inlined: a
 /// call in the middle of the contact loop, even one never taken, slowed the
 /// batch loop by up to 30 ns per contact (f32 Hertz + Mindlin + rolling,
-/// `perf/`), the caller's live values having to survive it.
+/// `perf/`), presumably through the register allocation of the loop around
+/// it (every vector register is caller-saved on x86-64).
 #[inline(always)]
 fn rotate_tiny<T: Real>(h: Vec3<T>, n: Vec3<T>) -> Vec3<T> {
     let s = h.x.abs().max(h.y.abs()).max(h.z.abs());
