@@ -397,7 +397,7 @@ fn main() {
         w,
         "| a full Voronoi cell at most half of voro++'s time, identical results | {} | {} |",
         vor_ratio.map_or("not measured in this run".into(), |r| format!(
-            "worst packing: kernel / voro++ = {r:.2} (with a neighbour search, which voro++ \
+            "worst packing: kernel / voro++ = {r:.4} (with a neighbour search, which voro++ \
              does and the kernel leaves to the host: {})",
             f(vor_search, 2)
         )),
