@@ -54,6 +54,7 @@ macro_rules! property {
 
 mod calibration;
 mod capi;
+mod classic;
 mod collision;
 mod coulomb;
 mod gen;

@@ -1,0 +1,631 @@
+//! The classic laws through the model descriptor (`dc_model_prepare`,
+//! `dc_model_evaluate*`, the batch entry points): Hertz (every damping
+//! form), Thornton-Ning (with and without a maximal plastic overlap),
+//! Mindlin-Deresiewicz, constant-torque and EPSD rolling, linear adhesion
+//! with cut-off, in every combination, both precisions.
+
+use crate::capi::CApi;
+use crate::common::domain::*;
+use crate::common::{v3, wide};
+use crate::eps;
+use crate::gen::*;
+use demcontact::capi::batch::*;
+use demcontact::capi::classic_laws::*;
+use demcontact::capi::model::*;
+use demcontact::capi::Status;
+use demcontact::contact::{ContactForces, ContactHistory};
+use demcontact::geometry::{sphere_sphere, Contact};
+use demcontact::{Real, Vec3};
+use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
+
+/// A model over the documented domain: E* 1e5 to 1e12 Pa, p_y / E* 1e-4
+/// to 1e-1, maximal plastic overlap 0 (none) or 1e-3 to 0.3 R, any damping
+/// form, G* = E* / 2.5, mu 0 to 10, rolling friction up to 0.1 R*, adhesion
+/// f_0 up to 1e-3 E* R*^2 with cut-off up to 0.1 R.
+#[derive(Clone, Debug)]
+pub struct Classic {
+    normal: u32,
+    modulus: f64,
+    damping_form: u32,
+    damping: f64,
+    clamp: bool,
+    yield_ratio: f64,
+    plastic_limit: f64,
+    tangential: u32,
+    friction: f64,
+    zeta_t: f64,
+    rescale: bool,
+    rolling: u32,
+    rolling_friction: f64,
+    adhesion: bool,
+    adhesion_force: f64,
+    cutoff: f64,
+}
+
+pub fn classic() -> impl Strategy<Value = Classic> {
+    (
+        (
+            prop_oneof![Just(DC_NORMAL_HERTZ), Just(DC_NORMAL_THORNTON_NING)],
+            in_range(YOUNGS_MODULUS),
+        ),
+        // The restitution forms solve for their damping when prepared (a
+        // root search over integrated collisions, milliseconds): drawn one
+        // time in twenty, so that 1e5 cases stay within minutes.
+        (
+            prop_oneof![19 => 0u32..=2, 1 => 3u32..=4],
+            0.0..=0.99f64,
+            any::<bool>(),
+        ),
+        (
+            log_uniform(1e-4, 1e-1),
+            prop_oneof![Just(0.0), log_uniform(1e-3, 0.3)],
+        ),
+        (0u32..=2, friction(), damping_fraction(), any::<bool>()),
+        (0u32..=2, prop_oneof![Just(0.0), log_uniform(1e-4, 0.1)]),
+        (
+            any::<bool>(),
+            log_uniform(1e-8, 1e-3),
+            log_uniform(1e-4, 0.1),
+        ),
+    )
+        .prop_map(
+            |(
+                (normal, modulus),
+                (damping_form, damping, clamp),
+                (yield_ratio, plastic_limit),
+                (tangential, friction, zeta_t, rescale),
+                (rolling, rolling_friction),
+                (adhesion, adhesion_force, cutoff),
+            )| Classic {
+                normal,
+                modulus,
+                damping_form,
+                // Restitution forms take e in (0, 1]; the others zeta or alpha.
+                damping: if damping_form >= 3 {
+                    1.0 - 0.9 * damping
+                } else {
+                    damping
+                },
+                clamp,
+                yield_ratio,
+                plastic_limit,
+                tangential,
+                friction,
+                zeta_t,
+                rescale,
+                rolling,
+                rolling_friction,
+                adhesion,
+                adhesion_force,
+                cutoff,
+            },
+        )
+}
+
+impl Classic {
+    /// The spec for contacts of radius scale `r` (m) and stiffness of that
+    /// scale (for EPSD).
+    fn spec<T: Real>(&self, r: f64) -> ModelSpec<T> {
+        let c = T::c;
+        let mut s = ModelSpec::<T> {
+            normal_law: self.normal,
+            tangential_law: self.tangential,
+            rolling_law: self.rolling,
+            adhesion_law: if self.adhesion {
+                DC_ADHESION_LINEAR
+            } else {
+                DC_ADHESION_NONE
+            },
+            ..Default::default()
+        };
+        s.hertz.effective_modulus = c(self.modulus);
+        s.hertz.damping_form = self.damping_form;
+        s.hertz.damping_parameter = c(self.damping);
+        s.hertz.clamp = u32::from(self.clamp);
+        s.thornton_ning.effective_modulus = c(self.modulus);
+        s.thornton_ning.yield_pressure = c(self.yield_ratio * self.modulus);
+        s.thornton_ning.max_plastic_overlap = c(self.plastic_limit * r);
+        s.coulomb_spring.stiffness = c(self.modulus * r);
+        s.coulomb_spring.friction = c(self.friction);
+        s.coulomb_spring.damping_fraction = c(self.zeta_t);
+        s.mindlin.effective_shear_modulus = c(self.modulus / 2.5);
+        s.mindlin.friction = c(self.friction);
+        s.mindlin.damping_fraction = c(self.zeta_t);
+        s.mindlin.rescale = u32::from(self.rescale);
+        s.constant_torque.rolling_friction = c(self.rolling_friction);
+        s.constant_torque.dimensionless = 1;
+        s.constant_torque.regularisation_rate = c(1.0);
+        s.constant_torque.inertia_factor = c(0.4);
+        s.epsd.rolling_friction = c(self.rolling_friction);
+        s.epsd.normal_stiffness = c(self.modulus * r);
+        s.epsd.damping_fraction = c(self.zeta_t);
+        s.epsd.inertia_factor = c(1.4);
+        s.linear_adhesion.max_force = c(self.adhesion_force * self.modulus * r * r);
+        s.linear_adhesion.cutoff = c(self.cutoff * r);
+        s.linear_adhesion.from_cutoff = 1;
+        s
+    }
+
+    /// A stable step for contacts of effective mass `m` and radius `r`:
+    /// 2 % of `2 sqrt(m / k)` with the Hertz tangent at 0.5 R.
+    fn dt(&self, m: f64, r: f64) -> f64 {
+        let k = 2.0 * self.modulus * (r * 0.5 * r).sqrt();
+        0.02 * stable_step(m, k)
+    }
+}
+
+fn prepared<T: CApi>(c: &Classic, r: f64) -> Result<T::Model, TestCaseError> {
+    let (s, m) = T::prepare(&c.spec::<T>(r));
+    // Unattainable restitution targets are documented: skip those.
+    if s == Status::ErrNoSolution {
+        return Err(TestCaseError::reject("restitution unattainable"));
+    }
+    prop_assert_eq!(s, Status::Ok, "{:?}", c);
+    Ok(m)
+}
+
+fn all_finite<T: Real>(f: &ContactForces<T>, h: &ContactHistory<T>) -> bool {
+    f.force.is_finite()
+        && f.torque_i.is_finite()
+        && f.torque_j.is_finite()
+        && f.tangential_force.is_finite()
+        && f.normal_force.is_finite()
+        && h.tangential.is_finite()
+        && h.rolling.is_finite()
+        && h.normal.iter().all(|x| x.is_finite())
+}
+
+/// Several steps of a pair (touching or apart, inside the adhesion range or
+/// not) through `dc_model_evaluate_pair`, both orders, fresh histories:
+/// finite outputs, Newton's third law on forces and torques to the rounding
+/// of the terms, the Coulomb cap, exactly zero beyond the interaction
+/// range.
+fn pair_invariants<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
+    let (c, p) = k;
+    let r = p.ri.min(p.rj);
+    let m = prepared::<T>(c, r)?;
+    let (a, b) = p.particles::<T>();
+    let dt = T::c(c.dt(p.effective_mass(), r));
+    let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
+    let e = eps::<T>();
+    for _ in 0..3 {
+        let (mut f1, mut f2) = (ContactForces::default(), ContactForces::default());
+        prop_assert_eq!(
+            unsafe { T::evaluate_pair(&m, &a, &b, dt, &mut h1, &mut f1) },
+            Status::Ok
+        );
+        prop_assert_eq!(
+            unsafe { T::evaluate_pair(&m, &b, &a, dt, &mut h2, &mut f2) },
+            Status::Ok
+        );
+        prop_assert!(
+            all_finite(&f1, &h1) && all_finite(&f2, &h2),
+            "{f1:?} {h1:?}"
+        );
+        // Size of the terms: the forces themselves and the elastic Hertz
+        // force at this overlap (damping and adhesion are below it or of
+        // its order in the domain).
+        let ct = sphere_sphere(&a, &b);
+        let delta = ct.overlap.to_f64().max(0.0);
+        let hertz = 4.0 / 3.0 * c.modulus * (ct.effective_radius.to_f64() * delta).sqrt() * delta;
+        let size = wide(f1.force).norm()
+            + wide(f2.force).norm()
+            + hertz
+            + c.adhesion_force * c.modulus * r * r;
+        prop_assert!(
+            // Three steps of both orders' histories: rounding accumulates.
+            wide(f1.force + f2.force).norm() <= 1e3 * e * size,
+            "{f1:?} vs {f2:?}"
+        );
+        let arm = (p.ri + p.rj) * size;
+        prop_assert!(wide(f1.torque_i - f2.torque_j).norm() <= 1e3 * e * arm);
+        prop_assert!(wide(f1.torque_j - f2.torque_i).norm() <= 1e3 * e * arm);
+        if c.tangential != DC_TANGENTIAL_NONE && ct.touching() {
+            // The cap uses the contact part of the normal force (without
+            // adhesion): bound by mu (|F_n| + f_0).
+            let f0 = if c.adhesion {
+                c.adhesion_force * c.modulus * r * r
+            } else {
+                0.0
+            };
+            let cap = c.friction * (f1.normal_force.to_f64().abs() + f0);
+            let ft = wide(f1.tangential_force).norm();
+            prop_assert!(ft <= cap * (1.0 + 16.0 * e) + 1e-300, "|F_t| {ft} > {cap}");
+        }
+        if !ct.touching() && ct.overlap.to_f64() <= -(c.cutoff * r) * (1.0 + 8.0 * e) {
+            prop_assert_eq!(f1, ContactForces::default());
+        }
+    }
+    Ok(())
+}
+property!(
+    classic_pair_third_law_cap_and_finite,
+    (classic(), pair(Gap::Any)),
+    pair_invariants
+);
+
+/// A random walk of the overlap (loading, unloading, reloading, apart and
+/// back) on one contact, normal force only: finite and non-negative forces
+/// (no adhesion, no damping); and a load-unload cycle to the walk's
+/// largest overlap absorbs work >= 0 (unloading never above loading):
+/// yield, unloading and the maximal plastic overlap create no energy.
+fn overlap_walk<T: CApi>(k: &(Classic, f64, Vec<f64>)) -> Result<(), TestCaseError> {
+    let (c, r, steps) = k;
+    let mut c = c.clone();
+    c.tangential = DC_TANGENTIAL_NONE;
+    c.rolling = DC_ROLLING_NONE;
+    c.adhesion = false;
+    // Elastic-plastic part only: damping is checked by the collision tests.
+    c.damping_form = DC_HERTZ_DAMPING_NONE;
+    let m = prepared::<T>(&c, *r)?;
+    let mass = sphere_mass(*r, 2500.0) / 2.0;
+    let contact = |d: f64| Contact::<T> {
+        overlap: T::c(d),
+        normal: Vec3::new(T::ZERO, T::ZERO, T::ONE),
+        effective_radius: T::c(*r / 2.0),
+        effective_mass: T::c(mass),
+        lever_i: T::c(*r - d / 2.0),
+        lever_j: T::c(*r - d / 2.0),
+        ..Default::default()
+    };
+    // The force at overlap d (m) from history h, which is updated.
+    let at = |h: &mut ContactHistory<T>, d: f64| -> Result<(f64, f64), TestCaseError> {
+        let mut out = ContactForces::default();
+        let s = unsafe { T::evaluate(&m, &contact(d), T::ZERO, h, &mut out) };
+        prop_assert_eq!(s, Status::Ok);
+        let f = out.normal_force.to_f64();
+        prop_assert!(f.is_finite() && f >= 0.0, "F = {f} at {d}");
+        Ok((T::c(d).to_f64(), f))
+    };
+    // The path: the steps as fractions of 0.3 R, folded into [0, 0.3 R],
+    // then back to zero.
+    let mut path = vec![0.0];
+    let mut d: f64 = 0.0;
+    for s in steps {
+        d = (d + s * 0.3 * r).clamp(0.0, 0.3 * r);
+        path.push(d);
+    }
+    path.push(0.0);
+    let e = eps::<T>();
+    let mut h = ContactHistory::default();
+    let mut prev = at(&mut h, 0.0)?;
+    for w in path.windows(2) {
+        prev = at(&mut h, w[1])?;
+    }
+    let _ = prev;
+    // The cycle 0 -> d_max -> 0 on one grid, from a fresh history: at each
+    // overlap the unloading force is at most the loading force, so the
+    // cycle absorbs work >= 0 (the trapezoidal rule on the same points
+    // cannot make it negative).
+    let d_max = path.iter().cloned().fold(0.0, f64::max).max(1e-3 * r);
+    let grid: Vec<f64> = (0..=16).map(|k| d_max * k as f64 / 16.0).collect();
+    let mut h = ContactHistory::default();
+    let mut loading = Vec::new();
+    for &d in &grid {
+        loading.push(at(&mut h, d)?.1);
+    }
+    for (k, &d) in grid.iter().enumerate().rev() {
+        let f = at(&mut h, d)?.1;
+        prop_assert!(
+            f <= loading[k] * (1.0 + 1e3 * e) + 1e-300,
+            "unloading {f} above loading {} at {d}",
+            loading[k]
+        );
+    }
+    Ok(())
+}
+
+property!(
+    normal_walk_finite_and_dissipative,
+    (
+        classic(),
+        in_range(RADIUS),
+        prop::collection::vec(-1.0..=1.0f64, 1..20)
+    ),
+    overlap_walk
+);
+
+/// The batch entry points give bit for bit what one call per contact
+/// gives, histories included.
+fn batch_equals_single<T: CApi + BatchApi>(k: &(Classic, Vec<Pair>)) -> Result<(), TestCaseError> {
+    let (c, pairs) = k;
+    let r = pairs.iter().map(|p| p.ri.min(p.rj)).fold(1.0, f64::min);
+    let m = prepared::<T>(c, r)?;
+    let dt = T::c(c.dt(
+        pairs.iter().map(|p| p.effective_mass()).fold(1e9, f64::min),
+        r,
+    ));
+    let parts: Vec<_> = pairs.iter().map(|p| p.particles::<T>()).collect();
+    let n = parts.len();
+    let mut single_h = vec![ContactHistory::default(); n];
+    let mut single = vec![ContactForces::default(); n];
+    for (k, (a, b)) in parts.iter().enumerate() {
+        let s = unsafe { T::evaluate_pair(&m, a, b, dt, &mut single_h[k], &mut single[k]) };
+        prop_assert_eq!(s, Status::Ok);
+    }
+    let mut batch_h = vec![ContactHistory::default(); n];
+    let mut batch = vec![ContactForces::default(); n];
+    let s = T::pairs(&m, &parts, dt, &mut batch_h, &mut batch);
+    prop_assert_eq!(s, Status::Ok);
+    prop_assert!(single == batch && single_h == batch_h);
+    Ok(())
+}
+property!(
+    batch_equals_single_calls,
+    (classic(), prop::collection::vec(pair(Gap::Any), 1..8)),
+    batch_equals_single
+);
+
+/// `dc_model_evaluate_pairs` of one precision on arrays of particles.
+pub trait BatchApi: CApi {
+    fn pairs(
+        m: &Self::Model,
+        parts: &[(
+            demcontact::geometry::Particle<Self>,
+            demcontact::geometry::Particle<Self>,
+        )],
+        dt: Self,
+        h: &mut [ContactHistory<Self>],
+        out: &mut [ContactForces<Self>],
+    ) -> Status;
+}
+
+macro_rules! batch_api {
+    ($t:ty, $f:ident) => {
+        impl BatchApi for $t {
+            fn pairs(
+                m: &Self::Model,
+                parts: &[(
+                    demcontact::geometry::Particle<$t>,
+                    demcontact::geometry::Particle<$t>,
+                )],
+                dt: $t,
+                h: &mut [ContactHistory<$t>],
+                out: &mut [ContactForces<$t>],
+            ) -> Status {
+                let col = |f: fn(&demcontact::geometry::Particle<$t>) -> Vec3<$t>,
+                           second: bool|
+                 -> Vec<Vec3<$t>> {
+                    parts
+                        .iter()
+                        .map(|(a, b)| f(if second { b } else { a }))
+                        .collect()
+                };
+                let sc =
+                    |f: fn(&demcontact::geometry::Particle<$t>) -> $t, second: bool| -> Vec<$t> {
+                        parts
+                            .iter()
+                            .map(|(a, b)| f(if second { b } else { a }))
+                            .collect()
+                    };
+                let (xi, vi, wi) = (
+                    col(|p| p.position, false),
+                    col(|p| p.velocity, false),
+                    col(|p| p.angular_velocity, false),
+                );
+                let (xj, vj, wj) = (
+                    col(|p| p.position, true),
+                    col(|p| p.velocity, true),
+                    col(|p| p.angular_velocity, true),
+                );
+                let (ri, mi, rj, mj) = (
+                    sc(|p| p.radius, false),
+                    sc(|p| p.mass, false),
+                    sc(|p| p.radius, true),
+                    sc(|p| p.mass, true),
+                );
+                let bi = Bodies {
+                    position: xi.as_ptr(),
+                    velocity: vi.as_ptr(),
+                    angular_velocity: wi.as_ptr(),
+                    radius: ri.as_ptr(),
+                    mass: mi.as_ptr(),
+                };
+                let bj = Bodies {
+                    position: xj.as_ptr(),
+                    velocity: vj.as_ptr(),
+                    angular_velocity: wj.as_ptr(),
+                    radius: rj.as_ptr(),
+                    mass: mj.as_ptr(),
+                };
+                let mut bad = usize::MAX;
+                unsafe {
+                    $f(
+                        m,
+                        &bi,
+                        &bj,
+                        parts.len(),
+                        dt,
+                        h.as_mut_ptr(),
+                        out.as_mut_ptr(),
+                        &mut bad,
+                    )
+                }
+            }
+        }
+    };
+}
+batch_api!(f64, dc_model_evaluate_pairs);
+batch_api!(f32, dc_model_evaluate_pairs_f32);
+
+/// Adhesion: zero force beyond the cut-off, exactly; the force is
+/// continuous in the overlap through contact and through the cut-off
+/// (Hertz normal law, no damping).
+fn adhesion_continuous<T: CApi>(k: &(Classic, f64, f64)) -> Result<(), TestCaseError> {
+    let (c, r, h) = k;
+    let mut c = c.clone();
+    c.normal = DC_NORMAL_HERTZ;
+    c.damping_form = DC_HERTZ_DAMPING_NONE;
+    c.adhesion = true;
+    c.tangential = DC_TANGENTIAL_NONE;
+    c.rolling = DC_ROLLING_NONE;
+    let m = prepared::<T>(&c, *r)?;
+    let f0 = c.adhesion_force * c.modulus * r * r;
+    let sc = c.cutoff * r;
+    let at = |d: f64| -> Result<f64, TestCaseError> {
+        let ct = Contact::<T> {
+            overlap: T::c(d),
+            normal: Vec3::new(T::ZERO, T::ZERO, T::ONE),
+            effective_radius: T::c(*r / 2.0),
+            effective_mass: T::ONE,
+            lever_i: T::c(*r),
+            lever_j: T::c(*r),
+            ..Default::default()
+        };
+        let (mut hist, mut out) = (ContactHistory::default(), ContactForces::default());
+        let s = unsafe { T::evaluate(&m, &ct, T::ZERO, &mut hist, &mut out) };
+        prop_assert_eq!(s, Status::Ok);
+        Ok(out.normal_force.to_f64())
+    };
+    let e = eps::<T>();
+    let step = h * sc;
+    // Through the cut-off: from -f0 (1 - ...) to 0; slope f0 / s_c.
+    let (a, b) = (at(-sc - step)?, at(-sc + step)?);
+    prop_assert_eq!(a, 0.0);
+    prop_assert!(
+        (a - b).abs() <= 2.0 * step * f0 / sc * (1.0 + 1e-3) + 64.0 * e * f0,
+        "{a} {b}"
+    );
+    // Through contact: the Hertz force starts at 0, the adhesion is f0 on
+    // both sides.
+    let (a, b) = (at(-step)?, at(step)?);
+    let hertz = 4.0 / 3.0 * c.modulus * (0.5 * r * step).sqrt() * step;
+    prop_assert!(
+        (a - b).abs() <= hertz + 2.0 * step * f0 / sc + 64.0 * e * f0,
+        "{a} {b}"
+    );
+    prop_assert!(at(-2.0 * sc)? == 0.0);
+    Ok(())
+}
+property!(
+    adhesion_continuous_at_contact_and_cutoff,
+    (classic(), in_range(RADIUS), log_uniform(1e-6, 1e-2)),
+    adhesion_continuous
+);
+
+/// Rolling torques are capped (constant torque: `|M_r| <= mu_r R* |F_n|`;
+/// EPSD without rolling damping: the same cap on its spring torque; its
+/// viscous part comes on top) and finite at exactly zero relative
+/// rotation.
+fn rolling_capped<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
+    let (c, p) = k;
+    let mut c = c.clone();
+    if c.rolling == DC_ROLLING_NONE {
+        c.rolling = DC_ROLLING_CONSTANT_TORQUE;
+    }
+    c.adhesion = false;
+    let r = p.ri.min(p.rj);
+    let m = prepared::<T>(&c, r)?;
+    let (a, b) = p.particles::<T>();
+    let ct = sphere_sphere(&a, &b);
+    let dt = T::c(c.dt(p.effective_mass(), r));
+    let mut h = ContactHistory::default();
+    for w in [[0.0; 3], [1.0, 2.0, 3.0]] {
+        let mut cw = ct;
+        cw.relative_rotation = v3::<T>(w.map(|x| x * 1e3 / r));
+        let mut out = ContactForces::default();
+        prop_assert_eq!(
+            unsafe { T::evaluate(&m, &cw, dt, &mut h, &mut out) },
+            Status::Ok
+        );
+        prop_assert!(all_finite(&out, &h));
+        // M_r = torque_i - l_i n x F_t.
+        let arm = wide(ct.normal) * ct.lever_i.to_f64();
+        let mr = wide(out.torque_i) - arm.cross(wide(out.tangential_force));
+        let cap =
+            c.rolling_friction * ct.effective_radius.to_f64() * out.normal_force.to_f64().abs();
+        let size = wide(out.torque_i).norm() + arm.norm() * wide(out.tangential_force).norm();
+        if c.rolling == DC_ROLLING_CONSTANT_TORQUE || c.zeta_t == 0.0 {
+            prop_assert!(
+                mr.norm() <= cap * (1.0 + 1e-3) + 64.0 * eps::<T>() * size,
+                "|M_r| {} > {cap}",
+                mr.norm()
+            );
+        }
+    }
+    Ok(())
+}
+property!(
+    rolling_torque_capped,
+    (classic(), pair(Gap::Touching)),
+    rolling_capped
+);
+
+/// Thornton-Ning is continuous across its switches: the yield overlap, the
+/// maximal plastic overlap, and the start of unloading. At each switch `x`
+/// the force changes over `[x - h/2, x + h/2]` by at most twice the larger
+/// one-sided slope there times `h` (a jump would be the whole force);
+/// `h = 1e-6 x` in f64, `1e-3 x` in f32.
+fn thornton_ning_switches<T: Real>(k: &(f64, f64, f64, f64, f64)) -> Result<(), TestCaseError> {
+    use demcontact::normal::thornton_ning::ThorntonNing;
+    let (modulus, ratio, r, limit_frac, unload_frac) = *k;
+    let rs = T::c(r);
+    let law = ThorntonNing::new(
+        T::c(modulus),
+        T::c(ratio * modulus),
+        Some(T::c(limit_frac * r)),
+    )
+    .map_err(|e| TestCaseError::fail(format!("{e:?}")))?;
+    let rel = if T::EPSILON.to_f64() < 1e-10 {
+        1e-6
+    } else {
+        1e-3
+    };
+    // Force at d after loading monotonically from 0 through `via`.
+    let load = |via: &[f64], d: f64| -> f64 {
+        let mut st = [T::ZERO; 2];
+        for &x in via {
+            let _ = law.force(T::c(x), rs, &mut st);
+        }
+        law.force(T::c(d), rs, &mut st).to_f64()
+    };
+    let check = |via: &[f64], x: f64, what: &str| -> Result<(), TestCaseError> {
+        let h = rel * x;
+        let (f0, f1, f2, f3) = (
+            load(via, x - h),
+            load(via, x - h / 2.0),
+            load(via, x + h / 2.0),
+            load(via, x + h),
+        );
+        let slope = ((f1 - f0).abs().max((f3 - f2).abs())) / (h / 2.0);
+        let jump = (f2 - f1).abs();
+        prop_assert!(
+            jump <= 2.0 * slope * h + 1e3 * eps::<T>() * f2.abs().max(f1.abs()),
+            "{what}: {f1} -> {f2} over {h}, slope {slope}"
+        );
+        Ok(())
+    };
+    let dy = law.yield_overlap(rs).to_f64();
+    check(&[], dy, "yield")?;
+    let limit = limit_frac * r;
+    if limit > 2.0 * dy {
+        check(&[], limit, "maximal plastic overlap")?;
+    }
+    // Unloading from d_max: approach d_max from above on the way back.
+    let dmax = unload_frac * r;
+    let mut st = [T::ZERO; 2];
+    let up = law.force(T::c(dmax), rs, &mut st).to_f64();
+    let h = rel * dmax;
+    let down = law.force(T::c(dmax - h / 2.0), rs, &mut st).to_f64();
+    let down2 = law.force(T::c(dmax - h), rs, &mut st).to_f64();
+    let slope = (down - down2).abs() / (h / 2.0);
+    // Only while d_max - h is still on the unloading curve (a very plastic
+    // contact unloads to zero within h, which f32 cannot resolve).
+    prop_assert!(
+        down2 <= 0.0 || (up - down).abs() <= 2.0 * slope * h + 1e3 * eps::<T>() * up.abs(),
+        "unloading start: {up} -> {down}"
+    );
+    Ok(())
+}
+property!(
+    thornton_ning_continuous_at_yield_limit_and_unloading,
+    (
+        in_range(YOUNGS_MODULUS),
+        log_uniform(1e-4, 1e-1),
+        in_range(RADIUS),
+        log_uniform(1e-3, 0.3),
+        log_uniform(1e-3, 0.3)
+    ),
+    thornton_ning_switches
+);
