@@ -6,6 +6,7 @@
 //! pointers, any contact, history and time step.
 #![no_main]
 
+use demcontact::capi::classic_laws::*;
 use demcontact::capi::model::*;
 use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
@@ -64,18 +65,38 @@ macro_rules! run {
         let inp = &mut $inp;
         // The spec: every field of every law the descriptor knows.
         let mut spec = ModelSpec::<$t>::default();
-        spec.normal_law = inp.option(DC_NORMAL_LINEAR + 1);
-        spec.tangential_law = inp.option(DC_TANGENTIAL_LINEAR_COULOMB + 1);
-        spec.rolling_law = if inp.one_in(16) {
-            inp.u32()
-        } else {
-            DC_ROLLING_NONE
-        };
-        spec.adhesion_law = if inp.one_in(16) {
-            inp.u32()
-        } else {
-            DC_ADHESION_NONE
-        };
+        spec.normal_law = inp.option(DC_NORMAL_THORNTON_NING + 1);
+        spec.tangential_law = inp.option(DC_TANGENTIAL_MINDLIN + 1);
+        spec.rolling_law = inp.option(DC_ROLLING_EPSD + 1);
+        spec.adhesion_law = inp.option(DC_ADHESION_LINEAR + 1);
+        let modulus = inp.real(1e5, 1e12);
+        spec.hertz.effective_modulus = modulus as $t;
+        spec.hertz.damping_form = inp.option(DC_HERTZ_DAMPING_TSUJI + 1);
+        spec.hertz.damping_parameter = inp.real(0.0, 0.99) as $t;
+        spec.hertz.clamp = inp.option(2);
+        spec.thornton_ning.effective_modulus = modulus as $t;
+        spec.thornton_ning.yield_pressure = (modulus * inp.real(1e-4, 1e-1)) as $t;
+        spec.thornton_ning.max_plastic_overlap = inp.real(0.0, 1e-2) as $t;
+        spec.mindlin.effective_shear_modulus = (modulus / 2.5) as $t;
+        spec.mindlin.friction = inp.real(0.0, 10.0) as $t;
+        spec.mindlin.damping_fraction = inp.real(0.0, 0.99) as $t;
+        spec.mindlin.rescale = inp.option(2);
+        spec.constant_torque.rolling_friction = inp.real(0.0, 0.1) as $t;
+        spec.constant_torque.dimensionless = inp.option(2);
+        spec.constant_torque.regularisation_rate = inp.real(0.0, 10.0) as $t;
+        spec.constant_torque.inertia_factor = inp.real(0.0, 1.0) as $t;
+        spec.epsd.rolling_friction = inp.real(0.0, 0.1) as $t;
+        spec.epsd.normal_stiffness = inp.real(1e2, 1e12) as $t;
+        spec.epsd.damping_fraction = inp.real(0.0, 0.99) as $t;
+        spec.epsd.inertia_factor = inp.real(0.0, 6.0) as $t;
+        spec.linear_adhesion.max_force = inp.real(0.0, 1.0) as $t;
+        spec.linear_adhesion.stiffness = inp.real(1e-3, 1e6) as $t;
+        spec.linear_adhesion.cutoff = inp.real(1e-9, 1e-2) as $t;
+        spec.linear_adhesion.bond_number = inp.real(0.0, 100.0) as $t;
+        spec.linear_adhesion.reference_mass = inp.real(1e-15, 1e5) as $t;
+        spec.linear_adhesion.gravity = inp.real(1.0, 10.0) as $t;
+        spec.linear_adhesion.from_bond_number = inp.option(2);
+        spec.linear_adhesion.from_cutoff = inp.option(2);
         spec.linear_normal.stiffness = inp.real(1e2, 1e12) as $t;
         spec.linear_normal.damping_fraction = inp.real(0.0, 0.99) as $t;
         spec.linear_normal.clamp = inp.option(2);
@@ -170,8 +191,16 @@ macro_rules! run {
         let h0 = ContactHistory::<$t> {
             tangential: v3!($t, inp.vector(1e-3)),
             rolling: v3!($t, inp.vector(1e-3)),
-            normal: [inp.real(0.0, 1e-3) as $t, inp.real(0.0, 1e-3) as $t],
+            normal: [0.0, 0.0],
         };
+        // A normal-law state the kernel did not produce (e.g. a Thornton-Ning
+        // maximal overlap with no plastic state): accepted if finite, but
+        // not required to give finite forces (see docs/DOMAIN.md).
+        let mut h0 = h0;
+        if inp.one_in(4) {
+            h0.normal = [inp.real(0.0, 1e-3) as $t, inp.real(0.0, 1e-3) as $t];
+            inp.in_domain = false;
+        }
         let dt = inp.real(0.0, 1e-3) as $t;
         let in_domain = inp.in_domain;
 
