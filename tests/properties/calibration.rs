@@ -263,8 +263,11 @@ fn impacts<T: Real>(c: &Impact) -> Result<(), TestCaseError> {
         let back = restitution::thornton_ning_speed_ratio(rest)
             .unwrap()
             .to_f64();
+        // e(r) flattens as r -> 1 (slope ~ sqrt(1 - r)): the inverse loses
+        // precision there like 1 / sqrt(1 - r).
+        let cond = 1.0 / (1.0 - ratio).max(eps::<T>()).sqrt();
         prop_assert!(
-            (back - ratio).abs() <= 1e4 * eps::<T>() * ratio.max(1e-3),
+            (back - ratio).abs() <= 1e4 * eps::<T>() * ratio.max(1e-3) * cond,
             "{ratio} -> {back}"
         );
     }
