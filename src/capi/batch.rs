@@ -21,7 +21,8 @@
 //! `*bad_index` is untouched.
 
 use super::model::{
-    check_dt, check_history, pair_deferred, prepared, wall_deferred, Deferred, Precision,
+    check_dt, check_history, pair_deferred, prepared, wall_deferred, Deferred, ModelVisitor,
+    Precision,
 };
 use super::Status;
 use crate::contact::{
@@ -162,38 +163,56 @@ unsafe fn run<T: Precision, S: Contacts<T>>(
         Ok(None) => return Status::Ok,
         Err(e) => return e.into(),
     };
-    // The loop is compiled twice: for a model with a normal law only, with
-    // the other slots compiled out (what a Hertz-only scene runs: within a
-    // few per cent of a loop written for Hertz alone, `benches/laws.rs`),
-    // and for any other model, every slot dispatching on its law, the laws
-    // inlined into the loop.
-    if m.normal_only() {
-        let normal_only = Model {
-            normal: m.model().normal,
-            tangential: (),
-            rolling: (),
-            adhesion: (),
-        };
-        // SAFETY: forwarded contract.
-        unsafe { each(&normal_only, &contacts, n, dt, histories, out, bad_index) }
-    } else {
-        // SAFETY: forwarded contract.
+    // One copy of the loop per combination of laws (`Prepared::visit`).
+    m.visit(Each {
+        contacts: &contacts,
+        n,
+        dt,
+        histories,
+        out,
+        bad_index,
+    })
+}
+
+/// The arguments of [`each`], to run it through [`Prepared::visit`]. Built
+/// only in [`run`], from pointers that satisfy [`each`]'s contract.
+struct Each<'a, T, S> {
+    contacts: &'a S,
+    n: usize,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+}
+
+impl<T: Precision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
+    type Output = Status;
+    #[inline(always)]
+    fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>) -> Status
+    where
+        No: NormalLaw<T>,
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Ad: AdhesionLaw<T>,
+    {
+        // SAFETY: `Each` is built only in `run`, whose contract is that of
+        // `each` (arrays of `n` elements, `bad_index` NULL or valid).
         unsafe {
             each(
-                &m.model_inlined(),
-                &contacts,
-                n,
-                dt,
-                histories,
-                out,
-                bad_index,
+                model,
+                self.contacts,
+                self.n,
+                self.dt,
+                self.histories,
+                self.out,
+                self.bad_index,
             )
         }
     }
 }
 
 /// Evaluates contacts `0..n` in order, stopping at the first bad one (its
-/// index to `*bad_index`). One function per model shape.
+/// index to `*bad_index`). One function per combination of laws.
 ///
 /// # Safety
 /// Every array holds `n` elements; `bad_index` is NULL or valid.

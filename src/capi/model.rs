@@ -301,14 +301,6 @@ impl<T: Precision> Prepared<T> {
         }
     }
 
-    /// `true` when only the normal slot holds a law.
-    #[inline(always)]
-    pub(crate) fn normal_only(&self) -> bool {
-        (self.tangential_law == DC_TANGENTIAL_NONE)
-            & (self.rolling_law == DC_ROLLING_NONE)
-            & (self.adhesion_law == DC_ADHESION_NONE)
-    }
-
     /// The composed model, dispatching per slot on the chosen law.
     #[inline(always)]
     pub(crate) fn model(
@@ -323,34 +315,101 @@ impl<T: Precision> Prepared<T> {
         }
     }
 
-    /// As [`Prepared::model`], with the tangential and rolling laws inlined
-    /// into the caller: for the batch loop, which is compiled separately
-    /// for normal-only models and pays for the out-of-line calls on every
-    /// contact of the others (about 5 ns per contact with a tangential and
-    /// a rolling law, `perf/`).
+    /// Runs `v` on this model with its laws as concrete types: one
+    /// compiled copy of `v` per combination of normal law (none, linear,
+    /// Hertz, Thornton-Ning) and tangential law (none, Coulomb spring,
+    /// Mindlin), with the rolling and adhesion slots compiled out when both
+    /// are empty and dispatching per contact (inlined) otherwise. For the
+    /// batch loop: a scene pays, per contact, for the laws it chose and
+    /// nothing else (no test of the law in each slot, no code of the other
+    /// laws around its own). Measured with `perf-ab` (`perf/`), batch over
+    /// hand-written floor, f64 / f32: Thornton-Ning + Mindlin from
+    /// 1.18 / 1.18 to 1.02 / 1.11, Hertz + Mindlin from 1.07 / 1.09 to
+    /// 0.94 / 1.02. A model with a normal law only is the exception: it
+    /// keeps the per-contact dispatch on the normal law (one copy for all
+    /// four), because the concrete copy measured slower (Hertz alone: 0.98
+    /// / 1.20 of the floor, against 0.86 / 1.00 with the dispatch; same
+    /// instruction count, a different schedule). The single-contact entry
+    /// points keep the per-slot dispatch of [`Prepared::model`] to stay
+    /// short.
     #[inline(always)]
-    pub(crate) fn model_inlined(
-        &self,
-    ) -> Model<
-        NormalSlot<'_, T>,
-        TangentialSlot<'_, T, true>,
-        RollingSlot<'_, T, true>,
-        AdhesionSlot<'_, T>,
-    > {
-        Model {
-            normal: NormalSlot(self),
-            tangential: TangentialSlot(self),
-            rolling: RollingSlot(self),
-            adhesion: AdhesionSlot(self),
+    pub(crate) fn visit<V: ModelVisitor<T>>(&self, v: V) -> V::Output {
+        if (self.tangential_law == DC_TANGENTIAL_NONE)
+            & (self.rolling_law == DC_ROLLING_NONE)
+            & (self.adhesion_law == DC_ADHESION_NONE)
+        {
+            return v.visit(&Model {
+                normal: NormalSlot(self),
+                tangential: (),
+                rolling: (),
+                adhesion: (),
+            });
+        }
+        match self.normal_law {
+            DC_NORMAL_LINEAR => self.visit_tangential(self.linear, v),
+            DC_NORMAL_HERTZ => self.visit_tangential(self.hertz, v),
+            DC_NORMAL_THORNTON_NING => self.visit_tangential(self.thornton_ning, v),
+            _ => self.visit_tangential((), v),
         }
     }
+
+    #[inline(always)]
+    fn visit_tangential<No: NormalLaw<T>, V: ModelVisitor<T>>(
+        &self,
+        normal: No,
+        v: V,
+    ) -> V::Output {
+        match self.tangential_law {
+            DC_TANGENTIAL_LINEAR_COULOMB => self.visit_rest(normal, self.coulomb, v),
+            DC_TANGENTIAL_MINDLIN => self.visit_rest(normal, self.mindlin, v),
+            _ => self.visit_rest(normal, (), v),
+        }
+    }
+
+    #[inline(always)]
+    fn visit_rest<No: NormalLaw<T>, Tg: TangentialLaw<T>, V: ModelVisitor<T>>(
+        &self,
+        normal: No,
+        tangential: Tg,
+        v: V,
+    ) -> V::Output {
+        if (self.rolling_law == DC_ROLLING_NONE) & (self.adhesion_law == DC_ADHESION_NONE) {
+            v.visit(&Model {
+                normal,
+                tangential,
+                rolling: (),
+                adhesion: (),
+            })
+        } else {
+            v.visit(&Model {
+                normal,
+                tangential,
+                rolling: RollingSlot::<'_, T, true>(self),
+                adhesion: AdhesionSlot(self),
+            })
+        }
+    }
+}
+
+/// A computation over a composed model whose laws are concrete types, run
+/// by [`Prepared::visit`].
+pub(crate) trait ModelVisitor<T: Real> {
+    /// What the computation returns.
+    type Output;
+    /// Runs the computation on `model`.
+    fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>) -> Self::Output
+    where
+        No: NormalLaw<T>,
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Ad: AdhesionLaw<T>;
 }
 
 /// The normal slot of a prepared model.
 pub(crate) struct NormalSlot<'a, T>(&'a Prepared<T>);
 /// The tangential slot of a prepared model. `INLINE`: the law is inlined
 /// into the caller instead of called out of line (see
-/// [`tangential_out_of_line`] and [`Prepared::model_inlined`]).
+/// [`tangential_out_of_line`] and [`Prepared::visit`]).
 pub(crate) struct TangentialSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
 /// The rolling slot of a prepared model (`INLINE` as for the tangential
 /// slot).
