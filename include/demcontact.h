@@ -467,6 +467,24 @@
 #define DC_VORONOI_WORKSPACE_WORDS 8192
 
 /**
+ * `dc_voronoi_face_entry::kind`: a face shared with the neighbour at
+ * `index` of the neighbour list.
+ */
+#define DC_VORONOI_SOURCE_NEIGHBOUR 0
+
+/**
+ * `dc_voronoi_face_entry::kind`: a face on the wall at `index` of the wall
+ * array.
+ */
+#define DC_VORONOI_SOURCE_WALL 1
+
+/**
+ * `dc_voronoi_face_entry::kind`: a face of the starting cube (`index` 0):
+ * the listed neighbours and walls do not close the cell.
+ */
+#define DC_VORONOI_SOURCE_BOUND 2
+
+/**
  * Most faces a cell can have at any stage of its construction.
  */
 #define MAX_FACES 128
@@ -2119,7 +2137,8 @@ typedef struct dc_ts_output_f32 {
 } dc_ts_output_f32;
 
 /**
- * Scratch storage of `dc_voronoi_cell_compute` and its `_f32` twin: one
+ * Scratch storage of `dc_voronoi_cell_compute`, `dc_voronoi_cell_compute_list`
+ * and their `_f32` twins: one
  * per thread, reused for every particle. Its contents are meaningless
  * between calls; it needs no initialisation and holds no resources. Large
  * (64 KiB): allocate it once rather than on a small stack.
@@ -2341,6 +2360,48 @@ typedef struct dc_voronoi_face_f32 {
    */
   uint32_t vertices;
 } dc_voronoi_face_f32;
+
+/**
+ * One face of a cell in the compact list of `dc_voronoi_cell_compute_list`
+ * (double precision): which partner it is shared with, and the face.
+ */
+typedef struct dc_voronoi_face_entry {
+  /**
+   * `DC_VORONOI_SOURCE_NEIGHBOUR`, `DC_VORONOI_SOURCE_WALL` or
+   * `DC_VORONOI_SOURCE_BOUND`.
+   */
+  uint32_t kind;
+  /**
+   * Position of the partner in the neighbour list (the entries of
+   * `neighbours`, or of `positions` when `neighbours` is NULL) or in the
+   * wall array; 0 for a face of the starting cube.
+   */
+  uint32_t index;
+  /**
+   * The face, as `dc_voronoi_cell_compute` writes it for its partner
+   * (`shared` is 1; a face of the starting cube has zero derivatives and
+   * `centre_distance`).
+   */
+  struct dc_voronoi_face face;
+} dc_voronoi_face_entry;
+
+/**
+ * Single-precision twin of `dc_voronoi_face_entry`.
+ */
+typedef struct dc_voronoi_face_entry_f32 {
+  /**
+   * See `dc_voronoi_face_entry`.
+   */
+  uint32_t kind;
+  /**
+   * See `dc_voronoi_face_entry`.
+   */
+  uint32_t index;
+  /**
+   * See `dc_voronoi_face_entry`.
+   */
+  struct dc_voronoi_face_f32 face;
+} dc_voronoi_face_entry_f32;
 
 #ifdef __cplusplus
 extern "C" {
@@ -3699,6 +3760,40 @@ enum dc_status dc_voronoi_cell_compute(struct dc_voronoi_workspace *workspace, u
  * Non-NULL pointers valid for their lengths and aligned.
  */
 enum dc_status dc_voronoi_cell_compute_f32(struct dc_voronoi_workspace *workspace, uint32_t options, const struct dc_vec3_f32 *centre, float radius, const struct dc_vec3_f32 *positions, size_t n_positions, const float *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall_f32 *walls, size_t n_walls, float cutoff, float max_radius, struct dc_voronoi_cell_f32 *cell, struct dc_voronoi_face_f32 *neighbour_faces, size_t n_neighbour_faces, struct dc_voronoi_face_f32 *wall_faces, size_t n_wall_faces);
+
+/**
+ * Computes the cell of one particle, as `dc_voronoi_cell_compute` does,
+ * and writes its faces as a compact list: one `dc_voronoi_face_entry` per
+ * face (which partner, and the face as `dc_voronoi_cell_compute` gives it),
+ * in no particular order, `*n_faces` of them (`== cell->faces`). For a
+ * host that wants the faces rather than one record per listed neighbour:
+ * with long neighbour lists (say 50 listed for 14 faces) it writes a
+ * quarter of the bytes. Faces of the starting cube are listed too
+ * (`DC_VORONOI_SOURCE_BOUND`), so that the areas add up to
+ * `cell->surface_area`. The per-neighbour records that
+ * `dc_voronoi_volume_linear` reads come from `dc_voronoi_cell_compute`.
+ *
+ * The inputs are those of `dc_voronoi_cell_compute`, with the same
+ * checks; `faces` holds `capacity` entries (NULL only with 0;
+ * `DC_VORONOI_MAX_FACES` is always enough), `n_faces` is not NULL.
+ *
+ * Errors: those of `dc_voronoi_cell_compute`, and
+ * `DC_STATUS_ERR_CAPACITY` when the cell has more than `capacity` faces.
+ * Outputs (`cell`, `faces`, `n_faces`) are written only on success.
+ *
+ * # Safety
+ * Non-NULL pointers valid for their lengths and aligned.
+ */
+enum dc_status dc_voronoi_cell_compute_list(struct dc_voronoi_workspace *workspace, uint32_t options, const struct dc_vec3 *centre, double radius, const struct dc_vec3 *positions, size_t n_positions, const double *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall *walls, size_t n_walls, double cutoff, double max_radius, struct dc_voronoi_cell *cell, struct dc_voronoi_face_entry *faces, size_t capacity, size_t *n_faces);
+
+/**
+ * Single-precision twin of `dc_voronoi_cell_compute_list` (the same
+ * workspace type).
+ *
+ * # Safety
+ * Non-NULL pointers valid for their lengths and aligned.
+ */
+enum dc_status dc_voronoi_cell_compute_list_f32(struct dc_voronoi_workspace *workspace, uint32_t options, const struct dc_vec3_f32 *centre, float radius, const struct dc_vec3_f32 *positions, size_t n_positions, const float *radii, size_t n_radii, const uint32_t *neighbours, size_t n_neighbours, const struct dc_wall_f32 *walls, size_t n_walls, float cutoff, float max_radius, struct dc_voronoi_cell_f32 *cell, struct dc_voronoi_face_entry_f32 *faces, size_t capacity, size_t *n_faces);
 
 /**
  * The linearised volume of a cell computed by `dc_voronoi_cell_compute`,

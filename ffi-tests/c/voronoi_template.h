@@ -103,6 +103,88 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
     CHECK_CLOSE(wall_faces[0].area, 4.0 * r * r, tol);
     CHECK_CLOSE(wall_faces[0].normal.z, -1.0, tol);
 
+    /* The compact face list: the same cell and, entry by entry, the record
+     * dc_voronoi_cell_compute writes for that partner, bit for bit; a wall;
+     * an open cell (its cube faces listed, the areas adding up to the
+     * surface); too small a buffer: DC_STATUS_ERR_CAPACITY, nothing written. */
+    {
+        V(dc_voronoi_face_entry) list[DC_VORONOI_MAX_FACES], small[5];
+        V(dc_voronoi_cell) cell3;
+        size_t n_faces = 99, n_small = 99;
+        REAL sum = 0;
+        CHECK_STATUS(V(dc_voronoi_cell_compute_list)(
+                         ws, DC_VORONOI_PLAIN | DC_VORONOI_ERROR_ESTIMATE, &centre, r, pos, 27,
+                         radii, 27, ids, 26, NULL, 0, 4 * r, r, &cell3, list,
+                         DC_VORONOI_MAX_FACES, &n_faces),
+                     DC_STATUS_OK);
+        CHECK(memcmp(&cell3, &cell, sizeof cell) == 0);
+        CHECK(n_faces == 6);
+        for (k = 0; k < n_faces && k < DC_VORONOI_MAX_FACES; k++) {
+            CHECK(list[k].kind == DC_VORONOI_SOURCE_NEIGHBOUR && list[k].index < 26);
+            if (list[k].index < 26)
+                CHECK(memcmp(&list[k].face, &faces[list[k].index], sizeof list[k].face) == 0);
+        }
+        CHECK_STATUS(V(dc_voronoi_cell_compute_list)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27,
+                                                     NULL, 0, ids, 26, &wall, 1, 4 * r, r,
+                                                     &cell3, list, DC_VORONOI_MAX_FACES,
+                                                     &n_faces),
+                     DC_STATUS_OK);
+        CHECK(n_faces == 6);
+        for (k = 0, shared = 0; k < n_faces && k < DC_VORONOI_MAX_FACES; k++)
+            if (list[k].kind == DC_VORONOI_SOURCE_WALL) {
+                shared++;
+                CHECK(list[k].index == 0);
+                CHECK(memcmp(&list[k].face, &wall_faces[0], sizeof wall_faces[0]) == 0);
+            }
+        CHECK(shared == 1);
+        /* Only the six face neighbours listed, cutoff 1.5 r: the cube of
+         * half-width 1.5 r is cut by the six bisectors at r, so the cell is
+         * closed; with the +x neighbour dropped, the cube face at 1.5 r is
+         * left: an open cell. */
+        {
+            uint32_t five[5] = {4, 10, 12, 14, 16}; /* all but +x (22) */
+            CHECK_STATUS(V(dc_voronoi_cell_compute_list)(ws, DC_VORONOI_PLAIN, &centre, r, pos,
+                                                         27, NULL, 0, five, 5, NULL, 0,
+                                                         (REAL)1.5 * r, r, &cell3, list,
+                                                         DC_VORONOI_MAX_FACES, &n_faces),
+                         DC_STATUS_OK);
+            CHECK(cell3.touches_bound == 1 && cell3.complete == 0);
+            CHECK(n_faces == 6 && cell3.faces == 6);
+            for (k = 0, shared = 0; k < n_faces && k < DC_VORONOI_MAX_FACES; k++) {
+                sum += list[k].face.area;
+                if (list[k].kind == DC_VORONOI_SOURCE_BOUND) {
+                    shared++;
+                    CHECK(list[k].index == 0);
+                    CHECK_CLOSE(list[k].face.distance, 1.5 * r, tol);
+                }
+            }
+            CHECK(shared == 1);
+            CHECK_CLOSE(sum, cell3.surface_area, tol);
+            CHECK_CLOSE(cell3.volume, 2.5 * 4.0 * r * r * r, tol);
+        }
+        memset(small, 0x5a, sizeof small);
+        memset(&cell3, 0x5a, sizeof cell3);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute_list)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27,
+                                                    NULL, 0, ids, 26, NULL, 0, 4 * r, r, &cell3,
+                                                    small, 5, &n_small),
+                    DC_STATUS_ERR_CAPACITY, small, sizeof small);
+        CHECK(n_small == 99);
+        CHECK(((unsigned char *)&cell3)[0] == 0x5a);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute_list)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27,
+                                                    NULL, 0, ids, 26, NULL, 0, 4 * r, r, &cell3,
+                                                    small, 5, NULL),
+                    DC_STATUS_ERR_NULL_POINTER, small, sizeof small);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute_list)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27,
+                                                    NULL, 0, ids, 26, NULL, 0, 4 * r, r, &cell3,
+                                                    NULL, 5, &n_small),
+                    DC_STATUS_ERR_NULL_POINTER, &cell3, sizeof cell3);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute_list)(ws, 4, &centre, r, pos, 27, NULL, 0, ids, 26,
+                                                    NULL, 0, 4 * r, r, &cell3, small, 5,
+                                                    &n_small),
+                    DC_STATUS_ERR_UNKNOWN_OPTION, &cell3, sizeof cell3);
+        CHECK(n_small == 99);
+    }
+
     /* Linearised volume: a compression by 0.1 % plus an irregular pattern of
      * 1e-4 r; compare with the exact cell of the moved neighbours. */
     for (k = 0; k < 27; k++) {

@@ -47,6 +47,7 @@ const HOT_PATHS: &[&str] = &[
     "dc_model_evaluate_walls",
     "dc_ts_particle_pass",
     "dc_voronoi_cell_compute",
+    "dc_voronoi_cell_compute_list",
     "dc_voronoi_volume_linear",
     "dc_ts_pair_force",
     "dc_ts_contact_distances",

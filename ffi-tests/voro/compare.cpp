@@ -383,6 +383,13 @@ struct Kernel {
                                        lists[i].size(), walls.data(), 6, cutoff[i], rmax, cell,
                                        faces, faces ? lists[i].size() : 0, wf, wf ? 6 : 0);
     }
+    // The same cell with its faces as a compact list.
+    dc_status cell_list(int i, dc_voronoi_cell* cell, dc_voronoi_face_entry* list, size_t* n) {
+        return dc_voronoi_cell_compute_list(ws, options, &p.x[i], p.r[i], p.x.data(), p.x.size(),
+                                            p.r.data(), p.r.size(), lists[i].data(),
+                                            lists[i].size(), walls.data(), 6, cutoff[i], rmax,
+                                            cell, list, DC_VORONOI_MAX_FACES, n);
+    }
     // Makes every list long enough for a complete cell.
     void complete_all() {
         std::vector<dc_voronoi_face> faces;
@@ -402,7 +409,7 @@ struct Kernel {
 
 struct Stats {
     double max_volume = 0, max_area = 0, sum_error = 0, faces = 0, listed = 0;
-    int set_mismatch = 0;
+    int set_mismatch = 0, list_mismatch = 0;
     unsigned max_faces = 0;
 };
 
@@ -457,6 +464,24 @@ Stats compare(const Packing& p, Kernel& k, const std::vector<VoroCell>& vc) {
                 st.max_area = std::max(st.max_area, wf[w].area / v.surface);
                 if (wf[w].area > tol) st.set_mismatch++;
             }
+        // The compact face list: the same cell, and every entry bit for bit
+        // the record of its partner.
+        dc_voronoi_cell cl;
+        dc_voronoi_face_entry list[DC_VORONOI_MAX_FACES];
+        size_t nl = 0;
+        if (k.cell_list(i, &cl, list, &nl) != DC_STATUS_OK || nl != c.faces ||
+            std::memcmp(&cl, &c, sizeof c) != 0)
+            st.list_mismatch++;
+        else
+            for (size_t f = 0; f < nl; f++) {
+                const dc_voronoi_face* rec =
+                    list[f].kind == DC_VORONOI_SOURCE_NEIGHBOUR && list[f].index < faces.size()
+                        ? &faces[list[f].index]
+                    : list[f].kind == DC_VORONOI_SOURCE_WALL && list[f].index < 6
+                        ? &wf[list[f].index]
+                        : nullptr;
+                if (!rec || std::memcmp(rec, &list[f].face, sizeof *rec) != 0) st.list_mismatch++;
+            }
     }
     st.sum_error = std::fabs(total - p.L * p.L * p.L) / (p.L * p.L * p.L);
     st.faces /= n;
@@ -476,16 +501,15 @@ struct KernelTimer {
     std::vector<dc_vec3_f32> x32;
     std::vector<float> r32;
     std::vector<dc_wall_f32> w32;
-    std::vector<dc_voronoi_face_f32> f32f;
-    dc_voronoi_face_f32 wf32[6];
-    std::vector<double> t64, te, t32, tg;
+    std::vector<double> tl, t64, te, t32, tg;
+    dc_voronoi_face_entry list[DC_VORONOI_MAX_FACES];
+    dc_voronoi_face_entry_f32 list32[DC_VORONOI_MAX_FACES];
     double f32_volume_error = 0;
     KernelTimer(const Packing& p_, Kernel& k_) : p(p_), k(k_) {
         const int n = (int)p.x.size();
         size_t longest = 0;
         for (const auto& l : k.lists) longest = std::max(longest, l.size());
         faces.resize(longest);
-        f32f.resize(longest);
         x32.resize(n);
         r32.resize(n);
         w32.resize(6);
@@ -514,15 +538,28 @@ struct KernelTimer {
         k.options = o;
         return t;
     }
+    // The compact face list (volume, every face's area and partner): what
+    // voro++'s compute_cell + neighbors + face_areas give.
+    double pass_list() {
+        const int n = (int)p.x.size();
+        double t0 = cpu_seconds();
+        for (int i = 0; i < n; i++) {
+            dc_voronoi_cell c;
+            size_t nf;
+            k.cell_list(i, &c, list, &nf);
+        }
+        return (cpu_seconds() - t0) / n;
+    }
     double pass32(bool check) {
         const int n = (int)p.x.size();
         double t0 = cpu_seconds();
         for (int i = 0; i < n; i++) {
             dc_voronoi_cell_f32 c;
-            dc_voronoi_cell_compute_f32(k.ws, k.options, &x32[i], r32[i], x32.data(), n,
-                                        r32.data(), n, k.lists[i].data(), k.lists[i].size(),
-                                        w32.data(), 6, (float)k.cutoff[i], (float)k.rmax, &c,
-                                        f32f.data(), k.lists[i].size(), wf32, 6);
+            size_t nf;
+            dc_voronoi_cell_compute_list_f32(k.ws, k.options, &x32[i], r32[i], x32.data(), n,
+                                             r32.data(), n, k.lists[i].data(), k.lists[i].size(),
+                                             w32.data(), 6, (float)k.cutoff[i], (float)k.rmax,
+                                             &c, list32, DC_VORONOI_MAX_FACES, &nf);
             if (check) {
                 dc_voronoi_cell c64;
                 k.cell(i, &c64, nullptr, nullptr);
@@ -540,11 +577,13 @@ struct KernelTimer {
         for (int i = 0; i < n; i++) {
             k.gather_with(g, i);
             dc_voronoi_cell c;
-            k.cell(i, &c, faces.data(), wf);
+            size_t nf;
+            k.cell_list(i, &c, list, &nf);
         }
         return (cpu_seconds() - t0) / n;
     }
     void all(int rep) {
+        tl.push_back(pass_list());
         t64.push_back(pass64(0));
         te.push_back(pass64(DC_VORONOI_ERROR_ESTIMATE));
         t32.push_back(pass32(rep == 0));
@@ -668,7 +707,7 @@ int main(int argc, char** argv) {
                 "max dA/S | set mismatches | sum V/box - 1 (kernel) | sum V/box - 1 (voro++) |\n"
                 "|---|---|---|---|---|---|---|---|---|---|---|\n");
     struct Timing {
-        double voro, f64, f32, gather, estimate, f32err, faces;
+        double voro, list, f64, f32, gather, estimate, f32err, faces;
     };
     std::vector<Timing> timing;
     for (const Packing& p : packings) {
@@ -690,11 +729,14 @@ int main(int argc, char** argv) {
         REQUIRE(st.max_area <= 1e-10, "%s: face area differs by %.3e S", p.name, st.max_area);
         REQUIRE(st.set_mismatch == 0, "%s: %d face-sharing neighbours differ", p.name,
                 st.set_mismatch);
+        REQUIRE(st.list_mismatch == 0, "%s: %d compact-list entries differ from the records",
+                p.name, st.list_mismatch);
         REQUIRE(st.sum_error <= 1e-12, "%s: volumes sum to the box to %.3e", p.name,
                 st.sum_error);
         Timing t;
         t.voro = voro_us;
         t.faces = st.faces;
+        t.list = 1e6 * median(kt.tl);
         t.f64 = 1e6 * median(kt.t64);
         t.estimate = 1e6 * median(kt.te);
         t.f32 = 1e6 * median(kt.t32);
@@ -705,14 +747,16 @@ int main(int argc, char** argv) {
     std::printf("\ntime per full cell (volume, every face area and neighbour), median of %d "
                 "interleaved passes, thread CPU time\n",
                 repeats);
-    std::printf("| packing | voro++ (us) | kernel f64 (us) | ratio | with error estimate "
-                "(us) | with neighbour search (us) | ratio | kernel f32 (us) | f32 max dV/V |\n"
-                "|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| packing | voro++ (us) | kernel f64, face list (us) | ratio | kernel f64, "
+                "per-neighbour records (us) | ratio | records with error estimate (us) | face "
+                "list with neighbour search (us) | ratio | kernel f32, face list (us) | f32 max "
+                "dV/V |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (size_t q = 0; q < packings.size(); q++) {
         const Timing& t = timing[q];
-        std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1e |\n",
-                    packings[q].name, t.voro, t.f64, t.f64 / t.voro, t.estimate, t.gather,
-                    t.gather / t.voro, t.f32, t.f32err);
+        std::printf("| %s | %.2f | %.2f | %.3f | %.2f | %.3f | %.2f | %.2f | %.2f | %.2f | "
+                    "%.1e |\n",
+                    packings[q].name, t.voro, t.list, t.list / t.voro, t.f64, t.f64 / t.voro,
+                    t.estimate, t.gather, t.gather / t.voro, t.f32, t.f32err);
     }
 
     linear_benchmark(packings[3], ws);

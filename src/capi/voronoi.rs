@@ -22,7 +22,7 @@ use crate::geometry::Wall;
 use crate::real::Real;
 use crate::vector::Vec3;
 use crate::voronoi::{
-    Cell, FacePartner, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES,
+    Cell, Face, FacePartner, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES,
     MAX_INPUTS, MAX_VERTICES,
 };
 
@@ -46,7 +46,18 @@ pub const DC_VORONOI_MAX_INPUTS: u32 = 65535;
 /// Size of a workspace in 8-byte words (64 KiB).
 pub const DC_VORONOI_WORKSPACE_WORDS: usize = 8192;
 
-/// Scratch storage of `dc_voronoi_cell_compute` and its `_f32` twin: one
+/// `dc_voronoi_face_entry::kind`: a face shared with the neighbour at
+/// `index` of the neighbour list.
+pub const DC_VORONOI_SOURCE_NEIGHBOUR: u32 = 0;
+/// `dc_voronoi_face_entry::kind`: a face on the wall at `index` of the wall
+/// array.
+pub const DC_VORONOI_SOURCE_WALL: u32 = 1;
+/// `dc_voronoi_face_entry::kind`: a face of the starting cube (`index` 0):
+/// the listed neighbours and walls do not close the cell.
+pub const DC_VORONOI_SOURCE_BOUND: u32 = 2;
+
+/// Scratch storage of `dc_voronoi_cell_compute`, `dc_voronoi_cell_compute_list`
+/// and their `_f32` twins: one
 /// per thread, reused for every particle. Its contents are meaningless
 /// between calls; it needs no initialisation and holds no resources. Large
 /// (64 KiB): allocate it once rather than on a small stack.
@@ -194,6 +205,38 @@ pub struct dc_voronoi_face_f32 {
     pub vertices: u32,
 }
 
+/// One face of a cell in the compact list of `dc_voronoi_cell_compute_list`
+/// (double precision): which partner it is shared with, and the face.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct dc_voronoi_face_entry {
+    /// `DC_VORONOI_SOURCE_NEIGHBOUR`, `DC_VORONOI_SOURCE_WALL` or
+    /// `DC_VORONOI_SOURCE_BOUND`.
+    pub kind: u32,
+    /// Position of the partner in the neighbour list (the entries of
+    /// `neighbours`, or of `positions` when `neighbours` is NULL) or in the
+    /// wall array; 0 for a face of the starting cube.
+    pub index: u32,
+    /// The face, as `dc_voronoi_cell_compute` writes it for its partner
+    /// (`shared` is 1; a face of the starting cube has zero derivatives and
+    /// `centre_distance`).
+    pub face: dc_voronoi_face,
+}
+
+/// Single-precision twin of `dc_voronoi_face_entry`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_camel_case_types)]
+pub struct dc_voronoi_face_entry_f32 {
+    /// See `dc_voronoi_face_entry`.
+    pub kind: u32,
+    /// See `dc_voronoi_face_entry`.
+    pub index: u32,
+    /// See `dc_voronoi_face_entry`.
+    pub face: dc_voronoi_face_f32,
+}
+
 /// The fields of `dc_voronoi_cell` for either precision.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct CellData<T> {
@@ -230,17 +273,24 @@ pub(crate) struct FaceData<T> {
 pub(crate) trait Out: Real {
     type Cell: Copy;
     type Face: Copy;
+    type Entry: Copy;
     fn cell(c: CellData<Self>) -> Self::Cell;
+    fn entry(kind: u32, index: u32, face: Self::Face) -> Self::Entry;
     fn face(f: FaceData<Self>) -> Self::Face;
     fn read_cell(c: &Self::Cell) -> CellData<Self>;
     fn read_face(f: &Self::Face) -> FaceData<Self>;
 }
 
 macro_rules! impl_out {
-    ($t:ty, $cell:ident, $face:ident) => {
+    ($t:ty, $cell:ident, $face:ident, $entry:ident) => {
         impl Out for $t {
             type Cell = $cell;
             type Face = $face;
+            type Entry = $entry;
+            #[inline(always)]
+            fn entry(kind: u32, index: u32, face: $face) -> $entry {
+                $entry { kind, index, face }
+            }
             #[inline(always)]
             fn cell(c: CellData<$t>) -> $cell {
                 $cell {
@@ -309,8 +359,13 @@ macro_rules! impl_out {
     };
 }
 
-impl_out!(f64, dc_voronoi_cell, dc_voronoi_face);
-impl_out!(f32, dc_voronoi_cell_f32, dc_voronoi_face_f32);
+impl_out!(f64, dc_voronoi_cell, dc_voronoi_face, dc_voronoi_face_entry);
+impl_out!(
+    f32,
+    dc_voronoi_cell_f32,
+    dc_voronoi_face_f32,
+    dc_voronoi_face_entry_f32
+);
 
 /// A buffer of `n` elements: NULL only with `n == 0`.
 fn buffer<T>(p: *const T, n: usize) -> Result<(), Error> {
@@ -333,10 +388,8 @@ fn out_buffer<T>(p: *mut T, n: usize, expected: usize) -> Result<bool, Error> {
     }
 }
 
-/// # Safety
-/// Every non-NULL pointer is valid for its documented length and aligned.
-#[allow(clippy::too_many_arguments)]
-unsafe fn cell_compute<T: Out>(
+/// The inputs of one cell computation, as the C entry points take them.
+struct CellInputs<T: Out> {
     workspace: *mut dc_voronoi_workspace,
     options: u32,
     centre: *const Vec3<T>,
@@ -351,66 +404,165 @@ unsafe fn cell_compute<T: Out>(
     n_walls: usize,
     cutoff: T,
     max_radius: T,
+}
+
+/// A computed cell, before its outputs are written.
+struct Computed<'a, T> {
+    cell: &'a mut Cell<T>,
+    tessellation: Tessellation,
+    centre: Vec3<T>,
+    estimate: bool,
+    max_radius: T,
+}
+
+impl<T: Out> CellInputs<T> {
+    /// The checks every cell entry point makes before computing (the
+    /// output buffers are checked by the caller, before this).
+    ///
+    /// # Safety
+    /// Every non-NULL pointer is valid for its documented length and
+    /// aligned.
+    unsafe fn count(&self) -> Result<usize, Error> {
+        non_null(self.workspace)?;
+        buffer(self.positions, self.n_positions)?;
+        buffer(self.radii, self.n_radii)?;
+        buffer(self.neighbours, self.n_neighbours)?;
+        buffer(self.walls, self.n_walls)?;
+        if self.options & !(DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE) != 0 {
+            return Err(Error::UnknownOption);
+        }
+        if self.n_radii != self.n_positions
+            && !(self.n_radii == 0 && self.options & DC_VORONOI_RADICAL == 0)
+        {
+            return Err(Error::Inconsistent);
+        }
+        let indexed = !self.neighbours.is_null();
+        if !indexed && self.n_neighbours > 0 {
+            return Err(Error::NullPointer);
+        }
+        Ok(if indexed {
+            self.n_neighbours
+        } else {
+            self.n_positions
+        })
+    }
+
+    /// Computes the cell in the workspace (after [`CellInputs::count`]).
+    ///
+    /// # Safety
+    /// As [`CellInputs::count`].
+    unsafe fn compute<'a>(&self, count: usize) -> Result<Computed<'a, T>, Error> {
+        // SAFETY: NULL checked by `read`; valid and aligned by the contract.
+        let centre = unsafe { read(self.centre) }?;
+        non_negative(self.max_radius)?;
+        let tessellation = if self.options & DC_VORONOI_RADICAL != 0 {
+            Tessellation::Radical
+        } else {
+            Tessellation::Voronoi
+        };
+        let indexed = !self.neighbours.is_null();
+        // SAFETY: the buffers hold the documented number of elements (NULL
+        // only when empty, checked in `count`).
+        let (positions, radii, ids, walls) = unsafe {
+            (
+                slice(self.positions, self.n_positions),
+                slice(self.radii, self.n_radii),
+                slice(self.neighbours, self.n_neighbours),
+                slice(self.walls, self.n_walls),
+            )
+        };
+        // SAFETY: non-NULL (checked in `count`), aligned for `Cell<T>`
+        // (compile-time check) and large enough; every bit pattern is a
+        // valid `Cell` (see its docs).
+        let cell = unsafe { &mut *(self.workspace as *mut Cell<T>) };
+        let neighbour = |k: usize| {
+            let j = if indexed { *ids.get(k)? as usize } else { k };
+            Some((*positions.get(j)?, radii.get(j).copied().unwrap_or(T::ZERO)))
+        };
+        cell.compute_with(
+            tessellation,
+            centre,
+            self.radius,
+            count,
+            neighbour,
+            walls,
+            self.cutoff,
+        )?;
+        let estimate = self.options & DC_VORONOI_ERROR_ESTIMATE != 0;
+        if estimate {
+            cell.compute_error_weights();
+        }
+        Ok(Computed {
+            cell,
+            tessellation,
+            centre,
+            estimate,
+            max_radius: self.max_radius,
+        })
+    }
+}
+
+impl<T: Out> Computed<'_, T> {
+    /// A face as the C structs give it.
+    #[inline]
+    fn face(&self, f: &Face<T>) -> T::Face {
+        let g = f.volume_gradient(self.tessellation);
+        T::face(FaceData {
+            area: f.area,
+            distance: f.distance,
+            centroid: self.centre + f.centroid,
+            normal: f.normal,
+            dvolume_dposition: g.position,
+            dvolume_dradius: g.radius,
+            centre_distance: f.centre_distance,
+            edge_weight: f.edge_weight,
+            extent: f.extent,
+            shared: 1,
+            vertices: f.vertices as u32,
+        })
+    }
+
+    /// The cell as a whole.
+    fn info(&self) -> T::Cell {
+        let cell = &*self.cell;
+        let (particle, particle_radius) = cell.particle_gradient();
+        T::cell(CellData {
+            volume: cell.volume(),
+            surface_area: cell.surface_area(),
+            max_vertex_distance: cell.max_vertex_distance(),
+            security_distance: cell.security_distance(self.max_radius),
+            dvolume_dposition: particle,
+            dvolume_dradius: particle_radius,
+            faces: cell.face_count() as u32,
+            complete: cell.is_complete(self.max_radius) as u32,
+            empty: cell.is_empty() as u32,
+            touches_bound: cell.touches_bound() as u32,
+            error_weights: self.estimate as u32,
+        })
+    }
+}
+
+/// # Safety
+/// Every non-NULL pointer is valid for its documented length and aligned.
+unsafe fn cell_compute<T: Out>(
+    inputs: &CellInputs<T>,
     cell_out: *mut T::Cell,
     neighbour_faces: *mut T::Face,
     n_neighbour_faces: usize,
     wall_faces: *mut T::Face,
     n_wall_faces: usize,
 ) -> Result<(), Error> {
-    non_null(workspace)?;
+    non_null(inputs.workspace)?;
     non_null(cell_out)?;
-    // SAFETY: NULL checked by `read`; valid and aligned by the contract.
-    let centre = unsafe { read(centre) }?;
-    buffer(positions, n_positions)?;
-    buffer(radii, n_radii)?;
-    buffer(neighbours, n_neighbours)?;
-    buffer(walls, n_walls)?;
-    if options & !(DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE) != 0 {
-        return Err(Error::UnknownOption);
-    }
-    let tess = if options & DC_VORONOI_RADICAL != 0 {
-        Tessellation::Radical
-    } else {
-        Tessellation::Voronoi
-    };
-    if n_radii != n_positions && !(n_radii == 0 && tess == Tessellation::Voronoi) {
-        return Err(Error::Inconsistent);
-    }
-    let indexed = !neighbours.is_null();
-    if !indexed && n_neighbours > 0 {
-        return Err(Error::NullPointer);
-    }
-    let count = if indexed { n_neighbours } else { n_positions };
+    // SAFETY: forwarded contract.
+    let count = unsafe { inputs.count() }?;
     let write_neighbours = out_buffer(neighbour_faces, n_neighbour_faces, count)?;
-    let write_walls = out_buffer(wall_faces, n_wall_faces, n_walls)?;
-    non_negative(max_radius)?;
-    // SAFETY: the buffers hold the documented number of elements (NULL
-    // only when empty, checked above).
-    let (positions, radii, ids, walls) = unsafe {
-        (
-            slice(positions, n_positions),
-            slice(radii, n_radii),
-            slice(neighbours, n_neighbours),
-            slice(walls, n_walls),
-        )
-    };
-    // SAFETY: non-NULL, aligned for `Cell<T>` (compile-time check) and large
-    // enough; every bit pattern is a valid `Cell` (see its docs).
-    let cell = unsafe { &mut *(workspace as *mut Cell<T>) };
-    let neighbour = |k: usize| {
-        let j = if indexed { *ids.get(k)? as usize } else { k };
-        Some((*positions.get(j)?, radii.get(j).copied().unwrap_or(T::ZERO)))
-    };
-    cell.compute_with(tess, centre, radius, count, neighbour, walls, cutoff)?;
-
-    let estimate = options & DC_VORONOI_ERROR_ESTIMATE != 0;
-    if estimate {
-        cell.compute_error_weights();
-    }
-    // Outputs, now that nothing can fail: the faces (summing the particle's
-    // own derivatives on the way), then the cell.
+    let write_walls = out_buffer(wall_faces, n_wall_faces, inputs.n_walls)?;
+    // SAFETY: forwarded contract.
+    let c = unsafe { inputs.compute(count) }?;
+    // Outputs, now that nothing can fail: the faces, then the cell.
     let none = T::face(FaceData {
-        centroid: centre,
+        centroid: c.centre,
         ..Default::default()
     });
     if write_neighbours {
@@ -420,52 +572,67 @@ unsafe fn cell_compute<T: Out>(
         }
     }
     if write_walls {
-        for k in 0..n_walls {
+        for k in 0..inputs.n_walls {
             // SAFETY: `n_walls` elements, checked above.
             unsafe { write(wall_faces.add(k), none) };
         }
     }
     if write_neighbours || write_walls {
-        for f in cell.faces() {
+        for f in c.cell.faces() {
             let (out, k) = match f.source {
                 FaceSource::Neighbour(k) if write_neighbours && k < count => (neighbour_faces, k),
-                FaceSource::Wall(k) if write_walls && k < n_walls => (wall_faces, k),
+                FaceSource::Wall(k) if write_walls && k < inputs.n_walls => (wall_faces, k),
                 _ => continue,
             };
-            let g = f.volume_gradient(tess);
-            let data = FaceData {
-                area: f.area,
-                distance: f.distance,
-                centroid: centre + f.centroid,
-                normal: f.normal,
-                dvolume_dposition: g.position,
-                dvolume_dradius: g.radius,
-                centre_distance: f.centre_distance,
-                edge_weight: f.edge_weight,
-                extent: f.extent,
-                shared: 1,
-                vertices: f.vertices as u32,
-            };
             // SAFETY: k below the checked length of `out`.
-            unsafe { write(out.add(k), T::face(data)) };
+            unsafe { write(out.add(k), c.face(&f)) };
         }
     }
-    let (particle, particle_radius) = cell.particle_gradient();
-    let info = CellData {
-        volume: cell.volume(),
-        surface_area: cell.surface_area(),
-        max_vertex_distance: cell.max_vertex_distance(),
-        security_distance: cell.security_distance(max_radius),
-        dvolume_dposition: particle,
-        dvolume_dradius: particle_radius,
-        faces: cell.face_count() as u32,
-        complete: cell.is_complete(max_radius) as u32,
-        empty: cell.is_empty() as u32,
-        touches_bound: cell.touches_bound() as u32,
-        error_weights: estimate as u32,
-    };
     // SAFETY: checked non-NULL; valid by the contract.
-    unsafe { write(cell_out, T::cell(info)) };
+    unsafe { write(cell_out, c.info()) };
+    Ok(())
+}
+
+/// # Safety
+/// Every non-NULL pointer is valid for its documented length and aligned.
+unsafe fn cell_compute_list<T: Out>(
+    inputs: &CellInputs<T>,
+    cell_out: *mut T::Cell,
+    faces: *mut T::Entry,
+    capacity: usize,
+    n_faces: *mut usize,
+) -> Result<(), Error> {
+    non_null(inputs.workspace)?;
+    non_null(cell_out)?;
+    non_null(n_faces)?;
+    buffer(faces, capacity)?;
+    // SAFETY: forwarded contract.
+    let count = unsafe { inputs.count() }?;
+    // SAFETY: forwarded contract.
+    let c = unsafe { inputs.compute(count) }?;
+    let n = c.cell.face_count();
+    if n > capacity {
+        return Err(Error::Capacity);
+    }
+    let mut k = 0usize;
+    for f in c.cell.faces() {
+        let (kind, index) = match f.source {
+            FaceSource::Neighbour(i) => (DC_VORONOI_SOURCE_NEIGHBOUR, i),
+            FaceSource::Wall(i) => (DC_VORONOI_SOURCE_WALL, i),
+            FaceSource::Bound => (DC_VORONOI_SOURCE_BOUND, 0),
+        };
+        if k < capacity {
+            // SAFETY: `k < capacity` elements; indices are below
+            // DC_VORONOI_MAX_INPUTS, so they fit in u32.
+            unsafe { write(faces.add(k), T::entry(kind, index as u32, c.face(&f))) };
+        }
+        k += 1;
+    }
+    // SAFETY: checked non-NULL; valid by the contract.
+    unsafe {
+        write(n_faces, k.min(capacity));
+        write(cell_out, c.info());
+    }
     Ok(())
 }
 
@@ -665,20 +832,22 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute(
     // SAFETY: forwarded contract.
     unsafe {
         cell_compute::<f64>(
-            workspace,
-            options,
-            centre,
-            radius,
-            positions,
-            n_positions,
-            radii,
-            n_radii,
-            neighbours,
-            n_neighbours,
-            walls,
-            n_walls,
-            cutoff,
-            max_radius,
+            &CellInputs {
+                workspace,
+                options,
+                centre,
+                radius,
+                positions,
+                n_positions,
+                radii,
+                n_radii,
+                neighbours,
+                n_neighbours,
+                walls,
+                n_walls,
+                cutoff,
+                max_radius,
+            },
             cell,
             neighbour_faces,
             n_neighbour_faces,
@@ -719,25 +888,151 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
     // SAFETY: forwarded contract.
     unsafe {
         cell_compute::<f32>(
-            workspace,
-            options,
-            centre,
-            radius,
-            positions,
-            n_positions,
-            radii,
-            n_radii,
-            neighbours,
-            n_neighbours,
-            walls,
-            n_walls,
-            cutoff,
-            max_radius,
+            &CellInputs {
+                workspace,
+                options,
+                centre,
+                radius,
+                positions,
+                n_positions,
+                radii,
+                n_radii,
+                neighbours,
+                n_neighbours,
+                walls,
+                n_walls,
+                cutoff,
+                max_radius,
+            },
             cell,
             neighbour_faces,
             n_neighbour_faces,
             wall_faces,
             n_wall_faces,
+        )
+    }
+    .into()
+}
+
+/// Computes the cell of one particle, as `dc_voronoi_cell_compute` does,
+/// and writes its faces as a compact list: one `dc_voronoi_face_entry` per
+/// face (which partner, and the face as `dc_voronoi_cell_compute` gives it),
+/// in no particular order, `*n_faces` of them (`== cell->faces`). For a
+/// host that wants the faces rather than one record per listed neighbour:
+/// with long neighbour lists (say 50 listed for 14 faces) it writes a
+/// quarter of the bytes. Faces of the starting cube are listed too
+/// (`DC_VORONOI_SOURCE_BOUND`), so that the areas add up to
+/// `cell->surface_area`. The per-neighbour records that
+/// `dc_voronoi_volume_linear` reads come from `dc_voronoi_cell_compute`.
+///
+/// The inputs are those of `dc_voronoi_cell_compute`, with the same
+/// checks; `faces` holds `capacity` entries (NULL only with 0;
+/// `DC_VORONOI_MAX_FACES` is always enough), `n_faces` is not NULL.
+///
+/// Errors: those of `dc_voronoi_cell_compute`, and
+/// `DC_STATUS_ERR_CAPACITY` when the cell has more than `capacity` faces.
+/// Outputs (`cell`, `faces`, `n_faces`) are written only on success.
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_voronoi_cell_compute_list(
+    workspace: *mut dc_voronoi_workspace,
+    options: u32,
+    centre: *const Vec3<f64>,
+    radius: f64,
+    positions: *const Vec3<f64>,
+    n_positions: usize,
+    radii: *const f64,
+    n_radii: usize,
+    neighbours: *const u32,
+    n_neighbours: usize,
+    walls: *const Wall<f64>,
+    n_walls: usize,
+    cutoff: f64,
+    max_radius: f64,
+    cell: *mut dc_voronoi_cell,
+    faces: *mut dc_voronoi_face_entry,
+    capacity: usize,
+    n_faces: *mut usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        cell_compute_list::<f64>(
+            &CellInputs {
+                workspace,
+                options,
+                centre,
+                radius,
+                positions,
+                n_positions,
+                radii,
+                n_radii,
+                neighbours,
+                n_neighbours,
+                walls,
+                n_walls,
+                cutoff,
+                max_radius,
+            },
+            cell,
+            faces,
+            capacity,
+            n_faces,
+        )
+    }
+    .into()
+}
+
+/// Single-precision twin of `dc_voronoi_cell_compute_list` (the same
+/// workspace type).
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_voronoi_cell_compute_list_f32(
+    workspace: *mut dc_voronoi_workspace,
+    options: u32,
+    centre: *const Vec3<f32>,
+    radius: f32,
+    positions: *const Vec3<f32>,
+    n_positions: usize,
+    radii: *const f32,
+    n_radii: usize,
+    neighbours: *const u32,
+    n_neighbours: usize,
+    walls: *const Wall<f32>,
+    n_walls: usize,
+    cutoff: f32,
+    max_radius: f32,
+    cell: *mut dc_voronoi_cell_f32,
+    faces: *mut dc_voronoi_face_entry_f32,
+    capacity: usize,
+    n_faces: *mut usize,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        cell_compute_list::<f32>(
+            &CellInputs {
+                workspace,
+                options,
+                centre,
+                radius,
+                positions,
+                n_positions,
+                radii,
+                n_radii,
+                neighbours,
+                n_neighbours,
+                walls,
+                n_walls,
+                cutoff,
+                max_radius,
+            },
+            cell,
+            faces,
+            capacity,
+            n_faces,
         )
     }
     .into()

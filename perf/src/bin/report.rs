@@ -209,7 +209,10 @@ const EXACT: f64 = f64::EPSILON;
 struct VoroRow {
     packing: String,
     voro: f64,
+    /// The compact face list (`dc_voronoi_cell_compute_list`).
     kernel: f64,
+    /// One record per listed neighbour (`dc_voronoi_cell_compute`).
+    records: Option<f64>,
     with_search: Option<f64>,
     f32_kernel: Option<f64>,
 }
@@ -231,8 +234,9 @@ fn voro_times(text: &str) -> Vec<VoroRow> {
                         packing: cells[1].to_string(),
                         voro: v,
                         kernel: k,
-                        with_search: cells.get(6).and_then(|c| c.parse().ok()),
-                        f32_kernel: cells.get(8).and_then(|c| c.parse().ok()),
+                        records: cells.get(5).and_then(|c| c.parse().ok()),
+                        with_search: cells.get(8).and_then(|c| c.parse().ok()),
+                        f32_kernel: cells.get(10).and_then(|c| c.parse().ok()),
                     });
                 }
             } else if line.trim().is_empty() && !rows.is_empty() {
@@ -707,7 +711,7 @@ fn main() {
                 w,
                 "\nAgainst voro++ in one program (`ffi-tests/voro/compare.cpp`, thread CPU time, \
                  the same cells, every volume and face area compared to 1e-10; {}):\n\n\
-                 | packing | voro++ (us) | kernel f64 (us) | kernel / voro++ | kernel + grid neighbour search (us) | ratio | kernel f32 (us) |\n|---|---|---|---|---|---|---|",
+                 | packing | voro++ (us) | kernel f64, face list (us) | kernel / voro++ | kernel f64, per-neighbour records (us) | ratio | face list + grid neighbour search (us) | ratio | kernel f32, face list (us) |\n|---|---|---|---|---|---|---|---|---|",
                 if inp.voro.as_deref().is_some_and(|t| t.contains("all checks passed")) {
                     "all checks passed"
                 } else {
@@ -717,11 +721,13 @@ fn main() {
             for r in &voro {
                 let _ = writeln!(
                     w,
-                    "| {} | {:.2} | {:.2} | {:.2} | {} | {} | {} |",
+                    "| {} | {:.2} | {:.2} | {:.3} | {} | {} | {} | {} | {} |",
                     r.packing,
                     r.voro,
                     r.kernel,
                     r.kernel / r.voro,
+                    f(r.records, 2),
+                    f(r.records.map(|x| x / r.voro), 3),
                     f(r.with_search, 2),
                     f(r.with_search.map(|x| x / r.voro), 2),
                     f(r.f32_kernel, 2)
