@@ -66,6 +66,8 @@ for law in hertz linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_nin
     for prec in f64 f32; do
         target/release/perf-ab "$law" "$prec" c_floor c_batch 3000
         target/release/perf-ab "$law" "$prec" rust_inlined c_call 3000
+        target/release/perf-ab "$law" "$prec" rust_inlined rust_checked 2000
+        target/release/perf-ab "$law" "$prec" rust_checked c_call 2000
     done
 done > "$work/ab.txt"
 cat "$work/ab.txt" >&2

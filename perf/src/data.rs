@@ -146,6 +146,40 @@ impl<T: Precision> Set<T> {
         }
     }
 
+    /// As [`Set::rust`], with the per-contact checks of the C ABI written in
+    /// Rust before each evaluation (both particles finite with positive
+    /// radius and mass, the history and `dt` finite): the part of the C
+    /// call's cost that is its checks. Returns the number of contacts that
+    /// failed them (0).
+    pub fn rust_checked<No, Tg, Ro, Ad>(&mut self, model: &Model<No, Tg, Ro, Ad>, dt: T) -> usize
+    where
+        No: NormalLaw<T>,
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Ad: AdhesionLaw<T>,
+    {
+        let mut failed = 0;
+        for ((p, h), o) in self
+            .pairs
+            .iter()
+            .zip(self.histories.iter_mut())
+            .zip(self.out.iter_mut())
+        {
+            let (t, r) = (h.tangential, h.rolling);
+            let finite = [t.x, t.y, t.z, r.x, r.y, r.z, h.normal[0], h.normal[1], dt]
+                .iter()
+                .fold(true, |ok, x| ok & x.is_finite());
+            let ok = p.0.validate().is_ok() & p.1.validate().is_ok() & finite & (dt >= T::ZERO);
+            if !ok {
+                failed += 1;
+                continue;
+            }
+            let c = sphere_sphere(&p.0, &p.1);
+            *o = model.evaluate(&c, h, dt);
+        }
+        failed
+    }
+
     /// C ABI, one `dc_model_evaluate_pair` call per contact. Returns the
     /// number of failed calls (0).
     #[inline]

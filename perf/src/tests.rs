@@ -56,7 +56,8 @@ fn contacts<T: Precision>() -> Vec<(Particle<T>, Particle<T>)> {
     v
 }
 
-struct Rust<'a, T: Precision>(&'a mut Set<T>);
+/// Plain Rust (`false`) or Rust with the C ABI's checks (`true`).
+struct Rust<'a, T: Precision>(&'a mut Set<T>, bool);
 
 impl<T: Precision> WithModel<T> for Rust<'_, T> {
     type Out = ();
@@ -67,7 +68,11 @@ impl<T: Precision> WithModel<T> for Rust<'_, T> {
         Ro: RollingLaw<T> + 'static,
         Ad: AdhesionLaw<T> + 'static,
     {
-        self.0.rust(&model, T::c(DT));
+        if self.1 {
+            assert_eq!(self.0.rust_checked(&model, T::c(DT)), 0);
+        } else {
+            self.0.rust(&model, T::c(DT));
+        }
     }
 }
 
@@ -79,17 +84,23 @@ fn floors_match<T: Precision>(tol: f64) {
         let n = base.len();
         let (mut kernel, mut call, mut rust) = (base.clone(), base.clone(), base.clone());
         let (mut plain, mut checked) = (base.clone(), base.clone());
+        let mut rust_checked = base.clone();
         // 30 steps: histories build up, stick turns to slip, TN unloads.
         for step in 0..30 {
             assert_eq!(kernel.c_batch(&m, T::c(DT)), Status::Ok);
             assert_eq!(call.c_call(&m, T::c(DT)), 0);
-            rust_model(law, Rust(&mut rust));
+            rust_model(law, Rust(&mut rust, false));
+            rust_model(law, Rust(&mut rust_checked, true));
             assert_eq!(plain.floor(T::floor_fn(law, false), &p, T::c(DT)), n);
             assert_eq!(checked.floor(T::floor_fn(law, true), &p, T::c(DT)), n);
             for k in 0..n {
                 let what = format!("{} {} step {step} contact {k}", law.id(), T::NAME);
                 assert_eq!(kernel.out[k], call.out[k], "{what}: batch vs call");
                 assert_eq!(kernel.out[k], rust.out[k], "{what}: batch vs Rust");
+                assert_eq!(
+                    kernel.out[k], rust_checked.out[k],
+                    "{what}: batch vs Rust with the checks"
+                );
                 assert!(
                     same(&kernel.out[k], &plain.out[k], tol),
                     "{what}: floor {:?} vs {:?}",

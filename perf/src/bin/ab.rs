@@ -18,7 +18,8 @@ use std::time::Instant;
 /// A path ready to run: one pass over its own copy of the contacts.
 type Runner<'a> = Box<dyn FnMut() + 'a>;
 
-struct Rust<T: Precision>(Set<T>);
+/// Rust inlined, without (`false`) or with (`true`) the C ABI's checks.
+struct Rust<T: Precision>(Set<T>, bool);
 
 impl<T: Precision> WithModel<T> for Rust<T> {
     type Out = Runner<'static>;
@@ -30,10 +31,17 @@ impl<T: Precision> WithModel<T> for Rust<T> {
         Ad: AdhesionLaw<T> + 'static,
     {
         let mut set = self.0;
-        Box::new(move || {
-            set.rust(black_box(&model), T::c(DT));
-            black_box(&set.out);
-        })
+        if self.1 {
+            Box::new(move || {
+                assert_eq!(set.rust_checked(black_box(&model), T::c(DT)), 0);
+                black_box(&set.out);
+            })
+        } else {
+            Box::new(move || {
+                set.rust(black_box(&model), T::c(DT));
+                black_box(&set.out);
+            })
+        }
     }
 }
 
@@ -42,7 +50,8 @@ fn runner<T: Precision + 'static>(law: Law, path: &str) -> Runner<'static> {
     let m = T::prepare(&spec::<T>(law));
     let p = floor_params::<T>();
     match path {
-        "rust_inlined" => rust_model(law, Rust(set)),
+        "rust_inlined" => rust_model(law, Rust(set, false)),
+        "rust_checked" => rust_model(law, Rust(set, true)),
         "c_call" => Box::new(move || assert_eq!(set.c_call(black_box(&m), T::c(DT)), 0)),
         "c_batch" => Box::new(move || {
             assert_eq!(

@@ -22,7 +22,8 @@ pub fn perf_measured_region(f: &mut dyn FnMut(), reps: usize) {
     }
 }
 
-struct Rust<'a, T: Precision>(&'a mut Set<T>, usize);
+/// Rust inlined over `reps` passes, with the C ABI's checks when `.2`.
+struct Rust<'a, T: Precision>(&'a mut Set<T>, usize, bool);
 
 impl<T: Precision> WithModel<T> for Rust<'_, T> {
     type Out = ();
@@ -34,7 +35,14 @@ impl<T: Precision> WithModel<T> for Rust<'_, T> {
         Ad: AdhesionLaw<T> + 'static,
     {
         let set = self.0;
-        perf_measured_region(&mut || set.rust(black_box(&model), T::c(DT)), self.1);
+        if self.2 {
+            perf_measured_region(
+                &mut || assert_eq!(set.rust_checked(black_box(&model), T::c(DT)), 0),
+                self.1,
+            );
+        } else {
+            perf_measured_region(&mut || set.rust(black_box(&model), T::c(DT)), self.1);
+        }
     }
 }
 
@@ -64,7 +72,8 @@ fn run<T: Precision>(law: &str, path: &str, reps: usize) -> usize {
     let m = T::prepare(&spec::<T>(law));
     let p = floor_params::<T>();
     match path {
-        "rust_inlined" => rust_model(law, Rust(&mut set, reps)),
+        "rust_inlined" => rust_model(law, Rust(&mut set, reps, false)),
+        "rust_checked" => rust_model(law, Rust(&mut set, reps, true)),
         "c_call" => perf_measured_region(&mut || assert_eq!(set.c_call(&m, T::c(DT)), 0), reps),
         "c_batch" => perf_measured_region(
             &mut || assert_eq!(set.c_batch(&m, T::c(DT)), demcontact::capi::Status::Ok),

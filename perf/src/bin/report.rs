@@ -366,6 +366,23 @@ fn main() {
         .iter()
         .filter_map(|(n, t, _)| t.map(|t| (n.clone(), t)))
         .max_by(|a, b| a.1.total_cmp(&b.1));
+    // The overhead split: the checks (Rust with the C ABI's checks against
+    // plain Rust) and the call itself (the C call against Rust with the
+    // checks), ranges over the combinations.
+    let range = |a: &str, b: &str| -> Option<(f64, f64)> {
+        let v: Vec<f64> = combos
+            .iter()
+            .filter_map(|&(l, p)| inp.ab(l.id(), p, a, b).map(|r| r[3]))
+            .collect();
+        (!v.is_empty()).then(|| {
+            (
+                v.iter().cloned().fold(f64::INFINITY, f64::min),
+                v.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+            )
+        })
+    };
+    let checks_range = range("rust_inlined", "rust_checked");
+    let call_range = range("rust_checked", "c_call");
     let voro = inp.voro.as_deref().map(voro_times).unwrap_or_default();
 
     let _ = writeln!(w, "## Targets\n");
@@ -415,10 +432,17 @@ fn main() {
     );
     let _ = writeln!(
         w,
-        "| C single-call overhead over inlined Rust under 2 ns | worst: {} | {} |\n",
+        "| C single-call overhead over inlined Rust under 2 ns | worst: {}{} | {} |\n",
         worst_overhead
             .as_ref()
             .map_or("-".into(), |(n, t)| format!("{t:.1} ns ({n})")),
+        checks_range
+            .zip(call_range)
+            .map_or(String::new(), |(c, k)| format!(
+                "; over all combinations, the per-contact checks {:.1} to {:.1} ns and the call \
+             itself (dispatch, copies, frame) {:.1} to {:.1} ns",
+                c.0, c.1, k.0, k.1
+            )),
         verdict(worst_overhead.as_ref().map(|(_, t)| *t < 2.0))
     );
     let _ = writeln!(w, "{}\n", include_str!("../../notes/targets.md").trim());
@@ -492,14 +516,16 @@ fn main() {
     let _ = writeln!(w, "{}\n", include_str!("../../notes/ab.md").trim());
     let _ = writeln!(
         w,
-        "| law | precision | floor (ns) | batch (ns) | batch / floor [quartiles] | Rust inlined (ns) | C call (ns) | call - Rust (ns) | call - Rust (instructions) |\n|---|---|---|---|---|---|---|---|---|"
+        "| law | precision | floor (ns) | batch (ns) | batch / floor [quartiles] | Rust inlined (ns) | C call (ns) | call - Rust (ns) | call - Rust (instructions) | Rust with the C checks - Rust (ns) | call - Rust with the C checks (ns) |\n|---|---|---|---|---|---|---|---|---|---|---|"
     );
     for (&(l, p), (_, _, instr)) in combos.iter().zip(&overheads) {
         let bf = inp.ab(l.id(), p, "c_floor", "c_batch");
         let rc = inp.ab(l.id(), p, "rust_inlined", "c_call");
+        let checks = inp.ab(l.id(), p, "rust_inlined", "rust_checked");
+        let call = inp.ab(l.id(), p, "rust_checked", "c_call");
         let _ = writeln!(
             w,
-            "| {} | {p} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {p} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             l.title(),
             f(bf.map(|r| r[4]), 1),
             f(bf.map(|r| r[5]), 1),
@@ -510,7 +536,9 @@ fn main() {
             f(rc.map(|r| r[4]), 1),
             f(rc.map(|r| r[5]), 1),
             f(rc.map(|r| r[3]), 1),
-            f(*instr, 0)
+            f(*instr, 0),
+            f(checks.map(|r| r[3]), 1),
+            f(call.map(|r| r[3]), 1)
         );
     }
     let _ = writeln!(w);
