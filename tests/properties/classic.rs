@@ -189,8 +189,17 @@ fn pair_invariants<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
     let dt = T::c(c.dt(p.effective_mass(), r));
     let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
     let e = eps::<T>();
+    // The tangential spring term of a history (N): the stored force
+    // (Mindlin) or `k_t` times the stored displacement (Coulomb spring).
+    let k_t = if c.tangential == DC_TANGENTIAL_LINEAR_COULOMB {
+        c.modulus * r
+    } else {
+        1.0
+    };
+    let spring = |h: &ContactHistory<T>| k_t * wide(h.tangential).norm();
     for _ in 0..3 {
         let (mut f1, mut f2) = (ContactForces::default(), ContactForces::default());
+        let before = spring(&h1) + spring(&h2);
         prop_assert_eq!(
             unsafe { T::evaluate_pair(&m, &a, &b, dt, &mut h1, &mut f1) },
             Status::Ok
@@ -203,16 +212,26 @@ fn pair_invariants<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
             all_finite(&f1, &h1) && all_finite(&f2, &h2),
             "{f1:?} {h1:?}"
         );
-        // Size of the terms: the forces themselves and the elastic Hertz
-        // force at this overlap (damping and adhesion are below it or of
-        // its order in the domain).
+        // Size of the terms (docs/DOMAIN.md): the forces themselves, the
+        // elastic Hertz force at this overlap (normal damping and adhesion
+        // are below it or of its order in the domain), and the tangential
+        // spring before and after the step. After a radial return the
+        // stored spring holds the capped force plus the tangential dashpot
+        // term `c_t v_t`, and the next trial force subtracts the new
+        // dashpot term from it: where `c_t |v_t|` is far above the Coulomb
+        // limit (a contact spinning at 1e6 rad/s at an overlap of 1e-15 R)
+        // the capped force's direction carries the rounding of that
+        // difference, eps c_t |v_t|, not eps |F_t|.
         let ct = sphere_sphere(&a, &b);
         let delta = ct.overlap.to_f64().max(0.0);
         let hertz = 4.0 / 3.0 * c.modulus * (ct.effective_radius.to_f64() * delta).sqrt() * delta;
         let size = wide(f1.force).norm()
             + wide(f2.force).norm()
             + hertz
-            + c.adhesion_force * c.modulus * r * r;
+            + c.adhesion_force * c.modulus * r * r
+            + before
+            + spring(&h1)
+            + spring(&h2);
         prop_assert!(
             // Three steps of both orders' histories: rounding accumulates.
             wide(f1.force + f2.force).norm() <= 1e3 * e * size,
