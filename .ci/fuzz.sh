@@ -8,6 +8,20 @@ set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
 total="${FUZZ_SECONDS:-60}"
 
+# Every exported C function must be called by some fuzz target: a new
+# export without fuzzing fails here (names from `fn dc_*` in src/capi/,
+# matched as whole words in fuzz/fuzz_targets and fuzz/src).
+unfuzzed=$(grep -ho 'extern "C" fn dc_[a-z0-9_]*' ../src/capi/*.rs | sed 's/.* fn //' | sort -u |
+    while read -r f; do
+        grep -rqw "$f" fuzz_targets src || echo "$f"
+    done)
+if [ -n "$unfuzzed" ]; then
+    echo "fuzz: exported functions no fuzz target calls:" >&2
+    echo "$unfuzzed" >&2
+    exit 1
+fi
+echo "fuzz: every exported dc_* function is reached by a target"
+
 if ! cargo +nightly --version >/dev/null 2>&1; then
     echo "fuzz: the nightly toolchain is required (cargo +nightly)" >&2
     exit 1

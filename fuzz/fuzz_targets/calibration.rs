@@ -1,6 +1,8 @@
 //! Every calibration entry point (damping maps, time steps, Hertz and
-//! Thornton-Ning impact helpers, Voigt relations, compression transforms
-//! and fits; `_f32` twins) and `dc_status_description`, on any numbers,
+//! Thornton-Ning impact helpers, the Hertz restitution maps, Voigt
+//! relations, compression transforms and fits; `_f32` twins),
+//! `dc_status_description`, `dc_version` and `dc_version_string`, on any
+//! numbers, option values,
 //! NULL pointers and array lengths: a documented status, outputs untouched
 //! on error, and finite results on success (for any input; non-negative
 //! where the quantity is).
@@ -11,7 +13,7 @@ use demcontact::calibration::voigt::{
     ContactStiffness, DimensionlessGroups, ElasticModuli, Packing,
 };
 use demcontact::capi::calibration::*;
-use demcontact::capi::{dc_status_description, Status};
+use demcontact::capi::{dc_status_description, dc_version, dc_version_string, Status};
 use demcontact_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
@@ -241,10 +243,53 @@ macro_rules! run {
     }};
 }
 
+/// The Hertz restitution maps (a clamp flag, any `u32`) of one precision:
+/// restitution in [0, 1], damping fraction and Tsuji's alpha >= 0, all
+/// finite.
+macro_rules! run_hertz_restitution {
+    ($t:ty, $inp:expr, $rest:ident, $zeta:ident, $alpha:ident) => {{
+        let inp = &mut $inp;
+        let clamp = inp.option(2);
+        let zeta = inp.real(0.0, 10.0) as $t;
+        let e = inp.real(1e-6, 1.0) as $t;
+        for k in 0..3 {
+            let null = inp.one_in(16);
+            let mut out: $t = filled(0xa5);
+            let before = Snapshot::new(vec![bytes_of(&out)]);
+            let p = mut_or_null(&mut out, null);
+            let s = unsafe {
+                match k {
+                    0 => $rest(zeta, clamp, p),
+                    1 => $zeta(e, clamp, p),
+                    _ => $alpha(e, p),
+                }
+            };
+            before.check(stringify!($rest), s, vec![bytes_of(&out)]);
+            if s == Status::Ok {
+                assert!(out.is_finite() && out >= 0.0, "{k}: {out}");
+                if k == 0 {
+                    assert!(out <= 1.0, "restitution {out}");
+                }
+            }
+        }
+    }};
+}
+
 fuzz_target!(|data: &[u8]| {
     let mut inp = Input::new(data);
     let p = dc_status_description(inp.u32());
     assert!(!p.is_null());
+    // The version: a static string "major.minor.patch" matching the number.
+    let v = dc_version_string();
+    assert!(!v.is_null());
+    let text = unsafe { core::ffi::CStr::from_ptr(v) }.to_str().unwrap();
+    let parts: Vec<u32> = text.split('.').map(|x| x.parse().unwrap()).collect();
+    assert_eq!(parts.len(), 3, "{text}");
+    assert_eq!(
+        dc_version(),
+        parts[0] * 10000 + parts[1] * 100 + parts[2],
+        "{text}"
+    );
     run!(
         f64,
         inp,
@@ -325,4 +370,22 @@ fuzz_target!(|data: &[u8]| {
         dc_voigt_dimensionless_groups_f32,
         dc_voigt_predicted_groups_f32
     );
+    // Milliseconds per call (integrated collisions, a root search for the
+    // inverse): one input in four.
+    if inp.one_in(4) {
+        run_hertz_restitution!(
+            f64,
+            inp,
+            dc_hertz_restitution,
+            dc_hertz_damping_fraction_from_restitution,
+            dc_hertz_tsuji_alpha_from_restitution
+        );
+        run_hertz_restitution!(
+            f32,
+            inp,
+            dc_hertz_restitution_f32,
+            dc_hertz_damping_fraction_from_restitution_f32,
+            dc_hertz_tsuji_alpha_from_restitution_f32
+        );
+    }
 });

@@ -194,3 +194,67 @@ macro_rules! finite {
         true $(&& ($x).is_finite())*
     };
 }
+
+/// A model spec with every field of every law the descriptor knows drawn
+/// by [`Input::real`] / [`Input::option`] over the documented domain (as
+/// the `model` target draws it, in one place for the other targets).
+pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact::capi::model::ModelSpec<T> {
+    use demcontact::capi::classic_laws::*;
+    use demcontact::capi::model::*;
+    let c = T::c;
+    let mut spec = ModelSpec::<T> {
+        normal_law: inp.option(DC_NORMAL_THORNTON_NING + 1),
+        tangential_law: inp.option(DC_TANGENTIAL_MINDLIN + 1),
+        rolling_law: inp.option(DC_ROLLING_EPSD + 1),
+        adhesion_law: inp.option(DC_ADHESION_LINEAR + 1),
+        ..Default::default()
+    };
+    let modulus = inp.real(1e5, 1e12);
+    spec.hertz.effective_modulus = c(modulus);
+    spec.hertz.damping_form = inp.option(DC_HERTZ_DAMPING_TSUJI + 1);
+    spec.hertz.damping_parameter = c(inp.real(0.0, 0.99));
+    spec.hertz.clamp = inp.option(2);
+    spec.thornton_ning.effective_modulus = c(modulus);
+    spec.thornton_ning.yield_pressure = c(modulus * inp.real(1e-4, 1e-1));
+    spec.thornton_ning.max_plastic_overlap = c(inp.real(0.0, 1e-2));
+    spec.mindlin.effective_shear_modulus = c(modulus / 2.5);
+    spec.mindlin.friction = c(inp.real(0.0, 10.0));
+    spec.mindlin.damping_fraction = c(inp.real(0.0, 0.99));
+    spec.mindlin.rescale = inp.option(2);
+    spec.constant_torque.rolling_friction = c(inp.real(0.0, 0.1));
+    spec.constant_torque.dimensionless = inp.option(2);
+    spec.constant_torque.regularisation_rate = c(inp.real(0.0, 10.0));
+    spec.constant_torque.inertia_factor = c(inp.real(0.0, 1.0));
+    spec.epsd.rolling_friction = c(inp.real(0.0, 0.1));
+    spec.epsd.normal_stiffness = c(inp.real(1e2, 1e12));
+    spec.epsd.damping_fraction = c(inp.real(0.0, 0.99));
+    spec.epsd.inertia_factor = c(inp.real(0.0, 6.0));
+    spec.linear_adhesion.max_force = c(inp.real(0.0, 1.0));
+    spec.linear_adhesion.stiffness = c(inp.real(1e-3, 1e6));
+    spec.linear_adhesion.cutoff = c(inp.real(1e-9, 1e-2));
+    spec.linear_adhesion.from_cutoff = inp.option(2);
+    spec.linear_normal.stiffness = c(inp.real(1e2, 1e12));
+    spec.linear_normal.damping_fraction = c(inp.real(0.0, 0.99));
+    spec.linear_normal.clamp = inp.option(2);
+    spec.coulomb_spring.stiffness = c(inp.real(1e2, 1e12));
+    spec.coulomb_spring.friction = c(inp.real(0.0, 10.0));
+    spec.coulomb_spring.damping_fraction = c(inp.real(0.0, 0.99));
+    spec
+}
+
+/// The data of `v`, or NULL when `null` or when `v` is empty.
+pub fn slice_or_null<T>(v: &[T], null: bool) -> *const T {
+    if null || v.is_empty() {
+        core::ptr::null()
+    } else {
+        v.as_ptr()
+    }
+}
+
+/// The same value: equal bytes, or equal but for the payload or sign of
+/// NaNs (two code paths may produce different NaN bit patterns; the
+/// shortest round-trip formatting tells every other pair apart, `-0.0`
+/// from `0.0` included).
+pub fn same<T: core::fmt::Debug>(a: &T, b: &T) -> bool {
+    bytes_of(a) == bytes_of(b) || format!("{a:?}") == format!("{b:?}")
+}
