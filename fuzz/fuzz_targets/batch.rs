@@ -246,10 +246,23 @@ macro_rules! run {
                 } else {
                     break;
                 }
-                if s == Status::Ok && trusted && in_domain {
+                // In the documented domain (no hostile draw, a prepared
+                // model) every output and the history are finite.
+                if trusted && in_domain {
+                    let f = &ok_out;
                     assert!(
-                        finite!(ok_out.force, ok_out.torque_i, ok_out.torque_j, hk.tangential),
-                        "{what}: non-finite output on in-domain input"
+                        finite!(
+                            f.force,
+                            f.torque_i,
+                            f.torque_j,
+                            f.tangential_force,
+                            f.normal_force,
+                            hk.tangential,
+                            hk.rolling,
+                            hk.normal[0],
+                            hk.normal[1]
+                        ),
+                        "{what}: non-finite output on in-domain input: {f:?} {hk:?}"
                     );
                 }
             }
