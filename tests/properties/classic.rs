@@ -648,3 +648,156 @@ property!(
     ),
     thornton_ning_switches
 );
+
+/// One step of a history walk: the normal turns about `axis` by `angle`,
+/// the overlap is `overlap` times the radius (apart when negative), with
+/// approach rate `v_n`, relative velocity `v` (its tangential part is used)
+/// and relative rotation `w` (scaled by `SPEED.1 / R`).
+#[derive(Clone, Debug)]
+pub struct WalkStep {
+    axis: [f64; 3],
+    angle: f64,
+    overlap: f64,
+    v_n: f64,
+    v: [f64; 3],
+    w: [f64; 3],
+}
+
+fn walk_step() -> impl Strategy<Value = WalkStep> + Clone {
+    (
+        direction(),
+        // Mostly a small turn; one step in eight any angle, up to
+        // reversing the normal.
+        prop_oneof![7 => 0.0..=0.3f64, 1 => 0.0..=std::f64::consts::PI],
+        prop_oneof![7 => log_uniform(1e-9, 0.3), 1 => log_uniform(1e-9, 0.1).prop_map(|x| -x)],
+        -SPEED.1..=SPEED.1,
+        vector(SPEED.1),
+        vector(1.0),
+    )
+        .prop_map(|(axis, angle, overlap, v_n, v, w)| WalkStep {
+            axis,
+            angle,
+            overlap,
+            v_n,
+            v,
+            w,
+        })
+}
+
+/// `x` turned about the unit `axis` by `angle` (Rodrigues).
+fn turn(x: Vec3<f64>, axis: [f64; 3], angle: f64) -> Vec3<f64> {
+    let k = Vec3::new(axis[0], axis[1], axis[2]);
+    let (s, c) = angle.sin_cos();
+    x * c + k.cross(x) * s + k * (k.dot(x) * (1.0 - c))
+}
+
+/// History invariants along random walks in which the normal rotates
+/// (small turns and, one step in eight, any turn), the overlap loads,
+/// unloads and separates, with any tangential velocity and rotation
+/// (host-given contacts through `dc_model_evaluate`; Mindlin's tangential
+/// law, EPSD or constant-torque rolling, no adhesion). After every step:
+///
+/// - Mindlin's stored force lies in the tangent plane: `|F . n| <= 32 eps`
+///   of the terms (the force before, rotated to within `eps |F| / |F_plane|`
+///   of the plane, capped at `1 / sqrt(eps)` by the drop of nearly parallel
+///   histories; the force after; the increment `k_t |v_t| dt` and the
+///   viscous part `c_t |v_t|`), as for the Coulomb spring
+///   (`coulomb.rs`), which checks one step, not walks;
+/// - its Coulomb cap: `|F_t| <= mu |F_n|`, and without tangential damping
+///   the stored force itself `|F| <= mu |F_n|` (to 16 eps);
+/// - EPSD's stored spring torque lies in the tangent plane (the same bound
+///   with the increment `k_r |w| dt`: the rolling part of `w` is in the
+///   plane to `eps |w|`) and never exceeds its cap
+///   `mu_r' R* |F_n|`; constant torque keeps no history (exactly zero).
+fn history_walk<T: CApi>(k: &(Classic, f64, f64, Vec<WalkStep>)) -> Result<(), TestCaseError> {
+    let (c, r, rho, steps) = k;
+    let mut c = c.clone();
+    c.tangential = DC_TANGENTIAL_MINDLIN;
+    if c.rolling == DC_ROLLING_NONE {
+        c.rolling = DC_ROLLING_EPSD;
+    }
+    c.adhesion = false;
+    let r = *r;
+    let m = prepared::<T>(&c, r)?;
+    // Two equal spheres: R* = R / 2, m* = m / 2.
+    let (rs, ms) = (0.5 * r, 0.5 * sphere_mass(r, *rho));
+    let dt = c.dt(ms, r);
+    let e = eps::<T>();
+    let mut n = Vec3::new(0.0, 0.0, 1.0);
+    let mut h = ContactHistory::<T>::default();
+    for s in steps {
+        n = turn(n, s.axis, s.angle);
+        n = n * (1.0 / n.norm());
+        let delta = s.overlap * r;
+        let v = Vec3::new(s.v[0], s.v[1], s.v[2]);
+        let vt = v.reject(n);
+        let w = Vec3::new(s.w[0], s.w[1], s.w[2]) * (SPEED.1 / r);
+        let contact = Contact::<T> {
+            overlap: T::c(delta),
+            normal: v3(n.to_array()),
+            approach_rate: T::c(s.v_n),
+            tangential_velocity: v3(vt.to_array()),
+            relative_rotation: v3(w.to_array()),
+            effective_radius: T::c(rs),
+            effective_mass: T::c(ms),
+            lever_i: T::c(r),
+            lever_j: T::c(r),
+        };
+        let before = h;
+        let mut out = ContactForces::default();
+        prop_assert_eq!(
+            unsafe { T::evaluate(&m, &contact, T::c(dt), &mut h, &mut out) },
+            Status::Ok
+        );
+        prop_assert!(all_finite(&out, &h), "{out:?} {h:?}");
+        let fn_abs = out.normal_force.to_f64().abs();
+        let cap = c.friction * fn_abs * (1.0 + 16.0 * e) + 1e-300;
+        let ft = wide(out.tangential_force).norm();
+        prop_assert!(ft <= cap, "|F_t| {ft} > mu |F_n| = {cap}");
+        let xi = wide(h.tangential);
+        if c.zeta_t == 0.0 {
+            prop_assert!(xi.norm() <= cap, "stored |F| {} > {cap}", xi.norm());
+        }
+        // The rounding budget of the tangent-plane test (see above).
+        let tilted = |old: Vec3<f64>, new: Vec3<f64>| {
+            let plane = old.reject(n).norm();
+            let tilt = if plane > 0.0 { old.norm() / plane } else { 1.0 };
+            (old.norm() + new.norm()) * tilt.min(1.0 / e.sqrt())
+        };
+        let a = (rs * delta.max(0.0)).sqrt();
+        let kt = 8.0 * c.modulus / 2.5 * a;
+        let ct = 2.0 * c.zeta_t * (kt * ms).sqrt();
+        let size = tilted(wide(before.tangential), xi) + vt.norm() * (kt * dt + ct);
+        prop_assert!(
+            xi.dot(n).abs() <= 32.0 * e * size,
+            "stored force off the tangent plane: F . n = {} of {size}",
+            xi.dot(n)
+        );
+        let mr = wide(h.rolling);
+        if c.rolling == DC_ROLLING_CONSTANT_TORQUE {
+            prop_assert_eq!(h.rolling, Vec3::ZERO);
+        } else {
+            let kr = 2.25 * (c.modulus * r) * c.rolling_friction.powi(2) * rs * rs;
+            // The rolling rate w - (w . n) n is in the plane to eps |w|.
+            let size = tilted(wide(before.rolling), mr) + w.norm() * kr * dt;
+            prop_assert!(
+                mr.dot(n).abs() <= 32.0 * e * size,
+                "rolling spring off the tangent plane: M . n = {} of {size}",
+                mr.dot(n)
+            );
+            let cap_r = c.rolling_friction * rs * fn_abs * (1.0 + 16.0 * e) + 1e-300;
+            prop_assert!(mr.norm() <= cap_r, "rolling spring {} > {cap_r}", mr.norm());
+        }
+    }
+    Ok(())
+}
+property!(
+    history_walk_tangent_plane_and_caps,
+    (
+        classic(),
+        in_range(RADIUS),
+        in_range(DENSITY),
+        prop::collection::vec(walk_step(), 1..12)
+    ),
+    history_walk
+);

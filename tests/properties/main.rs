@@ -26,13 +26,30 @@ mod common;
 /// `body::<T>(&input)` (returning `Result<(), TestCaseError>`) on inputs
 /// drawn from `strategy`. `property!(once: ...)` makes one test `name::run`
 /// calling a non-generic `body(&input)` (for comparisons of the two
-/// precisions, and f64-only checks).
+/// precisions, and f64-only checks). `property!(cases / 10: ...)` runs a
+/// tenth of the cases (at least 16), for properties of whole packings.
 macro_rules! property {
     ($name:ident, $strategy:expr, $body:ident) => {
         mod $name {
             #[allow(unused_imports)]
             use super::*;
             proptest::proptest! {
+                #[test]
+                fn in_f64(input in $strategy) { $body::<f64>(&input)?; }
+                #[test]
+                fn in_f32(input in $strategy) { $body::<f32>(&input)?; }
+            }
+        }
+    };
+    (cases / $div:literal: $name:ident, $strategy:expr, $body:ident) => {
+        mod $name {
+            #[allow(unused_imports)]
+            use super::*;
+            proptest::proptest! {
+                #![proptest_config(proptest::test_runner::Config {
+                    cases: (proptest::test_runner::Config::default().cases / $div).max(16),
+                    ..Default::default()
+                })]
                 #[test]
                 fn in_f64(input in $strategy) { $body::<f64>(&input)?; }
                 #[test]
@@ -62,6 +79,7 @@ mod geometry;
 mod helpers;
 mod linear;
 mod truncated_sphere;
+mod voronoi;
 
 use demcontact::Real;
 
