@@ -121,11 +121,14 @@ macro_rules! run {
         };
 
         // Gathered (NULL index list) or indexed, possibly beyond the arrays,
-        // and one time in 64 beyond DC_VORONOI_MAX_INPUTS.
+        // and one time in 256 beyond DC_VORONOI_MAX_INPUTS.
         let nulls = inp.u32();
         let mut ids: Vec<u32> = Vec::new();
         let indexed = inp.one_in(2);
-        if inp.one_in(64) {
+        // One byte value in 256 (not zero: past the end of the data every
+        // byte is 0, and `one_in` is then always true).
+        let huge = inp.u8() == 0xa5;
+        if huge {
             ids = vec![0; DC_VORONOI_MAX_INPUTS as usize + 1 - n_walls.min(1)];
         } else if indexed {
             let n_ids = usize::from(inp.u8() % 64);
@@ -145,7 +148,10 @@ macro_rules! run {
             1 => usize::from(inp.u8()) % (n_points + 1),
             _ => n_points,
         };
+        // Beyond the input capacity, no per-neighbour outputs (65536 of
+        // them would be 8 MiB to fill and compare on every such input).
         let n_nf = match inp.u8() % 8 {
+            _ if huge => 0,
             0 => 0,
             1 => usize::from(inp.u8()) % (count + 2),
             _ => count,
