@@ -374,7 +374,7 @@ fn permutation_invariant<T: Real>(p: &Packing) -> Result<(), TestCaseError> {
         let mut v: Vec<(Option<usize>, Option<usize>, f64)> = (0..c.faces.len())
             .map(|k| (c.partner[k], c.wall[k], c.faces[k].area.to_f64()))
             .collect();
-        v.sort_by(|x, y| (x.0, x.1).cmp(&(y.0, y.1)));
+        v.sort_by_key(|x| (x.0, x.1));
         v
     };
     prop_assert_eq!(key(&a), key(&b));
