@@ -371,8 +371,10 @@ fuzz_target!(|data: &[u8]| {
         dc_voigt_predicted_groups_f32
     );
     // Milliseconds per call (integrated collisions, a root search for the
-    // inverse): one input in four.
-    if inp.one_in(4) {
+    // inverse; at one input in four the target ran 200 inputs a second):
+    // one input in 32 (a byte of 1 mod 32, so not on exhausted data, where
+    // every byte is 0).
+    if inp.u8() % 32 == 1 {
         run_hertz_restitution!(
             f64,
             inp,
