@@ -1,5 +1,5 @@
-//! `dc_voronoi_cell_compute`, `dc_voronoi_volume_linear` and their `_f32`
-//! twins: arbitrary neighbour lists (random, coincident with the particle,
+//! `dc_voronoi_cell_compute`, `dc_voronoi_cell_compute_list`,
+//! `dc_voronoi_volume_linear` and their `_f32` twins: arbitrary neighbour lists (random, coincident with the particle,
 //! duplicated, on a shell around it so that the face capacity is exceeded,
 //! on lattice points so that planes pass through vertices, huge and tiny
 //! offsets, non-finite components), gathered or indexed (indices beyond
@@ -15,7 +15,10 @@
 //! areas >= 0, an empty cell without faces, shared face areas summing to at
 //! most the surface area; for in-domain input every output finite; the
 //! linear volume with zero displacements equals the cell's volume with a
-//! zero error estimate.
+//! zero error estimate. The face list of the same input: the same cell, its
+//! entries the per-neighbour faces, summing to the surface area, never
+//! written beyond its capacity, and only `DC_STATUS_ERR_CAPACITY` (for a
+//! capacity below the face count) where the per-neighbour call succeeded.
 #![no_main]
 
 use demcontact::capi::voronoi::*;
@@ -38,7 +41,8 @@ fn unit(inp: &mut Input) -> f64 {
 }
 
 macro_rules! run {
-    ($t:ty, $cell:ty, $face:ty, $compute:ident, $linear:ident, $inp:expr) => {{
+    ($t:ty, $cell:ty, $face:ty, $entry:ty, $compute:ident, $list:ident, $linear:ident,
+     $inp:expr) => {{
         let inp = &mut $inp;
         // Everything in units of a length scale L around the particle.
         let scale = inp.real(1e-6, 1e3);
@@ -321,6 +325,107 @@ macro_rules! run {
             }
         }
 
+        // The same cell as a compact face list.
+        let capacity = match inp.u8() % 4 {
+            0 => usize::from(inp.u8() % 8),
+            _ => DC_VORONOI_MAX_FACES as usize,
+        };
+        let mut cell2: $cell = filled(0xa5);
+        let mut list: Vec<$entry> = vec![filled(0x5a); capacity + 2];
+        let mut n_faces: usize = 0xa5a5;
+        let before = Snapshot::new(vec![
+            bytes_of(&cell2),
+            list.iter().flat_map(bytes_of).collect(),
+            bytes_of(&n_faces),
+        ]);
+        let listp = if bit(9) || capacity == 0 && inp.one_in(2) {
+            core::ptr::null_mut()
+        } else {
+            list.as_mut_ptr()
+        };
+        let s2 = unsafe {
+            $list(
+                mut_or_null(&mut *ws, bit(0)),
+                options,
+                ptr_or_null(&c, bit(1)),
+                radius,
+                slice_or_null(&positions, bit(2)),
+                n_points,
+                slice_or_null(&radii, bit(3)),
+                n_radii,
+                if indexed {
+                    slice_or_null(&ids, bit(4))
+                } else {
+                    core::ptr::null()
+                },
+                if indexed { ids.len() } else { 0 },
+                slice_or_null(&walls, bit(5)),
+                n_walls,
+                cutoff,
+                max_radius,
+                mut_or_null(&mut cell2, bit(8)),
+                listp,
+                capacity,
+                mut_or_null(&mut n_faces, bit(10)),
+            )
+        };
+        let what2 = stringify!($list);
+        before.check(
+            what2,
+            s2,
+            vec![
+                bytes_of(&cell2),
+                list.iter().flat_map(bytes_of).collect(),
+                bytes_of(&n_faces),
+            ],
+        );
+        assert!(
+            list[capacity..]
+                .iter()
+                .all(|e| bytes_of(e) == vec![0x5a; core::mem::size_of::<$entry>()]),
+            "{what2}: written past the capacity"
+        );
+        if s2 == Status::Ok {
+            let k = n_faces;
+            assert!(
+                k <= capacity && k == cell2.faces as usize,
+                "{what2}: {k} faces of {capacity}"
+            );
+            if computed {
+                assert!(
+                    same(&cell2, &cell),
+                    "{what2}: cell differs: {cell2:?} vs {cell:?}"
+                );
+            }
+            let mut sum = 0.0f64;
+            for e in &list[..k] {
+                assert!(e.kind <= 2 && e.face.shared == 1, "{what2}: entry {e:?}");
+                sum += f64::from(e.face.area);
+                if computed && faces_written && e.kind == DC_VORONOI_SOURCE_NEIGHBOUR {
+                    let j = e.index as usize;
+                    assert!(
+                        j < n_nf && same(&e.face, &nf[j]),
+                        "{what2}: entry {e:?} vs {:?}",
+                        nf.get(j)
+                    );
+                }
+            }
+            // (Offsets of 1e30 overflow f32 areas to inf: compared when finite.)
+            if finite_input && cell2.surface_area.is_finite() {
+                let surface = f64::from(cell2.surface_area);
+                assert!(
+                    (sum - surface).abs() <= 64.0 * f64::from(eps) * surface + f64::MIN_POSITIVE,
+                    "{what2}: entries sum to {sum}, surface {surface}"
+                );
+            }
+        } else if computed && !bit(9) && !bit(10) && !listp.is_null() {
+            assert!(
+                s2 == Status::ErrCapacity && capacity < cell.faces as usize,
+                "{what2}: {s2:?} although the cell was computed ({} faces, capacity {capacity})",
+                cell.faces
+            );
+        }
+
         // The linearised volume: of the cell and faces just computed, or of
         // garbage (then no promise but the status and untouched outputs).
         let mut garbage = !computed;
@@ -447,7 +552,9 @@ fuzz_target!(|data: &[u8]| {
             f64,
             dc_voronoi_cell,
             dc_voronoi_face,
+            dc_voronoi_face_entry,
             dc_voronoi_cell_compute,
+            dc_voronoi_cell_compute_list,
             dc_voronoi_volume_linear,
             inp
         );
@@ -456,7 +563,9 @@ fuzz_target!(|data: &[u8]| {
             f32,
             dc_voronoi_cell_f32,
             dc_voronoi_face_f32,
+            dc_voronoi_face_entry_f32,
             dc_voronoi_cell_compute_f32,
+            dc_voronoi_cell_compute_list_f32,
             dc_voronoi_volume_linear_f32,
             inp
         );
