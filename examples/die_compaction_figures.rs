@@ -143,6 +143,22 @@ fn legend_line(colour: RGBColor, dashed: bool) -> impl Fn((i32, i32)) -> PathEle
     }
 }
 
+/// The legend box of `chart`, in its upper right corner.
+fn legend<'a, DB: DrawingBackend + 'a, X: Ranged, Y: Ranged>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+) -> Result<(), Box<dyn Error>>
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
 /// Curves of `name` against height, one per run.
 fn draw_curves<DB: DrawingBackend>(
     chart: &mut ChartContext<
@@ -235,12 +251,7 @@ fn main() -> Result<(), Box<dyn Error>> {
                 move |c| Circle::new(c, 1, colour.filled()),
             ))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart)?;
         note.draw(&Text::new(
             "dotted: zero-porosity height of each case (N V_s / A; V_s = V_p0 for NP)",
             (80, 8),
@@ -286,12 +297,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             6,
             |c| Circle::new(c, 1, BLACK.filled()),
         ))?;
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart)?;
         note.draw(&Text::new(
             "dashed: 4.5 (jamming, seed 000 sec. 5.2); dotted: 9 (incipient elastic)",
             (80, 8),
@@ -344,12 +350,7 @@ fn main() -> Result<(), Box<dyn Error>> {
                 colour.stroke_width(2),
             ))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart)?;
         root.present()?;
     }
 
@@ -397,12 +398,7 @@ fn main() -> Result<(), Box<dyn Error>> {
                     .legend(legend_line(colour, false));
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart)?;
         let mut chart = ChartBuilder::on(&right)
             .caption(
                 "kinetic energy / work done by the punch",
@@ -439,12 +435,7 @@ fn main() -> Result<(), Box<dyn Error>> {
                     .legend(legend_line(colour, false));
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart)?;
         root.present()?;
 
         // Differences between the scalings: pressure at equal height

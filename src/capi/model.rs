@@ -407,12 +407,13 @@ pub(crate) trait ModelVisitor<T: Real> {
 
 /// The normal slot of a prepared model.
 pub(crate) struct NormalSlot<'a, T>(&'a Prepared<T>);
-/// The tangential slot of a prepared model. `INLINE`: the law is inlined
-/// into the caller instead of called out of line (see
-/// [`tangential_out_of_line`] and [`Prepared::visit`]).
-pub(crate) struct TangentialSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
-/// The rolling slot of a prepared model (`INLINE` as for the tangential
-/// slot).
+/// The tangential slot of a prepared model, its law called out of line
+/// (see [`tangential_out_of_line`]; the batch loop uses the concrete law
+/// instead, [`Prepared::visit`]).
+pub(crate) struct TangentialSlot<'a, T>(&'a Prepared<T>);
+/// The rolling slot of a prepared model. `INLINE`: the law is inlined into
+/// the caller (the batch loop, [`Prepared::visit`]) instead of called out
+/// of line (the single-contact entry points, [`rolling_out_of_line`]).
 pub(crate) struct RollingSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
 /// The adhesion slot of a prepared model.
 pub(crate) struct AdhesionSlot<'a, T>(&'a Prepared<T>);
@@ -429,18 +430,12 @@ impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
     }
 }
 
-impl<T: Real, const INLINE: bool> TangentialLaw<T> for TangentialSlot<'_, T, INLINE> {
+impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
     #[inline(always)]
     fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
-        match (self.0.tangential_law, INLINE) {
-            (DC_TANGENTIAL_LINEAR_COULOMB, true) => self.0.coulomb.tangential_force(c, f_n, h, dt),
-            (DC_TANGENTIAL_MINDLIN, true) => self.0.mindlin.tangential_force(c, f_n, h, dt),
-            (DC_TANGENTIAL_LINEAR_COULOMB, false) => {
-                tangential_out_of_line(&self.0.coulomb, c, f_n, h, dt)
-            }
-            (DC_TANGENTIAL_MINDLIN, false) => {
-                tangential_out_of_line(&self.0.mindlin, c, f_n, h, dt)
-            }
+        match self.0.tangential_law {
+            DC_TANGENTIAL_LINEAR_COULOMB => tangential_out_of_line(&self.0.coulomb, c, f_n, h, dt),
+            DC_TANGENTIAL_MINDLIN => tangential_out_of_line(&self.0.mindlin, c, f_n, h, dt),
             _ => Vec3::ZERO,
         }
     }

@@ -552,7 +552,6 @@ unsafe fn cell_compute<T: Out>(
     wall_faces: *mut T::Face,
     n_wall_faces: usize,
 ) -> Result<(), Error> {
-    non_null(inputs.workspace)?;
     non_null(cell_out)?;
     // SAFETY: forwarded contract.
     let count = unsafe { inputs.count() }?;
@@ -602,7 +601,6 @@ unsafe fn cell_compute_list<T: Out>(
     capacity: usize,
     n_faces: *mut usize,
 ) -> Result<(), Error> {
-    non_null(inputs.workspace)?;
     non_null(cell_out)?;
     non_null(n_faces)?;
     buffer(faces, capacity)?;

@@ -2214,73 +2214,38 @@ pub(crate) mod tests {
         check_structure(&cell, 1e-5);
         assert_eq!(cell.degenerate_cuts(), 0);
         // Particle touching a wall, walls through vertices and edges.
-        let walls = [
-            wall::<T>([0.0, 0.0, -r], [0.0, 0.0, 1.0]),
-            wall::<T>([r, r, 0.0], [-1.0, -1.0, 0.0]),
-            wall::<T>([r, r, r], [-1.0, -1.0, -1.0]),
-        ];
-        cell.compute(
-            Tessellation::Voronoi,
-            Vec3::ZERO,
-            T::c(r),
-            &nb,
-            &[],
-            &walls,
-            T::c(2.0),
-        )
-        .unwrap();
+        let with_walls = |cell: &mut Cell<T>, walls: &[Wall<T>]| {
+            cell.compute(
+                Tessellation::Voronoi,
+                Vec3::ZERO,
+                T::c(r),
+                &nb,
+                &[],
+                walls,
+                T::c(2.0),
+            )
+            .unwrap();
+        };
+        with_walls(
+            &mut cell,
+            &[
+                wall::<T>([0.0, 0.0, -r], [0.0, 0.0, 1.0]),
+                wall::<T>([r, r, 0.0], [-1.0, -1.0, 0.0]),
+                wall::<T>([r, r, r], [-1.0, -1.0, -1.0]),
+            ],
+        );
         assert!(close(cell.volume().to_f64(), 1.0, tol));
         assert_eq!(cell.face_count(), 6);
         // A wall cutting the cube in half through the centre; the particle's
         // centre on the wall.
-        let half = [wall::<T>([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])];
-        cell.compute(
-            Tessellation::Voronoi,
-            Vec3::ZERO,
-            T::c(r),
-            &nb,
-            &[],
-            &half,
-            T::c(2.0),
-        )
-        .unwrap();
+        with_walls(&mut cell, &[wall::<T>([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])]);
         assert!(close(cell.volume().to_f64(), 0.5, tol));
         // Centre outside the wall: the cell is what lies inside.
-        let beyond = [wall::<T>([0.0, 0.0, 0.25], [0.0, 0.0, 1.0])];
-        cell.compute(
-            Tessellation::Voronoi,
-            Vec3::ZERO,
-            T::c(r),
-            &nb,
-            &[],
-            &beyond,
-            T::c(2.0),
-        )
-        .unwrap();
+        with_walls(&mut cell, &[wall::<T>([0.0, 0.0, 0.25], [0.0, 0.0, 1.0])]);
         assert!(close(cell.volume().to_f64(), 0.25, tol));
-        let gone = [wall::<T>([0.0, 0.0, 0.5], [0.0, 0.0, 1.0])];
-        cell.compute(
-            Tessellation::Voronoi,
-            Vec3::ZERO,
-            T::c(r),
-            &nb,
-            &[],
-            &gone,
-            T::c(2.0),
-        )
-        .unwrap();
+        with_walls(&mut cell, &[wall::<T>([0.0, 0.0, 0.5], [0.0, 0.0, 1.0])]);
         assert_eq!(cell.volume(), T::ZERO);
-        let far = [wall::<T>([0.0, 0.0, 0.7], [0.0, 0.0, 1.0])];
-        cell.compute(
-            Tessellation::Voronoi,
-            Vec3::ZERO,
-            T::c(r),
-            &nb,
-            &[],
-            &far,
-            T::c(2.0),
-        )
-        .unwrap();
+        with_walls(&mut cell, &[wall::<T>([0.0, 0.0, 0.7], [0.0, 0.0, 1.0])]);
         assert!(cell.is_empty());
         assert_eq!(cell.volume(), T::ZERO);
         assert_eq!(cell.faces().count(), 0);
