@@ -404,3 +404,99 @@ fn mindlin_oblique_impact_sticking_limit() {
     assert!((beta[0] - 1.0).abs() < 3e-3, "beta {beta:?}");
     assert!(beta[1].abs() < 1.0, "beta {beta:?}");
 }
+
+/// The normal force of a model prepared through the C ABI
+/// (`dc_model_prepare`), evaluated by `dc_model_evaluate`: the law the C
+/// host gets, for the integrator above.
+#[derive(Clone, Copy)]
+struct Prepared(demcontact::capi::model::ModelF64);
+
+impl NormalLaw<f64> for Prepared {
+    fn normal_force(&self, c: &demcontact::geometry::Contact<f64>, state: &mut [f64; 2]) -> f64 {
+        let mut h = ContactHistory::<f64> {
+            normal: *state,
+            ..Default::default()
+        };
+        let mut out = ContactForces::<f64>::default();
+        // SAFETY: valid pointers to live locals.
+        let s = unsafe {
+            demcontact::capi::model::dc_model_evaluate(&self.0, c, 0.0, &mut h, &mut out)
+        };
+        assert_eq!(s, demcontact::capi::Status::Ok);
+        *state = h.normal;
+        out.normal_force
+    }
+}
+
+/// A Hertz model (E* = 1e9 Pa) prepared through the C ABI with the damping
+/// form `form` and parameter `p`: the status and the model.
+fn prepare_hertz_c(form: u32, p: f64, clamp: bool) -> (demcontact::capi::Status, Prepared) {
+    use demcontact::capi::classic_laws::DC_NORMAL_HERTZ;
+    use demcontact::capi::model::{dc_model_prepare, ModelF64, ModelSpec};
+    let mut spec = ModelSpec::<f64> {
+        normal_law: DC_NORMAL_HERTZ,
+        ..Default::default()
+    };
+    spec.hertz.effective_modulus = 1e9;
+    spec.hertz.damping_form = form;
+    spec.hertz.damping_parameter = p;
+    spec.hertz.clamp = u32::from(clamp);
+    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut field = 0u32;
+    // SAFETY: valid pointers to live locals.
+    let s = unsafe { dc_model_prepare(&spec, &mut m, &mut field) };
+    (s, Prepared(m))
+}
+
+/// The restitution a normal law delivers in a head-on impact at 1 m/s of
+/// spheres of radii 1 mm and 2 mm (density 2500 kg/m^3), integrated by
+/// [`collide`] at the step `t_c / steps`, `t_c` the undamped Hertz
+/// duration with E* = 1e9 Pa.
+fn delivered<N: NormalLaw<f64>>(law: N, steps: f64) -> f64 {
+    let v = 1.0;
+    let (a, b) = head_on(v, 1e-3, 2e-3, 2500.0);
+    let r = demcontact::geometry::effective_radius(a.radius, b.radius);
+    let m = demcontact::geometry::effective_mass(a.mass, b.mass);
+    let tc = Hertz::new(1e9, HertzDamping::None, false)
+        .unwrap()
+        .contact_duration(r, m, v)
+        .unwrap();
+    let model = Model {
+        normal: law,
+        tangential: (),
+        rolling: (),
+        adhesion: (),
+    };
+    let out = collide(&model, a, Some(b), None, tc / steps, 0.0);
+    (out.b.unwrap().v.x - out.a.v.x) / v
+}
+
+/// `DC_HERTZ_DAMPING_RESTITUTION` through the C ABI: the prepared model
+/// delivers the requested restitution in an integrated impact, converging
+/// with the step (this integrator is first order in the dashpot; the
+/// 1e-5 check at a fine step is `examples/restitution_table.rs`), and
+/// targets below the documented lower end are refused (1e-9 used to be
+/// accepted and then delivered 7.6e-6 unclamped, 2.5e-3 clamped).
+#[test]
+fn hertz_restitution_form_delivers_the_request() {
+    use demcontact::capi::classic_laws::DC_HERTZ_DAMPING_RESTITUTION;
+    use demcontact::capi::Status;
+    for &clamp in &[false, true] {
+        for &e in &[0.9, 0.3, 0.01] {
+            let (s, law) = prepare_hertz_c(DC_HERTZ_DAMPING_RESTITUTION, e, clamp);
+            assert_eq!(s, Status::Ok);
+            let coarse = (delivered(law, 2000.0) - e) / e;
+            let fine = (delivered(law, 8000.0) - e) / e;
+            assert!(fine.abs() < 2e-3, "{clamp} {e}: {fine}");
+            // First order: the error shrinks about fourfold.
+            assert!(
+                fine.abs() < 0.4 * coarse.abs(),
+                "{clamp} {e}: {coarse} {fine}"
+            );
+        }
+        for &e in &[1e-9, 1e-7, 1e-4] {
+            let (s, _) = prepare_hertz_c(DC_HERTZ_DAMPING_RESTITUTION, e, clamp);
+            assert_eq!(s, Status::ErrNoSolution, "{clamp} {e}");
+        }
+    }
+}

@@ -42,14 +42,15 @@ pub struct LinearAdhesion<T> {
 impl<T: Real> LinearAdhesion<T> {
     /// Prepares the law from `f_0` (N, >= 0) and `k_c` (N/m, > 0).
     ///
-    /// `Err(NonFinite)` for NaN/inf (also a cut-off `f_0 / k_c` that
-    /// overflows), `Err(OutOfDomain)` otherwise out of domain.
+    /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` otherwise out of
+    /// domain, and for finite inputs whose cut-off `f_0 / k_c` overflows
+    /// (a tiny `k_c`: the law would reach infinitely far).
     pub fn new(max_force: T, stiffness: T) -> Result<Self, Error> {
         let f0 = non_negative(max_force)?;
         let k = positive(stiffness)?;
         let cutoff = f0 / k;
         if !cutoff.is_finite() {
-            return Err(Error::NonFinite);
+            return Err(Error::OutOfDomain);
         }
         Ok(Self {
             max_force: f0,
@@ -63,7 +64,8 @@ impl<T: Real> LinearAdhesion<T> {
     pub fn with_cutoff(max_force: T, cutoff: T) -> Result<Self, Error> {
         let f0 = positive(max_force)?;
         let s = positive(cutoff)?;
-        let law = Self::new(f0, f0 / s)?;
+        // A slope that overflows (or underflows to 0) is out of domain.
+        let law = Self::new(f0, crate::error::positive_result(f0 / s)?)?;
         Ok(Self { cutoff: s, ..law })
     }
 
@@ -82,7 +84,11 @@ impl<T: Real> LinearAdhesion<T> {
         let bo = non_negative(bond_number)?;
         let m = positive(mass)?;
         let g = positive(gravity)?;
-        Self::new(bo * m * g, stiffness)
+        let f0 = bo * m * g;
+        if !f0.is_finite() {
+            return Err(Error::OutOfDomain);
+        }
+        Self::new(f0, stiffness)
     }
 
     /// Attraction magnitude (N, >= 0) at overlap `delta` (m; negative is a
@@ -148,9 +154,21 @@ mod tests {
             LinearAdhesion::with_cutoff(T::ONE, T::c(f64::NAN)),
             Err(Error::NonFinite)
         );
+        // Finite inputs whose cut-off, slope or f_0 overflows: out of
+        // domain, not NonFinite (they are finite).
         assert_eq!(
             LinearAdhesion::new(T::MAX, T::c(1e-3)),
-            Err(Error::NonFinite)
+            Err(Error::OutOfDomain)
+        );
+        let tiny = T::c(f64::from_bits(1)).max(T::MIN_POSITIVE * T::EPSILON);
+        assert_eq!(LinearAdhesion::new(T::ONE, tiny), Err(Error::OutOfDomain));
+        assert_eq!(
+            LinearAdhesion::with_cutoff(T::MAX, tiny),
+            Err(Error::OutOfDomain)
+        );
+        assert_eq!(
+            LinearAdhesion::from_bond_number(T::MAX, T::MAX, T::ONE, T::ONE),
+            Err(Error::OutOfDomain)
         );
     }
 

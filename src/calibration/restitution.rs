@@ -56,8 +56,7 @@ pub fn linear_damping_fraction<T: Real>(restitution: T) -> Result<T, Error> {
 ///
 /// Domain: `zeta >= 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
 pub fn hertz<T: Real>(damping_fraction: T, clamp: bool) -> Result<T, Error> {
-    let zeta = non_negative(damping_fraction)?;
-    crate::normal::hertz::restitution_from_alpha(zeta * T::c(6.0).sqrt(), clamp)
+    crate::normal::hertz::restitution_from_damping_fraction(damping_fraction, clamp)
 }
 
 /// Damping fraction `zeta` of the damped Hertz law that gives restitution
@@ -112,15 +111,32 @@ pub fn thornton_ning_from_speed_ratio<T: Real>(speed_ratio: T) -> Result<T, Erro
     Ok(tn_closed_form(r))
 }
 
-/// The closed form for `r > 0` (1 for `r >= 1`).
+/// The closed form for `r > 0` (1 for `r >= 1`); positive for every
+/// positive `r`, subnormal included.
 fn tn_closed_form<T: Real>(r: T) -> T {
     if r >= T::ONE {
         return T::ONE;
     }
+    tn_closed_form_q(r.sqrt().sqrt(), r)
+}
+
+/// The closed form from `q = r^(1/4)` and `r` (`r` may have underflowed to
+/// 0 when `q` is tiny): the factor `(r / (r + ...))^(1/4)` is taken as
+/// `q / (r + ...)^(1/4)`, so that it does not underflow to 0 for a tiny `r`
+/// (`e ~ 1.185 q` there).
+fn tn_closed_form_q<T: Real>(q: T, r: T) -> T {
     let r2 = r * r;
     let lead = (T::c(6.0) * T::c(3.0).sqrt() / T::c(5.0)).sqrt();
-    let tail = r / (r + T::TWO * (T::c(1.2) - r2 / T::c(5.0)).sqrt());
-    (lead * (T::ONE - r2 / T::c(6.0)).sqrt() * tail.sqrt().sqrt()).min(T::ONE)
+    let denominator = r + T::TWO * (T::c(1.2) - r2 / T::c(5.0)).sqrt();
+    let tail = r / denominator;
+    // Where the quotient is a normal number, its fourth root as it always
+    // was (bit for bit); below, the root of the quotient from q.
+    let root = if tail >= T::MIN_POSITIVE {
+        tail.sqrt().sqrt()
+    } else {
+        q / denominator.sqrt().sqrt()
+    };
+    (lead * (T::ONE - r2 / T::c(6.0)).sqrt() * root).min(T::ONE)
 }
 
 /// Thornton-Ning restitution of a head-on impact at relative normal speed
@@ -147,7 +163,13 @@ pub fn thornton_ning<T: Real>(
     if v <= vy {
         return Ok(T::ONE);
     }
-    Ok(tn_closed_form(vy / v))
+    // r = v_y / v may underflow (a tiny v_y, a huge v); its fourth root,
+    // which sets e there, does not.
+    let r = vy / v;
+    if r >= T::MIN_POSITIVE {
+        return Ok(tn_closed_form(r));
+    }
+    Ok(tn_closed_form_q(vy.sqrt().sqrt() / v.sqrt().sqrt(), r))
 }
 
 /// The speed ratio `r = v_y / v_i` in `(0, 1]` at which the Thornton-Ning
@@ -358,6 +380,37 @@ mod tests {
     #[test]
     fn check_values_and_inverse_f32() {
         checks::<f32>(2e-6, 1e-5);
+    }
+
+    #[test]
+    fn extreme_speed_ratios_are_positive() {
+        // The smallest subnormal ratio: e ~ 1.185 r^(1/4) (was 0 with OK).
+        let r = f64::from_bits(1);
+        let e = thornton_ning_from_speed_ratio(r).unwrap();
+        let expect = (6.0 * 3f64.sqrt() / 5.0).sqrt()
+            * (r.sqrt().sqrt() / (2.0 * 1.2f64.sqrt()).sqrt().sqrt());
+        assert!(rel(e, expect) < 1e-15, "{e}");
+        let e32 = thornton_ning_from_speed_ratio(f32::from_bits(1)).unwrap();
+        assert!(e32 > 0.0);
+        // A tiny yield speed against a huge impact speed: v_y / v_i
+        // underflows, the restitution does not.
+        let (es, py, rs, ms) = (1e12, 1e2, 1e-6, 1.0);
+        let vy = thornton_ning_yield_velocity(es, py, rs, ms).unwrap();
+        assert!(vy / 1e300 == 0.0);
+        let e = thornton_ning(es, py, rs, ms, 1e300).unwrap();
+        let q = vy.sqrt().sqrt() / 1e75;
+        assert!(e > 0.0 && rel(e, 1.185 * q) < 1e-3, "{vy} {e}");
+        // f32: the same at the ends of its range.
+        let e = thornton_ning(1e12f32, 1e2, 1e-6, 1.0, 3e38).unwrap();
+        assert!(e > 0.0, "{e}");
+        // Bit-identical to the former evaluation where it did not underflow.
+        for &r in &[0.999f64, 0.5, 0.1, 1e-3, 1e-9, 1e-100] {
+            let r2 = r * r;
+            let lead = (6.0 * 3f64.sqrt() / 5.0).sqrt();
+            let tail = r / (r + 2.0 * (1.2 - r2 / 5.0).sqrt());
+            let old = (lead * (1.0 - r2 / 6.0).sqrt() * tail.sqrt().sqrt()).min(1.0);
+            assert_eq!(thornton_ning_from_speed_ratio(r).unwrap(), old, "{r}");
+        }
     }
 
     #[test]

@@ -44,15 +44,21 @@ pub const DC_HERTZ_DAMPING_CRITICAL_FRACTION: u32 = 1;
 /// Hertz damping form: `damping_parameter` is Tsuji's `alpha >= 0`,
 /// `c_n = alpha sqrt(m* F_e / delta)`.
 pub const DC_HERTZ_DAMPING_TSUJI: u32 = 2;
-/// Hertz damping form: `damping_parameter` is the restitution `e` in
-/// (0, 1]; the critical fraction that gives it exactly (for the chosen
-/// `clamp`) is computed when the model is prepared.
-/// `DC_STATUS_ERR_NO_SOLUTION` if unattainable (unclamped, below about
-/// 1e-3).
+/// Hertz damping form: `damping_parameter` is the restitution `e`; the
+/// critical fraction that gives it (for the chosen `clamp`, by the exact
+/// closed form of the damped Hertz impact) is computed when the model is
+/// prepared, in microseconds. Accepted: `3e-3 <= e <= 1` unclamped,
+/// `1e-3 <= e <= 1` clamped; an integrated head-on impact then rebounds
+/// with `e` to 1e-5 relative (docs/LAWS.md). Smaller `e` (one interval):
+/// `DC_STATUS_ERR_NO_SOLUTION`.
 pub const DC_HERTZ_DAMPING_RESTITUTION: u32 = 3;
 /// Hertz damping form: `damping_parameter` is the restitution `e` in
-/// (0, 1], converted to Tsuji's `alpha` by Tsuji's calibration (Marshall's
-/// polynomial fit; within 0.002 of `e` for `e >= 0.1`, unclamped).
+/// [0.1, 1], converted to Tsuji's `alpha` by Tsuji's calibration (Marshall's
+/// polynomial fit of the unclamped law; the impact then rebounds within
+/// 0.0011 of `e`). `e < 0.1` (where the fit fails):
+/// `DC_STATUS_ERR_NO_SOLUTION`; with `clamp = 1` (where the fit does not
+/// hold: 0.5 would give 0.55): `DC_STATUS_ERR_INCONSISTENT` on
+/// `DC_FIELD_HERTZ_CLAMP`. Use `DC_HERTZ_DAMPING_RESTITUTION` there.
 pub const DC_HERTZ_DAMPING_TSUJI_RESTITUTION: u32 = 4;
 
 /// Field code: `hertz.effective_modulus`.
@@ -241,7 +247,13 @@ pub(crate) fn prepare_hertz<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, Field
             p,
         )?),
         DC_HERTZ_DAMPING_TSUJI_RESTITUTION => {
-            HertzDamping::Tsuji(field(tsuji_alpha_from_restitution(s.damping_parameter), p)?)
+            let alpha = field(tsuji_alpha_from_restitution(s.damping_parameter), p)?;
+            // Tsuji's fit is of the unclamped law: clamped it would deliver
+            // another restitution.
+            if clamp {
+                return Err((Error::Inconsistent, DC_FIELD_HERTZ_CLAMP));
+            }
+            HertzDamping::Tsuji(alpha)
         }
         _ => return Err((Error::UnknownOption, DC_FIELD_HERTZ_DAMPING_FORM)),
     };
@@ -369,7 +381,11 @@ pub(crate) fn prepare_linear_adhesion<T: Real>(
         )?;
         field(positive(s.gravity), DC_FIELD_LINEAR_ADHESION_GRAVITY)?;
         let f0 = s.bond_number * s.reference_mass * s.gravity;
-        field(force_check(f0), DC_FIELD_LINEAR_ADHESION_BOND_NUMBER)?
+        // Finite factors whose product overflows: out of domain.
+        field(
+            force_check(f0).map_err(|_| Error::OutOfDomain),
+            DC_FIELD_LINEAR_ADHESION_BOND_NUMBER,
+        )?
     } else {
         field(force_check(s.max_force), DC_FIELD_LINEAR_ADHESION_MAX_FORCE)?
     };
@@ -531,7 +547,7 @@ mod tests {
                 effective_modulus: 1e8,
                 damping_form: DC_HERTZ_DAMPING_TSUJI_RESTITUTION,
                 damping_parameter: 0.5,
-                clamp: 1,
+                clamp: 0,
             },
             ..Default::default()
         };
@@ -539,6 +555,94 @@ mod tests {
             unsafe { dc_model_prepare_f32(&s32, &mut m32, core::ptr::null_mut()) },
             Status::Ok
         );
+    }
+
+    /// The restitution a prepared Hertz law delivers, by the exact map of
+    /// its own (rounded) parameters, or the refusal status.
+    fn delivered<T: crate::capi::model::Precision>(
+        form: u32,
+        e: f64,
+        clamp: bool,
+    ) -> Result<f64, (Status, u32)> {
+        let spec = HertzSpec::<T> {
+            effective_modulus: T::c(1e8),
+            damping_form: form,
+            damping_parameter: T::c(e),
+            clamp: u32::from(clamp),
+        };
+        match prepare_hertz(&spec) {
+            Ok(law) => Ok(law.restitution().to_f64()),
+            Err((err, code)) => Err((Status::from(err), code)),
+        }
+    }
+
+    #[test]
+    fn restitution_form_acceptance_is_one_interval_and_delivers() {
+        use crate::normal::hertz::{RESTITUTION_MIN_CLAMPED, RESTITUTION_MIN_UNCLAMPED};
+        let no = Err((Status::ErrNoSolution, DC_FIELD_HERTZ_DAMPING_PARAMETER));
+        for clamp in [false, true] {
+            let e_min = if clamp {
+                RESTITUTION_MIN_CLAMPED
+            } else {
+                RESTITUTION_MIN_UNCLAMPED
+            };
+            // Below the lower end, every e is refused (1e-9 used to be
+            // accepted, 1e-8..1e-6 refused).
+            for k in 0..=300 {
+                let e = e_min * 10f64.powf(-0.03 * k as f64) * (1.0 - 1e-12);
+                assert_eq!(
+                    delivered::<f64>(DC_HERTZ_DAMPING_RESTITUTION, e, clamp),
+                    no,
+                    "{e}"
+                );
+                if ((e as f32) as f64) < e_min {
+                    assert_eq!(
+                        delivered::<f32>(DC_HERTZ_DAMPING_RESTITUTION, e, clamp),
+                        no,
+                        "{e}"
+                    );
+                }
+            }
+            // From it to 1, every e is delivered: f64 to 1e-12, f32 (whose
+            // parameters are rounded) to 1e-5.
+            for k in 0..=2000 {
+                let e = e_min.powf(k as f64 / 2000.0).max(e_min);
+                let d64 = delivered::<f64>(DC_HERTZ_DAMPING_RESTITUTION, e, clamp).unwrap();
+                assert!(((d64 - e) / e).abs() < 1e-12, "{clamp} {e}: {d64}");
+                let e32 = e as f32 as f64;
+                if e32 >= e_min {
+                    let d32 = delivered::<f32>(DC_HERTZ_DAMPING_RESTITUTION, e32, clamp).unwrap();
+                    assert!(((d32 - e32) / e32).abs() < 1e-5, "{clamp} {e32}: {d32}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn tsuji_restitution_form_refuses_where_the_fit_does_not_hold() {
+        let form = DC_HERTZ_DAMPING_TSUJI_RESTITUTION;
+        // Clamped: 0.5 used to give 0.55.
+        assert_eq!(
+            delivered::<f64>(form, 0.5, true),
+            Err((Status::ErrInconsistent, DC_FIELD_HERTZ_CLAMP))
+        );
+        assert_eq!(
+            delivered::<f32>(form, 0.5, true),
+            Err((Status::ErrInconsistent, DC_FIELD_HERTZ_CLAMP))
+        );
+        // Below 0.1: 0.05 used to give 0.052, 0.01 gave 0.020.
+        for e in [0.099, 0.05, 0.01, 1e-6] {
+            assert_eq!(
+                delivered::<f64>(form, e, false),
+                Err((Status::ErrNoSolution, DC_FIELD_HERTZ_DAMPING_PARAMETER))
+            );
+        }
+        // Where accepted, within 0.0011 of e.
+        for k in 0..=900 {
+            let e = 0.1 + 0.001 * k as f64;
+            let d = delivered::<f64>(form, e, false).unwrap();
+            assert!((d - e).abs() < 1.1e-3, "{e}: {d}");
+        }
     }
 
     #[test]
@@ -575,7 +679,7 @@ mod tests {
         .evaluate(&sphere_sphere(&a, &b), &mut ContactHistory::default(), 1e-5);
         assert_eq!(out, expect);
         s.hertz.clamp = 0;
-        s.hertz.damping_parameter = 1e-7;
+        s.hertz.damping_parameter = 1e-9;
         let mut bad = 0;
         assert_eq!(
             unsafe { dc_model_prepare(&s, &mut m, &mut bad) },

@@ -106,8 +106,9 @@ impl<T: Real> Hertz<T> {
     /// Prepares the law from the effective Young's modulus `E*` (Pa, > 0;
     /// see [`crate::material`]), the damping and the clamp choice.
     ///
-    /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `E* <= 0` or a
-    /// negative damping parameter.
+    /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `E* <= 0`, a
+    /// negative damping parameter, or finite parameters whose precomputed
+    /// factors (`(4/3) E*`, the damping factor) overflow `T`.
     pub fn new(effective_modulus: T, damping: HertzDamping<T>, clamp: bool) -> Result<Self, Error> {
         let e = positive(effective_modulus)?;
         let (parameter, factor) = match damping {
@@ -121,9 +122,13 @@ impl<T: Real> Hertz<T> {
                 (alpha, alpha * (T::c(4.0 / 3.0) * e).sqrt())
             }
         };
+        let stiffness_factor = T::c(4.0 / 3.0) * e;
+        if !stiffness_factor.is_finite() || !factor.is_finite() {
+            return Err(Error::OutOfDomain);
+        }
         Ok(Self {
             effective_modulus: e,
-            stiffness_factor: T::c(4.0 / 3.0) * e,
+            stiffness_factor,
             damping_parameter: parameter,
             damping_factor: factor,
             damping_form: damping.kind(),
@@ -179,12 +184,14 @@ impl<T: Real> Hertz<T> {
     /// and mass). 1 without damping. See [`restitution_from_alpha`].
     #[must_use]
     pub fn restitution(&self) -> T {
-        let alpha = if self.effective_modulus > T::ZERO {
-            self.damping_factor / (T::c(4.0 / 3.0) * self.effective_modulus).sqrt()
+        // In f64: the f32 quotient could overflow.
+        let e = self.effective_modulus.to_f64();
+        let alpha = if e > 0.0 {
+            self.damping_factor.to_f64() / Real::sqrt(4.0 / 3.0 * e)
         } else {
-            T::ZERO
+            0.0
         };
-        T::c(rebound_ratio(alpha.to_f64(), self.clamp != 0))
+        T::c(rebound_ratio(alpha, self.clamp != 0))
     }
 
     /// Largest overlap of an undamped head-on impact at relative speed `v`
@@ -237,56 +244,111 @@ impl<T: Real> NormalLaw<T> for Hertz<T> {
     }
 }
 
-/// Step of the dimensionless integration (in units of
-/// `sqrt(m* / k) delta_s^(-1/4)`, about 1/6400 of an undamped impact).
-const REBOUND_STEP: f64 = 5e-4;
-/// Longest dimensionless time integrated; an impact not over by then (an
-/// unclamped, heavily damped contact that never separates) has restitution 0.
-const REBOUND_MAX_TIME: f64 = 40.0;
+/// Smallest restitution the [`HertzDamping`] restitution calibration
+/// ([`alpha_from_restitution`], the C damping form
+/// `DC_HERTZ_DAMPING_RESTITUTION`) accepts for the unclamped law. Below it
+/// the exact map still has a solution (every `0 < e <= 1` has one), but the
+/// restitution is then so sensitive to the damping parameter
+/// (`d ln e / d ln alpha = L (pi^2 + L^2) / pi^2`, `L = -ln e`; 40 at
+/// `e = 1e-3`) that the f32 model, whose damping factor is rounded to
+/// about 3e-7, no longer delivers it within 1e-5 relative; and an
+/// integrated impact must follow the contact down to an overlap
+/// `e^(4/5)` times the largest one. The figure is measured
+/// (docs/LAWS.md).
+pub const RESTITUTION_MIN_UNCLAMPED: f64 = 3e-3;
 
-/// The rebound speed ratio of the dimensionless impact
-/// `X'' = -(X^(3/2) + alpha X^(1/4) X')` (clamped at zero force on request),
-/// `X(0) = 0`, `X'(0) = 1`, by classical Runge-Kutta with a fixed step; the
-/// crossing of `X = 0` is interpolated linearly. In [0, 1]. Computed in f64
-/// whatever the law's precision (it runs once, when a law is prepared).
-fn rebound_ratio(alpha: f64, clamp: bool) -> f64 {
-    let accel = |x: f64, v: f64| -> f64 {
-        if x <= 0.0 {
-            return 0.0;
-        }
-        let r = Real::sqrt(x);
-        let f = x * r + alpha * Real::sqrt(r) * v;
-        if clamp && f < 0.0 {
-            0.0
-        } else {
-            -f
-        }
-    };
-    let h = REBOUND_STEP;
-    let (mut x, mut v) = (0.0f64, 1.0f64);
-    let steps = (REBOUND_MAX_TIME / h) as usize;
-    for _ in 0..steps {
-        let (k1x, k1v) = (v, accel(x, v));
-        let (k2x, k2v) = (
-            v + 0.5 * h * k1v,
-            accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v),
-        );
-        let (k3x, k3v) = (
-            v + 0.5 * h * k2v,
-            accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v),
-        );
-        let (k4x, k4v) = (v + h * k3v, accel(x + h * k3x, v + h * k3v));
-        let xn = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
-        let vn = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-        if xn <= 0.0 {
-            let s = x / (x - xn);
-            let out = -(v + s * (vn - v));
-            return Real::min(Real::max(out, 0.0), 1.0);
-        }
-        x = xn;
-        v = vn;
+/// Smallest restitution the restitution calibration accepts for the
+/// clamped law (`alpha` about 35, `zeta` about 14.4). Below it the impact
+/// ends in a long, stiff creep (duration `~ alpha^(6/5)`, damping rate
+/// `~ alpha^(4/5)` in the units of the dimensionless impact) that an
+/// explicit integrator at a step of the usual size no longer follows
+/// within 1e-5. Measured (docs/LAWS.md).
+pub const RESTITUTION_MIN_CLAMPED: f64 = 1e-3;
+
+/// `ln e` of the dimensionless impact `X'' = -(X^(3/2) + alpha X^(1/4) X')`
+/// (see [`restitution_from_alpha`]), in closed form, in f64 whatever the
+/// law's precision. `-inf` where the unclamped contact never separates
+/// (`alpha >= sqrt(5)`).
+///
+/// Derivation (the equation is invariant under `X -> s X`,
+/// `X' -> s^(5/4) X'`, `tau -> s^(-1/4) tau`): with `w = X' / X^(5/4)` the
+/// trajectory obeys `d ln X / dw = -w / Q(w)` and
+/// `d ln |X'| / dw = (1 + alpha w) / (w Q(w))`, `Q = 1 + alpha w + 5 w^2 / 4`,
+/// from `w = +inf` (touch) through `w = 0` (largest overlap). Unclamped the
+/// impact ends at `w = -inf`, reachable only if `Q` has no root, i.e.
+/// `alpha < sqrt(5)`; the integral gives
+/// `ln e = -alpha pi / sqrt(5 - alpha^2)`, the same closed form as the one
+/// Antypov & Elliott (2011, EPL 94, 50004) derived for this damping law,
+/// and the one behind the `sqrt(5/6)` calibration of LAMMPS and EDEM.
+/// Clamped, the force vanishes at `w = -1/alpha` (where
+/// `1 + alpha w = 0`) and the bodies separate at the speed reached there,
+/// which gives, with `c = 2 alpha^2 / 5 - 1`,
+/// `ln e = -(alpha / sqrt(5 - alpha^2)) acos(c)` for `alpha < sqrt(5)`,
+/// `-2` at `alpha = sqrt(5)` and
+/// `-(alpha / sqrt(alpha^2 - 5)) acosh(c)` beyond (`e ~ 5 / (4 alpha^2)`
+/// for large `alpha`). Near `alpha = sqrt(5)` the series of
+/// `acos(1 - x) / sqrt(2 x)` in `x = 1 - c` is used.
+fn ln_rebound_ratio(alpha: f64, clamp: bool) -> f64 {
+    use core::f64::consts::PI;
+    if alpha <= 0.0 {
+        return 0.0;
     }
-    0.0
+    if !clamp {
+        let t = 5.0 - alpha * alpha;
+        if t <= 0.0 {
+            return f64::NEG_INFINITY;
+        }
+        return -alpha * PI / Real::sqrt(t);
+    }
+    if alpha > 1e8 {
+        // acosh(c) = ln(c + sqrt(c^2 - 1)) with c + sqrt(c^2 - 1)
+        // = alpha^2 (1 - u/2 + r) / 2.5, u = 5 / alpha^2, r = sqrt(1 - u):
+        // alpha^2 is not formed (it overflows from 1.3e154).
+        let q = Real::sqrt(5.0) / alpha;
+        let u = q * q;
+        let r = Real::sqrt(1.0 - u);
+        return -(2.0 * Real::ln(alpha) + Real::ln(1.0 - 0.5 * u + r) - Real::ln(2.5)) / r;
+    }
+    // Every term below is a function of the one rounded a2 = alpha^2, so
+    // that rounding it cannot reverse the order of two alphas.
+    let a2 = alpha * alpha;
+    // x = 1 - c = 2 (5 - alpha^2) / 5.
+    let x = 0.4 * (5.0 - a2);
+    if Real::abs(x) < 1e-2 {
+        // acos(1 - x) / sqrt(5 - alpha^2) = sqrt(0.8) (1 + x/12 + 3x^2/160
+        // + 5x^3/896 + 35x^4/18432 + 63x^5/90112 + ...), continued
+        // analytically to x < 0 (acosh); truncation below 3e-16.
+        let series = 1.0
+            + x * (1.0 / 12.0
+                + x * (3.0 / 160.0
+                    + x * (5.0 / 896.0 + x * (35.0 / 18432.0 + x * (63.0 / 90112.0)))));
+        -alpha * Real::sqrt(0.8) * series
+    } else if x > 0.0 {
+        let s = Real::sqrt(5.0 - a2);
+        -(alpha / s) * Real::atan2(alpha * s, a2 - 2.5)
+    } else {
+        // acosh(1 + y) = log1p(y + sqrt(y (2 + y))), y = -x.
+        let t = a2 - 5.0;
+        let y = 0.4 * t;
+        -(alpha / Real::sqrt(t)) * ln_1p(y + Real::sqrt(y * (2.0 + y)))
+    }
+}
+
+/// `ln(1 + z)` for `z >= 0`, accurate also for small `z` (the quotient
+/// `z / ((1 + z) - 1)` corrects the rounding of `1 + z`; Goldberg 1991,
+/// ACM Comput. Surv. 23, 5, Theorem 4).
+fn ln_1p(z: f64) -> f64 {
+    let w = 1.0 + z;
+    if w == 1.0 {
+        z
+    } else {
+        Real::ln(w) * z / (w - 1.0)
+    }
+}
+
+/// The rebound speed ratio `e = exp(ln_rebound_ratio)`, in [0, 1].
+fn rebound_ratio(alpha: f64, clamp: bool) -> f64 {
+    Real::min(Real::exp(ln_rebound_ratio(alpha, clamp)), 1.0)
 }
 
 /// Coefficient of restitution of a head-on impact under the damped Hertz
@@ -298,77 +360,101 @@ fn rebound_ratio(alpha: f64, clamp: bool) -> f64 {
 /// `t = sqrt(m*/k) delta_s^(-1/4) tau` and `delta_s` set by the impact speed
 /// the parameter-free `X'' = -(X^(3/2) + alpha X^(1/4) X')`, `X(0) = 0`,
 /// `X'(0) = 1`: the restitution `-X'(end)` depends on `alpha` (and the
-/// clamp) only. It is integrated numerically (fixed-step Runge-Kutta,
-/// relative error below 1e-5). Unclamped, a large `alpha` (about 2.1 and
-/// more) holds the bodies together: restitution 0.
+/// clamp) only, and has a closed form (exact, evaluated in f64 to a few
+/// ulps of `ln e`):
+///
+/// - unclamped: `e = exp(-alpha pi / sqrt(5 - alpha^2))` for
+///   `alpha < sqrt(5)` (Antypov & Elliott 2011, EPL 94, 50004); 0 for
+///   `alpha >= sqrt(5)` (`zeta >= 0.9129`), where the contact never
+///   separates (the overlap decays without reaching zero);
+/// - clamped: `e = exp(-(alpha / sqrt(5 - alpha^2)) acos(2 alpha^2 / 5 - 1))`,
+///   continued through `e = exp(-2)` at `alpha = sqrt(5)` to
+///   `exp(-(alpha / sqrt(alpha^2 - 5)) acosh(2 alpha^2 / 5 - 1))`; positive
+///   for every `alpha`, `e ~ 5 / (4 alpha^2)` for large `alpha`.
+///
+/// Both are non-increasing in `alpha` (strictly where positive). The
+/// derivation is in the source (`ln_rebound_ratio`).
 ///
 /// Domain: `alpha >= 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
-/// Result in [0, 1]; exactly 1 for `alpha = 0` up to the integration error.
+/// Result in [0, 1]: exactly 1 for `alpha = 0`; 0 where the unclamped
+/// contact never separates, and where `e` underflows `T` (unclamped
+/// `alpha` within about 2e-5 of `sqrt(5)` in f64; clamped
+/// `alpha` above about 1e154 in f64, 1e22 in f32).
 pub fn restitution_from_alpha<T: Real>(alpha: T, clamp: bool) -> Result<T, Error> {
     let alpha = non_negative(alpha)?;
     Ok(T::c(rebound_ratio(alpha.to_f64(), clamp)))
 }
 
 /// Tsuji's `alpha >= 0` that gives the restitution `e` (the inverse of
-/// [`restitution_from_alpha`], found by bracketing and the Illinois
-/// variant of regula falsi on the integrated restitution).
+/// [`restitution_from_alpha`]): unclamped in closed form,
+/// `alpha = sqrt(5) L / sqrt(pi^2 + L^2)`, `L = -ln e`; clamped by
+/// bisection on the closed form to the precision of f64.
 ///
 /// Domain: `0 < e <= 1`. `Err(OutOfDomain)` / `Err(NonFinite)` outside;
-/// `Err(NoSolution)` if no `alpha <= 1024` gives a restitution as small as
-/// `e` (unclamped: below about 1e-3, where the contact stops separating).
+/// `Err(NoSolution)` below the smallest restitution a prepared model
+/// delivers within 1e-5: [`RESTITUTION_MIN_UNCLAMPED`] (3e-3) without the
+/// clamp, [`RESTITUTION_MIN_CLAMPED`] (1e-3) with it. The refused range is
+/// one interval, `0 < e < e_min`: acceptance is monotone in `e`.
+/// Time: constant (at most about 1100 evaluations of the closed form,
+/// microseconds).
 pub fn alpha_from_restitution<T: Real>(e: T, clamp: bool) -> Result<T, Error> {
     let e = positive(e)?;
     if e > T::ONE {
         return Err(Error::OutOfDomain);
     }
     let target = e.to_f64();
+    let e_min = if clamp {
+        RESTITUTION_MIN_CLAMPED
+    } else {
+        RESTITUTION_MIN_UNCLAMPED
+    };
+    if target < e_min {
+        return Err(Error::NoSolution);
+    }
     if target >= 1.0 {
         return Ok(T::ZERO);
     }
-    let g = |alpha: f64| rebound_ratio(alpha, clamp) - target;
-    let (mut lo, mut g_lo) = (0.0f64, 1.0 - target);
-    let mut hi = 1.0f64;
-    let mut g_hi = g(hi);
-    while g_hi > 0.0 {
-        lo = hi;
-        g_lo = g_hi;
-        hi *= 2.0;
-        if hi > 1024.0 {
-            return Err(Error::NoSolution);
-        }
-        g_hi = g(hi);
+    let ln_e = Real::ln(target);
+    if !clamp {
+        let l = -ln_e;
+        let pi = core::f64::consts::PI;
+        return Ok(T::c(Real::sqrt(5.0) * l / Real::sqrt(pi * pi + l * l)));
     }
-    // Illinois: regula falsi that halves the weight of a stale end.
-    let mut side = 0i8;
-    let mut mid = 0.5 * (lo + hi);
-    for _ in 0..200 {
-        mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-        let g_mid = g(mid);
-        if Real::abs(g_mid) < 1e-13 || (hi - lo) <= 1e-13 * hi {
+    // ln e(alpha) decreases strictly from 0 (alpha = 0) to -inf: bracket by
+    // doubling, then bisect until the bracket is two adjacent doubles.
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    while ln_rebound_ratio(hi, true) > ln_e {
+        lo = hi;
+        hi *= 2.0;
+    }
+    for _ in 0..1100 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
             break;
         }
-        if g_mid > 0.0 {
+        if ln_rebound_ratio(mid, true) > ln_e {
             lo = mid;
-            g_lo = g_mid;
-            if side == 1 {
-                g_hi *= 0.5;
-            }
-            side = 1;
         } else {
             hi = mid;
-            g_hi = g_mid;
-            if side == -1 {
-                g_lo *= 0.5;
-            }
-            side = -1;
         }
     }
-    // Unclamped, the restitution drops to 0 where contacts stop separating
-    // within the integrated time: a target below that jump has no solution.
-    if Real::abs(g(mid)) > 1e-9 {
-        return Err(Error::NoSolution);
-    }
-    Ok(T::c(mid))
+    let a = if Real::abs(ln_rebound_ratio(lo, true) - ln_e)
+        < Real::abs(ln_rebound_ratio(hi, true) - ln_e)
+    {
+        lo
+    } else {
+        hi
+    };
+    Ok(T::c(a))
+}
+
+/// Restitution of a head-on impact with the critical fraction `zeta`
+/// ([`HertzDamping::CriticalFraction`]): [`restitution_from_alpha`] at
+/// `alpha = sqrt(6) zeta`, with `alpha` formed in f64 (so that an f32
+/// `zeta` up to `f32::MAX` is served). Domain and result as there.
+pub fn restitution_from_damping_fraction<T: Real>(zeta: T, clamp: bool) -> Result<T, Error> {
+    let zeta = non_negative(zeta)?;
+    Ok(T::c(rebound_ratio(zeta.to_f64() * Real::sqrt(6.0), clamp)))
 }
 
 /// The critical fraction `zeta = alpha / sqrt(6)` that gives restitution `e`
@@ -378,6 +464,10 @@ pub fn damping_fraction_from_restitution<T: Real>(e: T, clamp: bool) -> Result<T
     Ok(alpha_from_restitution(e, clamp)? / T::c(6.0).sqrt())
 }
 
+/// Smallest restitution Tsuji's calibration ([`tsuji_alpha_from_restitution`])
+/// serves: the lower end of the range Marshall's fit was made for.
+pub const TSUJI_RESTITUTION_MIN: f64 = 0.1;
+
 /// Tsuji's calibration of `alpha` from the restitution `e`, in Marshall's
 /// polynomial fit (2009, Eq. 53) times `sqrt(2)` for the effective mass
 /// `m*` (Tsuji et al. wrote it with the mass of one of two equal spheres):
@@ -385,13 +475,20 @@ pub fn damping_fraction_from_restitution<T: Real>(e: T, clamp: bool) -> Result<T
 /// + 27.467 e^4 - 18.022 e^5 + 4.8218 e^6)`.
 ///
 /// A fit of the unclamped law: for `0.1 <= e <= 1` the restitution it
-/// actually gives ([`restitution_from_alpha`], unclamped) is within 0.002
-/// of `e`; below 0.1 the fit degrades (`e -> 0` gives a finite alpha).
-/// Domain: `0 < e <= 1`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+/// actually gives ([`restitution_from_alpha`], unclamped) is within 0.0011
+/// of `e` (0.52 % relative; measured on a grid of 9e4 points against the
+/// closed form). Below 0.1 the fit fails (`e = 0.05` gives 0.052,
+/// `e = 0.01` gives 0.020), and clamped it gives more rebound (`e = 0.5`
+/// gives 0.550): use [`alpha_from_restitution`] for those.
+/// Domain: `0 < e <= 1`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise;
+/// `Err(NoSolution)` for `e` below [`TSUJI_RESTITUTION_MIN`] (0.1).
 pub fn tsuji_alpha_from_restitution<T: Real>(e: T) -> Result<T, Error> {
     let e = positive(e)?;
     if e > T::ONE {
         return Err(Error::OutOfDomain);
+    }
+    if e < T::c(TSUJI_RESTITUTION_MIN) {
+        return Err(Error::NoSolution);
     }
     const C: [f64; 7] = [1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218];
     let mut p = T::ZERO;
@@ -528,6 +625,79 @@ mod tests {
         assert!((rebound_ratio(0.0, true) - 1.0).abs() < 1e-9);
         let law = Hertz::new(1e9, HertzDamping::None, false).unwrap();
         assert!((law.restitution() - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn restitution_map_is_exact_and_monotone_for_every_damping() {
+        use core::f64::consts::PI;
+        // Check values independent of the implementation's form: unclamped
+        // alpha = 1 gives exp(-pi / 2); clamped alpha = 3 gives
+        // (c = 2.6, acosh(2.6) = ln 5) 5^(-3/2); clamped alpha = sqrt(5)
+        // gives exp(-2). Heavily damped, clamped: alpha = 22.045 (zeta = 9.0)
+        // gives 2.50679e-3 (fixed-step RK4 at tau steps 2e-5 and 4e-5,
+        // extrapolated), where the integrated map returned 0.
+        assert!(
+            rel(
+                restitution_from_alpha(1.0, false).unwrap(),
+                (-PI / 2.0).exp()
+            ) < 1e-14
+        );
+        assert!(rel(restitution_from_alpha(3.0, true).unwrap(), 5f64.powf(-1.5)) < 1e-14);
+        let a5 = 5f64.sqrt();
+        assert!(rel(restitution_from_alpha(a5, true).unwrap(), (-2.0f64).exp()) < 1e-14);
+        let e9 = restitution_from_alpha(22.045, true).unwrap();
+        assert!(rel(e9, 2.506793e-3) < 1e-5, "{e9}");
+        // Large alpha: e ~ 5 / (4 alpha^2), where the integrated map gave 0,
+        // then 0.034 (zeta = 1.78e4) and 0.62 (3.16e4).
+        for zeta in [20.0f64, 1.78e4, 3.16e4, 1e8, 1e100] {
+            let alpha = 6f64.sqrt() * zeta;
+            let e = restitution_from_damping_fraction(zeta, true).unwrap();
+            // Next order: relative 2.5 ln(alpha^2 / 1.25) / alpha^2.
+            let a2 = alpha * alpha;
+            assert!(
+                rel(e, 1.25 / a2) < 2.5 * (1.0 + a2.ln()) / a2 + 1e-13,
+                "{zeta}: {e}"
+            );
+        }
+        // Unclamped: 0 from sqrt(5) on (the contact never separates), also
+        // above 3e4 where the integrated map returned 1.
+        assert_eq!(restitution_from_alpha(a5, false).unwrap(), 0.0);
+        for zeta in [0.92f64, 9.0, 3.16e4, 1e300] {
+            assert_eq!(restitution_from_damping_fraction(zeta, false).unwrap(), 0.0);
+        }
+        // f32: zeta up to f32::MAX is served (no overflow to NonFinite).
+        assert_eq!(restitution_from_damping_fraction(3e38f32, true), Ok(0.0));
+        assert!(restitution_from_damping_fraction(3e15f32, true).unwrap() > 0.0);
+        // Non-increasing on a log grid of alpha from 1e-6 to 1e200, and
+        // across the branch switches of the clamped form (|x| = 1e-3 around
+        // alpha^2 = 5 - 2.5e-3 and 5 + 2.5e-3) ulp by ulp up to rounding
+        // (adjacent alphas change e by about 2 ulps there: a few ulps of
+        // rounding may reverse such a step).
+        for clamp in [false, true] {
+            let mut last = 1.0f64;
+            for k in 0..=20_600 {
+                let alpha = 10f64.powf(-6.0 + 0.01 * k as f64);
+                let e = restitution_from_alpha(alpha, clamp).unwrap();
+                assert!(
+                    e <= last && (0.0..=1.0).contains(&e),
+                    "{clamp} {alpha}: {e} > {last}"
+                );
+                last = e;
+            }
+        }
+        for centre in [5.0f64 - 2.5e-3, 5.0, 5.0 + 2.5e-3] {
+            let mut alpha = centre.sqrt();
+            for _ in 0..2000 {
+                alpha = f64::from_bits(alpha.to_bits() - 1);
+            }
+            let mut last = 1.0f64;
+            for _ in 0..4000 {
+                let e = restitution_from_alpha(alpha, true).unwrap();
+                assert!(e <= last * (1.0 + 1e-15), "{alpha}: {e} > {last}");
+                last = e;
+                alpha = f64::from_bits(alpha.to_bits() + 1);
+            }
+        }
     }
 
     #[test]

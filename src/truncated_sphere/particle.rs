@@ -569,12 +569,22 @@ pub enum CombineRule {
 
 /// Pass 2 for one contact between particles p and q: one force magnitude
 /// (N) from the two estimates of [`particle_pass`] (each `>= 0`, N).
-/// Non-negative for non-negative inputs; continuous in both for every rule.
+/// Non-negative for non-negative inputs; continuous in both for every rule;
+/// finite for finite inputs (the mean of two estimates near `T::MAX` is
+/// formed from their halves).
 #[inline]
 #[must_use]
 pub fn pair_force<T: Real>(estimate_p: T, estimate_q: T, rule: CombineRule) -> T {
     match rule {
-        CombineRule::Mean => T::HALF * (estimate_p + estimate_q),
+        CombineRule::Mean => {
+            let sum = estimate_p + estimate_q;
+            if sum.is_finite() {
+                T::HALF * sum
+            } else {
+                // Two finite estimates whose sum overflows: halve first.
+                T::HALF * estimate_p + T::HALF * estimate_q
+            }
+        }
         CombineRule::Min => estimate_p.min(estimate_q),
         CombineRule::Max => estimate_p.max(estimate_q),
     }
