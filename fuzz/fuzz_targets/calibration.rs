@@ -13,6 +13,7 @@ use demcontact::calibration::voigt::{
     ContactStiffness, DimensionlessGroups, ElasticModuli, Packing,
 };
 use demcontact::capi::calibration::*;
+use demcontact::capi::truncated_sphere::{dc_ts_pair_force, dc_ts_pair_force_f32};
 use demcontact::capi::{dc_status_description, dc_version, dc_version_string, Status};
 use demcontact_fuzz::*;
 use libfuzzer_sys::fuzz_target;
@@ -243,34 +244,108 @@ macro_rules! run {
     }};
 }
 
-/// The Hertz restitution maps (a clamp flag, any `u32`) of one precision:
-/// restitution in [0, 1], damping fraction and Tsuji's alpha >= 0, all
-/// finite.
+/// The Hertz restitution maps (a clamp flag, any `u32`) of one precision,
+/// on damping fractions up to 1e300 and restitutions down to 1e-12:
+/// restitution in [0, 1] and non-increasing in the damping fraction
+/// (two fractions, up to rounding of `ln e`); unclamped 0 from
+/// zeta = sqrt(5/6) on. Inverse: `NO_SOLUTION` exactly below the
+/// documented lower end (3e-3 unclamped, 1e-3 clamped), otherwise a
+/// fraction the forward map takes back to e (1e-5 relative). Tsuji's fit:
+/// `NO_SOLUTION` below 0.1. All finite, outputs untouched on error.
 macro_rules! run_hertz_restitution {
     ($t:ty, $inp:expr, $rest:ident, $zeta:ident, $alpha:ident) => {{
         let inp = &mut $inp;
         let clamp = inp.option(2);
-        let zeta = inp.real(0.0, 10.0) as $t;
-        let e = inp.real(1e-6, 1.0) as $t;
-        for k in 0..3 {
+        let zetas = [inp.real(1e-6, 1e300) as $t, inp.real(1e-6, 100.0) as $t];
+        let e = inp.real(1e-12, 1.0) as $t;
+        let mut results = [None; 4];
+        for k in 0..4 {
             let null = inp.one_in(16);
             let mut out: $t = filled(0xa5);
             let before = Snapshot::new(vec![bytes_of(&out)]);
             let p = mut_or_null(&mut out, null);
             let s = unsafe {
                 match k {
-                    0 => $rest(zeta, clamp, p),
-                    1 => $zeta(e, clamp, p),
+                    0 | 1 => $rest(zetas[k], clamp, p),
+                    2 => $zeta(e, clamp, p),
                     _ => $alpha(e, p),
                 }
             };
             before.check(stringify!($rest), s, vec![bytes_of(&out)]);
             if s == Status::Ok {
                 assert!(out.is_finite() && out >= 0.0, "{k}: {out}");
-                if k == 0 {
+                if k < 2 {
                     assert!(out <= 1.0, "restitution {out}");
                 }
+                if !null {
+                    results[k] = Some(out);
+                }
             }
+            let ok_or_null = s == Status::Ok || s == Status::ErrNullPointer;
+            let finite_e = e.is_finite() && e > 0.0 && e <= 1.0;
+            if k == 2 && finite_e && clamp < 2 {
+                let e_min = if clamp == 1 { 1e-3 } else { 3e-3 };
+                if f64::from(e) < e_min {
+                    assert!(
+                        s == Status::ErrNoSolution || s == Status::ErrNullPointer,
+                        "{e}: {s:?}"
+                    );
+                } else {
+                    assert!(ok_or_null, "{e}: {s:?}");
+                }
+            }
+            if k == 3 && finite_e && f64::from(e) < 0.1 {
+                assert!(
+                    s == Status::ErrNoSolution || s == Status::ErrNullPointer,
+                    "{e}: {s:?}"
+                );
+            }
+        }
+        let (z0, z1) = (f64::from(zetas[0]), f64::from(zetas[1]));
+        if let (Some(e0), Some(e1)) = (results[0], results[1]) {
+            let (e0, e1) = (f64::from(e0), f64::from(e1));
+            // Larger zeta, no more rebound (rounding of ln e aside).
+            let (lo, hi) = if z0 <= z1 { (e0, e1) } else { (e1, e0) };
+            let slack = 1.0 + 64.0 * f64::from(<$t>::EPSILON) * (1.0 + hi.max(1e-300).ln().abs());
+            assert!(hi <= lo * slack, "{z0} -> {e0}, {z1} -> {e1}");
+            if clamp == 0 {
+                for (z, e) in [(z0, e0), (z1, e1)] {
+                    if z >= (5.0f64 / 6.0).sqrt() * (1.0 + 1e-6) {
+                        assert_eq!(e, 0.0, "{z}");
+                    }
+                }
+            }
+        }
+        if let Some(zeta) = results[2] {
+            let mut back: $t = 0.0;
+            let s = unsafe { $rest(zeta, clamp, &mut back) };
+            assert_eq!(s, Status::Ok);
+            let (e, back) = (f64::from(e), f64::from(back));
+            assert!(((back - e) / e).abs() < 1e-5, "{e}: {zeta} -> {back}");
+        }
+    }};
+}
+
+/// `dc_ts_pair_force` (MEAN, MIN, MAX; any rule) on any two estimates,
+/// large finite ones included: finite on success, between the two.
+macro_rules! run_pair_force {
+    ($t:ty, $inp:expr, $f:ident) => {{
+        let inp = &mut $inp;
+        let a = if inp.one_in(4) {
+            <$t>::MAX
+        } else {
+            inp.real(0.0, 1e300) as $t
+        };
+        let b = inp.real(0.0, f64::from(<$t>::MAX)) as $t;
+        let rule = inp.option(3);
+        let null = inp.one_in(16);
+        let mut out: $t = filled(0xa5);
+        let before = Snapshot::new(vec![bytes_of(&out)]);
+        let s = unsafe { $f(a, b, rule, mut_or_null(&mut out, null)) };
+        before.check(stringify!($f), s, vec![bytes_of(&out)]);
+        if s == Status::Ok {
+            assert!(out.is_finite(), "{a} {b}: {out}");
+            assert!(out >= a.min(b) && out <= a.max(b), "{a} {b}: {out}");
         }
     }};
 }
@@ -370,24 +445,40 @@ fuzz_target!(|data: &[u8]| {
         dc_voigt_dimensionless_groups_f32,
         dc_voigt_predicted_groups_f32
     );
-    // Milliseconds per call (integrated collisions, a root search for the
-    // inverse; at one input in four the target ran 200 inputs a second):
-    // one input in 32 (a byte of 1 mod 32, so not on exhausted data, where
-    // every byte is 0).
-    if inp.u8() % 32 == 1 {
-        run_hertz_restitution!(
-            f64,
-            inp,
-            dc_hertz_restitution,
-            dc_hertz_damping_fraction_from_restitution,
-            dc_hertz_tsuji_alpha_from_restitution
-        );
-        run_hertz_restitution!(
-            f32,
-            inp,
-            dc_hertz_restitution_f32,
-            dc_hertz_damping_fraction_from_restitution_f32,
-            dc_hertz_tsuji_alpha_from_restitution_f32
-        );
+    // Closed forms (microseconds): on every input.
+    run_hertz_restitution!(
+        f64,
+        inp,
+        dc_hertz_restitution,
+        dc_hertz_damping_fraction_from_restitution,
+        dc_hertz_tsuji_alpha_from_restitution
+    );
+    run_hertz_restitution!(
+        f32,
+        inp,
+        dc_hertz_restitution_f32,
+        dc_hertz_damping_fraction_from_restitution_f32,
+        dc_hertz_tsuji_alpha_from_restitution_f32
+    );
+    run_pair_force!(f64, inp, dc_ts_pair_force);
+    run_pair_force!(f32, inp, dc_ts_pair_force_f32);
+    // Thornton-Ning restitution on parameters from anywhere in the range:
+    // never 0 with OK.
+    let tn: Vec<f64> = (0..5).map(|_| inp.real(1e-300, 1e300)).collect();
+    let mut e = 0.0f64;
+    if unsafe { dc_thornton_ning_restitution(tn[0], tn[1], tn[2], tn[3], tn[4], &mut e) }
+        == Status::Ok
+    {
+        assert!(e > 0.0 && e <= 1.0, "{tn:?}: {e}");
+    }
+    if unsafe { dc_thornton_ning_restitution_from_speed_ratio(tn[0], &mut e) } == Status::Ok {
+        assert!(e > 0.0 && e <= 1.0, "{}: {e}", tn[0]);
+    }
+    let t32: Vec<f32> = tn.iter().map(|&x| x as f32).collect();
+    let mut e32 = 0.0f32;
+    if unsafe { dc_thornton_ning_restitution_f32(t32[0], t32[1], t32[2], t32[3], t32[4], &mut e32) }
+        == Status::Ok
+    {
+        assert!(e32 > 0.0 && e32 <= 1.0, "{t32:?}: {e32}");
     }
 });

@@ -317,3 +317,129 @@ property!(
     ),
     linear_and_heckel
 );
+
+/// A damping fraction: domain-like, huge, subnormal or any bit pattern.
+fn damping() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        3 => log_uniform(1e-6, 1e3),
+        1 => log_uniform(1e3, 1e300),
+        1 => any::<u64>().prop_map(|b| f64::from_bits(b >> 12)),
+        1 => any::<u64>().prop_map(f64::from_bits),
+    ]
+}
+
+/// The Hertz restitution map for every accepted damping fraction (huge
+/// ones included): in [0, 1], non-increasing in zeta (up to a few ulps of
+/// rounding of `ln e`), 0 unclamped from zeta = sqrt(5/6) on, positive
+/// clamped until it underflows; refused only for negative or non-finite
+/// zeta.
+fn hertz_map<T: Real>(x: &(f64, f64, bool)) -> Result<(), TestCaseError> {
+    let (z1, z2) = (T::c(x.0.min(x.1)), T::c(x.0.max(x.1)));
+    let clamp = x.2;
+    let (r1, r2) = (restitution::hertz(z1, clamp), restitution::hertz(z2, clamp));
+    for (z, r) in [(z1, r1), (z2, r2)] {
+        if z.is_finite() && z >= T::ZERO {
+            let e = r.map_err(|err| TestCaseError::fail(format!("{z:?}: {err:?}")))?;
+            prop_assert!(e >= T::ZERO && e <= T::ONE, "{:?}: {:?}", z, e);
+            let zeta = z.to_f64();
+            if !clamp && zeta >= (5.0f64 / 6.0).sqrt() * (1.0 + 1e-15) {
+                prop_assert_eq!(e, T::ZERO);
+            }
+            // Clamped: about 5 / (24 zeta^2) for large zeta, so positive
+            // while that is a normal number of T.
+            if clamp && 0.2 / (zeta * zeta) > T::MIN_POSITIVE.to_f64() * 4.0 {
+                prop_assert!(e > T::ZERO, "{:?}: {:?}", z, e);
+            }
+        } else {
+            prop_assert!(r.is_err());
+        }
+    }
+    if let (Ok(e1), Ok(e2)) = (r1, r2) {
+        let slack = 1.0 + 64.0 * eps::<T>() * (1.0 + e2.to_f64().max(1e-300).ln().abs());
+        prop_assert!(
+            e2.to_f64() <= e1.to_f64() * slack,
+            "{:?} -> {:?}, {:?} -> {:?}",
+            z1,
+            e1,
+            z2,
+            e2
+        );
+    }
+    Ok(())
+}
+
+property!(
+    hertz_restitution_map,
+    (damping(), damping(), any::<bool>()),
+    hertz_map
+);
+
+/// The restitution calibration: every e from the documented lower end to
+/// 1 is solved and the law so prepared restitutes e (f64 to 1e-12, f32 to
+/// 1e-5: its parameters are rounded); below it, NoSolution.
+fn hertz_inverse<T: Real>(x: &(f64, bool)) -> Result<(), TestCaseError> {
+    use demcontact::normal::hertz::{
+        Hertz, HertzDamping, RESTITUTION_MIN_CLAMPED, RESTITUTION_MIN_UNCLAMPED,
+    };
+    let (e, clamp) = (T::c(x.0), x.1);
+    let e_min = if clamp {
+        RESTITUTION_MIN_CLAMPED
+    } else {
+        RESTITUTION_MIN_UNCLAMPED
+    };
+    let r = restitution::hertz_damping_fraction(e, clamp);
+    if e.to_f64() < e_min {
+        prop_assert_eq!(r, Err(Error::NoSolution));
+        return Ok(());
+    }
+    let zeta = r.map_err(|err| TestCaseError::fail(format!("{e:?}: {err:?}")))?;
+    let law = Hertz::new(T::c(1e9), HertzDamping::CriticalFraction(zeta), clamp).unwrap();
+    let d = law.restitution().to_f64();
+    let tol = if eps::<T>() > 1e-10 { 1e-5 } else { 1e-12 };
+    prop_assert!(
+        ((d - e.to_f64()) / e.to_f64()).abs() < tol,
+        "{:?}: {} ({:?})",
+        e,
+        d,
+        zeta
+    );
+    Ok(())
+}
+
+property!(
+    hertz_restitution_inverse,
+    (
+        prop_oneof![3 => log_uniform(1e-3, 1.0), 1 => log_uniform(1e-12, 1e-2), 1 => Just(1.0)],
+        any::<bool>()
+    ),
+    hertz_inverse
+);
+
+/// Thornton-Ning restitution is positive for every accepted input (tiny
+/// speed ratios, extreme parameter sets), never 0 with Ok.
+fn tn_positive<T: Real>(x: &[f64]) -> Result<(), TestCaseError> {
+    let v: Vec<T> = x.iter().map(|&b| T::c(b)).collect();
+    if let Ok(e) = restitution::thornton_ning_from_speed_ratio(v[0]) {
+        prop_assert!(e > T::ZERO && e <= T::ONE, "{:?}: {:?}", v[0], e);
+    }
+    if let Ok(e) = restitution::thornton_ning(v[0], v[1], v[2], v[3], v[4]) {
+        prop_assert!(e > T::ZERO && e <= T::ONE, "{:?}: {:?}", v, e);
+    }
+    Ok(())
+}
+
+/// A positive number from anywhere in the range (subnormals included).
+fn extreme() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        1 => log_uniform(1e-15, 1e12),
+        1 => any::<u64>().prop_map(|b| f64::from_bits(b & 0x7fff_ffff_ffff_ffff)),
+        1 => (0u64..1 << 20).prop_map(f64::from_bits),
+        1 => prop::sample::select(vec![f64::MIN_POSITIVE, 1e-300, 1e300, f64::MAX, 1e-38, 3e38]),
+    ]
+}
+
+property!(
+    thornton_ning_restitution_positive,
+    prop::collection::vec(extreme(), 5),
+    tn_positive
+);

@@ -50,8 +50,8 @@ pub fn classic() -> impl Strategy<Value = Classic> {
             in_range(YOUNGS_MODULUS),
         ),
         // The restitution forms solve for their damping when prepared (a
-        // root search over integrated collisions, milliseconds): drawn one
-        // time in twenty, so that 1e5 cases stay within minutes.
+        // closed form, microseconds): drawn one time in twenty, as the
+        // other forms are what the laws' properties are about.
         (
             prop_oneof![19 => 0u32..=2, 1 => 3u32..=4],
             0.0..=0.99f64,
@@ -157,9 +157,16 @@ impl Classic {
 
 fn prepared<T: CApi>(c: &Classic, r: f64) -> Result<T::Model, TestCaseError> {
     let (s, m) = T::prepare(&c.spec::<T>(r));
-    // Unattainable restitution targets are documented: skip those.
+    // Refused restitution targets are documented: skip those (below the
+    // served range: no solution; Tsuji's fit with the clamp: inconsistent).
     if s == Status::ErrNoSolution {
         return Err(TestCaseError::reject("restitution unattainable"));
+    }
+    if s == Status::ErrInconsistent
+        && c.damping_form == DC_HERTZ_DAMPING_TSUJI_RESTITUTION
+        && c.clamp
+    {
+        return Err(TestCaseError::reject("Tsuji's fit is of the unclamped law"));
     }
     prop_assert_eq!(s, Status::Ok, "{:?}", c);
     Ok(m)
