@@ -23,9 +23,7 @@ use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory, Model, NormalLaw};
 use demcontact::damping::{linear_contact_duration, restitution_from_damping_fraction};
 use demcontact::geometry::{sphere_sphere, Contact, Particle};
-use demcontact::normal::hertz::{
-    Hertz, HertzDamping, RESTITUTION_MIN_CLAMPED, RESTITUTION_MIN_UNCLAMPED,
-};
+use demcontact::normal::hertz::{restitution_min, Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::{Error, Vec3};
 
@@ -170,11 +168,7 @@ fn hertz_restitution_table() -> Result<usize, Error> {
     let mut failures = 0;
     let mut slowest = 0.0f64;
     for clamp in [false, true] {
-        let e_min = if clamp {
-            RESTITUTION_MIN_CLAMPED
-        } else {
-            RESTITUTION_MIN_UNCLAMPED
-        };
+        let e_min = restitution_min(clamp);
         for e in [1.0, 0.99, 0.9, 0.7, 0.5, 0.3, 0.1, 0.03, 0.01, e_min] {
             if e < e_min {
                 continue;

@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | linear spring-dashpot | [`linear`] (closed form) | [`linear_damping_fraction`] |
 //! | Thornton-Ning | [`thornton_ning`] (closed form) | [`thornton_ning_speed_ratio`], [`thornton_ning_yield_pressure`] |
-//! | Hertz, damped | [`hertz`] (integrated, exact to 1e-5) | [`hertz_damping_fraction`], [`hertz_tsuji_alpha`] (Tsuji's fit) |
+//! | Hertz, damped | [`hertz`] (closed form, exact) | [`hertz_damping_fraction`], [`hertz_tsuji_alpha`] (Tsuji's fit) |
 //!
 //! The linear entries call [`crate::damping`], the Hertz entries
 //! [`crate::normal::hertz`], where those maps live; the Thornton-Ning law
@@ -23,9 +23,8 @@
 //! without a maximal plastic overlap, or with one the impact does not
 //! reach; the law is undamped.
 //!
-//! Hertz has no closed form: the dimensionless damped impact depends on the
-//! damping parameter alone, and [`crate::normal::hertz::restitution_from_alpha`]
-//! integrates it.
+//! Hertz: the dimensionless damped impact depends on the damping parameter
+//! alone and has a closed form, [`crate::normal::hertz::restitution_from_alpha`].
 
 use crate::error::{non_negative, positive, Error};
 use crate::real::Real;
@@ -51,26 +50,30 @@ pub fn linear_damping_fraction<T: Real>(restitution: T) -> Result<T, Error> {
 /// Restitution of a head-on impact under the Hertz law damped with a
 /// fraction `zeta` of critical damping on the local stiffness
 /// `2 E* sqrt(R* delta)` (Tsuji's `alpha = sqrt(6) zeta`), clamped (no
-/// attractive force) or not: [`crate::normal::hertz::restitution_from_alpha`].
-/// Independent of speed, stiffness and mass.
+/// attractive force) or not: the exact closed form of
+/// [`crate::normal::hertz::restitution_from_alpha`], non-increasing in
+/// `zeta`. Independent of speed, stiffness and mass.
 ///
-/// Domain: `zeta >= 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
+/// Domain: every finite `zeta >= 0` (f32 up to `f32::MAX`);
+/// `Err(OutOfDomain)` / `Err(NonFinite)` otherwise. Unclamped 0 from
+/// `zeta = sqrt(5/6)` on; clamped positive until it underflows `T`.
 pub fn hertz<T: Real>(damping_fraction: T, clamp: bool) -> Result<T, Error> {
     crate::normal::hertz::restitution_from_damping_fraction(damping_fraction, clamp)
 }
 
 /// Damping fraction `zeta` of the damped Hertz law that gives restitution
 /// `e` (inverse of [`hertz`]): [`crate::normal::hertz::damping_fraction_from_restitution`],
-/// whose domain and errors it shares (`0 < e <= 1`; `Err(NoSolution)` where
-/// the unclamped law cannot rebound so little).
+/// whose domain and errors it shares (`0 < e <= 1`; `Err(NoSolution)` below
+/// 3e-3 unclamped, 1e-3 clamped, where a prepared model no longer delivers
+/// `e` to 1e-5).
 pub fn hertz_damping_fraction<T: Real>(restitution: T, clamp: bool) -> Result<T, Error> {
     crate::normal::hertz::damping_fraction_from_restitution(restitution, clamp)
 }
 
 /// Tsuji's `alpha` for restitution `e` by Marshall's polynomial fit (the
-/// calibration used by many DEM codes; within 0.002 in `e` for
-/// `0.1 <= e <= 1`): [`crate::normal::hertz::tsuji_alpha_from_restitution`].
-/// Domain: `0 < e <= 1`.
+/// calibration used by many DEM codes; within 0.0011 in `e` for
+/// `0.1 <= e <= 1`, unclamped): [`crate::normal::hertz::tsuji_alpha_from_restitution`].
+/// Domain: `0 < e <= 1`; `Err(NoSolution)` for `e < 0.1`.
 pub fn hertz_tsuji_alpha<T: Real>(restitution: T) -> Result<T, Error> {
     crate::normal::hertz::tsuji_alpha_from_restitution(restitution)
 }
@@ -104,6 +107,7 @@ pub fn thornton_ning_yield_velocity<T: Real>(
 
 /// Thornton-Ning restitution as a function of `r = v_y / v_i` alone (see
 /// the module docs): the closed form for `0 < r < 1`, 1 for `r >= 1`.
+/// Positive for every `r > 0`, subnormal included (`e ~ 1.185 r^(1/4)`).
 ///
 /// Domain: `r > 0`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise.
 pub fn thornton_ning_from_speed_ratio<T: Real>(speed_ratio: T) -> Result<T, Error> {
@@ -145,7 +149,9 @@ fn tn_closed_form_q<T: Real>(q: T, r: T) -> T {
 ///
 /// Assumes: head-on impact, no maximal plastic overlap reached, undamped.
 /// Domain: `E*, p_y, R*, m* > 0`, `v_i >= 0`; `Err(OutOfDomain)` /
-/// `Err(NonFinite)` otherwise.
+/// `Err(NonFinite)` otherwise (also `OutOfDomain` when `v_y` over- or
+/// underflows). Result in (0, 1]: where `v_y / v_i` underflows, `e` is
+/// formed from `v_y^(1/4) / v_i^(1/4)`, so it is never 0.
 pub fn thornton_ning<T: Real>(
     effective_modulus: T,
     yield_pressure: T,

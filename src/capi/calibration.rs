@@ -1367,7 +1367,8 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity_f32(
 /// - `effective_radius`: R* (m), > 0.
 /// - `effective_mass`: m* (kg), > 0.
 /// - `impact_speed`: v_i (m/s), >= 0.
-/// - `out`: e, in (0, 1].
+/// - `out`: e, in (0, 1]; positive also where `v_y / v_i` underflows
+///   (formed from the fourth roots).
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -1424,8 +1425,8 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_f32(
 /// The Thornton-Ning closed form as a function of `r = v_y / v_i` alone
 /// (1 for `r >= 1`).
 ///
-/// - `speed_ratio`: r, > 0.
-/// - `out`: e, in (0, 1].
+/// - `speed_ratio`: r, > 0 (subnormal included).
+/// - `out`: e, in (0, 1]; about `1.185 r^(1/4)` for small r, never 0.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -1699,13 +1700,18 @@ fn clamp_flag(clamp: u32) -> Result<bool, crate::Error> {
 
 /// Restitution of a head-on impact under the Hertz law damped with a
 /// fraction of critical damping on the local stiffness `2 E* sqrt(R* delta)`
-/// (integrated numerically, relative error below 1e-5; independent of speed,
-/// stiffness and mass).
+/// (exact closed form, docs/LAWS.md; independent of speed, stiffness and
+/// mass). Unclamped: `exp(-alpha pi / sqrt(5 - alpha^2))`,
+/// `alpha = sqrt(6) zeta`, and 0 from zeta = 0.9129 on (the contact never
+/// separates). Clamped: positive, about `5 / (24 zeta^2)` for large zeta.
 ///
-/// - `damping_fraction`: zeta, >= 0.
+/// - `damping_fraction`: zeta, >= 0 (any finite value; f32 up to FLT_MAX).
 /// - `clamp`: 1 if the total normal force is clamped at zero, 0 if not;
 ///   other values give `DC_STATUS_ERR_UNKNOWN_OPTION`.
-/// - `out`: e, in [0, 1].
+/// - `out`: e, in [0, 1]; 0 also where it underflows the type.
+///
+/// Accuracy: a few ulps of `ln e`; non-increasing in zeta up to that
+/// rounding.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -1742,14 +1748,16 @@ pub unsafe extern "C" fn dc_hertz_restitution_f32(
 }
 
 /// Inverse of `dc_hertz_restitution`: the damping fraction that gives
-/// restitution `e` (exact to the integration error).
+/// restitution `e` (exact; unclamped in closed form, clamped by bisection
+/// on the closed form; microseconds).
 ///
 /// - `restitution`: e, in (0, 1].
 /// - `clamp`: 1 clamped, 0 unclamped.
 /// - `out`: zeta, >= 0.
 ///
-/// Errors: also `DC_STATUS_ERR_NO_SOLUTION` when no damping gives so small
-/// a restitution (unclamped: e below about 1e-3).
+/// Errors: also `DC_STATUS_ERR_NO_SOLUTION` for e below 3e-3 (unclamped)
+/// or 1e-3 (clamped): there a prepared model no longer delivers e to 1e-5
+/// (docs/LAWS.md). The refused range is that one interval.
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.
@@ -1786,11 +1794,14 @@ pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution_f32(
 }
 
 /// Tsuji's damping parameter `alpha` for restitution `e`, by Marshall's
-/// polynomial fit of the unclamped law (within 0.002 in e for
-/// 0.1 <= e <= 1).
+/// polynomial fit of the unclamped law (within 0.0011 in e for
+/// 0.1 <= e <= 1; not valid for the clamped law, which rebounds more).
 ///
-/// - `restitution`: e, in (0, 1].
+/// - `restitution`: e, in [0.1, 1].
 /// - `out`: alpha, >= 0.
+///
+/// Errors: also `DC_STATUS_ERR_NO_SOLUTION` for 0 < e < 0.1, where the fit
+/// fails (0.05 would give 0.052).
 ///
 /// # Safety
 /// `out` is NULL or valid for writes.

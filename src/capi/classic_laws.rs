@@ -578,14 +578,9 @@ mod tests {
 
     #[test]
     fn restitution_form_acceptance_is_one_interval_and_delivers() {
-        use crate::normal::hertz::{RESTITUTION_MIN_CLAMPED, RESTITUTION_MIN_UNCLAMPED};
         let no = Err((Status::ErrNoSolution, DC_FIELD_HERTZ_DAMPING_PARAMETER));
         for clamp in [false, true] {
-            let e_min = if clamp {
-                RESTITUTION_MIN_CLAMPED
-            } else {
-                RESTITUTION_MIN_UNCLAMPED
-            };
+            let e_min = crate::normal::hertz::restitution_min(clamp);
             // Below the lower end, every e is refused (1e-9 used to be
             // accepted, 1e-8..1e-6 refused).
             for k in 0..=300 {

@@ -819,7 +819,8 @@ pub unsafe extern "C" fn dc_ts_particle_pass_f32(
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
 /// `DC_STATUS_ERR_UNKNOWN_OPTION`.
 ///
-/// Exactly symmetric in p and q; between the two estimates.
+/// Exactly symmetric in p and q; between the two estimates; finite for
+/// finite estimates (the mean of two near DBL_MAX is formed from halves).
 ///
 /// # Safety
 /// `out` NULL or valid.

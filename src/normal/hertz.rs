@@ -22,8 +22,8 @@
 //! impact speed, and the two forms are the same family: the critical
 //! fraction `zeta` equals Tsuji's `alpha = sqrt(6) zeta`. They differ in the
 //! parameter the user gives and in how it is calibrated. The exact
-//! restitution of the family (found by integrating the dimensionless
-//! equation of motion once, when the law is prepared) is
+//! restitution of the family (a closed form of the dimensionless equation
+//! of motion, derived in the source of `ln_rebound_ratio`) is
 //! [`restitution_from_alpha`], with inverses [`alpha_from_restitution`] and
 //! [`damping_fraction_from_restitution`].
 //!
@@ -180,8 +180,9 @@ impl<T: Real> Hertz<T> {
     }
 
     /// Coefficient of restitution of a head-on impact with this law (exact
-    /// for the law as prepared, clamp included; independent of speed, radius
-    /// and mass). 1 without damping. See [`restitution_from_alpha`].
+    /// closed form for the law as prepared, clamp included; independent of
+    /// speed, radius and mass). 1 without damping. See
+    /// [`restitution_from_alpha`].
     #[must_use]
     pub fn restitution(&self) -> T {
         // In f64: the f32 quotient could overflow.
@@ -255,7 +256,7 @@ impl<T: Real> NormalLaw<T> for Hertz<T> {
 /// integrated impact must follow the contact down to an overlap
 /// `e^(4/5)` times the largest one. The figure is measured
 /// (docs/LAWS.md).
-pub const RESTITUTION_MIN_UNCLAMPED: f64 = 3e-3;
+const RESTITUTION_MIN_UNCLAMPED: f64 = 3e-3;
 
 /// Smallest restitution the restitution calibration accepts for the
 /// clamped law (`alpha` about 35, `zeta` about 14.4). Below it the impact
@@ -263,7 +264,18 @@ pub const RESTITUTION_MIN_UNCLAMPED: f64 = 3e-3;
 /// `~ alpha^(4/5)` in the units of the dimensionless impact) that an
 /// explicit integrator at a step of the usual size no longer follows
 /// within 1e-5. Measured (docs/LAWS.md).
-pub const RESTITUTION_MIN_CLAMPED: f64 = 1e-3;
+const RESTITUTION_MIN_CLAMPED: f64 = 1e-3;
+
+/// The smallest restitution [`alpha_from_restitution`] accepts (measured,
+/// docs/LAWS.md): 1e-3 with the clamp, 3e-3 without.
+#[must_use]
+pub const fn restitution_min(clamp: bool) -> f64 {
+    if clamp {
+        RESTITUTION_MIN_CLAMPED
+    } else {
+        RESTITUTION_MIN_UNCLAMPED
+    }
+}
 
 /// `ln e` of the dimensionless impact `X'' = -(X^(3/2) + alpha X^(1/4) X')`
 /// (see [`restitution_from_alpha`]), in closed form, in f64 whatever the
@@ -392,8 +404,8 @@ pub fn restitution_from_alpha<T: Real>(alpha: T, clamp: bool) -> Result<T, Error
 ///
 /// Domain: `0 < e <= 1`. `Err(OutOfDomain)` / `Err(NonFinite)` outside;
 /// `Err(NoSolution)` below the smallest restitution a prepared model
-/// delivers within 1e-5: [`RESTITUTION_MIN_UNCLAMPED`] (3e-3) without the
-/// clamp, [`RESTITUTION_MIN_CLAMPED`] (1e-3) with it. The refused range is
+/// delivers within 1e-5, [`restitution_min`]: 3e-3 without the clamp, 1e-3
+/// with it. The refused range is
 /// one interval, `0 < e < e_min`: acceptance is monotone in `e`.
 /// Time: constant (at most about 1100 evaluations of the closed form,
 /// microseconds).
@@ -403,12 +415,7 @@ pub fn alpha_from_restitution<T: Real>(e: T, clamp: bool) -> Result<T, Error> {
         return Err(Error::OutOfDomain);
     }
     let target = e.to_f64();
-    let e_min = if clamp {
-        RESTITUTION_MIN_CLAMPED
-    } else {
-        RESTITUTION_MIN_UNCLAMPED
-    };
-    if target < e_min {
+    if target < restitution_min(clamp) {
         return Err(Error::NoSolution);
     }
     if target >= 1.0 {
@@ -466,7 +473,7 @@ pub fn damping_fraction_from_restitution<T: Real>(e: T, clamp: bool) -> Result<T
 
 /// Smallest restitution Tsuji's calibration ([`tsuji_alpha_from_restitution`])
 /// serves: the lower end of the range Marshall's fit was made for.
-pub const TSUJI_RESTITUTION_MIN: f64 = 0.1;
+const TSUJI_RESTITUTION_MIN: f64 = 0.1;
 
 /// Tsuji's calibration of `alpha` from the restitution `e`, in Marshall's
 /// polynomial fit (2009, Eq. 53) times `sqrt(2)` for the effective mass
@@ -481,7 +488,7 @@ pub const TSUJI_RESTITUTION_MIN: f64 = 0.1;
 /// `e = 0.01` gives 0.020), and clamped it gives more rebound (`e = 0.5`
 /// gives 0.550): use [`alpha_from_restitution`] for those.
 /// Domain: `0 < e <= 1`; `Err(OutOfDomain)` / `Err(NonFinite)` otherwise;
-/// `Err(NoSolution)` for `e` below [`TSUJI_RESTITUTION_MIN`] (0.1).
+/// `Err(NoSolution)` for `e` below 0.1.
 pub fn tsuji_alpha_from_restitution<T: Real>(e: T) -> Result<T, Error> {
     let e = positive(e)?;
     if e > T::ONE {

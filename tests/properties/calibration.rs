@@ -378,15 +378,9 @@ property!(
 /// 1 is solved and the law so prepared restitutes e (f64 to 1e-12, f32 to
 /// 1e-5: its parameters are rounded); below it, NoSolution.
 fn hertz_inverse<T: Real>(x: &(f64, bool)) -> Result<(), TestCaseError> {
-    use demcontact::normal::hertz::{
-        Hertz, HertzDamping, RESTITUTION_MIN_CLAMPED, RESTITUTION_MIN_UNCLAMPED,
-    };
+    use demcontact::normal::hertz::{restitution_min, Hertz, HertzDamping};
     let (e, clamp) = (T::c(x.0), x.1);
-    let e_min = if clamp {
-        RESTITUTION_MIN_CLAMPED
-    } else {
-        RESTITUTION_MIN_UNCLAMPED
-    };
+    let e_min = restitution_min(clamp);
     let r = restitution::hertz_damping_fraction(e, clamp);
     if e.to_f64() < e_min {
         prop_assert_eq!(r, Err(Error::NoSolution));
