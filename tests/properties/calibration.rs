@@ -437,3 +437,45 @@ property!(
     prop::collection::vec(extreme(), 5),
     tn_positive
 );
+
+/// Finite inputs anywhere in the range: the truncated-sphere pair force is
+/// finite and between the two estimates for every rule (MEAN of two
+/// estimates near the maximum included), and the adhesion law's finite
+/// parameters are accepted or `OutOfDomain`, never `NonFinite`.
+fn finite_extremes<T: Real>(x: &[f64]) -> Result<(), TestCaseError> {
+    use demcontact::adhesion::linear::LinearAdhesion;
+    use demcontact::truncated_sphere::{pair_force, CombineRule};
+    let v: Vec<T> = x.iter().map(|&b| T::c(b)).collect();
+    if !v.iter().all(|x| x.is_finite()) {
+        return Ok(());
+    }
+    let (a, b) = (v[0], v[1]);
+    for rule in [CombineRule::Mean, CombineRule::Min, CombineRule::Max] {
+        let f = pair_force(a, b, rule);
+        prop_assert!(
+            f.is_finite() && f >= a.min(b) && f <= a.max(b),
+            "{:?} {:?}: {:?}",
+            a,
+            b,
+            f
+        );
+        prop_assert_eq!(f, pair_force(b, a, rule));
+    }
+    for r in [
+        LinearAdhesion::new(v[2], v[3]),
+        LinearAdhesion::with_cutoff(v[2], v[3]),
+        LinearAdhesion::from_bond_number(v[2], v[3], v[4], v[1]),
+    ] {
+        match r {
+            Ok(law) => prop_assert!(law.cutoff.is_finite() && law.stiffness.is_finite()),
+            Err(e) => prop_assert_eq!(e, Error::OutOfDomain),
+        }
+    }
+    Ok(())
+}
+
+property!(
+    finite_extremes_never_non_finite,
+    prop::collection::vec(extreme(), 5),
+    finite_extremes
+);
