@@ -8,7 +8,7 @@
 //!    `-Wall -Wextra -Werror -pedantic`, once plainly and once under
 //!    `-fsanitize=address,undefined`;
 //! 3. header self-containment checks: the header alone, included twice, as
-//!    C99, C11, C++11 and C++17;
+//!    C89, C99, C11, C17, C++98, C++11, C++17 and C++20 (all pedantic);
 //! 4. two canaries (`canary/*.c`, a heap overflow and a signed overflow)
 //!    with the sanitizer flags, which the tests require to be caught;
 //! 5. the die-compaction demo host `demo/die_compaction.c` (plain and
@@ -56,10 +56,10 @@ fn main() {
     .unwrap();
     let check_cpp = out.join("header_twice.cpp");
     fs::copy(&check, &check_cpp).unwrap();
-    for std in ["c99", "c11"] {
+    for std in ["c89", "c99", "c11", "c17"] {
         compile_only(&check, false, std, &include, &out);
     }
-    for std in ["c++11", "c++17"] {
+    for std in ["c++98", "c++11", "c++17", "c++20"] {
         compile_only(&check_cpp, true, std, &include, &out);
     }
 

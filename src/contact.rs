@@ -169,7 +169,7 @@ impl<T: Real> AdhesionLaw<T> for () {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ContactHistory<T> {
     /// Tangential history: the spring displacement (m) for
-    /// [`crate::tangential::spring::CoulombSpring`], or the stored force (N)
+    /// the Coulomb-limited spring (`CoulombSpring`), or the stored force (N)
     /// for force-form laws. In the current tangent plane after each step.
     pub tangential: Vec3<T>,
     /// Rolling history: the stored spring torque (N m) of rolling laws that

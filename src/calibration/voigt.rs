@@ -35,10 +35,10 @@ use crate::real::Real;
 /// An isotropic packing of equal spheres: the micro-structural inputs of
 /// the Voigt relations.
 ///
-/// Construct it with [`Packing::new`] or [`Packing::from_counts`], which
-/// validate, or fill the fields (as a C caller does): every function of
-/// this module checks the packing again and refuses an invalid one with
-/// the errors of [`Packing::new`].
+/// Construct it with `Packing::new` or `Packing::from_counts`
+/// (`dc_packing_from_counts` in C), which validate, or fill the fields:
+/// every Voigt function checks the packing again and refuses an invalid
+/// one with the errors of `Packing::new`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Packing<T> {

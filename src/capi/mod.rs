@@ -24,7 +24,7 @@ use crate::error::Error;
 
 /// Status returned by every fallible entry point. Stable numbers; see
 /// `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
-/// of the corresponding Rust [`Error`].
+/// of the corresponding Rust `demcontact::Error`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {

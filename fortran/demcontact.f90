@@ -1,0 +1,3738 @@
+! demcontact: Fortran 2003 interface (iso_c_binding) to the C ABI of the
+! contact-law kernel, include/demcontact.h.
+!
+! Generated from include/demcontact.h by ffi-tests/src/fortran.rs; do not
+! edit. Regenerate: DC_BLESS=1 cargo test -p ffi-tests --test header
+!
+! Same names as the C header. Constants and enumerators are parameters;
+! structs are bind(C) derived types; functions are bind(C) interfaces
+! (status results are integer(c_int), compare with DC_STATUS_OK).
+! C uint32_t/uint64_t members and arguments are integer(c_int32_t) /
+! integer(c_int64_t) (same bits; Fortran has no unsigned integers).
+! Pointer members are type(c_ptr): point them with c_loc at target arrays.
+! Pointer arguments are assumed-size arrays (*) where C takes a count with
+! them, otherwise scalars passed by reference; where C accepts NULL for an
+! output, pass a variable (a reference is never NULL). Units, domains,
+! status codes and sources: the comments below and docs/C_API.md.
+!
+! Link with the C library: gfortran host.f90 demcontact.f90 -ldemcontact
+! (the static library also needs -lpthread -ldl -lm).
+
+module demcontact
+  use, intrinsic :: iso_c_binding, only: c_double, c_float, c_int, c_int32_t, c_int64_t, c_ptr, &
+      c_size_t
+  implicit none
+  private
+
+  ! Major version of this header; see `dc_version`.
+  integer(c_int), parameter, public :: DC_VERSION_MAJOR = 0
+  ! Minor version of this header; see `dc_version`.
+  integer(c_int), parameter, public :: DC_VERSION_MINOR = 1
+  ! Patch version of this header; see `dc_version`.
+  integer(c_int), parameter, public :: DC_VERSION_PATCH = 0
+  ! Normal slot: Hertz (`dc_model_spec.hertz`).
+  integer(c_int), parameter, public :: DC_NORMAL_HERTZ = 2
+  ! Normal slot: Thornton-Ning truncated Hertz with maximal plastic overlap
+  ! (`dc_model_spec.thornton_ning`). History: `normal[0]` the largest
+  ! overlap reached, `normal[1]` the plastic overlap (m).
+  integer(c_int), parameter, public :: DC_NORMAL_THORNTON_NING = 3
+  ! Tangential slot: Mindlin-Deresiewicz, force history
+  ! (`dc_model_spec.mindlin`). History: the stored tangential force (N).
+  integer(c_int), parameter, public :: DC_TANGENTIAL_MINDLIN = 2
+  ! Rolling slot: constant torque (`dc_model_spec.constant_torque`).
+  integer(c_int), parameter, public :: DC_ROLLING_CONSTANT_TORQUE = 1
+  ! Rolling slot: elastic-plastic spring-dashpot (`dc_model_spec.epsd`).
+  ! History: the stored spring torque (N m) in `rolling`.
+  integer(c_int), parameter, public :: DC_ROLLING_EPSD = 2
+  ! Adhesion slot: linear reversible adhesion with cut-off
+  ! (`dc_model_spec.linear_adhesion`).
+  integer(c_int), parameter, public :: DC_ADHESION_LINEAR = 1
+  ! Hertz damping form: none (`damping_parameter` ignored).
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_NONE = 0
+  ! Hertz damping form: `damping_parameter` is the fraction `zeta >= 0` of
+  ! the critical damping of the local stiffness `2 E* sqrt(R* delta)`.
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_CRITICAL_FRACTION = 1
+  ! Hertz damping form: `damping_parameter` is Tsuji's `alpha >= 0`,
+  ! `c_n = alpha sqrt(m* F_e / delta)`.
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_TSUJI = 2
+  ! Hertz damping form: `damping_parameter` is the restitution `e` in
+  ! (0, 1]; the critical fraction that gives it exactly (for the chosen
+  ! `clamp`) is computed when the model is prepared.
+  ! `DC_STATUS_ERR_NO_SOLUTION` if unattainable (unclamped, below about
+  ! 1e-3).
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_RESTITUTION = 3
+  ! Hertz damping form: `damping_parameter` is the restitution `e` in
+  ! (0, 1], converted to Tsuji's `alpha` by Tsuji's calibration (Marshall's
+  ! polynomial fit; within 0.002 of `e` for `e >= 0.1`, unclamped).
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_TSUJI_RESTITUTION = 4
+  ! Field code: `hertz.effective_modulus`.
+  integer(c_int), parameter, public :: DC_FIELD_HERTZ_EFFECTIVE_MODULUS = 30
+  ! Field code: `hertz.damping_form`.
+  integer(c_int), parameter, public :: DC_FIELD_HERTZ_DAMPING_FORM = 31
+  ! Field code: `hertz.damping_parameter`.
+  integer(c_int), parameter, public :: DC_FIELD_HERTZ_DAMPING_PARAMETER = 32
+  ! Field code: `hertz.clamp`.
+  integer(c_int), parameter, public :: DC_FIELD_HERTZ_CLAMP = 33
+  ! Field code: `thornton_ning.effective_modulus`.
+  integer(c_int), parameter, public :: DC_FIELD_THORNTON_NING_EFFECTIVE_MODULUS = 40
+  ! Field code: `thornton_ning.yield_pressure`.
+  integer(c_int), parameter, public :: DC_FIELD_THORNTON_NING_YIELD_PRESSURE = 41
+  ! Field code: `thornton_ning.max_plastic_overlap`.
+  integer(c_int), parameter, public :: DC_FIELD_THORNTON_NING_MAX_PLASTIC_OVERLAP = 42
+  ! Field code: `mindlin.effective_shear_modulus`.
+  integer(c_int), parameter, public :: DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS = 50
+  ! Field code: `mindlin.friction`.
+  integer(c_int), parameter, public :: DC_FIELD_MINDLIN_FRICTION = 51
+  ! Field code: `mindlin.damping_fraction`.
+  integer(c_int), parameter, public :: DC_FIELD_MINDLIN_DAMPING_FRACTION = 52
+  ! Field code: `mindlin.rescale`.
+  integer(c_int), parameter, public :: DC_FIELD_MINDLIN_RESCALE = 53
+  ! Field code: `constant_torque.rolling_friction`.
+  integer(c_int), parameter, public :: DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION = 60
+  ! Field code: `constant_torque.dimensionless`.
+  integer(c_int), parameter, public :: DC_FIELD_CONSTANT_TORQUE_DIMENSIONLESS = 61
+  ! Field code: `constant_torque.regularisation_rate`.
+  integer(c_int), parameter, public :: DC_FIELD_CONSTANT_TORQUE_REGULARISATION_RATE = 62
+  ! Field code: `constant_torque.inertia_factor` (also for
+  ! `DC_STATUS_ERR_INCONSISTENT`: it and `regularisation_rate` both zero).
+  integer(c_int), parameter, public :: DC_FIELD_CONSTANT_TORQUE_INERTIA_FACTOR = 63
+  ! Field code: `epsd.rolling_friction`.
+  integer(c_int), parameter, public :: DC_FIELD_EPSD_ROLLING_FRICTION = 70
+  ! Field code: `epsd.normal_stiffness`.
+  integer(c_int), parameter, public :: DC_FIELD_EPSD_NORMAL_STIFFNESS = 71
+  ! Field code: `epsd.damping_fraction`.
+  integer(c_int), parameter, public :: DC_FIELD_EPSD_DAMPING_FRACTION = 72
+  ! Field code: `epsd.inertia_factor` (also for
+  ! `DC_STATUS_ERR_INCONSISTENT`: zero with a non-zero damping fraction).
+  integer(c_int), parameter, public :: DC_FIELD_EPSD_INERTIA_FACTOR = 73
+  ! Field code: `linear_adhesion.max_force`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_MAX_FORCE = 80
+  ! Field code: `linear_adhesion.stiffness`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_STIFFNESS = 81
+  ! Field code: `linear_adhesion.cutoff`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_CUTOFF = 82
+  ! Field code: `linear_adhesion.bond_number`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_BOND_NUMBER = 83
+  ! Field code: `linear_adhesion.reference_mass`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_REFERENCE_MASS = 84
+  ! Field code: `linear_adhesion.gravity`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_GRAVITY = 85
+  ! Field code: `linear_adhesion.from_bond_number`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_FROM_BOND_NUMBER = 86
+  ! Field code: `linear_adhesion.from_cutoff`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_ADHESION_FROM_CUTOFF = 87
+  ! Normal slot: no normal force.
+  integer(c_int), parameter, public :: DC_NORMAL_NONE = 0
+  ! Normal slot: linear spring-dashpot (`dc_model_spec.linear_normal`).
+  integer(c_int), parameter, public :: DC_NORMAL_LINEAR = 1
+  ! Tangential slot: no friction.
+  integer(c_int), parameter, public :: DC_TANGENTIAL_NONE = 0
+  ! Tangential slot: incremental linear spring with Coulomb limit
+  ! (`dc_model_spec.coulomb_spring`).
+  integer(c_int), parameter, public :: DC_TANGENTIAL_LINEAR_COULOMB = 1
+  ! Rolling slot: no rolling resistance.
+  integer(c_int), parameter, public :: DC_ROLLING_NONE = 0
+  ! Adhesion slot: no adhesion.
+  integer(c_int), parameter, public :: DC_ADHESION_NONE = 0
+  ! Field code written to `bad_field` by `dc_model_prepare`: no field (the
+  ! error is not about one parameter, or success).
+  integer(c_int), parameter, public :: DC_FIELD_NONE = 0
+  ! Field code: `normal_law`.
+  integer(c_int), parameter, public :: DC_FIELD_NORMAL_LAW = 1
+  ! Field code: `tangential_law`.
+  integer(c_int), parameter, public :: DC_FIELD_TANGENTIAL_LAW = 2
+  ! Field code: `rolling_law`.
+  integer(c_int), parameter, public :: DC_FIELD_ROLLING_LAW = 3
+  ! Field code: `adhesion_law`.
+  integer(c_int), parameter, public :: DC_FIELD_ADHESION_LAW = 4
+  ! Field code: `linear_normal.stiffness`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_STIFFNESS = 10
+  ! Field code: `linear_normal.damping_fraction`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION = 11
+  ! Field code: `linear_normal.clamp`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_CLAMP = 12
+  ! Field code: `coulomb_spring.stiffness`.
+  integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_STIFFNESS = 20
+  ! Field code: `coulomb_spring.friction`.
+  integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_FRICTION = 21
+  ! Field code: `coulomb_spring.damping_fraction`.
+  integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION = 22
+  ! Size of a prepared model in 8-byte words (512 bytes).
+  integer(c_int), parameter, public :: DC_MODEL_WORDS = 64
+  ! Most contacts per particle in one `dc_ts_particle_pass` (and in the
+  ! `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
+  integer(c_int), parameter, public :: DC_TS_CAPACITY = 32
+  ! Seed value of `dc_ts_spec.alpha`.
+  real(c_double), parameter, public :: DC_TS_SEED_ALPHA = 5.0_c_double
+  ! Seed value of `dc_ts_spec.beta`.
+  real(c_double), parameter, public :: DC_TS_SEED_BETA = 3.0_c_double
+  ! `dc_ts_spec.voronoi`: Eq. 2 pressure from the cell volume and the
+  ! face-area cap (default).
+  integer(c_int), parameter, public :: DC_TS_VORONOI_ON = 0
+  ! `dc_ts_spec.voronoi`: `P = H`, no face cap, cell volume ignored.
+  integer(c_int), parameter, public :: DC_TS_VORONOI_OFF = 1
+  ! `dc_ts_spec.single_contact`: `R = R_p0` for one contact (seed, default).
+  integer(c_int), parameter, public :: DC_TS_SINGLE_CONTACT_INITIAL = 0
+  ! `dc_ts_spec.single_contact`: Eq. 7 with `n_c = 1` (continuous onset of
+  ! the second contact).
+  integer(c_int), parameter, public :: DC_TS_SINGLE_CONTACT_CUBIC = 1
+  ! `dc_ts_pair_force` rule: mean of the two estimates (default).
+  integer(c_int), parameter, public :: DC_TS_COMBINE_MEAN = 0
+  ! `dc_ts_pair_force` rule: the smaller estimate.
+  integer(c_int), parameter, public :: DC_TS_COMBINE_MIN = 1
+  ! `dc_ts_pair_force` rule: the larger estimate.
+  integer(c_int), parameter, public :: DC_TS_COMBINE_MAX = 2
+  ! `dc_ts_contact_distances` plane: radical (power) plane (default).
+  integer(c_int), parameter, public :: DC_TS_PLANE_RADICAL = 0
+  ! `dc_ts_contact_distances` plane: mid-plane `d / 2`.
+  integer(c_int), parameter, public :: DC_TS_PLANE_BISECTOR = 1
+  ! `dc_ts_contact_distances` plane: divides `d` in the ratio of the radii.
+  integer(c_int), parameter, public :: DC_TS_PLANE_RADIUS_RATIO = 2
+  ! `dc_ts_output.regime`: before `X_c`, radius from Eq. 7.
+  integer(c_int), parameter, public :: DC_TS_REGIME_TRUNCATED_SPHERE = 0
+  ! `dc_ts_output.regime`: past `X_c`, radius extrapolated (Eq. 13).
+  integer(c_int), parameter, public :: DC_TS_REGIME_EXTRAPOLATED = 1
+  ! `dc_ts_output.branch`: `V >= V1`, `P = H`.
+  integer(c_int), parameter, public :: DC_TS_BRANCH_HARDNESS = 0
+  ! `dc_ts_output.branch`: `V2 < V < V1`, interpolated pressure.
+  integer(c_int), parameter, public :: DC_TS_BRANCH_INTERPOLATED = 1
+  ! `dc_ts_output.branch`: `V <= V2`, `P = kappa (1 - V / V_s)`.
+  integer(c_int), parameter, public :: DC_TS_BRANCH_BULK = 2
+  ! Size of `dc_ts_params` in 8-byte words (256 bytes).
+  integer(c_int), parameter, public :: DC_TS_PARAMS_WORDS = 32
+  ! Size of `dc_ts_state` and `dc_ts_state_f32` in 8-byte words (576 bytes).
+  integer(c_int), parameter, public :: DC_TS_STATE_WORDS = 72
+  ! Option (no bit set): plain Voronoi cells (bisector planes; radii
+  ! ignored), no error estimate.
+  integer(c_int), parameter, public :: DC_VORONOI_PLAIN = 0
+  ! Option bit: radical (power, Laguerre) cells (planes of equal power
+  ! `|x - x_i|^2 - R_i^2`) instead of plain Voronoi cells.
+  integer(c_int), parameter, public :: DC_VORONOI_RADICAL = 1
+  ! Option bit: also compute the faces' `edge_weight` and `extent`, which
+  ! the error estimate of `dc_voronoi_volume_linear` needs (one more walk
+  ! around every face, about 6 % of the cost of a cell).
+  integer(c_int), parameter, public :: DC_VORONOI_ERROR_ESTIMATE = 2
+  ! Most faces a cell can have at any stage of its construction; beyond it
+  ! `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
+  integer(c_int), parameter, public :: DC_VORONOI_MAX_FACES = 128
+  ! Most vertices a cell can have (`2 DC_VORONOI_MAX_FACES - 4`).
+  integer(c_int), parameter, public :: DC_VORONOI_MAX_VERTICES = 252
+  ! Most neighbours plus walls per call.
+  integer(c_int), parameter, public :: DC_VORONOI_MAX_INPUTS = 65535
+  ! Size of a workspace in 8-byte words (64 KiB).
+  integer(c_int), parameter, public :: DC_VORONOI_WORKSPACE_WORDS = 8192
+  ! `dc_voronoi_face_entry::kind`: a face shared with the neighbour at
+  ! `index` of the neighbour list.
+  integer(c_int), parameter, public :: DC_VORONOI_SOURCE_NEIGHBOUR = 0
+  ! `dc_voronoi_face_entry::kind`: a face on the wall at `index` of the wall
+  ! array.
+  integer(c_int), parameter, public :: DC_VORONOI_SOURCE_WALL = 1
+  ! `dc_voronoi_face_entry::kind`: a face of the starting cube (`index` 0):
+  ! the listed neighbours and walls do not close the cell.
+  integer(c_int), parameter, public :: DC_VORONOI_SOURCE_BOUND = 2
+  ! enum dc_status (an integer(c_int) in the interfaces):
+  ! Status returned by every fallible entry point. Stable numbers; see
+  ! `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
+  ! of the corresponding Rust `demcontact::Error`.
+  ! Success.
+  integer(c_int), parameter, public :: DC_STATUS_OK = 0
+  ! A required pointer is NULL.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_NULL_POINTER = 1
+  ! An input is NaN or infinite.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_NON_FINITE = 2
+  ! A finite input is outside its documented domain.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_OUT_OF_DOMAIN = 3
+  ! An enum value is not one of the documented constants.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_UNKNOWN_OPTION = 4
+  ! A fixed capacity would be exceeded.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_CAPACITY = 5
+  ! Inputs contradict each other.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_INCONSISTENT = 6
+  ! No solution exists for these inputs.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_NO_SOLUTION = 7
+  ! A prepared model or state was not made by its prepare/reset function,
+  ! or is of the other precision.
+  integer(c_int), parameter, public :: DC_STATUS_ERR_NOT_PREPARED = 8
+
+  ! A prepared double-precision contact model, filled by `dc_model_prepare`.
+  ! Its contents are private: do not write them. A plain value: copy it, put
+  ! it on the stack or in shared read-only memory.
+  type, bind(C), public :: dc_model
+    ! Private storage.
+    integer(c_int64_t) :: opaque(DC_MODEL_WORDS)
+  end type dc_model
+
+  ! A 3-vector `(x, y, z)` in the host's global frame; units are those of the
+  ! quantity it holds (m, m/s, rad/s, N, N m).
+  type, bind(C), public :: dc_vec3
+    ! x component.
+    real(c_double) :: x
+    ! y component.
+    real(c_double) :: y
+    ! z component.
+    real(c_double) :: z
+  end type dc_vec3
+
+  ! One side (`i` or `j`) of `n` contacts as a structure of arrays: element
+  ! `k` of each array belongs to contact `k`. Every pointer points to `n`
+  ! elements (NULL only for `n == 0`).
+  type, bind(C), public :: dc_bodies
+    ! Centre positions (m).
+    type(c_ptr) :: position
+    ! Centre velocities (m/s).
+    type(c_ptr) :: velocity
+    ! Angular velocities (rad/s).
+    type(c_ptr) :: angular_velocity
+    ! Radii (m), > 0.
+    type(c_ptr) :: radius
+    ! Masses (kg), > 0.
+    type(c_ptr) :: mass
+  end type dc_bodies
+
+  ! What the host stores per contact pair and passes back each step.
+  !
+  ! Start a new contact with the zero value (`Default`, or zeroed memory in
+  ! C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+  type, bind(C), public :: dc_history
+    ! Tangential history: the spring displacement (m) for
+    ! the Coulomb-limited spring (`CoulombSpring`), or the stored force (N)
+    ! for force-form laws. In the current tangent plane after each step.
+    type(dc_vec3) :: tangential
+    ! Rolling history: the stored spring torque (N m) of rolling laws that
+    ! have one; zero otherwise.
+    type(dc_vec3) :: rolling
+    ! The normal law's state (e.g. the largest overlap reached, m); zero
+    ! for memoryless laws.
+    real(c_double) :: normal(2)
+  end type dc_history
+
+  ! Forces and torques of one contact.
+  !
+  ! Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+  type, bind(C), public :: dc_forces
+    ! Force on `i` (N); `j` (not a wall) receives `-force`.
+    type(dc_vec3) :: force
+    ! Torque on `i` about its centre (N m).
+    type(dc_vec3) :: torque_i
+    ! Torque on `j` about its centre (N m). For a wall (lever arm 0) it is
+    ! the reaction `-M_r` of the rolling torque, which a wall that does not
+    ! rotate can ignore; zero without a rolling law.
+    type(dc_vec3) :: torque_j
+    ! Tangential part of `force` (N).
+    type(dc_vec3) :: tangential_force
+    ! Signed normal force (N), positive repulsive: `force . n = -normal_force`
+    ! up to the tangential part.
+    real(c_double) :: normal_force
+  end type dc_forces
+
+  ! A prepared single-precision contact model, filled by
+  ! `dc_model_prepare_f32`. Private contents, as `dc_model`.
+  type, bind(C), public :: dc_model_f32
+    ! Private storage.
+    integer(c_int64_t) :: opaque(DC_MODEL_WORDS)
+  end type dc_model_f32
+
+  ! A 3-vector `(x, y, z)` in the host's global frame; units are those of the
+  ! quantity it holds (m, m/s, rad/s, N, N m).
+  type, bind(C), public :: dc_vec3_f32
+    ! x component.
+    real(c_float) :: x
+    ! y component.
+    real(c_float) :: y
+    ! z component.
+    real(c_float) :: z
+  end type dc_vec3_f32
+
+  ! One side (`i` or `j`) of `n` contacts as a structure of arrays: element
+  ! `k` of each array belongs to contact `k`. Every pointer points to `n`
+  ! elements (NULL only for `n == 0`).
+  type, bind(C), public :: dc_bodies_f32
+    ! Centre positions (m).
+    type(c_ptr) :: position
+    ! Centre velocities (m/s).
+    type(c_ptr) :: velocity
+    ! Angular velocities (rad/s).
+    type(c_ptr) :: angular_velocity
+    ! Radii (m), > 0.
+    type(c_ptr) :: radius
+    ! Masses (kg), > 0.
+    type(c_ptr) :: mass
+  end type dc_bodies_f32
+
+  ! What the host stores per contact pair and passes back each step.
+  !
+  ! Start a new contact with the zero value (`Default`, or zeroed memory in
+  ! C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+  type, bind(C), public :: dc_history_f32
+    ! Tangential history: the spring displacement (m) for
+    ! the Coulomb-limited spring (`CoulombSpring`), or the stored force (N)
+    ! for force-form laws. In the current tangent plane after each step.
+    type(dc_vec3_f32) :: tangential
+    ! Rolling history: the stored spring torque (N m) of rolling laws that
+    ! have one; zero otherwise.
+    type(dc_vec3_f32) :: rolling
+    ! The normal law's state (e.g. the largest overlap reached, m); zero
+    ! for memoryless laws.
+    real(c_float) :: normal(2)
+  end type dc_history_f32
+
+  ! Forces and torques of one contact.
+  !
+  ! Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+  type, bind(C), public :: dc_forces_f32
+    ! Force on `i` (N); `j` (not a wall) receives `-force`.
+    type(dc_vec3_f32) :: force
+    ! Torque on `i` about its centre (N m).
+    type(dc_vec3_f32) :: torque_i
+    ! Torque on `j` about its centre (N m). For a wall (lever arm 0) it is
+    ! the reaction `-M_r` of the rolling torque, which a wall that does not
+    ! rotate can ignore; zero without a rolling law.
+    type(dc_vec3_f32) :: torque_j
+    ! Tangential part of `force` (N).
+    type(dc_vec3_f32) :: tangential_force
+    ! Signed normal force (N), positive repulsive: `force . n = -normal_force`
+    ! up to the tangential part.
+    real(c_float) :: normal_force
+  end type dc_forces_f32
+
+  ! A plane wall: the particle side is the half-space the normal points into.
+  !
+  ! The wall may translate with `velocity`; it does not rotate. Its mass and
+  ! radius are infinite (effective radius and mass of a particle-wall contact
+  ! are the particle's).
+  type, bind(C), public :: dc_wall
+    ! Any point on the plane (m).
+    type(dc_vec3) :: point
+    ! Unit normal pointing from the wall into the particle side.
+    type(dc_vec3) :: normal
+    ! Translational velocity of the wall (m/s).
+    type(dc_vec3) :: velocity
+  end type dc_wall
+
+  ! A plane wall: the particle side is the half-space the normal points into.
+  !
+  ! The wall may translate with `velocity`; it does not rotate. Its mass and
+  ! radius are infinite (effective radius and mass of a particle-wall contact
+  ! are the particle's).
+  type, bind(C), public :: dc_wall_f32
+    ! Any point on the plane (m).
+    type(dc_vec3_f32) :: point
+    ! Unit normal pointing from the wall into the particle side.
+    type(dc_vec3_f32) :: normal
+    ! Translational velocity of the wall (m/s).
+    type(dc_vec3_f32) :: velocity
+  end type dc_wall_f32
+
+  ! An isotropic packing of equal spheres: the micro-structural inputs of
+  ! the Voigt relations.
+  !
+  ! Construct it with `Packing::new` or `Packing::from_counts`
+  ! (`dc_packing_from_counts` in C), which validate, or fill the fields:
+  ! every Voigt function checks the packing again and refuses an invalid
+  ! one with the errors of `Packing::new`.
+  type, bind(C), public :: dc_packing
+    ! Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
+    ! seed 002 Eq. 25), > 0.
+    real(c_double) :: coordination_number
+    ! Porosity `e` (void volume / total volume), in `[0, 1)`.
+    real(c_double) :: porosity
+    ! Particle radius `r` (m), > 0 (the mean radius for a polydisperse
+    ! packing, as in seed 002).
+    real(c_double) :: radius
+  end type dc_packing
+
+  ! An isotropic packing of equal spheres: the micro-structural inputs of
+  ! the Voigt relations.
+  !
+  ! Construct it with `Packing::new` or `Packing::from_counts`
+  ! (`dc_packing_from_counts` in C), which validate, or fill the fields:
+  ! every Voigt function checks the packing again and refuses an invalid
+  ! one with the errors of `Packing::new`.
+  type, bind(C), public :: dc_packing_f32
+    ! Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
+    ! seed 002 Eq. 25), > 0.
+    real(c_float) :: coordination_number
+    ! Porosity `e` (void volume / total volume), in `[0, 1)`.
+    real(c_float) :: porosity
+    ! Particle radius `r` (m), > 0 (the mean radius for a polydisperse
+    ! packing, as in seed 002).
+    real(c_float) :: radius
+  end type dc_packing_f32
+
+  ! Isotropic elastic moduli of the assembly.
+  type, bind(C), public :: dc_elastic_moduli
+    ! Young's modulus `E` (Pa).
+    real(c_double) :: youngs_modulus
+    ! Poisson ratio `nu` (dimensionless).
+    real(c_double) :: poisson_ratio
+    ! Bulk modulus `K` (Pa).
+    real(c_double) :: bulk_modulus
+    ! Shear modulus `G` (Pa).
+    real(c_double) :: shear_modulus
+  end type dc_elastic_moduli
+
+  ! Isotropic elastic moduli of the assembly.
+  type, bind(C), public :: dc_elastic_moduli_f32
+    ! Young's modulus `E` (Pa).
+    real(c_float) :: youngs_modulus
+    ! Poisson ratio `nu` (dimensionless).
+    real(c_float) :: poisson_ratio
+    ! Bulk modulus `K` (Pa).
+    real(c_float) :: bulk_modulus
+    ! Shear modulus `G` (Pa).
+    real(c_float) :: shear_modulus
+  end type dc_elastic_moduli_f32
+
+  ! Contact stiffnesses of the linear law.
+  type, bind(C), public :: dc_contact_stiffness
+    ! Normal stiffness `k_n` (N/m), > 0.
+    real(c_double) :: normal
+    ! Tangential stiffness `k_t` (N/m), >= 0.
+    real(c_double) :: tangential
+  end type dc_contact_stiffness
+
+  ! Contact stiffnesses of the linear law.
+  type, bind(C), public :: dc_contact_stiffness_f32
+    ! Normal stiffness `k_n` (N/m), > 0.
+    real(c_float) :: normal
+    ! Tangential stiffness `k_t` (N/m), >= 0.
+    real(c_float) :: tangential
+  end type dc_contact_stiffness_f32
+
+  ! The dimensionless groups of seed 002 Eqs. 33-36.
+  !
+  ! With `a = n_c (1 - e) k_n / (pi r)` (Pa):
+  ! `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
+  ! The Voigt relations predict, with `x = k_t / k_n`:
+  ! `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
+  ! `bulk = 1`, `shear = (2 + 3x) / 10`.
+  !
+  ! Source: the seed's text gives Eqs. 33-36 in full (their symbols
+  ! survived); nothing here is reconstructed. The seed introduces them to put
+  ! assemblies of different coordination number and porosity on one diagram.
+  type, bind(C), public :: dc_dimensionless_groups
+    ! `2 pi E r / (n_c (1 - e) k_n)` (Eq. 33).
+    real(c_double) :: youngs
+    ! `nu` (Eq. 34).
+    real(c_double) :: poisson
+    ! `6 pi K r / (n_c (1 - e) k_n)` (Eq. 35).
+    real(c_double) :: bulk
+    ! `2 pi G r / (n_c (1 - e) k_n)` (Eq. 36).
+    real(c_double) :: shear
+  end type dc_dimensionless_groups
+
+  ! The dimensionless groups of seed 002 Eqs. 33-36.
+  !
+  ! With `a = n_c (1 - e) k_n / (pi r)` (Pa):
+  ! `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
+  ! The Voigt relations predict, with `x = k_t / k_n`:
+  ! `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
+  ! `bulk = 1`, `shear = (2 + 3x) / 10`.
+  !
+  ! Source: the seed's text gives Eqs. 33-36 in full (their symbols
+  ! survived); nothing here is reconstructed. The seed introduces them to put
+  ! assemblies of different coordination number and porosity on one diagram.
+  type, bind(C), public :: dc_dimensionless_groups_f32
+    ! `2 pi E r / (n_c (1 - e) k_n)` (Eq. 33).
+    real(c_float) :: youngs
+    ! `nu` (Eq. 34).
+    real(c_float) :: poisson
+    ! `6 pi K r / (n_c (1 - e) k_n)` (Eq. 35).
+    real(c_float) :: bulk
+    ! `2 pi G r / (n_c (1 - e) k_n)` (Eq. 36).
+    real(c_float) :: shear
+  end type dc_dimensionless_groups_f32
+
+  ! The result of a Heckel fit.
+  type, bind(C), public :: dc_heckel_fit
+    ! Heckel parameter `K` (1/Pa): slope of `ln(1 / (1 - D))` on `P`.
+    real(c_double) :: slope
+    ! Intercept `A` (dimensionless).
+    real(c_double) :: intercept
+    ! Standard error of `K` (1/Pa).
+    real(c_double) :: slope_se
+    ! Standard error of `A`.
+    real(c_double) :: intercept_se
+    ! Yield pressure `P_y = 1 / K` (Pa).
+    real(c_double) :: yield_pressure
+    ! Standard error of `P_y` (Pa), `se(K) / K^2` (first order).
+    real(c_double) :: yield_pressure_se
+    ! Coefficient of determination of the Heckel plot, in `[0, 1]` (1 when
+    ! all transformed values are equal and fitted exactly).
+    real(c_double) :: r_squared
+    ! Number of points used (those in the pressure range).
+    integer(c_size_t) :: points
+  end type dc_heckel_fit
+
+  ! The result of a Heckel fit.
+  type, bind(C), public :: dc_heckel_fit_f32
+    ! Heckel parameter `K` (1/Pa): slope of `ln(1 / (1 - D))` on `P`.
+    real(c_float) :: slope
+    ! Intercept `A` (dimensionless).
+    real(c_float) :: intercept
+    ! Standard error of `K` (1/Pa).
+    real(c_float) :: slope_se
+    ! Standard error of `A`.
+    real(c_float) :: intercept_se
+    ! Yield pressure `P_y = 1 / K` (Pa).
+    real(c_float) :: yield_pressure
+    ! Standard error of `P_y` (Pa), `se(K) / K^2` (first order).
+    real(c_float) :: yield_pressure_se
+    ! Coefficient of determination of the Heckel plot, in `[0, 1]` (1 when
+    ! all transformed values are equal and fitted exactly).
+    real(c_float) :: r_squared
+    ! Number of points used (those in the pressure range).
+    integer(c_size_t) :: points
+  end type dc_heckel_fit_f32
+
+  ! The result of a Kawakita fit.
+  type, bind(C), public :: dc_kawakita_fit
+    ! `a`: maximal degree of compression (dimensionless), `1 / slope`.
+    real(c_double) :: a
+    ! `b` (1/Pa), `slope / intercept`; `1 / b` is the pressure at which
+    ! `C = a / 2`.
+    real(c_double) :: b
+    ! Standard error of `a`, `se(slope) / slope^2` (first order).
+    real(c_double) :: a_se
+    ! Standard error of `b` (1/Pa), first-order propagation from the
+    ! slope, the intercept and their covariance.
+    real(c_double) :: b_se
+    ! Slope `1 / a` of `P / C` on `P` (dimensionless).
+    real(c_double) :: slope
+    ! Intercept `1 / (a b)` of `P / C` on `P` (Pa).
+    real(c_double) :: intercept
+    ! Standard error of the slope.
+    real(c_double) :: slope_se
+    ! Standard error of the intercept (Pa).
+    real(c_double) :: intercept_se
+    ! Coefficient of determination of the linear form, in `[0, 1]`.
+    real(c_double) :: r_squared
+    ! Number of points used (those in the pressure range with `P > 0`).
+    integer(c_size_t) :: points
+  end type dc_kawakita_fit
+
+  ! The result of a Kawakita fit.
+  type, bind(C), public :: dc_kawakita_fit_f32
+    ! `a`: maximal degree of compression (dimensionless), `1 / slope`.
+    real(c_float) :: a
+    ! `b` (1/Pa), `slope / intercept`; `1 / b` is the pressure at which
+    ! `C = a / 2`.
+    real(c_float) :: b
+    ! Standard error of `a`, `se(slope) / slope^2` (first order).
+    real(c_float) :: a_se
+    ! Standard error of `b` (1/Pa), first-order propagation from the
+    ! slope, the intercept and their covariance.
+    real(c_float) :: b_se
+    ! Slope `1 / a` of `P / C` on `P` (dimensionless).
+    real(c_float) :: slope
+    ! Intercept `1 / (a b)` of `P / C` on `P` (Pa).
+    real(c_float) :: intercept
+    ! Standard error of the slope.
+    real(c_float) :: slope_se
+    ! Standard error of the intercept (Pa).
+    real(c_float) :: intercept_se
+    ! Coefficient of determination of the linear form, in `[0, 1]`.
+    real(c_float) :: r_squared
+    ! Number of points used (those in the pressure range with `P > 0`).
+    integer(c_size_t) :: points
+  end type dc_kawakita_fit_f32
+
+  ! A spherical particle as the host sees it at one instant.
+  type, bind(C), public :: dc_particle
+    ! Centre position (m).
+    type(dc_vec3) :: position
+    ! Centre velocity (m/s).
+    type(dc_vec3) :: velocity
+    ! Angular velocity (rad/s).
+    type(dc_vec3) :: angular_velocity
+    ! Radius (m), > 0.
+    real(c_double) :: radius
+    ! Mass (kg), > 0.
+    real(c_double) :: mass
+  end type dc_particle
+
+  ! Everything a contact law needs about one contact at one instant.
+  type, bind(C), public :: dc_contact
+    ! Overlap `delta` (m): positive in contact, negative when apart.
+    real(c_double) :: overlap
+    ! Unit normal from `i` towards `j` (or into the wall).
+    type(dc_vec3) :: normal
+    ! Approach rate `v_n = d delta / dt` (m/s), positive when approaching.
+    real(c_double) :: approach_rate
+    ! Tangential relative velocity of `i` with respect to `j` at the
+    ! contact point (m/s), orthogonal to `normal`.
+    type(dc_vec3) :: tangential_velocity
+    ! Relative rotation rate `w_i - w_j` (rad/s).
+    type(dc_vec3) :: relative_rotation
+    ! Effective radius `R* = R_i R_j / (R_i + R_j)` (wall: `R_i`) (m).
+    real(c_double) :: effective_radius
+    ! Effective mass `m* = m_i m_j / (m_i + m_j)` (wall: `m_i`) (kg).
+    real(c_double) :: effective_mass
+    ! Distance from the centre of `i` to the contact point (m), >= 0.
+    real(c_double) :: lever_i
+    ! Distance from the centre of `j` to the contact point (m), >= 0
+    ! (0 for a wall).
+    real(c_double) :: lever_j
+  end type dc_contact
+
+  ! A spherical particle as the host sees it at one instant.
+  type, bind(C), public :: dc_particle_f32
+    ! Centre position (m).
+    type(dc_vec3_f32) :: position
+    ! Centre velocity (m/s).
+    type(dc_vec3_f32) :: velocity
+    ! Angular velocity (rad/s).
+    type(dc_vec3_f32) :: angular_velocity
+    ! Radius (m), > 0.
+    real(c_float) :: radius
+    ! Mass (kg), > 0.
+    real(c_float) :: mass
+  end type dc_particle_f32
+
+  ! Everything a contact law needs about one contact at one instant.
+  type, bind(C), public :: dc_contact_f32
+    ! Overlap `delta` (m): positive in contact, negative when apart.
+    real(c_float) :: overlap
+    ! Unit normal from `i` towards `j` (or into the wall).
+    type(dc_vec3_f32) :: normal
+    ! Approach rate `v_n = d delta / dt` (m/s), positive when approaching.
+    real(c_float) :: approach_rate
+    ! Tangential relative velocity of `i` with respect to `j` at the
+    ! contact point (m/s), orthogonal to `normal`.
+    type(dc_vec3_f32) :: tangential_velocity
+    ! Relative rotation rate `w_i - w_j` (rad/s).
+    type(dc_vec3_f32) :: relative_rotation
+    ! Effective radius `R* = R_i R_j / (R_i + R_j)` (wall: `R_i`) (m).
+    real(c_float) :: effective_radius
+    ! Effective mass `m* = m_i m_j / (m_i + m_j)` (wall: `m_i`) (kg).
+    real(c_float) :: effective_mass
+    ! Distance from the centre of `i` to the contact point (m), >= 0.
+    real(c_float) :: lever_i
+    ! Distance from the centre of `j` to the contact point (m), >= 0
+    ! (0 for a wall).
+    real(c_float) :: lever_j
+  end type dc_contact_f32
+
+  ! Parameters of the linear spring-dashpot normal law.
+  type, bind(C), public :: dc_linear_normal_spec
+    ! Normal stiffness k_n (N/m), >= 0.
+    real(c_double) :: stiffness
+    ! Fraction of critical damping zeta, in [0, 1).
+    real(c_double) :: damping_fraction
+    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    integer(c_int32_t) :: clamp
+  end type dc_linear_normal_spec
+
+  ! Parameters of the incremental tangential spring with Coulomb limit.
+  type, bind(C), public :: dc_coulomb_spring_spec
+    ! Tangential stiffness k_t (N/m), > 0.
+    real(c_double) :: stiffness
+    ! Coulomb friction coefficient mu, >= 0.
+    real(c_double) :: friction
+    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    real(c_double) :: damping_fraction
+  end type dc_coulomb_spring_spec
+
+  ! Parameters of the Hertz normal law
+  ! `F = (4/3) E* sqrt(R*) delta^(3/2) + c_n v_n`.
+  type, bind(C), public :: dc_hertz_spec
+    ! Effective Young's modulus E* (Pa), > 0.
+    real(c_double) :: effective_modulus
+    ! A `DC_HERTZ_DAMPING_*` constant.
+    integer(c_int32_t) :: damping_form
+    ! zeta, alpha or e, as `damping_form` says.
+    real(c_double) :: damping_parameter
+    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    integer(c_int32_t) :: clamp
+  end type dc_hertz_spec
+
+  ! Parameters of the Thornton-Ning law.
+  type, bind(C), public :: dc_thornton_ning_spec
+    ! Effective Young's modulus E* (Pa), > 0.
+    real(c_double) :: effective_modulus
+    ! Yield pressure p_y (Pa), > 0.
+    real(c_double) :: yield_pressure
+    ! Maximal plastic overlap (m), > 0; 0 for unlimited plastic
+    ! deformation.
+    real(c_double) :: max_plastic_overlap
+  end type dc_thornton_ning_spec
+
+  ! Parameters of the Mindlin-Deresiewicz tangential law
+  ! (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+  type, bind(C), public :: dc_mindlin_spec
+    ! Effective shear modulus G* (Pa), > 0.
+    real(c_double) :: effective_shear_modulus
+    ! Coulomb friction coefficient mu, >= 0.
+    real(c_double) :: friction
+    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    real(c_double) :: damping_fraction
+    ! 1: scale the stored force with the contact radius when it shrinks;
+    ! 0: keep it.
+    integer(c_int32_t) :: rescale
+  end type dc_mindlin_spec
+
+  ! Parameters of the constant-torque rolling law
+  ! `M_r = -mu_r |F_n| w_hat`.
+  type, bind(C), public :: dc_constant_torque_spec
+    ! mu_r (m) if `dimensionless` is 0, mu_r / R* if 1; >= 0.
+    real(c_double) :: rolling_friction
+    ! 0: `rolling_friction` is a length; 1: it is dimensionless.
+    integer(c_int32_t) :: dimensionless
+    ! Smoothing rate w_0 (rad/s), >= 0; 0 turns the smooth ramp off.
+    real(c_double) :: regularisation_rate
+    ! Inertia factor kappa >= 0 of the sign-safe cap
+    ! `|M_r| <= kappa m* R*^2 |w_r| / dt` (0.4 is safe for solid spheres);
+    ! 0 turns it off. Not both zero.
+    real(c_double) :: inertia_factor
+  end type dc_constant_torque_spec
+
+  ! Parameters of the elastic-plastic spring-dashpot rolling law.
+  type, bind(C), public :: dc_epsd_spec
+    ! Dimensionless rolling friction mu_r / R*, >= 0.
+    real(c_double) :: rolling_friction
+    ! Normal stiffness k_n (N/m), > 0: k_r = 2.25 k_n mu_r'^2 R*^2.
+    real(c_double) :: normal_stiffness
+    ! Fraction of critical rolling damping, in [0, 1).
+    real(c_double) :: damping_fraction
+    ! Inertia factor kappa >= 0: rolling inertia kappa m* R*^2 (5.6 for
+    ! two equal solid spheres, 1.4 for a sphere on a wall); > 0 when the
+    ! damping fraction is.
+    real(c_double) :: inertia_factor
+  end type dc_epsd_spec
+
+  ! Parameters of the linear reversible adhesion with cut-off.
+  type, bind(C), public :: dc_linear_adhesion_spec
+    ! Attraction in contact f_0 (N), >= 0; used when `from_bond_number` is
+    ! 0 (> 0 when `from_cutoff` is 1).
+    real(c_double) :: max_force
+    ! Cohesive stiffness k_c (N/m), > 0; used when `from_cutoff` is 0.
+    real(c_double) :: stiffness
+    ! Cut-off separation s_c (m), > 0; used when `from_cutoff` is 1.
+    real(c_double) :: cutoff
+    ! Granular Bond number Bo, >= 0 (> 0 when `from_cutoff` is 1); used
+    ! when `from_bond_number` is 1: f_0 = Bo m g.
+    real(c_double) :: bond_number
+    ! The mass m (kg, > 0) the Bond number refers to.
+    real(c_double) :: reference_mass
+    ! Gravitational acceleration g (m/s^2, > 0).
+    real(c_double) :: gravity
+    ! 0: f_0 is `max_force`; 1: f_0 is `bond_number reference_mass gravity`.
+    integer(c_int32_t) :: from_bond_number
+    ! 0: the slope is `stiffness`; 1: it is `f_0 / cutoff`.
+    integer(c_int32_t) :: from_cutoff
+  end type dc_linear_adhesion_spec
+
+  ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
+  ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+  ! the chosen laws. Parameters of laws not chosen are ignored. A zeroed
+  ! spec chooses no law in any slot.
+  type, bind(C), public :: dc_model_spec
+    ! Normal law: a `DC_NORMAL_*` constant.
+    integer(c_int32_t) :: normal_law
+    ! Tangential law: a `DC_TANGENTIAL_*` constant.
+    integer(c_int32_t) :: tangential_law
+    ! Rolling law: a `DC_ROLLING_*` constant.
+    integer(c_int32_t) :: rolling_law
+    ! Adhesion law: a `DC_ADHESION_*` constant.
+    integer(c_int32_t) :: adhesion_law
+    ! Used when `normal_law == DC_NORMAL_LINEAR`.
+    type(dc_linear_normal_spec) :: linear_normal
+    ! Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
+    type(dc_coulomb_spring_spec) :: coulomb_spring
+    ! Used when `normal_law == DC_NORMAL_HERTZ`.
+    type(dc_hertz_spec) :: hertz
+    ! Used when `normal_law == DC_NORMAL_THORNTON_NING`.
+    type(dc_thornton_ning_spec) :: thornton_ning
+    ! Used when `tangential_law == DC_TANGENTIAL_MINDLIN`.
+    type(dc_mindlin_spec) :: mindlin
+    ! Used when `rolling_law == DC_ROLLING_CONSTANT_TORQUE`.
+    type(dc_constant_torque_spec) :: constant_torque
+    ! Used when `rolling_law == DC_ROLLING_EPSD`.
+    type(dc_epsd_spec) :: epsd
+    ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
+    type(dc_linear_adhesion_spec) :: linear_adhesion
+  end type dc_model_spec
+
+  ! Parameters of the linear spring-dashpot normal law.
+  type, bind(C), public :: dc_linear_normal_spec_f32
+    ! Normal stiffness k_n (N/m), >= 0.
+    real(c_float) :: stiffness
+    ! Fraction of critical damping zeta, in [0, 1).
+    real(c_float) :: damping_fraction
+    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    integer(c_int32_t) :: clamp
+  end type dc_linear_normal_spec_f32
+
+  ! Parameters of the incremental tangential spring with Coulomb limit.
+  type, bind(C), public :: dc_coulomb_spring_spec_f32
+    ! Tangential stiffness k_t (N/m), > 0.
+    real(c_float) :: stiffness
+    ! Coulomb friction coefficient mu, >= 0.
+    real(c_float) :: friction
+    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    real(c_float) :: damping_fraction
+  end type dc_coulomb_spring_spec_f32
+
+  ! Parameters of the Hertz normal law
+  ! `F = (4/3) E* sqrt(R*) delta^(3/2) + c_n v_n`.
+  type, bind(C), public :: dc_hertz_spec_f32
+    ! Effective Young's modulus E* (Pa), > 0.
+    real(c_float) :: effective_modulus
+    ! A `DC_HERTZ_DAMPING_*` constant.
+    integer(c_int32_t) :: damping_form
+    ! zeta, alpha or e, as `damping_form` says.
+    real(c_float) :: damping_parameter
+    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    integer(c_int32_t) :: clamp
+  end type dc_hertz_spec_f32
+
+  ! Parameters of the Thornton-Ning law.
+  type, bind(C), public :: dc_thornton_ning_spec_f32
+    ! Effective Young's modulus E* (Pa), > 0.
+    real(c_float) :: effective_modulus
+    ! Yield pressure p_y (Pa), > 0.
+    real(c_float) :: yield_pressure
+    ! Maximal plastic overlap (m), > 0; 0 for unlimited plastic
+    ! deformation.
+    real(c_float) :: max_plastic_overlap
+  end type dc_thornton_ning_spec_f32
+
+  ! Parameters of the Mindlin-Deresiewicz tangential law
+  ! (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+  type, bind(C), public :: dc_mindlin_spec_f32
+    ! Effective shear modulus G* (Pa), > 0.
+    real(c_float) :: effective_shear_modulus
+    ! Coulomb friction coefficient mu, >= 0.
+    real(c_float) :: friction
+    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    real(c_float) :: damping_fraction
+    ! 1: scale the stored force with the contact radius when it shrinks;
+    ! 0: keep it.
+    integer(c_int32_t) :: rescale
+  end type dc_mindlin_spec_f32
+
+  ! Parameters of the constant-torque rolling law
+  ! `M_r = -mu_r |F_n| w_hat`.
+  type, bind(C), public :: dc_constant_torque_spec_f32
+    ! mu_r (m) if `dimensionless` is 0, mu_r / R* if 1; >= 0.
+    real(c_float) :: rolling_friction
+    ! 0: `rolling_friction` is a length; 1: it is dimensionless.
+    integer(c_int32_t) :: dimensionless
+    ! Smoothing rate w_0 (rad/s), >= 0; 0 turns the smooth ramp off.
+    real(c_float) :: regularisation_rate
+    ! Inertia factor kappa >= 0 of the sign-safe cap
+    ! `|M_r| <= kappa m* R*^2 |w_r| / dt` (0.4 is safe for solid spheres);
+    ! 0 turns it off. Not both zero.
+    real(c_float) :: inertia_factor
+  end type dc_constant_torque_spec_f32
+
+  ! Parameters of the elastic-plastic spring-dashpot rolling law.
+  type, bind(C), public :: dc_epsd_spec_f32
+    ! Dimensionless rolling friction mu_r / R*, >= 0.
+    real(c_float) :: rolling_friction
+    ! Normal stiffness k_n (N/m), > 0: k_r = 2.25 k_n mu_r'^2 R*^2.
+    real(c_float) :: normal_stiffness
+    ! Fraction of critical rolling damping, in [0, 1).
+    real(c_float) :: damping_fraction
+    ! Inertia factor kappa >= 0: rolling inertia kappa m* R*^2 (5.6 for
+    ! two equal solid spheres, 1.4 for a sphere on a wall); > 0 when the
+    ! damping fraction is.
+    real(c_float) :: inertia_factor
+  end type dc_epsd_spec_f32
+
+  ! Parameters of the linear reversible adhesion with cut-off.
+  type, bind(C), public :: dc_linear_adhesion_spec_f32
+    ! Attraction in contact f_0 (N), >= 0; used when `from_bond_number` is
+    ! 0 (> 0 when `from_cutoff` is 1).
+    real(c_float) :: max_force
+    ! Cohesive stiffness k_c (N/m), > 0; used when `from_cutoff` is 0.
+    real(c_float) :: stiffness
+    ! Cut-off separation s_c (m), > 0; used when `from_cutoff` is 1.
+    real(c_float) :: cutoff
+    ! Granular Bond number Bo, >= 0 (> 0 when `from_cutoff` is 1); used
+    ! when `from_bond_number` is 1: f_0 = Bo m g.
+    real(c_float) :: bond_number
+    ! The mass m (kg, > 0) the Bond number refers to.
+    real(c_float) :: reference_mass
+    ! Gravitational acceleration g (m/s^2, > 0).
+    real(c_float) :: gravity
+    ! 0: f_0 is `max_force`; 1: f_0 is `bond_number reference_mass gravity`.
+    integer(c_int32_t) :: from_bond_number
+    ! 0: the slope is `stiffness`; 1: it is `f_0 / cutoff`.
+    integer(c_int32_t) :: from_cutoff
+  end type dc_linear_adhesion_spec_f32
+
+  ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
+  ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+  ! the chosen laws. Parameters of laws not chosen are ignored. A zeroed
+  ! spec chooses no law in any slot.
+  type, bind(C), public :: dc_model_spec_f32
+    ! Normal law: a `DC_NORMAL_*` constant.
+    integer(c_int32_t) :: normal_law
+    ! Tangential law: a `DC_TANGENTIAL_*` constant.
+    integer(c_int32_t) :: tangential_law
+    ! Rolling law: a `DC_ROLLING_*` constant.
+    integer(c_int32_t) :: rolling_law
+    ! Adhesion law: a `DC_ADHESION_*` constant.
+    integer(c_int32_t) :: adhesion_law
+    ! Used when `normal_law == DC_NORMAL_LINEAR`.
+    type(dc_linear_normal_spec_f32) :: linear_normal
+    ! Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
+    type(dc_coulomb_spring_spec_f32) :: coulomb_spring
+    ! Used when `normal_law == DC_NORMAL_HERTZ`.
+    type(dc_hertz_spec_f32) :: hertz
+    ! Used when `normal_law == DC_NORMAL_THORNTON_NING`.
+    type(dc_thornton_ning_spec_f32) :: thornton_ning
+    ! Used when `tangential_law == DC_TANGENTIAL_MINDLIN`.
+    type(dc_mindlin_spec_f32) :: mindlin
+    ! Used when `rolling_law == DC_ROLLING_CONSTANT_TORQUE`.
+    type(dc_constant_torque_spec_f32) :: constant_torque
+    ! Used when `rolling_law == DC_ROLLING_EPSD`.
+    type(dc_epsd_spec_f32) :: epsd
+    ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
+    type(dc_linear_adhesion_spec_f32) :: linear_adhesion
+  end type dc_model_spec_f32
+
+  ! Inputs of one particle type (SI). Domain: `radius > 0`,
+  ! `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
+  ! `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
+  ! `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
+  ! `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
+  type, bind(C), public :: dc_ts_spec
+    ! Initial radius R_p0 (m).
+    real(c_double) :: radius
+    ! Initial porosity phi_0 (-).
+    real(c_double) :: porosity
+    ! Effective hardness H (Pa).
+    real(c_double) :: hardness
+    ! Bulk modulus kappa of the dense material (Pa).
+    real(c_double) :: bulk_modulus
+    ! Pressure-interpolation exponent alpha (-).
+    real(c_double) :: alpha
+    ! Pressure-to-hardness ratio beta at V2 (-).
+    real(c_double) :: beta
+    ! A `DC_TS_VORONOI_*` constant.
+    integer(c_int32_t) :: voronoi
+    ! A `DC_TS_SINGLE_CONTACT_*` constant.
+    integer(c_int32_t) :: single_contact
+  end type dc_ts_spec
+
+  ! Prepared double-precision parameters, filled by `dc_ts_prepare`.
+  ! Private contents: do not write them.
+  type, bind(C), public :: dc_ts_params
+    ! Private storage.
+    integer(c_int64_t) :: opaque(DC_TS_PARAMS_WORDS)
+  end type dc_ts_params
+
+  ! Single-precision twin of `dc_ts_spec`.
+  type, bind(C), public :: dc_ts_spec_f32
+    ! Initial radius R_p0 (m).
+    real(c_float) :: radius
+    ! Initial porosity phi_0 (-).
+    real(c_float) :: porosity
+    ! Effective hardness H (Pa).
+    real(c_float) :: hardness
+    ! Bulk modulus kappa of the dense material (Pa).
+    real(c_float) :: bulk_modulus
+    ! Pressure-interpolation exponent alpha (-).
+    real(c_float) :: alpha
+    ! Pressure-to-hardness ratio beta at V2 (-).
+    real(c_float) :: beta
+    ! A `DC_TS_VORONOI_*` constant.
+    integer(c_int32_t) :: voronoi
+    ! A `DC_TS_SINGLE_CONTACT_*` constant.
+    integer(c_int32_t) :: single_contact
+  end type dc_ts_spec_f32
+
+  ! Prepared single-precision parameters, filled by `dc_ts_prepare_f32`.
+  type, bind(C), public :: dc_ts_params_f32
+    ! Private storage.
+    integer(c_int64_t) :: opaque(DC_TS_PARAMS_WORDS)
+  end type dc_ts_params_f32
+
+  ! Every derived value of a prepared parameter set (seed 000).
+  type, bind(C), public :: dc_ts_derived
+    ! Solid volume V_s = (1 - phi_0) (4/3) pi R_p0^3 (m^3).
+    real(c_double) :: solid_volume
+    ! V1 (m^3), Eq. 4.
+    real(c_double) :: v1
+    ! V2 (m^3), Eq. 3.
+    real(c_double) :: v2
+    ! K of Eq. 5 (Pa m^(-3 alpha)); always double (too large for float).
+    real(c_double) :: k_si
+    ! K in the relative volume V/V_s (Pa); always double.
+    real(c_double) :: k_relative
+    ! lambda in use (Eq. 15 with the floor H/kappa) (-).
+    real(c_double) :: lambda
+    ! Eq. 15 before the floor (-).
+    real(c_double) :: lambda_eq15
+    ! X_c, Eq. 12 (-).
+    real(c_double) :: x_c
+    ! R/Y at X_c, 4 sqrt(2) / (3 + lambda) (-).
+    real(c_double) :: t_c
+    ! r_c (m): contact distance of hydrostatic loading at X_c.
+    real(c_double) :: r_c
+    ! r_m = (V_s / 8)^(1/3) (m), Eq. 14.
+    real(c_double) :: r_m
+    ! xi = (r_c - r_m) / R_p0 (-), Eq. 16.
+    real(c_double) :: xi
+  end type dc_ts_derived
+
+  ! Single-precision twin of `dc_ts_derived` (`k_si`, `k_relative` stay
+  ! double).
+  type, bind(C), public :: dc_ts_derived_f32
+    ! Solid volume V_s (m^3).
+    real(c_float) :: solid_volume
+    ! V1 (m^3).
+    real(c_float) :: v1
+    ! V2 (m^3).
+    real(c_float) :: v2
+    ! Padding, 0.
+    real(c_float) :: reserved
+    ! K of Eq. 5 (Pa m^(-3 alpha)), double.
+    real(c_double) :: k_si
+    ! K in the relative volume (Pa), double.
+    real(c_double) :: k_relative
+    ! lambda in use (-).
+    real(c_float) :: lambda
+    ! Eq. 15 before the floor (-).
+    real(c_float) :: lambda_eq15
+    ! X_c (-).
+    real(c_float) :: x_c
+    ! R/Y at X_c (-).
+    real(c_float) :: t_c
+    ! r_c (m).
+    real(c_float) :: r_c
+    ! r_m (m).
+    real(c_float) :: r_m
+    ! xi (-).
+    real(c_float) :: xi
+    ! Padding, 0.
+    real(c_float) :: reserved2
+  end type dc_ts_derived_f32
+
+  ! Per-particle state (double precision), set by `dc_ts_state_reset` and
+  ! updated by `dc_ts_particle_pass`: regime, last radius, and from `X_c`
+  ! on the record of the contacts present then (the host's ids). Private
+  ! contents: do not write them.
+  type, bind(C), public :: dc_ts_state
+    ! Private storage.
+    integer(c_int64_t) :: opaque(DC_TS_STATE_WORDS)
+  end type dc_ts_state
+
+  ! Per-particle state (single precision), as `dc_ts_state`.
+  type, bind(C), public :: dc_ts_state_f32
+    ! Private storage.
+    integer(c_int64_t) :: opaque(DC_TS_STATE_WORDS)
+  end type dc_ts_state_f32
+
+  ! What `dc_ts_particle_pass` found for the particle.
+  type, bind(C), public :: dc_ts_output
+    ! Truncated-sphere radius R (m).
+    real(c_double) :: radius
+    ! Mean contact pressure P (Pa).
+    real(c_double) :: pressure
+    ! X of Eq. 11 for the counted contacts (0 with fewer than 3).
+    real(c_double) :: x
+    ! A `DC_TS_REGIME_*` constant (after this pass).
+    integer(c_int32_t) :: regime
+    ! A `DC_TS_BRANCH_*` constant.
+    integer(c_int32_t) :: branch
+    ! Contacts counted in A and B (n_c of Eq. 7).
+    integer(c_int32_t) :: counted
+    ! Contacts with a positive area.
+    integer(c_int32_t) :: loaded
+    ! Contacts whose area is their face area.
+    integer(c_int32_t) :: face_capped
+    ! Padding, 0.
+    integer(c_int32_t) :: reserved
+  end type dc_ts_output
+
+  ! Single-precision twin of `dc_ts_output`.
+  type, bind(C), public :: dc_ts_output_f32
+    ! Truncated-sphere radius R (m).
+    real(c_float) :: radius
+    ! Mean contact pressure P (Pa).
+    real(c_float) :: pressure
+    ! X of Eq. 11 for the counted contacts.
+    real(c_float) :: x
+    ! A `DC_TS_REGIME_*` constant.
+    integer(c_int32_t) :: regime
+    ! A `DC_TS_BRANCH_*` constant.
+    integer(c_int32_t) :: branch
+    ! Contacts counted in A and B.
+    integer(c_int32_t) :: counted
+    ! Contacts with a positive area.
+    integer(c_int32_t) :: loaded
+    ! Contacts whose area is their face area.
+    integer(c_int32_t) :: face_capped
+  end type dc_ts_output_f32
+
+  ! Scratch storage of `dc_voronoi_cell_compute`, `dc_voronoi_cell_compute_list`
+  ! and their `_f32` twins: one
+  ! per thread, reused for every particle. Its contents are meaningless
+  ! between calls; it needs no initialisation and holds no resources. Large
+  ! (64 KiB): allocate it once rather than on a small stack.
+  type, bind(C), public :: dc_voronoi_workspace
+    ! Private storage.
+    integer(c_int64_t) :: opaque(DC_VORONOI_WORKSPACE_WORDS)
+  end type dc_voronoi_workspace
+
+  ! One particle's cell as a whole (double precision).
+  type, bind(C), public :: dc_voronoi_cell
+    ! Volume V (m^3), >= 0.
+    real(c_double) :: volume
+    ! Total face area (m^2).
+    real(c_double) :: surface_area
+    ! Largest distance from the particle centre to a vertex (m).
+    real(c_double) :: max_vertex_distance
+    ! Centre distance (m) within which every particle of radius up to
+    ! `max_radius` must have been listed for this to be the true cell.
+    real(c_double) :: security_distance
+    ! dV/dx of the particle's own centre (m^2).
+    type(dc_vec3) :: dvolume_dposition
+    ! dV/dR of the particle's own radius (m^2); 0 for `DC_VORONOI_PLAIN`.
+    real(c_double) :: dvolume_dradius
+    ! Number of faces.
+    integer(c_int32_t) :: faces
+    ! 1 when this is the true cell: no face of the starting cube survived
+    ! and `security_distance <= cutoff`; 0 otherwise.
+    integer(c_int32_t) :: complete
+    ! 1 when the cell is empty (volume 0, no faces).
+    integer(c_int32_t) :: empty
+    ! 1 when a face of the starting cube (half-width `cutoff`) survived:
+    ! the listed neighbours and walls do not close the cell.
+    integer(c_int32_t) :: touches_bound
+    ! 1 when computed with `DC_VORONOI_ERROR_ESTIMATE` (the faces'
+    ! `edge_weight` and `extent` are set).
+    integer(c_int32_t) :: error_weights
+  end type dc_voronoi_cell
+
+  ! The face a cell shares with one neighbour or wall (double precision).
+  ! All zero (and `centroid` the particle centre) when `shared` is 0.
+  type, bind(C), public :: dc_voronoi_face
+    ! Area (m^2), >= 0.
+    real(c_double) :: area
+    ! Signed distance from the particle centre to the face plane (m), the
+    ! r_i of the truncated-sphere model.
+    real(c_double) :: distance
+    ! Centroid of the face (m, global coordinates).
+    type(dc_vec3) :: centroid
+    ! Unit normal pointing out of the cell.
+    type(dc_vec3) :: normal
+    ! dV/dx of the neighbour's centre, or of the wall's point (m^2).
+    type(dc_vec3) :: dvolume_dposition
+    ! dV/dR of the neighbour's radius (m^2); 0 for walls and
+    ! `DC_VORONOI_PLAIN`.
+    real(c_double) :: dvolume_dradius
+    ! Distance between the particle's and the neighbour's centres (m); 0
+    ! for walls.
+    real(c_double) :: centre_distance
+    ! Sum over the face's edges of `l (1 + |cos theta|) / sin theta` (m),
+    ! for the error estimate; 0 unless `DC_VORONOI_ERROR_ESTIMATE`.
+    real(c_double) :: edge_weight
+    ! Largest distance from the centroid to a vertex of the face (m); 0
+    ! unless `DC_VORONOI_ERROR_ESTIMATE`.
+    real(c_double) :: extent
+    ! 1 when the partner shares a face with the cell, 0 otherwise (also
+    ! for a duplicate listed after its first copy).
+    integer(c_int32_t) :: shared
+    ! Number of vertices of the face.
+    integer(c_int32_t) :: vertices
+  end type dc_voronoi_face
+
+  ! Single-precision twin of `dc_voronoi_cell`.
+  type, bind(C), public :: dc_voronoi_cell_f32
+    ! Volume V (m^3), >= 0.
+    real(c_float) :: volume
+    ! Total face area (m^2).
+    real(c_float) :: surface_area
+    ! Largest distance from the particle centre to a vertex (m).
+    real(c_float) :: max_vertex_distance
+    ! See `dc_voronoi_cell`.
+    real(c_float) :: security_distance
+    ! dV/dx of the particle's own centre (m^2).
+    type(dc_vec3_f32) :: dvolume_dposition
+    ! dV/dR of the particle's own radius (m^2).
+    real(c_float) :: dvolume_dradius
+    ! Number of faces.
+    integer(c_int32_t) :: faces
+    ! See `dc_voronoi_cell`.
+    integer(c_int32_t) :: complete
+    ! 1 when the cell is empty.
+    integer(c_int32_t) :: empty
+    ! See `dc_voronoi_cell`.
+    integer(c_int32_t) :: touches_bound
+    ! See `dc_voronoi_cell`.
+    integer(c_int32_t) :: error_weights
+  end type dc_voronoi_cell_f32
+
+  ! Single-precision twin of `dc_voronoi_face`.
+  type, bind(C), public :: dc_voronoi_face_f32
+    ! Area (m^2), >= 0.
+    real(c_float) :: area
+    ! Signed distance from the particle centre to the face plane (m).
+    real(c_float) :: distance
+    ! Centroid of the face (m, global coordinates).
+    type(dc_vec3_f32) :: centroid
+    ! Unit normal pointing out of the cell.
+    type(dc_vec3_f32) :: normal
+    ! dV/dx of the neighbour's centre, or of the wall's point (m^2).
+    type(dc_vec3_f32) :: dvolume_dposition
+    ! dV/dR of the neighbour's radius (m^2).
+    real(c_float) :: dvolume_dradius
+    ! See `dc_voronoi_face`.
+    real(c_float) :: centre_distance
+    ! See `dc_voronoi_face`.
+    real(c_float) :: edge_weight
+    ! See `dc_voronoi_face`.
+    real(c_float) :: extent
+    ! 1 when the partner shares a face with the cell.
+    integer(c_int32_t) :: shared
+    ! Number of vertices of the face.
+    integer(c_int32_t) :: vertices
+  end type dc_voronoi_face_f32
+
+  ! One face of a cell in the compact list of `dc_voronoi_cell_compute_list`
+  ! (double precision): which partner it is shared with, and the face.
+  type, bind(C), public :: dc_voronoi_face_entry
+    ! `DC_VORONOI_SOURCE_NEIGHBOUR`, `DC_VORONOI_SOURCE_WALL` or
+    ! `DC_VORONOI_SOURCE_BOUND`.
+    integer(c_int32_t) :: kind
+    ! Position of the partner in the neighbour list (the entries of
+    ! `neighbours`, or of `positions` when `neighbours` is NULL) or in the
+    ! wall array; 0 for a face of the starting cube.
+    integer(c_int32_t) :: index
+    ! The face, as `dc_voronoi_cell_compute` writes it for its partner
+    ! (`shared` is 1; a face of the starting cube has zero derivatives and
+    ! `centre_distance`).
+    type(dc_voronoi_face) :: face
+  end type dc_voronoi_face_entry
+
+  ! Single-precision twin of `dc_voronoi_face_entry`.
+  type, bind(C), public :: dc_voronoi_face_entry_f32
+    ! See `dc_voronoi_face_entry`.
+    integer(c_int32_t) :: kind
+    ! See `dc_voronoi_face_entry`.
+    integer(c_int32_t) :: index
+    ! See `dc_voronoi_face_entry`.
+    type(dc_voronoi_face_f32) :: face
+  end type dc_voronoi_face_entry_f32
+
+  public :: dc_version
+  public :: dc_version_string
+  public :: dc_status_description
+  public :: dc_model_evaluate_pairs
+  public :: dc_model_evaluate_pairs_f32
+  public :: dc_model_evaluate_walls
+  public :: dc_model_evaluate_walls_f32
+  public :: dc_restitution_from_damping_fraction
+  public :: dc_restitution_from_damping_fraction_f32
+  public :: dc_damping_fraction_from_restitution
+  public :: dc_damping_fraction_from_restitution_f32
+  public :: dc_linear_contact_duration
+  public :: dc_linear_contact_duration_f32
+  public :: dc_timestep_cundall_strack
+  public :: dc_timestep_cundall_strack_f32
+  public :: dc_timestep_tsuji
+  public :: dc_timestep_tsuji_f32
+  public :: dc_timestep_rayleigh
+  public :: dc_timestep_rayleigh_f32
+  public :: dc_packing_from_counts
+  public :: dc_packing_from_counts_f32
+  public :: dc_voigt_moduli
+  public :: dc_voigt_moduli_f32
+  public :: dc_voigt_stiffness_from_youngs_poisson
+  public :: dc_voigt_stiffness_from_youngs_poisson_f32
+  public :: dc_voigt_stiffness_from_bulk_shear
+  public :: dc_voigt_stiffness_from_bulk_shear_f32
+  public :: dc_voigt_dimensionless_groups
+  public :: dc_voigt_dimensionless_groups_f32
+  public :: dc_voigt_predicted_groups
+  public :: dc_voigt_predicted_groups_f32
+  public :: dc_timestep_linear_critical
+  public :: dc_timestep_linear_critical_f32
+  public :: dc_hertz_max_overlap
+  public :: dc_hertz_max_overlap_f32
+  public :: dc_hertz_contact_duration
+  public :: dc_hertz_contact_duration_f32
+  public :: dc_timestep_hertz_impact
+  public :: dc_timestep_hertz_impact_f32
+  public :: dc_timestep_hertz_local
+  public :: dc_timestep_hertz_local_f32
+  public :: dc_heckel_transform
+  public :: dc_heckel_transform_f32
+  public :: dc_heckel_density
+  public :: dc_heckel_density_f32
+  public :: dc_degree_of_compression
+  public :: dc_degree_of_compression_f32
+  public :: dc_kawakita_compression
+  public :: dc_kawakita_compression_f32
+  public :: dc_heckel_fit_density
+  public :: dc_heckel_fit_density_f32
+  public :: dc_heckel_fit_height
+  public :: dc_heckel_fit_height_f32
+  public :: dc_kawakita_fit_height
+  public :: dc_kawakita_fit_height_f32
+  public :: dc_kawakita_fit_density
+  public :: dc_kawakita_fit_density_f32
+  public :: dc_thornton_ning_yield_velocity
+  public :: dc_thornton_ning_yield_velocity_f32
+  public :: dc_thornton_ning_restitution
+  public :: dc_thornton_ning_restitution_f32
+  public :: dc_thornton_ning_restitution_from_speed_ratio
+  public :: dc_thornton_ning_restitution_from_speed_ratio_f32
+  public :: dc_thornton_ning_speed_ratio_from_restitution
+  public :: dc_thornton_ning_speed_ratio_from_restitution_f32
+  public :: dc_thornton_ning_yield_pressure_from_restitution
+  public :: dc_thornton_ning_yield_pressure_from_restitution_f32
+  public :: dc_thornton_ning_max_overlap
+  public :: dc_thornton_ning_max_overlap_f32
+  public :: dc_timestep_thornton_ning_impact
+  public :: dc_timestep_thornton_ning_impact_f32
+  public :: dc_hertz_restitution
+  public :: dc_hertz_restitution_f32
+  public :: dc_hertz_damping_fraction_from_restitution
+  public :: dc_hertz_damping_fraction_from_restitution_f32
+  public :: dc_hertz_tsuji_alpha_from_restitution
+  public :: dc_hertz_tsuji_alpha_from_restitution_f32
+  public :: dc_contact_sphere_sphere
+  public :: dc_contact_sphere_sphere_f32
+  public :: dc_contact_sphere_wall
+  public :: dc_contact_sphere_wall_f32
+  public :: dc_model_prepare
+  public :: dc_model_prepare_f32
+  public :: dc_model_range
+  public :: dc_model_range_f32
+  public :: dc_model_evaluate
+  public :: dc_model_evaluate_f32
+  public :: dc_model_evaluate_pair
+  public :: dc_model_evaluate_pair_f32
+  public :: dc_model_evaluate_wall
+  public :: dc_model_evaluate_wall_f32
+  public :: dc_ts_prepare
+  public :: dc_ts_prepare_f32
+  public :: dc_ts_derived_values
+  public :: dc_ts_derived_values_f32
+  public :: dc_ts_state_reset
+  public :: dc_ts_state_reset_f32
+  public :: dc_ts_particle_pass
+  public :: dc_ts_particle_pass_f32
+  public :: dc_ts_pair_force
+  public :: dc_ts_pair_force_f32
+  public :: dc_ts_contact_distances
+  public :: dc_ts_contact_distances_f32
+  public :: dc_voronoi_cell_compute
+  public :: dc_voronoi_cell_compute_f32
+  public :: dc_voronoi_cell_compute_list
+  public :: dc_voronoi_cell_compute_list_f32
+  public :: dc_voronoi_volume_linear
+  public :: dc_voronoi_volume_linear_f32
+
+  interface
+    ! Version of the linked library: `major * 10000 + minor * 100 + patch`.
+    ! Compare with `DC_VERSION_MAJOR` etc. of the header the program was built
+    ! against.
+    function dc_version() bind(C, name="dc_version")
+      import
+      implicit none
+      integer(c_int32_t) :: dc_version
+    end function dc_version
+
+    ! Version of the linked library as a static NUL-terminated string
+    ! ("major.minor.patch"). Never NULL; never free it.
+    function dc_version_string() bind(C, name="dc_version_string")
+      import
+      implicit none
+      type(c_ptr) :: dc_version_string
+    end function dc_version_string
+
+    ! A static NUL-terminated English description of `status`. Any value is
+    ! accepted; unknown values give "unknown status". Never NULL.
+    function dc_status_description(status) bind(C, name="dc_status_description")
+      import
+      implicit none
+      integer(c_int32_t), value :: status
+      type(c_ptr) :: dc_status_description
+    end function dc_status_description
+
+    ! Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
+    ! step `dt` (s, >= 0): contact `k` is between body `k` of `i` and body `k`
+    ! of `j`, with history `histories[k]` (updated in place) and result
+    ! `out[k]`. Identical to `n` calls of `dc_model_evaluate_pair`.
+    !
+    ! Every array holds `n` elements; NULL arrays are accepted only with
+    ! `n == 0`. `histories` and `out` must not overlap the inputs.
+    ! `bad_index` may be NULL.
+    !
+    ! Whole-call errors write nothing and leave `*bad_index` untouched:
+    ! `DC_STATUS_ERR_NULL_POINTER` (`model`, or with `n > 0` any array or
+    ! `i`, `j`), `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`. Then the contacts are evaluated
+    ! in order, and the first contact `k` with a bad input (a body: non-finite,
+    ! radius or mass <= 0; its history: non-finite) stops the batch with that
+    ! status: contacts `0..k` are evaluated and written, contact `k` and the
+    ! rest are untouched, and `*bad_index = k`. A host can fix contact `k` and
+    ! resume from it. `n == 0` is a valid empty batch.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements.
+    function dc_model_evaluate_pairs(model, i, j, n, dt, histories, out, bad_index) &
+        bind(C, name="dc_model_evaluate_pairs")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_bodies), intent(in) :: i
+      type(dc_bodies), intent(in) :: j
+      integer(c_size_t), value :: n
+      real(c_double), value :: dt
+      type(dc_history), dimension(*) :: histories
+      type(dc_forces), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_pairs
+    end function dc_model_evaluate_pairs
+
+    ! Single-precision twin of `dc_model_evaluate_pairs`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements.
+    function dc_model_evaluate_pairs_f32(model, i, j, n, dt, histories, out, bad_index) &
+        bind(C, name="dc_model_evaluate_pairs_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_bodies_f32), intent(in) :: i
+      type(dc_bodies_f32), intent(in) :: j
+      integer(c_size_t), value :: n
+      real(c_float), value :: dt
+      type(dc_history_f32), dimension(*) :: histories
+      type(dc_forces_f32), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_pairs_f32
+    end function dc_model_evaluate_pairs_f32
+
+    ! Evaluates `n` sphere-wall contacts over the step `dt` (s, >= 0):
+    ! contact `k` is between body `k` of `i` and the wall `walls[k]`
+    ! (`n_walls == n`) or the one wall `walls[0]` (`n_walls == 1`, validated
+    ! once). Identical to `n` calls of `dc_model_evaluate_wall`.
+    !
+    ! Any other `n_walls` gives `DC_STATUS_ERR_INCONSISTENT` (a whole-call
+    ! error, like a bad shared wall). Otherwise as `dc_model_evaluate_pairs`,
+    ! with a bad per-contact wall reported by its index.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+    function dc_model_evaluate_walls(model, i, walls, n_walls, n, dt, histories, out, bad_index) &
+        bind(C, name="dc_model_evaluate_walls")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_bodies), intent(in) :: i
+      type(dc_wall), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      integer(c_size_t), value :: n
+      real(c_double), value :: dt
+      type(dc_history), dimension(*) :: histories
+      type(dc_forces), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_walls
+    end function dc_model_evaluate_walls
+
+    ! Single-precision twin of `dc_model_evaluate_walls`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+    function dc_model_evaluate_walls_f32(model, i, walls, n_walls, n, dt, histories, out, &
+        bad_index) bind(C, name="dc_model_evaluate_walls_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_bodies_f32), intent(in) :: i
+      type(dc_wall_f32), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      integer(c_size_t), value :: n
+      real(c_float), value :: dt
+      type(dc_history_f32), dimension(*) :: histories
+      type(dc_forces_f32), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_walls_f32
+    end function dc_model_evaluate_walls_f32
+
+    ! Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
+    !
+    ! - `damping_fraction`: fraction of critical damping zeta, in [0, 1).
+    ! - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
+    ! about 0.99999, 0.9995 in the f32 twin).
+    !
+    ! Accuracy: the closed form to a few eps; non-increasing in zeta.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_restitution_from_damping_fraction(damping_fraction, out) &
+        bind(C, name="dc_restitution_from_damping_fraction")
+      import
+      implicit none
+      real(c_double), value :: damping_fraction
+      real(c_double) :: out
+      integer(c_int) :: dc_restitution_from_damping_fraction
+    end function dc_restitution_from_damping_fraction
+
+    ! Single-precision twin of `dc_restitution_from_damping_fraction`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_restitution_from_damping_fraction_f32(damping_fraction, out) &
+        bind(C, name="dc_restitution_from_damping_fraction_f32")
+      import
+      implicit none
+      real(c_float), value :: damping_fraction
+      real(c_float) :: out
+      integer(c_int) :: dc_restitution_from_damping_fraction_f32
+    end function dc_restitution_from_damping_fraction_f32
+
+    ! Damping fraction `zeta = -ln e / sqrt(pi^2 + ln^2 e)` that gives restitution `e` with the unclamped linear spring-dashpot.
+    !
+    ! - `restitution`: coefficient of restitution e, in (0, 1].
+    ! - `out`: damping fraction zeta, in [0, 1).
+    !
+    ! Accuracy: inverse of `dc_restitution_from_damping_fraction` to
+    ! 64 eps / (1 - zeta) (absolute) over e in [1e-6, 1].
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_damping_fraction_from_restitution(restitution, out) &
+        bind(C, name="dc_damping_fraction_from_restitution")
+      import
+      implicit none
+      real(c_double), value :: restitution
+      real(c_double) :: out
+      integer(c_int) :: dc_damping_fraction_from_restitution
+    end function dc_damping_fraction_from_restitution
+
+    ! Single-precision twin of `dc_damping_fraction_from_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_damping_fraction_from_restitution_f32(restitution, out) &
+        bind(C, name="dc_damping_fraction_from_restitution_f32")
+      import
+      implicit none
+      real(c_float), value :: restitution
+      real(c_float) :: out
+      integer(c_int) :: dc_damping_fraction_from_restitution_f32
+    end function dc_damping_fraction_from_restitution_f32
+
+    ! Contact duration `t_c = pi / (omega0 sqrt(1 - zeta^2))`, `omega0 = sqrt(k_n / m*)`, of the unclamped linear spring-dashpot.
+    !
+    ! - `stiffness`: normal stiffness k_n (N/m), > 0.
+    ! - `effective_mass`: effective mass m* (kg), > 0.
+    ! - `damping_fraction`: zeta, in [0, 1).
+    ! - `out`: contact duration (s).
+    !
+    ! Accuracy: the closed form to 8 eps; a result that would overflow or
+    ! underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_linear_contact_duration(stiffness, effective_mass, damping_fraction, out) &
+        bind(C, name="dc_linear_contact_duration")
+      import
+      implicit none
+      real(c_double), value :: stiffness
+      real(c_double), value :: effective_mass
+      real(c_double), value :: damping_fraction
+      real(c_double) :: out
+      integer(c_int) :: dc_linear_contact_duration
+    end function dc_linear_contact_duration
+
+    ! Single-precision twin of `dc_linear_contact_duration`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_linear_contact_duration_f32(stiffness, effective_mass, damping_fraction, out) &
+        bind(C, name="dc_linear_contact_duration_f32")
+      import
+      implicit none
+      real(c_float), value :: stiffness
+      real(c_float), value :: effective_mass
+      real(c_float), value :: damping_fraction
+      real(c_float) :: out
+      integer(c_int) :: dc_linear_contact_duration_f32
+    end function dc_linear_contact_duration_f32
+
+    ! Cundall-Strack critical step `2 sqrt(m / k)` of an undamped linear spring (seed 001 sec. 3.2).
+    !
+    ! - `mass`: particle mass m (kg), > 0.
+    ! - `stiffness`: contact stiffness k (N/m), > 0.
+    ! - `out`: critical time step (s); apply a safety fraction.
+    !
+    ! Accuracy: the closed form to 8 eps; a result that would overflow or
+    ! underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_cundall_strack(mass, stiffness, out) &
+        bind(C, name="dc_timestep_cundall_strack")
+      import
+      implicit none
+      real(c_double), value :: mass
+      real(c_double), value :: stiffness
+      real(c_double) :: out
+      integer(c_int) :: dc_timestep_cundall_strack
+    end function dc_timestep_cundall_strack
+
+    ! Single-precision twin of `dc_timestep_cundall_strack`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_cundall_strack_f32(mass, stiffness, out) &
+        bind(C, name="dc_timestep_cundall_strack_f32")
+      import
+      implicit none
+      real(c_float), value :: mass
+      real(c_float), value :: stiffness
+      real(c_float) :: out
+      integer(c_int) :: dc_timestep_cundall_strack_f32
+    end function dc_timestep_cundall_strack_f32
+
+    ! Tsuji et al.'s step `T / 10`, `T = 2 pi sqrt(m / k)` (seed 001 sec. 3.2).
+    !
+    ! - `mass`: particle mass m (kg), > 0.
+    ! - `stiffness`: contact stiffness k (N/m), > 0.
+    ! - `out`: time step (s).
+    !
+    ! Accuracy: the closed form to 8 eps; a result that would overflow or
+    ! underflow is `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_tsuji(mass, stiffness, out) bind(C, name="dc_timestep_tsuji")
+      import
+      implicit none
+      real(c_double), value :: mass
+      real(c_double), value :: stiffness
+      real(c_double) :: out
+      integer(c_int) :: dc_timestep_tsuji
+    end function dc_timestep_tsuji
+
+    ! Single-precision twin of `dc_timestep_tsuji`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_tsuji_f32(mass, stiffness, out) bind(C, name="dc_timestep_tsuji_f32")
+      import
+      implicit none
+      real(c_float), value :: mass
+      real(c_float), value :: stiffness
+      real(c_float) :: out
+      integer(c_int) :: dc_timestep_tsuji_f32
+    end function dc_timestep_tsuji_f32
+
+    ! Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (seed 001 sec. 3.2).
+    !
+    ! - `radius`: particle radius R (m), > 0.
+    ! - `density`: density rho (kg/m^3), > 0.
+    ! - `youngs_modulus`: Young's modulus E (Pa), > 0.
+    ! - `poisson_ratio`: Poisson ratio nu, in (-1, 0.5].
+    ! - `out`: Rayleigh time step (s); apply a safety fraction.
+    !
+    ! Accuracy: the closed form to 16 eps (R 1e-6 to 1 m, E 1e5 to 1e12 Pa);
+    ! a result that would overflow or underflow is
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_rayleigh(radius, density, youngs_modulus, poisson_ratio, out) &
+        bind(C, name="dc_timestep_rayleigh")
+      import
+      implicit none
+      real(c_double), value :: radius
+      real(c_double), value :: density
+      real(c_double), value :: youngs_modulus
+      real(c_double), value :: poisson_ratio
+      real(c_double) :: out
+      integer(c_int) :: dc_timestep_rayleigh
+    end function dc_timestep_rayleigh
+
+    ! Single-precision twin of `dc_timestep_rayleigh`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_rayleigh_f32(radius, density, youngs_modulus, poisson_ratio, out) &
+        bind(C, name="dc_timestep_rayleigh_f32")
+      import
+      implicit none
+      real(c_float), value :: radius
+      real(c_float), value :: density
+      real(c_float), value :: youngs_modulus
+      real(c_float), value :: poisson_ratio
+      real(c_float) :: out
+      integer(c_int) :: dc_timestep_rayleigh_f32
+    end function dc_timestep_rayleigh_f32
+
+    ! Packing of `contacts` contacts between `particles` equal spheres of
+    ! radius `radius` in a volume `volume` (seed 002 Eqs. 20, 21, 25):
+    ! coordination number `2 contacts / particles`, porosity
+    ! `1 - particles (4/3) pi radius^3 / volume`.
+    !
+    ! - `contacts`, `particles`: counts, >= 1.
+    ! - `volume`: volume of the assembly (m^3), > 0.
+    ! - `radius`: particle radius (m), > 0.
+    ! - `out`: the packing.
+    !
+    ! Errors: `DC_STATUS_ERR_OUT_OF_DOMAIN` (a zero count, non-positive
+    ! volume or radius), `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_INCONSISTENT` (the spheres fill `volume` or more).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_packing_from_counts(contacts, particles, volume, radius, out) &
+        bind(C, name="dc_packing_from_counts")
+      import
+      implicit none
+      integer(c_size_t), value :: contacts
+      integer(c_size_t), value :: particles
+      real(c_double), value :: volume
+      real(c_double), value :: radius
+      type(dc_packing) :: out
+      integer(c_int) :: dc_packing_from_counts
+    end function dc_packing_from_counts
+
+    ! Single-precision twin of `dc_packing_from_counts`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_packing_from_counts_f32(contacts, particles, volume, radius, out) &
+        bind(C, name="dc_packing_from_counts_f32")
+      import
+      implicit none
+      integer(c_size_t), value :: contacts
+      integer(c_size_t), value :: particles
+      real(c_float), value :: volume
+      real(c_float), value :: radius
+      type(dc_packing_f32) :: out
+      integer(c_int) :: dc_packing_from_counts_f32
+    end function dc_packing_from_counts_f32
+
+    ! Voigt elastic moduli of an isotropic packing of equal spheres with
+    ! linear contacts (seed 002 Eqs. 17, 22-24):
+    ! `K = n_c (1 - e) k_n / (6 pi r)`,
+    ! `G = n_c (1 - e) (2 k_n + 3 k_t) / (20 pi r)`,
+    ! `E = n_c (1 - e) k_n (2 k_n + 3 k_t) / (2 pi r (4 k_n + k_t))`,
+    ! `nu = (k_n - k_t) / (4 k_n + k_t)`. Upper estimates: sticking contacts,
+    ! no moments, uniform strain.
+    !
+    ! - `packing`: coordination number > 0, porosity in [0, 1), radius (m) > 0.
+    ! - `normal_stiffness`: k_n (N/m), > 0.
+    ! - `tangential_stiffness`: k_t (N/m), >= 0.
+    ! - `out`: E (Pa), nu, K (Pa), G (Pa).
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_moduli(packing, normal_stiffness, tangential_stiffness, out) &
+        bind(C, name="dc_voigt_moduli")
+      import
+      implicit none
+      type(dc_packing), intent(in) :: packing
+      real(c_double), value :: normal_stiffness
+      real(c_double), value :: tangential_stiffness
+      type(dc_elastic_moduli) :: out
+      integer(c_int) :: dc_voigt_moduli
+    end function dc_voigt_moduli
+
+    ! Single-precision twin of `dc_voigt_moduli`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_moduli_f32(packing, normal_stiffness, tangential_stiffness, out) &
+        bind(C, name="dc_voigt_moduli_f32")
+      import
+      implicit none
+      type(dc_packing_f32), intent(in) :: packing
+      real(c_float), value :: normal_stiffness
+      real(c_float), value :: tangential_stiffness
+      type(dc_elastic_moduli_f32) :: out
+      integer(c_int) :: dc_voigt_moduli_f32
+    end function dc_voigt_moduli_f32
+
+    ! Contact stiffnesses k_n, k_t whose Voigt moduli (`dc_voigt_moduli`) are
+    ! the target Young's modulus and Poisson ratio:
+    ! `k_t / k_n = (1 - 4 nu) / (1 + nu)`,
+    ! `k_n = 2 pi r E (4 + x) / (n_c (1 - e) (2 + 3 x))`, `x = k_t / k_n`.
+    !
+    ! - `packing`: as in `dc_voigt_moduli`.
+    ! - `youngs_modulus`: E (Pa), > 0.
+    ! - `poisson_ratio`: nu; attainable range (-1, 1/4] (1/4 gives k_t = 0).
+    ! - `out`: k_n, k_t (N/m).
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (E <= 0, bad packing),
+    ! `DC_STATUS_ERR_NO_SOLUTION` (nu outside (-1, 1/4]: no k_t >= 0).
+    !
+    ! Accuracy: inverts `dc_voigt_moduli` to 1e3 eps of k_n (k_n 1e2 to
+    ! 1e12 N/m, k_t / k_n 0 to 1, n_c 3 to 14, porosity 0.25 to 0.6).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_stiffness_from_youngs_poisson(packing, youngs_modulus, poisson_ratio, out) &
+        bind(C, name="dc_voigt_stiffness_from_youngs_poisson")
+      import
+      implicit none
+      type(dc_packing), intent(in) :: packing
+      real(c_double), value :: youngs_modulus
+      real(c_double), value :: poisson_ratio
+      type(dc_contact_stiffness) :: out
+      integer(c_int) :: dc_voigt_stiffness_from_youngs_poisson
+    end function dc_voigt_stiffness_from_youngs_poisson
+
+    ! Single-precision twin of `dc_voigt_stiffness_from_youngs_poisson`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_stiffness_from_youngs_poisson_f32(packing, youngs_modulus, poisson_ratio, &
+        out) bind(C, name="dc_voigt_stiffness_from_youngs_poisson_f32")
+      import
+      implicit none
+      type(dc_packing_f32), intent(in) :: packing
+      real(c_float), value :: youngs_modulus
+      real(c_float), value :: poisson_ratio
+      type(dc_contact_stiffness_f32) :: out
+      integer(c_int) :: dc_voigt_stiffness_from_youngs_poisson_f32
+    end function dc_voigt_stiffness_from_youngs_poisson_f32
+
+    ! Contact stiffnesses k_n, k_t whose Voigt moduli are the target bulk and
+    ! shear moduli: `k_n = 6 pi r K / (n_c (1 - e))`,
+    ! `k_t = 4 pi r (5 G - 3 K) / (3 n_c (1 - e))`.
+    !
+    ! - `packing`: as in `dc_voigt_moduli`.
+    ! - `bulk_modulus`: K (Pa), > 0.
+    ! - `shear_modulus`: G (Pa), > 0; attainable G >= 3 K / 5.
+    ! - `out`: k_n, k_t (N/m).
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN`, `DC_STATUS_ERR_NO_SOLUTION`
+    ! (G < 3 K / 5, beyond 8 ulp of rounding).
+    !
+    ! Accuracy: inverts `dc_voigt_moduli` to 1e3 eps of k_n (ranges as
+    ! `dc_voigt_stiffness_from_youngs_poisson`).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_stiffness_from_bulk_shear(packing, bulk_modulus, shear_modulus, out) &
+        bind(C, name="dc_voigt_stiffness_from_bulk_shear")
+      import
+      implicit none
+      type(dc_packing), intent(in) :: packing
+      real(c_double), value :: bulk_modulus
+      real(c_double), value :: shear_modulus
+      type(dc_contact_stiffness) :: out
+      integer(c_int) :: dc_voigt_stiffness_from_bulk_shear
+    end function dc_voigt_stiffness_from_bulk_shear
+
+    ! Single-precision twin of `dc_voigt_stiffness_from_bulk_shear`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_stiffness_from_bulk_shear_f32(packing, bulk_modulus, shear_modulus, out) &
+        bind(C, name="dc_voigt_stiffness_from_bulk_shear_f32")
+      import
+      implicit none
+      type(dc_packing_f32), intent(in) :: packing
+      real(c_float), value :: bulk_modulus
+      real(c_float), value :: shear_modulus
+      type(dc_contact_stiffness_f32) :: out
+      integer(c_int) :: dc_voigt_stiffness_from_bulk_shear_f32
+    end function dc_voigt_stiffness_from_bulk_shear_f32
+
+    ! The dimensionless groups of seed 002 Eqs. 33-36 of moduli (measured or
+    ! from `dc_voigt_moduli`) with normal stiffness k_n, `a = n_c (1 - e) k_n /
+    ! (pi r)`: `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`,
+    ! `shear = 2 G / a`. Compare with `dc_voigt_predicted_groups`.
+    !
+    ! - `packing`: as in `dc_voigt_moduli`.
+    ! - `normal_stiffness`: k_n (N/m), > 0.
+    ! - `moduli`: E, nu, K, G (any finite values).
+    ! - `out`: the four groups.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_dimensionless_groups(packing, normal_stiffness, moduli, out) &
+        bind(C, name="dc_voigt_dimensionless_groups")
+      import
+      implicit none
+      type(dc_packing), intent(in) :: packing
+      real(c_double), value :: normal_stiffness
+      type(dc_elastic_moduli), intent(in) :: moduli
+      type(dc_dimensionless_groups) :: out
+      integer(c_int) :: dc_voigt_dimensionless_groups
+    end function dc_voigt_dimensionless_groups
+
+    ! Single-precision twin of `dc_voigt_dimensionless_groups`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; `out` is NULL or valid for writes.
+    function dc_voigt_dimensionless_groups_f32(packing, normal_stiffness, moduli, out) &
+        bind(C, name="dc_voigt_dimensionless_groups_f32")
+      import
+      implicit none
+      type(dc_packing_f32), intent(in) :: packing
+      real(c_float), value :: normal_stiffness
+      type(dc_elastic_moduli_f32), intent(in) :: moduli
+      type(dc_dimensionless_groups_f32) :: out
+      integer(c_int) :: dc_voigt_dimensionless_groups_f32
+    end function dc_voigt_dimensionless_groups_f32
+
+    ! Voigt prediction of the groups of `dc_voigt_dimensionless_groups`
+    ! (right-hand sides of seed 002 Eqs. 33-36) for `x = k_t / k_n`:
+    ! `(2 + 3x) / (4 + x)`, `(1 - x) / (4 + x)`, `1`, `(2 + 3x) / 10`.
+    !
+    ! - `stiffness_ratio`: x, >= 0.
+    ! - `out`: the four groups.
+    !
+    ! Errors: `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_voigt_predicted_groups(stiffness_ratio, out) &
+        bind(C, name="dc_voigt_predicted_groups")
+      import
+      implicit none
+      real(c_double), value :: stiffness_ratio
+      type(dc_dimensionless_groups) :: out
+      integer(c_int) :: dc_voigt_predicted_groups
+    end function dc_voigt_predicted_groups
+
+    ! Single-precision twin of `dc_voigt_predicted_groups`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_voigt_predicted_groups_f32(stiffness_ratio, out) &
+        bind(C, name="dc_voigt_predicted_groups_f32")
+      import
+      implicit none
+      real(c_float), value :: stiffness_ratio
+      type(dc_dimensionless_groups_f32) :: out
+      integer(c_int) :: dc_voigt_predicted_groups_f32
+    end function dc_voigt_predicted_groups_f32
+
+    ! Critical step of the explicitly integrated linear spring-dashpot,
+    ! `(2 / omega0) (sqrt(1 + zeta^2) - zeta)`, `omega0 = sqrt(k / m*)`.
+    ! Assumes central differences / leapfrog, or velocity Verlet whose force
+    ! sees the half-step velocity (the dashpot lags half a step); one contact.
+    ! Apply a safety fraction.
+    !
+    ! - `effective_mass`: m* (kg), > 0 (a wall: the particle's mass).
+    ! - `stiffness`: k (N/m), > 0.
+    ! - `damping_fraction`: zeta, in [0, 1).
+    ! - `out`: critical time step (s).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_linear_critical(effective_mass, stiffness, damping_fraction, out) &
+        bind(C, name="dc_timestep_linear_critical")
+      import
+      implicit none
+      real(c_double), value :: effective_mass
+      real(c_double), value :: stiffness
+      real(c_double), value :: damping_fraction
+      real(c_double) :: out
+      integer(c_int) :: dc_timestep_linear_critical
+    end function dc_timestep_linear_critical
+
+    ! Single-precision twin of `dc_timestep_linear_critical`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_linear_critical_f32(effective_mass, stiffness, damping_fraction, out) &
+        bind(C, name="dc_timestep_linear_critical_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_mass
+      real(c_float), value :: stiffness
+      real(c_float), value :: damping_fraction
+      real(c_float) :: out
+      integer(c_int) :: dc_timestep_linear_critical_f32
+    end function dc_timestep_linear_critical_f32
+
+    ! Maximal overlap of a head-on elastic Hertz impact,
+    ! `delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)`.
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `effective_mass`: m* (kg), > 0.
+    ! - `impact_speed`: relative normal speed v (m/s), > 0.
+    ! - `out`: delta_max (m).
+    !
+    ! Accuracy: the energy balance (8/15) E* sqrt(R*) delta^(5/2) = m* v^2 / 2
+    ! to 64 eps over E* 1e5 to 1e12 Pa, R* 1e-6 to 1 m, v 1e-3 to 1e3 m/s.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_max_overlap(effective_modulus, effective_radius, effective_mass, &
+        impact_speed, out) bind(C, name="dc_hertz_max_overlap")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: impact_speed
+      real(c_double) :: out
+      integer(c_int) :: dc_hertz_max_overlap
+    end function dc_hertz_max_overlap
+
+    ! Single-precision twin of `dc_hertz_max_overlap`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_max_overlap_f32(effective_modulus, effective_radius, effective_mass, &
+        impact_speed, out) bind(C, name="dc_hertz_max_overlap_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: impact_speed
+      real(c_float) :: out
+      integer(c_int) :: dc_hertz_max_overlap_f32
+    end function dc_hertz_max_overlap_f32
+
+    ! Duration of a head-on elastic Hertz impact, `t_c = 2.9432752 delta_max / v`.
+    !
+    ! - Arguments as in `dc_hertz_max_overlap`.
+    ! - `out`: t_c (s).
+    !
+    ! Accuracy: 2.9432752 delta_max / v to 16 eps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_contact_duration(effective_modulus, effective_radius, effective_mass, &
+        impact_speed, out) bind(C, name="dc_hertz_contact_duration")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: impact_speed
+      real(c_double) :: out
+      integer(c_int) :: dc_hertz_contact_duration
+    end function dc_hertz_contact_duration
+
+    ! Single-precision twin of `dc_hertz_contact_duration`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_contact_duration_f32(effective_modulus, effective_radius, effective_mass, &
+        impact_speed, out) bind(C, name="dc_hertz_contact_duration_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: impact_speed
+      real(c_float) :: out
+      integer(c_int) :: dc_hertz_contact_duration_f32
+    end function dc_hertz_contact_duration_f32
+
+    ! Time step for Hertz contacts: `fraction * t_c` at the largest expected
+    ! impact speed (`t_c` of `dc_hertz_contact_duration`). Common practice:
+    ! 20 to 50 steps per collision (fraction 0.05 to 0.02).
+    !
+    ! - Arguments as in `dc_hertz_max_overlap`, and
+    ! - `fraction`: in (0, 1].
+    ! - `out`: time step (s).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_hertz_impact(effective_modulus, effective_radius, effective_mass, &
+        impact_speed, fraction, out) bind(C, name="dc_timestep_hertz_impact")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: impact_speed
+      real(c_double), value :: fraction
+      real(c_double) :: out
+      integer(c_int) :: dc_timestep_hertz_impact
+    end function dc_timestep_hertz_impact
+
+    ! Single-precision twin of `dc_timestep_hertz_impact`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_hertz_impact_f32(effective_modulus, effective_radius, effective_mass, &
+        impact_speed, fraction, out) bind(C, name="dc_timestep_hertz_impact_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: impact_speed
+      real(c_float), value :: fraction
+      real(c_float) :: out
+      integer(c_int) :: dc_timestep_hertz_impact_f32
+    end function dc_timestep_hertz_impact_f32
+
+    ! Local critical step of a Hertz contact at an overlap: the step of
+    ! `dc_timestep_linear_critical` with the tangent stiffness
+    ! `2 E* sqrt(R* delta)` (frozen coefficients). Evaluate at the largest
+    ! expected overlap; apply a safety fraction.
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `effective_mass`: m* (kg), > 0.
+    ! - `overlap`: delta (m), > 0.
+    ! - `damping_fraction`: zeta, in [0, 1).
+    ! - `out`: critical time step (s).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_hertz_local(effective_modulus, effective_radius, effective_mass, overlap, &
+        damping_fraction, out) bind(C, name="dc_timestep_hertz_local")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: overlap
+      real(c_double), value :: damping_fraction
+      real(c_double) :: out
+      integer(c_int) :: dc_timestep_hertz_local
+    end function dc_timestep_hertz_local
+
+    ! Single-precision twin of `dc_timestep_hertz_local`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_hertz_local_f32(effective_modulus, effective_radius, effective_mass, &
+        overlap, damping_fraction, out) bind(C, name="dc_timestep_hertz_local_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: overlap
+      real(c_float), value :: damping_fraction
+      real(c_float) :: out
+      integer(c_int) :: dc_timestep_hertz_local_f32
+    end function dc_timestep_hertz_local_f32
+
+    ! Heckel transform `ln(1 / (1 - D))` of a relative density (seed 001 Eq. 11).
+    !
+    ! - `relative_density`: D, in (0, 1).
+    ! - `out`: the transform.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_heckel_transform(relative_density, out) bind(C, name="dc_heckel_transform")
+      import
+      implicit none
+      real(c_double), value :: relative_density
+      real(c_double) :: out
+      integer(c_int) :: dc_heckel_transform
+    end function dc_heckel_transform
+
+    ! Single-precision twin of `dc_heckel_transform`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_heckel_transform_f32(relative_density, out) &
+        bind(C, name="dc_heckel_transform_f32")
+      import
+      implicit none
+      real(c_float), value :: relative_density
+      real(c_float) :: out
+      integer(c_int) :: dc_heckel_transform_f32
+    end function dc_heckel_transform_f32
+
+    ! Relative density of the Heckel model, `D = 1 - exp(-(K P + A))`.
+    !
+    ! - `slope`: K (1/Pa), finite.
+    ! - `intercept`: A, finite.
+    ! - `pressure`: P (Pa), >= 0.
+    ! - `out`: D (may be <= 0 where `K P + A <= 0`).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_heckel_density(slope, intercept, pressure, out) bind(C, name="dc_heckel_density")
+      import
+      implicit none
+      real(c_double), value :: slope
+      real(c_double), value :: intercept
+      real(c_double), value :: pressure
+      real(c_double) :: out
+      integer(c_int) :: dc_heckel_density
+    end function dc_heckel_density
+
+    ! Single-precision twin of `dc_heckel_density`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_heckel_density_f32(slope, intercept, pressure, out) &
+        bind(C, name="dc_heckel_density_f32")
+      import
+      implicit none
+      real(c_float), value :: slope
+      real(c_float), value :: intercept
+      real(c_float), value :: pressure
+      real(c_float) :: out
+      integer(c_int) :: dc_heckel_density_f32
+    end function dc_heckel_density_f32
+
+    ! Degree of compression `C = (h0 - h) / h0` (seed 001 Eq. 12).
+    !
+    ! - `initial_height`: h0 (m), > 0.
+    ! - `height`: h (m), >= 0.
+    ! - `out`: C (negative if the bed expanded).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_degree_of_compression(initial_height, height, out) &
+        bind(C, name="dc_degree_of_compression")
+      import
+      implicit none
+      real(c_double), value :: initial_height
+      real(c_double), value :: height
+      real(c_double) :: out
+      integer(c_int) :: dc_degree_of_compression
+    end function dc_degree_of_compression
+
+    ! Single-precision twin of `dc_degree_of_compression`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_degree_of_compression_f32(initial_height, height, out) &
+        bind(C, name="dc_degree_of_compression_f32")
+      import
+      implicit none
+      real(c_float), value :: initial_height
+      real(c_float), value :: height
+      real(c_float) :: out
+      integer(c_int) :: dc_degree_of_compression_f32
+    end function dc_degree_of_compression_f32
+
+    ! Degree of compression of the Kawakita model, `C = a b P / (1 + b P)`
+    ! (seed 001 Eq. 12).
+    !
+    ! - `a`: in (0, 1].
+    ! - `b`: (1/Pa), > 0.
+    ! - `pressure`: P (Pa), >= 0.
+    ! - `out`: C.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_kawakita_compression(a, b, pressure, out) bind(C, name="dc_kawakita_compression")
+      import
+      implicit none
+      real(c_double), value :: a
+      real(c_double), value :: b
+      real(c_double), value :: pressure
+      real(c_double) :: out
+      integer(c_int) :: dc_kawakita_compression
+    end function dc_kawakita_compression
+
+    ! Single-precision twin of `dc_kawakita_compression`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_kawakita_compression_f32(a, b, pressure, out) &
+        bind(C, name="dc_kawakita_compression_f32")
+      import
+      implicit none
+      real(c_float), value :: a
+      real(c_float), value :: b
+      real(c_float), value :: pressure
+      real(c_float) :: out
+      integer(c_int) :: dc_kawakita_compression_f32
+    end function dc_kawakita_compression_f32
+
+    ! Heckel fit (seed 001 Eq. 11): least squares of `ln(1 / (1 - D))` on P
+    ! over the points with `p_min <= P <= p_max`; slope K, intercept A, yield
+    ! pressure 1/K, standard errors, R^2.
+    !
+    ! - `pressure`, `pressure_len`: P_i (Pa).
+    ! - `relative_density`, `relative_density_len`: D_i, in (0, 1) in range.
+    ! - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+    ! - `out`: the fit.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+    ! or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+    ! `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+    ! range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+    ! (fewer than 3 usable points, one pressure only, or unphysical fitted
+    ! parameters).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_heckel_fit_density(pressure, pressure_len, relative_density, relative_density_len, &
+        p_min, p_max, out) bind(C, name="dc_heckel_fit_density")
+      import
+      implicit none
+      real(c_double), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_double), intent(in), dimension(*) :: relative_density
+      integer(c_size_t), value :: relative_density_len
+      real(c_double), value :: p_min
+      real(c_double), value :: p_max
+      type(dc_heckel_fit) :: out
+      integer(c_int) :: dc_heckel_fit_density
+    end function dc_heckel_fit_density
+
+    ! Single-precision twin of `dc_heckel_fit_density`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_heckel_fit_density_f32(pressure, pressure_len, relative_density, &
+        relative_density_len, p_min, p_max, out) bind(C, name="dc_heckel_fit_density_f32")
+      import
+      implicit none
+      real(c_float), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_float), intent(in), dimension(*) :: relative_density
+      integer(c_size_t), value :: relative_density_len
+      real(c_float), value :: p_min
+      real(c_float), value :: p_max
+      type(dc_heckel_fit_f32) :: out
+      integer(c_int) :: dc_heckel_fit_density_f32
+    end function dc_heckel_fit_density_f32
+
+    ! Heckel fit (seed 001 Eq. 11) from bed heights, with `D = h_s / h`.
+    !
+    ! - `pressure`, `pressure_len`: P_i (Pa).
+    ! - `height`, `height_len`: bed heights h_i (m), > h_s in range.
+    ! - `solid_height`: h_s (m), > 0: bed height at zero porosity.
+    ! - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+    ! - `out`: the fit.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+    ! or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+    ! `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+    ! range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+    ! (fewer than 3 usable points, one pressure only, or unphysical fitted
+    ! parameters).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_heckel_fit_height(pressure, pressure_len, height, height_len, solid_height, p_min, &
+        p_max, out) bind(C, name="dc_heckel_fit_height")
+      import
+      implicit none
+      real(c_double), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_double), intent(in), dimension(*) :: height
+      integer(c_size_t), value :: height_len
+      real(c_double), value :: solid_height
+      real(c_double), value :: p_min
+      real(c_double), value :: p_max
+      type(dc_heckel_fit) :: out
+      integer(c_int) :: dc_heckel_fit_height
+    end function dc_heckel_fit_height
+
+    ! Single-precision twin of `dc_heckel_fit_height`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_heckel_fit_height_f32(pressure, pressure_len, height, height_len, solid_height, &
+        p_min, p_max, out) bind(C, name="dc_heckel_fit_height_f32")
+      import
+      implicit none
+      real(c_float), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_float), intent(in), dimension(*) :: height
+      integer(c_size_t), value :: height_len
+      real(c_float), value :: solid_height
+      real(c_float), value :: p_min
+      real(c_float), value :: p_max
+      type(dc_heckel_fit_f32) :: out
+      integer(c_int) :: dc_heckel_fit_height_f32
+    end function dc_heckel_fit_height_f32
+
+    ! Kawakita fit (seed 001 Eqs. 12-13): least squares of `P / C` on P,
+    ! `C = (h0 - h) / h0`, over the points with `p_min <= P <= p_max` and
+    ! `P > 0`; a, b, the line, standard errors, R^2.
+    !
+    ! - `pressure`, `pressure_len`: P_i (Pa).
+    ! - `height`, `height_len`: bed heights h_i (m), in (0, h0) in range.
+    ! - `initial_height`: h0 (m), > 0.
+    ! - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+    ! - `out`: the fit.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+    ! or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+    ! `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+    ! range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+    ! (fewer than 3 usable points, one pressure only, or unphysical fitted
+    ! parameters).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_kawakita_fit_height(pressure, pressure_len, height, height_len, initial_height, &
+        p_min, p_max, out) bind(C, name="dc_kawakita_fit_height")
+      import
+      implicit none
+      real(c_double), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_double), intent(in), dimension(*) :: height
+      integer(c_size_t), value :: height_len
+      real(c_double), value :: initial_height
+      real(c_double), value :: p_min
+      real(c_double), value :: p_max
+      type(dc_kawakita_fit) :: out
+      integer(c_int) :: dc_kawakita_fit_height
+    end function dc_kawakita_fit_height
+
+    ! Single-precision twin of `dc_kawakita_fit_height`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_kawakita_fit_height_f32(pressure, pressure_len, height, height_len, &
+        initial_height, p_min, p_max, out) bind(C, name="dc_kawakita_fit_height_f32")
+      import
+      implicit none
+      real(c_float), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_float), intent(in), dimension(*) :: height
+      integer(c_size_t), value :: height_len
+      real(c_float), value :: initial_height
+      real(c_float), value :: p_min
+      real(c_float), value :: p_max
+      type(dc_kawakita_fit_f32) :: out
+      integer(c_int) :: dc_kawakita_fit_height_f32
+    end function dc_kawakita_fit_height_f32
+
+    ! Kawakita fit (seed 001 Eqs. 12-13) from relative densities, with
+    ! `C = 1 - D0 / D`.
+    !
+    ! - `pressure`, `pressure_len`: P_i (Pa).
+    ! - `relative_density`, `relative_density_len`: D_i, in (D0, 1] in range.
+    ! - `initial_density`: D0, in (0, 1).
+    ! - `p_min`, `p_max`: pressure range (Pa), 0 <= p_min <= p_max, finite.
+    ! - `out`: the fit.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER` (NULL array with non-zero length,
+    ! or NULL `out`), `DC_STATUS_ERR_INCONSISTENT` (lengths differ),
+    ! `DC_STATUS_ERR_NON_FINITE` (any point, bound or parameter),
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (bounds, parameter, or a point in the
+    ! range outside the transform's domain), `DC_STATUS_ERR_NO_SOLUTION`
+    ! (fewer than 3 usable points, one pressure only, or unphysical fitted
+    ! parameters).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_kawakita_fit_density(pressure, pressure_len, relative_density, &
+        relative_density_len, initial_density, p_min, p_max, out) &
+        bind(C, name="dc_kawakita_fit_density")
+      import
+      implicit none
+      real(c_double), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_double), intent(in), dimension(*) :: relative_density
+      integer(c_size_t), value :: relative_density_len
+      real(c_double), value :: initial_density
+      real(c_double), value :: p_min
+      real(c_double), value :: p_max
+      type(dc_kawakita_fit) :: out
+      integer(c_int) :: dc_kawakita_fit_density
+    end function dc_kawakita_fit_density
+
+    ! Single-precision twin of `dc_kawakita_fit_density`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned; each array pointer is NULL (only with length 0) or points to that many readable elements; `out` is NULL or valid for writes.
+    function dc_kawakita_fit_density_f32(pressure, pressure_len, relative_density, &
+        relative_density_len, initial_density, p_min, p_max, out) &
+        bind(C, name="dc_kawakita_fit_density_f32")
+      import
+      implicit none
+      real(c_float), intent(in), dimension(*) :: pressure
+      integer(c_size_t), value :: pressure_len
+      real(c_float), intent(in), dimension(*) :: relative_density
+      integer(c_size_t), value :: relative_density_len
+      real(c_float), value :: initial_density
+      real(c_float), value :: p_min
+      real(c_float), value :: p_max
+      type(dc_kawakita_fit_f32) :: out
+      integer(c_int) :: dc_kawakita_fit_density_f32
+    end function dc_kawakita_fit_density_f32
+
+    ! Yield speed of the Thornton-Ning law,
+    ! `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))`: head-on impacts slower than
+    ! this stay elastic.
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `yield_pressure`: p_y (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `effective_mass`: m* (kg), > 0.
+    ! - `out`: v_y (m/s).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_yield_velocity(effective_modulus, yield_pressure, effective_radius, &
+        effective_mass, out) bind(C, name="dc_thornton_ning_yield_velocity")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: yield_pressure
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double) :: out
+      integer(c_int) :: dc_thornton_ning_yield_velocity
+    end function dc_thornton_ning_yield_velocity
+
+    ! Single-precision twin of `dc_thornton_ning_yield_velocity`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_yield_velocity_f32(effective_modulus, yield_pressure, &
+        effective_radius, effective_mass, out) bind(C, name="dc_thornton_ning_yield_velocity_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: yield_pressure
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float) :: out
+      integer(c_int) :: dc_thornton_ning_yield_velocity_f32
+    end function dc_thornton_ning_yield_velocity_f32
+
+    ! Restitution of a head-on Thornton-Ning impact (closed form, MODEL.md TN):
+    ! with `r = v_y / v_i`,
+    ! `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2/6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`;
+    ! 1 for `v_i <= v_y`. Assumes no maximal plastic overlap is reached.
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `yield_pressure`: p_y (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `effective_mass`: m* (kg), > 0.
+    ! - `impact_speed`: v_i (m/s), >= 0.
+    ! - `out`: e, in (0, 1].
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_restitution(effective_modulus, yield_pressure, effective_radius, &
+        effective_mass, impact_speed, out) bind(C, name="dc_thornton_ning_restitution")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: yield_pressure
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: impact_speed
+      real(c_double) :: out
+      integer(c_int) :: dc_thornton_ning_restitution
+    end function dc_thornton_ning_restitution
+
+    ! Single-precision twin of `dc_thornton_ning_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_restitution_f32(effective_modulus, yield_pressure, effective_radius, &
+        effective_mass, impact_speed, out) bind(C, name="dc_thornton_ning_restitution_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: yield_pressure
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: impact_speed
+      real(c_float) :: out
+      integer(c_int) :: dc_thornton_ning_restitution_f32
+    end function dc_thornton_ning_restitution_f32
+
+    ! The Thornton-Ning closed form as a function of `r = v_y / v_i` alone
+    ! (1 for `r >= 1`).
+    !
+    ! - `speed_ratio`: r, > 0.
+    ! - `out`: e, in (0, 1].
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_restitution_from_speed_ratio(speed_ratio, out) &
+        bind(C, name="dc_thornton_ning_restitution_from_speed_ratio")
+      import
+      implicit none
+      real(c_double), value :: speed_ratio
+      real(c_double) :: out
+      integer(c_int) :: dc_thornton_ning_restitution_from_speed_ratio
+    end function dc_thornton_ning_restitution_from_speed_ratio
+
+    ! Single-precision twin of `dc_thornton_ning_restitution_from_speed_ratio`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_restitution_from_speed_ratio_f32(speed_ratio, out) &
+        bind(C, name="dc_thornton_ning_restitution_from_speed_ratio_f32")
+      import
+      implicit none
+      real(c_float), value :: speed_ratio
+      real(c_float) :: out
+      integer(c_int) :: dc_thornton_ning_restitution_from_speed_ratio_f32
+    end function dc_thornton_ning_restitution_from_speed_ratio_f32
+
+    ! Inverse of `dc_thornton_ning_restitution_from_speed_ratio` on (0, 1]:
+    ! the ratio `r = v_y / v_i` that gives restitution `e` (1 for `e = 1`).
+    !
+    ! - `restitution`: e, in (0, 1].
+    ! - `out`: r, in (0, 1].
+    !
+    ! Errors: also `DC_STATUS_ERR_NO_SOLUTION` when r would be below the
+    ! smallest normal number (e below about 4e-10 in f32, 1.5e-77 in f64).
+    !
+    ! Accuracy: inverts `dc_thornton_ning_restitution_from_speed_ratio` to
+    ! 1e4 eps relative (speed ratios 1e-3 and up).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_speed_ratio_from_restitution(restitution, out) &
+        bind(C, name="dc_thornton_ning_speed_ratio_from_restitution")
+      import
+      implicit none
+      real(c_double), value :: restitution
+      real(c_double) :: out
+      integer(c_int) :: dc_thornton_ning_speed_ratio_from_restitution
+    end function dc_thornton_ning_speed_ratio_from_restitution
+
+    ! Single-precision twin of `dc_thornton_ning_speed_ratio_from_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_speed_ratio_from_restitution_f32(restitution, out) &
+        bind(C, name="dc_thornton_ning_speed_ratio_from_restitution_f32")
+      import
+      implicit none
+      real(c_float), value :: restitution
+      real(c_float) :: out
+      integer(c_int) :: dc_thornton_ning_speed_ratio_from_restitution_f32
+    end function dc_thornton_ning_speed_ratio_from_restitution_f32
+
+    ! Yield pressure p_y for which a head-on Thornton-Ning impact at `v_i` has
+    ! restitution `e` (valid for that speed only; for `e = 1` the smallest p_y
+    ! that keeps the impact elastic).
+    !
+    ! - `restitution`: e, in (0, 1].
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `effective_mass`: m* (kg), > 0.
+    ! - `impact_speed`: v_i (m/s), > 0.
+    ! - `out`: p_y (Pa).
+    !
+    ! Errors: also `DC_STATUS_ERR_NO_SOLUTION` as in
+    ! `dc_thornton_ning_speed_ratio_from_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_yield_pressure_from_restitution(restitution, effective_modulus, &
+        effective_radius, effective_mass, impact_speed, out) &
+        bind(C, name="dc_thornton_ning_yield_pressure_from_restitution")
+      import
+      implicit none
+      real(c_double), value :: restitution
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: impact_speed
+      real(c_double) :: out
+      integer(c_int) :: dc_thornton_ning_yield_pressure_from_restitution
+    end function dc_thornton_ning_yield_pressure_from_restitution
+
+    ! Single-precision twin of `dc_thornton_ning_yield_pressure_from_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_yield_pressure_from_restitution_f32(restitution, effective_modulus, &
+        effective_radius, effective_mass, impact_speed, out) &
+        bind(C, name="dc_thornton_ning_yield_pressure_from_restitution_f32")
+      import
+      implicit none
+      real(c_float), value :: restitution
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: impact_speed
+      real(c_float) :: out
+      integer(c_int) :: dc_thornton_ning_yield_pressure_from_restitution_f32
+    end function dc_thornton_ning_yield_pressure_from_restitution_f32
+
+    ! Maximal overlap of a head-on Thornton-Ning impact, from energy balance on
+    ! the loading curve (Hertz to delta_y, then linear with slope pi p_y R*).
+    ! Assumes no maximal plastic overlap is reached.
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `yield_pressure`: p_y (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `effective_mass`: m* (kg), > 0.
+    ! - `impact_speed`: v (m/s), > 0.
+    ! - `out`: delta_max (m).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_max_overlap(effective_modulus, yield_pressure, effective_radius, &
+        effective_mass, impact_speed, out) bind(C, name="dc_thornton_ning_max_overlap")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: yield_pressure
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: impact_speed
+      real(c_double) :: out
+      integer(c_int) :: dc_thornton_ning_max_overlap
+    end function dc_thornton_ning_max_overlap
+
+    ! Single-precision twin of `dc_thornton_ning_max_overlap`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_thornton_ning_max_overlap_f32(effective_modulus, yield_pressure, effective_radius, &
+        effective_mass, impact_speed, out) bind(C, name="dc_thornton_ning_max_overlap_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: yield_pressure
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: impact_speed
+      real(c_float) :: out
+      integer(c_int) :: dc_thornton_ning_max_overlap_f32
+    end function dc_thornton_ning_max_overlap_f32
+
+    ! Critical step of a head-on Thornton-Ning impact at speed v: the undamped
+    ! linear step with the stiffest tangent of the impact, at the start of
+    ! unloading, which equals the Hertz tangent `2 E* sqrt(R* delta_max)` at
+    ! the impact's `delta_max` (`dc_thornton_ning_max_overlap`). Apply a safety
+    ! fraction.
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `yield_pressure`: p_y (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `effective_mass`: m* (kg), > 0.
+    ! - `impact_speed`: v (m/s), > 0, the fastest expected impact.
+    ! - `out`: critical time step (s).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_thornton_ning_impact(effective_modulus, yield_pressure, effective_radius, &
+        effective_mass, impact_speed, out) bind(C, name="dc_timestep_thornton_ning_impact")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: yield_pressure
+      real(c_double), value :: effective_radius
+      real(c_double), value :: effective_mass
+      real(c_double), value :: impact_speed
+      real(c_double) :: out
+      integer(c_int) :: dc_timestep_thornton_ning_impact
+    end function dc_timestep_thornton_ning_impact
+
+    ! Single-precision twin of `dc_timestep_thornton_ning_impact`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_timestep_thornton_ning_impact_f32(effective_modulus, yield_pressure, &
+        effective_radius, effective_mass, impact_speed, out) &
+        bind(C, name="dc_timestep_thornton_ning_impact_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: yield_pressure
+      real(c_float), value :: effective_radius
+      real(c_float), value :: effective_mass
+      real(c_float), value :: impact_speed
+      real(c_float) :: out
+      integer(c_int) :: dc_timestep_thornton_ning_impact_f32
+    end function dc_timestep_thornton_ning_impact_f32
+
+    ! Restitution of a head-on impact under the Hertz law damped with a
+    ! fraction of critical damping on the local stiffness `2 E* sqrt(R* delta)`
+    ! (integrated numerically, relative error below 1e-5; independent of speed,
+    ! stiffness and mass).
+    !
+    ! - `damping_fraction`: zeta, >= 0.
+    ! - `clamp`: 1 if the total normal force is clamped at zero, 0 if not;
+    ! other values give `DC_STATUS_ERR_UNKNOWN_OPTION`.
+    ! - `out`: e, in [0, 1].
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_restitution(damping_fraction, clamp, out) &
+        bind(C, name="dc_hertz_restitution")
+      import
+      implicit none
+      real(c_double), value :: damping_fraction
+      integer(c_int32_t), value :: clamp
+      real(c_double) :: out
+      integer(c_int) :: dc_hertz_restitution
+    end function dc_hertz_restitution
+
+    ! Single-precision twin of `dc_hertz_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_restitution_f32(damping_fraction, clamp, out) &
+        bind(C, name="dc_hertz_restitution_f32")
+      import
+      implicit none
+      real(c_float), value :: damping_fraction
+      integer(c_int32_t), value :: clamp
+      real(c_float) :: out
+      integer(c_int) :: dc_hertz_restitution_f32
+    end function dc_hertz_restitution_f32
+
+    ! Inverse of `dc_hertz_restitution`: the damping fraction that gives
+    ! restitution `e` (exact to the integration error).
+    !
+    ! - `restitution`: e, in (0, 1].
+    ! - `clamp`: 1 clamped, 0 unclamped.
+    ! - `out`: zeta, >= 0.
+    !
+    ! Errors: also `DC_STATUS_ERR_NO_SOLUTION` when no damping gives so small
+    ! a restitution (unclamped: e below about 1e-3).
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_damping_fraction_from_restitution(restitution, clamp, out) &
+        bind(C, name="dc_hertz_damping_fraction_from_restitution")
+      import
+      implicit none
+      real(c_double), value :: restitution
+      integer(c_int32_t), value :: clamp
+      real(c_double) :: out
+      integer(c_int) :: dc_hertz_damping_fraction_from_restitution
+    end function dc_hertz_damping_fraction_from_restitution
+
+    ! Single-precision twin of `dc_hertz_damping_fraction_from_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_damping_fraction_from_restitution_f32(restitution, clamp, out) &
+        bind(C, name="dc_hertz_damping_fraction_from_restitution_f32")
+      import
+      implicit none
+      real(c_float), value :: restitution
+      integer(c_int32_t), value :: clamp
+      real(c_float) :: out
+      integer(c_int) :: dc_hertz_damping_fraction_from_restitution_f32
+    end function dc_hertz_damping_fraction_from_restitution_f32
+
+    ! Tsuji's damping parameter `alpha` for restitution `e`, by Marshall's
+    ! polynomial fit of the unclamped law (within 0.002 in e for
+    ! 0.1 <= e <= 1).
+    !
+    ! - `restitution`: e, in (0, 1].
+    ! - `out`: alpha, >= 0.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_tsuji_alpha_from_restitution(restitution, out) &
+        bind(C, name="dc_hertz_tsuji_alpha_from_restitution")
+      import
+      implicit none
+      real(c_double), value :: restitution
+      real(c_double) :: out
+      integer(c_int) :: dc_hertz_tsuji_alpha_from_restitution
+    end function dc_hertz_tsuji_alpha_from_restitution
+
+    ! Single-precision twin of `dc_hertz_tsuji_alpha_from_restitution`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_tsuji_alpha_from_restitution_f32(restitution, out) &
+        bind(C, name="dc_hertz_tsuji_alpha_from_restitution_f32")
+      import
+      implicit none
+      real(c_float), value :: restitution
+      real(c_float) :: out
+      integer(c_int) :: dc_hertz_tsuji_alpha_from_restitution_f32
+    end function dc_hertz_tsuji_alpha_from_restitution_f32
+
+    ! Kinematics of the contact between spheres `i` and `j` (unequal radii
+    ! allowed): overlap (m, negative when apart), unit normal from `i` to `j`,
+    ! approach rate (m/s), tangential relative velocity at the contact point
+    ! (m/s, rotations included), relative rotation rate (rad/s), effective
+    ! radius (m) and mass (kg), lever arms (m).
+    !
+    ! Coincident centres give the normal (0, 0, 1). Errors:
+    ! `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE` (any field),
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0). `*out` is written
+    ! only on success.
+    !
+    ! Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, centres within
+    ! 10 (R_i + R_j) of the origin, speeds to 1e3 m/s. There: normal unit
+    ! to 4 eps, overlap to 8 eps (max |x| + R_i + R_j), `v_t . n` to 8 eps
+    ! |v| (eps = 2.2e-16; 1.2e-7 in the `_f32` twin, pass positions relative
+    ! to a local origin).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned.
+    function dc_contact_sphere_sphere(i, j, out) bind(C, name="dc_contact_sphere_sphere")
+      import
+      implicit none
+      type(dc_particle), intent(in) :: i
+      type(dc_particle), intent(in) :: j
+      type(dc_contact) :: out
+      integer(c_int) :: dc_contact_sphere_sphere
+    end function dc_contact_sphere_sphere
+
+    ! Single-precision twin of `dc_contact_sphere_sphere`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned.
+    function dc_contact_sphere_sphere_f32(i, j, out) bind(C, name="dc_contact_sphere_sphere_f32")
+      import
+      implicit none
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_particle_f32), intent(in) :: j
+      type(dc_contact_f32) :: out
+      integer(c_int) :: dc_contact_sphere_sphere_f32
+    end function dc_contact_sphere_sphere_f32
+
+    ! Kinematics of the contact between sphere `i` and a plane wall. The wall
+    ! normal points into the particle side; it need not be of unit length (it
+    ! is normalised) but must be non-zero. Effective radius and mass are the
+    ! particle's; `lever_j` is 0.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (radius or mass <= 0, zero wall normal).
+    ! `*out` is written only on success.
+    !
+    ! Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, centres within
+    ! 10 (R_i + R_j) of the origin, speeds to 1e3 m/s. There: normal unit
+    ! to 4 eps, overlap to 8 eps (max |x| + R_i + R_j), `v_t . n` to 8 eps
+    ! |v| (eps = 2.2e-16; 1.2e-7 in the `_f32` twin, pass positions relative
+    ! to a local origin).
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned.
+    function dc_contact_sphere_wall(i, wall, out) bind(C, name="dc_contact_sphere_wall")
+      import
+      implicit none
+      type(dc_particle), intent(in) :: i
+      type(dc_wall), intent(in) :: wall
+      type(dc_contact) :: out
+      integer(c_int) :: dc_contact_sphere_wall
+    end function dc_contact_sphere_wall
+
+    ! Single-precision twin of `dc_contact_sphere_wall`.
+    !
+    ! # Safety
+    ! Non-NULL pointers must be valid and aligned.
+    function dc_contact_sphere_wall_f32(i, wall, out) bind(C, name="dc_contact_sphere_wall_f32")
+      import
+      implicit none
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_wall_f32), intent(in) :: wall
+      type(dc_contact_f32) :: out
+      integer(c_int) :: dc_contact_sphere_wall_f32
+    end function dc_contact_sphere_wall_f32
+
+    ! Prepares a double-precision contact model from `spec`: validates every
+    ! parameter of the chosen laws and computes their derived constants.
+    !
+    ! On success writes `*out` and returns `DC_STATUS_OK`; `*bad_field` is not
+    ! touched. On error `*out` is untouched, and if `bad_field` is not NULL it
+    ! receives the `DC_FIELD_*` code of the offending parameter
+    ! (`DC_FIELD_NONE` when the error concerns no single field). Errors:
+    ! `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
+    ! `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
+    ! `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    !
+    ! Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
+    ! 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_prepare(spec, out, bad_field) bind(C, name="dc_model_prepare")
+      import
+      implicit none
+      type(dc_model_spec), intent(in) :: spec
+      type(dc_model) :: out
+      integer(c_int32_t) :: bad_field
+      integer(c_int) :: dc_model_prepare
+    end function dc_model_prepare
+
+    ! Single-precision twin of `dc_model_prepare`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_prepare_f32(spec, out, bad_field) bind(C, name="dc_model_prepare_f32")
+      import
+      implicit none
+      type(dc_model_spec_f32), intent(in) :: spec
+      type(dc_model_f32) :: out
+      integer(c_int32_t) :: bad_field
+      integer(c_int) :: dc_model_prepare_f32
+    end function dc_model_prepare_f32
+
+    ! The largest surface separation (m) at which the model interacts: the host's
+    ! neighbour search must include pairs with `overlap > -range`. 0 without
+    ! adhesion.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_range(model, out) bind(C, name="dc_model_range")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      real(c_double) :: out
+      integer(c_int) :: dc_model_range
+    end function dc_model_range
+
+    ! Single-precision twin of `dc_model_range`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_range_f32(model, out) bind(C, name="dc_model_range_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      real(c_float) :: out
+      integer(c_int) :: dc_model_range_f32
+    end function dc_model_range_f32
+
+    ! Evaluates one contact whose kinematics the host computed (or got from
+    ! `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`) over a step `dt`
+    ! (s, >= 0): force on `i` and torques on both bodies in `*out`, history
+    ! updated in place. What the evaluation does (zero forces and a reset
+    ! history beyond the interaction range, the order of the slots) is in
+    ! the Rust docs of `demcontact::contact`.
+    !
+    ! The contact must have finite fields, a unit normal (squared length
+    ! within 1e-3 of 1), positive effective radius and mass, non-negative lever
+    ! arms; the history finite (zero it for a new contact). On entry the normal
+    ! is made exactly unit and the tangential velocity orthogonal to it (its
+    ! normal component is dropped). Errors:
+    ! `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`,
+    ! `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN` (`dt < 0`, a bad
+    ! contact). On error neither `*history` nor `*out` is written.
+    !
+    ! Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+    ! 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+    ! stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+    ! (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+    ! law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+    ! the force terms of the double result. Outside it (finite input):
+    ! finite, defined results, never NaN.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate(model, contact, dt, history, out) bind(C, name="dc_model_evaluate")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_contact), intent(in) :: contact
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate
+    end function dc_model_evaluate
+
+    ! Single-precision twin of `dc_model_evaluate`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_f32(model, contact, dt, history, out) &
+        bind(C, name="dc_model_evaluate_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_contact_f32), intent(in) :: contact
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_f32
+    end function dc_model_evaluate_f32
+
+    ! Kinematics and evaluation in one call for spheres `i` and `j`: as
+    ! `dc_contact_sphere_sphere` followed by `dc_model_evaluate`. Errors are
+    ! those of both; on error nothing is written.
+    !
+    ! Accurate domain and accuracy: those of `dc_model_evaluate`, with the
+    ! kinematics of `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_pair(model, i, j, dt, history, out) &
+        bind(C, name="dc_model_evaluate_pair")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_particle), intent(in) :: i
+      type(dc_particle), intent(in) :: j
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_pair
+    end function dc_model_evaluate_pair
+
+    ! Single-precision twin of `dc_model_evaluate_pair`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_pair_f32(model, i, j, dt, history, out) &
+        bind(C, name="dc_model_evaluate_pair_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_particle_f32), intent(in) :: j
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_pair_f32
+    end function dc_model_evaluate_pair_f32
+
+    ! Kinematics and evaluation in one call for sphere `i` and a wall: as
+    ! `dc_contact_sphere_wall` followed by `dc_model_evaluate`. `torque_j` is
+    ! the reaction `-M_r` of the rolling torque on the wall (zero without a
+    ! rolling law), which a wall that does not rotate ignores. On error nothing
+    ! is written.
+    !
+    ! Accurate domain and accuracy: those of `dc_model_evaluate`, with the
+    ! kinematics of `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_wall(model, i, wall, dt, history, out) &
+        bind(C, name="dc_model_evaluate_wall")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_particle), intent(in) :: i
+      type(dc_wall), intent(in) :: wall
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_wall
+    end function dc_model_evaluate_wall
+
+    ! Single-precision twin of `dc_model_evaluate_wall`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_wall_f32(model, i, wall, dt, history, out) &
+        bind(C, name="dc_model_evaluate_wall_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_wall_f32), intent(in) :: wall
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_wall_f32
+    end function dc_model_evaluate_wall_f32
+
+    ! Validates `spec` and prepares the truncated-sphere parameters of one
+    ! particle type (every derived value of seed 000 computed once).
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
+    ! `DC_STATUS_ERR_UNKNOWN_OPTION` (`voronoi`, `single_contact`). `*out` is
+    ! written only on success.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_ts_prepare(spec, out) bind(C, name="dc_ts_prepare")
+      import
+      implicit none
+      type(dc_ts_spec), intent(in) :: spec
+      type(dc_ts_params) :: out
+      integer(c_int) :: dc_ts_prepare
+    end function dc_ts_prepare
+
+    ! Single-precision twin of `dc_ts_prepare` (constants computed in double,
+    ! then rounded).
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_ts_prepare_f32(spec, out) bind(C, name="dc_ts_prepare_f32")
+      import
+      implicit none
+      type(dc_ts_spec_f32), intent(in) :: spec
+      type(dc_ts_params_f32) :: out
+      integer(c_int) :: dc_ts_prepare_f32
+    end function dc_ts_prepare_f32
+
+    ! Every derived value of prepared parameters (V_s, V1, V2, K, lambda,
+    ! X_c, r_c, r_m, xi, ...; see `dc_ts_derived`).
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_ts_derived_values(params, out) bind(C, name="dc_ts_derived_values")
+      import
+      implicit none
+      type(dc_ts_params), intent(in) :: params
+      type(dc_ts_derived) :: out
+      integer(c_int) :: dc_ts_derived_values
+    end function dc_ts_derived_values
+
+    ! Single-precision twin of `dc_ts_derived_values`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_ts_derived_values_f32(params, out) bind(C, name="dc_ts_derived_values_f32")
+      import
+      implicit none
+      type(dc_ts_params_f32), intent(in) :: params
+      type(dc_ts_derived_f32) :: out
+      integer(c_int) :: dc_ts_derived_values_f32
+    end function dc_ts_derived_values_f32
+
+    ! Sets `*state` to an undeformed particle (no record, `R = R_p0`). Use
+    ! for every new particle, and to forget a particle's history.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`.
+    !
+    ! # Safety
+    ! `state` NULL or valid and aligned.
+    function dc_ts_state_reset(state) bind(C, name="dc_ts_state_reset")
+      import
+      implicit none
+      type(dc_ts_state) :: state
+      integer(c_int) :: dc_ts_state_reset
+    end function dc_ts_state_reset
+
+    ! Single-precision twin of `dc_ts_state_reset`.
+    !
+    ! # Safety
+    ! `state` NULL or valid and aligned.
+    function dc_ts_state_reset_f32(state) bind(C, name="dc_ts_state_reset_f32")
+      import
+      implicit none
+      type(dc_ts_state_f32) :: state
+      integer(c_int) :: dc_ts_state_reset_f32
+    end function dc_ts_state_reset_f32
+
+    ! Pass 1 for one particle: truncated-sphere radius, mean pressure and the
+    ! force estimate of each of its `n = distances_len` contacts (seed 000,
+    ! Eqs. 1-13). `n <= DC_TS_CAPACITY`.
+    !
+    ! - `distances[i]`: distance r_i (m) from the centre to contact i's plane
+    ! (`dc_ts_contact_distances`; for a wall, to the wall plane), finite,
+    ! `>= 0.01 R_p0`.
+    ! - `ids[i]` (`ids_len == n`): the host's id of contact i, unique within
+    ! the particle and stable between steps.
+    ! - `face_areas` (m^2, finite, `>= 0`): NULL with length 0 for no face
+    ! cap, else `face_areas_len == n`. Ignored with `DC_TS_VORONOI_OFF`.
+    ! - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (ignored
+    ! with `DC_TS_VORONOI_OFF`).
+    ! - `forces` (`forces_len == n`): the estimate F_i (N, `>= 0`).
+    ! - `areas`: NULL with length 0, or `areas_len == n`: contact areas (m^2).
+    ! - `out`: may be NULL; else the particle's radius, pressure, regime, ...
+    !
+    ! `*state` is updated. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+    ! `DC_STATUS_ERR_NOT_PREPARED` (params or state), `DC_STATUS_ERR_CAPACITY`,
+    ! `DC_STATUS_ERR_INCONSISTENT` (lengths), `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
+    ! alias each other (inputs are copied first).
+    !
+    ! Accurate domain (docs/DOMAIN.md): R_p0 1e-6 to 1 m, H 1e5 to 1e9 Pa,
+    ! kappa / H 4 to 1e4, distances 0.5 to 1.1 R_p0. There: finite,
+    ! non-negative forces, H <= P <= kappa, continuous across V1, X_c, the
+    ! face cap and V2;
+    ! the `_f32` twin within (1e-4 + 64 eps kappa / P) of the double result
+    ! plus 64 eps 2 pi R_p0^2 P.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned for their stated lengths.
+    function dc_ts_particle_pass(params, state, distances, distances_len, ids, ids_len, &
+        face_areas, face_areas_len, cell_volume, forces, forces_len, areas, areas_len, out) &
+        bind(C, name="dc_ts_particle_pass")
+      import
+      implicit none
+      type(dc_ts_params), intent(in) :: params
+      type(dc_ts_state) :: state
+      real(c_double), intent(in), dimension(*) :: distances
+      integer(c_size_t), value :: distances_len
+      integer(c_int64_t), intent(in), dimension(*) :: ids
+      integer(c_size_t), value :: ids_len
+      real(c_double), intent(in), dimension(*) :: face_areas
+      integer(c_size_t), value :: face_areas_len
+      real(c_double), value :: cell_volume
+      real(c_double), dimension(*) :: forces
+      integer(c_size_t), value :: forces_len
+      real(c_double), dimension(*) :: areas
+      integer(c_size_t), value :: areas_len
+      type(dc_ts_output) :: out
+      integer(c_int) :: dc_ts_particle_pass
+    end function dc_ts_particle_pass
+
+    ! Single-precision twin of `dc_ts_particle_pass`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned for their stated lengths.
+    function dc_ts_particle_pass_f32(params, state, distances, distances_len, ids, ids_len, &
+        face_areas, face_areas_len, cell_volume, forces, forces_len, areas, areas_len, out) &
+        bind(C, name="dc_ts_particle_pass_f32")
+      import
+      implicit none
+      type(dc_ts_params_f32), intent(in) :: params
+      type(dc_ts_state_f32) :: state
+      real(c_float), intent(in), dimension(*) :: distances
+      integer(c_size_t), value :: distances_len
+      integer(c_int64_t), intent(in), dimension(*) :: ids
+      integer(c_size_t), value :: ids_len
+      real(c_float), intent(in), dimension(*) :: face_areas
+      integer(c_size_t), value :: face_areas_len
+      real(c_float), value :: cell_volume
+      real(c_float), dimension(*) :: forces
+      integer(c_size_t), value :: forces_len
+      real(c_float), dimension(*) :: areas
+      integer(c_size_t), value :: areas_len
+      type(dc_ts_output_f32) :: out
+      integer(c_int) :: dc_ts_particle_pass_f32
+    end function dc_ts_particle_pass_f32
+
+    ! Pass 2 for one particle pair: the pair force magnitude (N) from the two
+    ! estimates (N, finite, `>= 0`) by `rule`, a `DC_TS_COMBINE_*` constant.
+    ! The force on p is `-F n`, on q `+F n`, with n the unit vector from p to
+    ! q.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
+    ! `DC_STATUS_ERR_UNKNOWN_OPTION`.
+    !
+    ! Exactly symmetric in p and q; between the two estimates.
+    !
+    ! # Safety
+    ! `out` NULL or valid.
+    function dc_ts_pair_force(estimate_p, estimate_q, rule, out) bind(C, name="dc_ts_pair_force")
+      import
+      implicit none
+      real(c_double), value :: estimate_p
+      real(c_double), value :: estimate_q
+      integer(c_int32_t), value :: rule
+      real(c_double) :: out
+      integer(c_int) :: dc_ts_pair_force
+    end function dc_ts_pair_force
+
+    ! Single-precision twin of `dc_ts_pair_force`.
+    !
+    ! # Safety
+    ! `out` NULL or valid.
+    function dc_ts_pair_force_f32(estimate_p, estimate_q, rule, out) &
+        bind(C, name="dc_ts_pair_force_f32")
+      import
+      implicit none
+      real(c_float), value :: estimate_p
+      real(c_float), value :: estimate_q
+      integer(c_int32_t), value :: rule
+      real(c_float) :: out
+      integer(c_int) :: dc_ts_pair_force_f32
+    end function dc_ts_pair_force_f32
+
+    ! Distances r_p, r_q (m) from the centres of particles p and q (centre
+    ! distance `d` > 0, initial radii > 0, all m) to their contact plane,
+    ! `r_p + r_q = d`; `plane` a `DC_TS_PLANE_*` constant. The radical plane
+    ! gives `r_p = (d^2 + R_p0^2 - R_q0^2) / (2 d)`, which is negative for a
+    ! very deep overlap of unequal spheres (then `dc_ts_particle_pass`
+    ! refuses it).
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (also when the inputs are so far apart in
+    ! magnitude that the distances overflow), `DC_STATUS_ERR_UNKNOWN_OPTION`.
+    ! Outputs written only on success.
+    !
+    ! Accuracy: r_p + r_q = d to 4 eps; swapping p and q swaps the result.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid.
+    function dc_ts_contact_distances(d, radius_p, radius_q, plane, r_p, r_q) &
+        bind(C, name="dc_ts_contact_distances")
+      import
+      implicit none
+      real(c_double), value :: d
+      real(c_double), value :: radius_p
+      real(c_double), value :: radius_q
+      integer(c_int32_t), value :: plane
+      real(c_double) :: r_p
+      real(c_double) :: r_q
+      integer(c_int) :: dc_ts_contact_distances
+    end function dc_ts_contact_distances
+
+    ! Single-precision twin of `dc_ts_contact_distances`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid.
+    function dc_ts_contact_distances_f32(d, radius_p, radius_q, plane, r_p, r_q) &
+        bind(C, name="dc_ts_contact_distances_f32")
+      import
+      implicit none
+      real(c_float), value :: d
+      real(c_float), value :: radius_p
+      real(c_float), value :: radius_q
+      integer(c_int32_t), value :: plane
+      real(c_float) :: r_p
+      real(c_float) :: r_q
+      integer(c_int) :: dc_ts_contact_distances_f32
+    end function dc_ts_contact_distances_f32
+
+    ! Computes the cell of one particle and, per neighbour and per wall, the
+    ! face it shares with the cell.
+    !
+    ! - `workspace`: scratch storage, one per thread (any contents).
+    ! - `options`: `DC_VORONOI_PLAIN` (0), or a bitwise or of
+    ! `DC_VORONOI_RADICAL` and `DC_VORONOI_ERROR_ESTIMATE`.
+    ! - `centre` (m), `radius` (m, >= 0): the particle.
+    ! - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
+    ! host's particle arrays; `radii` may be NULL with `n_radii == 0` for
+    ! `DC_VORONOI_PLAIN`, else `n_radii == n_positions`.
+    ! - `neighbours`, `n_neighbours`: indices into `positions` of the
+    ! neighbours, in any order (duplicates and the particle itself are
+    ! harmless). NULL with `n_neighbours == 0` means that every entry of
+    ! `positions` is a neighbour (a gathered list).
+    ! - `walls`, `n_walls`: plane walls (`dc_wall`, normal into the particle
+    ! side, any length but non-zero; `velocity` is ignored).
+    ! - `cutoff` (m, > 0): every particle whose centre is within `cutoff` of
+    ! `centre` is listed. It is the half-width of the starting cube and the
+    ! length unit of the tolerance (`32 eps cutoff`).
+    ! - `max_radius` (m, >= 0): the largest radius of a particle that may be
+    ! unlisted, for `complete` and `security_distance`.
+    ! - `cell`: the cell as a whole.
+    ! - `neighbour_faces`, `n_neighbour_faces`: one entry per neighbour (per
+    ! entry of `neighbours`, or of `positions` when `neighbours` is NULL), or
+    ! NULL with 0 for none.
+    ! - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`
+    ! (an option bit not listed above),
+    ! `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
+    ! (a negative radius, `cutoff <= 0`, a zero wall normal),
+    ! `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
+    ! `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
+    ! `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces). Outputs
+    ! are written only on success.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid for their lengths and aligned.
+    function dc_voronoi_cell_compute(workspace, options, centre, radius, positions, n_positions, &
+        radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, cell, &
+        neighbour_faces, n_neighbour_faces, wall_faces, n_wall_faces) &
+        bind(C, name="dc_voronoi_cell_compute")
+      import
+      implicit none
+      type(dc_voronoi_workspace) :: workspace
+      integer(c_int32_t), value :: options
+      type(dc_vec3), intent(in) :: centre
+      real(c_double), value :: radius
+      type(dc_vec3), intent(in), dimension(*) :: positions
+      integer(c_size_t), value :: n_positions
+      real(c_double), intent(in), dimension(*) :: radii
+      integer(c_size_t), value :: n_radii
+      integer(c_int32_t), intent(in), dimension(*) :: neighbours
+      integer(c_size_t), value :: n_neighbours
+      type(dc_wall), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      real(c_double), value :: cutoff
+      real(c_double), value :: max_radius
+      type(dc_voronoi_cell) :: cell
+      type(dc_voronoi_face), dimension(*) :: neighbour_faces
+      integer(c_size_t), value :: n_neighbour_faces
+      type(dc_voronoi_face), dimension(*) :: wall_faces
+      integer(c_size_t), value :: n_wall_faces
+      integer(c_int) :: dc_voronoi_cell_compute
+    end function dc_voronoi_cell_compute
+
+    ! Single-precision twin of `dc_voronoi_cell_compute` (the same workspace
+    ! type).
+    !
+    ! # Safety
+    ! Non-NULL pointers valid for their lengths and aligned.
+    function dc_voronoi_cell_compute_f32(workspace, options, centre, radius, positions, &
+        n_positions, radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, &
+        cell, neighbour_faces, n_neighbour_faces, wall_faces, n_wall_faces) &
+        bind(C, name="dc_voronoi_cell_compute_f32")
+      import
+      implicit none
+      type(dc_voronoi_workspace) :: workspace
+      integer(c_int32_t), value :: options
+      type(dc_vec3_f32), intent(in) :: centre
+      real(c_float), value :: radius
+      type(dc_vec3_f32), intent(in), dimension(*) :: positions
+      integer(c_size_t), value :: n_positions
+      real(c_float), intent(in), dimension(*) :: radii
+      integer(c_size_t), value :: n_radii
+      integer(c_int32_t), intent(in), dimension(*) :: neighbours
+      integer(c_size_t), value :: n_neighbours
+      type(dc_wall_f32), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      real(c_float), value :: cutoff
+      real(c_float), value :: max_radius
+      type(dc_voronoi_cell_f32) :: cell
+      type(dc_voronoi_face_f32), dimension(*) :: neighbour_faces
+      integer(c_size_t), value :: n_neighbour_faces
+      type(dc_voronoi_face_f32), dimension(*) :: wall_faces
+      integer(c_size_t), value :: n_wall_faces
+      integer(c_int) :: dc_voronoi_cell_compute_f32
+    end function dc_voronoi_cell_compute_f32
+
+    ! Computes the cell of one particle, as `dc_voronoi_cell_compute` does,
+    ! and writes its faces as a compact list: one `dc_voronoi_face_entry` per
+    ! face (which partner, and the face as `dc_voronoi_cell_compute` gives it),
+    ! in no particular order, `*n_faces` of them (`== cell->faces`). For a
+    ! host that wants the faces rather than one record per listed neighbour:
+    ! with long neighbour lists (say 50 listed for 14 faces) it writes a
+    ! quarter of the bytes. Faces of the starting cube are listed too
+    ! (`DC_VORONOI_SOURCE_BOUND`), so that the areas add up to
+    ! `cell->surface_area`. The per-neighbour records that
+    ! `dc_voronoi_volume_linear` reads come from `dc_voronoi_cell_compute`.
+    !
+    ! The inputs are those of `dc_voronoi_cell_compute`, with the same
+    ! checks; `faces` holds `capacity` entries (NULL only with 0;
+    ! `DC_VORONOI_MAX_FACES` is always enough), `n_faces` is not NULL.
+    !
+    ! Errors: those of `dc_voronoi_cell_compute`, and
+    ! `DC_STATUS_ERR_CAPACITY` when the cell has more than `capacity` faces.
+    ! Outputs (`cell`, `faces`, `n_faces`) are written only on success.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid for their lengths and aligned.
+    function dc_voronoi_cell_compute_list(workspace, options, centre, radius, positions, &
+        n_positions, radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, &
+        cell, faces, capacity, n_faces) bind(C, name="dc_voronoi_cell_compute_list")
+      import
+      implicit none
+      type(dc_voronoi_workspace) :: workspace
+      integer(c_int32_t), value :: options
+      type(dc_vec3), intent(in) :: centre
+      real(c_double), value :: radius
+      type(dc_vec3), intent(in), dimension(*) :: positions
+      integer(c_size_t), value :: n_positions
+      real(c_double), intent(in), dimension(*) :: radii
+      integer(c_size_t), value :: n_radii
+      integer(c_int32_t), intent(in), dimension(*) :: neighbours
+      integer(c_size_t), value :: n_neighbours
+      type(dc_wall), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      real(c_double), value :: cutoff
+      real(c_double), value :: max_radius
+      type(dc_voronoi_cell) :: cell
+      type(dc_voronoi_face_entry), dimension(*) :: faces
+      integer(c_size_t), value :: capacity
+      integer(c_size_t) :: n_faces
+      integer(c_int) :: dc_voronoi_cell_compute_list
+    end function dc_voronoi_cell_compute_list
+
+    ! Single-precision twin of `dc_voronoi_cell_compute_list` (the same
+    ! workspace type).
+    !
+    ! # Safety
+    ! Non-NULL pointers valid for their lengths and aligned.
+    function dc_voronoi_cell_compute_list_f32(workspace, options, centre, radius, positions, &
+        n_positions, radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, &
+        cell, faces, capacity, n_faces) bind(C, name="dc_voronoi_cell_compute_list_f32")
+      import
+      implicit none
+      type(dc_voronoi_workspace) :: workspace
+      integer(c_int32_t), value :: options
+      type(dc_vec3_f32), intent(in) :: centre
+      real(c_float), value :: radius
+      type(dc_vec3_f32), intent(in), dimension(*) :: positions
+      integer(c_size_t), value :: n_positions
+      real(c_float), intent(in), dimension(*) :: radii
+      integer(c_size_t), value :: n_radii
+      integer(c_int32_t), intent(in), dimension(*) :: neighbours
+      integer(c_size_t), value :: n_neighbours
+      type(dc_wall_f32), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      real(c_float), value :: cutoff
+      real(c_float), value :: max_radius
+      type(dc_voronoi_cell_f32) :: cell
+      type(dc_voronoi_face_entry_f32), dimension(*) :: faces
+      integer(c_size_t), value :: capacity
+      integer(c_size_t) :: n_faces
+      integer(c_int) :: dc_voronoi_cell_compute_list_f32
+    end function dc_voronoi_cell_compute_list_f32
+
+    ! The linearised volume of a cell computed by `dc_voronoi_cell_compute`,
+    ! after the particle moved by `particle_displacement` (m) and changed its
+    ! radius by `particle_radius_change` (m), and its neighbours and walls
+    ! moved by `neighbour_displacements` and `wall_displacements` (m; radius
+    ! changes `neighbour_radius_changes`, m, or NULL with 0 for none), all
+    ! since that computation:
+    ! `V = V0 + sum of dvolume_dposition . displacement + dvolume_dradius
+    ! dR`. `*error` (m^3) is the estimate of `|V_exact - V|` (second order in
+    ! the displacements relative to the particle; equations in the Rust docs
+    ! of `demcontact::voronoi::linear`): recompute the cell exactly when it
+    ! exceeds the host's tolerance. `error` may be NULL; when it is not, the
+    ! cell must have been computed with `DC_VORONOI_ERROR_ESTIMATE`.
+    !
+    ! `neighbour_faces` and `wall_faces` are the arrays that computation
+    ! wrote (entries with `shared == 0` are skipped); the displacement arrays
+    ! have the same lengths. Pass every face (zero displacement for a fixed
+    ! partner): one left out is taken as fixed but is missing from the error
+    ! estimate. Errors: `DC_STATUS_ERR_NULL_POINTER`,
+    ! `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths, or
+    ! `error` without `DC_VORONOI_ERROR_ESTIMATE`).
+    ! Outputs are written only on success.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid for their lengths and aligned.
+    function dc_voronoi_volume_linear(cell, particle_displacement, particle_radius_change, &
+        neighbour_faces, n_neighbour_faces, neighbour_displacements, n_neighbour_displacements, &
+        neighbour_radius_changes, n_neighbour_radius_changes, wall_faces, n_wall_faces, &
+        wall_displacements, n_wall_displacements, volume, error) &
+        bind(C, name="dc_voronoi_volume_linear")
+      import
+      implicit none
+      type(dc_voronoi_cell), intent(in) :: cell
+      type(dc_vec3), intent(in) :: particle_displacement
+      real(c_double), value :: particle_radius_change
+      type(dc_voronoi_face), intent(in), dimension(*) :: neighbour_faces
+      integer(c_size_t), value :: n_neighbour_faces
+      type(dc_vec3), intent(in), dimension(*) :: neighbour_displacements
+      integer(c_size_t), value :: n_neighbour_displacements
+      real(c_double), intent(in), dimension(*) :: neighbour_radius_changes
+      integer(c_size_t), value :: n_neighbour_radius_changes
+      type(dc_voronoi_face), intent(in), dimension(*) :: wall_faces
+      integer(c_size_t), value :: n_wall_faces
+      type(dc_vec3), intent(in), dimension(*) :: wall_displacements
+      integer(c_size_t), value :: n_wall_displacements
+      real(c_double) :: volume
+      real(c_double) :: error
+      integer(c_int) :: dc_voronoi_volume_linear
+    end function dc_voronoi_volume_linear
+
+    ! Single-precision twin of `dc_voronoi_volume_linear`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid for their lengths and aligned.
+    function dc_voronoi_volume_linear_f32(cell, particle_displacement, particle_radius_change, &
+        neighbour_faces, n_neighbour_faces, neighbour_displacements, n_neighbour_displacements, &
+        neighbour_radius_changes, n_neighbour_radius_changes, wall_faces, n_wall_faces, &
+        wall_displacements, n_wall_displacements, volume, error) &
+        bind(C, name="dc_voronoi_volume_linear_f32")
+      import
+      implicit none
+      type(dc_voronoi_cell_f32), intent(in) :: cell
+      type(dc_vec3_f32), intent(in) :: particle_displacement
+      real(c_float), value :: particle_radius_change
+      type(dc_voronoi_face_f32), intent(in), dimension(*) :: neighbour_faces
+      integer(c_size_t), value :: n_neighbour_faces
+      type(dc_vec3_f32), intent(in), dimension(*) :: neighbour_displacements
+      integer(c_size_t), value :: n_neighbour_displacements
+      real(c_float), intent(in), dimension(*) :: neighbour_radius_changes
+      integer(c_size_t), value :: n_neighbour_radius_changes
+      type(dc_voronoi_face_f32), intent(in), dimension(*) :: wall_faces
+      integer(c_size_t), value :: n_wall_faces
+      type(dc_vec3_f32), intent(in), dimension(*) :: wall_displacements
+      integer(c_size_t), value :: n_wall_displacements
+      real(c_float) :: volume
+      real(c_float) :: error
+      integer(c_int) :: dc_voronoi_volume_linear_f32
+    end function dc_voronoi_volume_linear_f32
+  end interface
+end module demcontact
