@@ -14,6 +14,10 @@
 //! 5. the die-compaction demo host `demo/die_compaction.c` (plain and
 //!    sanitized), which `tests/die_compaction.rs` runs on a small case.
 //!
+//! `tests/fortran.rs` compiles its Fortran programs itself (gfortran) and
+//! links them against the same library, whose path it gets as
+//! `DC_LIBDEMCONTACT_A`.
+//!
 //! A compile error fails the build, hence the test run. `tests/c_programs.rs`
 //! runs the executables; the list is generated into `OUT_DIR/c_tests.rs`.
 
@@ -41,10 +45,14 @@ fn main() {
     println!("cargo:rerun-if-env-changed=DC_BLESS");
     if env::var_os("DC_BLESS").is_some() {
         fs::write(out.join("c_tests.rs"), "").unwrap();
+        println!("cargo:rustc-env=DC_LIBDEMCONTACT_A=");
         return;
     }
 
     let lib = build_library(&root, &out);
+    // The Fortran tests (tests/fortran.rs) compile and link at run time.
+    println!("cargo:rustc-env=DC_LIBDEMCONTACT_A={}", lib.display());
+    println!("cargo:rerun-if-changed=../fortran");
 
     // Header checks.
     let check = out.join("header_twice.c");
