@@ -52,7 +52,6 @@ fn main() {
     let lib = build_library(&root, &out);
     // The Fortran tests (tests/fortran.rs) compile and link at run time.
     println!("cargo:rustc-env=DC_LIBDEMCONTACT_A={}", lib.display());
-    println!("cargo:rerun-if-changed=../fortran");
 
     // Header checks.
     let check = out.join("header_twice.c");
