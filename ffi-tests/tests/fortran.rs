@@ -324,13 +324,13 @@ fn fortran_two_sphere_example_matches_hertz_theory() {
     let delta_max = (15.0 * m_star * v * v / (16.0 * e_star * r_star.sqrt())).powf(0.4);
     let t_c = 2.0 * delta_max / v * duration_integral();
     let el = one("elastic");
-    close(el[0], 1.0, 1e-4, "elastic restitution");
-    close(el[1], t_c, 2e-3, "elastic contact duration");
-    close(el[2], delta_max, 1e-3, "elastic largest overlap");
+    close(el[0], 1.0, 1e-6, "elastic restitution");
+    close(el[1], t_c, 1e-5, "elastic contact duration");
+    close(el[2], delta_max, 1e-5, "elastic largest overlap");
 
     // Damped: the restitution the model was prepared for.
     let d = one("damped");
-    close(d[1], d[0], 5e-3, "damped restitution");
+    close(d[1], d[0], 1e-3, "damped restitution");
     assert!(
         d[3] > 0.0 && d[3] < el[2],
         "damped largest overlap {}",
