@@ -8,11 +8,15 @@
 //!    `-Wall -Wextra -Werror -pedantic`, once plainly and once under
 //!    `-fsanitize=address,undefined`;
 //! 3. header self-containment checks: the header alone, included twice, as
-//!    C99, C11, C++11 and C++17;
+//!    C89, C99, C11, C17, C++98, C++11, C++17 and C++20 (all pedantic);
 //! 4. two canaries (`canary/*.c`, a heap overflow and a signed overflow)
 //!    with the sanitizer flags, which the tests require to be caught;
 //! 5. the die-compaction demo host `demo/die_compaction.c` (plain and
 //!    sanitized), which `tests/die_compaction.rs` runs on a small case.
+//!
+//! `tests/fortran.rs` compiles its Fortran programs itself (gfortran) and
+//! links them against the same library, whose path it gets as
+//! `DC_LIBDEMCONTACT_A`.
 //!
 //! A compile error fails the build, hence the test run. `tests/c_programs.rs`
 //! runs the executables; the list is generated into `OUT_DIR/c_tests.rs`.
@@ -41,10 +45,13 @@ fn main() {
     println!("cargo:rerun-if-env-changed=DC_BLESS");
     if env::var_os("DC_BLESS").is_some() {
         fs::write(out.join("c_tests.rs"), "").unwrap();
+        println!("cargo:rustc-env=DC_LIBDEMCONTACT_A=");
         return;
     }
 
     let lib = build_library(&root, &out);
+    // The Fortran tests (tests/fortran.rs) compile and link at run time.
+    println!("cargo:rustc-env=DC_LIBDEMCONTACT_A={}", lib.display());
 
     // Header checks.
     let check = out.join("header_twice.c");
@@ -56,10 +63,10 @@ fn main() {
     .unwrap();
     let check_cpp = out.join("header_twice.cpp");
     fs::copy(&check, &check_cpp).unwrap();
-    for std in ["c99", "c11"] {
+    for std in ["c89", "c99", "c11", "c17"] {
         compile_only(&check, false, std, &include, &out);
     }
-    for std in ["c++11", "c++17"] {
+    for std in ["c++98", "c++11", "c++17", "c++20"] {
         compile_only(&check_cpp, true, std, &include, &out);
     }
 
