@@ -19,7 +19,7 @@
 /**
  * Minor version of this header; see `dc_version`.
  */
-#define DC_VERSION_MINOR 1
+#define DC_VERSION_MINOR 2
 
 /**
  * Patch version of this header; see `dc_version`.

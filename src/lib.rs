@@ -30,7 +30,11 @@
 //!   else; without it the crate links neither `std` nor `alloc`.
 //! - `capi` (default): the `extern "C"` entry points. They are `no_std`; the
 //!   static and shared C libraries are built by the workspace package
-//!   `demcontact-capi`, which supplies the panic handler.
+//!   `demcontact-capi`.
+//! - `panic-handler`: a `#[panic_handler]` that calls the C library's
+//!   `abort()`, compiled only without `std` and with `panic = "abort"`, so
+//!   that the C libraries link neither `std` nor an unwinder. Enabled by
+//!   `demcontact-capi`; a `no_std` Rust host brings its own handler instead.
 //!
 //! ## Units
 //!
@@ -61,6 +65,9 @@ pub mod error;
 pub mod geometry;
 pub mod material;
 pub mod normal;
+/// cbindgen:ignore
+#[cfg(all(feature = "panic-handler", not(feature = "std"), panic = "abort"))]
+mod panic_handler;
 pub mod real;
 pub mod rolling;
 pub mod tangential;

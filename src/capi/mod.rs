@@ -78,7 +78,7 @@ impl<T> From<Result<T, Error>> for Status {
 /// Major version of this header; see `dc_version`.
 pub const DC_VERSION_MAJOR: u32 = 0;
 /// Minor version of this header; see `dc_version`.
-pub const DC_VERSION_MINOR: u32 = 1;
+pub const DC_VERSION_MINOR: u32 = 2;
 /// Patch version of this header; see `dc_version`.
 pub const DC_VERSION_PATCH: u32 = 0;
 
@@ -187,7 +187,11 @@ mod tests {
         );
         let s = unsafe { core::ffi::CStr::from_ptr(dc_version_string()) };
         assert_eq!(s.to_str().unwrap(), v);
-        assert_eq!(dc_version(), 100);
+        assert_eq!(
+            dc_version(),
+            parts[0] * 10000 + parts[1] * 100 + parts[2],
+            "dc_version() is not the Cargo.toml version"
+        );
     }
 
     #[test]

@@ -1,0 +1,48 @@
+//! The panic handler of the C libraries built without `std` (feature
+//! `panic-handler`, enabled by the package `demcontact-capi`).
+//!
+//! It is compiled only when the crate links neither `std` (which has its own
+//! handler) nor unwinding (`panic = "abort"`, the release profile of the
+//! workspace), so it can never clash with another handler in the same
+//! program. The exported entry points are written not to panic (checked on
+//! the machine code by `ffi-tests/tests/no_panic.rs`); if one did, the
+//! process ends through the C library's `abort()` (ISO C99, 7.20.4.1), as a
+//! panic reaching an `extern "C"` boundary does with `std`.
+
+#[link(name = "c")]
+extern "C" {
+    // `abort()` of the C library, which the host links anyway (the link
+    // attribute records it as the one native dependency of the libraries).
+    fn abort() -> !;
+}
+
+/// Ends the process on any panic, without a message (no formatting code is
+/// linked).
+#[panic_handler]
+fn panic(_info: &core::panic::PanicInfo<'_>) -> ! {
+    // SAFETY: `abort` takes no argument and never returns.
+    unsafe { abort() }
+}
+
+// The personality routine that the unwind tables of the precompiled `core`
+// (built for unwinding) refer to; without a definition, linking a program
+// against the libraries fails with an undefined `rust_eh_personality`. It is
+// never called: with `panic = "abort"` no Rust frame unwinds, and no entry
+// point calls code that could throw. Defined weak and hidden (ELF), so that
+// it is not exported from `libdemcontact.so` and gives way, without a
+// duplicate-symbol error, to the real routine of a Rust `std` linked into the
+// same program.
+#[cfg(not(any(target_vendor = "apple", target_os = "windows")))]
+core::arch::global_asm!(
+    ".weak rust_eh_personality",
+    ".hidden rust_eh_personality",
+    ".set rust_eh_personality, {stub}",
+    stub = sym personality_stub,
+);
+
+/// The body behind `rust_eh_personality`: aborts if ever reached.
+#[cfg(not(any(target_vendor = "apple", target_os = "windows")))]
+extern "C" fn personality_stub() -> ! {
+    // SAFETY: `abort` takes no argument and never returns.
+    unsafe { abort() }
+}
