@@ -25,7 +25,7 @@ extern "C" {
 /**
  * Minor version of this header; see `dc_version`.
  */
-#define DC_VERSION_MINOR 1
+#define DC_VERSION_MINOR 2
 
 /**
  * Patch version of this header; see `dc_version`.
