@@ -27,7 +27,7 @@ module demcontact
   ! Major version of this header; see `dc_version`.
   integer(c_int), parameter, public :: DC_VERSION_MAJOR = 0
   ! Minor version of this header; see `dc_version`.
-  integer(c_int), parameter, public :: DC_VERSION_MINOR = 1
+  integer(c_int), parameter, public :: DC_VERSION_MINOR = 2
   ! Patch version of this header; see `dc_version`.
   integer(c_int), parameter, public :: DC_VERSION_PATCH = 0
   ! Normal slot: Hertz (`dc_model_spec.hertz`).
@@ -55,15 +55,21 @@ module demcontact
   ! Hertz damping form: `damping_parameter` is Tsuji's `alpha >= 0`,
   ! `c_n = alpha sqrt(m* F_e / delta)`.
   integer(c_int), parameter, public :: DC_HERTZ_DAMPING_TSUJI = 2
-  ! Hertz damping form: `damping_parameter` is the restitution `e` in
-  ! (0, 1]; the critical fraction that gives it exactly (for the chosen
-  ! `clamp`) is computed when the model is prepared.
-  ! `DC_STATUS_ERR_NO_SOLUTION` if unattainable (unclamped, below about
-  ! 1e-3).
+  ! Hertz damping form: `damping_parameter` is the restitution `e`; the
+  ! critical fraction that gives it (for the chosen `clamp`, by the exact
+  ! closed form of the damped Hertz impact) is computed when the model is
+  ! prepared, in microseconds. Accepted: `3e-3 <= e <= 1` unclamped,
+  ! `1e-3 <= e <= 1` clamped; an integrated head-on impact then rebounds
+  ! with `e` to 1e-5 relative (docs/LAWS.md). Smaller `e` (one interval):
+  ! `DC_STATUS_ERR_NO_SOLUTION`.
   integer(c_int), parameter, public :: DC_HERTZ_DAMPING_RESTITUTION = 3
   ! Hertz damping form: `damping_parameter` is the restitution `e` in
-  ! (0, 1], converted to Tsuji's `alpha` by Tsuji's calibration (Marshall's
-  ! polynomial fit; within 0.002 of `e` for `e >= 0.1`, unclamped).
+  ! [0.1, 1], converted to Tsuji's `alpha` by Tsuji's calibration (Marshall's
+  ! polynomial fit of the unclamped law; the impact then rebounds within
+  ! 0.0011 of `e`). `e < 0.1` (where the fit fails):
+  ! `DC_STATUS_ERR_NO_SOLUTION`; with `clamp = 1` (where the fit does not
+  ! hold: 0.5 would give 0.55): `DC_STATUS_ERR_INCONSISTENT` on
+  ! `DC_FIELD_HERTZ_CLAMP`. Use `DC_HERTZ_DAMPING_RESTITUTION` there.
   integer(c_int), parameter, public :: DC_HERTZ_DAMPING_TSUJI_RESTITUTION = 4
   ! Field code: `hertz.effective_modulus`.
   integer(c_int), parameter, public :: DC_FIELD_HERTZ_EFFECTIVE_MODULUS = 30
@@ -2614,7 +2620,8 @@ module demcontact
     ! - `effective_radius`: R* (m), > 0.
     ! - `effective_mass`: m* (kg), > 0.
     ! - `impact_speed`: v_i (m/s), >= 0.
-    ! - `out`: e, in (0, 1].
+    ! - `out`: e, in (0, 1]; positive also where `v_y / v_i` underflows
+    ! (formed from the fourth roots).
     !
     ! # Safety
     ! `out` is NULL or valid for writes.
@@ -2651,8 +2658,8 @@ module demcontact
     ! The Thornton-Ning closed form as a function of `r = v_y / v_i` alone
     ! (1 for `r >= 1`).
     !
-    ! - `speed_ratio`: r, > 0.
-    ! - `out`: e, in (0, 1].
+    ! - `speed_ratio`: r, > 0 (subnormal included).
+    ! - `out`: e, in (0, 1]; about `1.185 r^(1/4)` for small r, never 0.
     !
     ! # Safety
     ! `out` is NULL or valid for writes.
@@ -2853,13 +2860,18 @@ module demcontact
 
     ! Restitution of a head-on impact under the Hertz law damped with a
     ! fraction of critical damping on the local stiffness `2 E* sqrt(R* delta)`
-    ! (integrated numerically, relative error below 1e-5; independent of speed,
-    ! stiffness and mass).
+    ! (exact closed form, docs/LAWS.md; independent of speed, stiffness and
+    ! mass). Unclamped: `exp(-alpha pi / sqrt(5 - alpha^2))`,
+    ! `alpha = sqrt(6) zeta`, and 0 from zeta = 0.9129 on (the contact never
+    ! separates). Clamped: positive, about `5 / (24 zeta^2)` for large zeta.
     !
-    ! - `damping_fraction`: zeta, >= 0.
+    ! - `damping_fraction`: zeta, >= 0 (any finite value; f32 up to FLT_MAX).
     ! - `clamp`: 1 if the total normal force is clamped at zero, 0 if not;
     ! other values give `DC_STATUS_ERR_UNKNOWN_OPTION`.
-    ! - `out`: e, in [0, 1].
+    ! - `out`: e, in [0, 1]; 0 also where it underflows the type.
+    !
+    ! Accuracy: a few ulps of `ln e`; non-increasing in zeta up to that
+    ! rounding.
     !
     ! # Safety
     ! `out` is NULL or valid for writes.
@@ -2888,14 +2900,16 @@ module demcontact
     end function dc_hertz_restitution_f32
 
     ! Inverse of `dc_hertz_restitution`: the damping fraction that gives
-    ! restitution `e` (exact to the integration error).
+    ! restitution `e` (exact; unclamped in closed form, clamped by bisection
+    ! on the closed form; microseconds).
     !
     ! - `restitution`: e, in (0, 1].
     ! - `clamp`: 1 clamped, 0 unclamped.
     ! - `out`: zeta, >= 0.
     !
-    ! Errors: also `DC_STATUS_ERR_NO_SOLUTION` when no damping gives so small
-    ! a restitution (unclamped: e below about 1e-3).
+    ! Errors: also `DC_STATUS_ERR_NO_SOLUTION` for e below 3e-3 (unclamped)
+    ! or 1e-3 (clamped): there a prepared model no longer delivers e to 1e-5
+    ! (docs/LAWS.md). The refused range is that one interval.
     !
     ! # Safety
     ! `out` is NULL or valid for writes.
@@ -2924,11 +2938,14 @@ module demcontact
     end function dc_hertz_damping_fraction_from_restitution_f32
 
     ! Tsuji's damping parameter `alpha` for restitution `e`, by Marshall's
-    ! polynomial fit of the unclamped law (within 0.002 in e for
-    ! 0.1 <= e <= 1).
+    ! polynomial fit of the unclamped law (within 0.0011 in e for
+    ! 0.1 <= e <= 1; not valid for the clamped law, which rebounds more).
     !
-    ! - `restitution`: e, in (0, 1].
+    ! - `restitution`: e, in [0.1, 1].
     ! - `out`: alpha, >= 0.
+    !
+    ! Errors: also `DC_STATUS_ERR_NO_SOLUTION` for 0 < e < 0.1, where the fit
+    ! fails (0.05 would give 0.052).
     !
     ! # Safety
     ! `out` is NULL or valid for writes.
@@ -3405,7 +3422,8 @@ module demcontact
     ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (negative estimate),
     ! `DC_STATUS_ERR_UNKNOWN_OPTION`.
     !
-    ! Exactly symmetric in p and q; between the two estimates.
+    ! Exactly symmetric in p and q; between the two estimates; finite for
+    ! finite estimates (the mean of two near DBL_MAX is formed from halves).
     !
     ! # Safety
     ! `out` NULL or valid.
