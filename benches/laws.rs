@@ -84,7 +84,7 @@ fn thornton_ning<T: Real>() -> ThorntonNing<T> {
     ThorntonNing::new(T::c(1e8), T::c(2e6), None).unwrap()
 }
 fn mindlin<T: Real>() -> Mindlin<T> {
-    Mindlin::new(T::c(4e7), T::c(0.4), T::ZERO, false).unwrap()
+    Mindlin::new(T::c(4e7), T::c(0.4), T::ZERO).unwrap()
 }
 fn constant_torque<T: Real>() -> ConstantTorque<T> {
     ConstantTorque::new(RollingFriction::Length(T::c(1e-5)), T::ONE, T::c(0.4)).unwrap()

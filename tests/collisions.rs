@@ -316,7 +316,7 @@ fn thornton_ning_cycle() {
 fn hertz_mindlin(e_star: f64, g_star: f64, mu: f64) -> Model<Hertz<f64>, Mindlin<f64>, (), ()> {
     Model {
         normal: Hertz::new(e_star, HertzDamping::None, false).unwrap(),
-        tangential: Mindlin::new(g_star, mu, 0.0, false).unwrap(),
+        tangential: Mindlin::new(g_star, mu, 0.0).unwrap(),
         rolling: (),
         adhesion: (),
     }

@@ -153,7 +153,7 @@ fn hertz_mindlin_torque_cohesion<T: Real>(
 ) -> Model<Hertz<T>, Mindlin<T>, ConstantTorque<T>, LinearAdhesion<T>> {
     Model {
         normal: Hertz::new(T::c(1e8), HertzDamping::CriticalFraction(T::c(0.2)), false).unwrap(),
-        tangential: Mindlin::new(T::c(4e7), T::c(0.4), T::ZERO, true).unwrap(),
+        tangential: Mindlin::new(T::c(4e7), T::c(0.4), T::ZERO).unwrap(),
         rolling: ConstantTorque::new(RollingFriction::Length(T::c(2e-5)), T::c(1.0), T::c(0.4))
             .unwrap(),
         adhesion: LinearAdhesion::new(T::c(1e-3), T::c(50.0)).unwrap(),
@@ -163,7 +163,7 @@ fn hertz_mindlin_torque_cohesion<T: Real>(
 fn thornton_ning_mindlin_epsd<T: Real>() -> Model<ThorntonNing<T>, Mindlin<T>, Epsd<T>, ()> {
     Model {
         normal: ThorntonNing::new(T::c(1e8), T::c(2e6), Some(T::c(5e-6))).unwrap(),
-        tangential: Mindlin::new(T::c(4e7), T::c(0.5), T::c(0.2), false).unwrap(),
+        tangential: Mindlin::new(T::c(4e7), T::c(0.5), T::c(0.2)).unwrap(),
         rolling: Epsd::new(T::c(0.1), T::c(1e4), T::c(0.3), T::c(5.6)).unwrap(),
         adhesion: (),
     }
@@ -182,7 +182,7 @@ fn linear_mindlin_dimensionless<T: Real>(
 ) -> Model<LinearSpringDashpot<T>, Mindlin<T>, ConstantTorque<T>, ()> {
     Model {
         normal: LinearSpringDashpot::new(T::c(1e4), T::c(0.3), false).unwrap(),
-        tangential: Mindlin::new(T::c(4e7), T::c(0.5), T::ZERO, false).unwrap(),
+        tangential: Mindlin::new(T::c(4e7), T::c(0.5), T::ZERO).unwrap(),
         rolling: ConstantTorque::new(
             RollingFriction::Dimensionless(T::c(0.05)),
             T::ZERO,

@@ -131,7 +131,6 @@ pub fn mindlin<T: Real>() -> Mindlin<T> {
         T::c(params::G_STAR),
         T::c(params::MU),
         T::c(params::TANGENTIAL_ZETA),
-        false,
     )
     .unwrap()
 }
@@ -234,7 +233,7 @@ pub fn floor_params<T: Real>() -> FloorParams<T> {
         tn_max: tn.max_plastic_overlap,
         lin_clamp: l.clamp,
         hz_clamp: h.clamp,
-        md_rescale: m.rescale,
+        md_rescale: 1,
         pad: 0,
     }
 }

@@ -151,8 +151,13 @@ pub struct MindlinSpec<T> {
     pub friction: T,
     /// Fraction of critical tangential damping, in [0, 1); 0 for none.
     pub damping_fraction: T,
-    /// 1: scale the stored force with the contact radius when it shrinks;
-    /// 0: keep it.
+    /// 0 or 1, both selecting the one form: the stored tangential force is
+    /// scaled by `a / a_prev` (the stiffness ratio) whenever the contact
+    /// radius `a` shrinks, so that the law creates no energy (LAMMPS
+    /// `mindlin_rescale/force`; docs/LAWS.md). Changed semantics: 0, what
+    /// a zeroed spec gives, used to keep the stored force while unloading,
+    /// a form that gained energy over load cycles and is no longer
+    /// offered. Other values: `DC_STATUS_ERR_UNKNOWN_OPTION`.
     pub rescale: u32,
 }
 
@@ -285,14 +290,10 @@ pub(crate) fn prepare_mindlin<T: Real>(s: &MindlinSpec<T>) -> Result<Mindlin<T>,
         in_half_open(s.damping_fraction, T::ZERO, T::ONE),
         DC_FIELD_MINDLIN_DAMPING_FRACTION,
     )?;
-    let rescale = flag(s.rescale, DC_FIELD_MINDLIN_RESCALE)?;
+    // 0 and 1 both select the one (rescaled) form; see the field's docs.
+    flag(s.rescale, DC_FIELD_MINDLIN_RESCALE)?;
     field(
-        Mindlin::new(
-            s.effective_shear_modulus,
-            s.friction,
-            s.damping_fraction,
-            rescale,
-        ),
+        Mindlin::new(s.effective_shear_modulus, s.friction, s.damping_fraction),
         DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS,
     )
 }
@@ -464,7 +465,7 @@ mod tests {
         );
         let direct = Model {
             normal: Hertz::new(1e8, HertzDamping::CriticalFraction(0.2), false).unwrap(),
-            tangential: Mindlin::new(4e7, 0.4, 0.1, true).unwrap(),
+            tangential: Mindlin::new(4e7, 0.4, 0.1).unwrap(),
             rolling: ConstantTorque::new(RollingFriction::Dimensionless(0.02), 1.0, 0.4).unwrap(),
             adhesion: LinearAdhesion::with_cutoff(10.0 * 1e-6 * 9.81, 1e-5).unwrap(),
         };
@@ -507,7 +508,7 @@ mod tests {
         );
         let direct = Model {
             normal: ThorntonNing::new(1e8, 2e6, Some(2e-5)).unwrap(),
-            tangential: Mindlin::new(4e7, 0.4, 0.1, true).unwrap(),
+            tangential: Mindlin::new(4e7, 0.4, 0.1).unwrap(),
             rolling: Epsd::new(0.1, 1e4, 0.3, 1.4).unwrap(),
             adhesion: (),
         };

@@ -9,8 +9,8 @@
 //!
 //! 1. rotate `F` into the current tangent plane, keeping its length
 //!    ([`rotate_into_tangent_plane`]);
-//! 2. optionally (**design choice**, [`Mindlin::rescale`]) scale it by
-//!    `a / a_prev` when the contact radius shrinks, see below;
+//! 2. when the contact radius shrinks, scale `F` by `a / a_prev`, the ratio
+//!    of the new stiffness to the old one (see below);
 //! 3. `F <- F - k_t v_t dt`;
 //! 4. trial force `F_t = F - c_t v_t`, with the optional tangential damping
 //!    `c_t = zeta_t 2 sqrt(m* k_t)`;
@@ -21,19 +21,31 @@
 //! `F_n` is the normal force the model passes (the normal law's contact
 //! force, see [`crate::contact`]).
 //!
-//! ## Rescaling when the contact shrinks
+//! ## Rescaling when the contact shrinks (no energy is created)
 //!
-//! In the force form a stored force outlives the contact area that carried
-//! it: a contact unloaded in the normal direction keeps its full tangential
-//! force down to a vanishing contact radius (only the Coulomb cap then
-//! limits it). With `rescale = 1` the stored force is multiplied by
-//! `a / a_prev < 1` whenever the contact radius decreases, so that it
-//! vanishes with the contact (as LAMMPS's `mindlin_rescale`; Walton's
-//! suggestion). The kernel keeps no extra history for this: the previous
-//! overlap is `delta_prev = delta - v_n dt` (exact for a constant approach
-//! rate over the step), and the factor is
-//! `sqrt(delta / delta_prev)` for `v_n < 0`, 1 otherwise. With `rescale = 0`
-//! the stored force is kept as it is (the plain force form of MODEL.md C).
+//! The elastic energy a stored force `F` holds in a spring of stiffness
+//! `k_t` is `|F|^2 / (2 k_t)`. Keeping `F` while `k_t` falls (the contact
+//! unloads in the normal direction) would raise that energy without any
+//! work done on the contact: a sticking contact driven around a closed
+//! cycle of normal load and tangential displacement would then give back
+//! more work than it took (6e-8 J per cycle for `G* = 1e8` Pa,
+//! `R* = 1e-3` m, overlap `1e-5 (1 + 0.5 sin wt)` m and a tangential
+//! displacement `1e-6 cos wt` m, independent of the step), and its stored
+//! force would ratchet up to the Coulomb cap. So the stored force is
+//! multiplied by `k_t / k_t,prev = a / a_prev < 1` whenever the contact
+//! radius decreases (the rescaling of LAMMPS's `mindlin_rescale/force`,
+//! after Walton's suggestion): the energy then falls by the same factor, and never
+//! grows without work. While the radius grows the force is kept, which at
+//! a stiffer spring holds less energy. Over any closed cycle the work done
+//! on the contact is therefore `>= 0` (property test
+//! `energy_over_load_cycles`). This is the only form: the plain force form
+//! (force kept while unloading) is not offered, because it creates energy.
+//!
+//! The kernel keeps no extra history for this: the previous overlap is
+//! `delta_prev = delta - v_n dt`, exact when `v_n` is the overlap change of
+//! the step divided by `dt` (a velocity-Verlet host that evaluates forces
+//! with the half-step velocities), and the factor is
+//! `sqrt(delta / delta_prev)` for `v_n < 0`, 1 otherwise.
 
 use crate::contact::TangentialLaw;
 use crate::error::{in_half_open, non_negative, positive, Error};
@@ -58,14 +70,15 @@ pub struct Mindlin<T> {
     pub stiffness_factor: T,
     /// Precomputed `2 zeta_t sqrt(8 G*)`: `c_t` is this times `sqrt(m* a)`.
     pub damping_factor: T,
-    /// 1: scale the stored force by `a / a_prev` when the contact radius
-    /// shrinks; 0: keep it. Any other value is treated as 1.
-    pub rescale: u32,
+    /// Unused, 0 (keeps the size and layout of the prepared law, 48 bytes
+    /// in f64, 24 in f32). The stored force is always rescaled when the
+    /// contact radius shrinks (module docs).
+    pub reserved: u32,
 }
 
 impl<T: Real> Mindlin<T> {
-    /// Prepares the law from `G*` (Pa, > 0), `mu` (>= 0), `zeta_t` (in
-    /// [0, 1); 0 for no tangential damping) and the rescaling choice.
+    /// Prepares the law from `G*` (Pa, > 0), `mu` (>= 0) and `zeta_t` (in
+    /// [0, 1); 0 for no tangential damping).
     ///
     /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` otherwise out of
     /// domain.
@@ -73,7 +86,6 @@ impl<T: Real> Mindlin<T> {
         effective_shear_modulus: T,
         friction: T,
         damping_fraction: T,
-        rescale: bool,
     ) -> Result<Self, Error> {
         let g = positive(effective_shear_modulus)?;
         let mu = non_negative(friction)?;
@@ -85,7 +97,7 @@ impl<T: Real> Mindlin<T> {
             damping_fraction: zeta,
             stiffness_factor: k,
             damping_factor: T::TWO * zeta * k.sqrt(),
-            rescale: u32::from(rescale),
+            reserved: 0,
         })
     }
 
@@ -114,7 +126,7 @@ impl<T: Real> Mindlin<T> {
         let delta = c.overlap.max(T::ZERO);
         let a = (c.effective_radius * delta).sqrt();
         let mut f = rotate_into_tangent_plane(*force, c.normal);
-        if self.rescale != 0 && c.approach_rate < T::ZERO {
+        if c.approach_rate < T::ZERO {
             // delta_prev > delta >= 0 here, so the ratio is in [0, 1).
             let previous = delta - c.approach_rate * dt;
             if previous > T::ZERO {
@@ -144,6 +156,7 @@ impl<T: Real> TangentialLaw<T> for Mindlin<T> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
     use crate::material::{effective_shear_modulus, ElasticMaterial};
 
@@ -168,7 +181,7 @@ mod tests {
         // delta = 1e-5: G* = 1.1312217e8 Pa, k_t = 9.049774e4 N/m.
         let m = ElasticMaterial::new(T::c(1e9), T::c(0.3)).unwrap();
         let g = effective_shear_modulus(&m, &m);
-        let law = Mindlin::new(g, T::c(0.5), T::ZERO, false).unwrap();
+        let law = Mindlin::new(g, T::c(0.5), T::ZERO).unwrap();
         let k = law.stiffness(T::c(1e-5), T::c(1e-3));
         assert!(rel(k.to_f64(), 9.049774e4) < tol, "{k:?}");
         assert_eq!(law.stiffness(T::ZERO, T::ONE), T::ZERO);
@@ -193,7 +206,7 @@ mod tests {
         assert!(rel(f.x.to_f64(), 5e-3) < tol && f.z == T::ZERO);
         // Damped and capped: stored force minus the viscous part is the
         // capped force.
-        let damped = Mindlin::new(g, T::c(0.5), T::c(0.3), false).unwrap();
+        let damped = Mindlin::new(g, T::c(0.5), T::c(0.3)).unwrap();
         let cv = contact::<T>(1e-5, 0.0, [0.5, 0.0, 0.0]);
         let mut h = Vec3::new(T::c(-0.45), T::ZERO, T::ZERO);
         let f = damped.step(&cv, T::ONE, &mut h, T::c(1e-6));
@@ -207,19 +220,19 @@ mod tests {
         );
         // Domain.
         assert_eq!(
-            Mindlin::new(T::ZERO, T::ONE, T::ZERO, false),
+            Mindlin::new(T::ZERO, T::ONE, T::ZERO),
             Err(Error::OutOfDomain)
         );
         assert_eq!(
-            Mindlin::new(T::ONE, T::c(-0.1), T::ZERO, false),
+            Mindlin::new(T::ONE, T::c(-0.1), T::ZERO),
             Err(Error::OutOfDomain)
         );
         assert_eq!(
-            Mindlin::new(T::ONE, T::ONE, T::ONE, false),
+            Mindlin::new(T::ONE, T::ONE, T::ONE),
             Err(Error::OutOfDomain)
         );
         assert_eq!(
-            Mindlin::new(T::c(f64::NAN), T::ONE, T::ZERO, true),
+            Mindlin::new(T::c(f64::NAN), T::ONE, T::ZERO),
             Err(Error::NonFinite)
         );
     }
@@ -236,16 +249,13 @@ mod tests {
 
     #[test]
     fn rescaling_follows_the_contact_radius() {
-        let law = Mindlin::new(1e8, 10.0, 0.0, true).unwrap();
-        let plain = Mindlin::new(1e8, 10.0, 0.0, false).unwrap();
+        let law = Mindlin::new(1e8, 10.0, 0.0).unwrap();
         // Unloading from delta_prev = 4e-6 to delta = 1e-6 in one step
         // (v_n = -3e-3 m/s, dt = 1e-3 s): a / a_prev = 1/2.
         let c = contact::<f64>(1e-6, -3e-3, [0.0; 3]);
         let mut h = Vec3::new(0.2, 0.0, 0.0);
         let f = law.step(&c, 1.0, &mut h, 1e-3);
         assert!((f.x - 0.1).abs() < 1e-15 && h == f);
-        let mut h = Vec3::new(0.2, 0.0, 0.0);
-        assert_eq!(plain.step(&c, 1.0, &mut h, 1e-3).x, 0.2);
         // Loading: no rescaling.
         let c = contact::<f64>(1e-6, 3e-3, [0.0; 3]);
         let mut h = Vec3::new(0.2, 0.0, 0.0);
@@ -253,10 +263,79 @@ mod tests {
         // Unloaded to zero overlap: the stored force vanishes, no NaN.
         let c = contact::<f32>(0.0, -1.0, [1.0, 0.0, 0.0]);
         let mut h = Vec3::new(0.2f32, 0.0, 0.0);
-        let f = Mindlin::new(1e8f32, 10.0, 0.0, true)
+        let f = Mindlin::new(1e8f32, 10.0, 0.0)
             .unwrap()
             .step(&c, 1.0, &mut h, 1e-3);
         assert_eq!(f, Vec3::ZERO);
         assert!(h.is_finite());
+    }
+
+    /// Drives a sticking contact (`G* = 1e8` Pa, `R* = 1e-3` m, `mu = 10`,
+    /// `F_n = 1` N) through `cycles` closed cycles of overlap
+    /// `delta = 1e-5 (1 + 0.5 sin wt)` m and tangential displacement
+    /// `x = 1e-6 sin(wt + phase)` m, `steps` steps of 1 us per cycle,
+    /// starting from a zero history at `x = 0`. Returns the work done on
+    /// the contact (J, trapezoidal rule: the force is linear in the
+    /// displacement over a step) at the end of each cycle, and the largest
+    /// stored force (N) of each cycle.
+    fn load_cycles<T: Real>(steps: usize, cycles: usize, phase: f64) -> ([f64; 64], [f64; 64]) {
+        let law = Mindlin::new(T::c(1e8), T::c(10.0), T::ZERO).unwrap();
+        let dt = 1e-6;
+        let w = 2.0 * core::f64::consts::PI / (steps as f64);
+        let delta = |k: usize| 1e-5 * (1.0 + 0.5 * (w * k as f64).sin());
+        let x = |k: usize| 1e-6 * ((w * k as f64 + phase).sin() - phase.sin());
+        let (mut work, mut biggest) = ([0.0; 64], [0.0; 64]);
+        let (mut total, mut f_old) = (0.0, 0.0);
+        let mut h = Vec3::ZERO;
+        for k in 0..steps * cycles {
+            let dx = x(k + 1) - x(k);
+            let c = Contact {
+                overlap: T::c(delta(k + 1)),
+                normal: Vec3::new(T::ZERO, T::ZERO, T::ONE),
+                approach_rate: T::c((delta(k + 1) - delta(k)) / dt),
+                tangential_velocity: Vec3::new(T::c(dx / dt), T::ZERO, T::ZERO),
+                effective_radius: T::c(1e-3),
+                effective_mass: T::c(1e-3),
+                ..Default::default()
+            };
+            let f = law.step(&c, T::ONE, &mut h, T::c(dt)).x.to_f64();
+            total -= 0.5 * (f_old + f) * dx;
+            f_old = f;
+            let cycle = k / steps;
+            biggest[cycle] = biggest[cycle].max(h.norm().to_f64());
+            work[cycle] = total;
+        }
+        (work, biggest)
+    }
+
+    #[test]
+    fn sticking_contact_under_cyclic_normal_load_creates_no_energy() {
+        // Regression: with the stored force kept while the contact unloads
+        // (the zeroed spec's form before), the phase pi/2 gained 6.4e-8 J
+        // per cycle at any step (100 to 10000 steps per cycle) and the
+        // stored force grew every cycle (0.15 N to 1.3 N in 20 cycles).
+        for phase in [0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 4.7, 5.5] {
+            for steps in [100, 1000] {
+                let (work, biggest) = load_cycles::<f64>(steps, 40, phase);
+                let (w32, _) = load_cycles::<f32>(steps, 40, phase);
+                for (c, (w, w32)) in work.iter().zip(&w32).take(40).enumerate() {
+                    // Rounding: the work terms are about 1e-8 J per cycle.
+                    assert!(
+                        *w >= -1e-20,
+                        "phase {phase}, {steps} steps, cycle {c}: {w:e} J"
+                    );
+                    assert!(*w32 >= -1e-13, "f32, phase {phase}, cycle {c}: {w32:e} J");
+                }
+                // No ratchet: the largest stored force settles to a
+                // periodic value instead of growing every cycle.
+                let growth = biggest[39] - biggest[38];
+                assert!(
+                    growth <= 1e-6 * biggest[39],
+                    "phase {phase}: {} N then {} N",
+                    biggest[38],
+                    biggest[39]
+                );
+            }
+        }
     }
 }

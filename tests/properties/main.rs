@@ -74,6 +74,7 @@ mod capi;
 mod classic;
 mod collision;
 mod coulomb;
+mod cycles;
 mod gen;
 mod geometry;
 mod helpers;
