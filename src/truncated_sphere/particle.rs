@@ -52,10 +52,12 @@ pub enum RadiusRegime {
 /// Plain `#[repr(C)]` data with a fixed size (the C structs
 /// `dc_ts_state` / `dc_ts_state_f32` have this layout). It holds the
 /// regime, the last radius (the start of the next step's contact search)
-/// and, from `X_c` on, the record of the contacts present then: the host's
-/// contact ids, their last distances, and the extrapolation base of
-/// Eq. 13. Lengths are in units of `R_p0` of the [`Params`] it is used
-/// with; use one state with one parameter set. A new or reset
+/// and a record of contacts: before `X_c`, the previous pass's contacts
+/// (host ids and distances), from which the pass that crosses `X_c`
+/// interpolates the crossing; from `X_c` on, the contacts present then,
+/// their last distances, and the extrapolation base of Eq. 13. Lengths
+/// are in units of `R_p0` of the [`Params`] it is used with; use one
+/// state with one parameter set. A new or reset
 /// ([`ParticleState::reset`]) state is the undeformed particle.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,19 +113,26 @@ impl<T: Real> ParticleState<T> {
         }
     }
 
+    /// Number of valid record entries: the recorded contacts past `X_c`,
+    /// none before (the previous pass's contacts kept then are internal).
+    fn record_len(&self) -> usize {
+        match self.regime() {
+            RadiusRegime::Extrapolated => (self.recorded as usize).min(CAPACITY),
+            RadiusRegime::TruncatedSphere => 0,
+        }
+    }
+
     /// The host ids of the contacts recorded at `X_c` (empty before).
     #[must_use]
     pub fn recorded_ids(&self) -> &[u64] {
-        let n = (self.recorded as usize).min(CAPACITY);
-        &self.recorded_ids[..n]
+        &self.recorded_ids[..self.record_len()]
     }
 
     /// The last distances of the recorded contacts, relative to `R_p0`
     /// (same order as [`ParticleState::recorded_ids`]).
     #[must_use]
     pub fn recorded_distance_ratios(&self) -> &[T] {
-        let n = (self.recorded as usize).min(CAPACITY);
-        &self.recorded_distances[..n]
+        &self.recorded_distances[..self.record_len()]
     }
 
     /// The Eq. 13 base point (units of `R_p0`), once extrapolating.
@@ -142,14 +151,15 @@ impl<T: Real> ParticleState<T> {
     }
 
     /// Whether this value can be a state made by this module: known regime,
-    /// record count within the capacity (and zero before `X_c`), finite
+    /// record count within the capacity (at least 3 past `X_c`), finite
     /// numbers. The C entry points check it because C can pass any bytes;
     /// Rust code cannot build an inconsistent state.
     #[must_use]
     pub fn is_consistent(&self) -> bool {
         let e = &self.extrapolation;
         let regime_ok = match self.regime {
-            0 => self.recorded == 0,
+            // Before X_c: the previous pass's contacts, any count.
+            0 => self.recorded as usize <= CAPACITY,
             1 => self.recorded >= 3 && self.recorded as usize <= CAPACITY,
             _ => false,
         };
@@ -226,7 +236,11 @@ pub struct ParticleOutput<T> {
 /// 2. The first time `X >= X_c` (Eq. 12) with at least three counted
 ///    contacts, those contacts are recorded (ids and distances) and `R`
 ///    follows Eq. 13 from then on, with `A` and `B` over the recorded
-///    contacts only. A recorded contact the host no longer lists keeps its
+///    contacts only. The base point of Eq. 13 is the crossing of `X = X_c`
+///    itself, interpolated linearly in the distances between the previous
+///    pass and this one (`docs/TRUNCATED_SPHERE.md`, "`X_c`"), so the
+///    extrapolated branch does not depend on how far the step overshoots
+///    `X_c`. A recorded contact the host no longer lists keeps its
 ///    last distance; a recorded contact's distance enters `A` and `B`
 ///    capped at `R_c` (see `docs/TRUNCATED_SPHERE.md`, "Unloading").
 ///    Contacts that were not recorded get a force (`r_i < R`) but do not
@@ -471,7 +485,8 @@ fn truncated_sphere_radius<T: Real>(
                 let excess = T::from_usize(sums.count as usize - 2);
                 x = cubic_parameter(excess, a, b);
                 if x >= params.x_c {
-                    record(params, state, d.rho, ids, mask, excess, a);
+                    let a_c = crossing(params, state, d.rho, ids, mask, excess);
+                    record(params, state, d.rho, ids, mask, excess, a_c);
                     return extrapolated_radius(params, state, d, ids);
                 }
                 Some(radius_closed_form(excess, a, b))
@@ -485,10 +500,97 @@ fn truncated_sphere_radius<T: Real>(
         }
         mask |= added;
     }
+    // Keep this pass's contacts for the interpolation of the crossing.
+    let n = d.rho.len().min(CAPACITY);
+    state.recorded_ids[..n].copy_from_slice(&ids[..n]);
+    state.recorded_distances[..n].copy_from_slice(&d.rho[..n]);
+    state.recorded = n as u32;
     (gap, x, counted)
 }
 
-/// Writes the `X_c` record: the contacts in `mask` and the Eq. 13 base.
+/// `A` (units of `R_p0`) where the pass crosses `X = X_c`, for the
+/// contacts of `mask` (at least 3; `excess = n_c - 2`).
+///
+/// The distances are taken to move linearly over the step, from the
+/// previous pass's (kept in the state before `X_c`, found by id) to this
+/// pass's: `rho_i(s) = p_i + s (rho_i - p_i)`, `s` in [0, 1]. A contact
+/// the previous pass did not list is taken at the previous radius (its
+/// plane did not cut the sphere yet), or at its current distance if that
+/// is larger; so for a new or reset state (previous radius `R_p0`, no
+/// contacts) the path starts at the undeformed sphere. `s` is found by
+/// bisection on `X(s) - X_c` to the last bit (`X(0) >= X_c` gives `s = 0`).
+/// Exact when the distances do move linearly (a constant strain rate over
+/// the step), with an error of second order in the step otherwise; the
+/// anchoring at the first step past `X_c` it replaces was off by the
+/// overshoot of that step (first order).
+fn crossing<T: Real>(
+    params: &Params<T>,
+    state: &ParticleState<T>,
+    rho: &[T],
+    ids: &[u64],
+    mask: u32,
+    excess: T,
+) -> T {
+    let previous = (state.recorded as usize).min(CAPACITY);
+    let mut start = [T::ZERO; CAPACITY];
+    let mut end = [T::ZERO; CAPACITY];
+    let mut count = 0;
+    for (i, (&r, &id)) in rho.iter().zip(ids).enumerate() {
+        if mask & (1 << i) == 0 {
+            continue;
+        }
+        let found = if i < previous && state.recorded_ids[i] == id {
+            Some(i)
+        } else {
+            state.recorded_ids[..previous].iter().position(|&k| k == id)
+        };
+        start[count] = match found {
+            Some(k) => state.recorded_distances[k],
+            None => r.max(state.radius),
+        };
+        end[count] = r;
+        count += 1;
+    }
+    let (start, end) = (&start[..count], &end[..count]);
+    let a_at = |s: T| {
+        let mut s1 = T::ZERO;
+        for (&p, &r) in start.iter().zip(end) {
+            s1 += p + s * (r - p);
+        }
+        params.a_factor * s1
+    };
+    // Below X_c: 54 m^2 B < X_c A^3.
+    let below = |s: T| {
+        let (mut s1, mut s3) = (T::ZERO, T::ZERO);
+        for (&p, &r) in start.iter().zip(end) {
+            let x = p + s * (r - p);
+            s1 += x;
+            s3 += x * x * x;
+        }
+        let a = params.a_factor * s1;
+        let b = T::c(4.0) + params.b_factor * s3;
+        cubic_parameter(excess, a, b) < params.x_c
+    };
+    if !below(T::ZERO) {
+        return a_at(T::ZERO);
+    }
+    let (mut lo, mut hi) = (T::ZERO, T::ONE);
+    for _ in 0..128 {
+        let mid = T::HALF * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if below(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    a_at(hi)
+}
+
+/// Writes the `X_c` record: the contacts in `mask` and the Eq. 13 base at
+/// `A = a` on `X = X_c` (the crossing, from [`crossing`]).
 fn record<T: Real>(
     params: &Params<T>,
     state: &mut ParticleState<T>,

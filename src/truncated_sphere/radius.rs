@@ -209,13 +209,13 @@ impl<T: Real> Extrapolation<T> {
     /// `dR/dB = 6 m / (A^2 t_c (2 - t_c))`. `t_c` and `X_c` come from the
     /// prepared parameters ([`super::Params::t_c`], [`super::Params::x_c`]).
     ///
-    /// The kernel takes `A` of the first step at which `X >= X_c`: when the
-    /// crossing falls inside that step, the base point differs from the
-    /// exact crossing only by the change of `A` within the step, and `R`
+    /// The per-particle pass gives the `A` of the crossing of `X = X_c`
+    /// itself, interpolated within the step that crosses (see
+    /// `docs/TRUNCATED_SPHERE.md`, "What the per-particle pass does"), so
+    /// the base point does not depend on the step's overshoot, and `R`
     /// stays continuous and smooth across the switch (the cubic and its
-    /// extrapolation share value and slope at the base point). A step that
-    /// jumps far past `X_c` (even past `X = 2`, where Eq. 7 has no root on
-    /// this branch) still gets a finite base point.
+    /// extrapolation share value and slope at the base point). Any `A > 0`
+    /// gives a finite base point.
     #[must_use]
     pub fn at_limit(excess: T, a: T, x_c: T, t_c: T) -> Self {
         let six_m = T::c(6.0) * excess;

@@ -756,3 +756,85 @@ fn state_reset_and_consistency() {
     );
     assert_eq!(core::mem::align_of::<ParticleState<f32>>(), 8);
 }
+
+/// Eq. 13 anchored at the exact hydrostatic crossing of `X_c` (units of
+/// `R_p0`): `r_c` from its closed form, `R_c = sqrt(2) r_c`, `A`, `B` of six
+/// contacts at `rho`, the implicit derivatives of Eq. 7 at the crossing.
+fn extrapolated_reference(p: &Params<f64>, rho: f64) -> f64 {
+    let lambda = p.lambda();
+    let rc = p.r_c() / p.radius();
+    let (a_c, b_c) = (
+        (3.0 + lambda) * 6.0 * rc,
+        4.0 + (1.0 + lambda) * 6.0 * rc.powi(3),
+    );
+    let r_c = core::f64::consts::SQRT_2 * rc;
+    let denom = 6.0 * 4.0 * r_c - 2.0 * a_c;
+    let (a, b) = (
+        (3.0 + lambda) * 6.0 * rho,
+        4.0 + (1.0 + lambda) * 6.0 * rho.powi(3),
+    );
+    r_c + r_c / denom * (a - a_c) - (b - b_c) / (r_c * denom)
+}
+
+/// Hydrostatic loading with strain steps `h` that cross `X_c` at the
+/// fraction `phase` of a step (0 < phase <= 1), then ten more steps and a
+/// jump to 5 % past the crossing; or, `fresh`, a new state whose first pass
+/// is already `h` past the crossing. Returns the largest difference of
+/// `R / R_p0` from [`extrapolated_reference`] over the passes past `X_c`.
+fn switch_error<T: Real>(row: usize, h: f64, phase: f64, fresh: bool) -> f64 {
+    let p64 = params::<f64>(row, Options::default());
+    let p = params::<T>(row, Options::default());
+    let r0 = p64.radius();
+    let e_c = 1.0 - p64.r_c() / r0;
+    let mut state = ParticleState::<T>::new();
+    let mut strains = std::vec![];
+    if !fresh {
+        // Two steps before the crossing: the previous pass is a step away.
+        strains.push(e_c - (2.0 - phase) * h);
+        strains.push(e_c - (1.0 - phase) * h);
+    }
+    for k in 0..=10 {
+        strains.push(e_c + phase * h + k as f64 * h);
+    }
+    strains.push(e_c + 0.05);
+    let mut worst: f64 = 0.0;
+    for strain in strains {
+        let rho = 1.0 - strain;
+        let (out, _) = hydrostatic_load(&p, &mut state, p.radius() * T::c(rho)).unwrap();
+        if out.regime == RadiusRegime::Extrapolated {
+            // The reference at the distance the pass saw (rounded to T).
+            let seen = (p.radius() * T::c(rho) * p.inv_radius).to_f64();
+            let got = out.radius.to_f64() / p.radius().to_f64();
+            worst = worst.max((got - extrapolated_reference(&p64, seen)).abs());
+        } else {
+            // The crossing is resolved to the rounding of the distances.
+            let slack = 16.0 * T::EPSILON.to_f64();
+            assert!(strain < e_c + slack, "no switch at strain {strain}");
+        }
+    }
+    assert_eq!(state.regime(), RadiusRegime::Extrapolated);
+    worst
+}
+
+#[test]
+fn extrapolation_is_anchored_at_the_crossing_for_any_step() {
+    // Regression: the base point of Eq. 13 was taken at A of the first
+    // step past X_c, so the extrapolated R was off by 3e-6 R_p0 at strain
+    // steps of 1e-5, 2.6e-5 at 1e-4, 2.3e-4 at 1e-3, up to 5e-4 for a
+    // fresh state. Now it is the crossing interpolated from the previous
+    // pass (for a fresh state, from the undeformed sphere).
+    for row in 0..TABLE1.len() {
+        for h in [1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+            for phase in [0.05, 0.5, 0.95, 1.0] {
+                let e = switch_error::<f64>(row, h, phase, false);
+                assert!(e <= 1e-9, "row {row}, step {h}, phase {phase}: {e:e}");
+                let e = switch_error::<f32>(row, h, phase, false);
+                assert!(e <= 4e-6, "f32 row {row}, step {h}, phase {phase}: {e:e}");
+            }
+            let e = switch_error::<f64>(row, h, 1.0, true);
+            assert!(e <= 1e-9, "fresh row {row}, jump {h}: {e:e}");
+            let e = switch_error::<f32>(row, h, 1.0, true);
+            assert!(e <= 4e-6, "f32 fresh row {row}, jump {h}: {e:e}");
+        }
+    }
+}

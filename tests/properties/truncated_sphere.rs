@@ -432,3 +432,132 @@ property!(
     ),
     planes
 );
+
+/// A proportional loading through `X_c`: contact i at `rho_i(s) = 1 -
+/// s c_i` (units of `R_p0`, `s` the load parameter), steps of `h` in `s`,
+/// crossing `X_c` at the fraction `phase` of a step, or (`fresh`) a new
+/// state whose first pass is already `phase h` past the crossing.
+#[derive(Clone, Debug)]
+pub struct Switch {
+    material: Material64,
+    rates: Vec<f64>,
+    h: f64,
+    phase: f64,
+    fresh: bool,
+}
+
+fn switch() -> impl Strategy<Value = Switch> {
+    (
+        material(),
+        prop::collection::vec(0.7..=1.3f64, 3..=12),
+        log_uniform(1e-6, 1e-2),
+        prop_oneof![1 => Just(1.0), 3 => 1e-3..=1.0f64],
+        any::<bool>(),
+    )
+        .prop_map(|(material, rates, h, phase, fresh)| Switch {
+            material,
+            rates,
+            h,
+            phase,
+            fresh,
+        })
+}
+
+/// `(A, B)` of Eqs. 8-9 (units of `R_p0`) for the distances `rho`.
+fn sums(lambda: f64, rho: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (s1, s3) = rho.fold((0.0, 0.0), |(a, b), r| (a + r, b + r * r * r));
+    ((3.0 + lambda) * s1, 4.0 + (1.0 + lambda) * s3)
+}
+
+/// The extrapolated branch is Eq. 13 anchored at the exact crossing of
+/// `X = X_c` on the loading path (found here in f64 by bisection), whatever
+/// the step size (1e-6 to 1e-2 in the load parameter) and the overshoot of
+/// the step that crosses, and for a fresh state: to 1e-9 `R_p0` in f64, to
+/// 32 eps (the rounding of the distances and of Eq. 13) in f32.
+fn switch_anchored<T: Real>(c: &Switch) -> Result<(), TestCaseError> {
+    let p64 = c.material.params::<f64>();
+    let p = c.material.params::<T>();
+    let (lambda, x_c) = (p64.lambda(), p64.x_c());
+    let m = c.rates.len() as f64 - 2.0;
+    let x_at = |s: f64| {
+        let (a, b) = sums(lambda, c.rates.iter().map(|k| 1.0 - s * k));
+        54.0 * m * m * b / (a * a * a)
+    };
+    // X grows along the path; the rates keep rho >= 0.01 below s = 0.76.
+    let (mut lo, mut hi) = (0.0, 0.75);
+    if x_at(hi) < x_c {
+        return Ok(());
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if x_at(mid) < x_c {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let s_c = 0.5 * (lo + hi);
+    if s_c + 12.0 * c.h > 0.75 || s_c < 2.0 * c.h {
+        return Ok(());
+    }
+    let (a_c, b_c) = sums(lambda, c.rates.iter().map(|k| 1.0 - s_c * k));
+    let r_c = p64.t_c() * a_c / (6.0 * m);
+    let denom = 6.0 * m * r_c - 2.0 * a_c;
+    let reference = |rho: &[f64]| {
+        let (a, b) = sums(lambda, rho.iter().copied());
+        r_c + r_c / denom * (a - a_c) - (b - b_c) / (r_c * denom)
+    };
+    let mut loads = vec![];
+    if !c.fresh {
+        loads.push(s_c - (2.0 - c.phase) * c.h);
+        loads.push(s_c - (1.0 - c.phase) * c.h);
+    }
+    for k in 0..=8 {
+        loads.push(s_c + (c.phase + k as f64) * c.h);
+    }
+    let r0 = p.radius();
+    let n = c.rates.len();
+    let ids: Vec<u64> = (0..n as u64).map(|i| 1000 + 7 * i).collect();
+    let mut state = ParticleState::<T>::new();
+    let mut forces = vec![T::ZERO; n];
+    let e = eps::<T>();
+    let tol = if e < 1e-10 { 1e-9 } else { 32.0 * e };
+    for s in loads {
+        let distances: Vec<T> = c.rates.iter().map(|k| r0 * T::c(1.0 - s * k)).collect();
+        let out = particle_pass(
+            &p,
+            &mut state,
+            Contacts {
+                distances: &distances,
+                ids: &ids,
+                face_areas: None,
+            },
+            T::c(8.0) * r0 * r0 * r0,
+            &mut forces,
+            None,
+        );
+        let Ok(out) = out else {
+            prop_assert!(false, "pass failed at s = {s}: {out:?}");
+            unreachable!()
+        };
+        if out.regime == RadiusRegime::Extrapolated {
+            let seen: Vec<f64> = distances.iter().map(|&r| (r / r0).to_f64()).collect();
+            let got = (out.radius / r0).to_f64();
+            let want = reference(&seen);
+            prop_assert!(
+                (got - want).abs() <= tol,
+                "s = {s} (crossing {s_c}): R = {got}, Eq. 13 at the crossing {want}"
+            );
+        } else {
+            // Before the crossing, up to the rounding of the distances.
+            prop_assert!(s < s_c + 16.0 * e, "no switch at s = {s} > {s_c}");
+        }
+    }
+    prop_assert_eq!(state.regime(), RadiusRegime::Extrapolated);
+    Ok(())
+}
+property!(
+    extrapolation_anchored_at_crossing,
+    switch(),
+    switch_anchored
+);
