@@ -772,8 +772,13 @@ module demcontact
     real(c_double) :: friction
     ! Fraction of critical tangential damping, in [0, 1); 0 for none.
     real(c_double) :: damping_fraction
-    ! 1: scale the stored force with the contact radius when it shrinks;
-    ! 0: keep it.
+    ! 0 or 1, both selecting the one form: the stored tangential force is
+    ! scaled by `a / a_prev` (the stiffness ratio) whenever the contact
+    ! radius `a` shrinks, so that the law creates no energy (LAMMPS
+    ! `mindlin_rescale/force`; docs/LAWS.md). Changed semantics: 0, what
+    ! a zeroed spec gives, used to keep the stored force while unloading,
+    ! a form that gained energy over load cycles and is no longer
+    ! offered. Other values: `DC_STATUS_ERR_UNKNOWN_OPTION`.
     integer(c_int32_t) :: rescale
   end type dc_mindlin_spec
 
@@ -912,8 +917,13 @@ module demcontact
     real(c_float) :: friction
     ! Fraction of critical tangential damping, in [0, 1); 0 for none.
     real(c_float) :: damping_fraction
-    ! 1: scale the stored force with the contact radius when it shrinks;
-    ! 0: keep it.
+    ! 0 or 1, both selecting the one form: the stored tangential force is
+    ! scaled by `a / a_prev` (the stiffness ratio) whenever the contact
+    ! radius `a` shrinks, so that the law creates no energy (LAMMPS
+    ! `mindlin_rescale/force`; docs/LAWS.md). Changed semantics: 0, what
+    ! a zeroed spec gives, used to keep the stored force while unloading,
+    ! a form that gained energy over load cycles and is no longer
+    ! offered. Other values: `DC_STATUS_ERR_UNKNOWN_OPTION`.
     integer(c_int32_t) :: rescale
   end type dc_mindlin_spec_f32
 
