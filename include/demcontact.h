@@ -2202,6 +2202,11 @@ typedef struct dc_voronoi_cell {
    * `edge_weight` and `extent` are set).
    */
   uint32_t error_weights;
+  /**
+   * Padding, 0 (makes every byte of the struct a written field; the
+   * `_f32` twin has no padding and no such field).
+   */
+  uint32_t reserved;
 } dc_voronoi_cell;
 
 /**

@@ -24,7 +24,7 @@ use super::model::{
     check_dt, check_history, pair_deferred, prepared, wall_deferred, Deferred, ModelVisitor,
     Precision,
 };
-use super::Status;
+use super::{count, overlaps, Status};
 use crate::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
@@ -52,6 +52,16 @@ pub struct Bodies<T> {
 }
 
 impl<T: Real> Bodies<T> {
+    /// Whether any of the arrays (`n` elements each) overlaps the `m`
+    /// elements at `p`.
+    fn overlaps<P>(&self, n: usize, p: *const P, m: usize) -> bool {
+        overlaps(self.position, n, p, m)
+            | overlaps(self.velocity, n, p, m)
+            | overlaps(self.angular_velocity, n, p, m)
+            | overlaps(self.radius, n, p, m)
+            | overlaps(self.mass, n, p, m)
+    }
+
     fn check(&self) -> Result<(), Error> {
         if self.position.is_null()
             || self.velocity.is_null()
@@ -129,14 +139,16 @@ impl<T: Real> Contacts<T> for Walls<T> {
     }
 }
 
-/// The shared loop: whole-call checks (`check`, only for `n > 0`, returns
-/// the contacts' source), then contact by contact, stopping at the first
-/// bad one.
+/// The shared loop: whole-call checks (`counts`, the counts' verdict, for
+/// any `n`; `check`, only for `n > 0`, returns the contacts' source and
+/// checks that no input array overlaps the outputs), then contact by
+/// contact, stopping at the first bad one.
 ///
 /// # Safety
 /// Non-NULL pointers valid for `n` elements; the source reads element `k`
 /// of arrays of `n`.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 unsafe fn run<T: Precision, S: Contacts<T>>(
     model: *const T::Storage,
     n: usize,
@@ -144,17 +156,30 @@ unsafe fn run<T: Precision, S: Contacts<T>>(
     histories: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
+    counts: Result<(), Error>,
     check: impl FnOnce() -> Result<S, Error>,
 ) -> Status {
     let setup = || -> Result<_, Error> {
         // SAFETY: forwarded contract.
         let m = unsafe { prepared::<T>(model) }?;
         let dt = check_dt(dt)?;
+        // No C array holds more than PTRDIFF_MAX bytes: a larger `n` is a
+        // host error, reported before any element is read.
+        count::<ContactHistory<T>>(n)?;
+        count::<ContactForces<T>>(n)?;
+        count::<Vec3<T>>(n)?;
+        counts?;
         if n == 0 {
             return Ok(None);
         }
         if histories.is_null() || out.is_null() {
             return Err(Error::NullPointer);
+        }
+        // An output that overlaps another array would be read after it
+        // was written (wrong results, not a crash): refused. One test per
+        // array per call.
+        if overlaps(histories, n, out, n) {
+            return Err(Error::Inconsistent);
         }
         Ok(Some((m, dt, check()?)))
     };
@@ -277,11 +302,16 @@ unsafe fn pairs<T: Precision>(
 ) -> Status {
     // SAFETY: forwarded contract; the source reads element k < n.
     unsafe {
-        run(model, n, dt, histories, out, bad_index, || {
-            Ok(Pairs {
-                i: bodies(i)?,
-                j: bodies(j)?,
-            })
+        run(model, n, dt, histories, out, bad_index, Ok(()), || {
+            let (i, j) = (bodies(i)?, bodies(j)?);
+            if i.overlaps(n, histories, n)
+                | i.overlaps(n, out, n)
+                | j.overlaps(n, histories, n)
+                | j.overlaps(n, out, n)
+            {
+                return Err(Error::Inconsistent);
+            }
+            Ok(Pairs { i, j })
         })
     }
 }
@@ -302,7 +332,11 @@ unsafe fn walls<T: Precision>(
         // SAFETY: forwarded contract.
         let bi = unsafe { bodies(i) }?;
         super::non_null(walls)?;
-        if n_walls != 1 && n_walls != n {
+        if bi.overlaps(n, histories, n)
+            | bi.overlaps(n, out, n)
+            | overlaps(walls, n_walls, histories, n)
+            | overlaps(walls, n_walls, out, n)
+        {
             return Err(Error::Inconsistent);
         }
         // One shared wall is validated once; a bad shared wall is a
@@ -310,7 +344,7 @@ unsafe fn walls<T: Precision>(
         let shared = if n_walls == 1 {
             // SAFETY: non-NULL, one element.
             let w = unsafe { *walls };
-            Some(Wall::new(w.point, w.normal, w.velocity)?)
+            Some(super::geometry::unit_wall(&w)?)
         } else {
             None
         };
@@ -320,8 +354,14 @@ unsafe fn walls<T: Precision>(
             shared,
         })
     };
+    // One wall per contact or one shared wall, for any `n` (also 0).
+    let counts = if n_walls != 1 && n_walls != n {
+        Err(Error::Inconsistent)
+    } else {
+        count::<Wall<T>>(n_walls).map(|_| ())
+    };
     // SAFETY: forwarded contract; the source reads element k < n.
-    unsafe { run(model, n, dt, histories, out, bad_index, check) }
+    unsafe { run(model, n, dt, histories, out, bad_index, counts, check) }
 }
 
 /// Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the

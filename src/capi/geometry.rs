@@ -4,6 +4,7 @@ use super::{output, read, Status};
 use crate::error::Error;
 use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use crate::real::Real;
+use crate::vector::Vec3;
 
 /// Reads and validates a particle: finite fields, radius and mass > 0.
 ///
@@ -26,7 +27,35 @@ pub(crate) unsafe fn particle<T: Real>(p: *const Particle<T>) -> Result<Particle
 pub(crate) unsafe fn wall<T: Real>(w: *const Wall<T>) -> Result<Wall<T>, Error> {
     // SAFETY: forwarded contract.
     let w = unsafe { read(w) }?;
-    Wall::new(w.point, w.normal, w.velocity)
+    unit_wall(&w)
+}
+
+/// A wall with its normal made unit: any finite non-zero normal, however
+/// long or short. `Wall::new` normalises by `1 / sqrt(|n|^2)`, whose square
+/// overflows beyond about 1.3e154 (f32: 1.8e19) and underflows below about
+/// 1.5e-154 (f32: 1.1e-19); only then (a cold path) is the normal first
+/// divided by its largest component, exactly representable in [-1, 1],
+/// so normals of ordinary length give the same bits as before.
+/// `Err(NonFinite)` for a non-finite field, `Err(OutOfDomain)` for a zero
+/// normal.
+#[inline(always)]
+pub(crate) fn unit_wall<T: Real>(w: &Wall<T>) -> Result<Wall<T>, Error> {
+    match Wall::new(w.point, w.normal, w.velocity) {
+        Err(Error::OutOfDomain) => rescaled_wall(w),
+        r => r,
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn rescaled_wall<T: Real>(w: &Wall<T>) -> Result<Wall<T>, Error> {
+    let n = w.normal;
+    let m = n.x.abs().max(n.y.abs()).max(n.z.abs());
+    // Finite components (checked by `Wall::new`), so `m` is a number.
+    if m == T::ZERO {
+        return Err(Error::OutOfDomain);
+    }
+    Wall::new(w.point, Vec3::new(n.x / m, n.y / m, n.z / m), w.velocity)
 }
 
 /// Checks a contact given by the host: finite fields, unit normal (to

@@ -119,6 +119,98 @@ pub extern "C" fn dc_status_description(status: u32) -> *const core::ffi::c_char
     s.as_ptr().cast()
 }
 
+/// Layout version of the prepared values (`dc_model`, `dc_ts_params`,
+/// `dc_ts_state` and their `_f32` twins): part of their header, so that a
+/// value written by a library with another layout is refused
+/// (`DC_STATUS_ERR_NOT_PREPARED`) rather than misread. Bumped whenever the
+/// private contents change meaning.
+pub(crate) const LAYOUT_VERSION: u32 = 2;
+
+/// One step of the seal of a prepared value: mixes the word `w` into `h`
+/// (a multiply-xor-rotate step with the 64-bit golden-ratio constant, as in
+/// Fibonacci hashing, Knuth, TAOCP vol. 3, sec. 6.4). Not a cryptographic
+/// hash: it detects a value that `prepare`/`reset` did not write (zeroed or
+/// random storage, a corrupted word), not a deliberate forgery.
+#[inline(always)]
+pub(crate) const fn mix(h: u64, w: u64) -> u64 {
+    (h ^ w).wrapping_mul(0x9e37_79b9_7f4a_7c15).rotate_left(29)
+}
+
+/// The seal of `words`, starting from `seed` (four independent lanes, so
+/// that a long value costs about a quarter of the multiply latency).
+#[inline]
+pub(crate) fn seal_words(seed: u64, words: &[u32]) -> u64 {
+    let mut lanes = [
+        seed,
+        !seed,
+        seed.rotate_left(17),
+        seed ^ 0x5555_5555_5555_5555,
+    ];
+    let pair = |c: &[u32]| u64::from(c[0]) | (u64::from(c[1]) << 32);
+    let mut chunks = words.chunks_exact(8);
+    for c in &mut chunks {
+        for (k, l) in lanes.iter_mut().enumerate() {
+            *l = mix(*l, pair(&c[2 * k..]));
+        }
+    }
+    for (k, w) in chunks.remainder().iter().enumerate() {
+        lanes[k % 4] = mix(lanes[k % 4], u64::from(*w) | ((k as u64 + 1) << 40));
+    }
+    let [a, b, c, d] = lanes;
+    mix(mix(mix(a, b), c), d)
+}
+
+/// The 32-bit words of a value that has no padding bytes.
+///
+/// # Safety
+/// `T` has no padding and only integer and float fields, its size is a
+/// multiple of 4 and its alignment at least 4 (checked by the callers at
+/// compile time).
+#[inline(always)]
+pub(crate) unsafe fn words_of<T>(v: &T) -> &[u32] {
+    // SAFETY: by the caller's contract every byte is initialised, and the
+    // value is aligned and sized for whole `u32`s.
+    unsafe {
+        core::slice::from_raw_parts((v as *const T).cast::<u32>(), core::mem::size_of::<T>() / 4)
+    }
+}
+
+/// The largest number of elements of type `T` that one C array may hold:
+/// `PTRDIFF_MAX / sizeof(T)` (C11 6.5.6: pointer differences within one
+/// array fit in `ptrdiff_t`; Rust requires the same of `slice::from_raw_parts`).
+#[inline(always)]
+pub(crate) const fn max_elements<T>() -> usize {
+    match (isize::MAX as usize).checked_div(core::mem::size_of::<T>()) {
+        Some(n) => n,
+        None => usize::MAX,
+    }
+}
+
+/// `Err(Capacity)` when `n` elements of `T` cannot be one C array.
+#[inline(always)]
+pub(crate) fn count<T>(n: usize) -> Result<usize, Error> {
+    if n > max_elements::<T>() {
+        Err(Error::Capacity)
+    } else {
+        Ok(n)
+    }
+}
+
+/// Whether the byte ranges of `a` (`na` elements) and `b` (`nb` elements)
+/// overlap (false when either is empty or NULL).
+#[inline(always)]
+pub(crate) fn overlaps<A, B>(a: *const A, na: usize, b: *const B, nb: usize) -> bool {
+    let (a0, b0) = (a as usize, b as usize);
+    let la = na.saturating_mul(core::mem::size_of::<A>());
+    let lb = nb.saturating_mul(core::mem::size_of::<B>());
+    la != 0
+        && lb != 0
+        && a0 != 0
+        && b0 != 0
+        && a0 < b0.saturating_add(lb)
+        && b0 < a0.saturating_add(la)
+}
+
 /// Reads `*p`, or `Err(NullPointer)`.
 ///
 /// # Safety

@@ -23,7 +23,7 @@ use super::classic_laws::{
     DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
 };
 use super::geometry::check_contact;
-use super::{all_finite, non_null, read, write, Status};
+use super::{all_finite, mix, non_null, read, write, Status, LAYOUT_VERSION};
 use crate::adhesion::linear::LinearAdhesion;
 use crate::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
@@ -162,12 +162,16 @@ pub struct ModelF32 {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Prepared<T> {
+    /// `Precision::MAGIC`: the family and the precision.
     magic: u32,
+    /// `LAYOUT_VERSION`.
+    version: u32,
     normal_law: u32,
     tangential_law: u32,
     rolling_law: u32,
     adhesion_law: u32,
-    reserved: u32,
+    /// `Prepared::seal` of the header and of the chosen laws' fields.
+    seal: u64,
     linear: LinearSpringDashpot<T>,
     coulomb: CoulombSpring<T>,
     hertz: Hertz<T>,
@@ -214,6 +218,7 @@ pub(crate) fn field<T>(r: Result<T, Error>, code: u32) -> Result<T, FieldError> 
 pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, FieldError> {
     let mut p = Prepared::<T> {
         magic: T::MAGIC,
+        version: LAYOUT_VERSION,
         normal_law: spec.normal_law,
         tangential_law: spec.tangential_law,
         rolling_law: spec.rolling_law,
@@ -281,19 +286,158 @@ pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, 
         DC_ADHESION_LINEAR => p.adhesion = prepare_linear_adhesion(&spec.linear_adhesion)?,
         _ => return Err((Error::UnknownOption, DC_FIELD_ADHESION_LAW)),
     }
+    p.seal = p.seal();
     Ok(p)
 }
 
+/// Calls `$each!(law, [real fields], [integer fields])` for every law that
+/// `$p` (a `&Prepared<T>`) chose: the one list of the fields that the seal
+/// covers and that [`store`] copies.
+macro_rules! chosen_laws {
+    ($p:expr, $each:ident) => {{
+        let p = $p;
+        match p.normal_law {
+            DC_NORMAL_LINEAR => $each!(
+                linear,
+                [stiffness, damping_fraction, damping_factor],
+                [clamp]
+            ),
+            DC_NORMAL_HERTZ => $each!(
+                hertz,
+                [
+                    effective_modulus,
+                    stiffness_factor,
+                    damping_parameter,
+                    damping_factor
+                ],
+                [damping_form, clamp]
+            ),
+            DC_NORMAL_THORNTON_NING => $each!(
+                thornton_ning,
+                [
+                    effective_modulus,
+                    yield_pressure,
+                    max_plastic_overlap,
+                    stiffness_factor,
+                    yield_strain,
+                    yield_force_factor,
+                    plastic_factor
+                ],
+                []
+            ),
+            _ => {}
+        }
+        match p.tangential_law {
+            DC_TANGENTIAL_LINEAR_COULOMB => $each!(
+                coulomb,
+                [stiffness, friction, damping_fraction, damping_factor],
+                []
+            ),
+            DC_TANGENTIAL_MINDLIN => $each!(
+                mindlin,
+                [
+                    effective_shear_modulus,
+                    friction,
+                    damping_fraction,
+                    stiffness_factor,
+                    damping_factor
+                ],
+                [rescale]
+            ),
+            _ => {}
+        }
+        match p.rolling_law {
+            DC_ROLLING_CONSTANT_TORQUE => $each!(
+                constant_torque,
+                [rolling_friction, regularisation_rate, inertia_factor],
+                [dimensionless]
+            ),
+            DC_ROLLING_EPSD => $each!(
+                epsd,
+                [
+                    rolling_friction,
+                    normal_stiffness,
+                    damping_fraction,
+                    inertia_factor,
+                    stiffness_factor,
+                    damping_factor
+                ],
+                []
+            ),
+            _ => {}
+        }
+        if p.adhesion_law == DC_ADHESION_LINEAR {
+            $each!(adhesion, [max_force, stiffness, cutoff], []);
+        }
+    }};
+}
+
+/// Stores `p` into `dst`, storage that the caller zeroed, field by field:
+/// the header and the chosen laws' fields. Padding bytes inside the laws
+/// and the fields of laws not chosen keep their zeros, so every byte of a
+/// prepared model is defined and depends only on the spec (a copy of the
+/// whole struct would carry the undefined padding of a local value).
+fn store<T: Precision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
+    dst.magic = p.magic;
+    dst.version = p.version;
+    dst.normal_law = p.normal_law;
+    dst.tangential_law = p.tangential_law;
+    dst.rolling_law = p.rolling_law;
+    dst.adhesion_law = p.adhesion_law;
+    dst.seal = p.seal;
+    macro_rules! copy_fields {
+        ($law:ident, [$($real:ident),*], [$($int:ident),*]) => {{
+            $( dst.$law.$real = p.$law.$real; )*
+            $( dst.$law.$int = p.$law.$int; )*
+        }};
+    }
+    chosen_laws!(p, copy_fields);
+}
+
 impl<T: Precision> Prepared<T> {
-    /// Checks that this value came from `prepare` for this precision (the
-    /// host may pass any memory).
+    /// The seal: a hash of the tag, the layout version, the four law codes
+    /// and every field of the chosen laws (the fields of laws not chosen
+    /// are never read). About 10 to 25 multiply-xor steps, computed on every
+    /// call; its result feeds one well-predicted branch, so the evaluation
+    /// does not wait for it.
+    #[inline(always)]
+    fn seal(&self) -> u64 {
+        let mut h = mix(
+            0x6463_5f6d_6f64_656c,
+            u64::from(self.magic) | (u64::from(self.version) << 32),
+        );
+        h = mix(
+            h,
+            u64::from(self.normal_law)
+                | (u64::from(self.tangential_law) << 16)
+                | (u64::from(self.rolling_law) << 32)
+                | (u64::from(self.adhesion_law) << 48),
+        );
+        macro_rules! seal_fields {
+            ($law:ident, [$($real:ident),*], [$($int:ident),*]) => {{
+                $( h = mix(h, self.$law.$real.to_f64().to_bits()); )*
+                $( h = mix(h, u64::from(self.$law.$int)); )*
+            }};
+        }
+        chosen_laws!(self, seal_fields);
+        h
+    }
+
+    /// Checks that this value came from `prepare` for this precision and
+    /// this layout (the host may pass any memory): the tag (family and
+    /// precision), the layout version, law codes that exist, and the seal
+    /// over the header and the chosen laws' fields. Zeroed or random
+    /// storage, the other precision's model, a model whose tag was copied
+    /// onto other bytes, and a changed parameter of a chosen law all fail.
     #[inline(always)]
     fn check(&self) -> Result<(), Error> {
         if (self.magic != T::MAGIC)
+            | (self.version != LAYOUT_VERSION)
             | (self.normal_law > DC_NORMAL_THORNTON_NING)
             | (self.tangential_law > DC_TANGENTIAL_MINDLIN)
             | (self.rolling_law > DC_ROLLING_EPSD)
             | (self.adhesion_law > DC_ADHESION_LINEAR)
+            | (self.seal != self.seal())
         {
             Err(Error::NotPrepared)
         } else {
@@ -559,11 +703,13 @@ unsafe fn prepare_c<T: Precision>(
     match result {
         Ok(p) => {
             // SAFETY: `out` is non-NULL and valid by contract; it is large
-            // and aligned enough for `Prepared<T>` (compile-time checks). The
-            // whole storage is zeroed first so no byte is left undefined.
+            // and aligned enough for `Prepared<T>` (compile-time checks), and
+            // zeroed storage is a valid `Prepared<T>` (plain numbers). The
+            // whole storage is zeroed first and then filled field by field
+            // (`store`), so no byte is left undefined.
             unsafe {
                 core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::Storage>());
-                out.cast::<Prepared<T>>().write(p);
+                store(&mut *out.cast::<Prepared<T>>(), &p);
             }
             Status::Ok
         }
@@ -870,7 +1016,7 @@ pub(crate) fn pair_deferred<T: Real>(a: &Particle<T>, b: &Particle<T>) -> Deferr
 /// (normal not necessarily of unit length), and the verdict on both.
 #[inline(always)]
 pub(crate) fn wall_deferred<T: Real>(a: &Particle<T>, w: &Wall<T>) -> Deferred<T> {
-    let (w, wall_ok) = match Wall::new(w.point, w.normal, w.velocity) {
+    let (w, wall_ok) = match super::geometry::unit_wall(w) {
         Ok(unit) => (unit, Ok(())),
         Err(e) => (*w, Err(e)),
     };

@@ -19,7 +19,7 @@
 //! generic types here.
 #![allow(non_camel_case_types)]
 
-use super::{non_null, output, read, write, Status};
+use super::{non_null, output, read, seal_words, words_of, write, Status, LAYOUT_VERSION};
 use crate::error::{non_negative, positive, Error};
 use crate::real::Real;
 use crate::truncated_sphere::{
@@ -273,9 +273,45 @@ pub struct dc_ts_output_f32 {
 #[repr(C)]
 #[derive(Clone, Copy)]
 struct Prepared<T> {
+    /// `Precision::MAGIC`: the family and the precision.
     magic: u32,
-    reserved: u32,
+    /// `LAYOUT_VERSION`.
+    version: u32,
+    /// [`params_seal`] of the parameters, as two 32-bit halves (low
+    /// first), so that the f32 struct has no padding.
+    seal: [u32; 2],
     params: Params<T>,
+}
+
+/// The state inside `dc_ts_state`: a tag, the seal of the state's words,
+/// and the kernel's state.
+#[repr(C)]
+#[derive(Clone, Copy)]
+struct SealedState<T> {
+    /// `Precision::STATE_MAGIC`: the family and the precision.
+    magic: u32,
+    /// The low 32 bits of [`state_seal`].
+    seal: u32,
+    state: ParticleState<T>,
+}
+
+/// The seal of prepared parameters: a hash of the tag, the layout version
+/// and every word of the parameters.
+fn params_seal<T: Precision>(p: &Params<T>) -> [u32; 2] {
+    let seed = u64::from(T::MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
+    // SAFETY: `Params<T>` has no padding and plain numeric fields (checked
+    // at compile time below).
+    let h = seal_words(seed, unsafe { words_of(p) });
+    [h as u32, (h >> 32) as u32]
+}
+
+/// The seal of a per-particle state (its tag, the layout version and
+/// every word of the state), truncated to 32 bits.
+fn state_seal<T: Precision>(s: &ParticleState<T>) -> u32 {
+    let seed = u64::from(T::STATE_MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
+    // SAFETY: `ParticleState<T>` has no padding and plain numeric fields
+    // (checked at compile time below).
+    seal_words(seed, unsafe { words_of(s) }) as u32
 }
 
 /// The precision-specific C types.
@@ -286,13 +322,15 @@ trait Precision: Real {
     type Derived;
     type PassOutput;
     const MAGIC: u32;
+    const STATE_MAGIC: u32;
     fn material(s: &Self::Spec) -> (Material<Self>, u32, u32);
     fn derived(p: &Params<Self>) -> Self::Derived;
     fn output(o: &ParticleOutput<Self>) -> Self::PassOutput;
 }
 
 macro_rules! precision {
-    ($t:ty, $spec:ty, $storage:ty, $state:ty, $derived:ident, $output:ident, $magic:expr) => {
+    ($t:ty, $spec:ty, $storage:ty, $state:ty, $derived:ident, $output:ident, $magic:expr,
+     $state_magic:expr) => {
         #[allow(clippy::needless_update)] // the f32 twins have padding fields
         impl Precision for $t {
             type Spec = $spec;
@@ -301,6 +339,7 @@ macro_rules! precision {
             type Derived = $derived;
             type PassOutput = $output;
             const MAGIC: u32 = $magic;
+            const STATE_MAGIC: u32 = $state_magic;
             fn material(s: &$spec) -> (Material<$t>, u32, u32) {
                 let m = Material {
                     radius: s.radius,
@@ -353,7 +392,8 @@ precision!(
     dc_ts_state,
     dc_ts_derived,
     dc_ts_output,
-    0x6463_7464
+    0x6463_7464,
+    0x6463_7364
 );
 precision!(
     f32,
@@ -362,7 +402,8 @@ precision!(
     dc_ts_state_f32,
     dc_ts_derived_f32,
     dc_ts_output_f32,
-    0x6463_7466
+    0x6463_7466,
+    0x6463_7366
 );
 
 const _: () = {
@@ -370,10 +411,22 @@ const _: () = {
     assert!(size_of::<Prepared<f64>>() <= size_of::<dc_ts_params>());
     assert!(size_of::<Prepared<f32>>() <= size_of::<dc_ts_params_f32>());
     assert!(align_of::<Prepared<f64>>() <= align_of::<dc_ts_params>());
-    assert!(size_of::<ParticleState<f64>>() <= size_of::<dc_ts_state>());
-    assert!(size_of::<ParticleState<f32>>() <= size_of::<dc_ts_state_f32>());
-    assert!(align_of::<ParticleState<f64>>() <= align_of::<dc_ts_state>());
-    assert!(align_of::<ParticleState<f32>>() <= align_of::<dc_ts_state_f32>());
+    assert!(size_of::<SealedState<f64>>() <= size_of::<dc_ts_state>());
+    assert!(size_of::<SealedState<f32>>() <= size_of::<dc_ts_state_f32>());
+    assert!(align_of::<SealedState<f64>>() <= align_of::<dc_ts_state>());
+    assert!(align_of::<SealedState<f32>>() <= align_of::<dc_ts_state_f32>());
+    // The seals read `Params` and `ParticleState` as 32-bit words: neither
+    // may have padding (23 reals and two codes; 32 ids, 32 distances, 6
+    // reals and two counts). A field added there must be added here.
+    assert!(size_of::<Params<f64>>() == 23 * 8 + 2 * 4);
+    assert!(size_of::<Params<f32>>() == 23 * 4 + 2 * 4);
+    assert!(size_of::<ParticleState<f64>>() == CAPACITY * (8 + 8) + 6 * 8 + 2 * 4);
+    assert!(size_of::<ParticleState<f32>>() == CAPACITY * (8 + 4) + 6 * 4 + 2 * 4);
+    // Nor the stored wrappers (every byte written is a field).
+    assert!(size_of::<Prepared<f64>>() == 16 + size_of::<Params<f64>>());
+    assert!(size_of::<Prepared<f32>>() == 16 + size_of::<Params<f32>>());
+    assert!(size_of::<SealedState<f64>>() == 8 + size_of::<ParticleState<f64>>());
+    assert!(size_of::<SealedState<f32>>() == 8 + size_of::<ParticleState<f32>>());
 };
 
 fn options(voronoi: u32, single_contact: u32) -> Result<Options, Error> {
@@ -403,10 +456,39 @@ unsafe fn prepared<T: Precision>(p: *const T::Storage) -> Result<Params<T>, Erro
     // above) and `Prepared<T>` has only integer and float fields, for which
     // every bit pattern is valid.
     let p = unsafe { p.cast::<Prepared<T>>().read() };
-    if p.magic != T::MAGIC || p.params.voronoi > 1 || p.params.single_contact > 1 {
+    if p.magic != T::MAGIC
+        || p.version != LAYOUT_VERSION
+        || p.params.voronoi > 1
+        || p.params.single_contact > 1
+        || p.seal != params_seal(&p.params)
+    {
         return Err(Error::NotPrepared);
     }
     Ok(p.params)
+}
+
+/// `Err(OutOfDomain)` unless the scales every pass computes with are
+/// normal, finite numbers of the precision: the radius `R_p0`, its inverse
+/// and square, the solid volume `V_s` and its inverse, and the largest
+/// force `kappa 4 pi R_p0^2` (the pressure never exceeds `kappa`, a contact
+/// area never exceeds the sphere's surface). Outside this range (in f64
+/// about `R_p0` below 1e-102 m or above 1e102 m, in f32 below 2e-13 m or
+/// above about 1e12 m, depending on `phi_0` and `kappa`) every pass would
+/// fail or return infinite forces, so the parameters are refused here.
+fn representable<T: Precision>(p: &Params<T>) -> Result<(), Error> {
+    let normal = |v: T| v.is_finite() && v >= T::MIN_POSITIVE;
+    let force = p.bulk_modulus.to_f64() * 4.0 * core::f64::consts::PI * p.radius_sq.to_f64();
+    if normal(p.radius)
+        && normal(p.inv_radius)
+        && normal(p.radius_sq)
+        && normal(p.solid_volume)
+        && normal(p.inv_solid_volume)
+        && force <= T::MAX.to_f64()
+    {
+        Ok(())
+    } else {
+        Err(Error::OutOfDomain)
+    }
 }
 
 unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) -> Status {
@@ -416,9 +498,11 @@ unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) ->
         non_null(out)?;
         let (material, voronoi, single) = T::material(&spec);
         let params = Params::new(material, options(voronoi, single)?)?;
+        representable(&params)?;
         Ok(Prepared {
             magic: T::MAGIC,
-            reserved: 0,
+            version: LAYOUT_VERSION,
+            seal: params_seal(&params),
             params,
         })
     };
@@ -443,9 +527,35 @@ unsafe fn reset_c<T: Precision>(state: *mut T::State) -> Status {
     // SAFETY: non-NULL, valid by contract, large and aligned enough.
     unsafe {
         core::ptr::write_bytes(state.cast::<u8>(), 0, core::mem::size_of::<T::State>());
-        state.cast::<ParticleState<T>>().write(ParticleState::new());
+        state
+            .cast::<SealedState<T>>()
+            .write(seal_state(ParticleState::new()));
     }
     Status::Ok
+}
+
+/// A state with its tag and seal, to store.
+fn seal_state<T: Precision>(state: ParticleState<T>) -> SealedState<T> {
+    SealedState {
+        magic: T::STATE_MAGIC,
+        seal: state_seal(&state),
+        state,
+    }
+}
+
+/// Reads a state from C storage: `Err(NotPrepared)` unless it carries this
+/// precision's tag, its seal matches, and its contents are consistent.
+///
+/// # Safety
+/// `state` is non-NULL, valid and aligned.
+unsafe fn read_state<T: Precision>(state: *const T::State) -> Result<ParticleState<T>, Error> {
+    // SAFETY: by the caller's contract; large and aligned enough
+    // (compile-time checks), plain numbers only.
+    let s = unsafe { state.cast::<SealedState<T>>().read() };
+    if s.magic != T::STATE_MAGIC || s.seal != state_seal(&s.state) || !s.state.is_consistent() {
+        return Err(Error::NotPrepared);
+    }
+    Ok(s.state)
 }
 
 /// Copies a C buffer of `len` values into `dst` (`len <= dst.len()`):
@@ -496,11 +606,8 @@ unsafe fn pass_c<T: Precision>(
         // into a local copy, so C buffers that alias each other are harmless.
         let p = unsafe { prepared::<T>(params) }?;
         non_null(state)?;
-        // SAFETY: non-NULL, valid and aligned by contract; plain numbers.
-        let mut s = unsafe { state.cast::<ParticleState<T>>().read() };
-        if !s.is_consistent() {
-            return Err(Error::NotPrepared);
-        }
+        // SAFETY: non-NULL, valid and aligned by contract.
+        let mut s = unsafe { read_state::<T>(state) }?;
         if n > CAPACITY {
             return Err(Error::Capacity);
         }
@@ -516,6 +623,13 @@ unsafe fn pass_c<T: Precision>(
         }
         unsafe { copy_in(distances, n, &mut r) }?;
         unsafe { copy_in(ids, n, &mut id) }?;
+        // Ids identify contacts past X_c: two contacts with one id would
+        // be matched to one record entry. At most 32 * 31 / 2 comparisons.
+        for (k, a) in id[..n].iter().enumerate() {
+            if id[k + 1..n].contains(a) {
+                return Err(Error::Inconsistent);
+            }
+        }
         let has_faces = unsafe { copy_in(face_areas, face_areas_len, &mut faces) }? && n > 0;
         let contacts = Contacts {
             distances: &r[..n],
@@ -537,7 +651,7 @@ unsafe fn pass_c<T: Precision>(
         Ok((s, o, want_areas)) => {
             // SAFETY: pointers checked above and valid by contract.
             unsafe {
-                state.cast::<ParticleState<T>>().write(s);
+                state.cast::<SealedState<T>>().write(seal_state(s));
                 for i in 0..n {
                     forces.add(i).write(f[i]);
                     if want_areas {

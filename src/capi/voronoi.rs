@@ -16,7 +16,7 @@
 //! The exported structs are written out once per precision (cbindgen sees
 //! them by these names); the generic code fills them through `Out`.
 
-use super::{all_finite, non_null, read, write, Status};
+use super::{all_finite, count, non_null, read, write, Status};
 use crate::error::{finite_vec, non_negative, Error};
 use crate::geometry::Wall;
 use crate::real::Real;
@@ -109,6 +109,9 @@ pub struct dc_voronoi_cell {
     /// 1 when computed with `DC_VORONOI_ERROR_ESTIMATE` (the faces'
     /// `edge_weight` and `extent` are set).
     pub error_weights: u32,
+    /// Padding, 0 (makes every byte of the struct a written field; the
+    /// `_f32` twin has no padding and no such field).
+    pub reserved: u32,
 }
 
 /// Single-precision twin of `dc_voronoi_cell`.
@@ -283,6 +286,7 @@ pub(crate) trait Out: Real {
 
 macro_rules! impl_out {
     ($t:ty, $cell:ident, $face:ident, $entry:ident) => {
+        #[allow(clippy::needless_update)] // only the f64 cell has padding
         impl Out for $t {
             type Cell = $cell;
             type Face = $face;
@@ -305,6 +309,7 @@ macro_rules! impl_out {
                     empty: c.empty,
                     touches_bound: c.touches_bound,
                     error_weights: c.error_weights,
+                    ..Default::default()
                 }
             }
             #[inline(always)]
@@ -424,6 +429,12 @@ impl<T: Out> CellInputs<T> {
     /// aligned.
     unsafe fn count(&self) -> Result<usize, Error> {
         non_null(self.workspace)?;
+        // No C array holds more than PTRDIFF_MAX bytes (the buffers become
+        // slices below).
+        count::<Vec3<T>>(self.n_positions)?;
+        count::<T>(self.n_radii)?;
+        count::<u32>(self.n_neighbours)?;
+        count::<Wall<T>>(self.n_walls)?;
         buffer(self.positions, self.n_positions)?;
         buffer(self.radii, self.n_radii)?;
         buffer(self.neighbours, self.n_neighbours)?;
@@ -604,6 +615,7 @@ unsafe fn cell_compute_list<T: Out>(
     non_null(cell_out)?;
     non_null(n_faces)?;
     buffer(faces, capacity)?;
+    count::<T::Entry>(capacity)?;
     // SAFETY: forwarded contract.
     let count = unsafe { inputs.count() }?;
     // SAFETY: forwarded contract.
@@ -676,6 +688,11 @@ unsafe fn volume_linear<T: Out>(
     buffer(neighbour_radius_changes, n_neighbour_radius_changes)?;
     buffer(wall_faces, n_wall_faces)?;
     buffer(wall_displacements, n_wall_displacements)?;
+    count::<T::Face>(n_neighbour_faces)?;
+    count::<Vec3<T>>(n_neighbour_displacements)?;
+    count::<T>(n_neighbour_radius_changes)?;
+    count::<T::Face>(n_wall_faces)?;
+    count::<Vec3<T>>(n_wall_displacements)?;
     if n_neighbour_displacements != n_neighbour_faces
         || (n_neighbour_radius_changes != 0 && n_neighbour_radius_changes != n_neighbour_faces)
         || n_wall_displacements != n_wall_faces
