@@ -547,7 +547,11 @@ typedef enum dc_status {
 /**
  * A prepared double-precision contact model, filled by `dc_model_prepare`.
  * Its contents are private: do not write them. A plain value: copy it, put
- * it on the stack or in shared read-only memory.
+ * it on the stack or in shared read-only memory. Every entry point checks
+ * it (tag, precision, layout version, law codes, a seal over the chosen
+ * laws' parameters) and returns `DC_STATUS_ERR_NOT_PREPARED` for storage
+ * that `dc_model_prepare` did not fill or that changed since. Every byte
+ * is defined: the same spec gives the same bytes.
  */
 typedef struct dc_model {
   /**
@@ -1816,7 +1820,9 @@ typedef struct dc_model_spec_f32 {
 } dc_model_spec_f32;
 
 /**
- * Inputs of one particle type (SI). Domain: `radius > 0`,
+ * Inputs of one particle type (SI). Domain: `radius > 0` (and such that
+ * `V_s` and the force scale `4 pi kappa radius^2` are representable: in
+ * f64 about 2e-103 to 4e102 m, in f32 1.5e-13 to 4.5e12 m),
  * `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
  * `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
  * `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
@@ -1859,7 +1865,9 @@ typedef struct dc_ts_spec {
 
 /**
  * Prepared double-precision parameters, filled by `dc_ts_prepare`.
- * Private contents: do not write them.
+ * Private contents: do not write them. Checked on every use (tag,
+ * precision, layout version, seal over every parameter; any other bytes
+ * give `DC_STATUS_ERR_NOT_PREPARED`).
  */
 typedef struct dc_ts_params {
   /**
@@ -2037,7 +2045,10 @@ typedef struct dc_ts_derived_f32 {
  * Per-particle state (double precision), set by `dc_ts_state_reset` and
  * updated by `dc_ts_particle_pass`: regime, last radius, and from `X_c`
  * on the record of the contacts present then (the host's ids). Private
- * contents: do not write them.
+ * contents: do not write them. Checked on every pass (tag, precision, a
+ * seal over every word with the layout version, consistency); a state
+ * never reset, of the other precision or changed since the last pass
+ * gives `DC_STATUS_ERR_NOT_PREPARED`.
  */
 typedef struct dc_ts_state {
   /**
@@ -2438,13 +2449,16 @@ const char *dc_status_description(uint32_t status);
  * `out[k]`. Identical to `n` calls of `dc_model_evaluate_pair`.
  *
  * Every array holds `n` elements; NULL arrays are accepted only with
- * `n == 0`. `histories` and `out` must not overlap the inputs.
- * `bad_index` may be NULL.
+ * `n == 0`. `histories` and `out` must not overlap each other or any
+ * input array (checked: `DC_STATUS_ERR_INCONSISTENT`). `bad_index` may be
+ * NULL.
  *
  * Whole-call errors write nothing and leave `*bad_index` untouched:
  * `DC_STATUS_ERR_NULL_POINTER` (`model`, or with `n > 0` any array or
  * `i`, `j`), `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
- * `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`. Then the contacts are evaluated
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY` (`n`
+ * above `PTRDIFF_MAX / sizeof` of an element: no C array is that long),
+ * `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then the contacts are evaluated
  * in order, and the first contact `k` with a bad input (a body: non-finite,
  * radius or mass <= 0; its history: non-finite) stops the batch with that
  * status: contacts `0..k` are evaluated and written, contact `k` and the
@@ -2471,8 +2485,11 @@ enum dc_status dc_model_evaluate_pairs_f32(const struct dc_model_f32 *model, con
  * once). Identical to `n` calls of `dc_model_evaluate_wall`.
  *
  * Any other `n_walls` gives `DC_STATUS_ERR_INCONSISTENT` (a whole-call
- * error, like a bad shared wall). Otherwise as `dc_model_evaluate_pairs`,
- * with a bad per-contact wall reported by its index.
+ * error, like a bad shared wall), also with `n == 0` (then `n_walls` is 0
+ * or 1). Wall normals may have any finite non-zero length. `histories`
+ * and `out` must not overlap `walls` either. Otherwise as
+ * `dc_model_evaluate_pairs`, with a bad per-contact wall reported by its
+ * index.
  *
  * # Safety
  * Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
@@ -3400,8 +3417,9 @@ enum dc_status dc_contact_sphere_sphere_f32(const struct dc_particle_f32 *i, con
 
 /**
  * Kinematics of the contact between sphere `i` and a plane wall. The wall
- * normal points into the particle side; it need not be of unit length (it
- * is normalised) but must be non-zero. Effective radius and mass are the
+ * normal points into the particle side; it may have any finite non-zero
+ * length (it is normalised; a length whose square would over- or underflow
+ * is rescaled first). Effective radius and mass are the
  * particle's; `lever_j` is 0.
  *
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
@@ -3562,7 +3580,8 @@ enum dc_status dc_model_evaluate_wall_f32(const struct dc_model_f32 *model, cons
  * particle type (every derived value of seed 000 computed once).
  *
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
- * `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`, also
+ * a radius whose volume or force scale the precision cannot hold),
  * `DC_STATUS_ERR_UNKNOWN_OPTION` (`voronoi`, `single_contact`). `*out` is
  * written only on success.
  *
@@ -3627,10 +3646,13 @@ enum dc_status dc_ts_state_reset_f32(struct dc_ts_state_f32 *state);
  *   (`dc_ts_contact_distances`; for a wall, to the wall plane), finite,
  *   `>= 0.01 R_p0`.
  * - `ids[i]` (`ids_len == n`): the host's id of contact i, unique within
- *   the particle and stable between steps.
+ *   the particle (a repeated id gives `DC_STATUS_ERR_INCONSISTENT`) and
+ *   stable between steps.
  * - `face_areas` (m^2, finite, `>= 0`): NULL with length 0 for no face
- *   cap, else `face_areas_len == n`. Ignored with `DC_TS_VORONOI_OFF`.
- * - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (ignored
+ *   cap, else `face_areas_len == n`. With `DC_TS_VORONOI_OFF` the values
+ *   are not read (any bits, NaN included); the pointer and length are
+ *   still checked.
+ * - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (not read
  *   with `DC_TS_VORONOI_OFF`).
  * - `forces` (`forces_len == n`): the estimate F_i (N, `>= 0`).
  * - `areas`: NULL with length 0, or `areas_len == n`: contact areas (m^2).
@@ -3638,7 +3660,8 @@ enum dc_status dc_ts_state_reset_f32(struct dc_ts_state_f32 *state);
  *
  * `*state` is updated. Errors: `DC_STATUS_ERR_NULL_POINTER`,
  * `DC_STATUS_ERR_NOT_PREPARED` (params or state), `DC_STATUS_ERR_CAPACITY`,
- * `DC_STATUS_ERR_INCONSISTENT` (lengths), `DC_STATUS_ERR_NON_FINITE`,
+ * `DC_STATUS_ERR_INCONSISTENT` (lengths, a repeated id),
+ * `DC_STATUS_ERR_NON_FINITE`,
  * `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
  * alias each other (inputs are copied first).
  *
@@ -3749,7 +3772,8 @@ enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius
  * (a negative radius, `cutoff <= 0`, a zero wall normal),
  * `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
  * `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
- * `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces). Outputs
+ * `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces, or a
+ * length above `PTRDIFF_MAX / sizeof` of its element). Outputs
  * are written only on success.
  *
  * # Safety
@@ -3820,7 +3844,8 @@ enum dc_status dc_voronoi_cell_compute_list_f32(struct dc_voronoi_workspace *wor
  * partner): one left out is taken as fixed but is missing from the error
  * estimate. Errors: `DC_STATUS_ERR_NULL_POINTER`,
  * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths, or
- * `error` without `DC_VORONOI_ERROR_ESTIMATE`).
+ * `error` without `DC_VORONOI_ERROR_ESTIMATE`), `DC_STATUS_ERR_CAPACITY`
+ * (a length above `PTRDIFF_MAX / sizeof` of its element).
  * Outputs are written only on success.
  *
  * # Safety

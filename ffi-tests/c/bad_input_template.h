@@ -20,6 +20,14 @@
         CHECK(memcmp(before_, (buf), sizeof(*(buf))) == 0);                  \
     } while (0)
 
+#define EVAL_BAD2(m)                                                         \
+    do {                                                                     \
+        F(dc_history) h2_ = hist;                                            \
+        UNTOUCHED(F(dc_model_evaluate)(m, &c, (REAL)1e-6, &h2_, &out),       \
+                  DC_STATUS_ERR_NOT_PREPARED, &out);                         \
+        CHECK(memcmp(&h2_, &hist, sizeof h2_) == 0);                         \
+    } while (0)
+
 static int F(bad_input_suite)(void) {
     const REAL nan_ = (REAL)NAN, inf_ = (REAL)INFINITY;
     F(dc_particle) a, b, bad;
@@ -250,10 +258,184 @@ static int F(bad_input_suite)(void) {
     UNTOUCHED(F(dc_timestep_rayleigh)(1, 1, 1, nan_, &x), DC_STATUS_ERR_NON_FINITE, &x);
     CHECK_STATUS(F(dc_timestep_rayleigh)(1, 1, 1, (REAL)0.3, NULL), DC_STATUS_ERR_NULL_POINTER);
 
+    /* Prepared values: tag, precision, layout version and seal. */
+    {
+        F(dc_model) hdr;
+        CAT(dc_model, OSUF) other;
+        CAT(dc_model_spec, OSUF) other_spec;
+        F(dc_ts_spec) ts;
+        F(dc_ts_params) tp, tz;
+        F(dc_ts_state) st, zs;
+        CAT(dc_ts_state, OSUF) ost;
+        F(dc_ts_derived) dv;
+        REAL dist[4], forces[4];
+        uint64_t ids[4] = {1, 2, 3, 4}, dup[4] = {1, 2, 3, 2};
+        int k;
+        /* The header of a prepared model on zeroed storage. */
+        memset(&hdr, 0, sizeof hdr);
+        memcpy(hdr.opaque, model.opaque, 4 * sizeof hdr.opaque[0]);
+        UNTOUCHED(F(dc_model_range)(&hdr, &x), DC_STATUS_ERR_NOT_PREPARED, &x);
+        /* One changed payload word. */
+        hdr = model;
+        hdr.opaque[5] ^= 1u << 20;
+        UNTOUCHED(F(dc_model_range)(&hdr, &x), DC_STATUS_ERR_NOT_PREPARED, &x);
+        EVAL_BAD2(&hdr);
+        /* The other precision's model. */
+        memset(&other_spec, 0, sizeof other_spec);
+        CHECK_STATUS(CAT(dc_model_prepare, OSUF)(&other_spec, &other, NULL), DC_STATUS_OK);
+        memcpy(&hdr, &other, sizeof hdr);
+        UNTOUCHED(F(dc_model_range)(&hdr, &x), DC_STATUS_ERR_NOT_PREPARED, &x);
+
+        memset(&ts, 0, sizeof ts);
+        ts.radius = (REAL)0.469e-3;
+        ts.porosity = (REAL)0.105;
+        ts.hardness = (REAL)97.9e6;
+        ts.bulk_modulus = (REAL)6.25e9;
+        ts.alpha = 5;
+        ts.beta = 3;
+        ts.voronoi = DC_TS_VORONOI_OFF;
+        CHECK_STATUS(F(dc_ts_prepare)(&ts, &tp), DC_STATUS_OK);
+        memset(&tz, 0, sizeof tz);
+        memcpy(tz.opaque, tp.opaque, 2 * sizeof tz.opaque[0]);
+        memset(&dv, 0x5a, sizeof dv);
+        UNTOUCHED(F(dc_ts_derived_values)(&tz, &dv), DC_STATUS_ERR_NOT_PREPARED, &dv);
+        for (k = 0; k < 4; k++) {
+            dist[k] = (REAL)(0.8 * 0.469e-3);
+            forces[k] = -1;
+        }
+#define PASS(params, state, idp)                                                            \
+    F(dc_ts_particle_pass)(params, state, dist, 4, idp, 4, NULL, 0, (REAL)1e-9, forces, 4,  \
+                           NULL, 0, NULL)
+        /* A never-reset state, zeroed or not, and one of the other precision. */
+        memset(&zs, 0, sizeof zs);
+        UNTOUCHED(PASS(&tp, &zs, ids), DC_STATUS_ERR_NOT_PREPARED, &zs);
+        memset(&zs, 0x77, sizeof zs);
+        UNTOUCHED(PASS(&tp, &zs, ids), DC_STATUS_ERR_NOT_PREPARED, &zs);
+        CHECK_STATUS(CAT(dc_ts_state_reset, OSUF)(&ost), DC_STATUS_OK);
+        memcpy(&zs, &ost, sizeof zs);
+        UNTOUCHED(PASS(&tp, &zs, ids), DC_STATUS_ERR_NOT_PREPARED, &zs);
+        CHECK_STATUS(F(dc_ts_state_reset)(&st), DC_STATUS_OK);
+        zs = st;
+        zs.opaque[3] ^= 1;
+        UNTOUCHED(PASS(&tp, &zs, ids), DC_STATUS_ERR_NOT_PREPARED, &zs);
+        /* Duplicate contact ids in one pass. */
+        UNTOUCHED(PASS(&tp, &st, dup), DC_STATUS_ERR_INCONSISTENT, &st);
+        CHECK(forces[0] == -1);
+        CHECK_STATUS(PASS(&tp, &st, ids), DC_STATUS_OK);
+        CHECK(forces[0] > 0);
+#undef PASS
+        /* Radii whose volume or force scale the precision cannot hold. */
+        memset(&tz, 0x3c, sizeof tz);
+        ts.radius = (REAL)(sizeof(REAL) == 8 ? 1e-120 : 1e-14);
+        UNTOUCHED(F(dc_ts_prepare)(&ts, &tz), DC_STATUS_ERR_OUT_OF_DOMAIN, &tz);
+        ts.radius = (REAL)(sizeof(REAL) == 8 ? 1e200 : 1e13);
+        UNTOUCHED(F(dc_ts_prepare)(&ts, &tz), DC_STATUS_ERR_OUT_OF_DOMAIN, &tz);
+    }
+
+    /* Batches: counts, the wall count of an empty batch, overlapping outputs. */
+    {
+        F(dc_vec3) xi[2], xj[2], v[2];
+        REAL r[2], m[2];
+        F(dc_bodies) bi, bj;
+        F(dc_history) hs[2];
+        F(dc_forces) fs[2];
+        F(dc_wall) walls[5];
+        REAL store[64];
+        size_t bad_index = 77;
+        int k;
+        for (k = 0; k < 2; k++) {
+            xi[k] = a.position;
+            xj[k] = b.position;
+            memset(&v[k], 0, sizeof v[k]);
+            r[k] = a.radius;
+            m[k] = a.mass;
+            walls[k] = w;
+        }
+        for (k = 2; k < 5; k++) walls[k] = w;
+        r[0] = -1; /* contact 0 is bad: a batch that ran would stop there */
+        bi.position = xi; bi.velocity = v; bi.angular_velocity = v; bi.radius = r; bi.mass = m;
+        bj = bi;
+        bj.position = xj;
+        memset(hs, 0, sizeof hs);
+        memset(fs, 0x5a, sizeof fs);
+        UNTOUCHED(F(dc_model_evaluate_pairs)(&model, &bi, &bj, SIZE_MAX, (REAL)1e-6, hs, fs,
+                                             &bad_index),
+                  DC_STATUS_ERR_CAPACITY, &fs);
+        UNTOUCHED(F(dc_model_evaluate_pairs)(&model, &bi, &bj, (size_t)PTRDIFF_MAX / sizeof fs[0] + 1,
+                                             (REAL)1e-6, hs, fs, &bad_index),
+                  DC_STATUS_ERR_CAPACITY, &hs);
+        UNTOUCHED(F(dc_model_evaluate_walls)(&model, &bi, walls, 1, SIZE_MAX, (REAL)1e-6, hs, fs,
+                                             &bad_index),
+                  DC_STATUS_ERR_CAPACITY, &fs);
+        UNTOUCHED(F(dc_model_evaluate_walls)(&model, &bi, walls, 5, 0, (REAL)1e-6, NULL, NULL,
+                                             &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &bad_index);
+        CHECK_STATUS(F(dc_model_evaluate_walls)(&model, &bi, walls, 1, 0, (REAL)1e-6, NULL, NULL,
+                                                &bad_index),
+                     DC_STATUS_OK);
+        CHECK(bad_index == 77);
+        r[0] = a.radius;
+        /* Outputs over the histories, and over an input array. */
+        memset(store, 0, sizeof store);
+        UNTOUCHED(F(dc_model_evaluate_pairs)(&model, &bi, &bj, 2, (REAL)1e-6,
+                                             (F(dc_history) *)(void *)store,
+                                             (F(dc_forces) *)(void *)(store + 8), &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &store);
+        UNTOUCHED(F(dc_model_evaluate_pairs)(&model, &bi, &bj, 2, (REAL)1e-6, hs,
+                                             (F(dc_forces) *)(void *)xj, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &xj);
+        UNTOUCHED(F(dc_model_evaluate_walls)(&model, &bi, walls, 2, 2, (REAL)1e-6, hs,
+                                             (F(dc_forces) *)(void *)walls, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &walls);
+        CHECK(bad_index == 77);
+        /* Wall normals of any finite non-zero length are accepted. */
+        walls[0].normal.z = (REAL)(sizeof(REAL) == 8 ? 1e200 : 1e30);
+        CHECK_STATUS(F(dc_model_evaluate_walls)(&model, &bi, walls, 1, 2, (REAL)1e-6, hs, fs,
+                                                &bad_index),
+                     DC_STATUS_OK);
+        walls[0].normal.z = (REAL)(sizeof(REAL) == 8 ? 1e-200 : 1e-30);
+        CHECK_STATUS(F(dc_contact_sphere_wall)(&a, &walls[0], &c), DC_STATUS_OK);
+        CHECK(c.normal.z == -1);
+    }
+
+    /* Voronoi: counts beyond one C array; every byte of the cell written. */
+    {
+        dc_voronoi_workspace *ws = (dc_voronoi_workspace *)malloc(sizeof *ws);
+        F(dc_vec3) pos[6];
+        F(dc_vec3) centre;
+        uint32_t nb[6] = {0, 1, 2, 3, 4, 5};
+        F(dc_voronoi_cell) c0, c1;
+        int k;
+        CHECK(ws != NULL);
+        if (ws) {
+            memset(pos, 0, sizeof pos);
+            memset(&centre, 0, sizeof centre);
+            for (k = 0; k < 6; k++) {
+                REAL s = (REAL)(k % 2 ? -1 : 1);
+                if (k < 2) pos[k].x = s; else if (k < 4) pos[k].y = s; else pos[k].z = s;
+            }
+            memset(&c0, 0x5a, sizeof c0);
+#define CELL(n_pos, out)                                                                    \
+    F(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN, &centre, (REAL)0.5, pos, n_pos, NULL, 0, \
+                               nb, 6, NULL, 0, (REAL)3, (REAL)0.5, out, NULL, 0, NULL, 0)
+            UNTOUCHED(CELL(SIZE_MAX, &c0), DC_STATUS_ERR_CAPACITY, &c0);
+            UNTOUCHED(CELL((size_t)PTRDIFF_MAX / sizeof pos[0] + 1, &c0), DC_STATUS_ERR_CAPACITY,
+                      &c0);
+            memset(&c0, 0x00, sizeof c0);
+            memset(&c1, 0xff, sizeof c1);
+            CHECK_STATUS(CELL(6, &c0), DC_STATUS_OK);
+            CHECK_STATUS(CELL(6, &c1), DC_STATUS_OK);
+            CHECK(memcmp(&c0, &c1, sizeof c0) == 0);
+#undef CELL
+            free(ws);
+        }
+    }
+
     return dc_failures - failures_before;
 }
 
 #undef UNTOUCHED
+#undef EVAL_BAD2
 #undef F
 #undef CAT
 #undef CAT_

@@ -1,5 +1,8 @@
 /* Bad-input table for every entry point, in both precisions: see
  * bad_input_template.h. */
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -7,15 +10,19 @@
 
 #define REAL double
 #define SUF
+#define OSUF _f32
 #include "bad_input_template.h"
 #undef REAL
 #undef SUF
+#undef OSUF
 
 #define REAL float
 #define SUF _f32
+#define OSUF
 #include "bad_input_template.h"
 #undef REAL
 #undef SUF
+#undef OSUF
 
 int main(void) {
     int f64_failures = bad_input_suite();

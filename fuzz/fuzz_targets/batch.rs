@@ -4,7 +4,12 @@
 //! bodies and outputs, one shared wall or one per contact or a wrong wall
 //! count, a garbage or the other precision's model, and one bad contact (a
 //! non-finite or non-positive body field, a non-finite history, a zero or
-//! non-finite wall) at an arbitrary index `k`.
+//! non-finite wall) at an arbitrary index `k`; wall normals of any
+//! length (down to 1e-30 and up to 1e30 times unit, f64 also 1e±200).
+//! Then counts no C array can hold (`DC_STATUS_ERR_CAPACITY` or an earlier
+//! whole-call error, nothing read or written), outputs laid over the
+//! histories or over an input array (`DC_STATUS_ERR_INCONSISTENT`,
+//! nothing written), and a wrong wall count with `n = 0`.
 //!
 //! Checked against one single call (`dc_model_evaluate_pair` /
 //! `_wall`) per contact, on copies: on success contacts `0..n` hold
@@ -83,9 +88,17 @@ macro_rules! run {
                 rolling: v3!($t, inp.vector(1e-3)),
                 normal: [0.0, 0.0],
             });
+            let length = match inp.u8() % 16 {
+                0 => 1e-30,
+                1 => 1e30,
+                2 => 1e-200,
+                3 => 1e200,
+                _ => 1.0,
+            };
+            let normal = inp.vector(1.0);
             wl.push(Wall {
                 point: b.position,
-                normal: v3!($t, inp.vector(1.0)),
+                normal: v3!($t, [normal[0] * length, normal[1] * length, normal[2] * length]),
                 velocity: v3!($t, inp.vector(1e3)),
             });
         }
@@ -186,6 +199,9 @@ macro_rules! run {
             };
             let what = if which == 0 { stringify!($pairs) } else { stringify!($walls) };
             assert!((s as u32) <= 8, "{what}: undocumented status {}", s as u32);
+            if which == 1 && n_walls != 1 && n_walls != n {
+                assert!(s != Status::Ok, "{what}: {n_walls} walls for {n} contacts accepted");
+            }
             let untouched = |from: usize| {
                 for k in from..len.max(1) {
                     assert!(
@@ -297,6 +313,53 @@ macro_rules! run {
                     untouched(written);
                 }
             }
+        }
+
+        // Counts no C array can hold, and outputs over other arrays: a
+        // whole-call error, nothing written.
+        let huge = match inp.u8() % 3 {
+            0 => usize::MAX,
+            1 => isize::MAX as usize / core::mem::size_of::<ContactForces<$t>>() + 1,
+            _ => isize::MAX as usize / core::mem::size_of::<Vec3<$t>>() + 1,
+        };
+        let overlap = inp.u8() % 3;
+        for which in 0..2 {
+            let mut h = hist.clone();
+            let mut out: Vec<ContactForces<$t>> = vec![filled(0x5a); len.max(1)];
+            let before_h: Vec<Vec<u8>> = h.iter().map(bytes_of).collect();
+            let before_o: Vec<Vec<u8>> = out.iter().map(bytes_of).collect();
+            let mut bad_index: usize = UNSET;
+            // Overlapping outputs need n > 0; else the huge count.
+            let (count, hp, op) = match overlap {
+                0 if n > 0 => (n, h.as_mut_ptr(), h.as_mut_ptr().cast::<ContactForces<$t>>()),
+                1 if n > 0 => (
+                    n,
+                    h.as_mut_ptr(),
+                    si.0.as_ptr().cast_mut().cast::<ContactForces<$t>>(),
+                ),
+                _ => (huge, h.as_mut_ptr(), out.as_mut_ptr()),
+            };
+            let pos_before = bytes_of(&si.0[0]);
+            let s = unsafe {
+                if which == 0 {
+                    $pairs(&model, &bodies_i, &bodies_j, count, dt, hp, op, &mut bad_index)
+                } else {
+                    $walls(&model, &bodies_i, wl.as_ptr(), 1, count, dt, hp, op, &mut bad_index)
+                }
+            };
+            let what = if which == 0 { stringify!($pairs) } else { stringify!($walls) };
+            assert!(s != Status::Ok, "{what}: count {count} / overlapping outputs accepted");
+            assert_eq!(bad_index, UNSET, "{what}: {s:?} with bad_index {bad_index}");
+            if count == huge && trusted && dt >= 0.0 {
+                assert_eq!(s, Status::ErrCapacity, "{what}: count {count}");
+            }
+            for k in 0..len.max(1) {
+                assert!(
+                    bytes_of(&h[k]) == before_h[k] && bytes_of(&out[k]) == before_o[k],
+                    "{what}: contact {k} written ({s:?})"
+                );
+            }
+            assert!(bytes_of(&si.0[0]) == pos_before, "{what}: an input written");
         }
     }};
 }

@@ -2,8 +2,11 @@
 //! `dc_model_evaluate`, `dc_model_evaluate_pair`, `dc_model_evaluate_wall`
 //! and their `_f32` twins, on decoded specs (any law constant, any
 //! parameter), on the prepared model or on garbage (random bytes, with or
-//! without the right tag, zeroed, the other precision's model), with NULL
-//! pointers, any contact, history and time step.
+//! without the right tag, zeroed, the other precision's model, the prepared
+//! header on zeroed storage, the prepared model with one changed word),
+//! with NULL pointers, any contact, history and time step. A model whose
+//! bytes differ from the prepared one in its header or a used law's field
+//! must be refused (`DC_STATUS_ERR_NOT_PREPARED`).
 #![no_main]
 
 use demcontact::capi::classic_laws::*;
@@ -125,7 +128,29 @@ macro_rules! run {
 
         // Which model to evaluate with.
         let good = s == Status::Ok;
-        let model: $model = match inp.u8() % 6 {
+        // 0: no check; 1: must be refused; 2: refused unless equal to the
+        // prepared model.
+        let mut must_refuse = 0;
+        let model: $model = match inp.u8() % 8 {
+            5 if good => {
+                // The prepared header (tag, version, law codes, seal) on
+                // zeroed storage.
+                let mut m: $model = filled(0);
+                m.opaque[..4].copy_from_slice(&prepared.opaque[..4]);
+                must_refuse = 2;
+                m
+            }
+            6 if good => {
+                // One changed bit in the header or in a non-zero word.
+                let mut m = prepared;
+                let k = usize::from(inp.u8()) % DC_MODEL_WORDS;
+                let bit = inp.u8() % 64;
+                m.opaque[k] ^= 1 << bit;
+                if k < 4 {
+                    must_refuse = 1;
+                }
+                m
+            }
             0..=2 if good => prepared,
             3 => {
                 let mut m: $model = filled(0);
@@ -145,6 +170,11 @@ macro_rules! run {
             _ => filled(0),
         };
         let trusted = good && bytes_of(&model) == bytes_of(&prepared);
+        if must_refuse == 1 || (must_refuse == 2 && !trusted) {
+            let mut r: $t = 0.0;
+            let s = unsafe { $range(&model, &mut r) };
+            assert_eq!(s, Status::ErrNotPrepared, "a changed model accepted");
+        }
 
         // range
         let mut range: $t = filled(0xa5);

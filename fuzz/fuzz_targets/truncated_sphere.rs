@@ -1,8 +1,11 @@
 //! The truncated-sphere model: `dc_ts_prepare`, `dc_ts_derived_values`,
 //! `dc_ts_state_reset`, `dc_ts_particle_pass`, `dc_ts_pair_force`,
 //! `dc_ts_contact_distances` and their `_f32` twins, on decoded specs,
-//! garbage parameters and states (random bytes), NULL pointers and
-//! buffer lengths that disagree, over sequences of passes.
+//! garbage parameters and states (random bytes, zeroed, the prepared header
+//! on zeroed storage), NULL pointers and buffer lengths that disagree,
+//! duplicate contact ids (refused), radii whose volume the precision cannot
+//! hold (refused by prepare), NaN face areas and cell volume with the
+//! Voronoi extension off (ignored), over sequences of passes.
 #![no_main]
 
 use demcontact::capi::truncated_sphere::*;
@@ -16,6 +19,31 @@ macro_rules! run {
      $inp:expr) => {{
         let inp = &mut $inp;
         let radius = inp.real(1e-6, 1.0);
+        // Radii no pass could use: refused.
+        {
+            let extreme = match inp.u8() % 4 {
+                0 => 1e-120,
+                1 => 1e200,
+                2 => 1e-14,
+                _ => 1e13,
+            };
+            let spec = $spec {
+                radius: extreme as $t,
+                porosity: 0.1,
+                hardness: 1e8,
+                bulk_modulus: 1e10,
+                alpha: 5.0,
+                beta: 3.0,
+                voronoi: 0,
+                single_contact: 0,
+            };
+            let mut p: $params = filled(0x3c);
+            let s = unsafe { $prep(&spec, &mut p) };
+            let f64_ok = core::mem::size_of::<$t>() == 8 && (extreme == 1e-14 || extreme == 1e13);
+            if !f64_ok {
+                assert!(s != Status::Ok, "radius {extreme:e} accepted");
+            }
+        }
         let hardness = inp.real(1e5, 1e10);
         let spec = $spec {
             radius: radius as $t,
@@ -39,9 +67,20 @@ macro_rules! run {
         before.check(stringify!($prep), s, vec![bytes_of(&params)]);
         let good = s == Status::Ok;
         if !good || inp.one_in(8) {
-            // Garbage parameters: any bytes.
+            // Garbage parameters: any bytes, or the header on zeroes.
+            let header = [params.opaque[0], params.opaque[1]];
             for w in params.opaque.iter_mut() {
                 *w = if inp.one_in(2) { inp.u64() } else { 0 };
+            }
+            if good && inp.one_in(2) {
+                params.opaque = [0; DC_TS_PARAMS_WORDS];
+                params.opaque[..2].copy_from_slice(&header);
+                let mut d: $derived = filled(0);
+                assert_eq!(
+                    unsafe { $values(&params, &mut d) },
+                    Status::ErrNotPrepared,
+                    "the header on zeroed storage accepted"
+                );
             }
         }
         let trusted_params = good && inp.in_domain;
@@ -61,8 +100,9 @@ macro_rules! run {
             let s = unsafe { $reset(mut_or_null(&mut state, nulls & 16 != 0)) };
             assert!(s == Status::Ok || nulls & 16 != 0);
         } else {
+            let zero = inp.one_in(2);
             for w in state.opaque.iter_mut() {
-                *w = inp.u64();
+                *w = if zero { 0 } else { inp.u64() };
             }
         }
 
@@ -74,10 +114,21 @@ macro_rules! run {
                 .map(|_| (radius * inp.real(0.005, 1.2)) as $t)
                 .collect();
             let ids: Vec<u64> = (0..n).map(|_| u64::from(inp.u8() % 40)).collect();
+            let nan_faces = inp.one_in(16);
             let faces: Vec<$t> = (0..n)
-                .map(|_| (radius * radius * inp.real(1e-6, 8.0)) as $t)
+                .map(|_| {
+                    if nan_faces {
+                        <$t>::NAN
+                    } else {
+                        (radius * radius * inp.real(1e-6, 8.0)) as $t
+                    }
+                })
                 .collect();
-            let volume = (radius * radius * radius * inp.real(0.5, 20.0)) as $t;
+            let volume = if nan_faces {
+                <$t>::NAN
+            } else {
+                (radius * radius * radius * inp.real(0.5, 20.0)) as $t
+            };
             let with_faces = if inp.one_in(2) { n } else { 0 };
             let with_areas = if inp.one_in(2) { n } else { 0 };
             let nl = inp.len(DC_TS_CAPACITY + 2, n);
@@ -154,6 +205,10 @@ macro_rules! run {
                     bytes_of(&output),
                 ],
             );
+            let lengths_ok = nl == n && il == n && ol == n;
+            if lengths_ok && (0..n).any(|a| ids[a + 1..].contains(&ids[a])) {
+                assert!(s != Status::Ok, "duplicate ids accepted: {ids:?}");
+            }
             if s == Status::Ok && trusted_params && inp.in_domain {
                 for f in &forces {
                     assert!(f.is_finite() && *f >= 0.0, "force {f}");

@@ -11,7 +11,8 @@
 //! identical to `n` single calls.
 //!
 //! **Errors and what is written.** Checks that concern the whole call (the
-//! model, `dt`, a NULL array with `n > 0`, the wall count) come first: on
+//! model, `dt`, the counts, a NULL array with `n > 0`, the wall count,
+//! outputs overlapping another array) come first: on
 //! such an error nothing is written and `*bad_index` is untouched. Then the
 //! contacts are evaluated in order; the first contact `k` that fails its
 //! checks stops the batch: contacts `0..k` have been evaluated (their
@@ -370,13 +371,16 @@ unsafe fn walls<T: Precision>(
 /// `out[k]`. Identical to `n` calls of `dc_model_evaluate_pair`.
 ///
 /// Every array holds `n` elements; NULL arrays are accepted only with
-/// `n == 0`. `histories` and `out` must not overlap the inputs.
-/// `bad_index` may be NULL.
+/// `n == 0`. `histories` and `out` must not overlap each other or any
+/// input array (checked: `DC_STATUS_ERR_INCONSISTENT`). `bad_index` may be
+/// NULL.
 ///
 /// Whole-call errors write nothing and leave `*bad_index` untouched:
 /// `DC_STATUS_ERR_NULL_POINTER` (`model`, or with `n > 0` any array or
 /// `i`, `j`), `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
-/// `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`. Then the contacts are evaluated
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY` (`n`
+/// above `PTRDIFF_MAX / sizeof` of an element: no C array is that long),
+/// `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then the contacts are evaluated
 /// in order, and the first contact `k` with a bad input (a body: non-finite,
 /// radius or mass <= 0; its history: non-finite) stops the batch with that
 /// status: contacts `0..k` are evaluated and written, contact `k` and the
@@ -425,8 +429,11 @@ pub unsafe extern "C" fn dc_model_evaluate_pairs_f32(
 /// once). Identical to `n` calls of `dc_model_evaluate_wall`.
 ///
 /// Any other `n_walls` gives `DC_STATUS_ERR_INCONSISTENT` (a whole-call
-/// error, like a bad shared wall). Otherwise as `dc_model_evaluate_pairs`,
-/// with a bad per-contact wall reported by its index.
+/// error, like a bad shared wall), also with `n == 0` (then `n_walls` is 0
+/// or 1). Wall normals may have any finite non-zero length. `histories`
+/// and `out` must not overlap `walls` either. Otherwise as
+/// `dc_model_evaluate_pairs`, with a bad per-contact wall reported by its
+/// index.
 ///
 /// # Safety
 /// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).

@@ -154,8 +154,9 @@ pub unsafe extern "C" fn dc_contact_sphere_sphere_f32(
 }
 
 /// Kinematics of the contact between sphere `i` and a plane wall. The wall
-/// normal points into the particle side; it need not be of unit length (it
-/// is normalised) but must be non-zero. Effective radius and mass are the
+/// normal points into the particle side; it may have any finite non-zero
+/// length (it is normalised; a length whose square would over- or underflow
+/// is rescaled first). Effective radius and mass are the
 /// particle's; `lever_j` is 0.
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,

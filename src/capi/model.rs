@@ -9,7 +9,8 @@
 //!
 //! Per contact, evaluation dispatches once per slot on the law chosen (a
 //! well-predicted branch); it parses nothing and validates only the
-//! per-contact inputs.
+//! per-contact inputs. The model itself is checked once per call (tag,
+//! precision, layout version, law codes and seal, `Prepared::check`).
 //!
 //! Adding a law: a kind constant, a spec struct in [`ModelSpec`], the
 //! prepared law in `Prepared` (plain numeric fields only: any bit pattern
@@ -140,7 +141,11 @@ pub const DC_MODEL_WORDS: usize = 64;
 
 /// A prepared double-precision contact model, filled by `dc_model_prepare`.
 /// Its contents are private: do not write them. A plain value: copy it, put
-/// it on the stack or in shared read-only memory.
+/// it on the stack or in shared read-only memory. Every entry point checks
+/// it (tag, precision, layout version, law codes, a seal over the chosen
+/// laws' parameters) and returns `DC_STATUS_ERR_NOT_PREPARED` for storage
+/// that `dc_model_prepare` did not fill or that changed since. Every byte
+/// is defined: the same spec gives the same bytes.
 #[repr(C)]
 #[derive(Clone, Copy)]
 pub struct ModelF64 {

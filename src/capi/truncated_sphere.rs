@@ -10,9 +10,11 @@
 //!
 //! `dc_ts_params` and `dc_ts_state` are opaque fixed-size values owned by
 //! the host (no allocation): copy them freely. Their contents are plain
-//! numbers, so any bytes are safe to pass; the entry points check them and
-//! return `DC_STATUS_ERR_NOT_PREPARED` for a value their prepare or reset
-//! function did not make.
+//! numbers, so any bytes are safe to pass; the entry points check a tag
+//! (kind and precision), the layout version and a seal over the contents
+//! (`docs/C_API.md`, "Prepared values") and return
+//! `DC_STATUS_ERR_NOT_PREPARED` for a value their prepare or reset function
+//! did not make, or that changed since.
 //!
 //! The structs are written out for each precision (cbindgen does not
 //! expand macros), with their C names, and converted to the kernel's
@@ -74,7 +76,9 @@ pub const DC_TS_PARAMS_WORDS: usize = 32;
 /// Size of `dc_ts_state` and `dc_ts_state_f32` in 8-byte words (576 bytes).
 pub const DC_TS_STATE_WORDS: usize = 72;
 
-/// Inputs of one particle type (SI). Domain: `radius > 0`,
+/// Inputs of one particle type (SI). Domain: `radius > 0` (and such that
+/// `V_s` and the force scale `4 pi kappa radius^2` are representable: in
+/// f64 about 2e-103 to 4e102 m, in f32 1.5e-13 to 4.5e12 m),
 /// `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
 /// `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
 /// `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
@@ -123,7 +127,9 @@ pub struct dc_ts_spec_f32 {
 }
 
 /// Prepared double-precision parameters, filled by `dc_ts_prepare`.
-/// Private contents: do not write them.
+/// Private contents: do not write them. Checked on every use (tag,
+/// precision, layout version, seal over every parameter; any other bytes
+/// give `DC_STATUS_ERR_NOT_PREPARED`).
 #[repr(C)]
 #[derive(Clone, Copy)]
 pub struct dc_ts_params {
@@ -142,7 +148,10 @@ pub struct dc_ts_params_f32 {
 /// Per-particle state (double precision), set by `dc_ts_state_reset` and
 /// updated by `dc_ts_particle_pass`: regime, last radius, and from `X_c`
 /// on the record of the contacts present then (the host's ids). Private
-/// contents: do not write them.
+/// contents: do not write them. Checked on every pass (tag, precision, a
+/// seal over every word with the layout version, consistency); a state
+/// never reset, of the other precision or changed since the last pass
+/// gives `DC_STATUS_ERR_NOT_PREPARED`.
 #[repr(C)]
 #[derive(Clone, Copy)]
 pub struct dc_ts_state {
@@ -472,8 +481,8 @@ unsafe fn prepared<T: Precision>(p: *const T::Storage) -> Result<Params<T>, Erro
 /// and square, the solid volume `V_s` and its inverse, and the largest
 /// force `kappa 4 pi R_p0^2` (the pressure never exceeds `kappa`, a contact
 /// area never exceeds the sphere's surface). Outside this range (in f64
-/// about `R_p0` below 1e-102 m or above 1e102 m, in f32 below 2e-13 m or
-/// above about 1e12 m, depending on `phi_0` and `kappa`) every pass would
+/// about `R_p0` below 2e-103 m or above 4e102 m, in f32 below 1.5e-13 m
+/// or above 4.5e12 m, depending on `phi_0` and `kappa`) every pass would
 /// fail or return infinite forces, so the parameters are refused here.
 fn representable<T: Precision>(p: &Params<T>) -> Result<(), Error> {
     let normal = |v: T| v.is_finite() && v >= T::MIN_POSITIVE;
@@ -734,7 +743,8 @@ unsafe fn distances_c<T: Real>(
 /// particle type (every derived value of seed 000 computed once).
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
-/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`, also
+/// a radius whose volume or force scale the precision cannot hold),
 /// `DC_STATUS_ERR_UNKNOWN_OPTION` (`voronoi`, `single_contact`). `*out` is
 /// written only on success.
 ///
@@ -820,10 +830,13 @@ pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> S
 ///   (`dc_ts_contact_distances`; for a wall, to the wall plane), finite,
 ///   `>= 0.01 R_p0`.
 /// - `ids[i]` (`ids_len == n`): the host's id of contact i, unique within
-///   the particle and stable between steps.
+///   the particle (a repeated id gives `DC_STATUS_ERR_INCONSISTENT`) and
+///   stable between steps.
 /// - `face_areas` (m^2, finite, `>= 0`): NULL with length 0 for no face
-///   cap, else `face_areas_len == n`. Ignored with `DC_TS_VORONOI_OFF`.
-/// - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (ignored
+///   cap, else `face_areas_len == n`. With `DC_TS_VORONOI_OFF` the values
+///   are not read (any bits, NaN included); the pointer and length are
+///   still checked.
+/// - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (not read
 ///   with `DC_TS_VORONOI_OFF`).
 /// - `forces` (`forces_len == n`): the estimate F_i (N, `>= 0`).
 /// - `areas`: NULL with length 0, or `areas_len == n`: contact areas (m^2).
@@ -831,7 +844,8 @@ pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> S
 ///
 /// `*state` is updated. Errors: `DC_STATUS_ERR_NULL_POINTER`,
 /// `DC_STATUS_ERR_NOT_PREPARED` (params or state), `DC_STATUS_ERR_CAPACITY`,
-/// `DC_STATUS_ERR_INCONSISTENT` (lengths), `DC_STATUS_ERR_NON_FINITE`,
+/// `DC_STATUS_ERR_INCONSISTENT` (lengths, a repeated id),
+/// `DC_STATUS_ERR_NON_FINITE`,
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
 /// alias each other (inputs are copied first).
 ///

@@ -817,7 +817,8 @@ unsafe fn volume_linear<T: Out>(
 /// (a negative radius, `cutoff <= 0`, a zero wall normal),
 /// `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
 /// `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
-/// `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces). Outputs
+/// `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces, or a
+/// length above `PTRDIFF_MAX / sizeof` of its element). Outputs
 /// are written only on success.
 ///
 /// # Safety
@@ -1072,7 +1073,8 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_list_f32(
 /// partner): one left out is taken as fixed but is missing from the error
 /// estimate. Errors: `DC_STATUS_ERR_NULL_POINTER`,
 /// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths, or
-/// `error` without `DC_VORONOI_ERROR_ESTIMATE`).
+/// `error` without `DC_VORONOI_ERROR_ESTIMATE`), `DC_STATUS_ERR_CAPACITY`
+/// (a length above `PTRDIFF_MAX / sizeof` of its element).
 /// Outputs are written only on success.
 ///
 /// # Safety
