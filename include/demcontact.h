@@ -548,10 +548,11 @@ typedef enum dc_status {
  * A prepared double-precision contact model, filled by `dc_model_prepare`.
  * Its contents are private: do not write them. A plain value: copy it, put
  * it on the stack or in shared read-only memory. Every entry point checks
- * it (tag, precision, layout version, law codes, a seal over the chosen
- * laws' parameters) and returns `DC_STATUS_ERR_NOT_PREPARED` for storage
- * that `dc_model_prepare` did not fill or that changed since. Every byte
- * is defined: the same spec gives the same bytes.
+ * its header (tag, precision, layout version, law codes); `dc_model_range`
+ * and the batch calls also its seal over the chosen laws' parameters (the
+ * single-contact evaluations do not, to stay short). A value that fails
+ * gives `DC_STATUS_ERR_NOT_PREPARED`. Every byte is defined: the same
+ * spec gives the same bytes.
  */
 typedef struct dc_model {
   /**

@@ -59,24 +59,42 @@ fn particle(x: f64) -> Particle<f64> {
     }
 }
 
-/// Status of a range query and of one pair evaluation with `m`.
+/// Status of a range query and of a batch of one pair with `m` (the
+/// entry points that check the seal).
 fn use_model(m: &ModelF64) -> (Status, Status) {
     evaluate_with(m).0
 }
 
-/// The statuses of [`use_model`] and the forces of the evaluation.
+/// The statuses of [`use_model`] and the forces of the batch.
 fn evaluate_with(m: &ModelF64) -> ((Status, Status), ContactForces<f64>) {
     let mut r = 0.0;
-    let (a, b) = (particle(0.0), particle(1.99e-3));
+    let (si, sj) = (Soa::new(1, 0.0), Soa::new(1, 1.99e-3));
     let mut h = ContactHistory::default();
     let mut o = ContactForces::default();
     let s = unsafe {
         (
             dc_model_range(m, &mut r),
-            dc_model_evaluate_pair(m, &a, &b, 1e-6, &mut h, &mut o),
+            dc_model_evaluate_pairs(
+                m,
+                &si.view(),
+                &sj.view(),
+                1,
+                1e-6,
+                &mut h,
+                &mut o,
+                null_mut(),
+            ),
         )
     };
     (s, o)
+}
+
+/// Status of one single-contact evaluation with `m` (the header check).
+fn single(m: &ModelF64) -> Status {
+    let (a, b) = (particle(0.0), particle(1.99e-3));
+    let mut h = ContactHistory::default();
+    let mut o = ContactForces::default();
+    unsafe { dc_model_evaluate_pair(m, &a, &b, 1e-6, &mut h, &mut o) }
 }
 
 #[test]
@@ -171,6 +189,19 @@ fn a_model_is_prepared_only_with_its_tag_version_and_unchanged_payload() {
     );
     let as64 = ModelF64 { opaque: m32.opaque };
     assert_eq!(use_model(&as64), not);
+    // The single-contact evaluations check the header: zeroed storage,
+    // the other precision, another layout version, an unknown law code.
+    assert_eq!(single(&m), Status::Ok);
+    assert_eq!(single(&as64), Status::ErrNotPrepared);
+    let zero = ModelF64 {
+        opaque: [0; DC_MODEL_WORDS],
+    };
+    assert_eq!(single(&zero), Status::ErrNotPrepared);
+    for (k, bit) in [(0, 0), (0, 33), (0, 40), (1, 3), (2, 36)] {
+        let mut c = m;
+        c.opaque[k] ^= 1 << bit;
+        assert_eq!(single(&c), Status::ErrNotPrepared, "word {k} bit {bit}");
+    }
     let as32 = ModelF32 { opaque: m.opaque };
     let mut r = 0.0f32;
     assert_eq!(

@@ -279,6 +279,12 @@ static int F(bad_input_suite)(void) {
         hdr = model;
         hdr.opaque[5] ^= 1u << 20;
         UNTOUCHED(F(dc_model_range)(&hdr, &x), DC_STATUS_ERR_NOT_PREPARED, &x);
+        /* The single-contact calls check the header: tag, version, law codes. */
+        hdr = model;
+        hdr.opaque[0] ^= (uint64_t)1 << 33;
+        EVAL_BAD2(&hdr);
+        hdr = model;
+        hdr.opaque[1] ^= 8;
         EVAL_BAD2(&hdr);
         /* The other precision's model. */
         memset(&other_spec, 0, sizeof other_spec);
@@ -374,6 +380,14 @@ static int F(bad_input_suite)(void) {
                                                 &bad_index),
                      DC_STATUS_OK);
         CHECK(bad_index == 77);
+        /* A changed payload word: the batch checks the seal. */
+        {
+            F(dc_model) changed = model;
+            changed.opaque[5] ^= 1u << 20;
+            UNTOUCHED(F(dc_model_evaluate_pairs)(&changed, &bi, &bj, 2, (REAL)1e-6, hs, fs,
+                                                 &bad_index),
+                      DC_STATUS_ERR_NOT_PREPARED, &fs);
+        }
         r[0] = a.radius;
         /* Outputs over the histories, and over an input array. */
         memset(store, 0, sizeof store);

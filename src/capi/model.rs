@@ -9,8 +9,10 @@
 //!
 //! Per contact, evaluation dispatches once per slot on the law chosen (a
 //! well-predicted branch); it parses nothing and validates only the
-//! per-contact inputs. The model itself is checked once per call (tag,
-//! precision, layout version, law codes and seal, `Prepared::check`).
+//! per-contact inputs. The model itself is checked once per call: its
+//! header (tag, precision, layout version, law codes) by every entry point,
+//! its seal over the chosen laws' parameters by all but the single-contact
+//! evaluations (`Prepared::check`).
 //!
 //! Adding a law: a kind constant, a spec struct in [`ModelSpec`], the
 //! prepared law in `Prepared` (plain numeric fields only: any bit pattern
@@ -142,10 +144,11 @@ pub const DC_MODEL_WORDS: usize = 64;
 /// A prepared double-precision contact model, filled by `dc_model_prepare`.
 /// Its contents are private: do not write them. A plain value: copy it, put
 /// it on the stack or in shared read-only memory. Every entry point checks
-/// it (tag, precision, layout version, law codes, a seal over the chosen
-/// laws' parameters) and returns `DC_STATUS_ERR_NOT_PREPARED` for storage
-/// that `dc_model_prepare` did not fill or that changed since. Every byte
-/// is defined: the same spec gives the same bytes.
+/// its header (tag, precision, layout version, law codes); `dc_model_range`
+/// and the batch calls also its seal over the chosen laws' parameters (the
+/// single-contact evaluations do not, to stay short). A value that fails
+/// gives `DC_STATUS_ERR_NOT_PREPARED`. Every byte is defined: the same
+/// spec gives the same bytes.
 #[repr(C)]
 #[derive(Clone, Copy)]
 pub struct ModelF64 {
@@ -402,17 +405,17 @@ fn store<T: Precision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
 impl<T: Precision> Prepared<T> {
     /// The seal: a hash of the tag, the layout version, the four law codes
     /// and every field of the chosen laws (the fields of laws not chosen
-    /// are never read). About 10 to 25 multiply-xor steps, computed on every
-    /// call; its result feeds one well-predicted branch, so the evaluation
-    /// does not wait for it.
+    /// are never read). Computed on every call, so it is short: per field a
+    /// rotate and an xor (`h = rotl(h, 7) ^ w`, a bijection of `h` for each
+    /// `w` and of `w` for each `h`, so a change of any one word always
+    /// changes the result), then one multiply-xor step. The result feeds
+    /// one well-predicted branch, so the evaluation does not wait for it.
     #[inline(always)]
     fn seal(&self) -> u64 {
-        let mut h = mix(
-            0x6463_5f6d_6f64_656c,
-            u64::from(self.magic) | (u64::from(self.version) << 32),
-        );
-        h = mix(
-            h,
+        let mut h = 0x6463_5f6d_6f64_656c_u64;
+        let mut fold = |w: u64| h = h.rotate_left(7) ^ w;
+        fold(u64::from(self.magic) | (u64::from(self.version) << 32));
+        fold(
             u64::from(self.normal_law)
                 | (u64::from(self.tangential_law) << 16)
                 | (u64::from(self.rolling_law) << 32)
@@ -420,29 +423,37 @@ impl<T: Precision> Prepared<T> {
         );
         macro_rules! seal_fields {
             ($law:ident, [$($real:ident),*], [$($int:ident),*]) => {{
-                $( h = mix(h, self.$law.$real.to_f64().to_bits()); )*
-                $( h = mix(h, u64::from(self.$law.$int)); )*
+                $( fold(self.$law.$real.to_f64().to_bits()); )*
+                $( fold(u64::from(self.$law.$int)); )*
             }};
         }
         chosen_laws!(self, seal_fields);
-        h
+        mix(h, 0x6d6f_6465_6c5f_7365)
     }
 
     /// Checks that this value came from `prepare` for this precision and
-    /// this layout (the host may pass any memory): the tag (family and
-    /// precision), the layout version, law codes that exist, and the seal
-    /// over the header and the chosen laws' fields. Zeroed or random
-    /// storage, the other precision's model, a model whose tag was copied
-    /// onto other bytes, and a changed parameter of a chosen law all fail.
+    /// this layout (the host may pass any memory): the header (tag with the
+    /// family and precision, the layout version, law codes that exist) and,
+    /// with `sealed`, the seal over the header and the chosen laws' fields.
+    /// Zeroed or random storage, the other precision's model, a model whose
+    /// header was copied onto other bytes, and a changed parameter of a
+    /// chosen law all fail the full check; the header check alone catches
+    /// the first two and a changed header.
+    ///
+    /// The single-contact evaluations check the header only: the seal
+    /// costs about 70 instructions per call (Hertz + Mindlin, counted with
+    /// callgrind: `dc_model_evaluate_pair` from 462 to 533 per call, +15 %,
+    /// and about as much time), while a batch pays it once per call
+    /// (+0.2 % per contact at 1024 contacts).
     #[inline(always)]
-    fn check(&self) -> Result<(), Error> {
+    fn check(&self, sealed: bool) -> Result<(), Error> {
         if (self.magic != T::MAGIC)
             | (self.version != LAYOUT_VERSION)
             | (self.normal_law > DC_NORMAL_THORNTON_NING)
             | (self.tangential_law > DC_TANGENTIAL_MINDLIN)
             | (self.rolling_law > DC_ROLLING_EPSD)
             | (self.adhesion_law > DC_ADHESION_LINEAR)
-            | (self.seal != self.seal())
+            | (sealed && self.seal != self.seal())
         {
             Err(Error::NotPrepared)
         } else {
@@ -665,7 +676,8 @@ impl<T: Real> AdhesionLaw<T> for AdhesionSlot<'_, T> {
     }
 }
 
-/// Reinterprets C storage as a prepared model.
+/// Reinterprets C storage as a prepared model, with the full check (header
+/// and seal).
 ///
 /// # Safety
 /// `m` is NULL or points to a valid, aligned storage value.
@@ -673,12 +685,25 @@ impl<T: Real> AdhesionLaw<T> for AdhesionSlot<'_, T> {
 pub(crate) unsafe fn prepared<'a, T: Precision>(
     m: *const T::Storage,
 ) -> Result<&'a Prepared<T>, Error> {
+    // SAFETY: forwarded contract.
+    unsafe { prepared_checked(m, true) }
+}
+
+/// As [`prepared`], with the seal checked only when `sealed`.
+///
+/// # Safety
+/// `m` is NULL or points to a valid, aligned storage value.
+#[inline(always)]
+unsafe fn prepared_checked<'a, T: Precision>(
+    m: *const T::Storage,
+    sealed: bool,
+) -> Result<&'a Prepared<T>, Error> {
     non_null(m)?;
     // SAFETY: `Storage` is at least as large and aligned as `Prepared<T>`
     // (checked at compile time above), and `Prepared<T>` has only integer
     // and float fields, for which every bit pattern is valid.
     let p = unsafe { &*m.cast::<Prepared<T>>() };
-    p.check()?;
+    p.check(sealed)?;
     Ok(p)
 }
 
@@ -761,8 +786,9 @@ unsafe fn evaluate_c<T: Precision>(
         non_null(history)?;
         let (c, inputs) = contact()?;
         inputs?;
-        // SAFETY: forwarded contract.
-        let m = unsafe { prepared::<T>(model) }?;
+        // SAFETY: forwarded contract. The header only (see
+        // `Prepared::check`).
+        let m = unsafe { prepared_checked::<T>(model, false) }?;
         // SAFETY: non-NULL, valid by contract.
         let h = unsafe { &mut *history };
         check_history(h).and(check_dt(dt).map(|_| ()))?;
