@@ -350,7 +350,7 @@ macro_rules! run {
             let what = if which == 0 { stringify!($pairs) } else { stringify!($walls) };
             assert!(s != Status::Ok, "{what}: count {count} / overlapping outputs accepted");
             assert_eq!(bad_index, UNSET, "{what}: {s:?} with bad_index {bad_index}");
-            if count == huge && trusted && dt >= 0.0 {
+            if count == huge && trusted && dt.is_finite() && dt >= 0.0 {
                 assert_eq!(s, Status::ErrCapacity, "{what}: count {count}");
             }
             for k in 0..len.max(1) {
