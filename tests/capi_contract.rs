@@ -801,8 +801,8 @@ fn every_byte_of_a_voronoi_cell_is_written() {
         results[0], results[2],
         "bytes that depend on what was there before"
     );
-    // Past the last named field of the C layout of 2026-12 (`error_weights`
-    // at offset 80, 4 bytes) every byte is zero.
+    // Past `error_weights` (the last field with a meaning; the padding
+    // after it is now the explicit `reserved`) every byte is zero.
     let end = std::mem::offset_of!(dc_voronoi_cell, error_weights) + 4;
     assert!(
         results[0][end..].iter().all(|&b| b == 0),
