@@ -11,7 +11,8 @@
 //! identical to `n` single calls.
 //!
 //! **Errors and what is written.** Checks that concern the whole call (the
-//! model, `dt`, a NULL array with `n > 0`, the wall count) come first: on
+//! model, `dt`, the counts, a NULL array with `n > 0`, the wall count,
+//! outputs overlapping another array) come first: on
 //! such an error nothing is written and `*bad_index` is untouched. Then the
 //! contacts are evaluated in order; the first contact `k` that fails its
 //! checks stops the batch: contacts `0..k` have been evaluated (their
@@ -24,7 +25,7 @@ use super::model::{
     check_dt, check_history, pair_deferred, prepared, wall_deferred, Deferred, ModelVisitor,
     Precision,
 };
-use super::Status;
+use super::{count, overlaps, Status};
 use crate::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
@@ -52,6 +53,16 @@ pub struct Bodies<T> {
 }
 
 impl<T: Real> Bodies<T> {
+    /// Whether any of the arrays (`n` elements each) overlaps the `m`
+    /// elements at `p`.
+    fn overlaps<P>(&self, n: usize, p: *const P, m: usize) -> bool {
+        overlaps(self.position, n, p, m)
+            | overlaps(self.velocity, n, p, m)
+            | overlaps(self.angular_velocity, n, p, m)
+            | overlaps(self.radius, n, p, m)
+            | overlaps(self.mass, n, p, m)
+    }
+
     fn check(&self) -> Result<(), Error> {
         if self.position.is_null()
             || self.velocity.is_null()
@@ -129,14 +140,16 @@ impl<T: Real> Contacts<T> for Walls<T> {
     }
 }
 
-/// The shared loop: whole-call checks (`check`, only for `n > 0`, returns
-/// the contacts' source), then contact by contact, stopping at the first
-/// bad one.
+/// The shared loop: whole-call checks (`counts`, the counts' verdict, for
+/// any `n`; `check`, only for `n > 0`, returns the contacts' source and
+/// checks that no input array overlaps the outputs), then contact by
+/// contact, stopping at the first bad one.
 ///
 /// # Safety
 /// Non-NULL pointers valid for `n` elements; the source reads element `k`
 /// of arrays of `n`.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 unsafe fn run<T: Precision, S: Contacts<T>>(
     model: *const T::Storage,
     n: usize,
@@ -144,17 +157,30 @@ unsafe fn run<T: Precision, S: Contacts<T>>(
     histories: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
+    counts: Result<(), Error>,
     check: impl FnOnce() -> Result<S, Error>,
 ) -> Status {
     let setup = || -> Result<_, Error> {
         // SAFETY: forwarded contract.
         let m = unsafe { prepared::<T>(model) }?;
         let dt = check_dt(dt)?;
+        // No C array holds more than PTRDIFF_MAX bytes: a larger `n` is a
+        // host error, reported before any element is read.
+        count::<ContactHistory<T>>(n)?;
+        count::<ContactForces<T>>(n)?;
+        count::<Vec3<T>>(n)?;
+        counts?;
         if n == 0 {
             return Ok(None);
         }
         if histories.is_null() || out.is_null() {
             return Err(Error::NullPointer);
+        }
+        // An output that overlaps another array would be read after it
+        // was written (wrong results, not a crash): refused. One test per
+        // array per call.
+        if overlaps(histories, n, out, n) {
+            return Err(Error::Inconsistent);
         }
         Ok(Some((m, dt, check()?)))
     };
@@ -277,11 +303,16 @@ unsafe fn pairs<T: Precision>(
 ) -> Status {
     // SAFETY: forwarded contract; the source reads element k < n.
     unsafe {
-        run(model, n, dt, histories, out, bad_index, || {
-            Ok(Pairs {
-                i: bodies(i)?,
-                j: bodies(j)?,
-            })
+        run(model, n, dt, histories, out, bad_index, Ok(()), || {
+            let (i, j) = (bodies(i)?, bodies(j)?);
+            if i.overlaps(n, histories, n)
+                | i.overlaps(n, out, n)
+                | j.overlaps(n, histories, n)
+                | j.overlaps(n, out, n)
+            {
+                return Err(Error::Inconsistent);
+            }
+            Ok(Pairs { i, j })
         })
     }
 }
@@ -302,7 +333,11 @@ unsafe fn walls<T: Precision>(
         // SAFETY: forwarded contract.
         let bi = unsafe { bodies(i) }?;
         super::non_null(walls)?;
-        if n_walls != 1 && n_walls != n {
+        if bi.overlaps(n, histories, n)
+            | bi.overlaps(n, out, n)
+            | overlaps(walls, n_walls, histories, n)
+            | overlaps(walls, n_walls, out, n)
+        {
             return Err(Error::Inconsistent);
         }
         // One shared wall is validated once; a bad shared wall is a
@@ -310,7 +345,7 @@ unsafe fn walls<T: Precision>(
         let shared = if n_walls == 1 {
             // SAFETY: non-NULL, one element.
             let w = unsafe { *walls };
-            Some(Wall::new(w.point, w.normal, w.velocity)?)
+            Some(super::geometry::unit_wall(&w)?)
         } else {
             None
         };
@@ -320,8 +355,14 @@ unsafe fn walls<T: Precision>(
             shared,
         })
     };
+    // One wall per contact or one shared wall, for any `n` (also 0).
+    let counts = if n_walls != 1 && n_walls != n {
+        Err(Error::Inconsistent)
+    } else {
+        count::<Wall<T>>(n_walls).map(|_| ())
+    };
     // SAFETY: forwarded contract; the source reads element k < n.
-    unsafe { run(model, n, dt, histories, out, bad_index, check) }
+    unsafe { run(model, n, dt, histories, out, bad_index, counts, check) }
 }
 
 /// Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
@@ -330,13 +371,16 @@ unsafe fn walls<T: Precision>(
 /// `out[k]`. Identical to `n` calls of `dc_model_evaluate_pair`.
 ///
 /// Every array holds `n` elements; NULL arrays are accepted only with
-/// `n == 0`. `histories` and `out` must not overlap the inputs.
-/// `bad_index` may be NULL.
+/// `n == 0`. `histories` and `out` must not overlap each other or any
+/// input array (checked: `DC_STATUS_ERR_INCONSISTENT`). `bad_index` may be
+/// NULL.
 ///
 /// Whole-call errors write nothing and leave `*bad_index` untouched:
 /// `DC_STATUS_ERR_NULL_POINTER` (`model`, or with `n > 0` any array or
 /// `i`, `j`), `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
-/// `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`. Then the contacts are evaluated
+/// `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY` (`n`
+/// above `PTRDIFF_MAX / sizeof` of an element: no C array is that long),
+/// `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then the contacts are evaluated
 /// in order, and the first contact `k` with a bad input (a body: non-finite,
 /// radius or mass <= 0; its history: non-finite) stops the batch with that
 /// status: contacts `0..k` are evaluated and written, contact `k` and the
@@ -385,8 +429,11 @@ pub unsafe extern "C" fn dc_model_evaluate_pairs_f32(
 /// once). Identical to `n` calls of `dc_model_evaluate_wall`.
 ///
 /// Any other `n_walls` gives `DC_STATUS_ERR_INCONSISTENT` (a whole-call
-/// error, like a bad shared wall). Otherwise as `dc_model_evaluate_pairs`,
-/// with a bad per-contact wall reported by its index.
+/// error, like a bad shared wall), also with `n == 0` (then `n_walls` is 0
+/// or 1). Wall normals may have any finite non-zero length. `histories`
+/// and `out` must not overlap `walls` either. Otherwise as
+/// `dc_model_evaluate_pairs`, with a bad per-contact wall reported by its
+/// index.
 ///
 /// # Safety
 /// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
