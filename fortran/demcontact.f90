@@ -262,7 +262,12 @@ module demcontact
 
   ! A prepared double-precision contact model, filled by `dc_model_prepare`.
   ! Its contents are private: do not write them. A plain value: copy it, put
-  ! it on the stack or in shared read-only memory.
+  ! it on the stack or in shared read-only memory. Every entry point checks
+  ! its header (tag, precision, layout version, law codes); `dc_model_range`
+  ! and the batch calls also its seal over the chosen laws' parameters (the
+  ! single-contact evaluations do not, to stay short). A value that fails
+  ! gives `DC_STATUS_ERR_NOT_PREPARED`. Every byte is defined: the same
+  ! spec gives the same bytes.
   type, bind(C), public :: dc_model
     ! Private storage.
     integer(c_int64_t) :: opaque(DC_MODEL_WORDS)
@@ -1009,7 +1014,9 @@ module demcontact
     type(dc_linear_adhesion_spec_f32) :: linear_adhesion
   end type dc_model_spec_f32
 
-  ! Inputs of one particle type (SI). Domain: `radius > 0`,
+  ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that
+  ! `V_s` and the force scale `4 pi kappa radius^2` are representable: in
+  ! f64 about 2e-103 to 4e102 m, in f32 1.5e-13 to 4.5e12 m),
   ! `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
   ! `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
   ! `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
@@ -1034,7 +1041,9 @@ module demcontact
   end type dc_ts_spec
 
   ! Prepared double-precision parameters, filled by `dc_ts_prepare`.
-  ! Private contents: do not write them.
+  ! Private contents: do not write them. Checked on every use (tag,
+  ! precision, layout version, seal over every parameter; any other bytes
+  ! give `DC_STATUS_ERR_NOT_PREPARED`).
   type, bind(C), public :: dc_ts_params
     ! Private storage.
     integer(c_int64_t) :: opaque(DC_TS_PARAMS_WORDS)
@@ -1130,7 +1139,10 @@ module demcontact
   ! Per-particle state (double precision), set by `dc_ts_state_reset` and
   ! updated by `dc_ts_particle_pass`: regime, last radius, and from `X_c`
   ! on the record of the contacts present then (the host's ids). Private
-  ! contents: do not write them.
+  ! contents: do not write them. Checked on every pass (tag, precision, a
+  ! seal over every word with the layout version, consistency); a state
+  ! never reset, of the other precision or changed since the last pass
+  ! gives `DC_STATUS_ERR_NOT_PREPARED`.
   type, bind(C), public :: dc_ts_state
     ! Private storage.
     integer(c_int64_t) :: opaque(DC_TS_STATE_WORDS)
@@ -1222,6 +1234,9 @@ module demcontact
     ! 1 when computed with `DC_VORONOI_ERROR_ESTIMATE` (the faces'
     ! `edge_weight` and `extent` are set).
     integer(c_int32_t) :: error_weights
+    ! Padding, 0 (makes every byte of the struct a written field; the
+    ! `_f32` twin has no padding and no such field).
+    integer(c_int32_t) :: reserved
   end type dc_voronoi_cell
 
   ! The face a cell shares with one neighbour or wall (double precision).
@@ -1478,13 +1493,16 @@ module demcontact
     ! `out[k]`. Identical to `n` calls of `dc_model_evaluate_pair`.
     !
     ! Every array holds `n` elements; NULL arrays are accepted only with
-    ! `n == 0`. `histories` and `out` must not overlap the inputs.
-    ! `bad_index` may be NULL.
+    ! `n == 0`. `histories` and `out` must not overlap each other or any
+    ! input array (checked: `DC_STATUS_ERR_INCONSISTENT`). `bad_index` may be
+    ! NULL.
     !
     ! Whole-call errors write nothing and leave `*bad_index` untouched:
     ! `DC_STATUS_ERR_NULL_POINTER` (`model`, or with `n > 0` any array or
     ! `i`, `j`), `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
-    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`. Then the contacts are evaluated
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY` (`n`
+    ! above `PTRDIFF_MAX / sizeof` of an element: no C array is that long),
+    ! `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then the contacts are evaluated
     ! in order, and the first contact `k` with a bad input (a body: non-finite,
     ! radius or mass <= 0; its history: non-finite) stops the batch with that
     ! status: contacts `0..k` are evaluated and written, contact `k` and the
@@ -1533,8 +1551,11 @@ module demcontact
     ! once). Identical to `n` calls of `dc_model_evaluate_wall`.
     !
     ! Any other `n_walls` gives `DC_STATUS_ERR_INCONSISTENT` (a whole-call
-    ! error, like a bad shared wall). Otherwise as `dc_model_evaluate_pairs`,
-    ! with a bad per-contact wall reported by its index.
+    ! error, like a bad shared wall), also with `n == 0` (then `n_walls` is 0
+    ! or 1). Wall normals may have any finite non-zero length. `histories`
+    ! and `out` must not overlap `walls` either. Otherwise as
+    ! `dc_model_evaluate_pairs`, with a bad per-contact wall reported by its
+    ! index.
     !
     ! # Safety
     ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
@@ -3023,8 +3044,9 @@ module demcontact
     end function dc_contact_sphere_sphere_f32
 
     ! Kinematics of the contact between sphere `i` and a plane wall. The wall
-    ! normal points into the particle side; it need not be of unit length (it
-    ! is normalised) but must be non-zero. Effective radius and mass are the
+    ! normal points into the particle side; it may have any finite non-zero
+    ! length (it is normalised; a length whose square would over- or underflow
+    ! is rescaled first). Effective radius and mass are the
     ! particle's; `lever_j` is 0.
     !
     ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
@@ -3264,7 +3286,8 @@ module demcontact
     ! particle type (every derived value of seed 000 computed once).
     !
     ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
-    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
+    ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`, also
+    ! a radius whose volume or force scale the precision cannot hold),
     ! `DC_STATUS_ERR_UNKNOWN_OPTION` (`voronoi`, `single_contact`). `*out` is
     ! written only on success.
     !
@@ -3351,10 +3374,13 @@ module demcontact
     ! (`dc_ts_contact_distances`; for a wall, to the wall plane), finite,
     ! `>= 0.01 R_p0`.
     ! - `ids[i]` (`ids_len == n`): the host's id of contact i, unique within
-    ! the particle and stable between steps.
+    ! the particle (a repeated id gives `DC_STATUS_ERR_INCONSISTENT`) and
+    ! stable between steps.
     ! - `face_areas` (m^2, finite, `>= 0`): NULL with length 0 for no face
-    ! cap, else `face_areas_len == n`. Ignored with `DC_TS_VORONOI_OFF`.
-    ! - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (ignored
+    ! cap, else `face_areas_len == n`. With `DC_TS_VORONOI_OFF` the values
+    ! are not read (any bits, NaN included); the pointer and length are
+    ! still checked.
+    ! - `cell_volume`: Voronoi cell volume V (m^3), finite, `> 0` (not read
     ! with `DC_TS_VORONOI_OFF`).
     ! - `forces` (`forces_len == n`): the estimate F_i (N, `>= 0`).
     ! - `areas`: NULL with length 0, or `areas_len == n`: contact areas (m^2).
@@ -3362,7 +3388,8 @@ module demcontact
     !
     ! `*state` is updated. Errors: `DC_STATUS_ERR_NULL_POINTER`,
     ! `DC_STATUS_ERR_NOT_PREPARED` (params or state), `DC_STATUS_ERR_CAPACITY`,
-    ! `DC_STATUS_ERR_INCONSISTENT` (lengths), `DC_STATUS_ERR_NON_FINITE`,
+    ! `DC_STATUS_ERR_INCONSISTENT` (lengths, a repeated id),
+    ! `DC_STATUS_ERR_NON_FINITE`,
     ! `DC_STATUS_ERR_OUT_OF_DOMAIN`. On error nothing is written. Buffers may
     ! alias each other (inputs are copied first).
     !
@@ -3541,7 +3568,8 @@ module demcontact
     ! (a negative radius, `cutoff <= 0`, a zero wall normal),
     ! `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
     ! `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
-    ! `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces). Outputs
+    ! `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces, or a
+    ! length above `PTRDIFF_MAX / sizeof` of its element). Outputs
     ! are written only on success.
     !
     ! # Safety
@@ -3704,7 +3732,8 @@ module demcontact
     ! partner): one left out is taken as fixed but is missing from the error
     ! estimate. Errors: `DC_STATUS_ERR_NULL_POINTER`,
     ! `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_INCONSISTENT` (lengths, or
-    ! `error` without `DC_VORONOI_ERROR_ESTIMATE`).
+    ! `error` without `DC_VORONOI_ERROR_ESTIMATE`), `DC_STATUS_ERR_CAPACITY`
+    ! (a length above `PTRDIFF_MAX / sizeof` of its element).
     ! Outputs are written only on success.
     !
     ! # Safety
