@@ -1,4 +1,4 @@
-//! Cost of the extended truncated-sphere model (seed 000):
+//! Cost of the extended truncated-sphere model (Persson2015):
 //!
 //! - the per-particle pass per contact, f64 and f32, before `X_c` (Eq. 11)
 //!   and past it (Eq. 13), for 6 and 12 contacts;
@@ -16,7 +16,7 @@ use demcontact::truncated_sphere::{
 };
 use demcontact::Real;
 
-/// MCC (P) of seed 000, Table 1.
+/// MCC (P) of Persson2015, Table 1.
 fn params<T: Real>() -> Params<T> {
     Params::new(
         Material::new(T::c(0.469e-3), T::c(0.105), T::c(97.9e6), T::c(6.25e9)),

@@ -1,8 +1,8 @@
 /*
  * Die compaction of granules with the extended truncated-sphere model
- * (seed 000, sections 4 and 5): a complete DEM host in C99 that uses
+ * (Persson2015, sections 4 and 5): a complete DEM host in C99 that uses
  * demcontact through include/demcontact.h only. docs/DIE_COMPACTION.md
- * explains the choices and compares the results with the seed.
+ * explains the choices and compares the results with Persson2015.
  *
  * Scene: equal spheres in a cylindrical die (diameter 11.3 mm), a fixed
  * lower punch (z = 0) and an upper punch (z = h) moving down at constant
@@ -96,7 +96,7 @@ static double uniform(void) {
 }
 
 /* ------------------------------------------------------------------ */
-/* The scene of seed 000: Table 1, densities from Table 2, section 4    */
+/* The scene of Persson2015: Table 1, densities from Table 2, section 4    */
 /* ------------------------------------------------------------------ */
 
 typedef struct {
@@ -787,8 +787,8 @@ static void progress(const char *name, const char *phase, const scene *s, double
 /* ------------------------------------------------------------------ */
 
 static void usage(void) {
-    printf("die_compaction: seed 000 confined compression through demcontact.h\n"
-           "  --case NAME          mcc-p (default), mcc-np, lac-p, lac-np (seed 000, Table 1)\n"
+    printf("die_compaction: Persson2015 confined compression through demcontact.h\n"
+           "  --case NAME          mcc-p (default), mcc-np, lac-p, lac-np (Persson2015, Table 1)\n"
            "  --particles N        number of particles (default: Table 1)\n"
            "  --die-diameter D     m (default 11.3e-3)\n"
            "  --mass-scale S       inertia factor in compression (default 1e7)\n"
@@ -994,7 +994,7 @@ int main(int argc, char **argv) {
         return 2;
     }
     /* Header: key=value pairs (read by examples/die_compaction_figures.rs). */
-    fprintf(csv, "# die compaction (seed 000) case=%s particles=%d radius_m=%g hardness_pa=%g bulk_modulus_pa=%g "
+    fprintf(csv, "# die compaction (Persson2015) case=%s particles=%d radius_m=%g hardness_pa=%g bulk_modulus_pa=%g "
                  "porosity=%g density_kg_m3=%g\n",
             o.mat->name, s->n, s->R, o.mat->hardness, o.mat->bulk_modulus, o.mat->porosity, o.mat->density);
     fprintf(csv, "# die_diameter_m=%g die_planes=%d mass_scale=%g settle_scale=%g punch_speed_m_s=%g dt_factor=%g "

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The die-compaction demo of seed 000 (sections 4-5), end to end:
+# The die-compaction demo of Persson2015 (sections 4-5), end to end:
 #   1. builds libdemcontact.a (cargo build --release -p demcontact-capi);
 #   2. compiles the C host demo/die_compaction.c against include/demcontact.h;
 #   3. runs the four cases of Table 1 and the mass-scaling check of MCC (P),

@@ -1,5 +1,5 @@
 //! From a target bulk response to contact parameters: the Voigt relations
-//! (seed 002) give k_n and k_t for a target Young's modulus and Poisson
+//! (TriaxialVoigt) give k_n and k_t for a target Young's modulus and Poisson
 //! ratio of a granular assembly with a given packing; then a stable time
 //! step for the linear spring-dashpot, and the restitution and contact
 //! duration a chosen damping fraction gives.
@@ -18,7 +18,7 @@ use demcontact::Error;
 
 /// Fraction of the critical step actually used: several contacts per
 /// particle stiffen it, so stay well below one contact's limit (0.1 to 0.2
-/// is common practice, seed 001 sec. 3.2).
+/// is common practice, Persson2013 sec. 3.2).
 const SAFETY: f64 = 0.2;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -56,7 +56,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let back = moduli(&packing, s.normal, s.tangential)?;
     let groups = predicted_groups(s.tangential / s.normal)?;
-    println!("\ncontact stiffness (Voigt, seed 002 Eqs. 17, 22):");
+    println!("\ncontact stiffness (Voigt, TriaxialVoigt Eqs. 17, 22):");
     println!("  k_n = {:.6e} N/m", s.normal);
     println!(
         "  k_t = {:.6e} N/m  (k_t / k_n = {:.4})",

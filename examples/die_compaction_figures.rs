@@ -1,4 +1,4 @@
-//! Figures and comparison numbers of the die-compaction demo (seed 000,
+//! Figures and comparison numbers of the die-compaction demo (Persson2015,
 //! sections 4 and 5, Figs. 7 and 8) from the CSVs the C host
 //! `demo/die_compaction.c` writes; `demo/run.sh` runs both.
 //!
@@ -9,7 +9,7 @@
 //! - `docs/die_compaction_pressure.svg`: punch pressure against bed height,
 //!   the zero-porosity heights as dotted vertical lines (cf. Fig. 7);
 //! - `docs/die_compaction_coordination.svg`: mean coordination number
-//!   against bed height, with the seed's 4.5 and 9 (cf. Fig. 8);
+//!   against bed height, with Persson2015's 4.5 and 9 (cf. Fig. 8);
 //! - `docs/die_compaction_regimes.svg`: the fraction of particles in each
 //!   regime of the model;
 //! - `docs/die_compaction_scaling.svg`: pressure and kinetic energy / work
@@ -216,7 +216,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         .fold(f64::MAX, f64::min);
     let x_range = (h_min - 0.2).max(0.0)..(h_max + 0.1);
 
-    // Pressure against bed height (cf. seed Fig. 7).
+    // Pressure against bed height (cf. Persson2015 Fig. 7).
     {
         let root =
             SVGBackend::new("docs/die_compaction_pressure.svg", (900, 640)).into_drawing_area();
@@ -228,7 +228,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             .fold(0.0, f64::max);
         let mut chart = ChartBuilder::on(&root)
             .caption(
-                "Die compaction, seed 000 scene: upper punch pressure (DEM through demcontact.h)",
+                "Die compaction, Persson2015 scene: upper punch pressure (DEM through demcontact.h)",
                 ("sans-serif", 19),
             )
             .margin(15)
@@ -260,7 +260,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         note.present()?;
     }
 
-    // Coordination number against bed height (cf. seed Fig. 8).
+    // Coordination number against bed height (cf. Persson2015 Fig. 8).
     {
         let root =
             SVGBackend::new("docs/die_compaction_coordination.svg", (900, 640)).into_drawing_area();
@@ -299,7 +299,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         ))?;
         legend(&mut chart)?;
         note.draw(&Text::new(
-            "dashed: 4.5 (jamming, seed 000 sec. 5.2); dotted: 9 (incipient elastic)",
+            "dashed: 4.5 (jamming, Persson2015 sec. 5.2); dotted: 9 (incipient elastic)",
             (80, 8),
             ("sans-serif", 14),
         ))?;

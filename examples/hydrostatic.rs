@@ -1,5 +1,5 @@
 //! Hydrostatic loading of one particle with the extended truncated-sphere
-//! model, for the four parameter sets of seed 000, Table 1.
+//! model, for the four parameter sets of Persson2015, Table 1.
 //!
 //! Six equal contacts at distance `r` from the centre, a cubic Voronoi cell
 //! of side `2 r` (volume `8 r^3`, face area `4 r^2`), engineering strain
@@ -16,7 +16,7 @@ use demcontact::truncated_sphere::{
 use plotters::prelude::*;
 use std::fmt::Write as _;
 
-/// Seed 000, Table 1: name, R_p0 (m), H (Pa), kappa (Pa), phi_0.
+/// Persson2015, Table 1: name, R_p0 (m), H (Pa), kappa (Pa), phi_0.
 const TABLE1: [(&str, f64, f64, f64, f64); 4] = [
     ("MCC (P)", 0.469e-3, 97.9e6, 6.25e9, 0.105),
     ("MCC (NP)", 0.469e-3, 97.9e6, 6.25e9, 0.0),
@@ -120,7 +120,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .fold(0.0, f64::max);
     let mut chart = ChartBuilder::on(&root)
         .caption(
-            "Extended truncated-sphere model, hydrostatic loading (seed 000, Table 1)",
+            "Extended truncated-sphere model, hydrostatic loading (Persson2015, Table 1)",
             ("sans-serif", 20),
         )
         .margin(15)

@@ -330,12 +330,12 @@
 #define DC_TS_CAPACITY 32
 
 /**
- * Seed value of `dc_ts_spec.alpha`.
+ * Published value of `dc_ts_spec.alpha`.
  */
 #define DC_TS_SEED_ALPHA 5.0
 
 /**
- * Seed value of `dc_ts_spec.beta`.
+ * Published value of `dc_ts_spec.beta`.
  */
 #define DC_TS_SEED_BETA 3.0
 
@@ -829,7 +829,7 @@ typedef struct dc_wall_f32 {
 typedef struct dc_packing {
   /**
    * Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
-   * seed 002 Eq. 25), > 0.
+   * TriaxialVoigt Eq. 25), > 0.
    */
   double coordination_number;
   /**
@@ -838,7 +838,7 @@ typedef struct dc_packing {
   double porosity;
   /**
    * Particle radius `r` (m), > 0 (the mean radius for a polydisperse
-   * packing, as in seed 002).
+   * packing, as in TriaxialVoigt).
    */
   double radius;
 } dc_packing;
@@ -855,7 +855,7 @@ typedef struct dc_packing {
 typedef struct dc_packing_f32 {
   /**
    * Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
-   * seed 002 Eq. 25), > 0.
+   * TriaxialVoigt Eq. 25), > 0.
    */
   float coordination_number;
   /**
@@ -864,7 +864,7 @@ typedef struct dc_packing_f32 {
   float porosity;
   /**
    * Particle radius `r` (m), > 0 (the mean radius for a polydisperse
-   * packing, as in seed 002).
+   * packing, as in TriaxialVoigt).
    */
   float radius;
 } dc_packing_f32;
@@ -942,7 +942,7 @@ typedef struct dc_contact_stiffness_f32 {
 } dc_contact_stiffness_f32;
 
 /**
- * The dimensionless groups of seed 002 Eqs. 33-36.
+ * The dimensionless groups of TriaxialVoigt Eqs. 33-36.
  *
  * With `a = n_c (1 - e) k_n / (pi r)` (Pa):
  * `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
@@ -950,8 +950,8 @@ typedef struct dc_contact_stiffness_f32 {
  * `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
  * `bulk = 1`, `shear = (2 + 3x) / 10`.
  *
- * Source: the seed's text gives Eqs. 33-36 in full (their symbols
- * survived); nothing here is reconstructed. The seed introduces them to put
+ * Source: TriaxialVoigt's text gives Eqs. 33-36 in full (their symbols
+ * survived); nothing here is reconstructed. TriaxialVoigt introduces them to put
  * assemblies of different coordination number and porosity on one diagram.
  */
 typedef struct dc_dimensionless_groups {
@@ -974,7 +974,7 @@ typedef struct dc_dimensionless_groups {
 } dc_dimensionless_groups;
 
 /**
- * The dimensionless groups of seed 002 Eqs. 33-36.
+ * The dimensionless groups of TriaxialVoigt Eqs. 33-36.
  *
  * With `a = n_c (1 - e) k_n / (pi r)` (Pa):
  * `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
@@ -982,8 +982,8 @@ typedef struct dc_dimensionless_groups {
  * `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
  * `bulk = 1`, `shear = (2 + 3x) / 10`.
  *
- * Source: the seed's text gives Eqs. 33-36 in full (their symbols
- * survived); nothing here is reconstructed. The seed introduces them to put
+ * Source: TriaxialVoigt's text gives Eqs. 33-36 in full (their symbols
+ * survived); nothing here is reconstructed. TriaxialVoigt introduces them to put
  * assemblies of different coordination number and porosity on one diagram.
  */
 typedef struct dc_dimensionless_groups_f32 {
@@ -1917,7 +1917,7 @@ typedef struct dc_ts_params_f32 {
 } dc_ts_params_f32;
 
 /**
- * Every derived value of a prepared parameter set (seed 000).
+ * Every derived value of a prepared parameter set (Persson2015).
  */
 typedef struct dc_ts_derived {
   /**
@@ -2483,7 +2483,7 @@ enum dc_status dc_model_evaluate_walls(const struct dc_model *model, const struc
 enum dc_status dc_model_evaluate_walls_f32(const struct dc_model_f32 *model, const struct dc_bodies_f32 *i, const struct dc_wall_f32 *walls, size_t n_walls, size_t n, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, size_t *bad_index);
 
 /**
- * Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
+ * Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (TriaxialVoigt Eq. 7).
  *
  * - `damping_fraction`: fraction of critical damping zeta, in [0, 1).
  * - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
@@ -2551,7 +2551,7 @@ enum dc_status dc_linear_contact_duration(double stiffness, double effective_mas
 enum dc_status dc_linear_contact_duration_f32(float stiffness, float effective_mass, float damping_fraction, float *out);
 
 /**
- * Cundall-Strack critical step `2 sqrt(m / k)` of an undamped linear spring (seed 001 sec. 3.2).
+ * Cundall-Strack critical step `2 sqrt(m / k)` of an undamped linear spring (Persson2013 sec. 3.2).
  *
  * - `mass`: particle mass m (kg), > 0.
  * - `stiffness`: contact stiffness k (N/m), > 0.
@@ -2574,7 +2574,7 @@ enum dc_status dc_timestep_cundall_strack(double mass, double stiffness, double 
 enum dc_status dc_timestep_cundall_strack_f32(float mass, float stiffness, float *out);
 
 /**
- * Tsuji et al.'s step `T / 10`, `T = 2 pi sqrt(m / k)` (seed 001 sec. 3.2).
+ * Tsuji et al.'s step `T / 10`, `T = 2 pi sqrt(m / k)` (Persson2013 sec. 3.2).
  *
  * - `mass`: particle mass m (kg), > 0.
  * - `stiffness`: contact stiffness k (N/m), > 0.
@@ -2597,7 +2597,7 @@ enum dc_status dc_timestep_tsuji(double mass, double stiffness, double *out);
 enum dc_status dc_timestep_tsuji_f32(float mass, float stiffness, float *out);
 
 /**
- * Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (seed 001 sec. 3.2).
+ * Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (Persson2013 sec. 3.2).
  *
  * - `radius`: particle radius R (m), > 0.
  * - `density`: density rho (kg/m^3), > 0.
@@ -2624,7 +2624,7 @@ enum dc_status dc_timestep_rayleigh_f32(float radius, float density, float young
 
 /**
  * Packing of `contacts` contacts between `particles` equal spheres of
- * radius `radius` in a volume `volume` (seed 002 Eqs. 20, 21, 25):
+ * radius `radius` in a volume `volume` (TriaxialVoigt Eqs. 20, 21, 25):
  * coordination number `2 contacts / particles`, porosity
  * `1 - particles (4/3) pi radius^3 / volume`.
  *
@@ -2652,7 +2652,7 @@ enum dc_status dc_packing_from_counts_f32(size_t contacts, size_t particles, flo
 
 /**
  * Voigt elastic moduli of an isotropic packing of equal spheres with
- * linear contacts (seed 002 Eqs. 17, 22-24):
+ * linear contacts (TriaxialVoigt Eqs. 17, 22-24):
  * `K = n_c (1 - e) k_n / (6 pi r)`,
  * `G = n_c (1 - e) (2 k_n + 3 k_t) / (20 pi r)`,
  * `E = n_c (1 - e) k_n (2 k_n + 3 k_t) / (2 pi r (4 k_n + k_t))`,
@@ -2742,7 +2742,7 @@ enum dc_status dc_voigt_stiffness_from_bulk_shear(const struct dc_packing *packi
 enum dc_status dc_voigt_stiffness_from_bulk_shear_f32(const struct dc_packing_f32 *packing, float bulk_modulus, float shear_modulus, struct dc_contact_stiffness_f32 *out);
 
 /**
- * The dimensionless groups of seed 002 Eqs. 33-36 of moduli (measured or
+ * The dimensionless groups of TriaxialVoigt Eqs. 33-36 of moduli (measured or
  * from `dc_voigt_moduli`) with normal stiffness k_n, `a = n_c (1 - e) k_n /
  * (pi r)`: `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`,
  * `shear = 2 G / a`. Compare with `dc_voigt_predicted_groups`.
@@ -2770,7 +2770,7 @@ enum dc_status dc_voigt_dimensionless_groups_f32(const struct dc_packing_f32 *pa
 
 /**
  * Voigt prediction of the groups of `dc_voigt_dimensionless_groups`
- * (right-hand sides of seed 002 Eqs. 33-36) for `x = k_t / k_n`:
+ * (right-hand sides of TriaxialVoigt Eqs. 33-36) for `x = k_t / k_n`:
  * `(2 + 3x) / (4 + x)`, `(1 - x) / (4 + x)`, `1`, `(2 + 3x) / 10`.
  *
  * - `stiffness_ratio`: x, >= 0.
@@ -2912,7 +2912,7 @@ enum dc_status dc_timestep_hertz_local(double effective_modulus, double effectiv
 enum dc_status dc_timestep_hertz_local_f32(float effective_modulus, float effective_radius, float effective_mass, float overlap, float damping_fraction, float *out);
 
 /**
- * Heckel transform `ln(1 / (1 - D))` of a relative density (seed 001 Eq. 11).
+ * Heckel transform `ln(1 / (1 - D))` of a relative density (Persson2013 Eq. 11).
  *
  * - `relative_density`: D, in (0, 1).
  * - `out`: the transform.
@@ -2952,7 +2952,7 @@ enum dc_status dc_heckel_density(double slope, double intercept, double pressure
 enum dc_status dc_heckel_density_f32(float slope, float intercept, float pressure, float *out);
 
 /**
- * Degree of compression `C = (h0 - h) / h0` (seed 001 Eq. 12).
+ * Degree of compression `C = (h0 - h) / h0` (Persson2013 Eq. 12).
  *
  * - `initial_height`: h0 (m), > 0.
  * - `height`: h (m), >= 0.
@@ -2973,7 +2973,7 @@ enum dc_status dc_degree_of_compression_f32(float initial_height, float height, 
 
 /**
  * Degree of compression of the Kawakita model, `C = a b P / (1 + b P)`
- * (seed 001 Eq. 12).
+ * (Persson2013 Eq. 12).
  *
  * - `a`: in (0, 1].
  * - `b`: (1/Pa), > 0.
@@ -2994,7 +2994,7 @@ enum dc_status dc_kawakita_compression(double a, double b, double pressure, doub
 enum dc_status dc_kawakita_compression_f32(float a, float b, float pressure, float *out);
 
 /**
- * Heckel fit (seed 001 Eq. 11): least squares of `ln(1 / (1 - D))` on P
+ * Heckel fit (Persson2013 Eq. 11): least squares of `ln(1 / (1 - D))` on P
  * over the points with `p_min <= P <= p_max`; slope K, intercept A, yield
  * pressure 1/K, standard errors, R^2.
  *
@@ -3025,7 +3025,7 @@ enum dc_status dc_heckel_fit_density(const double *pressure, size_t pressure_len
 enum dc_status dc_heckel_fit_density_f32(const float *pressure, size_t pressure_len, const float *relative_density, size_t relative_density_len, float p_min, float p_max, struct dc_heckel_fit_f32 *out);
 
 /**
- * Heckel fit (seed 001 Eq. 11) from bed heights, with `D = h_s / h`.
+ * Heckel fit (Persson2013 Eq. 11) from bed heights, with `D = h_s / h`.
  *
  * - `pressure`, `pressure_len`: P_i (Pa).
  * - `height`, `height_len`: bed heights h_i (m), > h_s in range.
@@ -3055,7 +3055,7 @@ enum dc_status dc_heckel_fit_height(const double *pressure, size_t pressure_len,
 enum dc_status dc_heckel_fit_height_f32(const float *pressure, size_t pressure_len, const float *height, size_t height_len, float solid_height, float p_min, float p_max, struct dc_heckel_fit_f32 *out);
 
 /**
- * Kawakita fit (seed 001 Eqs. 12-13): least squares of `P / C` on P,
+ * Kawakita fit (Persson2013 Eqs. 12-13): least squares of `P / C` on P,
  * `C = (h0 - h) / h0`, over the points with `p_min <= P <= p_max` and
  * `P > 0`; a, b, the line, standard errors, R^2.
  *
@@ -3087,7 +3087,7 @@ enum dc_status dc_kawakita_fit_height(const double *pressure, size_t pressure_le
 enum dc_status dc_kawakita_fit_height_f32(const float *pressure, size_t pressure_len, const float *height, size_t height_len, float initial_height, float p_min, float p_max, struct dc_kawakita_fit_f32 *out);
 
 /**
- * Kawakita fit (seed 001 Eqs. 12-13) from relative densities, with
+ * Kawakita fit (Persson2013 Eqs. 12-13) from relative densities, with
  * `C = 1 - D0 / D`.
  *
  * - `pressure`, `pressure_len`: P_i (Pa).
@@ -3142,7 +3142,7 @@ enum dc_status dc_thornton_ning_yield_velocity(double effective_modulus, double 
 enum dc_status dc_thornton_ning_yield_velocity_f32(float effective_modulus, float yield_pressure, float effective_radius, float effective_mass, float *out);
 
 /**
- * Restitution of a head-on Thornton-Ning impact (closed form, MODEL.md TN):
+ * Restitution of a head-on Thornton-Ning impact (closed form, docs/REFERENCES.md TN):
  * with `r = v_y / v_i`,
  * `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2/6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`;
  * 1 for `v_i <= v_y`. Assumes no maximal plastic overlap is reached.
@@ -3554,7 +3554,7 @@ enum dc_status dc_model_evaluate_wall_f32(const struct dc_model_f32 *model, cons
 
 /**
  * Validates `spec` and prepares the truncated-sphere parameters of one
- * particle type (every derived value of seed 000 computed once).
+ * particle type (every derived value of Persson2015 computed once).
  *
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
  * `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
@@ -3615,7 +3615,7 @@ enum dc_status dc_ts_state_reset_f32(struct dc_ts_state_f32 *state);
 
 /**
  * Pass 1 for one particle: truncated-sphere radius, mean pressure and the
- * force estimate of each of its `n = distances_len` contacts (seed 000,
+ * force estimate of each of its `n = distances_len` contacts (Persson2015,
  * Eqs. 1-13). `n <= DC_TS_CAPACITY`.
  *
  * - `distances[i]`: distance r_i (m) from the centre to contact i's plane

@@ -1,5 +1,5 @@
 //! Critical damping and the restitution <-> damping-fraction maps of the
-//! linear spring-dashpot (seed 002 Eqs. 5-7; seed 001 Eqs. 3-4).
+//! linear spring-dashpot (TriaxialVoigt Eqs. 5-7; Persson2013 Eqs. 3-4).
 //!
 //! For two rigid bodies of effective mass `m*` joined by a spring `k` and a
 //! dashpot `c = zeta c_cr`, `c_cr = 2 sqrt(m* k)`, the free oscillation is
@@ -72,7 +72,7 @@ mod tests {
 
     fn checks<T: Real>(tol: f64) {
         let rel = |a: T, b: f64| ((a.to_f64() - b) / b).abs();
-        // MODEL.md L check values.
+        // docs/REFERENCES.md L check values.
         let z = damping_fraction_from_restitution(T::c(0.5)).unwrap();
         assert!(rel(z, 0.2154538) < tol, "{z:?}");
         let e = restitution_from_damping_fraction(T::c(0.1)).unwrap();

@@ -16,7 +16,7 @@
 //! - [`damping`]: critical damping and restitution maps.
 //! - [`contact`]: composition of laws into a model, per-contact history.
 //! - [`truncated_sphere`]: the extended truncated-sphere model with Voronoi
-//!   extension for confined compression at high relative density (seed 000):
+//!   extension for confined compression at high relative density (Persson2015):
 //!   prepared particle parameters, per-particle state and pass, pair step.
 //! - [`voronoi`]: one particle's Voronoi or radical (power) cell by plane
 //!   clipping, with walls, and the linearised volume update.

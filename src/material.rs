@@ -1,5 +1,5 @@
 //! Elastic constants of the contacting bodies and the effective moduli of a
-//! pair (MODEL.md Notation; seed 001 Eqs. 5 and 8).
+//! pair (docs/REFERENCES.md Notation; Persson2013 Eqs. 5 and 8).
 //!
 //! - shear modulus `G = E / (2 (1 + nu))`;
 //! - effective Young's modulus
@@ -64,7 +64,7 @@ impl<T: Real> ElasticMaterial<T> {
 }
 
 /// Effective Young's modulus `E* = 1 / ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)`
-/// (Pa) of two materials (MODEL.md Notation). Finite and positive for
+/// (Pa) of two materials (docs/REFERENCES.md Notation). Finite and positive for
 /// validated materials.
 #[inline]
 #[must_use]
@@ -73,7 +73,7 @@ pub fn effective_youngs_modulus<T: Real>(i: &ElasticMaterial<T>, j: &ElasticMate
 }
 
 /// Effective shear modulus `G* = 1 / ((2 - nu_i)/G_i + (2 - nu_j)/G_j)` (Pa)
-/// of two materials (MODEL.md Notation), the modulus of the
+/// of two materials (docs/REFERENCES.md Notation), the modulus of the
 /// Mindlin-Deresiewicz stiffness `k_t = 8 G* sqrt(R* delta)`.
 #[inline]
 #[must_use]
@@ -103,7 +103,7 @@ mod tests {
 
     fn checks<T: Real>(tol: f64) {
         let rel = |a: T, b: f64| ((a.to_f64() - b) / b).abs();
-        // MODEL.md M: E = 1e9, nu = 0.3 for both bodies.
+        // docs/REFERENCES.md M: E = 1e9, nu = 0.3 for both bodies.
         let m = ElasticMaterial::new(T::c(1e9), T::c(0.3)).unwrap();
         assert!(rel(m.shear_modulus(), 1e9 / 2.6) < tol);
         assert!(rel(effective_shear_modulus(&m, &m), 1.1312217e8) < tol);

@@ -159,7 +159,7 @@ fn hertz_head_on_duration_and_restitution() {
         demcontact::geometry::effective_mass(a.mass, b.mass),
     );
     let dmax = law.max_overlap(r_star, m_star, v).unwrap();
-    // MODEL.md H: t_c = 2.9432752 delta_max / v.
+    // docs/REFERENCES.md H: t_c = 2.9432752 delta_max / v.
     let tc = 2.9432752 * dmax / v;
     assert!(rel(law.contact_duration(r_star, m_star, v).unwrap(), tc) < 1e-15);
     let out = collide(&hertz_only(law), a, Some(b), None, tc / 4000.0, 0.0);

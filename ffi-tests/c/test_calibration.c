@@ -1,6 +1,6 @@
 /*
  * Calibration helpers through the C ABI: Voigt relations, time steps,
- * Heckel and Kawakita fits. Check values of MODEL.md V, B, TS, H, round
+ * Heckel and Kawakita fits. Check values of docs/REFERENCES.md V, B, TS, H, round
  * trips, fits of synthetic data, and a bad-input table for every entry
  * point of the family, in both precisions.
  *
@@ -80,7 +80,7 @@ static int F(calibration_suite)(void) {
     REAL x, p[NPTS], d[NPTS], h[NPTS];
     size_t i;
 
-    /* ---- Voigt: MODEL.md V check values */
+    /* ---- Voigt: docs/REFERENCES.md V check values */
     pk.coordination_number = 6;
     pk.porosity = (REAL)0.4;
     pk.radius = (REAL)1e-3;
@@ -133,7 +133,7 @@ static int F(calibration_suite)(void) {
     CHECK_CLOSE(bad_pk.coordination_number, 6, TOL);
     CHECK_CLOSE(bad_pk.porosity, 0.4, 10 * TOL);
 
-    /* ---- Time steps: MODEL.md TS and H check values */
+    /* ---- Time steps: docs/REFERENCES.md TS and H check values */
     CHECK_STATUS(F(dc_timestep_linear_critical)((REAL)1e-3, (REAL)1e4, 0, &x), DC_STATUS_OK);
     CHECK_CLOSE(x, 6.324555e-4, TOL);
     CHECK_STATUS(F(dc_timestep_linear_critical)((REAL)1e-3, (REAL)1e4, (REAL)0.1, &x),
@@ -152,7 +152,7 @@ static int F(calibration_suite)(void) {
                  DC_STATUS_OK);
     CHECK_CLOSE(x, sqrt(32.0 / 15.0) * 1.544502e-4, TOL);
 
-    /* ---- Compression: MODEL.md B check values */
+    /* ---- Compression: docs/REFERENCES.md B check values */
     CHECK_STATUS(F(dc_heckel_transform)((REAL)0.8, &x), DC_STATUS_OK);
     CHECK_CLOSE(x, 1.6094379, TOL);
     CHECK_STATUS(F(dc_kawakita_compression)((REAL)0.5, (REAL)1e-7, (REAL)1e7, &x), DC_STATUS_OK);
@@ -188,7 +188,7 @@ static int F(calibration_suite)(void) {
     CHECK_CLOSE(kf.intercept, 2e7, FIT_TOL);
     CHECK(kf.points == NPTS);
 
-    /* ---- Thornton-Ning: MODEL.md TN check values (E* = 1e9, p_y = 1e8,
+    /* ---- Thornton-Ning: docs/REFERENCES.md TN check values (E* = 1e9, p_y = 1e8,
      * R* = 1e-3; m* = 1e-3) */
     {
         REAL vy, r, py;

@@ -1,11 +1,11 @@
 /*
  * Hydrostatic loading of one particle with the extended truncated-sphere
- * model (seed 000), through the public header only, for the four parameter
- * sets of the seed's Table 1, in double and single precision.
+ * model (Persson2015), through the public header only, for the four parameter
+ * sets of Persson2015's Table 1, in double and single precision.
  *
  * Six contacts at distance r, a cubic Voronoi cell of side 2 r (volume
  * 8 r^3, face area 4 r^2), engineering strain 1 - r / R_p0 from 0 to 30 %.
- * Checks: the MODEL.md check values, equal and finite non-negative forces,
+ * Checks: the docs/REFERENCES.md T check values, equal and finite non-negative forces,
  * a monotone curve, the regime switches where the closed forms put them
  * (V1, X_c at r_c, the face cap near r_m, V2), float within 1e-4 of double
  * (plus the float resolution of r near first contact), the pair step, and
@@ -70,7 +70,7 @@ static void check_row(const row *w) {
     CHECK_STATUS(dc_ts_state_reset(&state), DC_STATUS_OK);
     CHECK_STATUS(dc_ts_state_reset_f32(&state32), DC_STATUS_OK);
 
-    /* MODEL.md T check values (MCC rows). */
+    /* docs/REFERENCES.md T check values (MCC rows). */
     if (w->radius == 0.469e-3) {
         CHECK_CLOSE(d.v1 / d.solid_volume, 1.109648, 5e-7);
         CHECK_CLOSE(d.v2 / d.solid_volume, 0.953008, 5e-7);

@@ -189,7 +189,7 @@ pub fn law_f32_error(law: Law, origin: Vec3<f64>, same_inputs: bool) -> LawError
     e
 }
 
-/// The truncated-sphere parameters of the report: MCC (P) of seed 000,
+/// The truncated-sphere parameters of the report: MCC (P) of Persson2015,
 /// Table 1.
 #[must_use]
 pub fn ts_params<T: Real>() -> Params<T> {

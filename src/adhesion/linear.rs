@@ -1,9 +1,9 @@
-//! Linear reversible adhesion with a cut-off separation (seed 001
-//! sec. 3.2.1, "granular Bond number"; MODEL.md CO).
+//! Linear reversible adhesion with a cut-off separation (Persson2013
+//! sec. 3.2.1, "granular Bond number"; docs/REFERENCES.md CO).
 //!
-//! **Reconstructed**: seed 001 gives only the ingredients (a cohesive
+//! **Reconstructed**: Persson2013 gives only the ingredients (a cohesive
 //! stiffness, a cut-off distance, the Bond number `Bo = F_c,max / (m g)`).
-//! MODEL.md rebuilds the law as: an attraction of constant magnitude `f_0`
+//! docs/REFERENCES.md CO rebuilds the law as: an attraction of constant magnitude `f_0`
 //! while the surfaces touch (`delta > 0`), falling linearly with the
 //! surface separation `s = -delta` as `f_0 - k_c s` up to the cut-off
 //! `s_c = f_0 / k_c`, zero beyond:
@@ -115,7 +115,7 @@ mod tests {
 
     fn checks<T: Real>(tol: f64) {
         let rel = |a: T, b: f64| ((a.to_f64() - b) / b).abs();
-        // MODEL.md CO: Bo = 10, m = 1e-6 kg, g = 9.81, k_c = 1 N/m:
+        // docs/REFERENCES.md CO: Bo = 10, m = 1e-6 kg, g = 9.81, k_c = 1 N/m:
         // f_0 = 9.81e-5 N, s_c = 9.81e-5 m, force at s_c/2 = 4.905e-5 N.
         let law =
             LinearAdhesion::from_bond_number(T::c(10.0), T::c(1e-6), T::c(9.81), T::ONE).unwrap();

@@ -1,5 +1,5 @@
 //! Adhesion (cohesion) laws: an attraction between surfaces in contact and
-//! across a small gap (MODEL.md CO).
+//! across a small gap (docs/REFERENCES.md CO).
 //!
 //! An adhesion law reports its interaction range
 //! ([`crate::contact::AdhesionLaw::range`]): the host's neighbour search

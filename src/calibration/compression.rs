@@ -1,20 +1,20 @@
-//! Bulk compression analysis: Heckel and Kawakita (seed 001 Eqs. 11-13).
+//! Bulk compression analysis: Heckel and Kawakita (Persson2013 Eqs. 11-13).
 //!
 //! A compression curve is a series of points `(P_i, h_i)` (punch pressure,
 //! bed height) or `(P_i, D_i)` (pressure, relative density = solid volume /
 //! bed volume). The caller passes the series as slices; nothing is
 //! allocated and nothing is kept.
 //!
-//! - **Heckel** (seed 001 Eq. 11): `ln(1 / (1 - D)) = K P + A`. `K` (1/Pa)
+//! - **Heckel** (Persson2013 Eq. 11): `ln(1 / (1 - D)) = K P + A`. `K` (1/Pa)
 //!   is the Heckel parameter, `1 / K` the yield pressure; `A` reflects
 //!   densification by particle rearrangement. The fit is ordinary least
 //!   squares of `y = ln(1 / (1 - D))` on `P`.
-//! - **Kawakita** (seed 001 Eqs. 12-13): the degree of compression
+//! - **Kawakita** (Persson2013 Eqs. 12-13): the degree of compression
 //!   `C = (h0 - h) / h0 = a b P / (1 + b P)`; `a` is the maximal degree of
 //!   compression (related to the initial porosity), `1 / b` (Pa) the
 //!   pressure at which `C = a / 2`. The fit is ordinary least squares of the
 //!   seed's linear form `P / C = P / a + 1 / (a b)` on `P` (slope `1 / a`,
-//!   intercept `1 / (a b)`), as the seed and common practice do; this
+//!   intercept `1 / (a b)`), as Persson2013 and common practice do; this
 //!   weights the points unequally (the low-pressure points, where `C` is
 //!   small, carry most of the scatter of `P / C`), which is why the range
 //!   matters.
@@ -44,7 +44,7 @@
 use crate::error::{finite, positive, Error};
 use crate::real::Real;
 
-/// Heckel transform `ln(1 / (1 - D))` of a relative density `D` (seed 001
+/// Heckel transform `ln(1 / (1 - D))` of a relative density `D` (Persson2013
 /// Eq. 11).
 ///
 /// Domain: `0 < D < 1`. `Err(OutOfDomain)` outside (`D >= 1` is a fully
@@ -71,7 +71,7 @@ pub fn heckel_density<T: Real>(slope: T, intercept: T, pressure: T) -> Result<T,
     crate::error::finite_result(T::ONE - (-(k * p + a)).exp())
 }
 
-/// Degree of compression `C = (h0 - h) / h0` (seed 001 Eq. 12; engineering
+/// Degree of compression `C = (h0 - h) / h0` (Persson2013 Eq. 12; engineering
 /// strain of the bed) from the initial bed height `h0` (m, > 0) and the bed
 /// height `h` (m, >= 0). Negative when the bed has expanded (`h > h0`).
 ///
@@ -84,7 +84,7 @@ pub fn degree_of_compression<T: Real>(initial_height: T, height: T) -> Result<T,
 }
 
 /// Degree of compression of the Kawakita model, `C = a b P / (1 + b P)`
-/// (seed 001 Eq. 12), for `a` in `(0, 1]`, `b` (1/Pa, > 0), `P` (Pa, >= 0).
+/// (Persson2013 Eq. 12), for `a` in `(0, 1]`, `b` (1/Pa, > 0), `P` (Pa, >= 0).
 ///
 /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` outside the domains.
 /// When `b P` overflows the result is its limit `a`.
@@ -295,7 +295,7 @@ fn heckel_from_line<T: Real>(line: Line<T>) -> Result<HeckelFit<T>, Error> {
     })
 }
 
-/// Heckel fit (seed 001 Eq. 11) of a series of pressures `P_i` (Pa) and
+/// Heckel fit (Persson2013 Eq. 11) of a series of pressures `P_i` (Pa) and
 /// relative densities `D_i` over the points with `p_min <= P_i <= p_max`
 /// (Pa).
 ///
@@ -317,7 +317,7 @@ pub fn heckel_fit_density<T: Real>(
     heckel_from_line(line)
 }
 
-/// Heckel fit (seed 001 Eq. 11) of a series of pressures `P_i` (Pa) and
+/// Heckel fit (Persson2013 Eq. 11) of a series of pressures `P_i` (Pa) and
 /// bed heights `h_i` (m), with `D_i = h_s / h_i`. The solid height `h_s`
 /// (m, > 0) is the height of the bed at zero porosity: powder mass /
 /// (true density x die cross-section).
@@ -371,7 +371,7 @@ fn kawakita_from_line<T: Real>(line: Line<T>) -> Result<KawakitaFit<T>, Error> {
     })
 }
 
-/// Kawakita fit (seed 001 Eqs. 12-13) of a series of pressures `P_i` (Pa)
+/// Kawakita fit (Persson2013 Eqs. 12-13) of a series of pressures `P_i` (Pa)
 /// and bed heights `h_i` (m) with initial bed height `h0` (m, > 0), over
 /// the points with `p_min <= P_i <= p_max` (Pa) and `P_i > 0` (the linear
 /// form is undefined at `P = 0`, where `C = 0`; such points are skipped).
@@ -402,7 +402,7 @@ pub fn kawakita_fit_height<T: Real>(
     kawakita_from_line(line)
 }
 
-/// Kawakita fit (seed 001 Eqs. 12-13) of a series of pressures `P_i` (Pa)
+/// Kawakita fit (Persson2013 Eqs. 12-13) of a series of pressures `P_i` (Pa)
 /// and relative densities `D_i`, with the initial relative density `D0` (in
 /// `(0, 1)`): the bed height is inversely proportional to the relative
 /// density, so `C = 1 - D0 / D`. Points as in [`kawakita_fit_height`].
@@ -474,7 +474,7 @@ mod tests {
     const N: usize = 40;
 
     fn closed_forms<T: Real>(tol: f64) {
-        // MODEL.md B check values.
+        // docs/REFERENCES.md B check values.
         assert!(rel(heckel_transform(T::c(0.8)).unwrap(), 1.6094379) < tol);
         assert!(
             rel(
@@ -614,7 +614,7 @@ mod tests {
     }
 
     fn kawakita_recovery<T: Real>(exact_tol: f64) {
-        // a = 0.5, b = 0.1 MPa^-1 (the MODEL.md B check), h0 = 10 mm.
+        // a = 0.5, b = 0.1 MPa^-1 (the docs/REFERENCES.md B check), h0 = 10 mm.
         let (a, b, h0) = (0.5, 0.1e-6, 10e-3);
         let p = pressures::<T>();
         let c_of = |pi: f64| a * b * pi / (1.0 + b * pi);

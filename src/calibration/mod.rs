@@ -1,13 +1,13 @@
 //! Helpers a DEM user needs around the laws, before and after a run:
 //!
 //! - [`voigt`]: contact stiffnesses for a target bulk response and back
-//!   (Voigt micro-macro relations, seed 002);
-//! - [`timestep`]: stable time steps for each law (seed 001 sec. 3.2 and
+//!   (Voigt micro-macro relations, TriaxialVoigt);
+//! - [`timestep`]: stable time steps for each law (Persson2013 sec. 3.2 and
 //!   the stability of the explicit integrators);
 //! - [`restitution`]: restitution of a head-on impact for the normal laws
 //!   and the inverse maps to their dissipation parameters;
 //! - [`compression`]: Heckel and Kawakita analysis of a compression curve
-//!   (seed 001 Eqs. 11-13).
+//!   (Persson2013 Eqs. 11-13).
 //!
 //! `docs/CALIBRATION.md` describes them together, with their domains and
 //! what each assumes.

@@ -11,7 +11,7 @@
 //! [`crate::normal::hertz`], where those maps live; the Thornton-Ning law
 //! calls the closed form written here.
 //!
-//! Thornton-Ning (MODEL.md TN; Thornton 1997, J. Appl. Mech. 64, 383): an
+//! Thornton-Ning (docs/REFERENCES.md TN; Thornton 1997, J. Appl. Mech. 64, 383): an
 //! elastic-perfectly plastic head-on impact at relative speed `v_i` above
 //! the yield speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` rebounds
 //! with, for `r = v_y / v_i`,
@@ -31,7 +31,7 @@ use crate::error::{non_negative, positive, Error};
 use crate::real::Real;
 
 /// Restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped
-/// linear spring-dashpot with damping fraction `zeta` (seed 002 Eq. 7):
+/// linear spring-dashpot with damping fraction `zeta` (TriaxialVoigt Eq. 7):
 /// [`crate::damping::restitution_from_damping_fraction`], whose domain and
 /// errors it shares (`0 <= zeta < 1`).
 ///
@@ -77,7 +77,7 @@ pub fn hertz_tsuji_alpha<T: Real>(restitution: T) -> Result<T, Error> {
 }
 
 /// Yield speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` (m/s) of the
-/// Thornton-Ning law (MODEL.md TN): the head-on impact speed below which
+/// Thornton-Ning law (docs/REFERENCES.md TN): the head-on impact speed below which
 /// the contact stays elastic, for effective modulus `E*` (Pa), yield
 /// pressure `p_y` (Pa), effective radius `R*` (m) and mass `m*` (kg).
 ///
@@ -258,10 +258,10 @@ mod tests {
     }
 
     fn checks<T: Real>(tol: f64, round_trip: f64) {
-        // MODEL.md L through the linear entries.
+        // docs/REFERENCES.md L through the linear entries.
         assert!(rel(linear(T::c(0.1)).unwrap(), 0.7292476) < tol);
         assert!(rel(linear_damping_fraction(T::c(0.5)).unwrap(), 0.2154538) < tol);
-        // MODEL.md TN: v_i = 10 v_y gives e = 0.6585583.
+        // docs/REFERENCES.md TN: v_i = 10 v_y gives e = 0.6585583.
         assert!(
             rel(
                 thornton_ning_from_speed_ratio(T::c(0.1)).unwrap(),

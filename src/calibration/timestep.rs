@@ -1,7 +1,7 @@
-//! Time-step estimates (seed 001 sec. 3.2), one for each law.
+//! Time-step estimates (Persson2013 sec. 3.2), one for each law.
 //!
 //! Each returns a characteristic time; unless it says otherwise the host
-//! multiplies it by a safety fraction of its choosing (seed 001 and common
+//! multiplies it by a safety fraction of its choosing (Persson2013 and common
 //! practice: 0.1 to 0.2 of the Rayleigh or Cundall-Strack step), since each
 //! estimate looks at one contact of one particle, while a particle in a
 //! packing has several contacts in series and parallel.
@@ -77,7 +77,7 @@ pub fn rayleigh<T: Real>(
 /// Critical step of the linear spring-dashpot integrated explicitly,
 /// `dt_crit = (2 / omega0) (sqrt(1 + zeta^2) - zeta)` (s),
 /// `omega0 = sqrt(k / m*)`, for stiffness `k` (N/m), effective mass `m*`
-/// (kg) and damping fraction `zeta` (MODEL.md L; the classical stability
+/// (kg) and damping fraction `zeta` (docs/REFERENCES.md L; the classical stability
 /// limit of the central-difference scheme with viscous damping, e.g.
 /// Belytschko, Liu & Moran, *Nonlinear Finite Elements*, sec. 6.2).
 ///
@@ -111,7 +111,7 @@ pub fn linear_critical<T: Real>(
 
 /// Maximal overlap of a head-on elastic Hertz impact at relative normal
 /// speed `v` (m/s), `delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)` (m)
-/// (MODEL.md H, from energy conservation with seed 001 Eq. 5), for
+/// (docs/REFERENCES.md H, from energy conservation with Persson2013 Eq. 5), for
 /// effective modulus `E*` (Pa), radius `R*` (m) and mass `m*` (kg).
 ///
 /// Computed as `R* (15 (m* / R*^3) (v^2 / E*) / 16)^(2/5)`, whose factors
@@ -133,7 +133,7 @@ pub fn hertz_max_overlap<T: Real>(
 }
 
 /// Duration of a head-on elastic Hertz impact at relative normal speed `v`
-/// (m/s), `t_c = 2.9432752 delta_max / v` (s) (MODEL.md H), with
+/// (m/s), `t_c = 2.9432752 delta_max / v` (s) (docs/REFERENCES.md H), with
 /// `delta_max` from [`hertz_max_overlap`]. (The constant is
 /// `2 Gamma(2/5) Gamma(1/2) / ((5/2) Gamma(9/10))`, twice the time integral
 /// of the approach from 0 to `delta_max`.)
@@ -216,7 +216,7 @@ pub fn hertz_local<T: Real>(
 
 /// Maximal overlap (m) of a head-on Thornton-Ning impact at relative
 /// normal speed `v` (m/s), from energy balance on the loading curve
-/// (MODEL.md TN) for effective modulus `E*` (Pa), yield pressure `p_y`
+/// (docs/REFERENCES.md TN) for effective modulus `E*` (Pa), yield pressure `p_y`
 /// (Pa), effective radius `R*` (m) and mass `m*` (kg).
 ///
 /// In units of the yield overlap `delta_y = (pi p_y / (2 E*))^2 R*` and of
@@ -304,7 +304,7 @@ mod tests {
 
     fn checks<T: Real>(tol: f64) {
         let rel = |a: T, b: f64| ((a.to_f64() - b) / b).abs();
-        // MODEL.md TS check values.
+        // docs/REFERENCES.md TS check values.
         let cs = cundall_strack(T::c(1e-3), T::c(1e4)).unwrap();
         assert!(rel(cs, 6.324555e-4) < tol, "{cs:?}");
         let ts = tsuji(T::c(1e-3), T::c(1e4)).unwrap();
@@ -394,7 +394,7 @@ mod tests {
             linear_critical(T::c(f64::NAN), T::ONE, T::ZERO),
             Err(Error::NonFinite)
         );
-        // MODEL.md H: E* = 1e8, R* = 1e-3, m* = 1e-3, v = 1.
+        // docs/REFERENCES.md H: E* = 1e8, R* = 1e-3, m* = 1e-3, v = 1.
         let (e, r, m) = (T::c(1e8), T::c(1e-3), T::c(1e-3));
         let d = hertz_max_overlap(e, r, m, T::ONE).unwrap();
         assert!(rel(d, 1.544502e-4) < tol, "{d:?}");
@@ -437,7 +437,7 @@ mod tests {
         );
     }
 
-    /// The loading work of the Thornton-Ning curve (MODEL.md TN),
+    /// The loading work of the Thornton-Ning curve (docs/REFERENCES.md TN),
     /// integrated numerically up to `thornton_ning_max_overlap`, is the
     /// kinetic energy of the impact.
     #[test]

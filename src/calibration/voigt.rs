@@ -1,8 +1,8 @@
 //! Voigt micro-macro relations for an isotropic assembly of equal spheres
-//! (seed 002 Eqs. 16-25, 33-36).
+//! (TriaxialVoigt Eqs. 16-25, 33-36).
 //!
 //! Under Voigt's kinematic hypothesis (every contact follows the uniform
-//! macroscopic strain, seed 002 Eq. 10) an isotropic packing of equal
+//! macroscopic strain, TriaxialVoigt Eq. 10) an isotropic packing of equal
 //! spheres of radius `r`, porosity `e` and coordination number
 //! `n_c = 2 N_c / N_p` (Eq. 25), with linear contacts of normal stiffness
 //! `k_n` and tangential stiffness `k_t`, has the elastic moduli (Eqs. 17,
@@ -15,12 +15,12 @@
 //! nu = (k_n - k_t) / (4 k_n + k_t)
 //! ```
 //!
-//! What the relations assume (seed 002 sec. 3): sticking contacts (no
+//! What the relations assume (TriaxialVoigt sec. 3): sticking contacts (no
 //! sliding), force interaction only (no rolling or twisting moments),
-//! equal radii (for a polydisperse packing the seed uses the arithmetic mean
+//! equal radii (for a polydisperse packing TriaxialVoigt uses the arithmetic mean
 //! radius), an isotropic contact distribution. Voigt's hypothesis
 //! over-constrains the particles, so `E`, `K` and `G` are upper estimates;
-//! the seed's simulations come closer to them the higher the coordination
+//! TriaxialVoigt's simulations come closer to them the higher the coordination
 //! number. Use the inverse ([`stiffness_from_youngs_poisson`],
 //! [`stiffness_from_bulk_shear`]) as a starting point of a calibration, not
 //! as its result.
@@ -43,12 +43,12 @@ use crate::real::Real;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Packing<T> {
     /// Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
-    /// seed 002 Eq. 25), > 0.
+    /// TriaxialVoigt Eq. 25), > 0.
     pub coordination_number: T,
     /// Porosity `e` (void volume / total volume), in `[0, 1)`.
     pub porosity: T,
     /// Particle radius `r` (m), > 0 (the mean radius for a polydisperse
-    /// packing, as in seed 002).
+    /// packing, as in TriaxialVoigt).
     pub radius: T,
 }
 
@@ -68,7 +68,7 @@ impl<T: Real> Packing<T> {
         })
     }
 
-    /// A packing from counts (seed 002 Eqs. 20, 21, 25): `N_c` contacts
+    /// A packing from counts (TriaxialVoigt Eqs. 20, 21, 25): `N_c` contacts
     /// between `N_p` particles of radius `r` (m) in a volume `V` (m^3).
     /// `n_c = 2 N_c / N_p`, `e = 1 - N_p (4/3) pi r^3 / V`.
     ///
@@ -100,7 +100,7 @@ impl<T: Real> Packing<T> {
         Self::new(coordination_number, T::ONE - solid, radius)
     }
 
-    /// The common factor `n_c (1 - e) / (pi r)` (1/m) of seed 002 Eqs.
+    /// The common factor `n_c (1 - e) / (pi r)` (1/m) of TriaxialVoigt Eqs.
     /// 22-24.
     #[inline]
     #[must_use]
@@ -137,7 +137,7 @@ pub struct ElasticModuli<T> {
     pub shear_modulus: T,
 }
 
-/// The dimensionless groups of seed 002 Eqs. 33-36.
+/// The dimensionless groups of TriaxialVoigt Eqs. 33-36.
 ///
 /// With `a = n_c (1 - e) k_n / (pi r)` (Pa):
 /// `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
@@ -145,8 +145,8 @@ pub struct ElasticModuli<T> {
 /// `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
 /// `bulk = 1`, `shear = (2 + 3x) / 10`.
 ///
-/// Source: the seed's text gives Eqs. 33-36 in full (their symbols
-/// survived); nothing here is reconstructed. The seed introduces them to put
+/// Source: TriaxialVoigt's text gives Eqs. 33-36 in full (their symbols
+/// survived); nothing here is reconstructed. TriaxialVoigt introduces them to put
 /// assemblies of different coordination number and porosity on one diagram.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -161,7 +161,7 @@ pub struct DimensionlessGroups<T> {
     pub shear: T,
 }
 
-/// Voigt moduli `E, nu, K, G` (seed 002 Eqs. 17, 22-24) of a packing with
+/// Voigt moduli `E, nu, K, G` (TriaxialVoigt Eqs. 17, 22-24) of a packing with
 /// contact stiffnesses `k_n` (N/m, > 0) and `k_t` (N/m, >= 0).
 ///
 /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `k_n <= 0`,
@@ -282,7 +282,7 @@ pub fn stiffness_from_bulk_shear<T: Real>(
     })
 }
 
-/// The dimensionless groups of seed 002 Eqs. 33-36 (left-hand sides) of
+/// The dimensionless groups of TriaxialVoigt Eqs. 33-36 (left-hand sides) of
 /// moduli `E, nu, K, G` (measured in a simulation, or from [`moduli`]) of a
 /// packing with normal stiffness `k_n` (N/m, > 0).
 ///
@@ -312,7 +312,7 @@ pub fn dimensionless_groups<T: Real>(
 }
 
 /// The Voigt prediction of the dimensionless groups (right-hand sides of
-/// seed 002 Eqs. 33-36) for a stiffness ratio `x = k_t / k_n` (>= 0):
+/// TriaxialVoigt Eqs. 33-36) for a stiffness ratio `x = k_t / k_n` (>= 0):
 /// `((2 + 3x) / (4 + x), (1 - x) / (4 + x), 1, (2 + 3x) / 10)`.
 ///
 /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `x < 0`.
@@ -359,7 +359,7 @@ mod tests {
     }
 
     fn checks<T: Real>(tol: f64, round_trip: f64) {
-        // MODEL.md V check values.
+        // docs/REFERENCES.md V check values.
         let p = Packing::new(T::c(6.0), T::c(0.4), T::c(1e-3)).unwrap();
         let m = moduli(&p, T::c(1e5), T::c(5e4)).unwrap();
         assert!(rel(m.bulk_modulus, 1.909859e7) < tol, "{m:?}");
@@ -489,7 +489,7 @@ mod tests {
         assert!(rel(p.coordination_number, 6.0) < tol);
         assert!(rel(p.porosity, 0.4) < 10.0 * tol, "{p:?}");
         assert_eq!(p.radius, T::c(r));
-        // Seed 002 Eqs. 16, 18, 19 in N_c, V form agree with Eqs. 22-24.
+        // TriaxialVoigt Eqs. 16, 18, 19 in N_c, V form agree with Eqs. 22-24.
         let m = moduli(&p, T::c(1e5), T::c(5e4)).unwrap();
         let (kn, kt) = (1e5, 5e4);
         let c = 4.0 * 3000.0 * r * r / (3.0 * v);

@@ -46,7 +46,7 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
     Ok(unsafe { core::slice::from_raw_parts(ptr, len) })
 }
 
-/// Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
+/// Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (TriaxialVoigt Eq. 7).
 ///
 /// - `damping_fraction`: fraction of critical damping zeta, in [0, 1).
 /// - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
@@ -172,7 +172,7 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
     }
 }
 
-/// Cundall-Strack critical step `2 sqrt(m / k)` of an undamped linear spring (seed 001 sec. 3.2).
+/// Cundall-Strack critical step `2 sqrt(m / k)` of an undamped linear spring (Persson2013 sec. 3.2).
 ///
 /// - `mass`: particle mass m (kg), > 0.
 /// - `stiffness`: contact stiffness k (N/m), > 0.
@@ -215,7 +215,7 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
     }
 }
 
-/// Tsuji et al.'s step `T / 10`, `T = 2 pi sqrt(m / k)` (seed 001 sec. 3.2).
+/// Tsuji et al.'s step `T / 10`, `T = 2 pi sqrt(m / k)` (Persson2013 sec. 3.2).
 ///
 /// - `mass`: particle mass m (kg), > 0.
 /// - `stiffness`: contact stiffness k (N/m), > 0.
@@ -242,7 +242,7 @@ pub unsafe extern "C" fn dc_timestep_tsuji_f32(mass: f32, stiffness: f32, out: *
     unsafe { output(out, || crate::calibration::timestep::tsuji(mass, stiffness)) }
 }
 
-/// Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (seed 001 sec. 3.2).
+/// Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (Persson2013 sec. 3.2).
 ///
 /// - `radius`: particle radius R (m), > 0.
 /// - `density`: density rho (kg/m^3), > 0.
@@ -293,7 +293,7 @@ pub unsafe extern "C" fn dc_timestep_rayleigh_f32(
 }
 
 /// Packing of `contacts` contacts between `particles` equal spheres of
-/// radius `radius` in a volume `volume` (seed 002 Eqs. 20, 21, 25):
+/// radius `radius` in a volume `volume` (TriaxialVoigt Eqs. 20, 21, 25):
 /// coordination number `2 contacts / particles`, porosity
 /// `1 - particles (4/3) pi radius^3 / volume`.
 ///
@@ -345,7 +345,7 @@ pub unsafe extern "C" fn dc_packing_from_counts_f32(
 }
 
 /// Voigt elastic moduli of an isotropic packing of equal spheres with
-/// linear contacts (seed 002 Eqs. 17, 22-24):
+/// linear contacts (TriaxialVoigt Eqs. 17, 22-24):
 /// `K = n_c (1 - e) k_n / (6 pi r)`,
 /// `G = n_c (1 - e) (2 k_n + 3 k_t) / (20 pi r)`,
 /// `E = n_c (1 - e) k_n (2 k_n + 3 k_t) / (2 pi r (4 k_n + k_t))`,
@@ -501,7 +501,7 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_bulk_shear_f32(
     }
 }
 
-/// The dimensionless groups of seed 002 Eqs. 33-36 of moduli (measured or
+/// The dimensionless groups of TriaxialVoigt Eqs. 33-36 of moduli (measured or
 /// from `dc_voigt_moduli`) with normal stiffness k_n, `a = n_c (1 - e) k_n /
 /// (pi r)`: `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`,
 /// `shear = 2 G / a`. Compare with `dc_voigt_predicted_groups`.
@@ -551,7 +551,7 @@ pub unsafe extern "C" fn dc_voigt_dimensionless_groups_f32(
 }
 
 /// Voigt prediction of the groups of `dc_voigt_dimensionless_groups`
-/// (right-hand sides of seed 002 Eqs. 33-36) for `x = k_t / k_n`:
+/// (right-hand sides of TriaxialVoigt Eqs. 33-36) for `x = k_t / k_n`:
 /// `(2 + 3x) / (4 + x)`, `(1 - x) / (4 + x)`, `1`, `(2 + 3x) / 10`.
 ///
 /// - `stiffness_ratio`: x, >= 0.
@@ -869,7 +869,7 @@ pub unsafe extern "C" fn dc_timestep_hertz_local_f32(
     }
 }
 
-/// Heckel transform `ln(1 / (1 - D))` of a relative density (seed 001 Eq. 11).
+/// Heckel transform `ln(1 / (1 - D))` of a relative density (Persson2013 Eq. 11).
 ///
 /// - `relative_density`: D, in (0, 1).
 /// - `out`: the transform.
@@ -935,7 +935,7 @@ pub unsafe extern "C" fn dc_heckel_density_f32(
     }
 }
 
-/// Degree of compression `C = (h0 - h) / h0` (seed 001 Eq. 12).
+/// Degree of compression `C = (h0 - h) / h0` (Persson2013 Eq. 12).
 ///
 /// - `initial_height`: h0 (m), > 0.
 /// - `height`: h (m), >= 0.
@@ -976,7 +976,7 @@ pub unsafe extern "C" fn dc_degree_of_compression_f32(
 }
 
 /// Degree of compression of the Kawakita model, `C = a b P / (1 + b P)`
-/// (seed 001 Eq. 12).
+/// (Persson2013 Eq. 12).
 ///
 /// - `a`: in (0, 1].
 /// - `b`: (1/Pa), > 0.
@@ -1011,7 +1011,7 @@ pub unsafe extern "C" fn dc_kawakita_compression_f32(
     unsafe { output(out, || compression::kawakita_compression(a, b, pressure)) }
 }
 
-/// Heckel fit (seed 001 Eq. 11): least squares of `ln(1 / (1 - D))` on P
+/// Heckel fit (Persson2013 Eq. 11): least squares of `ln(1 / (1 - D))` on P
 /// over the points with `p_min <= P <= p_max`; slope K, intercept A, yield
 /// pressure 1/K, standard errors, R^2.
 ///
@@ -1080,7 +1080,7 @@ pub unsafe extern "C" fn dc_heckel_fit_density_f32(
     }
 }
 
-/// Heckel fit (seed 001 Eq. 11) from bed heights, with `D = h_s / h`.
+/// Heckel fit (Persson2013 Eq. 11) from bed heights, with `D = h_s / h`.
 ///
 /// - `pressure`, `pressure_len`: P_i (Pa).
 /// - `height`, `height_len`: bed heights h_i (m), > h_s in range.
@@ -1152,7 +1152,7 @@ pub unsafe extern "C" fn dc_heckel_fit_height_f32(
     }
 }
 
-/// Kawakita fit (seed 001 Eqs. 12-13): least squares of `P / C` on P,
+/// Kawakita fit (Persson2013 Eqs. 12-13): least squares of `P / C` on P,
 /// `C = (h0 - h) / h0`, over the points with `p_min <= P <= p_max` and
 /// `P > 0`; a, b, the line, standard errors, R^2.
 ///
@@ -1226,7 +1226,7 @@ pub unsafe extern "C" fn dc_kawakita_fit_height_f32(
     }
 }
 
-/// Kawakita fit (seed 001 Eqs. 12-13) from relative densities, with
+/// Kawakita fit (Persson2013 Eqs. 12-13) from relative densities, with
 /// `C = 1 - D0 / D`.
 ///
 /// - `pressure`, `pressure_len`: P_i (Pa).
@@ -1357,7 +1357,7 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity_f32(
     }
 }
 
-/// Restitution of a head-on Thornton-Ning impact (closed form, MODEL.md TN):
+/// Restitution of a head-on Thornton-Ning impact (closed form, docs/REFERENCES.md TN):
 /// with `r = v_y / v_i`,
 /// `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2/6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`;
 /// 1 for `v_i <= v_y`. Assumes no maximal plastic overlap is reached.

@@ -1,4 +1,4 @@
-//! C ABI: the extended truncated-sphere model (`dc_ts_*`, seed 000).
+//! C ABI: the extended truncated-sphere model (`dc_ts_*`, Persson2015).
 //!
 //! A C host fills a `dc_ts_spec` per particle type and calls
 //! `dc_ts_prepare` once; keeps one `dc_ts_state` per particle (set with
@@ -32,9 +32,9 @@ use crate::truncated_sphere::{
 /// `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
 pub const DC_TS_CAPACITY: usize = 32;
 const _: () = assert!(DC_TS_CAPACITY == CAPACITY);
-/// Seed value of `dc_ts_spec.alpha`.
+/// Published value of `dc_ts_spec.alpha`.
 pub const DC_TS_SEED_ALPHA: f64 = 5.0;
-/// Seed value of `dc_ts_spec.beta`.
+/// Published value of `dc_ts_spec.beta`.
 pub const DC_TS_SEED_BETA: f64 = 3.0;
 /// `dc_ts_spec.voronoi`: Eq. 2 pressure from the cell volume and the
 /// face-area cap (default).
@@ -158,7 +158,7 @@ pub struct dc_ts_state_f32 {
     pub opaque: [u64; DC_TS_STATE_WORDS],
 }
 
-/// Every derived value of a prepared parameter set (seed 000).
+/// Every derived value of a prepared parameter set (Persson2015).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct dc_ts_derived {
@@ -617,7 +617,7 @@ unsafe fn distances_c<T: Real>(
 }
 
 /// Validates `spec` and prepares the truncated-sphere parameters of one
-/// particle type (every derived value of seed 000 computed once).
+/// particle type (every derived value of Persson2015 computed once).
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`),
@@ -699,7 +699,7 @@ pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> S
 }
 
 /// Pass 1 for one particle: truncated-sphere radius, mean pressure and the
-/// force estimate of each of its `n = distances_len` contacts (seed 000,
+/// force estimate of each of its `n = distances_len` contacts (Persson2015,
 /// Eqs. 1-13). `n <= DC_TS_CAPACITY`.
 ///
 /// - `distances[i]`: distance r_i (m) from the centre to contact i's plane

@@ -1,5 +1,5 @@
-//! Hertz normal force with optional viscous damping (seed 001 Eq. 5;
-//! MODEL.md H).
+//! Hertz normal force with optional viscous damping (Persson2013 Eq. 5;
+//! docs/REFERENCES.md H).
 //!
 //! Elastic part: `F_e = (4/3) E* sqrt(R*) delta^(3/2) = (4/3) E* a delta`,
 //! with `a = sqrt(R* delta)` the Hertz contact radius (m). The total force is
@@ -27,7 +27,7 @@
 //! [`restitution_from_alpha`], with inverses [`alpha_from_restitution`] and
 //! [`damping_fraction_from_restitution`].
 //!
-//! **Design choice** (as for the linear law, MODEL.md L): near the end of a
+//! **Design choice** (as for the linear law, docs/REFERENCES.md L): near the end of a
 //! damped impact the dashpot makes the total force attractive;
 //! [`Hertz::clamp`] chooses between keeping that and clamping the total at
 //! zero. The restitution maps take the same choice as an argument; Tsuji's
@@ -189,7 +189,7 @@ impl<T: Real> Hertz<T> {
 
     /// Largest overlap of an undamped head-on impact at relative speed `v`
     /// (m/s): `delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)` (m)
-    /// (MODEL.md H), with this law's `E*`:
+    /// (docs/REFERENCES.md H), with this law's `E*`:
     /// [`crate::calibration::timestep::hertz_max_overlap`], whose domain
     /// (`R*, m*, v > 0`) and errors it shares.
     pub fn max_overlap(
@@ -207,7 +207,7 @@ impl<T: Real> Hertz<T> {
     }
 
     /// Duration of an undamped head-on impact at relative speed `v` (m/s):
-    /// `t_c = 2.9432752 delta_max / v` (s) (MODEL.md H), with this law's
+    /// `t_c = 2.9432752 delta_max / v` (s) (docs/REFERENCES.md H), with this law's
     /// `E*`: [`crate::calibration::timestep::hertz_contact_duration`], whose
     /// domain (`R*, m*, v > 0`) and errors it shares.
     pub fn contact_duration(
@@ -410,7 +410,7 @@ mod tests {
     }
 
     fn checks<T: Real>(tol: f64) {
-        // MODEL.md H: E* = 1e8, R* = 1e-3, delta = 1e-5: F = 0.1333333 N.
+        // docs/REFERENCES.md H: E* = 1e8, R* = 1e-3, delta = 1e-5: F = 0.1333333 N.
         let law = Hertz::new(T::c(1e8), HertzDamping::None, false).unwrap();
         let f = law.force(T::c(1e-5), T::ZERO, T::c(1e-3), T::c(1e-3));
         assert!(rel(f.to_f64(), 0.1333333) < tol, "{f:?}");

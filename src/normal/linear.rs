@@ -1,9 +1,9 @@
-//! Linear spring-dashpot normal force (seed 002 Eqs. 1-7; seed 001 Eqs. 3-4).
+//! Linear spring-dashpot normal force (TriaxialVoigt Eqs. 1-7; Persson2013 Eqs. 3-4).
 //!
 //! `F_n = k_n delta + c_n v_n`, `c_n = zeta 2 sqrt(m* k_n)`, for
 //! `delta > 0`; zero otherwise. `zeta` is the fraction of critical damping.
 //!
-//! **Design choice** (MODEL.md L): near the end of a collision the dashpot
+//! **Design choice** (docs/REFERENCES.md L): near the end of a collision the dashpot
 //! can make the total force attractive. [`LinearSpringDashpot::clamp`]
 //! chooses between keeping that (unclamped: the closed-form restitution and
 //! duration of [`crate::damping`] hold exactly) and clamping the total force

@@ -1,5 +1,5 @@
 //! Thornton-Ning truncated Hertz law for elastic-perfectly plastic spheres,
-//! with a maximal plastic overlap (seed 001 Eqs. 6-7 and 14; MODEL.md TN;
+//! with a maximal plastic overlap (Persson2013 Eqs. 6-7 and 14; docs/REFERENCES.md TN;
 //! Thornton & Ning 1998, Powder Technol. 99, 154).
 //!
 //! With yield pressure `p_y` and effective modulus `E*`:
@@ -25,14 +25,14 @@
 //!
 //! ## Maximal plastic overlap (**reconstructed**)
 //!
-//! Seed 001 (sec. 6.3.1, Eq. 14, whose symbols the extracted text lost)
+//! Persson2013 (sec. 6.3.1, Eq. 14, whose symbols the extracted text lost)
 //! stops plastic deformation at a maximal plastic overlap
 //! `delta_pl,max`: once the largest overlap reaches it, the unloading curve
 //! is frozen there, and every later state, loading included, follows that
 //! curve elastically (the elastic deformation of the compact). The law takes
 //! `delta_pl,max` as a parameter; [`max_plastic_overlap_from_packing`] gives
-//! the seed's relation for a particle against a confining surface,
-//! `1 - delta_pl,max / R = phi_s phi_f`, as MODEL.md reconstructs it.
+//! Persson2013's relation for a particle against a confining surface,
+//! `1 - delta_pl,max / R = phi_s phi_f`, as docs/REFERENCES.md TN reconstructs it.
 //!
 //! ## History
 //!
@@ -157,7 +157,7 @@ impl<T: Real> ThorntonNing<T> {
 
     /// Radius of curvature `R_p = (4 E* / (3 F_p)) ((2 F_p + F_y) /
     /// (2 pi p_y))^(3/2)` (m) of the contact unloaded from the force `F_p`
-    /// (N, >= F_y) (MODEL.md TN). For reference: the force evaluation uses
+    /// (N, >= F_y) (docs/REFERENCES.md TN). For reference: the force evaluation uses
     /// the equivalent form of the module docs.
     #[must_use]
     pub fn plastic_radius(&self, plastic_force: T, effective_radius: T) -> T {
@@ -201,7 +201,7 @@ impl<T: Real> ThorntonNing<T> {
     }
 
     /// Impact speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` (m/s) below
-    /// which a head-on impact stays elastic (MODEL.md TN), with this law's
+    /// which a head-on impact stays elastic (docs/REFERENCES.md TN), with this law's
     /// `E*` and `p_y`: [`crate::calibration::restitution::thornton_ning_yield_velocity`]
     /// (written so that f32 does not overflow), whose domain (`R*, m* > 0`)
     /// and errors it shares.
@@ -216,7 +216,7 @@ impl<T: Real> ThorntonNing<T> {
 
     /// Coefficient of restitution of a head-on impact at relative speed
     /// `v_i` (m/s), closed form (Thornton 1997, J. Appl. Mech. 64, 383;
-    /// MODEL.md TN), with this law's `E*` and `p_y`:
+    /// docs/REFERENCES.md TN), with this law's `E*` and `p_y`:
     /// [`crate::calibration::restitution::thornton_ning`]; 1 for
     /// `v_i <= v_y`. Exact for this law without maximal plastic overlap (or
     /// with one the impact does not reach): a test checks it against the
@@ -252,8 +252,8 @@ impl<T: Real> NormalLaw<T> for ThorntonNing<T> {
 /// fraction `phi_s` of the particle and the filling fraction `phi_f` of the
 /// bed (about 0.52 for a simple cubic arrangement).
 ///
-/// **Reconstructed**: seed 001 Eq. 14 lost its symbols in extraction;
-/// MODEL.md rebuilds it as `1 - delta_pl,max / R = phi_s phi_f`. For a pair
+/// **Reconstructed**: Persson2013 Eq. 14 lost its symbols in extraction;
+/// docs/REFERENCES.md TN rebuilds it as `1 - delta_pl,max / R = phi_s phi_f`. For a pair
 /// of particles the caller decides how the two particles' limits combine
 /// (e.g. their sum, each particle flattening by its own limit).
 ///
@@ -289,7 +289,7 @@ mod tests {
     }
 
     fn checks<T: Real>(tol: f64) {
-        // MODEL.md TN: E* = 1e9, p_y = 1e8, R* = 1e-3.
+        // docs/REFERENCES.md TN: E* = 1e9, p_y = 1e8, R* = 1e-3.
         let law = ThorntonNing::new(T::c(1e9), T::c(1e8), None).unwrap();
         let r = T::c(1e-3);
         let dy = law.yield_overlap(r);
@@ -310,7 +310,7 @@ mod tests {
         assert!(rel(f, hertz) < 10.0 * tol);
         assert_eq!(e[1], T::ZERO);
         assert!(rel(law.loading_force(dy, r).to_f64(), 5.167713) < tol);
-        // The unloading curve in the kernel's form equals the MODEL.md form
+        // The unloading curve in the kernel's form equals the docs/REFERENCES.md TN form
         // (4/3) E* sqrt(R_p) (delta - delta_p)^(3/2).
         let d = (dy * T::c(1.3)).to_f64();
         let f = law.force(T::c(d), r, &mut h).to_f64();

@@ -1,5 +1,5 @@
 //! Constant rolling-resistance torque (Zhou, Wright, Yang, Xu & Yu 1999,
-//! Physica A 269, 536; seed 001 Eq. 10; MODEL.md RF).
+//! Physica A 269, 536; Persson2013 Eq. 10; docs/REFERENCES.md RF).
 //!
 //! `M_r = -mu_r |F_n| w_hat`, `w_hat = w_r / |w_r|` the direction of the
 //! rolling rate ([`super::rolling_rate`]), with the rolling friction `mu_r`
@@ -157,7 +157,7 @@ mod tests {
     use super::*;
 
     fn checks<T: Real>(tol: f64) {
-        // MODEL.md RF: mu_r = 1e-5 m, F_n = 10 N, w = (0,0,5):
+        // docs/REFERENCES.md RF: mu_r = 1e-5 m, F_n = 10 N, w = (0,0,5):
         // M_r = (0,0,-1e-4) N m (no regularisation reached: w_0 = 1 rad/s).
         let law =
             ConstantTorque::new(RollingFriction::Length(T::c(1e-5)), T::ONE, T::ZERO).unwrap();

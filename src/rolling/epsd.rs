@@ -1,6 +1,6 @@
 //! Elastic-plastic spring-dashpot (EPSD) rolling resistance (Ai, Chen,
 //! Rotter & Ooi 2011, Powder Technol. 206, 269, their "model type C";
-//! seed 001 Eq. 10; MODEL.md RF).
+//! Persson2013 Eq. 10; docs/REFERENCES.md RF).
 //!
 //! A rotational spring with a stored torque `M_k` (N m), kept by the host
 //! per contact ([`crate::contact::ContactHistory::rolling`]), and a dashpot:
@@ -156,7 +156,7 @@ mod tests {
     use super::*;
 
     fn checks<T: Real>(tol: f64) {
-        // MODEL.md RF: k_n = 1e5, mu_r' = 0.1, R* = 1e-3: k_r = 2.25e-3.
+        // docs/REFERENCES.md RF: k_n = 1e5, mu_r' = 0.1, R* = 1e-3: k_r = 2.25e-3.
         let law = Epsd::new(T::c(0.1), T::c(1e5), T::ZERO, T::ZERO).unwrap();
         let r = T::c(1e-3);
         let kr = law.stiffness(r);

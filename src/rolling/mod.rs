@@ -1,5 +1,5 @@
 //! Rolling-resistance laws: a torque opposing the relative rolling of two
-//! bodies in contact (seed 001 Eq. 10; MODEL.md RF).
+//! bodies in contact (Persson2013 Eq. 10; docs/REFERENCES.md RF).
 //!
 //! Both laws act on the rolling part of the relative rotation rate, its
 //! projection on the tangent plane `w_r = w_rel - (w_rel . n) n`

@@ -1,6 +1,6 @@
 //! Mindlin-Deresiewicz tangential force in the no-slip stiffness form of
 //! Di Renzo & Di Maio (2004, Chem. Eng. Sci. 59, 525), integrated in force
-//! form with a Coulomb limit (seed 001 Eqs. 8-9; MODEL.md M and C).
+//! form with a Coulomb limit (Persson2013 Eqs. 8-9; docs/REFERENCES.md M and C).
 //!
 //! The tangential stiffness follows the Hertz contact radius
 //! `a = sqrt(R* delta)`: `k_t = 8 G* a`. The history is the stored elastic
@@ -33,7 +33,7 @@
 //! overlap is `delta_prev = delta - v_n dt` (exact for a constant approach
 //! rate over the step), and the factor is
 //! `sqrt(delta / delta_prev)` for `v_n < 0`, 1 otherwise. With `rescale = 0`
-//! the stored force is kept as it is (the plain force form of MODEL.md C).
+//! the stored force is kept as it is (the plain force form of docs/REFERENCES.md C).
 
 use crate::contact::TangentialLaw;
 use crate::error::{in_half_open, non_negative, positive, Error};
@@ -164,7 +164,7 @@ mod tests {
     }
 
     fn checks<T: Real>(tol: f64) {
-        // MODEL.md M: E = 1e9, nu = 0.3 for both bodies, R* = 1e-3,
+        // docs/REFERENCES.md M: E = 1e9, nu = 0.3 for both bodies, R* = 1e-3,
         // delta = 1e-5: G* = 1.1312217e8 Pa, k_t = 9.049774e4 N/m.
         let m = ElasticMaterial::new(T::c(1e9), T::c(0.3)).unwrap();
         let g = effective_shear_modulus(&m, &m);
@@ -179,7 +179,7 @@ mod tests {
         let f = law.step(&c, T::ONE, &mut h, T::c(1e-3));
         assert!(rel(f.x.to_f64(), -9.049774e4 * 1e-6) < tol, "{f:?}");
         assert_eq!(f, h);
-        // MODEL.md C in force form: stored force (-2, 0, 0) N, mu = 0.5,
+        // docs/REFERENCES.md C in force form: stored force (-2, 0, 0) N, mu = 0.5,
         // F_n = 1 N: capped to (-0.5, 0, 0), history reproduces it.
         let c0 = contact::<T>(1e-5, 0.0, [0.0; 3]);
         let mut h = Vec3::new(T::c(-2.0), T::ZERO, T::ZERO);
@@ -187,7 +187,7 @@ mod tests {
         assert!((f.x.to_f64() + 0.5).abs() < tol && f.y == T::ZERO && f.z == T::ZERO);
         assert_eq!(h, f);
         // The stored force is turned into the tangent plane, keeping its
-        // length: (3, 0, 4) with n = z -> (5, 0, 0) (MODEL.md C), uncapped.
+        // length: (3, 0, 4) with n = z -> (5, 0, 0) (docs/REFERENCES.md C), uncapped.
         let mut h = Vec3::new(T::c(3e-3), T::ZERO, T::c(4e-3));
         let f = law.step(&c0, T::ONE, &mut h, T::ZERO);
         assert!(rel(f.x.to_f64(), 5e-3) < tol && f.z == T::ZERO);

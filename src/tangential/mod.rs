@@ -1,4 +1,4 @@
-//! Tangential contact laws with a Coulomb limit (seed 002 Eqs. 8-9; seed 001
+//! Tangential contact laws with a Coulomb limit (TriaxialVoigt Eqs. 8-9; Persson2013
 //! Eqs. 8-9), and the two steps they share: rotating the stored history into
 //! the current tangent plane, and the radial return onto the Coulomb cone.
 //!
@@ -14,7 +14,7 @@ use crate::vector::Vec3;
 
 /// Rotates a stored tangential vector `h` (a spring displacement or a stored
 /// force) into the plane orthogonal to the unit normal `n`, keeping its
-/// length (MODEL.md C, step 1):
+/// length (docs/REFERENCES.md C, step 1):
 /// `h <- (h - (h.n) n) |h| / |h - (h.n) n|`.
 ///
 /// Zero stays zero. When `h` is parallel to `n` to within rounding (its
@@ -112,7 +112,7 @@ mod tests {
 
     #[test]
     fn rotation_keeps_length_check_value() {
-        // MODEL.md C: xi = (3,0,4)e-6, n = (0,0,1) -> (5,0,0)e-6.
+        // docs/REFERENCES.md C: xi = (3,0,4)e-6, n = (0,0,1) -> (5,0,0)e-6.
         let r = rotate_into_tangent_plane(Vec3::new(3e-6, 0.0, 4e-6), Vec3::new(0.0, 0.0, 1.0));
         assert!((r.x - 5e-6).abs() < 1e-20 && r.y == 0.0 && r.z == 0.0);
         let r32 =

@@ -1,5 +1,5 @@
 //! Incremental linear tangential spring with Coulomb friction by radial
-//! return (seed 002 Eqs. 8-9; MODEL.md C).
+//! return (TriaxialVoigt Eqs. 8-9; docs/REFERENCES.md C).
 //!
 //! The history is the spring's elastic tangential displacement `xi` (m),
 //! kept by the host per contact. Each step:
@@ -114,7 +114,7 @@ mod tests {
     use super::*;
 
     fn checks<T: Real>(tol: f64) {
-        // MODEL.md C: k_t = 1e4, xi = (1e-4,0,0), mu = 0.5, F_n = 1 N, no
+        // docs/REFERENCES.md C: k_t = 1e4, xi = (1e-4,0,0), mu = 0.5, F_n = 1 N, no
         // damping: F_t = (-0.5,0,0) N and stored xi = (5e-5,0,0).
         let law = CoulombSpring::new(T::c(1e4), T::c(0.5), T::ZERO).unwrap();
         let n = Vec3::new(T::ZERO, T::ZERO, T::ONE);

@@ -1,5 +1,5 @@
-//! The extended truncated-sphere model with Voronoi extension (seed 000,
-//! Eqs. 1-16; MODEL.md section T).
+//! The extended truncated-sphere model with Voronoi extension (Persson2015,
+//! Eqs. 1-16; docs/REFERENCES.md section T).
 //!
 //! A plastically deforming particle with several simultaneous contacts is
 //! approximated as a sphere of radius `R` truncated by one plane per
@@ -12,13 +12,13 @@
 //!
 //! Use:
 //! 1. [`Params::new`] once per particle type ([`Material`], [`Options`]);
-//!    every derived value of the seed is available from it.
+//!    every derived value of Persson2015 is available from it.
 //! 2. One [`ParticleState`] per particle, stored by the host.
 //! 3. Per step, [`particle_pass`] per particle, then [`pair_force`] per
 //!    particle pair (wall contacts need no pair step).
 //!
 //! [`contact_distances`] places the contact plane of two particles
-//! (radical plane by default). [`hydrostatic_load`] evaluates the seed's
+//! (radical plane by default). [`hydrostatic_load`] evaluates Persson2015's
 //! reference case (six equal contacts on a cube cell).
 //!
 //! Units are SI at the interface; inside, lengths are relative to `R_p0`
@@ -50,8 +50,8 @@ pub use radius::{
 use crate::error::Error;
 use crate::real::Real;
 
-/// Hydrostatic (triaxial, equal) loading of one particle, the seed's
-/// reference case (seed 000, Fig. 2): six contacts, all at distance `r`
+/// Hydrostatic (triaxial, equal) loading of one particle, Persson2015's
+/// reference case (Persson2015, Fig. 2): six contacts, all at distance `r`
 /// (m), in a cubic Voronoi cell of side `2 r` (volume `8 r^3`, face area
 /// `4 r^2`). Runs [`particle_pass`] on `state` and returns its output and
 /// the force of one contact (N). Engineering strain is `1 - r / R_p0`.

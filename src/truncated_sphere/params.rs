@@ -1,5 +1,5 @@
 //! Prepared particle parameters of the extended truncated-sphere model
-//! (seed 000, Eqs. 2-5, 12, 14-16): validated once, with every derived
+//! (Persson2015, Eqs. 2-5, 12, 14-16): validated once, with every derived
 //! value computed once.
 //!
 //! The derived values are computed in `f64` (whatever `T` is) and rounded
@@ -12,9 +12,9 @@
 use crate::error::{finite, in_half_open, positive, Error};
 use crate::real::Real;
 
-/// Seed value of the pressure-interpolation exponent alpha (seed 000, sec. 2).
+/// Published value of the pressure-interpolation exponent alpha (Persson2015, sec. 2).
 pub const SEED_ALPHA: f64 = 5.0;
-/// Seed value of the pressure-to-hardness ratio beta at `V2` (seed 000, sec. 2).
+/// Published value of the pressure-to-hardness ratio beta at `V2` (Persson2015, sec. 2).
 pub const SEED_BETA: f64 = 3.0;
 /// Largest accepted alpha. Beyond it `(V1 - V)^alpha` is numerically a step
 /// function; the limit keeps every derived value finite in `f64`.
@@ -32,7 +32,7 @@ pub struct Material<T> {
     pub radius: T,
     /// Initial porosity `phi_0` of the particle (-), in `[0, 1)`.
     pub porosity: T,
-    /// Effective hardness `H` (Pa); the seed uses 0.6 times the
+    /// Effective hardness `H` (Pa); Persson2015 uses 0.6 times the
     /// single-granule hardness.
     pub hardness: T,
     /// Bulk modulus `kappa` of the dense material (Pa).
@@ -44,7 +44,7 @@ pub struct Material<T> {
 }
 
 impl<T: Real> Material<T> {
-    /// A material with the seed's `alpha = 5` and `beta = 3`.
+    /// A material with Persson2015's `alpha = 5` and `beta = 3`.
     #[must_use]
     pub fn new(radius: T, porosity: T, hardness: T, bulk_modulus: T) -> Self {
         Self {
@@ -58,7 +58,7 @@ impl<T: Real> Material<T> {
     }
 }
 
-/// Whether the Voronoi extension is used (seed 000, sec. 2): a scene option.
+/// Whether the Voronoi extension is used (Persson2015, sec. 2): a scene option.
 ///
 /// `On` (default): the mean contact pressure follows the cell volume
 /// (Eq. 2) and each contact area is capped by its Voronoi face area when
@@ -76,9 +76,9 @@ pub enum VoronoiExtension {
 }
 
 /// The truncated-sphere radius when a particle has exactly one contact
-/// (a **design choice**; the seed fixes `Initial`).
+/// (a **design choice**; Persson2015 fixes `Initial`).
 ///
-/// `Initial` (default, seed 000 sec. 2): `R = R_p0`. Simple, but not
+/// `Initial` (default, Persson2015 sec. 2): `R = R_p0`. Simple, but not
 /// continuous with Eq. 10 when the second contact arrives: with the first
 /// contact at `r_1 = 0.9 R_p0` (MCC (NP)), `R` jumps up by 0.23 % and the
 /// first contact's area by 2.4 % when the second plane reaches `R_p0`.
@@ -90,7 +90,7 @@ pub enum VoronoiExtension {
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum SingleContactRadius {
-    /// `R = R_p0` (seed).
+    /// `R = R_p0` (Persson2015).
     #[default]
     Initial = 0,
     /// Root of Eq. 7 with `n_c = 1`.
@@ -108,7 +108,7 @@ pub struct Options {
 }
 
 /// Prepared parameters of one particle type: the inputs, the options and
-/// every derived value of seed 000, computed once.
+/// every derived value of Persson2015, computed once.
 ///
 /// Lengths inside the model are relative to `R_p0` and volumes relative to
 /// `V_s`; the accessors return SI values unless their name says `_ratio`.
@@ -151,7 +151,7 @@ pub struct Params<T> {
     pub(crate) single_contact: u32,
 }
 
-/// Eq. 15 of seed 000: `lambda = 1/(1 - phi_0) - (3 - 2 sqrt 2) -
+/// Eq. 15 of Persson2015: `lambda = 1/(1 - phi_0) - (3 - 2 sqrt 2) -
 /// (pi/6)(3 - sqrt 2)`, the first-order volume-reduction parameter of a
 /// porous particle (dimensionless). Negative for `phi_0` below about
 /// 0.19 %; [`Params`] applies the floor `H / kappa`. Domain `0 <= phi_0 < 1`;
@@ -164,7 +164,7 @@ pub fn lambda_eq15<T: Real>(porosity: T) -> T {
         - T::PI / T::c(6.0) * (T::c(3.0) - sqrt2)
 }
 
-/// Eq. 12 of seed 000: the validity limit of the truncated-sphere shape,
+/// Eq. 12 of Persson2015: the validity limit of the truncated-sphere shape,
 /// `X_c = 16 (9 - 4 sqrt 2 + 3 lambda) / (3 + lambda)^3` (dimensionless),
 /// for `lambda >= 0`.
 #[must_use]
@@ -175,7 +175,7 @@ pub fn validity_limit<T: Real>(lambda: T) -> T {
 
 /// `r_c / R_p0 = (2 / (15 + 3 lambda - 8 sqrt 2))^(1/3)`: the contact
 /// distance at which hydrostatic loading (`n_c = 6`, all `r_i = r`) reaches
-/// `X_c`, i.e. where `R = sqrt(2) r` (seed 000, sec. 2, first term of
+/// `X_c`, i.e. where `R = sqrt(2) r` (Persson2015, sec. 2, first term of
 /// Eq. 16). Dimensionless, for `lambda >= 0`.
 #[must_use]
 pub fn hydrostatic_critical_ratio<T: Real>(lambda: T) -> T {
@@ -298,7 +298,7 @@ impl<T: Real> Params<T> {
         self.radius
     }
 
-    /// Solid volume `V_s = (1 - phi_0) (4/3) pi R_p0^3` (m^3), seed 000 sec. 2.
+    /// Solid volume `V_s = (1 - phi_0) (4/3) pi R_p0^3` (m^3), Persson2015 sec. 2.
     #[must_use]
     pub fn solid_volume(&self) -> T {
         self.solid_volume
@@ -355,7 +355,7 @@ impl<T: Real> Params<T> {
     }
 
     /// The volume-reduction parameter `lambda` used in Eqs. 8, 9 and 12:
-    /// Eq. 15 while it exceeds `H / kappa`, else `H / kappa` (seed 000,
+    /// Eq. 15 while it exceeds `H / kappa`, else `H / kappa` (Persson2015,
     /// end of sec. 2). Dimensionless.
     #[must_use]
     pub fn lambda(&self) -> T {
@@ -427,7 +427,7 @@ impl<T: Real> Params<T> {
 mod tests {
     use super::*;
 
-    /// Seed 000, Table 1.
+    /// Persson2015, Table 1.
     pub(crate) fn mcc<T: Real>(porous: bool) -> Material<T> {
         let phi = if porous { 0.105 } else { 0.0 };
         Material::new(T::c(0.469e-3), T::c(phi), T::c(97.9e6), T::c(6.25e9))
@@ -439,7 +439,7 @@ mod tests {
 
     fn check_values<T: Real>(tol: f64) {
         let p = Params::new(mcc::<T>(true), Options::default()).unwrap();
-        // MODEL.md T checks (7 digits given).
+        // docs/REFERENCES.md T checks (7 digits given).
         assert!(rel(p.lambda().to_f64(), 0.1154297) < 5e-7.max(tol));
         assert!(rel(p.x_c().to_f64(), 1.952207) < 5e-7.max(tol));
         assert!((p.xi().to_f64() - 0.01482).abs() < 5e-6);

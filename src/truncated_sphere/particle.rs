@@ -1,5 +1,5 @@
 //! Per-particle state and the two passes of the extended truncated-sphere
-//! model (seed 000, Eqs. 1, 6-13).
+//! model (Persson2015, Eqs. 1, 6-13).
 //!
 //! Pass 1, [`particle_pass`], runs once per particle per step: from the
 //! particle's contact distances `r_i`, the host's contact ids, the optional
@@ -207,7 +207,7 @@ pub struct ParticleOutput<T> {
 }
 
 /// Pass 1 for one particle: radius, pressure and the force estimate of
-/// each contact (seed 000, Eqs. 1-13).
+/// each contact (Persson2015, Eqs. 1-13).
 ///
 /// Inputs: the prepared `params`, the particle's `state` (updated), its
 /// `contacts`, its Voronoi `cell_volume` V (m^3, finite and `> 0`; ignored
@@ -477,7 +477,7 @@ fn truncated_sphere_radius<T: Real>(
                 Some(radius_closed_form(excess, a, b))
             }
         };
-        // R = R_p0 exactly (gap 0) without contacts or by the seed's rule.
+        // R = R_p0 exactly (gap 0) without contacts or by Persson2015's rule.
         gap = radius.map_or(T::ZERO, |r| polish(&sums, r));
         let added = inside(d, gap) & !mask;
         if added == 0 {
@@ -552,7 +552,7 @@ fn extrapolated_radius<T: Real>(
 }
 
 /// How the two estimates of one contact become one pair force (a **design
-/// choice**, MODEL.md T).
+/// choice**, docs/REFERENCES.md T).
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum CombineRule {
@@ -597,7 +597,7 @@ pub fn pair_force_vectors<T: Real>(
 }
 
 /// Where the contact plane between two particles lies (a **design
-/// choice**, MODEL.md T), for [`contact_distances`].
+/// choice**, docs/REFERENCES.md T), for [`contact_distances`].
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ContactPlane {

@@ -1,5 +1,5 @@
 //! Mean contact pressure as a function of the Voronoi cell volume
-//! (seed 000, Eqs. 2-5).
+//! (Persson2015, Eqs. 2-5).
 
 use super::params::Params;
 use crate::real::Real;

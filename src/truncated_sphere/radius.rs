@@ -1,8 +1,8 @@
-//! Radius of the truncated sphere (seed 000, Eqs. 7-13).
+//! Radius of the truncated sphere (Persson2015, Eqs. 7-13).
 //!
 //! Every function here works in units of the initial radius `R_p0`: a
 //! contact distance is `rho_i = r_i / R_p0`, and `A`, `B`, `R` below are
-//! `A / R_p0`, `B / R_p0^3` and `R / R_p0` of the seed. Eq. 7 is
+//! `A / R_p0`, `B / R_p0^3` and `R / R_p0` of Persson2015. Eq. 7 is
 //! homogeneous (`R ~ r`, `A ~ r`, `B ~ r^3`), so it has the same form in
 //! these units: `2 (n_c - 2) R^3 - A R^2 + B = 0` with
 //! `A = (3 + lambda) sum rho_i` (Eq. 8) and
@@ -18,7 +18,7 @@
 
 use crate::real::Real;
 
-/// `X = 54 (n_c - 2)^2 B / A^3` (seed 000, below Eq. 11), dimensionless,
+/// `X = 54 (n_c - 2)^2 B / A^3` (Persson2015, below Eq. 11), dimensionless,
 /// with `excess = n_c - 2`. `A = 0` gives `+inf` (the radius functions
 /// treat it as `X >= 2`).
 #[inline]
@@ -67,7 +67,7 @@ pub fn radius_closed_form<T: Real>(excess: T, a: T, b: T) -> T {
     a / (T::c(6.0) * excess) * reduced_root(cubic_parameter(excess, a, b))
 }
 
-/// Eq. 11 exactly as the seed writes it,
+/// Eq. 11 exactly as Persson2015 writes it,
 /// `R = Y (2 cos((arccos(X - 1) + pi) / 3) + 1)`, with `X` clamped to
 /// `[0, 2]`. Kept as the reference for [`radius_closed_form`].
 #[must_use]
@@ -87,7 +87,7 @@ pub fn radius_two<T: Real>(a: T, b: T) -> T {
 
 /// Radius for `n_c = 1` from Eq. 7 itself (`-2 R^3 - A R^2 + B = 0`, the
 /// option [`super::SingleContactRadius::Cubic`]), units of `R_p0`,
-/// `a >= 0`, `b > 0`. The seed uses `R = R_p0` instead.
+/// `a >= 0`, `b > 0`. Persson2015 uses `R = R_p0` instead.
 ///
 /// The positive root is unique. With `X = 54 B / A^3`, for `X >= 2`
 /// (always the case for a contact that cuts the sphere) Cardano's formula
@@ -110,7 +110,7 @@ pub fn radius_single<T: Real>(a: T, b: T) -> T {
 }
 
 /// Partial derivatives `(dR/dA, dR/dB)` of the root of Eq. 7 at
-/// `(A, B, R)`, from the implicit function theorem (seed 000, Eq. 13):
+/// `(A, B, R)`, from the implicit function theorem (Persson2015, Eq. 13):
 /// with `F = 2 m R^3 - A R^2 + B`, `dR/dA = R / (6 m R - 2 A)` and
 /// `dR/dB = 1 / (R (2 A - 6 m R))`, `m = n_c - 2`. Units of `R_p0`
 /// (`dR/dA` is dimensionless, `dR/dB` is per `R_p0^2`).

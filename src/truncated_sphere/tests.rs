@@ -1,5 +1,5 @@
 //! Whole-model tests of the truncated-sphere module: hydrostatic loading of
-//! the four rows of seed 000 Table 1, f32 against f64, and the edges.
+//! the four rows of Persson2015 Table 1, f32 against f64, and the edges.
 
 extern crate std;
 use super::*;
@@ -7,7 +7,7 @@ use crate::error::Error;
 use crate::real::Real;
 use std::vec::Vec;
 
-/// Seed 000, Table 1: (name, R_p0 (m), H (Pa), kappa (Pa), phi_0).
+/// Persson2015, Table 1: (name, R_p0 (m), H (Pa), kappa (Pa), phi_0).
 const TABLE1: [(&str, f64, f64, f64, f64); 4] = [
     ("MCC (P)", 0.469e-3, 97.9e6, 6.25e9, 0.105),
     ("MCC (NP)", 0.469e-3, 97.9e6, 6.25e9, 0.0),
@@ -97,7 +97,7 @@ fn hydrostatic_switches_fall_where_predicted() {
             assert_no_jump(&pts, k, what);
         }
         assert_no_jump(&pts, k_face, "face");
-        // Order: V1, X_c, face, V2 (seed 000, Fig. 2 and Eq. 14).
+        // Order: V1, X_c, face, V2 (Persson2015, Fig. 2 and Eq. 14).
         assert!(k_v1 < k_c && k_c < k_face && k_face < k_v2, "{name}: order");
         assert_eq!(pts[k_face].out.face_capped, 6);
 
@@ -379,7 +379,10 @@ fn second_contact_onset_depends_on_the_single_contact_rule() {
         }
         assert!(worst < max_jump, "{single:?}: {worst:e}");
         if single == SingleContactRadius::Initial {
-            assert!(worst > predicted * 0.999, "the seed rule's jump: {worst:e}");
+            assert!(
+                worst > predicted * 0.999,
+                "Persson2015 rule's jump: {worst:e}"
+            );
         }
     }
 }

@@ -14,7 +14,7 @@
 //!   - [`Tessellation::Voronoi`]: the perpendicular bisector, `h = d / 2`;
 //!   - [`Tessellation::Radical`]: the radical (power) plane, the points of
 //!     equal power `|x - x_p|^2 - R_p^2 = |x - x_q|^2 - R_q^2`, at
-//!     `h = (d^2 + R_p^2 - R_q^2) / (2 d)` (seed 000, remark after Eq. 16;
+//!     `h = (d^2 + R_p^2 - R_q^2) / (2 d)` (Persson2015, remark after Eq. 16;
 //!     Gellatly and Finney 1982), evaluated as
 //!     `h = (d + (R_p - R_q)(R_p + R_q) / d) / 2` so that equal radii give
 //!     exactly `d / 2`. `h` may be negative (a large neighbour overlapping a
@@ -154,7 +154,7 @@ pub struct Face<T> {
     /// Unit normal pointing out of the cell.
     pub normal: Vec3<T>,
     /// Signed distance from the particle centre to the face plane along
-    /// `normal` (m): `h` above; the `r_i` of seed 000 (Eq. 6).
+    /// `normal` (m): `h` above; the `r_i` of Persson2015 (Eq. 6).
     pub distance: T,
     /// Distance between the particle's and the neighbour's centres (m);
     /// 0 for walls and cube faces.

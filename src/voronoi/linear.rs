@@ -2,7 +2,7 @@
 //! and the walls move, and when the error of that linearisation calls for
 //! an exact recomputation.
 //!
-//! Seed 000 (Section 4, last paragraph) speeds up its simulations with "a
+//! Persson2015 (Section 4, last paragraph) speeds up its simulations with "a
 //! particle-based linear approximation of the Voronoi volume, with
 //! intermittent exact volume calculations when needed". This module is
 //! that approximation; the derivation is written out here and in

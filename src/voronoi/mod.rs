@@ -1,7 +1,7 @@
 //! One particle's Voronoi or radical (power) cell, with plane walls, and the
 //! first-order update of its volume.
 //!
-//! The truncated-sphere model (seed 000, Eqs. 2 and 6 and the remark after
+//! The truncated-sphere model (Persson2015, Eqs. 2 and 6 and the remark after
 //! Eq. 16) needs, per particle, the volume `V` of its Voronoi cell and the
 //! areas of the cell's faces. Most DEM hosts have no tessellation, so this
 //! module computes one cell at a time from the particle and a list of

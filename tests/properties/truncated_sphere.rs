@@ -1,5 +1,5 @@
 //! The extended truncated-sphere model (`demcontact::truncated_sphere`,
-//! seed 000): the per-particle pass, the pressure law, the pair step and
+//! Persson2015): the per-particle pass, the pressure law, the pair step and
 //! the contact planes.
 
 use crate::common::domain::*;

@@ -646,7 +646,7 @@ fn main() {
     );
 
     // ---- truncated sphere ----
-    let _ = writeln!(w, "## Truncated sphere (seed 000)\n");
+    let _ = writeln!(w, "## Truncated sphere (Persson2015)\n");
     let pass64 = inp.ns("truncated_sphere/pass_per_contact/f64");
     let pass32t = inp.ns("truncated_sphere/pass_per_contact/f32");
     let cf = inp.ns("ts_radius/closed_form/f64");
