@@ -68,6 +68,11 @@ pub mod truncated_sphere;
 pub mod vector;
 pub mod voronoi;
 
+// The README's Rust example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 pub use error::Error;
 pub use real::Real;
 pub use vector::Vec3;
