@@ -61,8 +61,10 @@ impl fmt::Display for Error {
     }
 }
 
+// `core::error::Error` is `std::error::Error`; implemented through `core` so
+// that the crate does not load `std` (see the `std` feature in lib.rs).
 #[cfg(feature = "std")]
-impl std::error::Error for Error {}
+impl core::error::Error for Error {}
 
 /// Checks that `x` is finite and `x > 0`.
 #[inline]

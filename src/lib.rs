@@ -26,8 +26,12 @@
 //!
 //! ## Crate features
 //!
-//! - `std` (default): implements `std::error::Error` for [`Error`]. Nothing
-//!   else; without it the crate links neither `std` nor `alloc`.
+//! - `std` (default): implements `std::error::Error` (the same trait as
+//!   `core::error::Error`) for [`Error`]. Nothing else: with or without it
+//!   the crate links neither `std` nor `alloc`, so the inherent float
+//!   methods of `std` (`f64::sqrt`, ...) never shadow the [`Real`] methods
+//!   and every result is the same bit for bit in both builds
+//!   (`tests/math_source.rs`).
 //! - `capi` (default): the `extern "C"` entry points. They are `no_std`; the
 //!   static and shared C libraries are built by the workspace package
 //!   `demcontact-capi`, which supplies the panic handler.
@@ -48,7 +52,10 @@
 #![no_std]
 #![deny(missing_docs)]
 
-#[cfg(feature = "std")]
+// Unit tests only (they use `std::vec!`). Not for the `std` feature: with
+// `std` loaded, a math method called on a concrete `f64` would resolve to
+// `std`'s inherent one instead of `Real`'s.
+#[cfg(test)]
 extern crate std;
 
 pub mod adhesion;

@@ -5,6 +5,12 @@
 //! from. Every transcendental goes through [`Real`], which forwards to
 //! [`libm`] (a pure-Rust port of musl's libm). Nothing else in the crate calls
 //! `libm` or an inherent float method such as `f64::sqrt` (those need `std`).
+//! The crate never loads `std` outside its unit tests (not even with the
+//! `std` feature), so a math method on a concrete `f64` or `f32` cannot
+//! resolve to `std`'s inherent one; code on concrete types still writes
+//! `Real::cbrt(x)` so that its unit tests use the same functions.
+//! `tests/math_source.rs` checks that default and `--no-default-features`
+//! builds give the same bits.
 //! Swapping the math backend (for instance for a faster approximate `sqrt`)
 //! therefore touches this file only.
 //!

@@ -215,7 +215,8 @@ impl<T: Real> Params<T> {
         let x_c = validity_limit(lambda);
         let t_c = 4.0 * core::f64::consts::SQRT_2 / (3.0 + lambda);
         let r_c = hydrostatic_critical_ratio(lambda);
-        let r_m = (solid_volume / 8.0).cbrt() / r0; // Eq. 14, relative to R_p0
+        // `Real::` explicitly: on a concrete f64 an inherent method would win.
+        let r_m = Real::cbrt(solid_volume / 8.0) / r0; // Eq. 14, relative to R_p0
         let xi = r_c - r_m; // Eq. 16 (exact form: both terms are closed forms)
 
         let c = T::c;
@@ -338,7 +339,7 @@ impl<T: Real> Params<T> {
         let vs = self.solid_volume.to_f64();
         let width = (self.v1_ratio.to_f64() - self.v2_ratio.to_f64()) * vs;
         let alpha = self.alpha.to_f64();
-        self.bulk_modulus.to_f64() / (alpha * vs * width.powf(alpha - 1.0))
+        self.bulk_modulus.to_f64() / (alpha * vs * Real::powf(width, alpha - 1.0))
     }
 
     /// `K` in the relative volume `v = V / V_s`:
@@ -351,7 +352,7 @@ impl<T: Real> Params<T> {
     pub fn k_relative(&self) -> f64 {
         let width = self.v1_ratio.to_f64() - self.v2_ratio.to_f64();
         let alpha = self.alpha.to_f64();
-        self.bulk_modulus.to_f64() / (alpha * width.powf(alpha - 1.0))
+        self.bulk_modulus.to_f64() / (alpha * Real::powf(width, alpha - 1.0))
     }
 
     /// The volume-reduction parameter `lambda` used in Eqs. 8, 9 and 12:
