@@ -351,7 +351,7 @@
 #define DC_TS_VORONOI_OFF 1
 
 /**
- * `dc_ts_spec.single_contact`: `R = R_p0` for one contact (seed, default).
+ * `dc_ts_spec.single_contact`: `R = R_p0` for one contact (Persson2015, default).
  */
 #define DC_TS_SINGLE_CONTACT_INITIAL 0
 
@@ -1818,7 +1818,7 @@ typedef struct dc_model_spec_f32 {
 /**
  * Inputs of one particle type (SI). Domain: `radius > 0`,
  * `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
- * `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
+ * `1 <= alpha <= 64` (Persson2015: 5), `beta > 1` (Persson2015: 3),
  * `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
  * `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
  */

@@ -6,10 +6,10 @@ Run from anywhere inside the repository:
     python3 docs/tools/cite.py          # rewrite the tracked files in place
     python3 docs/tools/cite.py --check  # only report; exit 1 if a file would change
 
-then `cargo fmt --all` (a citation can lengthen a line of code) and, when
-a Rust doc comment behind the C header changed, regenerate the header
+then `cargo fmt --all` (a citation can lengthen a line of code) and
+regenerate the C header from the rewritten Rust doc comments
 (`DC_BLESS=1 cargo test -p ffi-tests --test header`; the script rewrites
-include/demcontact.h the same way, so the two normally agree already).
+only the context-free forms in include/demcontact.h itself).
 
 The script is idempotent: a second run changes nothing. It handles
 
@@ -19,6 +19,8 @@ The script is idempotent: a second run changes nothing. It handles
   nearest primary source cited before that point in the same file (or
   after it, or a per-file default when the file cites none);
 - "Seed value" (the published value of a parameter) -> "Published value";
+  the C header gets the numbered and path forms only: regenerate it after
+  the run (see above) for the word forms of its doc comments;
 - the path of the former physics notes (a file in the sibling folder
   "shared") -> docs/REFERENCES.md (REFERENCES.md inside docs/);
 - the name of those notes followed by an equation-set letter (H, TN, ...)
@@ -46,15 +48,22 @@ DEFAULT_KEY = {
     "docs/DOMAIN.md": "Persson2015",
 }
 
+HEADER = "include/demcontact.h"
 SKIP = {"docs/REFERENCES.md", "docs/tools/cite.py"}
 
 NUM = re.compile(r"\b[Ss]eed\s+00([012])\b")
-# "the seed's", "The seed", "(seed)", "cf. seed Fig. 7". Groups: the blanks
-# before "the", the blanks between "the" and "seed" (a line break is kept).
+# "the seed's", "The seed" (also across a line break and a comment leader:
+# "the\n//!   seed's"), "(seed)", "(seed, ...)", "(seed: 5)", "cf. seed Fig. 7",
+# "seed MCC", "Seed rule". Groups: `lead`, the blanks before "the"; `gap`,
+# what lies between "the" and "seed" (a line break and leader are kept);
+# `own`, a possessive to add.
 WORDS = re.compile(
-    r"([ \t]*)\b[Tt]he(\s+)seed(?:'s)?\b(?!s)"
-    r"|(?<=\s\()seed(?=\))"
+    r"(?P<lead>[ \t]*)\b[Tt]he"
+    r"(?P<gap>[ \t]*\n[ \t]*(?:(?://[/!]?|\*)[ \t]*)?|[ \t]+)seed(?:'s)?\b(?!s)"
+    r"|(?<=\s\()seed(?=[,)])"
+    r"|(?<=[\s(\"])seed(?=: (?:\d|\"|xi\b))"
     r"|(?<=cf\.\s)seed(?=\s+(?:Fig|Table|Eq|sec))"
+    r"|\b[Ss]eed(?P<own> (?:MCC|LAC|rule)\b)"
 )
 SEED_VALUE = re.compile(r"\bSeed value\b")
 NOTES = "MODEL" + r"\.md"
@@ -89,16 +98,21 @@ def rewrite(path, text, problems):
             line = text.count("\n", 0, m.start()) + 1
             problems.append(f"{path}:{line}: no source to name for {m.group(0)!r}")
             return m.group(0)
-        word = m.group(0)
-        if word.endswith("'s"):
+        if m.group("own") is not None:
+            return key + "'s" + m.group("own")
+        if m.group(0).endswith("'s"):
             key += "'s"
-        if m.group(2) is None:
+        gap = m.group("gap")
+        if gap is None:
             return key
-        if "\n" in m.group(2):
-            return m.group(2) + key
-        return m.group(1) + key
+        if "\n" in gap:
+            return gap + key
+        return m.group("lead") + key
 
-    text = WORDS.sub(words, text)
+    # The header is generated from the Rust doc comments: its word forms
+    # follow the sources when it is regenerated, not a guess from its order.
+    if path != HEADER:
+        text = WORDS.sub(words, text)
     text = PATH.sub(ref, text)
     text = NAMED.sub(ref, text)
 

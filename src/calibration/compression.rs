@@ -12,8 +12,8 @@
 //! - **Kawakita** (Persson2013 Eqs. 12-13): the degree of compression
 //!   `C = (h0 - h) / h0 = a b P / (1 + b P)`; `a` is the maximal degree of
 //!   compression (related to the initial porosity), `1 / b` (Pa) the
-//!   pressure at which `C = a / 2`. The fit is ordinary least squares of the
-//!   seed's linear form `P / C = P / a + 1 / (a b)` on `P` (slope `1 / a`,
+//!   pressure at which `C = a / 2`. The fit is ordinary least squares of
+//!   Persson2013's linear form `P / C = P / a + 1 / (a b)` on `P` (slope `1 / a`,
 //!   intercept `1 / (a b)`), as Persson2013 and common practice do; this
 //!   weights the points unequally (the low-pressure points, where `C` is
 //!   small, carry most of the scatter of `P / C`), which is why the range

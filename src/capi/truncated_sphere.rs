@@ -41,7 +41,7 @@ pub const DC_TS_SEED_BETA: f64 = 3.0;
 pub const DC_TS_VORONOI_ON: u32 = 0;
 /// `dc_ts_spec.voronoi`: `P = H`, no face cap, cell volume ignored.
 pub const DC_TS_VORONOI_OFF: u32 = 1;
-/// `dc_ts_spec.single_contact`: `R = R_p0` for one contact (seed, default).
+/// `dc_ts_spec.single_contact`: `R = R_p0` for one contact (Persson2015, default).
 pub const DC_TS_SINGLE_CONTACT_INITIAL: u32 = 0;
 /// `dc_ts_spec.single_contact`: Eq. 7 with `n_c = 1` (continuous onset of
 /// the second contact).
@@ -76,7 +76,7 @@ pub const DC_TS_STATE_WORDS: usize = 72;
 
 /// Inputs of one particle type (SI). Domain: `radius > 0`,
 /// `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
-/// `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
+/// `1 <= alpha <= 64` (Persson2015: 5), `beta > 1` (Persson2015: 3),
 /// `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
 /// `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
 #[repr(C)]

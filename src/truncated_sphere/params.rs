@@ -7,7 +7,7 @@
 //! Volumes are kept both in SI (m^3) and relative to the solid volume
 //! `V_s`; the hot path uses only the relative form, which stays `O(1)` and
 //! so cannot overflow or lose precision in `f32` (the SI constant `K` of
-//! Eq. 5 is about 1e59 Pa m^-15 for seed MCC and does not fit in `f32`).
+//! Eq. 5 is about 1e59 Pa m^-15 for Persson2015's MCC and does not fit in `f32`).
 
 use crate::error::{finite, in_half_open, positive, Error};
 use crate::real::Real;
@@ -37,9 +37,9 @@ pub struct Material<T> {
     pub hardness: T,
     /// Bulk modulus `kappa` of the dense material (Pa).
     pub bulk_modulus: T,
-    /// Shape exponent `alpha` of the pressure interpolation, Eq. 2 (seed: 5).
+    /// Shape exponent `alpha` of the pressure interpolation, Eq. 2 (Persson2015: 5).
     pub alpha: T,
-    /// Pressure-to-hardness ratio `beta` at `V2`, Eq. 3 (seed: 3).
+    /// Pressure-to-hardness ratio `beta` at `V2`, Eq. 3 (Persson2015: 3).
     pub beta: T,
 }
 
@@ -333,7 +333,7 @@ impl<T: Real> Params<T> {
 
     /// `K = kappa / (alpha V_s (V1 - V2)^(alpha - 1))` of Eq. 5 in SI
     /// (Pa m^(-3 alpha)), computed in `f64` because it does not fit in `f32`
-    /// for SI inputs (about 1e59 for seed MCC). The pass never uses it.
+    /// for SI inputs (about 1e59 for Persson2015's MCC). The pass never uses it.
     #[must_use]
     pub fn k_si(&self) -> f64 {
         let vs = self.solid_volume.to_f64();
@@ -502,7 +502,7 @@ mod tests {
         let at_v2 = p.hardness() + k * width.powi(5);
         assert!(rel(at_v2, 3.0 * p.hardness()) < 1e-12);
         assert!(rel(p.bulk_modulus() * (1.0 - p.v2() / vs), 3.0 * p.hardness()) < 1e-12);
-        // K of seed MCC does not fit in f32: the reason for the relative form.
+        // K of Persson2015's MCC does not fit in f32: the reason for the relative form.
         assert!(k > f32::MAX as f64);
     }
 
@@ -530,7 +530,10 @@ mod tests {
             - (3.0 - 2.0 * 2f64.sqrt())
             - core::f64::consts::PI / 6.0 * (3.0 - 2f64.sqrt());
         assert!(rel(p.lambda(), expected) < 1e-14);
-        assert!(p.xi() > 0.0 && p.xi() < 0.03, "seed: xi below about 3 %");
+        assert!(
+            p.xi() > 0.0 && p.xi() < 0.03,
+            "Persson2015: xi below about 3 %"
+        );
     }
 
     #[test]

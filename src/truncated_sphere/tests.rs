@@ -342,7 +342,7 @@ fn a_third_contact_arrives_without_a_jump() {
 
 #[test]
 fn second_contact_onset_depends_on_the_single_contact_rule() {
-    // Seed rule R = R_p0 for one contact: when the second plane crosses
+    // Persson2015's rule R = R_p0 for one contact: when the second plane crosses
     // r = R_p0, R jumps to Eq. 10 with r_2 = R_p0. The Eq. 7 rule is
     // continuous.
     let p = params::<f64>(1, Options::default());
