@@ -168,16 +168,16 @@ module demcontact
   ! Most contacts per particle in one `dc_ts_particle_pass` (and in the
   ! `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
   integer(c_int), parameter, public :: DC_TS_CAPACITY = 32
-  ! Seed value of `dc_ts_spec.alpha`.
+  ! Published value of `dc_ts_spec.alpha`.
   real(c_double), parameter, public :: DC_TS_SEED_ALPHA = 5.0_c_double
-  ! Seed value of `dc_ts_spec.beta`.
+  ! Published value of `dc_ts_spec.beta`.
   real(c_double), parameter, public :: DC_TS_SEED_BETA = 3.0_c_double
   ! `dc_ts_spec.voronoi`: Eq. 2 pressure from the cell volume and the
   ! face-area cap (default).
   integer(c_int), parameter, public :: DC_TS_VORONOI_ON = 0
   ! `dc_ts_spec.voronoi`: `P = H`, no face cap, cell volume ignored.
   integer(c_int), parameter, public :: DC_TS_VORONOI_OFF = 1
-  ! `dc_ts_spec.single_contact`: `R = R_p0` for one contact (seed, default).
+  ! `dc_ts_spec.single_contact`: `R = R_p0` for one contact (TriaxialVoigt, default).
   integer(c_int), parameter, public :: DC_TS_SINGLE_CONTACT_INITIAL = 0
   ! `dc_ts_spec.single_contact`: Eq. 7 with `n_c = 1` (continuous onset of
   ! the second contact).
@@ -443,12 +443,12 @@ module demcontact
   ! one with the errors of `Packing::new`.
   type, bind(C), public :: dc_packing
     ! Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
-    ! seed 002 Eq. 25), > 0.
+    ! TriaxialVoigt Eq. 25), > 0.
     real(c_double) :: coordination_number
     ! Porosity `e` (void volume / total volume), in `[0, 1)`.
     real(c_double) :: porosity
     ! Particle radius `r` (m), > 0 (the mean radius for a polydisperse
-    ! packing, as in seed 002).
+    ! packing, as in TriaxialVoigt).
     real(c_double) :: radius
   end type dc_packing
 
@@ -461,12 +461,12 @@ module demcontact
   ! one with the errors of `Packing::new`.
   type, bind(C), public :: dc_packing_f32
     ! Coordination number `n_c = 2 N_c / N_p` (contacts per particle,
-    ! seed 002 Eq. 25), > 0.
+    ! TriaxialVoigt Eq. 25), > 0.
     real(c_float) :: coordination_number
     ! Porosity `e` (void volume / total volume), in `[0, 1)`.
     real(c_float) :: porosity
     ! Particle radius `r` (m), > 0 (the mean radius for a polydisperse
-    ! packing, as in seed 002).
+    ! packing, as in TriaxialVoigt).
     real(c_float) :: radius
   end type dc_packing_f32
 
@@ -510,7 +510,7 @@ module demcontact
     real(c_float) :: tangential
   end type dc_contact_stiffness_f32
 
-  ! The dimensionless groups of seed 002 Eqs. 33-36.
+  ! The dimensionless groups of TriaxialVoigt Eqs. 33-36.
   !
   ! With `a = n_c (1 - e) k_n / (pi r)` (Pa):
   ! `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
@@ -518,8 +518,8 @@ module demcontact
   ! `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
   ! `bulk = 1`, `shear = (2 + 3x) / 10`.
   !
-  ! Source: the seed's text gives Eqs. 33-36 in full (their symbols
-  ! survived); nothing here is reconstructed. The seed introduces them to put
+  ! Source: TriaxialVoigt's text gives Eqs. 33-36 in full (their symbols
+  ! survived); nothing here is reconstructed. TriaxialVoigt introduces them to put
   ! assemblies of different coordination number and porosity on one diagram.
   type, bind(C), public :: dc_dimensionless_groups
     ! `2 pi E r / (n_c (1 - e) k_n)` (Eq. 33).
@@ -532,7 +532,7 @@ module demcontact
     real(c_double) :: shear
   end type dc_dimensionless_groups
 
-  ! The dimensionless groups of seed 002 Eqs. 33-36.
+  ! The dimensionless groups of TriaxialVoigt Eqs. 33-36.
   !
   ! With `a = n_c (1 - e) k_n / (pi r)` (Pa):
   ! `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`, `shear = 2 G / a`.
@@ -540,8 +540,8 @@ module demcontact
   ! `youngs = (2 + 3x) / (4 + x)`, `poisson = (1 - x) / (4 + x)`,
   ! `bulk = 1`, `shear = (2 + 3x) / 10`.
   !
-  ! Source: the seed's text gives Eqs. 33-36 in full (their symbols
-  ! survived); nothing here is reconstructed. The seed introduces them to put
+  ! Source: TriaxialVoigt's text gives Eqs. 33-36 in full (their symbols
+  ! survived); nothing here is reconstructed. TriaxialVoigt introduces them to put
   ! assemblies of different coordination number and porosity on one diagram.
   type, bind(C), public :: dc_dimensionless_groups_f32
     ! `2 pi E r / (n_c (1 - e) k_n)` (Eq. 33).
@@ -1018,7 +1018,7 @@ module demcontact
   ! `V_s` and the force scale `4 pi kappa radius^2` are representable: in
   ! f64 about 2e-103 to 4e102 m, in f32 1.5e-13 to 4.5e12 m),
   ! `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
-  ! `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
+  ! `1 <= alpha <= 64` (TriaxialVoigt: 5), `beta > 1` (TriaxialVoigt: 3),
   ! `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
   ! `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
   type, bind(C), public :: dc_ts_spec
@@ -1075,7 +1075,7 @@ module demcontact
     integer(c_int64_t) :: opaque(DC_TS_PARAMS_WORDS)
   end type dc_ts_params_f32
 
-  ! Every derived value of a prepared parameter set (seed 000).
+  ! Every derived value of a prepared parameter set (Persson2015).
   type, bind(C), public :: dc_ts_derived
     ! Solid volume V_s = (1 - phi_0) (4/3) pi R_p0^3 (m^3).
     real(c_double) :: solid_volume
@@ -1595,7 +1595,7 @@ module demcontact
       integer(c_int) :: dc_model_evaluate_walls_f32
     end function dc_model_evaluate_walls_f32
 
-    ! Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (seed 002 Eq. 7).
+    ! Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (TriaxialVoigt Eq. 7).
     !
     ! - `damping_fraction`: fraction of critical damping zeta, in [0, 1).
     ! - `out`: restitution e, in [0, 1] (0 once it underflows: zeta above
@@ -1697,7 +1697,7 @@ module demcontact
       integer(c_int) :: dc_linear_contact_duration_f32
     end function dc_linear_contact_duration_f32
 
-    ! Cundall-Strack critical step `2 sqrt(m / k)` of an undamped linear spring (seed 001 sec. 3.2).
+    ! Cundall-Strack critical step `2 sqrt(m / k)` of an undamped linear spring (Persson2013 sec. 3.2).
     !
     ! - `mass`: particle mass m (kg), > 0.
     ! - `stiffness`: contact stiffness k (N/m), > 0.
@@ -1732,7 +1732,7 @@ module demcontact
       integer(c_int) :: dc_timestep_cundall_strack_f32
     end function dc_timestep_cundall_strack_f32
 
-    ! Tsuji et al.'s step `T / 10`, `T = 2 pi sqrt(m / k)` (seed 001 sec. 3.2).
+    ! Tsuji et al.'s step `T / 10`, `T = 2 pi sqrt(m / k)` (Persson2013 sec. 3.2).
     !
     ! - `mass`: particle mass m (kg), > 0.
     ! - `stiffness`: contact stiffness k (N/m), > 0.
@@ -1765,7 +1765,7 @@ module demcontact
       integer(c_int) :: dc_timestep_tsuji_f32
     end function dc_timestep_tsuji_f32
 
-    ! Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (seed 001 sec. 3.2).
+    ! Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (Persson2013 sec. 3.2).
     !
     ! - `radius`: particle radius R (m), > 0.
     ! - `density`: density rho (kg/m^3), > 0.
@@ -1808,7 +1808,7 @@ module demcontact
     end function dc_timestep_rayleigh_f32
 
     ! Packing of `contacts` contacts between `particles` equal spheres of
-    ! radius `radius` in a volume `volume` (seed 002 Eqs. 20, 21, 25):
+    ! radius `radius` in a volume `volume` (TriaxialVoigt Eqs. 20, 21, 25):
     ! coordination number `2 contacts / particles`, porosity
     ! `1 - particles (4/3) pi radius^3 / volume`.
     !
@@ -1852,7 +1852,7 @@ module demcontact
     end function dc_packing_from_counts_f32
 
     ! Voigt elastic moduli of an isotropic packing of equal spheres with
-    ! linear contacts (seed 002 Eqs. 17, 22-24):
+    ! linear contacts (TriaxialVoigt Eqs. 17, 22-24):
     ! `K = n_c (1 - e) k_n / (6 pi r)`,
     ! `G = n_c (1 - e) (2 k_n + 3 k_t) / (20 pi r)`,
     ! `E = n_c (1 - e) k_n (2 k_n + 3 k_t) / (2 pi r (4 k_n + k_t))`,
@@ -1984,7 +1984,7 @@ module demcontact
       integer(c_int) :: dc_voigt_stiffness_from_bulk_shear_f32
     end function dc_voigt_stiffness_from_bulk_shear_f32
 
-    ! The dimensionless groups of seed 002 Eqs. 33-36 of moduli (measured or
+    ! The dimensionless groups of TriaxialVoigt Eqs. 33-36 of moduli (measured or
     ! from `dc_voigt_moduli`) with normal stiffness k_n, `a = n_c (1 - e) k_n /
     ! (pi r)`: `youngs = 2 E / a`, `poisson = nu`, `bulk = 6 K / a`,
     ! `shear = 2 G / a`. Compare with `dc_voigt_predicted_groups`.
@@ -2026,7 +2026,7 @@ module demcontact
     end function dc_voigt_dimensionless_groups_f32
 
     ! Voigt prediction of the groups of `dc_voigt_dimensionless_groups`
-    ! (right-hand sides of seed 002 Eqs. 33-36) for `x = k_t / k_n`:
+    ! (right-hand sides of TriaxialVoigt Eqs. 33-36) for `x = k_t / k_n`:
     ! `(2 + 3x) / (4 + x)`, `(1 - x) / (4 + x)`, `1`, `(2 + 3x) / 10`.
     !
     ! - `stiffness_ratio`: x, >= 0.
@@ -2260,7 +2260,7 @@ module demcontact
       integer(c_int) :: dc_timestep_hertz_local_f32
     end function dc_timestep_hertz_local_f32
 
-    ! Heckel transform `ln(1 / (1 - D))` of a relative density (seed 001 Eq. 11).
+    ! Heckel transform `ln(1 / (1 - D))` of a relative density (Persson2013 Eq. 11).
     !
     ! - `relative_density`: D, in (0, 1).
     ! - `out`: the transform.
@@ -2322,7 +2322,7 @@ module demcontact
       integer(c_int) :: dc_heckel_density_f32
     end function dc_heckel_density_f32
 
-    ! Degree of compression `C = (h0 - h) / h0` (seed 001 Eq. 12).
+    ! Degree of compression `C = (h0 - h) / h0` (Persson2013 Eq. 12).
     !
     ! - `initial_height`: h0 (m), > 0.
     ! - `height`: h (m), >= 0.
@@ -2355,7 +2355,7 @@ module demcontact
     end function dc_degree_of_compression_f32
 
     ! Degree of compression of the Kawakita model, `C = a b P / (1 + b P)`
-    ! (seed 001 Eq. 12).
+    ! (Persson2013 Eq. 12).
     !
     ! - `a`: in (0, 1].
     ! - `b`: (1/Pa), > 0.
@@ -2389,7 +2389,7 @@ module demcontact
       integer(c_int) :: dc_kawakita_compression_f32
     end function dc_kawakita_compression_f32
 
-    ! Heckel fit (seed 001 Eq. 11): least squares of `ln(1 / (1 - D))` on P
+    ! Heckel fit (Persson2013 Eq. 11): least squares of `ln(1 / (1 - D))` on P
     ! over the points with `p_min <= P <= p_max`; slope K, intercept A, yield
     ! pressure 1/K, standard errors, R^2.
     !
@@ -2440,7 +2440,7 @@ module demcontact
       integer(c_int) :: dc_heckel_fit_density_f32
     end function dc_heckel_fit_density_f32
 
-    ! Heckel fit (seed 001 Eq. 11) from bed heights, with `D = h_s / h`.
+    ! Heckel fit (Persson2013 Eq. 11) from bed heights, with `D = h_s / h`.
     !
     ! - `pressure`, `pressure_len`: P_i (Pa).
     ! - `height`, `height_len`: bed heights h_i (m), > h_s in range.
@@ -2492,7 +2492,7 @@ module demcontact
       integer(c_int) :: dc_heckel_fit_height_f32
     end function dc_heckel_fit_height_f32
 
-    ! Kawakita fit (seed 001 Eqs. 12-13): least squares of `P / C` on P,
+    ! Kawakita fit (Persson2013 Eqs. 12-13): least squares of `P / C` on P,
     ! `C = (h0 - h) / h0`, over the points with `p_min <= P <= p_max` and
     ! `P > 0`; a, b, the line, standard errors, R^2.
     !
@@ -2546,7 +2546,7 @@ module demcontact
       integer(c_int) :: dc_kawakita_fit_height_f32
     end function dc_kawakita_fit_height_f32
 
-    ! Kawakita fit (seed 001 Eqs. 12-13) from relative densities, with
+    ! Kawakita fit (Persson2013 Eqs. 12-13) from relative densities, with
     ! `C = 1 - D0 / D`.
     !
     ! - `pressure`, `pressure_len`: P_i (Pa).
@@ -2641,7 +2641,7 @@ module demcontact
       integer(c_int) :: dc_thornton_ning_yield_velocity_f32
     end function dc_thornton_ning_yield_velocity_f32
 
-    ! Restitution of a head-on Thornton-Ning impact (closed form, MODEL.md TN):
+    ! Restitution of a head-on Thornton-Ning impact (closed form, docs/REFERENCES.md TN):
     ! with `r = v_y / v_i`,
     ! `e = sqrt(6 sqrt(3) / 5) sqrt(1 - r^2/6) (r / (r + 2 sqrt(6/5 - r^2/5)))^(1/4)`;
     ! 1 for `v_i <= v_y`. Assumes no maximal plastic overlap is reached.
@@ -3283,7 +3283,7 @@ module demcontact
     end function dc_model_evaluate_wall_f32
 
     ! Validates `spec` and prepares the truncated-sphere parameters of one
-    ! particle type (every derived value of seed 000 computed once).
+    ! particle type (every derived value of Persson2015 computed once).
     !
     ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
     ! `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`, also
@@ -3367,7 +3367,7 @@ module demcontact
     end function dc_ts_state_reset_f32
 
     ! Pass 1 for one particle: truncated-sphere radius, mean pressure and the
-    ! force estimate of each of its `n = distances_len` contacts (seed 000,
+    ! force estimate of each of its `n = distances_len` contacts (Persson2015,
     ! Eqs. 1-13). `n <= DC_TS_CAPACITY`.
     !
     ! - `distances[i]`: distance r_i (m) from the centre to contact i's plane

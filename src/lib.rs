@@ -16,7 +16,7 @@
 //! - [`damping`]: critical damping and restitution maps.
 //! - [`contact`]: composition of laws into a model, per-contact history.
 //! - [`truncated_sphere`]: the extended truncated-sphere model with Voronoi
-//!   extension for confined compression at high relative density (seed 000):
+//!   extension for confined compression at high relative density (Persson2015):
 //!   prepared particle parameters, per-particle state and pass, pair step.
 //! - [`voronoi`]: one particle's Voronoi or radical (power) cell by plane
 //!   clipping, with walls, and the linearised volume update.
@@ -26,8 +26,12 @@
 //!
 //! ## Crate features
 //!
-//! - `std` (default): implements `std::error::Error` for [`Error`]. Nothing
-//!   else; without it the crate links neither `std` nor `alloc`.
+//! - `std` (default): implements `std::error::Error` (the same trait as
+//!   `core::error::Error`) for [`Error`]. Nothing else: with or without it
+//!   the crate links neither `std` nor `alloc`, so the inherent float
+//!   methods of `std` (`f64::sqrt`, ...) never shadow the [`Real`] methods
+//!   and every result is the same bit for bit in both builds
+//!   (`tests/math_source.rs`).
 //! - `capi` (default): the `extern "C"` entry points. They are `no_std`; the
 //!   static and shared C libraries are built by the workspace package
 //!   `demcontact-capi`.
@@ -52,7 +56,10 @@
 #![no_std]
 #![deny(missing_docs)]
 
-#[cfg(feature = "std")]
+// Unit tests only (they use `std::vec!`). Not for the `std` feature: with
+// `std` loaded, a math method called on a concrete `f64` would resolve to
+// `std`'s inherent one instead of `Real`'s.
+#[cfg(test)]
 extern crate std;
 
 pub mod adhesion;
@@ -74,6 +81,11 @@ pub mod tangential;
 pub mod truncated_sphere;
 pub mod vector;
 pub mod voronoi;
+
+// The README's Rust example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 pub use error::Error;
 pub use real::Real;

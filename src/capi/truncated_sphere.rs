@@ -1,4 +1,4 @@
-//! C ABI: the extended truncated-sphere model (`dc_ts_*`, seed 000).
+//! C ABI: the extended truncated-sphere model (`dc_ts_*`, Persson2015).
 //!
 //! A C host fills a `dc_ts_spec` per particle type and calls
 //! `dc_ts_prepare` once; keeps one `dc_ts_state` per particle (set with
@@ -34,16 +34,16 @@ use crate::truncated_sphere::{
 /// `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
 pub const DC_TS_CAPACITY: usize = 32;
 const _: () = assert!(DC_TS_CAPACITY == CAPACITY);
-/// Seed value of `dc_ts_spec.alpha`.
+/// Published value of `dc_ts_spec.alpha`.
 pub const DC_TS_SEED_ALPHA: f64 = 5.0;
-/// Seed value of `dc_ts_spec.beta`.
+/// Published value of `dc_ts_spec.beta`.
 pub const DC_TS_SEED_BETA: f64 = 3.0;
 /// `dc_ts_spec.voronoi`: Eq. 2 pressure from the cell volume and the
 /// face-area cap (default).
 pub const DC_TS_VORONOI_ON: u32 = 0;
 /// `dc_ts_spec.voronoi`: `P = H`, no face cap, cell volume ignored.
 pub const DC_TS_VORONOI_OFF: u32 = 1;
-/// `dc_ts_spec.single_contact`: `R = R_p0` for one contact (seed, default).
+/// `dc_ts_spec.single_contact`: `R = R_p0` for one contact (Persson2015, default).
 pub const DC_TS_SINGLE_CONTACT_INITIAL: u32 = 0;
 /// `dc_ts_spec.single_contact`: Eq. 7 with `n_c = 1` (continuous onset of
 /// the second contact).
@@ -80,7 +80,7 @@ pub const DC_TS_STATE_WORDS: usize = 72;
 /// `V_s` and the force scale `4 pi kappa radius^2` are representable: in
 /// f64 about 2e-103 to 4e102 m, in f32 1.5e-13 to 4.5e12 m),
 /// `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
-/// `1 <= alpha <= 64` (seed: 5), `beta > 1` (seed: 3),
+/// `1 <= alpha <= 64` (Persson2015: 5), `beta > 1` (Persson2015: 3),
 /// `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
 /// `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
 #[repr(C)]
@@ -167,7 +167,7 @@ pub struct dc_ts_state_f32 {
     pub opaque: [u64; DC_TS_STATE_WORDS],
 }
 
-/// Every derived value of a prepared parameter set (seed 000).
+/// Every derived value of a prepared parameter set (Persson2015).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct dc_ts_derived {
@@ -740,7 +740,7 @@ unsafe fn distances_c<T: Real>(
 }
 
 /// Validates `spec` and prepares the truncated-sphere parameters of one
-/// particle type (every derived value of seed 000 computed once).
+/// particle type (every derived value of Persson2015 computed once).
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NON_FINITE`,
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` (outside the domain of `dc_ts_spec`, also
@@ -823,7 +823,7 @@ pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> S
 }
 
 /// Pass 1 for one particle: truncated-sphere radius, mean pressure and the
-/// force estimate of each of its `n = distances_len` contacts (seed 000,
+/// force estimate of each of its `n = distances_len` contacts (Persson2015,
 /// Eqs. 1-13). `n <= DC_TS_CAPACITY`.
 ///
 /// - `distances[i]`: distance r_i (m) from the centre to contact i's plane
