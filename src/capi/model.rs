@@ -350,7 +350,7 @@ macro_rules! chosen_laws {
                     stiffness_factor,
                     damping_factor
                 ],
-                [rescale]
+                [reserved]
             ),
             _ => {}
         }

@@ -199,7 +199,7 @@ fn grain<T: Real>(x: f64, v: f64, w: f64) -> Particle<T> {
 fn contacts<T: Real>(p: &str, out: &mut Vec<Entry>) {
     let hertz = Hertz::new(T::c(5e8), HertzDamping::CriticalFraction(T::c(0.2)), true);
     let tn = ThorntonNing::new(T::c(5e8), T::c(1e8), Some(T::c(5e-5)));
-    let mindlin = Mindlin::new(T::c(2e8), T::c(0.5), T::c(0.1), true);
+    let mindlin = Mindlin::new(T::c(2e8), T::c(0.5), T::c(0.1));
     let epsd = Epsd::new(T::c(0.1), T::c(1e5), T::c(0.3), T::c(0.4));
     let (Ok(hertz), Ok(tn), Ok(mindlin), Ok(epsd)) = (hertz, tn, mindlin, epsd) else {
         out.push((format!("{p} contacts prepare"), u64::MAX));
