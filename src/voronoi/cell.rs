@@ -99,6 +99,13 @@ pub const MAX_VERTICES: usize = 2 * MAX_FACES - 4;
 pub const MAX_INPUTS: usize = u16::MAX as usize;
 /// Candidate planes sorted before clipping; see the module docs.
 const MAX_SORTED: usize = 256;
+/// A cell whose farthest vertex lies within `cutoff / RESCALE` of the
+/// centre is computed again in units of its own size.
+const RESCALE: f64 = 16.0;
+/// Most constructions of one cell (the first, and the rescaled ones; each
+/// rescaling shrinks the unit at least eightfold, and by `1e-13` (f64) or
+/// `6e-5` (f32) at most).
+const MAX_PASSES: usize = 16;
 /// Buckets of the counting sort of candidate planes (a power of two).
 const BUCKETS: usize = 64;
 /// Plane slots are below `MAX_FACES`, a power of two: masking an index
@@ -161,8 +168,10 @@ pub struct Face<T> {
     pub centre_distance: T,
     /// Radius of the neighbour (m); 0 for walls and cube faces.
     pub neighbour_radius: T,
-    /// Number of vertices of the face (>= 3), a vertex where more than
-    /// three faces meet counted once per extra face.
+    /// Number of vertices (corners) of the face polygon: its edges longer
+    /// than 4 [`Cell::tolerance`], so that a vertex where more than three
+    /// faces meet counts once. At least 3 except for a face of (nearly)
+    /// zero area.
     pub vertices: usize,
     /// `W = sum over the face's edges of l (1 + |cos theta|) / sin theta`
     /// (m; `theta` the angle between the normals of the two faces of the
@@ -187,8 +196,13 @@ struct Plane<T> {
     r: T,
     /// Input index (neighbours, then walls) or `BOUND`.
     source: u16,
-    /// Vertices on this face; 0 for a free slot.
+    /// Vertices on this face; 0 for a free slot. A vertex where `k > 3`
+    /// faces meet is `k - 2` triangles at one point, so this counts some
+    /// corners of the polygon more than once.
     degree: u16,
+    /// Corners of the face polygon: its edges longer than the tolerance
+    /// (set by `finish`).
+    corners: u16,
 }
 
 /// The combinatorics of one vertex; its position is in `Cell::px, py, pz`
@@ -303,7 +317,14 @@ pub struct Cell<T> {
     radical: u32,
     centre: Vec3<T>,
     radius: T,
+    /// The length unit and half-width of the starting cube of the last
+    /// construction: the cutoff, or a smaller one after a rescaling.
     scale: T,
+    /// The host's cutoff.
+    cutoff: T,
+    /// 1 when the cell could not be computed in units of its own size
+    /// (reported incomplete).
+    coarse: u8,
     volume: T,
     surface: T,
     r2max: T,
@@ -367,6 +388,9 @@ struct Inputs<'a, T, F> {
     count: usize,
     neighbour: F,
     walls: &'a [Wall<T>],
+    /// Set when a neighbour distinct from the particle was too near to be
+    /// resolved in the units of the pass.
+    unresolved: core::cell::Cell<bool>,
 }
 
 /// A candidate half-space, as little computed as sorting needs: the
@@ -405,6 +429,7 @@ impl<T: Real> Cand<T> {
             r: T::ZERO,
             source: self.source,
             degree: 0,
+            corners: 0,
         };
         if self.wall == 1 {
             return plane;
@@ -515,6 +540,14 @@ impl<T: Real, F: Fn(usize) -> Option<(Vec3<T>, T)>> Inputs<'_, T, F> {
                 return Ok(None);
             }
             if d2 < T::MIN_POSITIVE {
+                if c != self.centre {
+                    // Nearer than these units resolve (a cutoff some 1e150
+                    // (f64) or 1e18 (f32) times the distance): not a
+                    // plane; the pass is marked, and its cell incomplete
+                    // unless a rescaled pass resolves it.
+                    self.unresolved.set(true);
+                    return Ok(None);
+                }
                 // At the particle's own centre.
                 if self.tessellation == Tessellation::Radical && r > self.radius {
                     return Ok(Some(Cand {
@@ -590,6 +623,8 @@ impl<T: Real> Cell<T> {
             centre: Vec3::ZERO,
             radius: T::ZERO,
             scale: T::ONE,
+            cutoff: T::ONE,
+            coarse: 0,
             volume: T::ZERO,
             surface: T::ZERO,
             r2max: T::ZERO,
@@ -754,7 +789,7 @@ impl<T: Real> Cell<T> {
         if total > MAX_INPUTS {
             return Err(Error::Capacity);
         }
-        let inputs = Inputs {
+        let mut inputs = Inputs {
             tessellation,
             centre,
             radius,
@@ -762,19 +797,101 @@ impl<T: Real> Cell<T> {
             count,
             neighbour,
             walls,
+            unresolved: core::cell::Cell::new(false),
         };
         self.radical = (tessellation == Tessellation::Radical) as u32;
         self.centre = centre;
         self.radius = radius;
-        self.scale = cutoff;
+        self.cutoff = cutoff;
+        self.coarse = 0;
         self.n_inputs_neighbours = count;
+        // The cell in units of the cutoff; when it comes out much smaller
+        // than the cutoff, again in units of its own size (so that the
+        // tolerance is relative to the cell), until it is not. A rescaled
+        // cell whose starting cube survives means that the coarser pass was
+        // wrong by more than its margin: the coarser cell is kept and
+        // reported incomplete.
+        let mut unit = cutoff;
+        let mut coarser = cutoff;
+        let mut coarse = true;
+        for pass in 0..MAX_PASSES {
+            self.clip(&mut inputs, unit, total)?;
+            if self.empty == 0 && self.bound != 0 && pass > 0 {
+                self.clip(&mut inputs, coarser, total)?;
+                break;
+            }
+            if self.empty != 0 || self.bound != 0 {
+                coarse = false;
+                break;
+            }
+            let r = self.r2max.sqrt();
+            if r * T::c(RESCALE) >= T::ONE {
+                coarse = false;
+                break;
+            }
+            // The cell lies within r of the centre up to the rounding of
+            // this pass (a few eps in these units): a cube of half-width
+            // 2 r plus 16 tolerances holds it.
+            let next = unit * (r * T::TWO + T::c(16.0) * Self::tol());
+            if !(next >= T::MIN_POSITIVE) {
+                break;
+            }
+            coarser = unit;
+            unit = next;
+        }
+        self.coarse = (coarse || inputs.unresolved.get()) as u8;
+        Ok(())
+    }
+
+    /// One construction of the cell with the starting cube of half-width
+    /// `unit`, which is also the length unit: every input validated, the
+    /// candidates that can reach the cube clipped nearest first.
+    fn clip<F>(&mut self, inputs: &mut Inputs<'_, T, F>, unit: T, total: usize) -> Result<(), Error>
+    where
+        F: Fn(usize) -> Option<(Vec3<T>, T)>,
+    {
+        inputs.inv = T::ONE / unit;
+        inputs.unresolved.set(false);
+        self.scale = unit;
         self.degenerate = 0;
         self.weights = 0;
         self.init_cube();
+        // The nearest MAX_SORTED candidates, clipped in order; when there
+        // were more, the next MAX_SORTED beyond the farthest clipped, and
+        // so on, until no plane can reach the cell: every plane is tried in
+        // the same total order whatever the length and order of the lists.
+        let (mut len, mut overflow) = self.gather(inputs, total, None)?;
+        loop {
+            let exhausted = self.clip_sorted(len)?;
+            if !(exhausted && overflow) || self.empty != 0 {
+                break;
+            }
+            let after = self.cand[self.order[MAX_SORTED - 1].slot as usize];
+            (len, overflow) = self.gather(inputs, total, Some(after))?;
+            if len == 0 {
+                break;
+            }
+        }
+        if self.empty == 0 {
+            self.finish();
+        }
+        Ok(())
+    }
 
-        // Pass 1: validate every input; keep the candidates that can reach
-        // the cube, the nearest MAX_SORTED of them in `cand`.
-        let reach2 = T::c(3.0625);
+    /// Validates every input and keeps, in `cand` and `order`, the nearest
+    /// `MAX_SORTED` candidates that can reach the cell and come after
+    /// `after` in the total order of [`cand_order`]. Returns their number
+    /// and whether some were left out (then `order` is sorted).
+    #[inline(always)]
+    fn gather<F>(
+        &mut self,
+        inputs: &Inputs<'_, T, F>,
+        total: usize,
+        after: Option<Cand<T>>,
+    ) -> Result<(usize, bool), Error>
+    where
+        F: Fn(usize) -> Option<(Vec3<T>, T)>,
+    {
         let mut len = 0usize;
         let mut overflow = false;
         for id in 0..total {
@@ -782,6 +899,11 @@ impl<T: Real> Cell<T> {
                 Some(c) => c,
                 None => continue,
             };
+            if let Some(th) = after {
+                if !cand_order(&th, &c).is_lt() || c.key > self.r2max {
+                    continue;
+                }
+            }
             if len < MAX_SORTED {
                 self.cand[len & 0xff] = c;
                 self.order[len & 0xff] = Key {
@@ -826,18 +948,18 @@ impl<T: Real> Cell<T> {
                 }
             }
         }
-        // The farthest kept candidate: inputs beyond it were not sorted.
-        let threshold = if overflow {
-            Some(self.cand[self.order[MAX_SORTED - 1].slot as usize])
-        } else {
-            None
-        };
+        Ok((len.min(MAX_SORTED), overflow))
+    }
 
-        // Pass 2: clip, nearest plane first, until no plane can reach the
-        // cell. A counting sort into buckets of the key (bucket 0: h <= 0),
-        // each bucket sorted by insertion when it is reached: the same total
-        // order as a full sort, at linear cost, and the buckets beyond the
-        // cell are never sorted.
+    /// Clips by the `len` gathered candidates, nearest plane first, until
+    /// no plane can reach the cell. A counting sort into buckets of the key
+    /// (bucket 0: h <= 0), each bucket sorted by insertion when it is
+    /// reached: the same total order as a full sort, at linear cost, and
+    /// the buckets beyond the cell are never sorted. Returns `true` when
+    /// every candidate was tried (none was beyond the cell, and the cell is
+    /// not empty).
+    fn clip_sorted(&mut self, len: usize) -> Result<bool, Error> {
+        let reach2 = T::c(3.0625);
         let len = len.min(MAX_SORTED);
         let width = reach2 / T::from_usize(BUCKETS - 1);
         let inv_width = T::ONE / width;
@@ -870,15 +992,13 @@ impl<T: Real> Cell<T> {
             fill[b & (BUCKETS - 1)] += 1;
             self.sorted[at & 0xff] = key;
         }
-        let mut exhausted = true;
-        'buckets: for b in 0..BUCKETS {
+        for b in 0..BUCKETS {
             let (lo, hi) = (start[b] as usize, start[b + 1] as usize);
             if lo == hi {
                 continue;
             }
             if b > 0 && width * T::from_usize(b - 1) > self.r2max {
-                exhausted = false;
-                break;
+                return Ok(false);
             }
             // Insertion sort of the bucket.
             for k in lo + 1..hi {
@@ -898,36 +1018,15 @@ impl<T: Real> Cell<T> {
             for k in lo..hi {
                 let key = self.sorted[k & 0xff];
                 if key.key > self.r2max {
-                    exhausted = false;
-                    break 'buckets;
+                    return Ok(false);
                 }
                 let p = self.cand[key.slot as usize].plane();
                 if self.cut(&p)? {
-                    exhausted = false;
-                    break 'buckets;
+                    return Ok(false);
                 }
             }
         }
-        // Pass 3 (only after an overflow of the sorted set): the rest, in
-        // input order.
-        if let (true, Some(th)) = (exhausted, threshold) {
-            for id in 0..total {
-                let c = match inputs.candidate(id)? {
-                    Some(c) => c,
-                    None => continue,
-                };
-                if !cand_order(&th, &c).is_lt() || c.key > self.r2max {
-                    continue;
-                }
-                if self.cut(&c.plane())? {
-                    break;
-                }
-            }
-        }
-        if self.empty == 0 {
-            self.finish();
-        }
-        Ok(())
+        Ok(true)
     }
 
     fn set_empty(&mut self) {
@@ -966,6 +1065,7 @@ impl<T: Real> Cell<T> {
                 r: T::ZERO,
                 source: BOUND,
                 degree: 4,
+                corners: 4,
             };
         }
         for (id, v) in self.vert.iter_mut().take(8).enumerate() {
@@ -1408,6 +1508,10 @@ impl<T: Real> Cell<T> {
         let mut volume = T::ZERO;
         let mut surface = T::ZERO;
         let mut bound = 0u8;
+        // Edges shorter than this join vertices at one point (a vertex
+        // where more than three faces meet): not corners of the polygon.
+        let short = T::c(4.0) * Self::tol();
+        let short2 = short * short;
         for k in 0..np {
             let k = k & PLANE_MASK;
             let pl = self.planes[k];
@@ -1421,6 +1525,7 @@ impl<T: Real> Cell<T> {
             let (mut t, mut i) = (t0 as usize, i0 as usize);
             let mut wt = self.pos(t) - o;
             let (mut area, mut moment, mut sum) = (T::ZERO, Vec3::ZERO, Vec3::ZERO);
+            let mut corners = 0u16;
             for _ in 0..pl.degree {
                 let v = self.vert[t & 0xff];
                 let e = next3(i);
@@ -1430,6 +1535,7 @@ impl<T: Real> Cell<T> {
                 area += a;
                 moment += (wt + wu) * a;
                 sum += wt;
+                corners += ((wu - wt).norm_squared() > short2) as u16;
                 i = next3(v.back(e));
                 t = u;
                 wt = wu;
@@ -1442,6 +1548,7 @@ impl<T: Real> Cell<T> {
                 sum * (T::ONE / T::from_usize(pl.degree as usize))
             };
             self.centroid[k] = (o + w) * l;
+            self.planes[k].corners = corners;
             let a = fmax(area, T::ZERO) * l * l;
             self.area[k] = a;
             surface += a;
@@ -1598,7 +1705,10 @@ impl<T: Real> Cell<T> {
     /// [`Cell::security_distance`] does not exceed the cutoff.
     #[must_use]
     pub fn is_complete(&self, max_radius: T) -> bool {
-        self.is_valid() && !self.touches_bound() && self.security_distance(max_radius) <= self.scale
+        self.is_valid()
+            && !self.touches_bound()
+            && self.coarse == 0
+            && self.security_distance(max_radius) <= self.cutoff
     }
 
     /// Computes, for every face, the weights of the error estimate of the
@@ -1690,7 +1800,7 @@ impl<T: Real> Cell<T> {
                 } else {
                     T::ZERO
                 },
-                vertices: p.degree as usize,
+                vertices: p.corners as usize,
             })
     }
 
@@ -1709,7 +1819,7 @@ impl<T: Real> Cell<T> {
     /// The cutoff of the last computation (m).
     #[must_use]
     pub fn cutoff(&self) -> T {
-        self.scale
+        self.cutoff
     }
 
     /// The tessellation of the last computation.
@@ -2432,6 +2542,7 @@ pub(crate) mod tests {
             r: 0.0,
             source: 0,
             degree: 0,
+            corners: 0,
         };
         for (t, s) in cell.s.iter_mut().take(8).enumerate() {
             *s = match t {
@@ -2692,5 +2803,193 @@ pub(crate) mod tests {
         .unwrap();
         assert!(close(cell.volume(), v_all, 1e-13));
         assert!(cell.is_complete(0.0));
+    }
+
+    /// The polygon vertex counts of lattice cells whose vertices are shared
+    /// by more than three faces: the rhombi of the fcc cell have 4 corners
+    /// (6 vertices meet 4 faces there), the cube of the cubic lattice with
+    /// its 26 neighbours 4, the bcc cell's squares 4 and hexagons 6.
+    fn polygon_vertices<T: Real>() {
+        let a = 1.3;
+        let mut fcc = Vec::new();
+        for i in -2i32..=2 {
+            for j in -2i32..=2 {
+                for k in -2i32..=2 {
+                    if (i, j, k) != (0, 0, 0) && (i + j + k) % 2 == 0 {
+                        let h = a / 2.0;
+                        fcc.push(v::<T>(i as f64 * h, j as f64 * h, k as f64 * h));
+                    }
+                }
+            }
+        }
+        let mut cell = Cell::<T>::new();
+        for cutoff in [2.0 * a, 1.1 * a, 40.0 * a] {
+            cell.compute(
+                Tessellation::Voronoi,
+                Vec3::ZERO,
+                T::ZERO,
+                &fcc,
+                &[],
+                &[],
+                T::c(cutoff),
+            )
+            .unwrap();
+            assert_eq!(cell.face_count(), 12);
+            for f in cell.faces() {
+                assert_eq!(f.vertices, 4, "fcc rhombus, cutoff {cutoff}");
+            }
+        }
+        // Cubic lattice with 26 neighbours: the edge and corner neighbours'
+        // planes touch the cube along its edges and at its corners.
+        cell.compute(
+            Tessellation::Voronoi,
+            Vec3::ZERO,
+            T::ZERO,
+            &cubic::<T>(0.5, [0.0; 3]),
+            &[],
+            &[],
+            T::c(2.0),
+        )
+        .unwrap();
+        assert_eq!(cell.face_count(), 6);
+        assert!(cell.faces().all(|f| f.vertices == 4));
+    }
+
+    #[test]
+    fn polygon_vertex_counts_f64() {
+        polygon_vertices::<f64>();
+    }
+
+    #[test]
+    fn polygon_vertex_counts_f32() {
+        polygon_vertices::<f32>();
+    }
+
+    /// A cutoff far larger than the cell: the cell must still be the true
+    /// one to the precision of an ordinary cutoff, or be reported
+    /// incomplete; never a wrong cell reported complete. Up to the cutoffs
+    /// `exact` the cell must be complete; beyond (where the squared
+    /// distances in units of the cutoff underflow) it may be incomplete.
+    fn huge_cutoffs<T: Real>(tol: f64, cutoffs: &[f64], exact: f64) {
+        let six: Vec<Vec3<T>> = cubic::<T>(0.5, [0.0; 3])
+            .into_iter()
+            .filter(|p| p.norm().to_f64() < 1.1)
+            .collect();
+        // The same cell shifted off the origin and rotated a little, so
+        // that no coordinate is exact.
+        let sc = random_scene(21, 80, true);
+        let mut cell = Cell::<T>::new();
+        let mut reference = Cell::<T>::new();
+        for &cutoff in cutoffs {
+            cell.compute(
+                Tessellation::Voronoi,
+                Vec3::ZERO,
+                T::c(0.5),
+                &six,
+                &[],
+                &[],
+                T::c(cutoff),
+            )
+            .unwrap();
+            assert!(
+                !cell.is_complete(T::c(0.5)) || close(cell.volume().to_f64(), 1.0, tol),
+                "cutoff {cutoff}: complete with V = {}",
+                cell.volume().to_f64()
+            );
+            assert!(
+                cell.is_complete(T::c(0.5)) || cutoff > exact,
+                "cutoff {cutoff}: incomplete"
+            );
+            assert!(!cell.is_complete(T::c(0.5)) || cell.faces().all(|f| f.vertices == 4));
+            assert_eq!(cell.cutoff().to_f64(), T::c(cutoff).to_f64());
+            for i in [3usize, 17, 40] {
+                scene_cell(&mut reference, &sc, i, Tessellation::Radical, None);
+                let v_ref = reference.volume().to_f64();
+                let ids: Vec<usize> = (0..sc.centres.len()).filter(|&j| j != i).collect();
+                let c: Vec<Vec3<T>> = ids
+                    .iter()
+                    .map(|&j| v(sc.centres[j][0], sc.centres[j][1], sc.centres[j][2]))
+                    .collect();
+                let r: Vec<T> = ids.iter().map(|&j| T::c(sc.radii[j])).collect();
+                let p = sc.centres[i];
+                cell.compute(
+                    Tessellation::Radical,
+                    v(p[0], p[1], p[2]),
+                    T::c(sc.radii[i]),
+                    &c,
+                    &r,
+                    &box_walls::<T>(sc.lo, sc.hi),
+                    T::c(cutoff),
+                )
+                .unwrap();
+                assert!(
+                    !cell.is_complete(T::c(0.25)) || close(cell.volume().to_f64(), v_ref, tol),
+                    "cutoff {cutoff}, cell {i}: complete with V = {} against {v_ref}",
+                    cell.volume().to_f64()
+                );
+                assert!(
+                    cell.is_complete(T::c(0.25)) || cutoff > exact,
+                    "cutoff {cutoff}: incomplete"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn huge_cutoffs_f64() {
+        huge_cutoffs::<f64>(1e-13, &[10.0, 1e3, 1e6, 1e13, 1e30, 1e100, 1e200], 1e100);
+    }
+
+    #[test]
+    fn huge_cutoffs_f32() {
+        huge_cutoffs::<f32>(2e-5, &[10.0, 1e2, 1e4, 1e6, 1e12, 1e20], 1e12);
+    }
+
+    /// Every neighbour listed many times, so that more than 256 candidates
+    /// reach the starting cube: the same cell and faces as the list without
+    /// repeats, and no face of zero area.
+    fn repeated<T: Real>() {
+        let sc = random_scene(13, 60, true);
+        let mut a = Cell::<T>::new();
+        let mut b = Cell::<T>::new();
+        let n = sc.centres.len();
+        let mut rng = Rng(9);
+        for i in 0..n {
+            let ids_a = scene_cell(&mut a, &sc, i, Tessellation::Radical, None);
+            let mut order: Vec<usize> = (0..12).flat_map(|_| 0..n).collect();
+            for k in (1..order.len()).rev() {
+                order.swap(k, (rng.next_u64() % (k as u64 + 1)) as usize);
+            }
+            let ids_b = scene_cell(&mut b, &sc, i, Tessellation::Radical, Some(&order));
+            let s = b.surface_area().to_f64();
+            for f in b.faces() {
+                assert!(
+                    f.area.to_f64() > 1e-12 * s,
+                    "cell {i}: face {f:?} of S = {s}"
+                );
+            }
+            assert_eq!(a.volume(), b.volume(), "cell {i}");
+            assert_eq!(a.face_count(), b.face_count(), "cell {i}");
+            let key = |ids: &[usize], f: Face<T>| match f.source {
+                FaceSource::Neighbour(k) => (0, ids[k], f.area.to_f64().to_bits()),
+                FaceSource::Wall(k) => (1, k, f.area.to_f64().to_bits()),
+                FaceSource::Bound => (2, 0, f.area.to_f64().to_bits()),
+            };
+            let mut fa: Vec<_> = a.faces().map(|f| key(&ids_a, f)).collect();
+            let mut fb: Vec<_> = b.faces().map(|f| key(&ids_b, f)).collect();
+            fa.sort();
+            fb.sort();
+            assert_eq!(fa, fb, "cell {i}");
+        }
+    }
+
+    #[test]
+    fn repeated_neighbours_beyond_the_sorted_set_f64() {
+        repeated::<f64>();
+    }
+
+    #[test]
+    fn repeated_neighbours_beyond_the_sorted_set_f32() {
+        repeated::<f32>();
     }
 }
