@@ -74,10 +74,12 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
     }
     CHECK(shared == 6);
 
-    /* Gathered neighbours (NULL index list, the particle itself included and
-     * ignored) and radical planes with equal radii: the same cell. */
-    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_RADICAL, &centre, r, pos, 27, radii, 27,
-                                            NULL, 0, NULL, 0, 4 * r, r, &cell2, faces2, 27, NULL, 0),
+    /* Gathered neighbours (DC_VORONOI_GATHERED: every position, the particle
+     * itself included and ignored) and radical planes with equal radii: the
+     * same cell. */
+    CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_RADICAL | DC_VORONOI_GATHERED, &centre,
+                                            r, pos, 27, radii, 27, NULL, 0, NULL, 0, 4 * r, r,
+                                            &cell2, faces2, 27, NULL, 0),
                  DC_STATUS_OK);
     CHECK_CLOSE(cell2.volume, cell.volume, tol);
     CHECK(cell2.error_weights == 0); /* not asked for */
@@ -90,6 +92,36 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
     /* dV/dR_p = sum A R_p / d = 6 (4 r^2) r / (2 r) = 12 r^2. */
     CHECK_CLOSE(cell2.dvolume_dradius, 12.0 * r * r, tol);
     CHECK_CLOSE(faces2[14].dvolume_dradius, -2.0 * r * r, tol);
+
+    /* An empty index list means no neighbours, whether its pointer is NULL
+     * or not (an empty std::vector's data(), malloc(0)): the starting cube
+     * of half-width cutoff, open, with no neighbour face, and in the face
+     * list only cube faces. */
+    {
+        uint32_t one_id[1];
+        const uint32_t *empty_lists[2];
+        V(dc_voronoi_face_entry) cube[DC_VORONOI_MAX_FACES];
+        size_t n_cube = 0;
+        one_id[0] = 0;
+        empty_lists[0] = NULL;
+        empty_lists[1] = one_id;
+        for (k = 0; k < 2; k++) {
+            CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_PLAIN, &centre, r, pos, 27,
+                                                    NULL, 0, empty_lists[k], 0, NULL, 0, 4 * r,
+                                                    r, &cell2, NULL, 0, NULL, 0),
+                         DC_STATUS_OK);
+            CHECK(cell2.touches_bound == 1 && cell2.complete == 0 && cell2.faces == 6);
+            CHECK_CLOSE(cell2.volume, 512.0 * r * r * r, tol);
+            CHECK_STATUS(V(dc_voronoi_cell_compute_list)(
+                             ws, DC_VORONOI_RADICAL, &centre, r, pos, 27, radii, 27,
+                             empty_lists[k], 0, NULL, 0, 4 * r, r, &cell2, cube,
+                             DC_VORONOI_MAX_FACES, &n_cube),
+                         DC_STATUS_OK);
+            CHECK(n_cube == 6);
+            for (n = 0; n < n_cube && n < DC_VORONOI_MAX_FACES; n++)
+                CHECK(cube[n].kind == DC_VORONOI_SOURCE_BOUND);
+        }
+    }
 
     /* A wall through the centre, normal +z: half the cube. */
     memset(&wall, 0, sizeof wall);
@@ -178,7 +210,7 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
                                                     NULL, 0, ids, 26, NULL, 0, 4 * r, r, &cell3,
                                                     NULL, 5, &n_small),
                     DC_STATUS_ERR_NULL_POINTER, &cell3, sizeof cell3);
-        V_UNTOUCHED(V(dc_voronoi_cell_compute_list)(ws, 4, &centre, r, pos, 27, NULL, 0, ids, 26,
+        V_UNTOUCHED(V(dc_voronoi_cell_compute_list)(ws, 8, &centre, r, pos, 27, NULL, 0, ids, 26,
                                                     NULL, 0, 4 * r, r, &cell3, small, 5,
                                                     &n_small),
                     DC_STATUS_ERR_UNKNOWN_OPTION, &cell3, sizeof cell3);
@@ -219,9 +251,9 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
         REAL big[1];
         c1[0] = centre;
         big[0] = 2 * r;
-        CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_RADICAL, &centre, r, c1, 1, big, 1,
-                                                NULL, 0, NULL, 0, 4 * r, r, &cell2, faces2, 1,
-                                                NULL, 0),
+        CHECK_STATUS(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_RADICAL | DC_VORONOI_GATHERED,
+                                                &centre, r, c1, 1, big, 1, NULL, 0, NULL, 0,
+                                                4 * r, r, &cell2, faces2, 1, NULL, 0),
                      DC_STATUS_OK);
         CHECK(cell2.empty == 1 && cell2.volume == 0 && cell2.faces == 0 && faces2[0].shared == 0);
     }
@@ -248,9 +280,18 @@ static int V(voronoi_suite)(dc_voronoi_workspace *ws, double tol) {
         V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
                                                0, 4 * r, r, NULL, faces2, 26, NULL, 0),
                     DC_STATUS_ERR_NULL_POINTER, faces2, sizeof faces2);
-        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 7, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 15, &centre, r, pos, 27, NULL, 0, ids, 26, NULL,
                                                0, 4 * r, r, &cell2, faces2, 26, NULL, 0),
                     DC_STATUS_ERR_UNKNOWN_OPTION, &cell2, sizeof cell2);
+        /* A gathered list takes no index list. */
+        V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, DC_VORONOI_GATHERED, &centre, r, pos, 27, NULL,
+                                               0, ids, 26, NULL, 0, 4 * r, r, &cell2, faces2, 26,
+                                               NULL, 0),
+                    DC_STATUS_ERR_INCONSISTENT, &cell2, sizeof cell2);
+        V_UNTOUCHED(V(dc_voronoi_cell_compute_list)(ws, DC_VORONOI_GATHERED, &centre, r, pos, 27,
+                                                    NULL, 0, NULL, 3, NULL, 0, 4 * r, r, &cell2,
+                                                    NULL, 0, &n),
+                    DC_STATUS_ERR_NULL_POINTER, &cell2, sizeof cell2);
         bad.y = nan_;
         V_UNTOUCHED(V(dc_voronoi_cell_compute)(ws, 0, &bad, r, pos, 27, NULL, 0, ids, 26, NULL, 0,
                                                4 * r, r, &cell2, faces2, 26, NULL, 0),

@@ -114,18 +114,28 @@ macro_rules! run {
             });
         }
         let radius = (scale * inp.real(0.0, 1.0)) as $t;
-        let cutoff = (scale * inp.real(0.5, 10.0)) as $t;
+        // One time in eight a cutoff far larger than the cell (up to 1e12
+        // times the scale): the cell is recomputed in its own units.
+        let cutoff = (scale
+            * if inp.one_in(8) {
+                inp.real(10.0, 1e12)
+            } else {
+                inp.real(0.5, 10.0)
+            }) as $t;
         let max_radius = (scale * inp.real(0.0, 1.0)) as $t;
         finite_input &= radius.is_finite() && cutoff.is_finite() && max_radius.is_finite();
         let options = if inp.one_in(16) {
             inp.in_domain = false;
             inp.u32()
         } else {
-            inp.u32() % 4
+            inp.u32() % 8
         };
+        let gathered = options & DC_VORONOI_GATHERED != 0;
 
-        // Gathered (NULL index list) or indexed, possibly beyond the arrays,
-        // and one time in 256 beyond DC_VORONOI_MAX_INPUTS.
+        // Indexed (possibly beyond the arrays, possibly empty: NULL or not)
+        // or gathered (`DC_VORONOI_GATHERED`, one time in eight with an
+        // index list as well, which is refused), and one time in 256 beyond
+        // DC_VORONOI_MAX_INPUTS.
         let nulls = inp.u32();
         let mut ids: Vec<u32> = Vec::new();
         let indexed = inp.one_in(2);
@@ -145,8 +155,13 @@ macro_rules! run {
                 ids.push(j);
             }
         }
-        let indexed = !ids.is_empty();
-        let count = if indexed { ids.len() } else { n_points };
+        let count = if gathered { n_points } else { ids.len() };
+        let ids_null = if gathered {
+            !inp.one_in(8)
+        } else {
+            ids.is_empty() && inp.one_in(2)
+        };
+        let n_ids = if gathered && ids_null { 0 } else { ids.len() };
         let n_radii = match inp.u8() % 8 {
             0 => 0,
             1 => usize::from(inp.u8()) % (n_points + 1),
@@ -200,12 +215,12 @@ macro_rules! run {
                 n_points,
                 slice_or_null(&radii, bit(3)),
                 n_radii,
-                if indexed {
-                    slice_or_null(&ids, bit(4))
-                } else {
+                if ids_null {
                     core::ptr::null()
+                } else {
+                    slice_or_null(&ids, bit(4))
                 },
-                if indexed { ids.len() } else { 0 },
+                n_ids,
                 slice_or_null(&walls, bit(5)),
                 n_walls,
                 cutoff,
@@ -268,9 +283,18 @@ macro_rules! run {
                 let mut shared = 0u32;
                 let written = if faces_written { &nf[..n_nf] } else { &nf[..0] };
                 let written_w = if walls_written { &wf[..n_wf] } else { &wf[..0] };
+                let surface = f64::from(cell.surface_area);
                 for f in written.iter().chain(written_w) {
                     if f.shared != 0 {
                         assert!(f.area >= 0.0 && !f.area.is_nan(), "{what}: face {f:?}");
+                        // A polygon has at least three corners, unless it
+                        // has (nearly) no area.
+                        assert!(
+                            f.vertices >= 3
+                                || !(f64::from(f.area) > 1024.0 * f64::from(eps) * surface),
+                            "{what}: face of {} corners {f:?}",
+                            f.vertices
+                        );
                         sum += f64::from(f.area);
                         shared += 1;
                     } else {
@@ -285,7 +309,6 @@ macro_rules! run {
                     "{what}: {shared} shared of {}",
                     cell.faces
                 );
-                let surface = f64::from(cell.surface_area);
                 assert!(
                     sum <= surface * (1.0 + 256.0 * f64::from(eps)) + f64::MIN_POSITIVE,
                     "{what}: shared faces {sum} > surface {surface}"
@@ -322,6 +345,55 @@ macro_rules! run {
                         "{what}: non-finite face {f:?}"
                     );
                 }
+                // A complete cell is the cell of its inputs whatever the
+                // cutoff: again with the cutoff twice its security distance
+                // (much smaller when the cutoff was huge), the same volume
+                // to the tolerance of the two (at most 32 eps times 16
+                // times the largest vertex distance, on the surface).
+                let sec = cell.security_distance;
+                if cell.complete == 1 && cell.empty == 0 && sec > 0.0 && 2.0 * sec < cutoff {
+                    let mut cell3: $cell = filled(0xa5);
+                    let s3 = unsafe {
+                        $compute(
+                            &mut *ws,
+                            options,
+                            &c,
+                            radius,
+                            positions.as_ptr(),
+                            n_points,
+                            radii.as_ptr(),
+                            n_radii,
+                            if ids_null {
+                                core::ptr::null()
+                            } else {
+                                ids.as_ptr()
+                            },
+                            n_ids,
+                            walls.as_ptr(),
+                            n_walls,
+                            2.0 * sec,
+                            max_radius,
+                            &mut cell3,
+                            core::ptr::null_mut(),
+                            0,
+                            core::ptr::null_mut(),
+                            0,
+                        )
+                    };
+                    assert!(s3 == Status::Ok, "{what}: {s3:?} at a smaller cutoff");
+                    let r = f64::from(cell.max_vertex_distance.max(cell3.max_vertex_distance));
+                    let area = f64::from(cell.surface_area.max(cell3.surface_area));
+                    let v = f64::from(cell.volume.max(cell3.volume));
+                    let tol = f64::from(eps) * (64.0 * v + 2048.0 * r * area);
+                    assert!(
+                        cell3.complete == 0
+                            || (f64::from(cell3.volume) - f64::from(cell.volume)).abs() <= tol,
+                        "{what}: V {} at cutoff {cutoff}, {} at {} (tol {tol})",
+                        cell.volume,
+                        cell3.volume,
+                        2.0 * sec
+                    );
+                }
             }
         }
 
@@ -353,12 +425,12 @@ macro_rules! run {
                 n_points,
                 slice_or_null(&radii, bit(3)),
                 n_radii,
-                if indexed {
-                    slice_or_null(&ids, bit(4))
-                } else {
+                if ids_null {
                     core::ptr::null()
+                } else {
+                    slice_or_null(&ids, bit(4))
                 },
-                if indexed { ids.len() } else { 0 },
+                n_ids,
                 slice_or_null(&walls, bit(5)),
                 n_walls,
                 cutoff,
@@ -400,6 +472,11 @@ macro_rules! run {
             let mut sum = 0.0f64;
             for e in &list[..k] {
                 assert!(e.kind <= 2 && e.face.shared == 1, "{what2}: entry {e:?}");
+                // An empty index list is no neighbour, never every position.
+                assert!(
+                    e.kind != DC_VORONOI_SOURCE_NEIGHBOUR || (e.index as usize) < count,
+                    "{what2}: entry {e:?} of {count} neighbours"
+                );
                 sum += f64::from(e.face.area);
                 if computed && faces_written && e.kind == DC_VORONOI_SOURCE_NEIGHBOUR {
                     let j = e.index as usize;

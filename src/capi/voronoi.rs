@@ -36,6 +36,13 @@ pub const DC_VORONOI_RADICAL: u32 = 1;
 /// the error estimate of `dc_voronoi_volume_linear` needs (one more walk
 /// around every face, about 6 % of the cost of a cell).
 pub const DC_VORONOI_ERROR_ESTIMATE: u32 = 2;
+/// Option bit: the neighbours are the host's `positions` (and `radii`)
+/// themselves, a list the host gathered for this particle; `neighbours`
+/// must then be NULL with `n_neighbours == 0`, and face records and
+/// indices refer to entries of `positions`. Without it the neighbours are
+/// the index list `neighbours` (an empty list, NULL or not, means no
+/// neighbours).
+pub const DC_VORONOI_GATHERED: u32 = 4;
 /// Most faces a cell can have at any stage of its construction; beyond it
 /// `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
 pub const DC_VORONOI_MAX_FACES: u32 = 128;
@@ -90,7 +97,9 @@ pub struct dc_voronoi_cell {
     /// Largest distance from the particle centre to a vertex (m).
     pub max_vertex_distance: f64,
     /// Centre distance (m) within which every particle of radius up to
-    /// `max_radius` must have been listed for this to be the true cell.
+    /// `max_radius` must have been listed for this to be the true cell
+    /// (`max_radius` bounds the radii of the particles left out of the
+    /// list only).
     pub security_distance: f64,
     /// dV/dx of the particle's own centre (m^2).
     pub dvolume_dposition: Vec3<f64>,
@@ -98,8 +107,9 @@ pub struct dc_voronoi_cell {
     pub dvolume_dradius: f64,
     /// Number of faces.
     pub faces: u32,
-    /// 1 when this is the true cell: no face of the starting cube survived
-    /// and `security_distance <= cutoff`; 0 otherwise.
+    /// 1 when this is the true cell: no face of the starting cube survived,
+    /// `security_distance <= cutoff`, and the cell was computed in units of
+    /// its own size when it is much smaller than `cutoff`; 0 otherwise.
     pub complete: u32,
     /// 1 when the cell is empty (volume 0, no faces).
     pub empty: u32,
@@ -172,7 +182,8 @@ pub struct dc_voronoi_face {
     /// 1 when the partner shares a face with the cell, 0 otherwise (also
     /// for a duplicate listed after its first copy).
     pub shared: u32,
-    /// Number of vertices of the face.
+    /// Number of vertices (corners) of the face polygon; a vertex where
+    /// more than three faces meet counts once.
     pub vertices: u32,
 }
 
@@ -201,7 +212,7 @@ pub struct dc_voronoi_face_f32 {
     pub extent: f32,
     /// 1 when the partner shares a face with the cell.
     pub shared: u32,
-    /// Number of vertices of the face.
+    /// See `dc_voronoi_face`.
     pub vertices: u32,
 }
 
@@ -215,8 +226,8 @@ pub struct dc_voronoi_face_entry {
     /// `DC_VORONOI_SOURCE_BOUND`.
     pub kind: u32,
     /// Position of the partner in the neighbour list (the entries of
-    /// `neighbours`, or of `positions` when `neighbours` is NULL) or in the
-    /// wall array; 0 for a face of the starting cube.
+    /// `neighbours`, or of `positions` with `DC_VORONOI_GATHERED`) or in
+    /// the wall array; 0 for a face of the starting cube.
     pub index: u32,
     /// The face, as `dc_voronoi_cell_compute` writes it for its partner
     /// (`shared` is 1; a face of the starting cube has zero derivatives and
@@ -428,7 +439,9 @@ impl<T: Out> CellInputs<T> {
         buffer(self.radii, self.n_radii)?;
         buffer(self.neighbours, self.n_neighbours)?;
         buffer(self.walls, self.n_walls)?;
-        if self.options & !(DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE) != 0 {
+        if self.options & !(DC_VORONOI_RADICAL | DC_VORONOI_ERROR_ESTIMATE | DC_VORONOI_GATHERED)
+            != 0
+        {
             return Err(Error::UnknownOption);
         }
         if self.n_radii != self.n_positions
@@ -436,15 +449,13 @@ impl<T: Out> CellInputs<T> {
         {
             return Err(Error::Inconsistent);
         }
-        let indexed = !self.neighbours.is_null();
-        if !indexed && self.n_neighbours > 0 {
-            return Err(Error::NullPointer);
-        }
-        Ok(if indexed {
-            self.n_neighbours
+        if self.options & DC_VORONOI_GATHERED == 0 {
+            Ok(self.n_neighbours)
+        } else if self.neighbours.is_null() && self.n_neighbours == 0 {
+            Ok(self.n_positions)
         } else {
-            self.n_positions
-        })
+            Err(Error::Inconsistent)
+        }
     }
 
     /// Computes the cell in the workspace (after [`CellInputs::count`]).
@@ -460,7 +471,7 @@ impl<T: Out> CellInputs<T> {
         } else {
             Tessellation::Voronoi
         };
-        let indexed = !self.neighbours.is_null();
+        let indexed = self.options & DC_VORONOI_GATHERED == 0;
         // SAFETY: the buffers hold the documented number of elements (NULL
         // only when empty, checked in `count`).
         let (positions, radii, ids, walls) = unsafe {
@@ -772,26 +783,32 @@ unsafe fn volume_linear<T: Out>(
 ///
 /// - `workspace`: scratch storage, one per thread (any contents).
 /// - `options`: `DC_VORONOI_PLAIN` (0), or a bitwise or of
-///   `DC_VORONOI_RADICAL` and `DC_VORONOI_ERROR_ESTIMATE`.
+///   `DC_VORONOI_RADICAL`, `DC_VORONOI_ERROR_ESTIMATE` and
+///   `DC_VORONOI_GATHERED`.
 /// - `centre` (m), `radius` (m, >= 0): the particle.
 /// - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
 ///   host's particle arrays; `radii` may be NULL with `n_radii == 0` for
 ///   `DC_VORONOI_PLAIN`, else `n_radii == n_positions`.
 /// - `neighbours`, `n_neighbours`: indices into `positions` of the
 ///   neighbours, in any order (duplicates and the particle itself are
-///   harmless). NULL with `n_neighbours == 0` means that every entry of
-///   `positions` is a neighbour (a gathered list).
+///   harmless); NULL only with `n_neighbours == 0`. An empty list (NULL or
+///   not) means no neighbours. With `DC_VORONOI_GATHERED`, NULL and 0:
+///   every entry of `positions` is a neighbour (a gathered list).
 /// - `walls`, `n_walls`: plane walls (`dc_wall`, normal into the particle
 ///   side, any length but non-zero; `velocity` is ignored).
 /// - `cutoff` (m, > 0): every particle whose centre is within `cutoff` of
 ///   `centre` is listed. It is the half-width of the starting cube and the
-///   length unit of the tolerance (`32 eps cutoff`).
+///   length unit of the tolerance (`32 eps cutoff`); a cell whose vertices
+///   all lie within `cutoff / 16` of `centre` is computed again in units of
+///   its own size (tolerance `32 eps` times about twice its largest vertex
+///   distance), or reported incomplete when that cannot be done.
 /// - `max_radius` (m, >= 0): the largest radius of a particle that may be
-///   unlisted, for `complete` and `security_distance`.
+///   left out of the list (listed particles do not count, whatever their
+///   radius), for `complete` and `security_distance`.
 /// - `cell`: the cell as a whole.
 /// - `neighbour_faces`, `n_neighbour_faces`: one entry per neighbour (per
-///   entry of `neighbours`, or of `positions` when `neighbours` is NULL), or
-///   NULL with 0 for none.
+///   entry of `neighbours`, or of `positions` with `DC_VORONOI_GATHERED`),
+///   or NULL with 0 for none.
 /// - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`
@@ -799,7 +816,8 @@ unsafe fn volume_linear<T: Out>(
 /// `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
 /// (a negative radius, `cutoff <= 0`, a zero wall normal),
 /// `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
-/// `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
+/// `n_positions`, an index list with `DC_VORONOI_GATHERED`),
+/// `DC_STATUS_ERR_CAPACITY` (more than
 /// `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces). Outputs
 /// are written only on success.
 ///

@@ -90,6 +90,10 @@ use super::cell::{Cell, Face, FaceSource, Tessellation};
 use crate::real::Real;
 use crate::vector::Vec3;
 
+/// The rounding floor of the error estimate, in units of `eps sum_f A_f
+/// (|h_f| + rho_f)`: see [`LinearVolume::predict`].
+const ROUNDING: f64 = 32.0;
+
 /// Derivatives of a cell's volume with respect to the position and radius
 /// of one face partner (a neighbour or a wall).
 #[repr(C)]
@@ -233,9 +237,16 @@ impl<T: Real> LinearVolume<T> {
             + self.particle.dot(particle_displacement)
             + self.particle_radius * particle_radius_change;
         let mut twice_error = T::ZERO;
+        // The rounding floor: sum of A (|h| + rho), and of the first-order
+        // terms' magnitudes.
+        let mut size = T::ZERO;
+        let mut first = v.abs();
         let drp = particle_radius_change.abs();
         for (f, dx, dr) in partners {
-            v += f.gradient.position.dot(dx) + f.gradient.radius * dr;
+            let dv = f.gradient.position.dot(dx) + f.gradient.radius * dr;
+            v += dv;
+            first += dv.abs();
+            size += f.area * (f.distance.abs() + f.extent);
             if f.source == FaceSource::Bound || f.area <= T::ZERO {
                 continue;
             }
@@ -263,7 +274,7 @@ impl<T: Real> LinearVolume<T> {
         }
         VolumePrediction {
             volume: if v > T::ZERO { v } else { T::ZERO },
-            error: twice_error * T::HALF,
+            error: twice_error * T::HALF + T::EPSILON * (T::c(ROUNDING) * size + T::c(4.0) * first),
         }
     }
 }
@@ -574,12 +585,82 @@ mod tests {
         let pred = lin.predict(Vec3::ZERO, 0.0, partners);
         let v0 = 8.0 * r * r * r;
         assert!((pred.volume - v0 * (1.0 - 3.0 * e)).abs() < 1e-14);
+        // The second-order term, and the rounding floor: six faces of area
+        // 4 r^2 at h = r with corners sqrt(2) r from their centroids; first-
+        // order terms V0 and 6 A e r.
+        let size = 6.0 * 4.0 * r * r * (r + 2f64.sqrt() * r);
+        let floor = f64::EPSILON * (ROUNDING * size + 4.0 * (v0 + 6.0 * 4.0 * r * r * e * r));
         assert!(
-            (pred.error - 3.0 * e * e * v0).abs() < 1e-12 * e * e * v0,
+            (pred.error - 3.0 * e * e * v0 - floor).abs() < 1e-12 * e * e * v0,
             "{}",
             pred.error
         );
         let actual = v0 * (1.0 - e).powi(3);
         assert!((actual - pred.volume).abs() <= pred.error);
+    }
+
+    /// Small compressions in both precisions: the true error of the
+    /// linearised volume is then the rounding of the two exact cells, which
+    /// the estimate covers with its rounding floor (without it, in f32 the
+    /// estimate is below the error for strains under about 3e-4).
+    fn rounding_floor<T: Real>() -> f64 {
+        let sc = random_scene(23, 120, true);
+        let (pos, radii, walls) = scene_t::<T>(&sc);
+        let mut cell = Cell::<T>::new();
+        let mut exact = Cell::<T>::new();
+        let centre = v::<T>(1.5, 0.25, 3.0);
+        let mut worst = 0.0f64;
+        for tess in [Tessellation::Voronoi, Tessellation::Radical] {
+            for i in 0..pos.len() {
+                cell_of(&mut cell, tess, &pos, &radii, &walls, i);
+                cell.compute_error_weights();
+                let lin = LinearVolume::new(&cell);
+                let faces: Vec<Face<T>> = cell.faces().collect();
+                for strain in [0.0, 1e-7, 1e-6, 1e-5, 1e-4, 3e-4] {
+                    let e = T::c(strain);
+                    let dx: Vec<Vec3<T>> = pos.iter().map(|p| (centre - *p) * e).collect();
+                    let dw: Vec<Vec3<T>> = walls
+                        .iter()
+                        .map(|w| w.normal * (w.normal.dot(centre - w.point) * e))
+                        .collect();
+                    let moved: Vec<Vec3<T>> = pos.iter().zip(&dx).map(|(p, d)| *p + *d).collect();
+                    let mut w2 = walls;
+                    for (w, d) in w2.iter_mut().zip(&dw) {
+                        w.point += *d;
+                    }
+                    let partners = faces.iter().map(|f| {
+                        let p = f.partner(tess);
+                        match f.source {
+                            FaceSource::Neighbour(k) => (p, dx[k], T::ZERO),
+                            FaceSource::Wall(k) => (p, dw[k], T::ZERO),
+                            FaceSource::Bound => (p, dx[i], T::ZERO),
+                        }
+                    });
+                    let pred = lin.predict(dx[i], T::ZERO, partners);
+                    cell_of(&mut exact, tess, &moved, &radii, &w2, i);
+                    let err = (exact.volume() - pred.volume).abs().to_f64();
+                    let est = pred.error.to_f64();
+                    assert!(
+                        err <= est,
+                        "cell {i}, strain {strain}: error {err:e} > estimate {est:e} (V {})",
+                        exact.volume().to_f64()
+                    );
+                    worst = worst.max(err / est);
+                }
+            }
+        }
+        worst
+    }
+
+    #[test]
+    fn rounding_floor_f64() {
+        let worst = rounding_floor::<f64>();
+        assert!(worst > 1e-3, "floor far above the rounding: {worst}");
+    }
+
+    #[test]
+    fn rounding_floor_f32() {
+        let worst = rounding_floor::<f32>();
+        assert!(worst > 1e-2, "floor far above the rounding: {worst}");
     }
 }

@@ -197,6 +197,19 @@ fn compute<T: Real>(
     wall_order: &[usize],
     weights: bool,
 ) -> Computed<T> {
+    compute_at(p, sc, i, order, wall_order, weights, p.cutoff())
+}
+
+/// As [`compute`], with the cutoff `cutoff` (m).
+fn compute_at<T: Real>(
+    p: &Packing,
+    sc: &Scene,
+    i: usize,
+    order: &[usize],
+    wall_order: &[usize],
+    weights: bool,
+    cutoff: f64,
+) -> Computed<T> {
     let ids: Vec<usize> = order.iter().copied().filter(|&j| j != i).collect();
     let centres: Vec<Vec3<T>> = ids.iter().map(|&j| v3(sc.centres[j])).collect();
     let radii: Vec<T> = ids.iter().map(|&j| T::c(sc.radii[j])).collect();
@@ -210,7 +223,7 @@ fn compute<T: Real>(
         &centres,
         &radii,
         &walls,
-        T::c(p.cutoff()),
+        T::c(cutoff),
     )
     .expect("a cell in the documented domain");
     if weights {
@@ -543,3 +556,280 @@ property!(
     packing(),
     linear_within_estimate
 );
+
+/// A cutoff 10 to 1e12 times the ordinary one (from the motion amplitude,
+/// log-uniformly): the same cell, complete when the ordinary one is, to the
+/// tolerance of both (the rescaled cell's unit is at most 16 times its
+/// largest vertex distance `r`: `32 eps 16 r` times a face area, and the
+/// vertex rounding), and its polygons of three corners or more.
+fn huge_cutoff<T: Real>(p: &Packing) -> Result<(), TestCaseError> {
+    let n = p.len();
+    let sc = p.scene([0.0; 3]);
+    let i = p.target;
+    let t = (p.amp / 1e-5).ln() / 3e3f64.ln();
+    let factor = 10f64.powf(1.0 + 11.0 * t);
+    let a = compute::<T>(p, &sc, i, &natural(n), &natural(6), false);
+    let b = compute_at::<T>(
+        p,
+        &sc,
+        i,
+        &natural(n),
+        &natural(6),
+        false,
+        factor * p.cutoff(),
+    );
+    let rmax = T::c(sc.radii.iter().fold(0.0f64, |m, &r| m.max(r)));
+    let e = eps::<T>();
+    if a.cell.is_complete(rmax) {
+        prop_assert!(
+            b.cell.is_complete(rmax),
+            "incomplete at {factor} times the cutoff"
+        );
+    }
+    if b.cell.is_complete(rmax) {
+        let r = a
+            .cell
+            .max_vertex_distance()
+            .to_f64()
+            .max(b.cell.max_vertex_distance().to_f64());
+        let s = a.surface.max(b.surface);
+        let tol = 64.0 * e * a.volume.max(b.volume) + e * s * (64.0 * p.cutoff() + 1024.0 * r);
+        prop_assert!(
+            (a.volume - b.volume).abs() <= tol,
+            "volume {} at the cutoff, {} at {factor} times (tol {tol})",
+            a.volume,
+            b.volume
+        );
+        for f in &b.faces {
+            prop_assert!(
+                f.vertices >= 3 || f.area.to_f64() <= 1e-6 * b.surface,
+                "face of {} corners: {f:?}",
+                f.vertices
+            );
+        }
+    }
+    Ok(())
+}
+property!(voronoi_huge_cutoff, packing(), huge_cutoff);
+
+/// Every neighbour listed so many times (shuffled) that more than 256
+/// candidates reach the starting cube: the same cell as the list without
+/// repeats, bit for bit, the first copy of each neighbour holding its face,
+/// and no face of zero area that the list without repeats does not have.
+fn repeated_neighbours<T: Real>(p: &Packing) -> Result<(), TestCaseError> {
+    let n = p.len();
+    let sc = p.scene([0.0; 3]);
+    let copies = 1 + 300 / (n - 1);
+    let mut order: Vec<usize> = (0..copies).flat_map(|_| 0..n).collect();
+    // A shuffle driven by the packing's keys.
+    let mut state = u64::from(p.keys[0]) | 1;
+    for k in (1..order.len()).rev() {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        order.swap(k, ((state >> 33) % (k as u64 + 1)) as usize);
+    }
+    let a = compute::<T>(p, &sc, p.target, &natural(n), &natural(6), false);
+    let b = compute::<T>(p, &sc, p.target, &order, &natural(6), false);
+    prop_assert_eq!(a.volume, b.volume);
+    prop_assert_eq!(a.surface, b.surface);
+    let key = |c: &Computed<T>| {
+        let mut v: Vec<(Option<usize>, Option<usize>, f64, usize)> = (0..c.faces.len())
+            .map(|k| {
+                (
+                    c.partner[k],
+                    c.wall[k],
+                    c.faces[k].area.to_f64(),
+                    c.faces[k].vertices,
+                )
+            })
+            .collect();
+        v.sort_by_key(|x| (x.0, x.1));
+        v
+    };
+    prop_assert_eq!(key(&a), key(&b));
+    let ids: Vec<usize> = order.iter().copied().filter(|&j| j != p.target).collect();
+    for f in &b.faces {
+        if let FaceSource::Neighbour(k) = f.source {
+            let first = ids.iter().position(|&j| j == ids[k]);
+            prop_assert_eq!(first, Some(k), "a later copy holds the face");
+        }
+    }
+    Ok(())
+}
+property!(voronoi_repeated_neighbours, packing(), repeated_neighbours);
+
+/// An empty neighbour list: the box walls and the starting cube alone
+/// (the cutoff, the box diagonal, reaches beyond every wall): the box, six
+/// wall faces, no neighbour face.
+fn empty_list<T: Real>(p: &Packing) -> Result<(), TestCaseError> {
+    let sc = p.scene([0.0; 3]);
+    let c = compute::<T>(p, &sc, p.target, &[p.target], &natural(6), false);
+    let e = eps::<T>();
+    let vbox = box_volume::<T>(&sc);
+    prop_assert!(c.partner.iter().all(|x| x.is_none()), "a neighbour face");
+    prop_assert_eq!(c.faces.len(), 6);
+    prop_assert!(!c.touches_bound);
+    prop_assert!(
+        (c.volume - vbox).abs() <= 64.0 * e * vbox + 64.0 * e * p.cutoff() * c.surface,
+        "volume {} of the box {vbox}",
+        c.volume
+    );
+    Ok(())
+}
+property!(voronoi_empty_list, packing(), empty_list);
+
+/// The C entry points on the same packing: an empty index list (NULL, or
+/// a non-NULL pointer with length 0) gives the cell without neighbours,
+/// both the same; the gathered form (`DC_VORONOI_GATHERED`, positions and
+/// radii gathered in a shuffled order) the indexed cell, bit for bit, with
+/// face indices into the gathered arrays.
+macro_rules! capi_lists {
+    ($name:ident, $t:ty, $compute:ident, $cell:ty, $face:ty) => {
+        fn $name(p: &Packing) -> Result<(), TestCaseError> {
+            use demcontact::capi::voronoi::*;
+            use demcontact::capi::Status;
+            let sc = p.scene([0.0; 3]);
+            let n = p.len();
+            let i = p.target;
+            let pos: Vec<Vec3<$t>> = sc.centres.iter().map(|&c| v3(c)).collect();
+            let radii: Vec<$t> = sc.radii.iter().map(|&r| r as $t).collect();
+            let walls = box_walls::<$t>(sc.lo, sc.hi);
+            let options = if p.radical {
+                DC_VORONOI_RADICAL
+            } else {
+                DC_VORONOI_PLAIN
+            };
+            let cutoff = p.cutoff() as $t;
+            let rmax = radii.iter().fold(0.0 as $t, |m, &r| m.max(r));
+            let mut ws: Box<dc_voronoi_workspace> = unsafe { Box::new_zeroed().assume_init() };
+            let run = |ws: &mut dc_voronoi_workspace,
+                       options: u32,
+                       pos: &[Vec3<$t>],
+                       radii: &[$t],
+                       ids: *const u32,
+                       n_ids: usize,
+                       count: usize|
+             -> (Status, $cell, Vec<$face>, Vec<$face>) {
+                let mut cell = <$cell>::default();
+                let mut faces = vec![<$face>::default(); count];
+                let mut wf = vec![<$face>::default(); 6];
+                let s = unsafe {
+                    $compute(
+                        ws,
+                        options,
+                        &pos[i],
+                        radii[i],
+                        pos.as_ptr(),
+                        pos.len(),
+                        radii.as_ptr(),
+                        radii.len(),
+                        ids,
+                        n_ids,
+                        walls.as_ptr(),
+                        6,
+                        cutoff,
+                        rmax,
+                        &mut cell,
+                        if count == 0 {
+                            core::ptr::null_mut()
+                        } else {
+                            faces.as_mut_ptr()
+                        },
+                        count,
+                        wf.as_mut_ptr(),
+                        6,
+                    )
+                };
+                (s, cell, faces, wf)
+            };
+            let empty: Vec<u32> = Vec::new();
+            let a = run(&mut ws, options, &pos, &radii, core::ptr::null(), 0, 0);
+            let b = run(&mut ws, options, &pos, &radii, empty.as_ptr(), 0, 0);
+            prop_assert!(a.0 == Status::Ok && b.0 == Status::Ok);
+            prop_assert_eq!(a.1, b.1);
+            prop_assert_eq!(&a.3, &b.3);
+            prop_assert_eq!(a.1.faces, 6);
+            prop_assert!(a.3.iter().all(|f| f.shared == 1));
+            // Indexed against gathered.
+            let mut order: Vec<usize> = (0..n).collect();
+            order.sort_by_key(|&j| p.keys[j]);
+            let ids: Vec<u32> = order.iter().map(|&j| j as u32).collect();
+            let c = run(&mut ws, options, &pos, &radii, ids.as_ptr(), n, n);
+            let mut gp: Vec<Vec3<$t>> = order.iter().map(|&j| pos[j]).collect();
+            let mut gr: Vec<$t> = order.iter().map(|&j| radii[j]).collect();
+            // The particle itself first, so that `pos[i]` is its centre.
+            let at = order.iter().position(|&j| j == i).unwrap();
+            gp.swap(0, at);
+            gr.swap(0, at);
+            let mut gorder = order.clone();
+            gorder.swap(0, at);
+            let gi = |k: usize| gorder[k];
+            let d = {
+                let mut cell = <$cell>::default();
+                let mut faces = vec![<$face>::default(); n];
+                let mut wf = vec![<$face>::default(); 6];
+                let s = unsafe {
+                    $compute(
+                        &mut *ws,
+                        options | DC_VORONOI_GATHERED,
+                        &gp[0],
+                        gr[0],
+                        gp.as_ptr(),
+                        n,
+                        gr.as_ptr(),
+                        n,
+                        core::ptr::null(),
+                        0,
+                        walls.as_ptr(),
+                        6,
+                        cutoff,
+                        rmax,
+                        &mut cell,
+                        faces.as_mut_ptr(),
+                        n,
+                        wf.as_mut_ptr(),
+                        6,
+                    )
+                };
+                (s, cell, faces, wf)
+            };
+            prop_assert!(c.0 == Status::Ok && d.0 == Status::Ok);
+            prop_assert_eq!(c.1.volume, d.1.volume);
+            prop_assert_eq!(c.1.faces, d.1.faces);
+            prop_assert_eq!(&c.3, &d.3);
+            for k in 0..n {
+                // Record k of the index list is particle order[k]; record
+                // k of the gathered list is particle gorder[k].
+                let j = gi(k);
+                let kc = order.iter().position(|&x| x == j).unwrap();
+                prop_assert_eq!(c.2[kc].area, d.2[k].area, "particle {}", j);
+                prop_assert_eq!(c.2[kc].vertices, d.2[k].vertices);
+            }
+            Ok(())
+        }
+    };
+}
+capi_lists!(
+    capi_lists_f64,
+    f64,
+    dc_voronoi_cell_compute,
+    dc_voronoi_cell,
+    dc_voronoi_face
+);
+capi_lists!(
+    capi_lists_f32,
+    f32,
+    dc_voronoi_cell_compute_f32,
+    dc_voronoi_cell_f32,
+    dc_voronoi_face_f32
+);
+mod voronoi_capi_lists {
+    use super::*;
+    proptest::proptest! {
+        #[test]
+        fn in_f64(input in packing()) { capi_lists_f64(&input)?; }
+        #[test]
+        fn in_f32(input in packing()) { capi_lists_f32(&input)?; }
+    }
+}
