@@ -3761,7 +3761,8 @@ enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`
  * (an option bit not listed above),
  * `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
- * (a negative radius, `cutoff <= 0`, a zero wall normal),
+ * (a negative radius, `cutoff <= 0` or above 8.7e11 m in single and
+ * 7.0e101 m in double precision, a zero wall normal),
  * `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
  * `n_positions`, an index list with `DC_VORONOI_GATHERED`),
  * `DC_STATUS_ERR_CAPACITY` (more than

@@ -14,8 +14,11 @@
 //! lengths given; on success, for finite input, no NaN, a volume and face
 //! areas >= 0, an empty cell without faces, shared face areas summing to at
 //! most the surface area; for in-domain input every output finite; the
-//! linear volume with zero displacements equals the cell's volume with a
-//! zero error estimate. The face list of the same input: the same cell, its
+//! linear volume with zero displacements equals the cell's volume with an
+//! error estimate of its rounding floor alone; a complete cell recomputed
+//! with twice its security distance as the cutoff has the same volume;
+//! faces of non-negligible area have at least three corners; an empty
+//! index list has no neighbour faces. The face list of the same input: the same cell, its
 //! entries the per-neighbour faces, summing to the surface area, never
 //! written beyond its capacity, and only `DC_STATUS_ERR_CAPACITY` (for a
 //! capacity below the face count) where the per-neighbour call succeeded.
@@ -614,7 +617,23 @@ macro_rules! run {
                         lin_cell.volume
                     );
                     if want_error {
-                        assert!(error == 0.0, "{what}: error {error} at rest");
+                        // Only the rounding floor: eps (32 sum A (|h| +
+                        // rho) + 4 V) over the shared faces.
+                        let size: f64 = lin_nf
+                            .iter()
+                            .chain(&lin_wf)
+                            .filter(|f| f.shared != 0)
+                            .map(|f| {
+                                f64::from(f.area)
+                                    * (f64::from(f.distance).abs() + f64::from(f.extent))
+                            })
+                            .sum();
+                        let floor = f64::from(eps)
+                            * (32.0 * size + 4.0 * f64::from(lin_cell.volume).abs());
+                        assert!(
+                            f64::from(error) <= floor * (1.0 + 1e-3) + f64::from(<$t>::MIN_POSITIVE),
+                            "{what}: error {error} at rest, floor {floor}"
+                        );
                     }
                 }
             }

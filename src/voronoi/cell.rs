@@ -4,10 +4,16 @@
 //! ## Planes
 //!
 //! All geometry is computed relative to the particle centre `x_p` and in
-//! units of the host's `cutoff` `L`, so coordinates are of order one
-//! whatever the SI magnitudes (f32 neither overflows nor underflows) and the
-//! rounding of a cell is relative to its own size, not to its position in
-//! the domain.
+//! units of a length `L`, so coordinates are of order one whatever the SI
+//! magnitudes (f32 neither overflows nor underflows) and the rounding of a
+//! cell is relative to its own size, not to its position in the domain.
+//! `L` is the host's `cutoff`; when the cell comes out with every vertex
+//! within `L / 16` of `x_p` (a cutoff much larger than the cell), it is
+//! built again with `L` twice its largest vertex distance (plus 16
+//! tolerances of the previous pass), until it is not, so that the
+//! tolerance stays relative to the cell. A cell that cannot be rebuilt so
+//! (a rebuilt cell touching its smaller starting cube, or neighbours too
+//! near to be resolved in units of the cutoff) is reported incomplete.
 //!
 //! - Neighbour `q` at centre distance `d = |x_q - x_p|` with unit direction
 //!   `n = (x_q - x_p) / d` gives the half-space `n . (x - x_p) <= h` with
@@ -46,7 +52,7 @@
 //!
 //! - A vertex is outside a plane only if its signed distance exceeds
 //!   [`Cell::tolerance`] (`32 eps L`; `7.1e-15 L` in f64, `3.8e-6 L` in
-//!   f32). A plane that cuts off nothing beyond that (a duplicate
+//!   f32; `L` at most 16 times the cell's largest vertex distance). A plane that cuts off nothing beyond that (a duplicate
 //!   neighbour, a plane through a vertex, edge or face, a plane coplanar
 //!   with a wall) leaves the cell unchanged and gets no face. The volume
 //!   this ignores is below `tolerance x` (the face area it would have had).
@@ -60,9 +66,11 @@
 //!   produces one.
 //! - Neighbours and walls are processed nearest plane first, in a total
 //!   order of the planes themselves (offset, then normal, then input
-//!   index). The result is therefore the same, bit for bit, for any order
-//!   of the input lists; of two inputs giving the same plane, the one
-//!   listed first gets the face and the other none.
+//!   index), also beyond 256 candidates (they are clipped in batches of
+//!   256, each the nearest after the previous one). The result is therefore
+//!   the same, bit for bit, for any order and any repetition of the input
+//!   lists; of two inputs giving the same plane, the one listed first gets
+//!   the face and the other none.
 //! - The volume is never negative and nothing is NaN for finite input: an
 //!   empty cell has volume 0 and no faces.
 //! - A neighbour at the particle's own centre (the host passing the
@@ -80,9 +88,10 @@
 //!   faces per cell; the large spheres of a bidisperse packing with ratio
 //!   4, about 70 (`docs/VORONOI.md`).
 //! - [`MAX_INPUTS`] = 65535 neighbours plus walls per call. Of the planes
-//!   within reach of the starting cube, the nearest 256 are sorted; further
-//!   ones (rare: a small cutoff has few) are tried after them in input
-//!   order, so only they can break the bitwise order independence.
+//!   within reach of the starting cube, the nearest 256 are sorted and
+//!   clipped; when there are more (rare: a small cutoff has few), the inputs
+//!   are scanned again for the next 256 beyond them that can still reach
+//!   the cell, and so on (one more pass over the inputs per batch).
 //!
 //! Exceeding a capacity gives [`Error::Capacity`].
 
@@ -665,8 +674,9 @@ impl<T: Real> Cell<T> {
     }
 
     /// The classification tolerance (m) of the last computed cell:
-    /// `32 eps cutoff`. Vertices within it of a plane count as on the
-    /// plane.
+    /// `32 eps L`, `L` the cutoff or, for a cell much smaller than the
+    /// cutoff, about twice its largest vertex distance (module docs).
+    /// Vertices within it of a plane count as on the plane.
     #[must_use]
     pub fn tolerance(&self) -> T {
         Self::tol() * self.scale
@@ -689,12 +699,15 @@ impl<T: Real> Cell<T> {
     ///   starting cube (half-width `cutoff`), the unit of the internal
     ///   coordinates and the tolerance, and is what [`Cell::is_complete`]
     ///   compares with. Choose it near the security distance (about
-    ///   `3 R` in a dense monodisperse packing): a much larger one only
-    ///   loosens the tolerance.
+    ///   `3 R` in a dense monodisperse packing): with a cutoff more than 16
+    ///   times the cell's largest vertex distance the cell is built again in
+    ///   its own units (about twice the work).
     ///
     /// Errors: [`Error::NonFinite`] for any non-finite input,
-    /// [`Error::OutOfDomain`] for a negative radius, a cutoff <= 0 or a zero
-    /// wall normal, [`Error::Inconsistent`] for mismatched lengths,
+    /// [`Error::OutOfDomain`] for a negative radius, a cutoff <= 0 or so
+    /// large that the starting cube's volume could overflow (`(8 cutoff)^3`
+    /// beyond the range of `T`: above 8.7e11 m in f32, 7.0e101 m in f64),
+    /// a zero wall normal, [`Error::Inconsistent`] for mismatched lengths,
     /// [`Error::Capacity`] beyond [`MAX_INPUTS`] inputs or [`MAX_FACES`]
     /// faces. After an error the cell is empty (volume 0, no faces).
     #[allow(clippy::too_many_arguments)]
@@ -731,7 +744,8 @@ impl<T: Real> Cell<T> {
     /// `neighbour(k)` for `k < count`, which returns the centre and radius
     /// of neighbour `k`, or `None` (giving [`Error::Inconsistent`]), e.g. to
     /// read the host's global arrays through an index list. It is called
-    /// once or twice per neighbour.
+    /// once or twice per neighbour and pass (more passes: beyond 256
+    /// candidates, and for a cell rebuilt in its own units).
     #[allow(clippy::too_many_arguments)]
     pub fn compute_with<F>(
         &mut self,
@@ -782,7 +796,11 @@ impl<T: Real> Cell<T> {
         finite_vec(centre)?;
         non_negative(radius)?;
         positive(cutoff)?;
-        if cutoff < T::MIN_POSITIVE {
+        // A cutoff whose starting cube's volume (or the error floor of the
+        // linearised volume, below 60 cutoff^3) would overflow: (8
+        // cutoff)^3 finite, up to 8.7e11 m in f32, 7.0e101 m in f64.
+        let cube = cutoff * cutoff * cutoff * T::c(512.0);
+        if cutoff < T::MIN_POSITIVE || !cube.is_finite() {
             return Err(Error::OutOfDomain);
         }
         let total = count.checked_add(walls.len()).ok_or(Error::Capacity)?;
@@ -1701,8 +1719,12 @@ impl<T: Real> Cell<T> {
 
     /// `true` when this is the true cell given that every particle within
     /// the cutoff is listed and none unlisted is larger than `max_radius`
-    /// (m): no face of the starting cube survived and
-    /// [`Cell::security_distance`] does not exceed the cutoff.
+    /// (m; listed particles may be larger: listing the few large particles
+    /// of a polydisperse packing explicitly lets `max_radius` be the radius
+    /// of the small ones, which shortens the lists): no face of the starting
+    /// cube survived, [`Cell::security_distance`] does not exceed the
+    /// cutoff, and a cell much smaller than the cutoff could be built in its
+    /// own units (module docs).
     #[must_use]
     pub fn is_complete(&self, max_radius: T) -> bool {
         self.is_valid()
@@ -2672,6 +2694,23 @@ pub(crate) mod tests {
             cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &ok, &[], &[], 0.0),
             Err(Error::OutOfDomain)
         );
+        // A starting cube whose volume would overflow.
+        assert_eq!(
+            cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &ok, &[], &[], 2e102),
+            Err(Error::OutOfDomain)
+        );
+        cell.compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &[], &[], &[], 5e101)
+            .unwrap();
+        assert!(cell.volume().is_finite() && cell.touches_bound());
+        let mut small = Cell::<f32>::new();
+        assert_eq!(
+            small.compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &[], &[], &[], 1e12),
+            Err(Error::OutOfDomain)
+        );
+        small
+            .compute(Tessellation::Voronoi, Vec3::ZERO, 0.5, &[], &[], &[], 8e11)
+            .unwrap();
+        assert!(small.volume().is_finite() && small.surface_area().is_finite());
         assert_eq!(
             cell.compute(Tessellation::Radical, Vec3::ZERO, 0.5, &ok, &[], &[], 1.0),
             Err(Error::Inconsistent)
@@ -2937,12 +2976,12 @@ pub(crate) mod tests {
 
     #[test]
     fn huge_cutoffs_f64() {
-        huge_cutoffs::<f64>(1e-13, &[10.0, 1e3, 1e6, 1e13, 1e30, 1e100, 1e200], 1e100);
+        huge_cutoffs::<f64>(1e-13, &[10.0, 1e3, 1e6, 1e13, 1e30, 1e60, 1e100], 1e100);
     }
 
     #[test]
     fn huge_cutoffs_f32() {
-        huge_cutoffs::<f32>(2e-5, &[10.0, 1e2, 1e4, 1e6, 1e12, 1e20], 1e12);
+        huge_cutoffs::<f32>(2e-5, &[10.0, 1e2, 1e4, 1e6, 1e9, 5e11], 5e11);
     }
 
     /// Every neighbour listed many times, so that more than 256 candidates

@@ -76,7 +76,16 @@
 //! So the estimate, exact at second order for a uniformly compressed cube
 //! (`3 e^2 V` for a strain `e`), is
 //!
-//! `|V - V_lin| <~ E = 1/2 sum_f (W_f u_bar_f^2 + P_f)`
+//! `|V - V_lin| <~ E = 1/2 sum_f (W_f u_bar_f^2 + P_f) + E_round`
+//!
+//! with the rounding floor `E_round = eps (32 sum_f A_f (|h_f| + rho_f) + 4
+//! (|V0| + sum of |first-order terms|))`: the exact cells themselves are
+//! rounded (vertices to a few eps of the cell's size, slivers below the
+//! classification tolerance ignored), so for small motions the true
+//! difference between an exact recomputation and `V_lin` is rounding, which
+//! the second-order terms alone underestimate (in f32 below strains of
+//! about 3e-4). `E_round` is about `230 eps V` for a cube (`3e-5 V` in f32, `5e-14
+//! V` in f64): a relative tolerance below it recomputes every step.
 //!
 //! ([`VolumePrediction::error`]; call [`Cell::compute_error_weights`] at
 //! the exact computation, otherwise `W_f = rho_f = 0` and only part of the
@@ -198,7 +207,8 @@ pub struct LinearVolume<T> {
 pub struct VolumePrediction<T> {
     /// `V0 + sum of gradient . displacement` (m^3), clamped at 0.
     pub volume: T,
-    /// The error estimate `E` of the module docs (m^3).
+    /// The error estimate `E` of the module docs (m^3), its rounding floor
+    /// included.
     pub error: T,
 }
 
@@ -274,7 +284,9 @@ impl<T: Real> LinearVolume<T> {
         }
         VolumePrediction {
             volume: if v > T::ZERO { v } else { T::ZERO },
-            error: twice_error * T::HALF + T::EPSILON * (T::c(ROUNDING) * size + T::c(4.0) * first),
+            error: twice_error * T::HALF
+                + T::EPSILON * T::c(ROUNDING) * size
+                + T::EPSILON * T::c(4.0) * first,
         }
     }
 }

@@ -569,22 +569,14 @@ fn huge_cutoff<T: Real>(p: &Packing) -> Result<(), TestCaseError> {
     let t = (p.amp / 1e-5).ln() / 3e3f64.ln();
     let factor = 10f64.powf(1.0 + 11.0 * t);
     let a = compute::<T>(p, &sc, i, &natural(n), &natural(6), false);
-    let b = compute_at::<T>(
-        p,
-        &sc,
-        i,
-        &natural(n),
-        &natural(6),
-        false,
-        factor * p.cutoff(),
-    );
+    // Within the accepted cutoffs ((8 cutoff)^3 finite) with a margin.
+    let limit = (T::MAX.to_f64() / 4096.0).cbrt();
+    let huge = (factor * p.cutoff()).min(limit);
+    let b = compute_at::<T>(p, &sc, i, &natural(n), &natural(6), false, huge);
     let rmax = T::c(sc.radii.iter().fold(0.0f64, |m, &r| m.max(r)));
     let e = eps::<T>();
     if a.cell.is_complete(rmax) {
-        prop_assert!(
-            b.cell.is_complete(rmax),
-            "incomplete at {factor} times the cutoff"
-        );
+        prop_assert!(b.cell.is_complete(rmax), "incomplete at the cutoff {huge}");
     }
     if b.cell.is_complete(rmax) {
         let r = a
@@ -596,7 +588,7 @@ fn huge_cutoff<T: Real>(p: &Packing) -> Result<(), TestCaseError> {
         let tol = 64.0 * e * a.volume.max(b.volume) + e * s * (64.0 * p.cutoff() + 1024.0 * r);
         prop_assert!(
             (a.volume - b.volume).abs() <= tol,
-            "volume {} at the cutoff, {} at {factor} times (tol {tol})",
+            "volume {} at the cutoff, {} at {huge} (tol {tol})",
             a.volume,
             b.volume
         );
