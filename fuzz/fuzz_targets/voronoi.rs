@@ -294,7 +294,7 @@ macro_rules! run {
                         // has (nearly) no area.
                         assert!(
                             f.vertices >= 3
-                                || !(f64::from(f.area) > 1024.0 * f64::from(eps) * surface),
+                                || f64::from(f.area) <= 1024.0 * f64::from(eps) * surface,
                             "{what}: face of {} corners {f:?}",
                             f.vertices
                         );

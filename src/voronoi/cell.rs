@@ -337,6 +337,10 @@ pub struct Cell<T> {
     volume: T,
     surface: T,
     r2max: T,
+    /// `|h|` of the plane that emptied the cell (units of the pass): an
+    /// empty cell is trusted only when that plane is not far nearer to the
+    /// centre than the starting cube.
+    emptied_at: T,
     /// Set by `finish`: 1 when a face of the starting cube survived.
     bound: u8,
     degenerate: u32,
@@ -637,6 +641,7 @@ impl<T: Real> Cell<T> {
             volume: T::ZERO,
             surface: T::ZERO,
             r2max: T::ZERO,
+            emptied_at: T::ZERO,
             bound: 0,
             degenerate: 0,
             n_inputs_neighbours: 0,
@@ -838,11 +843,19 @@ impl<T: Real> Cell<T> {
                 self.clip(&mut inputs, coarser, total)?;
                 break;
             }
-            if self.empty != 0 || self.bound != 0 {
+            if self.empty == 0 && self.bound != 0 {
                 coarse = false;
                 break;
             }
-            let r = self.r2max.sqrt();
+            // An empty cell is trusted unless the plane that emptied it lies
+            // far nearer to the centre than the starting cube (in these
+            // units the emptiness is then rounding): then it is computed
+            // again in units of that distance.
+            let r = if self.empty != 0 {
+                self.emptied_at
+            } else {
+                self.r2max.sqrt()
+            };
             if r * T::c(RESCALE) >= T::ONE {
                 coarse = false;
                 break;
@@ -851,7 +864,7 @@ impl<T: Real> Cell<T> {
             // this pass (a few eps in these units): a cube of half-width
             // 2 r plus 16 tolerances holds it.
             let next = unit * (r * T::TWO + T::c(16.0) * Self::tol());
-            if !(next >= T::MIN_POSITIVE) {
+            if next < T::MIN_POSITIVE || !next.is_finite() {
                 break;
             }
             coarser = unit;
@@ -1040,6 +1053,7 @@ impl<T: Real> Cell<T> {
                 }
                 let p = self.cand[key.slot as usize].plane();
                 if self.cut(&p)? {
+                    self.emptied_at = p.h.abs();
                     return Ok(false);
                 }
             }

@@ -694,7 +694,9 @@ macro_rules! capi_lists {
             };
             let cutoff = p.cutoff() as $t;
             let rmax = radii.iter().fold(0.0 as $t, |m, &r| m.max(r));
-            let mut ws: Box<dc_voronoi_workspace> = unsafe { Box::new_zeroed().assume_init() };
+            let mut ws = Box::new(dc_voronoi_workspace {
+                opaque: [0; DC_VORONOI_WORKSPACE_WORDS],
+            });
             let run = |ws: &mut dc_voronoi_workspace,
                        options: u32,
                        pos: &[Vec3<$t>],
