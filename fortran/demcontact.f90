@@ -177,7 +177,7 @@ module demcontact
   integer(c_int), parameter, public :: DC_TS_VORONOI_ON = 0
   ! `dc_ts_spec.voronoi`: `P = H`, no face cap, cell volume ignored.
   integer(c_int), parameter, public :: DC_TS_VORONOI_OFF = 1
-  ! `dc_ts_spec.single_contact`: `R = R_p0` for one contact (TriaxialVoigt, default).
+  ! `dc_ts_spec.single_contact`: `R = R_p0` for one contact (Persson2015, default).
   integer(c_int), parameter, public :: DC_TS_SINGLE_CONTACT_INITIAL = 0
   ! `dc_ts_spec.single_contact`: Eq. 7 with `n_c = 1` (continuous onset of
   ! the second contact).
@@ -218,6 +218,13 @@ module demcontact
   ! the error estimate of `dc_voronoi_volume_linear` needs (one more walk
   ! around every face, about 6 % of the cost of a cell).
   integer(c_int), parameter, public :: DC_VORONOI_ERROR_ESTIMATE = 2
+  ! Option bit: the neighbours are the host's `positions` (and `radii`)
+  ! themselves, a list the host gathered for this particle; `neighbours`
+  ! must then be NULL with `n_neighbours == 0`, and face records and
+  ! indices refer to entries of `positions`. Without it the neighbours are
+  ! the index list `neighbours` (an empty list, NULL or not, means no
+  ! neighbours).
+  integer(c_int), parameter, public :: DC_VORONOI_GATHERED = 4
   ! Most faces a cell can have at any stage of its construction; beyond it
   ! `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
   integer(c_int), parameter, public :: DC_VORONOI_MAX_FACES = 128
@@ -1018,7 +1025,7 @@ module demcontact
   ! `V_s` and the force scale `4 pi kappa radius^2` are representable: in
   ! f64 about 2e-103 to 4e102 m, in f32 1.5e-13 to 4.5e12 m),
   ! `0 <= porosity < 1`, `hardness > 0`, `bulk_modulus > 0`,
-  ! `1 <= alpha <= 64` (TriaxialVoigt: 5), `beta > 1` (TriaxialVoigt: 3),
+  ! `1 <= alpha <= 64` (Persson2015: 5), `beta > 1` (Persson2015: 3),
   ! `beta * hardness < bulk_modulus`; `voronoi` a `DC_TS_VORONOI_*`,
   ! `single_contact` a `DC_TS_SINGLE_CONTACT_*` constant.
   type, bind(C), public :: dc_ts_spec
@@ -1215,7 +1222,9 @@ module demcontact
     ! Largest distance from the particle centre to a vertex (m).
     real(c_double) :: max_vertex_distance
     ! Centre distance (m) within which every particle of radius up to
-    ! `max_radius` must have been listed for this to be the true cell.
+    ! `max_radius` must have been listed for this to be the true cell
+    ! (`max_radius` bounds the radii of the particles left out of the
+    ! list only).
     real(c_double) :: security_distance
     ! dV/dx of the particle's own centre (m^2).
     type(dc_vec3) :: dvolume_dposition
@@ -1223,8 +1232,9 @@ module demcontact
     real(c_double) :: dvolume_dradius
     ! Number of faces.
     integer(c_int32_t) :: faces
-    ! 1 when this is the true cell: no face of the starting cube survived
-    ! and `security_distance <= cutoff`; 0 otherwise.
+    ! 1 when this is the true cell: no face of the starting cube survived,
+    ! `security_distance <= cutoff`, and the cell was computed in units of
+    ! its own size when it is much smaller than `cutoff`; 0 otherwise.
     integer(c_int32_t) :: complete
     ! 1 when the cell is empty (volume 0, no faces).
     integer(c_int32_t) :: empty
@@ -1268,7 +1278,8 @@ module demcontact
     ! 1 when the partner shares a face with the cell, 0 otherwise (also
     ! for a duplicate listed after its first copy).
     integer(c_int32_t) :: shared
-    ! Number of vertices of the face.
+    ! Number of vertices (corners) of the face polygon; a vertex where
+    ! more than three faces meet counts once.
     integer(c_int32_t) :: vertices
   end type dc_voronoi_face
 
@@ -1320,7 +1331,7 @@ module demcontact
     real(c_float) :: extent
     ! 1 when the partner shares a face with the cell.
     integer(c_int32_t) :: shared
-    ! Number of vertices of the face.
+    ! See `dc_voronoi_face`.
     integer(c_int32_t) :: vertices
   end type dc_voronoi_face_f32
 
@@ -1331,8 +1342,8 @@ module demcontact
     ! `DC_VORONOI_SOURCE_BOUND`.
     integer(c_int32_t) :: kind
     ! Position of the partner in the neighbour list (the entries of
-    ! `neighbours`, or of `positions` when `neighbours` is NULL) or in the
-    ! wall array; 0 for a face of the starting cube.
+    ! `neighbours`, or of `positions` with `DC_VORONOI_GATHERED`) or in
+    ! the wall array; 0 for a face of the starting cube.
     integer(c_int32_t) :: index
     ! The face, as `dc_voronoi_cell_compute` writes it for its partner
     ! (`shared` is 1; a face of the starting cube has zero derivatives and
@@ -3540,34 +3551,42 @@ module demcontact
     !
     ! - `workspace`: scratch storage, one per thread (any contents).
     ! - `options`: `DC_VORONOI_PLAIN` (0), or a bitwise or of
-    ! `DC_VORONOI_RADICAL` and `DC_VORONOI_ERROR_ESTIMATE`.
+    ! `DC_VORONOI_RADICAL`, `DC_VORONOI_ERROR_ESTIMATE` and
+    ! `DC_VORONOI_GATHERED`.
     ! - `centre` (m), `radius` (m, >= 0): the particle.
     ! - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
     ! host's particle arrays; `radii` may be NULL with `n_radii == 0` for
     ! `DC_VORONOI_PLAIN`, else `n_radii == n_positions`.
     ! - `neighbours`, `n_neighbours`: indices into `positions` of the
     ! neighbours, in any order (duplicates and the particle itself are
-    ! harmless). NULL with `n_neighbours == 0` means that every entry of
-    ! `positions` is a neighbour (a gathered list).
+    ! harmless); NULL only with `n_neighbours == 0`. An empty list (NULL or
+    ! not) means no neighbours. With `DC_VORONOI_GATHERED`, NULL and 0:
+    ! every entry of `positions` is a neighbour (a gathered list).
     ! - `walls`, `n_walls`: plane walls (`dc_wall`, normal into the particle
     ! side, any length but non-zero; `velocity` is ignored).
     ! - `cutoff` (m, > 0): every particle whose centre is within `cutoff` of
     ! `centre` is listed. It is the half-width of the starting cube and the
-    ! length unit of the tolerance (`32 eps cutoff`).
+    ! length unit of the tolerance (`32 eps cutoff`); a cell whose vertices
+    ! all lie within `cutoff / 16` of `centre` is computed again in units of
+    ! its own size (tolerance `32 eps` times about twice its largest vertex
+    ! distance), or reported incomplete when that cannot be done.
     ! - `max_radius` (m, >= 0): the largest radius of a particle that may be
-    ! unlisted, for `complete` and `security_distance`.
+    ! left out of the list (listed particles do not count, whatever their
+    ! radius), for `complete` and `security_distance`.
     ! - `cell`: the cell as a whole.
     ! - `neighbour_faces`, `n_neighbour_faces`: one entry per neighbour (per
-    ! entry of `neighbours`, or of `positions` when `neighbours` is NULL), or
-    ! NULL with 0 for none.
+    ! entry of `neighbours`, or of `positions` with `DC_VORONOI_GATHERED`),
+    ! or NULL with 0 for none.
     ! - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
     !
     ! Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`
     ! (an option bit not listed above),
     ! `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
-    ! (a negative radius, `cutoff <= 0`, a zero wall normal),
+    ! (a negative radius, `cutoff <= 0` or above 8.7e11 m in single and
+    ! 7.0e101 m in double precision, a zero wall normal),
     ! `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
-    ! `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
+    ! `n_positions`, an index list with `DC_VORONOI_GATHERED`),
+    ! `DC_STATUS_ERR_CAPACITY` (more than
     ! `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces, or a
     ! length above `PTRDIFF_MAX / sizeof` of its element). Outputs
     ! are written only on success.

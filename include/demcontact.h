@@ -458,6 +458,16 @@ extern "C" {
 #define DC_VORONOI_ERROR_ESTIMATE 2
 
 /**
+ * Option bit: the neighbours are the host's `positions` (and `radii`)
+ * themselves, a list the host gathered for this particle; `neighbours`
+ * must then be NULL with `n_neighbours == 0`, and face records and
+ * indices refer to entries of `positions`. Without it the neighbours are
+ * the index list `neighbours` (an empty list, NULL or not, means no
+ * neighbours).
+ */
+#define DC_VORONOI_GATHERED 4
+
+/**
  * Most faces a cell can have at any stage of its construction; beyond it
  * `dc_voronoi_cell_compute` returns `DC_STATUS_ERR_CAPACITY`.
  */
@@ -2187,7 +2197,9 @@ typedef struct dc_voronoi_cell {
   double max_vertex_distance;
   /**
    * Centre distance (m) within which every particle of radius up to
-   * `max_radius` must have been listed for this to be the true cell.
+   * `max_radius` must have been listed for this to be the true cell
+   * (`max_radius` bounds the radii of the particles left out of the
+   * list only).
    */
   double security_distance;
   /**
@@ -2203,8 +2215,9 @@ typedef struct dc_voronoi_cell {
    */
   uint32_t faces;
   /**
-   * 1 when this is the true cell: no face of the starting cube survived
-   * and `security_distance <= cutoff`; 0 otherwise.
+   * 1 when this is the true cell: no face of the starting cube survived,
+   * `security_distance <= cutoff`, and the cell was computed in units of
+   * its own size when it is much smaller than `cutoff`; 0 otherwise.
    */
   uint32_t complete;
   /**
@@ -2280,7 +2293,8 @@ typedef struct dc_voronoi_face {
    */
   uint32_t shared;
   /**
-   * Number of vertices of the face.
+   * Number of vertices (corners) of the face polygon; a vertex where
+   * more than three faces meet counts once.
    */
   uint32_t vertices;
 } dc_voronoi_face;
@@ -2380,7 +2394,7 @@ typedef struct dc_voronoi_face_f32 {
    */
   uint32_t shared;
   /**
-   * Number of vertices of the face.
+   * See `dc_voronoi_face`.
    */
   uint32_t vertices;
 } dc_voronoi_face_f32;
@@ -2397,8 +2411,8 @@ typedef struct dc_voronoi_face_entry {
   uint32_t kind;
   /**
    * Position of the partner in the neighbour list (the entries of
-   * `neighbours`, or of `positions` when `neighbours` is NULL) or in the
-   * wall array; 0 for a face of the starting cube.
+   * `neighbours`, or of `positions` with `DC_VORONOI_GATHERED`) or in
+   * the wall array; 0 for a face of the starting cube.
    */
   uint32_t index;
   /**
@@ -3760,34 +3774,42 @@ enum dc_status dc_ts_contact_distances_f32(float d, float radius_p, float radius
  *
  * - `workspace`: scratch storage, one per thread (any contents).
  * - `options`: `DC_VORONOI_PLAIN` (0), or a bitwise or of
- *   `DC_VORONOI_RADICAL` and `DC_VORONOI_ERROR_ESTIMATE`.
+ *   `DC_VORONOI_RADICAL`, `DC_VORONOI_ERROR_ESTIMATE` and
+ *   `DC_VORONOI_GATHERED`.
  * - `centre` (m), `radius` (m, >= 0): the particle.
  * - `positions` (m), `n_positions`; `radii` (m, >= 0), `n_radii`: the
  *   host's particle arrays; `radii` may be NULL with `n_radii == 0` for
  *   `DC_VORONOI_PLAIN`, else `n_radii == n_positions`.
  * - `neighbours`, `n_neighbours`: indices into `positions` of the
  *   neighbours, in any order (duplicates and the particle itself are
- *   harmless). NULL with `n_neighbours == 0` means that every entry of
- *   `positions` is a neighbour (a gathered list).
+ *   harmless); NULL only with `n_neighbours == 0`. An empty list (NULL or
+ *   not) means no neighbours. With `DC_VORONOI_GATHERED`, NULL and 0:
+ *   every entry of `positions` is a neighbour (a gathered list).
  * - `walls`, `n_walls`: plane walls (`dc_wall`, normal into the particle
  *   side, any length but non-zero; `velocity` is ignored).
  * - `cutoff` (m, > 0): every particle whose centre is within `cutoff` of
  *   `centre` is listed. It is the half-width of the starting cube and the
- *   length unit of the tolerance (`32 eps cutoff`).
+ *   length unit of the tolerance (`32 eps cutoff`); a cell whose vertices
+ *   all lie within `cutoff / 16` of `centre` is computed again in units of
+ *   its own size (tolerance `32 eps` times about twice its largest vertex
+ *   distance), or reported incomplete when that cannot be done.
  * - `max_radius` (m, >= 0): the largest radius of a particle that may be
- *   unlisted, for `complete` and `security_distance`.
+ *   left out of the list (listed particles do not count, whatever their
+ *   radius), for `complete` and `security_distance`.
  * - `cell`: the cell as a whole.
  * - `neighbour_faces`, `n_neighbour_faces`: one entry per neighbour (per
- *   entry of `neighbours`, or of `positions` when `neighbours` is NULL), or
- *   NULL with 0 for none.
+ *   entry of `neighbours`, or of `positions` with `DC_VORONOI_GATHERED`),
+ *   or NULL with 0 for none.
  * - `wall_faces`, `n_wall_faces`: one entry per wall, or NULL with 0.
  *
  * Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_UNKNOWN_OPTION`
  * (an option bit not listed above),
  * `DC_STATUS_ERR_NON_FINITE` (any number), `DC_STATUS_ERR_OUT_OF_DOMAIN`
- * (a negative radius, `cutoff <= 0`, a zero wall normal),
+ * (a negative radius, `cutoff <= 0` or above 8.7e11 m in single and
+ * 7.0e101 m in double precision, a zero wall normal),
  * `DC_STATUS_ERR_INCONSISTENT` (lengths that disagree, an index beyond
- * `n_positions`), `DC_STATUS_ERR_CAPACITY` (more than
+ * `n_positions`, an index list with `DC_VORONOI_GATHERED`),
+ * `DC_STATUS_ERR_CAPACITY` (more than
  * `DC_VORONOI_MAX_INPUTS` inputs or `DC_VORONOI_MAX_FACES` faces, or a
  * length above `PTRDIFF_MAX / sizeof` of its element). Outputs
  * are written only on success.
