@@ -634,8 +634,9 @@ unsafe fn pass_c<T: Precision>(
         unsafe { copy_in(ids, n, &mut id) }?;
         // Ids identify contacts past X_c: two contacts with one id would
         // be matched to one record entry. At most 32 * 31 / 2 comparisons.
-        for (k, a) in id[..n].iter().enumerate() {
-            if id[k + 1..n].contains(a) {
+        let listed = &id[..n];
+        for (k, a) in listed.iter().enumerate() {
+            if listed.iter().skip(k + 1).any(|b| b == a) {
                 return Err(Error::Inconsistent);
             }
         }
@@ -661,10 +662,12 @@ unsafe fn pass_c<T: Precision>(
             // SAFETY: pointers checked above and valid by contract.
             unsafe {
                 state.cast::<SealedState<T>>().write(seal_state(s));
-                for i in 0..n {
-                    forces.add(i).write(f[i]);
+                // (Zipped: n <= CAPACITY was checked inside `run`, which
+                // the optimiser does not carry out here.)
+                for (i, (&force, &area)) in f.iter().zip(&a).enumerate().take(n) {
+                    forces.add(i).write(force);
                     if want_areas {
-                        areas.add(i).write(a[i]);
+                        areas.add(i).write(area);
                     }
                 }
                 if !out.is_null() {

@@ -501,10 +501,18 @@ fn truncated_sphere_radius<T: Real>(
         mask |= added;
     }
     // Keep this pass's contacts for the interpolation of the crossing.
-    let n = d.rho.len().min(CAPACITY);
-    state.recorded_ids[..n].copy_from_slice(&ids[..n]);
-    state.recorded_distances[..n].copy_from_slice(&d.rho[..n]);
-    state.recorded = n as u32;
+    // (Zipped copies: at most CAPACITY entries, no index to check.)
+    let mut n = 0u32;
+    let slots = state
+        .recorded_ids
+        .iter_mut()
+        .zip(state.recorded_distances.iter_mut());
+    for ((slot_id, slot_distance), (&id, &r)) in slots.zip(ids.iter().zip(d.rho)) {
+        *slot_id = id;
+        *slot_distance = r;
+        n += 1;
+    }
+    state.recorded = n;
     (gap, x, counted)
 }
 
@@ -539,19 +547,25 @@ fn crossing<T: Real>(
         if mask & (1 << i) == 0 {
             continue;
         }
-        let found = if i < previous && state.recorded_ids[i] == id {
+        let found = if i < previous && state.recorded_ids.get(i) == Some(&id) {
             Some(i)
         } else {
             state.recorded_ids[..previous].iter().position(|&k| k == id)
         };
-        start[count] = match found {
-            Some(k) => state.recorded_distances[k],
+        let (Some(p), Some(e)) = (start.get_mut(count), end.get_mut(count)) else {
+            break; // more than CAPACITY contacts: refused before the pass
+        };
+        *p = match found.and_then(|k| state.recorded_distances.get(k)) {
+            Some(&distance) => distance,
             None => r.max(state.radius),
         };
-        end[count] = r;
+        *e = r;
         count += 1;
     }
-    let (start, end) = (&start[..count], &end[..count]);
+    let (start, end) = (
+        start.get(..count).unwrap_or(&[]),
+        end.get(..count).unwrap_or(&[]),
+    );
     let a_at = |s: T| {
         let mut s1 = T::ZERO;
         for (&p, &r) in start.iter().zip(end) {
