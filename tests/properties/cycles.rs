@@ -33,7 +33,15 @@
 //! trapezoidal rule across the opening would credit the contact with up
 //! to `|F| |dx| / 2`, more than the `|F|^2 / (2 k)` it held (found by this
 //! test on the Coulomb spring: a property of the discrete force, which an
-//! explicit integrator turns into energy, not of the law).
+//! explicit integrator turns into energy, not of the law). The same holds
+//! for a step that ends on the cap (within 1e-4 of it): with `F_t` the
+//! elastic trial and `F_1 = c F_t / |F_t|` the returned force (`c` the
+//! cap), `-F_1 . dx - (|F_1|^2 - |F_0|^2) / (2 k) >= c (|F_t| - c) >= 0`,
+//! so counting the force at the end of such a step never credits the
+//! contact with more than its stored energy fell (for Mindlin with `F_0`
+//! the force after rescaling, whose energy is not above the old one), and
+//! on a step that only nears the cap it undercounts the dissipation by
+//! `k |dx|^2 / 2` at most.
 
 use crate::capi::CApi;
 use crate::common::domain::*;
@@ -304,8 +312,24 @@ fn no_energy_over_cycles<T: CApi>(k: &Cycle) -> Result<(), TestCaseError> {
         // energy is lost, not returned), and the force is not linear over
         // the step; the force at its end (zero) is the one of the step.
         let open = T::c(d) <= T::ZERO;
-        let f_start = if open { f } else { f_old };
-        let m_start = if open { mr } else { m_old };
+        // A step that ends on the cap (radial return): the force path over
+        // the step is not linear either, and the trapezoidal rule can
+        // credit more work than the spring gave back (found at 1e5 cases on
+        // EPSD: a cap that collapses as the contact nearly opens). The force
+        // at the end bounds the change of stored energy from below (module
+        // docs), so it is the one counted.
+        let near_cap = |force: Vec3<f64>, limit: f64| force.norm() >= (1.0 - 1e-4) * limit;
+        let fn1 = k.normal_force(d);
+        let f_start = if open || near_cap(f, k.friction * fn1) {
+            f
+        } else {
+            f_old
+        };
+        let m_start = if open || near_cap(mr, k.rolling_friction * k.radius * fn1) {
+            mr
+        } else {
+            m_old
+        };
         // Tangential: trapezoidal rule.
         tangential.work -= 0.5 * (f_start + f).dot(dx);
         tangential.magnitude += (f_old.norm() + f.norm()) * dx.norm();
