@@ -4,8 +4,8 @@
 //! what it checks). Its tables are printed (`cargo test -p ffi-tests --test
 //! voro -- --nocapture`); `docs/VORONOI.md` quotes them.
 //!
-//! Skipped, with a message, when voro++ is not installed (Debian/Ubuntu:
-//! `apt-get install voro++ voro++-dev`). `DC_VORO_N` sets the number of
+//! Fails when voro++ is not installed (Debian/Ubuntu:
+//! `apt-get install voro++ voro++-dev`; `.ci/run` installs it). `DC_VORO_N` sets the number of
 //! spheres per packing (default 2000), `DC_VORO_REPEATS` the timed passes
 //! (default 5).
 
@@ -75,13 +75,11 @@ fn voronoi_cells_match_voro_plus_plus() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("voro");
     fs::create_dir_all(&dir).unwrap();
-    if !voro_available(&dir) {
-        eprintln!(
-            "SKIPPED voronoi_cells_match_voro_plus_plus: voro++ is not installed \
-             (Debian/Ubuntu: apt-get install voro++ voro++-dev)"
-        );
-        return;
-    }
+    assert!(
+        voro_available(&dir),
+        "voro++ is not installed (Debian/Ubuntu: apt-get install voro++ voro++-dev); \
+         this comparison is required and never skipped"
+    );
     let lib = release_library(&root, &dir);
     let exe = dir.join("compare");
     let out = Command::new(cxx())
