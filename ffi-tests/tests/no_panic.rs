@@ -77,14 +77,14 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// Builds the release static library with `panic = "abort"`.
+/// Builds the release static library as shipped (the release profile sets
+/// `panic = "abort"`).
 fn build_library() -> PathBuf {
     let target = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("no-panic-target");
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(cargo)
         .current_dir(root())
         .args(["build", "--quiet", "--release", "-p", "demcontact-capi"])
-        .args(["--config", "profile.release.panic=\"abort\""])
         .arg("--target-dir")
         .arg(&target)
         .env_remove("RUSTC_WORKSPACE_WRAPPER")
