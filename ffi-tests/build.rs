@@ -33,6 +33,7 @@ fn main() {
     let include = root.join("include");
 
     println!("cargo:rerun-if-changed=../src");
+    println!("cargo:rerun-if-changed=../capi");
     println!("cargo:rerun-if-changed=../capi-lib");
     println!("cargo:rerun-if-changed=../include");
     println!("cargo:rerun-if-changed=../Cargo.toml");

@@ -246,7 +246,8 @@ module demcontact
   ! enum dc_status (an integer(c_int) in the interfaces):
   ! Status returned by every fallible entry point. Stable numbers; see
   ! `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
-  ! of the corresponding Rust `demcontact::Error`.
+  ! of the corresponding Rust `demcontact_ffi::Error` (and of
+  ! `demcontact::Error` for the refusals the kernel itself makes).
   ! Success.
   integer(c_int), parameter, public :: DC_STATUS_OK = 0
   ! A required pointer is NULL.

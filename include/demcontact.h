@@ -509,7 +509,8 @@ extern "C" {
 /**
  * Status returned by every fallible entry point. Stable numbers; see
  * `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
- * of the corresponding Rust `demcontact::Error`.
+ * of the corresponding Rust `demcontact_ffi::Error` (and of
+ * `demcontact::Error` for the refusals the kernel itself makes).
  */
 typedef enum dc_status {
   /**

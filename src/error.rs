@@ -2,8 +2,11 @@
 //!
 //! Every fallible function in the crate returns `Result<_, Error>`. The
 //! discriminants are stable and are the numbers of the C status enum
-//! `dc_status` (see [`crate::capi`]), so a Rust error and a C status always
-//! mean the same thing. Numbers are never reused; new errors get new numbers.
+//! `dc_status` of the C ABI (crate `demcontact-ffi` in `capi/`,
+//! `docs/C_API.md`), so a Rust error and a C status always mean the same
+//! thing. Numbers are never reused; new errors get new numbers. Numbers 1 (a
+//! NULL pointer), 4 (an unknown option code) and 8 (a value not made by its
+//! prepare function) are refusals that only the C boundary makes.
 
 use core::fmt;
 
@@ -11,17 +14,12 @@ use core::fmt;
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Error {
-    /// A required pointer was NULL (C ABI only). `DC_STATUS_ERR_NULL_POINTER = 1`.
-    NullPointer = 1,
     /// An input was NaN or infinite. `DC_STATUS_ERR_NON_FINITE = 2`.
     NonFinite = 2,
     /// A finite input lies outside its documented domain (a negative
     /// stiffness, mass or radius, a damping fraction outside [0, 1), a
     /// restitution outside (0, 1], ...). `DC_STATUS_ERR_OUT_OF_DOMAIN = 3`.
     OutOfDomain = 3,
-    /// An enum value received from C is not one of the documented values.
-    /// `DC_STATUS_ERR_UNKNOWN_OPTION = 4`.
-    UnknownOption = 4,
     /// A fixed capacity (contacts per particle, cell vertices, ...) would be
     /// exceeded. `DC_STATUS_ERR_CAPACITY = 5`.
     Capacity = 5,
@@ -32,10 +30,6 @@ pub enum Error {
     /// positive tangential stiffness gives the requested Poisson ratio).
     /// `DC_STATUS_ERR_NO_SOLUTION = 7`.
     NoSolution = 7,
-    /// A prepared value passed in (a model, a particle state) was not
-    /// produced by its prepare or reset function, or was prepared for the
-    /// other precision. `DC_STATUS_ERR_NOT_PREPARED = 8`.
-    NotPrepared = 8,
 }
 
 impl Error {
@@ -43,14 +37,11 @@ impl Error {
     #[must_use]
     pub const fn description(self) -> &'static str {
         match self {
-            Error::NullPointer => "a required pointer is NULL",
             Error::NonFinite => "an input is NaN or infinite",
             Error::OutOfDomain => "an input is outside its documented domain",
-            Error::UnknownOption => "an option value is not one of the documented values",
             Error::Capacity => "a fixed capacity would be exceeded",
             Error::Inconsistent => "inputs contradict each other",
             Error::NoSolution => "no solution exists for these inputs",
-            Error::NotPrepared => "a prepared value was not produced by its prepare function",
         }
     }
 }
@@ -68,7 +59,7 @@ impl core::error::Error for Error {}
 
 /// Checks that `x` is finite and `x > 0`.
 #[inline]
-pub(crate) fn positive<T: crate::Real>(x: T) -> Result<T, Error> {
+pub fn positive<T: crate::Real>(x: T) -> Result<T, Error> {
     if !x.is_finite() {
         Err(Error::NonFinite)
     } else if x > T::ZERO {
@@ -80,7 +71,7 @@ pub(crate) fn positive<T: crate::Real>(x: T) -> Result<T, Error> {
 
 /// Checks that `x` is finite and `x >= 0`.
 #[inline]
-pub(crate) fn non_negative<T: crate::Real>(x: T) -> Result<T, Error> {
+pub fn non_negative<T: crate::Real>(x: T) -> Result<T, Error> {
     if !x.is_finite() {
         Err(Error::NonFinite)
     } else if x >= T::ZERO {
@@ -94,7 +85,7 @@ pub(crate) fn non_negative<T: crate::Real>(x: T) -> Result<T, Error> {
 /// duration): `Err(OutOfDomain)` when inputs that are each valid make it
 /// overflow to infinity, underflow to zero or (as `inf * 0`) NaN.
 #[inline]
-pub(crate) fn positive_result<T: crate::Real>(x: T) -> Result<T, Error> {
+pub fn positive_result<T: crate::Real>(x: T) -> Result<T, Error> {
     if x.is_finite() && x > T::ZERO {
         Ok(x)
     } else {
@@ -106,7 +97,7 @@ pub(crate) fn positive_result<T: crate::Real>(x: T) -> Result<T, Error> {
 /// `Err(OutOfDomain)` when inputs that are each valid make it overflow or
 /// NaN.
 #[inline]
-pub(crate) fn finite_result<T: crate::Real>(x: T) -> Result<T, Error> {
+pub fn finite_result<T: crate::Real>(x: T) -> Result<T, Error> {
     if x.is_finite() {
         Ok(x)
     } else {
@@ -116,7 +107,7 @@ pub(crate) fn finite_result<T: crate::Real>(x: T) -> Result<T, Error> {
 
 /// Checks that `x` is finite.
 #[inline]
-pub(crate) fn finite<T: crate::Real>(x: T) -> Result<T, Error> {
+pub fn finite<T: crate::Real>(x: T) -> Result<T, Error> {
     if x.is_finite() {
         Ok(x)
     } else {
@@ -126,7 +117,7 @@ pub(crate) fn finite<T: crate::Real>(x: T) -> Result<T, Error> {
 
 /// Checks that `x` is finite and `lo <= x < hi`.
 #[inline]
-pub(crate) fn in_half_open<T: crate::Real>(x: T, lo: T, hi: T) -> Result<T, Error> {
+pub fn in_half_open<T: crate::Real>(x: T, lo: T, hi: T) -> Result<T, Error> {
     if !x.is_finite() {
         Err(Error::NonFinite)
     } else if x >= lo && x < hi {
@@ -141,7 +132,7 @@ pub(crate) fn in_half_open<T: crate::Real>(x: T, lo: T, hi: T) -> Result<T, Erro
 /// bitwise and (no floating-point dependency chain, one branch at the end).
 #[inline(always)]
 #[allow(clippy::eq_op)] // `x - x` is the finiteness test, not a mistake
-pub(crate) fn all_finite<T: crate::Real>(xs: &[T]) -> Result<(), Error> {
+pub fn all_finite<T: crate::Real>(xs: &[T]) -> Result<(), Error> {
     let ok = xs.iter().fold(true, |ok, &x| ok & ((x - x) == T::ZERO));
     if ok {
         Ok(())
@@ -152,7 +143,7 @@ pub(crate) fn all_finite<T: crate::Real>(xs: &[T]) -> Result<(), Error> {
 
 /// Checks that every component of `v` is finite.
 #[inline]
-pub(crate) fn finite_vec<T: crate::Real>(v: crate::Vec3<T>) -> Result<crate::Vec3<T>, Error> {
+pub fn finite_vec<T: crate::Real>(v: crate::Vec3<T>) -> Result<crate::Vec3<T>, Error> {
     if v.is_finite() {
         Ok(v)
     } else {

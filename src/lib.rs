@@ -22,7 +22,11 @@
 //!   clipping, with walls, and the linearised volume update.
 //! - [`calibration`]: time-step estimates, restitution maps for every normal
 //!   law, Voigt micro-macro relations, Heckel and Kawakita fits.
-//! - [`capi`] (feature `capi`): the C ABI declared in `include/demcontact.h`.
+//!
+//! The C ABI declared in `include/demcontact.h` is not part of this crate:
+//! it is the crate `demcontact-ffi` (`capi/`), built into the C libraries by
+//! `demcontact-capi` (`capi-lib/`). A Rust program that depends on this
+//! crate links no `dc_*` symbol. Layers: `docs/ARCHITECTURE.md`.
 //!
 //! ## Crate features
 //!
@@ -32,9 +36,6 @@
 //!   methods of `std` (`f64::sqrt`, ...) never shadow the [`Real`] methods
 //!   and every result is the same bit for bit in both builds
 //!   (`tests/math_source.rs`).
-//! - `capi` (default): the `extern "C"` entry points. They are `no_std`; the
-//!   static and shared C libraries are built by the workspace package
-//!   `demcontact-capi`.
 //! - `panic-handler`: a `#[panic_handler]` that calls the C library's
 //!   `abort()`, compiled only without `std` and with `panic = "abort"`, so
 //!   that the C libraries link neither `std` nor an unwinder. Enabled by
@@ -64,8 +65,6 @@ extern crate std;
 
 pub mod adhesion;
 pub mod calibration;
-#[cfg(feature = "capi")]
-pub mod capi;
 pub mod contact;
 pub mod damping;
 pub mod error;

@@ -1,5 +1,5 @@
 //! One math source: every result of the kernel is the same bit for bit with
-//! and without its default features (`std`, `capi`). This test computes a
+//! and without its default features (`std`). This test computes a
 //! fixed set of results (`tests/math-bits/src/bits.rs`: truncated-sphere
 //! preparation over Table 1 of Persson2015 and a grid of exponents, a
 //! hydrostatic load path, the Hertz and Thornton-Ning restitution maps, time

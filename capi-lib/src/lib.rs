@@ -21,4 +21,4 @@
 #[cfg(panic = "unwind")]
 extern crate std;
 
-pub use demcontact::capi::*;
+pub use demcontact_ffi::*;

@@ -234,7 +234,7 @@ fn struct_layout_matches_the_baseline() {
              baseline was recorded at {base_version}: a layout change needs version \
              {}.{}.{} or later once {base_version} is released (docs/ABI.md). First \
              difference:\n{diff}\nBump the workspace version (Cargo.toml, DC_VERSION_* in \
-             src/capi/mod.rs), add a CHANGELOG.md entry, then record the layout with \
+             capi/src/lib.rs), add a CHANGELOG.md entry, then record the layout with \
              `DC_BLESS=1 cargo test -p ffi-tests --test abi`. If {base_version} is not \
              released yet, record the layout without a bump and list the change under \
              {base_version} in CHANGELOG.md.",

@@ -32,10 +32,10 @@ fn generated() -> &'static str {
         let config =
             cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml");
         let bindings = cbindgen::Builder::new()
-            .with_crate(&root)
+            .with_crate(root.join("capi"))
             .with_config(config)
             .generate()
-            .expect("cbindgen failed on the kernel sources");
+            .expect("cbindgen failed on the C ABI sources");
         let mut out = Vec::new();
         bindings.write(&mut out);
         ffi_tests::c89_enums(&String::from_utf8(out).expect("header is UTF-8"))

@@ -21,9 +21,9 @@
 //! beyond the count are never touched.
 #![no_main]
 
-use demcontact::capi::batch::*;
-use demcontact::capi::model::*;
-use demcontact::capi::Status;
+use demcontact_ffi::batch::*;
+use demcontact_ffi::model::*;
+use demcontact_ffi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{Particle, Wall};
 use demcontact::Vec3;

@@ -12,9 +12,9 @@ use demcontact::calibration::compression::{HeckelFit, KawakitaFit};
 use demcontact::calibration::voigt::{
     ContactStiffness, DimensionlessGroups, ElasticModuli, Packing,
 };
-use demcontact::capi::calibration::*;
-use demcontact::capi::truncated_sphere::{dc_ts_pair_force, dc_ts_pair_force_f32};
-use demcontact::capi::{dc_status_description, dc_version, dc_version_string, Status};
+use demcontact_ffi::calibration::*;
+use demcontact_ffi::truncated_sphere::{dc_ts_pair_force, dc_ts_pair_force_f32};
+use demcontact_ffi::{dc_status_description, dc_version, dc_version_string, Status};
 use demcontact_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 

@@ -2,7 +2,7 @@
 //! twins on decoded particles and walls (any numbers, NULL pointers).
 #![no_main]
 
-use demcontact::capi::geometry::*;
+use demcontact_ffi::geometry::*;
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
 use demcontact_fuzz::*;
@@ -43,7 +43,7 @@ macro_rules! run {
             )
         };
         before.check(stringify!($pair), s, vec![bytes_of(&out)]);
-        if s == demcontact::capi::Status::Ok && $inp.in_domain {
+        if s == demcontact_ffi::Status::Ok && $inp.in_domain {
             assert!(finite!(
                 out.overlap,
                 out.normal,
@@ -61,7 +61,7 @@ macro_rules! run {
             )
         };
         before.check(stringify!($wall), s, vec![bytes_of(&out)]);
-        if s == demcontact::capi::Status::Ok && $inp.in_domain {
+        if s == demcontact_ffi::Status::Ok && $inp.in_domain {
             assert!(finite!(
                 out.overlap,
                 out.normal,

@@ -9,9 +9,9 @@
 //! must be refused (`DC_STATUS_ERR_NOT_PREPARED`).
 #![no_main]
 
-use demcontact::capi::classic_laws::*;
-use demcontact::capi::model::*;
-use demcontact::capi::Status;
+use demcontact_ffi::classic_laws::*;
+use demcontact_ffi::model::*;
+use demcontact_ffi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;

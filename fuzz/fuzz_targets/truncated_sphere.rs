@@ -8,8 +8,8 @@
 //! Voronoi extension off (ignored), over sequences of passes.
 #![no_main]
 
-use demcontact::capi::truncated_sphere::*;
-use demcontact::capi::Status;
+use demcontact_ffi::truncated_sphere::*;
+use demcontact_ffi::Status;
 use demcontact_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 

@@ -24,8 +24,8 @@
 //! capacity below the face count) where the per-neighbour call succeeded.
 #![no_main]
 
-use demcontact::capi::voronoi::*;
-use demcontact::capi::Status;
+use demcontact_ffi::voronoi::*;
+use demcontact_ffi::Status;
 use demcontact::geometry::Wall;
 use demcontact::Vec3;
 use demcontact_fuzz::*;

@@ -9,7 +9,7 @@
 //! as it was ([`Snapshot`]); a status must be one of the documented values;
 //! an accepted call on in-domain input must give finite outputs.
 
-use demcontact::capi::Status;
+use demcontact_ffi::Status;
 
 /// Reads the fuzzer's bytes; past the end it yields zeros.
 pub struct Input<'a> {
@@ -198,9 +198,9 @@ macro_rules! finite {
 /// A model spec with every field of every law the descriptor knows drawn
 /// by [`Input::real`] / [`Input::option`] over the documented domain (as
 /// the `model` target draws it, in one place for the other targets).
-pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact::capi::model::ModelSpec<T> {
-    use demcontact::capi::classic_laws::*;
-    use demcontact::capi::model::*;
+pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model::ModelSpec<T> {
+    use demcontact_ffi::classic_laws::*;
+    use demcontact_ffi::model::*;
     let c = T::c;
     let mut spec = ModelSpec::<T> {
         normal_law: inp.option(DC_NORMAL_THORNTON_NING + 1),

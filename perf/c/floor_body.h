@@ -216,7 +216,7 @@ static inline V H_(coulomb)(const P *p, const H_(kin) *c, R fn, V *xi, R dt) {
 #if CHECKED
 static inline int H_(finite)(R x) { return (x - x) == (R)0; }
 /* The kernel's per-contact checks (src/geometry.rs Particle::validate,
- * src/capi/model.rs check_history), folded without branches. */
+ * capi/src/model.rs check_history), folded without branches. */
 static inline int H_(ok)(const B *bi, const B *bj, const H *h, size_t k) {
     const B *b[2] = {bi, bj};
     int ok = 1;

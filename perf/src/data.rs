@@ -3,13 +3,13 @@
 
 use crate::floor::{FloorFn, FloorParams};
 use crate::laws::Precision;
-use demcontact::capi::batch::Bodies;
-use demcontact::capi::Status;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
 use demcontact::geometry::{sphere_sphere, Particle};
 use demcontact::{Real, Vec3};
+use demcontact_ffi::batch::Bodies;
+use demcontact_ffi::Status;
 
 /// Contacts per benchmark iteration.
 pub const N: usize = 1024;

@@ -155,8 +155,8 @@ pub fn law_f32_error(law: Law, origin: Vec3<f64>, same_inputs: bool) -> LawError
         let mut s32 = Set::<f32>::new(p32);
         let (mut fmax, mut tmax) = (0.0f64, 0.0f64);
         for _ in 0..SWEEP_STEPS {
-            assert_eq!(s64.c_batch(&m64, DT), demcontact::capi::Status::Ok);
-            assert_eq!(s32.c_batch(&m32, DT as f32), demcontact::capi::Status::Ok);
+            assert_eq!(s64.c_batch(&m64, DT), demcontact_ffi::Status::Ok);
+            assert_eq!(s32.c_batch(&m32, DT as f32), demcontact_ffi::Status::Ok);
             for (a, b) in s32.out.iter().zip(&s64.out) {
                 e.samples += 1;
                 if let Some(x) = rel(a.force, b.force) {

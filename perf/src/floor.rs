@@ -4,8 +4,8 @@
 //! arrays the batch entry points read: [`Bodies`] is `dc_bodies`, the
 //! histories and outputs are the kernel's `ContactHistory` / `ContactForces`.
 
-use demcontact::capi::batch::Bodies;
 use demcontact::contact::{ContactForces, ContactHistory};
+use demcontact_ffi::batch::Bodies;
 
 /// The prepared constants of every law, as `floor_params_f64` /
 /// `floor_params_f32` in `c/floor.h` (the kernel's precomputed fields).

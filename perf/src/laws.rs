@@ -3,17 +3,6 @@
 //! per contact, batch), the hand-written C floor.
 
 use crate::floor::{self, FloorFn, FloorParams};
-use demcontact::capi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
-use demcontact::capi::classic_laws::{
-    EpsdSpec, HertzSpec, MindlinSpec, ThorntonNingSpec, DC_HERTZ_DAMPING_CRITICAL_FRACTION,
-    DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
-};
-use demcontact::capi::model::{
-    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
-    CoulombSpringSpec, LinearNormalSpec, ModelF32, ModelF64, ModelSpec, DC_NORMAL_LINEAR,
-    DC_TANGENTIAL_LINEAR_COULOMB,
-};
-use demcontact::capi::Status;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
@@ -25,6 +14,17 @@ use demcontact::rolling::epsd::Epsd;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::Real;
+use demcontact_ffi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
+use demcontact_ffi::classic_laws::{
+    EpsdSpec, HertzSpec, MindlinSpec, ThorntonNingSpec, DC_HERTZ_DAMPING_CRITICAL_FRACTION,
+    DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
+};
+use demcontact_ffi::model::{
+    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
+    CoulombSpringSpec, LinearNormalSpec, ModelF32, ModelF64, ModelSpec, DC_NORMAL_LINEAR,
+    DC_TANGENTIAL_LINEAR_COULOMB,
+};
+use demcontact_ffi::Status;
 
 /// A law combination of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -8,10 +8,10 @@
 use crate::data::Soa;
 use crate::floor::{FloorFn, FloorParams};
 use crate::laws::Precision;
-use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::Particle;
 use demcontact::Vec3;
+use demcontact_ffi::Status;
 
 /// Contacts per batch call in the host loop.
 pub const CHUNK: usize = 256;
@@ -168,8 +168,8 @@ impl<T: Precision> Packing<T> {
     fn step(
         &mut self,
         mut evaluate: impl FnMut(
-            &demcontact::capi::batch::Bodies<T>,
-            &demcontact::capi::batch::Bodies<T>,
+            &demcontact_ffi::batch::Bodies<T>,
+            &demcontact_ffi::batch::Bodies<T>,
             usize,
             *mut ContactHistory<T>,
             *mut ContactForces<T>,

@@ -5,12 +5,12 @@
 use crate::data::{bench_pairs, Set, DT};
 use crate::errors::sweep_pairs;
 use crate::laws::{floor_params, rust_model, spec, Law, Precision, WithModel};
-use demcontact::capi::Status;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
 use demcontact::geometry::Particle;
 use demcontact::{Real, Vec3};
+use demcontact_ffi::Status;
 
 fn close<T: Real>(a: Vec3<T>, b: Vec3<T>, scale: f64, tol: f64) -> bool {
     (a - b).norm().to_f64() <= tol * scale

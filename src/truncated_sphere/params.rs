@@ -271,6 +271,42 @@ impl<T: Real> Params<T> {
         }
     }
 
+    /// Whether the option words hold one of their codes (0 or 1 each).
+    /// Every value made by [`Params::new`] does; a value copied back from
+    /// untyped storage (the prepared parameters of the C ABI,
+    /// `dc_ts_params`) is checked with this before use.
+    #[inline]
+    #[must_use]
+    pub fn options_well_formed(&self) -> bool {
+        self.voronoi <= 1 && self.single_contact <= 1
+    }
+
+    /// `Err(OutOfDomain)` unless the scales every pass computes with are
+    /// normal, finite numbers of the precision `T`: the radius `R_p0`, its
+    /// inverse and square, the solid volume `V_s` and its inverse, and the
+    /// largest force `kappa 4 pi R_p0^2` (the pressure never exceeds
+    /// `kappa`, a contact area never exceeds the sphere's surface). Outside
+    /// this range (in f64 about `R_p0` below 2e-103 m or above 4e102 m, in
+    /// f32 below 1.5e-13 m or above 4.5e12 m, depending on `phi_0` and
+    /// `kappa`) every pass would fail or return infinite forces. The C ABI
+    /// refuses such parameters in `dc_ts_prepare` (docs/TRUNCATED_SPHERE.md).
+    pub fn representable(&self) -> Result<(), Error> {
+        let normal = |v: T| v.is_finite() && v >= T::MIN_POSITIVE;
+        let force =
+            self.bulk_modulus.to_f64() * 4.0 * core::f64::consts::PI * self.radius_sq.to_f64();
+        if normal(self.radius)
+            && normal(self.inv_radius)
+            && normal(self.radius_sq)
+            && normal(self.solid_volume)
+            && normal(self.inv_solid_volume)
+            && force <= T::MAX.to_f64()
+        {
+            Ok(())
+        } else {
+            Err(Error::OutOfDomain)
+        }
+    }
+
     /// Whether the Voronoi extension is on.
     #[inline]
     #[must_use]

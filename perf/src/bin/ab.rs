@@ -56,7 +56,7 @@ fn runner<T: Precision + 'static>(law: Law, path: &str) -> Runner<'static> {
         "c_batch" => Box::new(move || {
             assert_eq!(
                 set.c_batch(black_box(&m), T::c(DT)),
-                demcontact::capi::Status::Ok
+                demcontact_ffi::Status::Ok
             );
         }),
         "c_floor" | "c_floor_checked" => {

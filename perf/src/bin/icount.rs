@@ -76,7 +76,7 @@ fn run<T: Precision>(law: &str, path: &str, reps: usize) -> usize {
         "rust_checked" => rust_model(law, Rust(&mut set, reps, true)),
         "c_call" => perf_measured_region(&mut || assert_eq!(set.c_call(&m, T::c(DT)), 0), reps),
         "c_batch" => perf_measured_region(
-            &mut || assert_eq!(set.c_batch(&m, T::c(DT)), demcontact::capi::Status::Ok),
+            &mut || assert_eq!(set.c_batch(&m, T::c(DT)), demcontact_ffi::Status::Ok),
             reps,
         ),
         "c_floor" | "c_floor_checked" => {

@@ -4,18 +4,17 @@
 //! arrays, every output byte written, and the truncated-sphere pass's
 //! decisions on duplicate ids, radius range and ignored face areas
 //! (`docs/C_API.md`, `docs/DOMAIN.md`, `docs/TRUNCATED_SPHERE.md`).
-#![cfg(feature = "capi")]
 
-use demcontact::capi::batch::*;
-use demcontact::capi::classic_laws::*;
-use demcontact::capi::geometry::*;
-use demcontact::capi::model::*;
-use demcontact::capi::truncated_sphere::*;
-use demcontact::capi::voronoi::*;
-use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::vector::Vec3;
+use demcontact_ffi::batch::*;
+use demcontact_ffi::classic_laws::*;
+use demcontact_ffi::geometry::*;
+use demcontact_ffi::model::*;
+use demcontact_ffi::truncated_sphere::*;
+use demcontact_ffi::voronoi::*;
+use demcontact_ffi::Status;
 use std::ptr::{null, null_mut};
 
 fn hertz_spec() -> ModelSpec<f64> {

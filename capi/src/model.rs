@@ -27,21 +27,21 @@ use super::classic_laws::{
 };
 use super::geometry::check_contact;
 use super::{all_finite, mix, non_null, read, write, Status, LAYOUT_VERSION};
-use crate::adhesion::linear::LinearAdhesion;
-use crate::contact::{
+use crate::Error;
+use demcontact::adhesion::linear::LinearAdhesion;
+use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
-use crate::error::Error;
-use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
-use crate::normal::hertz::Hertz;
-use crate::normal::linear::LinearSpringDashpot;
-use crate::normal::thornton_ning::ThorntonNing;
-use crate::real::Real;
-use crate::rolling::constant_torque::ConstantTorque;
-use crate::rolling::epsd::Epsd;
-use crate::tangential::mindlin::Mindlin;
-use crate::tangential::spring::CoulombSpring;
-use crate::vector::Vec3;
+use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use demcontact::normal::hertz::Hertz;
+use demcontact::normal::linear::LinearSpringDashpot;
+use demcontact::normal::thornton_ning::ThorntonNing;
+use demcontact::real::Real;
+use demcontact::rolling::constant_torque::ConstantTorque;
+use demcontact::rolling::epsd::Epsd;
+use demcontact::tangential::mindlin::Mindlin;
+use demcontact::tangential::spring::CoulombSpring;
+use demcontact::vector::Vec3;
 
 /// Normal slot: no normal force.
 pub const DC_NORMAL_NONE: u32 = 0;
@@ -238,18 +238,26 @@ pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, 
         DC_NORMAL_LINEAR => {
             let s = &spec.linear_normal;
             field(
-                crate::error::non_negative(s.stiffness),
+                crate::lift(demcontact::error::non_negative(s.stiffness)),
                 DC_FIELD_LINEAR_NORMAL_STIFFNESS,
             )?;
             field(
-                crate::error::in_half_open(s.damping_fraction, T::ZERO, T::ONE),
+                crate::lift(demcontact::error::in_half_open(
+                    s.damping_fraction,
+                    T::ZERO,
+                    T::ONE,
+                )),
                 DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION,
             )?;
             if s.clamp > 1 {
                 return Err((Error::UnknownOption, DC_FIELD_LINEAR_NORMAL_CLAMP));
             }
             p.linear = field(
-                LinearSpringDashpot::new(s.stiffness, s.damping_fraction, s.clamp == 1),
+                crate::lift(LinearSpringDashpot::new(
+                    s.stiffness,
+                    s.damping_fraction,
+                    s.clamp == 1,
+                )),
                 DC_FIELD_LINEAR_NORMAL_STIFFNESS,
             )?;
         }
@@ -262,19 +270,27 @@ pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, 
         DC_TANGENTIAL_LINEAR_COULOMB => {
             let s = &spec.coulomb_spring;
             field(
-                crate::error::positive(s.stiffness),
+                crate::lift(demcontact::error::positive(s.stiffness)),
                 DC_FIELD_COULOMB_SPRING_STIFFNESS,
             )?;
             field(
-                crate::error::non_negative(s.friction),
+                crate::lift(demcontact::error::non_negative(s.friction)),
                 DC_FIELD_COULOMB_SPRING_FRICTION,
             )?;
             field(
-                crate::error::in_half_open(s.damping_fraction, T::ZERO, T::ONE),
+                crate::lift(demcontact::error::in_half_open(
+                    s.damping_fraction,
+                    T::ZERO,
+                    T::ONE,
+                )),
                 DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION,
             )?;
             p.coulomb = field(
-                CoulombSpring::new(s.stiffness, s.friction, s.damping_fraction),
+                crate::lift(CoulombSpring::new(
+                    s.stiffness,
+                    s.friction,
+                    s.damping_fraction,
+                )),
                 DC_FIELD_COULOMB_SPRING_STIFFNESS,
             )?;
         }
@@ -612,7 +628,7 @@ impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
 /// divisions; the processor overlaps one contact's chain with the next
 /// contact's only when the code in between is short enough, and a slot's
 /// law inlined into every entry point, used or not, lengthens it (measured
-/// in `benches/laws.rs`, group `hertz_only`). A scene that uses the law pays
+/// in `perf/benches/laws.rs`, group `hertz_only`). A scene that uses the law pays
 /// one call.
 #[inline(never)]
 fn tangential_out_of_line<T: Real, L: TangentialLaw<T>>(
@@ -711,12 +727,21 @@ unsafe fn prepared_checked<'a, T: Precision>(
 #[inline(always)]
 pub(crate) fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error> {
     let (t, r) = (h.tangential, h.rolling);
-    all_finite(&[t.x, t.y, t.z, r.x, r.y, r.z, h.normal[0], h.normal[1]])
+    crate::lift(all_finite(&[
+        t.x,
+        t.y,
+        t.z,
+        r.x,
+        r.y,
+        r.z,
+        h.normal[0],
+        h.normal[1],
+    ]))
 }
 
 /// Checks a time step: finite, >= 0.
 pub(crate) fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
-    crate::error::non_negative(dt)
+    crate::lift(demcontact::error::non_negative(dt))
 }
 
 unsafe fn prepare_c<T: Precision>(
@@ -1040,7 +1065,10 @@ unsafe fn wall_from<T: Real>(
 /// (one combined check).
 #[inline(always)]
 pub(crate) fn pair_deferred<T: Real>(a: &Particle<T>, b: &Particle<T>) -> Deferred<T> {
-    (sphere_sphere(a, b), a.validate().and(b.validate()))
+    (
+        sphere_sphere(a, b),
+        crate::lift(a.validate().and(b.validate())),
+    )
 }
 
 /// The kinematics of sphere `a` against the wall `w` as the host gave it
@@ -1051,7 +1079,7 @@ pub(crate) fn wall_deferred<T: Real>(a: &Particle<T>, w: &Wall<T>) -> Deferred<T
         Ok(unit) => (unit, Ok(())),
         Err(e) => (*w, Err(e)),
     };
-    (sphere_wall(a, &w), a.validate().and(wall_ok))
+    (sphere_wall(a, &w), crate::lift(a.validate()).and(wall_ok))
 }
 
 #[cfg(test)]

@@ -9,13 +9,13 @@ use crate::common::domain::*;
 use crate::common::{v3, wide};
 use crate::eps;
 use crate::gen::*;
-use demcontact::capi::batch::*;
-use demcontact::capi::classic_laws::*;
-use demcontact::capi::model::*;
-use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{sphere_sphere, Contact};
 use demcontact::{Real, Vec3};
+use demcontact_ffi::batch::*;
+use demcontact_ffi::classic_laws::*;
+use demcontact_ffi::model::*;
+use demcontact_ffi::Status;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 

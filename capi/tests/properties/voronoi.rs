@@ -679,8 +679,8 @@ property!(voronoi_empty_list, packing(), empty_list);
 macro_rules! capi_lists {
     ($name:ident, $t:ty, $compute:ident, $cell:ty, $face:ty) => {
         fn $name(p: &Packing) -> Result<(), TestCaseError> {
-            use demcontact::capi::voronoi::*;
-            use demcontact::capi::Status;
+            use demcontact_ffi::voronoi::*;
+            use demcontact_ffi::Status;
             let sc = p.scene([0.0; 3]);
             let n = p.len();
             let i = p.target;

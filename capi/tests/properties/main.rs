@@ -1,5 +1,5 @@
 //! Property tests: every law and helper over its whole documented domain
-//! (docs/DOMAIN.md, `tests/common/domain.rs`), in f64 and f32.
+//! (docs/DOMAIN.md, `capi/tests/common/domain.rs`), in f64 and f32.
 //!
 //! What is checked, per family: finite outputs; Newton's third law; zero
 //! force without contact; monotone loading where the law says so;
@@ -11,7 +11,7 @@
 //! Case count: `PROPTEST_CASES` (default 256). CI runs
 //! `PROPTEST_CASES=100000 cargo test --release --test properties`
 //! (`.ci/properties.sh`). A failure prints the minimal (shrunk) input; its
-//! seed is saved in `tests/proptest-regressions/` (committed: the cases
+//! seed is saved in `capi/tests/proptest-regressions/` (committed: the cases
 //! found while the kernel was made robust are re-run first, every time).
 //!
 //! Adding a family: a module here with bodies generic over `T: Real`, a

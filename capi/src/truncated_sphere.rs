@@ -22,9 +22,10 @@
 #![allow(non_camel_case_types)]
 
 use super::{non_null, output, read, seal_words, words_of, write, Status, LAYOUT_VERSION};
-use crate::error::{non_negative, positive, Error};
-use crate::real::Real;
-use crate::truncated_sphere::{
+use crate::Error;
+use demcontact::error::{non_negative, positive};
+use demcontact::real::Real;
+use demcontact::truncated_sphere::{
     contact_distances, pair_force, particle_pass, CombineRule, ContactPlane, Contacts, Material,
     Options, Params, ParticleOutput, ParticleState, SingleContactRadius, VoronoiExtension,
     CAPACITY,
@@ -467,37 +468,12 @@ unsafe fn prepared<T: Precision>(p: *const T::Storage) -> Result<Params<T>, Erro
     let p = unsafe { p.cast::<Prepared<T>>().read() };
     if p.magic != T::MAGIC
         || p.version != LAYOUT_VERSION
-        || p.params.voronoi > 1
-        || p.params.single_contact > 1
+        || !p.params.options_well_formed()
         || p.seal != params_seal(&p.params)
     {
         return Err(Error::NotPrepared);
     }
     Ok(p.params)
-}
-
-/// `Err(OutOfDomain)` unless the scales every pass computes with are
-/// normal, finite numbers of the precision: the radius `R_p0`, its inverse
-/// and square, the solid volume `V_s` and its inverse, and the largest
-/// force `kappa 4 pi R_p0^2` (the pressure never exceeds `kappa`, a contact
-/// area never exceeds the sphere's surface). Outside this range (in f64
-/// about `R_p0` below 2e-103 m or above 4e102 m, in f32 below 1.5e-13 m
-/// or above 4.5e12 m, depending on `phi_0` and `kappa`) every pass would
-/// fail or return infinite forces, so the parameters are refused here.
-fn representable<T: Precision>(p: &Params<T>) -> Result<(), Error> {
-    let normal = |v: T| v.is_finite() && v >= T::MIN_POSITIVE;
-    let force = p.bulk_modulus.to_f64() * 4.0 * core::f64::consts::PI * p.radius_sq.to_f64();
-    if normal(p.radius)
-        && normal(p.inv_radius)
-        && normal(p.radius_sq)
-        && normal(p.solid_volume)
-        && normal(p.inv_solid_volume)
-        && force <= T::MAX.to_f64()
-    {
-        Ok(())
-    } else {
-        Err(Error::OutOfDomain)
-    }
 }
 
 unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) -> Status {
@@ -507,7 +483,7 @@ unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) ->
         non_null(out)?;
         let (material, voronoi, single) = T::material(&spec);
         let params = Params::new(material, options(voronoi, single)?)?;
-        representable(&params)?;
+        crate::lift(params.representable())?;
         Ok(Prepared {
             magic: T::MAGIC,
             version: LAYOUT_VERSION,

@@ -7,16 +7,17 @@
 //! field), then the law's Rust constructor computes the derived constants.
 
 use super::model::{field, FieldError};
-use crate::adhesion::linear::LinearAdhesion;
-use crate::error::{in_half_open, non_negative, positive, Error};
-use crate::normal::hertz::{
+use crate::Error;
+use demcontact::adhesion::linear::LinearAdhesion;
+use demcontact::error::{in_half_open, non_negative, positive};
+use demcontact::normal::hertz::{
     damping_fraction_from_restitution, tsuji_alpha_from_restitution, Hertz, HertzDamping,
 };
-use crate::normal::thornton_ning::ThorntonNing;
-use crate::real::Real;
-use crate::rolling::constant_torque::{ConstantTorque, RollingFriction};
-use crate::rolling::epsd::Epsd;
-use crate::tangential::mindlin::Mindlin;
+use demcontact::normal::thornton_ning::ThorntonNing;
+use demcontact::real::Real;
+use demcontact::rolling::constant_torque::{ConstantTorque, RollingFriction};
+use demcontact::rolling::epsd::Epsd;
+use demcontact::tangential::mindlin::Mindlin;
 
 /// Normal slot: Hertz (`dc_model_spec.hertz`).
 pub const DC_NORMAL_HERTZ: u32 = 2;
@@ -236,23 +237,32 @@ fn flag(value: u32, code: u32) -> Result<bool, FieldError> {
 /// Validates and prepares a Hertz law.
 pub(crate) fn prepare_hertz<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, FieldError> {
     field(
-        positive(s.effective_modulus),
+        crate::lift(positive(s.effective_modulus)),
         DC_FIELD_HERTZ_EFFECTIVE_MODULUS,
     )?;
     let clamp = flag(s.clamp, DC_FIELD_HERTZ_CLAMP)?;
     let p = DC_FIELD_HERTZ_DAMPING_PARAMETER;
     let damping = match s.damping_form {
         DC_HERTZ_DAMPING_NONE => HertzDamping::None,
-        DC_HERTZ_DAMPING_CRITICAL_FRACTION => {
-            HertzDamping::CriticalFraction(field(non_negative(s.damping_parameter), p)?)
+        DC_HERTZ_DAMPING_CRITICAL_FRACTION => HertzDamping::CriticalFraction(field(
+            crate::lift(non_negative(s.damping_parameter)),
+            p,
+        )?),
+        DC_HERTZ_DAMPING_TSUJI => {
+            HertzDamping::Tsuji(field(crate::lift(non_negative(s.damping_parameter)), p)?)
         }
-        DC_HERTZ_DAMPING_TSUJI => HertzDamping::Tsuji(field(non_negative(s.damping_parameter), p)?),
         DC_HERTZ_DAMPING_RESTITUTION => HertzDamping::CriticalFraction(field(
-            damping_fraction_from_restitution(s.damping_parameter, clamp),
+            crate::lift(damping_fraction_from_restitution(
+                s.damping_parameter,
+                clamp,
+            )),
             p,
         )?),
         DC_HERTZ_DAMPING_TSUJI_RESTITUTION => {
-            let alpha = field(tsuji_alpha_from_restitution(s.damping_parameter), p)?;
+            let alpha = field(
+                crate::lift(tsuji_alpha_from_restitution(s.damping_parameter)),
+                p,
+            )?;
             // Tsuji's fit is of the unclamped law: clamped it would deliver
             // another restitution.
             if clamp {
@@ -263,7 +273,7 @@ pub(crate) fn prepare_hertz<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, Field
         _ => return Err((Error::UnknownOption, DC_FIELD_HERTZ_DAMPING_FORM)),
     };
     field(
-        Hertz::new(s.effective_modulus, damping, clamp),
+        crate::lift(Hertz::new(s.effective_modulus, damping, clamp)),
         DC_FIELD_HERTZ_EFFECTIVE_MODULUS,
     )
 }
@@ -273,20 +283,24 @@ pub(crate) fn prepare_thornton_ning<T: Real>(
     s: &ThorntonNingSpec<T>,
 ) -> Result<ThorntonNing<T>, FieldError> {
     field(
-        positive(s.effective_modulus),
+        crate::lift(positive(s.effective_modulus)),
         DC_FIELD_THORNTON_NING_EFFECTIVE_MODULUS,
     )?;
     field(
-        positive(s.yield_pressure),
+        crate::lift(positive(s.yield_pressure)),
         DC_FIELD_THORNTON_NING_YIELD_PRESSURE,
     )?;
     let limit = field(
-        non_negative(s.max_plastic_overlap),
+        crate::lift(non_negative(s.max_plastic_overlap)),
         DC_FIELD_THORNTON_NING_MAX_PLASTIC_OVERLAP,
     )?;
     let limit = if limit == T::ZERO { None } else { Some(limit) };
     field(
-        ThorntonNing::new(s.effective_modulus, s.yield_pressure, limit),
+        crate::lift(ThorntonNing::new(
+            s.effective_modulus,
+            s.yield_pressure,
+            limit,
+        )),
         DC_FIELD_THORNTON_NING_EFFECTIVE_MODULUS,
     )
 }
@@ -294,18 +308,25 @@ pub(crate) fn prepare_thornton_ning<T: Real>(
 /// Validates and prepares a Mindlin-Deresiewicz law.
 pub(crate) fn prepare_mindlin<T: Real>(s: &MindlinSpec<T>) -> Result<Mindlin<T>, FieldError> {
     field(
-        positive(s.effective_shear_modulus),
+        crate::lift(positive(s.effective_shear_modulus)),
         DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS,
     )?;
-    field(non_negative(s.friction), DC_FIELD_MINDLIN_FRICTION)?;
     field(
-        in_half_open(s.damping_fraction, T::ZERO, T::ONE),
+        crate::lift(non_negative(s.friction)),
+        DC_FIELD_MINDLIN_FRICTION,
+    )?;
+    field(
+        crate::lift(in_half_open(s.damping_fraction, T::ZERO, T::ONE)),
         DC_FIELD_MINDLIN_DAMPING_FRACTION,
     )?;
     // 0 and 1 both select the one (rescaled) form; see the field's docs.
     flag(s.rescale, DC_FIELD_MINDLIN_RESCALE)?;
     field(
-        Mindlin::new(s.effective_shear_modulus, s.friction, s.damping_fraction),
+        crate::lift(Mindlin::new(
+            s.effective_shear_modulus,
+            s.friction,
+            s.damping_fraction,
+        )),
         DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS,
     )
 }
@@ -315,7 +336,7 @@ pub(crate) fn prepare_constant_torque<T: Real>(
     s: &ConstantTorqueSpec<T>,
 ) -> Result<ConstantTorque<T>, FieldError> {
     let mu = field(
-        non_negative(s.rolling_friction),
+        crate::lift(non_negative(s.rolling_friction)),
         DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION,
     )?;
     let friction = if flag(s.dimensionless, DC_FIELD_CONSTANT_TORQUE_DIMENSIONLESS)? {
@@ -324,15 +345,19 @@ pub(crate) fn prepare_constant_torque<T: Real>(
         RollingFriction::Length(mu)
     };
     field(
-        non_negative(s.regularisation_rate),
+        crate::lift(non_negative(s.regularisation_rate)),
         DC_FIELD_CONSTANT_TORQUE_REGULARISATION_RATE,
     )?;
     field(
-        non_negative(s.inertia_factor),
+        crate::lift(non_negative(s.inertia_factor)),
         DC_FIELD_CONSTANT_TORQUE_INERTIA_FACTOR,
     )?;
     field(
-        ConstantTorque::new(friction, s.regularisation_rate, s.inertia_factor),
+        crate::lift(ConstantTorque::new(
+            friction,
+            s.regularisation_rate,
+            s.inertia_factor,
+        )),
         DC_FIELD_CONSTANT_TORQUE_INERTIA_FACTOR,
     )
 }
@@ -340,22 +365,28 @@ pub(crate) fn prepare_constant_torque<T: Real>(
 /// Validates and prepares an EPSD rolling law.
 pub(crate) fn prepare_epsd<T: Real>(s: &EpsdSpec<T>) -> Result<Epsd<T>, FieldError> {
     field(
-        non_negative(s.rolling_friction),
+        crate::lift(non_negative(s.rolling_friction)),
         DC_FIELD_EPSD_ROLLING_FRICTION,
     )?;
-    field(positive(s.normal_stiffness), DC_FIELD_EPSD_NORMAL_STIFFNESS)?;
     field(
-        in_half_open(s.damping_fraction, T::ZERO, T::ONE),
+        crate::lift(positive(s.normal_stiffness)),
+        DC_FIELD_EPSD_NORMAL_STIFFNESS,
+    )?;
+    field(
+        crate::lift(in_half_open(s.damping_fraction, T::ZERO, T::ONE)),
         DC_FIELD_EPSD_DAMPING_FRACTION,
     )?;
-    field(non_negative(s.inertia_factor), DC_FIELD_EPSD_INERTIA_FACTOR)?;
     field(
-        Epsd::new(
+        crate::lift(non_negative(s.inertia_factor)),
+        DC_FIELD_EPSD_INERTIA_FACTOR,
+    )?;
+    field(
+        crate::lift(Epsd::new(
             s.rolling_friction,
             s.normal_stiffness,
             s.damping_fraction,
             s.inertia_factor,
-        ),
+        )),
         DC_FIELD_EPSD_INERTIA_FACTOR,
     )
 }
@@ -373,14 +404,17 @@ pub(crate) fn prepare_linear_adhesion<T: Real>(
     let force_check = if cut { positive } else { non_negative };
     let f0 = if bond {
         field(
-            force_check(s.bond_number),
+            crate::lift(force_check(s.bond_number)),
             DC_FIELD_LINEAR_ADHESION_BOND_NUMBER,
         )?;
         field(
-            positive(s.reference_mass),
+            crate::lift(positive(s.reference_mass)),
             DC_FIELD_LINEAR_ADHESION_REFERENCE_MASS,
         )?;
-        field(positive(s.gravity), DC_FIELD_LINEAR_ADHESION_GRAVITY)?;
+        field(
+            crate::lift(positive(s.gravity)),
+            DC_FIELD_LINEAR_ADHESION_GRAVITY,
+        )?;
         let f0 = s.bond_number * s.reference_mass * s.gravity;
         // Finite factors whose product overflows: out of domain.
         field(
@@ -388,18 +422,27 @@ pub(crate) fn prepare_linear_adhesion<T: Real>(
             DC_FIELD_LINEAR_ADHESION_BOND_NUMBER,
         )?
     } else {
-        field(force_check(s.max_force), DC_FIELD_LINEAR_ADHESION_MAX_FORCE)?
+        field(
+            crate::lift(force_check(s.max_force)),
+            DC_FIELD_LINEAR_ADHESION_MAX_FORCE,
+        )?
     };
     if cut {
-        field(positive(s.cutoff), DC_FIELD_LINEAR_ADHESION_CUTOFF)?;
         field(
-            LinearAdhesion::with_cutoff(f0, s.cutoff),
+            crate::lift(positive(s.cutoff)),
+            DC_FIELD_LINEAR_ADHESION_CUTOFF,
+        )?;
+        field(
+            crate::lift(LinearAdhesion::with_cutoff(f0, s.cutoff)),
             DC_FIELD_LINEAR_ADHESION_CUTOFF,
         )
     } else {
-        field(positive(s.stiffness), DC_FIELD_LINEAR_ADHESION_STIFFNESS)?;
         field(
-            LinearAdhesion::new(f0, s.stiffness),
+            crate::lift(positive(s.stiffness)),
+            DC_FIELD_LINEAR_ADHESION_STIFFNESS,
+        )?;
+        field(
+            crate::lift(LinearAdhesion::new(f0, s.stiffness)),
             DC_FIELD_LINEAR_ADHESION_STIFFNESS,
         )
     }
@@ -408,14 +451,14 @@ pub(crate) fn prepare_linear_adhesion<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::capi::model::{
+    use crate::model::{
         dc_model_evaluate_pair, dc_model_evaluate_wall, dc_model_prepare, dc_model_prepare_f32,
         dc_model_range, ModelF32, ModelF64, ModelSpec,
     };
-    use crate::capi::Status;
-    use crate::contact::{ContactForces, ContactHistory, Model};
-    use crate::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
-    use crate::vector::Vec3;
+    use crate::Status;
+    use demcontact::contact::{ContactForces, ContactHistory, Model};
+    use demcontact::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
+    use demcontact::vector::Vec3;
 
     fn spec() -> ModelSpec<f64> {
         ModelSpec {
@@ -560,7 +603,7 @@ mod tests {
 
     /// The restitution a prepared Hertz law delivers, by the exact map of
     /// its own (rounded) parameters, or the refusal status.
-    fn delivered<T: crate::capi::model::Precision>(
+    fn delivered<T: crate::model::Precision>(
         form: u32,
         e: f64,
         clamp: bool,
@@ -581,7 +624,7 @@ mod tests {
     fn restitution_form_acceptance_is_one_interval_and_delivers() {
         let no = Err((Status::ErrNoSolution, DC_FIELD_HERTZ_DAMPING_PARAMETER));
         for clamp in [false, true] {
-            let e_min = crate::normal::hertz::restitution_min(clamp);
+            let e_min = demcontact::normal::hertz::restitution_min(clamp);
             // Below the lower end, every e is refused (1e-9 used to be
             // accepted, 1e-8..1e-6 refused).
             for k in 0..=300 {

@@ -17,11 +17,12 @@
 //! them by these names); the generic code fills them through `Out`.
 
 use super::{all_finite, count, non_null, read, write, Status};
-use crate::error::{finite_vec, non_negative, Error};
-use crate::geometry::Wall;
-use crate::real::Real;
-use crate::vector::Vec3;
-use crate::voronoi::{
+use crate::Error;
+use demcontact::error::{finite_vec, non_negative};
+use demcontact::geometry::Wall;
+use demcontact::real::Real;
+use demcontact::vector::Vec3;
+use demcontact::voronoi::{
     Cell, Face, FacePartner, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES,
     MAX_INPUTS, MAX_VERTICES,
 };

@@ -4,15 +4,15 @@
 //! input), and the Hertz restitution map is exact and monotone for every
 //! damping fraction.
 
-use demcontact::capi::calibration::*;
-use demcontact::capi::classic_laws::{DC_ADHESION_LINEAR, DC_NORMAL_HERTZ};
-use demcontact::capi::model::{
+use demcontact_ffi::calibration::*;
+use demcontact_ffi::classic_laws::{DC_ADHESION_LINEAR, DC_NORMAL_HERTZ};
+use demcontact_ffi::model::{
     dc_model_prepare, dc_model_prepare_f32, ModelF32, ModelF64, ModelSpec,
 };
-use demcontact::capi::truncated_sphere::{
+use demcontact_ffi::truncated_sphere::{
     dc_ts_pair_force, dc_ts_pair_force_f32, DC_TS_COMBINE_MEAN,
 };
-use demcontact::capi::Status;
+use demcontact_ffi::Status;
 
 #[test]
 fn hertz_restitution_is_right_for_heavy_damping() {

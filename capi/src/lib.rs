@@ -1,5 +1,13 @@
-//! The C ABI: the `extern "C"` entry points declared in
-//! `include/demcontact.h`. Conventions in `docs/C_API.md`.
+//! The C ABI of the demcontact kernel: the `extern "C"` entry points
+//! declared in `include/demcontact.h`, the structs that cross the boundary,
+//! and the checks of every pointer and number that comes from C.
+//! Conventions in `docs/C_API.md`; the layers in `docs/ARCHITECTURE.md`.
+//!
+//! The kernel (crate `demcontact`) knows nothing of C: it has no status
+//! codes, no NULL pointers and no prepared storage. This crate adds them;
+//! the C libraries (`libdemcontact.a`, `libdemcontact.so`) are built from it
+//! by the package `demcontact-capi` (`capi-lib/`), and Rust programs that
+//! want the kernel alone depend on `demcontact` and link no `dc_*` symbol.
 //!
 //! One file per family. Each entry point exists in double precision and as
 //! an `_f32` twin; both are thin wrappers around one generic function that
@@ -10,6 +18,12 @@
 //! `Contact`, `ContactHistory`, `ContactForces`) are the kernel's own
 //! `#[repr(C)]` types; cbindgen names them `dc_vec3`, `dc_particle`, ... (and
 //! `..._f32`), see `cbindgen.toml`.
+#![no_std]
+#![deny(missing_docs)]
+
+// Unit tests only (they use `std::vec!`).
+#[cfg(test)]
+extern crate std;
 
 pub mod batch;
 pub mod calibration;
@@ -19,12 +33,87 @@ pub mod model;
 pub mod truncated_sphere;
 pub mod voronoi;
 
-pub(crate) use crate::error::all_finite;
-use crate::error::Error;
+pub(crate) use demcontact::error::all_finite;
+
+/// Why an entry point refused its inputs: the kernel's refusals
+/// ([`demcontact::Error`], same numbers) and those only the C boundary has
+/// (a NULL pointer, an unknown option code, a value not made by its prepare
+/// function). The numbers are those of [`Status`] and never change.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Error {
+    /// A required pointer was NULL. `DC_STATUS_ERR_NULL_POINTER = 1`.
+    NullPointer = 1,
+    /// An input was NaN or infinite ([`demcontact::Error::NonFinite`]).
+    NonFinite = 2,
+    /// A finite input lies outside its documented domain
+    /// ([`demcontact::Error::OutOfDomain`]).
+    OutOfDomain = 3,
+    /// An option code received from C is not one of the documented values.
+    /// `DC_STATUS_ERR_UNKNOWN_OPTION = 4`.
+    UnknownOption = 4,
+    /// A fixed capacity would be exceeded ([`demcontact::Error::Capacity`]).
+    Capacity = 5,
+    /// Inputs contradict each other ([`demcontact::Error::Inconsistent`]).
+    Inconsistent = 6,
+    /// No solution exists for these inputs
+    /// ([`demcontact::Error::NoSolution`]).
+    NoSolution = 7,
+    /// A prepared value passed in (a model, a particle state) was not
+    /// produced by its prepare or reset function, or was prepared for the
+    /// other precision. `DC_STATUS_ERR_NOT_PREPARED = 8`.
+    NotPrepared = 8,
+}
+
+impl Error {
+    /// A short, static, human-readable description (the text of
+    /// `dc_status_description`).
+    #[must_use]
+    pub const fn description(self) -> &'static str {
+        match self {
+            Error::NullPointer => "a required pointer is NULL",
+            Error::UnknownOption => "an option value is not one of the documented values",
+            Error::NotPrepared => "a prepared value was not produced by its prepare function",
+            Error::NonFinite => demcontact::Error::NonFinite.description(),
+            Error::OutOfDomain => demcontact::Error::OutOfDomain.description(),
+            Error::Capacity => demcontact::Error::Capacity.description(),
+            Error::Inconsistent => demcontact::Error::Inconsistent.description(),
+            Error::NoSolution => demcontact::Error::NoSolution.description(),
+        }
+    }
+}
+
+impl From<demcontact::Error> for Error {
+    #[inline(always)]
+    fn from(e: demcontact::Error) -> Self {
+        match e {
+            demcontact::Error::NonFinite => Error::NonFinite,
+            demcontact::Error::OutOfDomain => Error::OutOfDomain,
+            demcontact::Error::Capacity => Error::Capacity,
+            demcontact::Error::Inconsistent => Error::Inconsistent,
+            demcontact::Error::NoSolution => Error::NoSolution,
+        }
+    }
+}
+
+impl core::fmt::Display for Error {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.description())
+    }
+}
+
+impl core::error::Error for Error {}
+
+/// A kernel result as a result of this crate (same numbers).
+#[inline(always)]
+pub(crate) fn lift<T>(r: Result<T, demcontact::Error>) -> Result<T, Error> {
+    r.map_err(Error::from)
+}
 
 /// Status returned by every fallible entry point. Stable numbers; see
 /// `docs/C_API.md`. Each value other than `DC_STATUS_OK` equals the number
-/// of the corresponding Rust `demcontact::Error`.
+/// of the corresponding Rust `demcontact_ffi::Error` (and of
+/// `demcontact::Error` for the refusals the kernel itself makes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
@@ -62,6 +151,13 @@ impl From<Error> for Status {
             Error::NoSolution => Status::ErrNoSolution,
             Error::NotPrepared => Status::ErrNotPrepared,
         }
+    }
+}
+
+impl From<demcontact::Error> for Status {
+    #[inline(always)]
+    fn from(e: demcontact::Error) -> Self {
+        Error::from(e).into()
     }
 }
 
@@ -309,8 +405,17 @@ mod tests {
     #[test]
     fn finiteness_check() {
         assert!(all_finite(&[1.0, -1e308, 0.0]).is_ok());
-        assert_eq!(all_finite(&[1.0, f64::NAN]), Err(Error::NonFinite));
-        assert_eq!(all_finite(&[f32::INFINITY]), Err(Error::NonFinite));
-        assert_eq!(all_finite(&[f32::NEG_INFINITY, 1.0]), Err(Error::NonFinite));
+        assert_eq!(
+            all_finite(&[1.0, f64::NAN]),
+            Err(demcontact::Error::NonFinite)
+        );
+        assert_eq!(
+            all_finite(&[f32::INFINITY]),
+            Err(demcontact::Error::NonFinite)
+        );
+        assert_eq!(
+            all_finite(&[f32::NEG_INFINITY, 1.0]),
+            Err(demcontact::Error::NonFinite)
+        );
     }
 }

@@ -25,17 +25,6 @@
 
 use criterion::{black_box, Criterion, Throughput};
 use demcontact::adhesion::linear::LinearAdhesion;
-use demcontact::capi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
-use demcontact::capi::classic_laws::{
-    ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec, MindlinSpec, ThorntonNingSpec,
-    DC_ADHESION_LINEAR, DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ,
-    DC_NORMAL_THORNTON_NING, DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
-};
-use demcontact::capi::model::{
-    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
-    ModelF32, ModelF64, ModelSpec,
-};
-use demcontact::capi::Status;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
@@ -46,6 +35,17 @@ use demcontact::rolling::constant_torque::{ConstantTorque, RollingFriction};
 use demcontact::rolling::epsd::Epsd;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::{Real, Vec3};
+use demcontact_ffi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
+use demcontact_ffi::classic_laws::{
+    ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec, MindlinSpec, ThorntonNingSpec,
+    DC_ADHESION_LINEAR, DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ,
+    DC_NORMAL_THORNTON_NING, DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
+};
+use demcontact_ffi::model::{
+    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
+    ModelF32, ModelF64, ModelSpec,
+};
+use demcontact_ffi::Status;
 
 const N: usize = 1024;
 const DT: f64 = 1e-6;

@@ -410,7 +410,7 @@ fn mindlin_oblique_impact_sticking_limit() {
 /// (`dc_model_prepare`), evaluated by `dc_model_evaluate`: the law the C
 /// host gets, for the integrator above.
 #[derive(Clone, Copy)]
-struct Prepared(demcontact::capi::model::ModelF64);
+struct Prepared(demcontact_ffi::model::ModelF64);
 
 impl NormalLaw<f64> for Prepared {
     fn normal_force(&self, c: &demcontact::geometry::Contact<f64>, state: &mut [f64; 2]) -> f64 {
@@ -420,10 +420,9 @@ impl NormalLaw<f64> for Prepared {
         };
         let mut out = ContactForces::<f64>::default();
         // SAFETY: valid pointers to live locals.
-        let s = unsafe {
-            demcontact::capi::model::dc_model_evaluate(&self.0, c, 0.0, &mut h, &mut out)
-        };
-        assert_eq!(s, demcontact::capi::Status::Ok);
+        let s =
+            unsafe { demcontact_ffi::model::dc_model_evaluate(&self.0, c, 0.0, &mut h, &mut out) };
+        assert_eq!(s, demcontact_ffi::Status::Ok);
         *state = h.normal;
         out.normal_force
     }
@@ -431,9 +430,9 @@ impl NormalLaw<f64> for Prepared {
 
 /// A Hertz model (E* = 1e9 Pa) prepared through the C ABI with the damping
 /// form `form` and parameter `p`: the status and the model.
-fn prepare_hertz_c(form: u32, p: f64, clamp: bool) -> (demcontact::capi::Status, Prepared) {
-    use demcontact::capi::classic_laws::DC_NORMAL_HERTZ;
-    use demcontact::capi::model::{dc_model_prepare, ModelF64, ModelSpec};
+fn prepare_hertz_c(form: u32, p: f64, clamp: bool) -> (demcontact_ffi::Status, Prepared) {
+    use demcontact_ffi::classic_laws::DC_NORMAL_HERTZ;
+    use demcontact_ffi::model::{dc_model_prepare, ModelF64, ModelSpec};
     let mut spec = ModelSpec::<f64> {
         normal_law: DC_NORMAL_HERTZ,
         ..Default::default()
@@ -475,13 +474,13 @@ fn delivered<N: NormalLaw<f64>>(law: N, steps: f64) -> f64 {
 /// `DC_HERTZ_DAMPING_RESTITUTION` through the C ABI: the prepared model
 /// delivers the requested restitution in an integrated impact, converging
 /// with the step (this integrator is first order in the dashpot; the
-/// 1e-5 check at a fine step is `examples/restitution_table.rs`), and
+/// 1e-5 check at a fine step is `capi/examples/restitution_table.rs`), and
 /// targets below the documented lower end are refused (1e-9 used to be
 /// accepted and then delivered 7.6e-6 unclamped, 2.5e-3 clamped).
 #[test]
 fn hertz_restitution_form_delivers_the_request() {
-    use demcontact::capi::classic_laws::DC_HERTZ_DAMPING_RESTITUTION;
-    use demcontact::capi::Status;
+    use demcontact_ffi::classic_laws::DC_HERTZ_DAMPING_RESTITUTION;
+    use demcontact_ffi::Status;
     for &clamp in &[false, true] {
         for &e in &[0.9, 0.3, 0.01] {
             let (s, law) = prepare_hertz_c(DC_HERTZ_DAMPING_RESTITUTION, e, clamp);

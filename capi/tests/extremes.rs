@@ -10,14 +10,14 @@ mod common;
 use common::domain::*;
 use common::{particle, wide};
 use demcontact::calibration::timestep::{cundall_strack, rayleigh};
-use demcontact::capi::model::*;
-use demcontact::capi::truncated_sphere::*;
-use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory, Model};
 use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::{Real, Vec3};
+use demcontact_ffi::model::*;
+use demcontact_ffi::truncated_sphere::*;
+use demcontact_ffi::Status;
 
 /// `extreme!(name, body)`: tests `name_f64` and `name_f32` calling
 /// `body::<T>()`.

@@ -1,10 +1,10 @@
 //! C ABI: contact kinematics (`dc_contact_*`).
 
 use super::{output, read, Status};
-use crate::error::Error;
-use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
-use crate::real::Real;
-use crate::vector::Vec3;
+use crate::Error;
+use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use demcontact::real::Real;
+use demcontact::vector::Vec3;
 
 /// Reads and validates a particle: finite fields, radius and mass > 0.
 ///
@@ -41,8 +41,8 @@ pub(crate) unsafe fn wall<T: Real>(w: *const Wall<T>) -> Result<Wall<T>, Error> 
 #[inline(always)]
 pub(crate) fn unit_wall<T: Real>(w: &Wall<T>) -> Result<Wall<T>, Error> {
     match Wall::new(w.point, w.normal, w.velocity) {
-        Err(Error::OutOfDomain) => rescaled_wall(w),
-        r => r,
+        Err(demcontact::Error::OutOfDomain) => rescaled_wall(w),
+        r => crate::lift(r),
     }
 }
 
@@ -55,7 +55,11 @@ fn rescaled_wall<T: Real>(w: &Wall<T>) -> Result<Wall<T>, Error> {
     if m == T::ZERO {
         return Err(Error::OutOfDomain);
     }
-    Wall::new(w.point, Vec3::new(n.x / m, n.y / m, n.z / m), w.velocity)
+    crate::lift(Wall::new(
+        w.point,
+        Vec3::new(n.x / m, n.y / m, n.z / m),
+        w.velocity,
+    ))
 }
 
 /// Checks a contact given by the host: finite fields, unit normal (to

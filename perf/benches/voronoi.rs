@@ -11,13 +11,13 @@
 //! `ffi-tests/voro/compare.cpp` (`docs/VORONOI.md`).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
-use demcontact::capi::voronoi::{
-    dc_voronoi_cell, dc_voronoi_cell_compute, dc_voronoi_face, dc_voronoi_workspace,
-    DC_VORONOI_ERROR_ESTIMATE, DC_VORONOI_PLAIN, DC_VORONOI_RADICAL,
-};
 use demcontact::geometry::Wall;
 use demcontact::voronoi::{Cell, Face, FaceSource, LinearVolume, Tessellation};
 use demcontact::{Real, Vec3};
+use demcontact_ffi::voronoi::{
+    dc_voronoi_cell, dc_voronoi_cell_compute, dc_voronoi_face, dc_voronoi_workspace,
+    DC_VORONOI_ERROR_ESTIMATE, DC_VORONOI_PLAIN, DC_VORONOI_RADICAL,
+};
 
 struct Packing {
     x: Vec<Vec3<f64>>,
@@ -250,7 +250,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(rust_cells(&mono, Tessellation::Voronoi, &mut c32)))
     });
     let ws = Box::into_raw(Box::new(dc_voronoi_workspace {
-        opaque: [0; demcontact::capi::voronoi::DC_VORONOI_WORKSPACE_WORDS],
+        opaque: [0; demcontact_ffi::voronoi::DC_VORONOI_WORKSPACE_WORDS],
     }));
     g.bench_function("c_f64_voronoi_faces", |b| {
         b.iter(|| black_box(c_cells(&mono, DC_VORONOI_PLAIN, ws)))

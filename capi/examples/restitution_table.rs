@@ -15,17 +15,17 @@
 //!    relative, or if a prepare takes longer than the bound in
 //!    docs/LAWS.md.
 //!
-//! Run: `cargo run --release --example restitution_table`
+//! Run: `cargo run --release -p demcontact-ffi --example restitution_table`
 
-use demcontact::capi::classic_laws::{DC_HERTZ_DAMPING_RESTITUTION, DC_NORMAL_HERTZ};
-use demcontact::capi::model::{dc_model_evaluate, dc_model_prepare, ModelF64, ModelSpec};
-use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory, Model, NormalLaw};
 use demcontact::damping::{linear_contact_duration, restitution_from_damping_fraction};
 use demcontact::geometry::{sphere_sphere, Contact, Particle};
 use demcontact::normal::hertz::{restitution_min, Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::{Error, Vec3};
+use demcontact_ffi::classic_laws::{DC_HERTZ_DAMPING_RESTITUTION, DC_NORMAL_HERTZ};
+use demcontact_ffi::model::{dc_model_evaluate, dc_model_prepare, ModelF64, ModelSpec};
+use demcontact_ffi::Status;
 
 /// Two equal spheres of radius 1 mm and mass `mass`, each approaching at
 /// `v0`, under the normal law `law`; returns (restitution, duration)

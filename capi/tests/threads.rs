@@ -12,14 +12,14 @@
 mod common;
 
 use common::particle;
-use demcontact::capi::model::*;
-use demcontact::capi::truncated_sphere::*;
-use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory, Model};
 use demcontact::geometry::{sphere_sphere, Particle};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::Real;
+use demcontact_ffi::model::*;
+use demcontact_ffi::truncated_sphere::*;
+use demcontact_ffi::Status;
 
 const THREADS: usize = 4;
 const STEPS: usize = 20;

@@ -7,16 +7,16 @@
 //! criterion's time per iteration divided by 1024 is the cost per contact.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use demcontact::capi::model::{
-    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
-    CoulombSpringSpec, LinearNormalSpec, ModelF32, ModelF64, ModelSpec, DC_NORMAL_LINEAR,
-    DC_TANGENTIAL_LINEAR_COULOMB,
-};
 use demcontact::contact::{ContactForces, ContactHistory, Model};
 use demcontact::geometry::{sphere_sphere, Particle};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::{Real, Vec3};
+use demcontact_ffi::model::{
+    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
+    CoulombSpringSpec, LinearNormalSpec, ModelF32, ModelF64, ModelSpec, DC_NORMAL_LINEAR,
+    DC_TANGENTIAL_LINEAR_COULOMB,
+};
 
 const N: usize = 1024;
 

@@ -5,12 +5,12 @@
 use crate::common::v3;
 use crate::gen::*;
 use crate::linear::{case, model, Case};
-use demcontact::capi::geometry::{dc_contact_sphere_sphere, dc_contact_sphere_sphere_f32};
-use demcontact::capi::model::*;
-use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use demcontact::Real;
+use demcontact_ffi::geometry::{dc_contact_sphere_sphere, dc_contact_sphere_sphere_f32};
+use demcontact_ffi::model::*;
+use demcontact_ffi::Status;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 

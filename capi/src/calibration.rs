@@ -1,6 +1,6 @@
 //! C ABI: damping maps, time-step estimates, Voigt micro-macro relations,
-//! compression analysis and restitution maps (`crate::calibration`,
-//! `crate::damping`).
+//! compression analysis and restitution maps (`demcontact::calibration`,
+//! `demcontact::damping`).
 //!
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
@@ -15,13 +15,13 @@
 //! length; a NULL pointer is accepted with length 0 only.
 
 use super::{output, read, Status};
-use crate::calibration::compression::{self, HeckelFit, KawakitaFit};
-use crate::calibration::restitution;
-use crate::calibration::timestep;
-use crate::calibration::voigt::{
+use crate::Error;
+use demcontact::calibration::compression::{self, HeckelFit, KawakitaFit};
+use demcontact::calibration::restitution;
+use demcontact::calibration::timestep;
+use demcontact::calibration::voigt::{
     self, ContactStiffness, DimensionlessGroups, ElasticModuli, Packing,
 };
-use crate::error::Error;
 
 /// The array `ptr[0..len]`: empty for `len == 0` (any `ptr`),
 /// `Err(NullPointer)` for a NULL `ptr` with `len > 0`, `Err(OutOfDomain)`
@@ -64,7 +64,9 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::restitution_from_damping_fraction(damping_fraction)
+            crate::lift(demcontact::damping::restitution_from_damping_fraction(
+                damping_fraction,
+            ))
         })
     }
 }
@@ -81,7 +83,9 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::restitution_from_damping_fraction(damping_fraction)
+            crate::lift(demcontact::damping::restitution_from_damping_fraction(
+                damping_fraction,
+            ))
         })
     }
 }
@@ -104,7 +108,9 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::damping_fraction_from_restitution(restitution)
+            crate::lift(demcontact::damping::damping_fraction_from_restitution(
+                restitution,
+            ))
         })
     }
 }
@@ -121,7 +127,9 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::damping_fraction_from_restitution(restitution)
+            crate::lift(demcontact::damping::damping_fraction_from_restitution(
+                restitution,
+            ))
         })
     }
 }
@@ -148,7 +156,11 @@ pub unsafe extern "C" fn dc_linear_contact_duration(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::linear_contact_duration(stiffness, effective_mass, damping_fraction)
+            crate::lift(demcontact::damping::linear_contact_duration(
+                stiffness,
+                effective_mass,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -167,7 +179,11 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::linear_contact_duration(stiffness, effective_mass, damping_fraction)
+            crate::lift(demcontact::damping::linear_contact_duration(
+                stiffness,
+                effective_mass,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -192,7 +208,9 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::cundall_strack(mass, stiffness)
+            crate::lift(demcontact::calibration::timestep::cundall_strack(
+                mass, stiffness,
+            ))
         })
     }
 }
@@ -210,7 +228,9 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::cundall_strack(mass, stiffness)
+            crate::lift(demcontact::calibration::timestep::cundall_strack(
+                mass, stiffness,
+            ))
         })
     }
 }
@@ -229,7 +249,11 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_timestep_tsuji(mass: f64, stiffness: f64, out: *mut f64) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || crate::calibration::timestep::tsuji(mass, stiffness)) }
+    unsafe {
+        output(out, || {
+            crate::lift(demcontact::calibration::timestep::tsuji(mass, stiffness))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_timestep_tsuji`.
@@ -239,7 +263,11 @@ pub unsafe extern "C" fn dc_timestep_tsuji(mass: f64, stiffness: f64, out: *mut 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_timestep_tsuji_f32(mass: f32, stiffness: f32, out: *mut f32) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || crate::calibration::timestep::tsuji(mass, stiffness)) }
+    unsafe {
+        output(out, || {
+            crate::lift(demcontact::calibration::timestep::tsuji(mass, stiffness))
+        })
+    }
 }
 
 /// Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (Persson2013 sec. 3.2).
@@ -267,7 +295,12 @@ pub unsafe extern "C" fn dc_timestep_rayleigh(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::rayleigh(radius, density, youngs_modulus, poisson_ratio)
+            crate::lift(demcontact::calibration::timestep::rayleigh(
+                radius,
+                density,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -287,7 +320,12 @@ pub unsafe extern "C" fn dc_timestep_rayleigh_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::rayleigh(radius, density, youngs_modulus, poisson_ratio)
+            crate::lift(demcontact::calibration::timestep::rayleigh(
+                radius,
+                density,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -319,7 +357,7 @@ pub unsafe extern "C" fn dc_packing_from_counts(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            Packing::from_counts(contacts, particles, volume, radius)
+            crate::lift(Packing::from_counts(contacts, particles, volume, radius))
         })
     }
 }
@@ -339,7 +377,7 @@ pub unsafe extern "C" fn dc_packing_from_counts_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            Packing::from_counts(contacts, particles, volume, radius)
+            crate::lift(Packing::from_counts(contacts, particles, volume, radius))
         })
     }
 }
@@ -372,7 +410,11 @@ pub unsafe extern "C" fn dc_voigt_moduli(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::moduli(&read(packing)?, normal_stiffness, tangential_stiffness)
+            crate::lift(voigt::moduli(
+                &read(packing)?,
+                normal_stiffness,
+                tangential_stiffness,
+            ))
         })
     }
 }
@@ -391,7 +433,11 @@ pub unsafe extern "C" fn dc_voigt_moduli_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::moduli(&read(packing)?, normal_stiffness, tangential_stiffness)
+            crate::lift(voigt::moduli(
+                &read(packing)?,
+                normal_stiffness,
+                tangential_stiffness,
+            ))
         })
     }
 }
@@ -425,7 +471,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_youngs_poisson(&read(packing)?, youngs_modulus, poisson_ratio)
+            crate::lift(voigt::stiffness_from_youngs_poisson(
+                &read(packing)?,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -444,7 +494,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_youngs_poisson(&read(packing)?, youngs_modulus, poisson_ratio)
+            crate::lift(voigt::stiffness_from_youngs_poisson(
+                &read(packing)?,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -477,7 +531,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_bulk_shear(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_bulk_shear(&read(packing)?, bulk_modulus, shear_modulus)
+            crate::lift(voigt::stiffness_from_bulk_shear(
+                &read(packing)?,
+                bulk_modulus,
+                shear_modulus,
+            ))
         })
     }
 }
@@ -496,7 +554,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_bulk_shear_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_bulk_shear(&read(packing)?, bulk_modulus, shear_modulus)
+            crate::lift(voigt::stiffness_from_bulk_shear(
+                &read(packing)?,
+                bulk_modulus,
+                shear_modulus,
+            ))
         })
     }
 }
@@ -526,7 +588,11 @@ pub unsafe extern "C" fn dc_voigt_dimensionless_groups(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::dimensionless_groups(&read(packing)?, normal_stiffness, &read(moduli)?)
+            crate::lift(voigt::dimensionless_groups(
+                &read(packing)?,
+                normal_stiffness,
+                &read(moduli)?,
+            ))
         })
     }
 }
@@ -545,7 +611,11 @@ pub unsafe extern "C" fn dc_voigt_dimensionless_groups_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::dimensionless_groups(&read(packing)?, normal_stiffness, &read(moduli)?)
+            crate::lift(voigt::dimensionless_groups(
+                &read(packing)?,
+                normal_stiffness,
+                &read(moduli)?,
+            ))
         })
     }
 }
@@ -567,7 +637,11 @@ pub unsafe extern "C" fn dc_voigt_predicted_groups(
     out: *mut DimensionlessGroups<f64>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || voigt::predicted_groups(stiffness_ratio)) }
+    unsafe {
+        output(out, || {
+            crate::lift(voigt::predicted_groups(stiffness_ratio))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_voigt_predicted_groups`.
@@ -580,7 +654,11 @@ pub unsafe extern "C" fn dc_voigt_predicted_groups_f32(
     out: *mut DimensionlessGroups<f32>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || voigt::predicted_groups(stiffness_ratio)) }
+    unsafe {
+        output(out, || {
+            crate::lift(voigt::predicted_groups(stiffness_ratio))
+        })
+    }
 }
 
 /// Critical step of the explicitly integrated linear spring-dashpot,
@@ -606,7 +684,11 @@ pub unsafe extern "C" fn dc_timestep_linear_critical(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::linear_critical(effective_mass, stiffness, damping_fraction)
+            crate::lift(timestep::linear_critical(
+                effective_mass,
+                stiffness,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -625,7 +707,11 @@ pub unsafe extern "C" fn dc_timestep_linear_critical_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::linear_critical(effective_mass, stiffness, damping_fraction)
+            crate::lift(timestep::linear_critical(
+                effective_mass,
+                stiffness,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -655,12 +741,12 @@ pub unsafe extern "C" fn dc_hertz_max_overlap(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_max_overlap(
+            crate::lift(timestep::hertz_max_overlap(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -680,12 +766,12 @@ pub unsafe extern "C" fn dc_hertz_max_overlap_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_max_overlap(
+            crate::lift(timestep::hertz_max_overlap(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -710,12 +796,12 @@ pub unsafe extern "C" fn dc_hertz_contact_duration(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_contact_duration(
+            crate::lift(timestep::hertz_contact_duration(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -735,12 +821,12 @@ pub unsafe extern "C" fn dc_hertz_contact_duration_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_contact_duration(
+            crate::lift(timestep::hertz_contact_duration(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -767,13 +853,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_impact(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_impact(
+            crate::lift(timestep::hertz_impact(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
                 fraction,
-            )
+            ))
         })
     }
 }
@@ -794,13 +880,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_impact_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_impact(
+            crate::lift(timestep::hertz_impact(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
                 fraction,
-            )
+            ))
         })
     }
 }
@@ -831,13 +917,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_local(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_local(
+            crate::lift(timestep::hertz_local(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 overlap,
                 damping_fraction,
-            )
+            ))
         })
     }
 }
@@ -858,13 +944,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_local_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_local(
+            crate::lift(timestep::hertz_local(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 overlap,
                 damping_fraction,
-            )
+            ))
         })
     }
 }
@@ -879,7 +965,11 @@ pub unsafe extern "C" fn dc_timestep_hertz_local_f32(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_heckel_transform(relative_density: f64, out: *mut f64) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::heckel_transform(relative_density)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::heckel_transform(relative_density))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_heckel_transform`.
@@ -889,7 +979,11 @@ pub unsafe extern "C" fn dc_heckel_transform(relative_density: f64, out: *mut f6
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_heckel_transform_f32(relative_density: f32, out: *mut f32) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::heckel_transform(relative_density)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::heckel_transform(relative_density))
+        })
+    }
 }
 
 /// Relative density of the Heckel model, `D = 1 - exp(-(K P + A))`.
@@ -911,7 +1005,7 @@ pub unsafe extern "C" fn dc_heckel_density(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_density(slope, intercept, pressure)
+            crate::lift(compression::heckel_density(slope, intercept, pressure))
         })
     }
 }
@@ -930,7 +1024,7 @@ pub unsafe extern "C" fn dc_heckel_density_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_density(slope, intercept, pressure)
+            crate::lift(compression::heckel_density(slope, intercept, pressure))
         })
     }
 }
@@ -952,7 +1046,7 @@ pub unsafe extern "C" fn dc_degree_of_compression(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::degree_of_compression(initial_height, height)
+            crate::lift(compression::degree_of_compression(initial_height, height))
         })
     }
 }
@@ -970,7 +1064,7 @@ pub unsafe extern "C" fn dc_degree_of_compression_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::degree_of_compression(initial_height, height)
+            crate::lift(compression::degree_of_compression(initial_height, height))
         })
     }
 }
@@ -993,7 +1087,11 @@ pub unsafe extern "C" fn dc_kawakita_compression(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::kawakita_compression(a, b, pressure)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::kawakita_compression(a, b, pressure))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_kawakita_compression`.
@@ -1008,7 +1106,11 @@ pub unsafe extern "C" fn dc_kawakita_compression_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::kawakita_compression(a, b, pressure)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::kawakita_compression(a, b, pressure))
+        })
+    }
 }
 
 /// Heckel fit (Persson2013 Eq. 11): least squares of `ln(1 / (1 - D))` on P
@@ -1043,12 +1145,12 @@ pub unsafe extern "C" fn dc_heckel_fit_density(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_density(
+            crate::lift(compression::heckel_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1070,12 +1172,12 @@ pub unsafe extern "C" fn dc_heckel_fit_density_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_density(
+            crate::lift(compression::heckel_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1112,13 +1214,13 @@ pub unsafe extern "C" fn dc_heckel_fit_height(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_height(
+            crate::lift(compression::heckel_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 solid_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1141,13 +1243,13 @@ pub unsafe extern "C" fn dc_heckel_fit_height_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_height(
+            crate::lift(compression::heckel_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 solid_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1186,13 +1288,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_height(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_height(
+            crate::lift(compression::kawakita_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 initial_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1215,13 +1317,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_height_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_height(
+            crate::lift(compression::kawakita_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 initial_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1259,13 +1361,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_density(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_density(
+            crate::lift(compression::kawakita_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 initial_density,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1288,13 +1390,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_density_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_density(
+            crate::lift(compression::kawakita_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 initial_density,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1322,12 +1424,12 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_velocity(
+            crate::lift(restitution::thornton_ning_yield_velocity(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
-            )
+            ))
         })
     }
 }
@@ -1347,12 +1449,12 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_velocity(
+            crate::lift(restitution::thornton_ning_yield_velocity(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
-            )
+            ))
         })
     }
 }
@@ -1384,13 +1486,13 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning(
+            crate::lift(restitution::thornton_ning(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1411,13 +1513,13 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning(
+            crate::lift(restitution::thornton_ning(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1438,7 +1540,7 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_from_speed_ratio(speed_ratio)
+            crate::lift(restitution::thornton_ning_from_speed_ratio(speed_ratio))
         })
     }
 }
@@ -1455,7 +1557,7 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_from_speed_ratio(speed_ratio)
+            crate::lift(restitution::thornton_ning_from_speed_ratio(speed_ratio))
         })
     }
 }
@@ -1480,7 +1582,11 @@ pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::thornton_ning_speed_ratio(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::thornton_ning_speed_ratio(restitution))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_thornton_ning_speed_ratio_from_restitution`.
@@ -1493,7 +1599,11 @@ pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::thornton_ning_speed_ratio(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::thornton_ning_speed_ratio(restitution))
+        })
+    }
 }
 
 /// Yield pressure p_y for which a head-on Thornton-Ning impact at `v_i` has
@@ -1524,13 +1634,13 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_pressure(
+            crate::lift(restitution::thornton_ning_yield_pressure(
                 restitution,
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1551,13 +1661,13 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_pressure(
+            crate::lift(restitution::thornton_ning_yield_pressure(
                 restitution,
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1587,13 +1697,13 @@ pub unsafe extern "C" fn dc_thornton_ning_max_overlap(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_max_overlap(
+            crate::lift(timestep::thornton_ning_max_overlap(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1614,13 +1724,13 @@ pub unsafe extern "C" fn dc_thornton_ning_max_overlap_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_max_overlap(
+            crate::lift(timestep::thornton_ning_max_overlap(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1652,13 +1762,13 @@ pub unsafe extern "C" fn dc_timestep_thornton_ning_impact(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_impact(
+            crate::lift(timestep::thornton_ning_impact(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1679,13 +1789,13 @@ pub unsafe extern "C" fn dc_timestep_thornton_ning_impact_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_impact(
+            crate::lift(timestep::thornton_ning_impact(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1724,7 +1834,7 @@ pub unsafe extern "C" fn dc_hertz_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz(damping_fraction, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz(damping_fraction, clamp_flag(clamp)?))
         })
     }
 }
@@ -1742,7 +1852,7 @@ pub unsafe extern "C" fn dc_hertz_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz(damping_fraction, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz(damping_fraction, clamp_flag(clamp)?))
         })
     }
 }
@@ -1770,7 +1880,10 @@ pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz_damping_fraction(restitution, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz_damping_fraction(
+                restitution,
+                clamp_flag(clamp)?,
+            ))
         })
     }
 }
@@ -1788,7 +1901,10 @@ pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz_damping_fraction(restitution, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz_damping_fraction(
+                restitution,
+                clamp_flag(clamp)?,
+            ))
         })
     }
 }
@@ -1811,7 +1927,11 @@ pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::hertz_tsuji_alpha(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::hertz_tsuji_alpha(restitution))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_hertz_tsuji_alpha_from_restitution`.
@@ -1824,5 +1944,9 @@ pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::hertz_tsuji_alpha(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::hertz_tsuji_alpha(restitution))
+        })
+    }
 }

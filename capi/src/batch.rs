@@ -26,13 +26,13 @@ use super::model::{
     Precision,
 };
 use super::{count, overlaps, Status};
-use crate::contact::{
+use crate::Error;
+use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
-use crate::error::Error;
-use crate::geometry::{sphere_wall, Particle, Wall};
-use crate::real::Real;
-use crate::vector::Vec3;
+use demcontact::geometry::{sphere_wall, Particle, Wall};
+use demcontact::real::Real;
+use demcontact::vector::Vec3;
 
 /// One side (`i` or `j`) of `n` contacts as a structure of arrays: element
 /// `k` of each array belongs to contact `k`. Every pointer points to `n`
@@ -133,7 +133,7 @@ impl<T: Real> Contacts<T> for Walls<T> {
         // SAFETY: forwarded contract.
         let a = unsafe { self.i.particle(k) };
         match self.shared {
-            Some(w) => (sphere_wall(&a, &w), a.validate()),
+            Some(w) => (sphere_wall(&a, &w), crate::lift(a.validate())),
             // SAFETY: forwarded contract (`n` walls).
             None => wall_deferred(&a, unsafe { &*self.walls.add(k) }),
         }
@@ -476,11 +476,11 @@ pub unsafe extern "C" fn dc_model_evaluate_walls_f32(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::capi::classic_laws::{
+    use crate::classic_laws::{
         HertzSpec, MindlinSpec, DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ,
         DC_TANGENTIAL_MINDLIN,
     };
-    use crate::capi::model::{
+    use crate::model::{
         dc_model_evaluate_pair, dc_model_evaluate_wall, dc_model_prepare, dc_model_prepare_f32,
         ModelF32, ModelF64, ModelSpec,
     };
@@ -780,9 +780,7 @@ mod tests {
         let mut h1 = ContactHistory::default();
         let mut o1 = ContactForces::default();
         let s = unsafe {
-            crate::capi::model::dc_model_evaluate_wall_f32(
-                &m, &pi[3], &wall, 1e-5, &mut h1, &mut o1,
-            )
+            crate::model::dc_model_evaluate_wall_f32(&m, &pi[3], &wall, 1e-5, &mut h1, &mut o1)
         };
         assert_eq!(s, Status::Ok);
         assert_eq!(o1, out_each[3]);
