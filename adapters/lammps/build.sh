@@ -41,10 +41,12 @@ lib="$target/release/libdemcontact.a"
 [ -f "$lib" ] || { echo "build.sh: $lib missing" >&2; exit 1; }
 
 CXX="${CXX:-g++}"
-out="$here/build/demcontactplugin.so"
+# DCP_OUT and DCP_CXXFLAGS are for the tests (a copy built as if for another
+# LAMMPS release, to check that it refuses to load).
+out="${DCP_OUT:-$here/build/demcontactplugin.so}"
 echo "build.sh: $CXX -> $out"
 "$CXX" -std=c++17 -O2 -fPIC -shared -Wall -Wextra -Werror \
-  -D_GLIBCXX_USE_CXX11_ABI=1 -DLAMMPS_SMALLBIG \
+  -D_GLIBCXX_USE_CXX11_ABI=1 -DLAMMPS_SMALLBIG ${DCP_CXXFLAGS:-} \
   -I"$venv/include" -I"$inc" -I"$root/include" -I"$here/src" \
   "$here/src/plugin_init.cpp" "$here/src/pair_demcontact.cpp" \
   "$here/src/fix_demcontact_history.cpp" \

@@ -93,8 +93,10 @@ class PairDemcontact : public Pair {
   void allocate();
   int parse_coeff(int, char **, DcpCoeff &);
   void mix(int, int);
-  void fractions(const DcpCoeff &, double meff, double reff, double delta, double &zn,
-                 double &zt, double &zr) const;
+  double fractions(const DcpCoeff &, double meff, double reff, double delta, double &zn,
+                   double &zt, double &zr) const;
+  void setup_quirks(const DcpCoeff &, double eta, const dc_contact &, const dc_history &,
+                    dc_forces &) const;
   void fill_spec(const DcpCoeff &, double zn, double zt, double zr, dc_model_spec &) const;
   void prepare(const DcpCoeff &, double zn, double zt, double zr, dc_model &, int itype,
                int jtype) const;

@@ -277,10 +277,14 @@ void PairDemcontact::init_style()
   double local = 0.0;
   for (int i = 0; i < atom->nlocal; i++) local = std::fmax(local, atom->radius[i]);
   MPI_Allreduce(&local, &maxrad, 1, MPI_DOUBLE, MPI_MAX, world);
+  // fix pour answers extract("radius", type) with the largest radius it
+  // inserts for that atom type (its argument is the type, on input)
   for (auto *fp : modify->get_fix_by_style("^pour")) {
-    int dim;
-    auto *r = static_cast<double *>(fp->extract("radius", dim));
-    if (r) maxrad = std::fmax(maxrad, *r);
+    for (int t = 1; t <= atom->ntypes; t++) {
+      int itype = t;
+      auto *r = static_cast<double *>(fp->extract("radius", itype));
+      if (r) maxrad = std::fmax(maxrad, *r);
+    }
   }
 }
 
@@ -289,8 +293,8 @@ void PairDemcontact::init_style()
  * rolling gamma_roll): the kernel's dashpots are fractions of critical,
  * c = 2 zeta sqrt(m* k), with k the linear stiffness, Hertz's local
  * stiffness 2 E* a, the Mindlin stiffness 8 G* a, the rolling stiffness. */
-void PairDemcontact::fractions(const DcpCoeff &c, double meff, double reff, double delta,
-                               double &zn, double &zt, double &zr) const
+double PairDemcontact::fractions(const DcpCoeff &c, double meff, double reff, double delta,
+                                 double &zn, double &zt, double &zr) const
 {
   double a = std::sqrt(reff * delta);
   double kpair = (c.normal == 2) ? 4.0 / 3.0 * c.estar : c.kn;
@@ -317,6 +321,7 @@ void PairDemcontact::fractions(const DcpCoeff &c, double meff, double reff, doub
   double kt_local = (c.tangential == 1) ? c.kt : 8.0 * c.gstar * a;
   zt = c.xt * eta / (2.0 * std::sqrt(meff * kt_local));
   zr = (c.rolling == 1) ? c.gr / (2.0 * std::sqrt(meff * c.kr)) : 0.0;
+  return eta;
 }
 
 void PairDemcontact::fill_spec(const DcpCoeff &c, double zn, double zt, double zr,
@@ -506,9 +511,9 @@ void PairDemcontact::compute(int eflag, int vflag)
       const DcpCoeff &cc = coeffs[type[p] * nt1 + type[q]];
       dc_model dyn;
       const dc_model *model = &models[type[p] * nt1 + type[q]];
+      double zn, zt, zr;
+      double eta = fractions(cc, rm[1], rm[0], c.overlap, zn, zt, zr);
       if (cc.dynamic) {
-        double zn, zt, zr;
-        fractions(cc, rm[1], rm[0], c.overlap, zn, zt, zr);
         prepare(cc, zn, zt, zr, dyn, type[p], type[q]);
         model = &dyn;
       }
@@ -518,6 +523,7 @@ void PairDemcontact::compute(int eflag, int vflag)
       if (st != DC_STATUS_OK)
         error->one(FLERR, "pair demcontact: contact of atoms {} and {} at step {}: {}", tag[p],
                    tag[q], update->ntimestep, dc_status_description(st));
+      if (setup) setup_quirks(cc, eta, c, h, out);
       // LAMMPS does not advance contact histories while setting up a run
       const dc_history &keep = setup ? h : hn;
       append(i, tag[j], keep);
@@ -550,6 +556,49 @@ void PairDemcontact::compute(int eflag, int vflag)
     int n = 1 + static_cast<int>(row[0]) * DCP_SLOT;
     std::memcpy(rows[i], row, sizeof(double) * n);
   }
+}
+
+/* While LAMMPS sets up a run it does not advance histories, and where a
+ * history is still zero (a contact that exists at setup) its tangential and
+ * rolling laws give no force at all when the dashpot alone exceeds the
+ * Coulomb (rolling) limit, instead of the force at the limit (the
+ * "history magnitude zero" branch of the cap in pair_granular). The kernel
+ * caps; this removes the capped part in exactly that case. */
+void PairDemcontact::setup_quirks(const DcpCoeff &cc, double eta, const dc_contact &c,
+                                  const dc_history &h, dc_forces &out) const
+{
+  const dc_vec3 &n = c.normal;
+  double fn = std::fabs(out.normal_force);
+  auto zero = [](const dc_vec3 &v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; };
+  auto cross = [](const dc_vec3 &a, const dc_vec3 &b) {
+    return dc_vec3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  };
+  dc_vec3 ft = out.tangential_force;
+  dc_vec3 arm_i = {c.lever_i * n.x, c.lever_i * n.y, c.lever_i * n.z};
+  dc_vec3 arm_j = {c.lever_j * n.x, c.lever_j * n.y, c.lever_j * n.z};
+  dc_vec3 ti = cross(arm_i, ft), tj = cross(arm_j, ft);
+  dc_vec3 mr = {out.torque_i.x - ti.x, out.torque_i.y - ti.y, out.torque_i.z - ti.z};
+  if (zero(h.tangential)) {
+    const dc_vec3 &vt = c.tangential_velocity;
+    double damp = cc.xt * eta;
+    double mag = damp * std::sqrt(vt.x * vt.x + vt.y * vt.y + vt.z * vt.z);
+    if (mag > cc.mu * fn) {
+      out.force.x -= ft.x;
+      out.force.y -= ft.y;
+      out.force.z -= ft.z;
+      out.tangential_force = {0.0, 0.0, 0.0};
+      ti = tj = dc_vec3{0.0, 0.0, 0.0};
+    }
+  }
+  if (cc.rolling == 1 && zero(h.rolling)) {
+    const dc_vec3 &w = c.relative_rotation;
+    double wn = w.x * n.x + w.y * n.y + w.z * n.z;
+    dc_vec3 wr = {w.x - wn * n.x, w.y - wn * n.y, w.z - wn * n.z};
+    double mag = cc.gr * c.effective_radius * std::sqrt(wr.x * wr.x + wr.y * wr.y + wr.z * wr.z);
+    if (mag > cc.mur * fn) mr = dc_vec3{0.0, 0.0, 0.0};
+  }
+  out.torque_i = {ti.x + mr.x, ti.y + mr.y, ti.z + mr.z};
+  out.torque_j = {tj.x - mr.x, tj.y - mr.y, tj.z - mr.z};
 }
 
 double PairDemcontact::single(int, int, int, int, double, double, double, double &fforce)

@@ -102,8 +102,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   std::string descriptor = git ? git() : "(unknown)";
   if (numver != DCP_LAMMPS_NUMVER || descriptor != DCP_LAMMPS_GIT) {
     refuse(lmp, handle,
-           "demcontactplugin.so was built for LAMMPS " DCP_LAMMPS_VERSION " (" DCP_LAMMPS_GIT
-           ") and refuses to load into LAMMPS version " +
+           "demcontactplugin.so was built for LAMMPS version " +
+               std::to_string(DCP_LAMMPS_NUMVER) + " (" DCP_LAMMPS_GIT
+               ") and refuses to load into LAMMPS version " +
                std::to_string(numver) + " (" + descriptor +
                "): class layouts differ between releases; rebuild the plugin "
                "(adapters/lammps/build.sh) against this LAMMPS");

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-or-later
-"""Compares two LAMMPS custom dumps (id x y z vx vy vz omegax omegay omegaz,
+"""Compares two LAMMPS custom dumps (id xu yu zu vx vy vz omegax omegay omegaz,
 sorted by id) snapshot by snapshot. For each snapshot and each of the three
 groups (positions, velocities, angular velocities) the error is
 max |a - b| / max |b| over the group's components (positions: displacement
-since the first snapshot of b, so that the box offset does not hide an
+since the atom's first snapshot in b, so that the box offset does not hide an
 error). Prints the largest error of each group and returns it."""
 import sys
 
@@ -34,11 +34,13 @@ def compare(a_path, b_path):
     a, b = read(a_path), read(b_path)
     if len(a) != len(b) or not a:
         raise SystemExit(f"compare: {a_path} has {len(a)} snapshots, {b_path} {len(b)}")
-    x0 = b[0]
+    x0 = {}  # first position of each atom in b (atoms may be inserted later)
     worst = [0.0, 0.0, 0.0]
     for sa, sb in zip(a, b):
         if sorted(sa) != sorted(sb):
             raise SystemExit(f"compare: atom ids differ ({len(sa)} vs {len(sb)} atoms)")
+        for i in sb:
+            x0.setdefault(i, sb[i])
         for g in range(3):
             num = den = 0.0
             for i in sb:

@@ -1,0 +1,300 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""Trajectory tests of pair_style demcontact against pair_style granular in
+the same LAMMPS (serial and `mpiexec -n 2`), and a restart continuation.
+
+    run_tests.py VENV PLUGIN.so WORKDIR
+
+Exits 1 if any check fails. Each check prints one line with the measured
+largest relative error of positions (displacements), velocities and angular
+velocities over all snapshots (tests/compare.py)."""
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare import compare, read  # noqa: E402
+
+VENV, PLUGIN, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+LMP = os.path.join(VENV, "bin", "lmp")
+MPIEXEC = os.path.join(VENV, "bin", "mpiexec")
+os.makedirs(WORK, exist_ok=True)
+failures = []
+
+# Sub-model combinations whose conventions coincide with the kernel's
+# (asserted to 1e-10), and those where they differ (measured, README).
+EXACT = {
+    "hooke_visco_linear": "hooke 1e5 0.5 tangential linear_history 8e4 0.5 0.4",
+    "hertz_visco_linear": "hertz 1e8 2e4 damping viscoelastic tangential linear_history 8e4 0.5 0.4",
+    "hertzmat_cor_linear": "hertz/material 1e8 0.5 0.3 damping coeff_restitution "
+    "tangential linear_history 8e4 0.5 0.4",
+    "hooke_massvel_linear_limit": "hooke 1e5 1000 damping mass_velocity "
+    "tangential linear_history 8e4 0.5 0.4 limit_damping",
+    "hooke_velocity_linear": "hooke 1e5 0.5 damping velocity tangential linear_history 8e4 0.5 0.4",
+    "hooke_cor_linear": "hooke 1e5 0.5 damping coeff_restitution tangential linear_history 8e4 0.5 0.4",
+    "hertz_tsuji_linear": "hertz 1e8 0.5 damping tsuji tangential linear_history 8e4 0.5 0.4",
+}
+DIFFER = {
+    "hertzmat_cor_mindlin_rescale_force": "hertz/material 1e8 0.5 0.3 damping coeff_restitution "
+    "tangential mindlin_rescale/force NULL 0.5 0.4",
+    "hertzmat_tsuji_mindlin_force": "hertz/material 1e8 0.5 0.3 damping tsuji "
+    "tangential mindlin/force NULL 0.5 0.4",
+    "hertzmat_tsuji_mindlin": "hertz/material 1e8 0.5 0.3 damping tsuji tangential mindlin NULL 0.5 0.4",
+    "hertzmat_tsuji_mindlin_rescale": "hertz/material 1e8 0.5 0.3 damping tsuji "
+    "tangential mindlin_rescale NULL 0.5 0.4",
+    "hertzmat_cor_linear_sds": "hertz/material 1e8 0.5 0.3 damping coeff_restitution "
+    "tangential linear_history 8e4 0.5 0.4 rolling sds 1e3 0.01 0.1",
+    "hertzmat_cor_linear_sds_undamped": "hertz/material 1e8 0.5 0.3 damping coeff_restitution "
+    "tangential linear_history 8e4 0.5 0.4 rolling sds 1e3 0 0.1",
+}
+
+HEAD = """plugin load {plugin}
+units si
+atom_style sphere
+newton off
+comm_modify vel yes
+"""
+
+TWO = HEAD + """boundary f f f
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.00195 0.0003 0.0001
+set atom 1 diameter 0.002 density 2500
+set atom 2 diameter 0.0018 density 2500
+velocity all set 0 0 0
+set atom 1 vx 0.1 vy 0.02 omega 5 -3 20
+set atom 2 vx -0.1 vz 0.01 omega -10 2 0
+pair_style {style}
+pair_coeff * * {coeff}
+timestep 1e-6
+fix 1 all nve/sphere
+neighbor 0.0005 bin
+dump d all custom 50 {dump} id xu yu zu vx vy vz omegax omegay omegaz
+dump_modify d sort id format float %.17g
+thermo 0
+run 400
+"""
+
+# A dense polydisperse periodic packing (6^3 spheres, diameters 1.9-2.1 mm
+# on a 1.95 mm lattice) with random velocities and spins, drifting by one
+# lattice spacing over the run so that atoms cross the rank boundary.
+PACK = HEAD + """boundary p p p
+lattice sc 0.00195
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+# deterministic per-atom pseudo-random numbers in [0, 1) from the atom id
+# (random() of an atom-style variable depends on the number of ranks)
+variable h1 atom 43758.5453*sin(id*12.9898)-floor(43758.5453*sin(id*12.9898))
+variable h2 atom 24634.6345*sin(id*78.233)-floor(24634.6345*sin(id*78.233))
+variable h3 atom 35791.2753*sin(id*37.719)-floor(35791.2753*sin(id*37.719))
+variable h4 atom 13579.8642*sin(id*53.117)-floor(13579.8642*sin(id*53.117))
+variable d atom 0.0019+0.0002*v_h1
+set group all diameter v_d
+set group all density 2500
+variable vx atom 10.0+0.5*(v_h2-0.5)
+variable vy atom 0.5*(v_h3-0.5)
+variable vz atom 0.5*(v_h4-0.5)
+velocity all set v_vx v_vy v_vz
+variable wx atom 100*(v_h3-v_h2)
+variable wy atom 100*(v_h4-v_h1)
+variable wz atom 100*(v_h2-v_h4)
+set group all omega v_wx v_wy v_wz
+pair_style {style}
+pair_coeff * * {coeff}
+timestep 1e-6
+fix 1 all nve/sphere
+neighbor 0.0003 bin
+neigh_modify every 1 delay 0 check yes
+dump d all custom 20 {dump} id xu yu zu vx vy vz omegax omegay omegaz
+dump_modify d sort id format float %.17g
+thermo 0
+run {steps}
+{tail}
+"""
+
+# Continuation: run 100, write_restart; a second process reads it and runs
+# 100 more. Compared with run 100 + run 100 in one process.
+RESTART_B = HEAD + """read_restart {restart}
+pair_style demcontact
+pair_coeff * * {coeff}
+fix 1 all nve/sphere
+neighbor 0.0003 bin
+neigh_modify every 1 delay 0 check yes
+run 100
+write_dump all custom {dump} id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g
+"""
+
+POUR = HEAD + """boundary p p fm
+region box block 0 0.012 0 0.012 0 0.03
+create_box 1 box
+pair_style {style}
+pair_coeff * * {coeff}
+timestep 2e-6
+region ins block 0.001 0.011 0.001 0.011 0.012 0.028
+fix ins all pour 120 1 5731 region ins diam range 0.0016 0.002 dens 2500 2500 vel 0 0 0 0 -0.5
+fix g all gravity 9.81 vector 0 0 -1
+fix w all wall/gran granular {coeff} zplane 0.0 NULL
+fix 1 all nve/sphere
+neighbor 0.0004 bin
+neigh_modify every 1 delay 0 check yes
+dump d all custom 3000 {dump} id xu yu zu vx vy vz omegax omegay omegaz
+dump_modify d sort id format float %.17g
+thermo 0
+run 12000
+undump d
+run 38000
+write_dump all custom {dump}.final id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g
+"""
+
+
+def lmp(name, text, ranks=1):
+    path = os.path.join(WORK, name + ".in")
+    with open(path, "w") as f:
+        f.write(text)
+    cmd = [LMP, "-in", path, "-log", os.path.join(WORK, name + ".log"), "-screen", "none"]
+    if ranks > 1:
+        cmd = [MPIEXEC, "-n", str(ranks)] + cmd
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    log = open(os.path.join(WORK, name + ".log")).read() if os.path.exists(
+        os.path.join(WORK, name + ".log")) else ""
+    if r.returncode != 0 or "ERROR" in log or "Unrecognized" in log:
+        tail = [l for l in (log + r.stdout + r.stderr).splitlines() if "ERROR" in l][:3]
+        raise RuntimeError(f"{name}: lmp failed (rc {r.returncode}): {tail}")
+    return log
+
+
+def check(label, a, b, tol):
+    try:
+        w = compare(a, b)
+    except SystemExit as e:
+        failures.append(f"{label}: {e}")
+        print(f"FAIL {label}: {e}")
+        return None
+    worst = max(w)
+    ok = tol is None or worst <= tol
+    status = "ok  " if ok else "FAIL"
+    if tol is None:
+        status = "meas"
+    print(f"{status} {label:58s} x {w[0]:.2e} v {w[1]:.2e} omega {w[2]:.2e}")
+    if not ok:
+        failures.append(f"{label}: {worst:.3e} > {tol:.1e}")
+    return w
+
+
+def dump(name):
+    return os.path.join(WORK, name + ".dump")
+
+
+def scene(template, tag, key, coeff, ranks, **kw):
+    out = {}
+    for style in ("granular", "demcontact"):
+        name = f"{tag}_{key}_{style}_n{ranks}"
+        lmp(name, template.format(plugin=PLUGIN, style=style, coeff=coeff, dump=dump(name), **kw),
+            ranks)
+        out[style] = dump(name)
+    return out
+
+
+def main():
+    # 0. the plugin is there and refuses nothing on this LAMMPS
+    log = lmp("load", f"plugin load {PLUGIN}\nplugin list\n")
+    if "demcontact" not in log:
+        failures.append("plugin load: pair style demcontact not registered")
+    # 0b. a plugin built for another release refuses to load, saying why
+    other = os.path.join(WORK, "otherplugin.so")
+    try:
+        lmp("refuse", f"plugin load {other}\nplugin list\n")
+        failures.append("version refusal: a plugin built for another LAMMPS loaded")
+        print("FAIL plugin built for another LAMMPS loaded")
+    except RuntimeError as e:
+        if "refuses to load" in str(e) and "rebuild the plugin" in str(e):
+            print("ok   plugin built for 2 Aug 2023 refuses to load into 22 Jul 2025 update 4:")
+            print("       " + str(e).split("ERROR: ")[-1][:160])
+        else:
+            failures.append(f"version refusal: unexpected failure {e}")
+            print(f"FAIL version refusal: {e}")
+    # 1. an unsupported keyword is an error naming it
+    bad = HEAD.format(plugin=PLUGIN) + "region b block 0 1 0 1 0 1\ncreate_box 1 b\n" \
+        "pair_style demcontact\npair_coeff * * hooke 1e5 0.5 tangential linear_history 1 0 0 " \
+        "twisting marshall\n"
+    try:
+        lmp("badkw", bad)
+        failures.append("badkw: twisting accepted")
+        print("FAIL unsupported keyword accepted")
+    except RuntimeError as e:
+        if "twisting" not in str(e):
+            failures.append(f"badkw: message does not name the keyword: {e}")
+            print(f"FAIL unsupported keyword message: {e}")
+        else:
+            print("ok   unsupported keyword 'twisting' refused with its name")
+
+    # 1b. newton pair on is refused with a message saying what is supported
+    newton_on = PACK.format(plugin=PLUGIN, style="demcontact", coeff=EXACT["hooke_visco_linear"],
+                            dump=dump("newton"), steps=1, tail="").replace("newton off", "newton on")
+    try:
+        lmp("newton", newton_on)
+        failures.append("newton on: accepted")
+        print("FAIL newton pair on accepted")
+    except RuntimeError as e:
+        if "newton pair off" in str(e):
+            print("ok   newton pair on refused: pair demcontact supports newton pair off only")
+        else:
+            failures.append(f"newton on: unexpected failure {e}")
+            print(f"FAIL newton on: {e}")
+
+    for key, coeff in list(EXACT.items()) + list(DIFFER.items()):
+        tol = 1e-10 if key in EXACT else None
+        t = scene(TWO, "two", key, coeff, 1)
+        check(f"two-sphere {key}", t["demcontact"], t["granular"], tol)
+        runs = {}
+        for ranks in (1, 2):
+            p = scene(PACK, "pack", key, coeff, ranks, steps=200, tail="")
+            runs[ranks] = p
+            check(f"packing n{ranks} {key}", p["demcontact"], p["granular"], tol)
+        check(f"packing serial vs 2 ranks {key} (demcontact)", runs[2]["demcontact"],
+              runs[1]["demcontact"], 1e-10 if key in EXACT else None)
+        check(f"packing serial vs 2 ranks {key} (granular, reference)", runs[2]["granular"],
+              runs[1]["granular"], None)
+
+    # 2. restart continuation (serial and 2 ranks)
+    coeff = EXACT["hooke_visco_linear"]
+    for ranks in (1, 2):
+        rst = os.path.join(WORK, f"pack_n{ranks}.restart")
+        a = f"restart_a_n{ranks}"
+        lmp(a, PACK.format(plugin=PLUGIN, style="demcontact", coeff=coeff, dump=dump(a), steps=100,
+                           tail=f"write_restart {rst}"), ranks)
+        b = f"restart_b_n{ranks}"
+        lmp(b, RESTART_B.format(plugin=PLUGIN, restart=rst, coeff=coeff, dump=dump(b)), ranks)
+        c = f"restart_c_n{ranks}"
+        lmp(c, PACK.format(plugin=PLUGIN, style="demcontact", coeff=coeff, dump=dump(c) + ".traj",
+                           steps=100, tail="run 100\nwrite_dump all custom " + dump(c) +
+                           " id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g"),
+            ranks)
+        check(f"restart continuation n{ranks} (demcontact)", dump(b), dump(c), 0.0)
+
+    # 3. a small pour (fix pour, gravity, LAMMPS floor wall in both runs):
+    # trajectories compared over the first 12000 steps (rounding differences
+    # then grow by about 200x per 3000 steps, as collisions cascade), then
+    # 38000 steps more (0.1 s in all): no atom lost, every atom in the box
+    for ranks in (1, 2):
+        p = scene(POUR, "pour", "hertzmat_linear", EXACT["hertzmat_cor_linear"], ranks)
+        check(f"pour n{ranks} first 12000 steps hertz/material+linear_history",
+              p["demcontact"], p["granular"], 1e-10)
+        final = read(p["demcontact"] + ".final")[-1]
+        inside = all(0.0 <= a[2] <= 0.03 for a in final.values())
+        top = max(a[2] for a in final.values())
+        print(f"{'ok  ' if len(final) == 120 and inside else 'FAIL'} pour n{ranks} after 50000 steps:"
+              f" {len(final)} atoms of 120, highest centre z = {top:.4f} m")
+        if len(final) != 120 or not inside:
+            failures.append(f"pour n{ranks}: {len(final)} atoms left, inside box {inside}")
+
+    if failures:
+        print("FAILED:\n  " + "\n  ".join(failures))
+        sys.exit(1)
+    print("all checks passed")
+
+
+if __name__ == "__main__":
+    main()
