@@ -57,9 +57,11 @@ class FixDemcontactHistory : public Fix {
 
 /* One type pair's parameters, in `pair_style granular` terms. */
 struct DcpCoeff {
-  // normal: 0 hooke, 1 hertz, 2 hertz/material
+  // normal: 0 hooke, 1 hertz, 2 hertz/material, 3 thornton_ning (kernel)
   int normal = -1;
   double kn = 0, damp = 0, emod = 0, poisson = 0;
+  double yield_pressure = 0, max_plastic = 0;    // thornton_ning
+  bool damping_given = false;
   // damping: 0 viscoelastic (LAMMPS's default), 1 velocity, 2 mass_velocity,
   // 3 tsuji, 4 coeff_restitution
   int damping = 0;
@@ -69,9 +71,11 @@ struct DcpCoeff {
   int mindlin_variant = 0;
   double kt = 0, xt = 0, mu = 0;
   bool kt_from_material = false;
-  // rolling: 0 none, 1 sds
+  // rolling: 0 none, 1 sds, 2 epsd (kernel), 3 constant_torque (kernel)
   int rolling = 0;
   double kr = 0, gr = 0, mur = 0;
+  double r_kn = 0, r_zeta = 0, r_kappa = 0, r_rate = 0;    // epsd, constant_torque
+  int r_dimensionless = 0;
   bool limit_damping = false;
   // derived
   double estar = 0, gstar = 0; // effective moduli of the pair (Pa)

@@ -56,10 +56,20 @@ static const char *field_name(uint32_t f)
     case DC_FIELD_MINDLIN_FRICTION: return "mu (mindlin)";
     case DC_FIELD_MINDLIN_DAMPING_FRACTION:
       return "xgammat (mindlin): the tangential damping fraction it gives must be in [0, 1)";
-    case DC_FIELD_EPSD_ROLLING_FRICTION: return "mur (rolling sds)";
-    case DC_FIELD_EPSD_NORMAL_STIFFNESS: return "kr (rolling sds)";
+    case DC_FIELD_THORNTON_NING_EFFECTIVE_MODULUS: return "Estar (thornton_ning)";
+    case DC_FIELD_THORNTON_NING_YIELD_PRESSURE: return "yield_pressure (thornton_ning)";
+    case DC_FIELD_THORNTON_NING_MAX_PLASTIC_OVERLAP: return "max_plastic_overlap (thornton_ning)";
+    case DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION: return "mur (rolling constant_torque)";
+    case DC_FIELD_CONSTANT_TORQUE_DIMENSIONLESS: return "dimensionless (rolling constant_torque)";
+    case DC_FIELD_CONSTANT_TORQUE_REGULARISATION_RATE: return "rate (rolling constant_torque)";
+    case DC_FIELD_CONSTANT_TORQUE_INERTIA_FACTOR:
+      return "inertia_factor (rolling constant_torque; rate and inertia_factor not both 0)";
+    case DC_FIELD_EPSD_INERTIA_FACTOR: return "inertia_factor (rolling epsd)";
+    case DC_FIELD_EPSD_ROLLING_FRICTION: return "mur (rolling sds, epsd)";
+    case DC_FIELD_EPSD_NORMAL_STIFFNESS: return "kr (rolling sds), kn (rolling epsd)";
     case DC_FIELD_EPSD_DAMPING_FRACTION:
-      return "gammar (rolling sds): the rolling damping fraction it gives must be in [0, 1)";
+      return "gammar (rolling sds: the rolling damping fraction it gives), damping_fraction "
+             "(rolling epsd); must be in [0, 1)";
     default: return "(no single field)";
   }
 }
@@ -142,8 +152,22 @@ int PairDemcontact::parse_coeff(int narg, char **arg, DcpCoeff &c)
       if (c.poisson <= -1.0 || c.poisson > 0.5)
         error->all(FLERR, "pair_coeff demcontact: hertz/material poisson must be in (-1, 0.5]");
       iarg += 4;
+    } else if (w == "thornton_ning") {
+      // the kernel's Thornton-Ning law: thornton_ning Estar yield_pressure max_plastic_overlap
+      c.normal = 3;
+      c.emod = num(iarg + 1);
+      c.yield_pressure = num(iarg + 2);
+      c.max_plastic = num(iarg + 3);
+      if (c.emod <= 0.0) error->all(FLERR, "pair_coeff demcontact: thornton_ning Estar must be > 0");
+      if (c.yield_pressure <= 0.0)
+        error->all(FLERR, "pair_coeff demcontact: thornton_ning yield_pressure must be > 0");
+      if (c.max_plastic < 0.0)
+        error->all(FLERR, "pair_coeff demcontact: thornton_ning max_plastic_overlap must be >= 0 "
+                          "(0: unlimited)");
+      iarg += 4;
     } else if (w == "damping") {
       if (iarg + 1 >= narg) error->all(FLERR, "pair_coeff demcontact: damping needs a model");
+      c.damping_given = true;
       std::string d = arg[iarg + 1];
       if (d == "viscoelastic") c.damping = 0;
       else if (d == "velocity") c.damping = 1;
@@ -190,6 +214,23 @@ int PairDemcontact::parse_coeff(int narg, char **arg, DcpCoeff &c)
         if (c.gr < 0.0) error->all(FLERR, "pair_coeff demcontact: rolling sds gammar must be >= 0");
         if (c.mur < 0.0) error->all(FLERR, "pair_coeff demcontact: rolling sds mur must be >= 0");
         iarg += 5;
+      } else if (r == "epsd") {
+        // the kernel's EPSD law: rolling epsd mur kn damping_fraction inertia_factor
+        c.rolling = 2;
+        c.mur = num(iarg + 2);
+        c.r_kn = num(iarg + 3);
+        c.r_zeta = num(iarg + 4);
+        c.r_kappa = num(iarg + 5);
+        iarg += 6;
+      } else if (r == "constant_torque") {
+        // the kernel's constant-torque law:
+        // rolling constant_torque mur dimensionless(0|1) rate inertia_factor
+        c.rolling = 3;
+        c.mur = num(iarg + 2);
+        c.r_dimensionless = utils::inumeric(FLERR, arg[iarg + 3], false, lmp);
+        c.r_rate = num(iarg + 4);
+        c.r_kappa = num(iarg + 5);
+        iarg += 6;
       } else
         error->all(FLERR, "pair_coeff demcontact: rolling model '{}' is not supported", r);
     } else if (w == "limit_damping") {
@@ -206,6 +247,9 @@ int PairDemcontact::parse_coeff(int narg, char **arg, DcpCoeff &c)
                       "mindlin...) is required");
   if (c.kt_from_material && c.normal != 2)
     error->all(FLERR, "pair_coeff demcontact: mindlin kt NULL needs hertz/material");
+  if (c.normal == 3 && c.damping_given)
+    error->all(FLERR, "pair_coeff demcontact: thornton_ning is undamped (its plastic work is the "
+                      "dissipation); 'damping' does not apply to it");
   return iarg;
 }
 
@@ -248,6 +292,16 @@ void PairDemcontact::mix(int i, int j)
   c.kr = g(a.kr, b.kr);
   c.gr = g(a.gr, b.gr);
   c.mur = g(a.mur, b.mur);
+  c.emod = g(a.emod, b.emod);    // thornton_ning (hertz/material mixes in init_one)
+  c.yield_pressure = g(a.yield_pressure, b.yield_pressure);
+  c.max_plastic = g(a.max_plastic, b.max_plastic);
+  c.r_kn = g(a.r_kn, b.r_kn);
+  c.r_zeta = g(a.r_zeta, b.r_zeta);
+  c.r_kappa = g(a.r_kappa, b.r_kappa);
+  c.r_rate = g(a.r_rate, b.r_rate);
+  if (a.r_dimensionless != b.r_dimensionless || (a.max_plastic == 0.0) != (b.max_plastic == 0.0))
+    error->all(FLERR, "pair demcontact: types {} and {} cannot be mixed; give pair_coeff {} {}",
+               i, j, i, j);
   cf(i, j) = c;
   cf(j, i) = c;
 }
@@ -300,6 +354,12 @@ double PairDemcontact::fractions(const DcpCoeff &c, double meff, double reff, do
   double kpair = (c.normal == 2) ? 4.0 / 3.0 * c.estar : c.kn;
   double knl = (c.normal == 0) ? kpair : kpair * a;    // F_e / delta
   double eta = 0.0;
+  if (c.normal == 3) {
+    zn = 0.0;
+    zt = 0.0;
+    zr = (c.rolling == 1) ? c.gr / (2.0 * std::sqrt(meff * c.kr)) : 0.0;
+    return 0.0;
+  }
   switch (c.damping) {
     case 0: eta = c.damp * a * meff; break;
     case 1: eta = c.damp; break;
@@ -333,6 +393,11 @@ void PairDemcontact::fill_spec(const DcpCoeff &c, double zn, double zt, double z
     s.linear_normal.stiffness = c.kn;
     s.linear_normal.damping_fraction = zn;
     s.linear_normal.clamp = c.limit_damping ? 1 : 0;
+  } else if (c.normal == 3) {
+    s.normal_law = DC_NORMAL_THORNTON_NING;
+    s.thornton_ning.effective_modulus = c.emod;
+    s.thornton_ning.yield_pressure = c.yield_pressure;
+    s.thornton_ning.max_plastic_overlap = c.max_plastic;
   } else {
     s.normal_law = DC_NORMAL_HERTZ;
     s.hertz.effective_modulus = c.estar;
@@ -359,6 +424,18 @@ void PairDemcontact::fill_spec(const DcpCoeff &c, double zn, double zt, double z
     s.epsd.normal_stiffness = c.kr / (2.25 * c.mur * c.mur);
     s.epsd.damping_fraction = zr;
     s.epsd.inertia_factor = 1.0;
+  } else if (c.rolling == 2) {
+    s.rolling_law = DC_ROLLING_EPSD;
+    s.epsd.rolling_friction = c.mur;
+    s.epsd.normal_stiffness = c.r_kn;
+    s.epsd.damping_fraction = c.r_zeta;
+    s.epsd.inertia_factor = c.r_kappa;
+  } else if (c.rolling == 3) {
+    s.rolling_law = DC_ROLLING_CONSTANT_TORQUE;
+    s.constant_torque.rolling_friction = c.mur;
+    s.constant_torque.dimensionless = static_cast<uint32_t>(c.r_dimensionless);
+    s.constant_torque.regularisation_rate = c.r_rate;
+    s.constant_torque.inertia_factor = c.r_kappa;
   }
 }
 
@@ -386,14 +463,17 @@ double PairDemcontact::init_one(int i, int j)
     c.estar = 1.0 / ((1.0 - ni * ni) / ei + (1.0 - nj * nj) / ej);
     double gi = 2.0 * (2.0 - ni) * (1.0 + ni) / ei, gj = 2.0 * (2.0 - nj) * (1.0 + nj) / ej;
     if (c.kt_from_material) c.gstar = 1.0 / (gi + gj);
+  } else if (c.normal == 3) {
+    c.estar = c.emod;
   } else {
     c.estar = 0.75 * c.kn;
   }
   if (c.tangential == 2 && !c.kt_from_material) c.gstar = c.kt / 8.0;
   // constant fractions: the kernel's dashpot and LAMMPS's scale alike with
   // mass, radius and overlap
-  bool damping_const = (c.damping == 3 || c.damping == 4);
-  bool tangential_const = (c.tangential == 1) ? (c.normal == 0) : (c.normal != 0);
+  bool damping_const = (c.damping == 3 || c.damping == 4 || c.normal == 3);
+  bool tangential_const =
+      (c.normal == 3) || ((c.tangential == 1) ? (c.normal == 0) : (c.normal != 0));
   c.dynamic = !damping_const || !tangential_const || (c.rolling == 1 && c.gr != 0.0);
   if (!c.dynamic) {
     double zn, zt, zr;

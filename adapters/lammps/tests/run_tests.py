@@ -48,6 +48,14 @@ DIFFER = {
     "tangential linear_history 8e4 0.5 0.4 rolling sds 1e3 0 0.1",
 }
 
+# The kernel's own laws (keywords documented in README.md).
+KERNEL = {
+    "tn_mindlin_epsd": "thornton_ning 5e7 2e6 0 tangential mindlin 2e7 0 0.4 "
+    "rolling epsd 0.05 1e5 0.3 5.6",
+    "tn_limited_linear_ct": "thornton_ning 5e7 2e6 2e-5 tangential linear_history 8e4 0 0.4 "
+    "rolling constant_torque 0.05 1 1.0 0.4",
+}
+
 HEAD = """plugin load {plugin}
 units si
 atom_style sphere
@@ -258,21 +266,47 @@ def main():
         check(f"packing serial vs 2 ranks {key} (granular, reference)", runs[2]["granular"],
               runs[1]["granular"], None)
 
-    # 2. restart continuation (serial and 2 ranks)
-    coeff = EXACT["hooke_visco_linear"]
-    for ranks in (1, 2):
-        rst = os.path.join(WORK, f"pack_n{ranks}.restart")
-        a = f"restart_a_n{ranks}"
-        lmp(a, PACK.format(plugin=PLUGIN, style="demcontact", coeff=coeff, dump=dump(a), steps=100,
-                           tail=f"write_restart {rst}"), ranks)
-        b = f"restart_b_n{ranks}"
-        lmp(b, RESTART_B.format(plugin=PLUGIN, restart=rst, coeff=coeff, dump=dump(b)), ranks)
-        c = f"restart_c_n{ranks}"
-        lmp(c, PACK.format(plugin=PLUGIN, style="demcontact", coeff=coeff, dump=dump(c) + ".traj",
-                           steps=100, tail="run 100\nwrite_dump all custom " + dump(c) +
-                           " id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g"),
-            ranks)
-        check(f"restart continuation n{ranks} (demcontact)", dump(b), dump(c), 0.0)
+    # 2. restart continuation (serial and 2 ranks), with a LAMMPS combination
+    # and with the kernel's own laws (Thornton-Ning's plastic history in
+    # `normal`, the EPSD torque in `rolling`, Mindlin's force in `tangential`)
+    for label, coeff in (("hooke+linear_history", EXACT["hooke_visco_linear"]),
+                         ("thornton_ning+mindlin+epsd", KERNEL["tn_mindlin_epsd"])):
+        for ranks in (1, 2):
+            tag = label.replace("+", "_").replace("/", "_")
+            rst = os.path.join(WORK, f"pack_{tag}_n{ranks}.restart")
+            a = f"restart_a_{tag}_n{ranks}"
+            lmp(a, PACK.format(plugin=PLUGIN, style="demcontact", coeff=coeff, dump=dump(a),
+                               steps=100, tail=f"write_restart {rst}"), ranks)
+            b = f"restart_b_{tag}_n{ranks}"
+            lmp(b, RESTART_B.format(plugin=PLUGIN, restart=rst, coeff=coeff, dump=dump(b)), ranks)
+            c = f"restart_c_{tag}_n{ranks}"
+            lmp(c, PACK.format(plugin=PLUGIN, style="demcontact", coeff=coeff,
+                               dump=dump(c) + ".traj", steps=100,
+                               tail="run 100\nwrite_dump all custom " + dump(c) +
+                               " id xu yu zu vx vy vz omegax omegay omegaz modify sort id "
+                               "format float %.17g"), ranks)
+            check(f"restart continuation n{ranks} {label}", dump(b), dump(c), 0.0)
+
+    # 2b. the kernel's own laws: serial against 2 ranks
+    for key, coeff in KERNEL.items():
+        r = {}
+        for ranks in (1, 2):
+            name = f"kernel_{key}_n{ranks}"
+            lmp(name, PACK.format(plugin=PLUGIN, style="demcontact", coeff=coeff, dump=dump(name),
+                                  steps=200, tail=""), ranks)
+            r[ranks] = dump(name)
+        check(f"packing serial vs 2 ranks {key} (kernel laws)", r[2], r[1], 1e-10)
+    try:
+        lmp("tn_damping", HEAD.format(plugin=PLUGIN) + "region b block 0 1 0 1 0 1\ncreate_box 1 b\n"
+            "pair_style demcontact\npair_coeff * * thornton_ning 5e7 2e6 0 damping tsuji "
+            "tangential linear_history 1 0 0\n")
+        failures.append("thornton_ning with damping accepted")
+        print("FAIL thornton_ning with damping accepted")
+    except RuntimeError as e:
+        ok = "'damping' does not apply" in str(e)
+        print(f"{'ok  ' if ok else 'FAIL'} thornton_ning refuses a damping model")
+        if not ok:
+            failures.append(f"thornton_ning damping: {e}")
 
     # 3. a small pour (fix pour, gravity, LAMMPS floor wall in both runs):
     # trajectories compared over the first 12000 steps (rounding differences
