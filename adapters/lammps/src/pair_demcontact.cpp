@@ -77,7 +77,9 @@ static const char *field_name(uint32_t f)
 PairDemcontact::PairDemcontact(LAMMPS *lmp) :
     Pair(lmp), cut_global(0.0), maxrad(0.0), fix_history(nullptr), maxpartners(32)
 {
-  single_enable = 0;
+  single_enable = 1;
+  single_extra = 4;
+  svector = new double[4];
   restartinfo = 0;
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;
@@ -85,6 +87,7 @@ PairDemcontact::PairDemcontact(LAMMPS *lmp) :
 
 PairDemcontact::~PairDemcontact()
 {
+  delete[] svector;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -681,8 +684,62 @@ void PairDemcontact::setup_quirks(const DcpCoeff &cc, double eta, const dc_conta
   out.torque_j = {tj.x - mr.x, tj.y - mr.y, tj.z - mr.z};
 }
 
-double PairDemcontact::single(int, int, int, int, double, double, double, double &fforce)
+/* One contact as `compute pair/local` asks for it: the history is read,
+ * not advanced (dt = 0 on a copy). Returns 0 energy (as pair_style granular,
+ * no pair energy is tallied); fforce is the normal part of the force on i
+ * along (x_i - x_j), divided by r; svector: the tangential force on i
+ * (3 components) and the signed normal force (positive repulsive). */
+double PairDemcontact::single(int i, int j, int itype, int jtype, double rsq, double,
+                              double, double &fforce)
 {
+  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   fforce = 0.0;
+  double *radius = atom->radius;
+  double radsum = radius[i] + radius[j];
+  if (rsq >= radsum * radsum) return 0.0;
+  tagint *tag = atom->tag;
+  bool i_is_p = tag[i] < tag[j];
+  int p = i_is_p ? i : j, q = i_is_p ? j : i;
+  dc_contact c;
+  double rm[2];
+  contact_of(p, q, rm, c);
+  dc_history h;
+  std::memset(&h, 0, sizeof(h));
+  if (fix_history && i < atom->nlocal) {
+    double *row = fix_history->rows[i];
+    int n = static_cast<int>(row[0]);
+    for (int k = 0; k < n; k++) {
+      double *slot = row + 1 + k * DCP_SLOT;
+      if (slot[0] == static_cast<double>(tag[j])) {
+        std::memcpy(&h, slot + 1, sizeof(double) * DCP_HIST);
+        break;
+      }
+    }
+  }
+  int tp = i_is_p ? itype : jtype, tq = i_is_p ? jtype : itype;
+  const DcpCoeff &cc = coeffs[tp * ntypes1 + tq];
+  dc_model dyn;
+  const dc_model *model = &models[tp * ntypes1 + tq];
+  double zn, zt, zr;
+  fractions(cc, rm[1], rm[0], c.overlap, zn, zt, zr);
+  if (cc.dynamic) {
+    prepare(cc, zn, zt, zr, dyn, tp, tq);
+    model = &dyn;
+  }
+  dc_forces out;
+  if (dc_model_evaluate(model, &c, 0.0, &h, &out) != DC_STATUS_OK) return 0.0;
+  double sgn = i_is_p ? 1.0 : -1.0;
+  double r = std::sqrt(rsq);
+  double **x = atom->x;
+  double fn_along = 0.0;    // force on i along (x_i - x_j)/r, normal part
+  double fx = sgn * (out.force.x - out.tangential_force.x);
+  double fy = sgn * (out.force.y - out.tangential_force.y);
+  double fz = sgn * (out.force.z - out.tangential_force.z);
+  fn_along = (fx * (x[i][0] - x[j][0]) + fy * (x[i][1] - x[j][1]) + fz * (x[i][2] - x[j][2])) / r;
+  fforce = fn_along / r;
+  svector[0] = sgn * out.tangential_force.x;
+  svector[1] = sgn * out.tangential_force.y;
+  svector[2] = sgn * out.tangential_force.z;
+  svector[3] = out.normal_force;
   return 0.0;
 }

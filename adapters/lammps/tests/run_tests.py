@@ -9,6 +9,7 @@ Exits 1 if any check fails. Each check prints one line with the measured
 largest relative error of positions (displacements), velocities and angular
 velocities over all snapshots (tests/compare.py)."""
 import os
+import re
 import subprocess
 import sys
 
@@ -157,6 +158,30 @@ write_dump all custom {dump}.final id xu yu zu vx vy vz omegax omegay omegaz mod
 """
 
 
+# Two atom types (half of the spheres turned into type 2): unset I J entries
+# mixed from I I and J J, and an explicit 1 2 entry.
+TYPES = PACK.replace("create_box 1 box\ncreate_atoms 1 box",
+                     "create_box 2 box\ncreate_atoms 1 box\nset type 1 type/fraction 2 0.5 777")
+TYPES = TYPES.replace("pair_coeff * * {coeff}", "{coeff}")
+MIXED = {
+    "mixed_hertzmat_cor_linear":
+        "pair_coeff 1 1 hertz/material 1e8 0.5 0.3 damping coeff_restitution "
+        "tangential linear_history 8e4 0.5 0.4\n"
+        "pair_coeff 2 2 hertz/material 3e8 0.3 0.2 damping coeff_restitution "
+        "tangential linear_history 4e4 0.3 0.2",
+    "mixed_hooke_velocity_linear":
+        "pair_coeff 1 1 hooke 1e5 0.5 damping velocity tangential linear_history 8e4 0.5 0.4\n"
+        "pair_coeff 2 2 hooke 2e5 0.3 damping velocity tangential linear_history 6e4 0.3 0.2",
+    "explicit_12_hertzmat_cor_linear":
+        "pair_coeff 1 1 hertz/material 1e8 0.5 0.3 damping coeff_restitution "
+        "tangential linear_history 8e4 0.5 0.4\n"
+        "pair_coeff 2 2 hertz/material 3e8 0.3 0.2 damping coeff_restitution "
+        "tangential linear_history 4e4 0.3 0.2\n"
+        "pair_coeff 1 2 hertz/material 2e8 0.4 0.25 damping coeff_restitution "
+        "tangential linear_history 6e4 0.4 0.3",
+}
+
+
 def lmp(name, text, ranks=1):
     path = os.path.join(WORK, name + ".in")
     with open(path, "w") as f:
@@ -265,6 +290,59 @@ def main():
               runs[1]["demcontact"], 1e-10 if key in EXACT else None)
         check(f"packing serial vs 2 ranks {key} (granular, reference)", runs[2]["granular"],
               runs[1]["granular"], None)
+
+    # 1b'. single() through compute pair/local: the normal force of each
+    # touching pair, against granular's
+    tpl = TWO.replace("dump d all custom 50 {dump} id xu yu zu vx vy vz omegax omegay omegaz\n"
+                      "dump_modify d sort id format float %.17g",
+                      "compute pl all pair/local dist fx fy fz\n"
+                      "dump d all local 10 {dump} c_pl[1] c_pl[2] c_pl[3] c_pl[4]\n"
+                      "dump_modify d format float %.17g")
+    rows = {}
+    for style in ("granular", "demcontact"):
+        name = f"single_{style}"
+        lmp(name, tpl.format(plugin=PLUGIN, style=style, coeff=EXACT["hertzmat_cor_linear"],
+                             dump=dump(name)))
+        vals = []
+        for line in open(dump(name)):
+            f = line.split()
+            if len(f) == 4 and not line.startswith("ITEM") and float(f[0]) < 0.0019:
+                vals.append([float(v) for v in f])
+        rows[style] = vals
+    g, d = rows["granular"], rows["demcontact"]
+    err = max((abs(a[k] - b[k]) / max(abs(b[1]), abs(b[2]), abs(b[3]))
+               for a, b in zip(d, g) for k in (1, 2, 3)), default=float("inf"))
+    ok = len(g) == len(d) and len(g) > 0 and err <= 1e-10
+    print(f"{'ok  ' if ok else 'FAIL'} single() via compute pair/local, {len(g)} touching "
+          f"samples: normal force error {err:.2e}")
+    if not ok:
+        failures.append(f"single(): {len(d)} vs {len(g)} samples, error {err:.2e}")
+
+    # 1b''. the virial (compute pressure NULL virial, all 6 components every
+    # 50 steps) in the packing, against granular's
+    tpl = PACK.replace("thermo 0", "compute vir all pressure NULL virial\n"
+                       "thermo_style custom step c_vir[1] c_vir[2] c_vir[3] c_vir[4] c_vir[5] "
+                       "c_vir[6]\nthermo_modify format float %.17g\nthermo 50")
+    vir = {}
+    for style in ("granular", "demcontact"):
+        log = lmp(f"virial_{style}", tpl.format(plugin=PLUGIN, style=style,
+                                                 coeff=EXACT["hertzmat_cor_linear"],
+                                                 dump=dump(f"virial_{style}"), steps=200, tail=""))
+        vir[style] = [[float(v) for v in line.split()[1:]] for line in log.splitlines()
+                      if re.match(r"^\s+\d+\s+[-+\d.e]+\s", line)]
+    g, d = vir["granular"], vir["demcontact"]
+    err = max((abs(a - b) / max(abs(x) for x in rb) for ra, rb in zip(d, g)
+               for a, b in zip(ra, rb)), default=float("inf"))
+    ok = len(g) == len(d) == 5 and err <= 1e-10
+    print(f"{'ok  ' if ok else 'FAIL'} virial (compute pressure NULL virial), {len(g)} samples: "
+          f"error {err:.2e}")
+    if not ok:
+        failures.append(f"virial: {len(d)} vs {len(g)} samples, error {err:.2e}")
+
+    # 1c. two atom types: mixing and explicit I J entries (serial)
+    for key, coeff in MIXED.items():
+        p = scene(TYPES, "types", key, coeff, 1, steps=200, tail="")
+        check(f"packing 2 types {key}", p["demcontact"], p["granular"], 1e-10)
 
     # 2. restart continuation (serial and 2 ranks), with a LAMMPS combination
     # and with the kernel's own laws (Thornton-Ning's plastic history in
