@@ -402,6 +402,19 @@ def main():
         if len(final) != 120 or not inside:
             failures.append(f"pour n{ranks}: {len(final)} atoms left, inside box {inside}")
 
+    # 4. the examples run as given (shortened to 2000 steps)
+    exdir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples")
+    for ex in ("in.pour_hertz_mindlin_rolling", "in.pour_thornton_ning"):
+        log = os.path.join(WORK, ex + ".log")
+        r = subprocess.run([LMP, "-in", os.path.join(exdir, ex), "-var", "steps", "2000",
+                            "-var", "plugin", PLUGIN, "-log", log, "-screen", "none"],
+                           cwd=WORK, capture_output=True, text=True)
+        text = open(log).read() if os.path.exists(log) else ""
+        ok = r.returncode == 0 and "ERROR" not in text and "Loop time" in text
+        print(f"{'ok  ' if ok else 'FAIL'} example {ex} runs (2000 steps)")
+        if not ok:
+            failures.append(f"example {ex}: rc {r.returncode}")
+
     if failures:
         print("FAILED:\n  " + "\n  ".join(failures))
         sys.exit(1)
