@@ -1,17 +1,33 @@
 #!/usr/bin/env bash
-# The speed/accuracy report: runs every benchmark of the perf crate (Rust,
-# C ABI single call and batch, hand-written C floors, host loop, truncated
-# sphere, Voronoi cell), the instruction counts under callgrind (when
-# valgrind is installed), the LAMMPS peer (when `lmp` is installed) and the
-# voro++ comparison (when voro++ is installed), then writes
-# docs/PERFORMANCE.md and docs/performance.svg.
+# The speed/accuracy report: runs the report's benchmark of the perf crate
+# (`paths`: Rust, C ABI single call and batch, hand-written C floors,
+# truncated sphere, Voronoi cell), the host loop, the instruction counts
+# under callgrind (valgrind), the LAMMPS peers (`lmp`, the Debian package
+# lammps, and LAMMPS 22 Jul 2025 from its venv) and the voro++ comparison,
+# then writes docs/PERFORMANCE.md and docs/performance.svg.
 #
 # Usage: perf/report.sh            (about 10 minutes on 2 cores)
 # Environment: DC_PERF_MEASURE (criterion measurement time in s, default 3),
-# DC_PERF_WARMUP (default 1), DC_LAMMPS_STEPS (default 400).
+# DC_PERF_WARMUP (default 1), DC_LAMMPS_STEPS (default 400),
+# DC_LAMMPS_VENV (the venv of `pip install "lammps[mpi]==2025.7.22.4.0"`,
+# default adapters/lammps/venv), DC_REQUIRE_PEERS: 1 makes a missing peer
+# (valgrind, `lmp`, the LAMMPS 2025 venv, voro++) an error before anything
+# runs, and a failing peer run an error, instead of a skipped part.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
+# The peers, checked before anything is built (perf/peers.sh: `have_*`,
+# `require`, `lmp2025`); exits here under DC_REQUIRE_PEERS=1 if one is missing.
+. perf/peers.sh
+check_peers
+# A peer run that fails: an error under DC_REQUIRE_PEERS=1, else a note.
+peer_failed() {
+    if [ "$require" = 1 ]; then
+        echo "error: $1 failed (DC_REQUIRE_PEERS=1)" >&2
+        exit 1
+    fi
+    echo "# $1 failed" >&2
+}
 start=$(date +%s)
 work=$root/target/perf-report
 rm -rf "$work"
@@ -40,7 +56,16 @@ cargo bench -p demcontact-perf --bench paths --no-run
 # about the same load. Run once before and once after the benchmarks.
 peer_round() {
     local steps=${DC_LAMMPS_STEPS:-400}
-    perf/lammps/run.sh "$steps" | sed "s/^/round $1 /" >> "$work/lammps.txt" || true
+    local out
+    if have_lmp; then
+        out=$(perf/lammps/run.sh "$steps") || peer_failed "LAMMPS (lmp)"
+        printf '%s\n' "$out" | sed "/^$/d; s/^/round $1 /" >> "$work/lammps.txt"
+    fi
+    if have_lmp2025; then
+        out=$(DC_LAMMPS_LMP=$lmp2025 DC_LAMMPS_LABEL=lammps2025 perf/lammps/run.sh "$steps") ||
+            peer_failed "LAMMPS 2025 ($lmp2025)"
+        printf '%s\n' "$out" | sed "/^$/d; s/^/round $1 /" >> "$work/lammps.txt"
+    fi
     for law in linear_coulomb hertz_mindlin_rolling; do
         for path in kernel_batch c_floor; do
             target/release/perf-host "$law" "$path" "$steps" | sed "s/^/round $1 /" >> "$work/lammps.txt"
@@ -73,18 +98,18 @@ done > "$work/ab.txt"
 cat "$work/ab.txt" >&2
 
 log "voro++ comparison"
-if [ -f ffi-tests/voro/compare.cpp ] && echo '#include <voro++/voro++.hh>' | c++ -x c++ -fsyntax-only - 2>/dev/null; then
+if have_voro; then
     cargo build --release -p demcontact-capi
     c++ -std=c++17 -O2 -Iinclude ffi-tests/voro/compare.cpp target/release/libdemcontact.a \
         -lvoro++ -lpthread -ldl -lm -o "$work/voro_compare"
-    "$work/voro_compare" > "$work/voro.txt" || echo "# voro++ comparison failed" >&2
+    "$work/voro_compare" > "$work/voro.txt" || peer_failed "voro++ comparison"
     cat "$work/voro.txt" >&2
 else
     echo "# voro++ (or its comparison program) not available: skipped" >&2
 fi
 
 log "instruction counts (callgrind)"
-if command -v valgrind >/dev/null; then
+if have_valgrind; then
     laws="hertz linear_coulomb hertz_mindlin hertz_mindlin_rolling thornton_ning_mindlin"
     for law in $laws; do
         for path in rust_inlined c_call c_batch c_floor c_floor_checked; do

@@ -19,9 +19,8 @@ use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialL
 use demcontact::truncated_sphere::{
     particle_pass, radius_closed_form, radius_newton, Contacts, ParticleState,
 };
-use demcontact::Real;
 use demcontact_perf::data::{bench_pairs, Set, DT, N};
-use demcontact_perf::errors::{hydrostatic_path, ts_params};
+use demcontact_perf::errors::{hydrostatic_path, ts_params, ts_particle};
 use demcontact_perf::laws::{floor_params, rust_model, spec, Law, Precision, WithModel};
 
 struct RustBench<'a, 'c> {
@@ -83,25 +82,10 @@ fn law_paths<T: Precision>(c: &mut Criterion, law: Law) {
     g.finish();
 }
 
-/// An irregular particle with 12 contacts at about 0.95 R_p0 (before X_c,
-/// closed-form cubic), its cell volume and face areas (SI).
-fn ts_particle<T: Real>() -> ([T; 12], [u64; 12], [T; 12], T) {
-    let (r0, ratio) = (0.469e-3, 0.95);
-    let mut d = [T::ZERO; 12];
-    let mut faces = [T::ZERO; 12];
-    let mut ids = [0u64; 12];
-    for i in 0..12 {
-        let r = r0 * ratio * (1.0 + 0.01 * ((i * 7) % 5) as f64 - 0.02);
-        d[i] = T::c(r);
-        faces[i] = T::c(4.0 * r * r);
-        ids[i] = 1000 + i as u64;
-    }
-    (d, ids, faces, T::c(8.0 * (r0 * ratio).powi(3)))
-}
-
 fn ts_pass<T: Precision>(c: &mut Criterion) {
     let params = ts_params::<T>();
-    let (d, ids, faces, volume) = ts_particle::<T>();
+    // 12 contacts at about 0.95 R_p0: before X_c, the closed-form cubic.
+    let (d, ids, faces, volume) = ts_particle::<T>(12, 0.95);
     let mut state = ParticleState::<T>::new();
     let mut forces = [T::ZERO; 12];
     let mut g = c.benchmark_group("truncated_sphere");
@@ -176,7 +160,7 @@ fn ts_radius(c: &mut Criterion) {
 /// The Voronoi cell of every particle of a packing (cost per cell), and the
 /// linearised volume update of every cell from stored faces.
 fn voronoi_cells(c: &mut Criterion) {
-    use demcontact::voronoi::{Cell, Face, FaceSource, LinearVolume};
+    use demcontact::voronoi::Cell;
     use demcontact_perf::voronoi::Packing;
     let p = Packing::new(6, true);
     let n = p.x.len();
@@ -206,32 +190,12 @@ fn voronoi_cells(c: &mut Criterion) {
             v
         })
     });
-    let stored: Vec<(LinearVolume<f64>, Vec<Face<f64>>)> = (0..n)
-        .map(|i| {
-            p.cell(i, &mut c64).unwrap();
-            c64.compute_error_weights();
-            (LinearVolume::new(&c64), c64.faces().collect())
-        })
-        .collect();
+    let stored = p.linear_models();
     let dx: Vec<demcontact::Vec3<f64>> = (0..n)
         .map(|k| demcontact::Vec3::new(1e-4 * (k % 7) as f64, -1e-4 * (k % 5) as f64, 2e-5))
         .collect();
     g.bench_function(BenchmarkId::new("linear_update", "f64"), |b| {
-        b.iter(|| {
-            let mut total = 0.0;
-            for (i, (lin, faces)) in stored.iter().enumerate() {
-                let partners = faces.iter().map(|f| {
-                    let d = match f.source {
-                        FaceSource::Neighbour(k) => dx[p.ids[i][k] as usize],
-                        _ => demcontact::Vec3::ZERO,
-                    };
-                    (f.partner(p.tessellation), d, 0.0)
-                });
-                let q = lin.predict(dx[i], 0.0, partners);
-                total += q.volume + q.error;
-            }
-            black_box(total)
-        })
+        b.iter(|| black_box(p.predict_all(&stored, &dx)))
     });
     g.finish();
 }

@@ -16,11 +16,22 @@ pub const N: usize = 1024;
 /// Time step (s).
 pub const DT: f64 = 1e-6;
 
+/// Masses (kg) of the two spheres of [`bench_pairs`]: radii 1 and 1.5 mm at
+/// 2500 kg/m^3.
+pub const BENCH_MASSES: [f64; 2] = [1.047e-5, 3.534e-5];
+
 /// `n` unequal pairs (radii 1 and 1.5 mm, density 2500 kg/m^3), overlaps
 /// from 1e-6 to 1e-5 m (0.17 % to 1.7 % of the effective radius), sliding
 /// at up to 0.2 m/s and rolling: every pair touches.
 #[must_use]
 pub fn bench_pairs<T: Real>(n: usize) -> Vec<(Particle<T>, Particle<T>)> {
+    unequal_pairs(n, BENCH_MASSES)
+}
+
+/// The pairs of [`bench_pairs`] with the masses `[m_i, m_j]` (kg) instead
+/// (the law benchmarks, `benches/laws.rs`, use `[1e-5, 3.4e-5]`).
+#[must_use]
+pub fn unequal_pairs<T: Real>(n: usize, masses: [f64; 2]) -> Vec<(Particle<T>, Particle<T>)> {
     (0..n)
         .map(|k| {
             let s = k as f64 / n as f64;
@@ -30,14 +41,40 @@ pub fn bench_pairs<T: Real>(n: usize) -> Vec<(Particle<T>, Particle<T>)> {
                 velocity: Vec3::new(c(0.1 * s), c(-0.05), c(0.02)),
                 angular_velocity: Vec3::new(c(2.0), c(3.0 * s), c(-1.0)),
                 radius: c(1e-3),
-                mass: c(1.047e-5),
+                mass: c(masses[0]),
             };
             let j = Particle {
                 position: Vec3::new(c(2.5e-3 - 1e-6 * (1.0 + 9.0 * s)), c(1e-5 * s), c(0.0)),
                 velocity: Vec3::new(c(-0.1), c(0.0), c(0.01 * s)),
                 angular_velocity: Vec3::new(c(-1.0), c(0.5), c(2.0 * s)),
                 radius: c(1.5e-3),
-                mass: c(3.534e-5),
+                mass: c(masses[1]),
+            };
+            (i, j)
+        })
+        .collect()
+}
+
+/// `n` equal pairs (radius 1 mm, mass 4e-6 kg), centres along `x` with
+/// overlaps from 2e-6 to 4e-6 m (0.4 % to 0.8 % of the effective radius),
+/// sliding and spinning `i` (`benches/contact.rs`).
+#[must_use]
+pub fn equal_pairs<T: Real>(n: usize) -> Vec<(Particle<T>, Particle<T>)> {
+    (0..n)
+        .map(|k| {
+            let s = k as f64 / n as f64;
+            let c = |x: f64| T::c(x);
+            let i = Particle {
+                position: Vec3::new(c(0.0), c(0.0), c(0.0)),
+                velocity: Vec3::new(c(0.1 * s), c(-0.05), c(0.02)),
+                angular_velocity: Vec3::new(c(0.0), c(3.0 * s), c(-1.0)),
+                radius: c(1e-3),
+                mass: c(4e-6),
+            };
+            let j = Particle {
+                position: Vec3::new(c(2e-3 * (0.999 - 0.001 * s)), c(1e-5 * s), c(0.0)),
+                velocity: Vec3::new(c(-0.1), c(0.0), c(0.01 * s)),
+                ..i
             };
             (i, j)
         })

@@ -200,6 +200,26 @@ pub fn ts_params<T: Real>() -> Params<T> {
     .unwrap()
 }
 
+/// An irregular particle of the truncated-sphere benchmarks: `n <= 12`
+/// contacts at about `ratio * R_p0` (`R_p0` of [`ts_params`]; 0.95: before
+/// `X_c`, the closed-form cubic of Persson2015 Eq. 11; 0.78: past it,
+/// Eq. 13), as `(distances, ids, face areas, cell volume)` (SI), the
+/// entries past `n` zero.
+#[must_use]
+pub fn ts_particle<T: Real>(n: usize, ratio: f64) -> ([T; 12], [u64; 12], [T; 12], T) {
+    let r0 = 0.469e-3;
+    let mut d = [T::ZERO; 12];
+    let mut faces = [T::ZERO; 12];
+    let mut ids = [0u64; 12];
+    for i in 0..n {
+        let r = r0 * ratio * (1.0 + 0.01 * ((i * 7) % 5) as f64 - 0.02);
+        d[i] = T::c(r);
+        faces[i] = T::c(4.0 * r * r);
+        ids[i] = 1000 + i as u64;
+    }
+    (d, ids, faces, T::c(8.0 * (r0 * ratio).powi(3)))
+}
+
 /// `(m, A, B)` of the radius equation along hydrostatic loading (six
 /// contacts) from strain 0.1 % to just before `X_c`, in steps of 1e-4.
 #[must_use]
@@ -229,6 +249,8 @@ pub struct TsError {
     pub max: f64,
     /// Mean Newton iterations (0 for the closed form).
     pub mean_iterations: f64,
+    /// Most Newton iterations of one solve (0 for the closed form).
+    pub max_iterations: u32,
 }
 
 /// Warm-started Newton solves of the radius along the hydrostatic path,
@@ -244,10 +266,12 @@ pub fn newton_error(tol64: f64, tol32: f32) -> (TsError, TsError) {
         g64 = s.radius;
         e64.max = e64.max.max((s.radius / exact - 1.0).abs());
         e64.mean_iterations += f64::from(s.iterations);
+        e64.max_iterations = e64.max_iterations.max(s.iterations);
         let s = radius_newton(m as f32, a as f32, b as f32, g32, tol32, 20);
         g32 = s.radius;
         e32.max = e32.max.max((f64::from(s.radius) / exact - 1.0).abs());
         e32.mean_iterations += f64::from(s.iterations);
+        e32.max_iterations = e32.max_iterations.max(s.iterations);
     }
     e64.mean_iterations /= path.len() as f64;
     e32.mean_iterations /= path.len() as f64;

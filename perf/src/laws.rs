@@ -3,10 +3,12 @@
 //! per contact, batch), the hand-written C floor.
 
 use crate::floor::{self, FloorFn, FloorParams};
+use demcontact::adhesion::linear::LinearAdhesion;
 use demcontact::capi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
 use demcontact::capi::classic_laws::{
-    EpsdSpec, HertzSpec, MindlinSpec, ThorntonNingSpec, DC_HERTZ_DAMPING_CRITICAL_FRACTION,
-    DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
+    ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec, MindlinSpec, ThorntonNingSpec,
+    DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_EPSD,
+    DC_TANGENTIAL_MINDLIN,
 };
 use demcontact::capi::model::{
     dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
@@ -21,6 +23,7 @@ use demcontact::geometry::Particle;
 use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::normal::thornton_ning::ThorntonNing;
+use demcontact::rolling::constant_torque::{ConstantTorque, RollingFriction};
 use demcontact::rolling::epsd::Epsd;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::tangential::spring::CoulombSpring;
@@ -97,6 +100,13 @@ pub mod params {
     /// EPSD: dimensionless rolling friction, normal stiffness (N/m),
     /// damping fraction, inertia factor.
     pub const EPSD: [f64; 4] = [0.1, 1e4, 0.3, 5.6];
+    /// Constant-torque rolling resistance (not in the report's combinations;
+    /// `benches/laws.rs`): rolling friction length (m), regularisation rate
+    /// (1/s), inertia factor.
+    pub const CONSTANT_TORQUE: [f64; 3] = [1e-5, 1.0, 0.4];
+    /// Linear adhesion (`benches/laws.rs`): largest pull-off force (N),
+    /// stiffness (N/m).
+    pub const ADHESION: [f64; 2] = [1e-4, 10.0];
 }
 
 /// The laws as Rust values.
@@ -146,11 +156,58 @@ pub fn thornton_ning<T: Real>() -> ThorntonNing<T> {
     ThorntonNing::new(T::c(params::E_STAR), T::c(params::YIELD_PRESSURE), None).unwrap()
 }
 
+/// See [`linear`].
+#[must_use]
+pub fn constant_torque<T: Real>() -> ConstantTorque<T> {
+    let [length, rate, inertia] = params::CONSTANT_TORQUE;
+    ConstantTorque::new(
+        RollingFriction::Length(T::c(length)),
+        T::c(rate),
+        T::c(inertia),
+    )
+    .unwrap()
+}
+/// See [`linear`].
+#[must_use]
+pub fn linear_adhesion<T: Real>() -> LinearAdhesion<T> {
+    let [max_force, k] = params::ADHESION;
+    LinearAdhesion::new(T::c(max_force), T::c(k)).unwrap()
+}
+
 /// The descriptor spec of a law combination.
 #[must_use]
 pub fn spec<T: Real>(law: Law) -> ModelSpec<T> {
+    let (n, t, r) = match law {
+        Law::Hertz => (DC_NORMAL_HERTZ, 0, 0),
+        Law::LinearCoulomb => (DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB, 0),
+        Law::HertzMindlin => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, 0),
+        Law::HertzMindlinRolling => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, DC_ROLLING_EPSD),
+        Law::ThorntonNingMindlin => (DC_NORMAL_THORNTON_NING, DC_TANGENTIAL_MINDLIN, 0),
+    };
+    slots_spec(n, t, r, 0)
+}
+
+/// The descriptor spec selecting the laws `normal`, `tangential`, `rolling`
+/// and `adhesion` (`DC_*` codes, 0 for none), every law's parameters from
+/// [`params`].
+#[must_use]
+pub fn slots_spec<T: Real>(
+    normal: u32,
+    tangential: u32,
+    rolling: u32,
+    adhesion: u32,
+) -> ModelSpec<T> {
     let [mu_r, k_r, eta, kappa] = params::EPSD;
-    let mut s = ModelSpec::<T> {
+    let [length, rate, inertia] = params::CONSTANT_TORQUE;
+    let [max_force, k_a] = params::ADHESION;
+    // Every field is set today; the update keeps this compiling when the
+    // descriptor gains a slot (a twisting law), which then stays unused.
+    #[allow(clippy::needless_update)]
+    ModelSpec::<T> {
+        normal_law: normal,
+        tangential_law: tangential,
+        rolling_law: rolling,
+        adhesion_law: adhesion,
         linear_normal: LinearNormalSpec {
             stiffness: T::c(params::LINEAR_K),
             damping_fraction: T::c(params::NORMAL_ZETA),
@@ -184,19 +241,19 @@ pub fn spec<T: Real>(law: Law) -> ModelSpec<T> {
             damping_fraction: T::c(eta),
             inertia_factor: T::c(kappa),
         },
+        constant_torque: ConstantTorqueSpec {
+            rolling_friction: T::c(length),
+            dimensionless: 0,
+            regularisation_rate: T::c(rate),
+            inertia_factor: T::c(inertia),
+        },
+        linear_adhesion: LinearAdhesionSpec {
+            max_force: T::c(max_force),
+            stiffness: T::c(k_a),
+            ..Default::default()
+        },
         ..Default::default()
-    };
-    let (n, t, r) = match law {
-        Law::Hertz => (DC_NORMAL_HERTZ, 0, 0),
-        Law::LinearCoulomb => (DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB, 0),
-        Law::HertzMindlin => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, 0),
-        Law::HertzMindlinRolling => (DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, DC_ROLLING_EPSD),
-        Law::ThorntonNingMindlin => (DC_NORMAL_THORNTON_NING, DC_TANGENTIAL_MINDLIN, 0),
-    };
-    s.normal_law = n;
-    s.tangential_law = t;
-    s.rolling_law = r;
-    s
+    }
 }
 
 /// The floor's constants, taken from the prepared Rust laws.
@@ -291,7 +348,7 @@ pub fn rust_model<T: Real, F: WithModel<T>>(law: Law, f: F) -> F::Out {
 /// The precision-specific entry points.
 pub trait Precision: Real {
     /// `dc_model` or `dc_model_f32`.
-    type Prepared: Copy;
+    type Prepared: Copy + 'static;
     /// "f64" or "f32".
     const NAME: &'static str;
     /// `dc_model_prepare[_f32]`; panics on a bad spec.

@@ -59,6 +59,19 @@ impl Packing {
     /// complete.
     #[must_use]
     pub fn new(m: usize, poly: bool) -> Self {
+        Self::build(m, false, poly)
+    }
+
+    /// As [`Packing::new`] with one more layer of `2 m^2` spheres on top
+    /// (the `z = 0` sites of the next row of cells) in a box half a cell
+    /// taller: for `m = 6`, 936 spheres and 12.8 faces per cell, the
+    /// packing of the `voronoi` benchmark (`benches/voronoi.rs`).
+    #[must_use]
+    pub fn with_top_layer(m: usize, poly: bool) -> Self {
+        Self::build(m, true, poly)
+    }
+
+    fn build(m: usize, top_layer: bool, poly: bool) -> Self {
         let a = (4.0 * core::f64::consts::PI / 6.0 / 0.6).cbrt();
         let mut s = 7u64;
         let basis = [
@@ -67,11 +80,15 @@ impl Packing {
             [0.5, 0.0, 0.5],
             [0.0, 0.5, 0.5],
         ];
+        let layers = m + usize::from(top_layer);
         let mut x = Vec::new();
         for i in 0..m {
             for j in 0..m {
-                for k in 0..m {
+                for k in 0..layers {
                     for b in basis {
+                        if k == m && b[2] > 0.0 {
+                            continue;
+                        }
                         let mut p = [
                             (i as f64 + b[0] + 0.25) * a,
                             (j as f64 + b[1] + 0.25) * a,
@@ -96,7 +113,8 @@ impl Packing {
             })
             .collect();
         let l = m as f64 * a;
-        let walls = box_walls([l; 3]);
+        let height = if top_layer { (m as f64 + 0.5) * a } else { l };
+        let walls = box_walls([l, l, height]);
         let rmax = r.iter().copied().fold(0.0, f64::max);
         let tessellation = if poly {
             Tessellation::Radical
@@ -185,6 +203,49 @@ impl Packing {
     }
 }
 
+/// A cell's linearised volume model with the faces it was made from.
+pub type LinearModel = (LinearVolume<f64>, Vec<Face<f64>>);
+
+impl Packing {
+    /// The linearised volume model of every cell (f64, with its error
+    /// weights) and the faces it was made from.
+    ///
+    /// # Panics
+    /// If a cell of the packing fails (it does not: its lists are complete).
+    #[must_use]
+    pub fn linear_models(&self) -> Vec<LinearModel> {
+        let mut cell = Box::new(Cell::<f64>::new());
+        (0..self.x.len())
+            .map(|i| {
+                self.cell(i, &mut cell).expect("cell");
+                cell.compute_error_weights();
+                (LinearVolume::new(&cell), cell.faces().collect())
+            })
+            .collect()
+    }
+
+    /// The summed predicted volume and error of every cell of `models`
+    /// when each particle `k` has moved by `dx[k]` (walls fixed): the
+    /// linearised volume update of one step.
+    #[must_use]
+    #[inline]
+    pub fn predict_all(&self, models: &[LinearModel], dx: &[Vec3<f64>]) -> f64 {
+        let mut total = 0.0;
+        for (i, (lin, faces)) in models.iter().enumerate() {
+            let partners = faces.iter().map(|f| {
+                let d = match f.source {
+                    FaceSource::Neighbour(k) => dx[self.ids[i][k] as usize],
+                    _ => Vec3::ZERO,
+                };
+                (f.partner(self.tessellation), d, 0.0)
+            });
+            let q = lin.predict(dx[i], 0.0, partners);
+            total += q.volume + q.error;
+        }
+        total
+    }
+}
+
 /// Error of the linearised volume as a function of the steps since the last
 /// exact computation.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -214,13 +275,7 @@ pub fn linearised_error(p: &Packing) -> VoronoiError {
     let n = p.x.len();
     let tess = p.tessellation;
     // The exact state at step 0: linear models and face partners.
-    let stored: Vec<(LinearVolume<f64>, Vec<Face<f64>>)> = (0..n)
-        .map(|i| {
-            p.cell(i, &mut cell).expect("cell");
-            cell.compute_error_weights();
-            (LinearVolume::new(&cell), cell.faces().collect())
-        })
-        .collect();
+    let stored = p.linear_models();
     let centre = {
         let l = p.walls[1].point;
         l * 0.5
@@ -293,6 +348,35 @@ pub fn linearised_error(p: &Packing) -> VoronoiError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The packing of the `voronoi` benchmark: two more spheres per column
+    /// than the plain one, above the plain box; the box as far from the
+    /// lattice at the top as on every other side (a quarter of a lattice
+    /// cell, less the jitter); its cells tile it exactly.
+    #[test]
+    fn top_layer_packing_fits_its_box() {
+        let (m, plain) = (3, Packing::new(3, true));
+        let p = Packing::with_top_layer(m, true);
+        assert_eq!(p.x.len(), plain.x.len() + 2 * m * m);
+        let a = (4.0 * core::f64::consts::PI / 6.0 / 0.6).cbrt();
+        let above = p.x.iter().filter(|x| x.z > m as f64 * a).count();
+        assert_eq!(above, 2 * m * m);
+        for x in &p.x {
+            for w in &p.walls {
+                let gap = (*x - w.point).dot(w.normal);
+                assert!(gap >= 0.25 * a - 0.1, "{x:?} {gap}");
+            }
+        }
+        let l = p.walls[1].point;
+        let mut cell = Box::new(Cell::<f64>::new());
+        let mut total = 0.0;
+        for i in 0..p.x.len() {
+            p.cell(i, &mut cell).unwrap();
+            assert!(cell.is_complete(p.rmax));
+            total += cell.volume();
+        }
+        assert!((total / (l.x * l.y * l.z) - 1.0).abs() < 1e-9, "{total}");
+    }
 
     #[test]
     fn linearised_volume_error_grows_with_the_steps() {

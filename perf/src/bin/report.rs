@@ -34,7 +34,8 @@ const PRECISIONS: [&str; 2] = ["f64", "f32"];
 struct Inputs {
     criterion: PathBuf,
     icount: BTreeMap<(String, String, String), f64>,
-    /// `(round, law, path) -> ns per contact per step`, path `lammps`,
+    /// `(round, law, path) -> ns per contact per step`, path `lammps`
+    /// (`lmp`), `lammps2025` (LAMMPS 22 Jul 2025 from its venv),
     /// `kernel_batch` or `c_floor` (the host loop), with the contact and
     /// step counts.
     peer: BTreeMap<(u32, String, String), (f64, u64, u64)>,
@@ -116,8 +117,8 @@ fn parse_args() -> (Inputs, PathBuf, PathBuf) {
             }
         }
     }
-    // `round R lammps <law> ns contacts steps` and `round R host <law> <path>
-    // ns contacts steps` (perf/report.sh).
+    // `round R lammps <law> ns contacts steps` (also `lammps2025`) and
+    // `round R host <law> <path> ns contacts steps` (perf/report.sh).
     let mut peer = BTreeMap::new();
     for line in text("lammps").unwrap_or_default().lines() {
         let f: Vec<&str> = line.split_whitespace().collect();
@@ -126,7 +127,9 @@ fn parse_args() -> (Inputs, PathBuf, PathBuf) {
             _ => continue,
         };
         let (key, nums) = match rest {
-            ["lammps", law, nums @ ..] => ((round, law.to_string(), "lammps".to_string()), nums),
+            [engine @ ("lammps" | "lammps2025"), law, nums @ ..] => {
+                ((round, law.to_string(), engine.to_string()), nums)
+            }
             ["host", law, path, nums @ ..] => ((round, law.to_string(), path.to_string()), nums),
             _ => continue,
         };
@@ -552,26 +555,31 @@ fn main() {
         let _ = writeln!(
             w,
             "Back to back, in two rounds (before and after the other benchmarks), ns per \
-             contact per step:\n\n| round | law | LAMMPS | kernel host loop | LAMMPS / kernel | \
-             floor host loop | LAMMPS / floor | kernel / floor |\n|---|---|---|---|---|---|---|---|"
+             contact per step (LAMMPS: `lmp`; LAMMPS 2025: 22 Jul 2025 from the Python package \
+             index):\n\n| round | law | LAMMPS | kernel host loop | LAMMPS / kernel | \
+             floor host loop | LAMMPS / floor | kernel / floor | LAMMPS 2025 | \
+             LAMMPS 2025 / kernel |\n|---|---|---|---|---|---|---|---|---|---|"
         );
         for r in inp.rounds() {
             for law in [Law::LinearCoulomb, Law::HertzMindlinRolling] {
-                let (lm, k, fl) = (
+                let (lm, k, fl, l25) = (
                     inp.peer(r, law.id(), "lammps"),
                     inp.peer(r, law.id(), "kernel_batch"),
                     inp.peer(r, law.id(), "c_floor"),
+                    inp.peer(r, law.id(), "lammps2025"),
                 );
                 let _ = writeln!(
                     w,
-                    "| {r} | {} | {} | {} | {} | {} | {} | {} |",
+                    "| {r} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                     law.title(),
                     f(lm, 1),
                     f(k, 1),
                     f(ratio(lm, k), 2),
                     f(fl, 1),
                     f(ratio(lm, fl), 2),
-                    f(ratio(k, fl), 2)
+                    f(ratio(k, fl), 2),
+                    f(l25, 1),
+                    f(ratio(l25, k), 2)
                 );
             }
         }
