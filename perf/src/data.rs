@@ -16,6 +16,18 @@ pub const N: usize = 1024;
 /// Time step (s).
 pub const DT: f64 = 1e-6;
 
+/// The next number of a splitmix64 sequence (Steele, Lea and Flood 2014,
+/// "Fast splittable pseudorandom number generators", OOPSLA) in [0, 1),
+/// 53 random bits: the one random source of the perf scenes, seeded per
+/// scene so that every run builds the same one.
+pub fn uniform(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+}
+
 /// Masses (kg) of the two spheres of [`bench_pairs`]: radii 1 and 1.5 mm at
 /// 2500 kg/m^3.
 pub const BENCH_MASSES: [f64; 2] = [1.047e-5, 3.534e-5];

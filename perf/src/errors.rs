@@ -1,7 +1,7 @@
 //! Error of each approximation against the exact path (f64, closed form,
 //! exact cell), beside the costs of the report.
 
-use crate::data::{Set, DT};
+use crate::data::{uniform, Set, DT};
 use crate::laws::{spec, Law, Precision};
 use demcontact::geometry::Particle;
 use demcontact::truncated_sphere::{
@@ -30,15 +30,6 @@ pub struct LawError {
     pub median_torque: f64,
     /// Contact evaluations compared.
     pub samples: usize,
-}
-
-/// splitmix64 in [0, 1).
-fn uniform(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
 }
 
 fn unit(state: &mut u64) -> Vec3<f64> {

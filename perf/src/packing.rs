@@ -5,7 +5,7 @@
 //! gather into structure-of-arrays chunks, one batch call per chunk,
 //! scatter of forces and torques to both spheres.
 
-use crate::data::Soa;
+use crate::data::{uniform, Soa};
 use crate::floor::{FloorFn, FloorParams};
 use crate::laws::Precision;
 use demcontact::capi::Status;
@@ -32,14 +32,6 @@ pub struct Packing<T> {
     gi: Soa<T>,
     gj: Soa<T>,
     out: Vec<ContactForces<T>>,
-}
-
-fn uniform(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
 }
 
 impl<T: Precision> Packing<T> {

@@ -2,6 +2,7 @@
 //! per particle, and the error of the linearised volume against the exact
 //! cell as a function of the steps since the last exact computation.
 
+use crate::data::uniform;
 use demcontact::geometry::Wall;
 use demcontact::voronoi::{Cell, Face, FaceSource, LinearVolume, Tessellation};
 use demcontact::{Real, Vec3};
@@ -24,14 +25,6 @@ pub struct Packing {
     pub rmax: f64,
     /// Tessellation: radical for the polydisperse packing.
     pub tessellation: Tessellation,
-}
-
-fn uniform(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// Box walls for `[0, l]`.
