@@ -11,6 +11,11 @@
 //! - [`voronoi`]: the Voronoi packing, and the linearised volume against the
 //!   exact cell;
 //! - [`estimates`]: reading criterion's results.
+//!
+//! These modules are also the scenes of every criterion benchmark of the
+//! project (`perf/benches/`: `paths` for the report; `contact`, `laws`,
+//! `truncated_sphere`, `voronoi`), so that no benchmark carries its own
+//! copy of a packing, a pair generator or a precision trait.
 
 pub mod data;
 pub mod errors;
