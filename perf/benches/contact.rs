@@ -12,11 +12,11 @@
 //! Run: `cargo bench -p demcontact-perf --bench contact`.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use demcontact::capi::model::{ModelSpec, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB};
 use demcontact::contact::{ContactForces, ContactHistory, Model};
 use demcontact::geometry::sphere_sphere;
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::tangential::spring::CoulombSpring;
+use demcontact_ffi::model::{ModelSpec, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB};
 use demcontact_perf::data::{equal_pairs, Set, N};
 use demcontact_perf::laws::{linear, params, slots_spec, Precision};
 

@@ -28,19 +28,19 @@
 #![allow(clippy::useless_vec)]
 
 use criterion::{black_box, Criterion, Throughput};
-use demcontact::capi::batch::Bodies;
-use demcontact::capi::classic_laws::{
-    DC_ADHESION_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_CONSTANT_TORQUE,
-    DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
-};
-use demcontact::capi::model::ModelSpec;
-use demcontact::capi::Status;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
 use demcontact::geometry::{sphere_sphere, Particle};
 use demcontact::normal::hertz::Hertz;
 use demcontact::tangential::mindlin::Mindlin;
+use demcontact_ffi::batch::Bodies;
+use demcontact_ffi::classic_laws::{
+    DC_ADHESION_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_CONSTANT_TORQUE,
+    DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
+};
+use demcontact_ffi::model::ModelSpec;
+use demcontact_ffi::Status;
 use demcontact_perf::data::{unequal_pairs, Set, DT, N};
 use demcontact_perf::laws::{
     constant_torque, epsd, hertz, linear_adhesion as adhesion, params, slots_spec, thornton_ning,

@@ -14,12 +14,12 @@
 //! `demcontact_perf::voronoi::Packing::with_top_layer(6, _)`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
-use demcontact::capi::voronoi::{
+use demcontact::voronoi::Cell;
+use demcontact::{Real, Vec3};
+use demcontact_ffi::voronoi::{
     dc_voronoi_cell, dc_voronoi_cell_compute, dc_voronoi_face, dc_voronoi_workspace,
     DC_VORONOI_ERROR_ESTIMATE, DC_VORONOI_PLAIN, DC_VORONOI_RADICAL,
 };
-use demcontact::voronoi::Cell;
-use demcontact::{Real, Vec3};
 use demcontact_perf::voronoi::Packing;
 
 /// Every cell of `p` from Rust in precision `T` (the packing converted to
@@ -102,7 +102,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(rust_cells(&mono, &mut c32)))
     });
     let ws = Box::into_raw(Box::new(dc_voronoi_workspace {
-        opaque: [0; demcontact::capi::voronoi::DC_VORONOI_WORKSPACE_WORDS],
+        opaque: [0; demcontact_ffi::voronoi::DC_VORONOI_WORKSPACE_WORDS],
     }));
     g.bench_function("c_f64_voronoi_faces", |b| {
         b.iter(|| black_box(c_cells(&mono, DC_VORONOI_PLAIN, ws)))
