@@ -2,7 +2,7 @@
 # The peers of the speed/accuracy report (perf/report.sh sources this file):
 # valgrind (instruction counts), `lmp` (Debian package lammps), LAMMPS
 # 22 Jul 2025 from the venv of `pip install "lammps[mpi]==2025.7.22.4.0"`
-# (DC_LAMMPS_VENV, default adapters/lammps/venv) and the voro++ headers
+# (DC_LAMMPS_VENV, default adapters/lammps/build/venv) and the voro++ headers
 # (voro++-dev).
 #
 # Run on its own (`perf/peers.sh`, from anywhere), it lists the missing
@@ -10,7 +10,7 @@
 # otherwise a note (exit 0, its part of the report is skipped).
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 require=${DC_REQUIRE_PEERS:-0}
-venv=${DC_LAMMPS_VENV:-$root/adapters/lammps/venv}
+venv=${DC_LAMMPS_VENV:-$root/adapters/lammps/build/venv}
 lmp2025=$venv/bin/lmp
 
 have_valgrind() { command -v valgrind >/dev/null; }

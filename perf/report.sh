@@ -10,7 +10,7 @@
 # Environment: DC_PERF_MEASURE (criterion measurement time in s, default 3),
 # DC_PERF_WARMUP (default 1), DC_LAMMPS_STEPS (default 400),
 # DC_LAMMPS_VENV (the venv of `pip install "lammps[mpi]==2025.7.22.4.0"`,
-# default adapters/lammps/venv), DC_REQUIRE_PEERS: 1 makes a missing peer
+# default adapters/lammps/build/venv), DC_REQUIRE_PEERS: 1 makes a missing peer
 # (valgrind, `lmp`, the LAMMPS 2025 venv, voro++) an error before anything
 # runs, and a failing peer run an error, instead of a skipped part.
 set -euo pipefail
