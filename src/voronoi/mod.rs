@@ -12,7 +12,10 @@
 //!   particle clipped by one half-space per neighbour (the bisector plane,
 //!   or the radical plane for unequal radii) and per wall. Volume, face
 //!   areas, face centroids, the security check that tells whether the
-//!   neighbour list was long enough.
+//!   neighbour list was long enough. Its parts: the candidate planes and
+//!   their order (`cell/candidates.rs`), the cut by one plane
+//!   (`cell/clip.rs`), what is read off the built cell
+//!   (`cell/measure.rs`).
 //! - [`linear`]: the derivatives of the volume with respect to the
 //!   positions and radii of the particle, its neighbours and the walls
 //!   (from face areas and centroids), the linearised volume between exact
