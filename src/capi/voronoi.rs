@@ -25,6 +25,7 @@ use crate::voronoi::{
     Cell, Face, FacePartner, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES,
     MAX_INPUTS, MAX_VERTICES,
 };
+use core::mem::MaybeUninit;
 
 /// Option (no bit set): plain Voronoi cells (bisector planes; radii
 /// ignored), no error estimate.
@@ -493,10 +494,12 @@ impl<T: Out> CellInputs<T> {
                 slice(self.walls, self.n_walls),
             )
         };
-        // SAFETY: non-NULL (checked in `count`), aligned for `Cell<T>`
-        // (compile-time check) and large enough; every bit pattern is a
-        // valid `Cell` (see its docs).
-        let cell = unsafe { &mut *(self.workspace as *mut Cell<T>) };
+        // SAFETY: `workspace` is non-NULL (checked in `count`), valid for
+        // writes of its 64 KiB (the caller's contract), aligned for and at
+        // least as large as `Cell<T>` (compile-time checks above), and not
+        // aliased during the call; a `MaybeUninit` may hold any content.
+        let slot = unsafe { &mut *(self.workspace as *mut MaybeUninit<Cell<T>>) };
+        let cell = Cell::in_workspace(slot);
         let neighbour = |k: usize| {
             let j = if indexed { *ids.get(k)? as usize } else { k };
             Some((*positions.get(j)?, radii.get(j).copied().unwrap_or(T::ZERO)))

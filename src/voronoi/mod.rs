@@ -15,7 +15,7 @@
 //!   neighbour list was long enough. Its parts: the candidate planes and
 //!   their order (`cell/candidates.rs`), the cut by one plane
 //!   (`cell/clip.rs`), what is read off the built cell
-//!   (`cell/measure.rs`).
+//!   (`cell/measure.rs`), the passes of one computation (`cell/build.rs`).
 //! - [`linear`]: the derivatives of the volume with respect to the
 //!   positions and radii of the particle, its neighbours and the walls
 //!   (from face areas and centroids), the linearised volume between exact

@@ -3,19 +3,11 @@
 //! they are clipped (nearest plane first, ties broken by normal and input
 //! index), and the gathering and bucket sort of the nearest ones.
 
-use super::{Cell, Plane, Tessellation, BUCKETS, MAX_SORTED};
+use super::{Cand, Cell, Key, Plane, Slots, Tessellation, BUCKETS, MAX_SORTED};
 use crate::error::{finite_vec, non_negative, Error};
 use crate::geometry::Wall;
 use crate::real::Real;
 use crate::vector::Vec3;
-
-#[derive(Clone, Copy, Debug, Default)]
-pub(super) struct Key<T> {
-    /// The candidate's key, copied for a compact sort.
-    pub(super) key: T,
-    /// Index of the plane in `Cell::cand`.
-    pub(super) slot: u8,
-}
 
 /// The inputs of one computation, and the plane each one gives.
 pub(super) struct Inputs<'a, T, F> {
@@ -29,29 +21,6 @@ pub(super) struct Inputs<'a, T, F> {
     /// Set when a neighbour distinct from the particle was too near to be
     /// resolved in the units of the pass.
     pub(super) unresolved: core::cell::Cell<bool>,
-}
-
-/// A candidate half-space, as little computed as sorting needs: the
-/// plane itself ([`Cand::plane`]) is made only for the candidates that are
-/// tried.
-#[derive(Clone, Copy, Debug, Default)]
-pub(super) struct Cand<T> {
-    /// Neighbour: centre relative to the particle (units of L). Wall: unit
-    /// outward normal.
-    pub(super) v: Vec3<T>,
-    /// Neighbour: `|v|^2`. Wall: the plane offset h.
-    pub(super) a: T,
-    /// Neighbour: `R_p^2 - R_q^2` (radical) or 0, units of L^2.
-    pub(super) shift: T,
-    /// Neighbour radius (units of L); 0 for a wall.
-    pub(super) r: T,
-    /// Sort key `h |h|`: increasing with the plane offset h, and computed
-    /// without a square root.
-    pub(super) key: T,
-    /// Input index (neighbours, then walls).
-    pub(super) source: u16,
-    /// 1 for a wall.
-    pub(super) wall: u8,
 }
 
 impl<T: Real> Cand<T> {
@@ -126,14 +95,24 @@ fn cand_order<T: Real>(a: &Cand<T>, b: &Cand<T>) -> core::cmp::Ordering {
         .then_with(|| a.source.cmp(&b.source))
 }
 
+/// [`cand_order`] of the candidates of two keys, by the keys first.
+///
+/// # Safety
+/// The slots `a.slot` and `b.slot` of `cand` are written.
 #[inline]
-fn key_order<T: Real>(a: &Key<T>, b: &Key<T>, cand: &[Cand<T>; MAX_SORTED]) -> core::cmp::Ordering {
+unsafe fn key_order<T: Real>(
+    a: &Key<T>,
+    b: &Key<T>,
+    cand: &Slots<Cand<T>, MAX_SORTED>,
+) -> core::cmp::Ordering {
     if a.key < b.key {
         core::cmp::Ordering::Less
     } else if a.key > b.key {
         core::cmp::Ordering::Greater
     } else {
-        cand_order(&cand[a.slot as usize], &cand[b.slot as usize])
+        // SAFETY: both slots are written (the caller's guarantee).
+        let (x, y) = unsafe { (cand.get(a.slot as usize), cand.get(b.slot as usize)) };
+        cand_order(&x, &y)
     }
 }
 
@@ -278,16 +257,22 @@ impl<T: Real> Cell<T> {
                 }
             }
             if len < MAX_SORTED {
-                self.cand[len & 0xff] = c;
-                self.order[len & 0xff] = Key {
-                    key: c.key,
-                    slot: len as u8,
-                };
+                self.cand.set(len & 0xff, c);
+                self.order.set(
+                    len & 0xff,
+                    Key {
+                        key: c.key,
+                        slot: len as u8,
+                    },
+                );
                 len += 1;
                 continue;
             }
             // More candidates than sorted slots (rare): keep the nearest.
-            let (order, cand) = (&mut self.order, &mut self.cand);
+            let cand = &mut self.cand;
+            // SAFETY: `len == MAX_SORTED` here, so the branch above wrote
+            // every slot of `order` (and of `cand`, which its keys name).
+            let order = unsafe { self.order.all_mut() };
             if !overflow {
                 overflow = true;
                 // Insertion sort written out: the standard library's sorts
@@ -296,7 +281,9 @@ impl<T: Real> Cell<T> {
                 for i in 1..MAX_SORTED {
                     let key = order[i & 0xff];
                     let mut j = i;
-                    while j > 0 && key_order(&key, &order[(j - 1) & 0xff], cand).is_lt() {
+                    // SAFETY: every slot of `cand` is written (see `order`).
+                    while j > 0 && unsafe { key_order(&key, &order[(j - 1) & 0xff], cand) }.is_lt()
+                    {
                         order[j & 0xff] = order[(j - 1) & 0xff];
                         j -= 1;
                     }
@@ -304,14 +291,16 @@ impl<T: Real> Cell<T> {
                 }
             }
             let last = order[MAX_SORTED - 1];
-            if cand_order(&c, &cand[last.slot as usize]).is_lt() {
-                cand[last.slot as usize] = c;
+            // SAFETY: every slot of `cand` is written (see `order`).
+            if cand_order(&c, &unsafe { cand.get(last.slot as usize) }).is_lt() {
+                cand.set(last.slot as usize, c);
                 let key = Key {
                     key: c.key,
                     slot: last.slot,
                 };
-                let at =
-                    order[..MAX_SORTED - 1].partition_point(|k| key_order(k, &key, cand).is_lt());
+                // SAFETY: every slot of `cand` is written (see `order`).
+                let at = order[..MAX_SORTED - 1]
+                    .partition_point(|k| unsafe { key_order(k, &key, cand) }.is_lt());
                 // Shift by hand: `copy_within` carries a panic path.
                 for k in (at..MAX_SORTED - 1).rev() {
                     order[(k + 1) & 0xff] = order[k & 0xff];
@@ -349,8 +338,10 @@ impl<T: Real> Cell<T> {
                 }
             }
         };
+        // SAFETY: `gather` wrote the first `len` keys.
+        let order = unsafe { self.order.init(len) };
         let mut start = [0u16; BUCKETS + 1];
-        for key in self.order.iter().take(len) {
+        for key in order {
             let b = bucket(key.key);
             start[(b + 1).min(BUCKETS)] += 1;
         }
@@ -358,12 +349,13 @@ impl<T: Real> Cell<T> {
             start[b + 1] += start[b];
         }
         let mut fill = start;
-        for k in 0..len {
-            let key = self.order[k & 0xff];
+        // Every key to its own slot below `len`: afterwards `sorted[..len]`
+        // is written.
+        for &key in order {
             let b = bucket(key.key);
             let at = fill[b & (BUCKETS - 1)] as usize;
             fill[b & (BUCKETS - 1)] += 1;
-            self.sorted[at & 0xff] = key;
+            self.sorted.set(at & 0xff, key);
         }
         for b in 0..BUCKETS {
             let (lo, hi) = (start[b] as usize, start[b + 1] as usize);
@@ -375,25 +367,31 @@ impl<T: Real> Cell<T> {
             }
             // Insertion sort of the bucket.
             for k in lo + 1..hi {
-                let key = self.sorted[k & 0xff];
+                // SAFETY: `k < hi <= len`: written by the distribution.
+                let key = unsafe { self.sorted.get(k & 0xff) };
                 let mut j = k;
                 while j > lo {
-                    let prev = self.sorted[(j - 1) & 0xff];
-                    if key_order(&key, &prev, &self.cand).is_lt() {
-                        self.sorted[j & 0xff] = prev;
+                    // SAFETY: `j - 1 < len`, as `k`.
+                    let prev = unsafe { self.sorted.get((j - 1) & 0xff) };
+                    // SAFETY: keys name candidates below `len`, which
+                    // `gather` wrote.
+                    if unsafe { key_order(&key, &prev, &self.cand) }.is_lt() {
+                        self.sorted.set(j & 0xff, prev);
                         j -= 1;
                     } else {
                         break;
                     }
                 }
-                self.sorted[j & 0xff] = key;
+                self.sorted.set(j & 0xff, key);
             }
             for k in lo..hi {
-                let key = self.sorted[k & 0xff];
+                // SAFETY: `k < hi <= len`: written by the distribution.
+                let key = unsafe { self.sorted.get(k & 0xff) };
                 if key.key > self.r2max {
                     return Ok(false);
                 }
-                let p = self.cand[key.slot as usize].plane();
+                // SAFETY: `key.slot < len`, written by `gather`.
+                let p = unsafe { self.cand.get(key.slot as usize) }.plane();
                 if self.cut(&p)? {
                     self.emptied_at = p.h.abs();
                     return Ok(false);

@@ -4,26 +4,12 @@
 //! vertices by the new face.
 
 use super::{
-    fmax, fmin, next3, prev3, Cell, Plane, Vertex, BOUND, FREE, KEPT, MAX_FACES, MAX_VERTICES,
-    PLANE_MASK, REACHED, REMOVED, SLOTS,
+    fmax, fmin, next3, prev3, Cell, Edge, Plane, Slots, Vertex, BOUND, FREE, KEPT, MAX_FACES,
+    MAX_VERTICES, PLANE_MASK, REACHED, REMOVED, SLOTS,
 };
 use crate::error::Error;
 use crate::real::Real;
 use crate::vector::Vec3;
-
-#[derive(Clone, Copy, Debug, Default)]
-pub(super) struct Edge<T> {
-    /// Position of the new vertex on this edge.
-    pub(super) pos: Vec3<T>,
-    /// The edge is `x -> y` in the removed vertex.
-    pub(super) x: u8,
-    pub(super) y: u8,
-    /// The kept vertex across the edge, and its corner facing the edge.
-    pub(super) kept: u8,
-    pub(super) kept_corner: u8,
-    /// Where the new vertex goes.
-    pub(super) slot: u8,
-}
 
 impl<T: Real> Cell<T> {
     pub(super) fn set_empty(&mut self) {
@@ -47,7 +33,7 @@ impl<T: Real> Cell<T> {
         self.n_live = 6;
         self.n_vert = 8;
         self.r2max = T::c(3.0);
-        for (k, p) in self.planes.iter_mut().take(6).enumerate() {
+        for (k, p) in self.planes.uninit_mut().iter_mut().take(6).enumerate() {
             let sign = if k % 2 == 0 { T::ONE } else { -T::ONE };
             let mut n = Vec3::ZERO;
             match k / 2 {
@@ -55,7 +41,7 @@ impl<T: Real> Cell<T> {
                 1 => n.y = sign,
                 _ => n.z = sign,
             }
-            *p = Plane {
+            p.write(Plane {
                 n,
                 h: T::ONE,
                 d: T::ZERO,
@@ -63,9 +49,9 @@ impl<T: Real> Cell<T> {
                 source: BOUND,
                 degree: 4,
                 corners: 4,
-            };
+            });
         }
-        for (id, v) in self.vert.iter_mut().take(8).enumerate() {
+        for id in 0..8 {
             let b = [id & 1, (id >> 1) & 1, (id >> 2) & 1];
             let coord = |bit: usize| if bit == 1 { T::ONE } else { -T::ONE };
             // Plane of axis k on this vertex's side: 2k for +, 2k+1 for -.
@@ -80,20 +66,24 @@ impl<T: Real> Cell<T> {
                 // on the other side of that axis.
                 a[i] = (id ^ (1 << k)) as u8;
             }
-            *v = Vertex { p, a };
-            self.px[id] = coord(b[0]);
-            self.py[id] = coord(b[1]);
-            self.pz[id] = coord(b[2]);
+            self.vert.set(id, Vertex { p, a });
+            self.px.set(id, coord(b[0]));
+            self.py.set(id, coord(b[1]));
+            self.pz.set(id, coord(b[2]));
         }
         self.far = 0;
         // Back corners: the neighbour across the edge opposite the plane of
         // axis k has its own plane of axis k at the corner facing back.
         for id in 0..8 {
-            let v = self.vert[id];
-            for i in 0..3 {
-                let w = self.vert[v.a[i] as usize];
-                let j = (0..3).find(|&j| w.p[j] / 2 == v.p[i] / 2).unwrap_or(0);
-                self.vert[id].link(i, v.a[i], j);
+            // SAFETY: vertices 0 to 7 were written just above, and every
+            // `a[i]` is one of them.
+            unsafe {
+                let v = self.vert.get(id);
+                for i in 0..3 {
+                    let w = self.vert.get(v.a[i] as usize);
+                    let j = (0..3).find(|&j| w.p[j] / 2 == v.p[i] / 2).unwrap_or(0);
+                    self.vert.get_mut(id).link(i, v.a[i], j);
+                }
             }
         }
         for m in self.mark.iter_mut() {
@@ -114,24 +104,29 @@ impl<T: Real> Cell<T> {
         }
         let tol = Self::tol();
         let (nx, ny, nz, h) = (pl.n.x, pl.n.y, pl.n.z, pl.h);
-        let coords = self.px.iter().zip(self.py.iter()).zip(self.pz.iter());
-        for (d, ((&x, &y), &z)) in self.s.iter_mut().zip(coords).take(n) {
-            *d = nx * x + ny * y + nz * z - h;
+        // SAFETY: the vertices below `n_vert` are written (`init_cube`,
+        // `replace`).
+        let (px, py, pz) = unsafe { (self.px.init(n), self.py.init(n), self.pz.init(n)) };
+        let coords = px.iter().zip(py.iter()).zip(pz.iter());
+        for (d, ((&x, &y), &z)) in self.s.uninit_mut().iter_mut().zip(coords) {
+            d.write(nx * x + ny * y + nz * z - h);
         }
+        // SAFETY: the first `n` distances were written just above.
+        let s = unsafe { self.s.init(n) };
         // Two running maxima halve the dependency chain.
         let (mut m0, mut m1) = (-T::MAX, -T::MAX);
-        for d in self.s.chunks_exact(2).take(n / 2) {
+        for d in s.chunks_exact(2) {
             m0 = fmax(m0, d[0]);
             m1 = fmax(m1, d[1]);
         }
-        if n % 2 == 1 {
-            m0 = fmax(m0, self.s[(n - 1) & 0xff]);
+        if let [d] = s.chunks_exact(2).remainder() {
+            m0 = fmax(m0, *d);
         }
         let smax = fmax(m0, m1);
         if smax <= tol {
             return Ok(false);
         }
-        let imax = self.s.iter().take(n).position(|&d| d == smax).unwrap_or(0);
+        let imax = s.iter().position(|&d| d == smax).unwrap_or(0);
         self.apply(pl, imax as u8)
     }
 
@@ -151,13 +146,17 @@ impl<T: Real> Cell<T> {
         while head < len {
             let t = self.list[head & 0xff] as usize;
             head += 1;
-            let v = self.vert[t];
+            // SAFETY: the removed set holds vertices below `n_vert`, which
+            // are written.
+            let v = unsafe { self.vert.get(t) };
             for i in 0..3 {
                 // Branch-free: append u unconditionally and advance the
                 // length only when it is outside and new.
                 let u = v.a[i] as usize;
                 let removed = self.mark[u] == REMOVED;
-                let outside = self.s[u] > tol;
+                // SAFETY: `u`, a neighbour of a vertex, is below `n_vert`,
+                // whose distances `cut` wrote.
+                let outside = unsafe { self.s.get(u) } > tol;
                 let add = !removed & outside;
                 self.list[len & 0xff] = u as u8;
                 len += add as usize;
@@ -183,7 +182,8 @@ impl<T: Real> Cell<T> {
             // innermost vertex, then try once more.
             let mut imin = 0usize;
             let mut smin = T::MAX;
-            for (t, &st) in self.s.iter().take(n).enumerate() {
+            // SAFETY: `cut` wrote the first `n` distances.
+            for (t, &st) in unsafe { self.s.init(n) }.iter().enumerate() {
                 if st < smin {
                     smin = st;
                     imin = t;
@@ -215,18 +215,23 @@ impl<T: Real> Cell<T> {
     }
 
     /// Position of vertex `t`.
+    ///
+    /// # Safety
+    /// Vertex `t & 0xff` was written ([`Cell::set_pos`]; every vertex
+    /// below `n_vert` is).
     #[inline(always)]
-    pub(super) fn pos(&self, t: usize) -> Vec3<T> {
+    pub(super) unsafe fn pos(&self, t: usize) -> Vec3<T> {
         let t = t & 0xff;
-        Vec3::new(self.px[t], self.py[t], self.pz[t])
+        // SAFETY: the slot is written (the caller's guarantee).
+        unsafe { Vec3::new(self.px.get(t), self.py.get(t), self.pz.get(t)) }
     }
 
     #[inline(always)]
     pub(super) fn set_pos(&mut self, t: usize, p: Vec3<T>) {
         let t = t & 0xff;
-        self.px[t] = p.x;
-        self.py[t] = p.y;
-        self.pz[t] = p.z;
+        self.px.set(t, p.x);
+        self.py.set(t, p.y);
+        self.pz.set(t, p.z);
     }
 
     /// `r2max` and `far`, the farthest vertex: the largest squared
@@ -234,16 +239,20 @@ impl<T: Real> Cell<T> {
     pub(super) fn bounds(&mut self) {
         let n = self.n_vert.min(MAX_VERTICES);
         let mut r2 = T::ZERO;
+        // SAFETY: the vertices below `n_vert` are written.
+        let (px, py, pz) = unsafe { (self.px.init(n), self.py.init(n), self.pz.init(n)) };
         for (d, ((&x, &y), &z)) in self
             .s
+            .uninit_mut()
             .iter_mut()
-            .zip(self.px.iter().zip(self.py.iter()).zip(self.pz.iter()))
-            .take(n)
+            .zip(px.iter().zip(py.iter()).zip(pz.iter()))
         {
-            *d = x * x + y * y + z * z;
-            r2 = fmax(r2, *d);
+            let d = *d.write(x * x + y * y + z * z);
+            r2 = fmax(r2, d);
         }
-        self.far = self.s.iter().take(n).position(|&d| d == r2).unwrap_or(0);
+        // SAFETY: the first `n` squared distances were written just above.
+        let s = unsafe { self.s.init(n) };
+        self.far = s.iter().position(|&d| d == r2).unwrap_or(0);
         self.r2max = r2;
     }
 
@@ -254,7 +263,8 @@ impl<T: Real> Cell<T> {
         let mut start = None;
         for k in 0..len {
             let t = self.list[k & 0xff] as usize;
-            let v = self.vert[t];
+            // SAFETY: the removed set holds written vertices.
+            let v = unsafe { self.vert.get(t) };
             for i in 0..3 {
                 if self.mark[v.a[i] as usize] != REMOVED {
                     count += 1;
@@ -282,24 +292,37 @@ impl<T: Real> Cell<T> {
             if l >= count || l >= SLOTS {
                 return None;
             }
-            let v = self.vert[t & 0xff];
+            // SAFETY: `t` (removed) and `u` (its neighbour) are vertices
+            // below `n_vert`: written, with the distances `cut` wrote.
+            let (v, st, su, pt, pu) = unsafe {
+                let v = self.vert.get(t & 0xff);
+                let u = v.a[i & 3] as usize;
+                (
+                    v,
+                    self.s.get(t & 0xff),
+                    self.s.get(u),
+                    self.pos(t),
+                    self.pos(u),
+                )
+            };
             let u = v.a[i & 3] as usize;
-            let (st, su) = (self.s[t & 0xff], self.s[u]);
-            let pu = self.pos(u);
             let den = st - su;
             let g = if den > T::ZERO {
                 fmin(fmax(-su / den, T::ZERO), T::ONE)
             } else {
                 T::ZERO
             };
-            self.edges[l & 0xff] = Edge {
-                pos: pu + (self.pos(t) - pu) * g,
-                x: v.p[next3(i) & 3],
-                y: v.p[prev3(i) & 3],
-                kept: u as u8,
-                kept_corner: v.back(i) as u8,
-                slot: 0,
-            };
+            self.edges.set(
+                l & 0xff,
+                Edge {
+                    pos: pu + (pt - pu) * g,
+                    x: v.p[next3(i) & 3],
+                    y: v.p[prev3(i) & 3],
+                    kept: u as u8,
+                    kept_corner: v.back(i) as u8,
+                    slot: 0,
+                },
+            );
             l += 1;
             // Turn around plane y (at corner prev3(i) of t) through removed
             // vertices to the next boundary edge, which leaves y: the edge
@@ -309,7 +332,8 @@ impl<T: Real> Cell<T> {
             let mut e = next3(i);
             let mut steps = 0usize;
             loop {
-                let w = self.vert[c & 0xff];
+                // SAFETY: `c` is a removed vertex, below `n_vert`.
+                let w = unsafe { self.vert.get(c & 0xff) };
                 let nb = w.a[e & 3] as usize;
                 if self.mark[nb] != REMOVED {
                     break;
@@ -345,7 +369,9 @@ impl<T: Real> Cell<T> {
             let t = self.queue[head & 0xff] as usize;
             head += 1;
             for i in 0..3 {
-                let u = self.vert[t].a[i] as usize;
+                // SAFETY: `t` is a vertex below `n_vert` (reached through
+                // edges from `imin`).
+                let u = unsafe { self.vert.get(t) }.a[i] as usize;
                 if self.mark[u] == KEPT {
                     self.mark[u] = REACHED;
                     self.queue[qlen & 0xff] = u as u8;
@@ -384,11 +410,17 @@ impl<T: Real> Cell<T> {
         for k in 0..len {
             let t = self.list[k & 0xff] as usize;
             for i in 0..3 {
-                let p = self.vert[t].p[i] as usize;
-                let deg = &mut self.planes[p & PLANE_MASK].degree;
+                // SAFETY: removed vertices are below `n_vert`, and their
+                // planes are live slots below `n_planes`: both written.
+                let deg = unsafe {
+                    let p = self.vert.get(t).p[i] as usize;
+                    &mut self.planes.get_mut(p & PLANE_MASK).degree
+                };
                 *deg = deg.saturating_sub(1);
                 if *deg == 0 {
-                    self.free[self.n_free & PLANE_MASK] = p as u8;
+                    // SAFETY: as above.
+                    let p = unsafe { self.vert.get(t) }.p[i];
+                    self.free[self.n_free & PLANE_MASK] = p;
                     self.n_free += 1;
                     self.n_live = self.n_live.saturating_sub(1);
                 }
@@ -405,38 +437,56 @@ impl<T: Real> Cell<T> {
             self.n_planes - 1
         } & PLANE_MASK;
         self.n_live += 1;
-        self.planes[q] = Plane {
-            degree: l as u16,
-            ..*pl
-        };
+        self.planes.set(
+            q,
+            Plane {
+                degree: l as u16,
+                ..*pl
+            },
+        );
         // The slot of new vertex k: a removed one while they last, then
         // new ones at the end.
         for k in 0..l {
-            self.edges[k & 0xff].slot = if k < len {
+            // SAFETY: `walk` wrote the first `l` edges.
+            unsafe { self.edges.get_mut(k & 0xff) }.slot = if k < len {
                 self.list[k & 0xff]
             } else {
                 (n + k - len) as u8
             };
         }
-        let slot = |edges: &[Edge<T>; SLOTS], k: usize| edges[k & 0xff].slot as usize;
+        let slot = |edges: &Slots<Edge<T>, SLOTS>, k: usize| {
+            // SAFETY: called with `k < l`, an edge `walk` wrote.
+            unsafe { edges.get(k & 0xff) }.slot as usize
+        };
         // New vertex k is (q, x_k, y_k): across its edge opposite corner 0
         // the kept vertex, opposite corner 1 (edge y_k -> q) the next new
         // vertex, which has that edge opposite its corner 2, and vice versa.
         const NEW_BACKS: u8 = (2 << 2) | (1 << 4);
         for k in 0..l {
-            let e = self.edges[k & 0xff];
+            // SAFETY: `k < l`, an edge `walk` wrote.
+            let e = unsafe { self.edges.get(k & 0xff) };
             let sk = e.slot as usize;
             let next = slot(&self.edges, if k + 1 == l { 0 } else { k + 1 });
             let prev = slot(&self.edges, if k == 0 { l - 1 } else { k - 1 });
-            self.vert[sk] = Vertex {
-                p: [q as u8, e.x, e.y, NEW_BACKS | (e.kept_corner & 3)],
-                a: [e.kept, next as u8, prev as u8, 0],
-            };
+            self.vert.set(
+                sk,
+                Vertex {
+                    p: [q as u8, e.x, e.y, NEW_BACKS | (e.kept_corner & 3)],
+                    a: [e.kept, next as u8, prev as u8, 0],
+                },
+            );
             self.set_pos(sk, e.pos);
             self.mark[sk] = KEPT;
-            self.planes[e.x as usize & PLANE_MASK].degree += 1;
-            self.planes[e.y as usize & PLANE_MASK].degree += 1;
-            self.vert[e.kept as usize].link(e.kept_corner as usize, sk as u8, 0);
+            // SAFETY: `x` and `y` are live planes (below `n_planes`) and
+            // `kept` a kept vertex (below `n_vert`) of the cell before the
+            // cut: all written.
+            unsafe {
+                self.planes.get_mut(e.x as usize & PLANE_MASK).degree += 1;
+                self.planes.get_mut(e.y as usize & PLANE_MASK).degree += 1;
+                self.vert
+                    .get_mut(e.kept as usize)
+                    .link(e.kept_corner as usize, sk as u8, 0);
+            }
         }
         if l >= len {
             self.n_vert = n + l - len;
@@ -458,9 +508,10 @@ impl<T: Real> Cell<T> {
                 continue;
             }
             let m = (end - 1) & 0xff;
-            let v = self.vert[m];
-            self.vert[h] = v;
-            let pm = self.pos(m);
+            // SAFETY: `m < end <= n`: a vertex of the cell (kept or new),
+            // written.
+            let (v, pm) = unsafe { (self.vert.get(m), self.pos(m)) };
+            self.vert.set(h, v);
             self.set_pos(h, pm);
             if self.far == m {
                 self.far = h;
@@ -470,7 +521,9 @@ impl<T: Real> Cell<T> {
             end -= 1;
             for j in 0..3 {
                 let nb = v.a[j] as usize;
-                self.vert[nb].a[v.back(j) & 3] = h as u8;
+                // SAFETY: a neighbour of a vertex of the cell is one too,
+                // written.
+                unsafe { self.vert.get_mut(nb) }.a[v.back(j) & 3] = h as u8;
             }
         }
         while end > 0 && self.mark[(end - 1) & 0xff] == FREE {

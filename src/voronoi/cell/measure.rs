@@ -14,8 +14,11 @@ impl<T: Real> Cell<T> {
     /// A vertex, and the corner of the face there, on every face.
     pub(super) fn first_vertices(&self) -> [(u8, u8); MAX_FACES] {
         let mut first = [(0u8, 0u8); MAX_FACES];
-        for t in 0..self.n_vert.min(MAX_VERTICES) {
-            let v = self.vert[t & 0xff];
+        // SAFETY: the vertices below `n_vert` are written.
+        for (t, v) in unsafe { self.vert.init(self.n_vert.min(MAX_VERTICES)) }
+            .iter()
+            .enumerate()
+        {
             for i in 0..3 {
                 first[v.p[i] as usize & PLANE_MASK] = (t as u8, i as u8);
             }
@@ -45,23 +48,29 @@ impl<T: Real> Cell<T> {
         let short2 = short * short;
         for k in 0..np {
             let k = k & PLANE_MASK;
-            let pl = self.planes[k];
+            // SAFETY: planes below `n_planes` are written (`init_cube`,
+            // `replace`).
+            let pl = unsafe { self.planes.get(k) };
             if pl.degree == 0 {
-                self.area[k] = T::ZERO;
-                self.centroid[k] = Vec3::ZERO;
+                self.area.set(k, T::ZERO);
+                self.centroid.set(k, Vec3::ZERO);
                 continue;
             }
             let o = pl.n * pl.h;
             let (t0, i0) = first[k];
             let (mut t, mut i) = (t0 as usize, i0 as usize);
-            let mut wt = self.pos(t) - o;
+            // SAFETY: the walk around a live face (here and in the loop)
+            // visits vertices of the cell, below `n_vert`: written.
+            let mut wt = unsafe { self.pos(t) } - o;
             let (mut area, mut moment, mut sum) = (T::ZERO, Vec3::ZERO, Vec3::ZERO);
             let mut corners = 0u16;
             for _ in 0..pl.degree {
-                let v = self.vert[t & 0xff];
+                // SAFETY: see `wt`.
+                let v = unsafe { self.vert.get(t & 0xff) };
                 let e = next3(i);
                 let u = v.a[e & 3] as usize;
-                let wu = self.pos(u) - o;
+                // SAFETY: see `wt`.
+                let wu = unsafe { self.pos(u) } - o;
                 let a = pl.n.dot(wt.cross(wu)) * T::HALF;
                 area += a;
                 moment += (wt + wu) * a;
@@ -78,10 +87,11 @@ impl<T: Real> Cell<T> {
                 // A face of zero area: the mean of its vertices.
                 sum * (T::ONE / T::from_usize(pl.degree as usize))
             };
-            self.centroid[k] = (o + w) * l;
-            self.planes[k].corners = corners;
+            self.centroid.set(k, (o + w) * l);
+            // SAFETY: `k < n_planes`, as `pl`.
+            unsafe { self.planes.get_mut(k) }.corners = corners;
             let a = fmax(area, T::ZERO) * l * l;
-            self.area[k] = a;
+            self.area.set(k, a);
             surface += a;
             if pl.source == BOUND {
                 bound = 1;
@@ -150,7 +160,9 @@ impl<T: Real> Cell<T> {
     /// The vertices relative to the particle centre (m).
     pub fn vertices(&self) -> impl Iterator<Item = Vec3<T>> + '_ {
         let l = self.scale;
-        (0..self.vertex_count()).map(move |t| self.pos(t) * l)
+        // SAFETY: `vertex_count` is `n_vert` or 0, and vertices below
+        // `n_vert` are written.
+        (0..self.vertex_count()).map(move |t| unsafe { self.pos(t) } * l)
     }
 
     /// Largest distance from the particle centre to a vertex (m); 0 for an
@@ -185,12 +197,15 @@ impl<T: Real> Cell<T> {
         let (mut own, mut own_radius) = (Vec3::ZERO, T::ZERO);
         for (k, pl) in self.live_planes() {
             let k = k & PLANE_MASK;
+            // SAFETY: the cell is not empty, so `finish` wrote the areas
+            // and centroids of the planes below `n_planes`.
+            let (area, centroid) = unsafe { (self.area.get(k), self.centroid.get(k)) };
             if pl.source == BOUND {
-                own += pl.n * self.area[k];
+                own += pl.n * area;
             } else if pl.d > T::ZERO {
                 // area in m^2, d in units of L: A / d in m^2 / L.
-                let kd = self.area[k] / pl.d;
-                own += self.centroid[k] * kd;
+                let kd = area / pl.d;
+                own += centroid * kd;
                 own_radius += kd;
             }
         }
@@ -260,26 +275,36 @@ impl<T: Real> Cell<T> {
         let first = self.first_vertices();
         for k in 0..self.n_planes.min(MAX_FACES) {
             let k = k & PLANE_MASK;
-            let pl = self.planes[k];
-            self.weight[k] = T::ZERO;
-            self.extent[k] = T::ZERO;
+            // SAFETY: planes below `n_planes` are written.
+            let pl = unsafe { self.planes.get(k) };
+            self.weight.set(k, T::ZERO);
+            self.extent.set(k, T::ZERO);
             if pl.degree == 0 {
                 continue;
             }
             let (t0, i0) = first[k];
             let (mut t, mut i) = (t0 as usize, i0 as usize);
-            let c = self.centroid[k] * (T::ONE / l);
+            // SAFETY: the cell is not empty, so `finish` wrote the
+            // centroids below `n_planes`.
+            let c = unsafe { self.centroid.get(k) } * (T::ONE / l);
             let (mut w, mut rho2) = (T::ZERO, T::ZERO);
-            let mut pt = self.pos(t);
+            // SAFETY: the walk around a live face (here and in the loop)
+            // visits vertices of the cell, below `n_vert`, and their
+            // planes, below `n_planes`: all written.
+            let mut pt = unsafe { self.pos(t) };
             for _ in 0..pl.degree {
-                let v = self.vert[t & 0xff];
+                // SAFETY: see `pt`.
+                let (v, pu, other) = unsafe {
+                    let v = self.vert.get(t & 0xff);
+                    let u = v.a[next3(i) & 3] as usize;
+                    let other = self.planes.get(v.p[prev3(i) & 3] as usize & PLANE_MASK).n;
+                    (v, self.pos(u), other)
+                };
                 let e = next3(i);
                 let u = v.a[e & 3] as usize;
-                let pu = self.pos(u);
                 // The edge t -> u lies between this face and the face at
                 // corner prev3(i) of t. l (1 + |c|) / sin = sqrt(l^2 (1 +
                 // |c|)^2 / (1 - c^2)).
-                let other = self.planes[v.p[prev3(i) & 3] as usize & PLANE_MASK].n;
                 let cos = pl.n.dot(other).abs();
                 let l2 = (pu - pt).norm_squared();
                 let f = T::ONE + cos;
@@ -289,16 +314,17 @@ impl<T: Real> Cell<T> {
                 t = u;
                 pt = pu;
             }
-            self.weight[k] = w * l;
-            self.extent[k] = rho2.sqrt() * l;
+            self.weight.set(k, w * l);
+            self.extent.set(k, rho2.sqrt() * l);
         }
         self.weights = 1;
     }
 
     pub(super) fn live_planes(&self) -> impl Iterator<Item = (usize, Plane<T>)> + '_ {
-        self.planes
+        // SAFETY: the planes below `n_planes` are written (`init_cube`,
+        // `replace`; `set_empty` and `Cell::new` set `n_planes = 0`).
+        unsafe { self.planes.init(self.n_planes.min(MAX_FACES)) }
             .iter()
-            .take(self.n_planes.min(MAX_FACES))
             .copied()
             .enumerate()
             .filter(|(_, p)| p.degree > 0)
@@ -319,19 +345,26 @@ impl<T: Real> Cell<T> {
                 } else {
                     FaceSource::Wall(p.source as usize - nn)
                 },
-                area: self.area[k & PLANE_MASK],
-                centroid: self.centroid[k & PLANE_MASK],
+                // SAFETY: the cell is valid and not empty (`filter` above),
+                // so `finish` wrote the areas and centroids of the planes
+                // below `n_planes`.
+                area: unsafe { self.area.get(k & PLANE_MASK) },
+                // SAFETY: as `area`.
+                centroid: unsafe { self.centroid.get(k & PLANE_MASK) },
                 normal: p.n,
                 distance: p.h * l,
                 centre_distance: p.d * l,
                 neighbour_radius: p.r * l,
                 edge_weight: if self.weights == 1 {
-                    self.weight[k & PLANE_MASK]
+                    // SAFETY: `weights == 1`: `compute_error_weights` wrote
+                    // the slots below `n_planes`.
+                    unsafe { self.weight.get(k & PLANE_MASK) }
                 } else {
                     T::ZERO
                 },
                 extent: if self.weights == 1 {
-                    self.extent[k & PLANE_MASK]
+                    // SAFETY: as `edge_weight`.
+                    unsafe { self.extent.get(k & PLANE_MASK) }
                 } else {
                     T::ZERO
                 },

@@ -26,7 +26,7 @@
 //!     exactly `d / 2`. `h` may be negative (a large neighbour overlapping a
 //!     small particle): the cell then does not contain the particle centre,
 //!     and may be empty.
-//! - A wall (a [`Wall`] of [`crate::geometry`]: a point and a normal
+//! - A wall (a [`Wall`](crate::geometry::Wall) of [`crate::geometry`]: a point and a normal
 //!   pointing into the particle side) gives the half-space on the side its
 //!   normal points into; its plane is the wall plane itself.
 //! - The starting cube has half-width `L` (the `cutoff`), centred on the
@@ -93,22 +93,19 @@
 //!   are scanned again for the next 256 beyond them that can still reach
 //!   the cell, and so on (one more pass over the inputs per batch).
 //!
-//! Exceeding a capacity gives [`Error::Capacity`].
+//! Exceeding a capacity gives [`Error::Capacity`](crate::error::Error::Capacity).
 
-use crate::error::{finite_vec, non_negative, positive, Error};
-use crate::geometry::Wall;
 use crate::real::Real;
 use crate::vector::Vec3;
+use core::mem::MaybeUninit;
 
+mod build;
 mod candidates;
 mod clip;
 mod measure;
 #[cfg(test)]
 #[allow(clippy::needless_range_loop)] // pairs (i, j) read clearer by index
 pub(crate) mod tests;
-
-use candidates::{Cand, Inputs, Key};
-use clip::Edge;
 
 /// Most faces a cell can have at any stage of its construction.
 pub const MAX_FACES: usize = 128;
@@ -257,6 +254,51 @@ impl Vertex {
     }
 }
 
+#[derive(Clone, Copy, Debug, Default)]
+struct Edge<T> {
+    /// Position of the new vertex on this edge.
+    pos: Vec3<T>,
+    /// The edge is `x -> y` in the removed vertex.
+    x: u8,
+    y: u8,
+    /// The kept vertex across the edge, and its corner facing the edge.
+    kept: u8,
+    kept_corner: u8,
+    /// Where the new vertex goes.
+    slot: u8,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Key<T> {
+    /// The candidate's key, copied for a compact sort.
+    key: T,
+    /// Index of the plane in `Cell::cand`.
+    slot: u8,
+}
+
+/// A candidate half-space, as little computed as sorting needs: the
+/// plane itself ([`Cand::plane`]) is made only for the candidates that are
+/// tried.
+#[derive(Clone, Copy, Debug, Default)]
+struct Cand<T> {
+    /// Neighbour: centre relative to the particle (units of L). Wall: unit
+    /// outward normal.
+    v: Vec3<T>,
+    /// Neighbour: `|v|^2`. Wall: the plane offset h.
+    a: T,
+    /// Neighbour: `R_p^2 - R_q^2` (radical) or 0, units of L^2.
+    shift: T,
+    /// Neighbour radius (units of L); 0 for a wall.
+    r: T,
+    /// Sort key `h |h|`: increasing with the plane offset h, and computed
+    /// without a square root.
+    key: T,
+    /// Input index (neighbours, then walls).
+    source: u16,
+    /// 1 for a wall.
+    wall: u8,
+}
+
 /// `max` and `min` for values known not to be NaN: one `maxsd`/`minsd`,
 /// which the branch-free scans over all vertices need ([`Real::max`] also
 /// handles NaN, at the cost of a second comparison).
@@ -296,6 +338,84 @@ fn prev3(i: usize) -> usize {
     }
 }
 
+/// `N` values of a plain type, each written before it is read: the arrays
+/// of a [`Cell`], left uninitialised by [`Cell::new`] and
+/// [`Cell::in_workspace`] (so that a cell needs no 55 KB of zeros and host
+/// memory of any content can hold one). Writing is safe; reading a slot
+/// is `unsafe` and each read says which write came before it.
+struct Slots<E, const N: usize>([MaybeUninit<E>; N]);
+
+impl<E: Copy, const N: usize> Clone for Slots<E, N> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<E: Copy, const N: usize> Copy for Slots<E, N> {}
+
+impl<E: Copy, const N: usize> Slots<E, N> {
+    /// Writes slot `i` (`i < N`, which the callers' masks and `u8` indices
+    /// make evident to the optimiser).
+    #[inline(always)]
+    fn set(&mut self, i: usize, value: E) {
+        self.0[i] = MaybeUninit::new(value);
+    }
+
+    /// Reads slot `i`.
+    ///
+    /// # Safety
+    /// Slot `i` was written (by [`Slots::set`], [`Slots::get_mut`] of a
+    /// written slot or [`Slots::uninit_mut`]) since the storage was made.
+    #[inline(always)]
+    unsafe fn get(&self, i: usize) -> E {
+        // SAFETY: slot `i` is initialised (the caller's guarantee).
+        unsafe { self.0[i].assume_init() }
+    }
+
+    /// Slot `i`, to change it in place.
+    ///
+    /// # Safety
+    /// As [`Slots::get`].
+    #[inline(always)]
+    unsafe fn get_mut(&mut self, i: usize) -> &mut E {
+        // SAFETY: slot `i` is initialised (the caller's guarantee).
+        unsafe { self.0[i].assume_init_mut() }
+    }
+
+    /// The first `n` slots (at most `N`).
+    ///
+    /// # Safety
+    /// Every slot below `n.min(N)` was written, as for [`Slots::get`].
+    #[inline(always)]
+    unsafe fn init(&self, n: usize) -> &[E] {
+        let head = &self.0[..n.min(N)];
+        // SAFETY: `MaybeUninit<E>` has the layout of `E`, so the slice
+        // cast keeps length and alignment; every element is initialised
+        // (the caller's guarantee), and the borrow of `self` bounds the
+        // lifetime.
+        unsafe { &*(head as *const [MaybeUninit<E>] as *const [E]) }
+    }
+
+    /// Every slot.
+    ///
+    /// # Safety
+    /// Every slot was written, as for [`Slots::get`].
+    #[inline(always)]
+    unsafe fn all_mut(&mut self) -> &mut [E; N] {
+        // SAFETY: `MaybeUninit<E>` has the layout of `E`, so the arrays
+        // have one layout; every element is initialised (the caller's
+        // guarantee), and values written through the result are
+        // initialised too.
+        unsafe { &mut *(&mut self.0 as *mut [MaybeUninit<E>; N] as *mut [E; N]) }
+    }
+
+    /// Every slot, for writing.
+    #[inline(always)]
+    fn uninit_mut(&mut self) -> &mut [MaybeUninit<E>; N] {
+        &mut self.0
+    }
+}
+
 /// The cell of one particle, with the storage its construction needs.
 ///
 /// A `Cell` is a plain value of fixed size (57 KB in f64, 30 KB in f32) that the caller owns and reuses for any number of particles: build
@@ -303,11 +423,11 @@ fn prev3(i: usize) -> usize {
 /// particle and read the results until the next call. Nothing is
 /// allocated.
 ///
-/// Every field is an integer or a float (flags are `u8`, the tessellation
-/// a `u32`), so any bit pattern is a valid `Cell`, and a computation writes
-/// every field it later reads: the C ABI uses host memory of any content
-/// as a `Cell` without initialising it.
-#[derive(Clone)]
+/// The arrays of the polyhedron and of its construction (all but about
+/// 1 KB of it) are [`Slots`], storage that a computation writes before it
+/// reads: [`Cell::new`] leaves them uninitialised, and
+/// [`Cell::in_workspace`] makes a `Cell` in storage of any content (the C
+/// workspace) by writing only the rest.
 pub struct Cell<T> {
     valid: u8,
     empty: u8,
@@ -337,31 +457,47 @@ pub struct Cell<T> {
     n_planes: usize,
     n_live: usize,
     n_free: usize,
-    vert: [Vertex; SLOTS],
-    px: [T; SLOTS],
-    py: [T; SLOTS],
-    pz: [T; SLOTS],
+    /// Vertices `..n_vert` (written by `init_cube` and `replace`).
+    vert: Slots<Vertex, SLOTS>,
+    px: Slots<T, SLOTS>,
+    py: Slots<T, SLOTS>,
+    pz: Slots<T, SLOTS>,
     /// The vertex farthest from the centre, at `sqrt(r2max)`.
     far: usize,
-    /// Indexed by `u8 & PLANE_MASK` (`n_planes <= MAX_FACES`).
-    planes: [Plane<T>; MAX_FACES],
+    /// Indexed by `u8 & PLANE_MASK` (`n_planes <= MAX_FACES`); slots
+    /// `..n_planes` written (by `init_cube` and `replace`).
+    planes: Slots<Plane<T>, MAX_FACES>,
     free: [u8; MAX_FACES],
-    area: [T; MAX_FACES],
-    centroid: [Vec3<T>; MAX_FACES],
+    /// Slots `..n_planes` written by `finish`.
+    area: Slots<T, MAX_FACES>,
+    centroid: Slots<Vec3<T>, MAX_FACES>,
     /// Error weights of the linearisation ([`Cell::compute_error_weights`]),
     /// valid when `weights == 1`.
     weights: u8,
-    weight: [T; MAX_FACES],
-    extent: [T; MAX_FACES],
+    /// Slots `..n_planes` written by `compute_error_weights`.
+    weight: Slots<T, MAX_FACES>,
+    extent: Slots<T, MAX_FACES>,
     // Scratch of one cut.
-    s: [T; SLOTS],
+    /// Signed distances (or squared radii) of vertices `..n_vert`,
+    /// written by `cut` (or `bounds`) before they are read.
+    s: Slots<T, SLOTS>,
     mark: [u8; SLOTS],
     list: [u8; SLOTS],
     queue: [u8; SLOTS],
-    edges: [Edge<T>; SLOTS],
-    order: [Key<T>; MAX_SORTED],
-    sorted: [Key<T>; MAX_SORTED],
-    cand: [Cand<T>; MAX_SORTED],
+    /// New vertices `..l` of a cut, written by `walk`.
+    edges: Slots<Edge<T>, SLOTS>,
+    /// Candidates `..len` of `gather`, and their keys (`order`; sorted into
+    /// `sorted` by `clip_sorted`).
+    order: Slots<Key<T>, MAX_SORTED>,
+    sorted: Slots<Key<T>, MAX_SORTED>,
+    cand: Slots<Cand<T>, MAX_SORTED>,
+}
+
+impl<T: Real> Clone for Cell<T> {
+    fn clone(&self) -> Self {
+        // Every field is `Copy`; the unwritten slots stay unwritten.
+        Self { ..*self }
+    }
 }
 
 impl<T: Real> Default for Cell<T> {
@@ -381,49 +517,79 @@ impl<T: Real> core::fmt::Debug for Cell<T> {
 }
 
 impl<T: Real> Cell<T> {
-    /// An empty cell with all storage zeroed. Large: keep it and reuse it.
+    /// An empty cell, its [`Slots`] left uninitialised. Large: keep it and
+    /// reuse it.
     #[must_use]
     pub fn new() -> Self {
-        Self {
-            valid: 0,
-            empty: 1,
-            radical: 0,
-            centre: Vec3::ZERO,
-            radius: T::ZERO,
-            scale: T::ONE,
-            cutoff: T::ONE,
-            coarse: 0,
-            volume: T::ZERO,
-            surface: T::ZERO,
-            r2max: T::ZERO,
-            emptied_at: T::ZERO,
-            bound: 0,
-            degenerate: 0,
-            n_inputs_neighbours: 0,
-            n_vert: 0,
-            n_planes: 0,
-            n_live: 0,
-            n_free: 0,
-            vert: [Vertex::default(); SLOTS],
-            px: [T::ZERO; SLOTS],
-            py: [T::ZERO; SLOTS],
-            pz: [T::ZERO; SLOTS],
-            far: 0,
-            planes: [Plane::default(); MAX_FACES],
-            free: [0; MAX_FACES],
-            area: [T::ZERO; MAX_FACES],
-            centroid: [Vec3::ZERO; MAX_FACES],
-            weights: 0,
-            weight: [T::ZERO; MAX_FACES],
-            extent: [T::ZERO; MAX_FACES],
-            s: [T::ZERO; SLOTS],
-            mark: [KEPT; SLOTS],
-            list: [0; SLOTS],
-            queue: [0; SLOTS],
-            edges: [Edge::default(); SLOTS],
-            order: [Key::default(); MAX_SORTED],
-            sorted: [Key::default(); MAX_SORTED],
-            cand: [Cand::default(); MAX_SORTED],
+        let mut slot = MaybeUninit::uninit();
+        Self::in_workspace(&mut slot);
+        // SAFETY: `in_workspace` wrote every field that is not `Slots`, and
+        // `Slots` (arrays of `MaybeUninit`) need no initialisation.
+        unsafe { slot.assume_init() }
+    }
+
+    /// Makes an empty cell in `slot`, storage of any content (uninitialised
+    /// included, e.g. a C host's workspace), and returns it. Only the
+    /// fields outside the [`Slots`] (about 1 KB) are written, in place;
+    /// the cell is then ready for [`Cell::compute`].
+    #[inline]
+    pub fn in_workspace(slot: &mut MaybeUninit<Self>) -> &mut Self {
+        /// Writes the listed fields of `*$p` and checks, by a pattern that
+        /// names every field, that the two lists together are all of
+        /// `Cell`'s fields: a field added to `Cell` does not compile until
+        /// it is listed, written or as `Slots`.
+        macro_rules! fields {
+            ($p:ident; write { $($f:ident: $v:expr),* $(,)? } slots { $($g:ident),* $(,)? }) => {
+                $( (&raw mut (*$p).$f).write($v); )*
+                #[allow(dead_code)]
+                fn every_field_listed<T>(c: &Cell<T>) {
+                    let Cell { $($f: _,)* $($g: _,)* } = c;
+                }
+            };
+        }
+        let p = slot.as_mut_ptr();
+        // SAFETY: `p` comes from a `&mut MaybeUninit<Self>`: valid for
+        // writes, aligned and unaliased. Each write goes to one field
+        // through a raw place (no reference to uninitialised memory is
+        // made); afterwards every field that is not `Slots` is written
+        // (the pattern in `fields!` checks the list against the struct),
+        // and `Slots` need no initialisation, so the memory holds a valid
+        // `Cell`, to which the returned borrow of `slot` refers.
+        unsafe {
+            fields! { p;
+                write {
+                    valid: 0,
+                    empty: 1,
+                    radical: 0,
+                    centre: Vec3::ZERO,
+                    radius: T::ZERO,
+                    scale: T::ONE,
+                    cutoff: T::ONE,
+                    coarse: 0,
+                    volume: T::ZERO,
+                    surface: T::ZERO,
+                    r2max: T::ZERO,
+                    emptied_at: T::ZERO,
+                    bound: 0,
+                    degenerate: 0,
+                    n_inputs_neighbours: 0,
+                    n_vert: 0,
+                    n_planes: 0,
+                    n_live: 0,
+                    n_free: 0,
+                    far: 0,
+                    free: [0; MAX_FACES],
+                    weights: 0,
+                    mark: [KEPT; SLOTS],
+                    list: [0; SLOTS],
+                    queue: [0; SLOTS],
+                }
+                slots {
+                    vert, px, py, pz, planes, area, centroid, weight, extent, s, edges, order,
+                    sorted, cand,
+                }
+            }
+            slot.assume_init_mut()
         }
     }
 
@@ -440,227 +606,5 @@ impl<T: Real> Cell<T> {
     #[must_use]
     pub fn tolerance(&self) -> T {
         Self::tol() * self.scale
-    }
-
-    /// Computes the cell of the particle at `centre` with radius `radius`
-    /// from its neighbours (centres `centres[k]`, radii `radii[k]`) and
-    /// `walls`.
-    ///
-    /// - `tessellation`: bisector or radical planes (see the module docs).
-    /// - `centre` (m), `radius` (m, >= 0; used only by
-    ///   [`Tessellation::Radical`]).
-    /// - `centres`, `radii`: the neighbours, in any order, duplicates and
-    ///   the particle itself allowed. `radii` must have the length of
-    ///   `centres`, or be empty in [`Tessellation::Voronoi`].
-    /// - `walls`: plane walls; the cell lies on the side their normals
-    ///   point into. The normals need not be unit vectors.
-    /// - `cutoff` (m, > 0): the host's promise that every particle whose
-    ///   centre lies within `cutoff` of `centre` is listed. It sets the
-    ///   starting cube (half-width `cutoff`), the unit of the internal
-    ///   coordinates and the tolerance, and is what [`Cell::is_complete`]
-    ///   compares with. Choose it near the security distance (about
-    ///   `3 R` in a dense monodisperse packing): with a cutoff more than 16
-    ///   times the cell's largest vertex distance the cell is built again in
-    ///   its own units (about twice the work).
-    ///
-    /// Errors: [`Error::NonFinite`] for any non-finite input,
-    /// [`Error::OutOfDomain`] for a negative radius, a cutoff <= 0 or so
-    /// large that the starting cube's volume could overflow (`(8 cutoff)^3`
-    /// beyond the range of `T`: above 8.7e11 m in f32, 7.0e101 m in f64),
-    /// a zero wall normal, [`Error::Inconsistent`] for mismatched lengths,
-    /// [`Error::Capacity`] beyond [`MAX_INPUTS`] inputs or [`MAX_FACES`]
-    /// faces. After an error the cell is empty (volume 0, no faces).
-    #[allow(clippy::too_many_arguments)]
-    pub fn compute(
-        &mut self,
-        tessellation: Tessellation,
-        centre: Vec3<T>,
-        radius: T,
-        centres: &[Vec3<T>],
-        radii: &[T],
-        walls: &[Wall<T>],
-        cutoff: T,
-    ) -> Result<(), Error> {
-        let n = centres.len();
-        if radii.len() != n && !(radii.is_empty() && tessellation == Tessellation::Voronoi) {
-            self.valid = 0;
-            return Err(Error::Inconsistent);
-        }
-        self.compute_with(
-            tessellation,
-            centre,
-            radius,
-            n,
-            |k| {
-                let c = *centres.get(k)?;
-                Some((c, radii.get(k).copied().unwrap_or(T::ZERO)))
-            },
-            walls,
-            cutoff,
-        )
-    }
-
-    /// As [`Cell::compute`], with the neighbours read through
-    /// `neighbour(k)` for `k < count`, which returns the centre and radius
-    /// of neighbour `k`, or `None` (giving [`Error::Inconsistent`]), e.g. to
-    /// read the host's global arrays through an index list. It is called
-    /// once or twice per neighbour and pass (more passes: beyond 256
-    /// candidates, and for a cell rebuilt in its own units).
-    #[allow(clippy::too_many_arguments)]
-    pub fn compute_with<F>(
-        &mut self,
-        tessellation: Tessellation,
-        centre: Vec3<T>,
-        radius: T,
-        count: usize,
-        neighbour: F,
-        walls: &[Wall<T>],
-        cutoff: T,
-    ) -> Result<(), Error>
-    where
-        F: Fn(usize) -> Option<(Vec3<T>, T)>,
-    {
-        self.valid = 0;
-        let r = self.build(
-            tessellation,
-            centre,
-            radius,
-            count,
-            neighbour,
-            walls,
-            cutoff,
-        );
-        match r {
-            Ok(()) => {
-                self.valid = 1;
-                Ok(())
-            }
-            Err(e) => Err(e),
-        }
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn build<F>(
-        &mut self,
-        tessellation: Tessellation,
-        centre: Vec3<T>,
-        radius: T,
-        count: usize,
-        neighbour: F,
-        walls: &[Wall<T>],
-        cutoff: T,
-    ) -> Result<(), Error>
-    where
-        F: Fn(usize) -> Option<(Vec3<T>, T)>,
-    {
-        finite_vec(centre)?;
-        non_negative(radius)?;
-        positive(cutoff)?;
-        // A cutoff whose starting cube's volume (or the error floor of the
-        // linearised volume, below 60 cutoff^3) would overflow: (8
-        // cutoff)^3 finite, up to 8.7e11 m in f32, 7.0e101 m in f64.
-        let cube = cutoff * cutoff * cutoff * T::c(512.0);
-        if cutoff < T::MIN_POSITIVE || !cube.is_finite() {
-            return Err(Error::OutOfDomain);
-        }
-        let total = count.checked_add(walls.len()).ok_or(Error::Capacity)?;
-        if total > MAX_INPUTS {
-            return Err(Error::Capacity);
-        }
-        let mut inputs = Inputs {
-            tessellation,
-            centre,
-            radius,
-            inv: T::ONE / cutoff,
-            count,
-            neighbour,
-            walls,
-            unresolved: core::cell::Cell::new(false),
-        };
-        self.radical = (tessellation == Tessellation::Radical) as u32;
-        self.centre = centre;
-        self.radius = radius;
-        self.cutoff = cutoff;
-        self.coarse = 0;
-        self.n_inputs_neighbours = count;
-        // The cell in units of the cutoff; when it comes out much smaller
-        // than the cutoff, again in units of its own size (so that the
-        // tolerance is relative to the cell), until it is not. A rescaled
-        // cell whose starting cube survives means that the coarser pass was
-        // wrong by more than its margin: the coarser cell is kept and
-        // reported incomplete.
-        let mut unit = cutoff;
-        let mut coarser = cutoff;
-        let mut coarse = true;
-        for pass in 0..MAX_PASSES {
-            self.clip(&mut inputs, unit, total)?;
-            if self.empty == 0 && self.bound != 0 && pass > 0 {
-                self.clip(&mut inputs, coarser, total)?;
-                break;
-            }
-            if self.empty == 0 && self.bound != 0 {
-                coarse = false;
-                break;
-            }
-            // An empty cell is trusted unless the plane that emptied it lies
-            // far nearer to the centre than the starting cube (in these
-            // units the emptiness is then rounding): then it is computed
-            // again in units of that distance.
-            let r = if self.empty != 0 {
-                self.emptied_at
-            } else {
-                self.r2max.sqrt()
-            };
-            if r * T::c(RESCALE) >= T::ONE {
-                coarse = false;
-                break;
-            }
-            // The cell lies within r of the centre up to the rounding of
-            // this pass (a few eps in these units): a cube of half-width
-            // 2 r plus 16 tolerances holds it.
-            let next = unit * (r * T::TWO + T::c(16.0) * Self::tol());
-            if next < T::MIN_POSITIVE || !next.is_finite() {
-                break;
-            }
-            coarser = unit;
-            unit = next;
-        }
-        self.coarse = (coarse || inputs.unresolved.get()) as u8;
-        Ok(())
-    }
-
-    /// One construction of the cell with the starting cube of half-width
-    /// `unit`, which is also the length unit: every input validated, the
-    /// candidates that can reach the cube clipped nearest first.
-    fn clip<F>(&mut self, inputs: &mut Inputs<'_, T, F>, unit: T, total: usize) -> Result<(), Error>
-    where
-        F: Fn(usize) -> Option<(Vec3<T>, T)>,
-    {
-        inputs.inv = T::ONE / unit;
-        inputs.unresolved.set(false);
-        self.scale = unit;
-        self.degenerate = 0;
-        self.weights = 0;
-        self.init_cube();
-        // The nearest MAX_SORTED candidates, clipped in order; when there
-        // were more, the next MAX_SORTED beyond the farthest clipped, and
-        // so on, until no plane can reach the cell: every plane is tried in
-        // the same total order whatever the length and order of the lists.
-        let (mut len, mut overflow) = self.gather(inputs, total, None)?;
-        loop {
-            let exhausted = self.clip_sorted(len)?;
-            if !(exhausted && overflow) || self.empty != 0 {
-                break;
-            }
-            let after = self.cand[self.order[MAX_SORTED - 1].slot as usize];
-            (len, overflow) = self.gather(inputs, total, Some(after))?;
-            if len == 0 {
-                break;
-            }
-        }
-        if self.empty == 0 {
-            self.finish();
-        }
-        Ok(())
     }
 }

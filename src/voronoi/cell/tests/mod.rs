@@ -6,6 +6,8 @@ mod robustness;
 mod shapes;
 
 use super::*;
+use crate::error::Error;
+use crate::geometry::Wall;
 use std::vec::Vec;
 
 /// splitmix64: a deterministic generator for test inputs.
@@ -56,13 +58,16 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 fn check_topology<T: Real>(cell: &Cell<T>) {
     let n = cell.n_vert;
     let mut deg = [0u16; SLOTS];
+    // SAFETY: the vertices below `n_vert` and the planes below `n_planes`
+    // of a computed cell are written.
+    let (vert, planes) = unsafe { (cell.vert.init(n), cell.planes.init(cell.n_planes)) };
     for t in 0..n {
-        let v = cell.vert[t];
+        let v = vert[t];
         for i in 0..3 {
             deg[v.p[i] as usize] += 1;
             let u = v.a[i] as usize;
             assert!(u < n, "dangling edge");
-            let w = cell.vert[u];
+            let w = vert[u];
             let (x, y) = (v.p[next3(i)], v.p[prev3(i)]);
             let back = (0..3)
                 .filter(|&j| w.a[j] as usize == t && w.p[next3(j)] == y && w.p[prev3(j)] == x);
@@ -72,7 +77,7 @@ fn check_topology<T: Real>(cell: &Cell<T>) {
             assert_eq!(w.back(j), i, "back corner of the back corner");
         }
     }
-    for (k, p) in cell.planes.iter().take(cell.n_planes).enumerate() {
+    for (k, p) in planes.iter().enumerate() {
         assert_eq!(p.degree, deg[k], "degree of plane {k}");
     }
 }

@@ -257,12 +257,13 @@ fn inconsistent_classification_is_repaired() {
         degree: 0,
         corners: 0,
     };
-    for (t, s) in cell.s.iter_mut().take(8).enumerate() {
-        *s = match t {
+    for t in 0..8 {
+        let s = match t {
             0 => -1.0,
             7 => -0.5,
             _ => 1e-3 * (t as f64),
         };
+        cell.s.set(t, s);
     }
     cell.apply(&pl, 6).unwrap();
     assert_eq!(cell.degenerate_cuts(), 0);
