@@ -368,7 +368,8 @@ impl<E: Copy, const N: usize> Slots<E, N> {
     /// written slot or [`Slots::uninit_mut`]) since the storage was made.
     #[inline(always)]
     unsafe fn get(&self, i: usize) -> E {
-        // SAFETY: slot `i` is initialised (the caller's guarantee).
+        // SAFETY: the caller guarantees that slot `i` was written, so
+        // `self.0[i]` holds an initialised `E`.
         unsafe { self.0[i].assume_init() }
     }
 
@@ -378,7 +379,9 @@ impl<E: Copy, const N: usize> Slots<E, N> {
     /// As [`Slots::get`].
     #[inline(always)]
     unsafe fn get_mut(&mut self, i: usize) -> &mut E {
-        // SAFETY: slot `i` is initialised (the caller's guarantee).
+        // SAFETY: the caller guarantees that slot `i` was written, so
+        // `self.0[i]` holds an initialised `E`; what is written through the
+        // result is an `E` too.
         unsafe { self.0[i].assume_init_mut() }
     }
 
@@ -424,7 +427,7 @@ impl<E: Copy, const N: usize> Slots<E, N> {
 /// allocated.
 ///
 /// The arrays of the polyhedron and of its construction (all but about
-/// 1 KB of it) are [`Slots`], storage that a computation writes before it
+/// 1 KB of it) are storage that a computation writes before it
 /// reads: [`Cell::new`] leaves them uninitialised, and
 /// [`Cell::in_workspace`] makes a `Cell` in storage of any content (the C
 /// workspace) by writing only the rest.
@@ -517,8 +520,8 @@ impl<T: Real> core::fmt::Debug for Cell<T> {
 }
 
 impl<T: Real> Cell<T> {
-    /// An empty cell, its [`Slots`] left uninitialised. Large: keep it and
-    /// reuse it.
+    /// An empty cell, its arrays left uninitialised (they are written
+    /// before they are read). Large: keep it and reuse it.
     #[must_use]
     pub fn new() -> Self {
         let mut slot = MaybeUninit::uninit();
@@ -530,7 +533,7 @@ impl<T: Real> Cell<T> {
 
     /// Makes an empty cell in `slot`, storage of any content (uninitialised
     /// included, e.g. a C host's workspace), and returns it. Only the
-    /// fields outside the [`Slots`] (about 1 KB) are written, in place;
+    /// fields outside the arrays (about 1 KB) are written, in place;
     /// the cell is then ready for [`Cell::compute`].
     #[inline]
     pub fn in_workspace(slot: &mut MaybeUninit<Self>) -> &mut Self {
