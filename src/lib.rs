@@ -55,6 +55,11 @@
 //!
 #![no_std]
 #![deny(missing_docs)]
+// Every `unsafe` block with a `// SAFETY:` comment, and no implicit unsafe
+// block in an `unsafe fn` (the workspace's `[workspace.lints]`, set here for
+// the library only: see the root Cargo.toml).
+#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(clippy::undocumented_unsafe_blocks)]
 
 // Unit tests only (they use `std::vec!`). Not for the `std` feature: with
 // `std` loaded, a math method called on a concrete `f64` would resolve to
@@ -80,6 +85,8 @@ pub mod rolling;
 pub mod tangential;
 pub mod truncated_sphere;
 pub mod vector;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod voronoi;
 
 // The README's Rust example, compiled and run as a doctest.

@@ -20,7 +20,11 @@ extern "C" {
 /// linked).
 #[panic_handler]
 fn panic(_info: &core::panic::PanicInfo<'_>) -> ! {
-    // SAFETY: `abort` takes no argument and never returns.
+    // SAFETY: `abort` is the C library's `void abort(void)` (ISO C99
+    // 7.20.4.1), declared above with its C signature: no argument, so no
+    // pointer or value to be valid, and it does not return (`-> !`), so no
+    // Rust state is observed after it. Callable in any state of the process,
+    // including from the handler of a panic.
     unsafe { abort() }
 }
 
@@ -43,6 +47,8 @@ core::arch::global_asm!(
 /// The body behind `rust_eh_personality`: aborts if ever reached.
 #[cfg(not(any(target_vendor = "apple", target_os = "windows")))]
 extern "C" fn personality_stub() -> ! {
-    // SAFETY: `abort` takes no argument and never returns.
+    // SAFETY: the same `abort` of the C library as in `panic` above: no
+    // argument and no return, hence nothing for the caller (an unwinder
+    // that never runs with `panic = "abort"`) to keep valid.
     unsafe { abort() }
 }

@@ -191,7 +191,12 @@ impl<T: Precision> Set<T> {
             .zip(self.histories.iter_mut())
             .zip(self.out.iter_mut())
         {
-            // SAFETY: valid references.
+            // SAFETY: every pointer comes from a reference: `m` the prepared
+            // model, `&p.0` and `&p.1` the two particles of this pair, `h`
+            // and `o` this contact's elements of `self.histories` and
+            // `self.out` (from `iter_mut`, so distinct and exclusive); each
+            // is non-NULL, aligned and valid for one value, the condition of
+            // `Precision::call`.
             let s = unsafe { T::call(m, &p.0, &p.1, dt, h, o) };
             failed += usize::from(s != Status::Ok);
         }
@@ -203,7 +208,13 @@ impl<T: Precision> Set<T> {
     pub fn c_batch(&mut self, m: &T::Prepared, dt: T) -> Status {
         let (i, j) = (self.i.view(), self.j.view());
         let mut bad = usize::MAX;
-        // SAFETY: every array holds `len()` elements.
+        // SAFETY: `m` and `&mut bad` are references. `i` and `j` are views
+        // of `self.i` and `self.j`, whose five `Vec`s each hold `len()`
+        // elements (`Soa::new` maps the `len()` pairs), borrowed by `self`
+        // for the call; `self.histories` and `self.out` hold `len()`
+        // elements too (`Set::new`), are separate allocations, so they
+        // overlap nothing, and are borrowed mutably through `&mut self`:
+        // the condition of `Precision::batch` with `n = len()`.
         unsafe {
             T::batch(
                 m,
@@ -222,7 +233,12 @@ impl<T: Precision> Set<T> {
     #[inline]
     pub fn floor(&mut self, f: FloorFn<T>, p: &FloorParams<T>, dt: T) -> usize {
         let (i, j) = (self.i.view(), self.j.view());
-        // SAFETY: every array holds `len()` elements.
+        // SAFETY: a floor (perf/c/floor.h) reads `*p`, elements `0..n` of
+        // the five arrays of `*i` and `*j` and of the histories, and writes
+        // elements `0..n` of the histories and `out`. `p` is a reference;
+        // the arrays of `self.i`, `self.j`, `self.histories` and `self.out`
+        // each hold `len()` elements (`Set::new`), the last two separate
+        // allocations borrowed mutably through `&mut self`; `n = len()`.
         unsafe {
             f(
                 p,

@@ -299,7 +299,8 @@ pub trait Precision: Real {
     /// `dc_model_evaluate_pair[_f32]`.
     ///
     /// # Safety
-    /// As the C function.
+    /// As the C function: each pointer NULL or valid and aligned for one
+    /// value.
     unsafe fn call(
         m: *const Self::Prepared,
         i: *const Particle<Self>,
@@ -311,7 +312,9 @@ pub trait Precision: Real {
     /// `dc_model_evaluate_pairs[_f32]`.
     ///
     /// # Safety
-    /// As the C function.
+    /// As the C function: `m`, `i`, `j`, `bad` NULL or valid for one value;
+    /// the arrays of `*i` and `*j`, `h` and `out` valid for `n` elements,
+    /// `h` and `out` overlapping neither each other nor an input.
     #[allow(clippy::too_many_arguments)]
     unsafe fn batch(
         m: *const Self::Prepared,
@@ -332,6 +335,10 @@ impl Precision for f64 {
     const NAME: &'static str = "f64";
     fn prepare(spec: &ModelSpec<f64>) -> ModelF64 {
         let mut m = ModelF64 { opaque: [0; 64] };
+        // SAFETY: `spec` is a reference (valid, aligned `dc_model_spec`),
+        // `&mut m` a local `dc_model` the call may overwrite, and
+        // `bad_field` NULL, which `dc_model_prepare` accepts (the header:
+        // written only "if `bad_field` is not NULL").
         let s = unsafe { dc_model_prepare(spec, &mut m, core::ptr::null_mut()) };
         assert_eq!(s, Status::Ok);
         m
@@ -344,6 +351,10 @@ impl Precision for f64 {
         h: *mut ContactHistory<f64>,
         out: *mut ContactForces<f64>,
     ) -> Status {
+        // SAFETY: `m`, `i`, `j`, `h` and `out` are NULL or valid and aligned
+        // for one value each: the `# Safety` condition of `Precision::call`,
+        // which is `dc_model_evaluate_pair`'s own (include/demcontact.h),
+        // so it holds for this call; the function checks NULL itself.
         unsafe { dc_model_evaluate_pair(m, i, j, dt, h, out) }
     }
     unsafe fn batch(
@@ -356,6 +367,11 @@ impl Precision for f64 {
         out: *mut ContactForces<f64>,
         bad: *mut usize,
     ) -> Status {
+        // SAFETY: `m`, `i`, `j` and `bad` NULL or valid for one value, and
+        // the five arrays of `*i` and `*j`, `h` and `out` valid for `n`
+        // elements, `h` and `out` not overlapping the rest: the `# Safety`
+        // condition of `Precision::batch`, which is
+        // `dc_model_evaluate_pairs`'s own (include/demcontact.h).
         unsafe { dc_model_evaluate_pairs(m, i, j, n, dt, h, out, bad) }
     }
     fn floor_fn(law: Law, checked: bool) -> FloorFn<f64> {
@@ -379,6 +395,9 @@ impl Precision for f32 {
     const NAME: &'static str = "f32";
     fn prepare(spec: &ModelSpec<f32>) -> ModelF32 {
         let mut m = ModelF32 { opaque: [0; 64] };
+        // SAFETY: as for f64: `spec` a reference, `&mut m` a local
+        // `dc_model_f32`, `bad_field` NULL, accepted by
+        // `dc_model_prepare_f32`.
         let s = unsafe { dc_model_prepare_f32(spec, &mut m, core::ptr::null_mut()) };
         assert_eq!(s, Status::Ok);
         m
@@ -391,6 +410,9 @@ impl Precision for f32 {
         h: *mut ContactHistory<f32>,
         out: *mut ContactForces<f32>,
     ) -> Status {
+        // SAFETY: `m`, `i`, `j`, `h` and `out` are NULL or valid and aligned
+        // for one value each: the `# Safety` condition of `Precision::call`,
+        // which is `dc_model_evaluate_pair_f32`'s own.
         unsafe { dc_model_evaluate_pair_f32(m, i, j, dt, h, out) }
     }
     unsafe fn batch(
@@ -403,6 +425,9 @@ impl Precision for f32 {
         out: *mut ContactForces<f32>,
         bad: *mut usize,
     ) -> Status {
+        // SAFETY: as for f64: the pointers and `n`-element arrays that the
+        // `# Safety` condition of `Precision::batch` promises are what
+        // `dc_model_evaluate_pairs_f32` requires.
         unsafe { dc_model_evaluate_pairs_f32(m, i, j, n, dt, h, out, bad) }
     }
     fn floor_fn(law: Law, checked: bool) -> FloorFn<f32> {

@@ -221,15 +221,28 @@ impl<T: Precision> Packing<T> {
     pub fn step_kernel(&mut self, m: &T::Prepared, dt: T) -> bool {
         self.step(|i, j, n, h, o| {
             let mut bad = 0;
-            // SAFETY: the chunk arrays hold at least `n` elements.
+            // SAFETY: `step` passes `i` and `j` views of `self.gi` and
+            // `self.gj` (five `Vec`s of `CHUNK` elements each, built in
+            // `new`), `h` the chunk of `self.histories` and `o` the start of
+            // `self.out` (`CHUNK` elements), with `n` the chunk's length, at
+            // most `CHUNK` and equal to the histories chunk's length; `out`
+            // and the histories are separate allocations from each other
+            // and from the gathered arrays. `m` and `&mut bad` are
+            // references. That is the condition of `Precision::batch`.
             unsafe { T::batch(m, i, j, n, dt, h, o, &mut bad) == Status::Ok }
         })
     }
 
     /// One host step with a hand-written floor.
     pub fn step_floor(&mut self, f: FloorFn<T>, p: &FloorParams<T>, dt: T) -> bool {
-        // SAFETY: the chunk arrays hold at least `n` elements.
-        self.step(|i, j, n, h, o| unsafe { f(p, i, j, n, dt, h, o) == n })
+        self.step(|i, j, n, h, o| {
+            // SAFETY: as in `step_kernel`: `i` and `j` view arrays of
+            // `CHUNK >= n` elements, `h` holds the chunk's `n` histories and
+            // `o` `CHUNK` outputs, none overlapping; `p` is a reference. A
+            // floor (perf/c/floor.h) reads `*p` and elements `0..n` of the
+            // arrays and writes elements `0..n` of `h` and `o`.
+            unsafe { f(p, i, j, n, dt, h, o) == n }
+        })
     }
 }
 

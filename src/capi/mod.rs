@@ -11,12 +11,26 @@
 //! `#[repr(C)]` types; cbindgen names them `dc_vec3`, `dc_particle`, ... (and
 //! `..._f32`), see `cbindgen.toml`.
 
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod batch;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod calibration;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod classic_laws;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod geometry;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod model;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod truncated_sphere;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod voronoi;
 
 pub(crate) use crate::error::all_finite;
@@ -168,8 +182,17 @@ pub(crate) fn seal_words(seed: u64, words: &[u32]) -> u64 {
 /// compile time).
 #[inline(always)]
 pub(crate) unsafe fn words_of<T>(v: &T) -> &[u32] {
-    // SAFETY: by the caller's contract every byte is initialised, and the
-    // value is aligned and sized for whole `u32`s.
+    // SAFETY: `v` is a reference, so `v as *const T` is non-NULL, aligned
+    // for `T` and valid for reads of `size_of::<T>()` bytes for as long as
+    // the returned slice borrows `v`. The `# Safety` conditions above give
+    // the rest (for the two callers, `params_seal` and `state_seal` of
+    // `Params` and `ParticleState` in truncated_sphere.rs, whose fields are
+    // 4- and 8-byte numbers and whose sizes the `const _` block at the end
+    // of that file pins to the sum of the fields): alignment of `T` at least
+    // 4, so the `u32` pointer is aligned; size a multiple of 4, so the
+    // `size_of::<T>() / 4` words lie inside `*v`; no padding, so every byte
+    // read is initialised. The size is that of one Rust value, hence at most
+    // `isize::MAX`.
     unsafe {
         core::slice::from_raw_parts((v as *const T).cast::<u32>(), core::mem::size_of::<T>() / 4)
     }
@@ -220,7 +243,12 @@ pub(crate) unsafe fn read<T: Copy>(p: *const T) -> Result<T, Error> {
     if p.is_null() {
         Err(Error::NullPointer)
     } else {
-        // SAFETY: non-NULL, and valid and aligned by the caller's contract.
+        // SAFETY: `p` is not NULL (tested just above); that a non-NULL `p`
+        // points to a valid, aligned, initialised `T` is this function's
+        // `# Safety` condition, which each entry point passes on from its C
+        // caller (docs/C_API.md: a non-NULL pointer points to valid, aligned
+        // memory of the documented size). `T: Copy`, so reading leaves `*p`
+        // usable by the caller.
         Ok(unsafe { *p })
     }
 }
@@ -241,7 +269,11 @@ pub(crate) fn non_null<T>(p: *const T) -> Result<(), Error> {
 /// `p` is non-NULL and points to valid, aligned, writable memory for a `T`.
 #[inline(always)]
 pub(crate) unsafe fn write<T>(p: *mut T, v: T) {
-    // SAFETY: by the caller's contract.
+    // SAFETY: `p` non-NULL, aligned and valid for a write of one `T` is
+    // exactly this function's `# Safety` condition: the callers test it
+    // against NULL ([`non_null`], or `output` below) and pass on the C
+    // caller's promise of valid, aligned memory (docs/C_API.md). `write`
+    // does not drop the old `*p`, which may be uninitialised C memory.
     unsafe { p.write(v) }
 }
 
@@ -256,8 +288,11 @@ pub(crate) unsafe fn output<T>(out: *mut T, f: impl FnOnce() -> Result<T, Error>
         return Status::ErrNullPointer;
     }
     match f() {
-        // SAFETY: non-NULL and valid by the caller's contract.
         Ok(v) => {
+            // SAFETY: `out` is not NULL (returned early above), and non-NULL
+            // means valid and aligned for a write of one `T` by this
+            // function's `# Safety` condition: together, the condition of
+            // [`write`].
             unsafe { write(out, v) };
             Status::Ok
         }
@@ -277,6 +312,10 @@ mod tests {
             parts,
             [DC_VERSION_MAJOR, DC_VERSION_MINOR, DC_VERSION_PATCH]
         );
+        // SAFETY: `dc_version_string` returns the start of `VERSION_STRING`,
+        // a `'static` byte string that `concat!` ends with its only NUL
+        // (the version is digits and dots), so the pointer is valid up to and
+        // including that NUL for the whole program and is never written.
         let s = unsafe { core::ffi::CStr::from_ptr(dc_version_string()) };
         assert_eq!(s.to_str().unwrap(), v);
         assert_eq!(
@@ -299,9 +338,14 @@ mod tests {
             Error::NotPrepared,
         ] {
             assert_eq!(Status::from(e) as u32, e as u32);
+            // SAFETY: every arm of `dc_status_description` returns a
+            // `'static` byte literal ending in `\0` with no NUL before it,
+            // never written.
             let d = unsafe { core::ffi::CStr::from_ptr(dc_status_description(e as u32)) };
             assert_eq!(d.to_str().unwrap(), e.description());
         }
+        // SAFETY: as above: the `_` arm's `'static` literal
+        // `b"unknown status\0"`, NUL-terminated and never written.
         let d = unsafe { core::ffi::CStr::from_ptr(dc_status_description(9999)) };
         assert_eq!(d.to_str().unwrap(), "unknown status");
     }
