@@ -15,7 +15,7 @@
 // cost, as a function of steps since the exact computation.
 //
 // Exit status 0 when every check passes. Built and run by
-// ffi-tests/tests/voro.rs (skipped when voro++ is not installed).
+// ffi-tests/tests/voro.rs (which fails when voro++ is not installed).
 
 #include <voro++/voro++.hh>
 
