@@ -11,9 +11,6 @@
 //!
 //! Run: `cargo bench -p demcontact-perf --bench contact`.
 
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#![allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
-
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use demcontact::contact::{ContactForces, ContactHistory, Model};
 use demcontact::geometry::sphere_sphere;

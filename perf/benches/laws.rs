@@ -24,8 +24,6 @@
 //! Run: `cargo bench -p demcontact-perf --bench laws -- --warm-up-time 1
 //! --measurement-time 3`.
 
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#![allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 // Each case owns its buffers on the heap (it lives in a boxed closure).
 #![allow(clippy::useless_vec)]
 
@@ -267,6 +265,11 @@ fn history_finite(h: &ContactHistory<f64>) -> bool {
 /// checks and outputs of `dc_model_evaluate_pair` (pointers, particles,
 /// history, `dt`; history reset when apart, forces on both bodies), and
 /// nothing but the Hertz force. Not inlined, like a call into the library.
+///
+/// # Safety
+/// Each of `i`, `j`, `history` and `out` is NULL or valid and aligned for
+/// one value (as for `dc_model_evaluate_pair`); `history` and `out` do not
+/// overlap.
 #[inline(never)]
 unsafe fn hertz_only_pair(
     law: &Hertz<f64>,
@@ -279,6 +282,9 @@ unsafe fn hertz_only_pair(
     if i.is_null() || j.is_null() || history.is_null() || out.is_null() {
         return Status::ErrNullPointer;
     }
+    // SAFETY: none of `i`, `j`, `history` is NULL (returned above), so by
+    // this function's `# Safety` condition each points to a valid, aligned,
+    // initialised value; all three are `Copy`, read by value.
     let (a, b, h) = unsafe { (*i, *j, *history) };
     if let Err(e) = a.validate().and(b.validate()) {
         return e.into();
@@ -296,6 +302,10 @@ unsafe fn hertz_only_pair(
         c.effective_radius,
         c.effective_mass,
     );
+    // SAFETY: `history` and `out` are not NULL (returned above), hence
+    // valid, aligned and writable for one value each by the `# Safety`
+    // condition, and do not overlap; both types are plain `Copy` data, so
+    // assigning drops nothing.
     unsafe {
         if c.overlap <= 0.0 {
             *history = ContactHistory::default();
@@ -310,6 +320,11 @@ unsafe fn hertz_only_pair(
 }
 
 /// The batch twin of [`hertz_only_pair`] over the same structure of arrays.
+///
+/// # Safety
+/// The five arrays of `i` and of `j`, `histories` and `out` each hold at
+/// least `n` elements (as for `dc_model_evaluate_pairs`); `histories` and
+/// `out` overlap neither each other nor an input array.
 #[inline(never)]
 unsafe fn hertz_only_pairs(
     law: &Hertz<f64>,
@@ -323,6 +338,10 @@ unsafe fn hertz_only_pairs(
     if !dt.is_finite() || dt < 0.0 {
         return Status::ErrOutOfDomain;
     }
+    // SAFETY: the closure is called only with `b` one of `i`, `j` and
+    // `k < n` (the loop below), so by the `# Safety` condition each of the
+    // five arrays of `b` holds element `k`, valid and aligned; each is read
+    // by value (`Copy`).
     let particle = |b: &Bodies<f64>, k: usize| unsafe {
         Particle {
             position: *b.position.add(k),
@@ -337,6 +356,10 @@ unsafe fn hertz_only_pairs(
         if let Err(e) = a.validate().and(b.validate()) {
             return e.into();
         }
+        // SAFETY: `k < n` and `histories` holds `n` elements (`# Safety`),
+        // so `histories.add(k)` is in bounds, aligned and initialised;
+        // `histories` overlaps nothing else, and this is the only reference
+        // to element `k`, dropped at the end of the iteration.
         let h = unsafe { &mut *histories.add(k) };
         if !history_finite(h) {
             return Status::ErrNonFinite;
@@ -351,6 +374,9 @@ unsafe fn hertz_only_pairs(
         if c.overlap <= 0.0 {
             *h = ContactHistory::default();
         }
+        // SAFETY: `k < n` and `out` holds `n` elements overlapping nothing
+        // (`# Safety`), so `out.add(k)` is in bounds, aligned and writable;
+        // `ContactForces` is `Copy`, so the assignment drops nothing.
         unsafe {
             *out.add(k) = ContactForces {
                 force: c.normal * (-f_n),

@@ -13,9 +13,6 @@
 //! Run: `cargo bench -p demcontact-perf --bench voronoi`. The packing is
 //! `demcontact_perf::voronoi::Packing::with_top_layer(6, _)`.
 
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#![allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
-
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use demcontact::voronoi::Cell;
 use demcontact::{Real, Vec3};
