@@ -9,11 +9,11 @@
 //! `cargo run --release --example calibrate -- E nu n_c porosity radius density zeta`
 //! e.g. `... -- 1e8 0.2 6 0.4 1e-3 2650 0.2`.
 
-use demcontact::calibration::timestep::{cundall_strack, linear_critical};
+use demcontact::calibration::restitution::linear as linear_restitution;
+use demcontact::calibration::timestep::{cundall_strack, linear_contact_duration, linear_critical};
 use demcontact::calibration::voigt::{
     moduli, predicted_groups, stiffness_from_youngs_poisson, Packing,
 };
-use demcontact::damping::{linear_contact_duration, restitution_from_damping_fraction};
 use demcontact::Error;
 
 /// Fraction of the critical step actually used: several contacts per
@@ -93,7 +93,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("  use dt = {SAFETY} x {dt_crit:.4e} s = {dt:.4e} s");
 
     // 3. What the chosen damping gives in a collision (unclamped law).
-    let restitution = restitution_from_damping_fraction(zeta)?;
+    let restitution = linear_restitution(zeta)?;
     let t_c = linear_contact_duration(s.normal, m_eff, zeta)?;
     println!("\ncollision of two particles (linear spring-dashpot, unclamped):");
     println!("  restitution e = {restitution:.6}");

@@ -17,13 +17,14 @@
 //!
 //! Run: `cargo run --release --example restitution_table`
 
+use demcontact::calibration::restitution::{hertz_restitution_min, linear as linear_restitution};
+use demcontact::calibration::timestep::linear_contact_duration;
 use demcontact::capi::classic_laws::{DC_HERTZ_DAMPING_RESTITUTION, DC_NORMAL_HERTZ};
 use demcontact::capi::model::{dc_model_evaluate, dc_model_prepare, ModelF64, ModelSpec};
 use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory, Model, NormalLaw};
-use demcontact::damping::{linear_contact_duration, restitution_from_damping_fraction};
 use demcontact::geometry::{sphere_sphere, Contact, Particle};
-use demcontact::normal::hertz::{restitution_min, Hertz, HertzDamping};
+use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::{Error, Vec3};
 
@@ -168,7 +169,7 @@ fn hertz_restitution_table() -> Result<usize, Error> {
     let mut failures = 0;
     let mut slowest = 0.0f64;
     for clamp in [false, true] {
-        let e_min = restitution_min(clamp);
+        let e_min = hertz_restitution_min(clamp);
         for e in [1.0, 0.99, 0.9, 0.7, 0.5, 0.3, 0.1, 0.03, 0.01, e_min] {
             if e < e_min {
                 continue;
@@ -225,7 +226,7 @@ fn main() -> Result<(), Error> {
         "zeta", "e (sim)", "e (exact)", "error", "t_c (sim)", "t_c (exact)", "error"
     );
     for zeta in [0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9] {
-        let e = restitution_from_damping_fraction(zeta)?;
+        let e = linear_restitution(zeta)?;
         let tc = linear_contact_duration(stiffness, m_eff, zeta)?;
         let law = LinearSpringDashpot::new(stiffness, zeta, false)?;
         let (e_sim, tc_sim) = collide(law, mass, 0.1, tc / 200.0)?;

@@ -12,8 +12,8 @@
 //! - [`geometry`]: pair and wall kinematics (overlap, normal, approach rate,
 //!   tangential velocity, relative rotation, effective radius and mass).
 //! - [`material`]: elastic constants and the effective moduli `E*`, `G*`.
-//! - [`normal`], [`tangential`], [`rolling`], [`adhesion`]: the pair laws.
-//! - [`damping`]: critical damping and restitution maps.
+//! - [`normal`], [`tangential`], [`rolling`], [`adhesion`]: the pair laws;
+//!   they use the modules above and the law traits of [`contact`] only.
 //! - [`contact`]: composition of laws into a model, per-contact history.
 //! - [`truncated_sphere`]: the extended truncated-sphere model with Voronoi
 //!   extension for confined compression at high relative density (Persson2015):
@@ -21,7 +21,9 @@
 //! - [`voronoi`]: one particle's Voronoi or radical (power) cell by plane
 //!   clipping, with walls, and the linearised volume update.
 //! - [`calibration`]: time-step estimates, restitution maps for every normal
-//!   law, Voigt micro-macro relations, Heckel and Kawakita fits.
+//!   law and their inverses (with the laws' own impact figures, such as
+//!   [`normal::hertz::Hertz::restitution`]), Voigt micro-macro relations,
+//!   Heckel and Kawakita fits. It builds on the laws; no law imports it.
 //! - [`capi`] (feature `capi`): the C ABI declared in `include/demcontact.h`.
 //!
 //! ## Crate features
@@ -67,7 +69,6 @@ pub mod calibration;
 #[cfg(feature = "capi")]
 pub mod capi;
 pub mod contact;
-pub mod damping;
 pub mod error;
 pub mod geometry;
 pub mod material;

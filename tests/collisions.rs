@@ -3,11 +3,12 @@
 //! map), Thornton-Ning (restitution), Mindlin oblique impacts (Coulomb cap,
 //! rebound in the sliding and sticking limits).
 
+use demcontact::calibration::restitution::hertz_from_alpha as restitution_from_alpha;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
 use demcontact::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
-use demcontact::normal::hertz::{restitution_from_alpha, Hertz, HertzDamping};
+use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::Vec3;

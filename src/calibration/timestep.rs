@@ -10,6 +10,7 @@
 //! |---|---|---|
 //! | linear, undamped | [`cundall_strack`], [`tsuji`] | `sqrt(m / k)` |
 //! | linear spring-dashpot | [`linear_critical`] | stability of the explicit step with the dashpot |
+//! | linear spring-dashpot | [`linear_contact_duration`] | the duration of one impact |
 //! | Hertz | [`hertz_impact`] | a fraction of the contact duration at an impact speed |
 //! | Hertz | [`hertz_local`] | [`linear_critical`] with the tangent stiffness at an overlap |
 //! | Thornton-Ning | [`thornton_ning_impact`] | the stiffest point of an impact at a speed: unloading from `delta_max` |
@@ -20,6 +21,7 @@
 //! `Err(OutOfDomain)`, never a non-finite `Ok` (docs/DOMAIN.md).
 
 use crate::error::{in_half_open, positive, positive_result, Error};
+use crate::normal::hertz::Hertz;
 use crate::real::Real;
 
 /// Cundall-Strack critical step `dt_crit = 2 sqrt(m / k)` (s) of an undamped
@@ -107,6 +109,29 @@ pub fn linear_critical<T: Real>(
     // sqrt(1 + zeta^2) - zeta = 1 / (sqrt(1 + zeta^2) + zeta), without the
     // cancellation.
     positive_result(T::TWO * (m / k).sqrt() / ((T::ONE + zeta * zeta).sqrt() + zeta))
+}
+
+/// Contact duration `t_c = pi / (omega0 sqrt(1 - zeta^2))`,
+/// `omega0 = sqrt(k / m*)` (s), of the unclamped linear spring-dashpot
+/// (TriaxialVoigt Eqs. 5-7: half a period of the damped free oscillation)
+/// with stiffness `k` (N/m), effective mass `m*` (kg) and damping fraction
+/// `zeta`.
+///
+/// Assumes: the unclamped law (the clamped one separates earlier, when the
+/// force reaches zero). Domain: `k, m* > 0`, `0 <= zeta < 1`;
+/// `Err(OutOfDomain)` / `Err(NonFinite)` otherwise, and `Err(OutOfDomain)`
+/// when `k / m*` is so large or small that the duration is not a finite
+/// positive number.
+pub fn linear_contact_duration<T: Real>(
+    stiffness: T,
+    effective_mass: T,
+    zeta: T,
+) -> Result<T, Error> {
+    let k = positive(stiffness)?;
+    let m = positive(effective_mass)?;
+    let zeta = in_half_open(zeta, T::ZERO, T::ONE)?;
+    let omega0 = (k / m).sqrt();
+    positive_result(T::PI / (omega0 * (T::ONE - zeta * zeta).sqrt()))
 }
 
 /// Maximal overlap of a head-on elastic Hertz impact at relative normal
@@ -298,6 +323,47 @@ pub fn thornton_ning_impact<T: Real>(
     )
 }
 
+/// The law's own impact figures, next to the estimates they evaluate (the
+/// law module depends on the math modules only).
+impl<T: Real> Hertz<T> {
+    /// Largest overlap of an undamped head-on impact at relative speed `v`
+    /// (m/s): `delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)` (m)
+    /// (docs/REFERENCES.md H), with this law's `E*`:
+    /// [`hertz_max_overlap`], whose domain
+    /// (`R*, m*, v > 0`) and errors it shares.
+    pub fn max_overlap(
+        &self,
+        effective_radius: T,
+        effective_mass: T,
+        speed: T,
+    ) -> Result<T, Error> {
+        hertz_max_overlap(
+            self.effective_modulus,
+            effective_radius,
+            effective_mass,
+            speed,
+        )
+    }
+
+    /// Duration of an undamped head-on impact at relative speed `v` (m/s):
+    /// `t_c = 2.9432752 delta_max / v` (s) (docs/REFERENCES.md H), with this law's
+    /// `E*`: [`hertz_contact_duration`], whose
+    /// domain (`R*, m*, v > 0`) and errors it shares.
+    pub fn contact_duration(
+        &self,
+        effective_radius: T,
+        effective_mass: T,
+        speed: T,
+    ) -> Result<T, Error> {
+        hertz_contact_duration(
+            self.effective_modulus,
+            effective_radius,
+            effective_mass,
+            speed,
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -311,6 +377,13 @@ mod tests {
         assert!(rel(ts, 2.0 * core::f64::consts::PI * 3.162278e-4 / 10.0) < tol);
         let r = rayleigh(T::c(1e-3), T::c(2500.0), T::c(1e9), T::c(0.3)).unwrap();
         assert!(rel(r, 8.653983e-6) < tol, "{r:?}");
+        // docs/REFERENCES.md L check value.
+        let t = linear_contact_duration(T::c(1e4), T::c(1e-3), T::c(0.1)).unwrap();
+        assert!(rel(t, 9.98464e-4) < tol, "{t:?}");
+        assert_eq!(
+            linear_contact_duration(T::c(-1.0), T::ONE, T::ZERO),
+            Err(Error::OutOfDomain)
+        );
         assert_eq!(cundall_strack(T::ZERO, T::ONE), Err(Error::OutOfDomain));
         assert_eq!(tsuji(T::ONE, T::c(f64::INFINITY)), Err(Error::NonFinite));
         assert_eq!(
@@ -356,7 +429,7 @@ mod tests {
         assert_eq!(tsuji(1e-300f64, 1e300), Err(Error::OutOfDomain));
         assert_eq!(cundall_strack(1e30f32, 1e-30), Err(Error::OutOfDomain));
         assert_eq!(
-            crate::damping::linear_contact_duration(1e-300, 1e300, 0.0),
+            linear_contact_duration(1e-300, 1e300, 0.0),
             Err(Error::OutOfDomain)
         );
     }

@@ -1,6 +1,5 @@
 //! C ABI: damping maps, time-step estimates, Voigt micro-macro relations,
-//! compression analysis and restitution maps (`crate::calibration`,
-//! `crate::damping`).
+//! compression analysis and restitution maps (`crate::calibration`).
 //!
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
@@ -62,11 +61,7 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        output(out, || {
-            crate::damping::restitution_from_damping_fraction(damping_fraction)
-        })
-    }
+    unsafe { output(out, || restitution::linear(damping_fraction)) }
 }
 
 /// Single-precision twin of `dc_restitution_from_damping_fraction`.
@@ -79,11 +74,7 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        output(out, || {
-            crate::damping::restitution_from_damping_fraction(damping_fraction)
-        })
-    }
+    unsafe { output(out, || restitution::linear(damping_fraction)) }
 }
 
 /// Damping fraction `zeta = -ln e / sqrt(pi^2 + ln^2 e)` that gives restitution `e` with the unclamped linear spring-dashpot.
@@ -102,11 +93,7 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        output(out, || {
-            crate::damping::damping_fraction_from_restitution(restitution)
-        })
-    }
+    unsafe { output(out, || restitution::linear_damping_fraction(restitution)) }
 }
 
 /// Single-precision twin of `dc_damping_fraction_from_restitution`.
@@ -119,11 +106,7 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        output(out, || {
-            crate::damping::damping_fraction_from_restitution(restitution)
-        })
-    }
+    unsafe { output(out, || restitution::linear_damping_fraction(restitution)) }
 }
 
 /// Contact duration `t_c = pi / (omega0 sqrt(1 - zeta^2))`, `omega0 = sqrt(k_n / m*)`, of the unclamped linear spring-dashpot.
@@ -148,7 +131,7 @@ pub unsafe extern "C" fn dc_linear_contact_duration(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::linear_contact_duration(stiffness, effective_mass, damping_fraction)
+            timestep::linear_contact_duration(stiffness, effective_mass, damping_fraction)
         })
     }
 }
@@ -167,7 +150,7 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::damping::linear_contact_duration(stiffness, effective_mass, damping_fraction)
+            timestep::linear_contact_duration(stiffness, effective_mass, damping_fraction)
         })
     }
 }

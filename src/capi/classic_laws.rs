@@ -8,10 +8,9 @@
 
 use super::model::{field, FieldError};
 use crate::adhesion::linear::LinearAdhesion;
+use crate::calibration::restitution::{hertz_damping_fraction, hertz_tsuji_alpha};
 use crate::error::{in_half_open, non_negative, positive, Error};
-use crate::normal::hertz::{
-    damping_fraction_from_restitution, tsuji_alpha_from_restitution, Hertz, HertzDamping,
-};
+use crate::normal::hertz::{Hertz, HertzDamping};
 use crate::normal::thornton_ning::ThorntonNing;
 use crate::real::Real;
 use crate::rolling::constant_torque::{ConstantTorque, RollingFriction};
@@ -248,11 +247,11 @@ pub(crate) fn prepare_hertz<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, Field
         }
         DC_HERTZ_DAMPING_TSUJI => HertzDamping::Tsuji(field(non_negative(s.damping_parameter), p)?),
         DC_HERTZ_DAMPING_RESTITUTION => HertzDamping::CriticalFraction(field(
-            damping_fraction_from_restitution(s.damping_parameter, clamp),
+            hertz_damping_fraction(s.damping_parameter, clamp),
             p,
         )?),
         DC_HERTZ_DAMPING_TSUJI_RESTITUTION => {
-            let alpha = field(tsuji_alpha_from_restitution(s.damping_parameter), p)?;
+            let alpha = field(hertz_tsuji_alpha(s.damping_parameter), p)?;
             // Tsuji's fit is of the unclamped law: clamped it would deliver
             // another restitution.
             if clamp {
@@ -581,7 +580,7 @@ mod tests {
     fn restitution_form_acceptance_is_one_interval_and_delivers() {
         let no = Err((Status::ErrNoSolution, DC_FIELD_HERTZ_DAMPING_PARAMETER));
         for clamp in [false, true] {
-            let e_min = crate::normal::hertz::restitution_min(clamp);
+            let e_min = crate::calibration::restitution::hertz_restitution_min(clamp);
             // Below the lower end, every e is refused (1e-9 used to be
             // accepted, 1e-8..1e-6 refused).
             for k in 0..=300 {
@@ -658,7 +657,7 @@ mod tests {
             unsafe { dc_model_prepare(&s, &mut m, core::ptr::null_mut()) },
             Status::Ok
         );
-        let zeta = damping_fraction_from_restitution(0.6, true).unwrap();
+        let zeta = hertz_damping_fraction(0.6, true).unwrap();
         let law = Hertz::new(1e8, HertzDamping::CriticalFraction(zeta), true).unwrap();
         assert!((law.restitution() - 0.6).abs() < 1e-9);
         let (a, b) = particles();

@@ -6,16 +6,27 @@
 //! **Design choice** (docs/REFERENCES.md L): near the end of a collision the dashpot
 //! can make the total force attractive. [`LinearSpringDashpot::clamp`]
 //! chooses between keeping that (unclamped: the closed-form restitution and
-//! duration of [`crate::damping`] hold exactly) and clamping the total force
+//! duration of `calibration::restitution::linear` and
+//! `calibration::timestep::linear_contact_duration` hold exactly) and clamping the total force
 //! at zero (no attraction between dry grains; restitution then somewhat
 //! higher than the closed form, and the contact ends when the force reaches
 //! zero, before the overlap does).
 
 use crate::contact::NormalLaw;
-use crate::damping::critical_damping;
 use crate::error::{in_half_open, non_negative, Error};
 use crate::geometry::Contact;
 use crate::real::Real;
+
+/// Critical damping coefficient `c_cr = 2 sqrt(m* k)` (N s/m) of a
+/// spring `k` (N/m) between bodies of effective mass `m*` (kg)
+/// (TriaxialVoigt Eq. 5; Persson2013 Eq. 4).
+///
+/// Domain: `k, m* >= 0` (not checked; NaN for negative input).
+#[inline(always)]
+#[must_use]
+pub fn critical_damping<T: Real>(stiffness: T, effective_mass: T) -> T {
+    T::TWO * (stiffness * effective_mass).sqrt()
+}
 
 /// A prepared linear spring-dashpot normal law.
 ///
@@ -105,6 +116,10 @@ mod tests {
         // c_n = 0.1 * 2 sqrt(1e-3 * 1e4) = 0.2 sqrt(10)
         let c = law.damping_coefficient(m).to_f64();
         assert!((c - 0.2 * 10.0f64.sqrt()).abs() < tol * c);
+        // c_cr = 2 sqrt(1e-3 * 1e4) = 2 sqrt(10), and zeta of it is c_n.
+        let cr = critical_damping(T::c(1e4), m).to_f64();
+        assert!((cr - 2.0 * 10.0f64.sqrt()).abs() < tol * cr);
+        assert_eq!(law.critical_damping(m), critical_damping(T::c(1e4), m));
         let f = law.force(T::c(1e-5), T::c(0.01), m).to_f64();
         let expect = 1e4 * 1e-5 + 0.2 * 10.0f64.sqrt() * 0.01;
         assert!((f - expect).abs() < tol * expect);

@@ -41,7 +41,10 @@
 //! `delta_pl,max`) and the zero-force overlap of its unloading curve. A new
 //! contact starts from `[0, 0]`. The law is undamped: its dissipation is the
 //! plastic work, and the head-on restitution has the closed form
-//! [`ThorntonNing::restitution`].
+//! [`ThorntonNing::restitution`]. That method and
+//! [`ThorntonNing::yield_velocity`] are defined in
+//! `calibration::restitution`, next to the closed forms they call, so that
+//! this module depends on the math modules only.
 
 use crate::contact::NormalLaw;
 use crate::error::{positive, Error};
@@ -198,45 +201,6 @@ impl<T: Real> ThorntonNing<T> {
         }
         let span = (dm - dp).max(T::MIN_POSITIVE);
         self.loading_force(dm, effective_radius) * ((overlap - dp) / span).pow_3_2()
-    }
-
-    /// Impact speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` (m/s) below
-    /// which a head-on impact stays elastic (docs/REFERENCES.md TN), with this law's
-    /// `E*` and `p_y`: [`crate::calibration::restitution::thornton_ning_yield_velocity`]
-    /// (written so that f32 does not overflow), whose domain (`R*, m* > 0`)
-    /// and errors it shares.
-    pub fn yield_velocity(&self, effective_radius: T, effective_mass: T) -> Result<T, Error> {
-        crate::calibration::restitution::thornton_ning_yield_velocity(
-            self.effective_modulus,
-            self.yield_pressure,
-            effective_radius,
-            effective_mass,
-        )
-    }
-
-    /// Coefficient of restitution of a head-on impact at relative speed
-    /// `v_i` (m/s), closed form (Thornton 1997, J. Appl. Mech. 64, 383;
-    /// docs/REFERENCES.md TN), with this law's `E*` and `p_y`:
-    /// [`crate::calibration::restitution::thornton_ning`]; 1 for
-    /// `v_i <= v_y`. Exact for this law without maximal plastic overlap (or
-    /// with one the impact does not reach): a test checks it against the
-    /// law's own loading and unloading work.
-    ///
-    /// Domain: `v_i >= 0`, `R*, m* > 0`; `Err(OutOfDomain)` /
-    /// `Err(NonFinite)` otherwise.
-    pub fn restitution(
-        &self,
-        impact_speed: T,
-        effective_radius: T,
-        effective_mass: T,
-    ) -> Result<T, Error> {
-        crate::calibration::restitution::thornton_ning(
-            self.effective_modulus,
-            self.yield_pressure,
-            effective_radius,
-            effective_mass,
-            impact_speed,
-        )
     }
 }
 

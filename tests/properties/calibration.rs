@@ -378,7 +378,8 @@ property!(
 /// 1 is solved and the law so prepared restitutes e (f64 to 1e-12, f32 to
 /// 1e-5: its parameters are rounded); below it, NoSolution.
 fn hertz_inverse<T: Real>(x: &(f64, bool)) -> Result<(), TestCaseError> {
-    use demcontact::normal::hertz::{restitution_min, Hertz, HertzDamping};
+    use demcontact::calibration::restitution::hertz_restitution_min as restitution_min;
+    use demcontact::normal::hertz::{Hertz, HertzDamping};
     let (e, clamp) = (T::c(x.0), x.1);
     let e_min = restitution_min(clamp);
     let r = restitution::hertz_damping_fraction(e, clamp);

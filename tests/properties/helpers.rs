@@ -1,13 +1,14 @@
-//! Damping maps and time-step estimates (`demcontact::damping`,
-//! `demcontact::calibration::timestep`).
+//! Linear restitution maps and time-step estimates
+//! (`demcontact::calibration::restitution`, `demcontact::calibration::timestep`).
 
 use crate::common::domain::*;
 use crate::eps;
 use crate::gen::*;
-use demcontact::calibration::timestep::{cundall_strack, rayleigh, tsuji};
-use demcontact::damping::{
-    damping_fraction_from_restitution, linear_contact_duration, restitution_from_damping_fraction,
+use demcontact::calibration::restitution::{
+    linear as restitution_from_damping_fraction,
+    linear_damping_fraction as damping_fraction_from_restitution,
 };
+use demcontact::calibration::timestep::{cundall_strack, linear_contact_duration, rayleigh, tsuji};
 use demcontact::{Error, Real};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

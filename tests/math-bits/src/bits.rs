@@ -6,7 +6,7 @@
 use demcontact::calibration::{compression, restitution, timestep, voigt};
 use demcontact::contact::{ContactHistory, Model};
 use demcontact::geometry::{sphere_sphere, Particle};
-use demcontact::normal::hertz::{self, Hertz, HertzDamping};
+use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::real::Real;
 use demcontact::rolling::epsd::Epsd;
@@ -119,18 +119,18 @@ fn laws<T: Real>(p: &str, out: &mut Vec<Entry>) {
             push(
                 out,
                 format!("{p} hertz alpha e={e} clamp={clamp}"),
-                hertz::alpha_from_restitution(T::c(e), clamp),
+                restitution::hertz_alpha(T::c(e), clamp),
             );
             push(
                 out,
                 format!("{p} hertz zeta e={e} clamp={clamp}"),
-                hertz::damping_fraction_from_restitution(T::c(e), clamp),
+                restitution::hertz_damping_fraction(T::c(e), clamp),
             );
         }
         push(
             out,
             format!("{p} hertz tsuji e={e}"),
-            hertz::tsuji_alpha_from_restitution(T::c(e)),
+            restitution::hertz_tsuji_alpha(T::c(e)),
         );
         push(
             out,
@@ -147,7 +147,7 @@ fn laws<T: Real>(p: &str, out: &mut Vec<Entry>) {
         push(
             out,
             format!("{p} hertz e alpha={alpha}"),
-            hertz::restitution_from_alpha(T::c(alpha), false),
+            restitution::hertz_from_alpha(T::c(alpha), false),
         );
     }
     push(
