@@ -3,10 +3,14 @@
 //!
 //! Every law is a prepared, validated value (constructor returning
 //! `Result<_, Error>`) whose evaluation does no validation and never panics.
-//! Every law implements [`crate::contact::NormalLaw`].
+//! Every law implements [`crate::contact::NormalLaw`]. The laws use the math
+//! modules (`real`, `vector`, `error`, `geometry`) and the law traits only;
+//! the calibration around them (restitution, impact durations, time steps)
+//! builds on them in `calibration`.
 //!
 //! - [`linear`]: linear spring-dashpot.
-//! - [`hertz`]: Hertz, with two damping forms and their restitution maps.
+//! - [`hertz`]: Hertz, with two damping forms (their restitution maps are in
+//!   `calibration::restitution`).
 //! - [`thornton_ning`]: truncated Hertz for elastic-perfectly plastic
 //!   spheres, with a maximal plastic overlap.
 pub mod hertz;
