@@ -33,8 +33,6 @@ use crate::normal::hertz::Hertz;
 use crate::normal::thornton_ning::ThorntonNing;
 use crate::real::Real;
 
-// --------------------------------------------------- linear spring-dashpot
-
 /// Restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped
 /// linear spring-dashpot with damping fraction `zeta` (TriaxialVoigt Eq. 7;
 /// Persson2013 Eqs. 3-4): for bodies of effective mass `m*` on a spring `k`
@@ -67,11 +65,9 @@ pub fn linear_damping_fraction<T: Real>(restitution: T) -> Result<T, Error> {
     Ok(-l / (T::PI * T::PI + l * l).sqrt())
 }
 
-// ---------------------------------------------------------------- Hertz
-
-/// Smallest restitution the [`HertzDamping`](crate::normal::hertz::HertzDamping) restitution calibration
-/// ([`hertz_alpha`], the C damping form
-/// `DC_HERTZ_DAMPING_RESTITUTION`) accepts for the unclamped law. Below it
+/// Smallest restitution the Hertz restitution calibration ([`hertz_alpha`],
+/// the C damping form `DC_HERTZ_DAMPING_RESTITUTION`) accepts for the
+/// unclamped law. Below it
 /// the exact map still has a solution (every `0 < e <= 1` has one), but the
 /// restitution is then so sensitive to the damping parameter
 /// (`d ln e / d ln alpha = L (pi^2 + L^2) / pi^2`, `L = -ln e`; 40 at
@@ -360,8 +356,6 @@ impl<T: Real> Hertz<T> {
         T::c(rebound_ratio(alpha, self.clamp != 0))
     }
 }
-
-// -------------------------------------------------------- Thornton-Ning
 
 /// Yield speed `v_y = sqrt(pi^5 p_y^5 R*^3 / (30 E*^4 m*))` (m/s) of the
 /// Thornton-Ning law (docs/REFERENCES.md TN): the head-on impact speed below which
