@@ -1,5 +1,5 @@
 //! C ABI: damping maps, time-step estimates, Voigt micro-macro relations,
-//! compression analysis and restitution maps (`crate::calibration`).
+//! compression analysis and restitution maps (`demcontact::calibration`).
 //!
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
@@ -14,13 +14,13 @@
 //! length; a NULL pointer is accepted with length 0 only.
 
 use super::{output, read, Status};
-use crate::calibration::compression::{self, HeckelFit, KawakitaFit};
-use crate::calibration::restitution;
-use crate::calibration::timestep;
-use crate::calibration::voigt::{
+use crate::Error;
+use demcontact::calibration::compression::{self, HeckelFit, KawakitaFit};
+use demcontact::calibration::restitution;
+use demcontact::calibration::timestep;
+use demcontact::calibration::voigt::{
     self, ContactStiffness, DimensionlessGroups, ElasticModuli, Packing,
 };
-use crate::error::Error;
 
 /// The array `ptr[0..len]`: empty for `len == 0` (any `ptr`),
 /// `Err(NullPointer)` for a NULL `ptr` with `len > 0`, `Err(OutOfDomain)`
@@ -61,7 +61,7 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::linear(damping_fraction)) }
+    unsafe { output(out, || crate::lift(restitution::linear(damping_fraction))) }
 }
 
 /// Single-precision twin of `dc_restitution_from_damping_fraction`.
@@ -74,7 +74,7 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::linear(damping_fraction)) }
+    unsafe { output(out, || crate::lift(restitution::linear(damping_fraction))) }
 }
 
 /// Damping fraction `zeta = -ln e / sqrt(pi^2 + ln^2 e)` that gives restitution `e` with the unclamped linear spring-dashpot.
@@ -93,7 +93,11 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::linear_damping_fraction(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::linear_damping_fraction(restitution))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_damping_fraction_from_restitution`.
@@ -106,7 +110,11 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::linear_damping_fraction(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::linear_damping_fraction(restitution))
+        })
+    }
 }
 
 /// Contact duration `t_c = pi / (omega0 sqrt(1 - zeta^2))`, `omega0 = sqrt(k_n / m*)`, of the unclamped linear spring-dashpot.
@@ -131,7 +139,11 @@ pub unsafe extern "C" fn dc_linear_contact_duration(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::linear_contact_duration(stiffness, effective_mass, damping_fraction)
+            crate::lift(timestep::linear_contact_duration(
+                stiffness,
+                effective_mass,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -150,7 +162,11 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::linear_contact_duration(stiffness, effective_mass, damping_fraction)
+            crate::lift(timestep::linear_contact_duration(
+                stiffness,
+                effective_mass,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -175,7 +191,9 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::cundall_strack(mass, stiffness)
+            crate::lift(demcontact::calibration::timestep::cundall_strack(
+                mass, stiffness,
+            ))
         })
     }
 }
@@ -193,7 +211,9 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::cundall_strack(mass, stiffness)
+            crate::lift(demcontact::calibration::timestep::cundall_strack(
+                mass, stiffness,
+            ))
         })
     }
 }
@@ -212,7 +232,11 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_timestep_tsuji(mass: f64, stiffness: f64, out: *mut f64) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || crate::calibration::timestep::tsuji(mass, stiffness)) }
+    unsafe {
+        output(out, || {
+            crate::lift(demcontact::calibration::timestep::tsuji(mass, stiffness))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_timestep_tsuji`.
@@ -222,7 +246,11 @@ pub unsafe extern "C" fn dc_timestep_tsuji(mass: f64, stiffness: f64, out: *mut 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_timestep_tsuji_f32(mass: f32, stiffness: f32, out: *mut f32) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || crate::calibration::timestep::tsuji(mass, stiffness)) }
+    unsafe {
+        output(out, || {
+            crate::lift(demcontact::calibration::timestep::tsuji(mass, stiffness))
+        })
+    }
 }
 
 /// Rayleigh step `pi R sqrt(rho / G) / (0.1631 nu + 0.8766)`, `G = E / (2 (1 + nu))` (Persson2013 sec. 3.2).
@@ -250,7 +278,12 @@ pub unsafe extern "C" fn dc_timestep_rayleigh(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::rayleigh(radius, density, youngs_modulus, poisson_ratio)
+            crate::lift(demcontact::calibration::timestep::rayleigh(
+                radius,
+                density,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -270,7 +303,12 @@ pub unsafe extern "C" fn dc_timestep_rayleigh_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::calibration::timestep::rayleigh(radius, density, youngs_modulus, poisson_ratio)
+            crate::lift(demcontact::calibration::timestep::rayleigh(
+                radius,
+                density,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -302,7 +340,7 @@ pub unsafe extern "C" fn dc_packing_from_counts(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            Packing::from_counts(contacts, particles, volume, radius)
+            crate::lift(Packing::from_counts(contacts, particles, volume, radius))
         })
     }
 }
@@ -322,7 +360,7 @@ pub unsafe extern "C" fn dc_packing_from_counts_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            Packing::from_counts(contacts, particles, volume, radius)
+            crate::lift(Packing::from_counts(contacts, particles, volume, radius))
         })
     }
 }
@@ -355,7 +393,11 @@ pub unsafe extern "C" fn dc_voigt_moduli(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::moduli(&read(packing)?, normal_stiffness, tangential_stiffness)
+            crate::lift(voigt::moduli(
+                &read(packing)?,
+                normal_stiffness,
+                tangential_stiffness,
+            ))
         })
     }
 }
@@ -374,7 +416,11 @@ pub unsafe extern "C" fn dc_voigt_moduli_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::moduli(&read(packing)?, normal_stiffness, tangential_stiffness)
+            crate::lift(voigt::moduli(
+                &read(packing)?,
+                normal_stiffness,
+                tangential_stiffness,
+            ))
         })
     }
 }
@@ -408,7 +454,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_youngs_poisson(&read(packing)?, youngs_modulus, poisson_ratio)
+            crate::lift(voigt::stiffness_from_youngs_poisson(
+                &read(packing)?,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -427,7 +477,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_youngs_poisson(&read(packing)?, youngs_modulus, poisson_ratio)
+            crate::lift(voigt::stiffness_from_youngs_poisson(
+                &read(packing)?,
+                youngs_modulus,
+                poisson_ratio,
+            ))
         })
     }
 }
@@ -460,7 +514,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_bulk_shear(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_bulk_shear(&read(packing)?, bulk_modulus, shear_modulus)
+            crate::lift(voigt::stiffness_from_bulk_shear(
+                &read(packing)?,
+                bulk_modulus,
+                shear_modulus,
+            ))
         })
     }
 }
@@ -479,7 +537,11 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_bulk_shear_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::stiffness_from_bulk_shear(&read(packing)?, bulk_modulus, shear_modulus)
+            crate::lift(voigt::stiffness_from_bulk_shear(
+                &read(packing)?,
+                bulk_modulus,
+                shear_modulus,
+            ))
         })
     }
 }
@@ -509,7 +571,11 @@ pub unsafe extern "C" fn dc_voigt_dimensionless_groups(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::dimensionless_groups(&read(packing)?, normal_stiffness, &read(moduli)?)
+            crate::lift(voigt::dimensionless_groups(
+                &read(packing)?,
+                normal_stiffness,
+                &read(moduli)?,
+            ))
         })
     }
 }
@@ -528,7 +594,11 @@ pub unsafe extern "C" fn dc_voigt_dimensionless_groups_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            voigt::dimensionless_groups(&read(packing)?, normal_stiffness, &read(moduli)?)
+            crate::lift(voigt::dimensionless_groups(
+                &read(packing)?,
+                normal_stiffness,
+                &read(moduli)?,
+            ))
         })
     }
 }
@@ -550,7 +620,11 @@ pub unsafe extern "C" fn dc_voigt_predicted_groups(
     out: *mut DimensionlessGroups<f64>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || voigt::predicted_groups(stiffness_ratio)) }
+    unsafe {
+        output(out, || {
+            crate::lift(voigt::predicted_groups(stiffness_ratio))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_voigt_predicted_groups`.
@@ -563,7 +637,11 @@ pub unsafe extern "C" fn dc_voigt_predicted_groups_f32(
     out: *mut DimensionlessGroups<f32>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || voigt::predicted_groups(stiffness_ratio)) }
+    unsafe {
+        output(out, || {
+            crate::lift(voigt::predicted_groups(stiffness_ratio))
+        })
+    }
 }
 
 /// Critical step of the explicitly integrated linear spring-dashpot,
@@ -589,7 +667,11 @@ pub unsafe extern "C" fn dc_timestep_linear_critical(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::linear_critical(effective_mass, stiffness, damping_fraction)
+            crate::lift(timestep::linear_critical(
+                effective_mass,
+                stiffness,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -608,7 +690,11 @@ pub unsafe extern "C" fn dc_timestep_linear_critical_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::linear_critical(effective_mass, stiffness, damping_fraction)
+            crate::lift(timestep::linear_critical(
+                effective_mass,
+                stiffness,
+                damping_fraction,
+            ))
         })
     }
 }
@@ -638,12 +724,12 @@ pub unsafe extern "C" fn dc_hertz_max_overlap(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_max_overlap(
+            crate::lift(timestep::hertz_max_overlap(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -663,12 +749,12 @@ pub unsafe extern "C" fn dc_hertz_max_overlap_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_max_overlap(
+            crate::lift(timestep::hertz_max_overlap(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -693,12 +779,12 @@ pub unsafe extern "C" fn dc_hertz_contact_duration(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_contact_duration(
+            crate::lift(timestep::hertz_contact_duration(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -718,12 +804,12 @@ pub unsafe extern "C" fn dc_hertz_contact_duration_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_contact_duration(
+            crate::lift(timestep::hertz_contact_duration(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -750,13 +836,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_impact(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_impact(
+            crate::lift(timestep::hertz_impact(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
                 fraction,
-            )
+            ))
         })
     }
 }
@@ -777,13 +863,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_impact_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_impact(
+            crate::lift(timestep::hertz_impact(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
                 fraction,
-            )
+            ))
         })
     }
 }
@@ -814,13 +900,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_local(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_local(
+            crate::lift(timestep::hertz_local(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 overlap,
                 damping_fraction,
-            )
+            ))
         })
     }
 }
@@ -841,13 +927,13 @@ pub unsafe extern "C" fn dc_timestep_hertz_local_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::hertz_local(
+            crate::lift(timestep::hertz_local(
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 overlap,
                 damping_fraction,
-            )
+            ))
         })
     }
 }
@@ -862,7 +948,11 @@ pub unsafe extern "C" fn dc_timestep_hertz_local_f32(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_heckel_transform(relative_density: f64, out: *mut f64) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::heckel_transform(relative_density)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::heckel_transform(relative_density))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_heckel_transform`.
@@ -872,7 +962,11 @@ pub unsafe extern "C" fn dc_heckel_transform(relative_density: f64, out: *mut f6
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_heckel_transform_f32(relative_density: f32, out: *mut f32) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::heckel_transform(relative_density)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::heckel_transform(relative_density))
+        })
+    }
 }
 
 /// Relative density of the Heckel model, `D = 1 - exp(-(K P + A))`.
@@ -894,7 +988,7 @@ pub unsafe extern "C" fn dc_heckel_density(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_density(slope, intercept, pressure)
+            crate::lift(compression::heckel_density(slope, intercept, pressure))
         })
     }
 }
@@ -913,7 +1007,7 @@ pub unsafe extern "C" fn dc_heckel_density_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_density(slope, intercept, pressure)
+            crate::lift(compression::heckel_density(slope, intercept, pressure))
         })
     }
 }
@@ -935,7 +1029,7 @@ pub unsafe extern "C" fn dc_degree_of_compression(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::degree_of_compression(initial_height, height)
+            crate::lift(compression::degree_of_compression(initial_height, height))
         })
     }
 }
@@ -953,7 +1047,7 @@ pub unsafe extern "C" fn dc_degree_of_compression_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::degree_of_compression(initial_height, height)
+            crate::lift(compression::degree_of_compression(initial_height, height))
         })
     }
 }
@@ -976,7 +1070,11 @@ pub unsafe extern "C" fn dc_kawakita_compression(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::kawakita_compression(a, b, pressure)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::kawakita_compression(a, b, pressure))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_kawakita_compression`.
@@ -991,7 +1089,11 @@ pub unsafe extern "C" fn dc_kawakita_compression_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || compression::kawakita_compression(a, b, pressure)) }
+    unsafe {
+        output(out, || {
+            crate::lift(compression::kawakita_compression(a, b, pressure))
+        })
+    }
 }
 
 /// Heckel fit (Persson2013 Eq. 11): least squares of `ln(1 / (1 - D))` on P
@@ -1026,12 +1128,12 @@ pub unsafe extern "C" fn dc_heckel_fit_density(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_density(
+            crate::lift(compression::heckel_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1053,12 +1155,12 @@ pub unsafe extern "C" fn dc_heckel_fit_density_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_density(
+            crate::lift(compression::heckel_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1095,13 +1197,13 @@ pub unsafe extern "C" fn dc_heckel_fit_height(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_height(
+            crate::lift(compression::heckel_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 solid_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1124,13 +1226,13 @@ pub unsafe extern "C" fn dc_heckel_fit_height_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::heckel_fit_height(
+            crate::lift(compression::heckel_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 solid_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1169,13 +1271,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_height(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_height(
+            crate::lift(compression::kawakita_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 initial_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1198,13 +1300,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_height_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_height(
+            crate::lift(compression::kawakita_fit_height(
                 slice(pressure, pressure_len)?,
                 slice(height, height_len)?,
                 initial_height,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1242,13 +1344,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_density(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_density(
+            crate::lift(compression::kawakita_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 initial_density,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1271,13 +1373,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_density_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            compression::kawakita_fit_density(
+            crate::lift(compression::kawakita_fit_density(
                 slice(pressure, pressure_len)?,
                 slice(relative_density, relative_density_len)?,
                 initial_density,
                 p_min,
                 p_max,
-            )
+            ))
         })
     }
 }
@@ -1305,12 +1407,12 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_velocity(
+            crate::lift(restitution::thornton_ning_yield_velocity(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
-            )
+            ))
         })
     }
 }
@@ -1330,12 +1432,12 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_velocity(
+            crate::lift(restitution::thornton_ning_yield_velocity(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
-            )
+            ))
         })
     }
 }
@@ -1367,13 +1469,13 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning(
+            crate::lift(restitution::thornton_ning(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1394,13 +1496,13 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning(
+            crate::lift(restitution::thornton_ning(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1421,7 +1523,7 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_from_speed_ratio(speed_ratio)
+            crate::lift(restitution::thornton_ning_from_speed_ratio(speed_ratio))
         })
     }
 }
@@ -1438,7 +1540,7 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_from_speed_ratio(speed_ratio)
+            crate::lift(restitution::thornton_ning_from_speed_ratio(speed_ratio))
         })
     }
 }
@@ -1463,7 +1565,11 @@ pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::thornton_ning_speed_ratio(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::thornton_ning_speed_ratio(restitution))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_thornton_ning_speed_ratio_from_restitution`.
@@ -1476,7 +1582,11 @@ pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::thornton_ning_speed_ratio(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::thornton_ning_speed_ratio(restitution))
+        })
+    }
 }
 
 /// Yield pressure p_y for which a head-on Thornton-Ning impact at `v_i` has
@@ -1507,13 +1617,13 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_pressure(
+            crate::lift(restitution::thornton_ning_yield_pressure(
                 restitution,
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1534,13 +1644,13 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::thornton_ning_yield_pressure(
+            crate::lift(restitution::thornton_ning_yield_pressure(
                 restitution,
                 effective_modulus,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1570,13 +1680,13 @@ pub unsafe extern "C" fn dc_thornton_ning_max_overlap(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_max_overlap(
+            crate::lift(timestep::thornton_ning_max_overlap(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1597,13 +1707,13 @@ pub unsafe extern "C" fn dc_thornton_ning_max_overlap_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_max_overlap(
+            crate::lift(timestep::thornton_ning_max_overlap(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1635,13 +1745,13 @@ pub unsafe extern "C" fn dc_timestep_thornton_ning_impact(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_impact(
+            crate::lift(timestep::thornton_ning_impact(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1662,13 +1772,13 @@ pub unsafe extern "C" fn dc_timestep_thornton_ning_impact_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            timestep::thornton_ning_impact(
+            crate::lift(timestep::thornton_ning_impact(
                 effective_modulus,
                 yield_pressure,
                 effective_radius,
                 effective_mass,
                 impact_speed,
-            )
+            ))
         })
     }
 }
@@ -1707,7 +1817,7 @@ pub unsafe extern "C" fn dc_hertz_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz(damping_fraction, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz(damping_fraction, clamp_flag(clamp)?))
         })
     }
 }
@@ -1725,7 +1835,7 @@ pub unsafe extern "C" fn dc_hertz_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz(damping_fraction, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz(damping_fraction, clamp_flag(clamp)?))
         })
     }
 }
@@ -1753,7 +1863,10 @@ pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz_damping_fraction(restitution, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz_damping_fraction(
+                restitution,
+                clamp_flag(clamp)?,
+            ))
         })
     }
 }
@@ -1771,7 +1884,10 @@ pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            restitution::hertz_damping_fraction(restitution, clamp_flag(clamp)?)
+            crate::lift(restitution::hertz_damping_fraction(
+                restitution,
+                clamp_flag(clamp)?,
+            ))
         })
     }
 }
@@ -1794,7 +1910,11 @@ pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::hertz_tsuji_alpha(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::hertz_tsuji_alpha(restitution))
+        })
+    }
 }
 
 /// Single-precision twin of `dc_hertz_tsuji_alpha_from_restitution`.
@@ -1807,5 +1927,9 @@ pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || restitution::hertz_tsuji_alpha(restitution)) }
+    unsafe {
+        output(out, || {
+            crate::lift(restitution::hertz_tsuji_alpha(restitution))
+        })
+    }
 }
