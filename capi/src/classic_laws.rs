@@ -9,10 +9,9 @@
 use super::model::{field, FieldError};
 use crate::Error;
 use demcontact::adhesion::linear::LinearAdhesion;
+use demcontact::calibration::restitution::{hertz_damping_fraction, hertz_tsuji_alpha};
 use demcontact::error::{in_half_open, non_negative, positive};
-use demcontact::normal::hertz::{
-    damping_fraction_from_restitution, tsuji_alpha_from_restitution, Hertz, HertzDamping,
-};
+use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::real::Real;
 use demcontact::rolling::constant_torque::{ConstantTorque, RollingFriction};
@@ -252,17 +251,11 @@ pub(crate) fn prepare_hertz<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, Field
             HertzDamping::Tsuji(field(crate::lift(non_negative(s.damping_parameter)), p)?)
         }
         DC_HERTZ_DAMPING_RESTITUTION => HertzDamping::CriticalFraction(field(
-            crate::lift(damping_fraction_from_restitution(
-                s.damping_parameter,
-                clamp,
-            )),
+            crate::lift(hertz_damping_fraction(s.damping_parameter, clamp)),
             p,
         )?),
         DC_HERTZ_DAMPING_TSUJI_RESTITUTION => {
-            let alpha = field(
-                crate::lift(tsuji_alpha_from_restitution(s.damping_parameter)),
-                p,
-            )?;
+            let alpha = field(crate::lift(hertz_tsuji_alpha(s.damping_parameter)), p)?;
             // Tsuji's fit is of the unclamped law: clamped it would deliver
             // another restitution.
             if clamp {
@@ -624,7 +617,7 @@ mod tests {
     fn restitution_form_acceptance_is_one_interval_and_delivers() {
         let no = Err((Status::ErrNoSolution, DC_FIELD_HERTZ_DAMPING_PARAMETER));
         for clamp in [false, true] {
-            let e_min = demcontact::normal::hertz::restitution_min(clamp);
+            let e_min = demcontact::calibration::restitution::hertz_restitution_min(clamp);
             // Below the lower end, every e is refused (1e-9 used to be
             // accepted, 1e-8..1e-6 refused).
             for k in 0..=300 {
@@ -701,7 +694,7 @@ mod tests {
             unsafe { dc_model_prepare(&s, &mut m, core::ptr::null_mut()) },
             Status::Ok
         );
-        let zeta = damping_fraction_from_restitution(0.6, true).unwrap();
+        let zeta = hertz_damping_fraction(0.6, true).unwrap();
         let law = Hertz::new(1e8, HertzDamping::CriticalFraction(zeta), true).unwrap();
         assert!((law.restitution() - 0.6).abs() < 1e-9);
         let (a, b) = particles();
