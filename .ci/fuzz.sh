@@ -9,9 +9,9 @@ cd "$(dirname "$0")/../fuzz"
 total="${FUZZ_SECONDS:-60}"
 
 # Every exported C function must be called by some fuzz target: a new
-# export without fuzzing fails here (names from `fn dc_*` in src/capi/,
+# export without fuzzing fails here (names from `fn dc_*` in src/capi/ and its exports/,
 # matched as whole words in fuzz/fuzz_targets and fuzz/src).
-unfuzzed=$(grep -ho 'extern "C" fn dc_[a-z0-9_]*' ../src/capi/*.rs | sed 's/.* fn //' | sort -u |
+unfuzzed=$(grep -rho 'extern "C" fn dc_[a-z0-9_]*' ../src/capi/ | sed 's/.* fn //' | sort -u |
     while read -r f; do
         grep -rqw "$f" fuzz_targets src || echo "$f"
     done)

@@ -23,8 +23,8 @@
 
 use super::model::{
     check_dt, check_history, pair_deferred, prepared, wall_deferred, Deferred, ModelVisitor,
-    Precision,
 };
+use super::CPrecision;
 use super::{count, overlaps, Status};
 use crate::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
@@ -33,6 +33,9 @@ use crate::error::Error;
 use crate::geometry::{sphere_wall, Particle, Wall};
 use crate::real::Real;
 use crate::vector::Vec3;
+
+/// The exports of this family (generated from the bodies below).
+pub use super::exports::batch::*;
 
 /// One side (`i` or `j`) of `n` contacts as a structure of arrays: element
 /// `k` of each array belongs to contact `k`. Every pointer points to `n`
@@ -150,8 +153,8 @@ impl<T: Real> Contacts<T> for Walls<T> {
 /// of arrays of `n`.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn run<T: Precision, S: Contacts<T>>(
-    model: *const T::Storage,
+unsafe fn run<T: CPrecision, S: Contacts<T>>(
+    model: *const T::Model,
     n: usize,
     dt: T,
     histories: *mut ContactHistory<T>,
@@ -211,7 +214,7 @@ struct Each<'a, T, S> {
     bad_index: *mut usize,
 }
 
-impl<T: Precision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
+impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
     type Output = Status;
     #[inline(always)]
     fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>) -> Status
@@ -243,7 +246,7 @@ impl<T: Precision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
 /// # Safety
 /// Every array holds `n` elements; `bad_index` is NULL or valid.
 #[inline(never)]
-unsafe fn each<T: Precision, S: Contacts<T>, No, Tg, Ro, Ad>(
+unsafe fn each<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Ad>(
     model: &Model<No, Tg, Ro, Ad>,
     contacts: &S,
     n: usize,
@@ -291,8 +294,8 @@ unsafe fn bodies<T: Real>(b: *const Bodies<T>) -> Result<Bodies<T>, Error> {
 }
 
 #[allow(clippy::too_many_arguments)]
-unsafe fn pairs<T: Precision>(
-    model: *const T::Storage,
+unsafe fn pairs<T: CPrecision>(
+    model: *const T::Model,
     i: *const Bodies<T>,
     j: *const Bodies<T>,
     n: usize,
@@ -318,8 +321,8 @@ unsafe fn pairs<T: Precision>(
 }
 
 #[allow(clippy::too_many_arguments)]
-unsafe fn walls<T: Precision>(
-    model: *const T::Storage,
+unsafe fn walls<T: CPrecision>(
+    model: *const T::Model,
     i: *const Bodies<T>,
     walls: *const Wall<T>,
     n_walls: usize,
@@ -389,34 +392,16 @@ unsafe fn walls<T: Precision>(
 ///
 /// # Safety
 /// Non-NULL pointers valid, aligned, for `n` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_pairs(
-    model: *const super::model::ModelF64,
-    i: *const Bodies<f64>,
-    j: *const Bodies<f64>,
+#[doc(alias = "dc_model_evaluate_pairs")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn model_evaluate_pairs<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Bodies<T>,
+    j: *const Bodies<T>,
     n: usize,
-    dt: f64,
-    histories: *mut ContactHistory<f64>,
-    out: *mut ContactForces<f64>,
-    bad_index: *mut usize,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { pairs(model, i, j, n, dt, histories, out, bad_index) }
-}
-
-/// Single-precision twin of `dc_model_evaluate_pairs`.
-///
-/// # Safety
-/// Non-NULL pointers valid, aligned, for `n` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_pairs_f32(
-    model: *const super::model::ModelF32,
-    i: *const Bodies<f32>,
-    j: *const Bodies<f32>,
-    n: usize,
-    dt: f32,
-    histories: *mut ContactHistory<f32>,
-    out: *mut ContactForces<f32>,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
     bad_index: *mut usize,
 ) -> Status {
     // SAFETY: forwarded contract.
@@ -437,36 +422,17 @@ pub unsafe extern "C" fn dc_model_evaluate_pairs_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_walls(
-    model: *const super::model::ModelF64,
-    i: *const Bodies<f64>,
-    walls: *const Wall<f64>,
+#[doc(alias = "dc_model_evaluate_walls")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn model_evaluate_walls<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Bodies<T>,
+    walls: *const Wall<T>,
     n_walls: usize,
     n: usize,
-    dt: f64,
-    histories: *mut ContactHistory<f64>,
-    out: *mut ContactForces<f64>,
-    bad_index: *mut usize,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { self::walls(model, i, walls, n_walls, n, dt, histories, out, bad_index) }
-}
-
-/// Single-precision twin of `dc_model_evaluate_walls`.
-///
-/// # Safety
-/// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_walls_f32(
-    model: *const super::model::ModelF32,
-    i: *const Bodies<f32>,
-    walls: *const Wall<f32>,
-    n_walls: usize,
-    n: usize,
-    dt: f32,
-    histories: *mut ContactHistory<f32>,
-    out: *mut ContactForces<f32>,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
     bad_index: *mut usize,
 ) -> Status {
     // SAFETY: forwarded contract.

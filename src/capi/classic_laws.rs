@@ -560,7 +560,7 @@ mod tests {
 
     /// The restitution a prepared Hertz law delivers, by the exact map of
     /// its own (rounded) parameters, or the refusal status.
-    fn delivered<T: crate::capi::model::Precision>(
+    fn delivered<T: crate::capi::CPrecision>(
         form: u32,
         e: f64,
         clamp: bool,

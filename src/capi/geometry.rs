@@ -1,10 +1,13 @@
 //! C ABI: contact kinematics (`dc_contact_*`).
 
-use super::{output, read, Status};
+use super::{output, read, CPrecision, Status};
 use crate::error::Error;
 use crate::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use crate::real::Real;
 use crate::vector::Vec3;
+
+/// The exports of this family (generated from the bodies below).
+pub use super::exports::geometry::*;
 
 /// Reads and validates a particle: finite fields, radius and mass > 0.
 ///
@@ -129,25 +132,11 @@ unsafe fn with_wall<T: Real>(
 ///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_contact_sphere_sphere(
-    i: *const Particle<f64>,
-    j: *const Particle<f64>,
-    out: *mut Contact<f64>,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { pair(i, j, out) }
-}
-
-/// Single-precision twin of `dc_contact_sphere_sphere`.
-///
-/// # Safety
-/// Non-NULL pointers must be valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_contact_sphere_sphere_f32(
-    i: *const Particle<f32>,
-    j: *const Particle<f32>,
-    out: *mut Contact<f32>,
+#[doc(alias = "dc_contact_sphere_sphere")]
+pub(crate) unsafe fn contact_sphere_sphere<T: CPrecision>(
+    i: *const Particle<T>,
+    j: *const Particle<T>,
+    out: *mut Contact<T>,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe { pair(i, j, out) }
@@ -171,25 +160,11 @@ pub unsafe extern "C" fn dc_contact_sphere_sphere_f32(
 ///
 /// # Safety
 /// Non-NULL pointers must be valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_contact_sphere_wall(
-    i: *const Particle<f64>,
-    wall: *const Wall<f64>,
-    out: *mut Contact<f64>,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { with_wall(i, wall, out) }
-}
-
-/// Single-precision twin of `dc_contact_sphere_wall`.
-///
-/// # Safety
-/// Non-NULL pointers must be valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_contact_sphere_wall_f32(
-    i: *const Particle<f32>,
-    wall: *const Wall<f32>,
-    out: *mut Contact<f32>,
+#[doc(alias = "dc_contact_sphere_wall")]
+pub(crate) unsafe fn contact_sphere_wall<T: CPrecision>(
+    i: *const Particle<T>,
+    wall: *const Wall<T>,
+    out: *mut Contact<T>,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe { with_wall(i, wall, out) }

@@ -16,8 +16,14 @@ pub mod calibration;
 pub mod classic_laws;
 pub mod geometry;
 pub mod model;
+// Generated from the generic bodies (`capi-gen/src/lib.rs`), after the
+// families it exports, so that cbindgen meets the exports in their order.
+pub mod exports;
+mod precision;
 pub mod truncated_sphere;
 pub mod voronoi;
+
+pub use precision::CPrecision;
 
 pub(crate) use crate::error::all_finite;
 use crate::error::Error;

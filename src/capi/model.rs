@@ -26,7 +26,7 @@ use super::classic_laws::{
     DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
 };
 use super::geometry::check_contact;
-use super::{all_finite, mix, non_null, read, write, Status, LAYOUT_VERSION};
+use super::{all_finite, mix, non_null, read, write, CPrecision, Status, LAYOUT_VERSION};
 use crate::adhesion::linear::LinearAdhesion;
 use crate::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
@@ -42,6 +42,9 @@ use crate::rolling::epsd::Epsd;
 use crate::tangential::mindlin::Mindlin;
 use crate::tangential::spring::CoulombSpring;
 use crate::vector::Vec3;
+
+/// The exports of this family (generated from the bodies below).
+pub use super::exports::model::*;
 
 /// Normal slot: no normal force.
 pub const DC_NORMAL_NONE: u32 = 0;
@@ -170,7 +173,7 @@ pub struct ModelF32 {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Prepared<T> {
-    /// `Precision::MAGIC`: the family and the precision.
+    /// `CPrecision::MODEL_MAGIC`: the family and the precision.
     magic: u32,
     /// `LAYOUT_VERSION`.
     version: u32,
@@ -190,24 +193,6 @@ pub(crate) struct Prepared<T> {
     adhesion: LinearAdhesion<T>,
 }
 
-/// The precision-specific side of the descriptor.
-pub(crate) trait Precision: Real {
-    /// The C storage type of a prepared model.
-    type Storage: Copy;
-    /// Marks a prepared model of this precision.
-    const MAGIC: u32;
-}
-
-impl Precision for f64 {
-    type Storage = ModelF64;
-    const MAGIC: u32 = 0x6463_6d64;
-}
-
-impl Precision for f32 {
-    type Storage = ModelF32;
-    const MAGIC: u32 = 0x6463_6d66;
-}
-
 const _: () = {
     assert!(core::mem::size_of::<Prepared<f64>>() <= core::mem::size_of::<ModelF64>());
     assert!(core::mem::align_of::<Prepared<f64>>() <= core::mem::align_of::<ModelF64>());
@@ -223,9 +208,9 @@ pub(crate) fn field<T>(r: Result<T, Error>, code: u32) -> Result<T, FieldError> 
 }
 
 /// Validates a spec and prepares the laws it chooses.
-pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, FieldError> {
+pub(crate) fn prepare<T: CPrecision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, FieldError> {
     let mut p = Prepared::<T> {
-        magic: T::MAGIC,
+        magic: T::MODEL_MAGIC,
         version: LAYOUT_VERSION,
         normal_law: spec.normal_law,
         tangential_law: spec.tangential_law,
@@ -385,7 +370,7 @@ macro_rules! chosen_laws {
 /// and the fields of laws not chosen keep their zeros, so every byte of a
 /// prepared model is defined and depends only on the spec (a copy of the
 /// whole struct would carry the undefined padding of a local value).
-fn store<T: Precision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
+fn store<T: CPrecision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
     dst.magic = p.magic;
     dst.version = p.version;
     dst.normal_law = p.normal_law;
@@ -402,7 +387,7 @@ fn store<T: Precision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
     chosen_laws!(p, copy_fields);
 }
 
-impl<T: Precision> Prepared<T> {
+impl<T: CPrecision> Prepared<T> {
     /// The seal: a hash of the tag, the layout version, the four law codes
     /// and every field of the chosen laws (the fields of laws not chosen
     /// are never read). Computed on every call, so it is short: per field a
@@ -447,7 +432,7 @@ impl<T: Precision> Prepared<T> {
     /// (+0.2 % per contact at 1024 contacts).
     #[inline(always)]
     fn check(&self, sealed: bool) -> Result<(), Error> {
-        if (self.magic != T::MAGIC)
+        if (self.magic != T::MODEL_MAGIC)
             | (self.version != LAYOUT_VERSION)
             | (self.normal_law > DC_NORMAL_THORNTON_NING)
             | (self.tangential_law > DC_TANGENTIAL_MINDLIN)
@@ -682,8 +667,8 @@ impl<T: Real> AdhesionLaw<T> for AdhesionSlot<'_, T> {
 /// # Safety
 /// `m` is NULL or points to a valid, aligned storage value.
 #[inline(always)]
-pub(crate) unsafe fn prepared<'a, T: Precision>(
-    m: *const T::Storage,
+pub(crate) unsafe fn prepared<'a, T: CPrecision>(
+    m: *const T::Model,
 ) -> Result<&'a Prepared<T>, Error> {
     // SAFETY: forwarded contract.
     unsafe { prepared_checked(m, true) }
@@ -694,12 +679,12 @@ pub(crate) unsafe fn prepared<'a, T: Precision>(
 /// # Safety
 /// `m` is NULL or points to a valid, aligned storage value.
 #[inline(always)]
-unsafe fn prepared_checked<'a, T: Precision>(
-    m: *const T::Storage,
+unsafe fn prepared_checked<'a, T: CPrecision>(
+    m: *const T::Model,
     sealed: bool,
 ) -> Result<&'a Prepared<T>, Error> {
     non_null(m)?;
-    // SAFETY: `Storage` is at least as large and aligned as `Prepared<T>`
+    // SAFETY: `Model` is at least as large and aligned as `Prepared<T>`
     // (checked at compile time above), and `Prepared<T>` has only integer
     // and float fields, for which every bit pattern is valid.
     let p = unsafe { &*m.cast::<Prepared<T>>() };
@@ -719,9 +704,9 @@ pub(crate) fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
     crate::error::non_negative(dt)
 }
 
-unsafe fn prepare_c<T: Precision>(
+unsafe fn prepare_c<T: CPrecision>(
     spec: *const ModelSpec<T>,
-    out: *mut T::Storage,
+    out: *mut T::Model,
     bad_field: *mut u32,
 ) -> Status {
     let result = (|| {
@@ -738,7 +723,7 @@ unsafe fn prepare_c<T: Precision>(
             // whole storage is zeroed first and then filled field by field
             // (`store`), so no byte is left undefined.
             unsafe {
-                core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::Storage>());
+                core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::Model>());
                 store(&mut *out.cast::<Prepared<T>>(), &p);
             }
             Status::Ok
@@ -773,8 +758,8 @@ pub(crate) type Deferred<T> = (Contact<T>, Result<(), Error>);
 /// # Safety
 /// Non-NULL pointers valid and aligned.
 #[inline(always)]
-unsafe fn evaluate_c<T: Precision>(
-    model: *const T::Storage,
+unsafe fn evaluate_c<T: CPrecision>(
+    model: *const T::Model,
     contact: impl FnOnce() -> Result<Deferred<T>, Error>,
     dt: T,
     history: *mut ContactHistory<T>,
@@ -817,24 +802,10 @@ unsafe fn evaluate_c<T: Precision>(
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_prepare(
-    spec: *const ModelSpec<f64>,
-    out: *mut ModelF64,
-    bad_field: *mut u32,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { prepare_c(spec, out, bad_field) }
-}
-
-/// Single-precision twin of `dc_model_prepare`.
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_prepare_f32(
-    spec: *const ModelSpec<f32>,
-    out: *mut ModelF32,
+#[doc(alias = "dc_model_prepare")]
+pub(crate) unsafe fn model_prepare<T: CPrecision>(
+    spec: *const ModelSpec<T>,
+    out: *mut T::Model,
     bad_field: *mut u32,
 ) -> Status {
     // SAFETY: forwarded contract.
@@ -849,20 +820,10 @@ pub unsafe extern "C" fn dc_model_prepare_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_range(model: *const ModelF64, out: *mut f64) -> Status {
+#[doc(alias = "dc_model_range")]
+pub(crate) unsafe fn model_range<T: CPrecision>(model: *const T::Model, out: *mut T) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { super::output(out, || Ok(prepared::<f64>(model)?.model().range())) }
-}
-
-/// Single-precision twin of `dc_model_range`.
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_range_f32(model: *const ModelF32, out: *mut f32) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { super::output(out, || Ok(prepared::<f32>(model)?.model().range())) }
+    unsafe { super::output(out, || Ok(prepared::<T>(model)?.model().range())) }
 }
 
 /// Evaluates one contact whose kinematics the host computed (or got from
@@ -891,32 +852,16 @@ pub unsafe extern "C" fn dc_model_range_f32(model: *const ModelF32, out: *mut f3
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate(
-    model: *const ModelF64,
-    contact: *const Contact<f64>,
-    dt: f64,
-    history: *mut ContactHistory<f64>,
-    out: *mut ContactForces<f64>,
+#[doc(alias = "dc_model_evaluate")]
+pub(crate) unsafe fn model_evaluate<T: CPrecision>(
+    model: *const T::Model,
+    contact: *const Contact<T>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { evaluate_c::<f64>(model, || contact_from(contact), dt, history, out) }
-}
-
-/// Single-precision twin of `dc_model_evaluate`.
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_f32(
-    model: *const ModelF32,
-    contact: *const Contact<f32>,
-    dt: f32,
-    history: *mut ContactHistory<f32>,
-    out: *mut ContactForces<f32>,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { evaluate_c::<f32>(model, || contact_from(contact), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, || contact_from(contact), dt, history, out) }
 }
 
 /// Kinematics and evaluation in one call for spheres `i` and `j`: as
@@ -928,34 +873,17 @@ pub unsafe extern "C" fn dc_model_evaluate_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_pair(
-    model: *const ModelF64,
-    i: *const Particle<f64>,
-    j: *const Particle<f64>,
-    dt: f64,
-    history: *mut ContactHistory<f64>,
-    out: *mut ContactForces<f64>,
+#[doc(alias = "dc_model_evaluate_pair")]
+pub(crate) unsafe fn model_evaluate_pair<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Particle<T>,
+    j: *const Particle<T>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { evaluate_c::<f64>(model, || pair_from(i, j), dt, history, out) }
-}
-
-/// Single-precision twin of `dc_model_evaluate_pair`.
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_pair_f32(
-    model: *const ModelF32,
-    i: *const Particle<f32>,
-    j: *const Particle<f32>,
-    dt: f32,
-    history: *mut ContactHistory<f32>,
-    out: *mut ContactForces<f32>,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { evaluate_c::<f32>(model, || pair_from(i, j), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, || pair_from(i, j), dt, history, out) }
 }
 
 /// Kinematics and evaluation in one call for sphere `i` and a wall: as
@@ -969,34 +897,17 @@ pub unsafe extern "C" fn dc_model_evaluate_pair_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_wall(
-    model: *const ModelF64,
-    i: *const Particle<f64>,
-    wall: *const Wall<f64>,
-    dt: f64,
-    history: *mut ContactHistory<f64>,
-    out: *mut ContactForces<f64>,
+#[doc(alias = "dc_model_evaluate_wall")]
+pub(crate) unsafe fn model_evaluate_wall<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Particle<T>,
+    wall: *const Wall<T>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { evaluate_c::<f64>(model, || wall_from(i, wall), dt, history, out) }
-}
-
-/// Single-precision twin of `dc_model_evaluate_wall`.
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_model_evaluate_wall_f32(
-    model: *const ModelF32,
-    i: *const Particle<f32>,
-    wall: *const Wall<f32>,
-    dt: f32,
-    history: *mut ContactHistory<f32>,
-    out: *mut ContactForces<f32>,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { evaluate_c::<f32>(model, || wall_from(i, wall), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, || wall_from(i, wall), dt, history, out) }
 }
 
 /// Reads and checks a host-computed contact, then makes its normal exactly
