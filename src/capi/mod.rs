@@ -16,12 +16,12 @@ pub mod calibration;
 pub mod classic_laws;
 pub mod geometry;
 pub mod model;
-// Generated from the generic bodies (`capi-gen/src/lib.rs`), after the
-// families it exports, so that cbindgen meets the exports in their order.
-pub mod exports;
 mod precision;
 pub mod truncated_sphere;
 pub mod voronoi;
+// Generated from the generic bodies (`capi-gen/src/lib.rs`); last, so that
+// cbindgen meets the exports in the order of the families above.
+pub mod exports;
 
 pub use precision::CPrecision;
 

@@ -21,14 +21,18 @@
 //! generic types here.
 #![allow(non_camel_case_types)]
 
-use super::{non_null, output, read, seal_words, words_of, write, Status, LAYOUT_VERSION};
+use super::{
+    non_null, output, read, seal_words, words_of, write, CPrecision, Status, LAYOUT_VERSION,
+};
 use crate::error::{non_negative, positive, Error};
 use crate::real::Real;
 use crate::truncated_sphere::{
-    contact_distances, pair_force, particle_pass, CombineRule, ContactPlane, Contacts, Material,
-    Options, Params, ParticleOutput, ParticleState, SingleContactRadius, VoronoiExtension,
-    CAPACITY,
+    contact_distances, pair_force, particle_pass, CombineRule, ContactPlane, Contacts, Options,
+    Params, ParticleOutput, ParticleState, SingleContactRadius, VoronoiExtension, CAPACITY,
 };
+
+/// The exports of this family (generated from the bodies below).
+pub use super::exports::truncated_sphere::*;
 
 /// Most contacts per particle in one `dc_ts_particle_pass` (and in the
 /// `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
@@ -282,7 +286,7 @@ pub struct dc_ts_output_f32 {
 #[repr(C)]
 #[derive(Clone, Copy)]
 struct Prepared<T> {
-    /// `Precision::MAGIC`: the family and the precision.
+    /// `CPrecision::TS_MAGIC`: the family and the precision.
     magic: u32,
     /// `LAYOUT_VERSION`.
     version: u32,
@@ -297,7 +301,7 @@ struct Prepared<T> {
 #[repr(C)]
 #[derive(Clone, Copy)]
 struct SealedState<T> {
-    /// `Precision::STATE_MAGIC`: the family and the precision.
+    /// `CPrecision::TS_STATE_MAGIC`: the family and the precision.
     magic: u32,
     /// The low 32 bits of [`state_seal`].
     seal: u32,
@@ -306,8 +310,8 @@ struct SealedState<T> {
 
 /// The seal of prepared parameters: a hash of the tag, the layout version
 /// and every word of the parameters.
-fn params_seal<T: Precision>(p: &Params<T>) -> [u32; 2] {
-    let seed = u64::from(T::MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
+fn params_seal<T: CPrecision>(p: &Params<T>) -> [u32; 2] {
+    let seed = u64::from(T::TS_MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
     // SAFETY: `Params<T>` has no padding and plain numeric fields (checked
     // at compile time below).
     let h = seal_words(seed, unsafe { words_of(p) });
@@ -316,104 +320,65 @@ fn params_seal<T: Precision>(p: &Params<T>) -> [u32; 2] {
 
 /// The seal of a per-particle state (its tag, the layout version and
 /// every word of the state), truncated to 32 bits.
-fn state_seal<T: Precision>(s: &ParticleState<T>) -> u32 {
-    let seed = u64::from(T::STATE_MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
+fn state_seal<T: CPrecision>(s: &ParticleState<T>) -> u32 {
+    let seed = u64::from(T::TS_STATE_MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
     // SAFETY: `ParticleState<T>` has no padding and plain numeric fields
     // (checked at compile time below).
     seal_words(seed, unsafe { words_of(s) }) as u32
 }
 
-/// The precision-specific C types.
-trait Precision: Real {
-    type Spec: Copy;
-    type Storage: Copy;
-    type State: Copy;
-    type Derived;
-    type PassOutput;
-    const MAGIC: u32;
-    const STATE_MAGIC: u32;
-    fn material(s: &Self::Spec) -> (Material<Self>, u32, u32);
-    fn derived(p: &Params<Self>) -> Self::Derived;
-    fn output(o: &ParticleOutput<Self>) -> Self::PassOutput;
-}
-
-macro_rules! precision {
-    ($t:ty, $spec:ty, $storage:ty, $state:ty, $derived:ident, $output:ident, $magic:expr,
-     $state_magic:expr) => {
+/// The conversions between the C structs of one precision (written out
+/// for each, as cbindgen does not expand macros) and the kernel's generic
+/// types: items of `impl CPrecision for f64` / `f32` (`precision.rs`).
+macro_rules! ts_conversions {
+    ($t:ty, $spec:ty, $derived:ident, $output:ident) => {
+        fn ts_material(s: &$spec) -> (crate::truncated_sphere::Material<$t>, u32, u32) {
+            use crate::truncated_sphere::Material;
+            let m = Material {
+                radius: s.radius,
+                porosity: s.porosity,
+                hardness: s.hardness,
+                bulk_modulus: s.bulk_modulus,
+                alpha: s.alpha,
+                beta: s.beta,
+            };
+            (m, s.voronoi, s.single_contact)
+        }
         #[allow(clippy::needless_update)] // the f32 twins have padding fields
-        impl Precision for $t {
-            type Spec = $spec;
-            type Storage = $storage;
-            type State = $state;
-            type Derived = $derived;
-            type PassOutput = $output;
-            const MAGIC: u32 = $magic;
-            const STATE_MAGIC: u32 = $state_magic;
-            fn material(s: &$spec) -> (Material<$t>, u32, u32) {
-                let m = Material {
-                    radius: s.radius,
-                    porosity: s.porosity,
-                    hardness: s.hardness,
-                    bulk_modulus: s.bulk_modulus,
-                    alpha: s.alpha,
-                    beta: s.beta,
-                };
-                (m, s.voronoi, s.single_contact)
+        fn ts_derived(p: &crate::truncated_sphere::Params<$t>) -> $derived {
+            $derived {
+                solid_volume: p.solid_volume(),
+                v1: p.v1(),
+                v2: p.v2(),
+                k_si: p.k_si(),
+                k_relative: p.k_relative(),
+                lambda: p.lambda(),
+                lambda_eq15: p.lambda_eq15(),
+                x_c: p.x_c(),
+                t_c: p.t_c(),
+                r_c: p.r_c(),
+                r_m: p.r_m(),
+                xi: p.xi(),
+                ..Default::default()
             }
-            fn derived(p: &Params<$t>) -> $derived {
-                $derived {
-                    solid_volume: p.solid_volume(),
-                    v1: p.v1(),
-                    v2: p.v2(),
-                    k_si: p.k_si(),
-                    k_relative: p.k_relative(),
-                    lambda: p.lambda(),
-                    lambda_eq15: p.lambda_eq15(),
-                    x_c: p.x_c(),
-                    t_c: p.t_c(),
-                    r_c: p.r_c(),
-                    r_m: p.r_m(),
-                    xi: p.xi(),
-                    ..Default::default()
-                }
-            }
-            fn output(o: &ParticleOutput<$t>) -> $output {
-                $output {
-                    radius: o.radius,
-                    pressure: o.pressure,
-                    x: o.x,
-                    regime: o.regime as u32,
-                    branch: o.branch as u32,
-                    counted: o.counted,
-                    loaded: o.loaded,
-                    face_capped: o.face_capped,
-                    ..Default::default()
-                }
+        }
+        #[allow(clippy::needless_update)] // the f32 twins have padding fields
+        fn ts_output(o: &crate::truncated_sphere::ParticleOutput<$t>) -> $output {
+            $output {
+                radius: o.radius,
+                pressure: o.pressure,
+                x: o.x,
+                regime: o.regime as u32,
+                branch: o.branch as u32,
+                counted: o.counted,
+                loaded: o.loaded,
+                face_capped: o.face_capped,
+                ..Default::default()
             }
         }
     };
 }
-
-precision!(
-    f64,
-    dc_ts_spec,
-    dc_ts_params,
-    dc_ts_state,
-    dc_ts_derived,
-    dc_ts_output,
-    0x6463_7464,
-    0x6463_7364
-);
-precision!(
-    f32,
-    dc_ts_spec_f32,
-    dc_ts_params_f32,
-    dc_ts_state_f32,
-    dc_ts_derived_f32,
-    dc_ts_output_f32,
-    0x6463_7466,
-    0x6463_7366
-);
+pub(crate) use ts_conversions;
 
 const _: () = {
     use core::mem::{align_of, size_of};
@@ -459,13 +424,13 @@ fn options(voronoi: u32, single_contact: u32) -> Result<Options, Error> {
 ///
 /// # Safety
 /// `p` is NULL or points to a valid, aligned storage value.
-unsafe fn prepared<T: Precision>(p: *const T::Storage) -> Result<Params<T>, Error> {
+unsafe fn prepared<T: CPrecision>(p: *const T::TsParams) -> Result<Params<T>, Error> {
     non_null(p)?;
     // SAFETY: the storage is large and aligned enough (compile-time checks
     // above) and `Prepared<T>` has only integer and float fields, for which
     // every bit pattern is valid.
     let p = unsafe { p.cast::<Prepared<T>>().read() };
-    if p.magic != T::MAGIC
+    if p.magic != T::TS_MAGIC
         || p.version != LAYOUT_VERSION
         || p.params.voronoi > 1
         || p.params.single_contact > 1
@@ -484,7 +449,7 @@ unsafe fn prepared<T: Precision>(p: *const T::Storage) -> Result<Params<T>, Erro
 /// about `R_p0` below 2e-103 m or above 4e102 m, in f32 below 1.5e-13 m
 /// or above 4.5e12 m, depending on `phi_0` and `kappa`) every pass would
 /// fail or return infinite forces, so the parameters are refused here.
-fn representable<T: Precision>(p: &Params<T>) -> Result<(), Error> {
+fn representable<T: CPrecision>(p: &Params<T>) -> Result<(), Error> {
     let normal = |v: T| v.is_finite() && v >= T::MIN_POSITIVE;
     let force = p.bulk_modulus.to_f64() * 4.0 * core::f64::consts::PI * p.radius_sq.to_f64();
     if normal(p.radius)
@@ -500,16 +465,16 @@ fn representable<T: Precision>(p: &Params<T>) -> Result<(), Error> {
     }
 }
 
-unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) -> Status {
+unsafe fn prepare_c<T: CPrecision>(spec: *const T::TsSpec, out: *mut T::TsParams) -> Status {
     let run = || -> Result<Prepared<T>, Error> {
         // SAFETY: forwarded contract.
         let spec = unsafe { read(spec) }?;
         non_null(out)?;
-        let (material, voronoi, single) = T::material(&spec);
+        let (material, voronoi, single) = T::ts_material(&spec);
         let params = Params::new(material, options(voronoi, single)?)?;
         representable(&params)?;
         Ok(Prepared {
-            magic: T::MAGIC,
+            magic: T::TS_MAGIC,
             version: LAYOUT_VERSION,
             seal: params_seal(&params),
             params,
@@ -520,7 +485,7 @@ unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) ->
             // SAFETY: `out` is non-NULL (checked) and valid by contract, and
             // large and aligned enough; zeroed first so no byte is undefined.
             unsafe {
-                core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::Storage>());
+                core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::TsParams>());
                 out.cast::<Prepared<T>>().write(p);
             }
             Status::Ok
@@ -529,13 +494,13 @@ unsafe fn prepare_c<T: Precision>(spec: *const T::Spec, out: *mut T::Storage) ->
     }
 }
 
-unsafe fn reset_c<T: Precision>(state: *mut T::State) -> Status {
+unsafe fn reset_c<T: CPrecision>(state: *mut T::TsState) -> Status {
     if state.is_null() {
         return Status::ErrNullPointer;
     }
     // SAFETY: non-NULL, valid by contract, large and aligned enough.
     unsafe {
-        core::ptr::write_bytes(state.cast::<u8>(), 0, core::mem::size_of::<T::State>());
+        core::ptr::write_bytes(state.cast::<u8>(), 0, core::mem::size_of::<T::TsState>());
         state
             .cast::<SealedState<T>>()
             .write(seal_state(ParticleState::new()));
@@ -544,9 +509,9 @@ unsafe fn reset_c<T: Precision>(state: *mut T::State) -> Status {
 }
 
 /// A state with its tag and seal, to store.
-fn seal_state<T: Precision>(state: ParticleState<T>) -> SealedState<T> {
+fn seal_state<T: CPrecision>(state: ParticleState<T>) -> SealedState<T> {
     SealedState {
-        magic: T::STATE_MAGIC,
+        magic: T::TS_STATE_MAGIC,
         seal: state_seal(&state),
         state,
     }
@@ -557,11 +522,11 @@ fn seal_state<T: Precision>(state: ParticleState<T>) -> SealedState<T> {
 ///
 /// # Safety
 /// `state` is non-NULL, valid and aligned.
-unsafe fn read_state<T: Precision>(state: *const T::State) -> Result<ParticleState<T>, Error> {
+unsafe fn read_state<T: CPrecision>(state: *const T::TsState) -> Result<ParticleState<T>, Error> {
     // SAFETY: by the caller's contract; large and aligned enough
     // (compile-time checks), plain numbers only.
     let s = unsafe { state.cast::<SealedState<T>>().read() };
-    if s.magic != T::STATE_MAGIC || s.seal != state_seal(&s.state) || !s.state.is_consistent() {
+    if s.magic != T::TS_STATE_MAGIC || s.seal != state_seal(&s.state) || !s.state.is_consistent() {
         return Err(Error::NotPrepared);
     }
     Ok(s.state)
@@ -588,9 +553,9 @@ unsafe fn copy_in<V: Copy>(src: *const V, len: usize, dst: &mut [V]) -> Result<b
 }
 
 #[allow(clippy::too_many_arguments)]
-unsafe fn pass_c<T: Precision>(
-    params: *const T::Storage,
-    state: *mut T::State,
+unsafe fn pass_c<T: CPrecision>(
+    params: *const T::TsParams,
+    state: *mut T::TsState,
     distances: *const T,
     distances_len: usize,
     ids: *const u64,
@@ -602,7 +567,7 @@ unsafe fn pass_c<T: Precision>(
     forces_len: usize,
     areas: *mut T,
     areas_len: usize,
-    out: *mut T::PassOutput,
+    out: *mut T::TsOutput,
 ) -> Status {
     let n = distances_len;
     let mut r = [T::ZERO; CAPACITY];
@@ -671,7 +636,7 @@ unsafe fn pass_c<T: Precision>(
                     }
                 }
                 if !out.is_null() {
-                    write(out, T::output(&o));
+                    write(out, T::ts_output(&o));
                 }
             }
             Status::Ok
@@ -753,24 +718,15 @@ unsafe fn distances_c<T: Real>(
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_prepare(spec: *const dc_ts_spec, out: *mut dc_ts_params) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { prepare_c::<f64>(spec, out) }
-}
-
-/// Single-precision twin of `dc_ts_prepare` (constants computed in double,
-/// then rounded).
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_prepare_f32(
-    spec: *const dc_ts_spec_f32,
-    out: *mut dc_ts_params_f32,
+// f32 twin: Single-precision twin of `dc_ts_prepare` (constants computed in double,
+// f32 twin: then rounded).
+#[doc(alias = "dc_ts_prepare")]
+pub(crate) unsafe fn ts_prepare<T: CPrecision>(
+    spec: *const T::TsSpec,
+    out: *mut T::TsParams,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { prepare_c::<f32>(spec, out) }
+    unsafe { prepare_c::<T>(spec, out) }
 }
 
 /// Every derived value of prepared parameters (V_s, V1, V2, K, lambda,
@@ -780,26 +736,13 @@ pub unsafe extern "C" fn dc_ts_prepare_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_derived_values(
-    params: *const dc_ts_params,
-    out: *mut dc_ts_derived,
+#[doc(alias = "dc_ts_derived_values")]
+pub(crate) unsafe fn ts_derived_values<T: CPrecision>(
+    params: *const T::TsParams,
+    out: *mut T::TsDerived,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { output(out, || Ok(f64::derived(&prepared::<f64>(params)?))) }
-}
-
-/// Single-precision twin of `dc_ts_derived_values`.
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_derived_values_f32(
-    params: *const dc_ts_params_f32,
-    out: *mut dc_ts_derived_f32,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { output(out, || Ok(f32::derived(&prepared::<f32>(params)?))) }
+    unsafe { output(out, || Ok(T::ts_derived(&prepared::<T>(params)?))) }
 }
 
 /// Sets `*state` to an undeformed particle (no record, `R = R_p0`). Use
@@ -809,20 +752,10 @@ pub unsafe extern "C" fn dc_ts_derived_values_f32(
 ///
 /// # Safety
 /// `state` NULL or valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_state_reset(state: *mut dc_ts_state) -> Status {
+#[doc(alias = "dc_ts_state_reset")]
+pub(crate) unsafe fn ts_state_reset<T: CPrecision>(state: *mut T::TsState) -> Status {
     // SAFETY: forwarded contract.
-    unsafe { reset_c::<f64>(state) }
-}
-
-/// Single-precision twin of `dc_ts_state_reset`.
-///
-/// # Safety
-/// `state` NULL or valid and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { reset_c::<f32>(state) }
+    unsafe { reset_c::<T>(state) }
 }
 
 /// Pass 1 for one particle: truncated-sphere radius, mean pressure and the
@@ -861,68 +794,27 @@ pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> S
 ///
 /// # Safety
 /// Non-NULL pointers valid and aligned for their stated lengths.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_particle_pass(
-    params: *const dc_ts_params,
-    state: *mut dc_ts_state,
-    distances: *const f64,
+#[doc(alias = "dc_ts_particle_pass")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn ts_particle_pass<T: CPrecision>(
+    params: *const T::TsParams,
+    state: *mut T::TsState,
+    distances: *const T,
     distances_len: usize,
     ids: *const u64,
     ids_len: usize,
-    face_areas: *const f64,
+    face_areas: *const T,
     face_areas_len: usize,
-    cell_volume: f64,
-    forces: *mut f64,
+    cell_volume: T,
+    forces: *mut T,
     forces_len: usize,
-    areas: *mut f64,
+    areas: *mut T,
     areas_len: usize,
-    out: *mut dc_ts_output,
+    out: *mut T::TsOutput,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe {
-        pass_c::<f64>(
-            params,
-            state,
-            distances,
-            distances_len,
-            ids,
-            ids_len,
-            face_areas,
-            face_areas_len,
-            cell_volume,
-            forces,
-            forces_len,
-            areas,
-            areas_len,
-            out,
-        )
-    }
-}
-
-/// Single-precision twin of `dc_ts_particle_pass`.
-///
-/// # Safety
-/// Non-NULL pointers valid and aligned for their stated lengths.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_particle_pass_f32(
-    params: *const dc_ts_params_f32,
-    state: *mut dc_ts_state_f32,
-    distances: *const f32,
-    distances_len: usize,
-    ids: *const u64,
-    ids_len: usize,
-    face_areas: *const f32,
-    face_areas_len: usize,
-    cell_volume: f32,
-    forces: *mut f32,
-    forces_len: usize,
-    areas: *mut f32,
-    areas_len: usize,
-    out: *mut dc_ts_output_f32,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        pass_c::<f32>(
+        pass_c::<T>(
             params,
             state,
             distances,
@@ -955,27 +847,12 @@ pub unsafe extern "C" fn dc_ts_particle_pass_f32(
 ///
 /// # Safety
 /// `out` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_pair_force(
-    estimate_p: f64,
-    estimate_q: f64,
+#[doc(alias = "dc_ts_pair_force")]
+pub(crate) unsafe fn ts_pair_force<T: CPrecision>(
+    estimate_p: T,
+    estimate_q: T,
     rule: u32,
-    out: *mut f64,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { output(out, || pair_c(estimate_p, estimate_q, rule)) }
-}
-
-/// Single-precision twin of `dc_ts_pair_force`.
-///
-/// # Safety
-/// `out` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_pair_force_f32(
-    estimate_p: f32,
-    estimate_q: f32,
-    rule: u32,
-    out: *mut f32,
+    out: *mut T,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe { output(out, || pair_c(estimate_p, estimate_q, rule)) }
@@ -997,31 +874,14 @@ pub unsafe extern "C" fn dc_ts_pair_force_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_contact_distances(
-    d: f64,
-    radius_p: f64,
-    radius_q: f64,
+#[doc(alias = "dc_ts_contact_distances")]
+pub(crate) unsafe fn ts_contact_distances<T: CPrecision>(
+    d: T,
+    radius_p: T,
+    radius_q: T,
     plane: u32,
-    r_p: *mut f64,
-    r_q: *mut f64,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe { distances_c(d, radius_p, radius_q, plane, r_p, r_q) }
-}
-
-/// Single-precision twin of `dc_ts_contact_distances`.
-///
-/// # Safety
-/// Non-NULL pointers valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_ts_contact_distances_f32(
-    d: f32,
-    radius_p: f32,
-    radius_q: f32,
-    plane: u32,
-    r_p: *mut f32,
-    r_q: *mut f32,
+    r_p: *mut T,
+    r_q: *mut T,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe { distances_c(d, radius_p, radius_q, plane, r_p, r_q) }

@@ -14,17 +14,19 @@
 //! `docs/VORONOI.md` the validation and costs.
 //!
 //! The exported structs are written out once per precision (cbindgen sees
-//! them by these names); the generic code fills them through `Out`.
+//! them by these names); the generic code fills them through `CPrecision`.
 
-use super::{all_finite, count, non_null, read, write, Status};
+use super::{all_finite, count, non_null, read, write, CPrecision, Status};
 use crate::error::{finite_vec, non_negative, Error};
 use crate::geometry::Wall;
-use crate::real::Real;
 use crate::vector::Vec3;
 use crate::voronoi::{
     Cell, Face, FacePartner, FaceSource, LinearVolume, Tessellation, VolumeGradient, MAX_FACES,
     MAX_INPUTS, MAX_VERTICES,
 };
+
+/// The exports of this family (generated from the bodies below).
+pub use super::exports::voronoi::*;
 
 /// Option (no bit set): plain Voronoi cells (bisector planes; radii
 /// ignored), no error estimate.
@@ -253,135 +255,116 @@ pub struct dc_voronoi_face_entry_f32 {
 
 /// The fields of `dc_voronoi_cell` for either precision.
 #[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct CellData<T> {
-    volume: T,
-    surface_area: T,
-    max_vertex_distance: T,
-    security_distance: T,
-    dvolume_dposition: Vec3<T>,
-    dvolume_dradius: T,
-    faces: u32,
-    complete: u32,
-    empty: u32,
-    touches_bound: u32,
-    error_weights: u32,
+#[doc(hidden)]
+pub struct CellData<T> {
+    pub(crate) volume: T,
+    pub(crate) surface_area: T,
+    pub(crate) max_vertex_distance: T,
+    pub(crate) security_distance: T,
+    pub(crate) dvolume_dposition: Vec3<T>,
+    pub(crate) dvolume_dradius: T,
+    pub(crate) faces: u32,
+    pub(crate) complete: u32,
+    pub(crate) empty: u32,
+    pub(crate) touches_bound: u32,
+    pub(crate) error_weights: u32,
 }
 
 /// The fields of `dc_voronoi_face` for either precision.
 #[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct FaceData<T> {
-    area: T,
-    distance: T,
-    centroid: Vec3<T>,
-    normal: Vec3<T>,
-    dvolume_dposition: Vec3<T>,
-    dvolume_dradius: T,
-    centre_distance: T,
-    edge_weight: T,
-    extent: T,
-    shared: u32,
-    vertices: u32,
+#[doc(hidden)]
+pub struct FaceData<T> {
+    pub(crate) area: T,
+    pub(crate) distance: T,
+    pub(crate) centroid: Vec3<T>,
+    pub(crate) normal: Vec3<T>,
+    pub(crate) dvolume_dposition: Vec3<T>,
+    pub(crate) dvolume_dradius: T,
+    pub(crate) centre_distance: T,
+    pub(crate) edge_weight: T,
+    pub(crate) extent: T,
+    pub(crate) shared: u32,
+    pub(crate) vertices: u32,
 }
 
-/// The C structs of one precision.
-pub(crate) trait Out: Real {
-    type Cell: Copy;
-    type Face: Copy;
-    type Entry: Copy;
-    fn cell(c: CellData<Self>) -> Self::Cell;
-    fn entry(kind: u32, index: u32, face: Self::Face) -> Self::Entry;
-    fn face(f: FaceData<Self>) -> Self::Face;
-    fn read_cell(c: &Self::Cell) -> CellData<Self>;
-    fn read_face(f: &Self::Face) -> FaceData<Self>;
-}
-
-macro_rules! impl_out {
+/// The conversions between the C structs of one precision (written out
+/// for each, as cbindgen does not expand macros) and the generic data:
+/// items of `impl CPrecision for f64` / `f32` (`precision.rs`).
+macro_rules! voronoi_conversions {
     ($t:ty, $cell:ident, $face:ident, $entry:ident) => {
+        #[inline(always)]
+        fn voronoi_entry(kind: u32, index: u32, face: $face) -> $entry {
+            $entry { kind, index, face }
+        }
+        #[inline(always)]
         #[allow(clippy::needless_update)] // only the f64 cell has padding
-        impl Out for $t {
-            type Cell = $cell;
-            type Face = $face;
-            type Entry = $entry;
-            #[inline(always)]
-            fn entry(kind: u32, index: u32, face: $face) -> $entry {
-                $entry { kind, index, face }
+        fn voronoi_cell(c: $crate::capi::voronoi::CellData<$t>) -> $cell {
+            $cell {
+                volume: c.volume,
+                surface_area: c.surface_area,
+                max_vertex_distance: c.max_vertex_distance,
+                security_distance: c.security_distance,
+                dvolume_dposition: c.dvolume_dposition,
+                dvolume_dradius: c.dvolume_dradius,
+                faces: c.faces,
+                complete: c.complete,
+                empty: c.empty,
+                touches_bound: c.touches_bound,
+                error_weights: c.error_weights,
+                ..Default::default()
             }
-            #[inline(always)]
-            fn cell(c: CellData<$t>) -> $cell {
-                $cell {
-                    volume: c.volume,
-                    surface_area: c.surface_area,
-                    max_vertex_distance: c.max_vertex_distance,
-                    security_distance: c.security_distance,
-                    dvolume_dposition: c.dvolume_dposition,
-                    dvolume_dradius: c.dvolume_dradius,
-                    faces: c.faces,
-                    complete: c.complete,
-                    empty: c.empty,
-                    touches_bound: c.touches_bound,
-                    error_weights: c.error_weights,
-                    ..Default::default()
-                }
+        }
+        #[inline(always)]
+        fn voronoi_face(f: $crate::capi::voronoi::FaceData<$t>) -> $face {
+            $face {
+                area: f.area,
+                distance: f.distance,
+                centroid: f.centroid,
+                normal: f.normal,
+                dvolume_dposition: f.dvolume_dposition,
+                dvolume_dradius: f.dvolume_dradius,
+                centre_distance: f.centre_distance,
+                edge_weight: f.edge_weight,
+                extent: f.extent,
+                shared: f.shared,
+                vertices: f.vertices,
             }
-            #[inline(always)]
-            fn face(f: FaceData<$t>) -> $face {
-                $face {
-                    area: f.area,
-                    distance: f.distance,
-                    centroid: f.centroid,
-                    normal: f.normal,
-                    dvolume_dposition: f.dvolume_dposition,
-                    dvolume_dradius: f.dvolume_dradius,
-                    centre_distance: f.centre_distance,
-                    edge_weight: f.edge_weight,
-                    extent: f.extent,
-                    shared: f.shared,
-                    vertices: f.vertices,
-                }
+        }
+        #[inline(always)]
+        fn voronoi_read_cell(c: &$cell) -> $crate::capi::voronoi::CellData<$t> {
+            $crate::capi::voronoi::CellData {
+                volume: c.volume,
+                surface_area: c.surface_area,
+                max_vertex_distance: c.max_vertex_distance,
+                security_distance: c.security_distance,
+                dvolume_dposition: c.dvolume_dposition,
+                dvolume_dradius: c.dvolume_dradius,
+                faces: c.faces,
+                complete: c.complete,
+                empty: c.empty,
+                touches_bound: c.touches_bound,
+                error_weights: c.error_weights,
             }
-            #[inline(always)]
-            fn read_cell(c: &$cell) -> CellData<$t> {
-                CellData {
-                    volume: c.volume,
-                    surface_area: c.surface_area,
-                    max_vertex_distance: c.max_vertex_distance,
-                    security_distance: c.security_distance,
-                    dvolume_dposition: c.dvolume_dposition,
-                    dvolume_dradius: c.dvolume_dradius,
-                    faces: c.faces,
-                    complete: c.complete,
-                    empty: c.empty,
-                    touches_bound: c.touches_bound,
-                    error_weights: c.error_weights,
-                }
-            }
-            #[inline(always)]
-            fn read_face(f: &$face) -> FaceData<$t> {
-                FaceData {
-                    area: f.area,
-                    distance: f.distance,
-                    centroid: f.centroid,
-                    normal: f.normal,
-                    dvolume_dposition: f.dvolume_dposition,
-                    dvolume_dradius: f.dvolume_dradius,
-                    centre_distance: f.centre_distance,
-                    edge_weight: f.edge_weight,
-                    extent: f.extent,
-                    shared: f.shared,
-                    vertices: f.vertices,
-                }
+        }
+        #[inline(always)]
+        fn voronoi_read_face(f: &$face) -> $crate::capi::voronoi::FaceData<$t> {
+            $crate::capi::voronoi::FaceData {
+                area: f.area,
+                distance: f.distance,
+                centroid: f.centroid,
+                normal: f.normal,
+                dvolume_dposition: f.dvolume_dposition,
+                dvolume_dradius: f.dvolume_dradius,
+                centre_distance: f.centre_distance,
+                edge_weight: f.edge_weight,
+                extent: f.extent,
+                shared: f.shared,
+                vertices: f.vertices,
             }
         }
     };
 }
-
-impl_out!(f64, dc_voronoi_cell, dc_voronoi_face, dc_voronoi_face_entry);
-impl_out!(
-    f32,
-    dc_voronoi_cell_f32,
-    dc_voronoi_face_f32,
-    dc_voronoi_face_entry_f32
-);
+pub(crate) use voronoi_conversions;
 
 /// A buffer of `n` elements: NULL only with `n == 0`.
 fn buffer<T>(p: *const T, n: usize) -> Result<(), Error> {
@@ -405,7 +388,7 @@ fn out_buffer<T>(p: *mut T, n: usize, expected: usize) -> Result<bool, Error> {
 }
 
 /// The inputs of one cell computation, as the C entry points take them.
-struct CellInputs<T: Out> {
+struct CellInputs<T: CPrecision> {
     workspace: *mut dc_voronoi_workspace,
     options: u32,
     centre: *const Vec3<T>,
@@ -431,7 +414,7 @@ struct Computed<'a, T> {
     max_radius: T,
 }
 
-impl<T: Out> CellInputs<T> {
+impl<T: CPrecision> CellInputs<T> {
     /// The checks every cell entry point makes before computing (the
     /// output buffers are checked by the caller, before this).
     ///
@@ -524,12 +507,12 @@ impl<T: Out> CellInputs<T> {
     }
 }
 
-impl<T: Out> Computed<'_, T> {
+impl<T: CPrecision> Computed<'_, T> {
     /// A face as the C structs give it.
     #[inline]
-    fn face(&self, f: &Face<T>) -> T::Face {
+    fn face(&self, f: &Face<T>) -> T::VoronoiFace {
         let g = f.volume_gradient(self.tessellation);
-        T::face(FaceData {
+        T::voronoi_face(FaceData {
             area: f.area,
             distance: f.distance,
             centroid: self.centre + f.centroid,
@@ -545,10 +528,10 @@ impl<T: Out> Computed<'_, T> {
     }
 
     /// The cell as a whole.
-    fn info(&self) -> T::Cell {
+    fn info(&self) -> T::VoronoiCell {
         let cell = &*self.cell;
         let (particle, particle_radius) = cell.particle_gradient();
-        T::cell(CellData {
+        T::voronoi_cell(CellData {
             volume: cell.volume(),
             surface_area: cell.surface_area(),
             max_vertex_distance: cell.max_vertex_distance(),
@@ -566,12 +549,12 @@ impl<T: Out> Computed<'_, T> {
 
 /// # Safety
 /// Every non-NULL pointer is valid for its documented length and aligned.
-unsafe fn cell_compute<T: Out>(
+unsafe fn cell_compute<T: CPrecision>(
     inputs: &CellInputs<T>,
-    cell_out: *mut T::Cell,
-    neighbour_faces: *mut T::Face,
+    cell_out: *mut T::VoronoiCell,
+    neighbour_faces: *mut T::VoronoiFace,
     n_neighbour_faces: usize,
-    wall_faces: *mut T::Face,
+    wall_faces: *mut T::VoronoiFace,
     n_wall_faces: usize,
 ) -> Result<(), Error> {
     non_null(cell_out)?;
@@ -582,7 +565,7 @@ unsafe fn cell_compute<T: Out>(
     // SAFETY: forwarded contract.
     let c = unsafe { inputs.compute(count) }?;
     // Outputs, now that nothing can fail: the faces, then the cell.
-    let none = T::face(FaceData {
+    let none = T::voronoi_face(FaceData {
         centroid: c.centre,
         ..Default::default()
     });
@@ -616,17 +599,17 @@ unsafe fn cell_compute<T: Out>(
 
 /// # Safety
 /// Every non-NULL pointer is valid for its documented length and aligned.
-unsafe fn cell_compute_list<T: Out>(
+unsafe fn cell_compute_list<T: CPrecision>(
     inputs: &CellInputs<T>,
-    cell_out: *mut T::Cell,
-    faces: *mut T::Entry,
+    cell_out: *mut T::VoronoiCell,
+    faces: *mut T::VoronoiFaceEntry,
     capacity: usize,
     n_faces: *mut usize,
 ) -> Result<(), Error> {
     non_null(cell_out)?;
     non_null(n_faces)?;
     buffer(faces, capacity)?;
-    count::<T::Entry>(capacity)?;
+    count::<T::VoronoiFaceEntry>(capacity)?;
     // SAFETY: forwarded contract.
     let count = unsafe { inputs.count() }?;
     // SAFETY: forwarded contract.
@@ -645,7 +628,12 @@ unsafe fn cell_compute_list<T: Out>(
         if k < capacity {
             // SAFETY: `k < capacity` elements; indices are below
             // DC_VORONOI_MAX_INPUTS, so they fit in u32.
-            unsafe { write(faces.add(k), T::entry(kind, index as u32, c.face(&f))) };
+            unsafe {
+                write(
+                    faces.add(k),
+                    T::voronoi_entry(kind, index as u32, c.face(&f)),
+                )
+            };
         }
         k += 1;
     }
@@ -673,17 +661,17 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
 /// # Safety
 /// Every non-NULL pointer is valid for its documented length and aligned.
 #[allow(clippy::too_many_arguments)]
-unsafe fn volume_linear<T: Out>(
-    cell: *const T::Cell,
+unsafe fn volume_linear<T: CPrecision>(
+    cell: *const T::VoronoiCell,
     particle_displacement: *const Vec3<T>,
     particle_radius_change: T,
-    neighbour_faces: *const T::Face,
+    neighbour_faces: *const T::VoronoiFace,
     n_neighbour_faces: usize,
     neighbour_displacements: *const Vec3<T>,
     n_neighbour_displacements: usize,
     neighbour_radius_changes: *const T,
     n_neighbour_radius_changes: usize,
-    wall_faces: *const T::Face,
+    wall_faces: *const T::VoronoiFace,
     n_wall_faces: usize,
     wall_displacements: *const Vec3<T>,
     n_wall_displacements: usize,
@@ -692,17 +680,17 @@ unsafe fn volume_linear<T: Out>(
 ) -> Result<(), Error> {
     non_null(volume)?;
     // SAFETY: NULL checked by `read`; valid by the contract.
-    let c = T::read_cell(unsafe { &read(cell)? });
+    let c = T::voronoi_read_cell(unsafe { &read(cell)? });
     let dp = unsafe { read(particle_displacement) }?;
     buffer(neighbour_faces, n_neighbour_faces)?;
     buffer(neighbour_displacements, n_neighbour_displacements)?;
     buffer(neighbour_radius_changes, n_neighbour_radius_changes)?;
     buffer(wall_faces, n_wall_faces)?;
     buffer(wall_displacements, n_wall_displacements)?;
-    count::<T::Face>(n_neighbour_faces)?;
+    count::<T::VoronoiFace>(n_neighbour_faces)?;
     count::<Vec3<T>>(n_neighbour_displacements)?;
     count::<T>(n_neighbour_radius_changes)?;
-    count::<T::Face>(n_wall_faces)?;
+    count::<T::VoronoiFace>(n_wall_faces)?;
     count::<Vec3<T>>(n_wall_displacements)?;
     if n_neighbour_displacements != n_neighbour_faces
         || (n_neighbour_radius_changes != 0 && n_neighbour_radius_changes != n_neighbour_faces)
@@ -724,8 +712,8 @@ unsafe fn volume_linear<T: Out>(
     all_finite(&[c.volume, c.dvolume_dradius, particle_radius_change])?;
     finite_vec(c.dvolume_dposition)?;
     finite_vec(dp)?;
-    let partner = |f: &T::Face, d: Vec3<T>, dr: T, source: FaceSource| -> Result<_, Error> {
-        let f = T::read_face(f);
+    let partner = |f: &T::VoronoiFace, d: Vec3<T>, dr: T, source: FaceSource| -> Result<_, Error> {
+        let f = T::voronoi_read_face(f);
         finite_vec(f.dvolume_dposition)?;
         finite_vec(f.normal)?;
         finite_vec(d)?;
@@ -842,87 +830,34 @@ unsafe fn volume_linear<T: Out>(
 ///
 /// # Safety
 /// Non-NULL pointers valid for their lengths and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_voronoi_cell_compute(
+// f32 twin: Single-precision twin of `dc_voronoi_cell_compute` (the same workspace
+// f32 twin: type).
+#[doc(alias = "dc_voronoi_cell_compute")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn voronoi_cell_compute<T: CPrecision>(
     workspace: *mut dc_voronoi_workspace,
     options: u32,
-    centre: *const Vec3<f64>,
-    radius: f64,
-    positions: *const Vec3<f64>,
+    centre: *const Vec3<T>,
+    radius: T,
+    positions: *const Vec3<T>,
     n_positions: usize,
-    radii: *const f64,
+    radii: *const T,
     n_radii: usize,
     neighbours: *const u32,
     n_neighbours: usize,
-    walls: *const Wall<f64>,
+    walls: *const Wall<T>,
     n_walls: usize,
-    cutoff: f64,
-    max_radius: f64,
-    cell: *mut dc_voronoi_cell,
-    neighbour_faces: *mut dc_voronoi_face,
+    cutoff: T,
+    max_radius: T,
+    cell: *mut T::VoronoiCell,
+    neighbour_faces: *mut T::VoronoiFace,
     n_neighbour_faces: usize,
-    wall_faces: *mut dc_voronoi_face,
+    wall_faces: *mut T::VoronoiFace,
     n_wall_faces: usize,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe {
-        cell_compute::<f64>(
-            &CellInputs {
-                workspace,
-                options,
-                centre,
-                radius,
-                positions,
-                n_positions,
-                radii,
-                n_radii,
-                neighbours,
-                n_neighbours,
-                walls,
-                n_walls,
-                cutoff,
-                max_radius,
-            },
-            cell,
-            neighbour_faces,
-            n_neighbour_faces,
-            wall_faces,
-            n_wall_faces,
-        )
-    }
-    .into()
-}
-
-/// Single-precision twin of `dc_voronoi_cell_compute` (the same workspace
-/// type).
-///
-/// # Safety
-/// Non-NULL pointers valid for their lengths and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
-    workspace: *mut dc_voronoi_workspace,
-    options: u32,
-    centre: *const Vec3<f32>,
-    radius: f32,
-    positions: *const Vec3<f32>,
-    n_positions: usize,
-    radii: *const f32,
-    n_radii: usize,
-    neighbours: *const u32,
-    n_neighbours: usize,
-    walls: *const Wall<f32>,
-    n_walls: usize,
-    cutoff: f32,
-    max_radius: f32,
-    cell: *mut dc_voronoi_cell_f32,
-    neighbour_faces: *mut dc_voronoi_face_f32,
-    n_neighbour_faces: usize,
-    wall_faces: *mut dc_voronoi_face_f32,
-    n_wall_faces: usize,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        cell_compute::<f32>(
+        cell_compute::<T>(
             &CellInputs {
                 workspace,
                 options,
@@ -970,84 +905,33 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid for their lengths and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_voronoi_cell_compute_list(
+// f32 twin: Single-precision twin of `dc_voronoi_cell_compute_list` (the same
+// f32 twin: workspace type).
+#[doc(alias = "dc_voronoi_cell_compute_list")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn voronoi_cell_compute_list<T: CPrecision>(
     workspace: *mut dc_voronoi_workspace,
     options: u32,
-    centre: *const Vec3<f64>,
-    radius: f64,
-    positions: *const Vec3<f64>,
+    centre: *const Vec3<T>,
+    radius: T,
+    positions: *const Vec3<T>,
     n_positions: usize,
-    radii: *const f64,
+    radii: *const T,
     n_radii: usize,
     neighbours: *const u32,
     n_neighbours: usize,
-    walls: *const Wall<f64>,
+    walls: *const Wall<T>,
     n_walls: usize,
-    cutoff: f64,
-    max_radius: f64,
-    cell: *mut dc_voronoi_cell,
-    faces: *mut dc_voronoi_face_entry,
+    cutoff: T,
+    max_radius: T,
+    cell: *mut T::VoronoiCell,
+    faces: *mut T::VoronoiFaceEntry,
     capacity: usize,
     n_faces: *mut usize,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe {
-        cell_compute_list::<f64>(
-            &CellInputs {
-                workspace,
-                options,
-                centre,
-                radius,
-                positions,
-                n_positions,
-                radii,
-                n_radii,
-                neighbours,
-                n_neighbours,
-                walls,
-                n_walls,
-                cutoff,
-                max_radius,
-            },
-            cell,
-            faces,
-            capacity,
-            n_faces,
-        )
-    }
-    .into()
-}
-
-/// Single-precision twin of `dc_voronoi_cell_compute_list` (the same
-/// workspace type).
-///
-/// # Safety
-/// Non-NULL pointers valid for their lengths and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_voronoi_cell_compute_list_f32(
-    workspace: *mut dc_voronoi_workspace,
-    options: u32,
-    centre: *const Vec3<f32>,
-    radius: f32,
-    positions: *const Vec3<f32>,
-    n_positions: usize,
-    radii: *const f32,
-    n_radii: usize,
-    neighbours: *const u32,
-    n_neighbours: usize,
-    walls: *const Wall<f32>,
-    n_walls: usize,
-    cutoff: f32,
-    max_radius: f32,
-    cell: *mut dc_voronoi_cell_f32,
-    faces: *mut dc_voronoi_face_entry_f32,
-    capacity: usize,
-    n_faces: *mut usize,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        cell_compute_list::<f32>(
+        cell_compute_list::<T>(
             &CellInputs {
                 workspace,
                 options,
@@ -1098,72 +982,28 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_list_f32(
 ///
 /// # Safety
 /// Non-NULL pointers valid for their lengths and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_voronoi_volume_linear(
-    cell: *const dc_voronoi_cell,
-    particle_displacement: *const Vec3<f64>,
-    particle_radius_change: f64,
-    neighbour_faces: *const dc_voronoi_face,
+#[doc(alias = "dc_voronoi_volume_linear")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn voronoi_volume_linear<T: CPrecision>(
+    cell: *const T::VoronoiCell,
+    particle_displacement: *const Vec3<T>,
+    particle_radius_change: T,
+    neighbour_faces: *const T::VoronoiFace,
     n_neighbour_faces: usize,
-    neighbour_displacements: *const Vec3<f64>,
+    neighbour_displacements: *const Vec3<T>,
     n_neighbour_displacements: usize,
-    neighbour_radius_changes: *const f64,
+    neighbour_radius_changes: *const T,
     n_neighbour_radius_changes: usize,
-    wall_faces: *const dc_voronoi_face,
+    wall_faces: *const T::VoronoiFace,
     n_wall_faces: usize,
-    wall_displacements: *const Vec3<f64>,
+    wall_displacements: *const Vec3<T>,
     n_wall_displacements: usize,
-    volume: *mut f64,
-    error: *mut f64,
+    volume: *mut T,
+    error: *mut T,
 ) -> Status {
     // SAFETY: forwarded contract.
     unsafe {
-        volume_linear::<f64>(
-            cell,
-            particle_displacement,
-            particle_radius_change,
-            neighbour_faces,
-            n_neighbour_faces,
-            neighbour_displacements,
-            n_neighbour_displacements,
-            neighbour_radius_changes,
-            n_neighbour_radius_changes,
-            wall_faces,
-            n_wall_faces,
-            wall_displacements,
-            n_wall_displacements,
-            volume,
-            error,
-        )
-    }
-    .into()
-}
-
-/// Single-precision twin of `dc_voronoi_volume_linear`.
-///
-/// # Safety
-/// Non-NULL pointers valid for their lengths and aligned.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_voronoi_volume_linear_f32(
-    cell: *const dc_voronoi_cell_f32,
-    particle_displacement: *const Vec3<f32>,
-    particle_radius_change: f32,
-    neighbour_faces: *const dc_voronoi_face_f32,
-    n_neighbour_faces: usize,
-    neighbour_displacements: *const Vec3<f32>,
-    n_neighbour_displacements: usize,
-    neighbour_radius_changes: *const f32,
-    n_neighbour_radius_changes: usize,
-    wall_faces: *const dc_voronoi_face_f32,
-    n_wall_faces: usize,
-    wall_displacements: *const Vec3<f32>,
-    n_wall_displacements: usize,
-    volume: *mut f32,
-    error: *mut f32,
-) -> Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        volume_linear::<f32>(
+        volume_linear::<T>(
             cell,
             particle_displacement,
             particle_radius_change,

@@ -232,6 +232,55 @@ unsafe fn dc_model_evaluate_pair(model: *const Self::Model, i: *const crate::geo
 /// # Safety
 /// Non-NULL pointers valid and aligned.
 unsafe fn dc_model_evaluate_wall(model: *const Self::Model, i: *const crate::geometry::Particle<Self>, wall: *const crate::geometry::Wall<Self>, dt: Self, history: *mut crate::contact::ContactHistory<Self>, out: *mut crate::contact::ContactForces<Self>) -> crate::capi::Status;
+/// Calls `dc_ts_prepare` (`Self` = `f64`) or `dc_ts_prepare_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+unsafe fn dc_ts_prepare(spec: *const Self::TsSpec, out: *mut Self::TsParams) -> crate::capi::Status;
+/// Calls `dc_ts_derived_values` (`Self` = `f64`) or `dc_ts_derived_values_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+unsafe fn dc_ts_derived_values(params: *const Self::TsParams, out: *mut Self::TsDerived) -> crate::capi::Status;
+/// Calls `dc_ts_state_reset` (`Self` = `f64`) or `dc_ts_state_reset_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// `state` NULL or valid and aligned.
+unsafe fn dc_ts_state_reset(state: *mut Self::TsState) -> crate::capi::Status;
+/// Calls `dc_ts_particle_pass` (`Self` = `f64`) or `dc_ts_particle_pass_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned for their stated lengths.
+#[allow(clippy::too_many_arguments)]
+unsafe fn dc_ts_particle_pass(params: *const Self::TsParams, state: *mut Self::TsState, distances: *const Self, distances_len: usize, ids: *const u64, ids_len: usize, face_areas: *const Self, face_areas_len: usize, cell_volume: Self, forces: *mut Self, forces_len: usize, areas: *mut Self, areas_len: usize, out: *mut Self::TsOutput) -> crate::capi::Status;
+/// Calls `dc_ts_pair_force` (`Self` = `f64`) or `dc_ts_pair_force_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// `out` NULL or valid.
+unsafe fn dc_ts_pair_force(estimate_p: Self, estimate_q: Self, rule: u32, out: *mut Self) -> crate::capi::Status;
+/// Calls `dc_ts_contact_distances` (`Self` = `f64`) or `dc_ts_contact_distances_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// Non-NULL pointers valid.
+unsafe fn dc_ts_contact_distances(d: Self, radius_p: Self, radius_q: Self, plane: u32, r_p: *mut Self, r_q: *mut Self) -> crate::capi::Status;
+/// Calls `dc_voronoi_cell_compute` (`Self` = `f64`) or `dc_voronoi_cell_compute_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[allow(clippy::too_many_arguments)]
+unsafe fn dc_voronoi_cell_compute(workspace: *mut crate::capi::voronoi::dc_voronoi_workspace, options: u32, centre: *const crate::vector::Vec3<Self>, radius: Self, positions: *const crate::vector::Vec3<Self>, n_positions: usize, radii: *const Self, n_radii: usize, neighbours: *const u32, n_neighbours: usize, walls: *const crate::geometry::Wall<Self>, n_walls: usize, cutoff: Self, max_radius: Self, cell: *mut Self::VoronoiCell, neighbour_faces: *mut Self::VoronoiFace, n_neighbour_faces: usize, wall_faces: *mut Self::VoronoiFace, n_wall_faces: usize) -> crate::capi::Status;
+/// Calls `dc_voronoi_cell_compute_list` (`Self` = `f64`) or `dc_voronoi_cell_compute_list_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[allow(clippy::too_many_arguments)]
+unsafe fn dc_voronoi_cell_compute_list(workspace: *mut crate::capi::voronoi::dc_voronoi_workspace, options: u32, centre: *const crate::vector::Vec3<Self>, radius: Self, positions: *const crate::vector::Vec3<Self>, n_positions: usize, radii: *const Self, n_radii: usize, neighbours: *const u32, n_neighbours: usize, walls: *const crate::geometry::Wall<Self>, n_walls: usize, cutoff: Self, max_radius: Self, cell: *mut Self::VoronoiCell, faces: *mut Self::VoronoiFaceEntry, capacity: usize, n_faces: *mut usize) -> crate::capi::Status;
+/// Calls `dc_voronoi_volume_linear` (`Self` = `f64`) or `dc_voronoi_volume_linear_f32` (`Self` = `f32`).
+///
+/// # Safety
+/// Non-NULL pointers valid for their lengths and aligned.
+#[allow(clippy::too_many_arguments)]
+unsafe fn dc_voronoi_volume_linear(cell: *const Self::VoronoiCell, particle_displacement: *const crate::vector::Vec3<Self>, particle_radius_change: Self, neighbour_faces: *const Self::VoronoiFace, n_neighbour_faces: usize, neighbour_displacements: *const crate::vector::Vec3<Self>, n_neighbour_displacements: usize, neighbour_radius_changes: *const Self, n_neighbour_radius_changes: usize, wall_faces: *const Self::VoronoiFace, n_wall_faces: usize, wall_displacements: *const crate::vector::Vec3<Self>, n_wall_displacements: usize, volume: *mut Self, error: *mut Self) -> crate::capi::Status;
 };
 (f64) => {
 #[allow(clippy::too_many_arguments)]
@@ -459,6 +508,55 @@ unsafe fn dc_model_evaluate_wall(model: *const Self::Model, i: *const crate::geo
 // SAFETY: the # Safety section of this method is the export's.
 unsafe { crate::capi::exports::model::dc_model_evaluate_wall(model, i, wall, dt, history, out) }
 }
+#[inline]
+unsafe fn dc_ts_prepare(spec: *const Self::TsSpec, out: *mut Self::TsParams) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_prepare(spec, out) }
+}
+#[inline]
+unsafe fn dc_ts_derived_values(params: *const Self::TsParams, out: *mut Self::TsDerived) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_derived_values(params, out) }
+}
+#[inline]
+unsafe fn dc_ts_state_reset(state: *mut Self::TsState) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_state_reset(state) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_ts_particle_pass(params: *const Self::TsParams, state: *mut Self::TsState, distances: *const Self, distances_len: usize, ids: *const u64, ids_len: usize, face_areas: *const Self, face_areas_len: usize, cell_volume: Self, forces: *mut Self, forces_len: usize, areas: *mut Self, areas_len: usize, out: *mut Self::TsOutput) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_particle_pass(params, state, distances, distances_len, ids, ids_len, face_areas, face_areas_len, cell_volume, forces, forces_len, areas, areas_len, out) }
+}
+#[inline]
+unsafe fn dc_ts_pair_force(estimate_p: Self, estimate_q: Self, rule: u32, out: *mut Self) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_pair_force(estimate_p, estimate_q, rule, out) }
+}
+#[inline]
+unsafe fn dc_ts_contact_distances(d: Self, radius_p: Self, radius_q: Self, plane: u32, r_p: *mut Self, r_q: *mut Self) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_contact_distances(d, radius_p, radius_q, plane, r_p, r_q) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_voronoi_cell_compute(workspace: *mut crate::capi::voronoi::dc_voronoi_workspace, options: u32, centre: *const crate::vector::Vec3<Self>, radius: Self, positions: *const crate::vector::Vec3<Self>, n_positions: usize, radii: *const Self, n_radii: usize, neighbours: *const u32, n_neighbours: usize, walls: *const crate::geometry::Wall<Self>, n_walls: usize, cutoff: Self, max_radius: Self, cell: *mut Self::VoronoiCell, neighbour_faces: *mut Self::VoronoiFace, n_neighbour_faces: usize, wall_faces: *mut Self::VoronoiFace, n_wall_faces: usize) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::voronoi::dc_voronoi_cell_compute(workspace, options, centre, radius, positions, n_positions, radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, cell, neighbour_faces, n_neighbour_faces, wall_faces, n_wall_faces) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_voronoi_cell_compute_list(workspace: *mut crate::capi::voronoi::dc_voronoi_workspace, options: u32, centre: *const crate::vector::Vec3<Self>, radius: Self, positions: *const crate::vector::Vec3<Self>, n_positions: usize, radii: *const Self, n_radii: usize, neighbours: *const u32, n_neighbours: usize, walls: *const crate::geometry::Wall<Self>, n_walls: usize, cutoff: Self, max_radius: Self, cell: *mut Self::VoronoiCell, faces: *mut Self::VoronoiFaceEntry, capacity: usize, n_faces: *mut usize) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::voronoi::dc_voronoi_cell_compute_list(workspace, options, centre, radius, positions, n_positions, radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, cell, faces, capacity, n_faces) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_voronoi_volume_linear(cell: *const Self::VoronoiCell, particle_displacement: *const crate::vector::Vec3<Self>, particle_radius_change: Self, neighbour_faces: *const Self::VoronoiFace, n_neighbour_faces: usize, neighbour_displacements: *const crate::vector::Vec3<Self>, n_neighbour_displacements: usize, neighbour_radius_changes: *const Self, n_neighbour_radius_changes: usize, wall_faces: *const Self::VoronoiFace, n_wall_faces: usize, wall_displacements: *const crate::vector::Vec3<Self>, n_wall_displacements: usize, volume: *mut Self, error: *mut Self) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::voronoi::dc_voronoi_volume_linear(cell, particle_displacement, particle_radius_change, neighbour_faces, n_neighbour_faces, neighbour_displacements, n_neighbour_displacements, neighbour_radius_changes, n_neighbour_radius_changes, wall_faces, n_wall_faces, wall_displacements, n_wall_displacements, volume, error) }
+}
 };
 (f32) => {
 #[allow(clippy::too_many_arguments)]
@@ -685,6 +783,55 @@ unsafe { crate::capi::exports::model::dc_model_evaluate_pair_f32(model, i, j, dt
 unsafe fn dc_model_evaluate_wall(model: *const Self::Model, i: *const crate::geometry::Particle<Self>, wall: *const crate::geometry::Wall<Self>, dt: Self, history: *mut crate::contact::ContactHistory<Self>, out: *mut crate::contact::ContactForces<Self>) -> crate::capi::Status {
 // SAFETY: the # Safety section of this method is the export's.
 unsafe { crate::capi::exports::model::dc_model_evaluate_wall_f32(model, i, wall, dt, history, out) }
+}
+#[inline]
+unsafe fn dc_ts_prepare(spec: *const Self::TsSpec, out: *mut Self::TsParams) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_prepare_f32(spec, out) }
+}
+#[inline]
+unsafe fn dc_ts_derived_values(params: *const Self::TsParams, out: *mut Self::TsDerived) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_derived_values_f32(params, out) }
+}
+#[inline]
+unsafe fn dc_ts_state_reset(state: *mut Self::TsState) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_state_reset_f32(state) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_ts_particle_pass(params: *const Self::TsParams, state: *mut Self::TsState, distances: *const Self, distances_len: usize, ids: *const u64, ids_len: usize, face_areas: *const Self, face_areas_len: usize, cell_volume: Self, forces: *mut Self, forces_len: usize, areas: *mut Self, areas_len: usize, out: *mut Self::TsOutput) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_particle_pass_f32(params, state, distances, distances_len, ids, ids_len, face_areas, face_areas_len, cell_volume, forces, forces_len, areas, areas_len, out) }
+}
+#[inline]
+unsafe fn dc_ts_pair_force(estimate_p: Self, estimate_q: Self, rule: u32, out: *mut Self) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_pair_force_f32(estimate_p, estimate_q, rule, out) }
+}
+#[inline]
+unsafe fn dc_ts_contact_distances(d: Self, radius_p: Self, radius_q: Self, plane: u32, r_p: *mut Self, r_q: *mut Self) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::truncated_sphere::dc_ts_contact_distances_f32(d, radius_p, radius_q, plane, r_p, r_q) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_voronoi_cell_compute(workspace: *mut crate::capi::voronoi::dc_voronoi_workspace, options: u32, centre: *const crate::vector::Vec3<Self>, radius: Self, positions: *const crate::vector::Vec3<Self>, n_positions: usize, radii: *const Self, n_radii: usize, neighbours: *const u32, n_neighbours: usize, walls: *const crate::geometry::Wall<Self>, n_walls: usize, cutoff: Self, max_radius: Self, cell: *mut Self::VoronoiCell, neighbour_faces: *mut Self::VoronoiFace, n_neighbour_faces: usize, wall_faces: *mut Self::VoronoiFace, n_wall_faces: usize) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::voronoi::dc_voronoi_cell_compute_f32(workspace, options, centre, radius, positions, n_positions, radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, cell, neighbour_faces, n_neighbour_faces, wall_faces, n_wall_faces) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_voronoi_cell_compute_list(workspace: *mut crate::capi::voronoi::dc_voronoi_workspace, options: u32, centre: *const crate::vector::Vec3<Self>, radius: Self, positions: *const crate::vector::Vec3<Self>, n_positions: usize, radii: *const Self, n_radii: usize, neighbours: *const u32, n_neighbours: usize, walls: *const crate::geometry::Wall<Self>, n_walls: usize, cutoff: Self, max_radius: Self, cell: *mut Self::VoronoiCell, faces: *mut Self::VoronoiFaceEntry, capacity: usize, n_faces: *mut usize) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::voronoi::dc_voronoi_cell_compute_list_f32(workspace, options, centre, radius, positions, n_positions, radii, n_radii, neighbours, n_neighbours, walls, n_walls, cutoff, max_radius, cell, faces, capacity, n_faces) }
+}
+#[allow(clippy::too_many_arguments)]
+#[inline]
+unsafe fn dc_voronoi_volume_linear(cell: *const Self::VoronoiCell, particle_displacement: *const crate::vector::Vec3<Self>, particle_radius_change: Self, neighbour_faces: *const Self::VoronoiFace, n_neighbour_faces: usize, neighbour_displacements: *const crate::vector::Vec3<Self>, n_neighbour_displacements: usize, neighbour_radius_changes: *const Self, n_neighbour_radius_changes: usize, wall_faces: *const Self::VoronoiFace, n_wall_faces: usize, wall_displacements: *const crate::vector::Vec3<Self>, n_wall_displacements: usize, volume: *mut Self, error: *mut Self) -> crate::capi::Status {
+// SAFETY: the # Safety section of this method is the export's.
+unsafe { crate::capi::exports::voronoi::dc_voronoi_volume_linear_f32(cell, particle_displacement, particle_radius_change, neighbour_faces, n_neighbour_faces, neighbour_displacements, n_neighbour_displacements, neighbour_radius_changes, n_neighbour_radius_changes, wall_faces, n_wall_faces, wall_displacements, n_wall_displacements, volume, error) }
 }
 };
 }

@@ -34,6 +34,12 @@ pub mod geometry;
 /// Exports of `crate::capi::model`.
 pub mod model;
 
+/// Exports of `crate::capi::truncated_sphere`.
+pub mod truncated_sphere;
+
+/// Exports of `crate::capi::voronoi`.
+pub mod voronoi;
+
 mod methods;
 pub(crate) use methods::entry_points;
 
