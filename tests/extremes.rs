@@ -12,11 +12,12 @@ use common::{particle, wide};
 use demcontact::calibration::timestep::{cundall_strack, rayleigh};
 use demcontact::capi::model::*;
 use demcontact::capi::truncated_sphere::*;
-use demcontact::capi::Status;
+use demcontact::capi::{CPrecision, Status};
 use demcontact::contact::{ContactForces, ContactHistory, Model};
 use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::tangential::spring::CoulombSpring;
+use demcontact::truncated_sphere::Material;
 use demcontact::{Real, Vec3};
 
 /// `extreme!(name, body)`: tests `name_f64` and `name_f32` calling
@@ -324,17 +325,17 @@ fn coincident_centres_through_the_c_abi() {
 /// f32 within 1e-4 of f64 plus the force of one rounding of r. (Not
 /// monotone at every strain: with kappa / H = 100, beyond 40 % strain the
 /// Voronoi face cap 4 r^2 shrinks faster than the bulk pressure grows.)
-fn truncated_sphere_ends<T: TsApi>() {
+fn truncated_sphere_ends<T: CPrecision>() {
     for radius in [RADIUS.0, RADIUS.1] {
         for (hardness, bulk) in [(1e5, 1e7), (1e9, YOUNGS_MODULUS.1)] {
-            let params = T::prepare(radius, hardness, bulk);
-            let mut state = T::reset();
+            let params = ts_prepare::<T>(radius, hardness, bulk);
+            let mut state = ts_reset::<T>();
             for strain in [0.0, 1e-15, 1e-9, 1e-6, 1e-3, 0.05, 0.15, 0.3, 0.4, 0.5] {
                 let r = radius * (1.0 - strain);
-                let f = T::pass(&params, &mut state, r);
-                let f64_ref = f64::pass(
-                    &f64::prepare(radius, hardness, bulk),
-                    &mut f64::reset(),
+                let f = ts_pass::<T>(&params, &mut state, r);
+                let f64_ref = ts_pass::<f64>(
+                    &ts_prepare::<f64>(radius, hardness, bulk),
+                    &mut ts_reset::<f64>(),
                     T::c(r).to_f64(),
                 );
                 assert!(f.is_finite() && f >= 0.0, "F = {f} at strain {strain}");
@@ -348,97 +349,67 @@ fn truncated_sphere_ends<T: TsApi>() {
     }
 }
 
-/// The truncated-sphere C entry points of one precision.
-trait TsApi: Real {
-    type Params;
-    type State;
-    fn prepare(radius: f64, hardness: f64, bulk: f64) -> Self::Params;
-    fn reset() -> Self::State;
-    /// Force on each of 6 contacts at distance `r`, as f64.
-    fn pass(p: &Self::Params, s: &mut Self::State, r: f64) -> f64;
+/// Prepared truncated-sphere parameters of precision `T` (through
+/// `CPrecision`): porosity 0.105, the published alpha and beta.
+fn ts_prepare<T: CPrecision>(radius: f64, hardness: f64, bulk: f64) -> T::TsParams {
+    let material = Material {
+        radius: T::c(radius),
+        porosity: T::c(0.105),
+        hardness: T::c(hardness),
+        bulk_modulus: T::c(bulk),
+        alpha: T::c(5.0),
+        beta: T::c(3.0),
+    };
+    let spec = T::ts_spec(&material, DC_TS_VORONOI_ON, DC_TS_SINGLE_CONTACT_INITIAL);
+    // SAFETY: `TsParams` is an array of integer words, for which all zeros
+    // is a valid value (an unprepared one).
+    let mut p: T::TsParams = unsafe { core::mem::zeroed() };
+    // SAFETY: both pointers come from references.
+    assert_eq!(unsafe { T::dc_ts_prepare(&spec, &mut p) }, Status::Ok);
+    p
 }
 
-macro_rules! ts_api {
-    ($t:ty, $spec:ident, $params:ident, $state:ident, $output:ident, $prep:ident, $reset:ident,
-     $pass:ident) => {
-        impl TsApi for $t {
-            type Params = $params;
-            type State = $state;
-            fn prepare(radius: f64, hardness: f64, bulk: f64) -> $params {
-                let spec = $spec {
-                    radius: radius as $t,
-                    porosity: 0.105,
-                    hardness: hardness as $t,
-                    bulk_modulus: bulk as $t,
-                    alpha: 5.0,
-                    beta: 3.0,
-                    voronoi: DC_TS_VORONOI_ON,
-                    single_contact: DC_TS_SINGLE_CONTACT_INITIAL,
-                };
-                let mut p = $params {
-                    opaque: [0; DC_TS_PARAMS_WORDS],
-                };
-                assert_eq!(unsafe { $prep(&spec, &mut p) }, Status::Ok);
-                p
-            }
-            fn reset() -> $state {
-                let mut s = $state {
-                    opaque: [0; DC_TS_STATE_WORDS],
-                };
-                assert_eq!(unsafe { $reset(&mut s) }, Status::Ok);
-                s
-            }
-            fn pass(p: &$params, s: &mut $state, r: f64) -> f64 {
-                let dist = [r as $t; 6];
-                let faces = [(4.0 * r * r) as $t; 6];
-                let ids = [1u64, 2, 3, 4, 5, 6];
-                let mut forces = [0.0 as $t; 6];
-                let mut out = core::mem::MaybeUninit::<$output>::zeroed();
-                let st = unsafe {
-                    $pass(
-                        p,
-                        s,
-                        dist.as_ptr(),
-                        6,
-                        ids.as_ptr(),
-                        6,
-                        faces.as_ptr(),
-                        6,
-                        (8.0 * r * r * r) as $t,
-                        forces.as_mut_ptr(),
-                        6,
-                        core::ptr::null_mut(),
-                        0,
-                        out.as_mut_ptr(),
-                    )
-                };
-                assert_eq!(st, Status::Ok, "pass at r = {r}");
-                assert!(forces.iter().all(|&f| f == forces[0]));
-                forces[0] as f64
-            }
-        }
-    };
+/// A reset truncated-sphere state of precision `T`.
+fn ts_reset<T: CPrecision>() -> T::TsState {
+    // SAFETY: integer words, all zeros valid (a state not yet reset).
+    let mut s: T::TsState = unsafe { core::mem::zeroed() };
+    // SAFETY: the pointer comes from a reference.
+    assert_eq!(unsafe { T::dc_ts_state_reset(&mut s) }, Status::Ok);
+    s
 }
-ts_api!(
-    f64,
-    dc_ts_spec,
-    dc_ts_params,
-    dc_ts_state,
-    dc_ts_output,
-    dc_ts_prepare,
-    dc_ts_state_reset,
-    dc_ts_particle_pass
-);
-ts_api!(
-    f32,
-    dc_ts_spec_f32,
-    dc_ts_params_f32,
-    dc_ts_state_f32,
-    dc_ts_output_f32,
-    dc_ts_prepare_f32,
-    dc_ts_state_reset_f32,
-    dc_ts_particle_pass_f32
-);
+
+/// Force on each of 6 contacts at distance `r` (cubic cell of side 2 r), as
+/// f64.
+fn ts_pass<T: CPrecision>(p: &T::TsParams, s: &mut T::TsState, r: f64) -> f64 {
+    let dist = [T::c(r); 6];
+    let faces = [T::c(4.0 * r * r); 6];
+    let ids = [1u64, 2, 3, 4, 5, 6];
+    let mut forces = [T::ZERO; 6];
+    let mut out = core::mem::MaybeUninit::<T::TsOutput>::zeroed();
+    // SAFETY: every pointer is a live local array of the stated length (or
+    // NULL with length 0) or a reference.
+    let st = unsafe {
+        T::dc_ts_particle_pass(
+            p,
+            s,
+            dist.as_ptr(),
+            6,
+            ids.as_ptr(),
+            6,
+            faces.as_ptr(),
+            6,
+            T::c(8.0 * r * r * r),
+            forces.as_mut_ptr(),
+            6,
+            core::ptr::null_mut(),
+            0,
+            out.as_mut_ptr(),
+        )
+    };
+    assert_eq!(st, Status::Ok, "pass at r = {r}");
+    assert!(forces.iter().all(|&f| f == forces[0]));
+    forces[0].to_f64()
+}
 
 mod truncated_sphere {
     #[test]

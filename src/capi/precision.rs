@@ -50,6 +50,12 @@ pub trait CPrecision: Real {
     /// A face of the list form (`dc_voronoi_face_entry`, ...).
     type VoronoiFaceEntry: Copy;
 
+    /// The C spec (`dc_ts_spec`, `dc_ts_spec_f32`) of a material and the
+    /// options `voronoi` (`DC_TS_VORONOI_*`) and `single_contact`
+    /// (`DC_TS_SINGLE_CONTACT_*`): the fields copied, nothing checked
+    /// (`dc_ts_prepare` checks them). For Rust code that drives both
+    /// precisions of the C ABI (tests, fuzz targets, benches).
+    fn ts_spec(m: &Material<Self>, voronoi: u32, single_contact: u32) -> Self::TsSpec;
     /// The kernel's material, `voronoi` and `single_contact` of a spec.
     #[doc(hidden)]
     fn ts_material(s: &Self::TsSpec) -> (Material<Self>, u32, u32);

@@ -331,7 +331,25 @@ fn state_seal<T: CPrecision>(s: &ParticleState<T>) -> u32 {
 /// for each, as cbindgen does not expand macros) and the kernel's generic
 /// types: items of `impl CPrecision for f64` / `f32` (`precision.rs`).
 macro_rules! ts_conversions {
-    ($t:ty, $spec:ty, $derived:ident, $output:ident) => {
+    ($t:ty, $spec:ident, $derived:ident, $output:ident) => {
+        #[allow(clippy::needless_update)] // the same text for both precisions
+        fn ts_spec(
+            m: &crate::truncated_sphere::Material<$t>,
+            voronoi: u32,
+            single_contact: u32,
+        ) -> $spec {
+            $spec {
+                radius: m.radius,
+                porosity: m.porosity,
+                hardness: m.hardness,
+                bulk_modulus: m.bulk_modulus,
+                alpha: m.alpha,
+                beta: m.beta,
+                voronoi,
+                single_contact,
+                ..Default::default()
+            }
+        }
         fn ts_material(s: &$spec) -> (crate::truncated_sphere::Material<$t>, u32, u32) {
             use crate::truncated_sphere::Material;
             let m = Material {

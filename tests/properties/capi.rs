@@ -5,126 +5,24 @@
 use crate::common::v3;
 use crate::gen::*;
 use crate::linear::{case, model, Case};
-use demcontact::capi::geometry::{dc_contact_sphere_sphere, dc_contact_sphere_sphere_f32};
 use demcontact::capi::model::*;
-use demcontact::capi::Status;
+use demcontact::capi::{CPrecision, Status};
 use demcontact::contact::{ContactForces, ContactHistory};
-use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Wall};
 use demcontact::Real;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
-/// The C entry points of one precision.
-pub trait CApi: Real {
-    type Model: Copy;
-    fn prepare(spec: &ModelSpec<Self>) -> (Status, Self::Model);
-    unsafe fn evaluate(
-        m: &Self::Model,
-        c: &Contact<Self>,
-        dt: Self,
-        h: &mut ContactHistory<Self>,
-        out: &mut ContactForces<Self>,
-    ) -> Status;
-    unsafe fn evaluate_pair(
-        m: &Self::Model,
-        i: &Particle<Self>,
-        j: &Particle<Self>,
-        dt: Self,
-        h: &mut ContactHistory<Self>,
-        out: &mut ContactForces<Self>,
-    ) -> Status;
-    unsafe fn evaluate_wall(
-        m: &Self::Model,
-        i: &Particle<Self>,
-        w: &Wall<Self>,
-        dt: Self,
-        h: &mut ContactHistory<Self>,
-        out: &mut ContactForces<Self>,
-    ) -> Status;
-    unsafe fn contact(i: &Particle<Self>, j: &Particle<Self>, out: &mut Contact<Self>) -> Status;
+/// `dc_model_prepare` of precision `T` (through `CPrecision`) into zeroed
+/// storage: the status and the model.
+pub fn prepare<T: CPrecision>(spec: &ModelSpec<T>) -> (Status, T::Model) {
+    // SAFETY: the model storage is an array of integer words, for which all
+    // zeros is a valid (unprepared) value.
+    let mut m: T::Model = unsafe { core::mem::zeroed() };
+    // SAFETY: `spec` and `m` are references; `bad_field` may be NULL.
+    let s = unsafe { T::dc_model_prepare(spec, &mut m, core::ptr::null_mut()) };
+    (s, m)
 }
-
-macro_rules! capi {
-    ($t:ty, $m:ty, $prep:ident, $ev:ident, $pair:ident, $wall:ident, $contact:ident) => {
-        impl CApi for $t {
-            type Model = $m;
-            fn prepare(spec: &ModelSpec<$t>) -> (Status, $m) {
-                let mut m = <$m>::zeroed();
-                let s = unsafe { $prep(spec, &mut m, core::ptr::null_mut()) };
-                (s, m)
-            }
-            unsafe fn evaluate(
-                m: &$m,
-                c: &Contact<$t>,
-                dt: $t,
-                h: &mut ContactHistory<$t>,
-                out: &mut ContactForces<$t>,
-            ) -> Status {
-                unsafe { $ev(m, c, dt, h, out) }
-            }
-            unsafe fn evaluate_pair(
-                m: &$m,
-                i: &Particle<$t>,
-                j: &Particle<$t>,
-                dt: $t,
-                h: &mut ContactHistory<$t>,
-                out: &mut ContactForces<$t>,
-            ) -> Status {
-                unsafe { $pair(m, i, j, dt, h, out) }
-            }
-            unsafe fn evaluate_wall(
-                m: &$m,
-                i: &Particle<$t>,
-                w: &Wall<$t>,
-                dt: $t,
-                h: &mut ContactHistory<$t>,
-                out: &mut ContactForces<$t>,
-            ) -> Status {
-                unsafe { $wall(m, i, w, dt, h, out) }
-            }
-            unsafe fn contact(i: &Particle<$t>, j: &Particle<$t>, out: &mut Contact<$t>) -> Status {
-                unsafe { $contact(i, j, out) }
-            }
-        }
-    };
-}
-
-trait Zeroed {
-    fn zeroed() -> Self;
-}
-impl Zeroed for ModelF64 {
-    fn zeroed() -> Self {
-        ModelF64 {
-            opaque: [0; DC_MODEL_WORDS],
-        }
-    }
-}
-impl Zeroed for ModelF32 {
-    fn zeroed() -> Self {
-        ModelF32 {
-            opaque: [0; DC_MODEL_WORDS],
-        }
-    }
-}
-
-capi!(
-    f64,
-    ModelF64,
-    dc_model_prepare,
-    dc_model_evaluate,
-    dc_model_evaluate_pair,
-    dc_model_evaluate_wall,
-    dc_contact_sphere_sphere
-);
-capi!(
-    f32,
-    ModelF32,
-    dc_model_prepare_f32,
-    dc_model_evaluate_f32,
-    dc_model_evaluate_pair_f32,
-    dc_model_evaluate_wall_f32,
-    dc_contact_sphere_sphere_f32
-);
 
 /// The spec of a linear case.
 pub fn linear_spec<T: Real>(k: &Case) -> ModelSpec<T> {
@@ -148,8 +46,8 @@ pub fn linear_spec<T: Real>(k: &Case) -> ModelSpec<T> {
 /// `dc_model_evaluate_pair`, `dc_model_evaluate` (on the kinematics from
 /// `dc_contact_sphere_sphere`) and `dc_model_evaluate_wall` equal the
 /// generic model bit for bit, histories included.
-fn descriptor_is_generic_model<T: CApi>(k: &Case) -> Result<(), TestCaseError> {
-    let (status, cm) = T::prepare(&linear_spec::<T>(k));
+fn descriptor_is_generic_model<T: CPrecision>(k: &Case) -> Result<(), TestCaseError> {
+    let (status, cm) = prepare::<T>(&linear_spec::<T>(k));
     prop_assert_eq!(status, Status::Ok);
     let rust = model::<T>(&k.params);
     let (a, b) = k.pair.particles::<T>();
@@ -163,7 +61,7 @@ fn descriptor_is_generic_model<T: CApi>(k: &Case) -> Result<(), TestCaseError> {
 
     let (mut h, mut out) = (h0, ContactForces::default());
     prop_assert_eq!(
-        unsafe { T::evaluate_pair(&cm, &a, &b, dt, &mut h, &mut out) },
+        unsafe { T::dc_model_evaluate_pair(&cm, &a, &b, dt, &mut h, &mut out) },
         Status::Ok
     );
     prop_assert_eq!((out, h), (expect, *expect_h));
@@ -171,11 +69,14 @@ fn descriptor_is_generic_model<T: CApi>(k: &Case) -> Result<(), TestCaseError> {
     // dc_model_evaluate takes the host's contact, makes its normal exactly
     // unit and v_t orthogonal to it (documented), then evaluates.
     let mut c = Contact::default();
-    prop_assert_eq!(unsafe { T::contact(&a, &b, &mut c) }, Status::Ok);
+    prop_assert_eq!(
+        unsafe { T::dc_contact_sphere_sphere(&a, &b, &mut c) },
+        Status::Ok
+    );
     prop_assert_eq!(c, sphere_sphere(&a, &b));
     let (mut h, mut out) = (h0, ContactForces::default());
     prop_assert_eq!(
-        unsafe { T::evaluate(&cm, &c, dt, &mut h, &mut out) },
+        unsafe { T::dc_model_evaluate(&cm, &c, dt, &mut h, &mut out) },
         Status::Ok
     );
     let mut unit = c;
@@ -193,7 +94,7 @@ fn descriptor_is_generic_model<T: CApi>(k: &Case) -> Result<(), TestCaseError> {
         let (mut h, mut out) = (h0, ContactForces::default());
         let raw = Wall { normal, ..w };
         prop_assert_eq!(
-            unsafe { T::evaluate_wall(&cm, &a, &raw, dt, &mut h, &mut out) },
+            unsafe { T::dc_model_evaluate_wall(&cm, &a, &raw, dt, &mut h, &mut out) },
             Status::Ok
         );
         prop_assert_eq!((out, h), (expect, *expect_h));

@@ -4,7 +4,7 @@
 //! Mindlin-Deresiewicz, constant-torque and EPSD rolling, linear adhesion
 //! with cut-off, in every combination, both precisions.
 
-use crate::capi::CApi;
+use crate::capi::prepare;
 use crate::common::domain::*;
 use crate::common::{v3, wide};
 use crate::eps;
@@ -12,6 +12,7 @@ use crate::gen::*;
 use demcontact::capi::batch::*;
 use demcontact::capi::classic_laws::*;
 use demcontact::capi::model::*;
+use demcontact::capi::CPrecision;
 use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{sphere_sphere, Contact};
@@ -155,8 +156,8 @@ impl Classic {
     }
 }
 
-fn prepared<T: CApi>(c: &Classic, r: f64) -> Result<T::Model, TestCaseError> {
-    let (s, m) = T::prepare(&c.spec::<T>(r));
+fn prepared<T: CPrecision>(c: &Classic, r: f64) -> Result<T::Model, TestCaseError> {
+    let (s, m) = prepare::<T>(&c.spec::<T>(r));
     // Refused restitution targets are documented: skip those (below the
     // served range: no solution; Tsuji's fit with the clamp: inconsistent).
     if s == Status::ErrNoSolution {
@@ -188,7 +189,7 @@ fn all_finite<T: Real>(f: &ContactForces<T>, h: &ContactHistory<T>) -> bool {
 /// finite outputs, Newton's third law on forces and torques to the rounding
 /// of the terms, the Coulomb cap, exactly zero beyond the interaction
 /// range.
-fn pair_invariants<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
+fn pair_invariants<T: CPrecision>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
     let (c, p) = k;
     let r = p.ri.min(p.rj);
     let m = prepared::<T>(c, r)?;
@@ -208,11 +209,11 @@ fn pair_invariants<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
         let (mut f1, mut f2) = (ContactForces::default(), ContactForces::default());
         let before = spring(&h1) + spring(&h2);
         prop_assert_eq!(
-            unsafe { T::evaluate_pair(&m, &a, &b, dt, &mut h1, &mut f1) },
+            unsafe { T::dc_model_evaluate_pair(&m, &a, &b, dt, &mut h1, &mut f1) },
             Status::Ok
         );
         prop_assert_eq!(
-            unsafe { T::evaluate_pair(&m, &b, &a, dt, &mut h2, &mut f2) },
+            unsafe { T::dc_model_evaluate_pair(&m, &b, &a, dt, &mut h2, &mut f2) },
             Status::Ok
         );
         prop_assert!(
@@ -276,7 +277,7 @@ property!(
 /// (no adhesion, no damping); and a load-unload cycle to the walk's
 /// largest overlap absorbs work >= 0 (unloading never above loading):
 /// yield, unloading and the maximal plastic overlap create no energy.
-fn overlap_walk<T: CApi>(k: &(Classic, f64, Vec<f64>)) -> Result<(), TestCaseError> {
+fn overlap_walk<T: CPrecision>(k: &(Classic, f64, Vec<f64>)) -> Result<(), TestCaseError> {
     let (c, r, steps) = k;
     let mut c = c.clone();
     c.tangential = DC_TANGENTIAL_NONE;
@@ -298,7 +299,7 @@ fn overlap_walk<T: CApi>(k: &(Classic, f64, Vec<f64>)) -> Result<(), TestCaseErr
     // The force at overlap d (m) from history h, which is updated.
     let at = |h: &mut ContactHistory<T>, d: f64| -> Result<(f64, f64), TestCaseError> {
         let mut out = ContactForces::default();
-        let s = unsafe { T::evaluate(&m, &contact(d), T::ZERO, h, &mut out) };
+        let s = unsafe { T::dc_model_evaluate(&m, &contact(d), T::ZERO, h, &mut out) };
         prop_assert_eq!(s, Status::Ok);
         let f = out.normal_force.to_f64();
         prop_assert!(f.is_finite() && f >= 0.0, "F = {f} at {d}");
@@ -354,7 +355,7 @@ property!(
 
 /// The batch entry points give bit for bit what one call per contact
 /// gives, histories included.
-fn batch_equals_single<T: CApi + BatchApi>(k: &(Classic, Vec<Pair>)) -> Result<(), TestCaseError> {
+fn batch_equals_single<T: CPrecision>(k: &(Classic, Vec<Pair>)) -> Result<(), TestCaseError> {
     let (c, pairs) = k;
     let r = pairs.iter().map(|p| p.ri.min(p.rj)).fold(1.0, f64::min);
     let m = prepared::<T>(c, r)?;
@@ -367,12 +368,13 @@ fn batch_equals_single<T: CApi + BatchApi>(k: &(Classic, Vec<Pair>)) -> Result<(
     let mut single_h = vec![ContactHistory::default(); n];
     let mut single = vec![ContactForces::default(); n];
     for (k, (a, b)) in parts.iter().enumerate() {
-        let s = unsafe { T::evaluate_pair(&m, a, b, dt, &mut single_h[k], &mut single[k]) };
+        let s =
+            unsafe { T::dc_model_evaluate_pair(&m, a, b, dt, &mut single_h[k], &mut single[k]) };
         prop_assert_eq!(s, Status::Ok);
     }
     let mut batch_h = vec![ContactHistory::default(); n];
     let mut batch = vec![ContactForces::default(); n];
-    let s = T::pairs(&m, &parts, dt, &mut batch_h, &mut batch);
+    let s = evaluate_pairs::<T>(&m, &parts, dt, &mut batch_h, &mut batch);
     prop_assert_eq!(s, Status::Ok);
     prop_assert!(single == batch && single_h == batch_h);
     Ok(())
@@ -383,102 +385,82 @@ property!(
     batch_equals_single
 );
 
-/// `dc_model_evaluate_pairs` of one precision on arrays of particles.
-pub trait BatchApi: CApi {
-    fn pairs(
-        m: &Self::Model,
-        parts: &[(
-            demcontact::geometry::Particle<Self>,
-            demcontact::geometry::Particle<Self>,
-        )],
-        dt: Self,
-        h: &mut [ContactHistory<Self>],
-        out: &mut [ContactForces<Self>],
-    ) -> Status;
-}
-
-macro_rules! batch_api {
-    ($t:ty, $f:ident) => {
-        impl BatchApi for $t {
-            fn pairs(
-                m: &Self::Model,
-                parts: &[(
-                    demcontact::geometry::Particle<$t>,
-                    demcontact::geometry::Particle<$t>,
-                )],
-                dt: $t,
-                h: &mut [ContactHistory<$t>],
-                out: &mut [ContactForces<$t>],
-            ) -> Status {
-                let col = |f: fn(&demcontact::geometry::Particle<$t>) -> Vec3<$t>,
-                           second: bool|
-                 -> Vec<Vec3<$t>> {
-                    parts
-                        .iter()
-                        .map(|(a, b)| f(if second { b } else { a }))
-                        .collect()
-                };
-                let sc =
-                    |f: fn(&demcontact::geometry::Particle<$t>) -> $t, second: bool| -> Vec<$t> {
-                        parts
-                            .iter()
-                            .map(|(a, b)| f(if second { b } else { a }))
-                            .collect()
-                    };
-                let (xi, vi, wi) = (
-                    col(|p| p.position, false),
-                    col(|p| p.velocity, false),
-                    col(|p| p.angular_velocity, false),
-                );
-                let (xj, vj, wj) = (
-                    col(|p| p.position, true),
-                    col(|p| p.velocity, true),
-                    col(|p| p.angular_velocity, true),
-                );
-                let (ri, mi, rj, mj) = (
-                    sc(|p| p.radius, false),
-                    sc(|p| p.mass, false),
-                    sc(|p| p.radius, true),
-                    sc(|p| p.mass, true),
-                );
-                let bi = Bodies {
-                    position: xi.as_ptr(),
-                    velocity: vi.as_ptr(),
-                    angular_velocity: wi.as_ptr(),
-                    radius: ri.as_ptr(),
-                    mass: mi.as_ptr(),
-                };
-                let bj = Bodies {
-                    position: xj.as_ptr(),
-                    velocity: vj.as_ptr(),
-                    angular_velocity: wj.as_ptr(),
-                    radius: rj.as_ptr(),
-                    mass: mj.as_ptr(),
-                };
-                let mut bad = usize::MAX;
-                unsafe {
-                    $f(
-                        m,
-                        &bi,
-                        &bj,
-                        parts.len(),
-                        dt,
-                        h.as_mut_ptr(),
-                        out.as_mut_ptr(),
-                        &mut bad,
-                    )
-                }
-            }
-        }
+/// `dc_model_evaluate_pairs` of precision `T` (through `CPrecision`) on
+/// arrays of particles.
+fn evaluate_pairs<T: CPrecision>(
+    m: &T::Model,
+    parts: &[(
+        demcontact::geometry::Particle<T>,
+        demcontact::geometry::Particle<T>,
+    )],
+    dt: T,
+    h: &mut [ContactHistory<T>],
+    out: &mut [ContactForces<T>],
+) -> Status {
+    let col =
+        |f: fn(&demcontact::geometry::Particle<T>) -> Vec3<T>, second: bool| -> Vec<Vec3<T>> {
+            parts
+                .iter()
+                .map(|(a, b)| f(if second { b } else { a }))
+                .collect()
+        };
+    let sc = |f: fn(&demcontact::geometry::Particle<T>) -> T, second: bool| -> Vec<T> {
+        parts
+            .iter()
+            .map(|(a, b)| f(if second { b } else { a }))
+            .collect()
     };
+    let (xi, vi, wi) = (
+        col(|p| p.position, false),
+        col(|p| p.velocity, false),
+        col(|p| p.angular_velocity, false),
+    );
+    let (xj, vj, wj) = (
+        col(|p| p.position, true),
+        col(|p| p.velocity, true),
+        col(|p| p.angular_velocity, true),
+    );
+    let (ri, mi, rj, mj) = (
+        sc(|p| p.radius, false),
+        sc(|p| p.mass, false),
+        sc(|p| p.radius, true),
+        sc(|p| p.mass, true),
+    );
+    let bi = Bodies {
+        position: xi.as_ptr(),
+        velocity: vi.as_ptr(),
+        angular_velocity: wi.as_ptr(),
+        radius: ri.as_ptr(),
+        mass: mi.as_ptr(),
+    };
+    let bj = Bodies {
+        position: xj.as_ptr(),
+        velocity: vj.as_ptr(),
+        angular_velocity: wj.as_ptr(),
+        radius: rj.as_ptr(),
+        mass: mj.as_ptr(),
+    };
+    let mut bad = usize::MAX;
+    // SAFETY: every array has `parts.len()` elements (the columns are built
+    // from `parts`; `h` and `out` as long, checked by the caller).
+    unsafe {
+        T::dc_model_evaluate_pairs(
+            m,
+            &bi,
+            &bj,
+            parts.len(),
+            dt,
+            h.as_mut_ptr(),
+            out.as_mut_ptr(),
+            &mut bad,
+        )
+    }
 }
-batch_api!(f64, dc_model_evaluate_pairs);
-batch_api!(f32, dc_model_evaluate_pairs_f32);
 
 /// Adhesion: zero force beyond the cut-off, exactly; the force is
 /// continuous in the overlap through contact and through the cut-off
 /// (Hertz normal law, no damping).
-fn adhesion_continuous<T: CApi>(k: &(Classic, f64, f64)) -> Result<(), TestCaseError> {
+fn adhesion_continuous<T: CPrecision>(k: &(Classic, f64, f64)) -> Result<(), TestCaseError> {
     let (c, r, h) = k;
     let mut c = c.clone();
     c.normal = DC_NORMAL_HERTZ;
@@ -500,7 +482,7 @@ fn adhesion_continuous<T: CApi>(k: &(Classic, f64, f64)) -> Result<(), TestCaseE
             ..Default::default()
         };
         let (mut hist, mut out) = (ContactHistory::default(), ContactForces::default());
-        let s = unsafe { T::evaluate(&m, &ct, T::ZERO, &mut hist, &mut out) };
+        let s = unsafe { T::dc_model_evaluate(&m, &ct, T::ZERO, &mut hist, &mut out) };
         prop_assert_eq!(s, Status::Ok);
         Ok(out.normal_force.to_f64())
     };
@@ -534,7 +516,7 @@ property!(
 /// EPSD without rolling damping: the same cap on its spring torque; its
 /// viscous part comes on top) and finite at exactly zero relative
 /// rotation.
-fn rolling_capped<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
+fn rolling_capped<T: CPrecision>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
     let (c, p) = k;
     let mut c = c.clone();
     if c.rolling == DC_ROLLING_NONE {
@@ -552,7 +534,7 @@ fn rolling_capped<T: CApi>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
         cw.relative_rotation = v3::<T>(w.map(|x| x * 1e3 / r));
         let mut out = ContactForces::default();
         prop_assert_eq!(
-            unsafe { T::evaluate(&m, &cw, dt, &mut h, &mut out) },
+            unsafe { T::dc_model_evaluate(&m, &cw, dt, &mut h, &mut out) },
             Status::Ok
         );
         prop_assert!(all_finite(&out, &h));
@@ -716,7 +698,9 @@ fn turn(x: Vec3<f64>, axis: [f64; 3], angle: f64) -> Vec3<f64> {
 ///   with the increment `k_r |w| dt`: the rolling part of `w` is in the
 ///   plane to `eps |w|`) and never exceeds its cap
 ///   `mu_r' R* |F_n|`; constant torque keeps no history (exactly zero).
-fn history_walk<T: CApi>(k: &(Classic, f64, f64, Vec<WalkStep>)) -> Result<(), TestCaseError> {
+fn history_walk<T: CPrecision>(
+    k: &(Classic, f64, f64, Vec<WalkStep>),
+) -> Result<(), TestCaseError> {
     let (c, r, rho, steps) = k;
     let mut c = c.clone();
     c.tangential = DC_TANGENTIAL_MINDLIN;
@@ -753,7 +737,7 @@ fn history_walk<T: CApi>(k: &(Classic, f64, f64, Vec<WalkStep>)) -> Result<(), T
         let before = h;
         let mut out = ContactForces::default();
         prop_assert_eq!(
-            unsafe { T::evaluate(&m, &contact, T::c(dt), &mut h, &mut out) },
+            unsafe { T::dc_model_evaluate(&m, &contact, T::c(dt), &mut h, &mut out) },
             Status::Ok
         );
         prop_assert!(all_finite(&out, &h), "{out:?} {h:?}");

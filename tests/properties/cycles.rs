@@ -43,13 +43,14 @@
 //! on a step that only nears the cap it undercounts the dissipation by
 //! `k |dx|^2 / 2` at most.
 
-use crate::capi::CApi;
+use crate::capi::prepare;
 use crate::common::domain::*;
 use crate::common::{v3, wide};
 use crate::eps;
 use crate::gen::*;
 use demcontact::capi::classic_laws::*;
 use demcontact::capi::model::*;
+use demcontact::capi::CPrecision;
 use demcontact::capi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::Contact;
@@ -162,7 +163,7 @@ fn cycle() -> impl Strategy<Value = Cycle> {
 }
 
 impl Cycle {
-    fn spec<T: CApi>(&self) -> ModelSpec<T> {
+    fn spec<T: CPrecision>(&self) -> ModelSpec<T> {
         let c = T::c;
         let mut s = ModelSpec::<T> {
             normal_law: DC_NORMAL_HERTZ,
@@ -250,8 +251,8 @@ impl Ledger {
 }
 
 /// See the module docs.
-fn no_energy_over_cycles<T: CApi>(k: &Cycle) -> Result<(), TestCaseError> {
-    let (st, m) = T::prepare(&k.spec::<T>());
+fn no_energy_over_cycles<T: CPrecision>(k: &Cycle) -> Result<(), TestCaseError> {
+    let (st, m) = prepare::<T>(&k.spec::<T>());
     prop_assert_eq!(st, Status::Ok, "{:?}", k);
     let e = eps::<T>();
     // An orthonormal basis (e1, e2) of the tangent plane.
@@ -302,7 +303,7 @@ fn no_energy_over_cycles<T: CApi>(k: &Cycle) -> Result<(), TestCaseError> {
         };
         let mut out = ContactForces::default();
         prop_assert_eq!(
-            unsafe { T::evaluate(&m, &contact, T::c(k.dt), &mut hist, &mut out) },
+            unsafe { T::dc_model_evaluate(&m, &contact, T::c(k.dt), &mut hist, &mut out) },
             Status::Ok
         );
         let f = wide(out.tangential_force);
