@@ -13,7 +13,9 @@ total="${FUZZ_SECONDS:-60}"
 # matched as whole words in fuzz/fuzz_targets and fuzz/src).
 unfuzzed=$(grep -rho 'extern "C" fn dc_[a-z0-9_]*' ../src/capi/ | sed 's/.* fn //' | sort -u |
     while read -r f; do
-        grep -rqw "$f" fuzz_targets src || echo "$f"
+        # A call `T::dc_x(` through `CPrecision` in a target generic over the
+        # precision (run as f64 and f32) covers `dc_x` and `dc_x_f32`.
+        grep -rqw "$f" fuzz_targets src || grep -rqF "T::${f%_f32}(" fuzz_targets src || echo "$f"
     done)
 if [ -n "$unfuzzed" ]; then
     echo "fuzz: exported functions no fuzz target calls:" >&2
