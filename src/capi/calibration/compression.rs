@@ -26,8 +26,9 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
     if len > isize::MAX as usize / core::mem::size_of::<T>().max(1) {
         return Err(Error::OutOfDomain);
     }
-    // SAFETY: non-NULL, length within the bound of `from_raw_parts`, and
-    // valid by the caller's contract.
+    // SAFETY: `ptr` is non-NULL (checked) and, by this function's # Safety
+    // section, points to `len` readable, aligned elements not written during
+    // the call; `len * size_of::<T>()` is at most `isize::MAX` (checked).
     Ok(unsafe { core::slice::from_raw_parts(ptr, len) })
 }
 
@@ -40,7 +41,8 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
 /// `out` is NULL or valid for writes.
 #[doc(alias = "dc_heckel_transform")]
 pub(crate) unsafe fn heckel_transform<T: CPrecision>(relative_density: T, out: *mut T) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe { output(out, || compression::heckel_transform(relative_density)) }
 }
 
@@ -60,7 +62,8 @@ pub(crate) unsafe fn heckel_density<T: CPrecision>(
     pressure: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             compression::heckel_density(slope, intercept, pressure)
@@ -82,7 +85,8 @@ pub(crate) unsafe fn degree_of_compression<T: CPrecision>(
     height: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             compression::degree_of_compression(initial_height, height)
@@ -107,7 +111,8 @@ pub(crate) unsafe fn kawakita_compression<T: CPrecision>(
     pressure: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe { output(out, || compression::kawakita_compression(a, b, pressure)) }
 }
 
@@ -140,7 +145,9 @@ pub(crate) unsafe fn heckel_fit_density<T: CPrecision>(
     p_max: T,
     out: *mut HeckelFit<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `pressure`, `relative_density` NULL (with length 0) or readable for their
+    // lengths, as `slice` needs.
     unsafe {
         output(out, || {
             compression::heckel_fit_density(
@@ -183,7 +190,9 @@ pub(crate) unsafe fn heckel_fit_height<T: CPrecision>(
     p_max: T,
     out: *mut HeckelFit<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `pressure`, `height` NULL (with length 0) or readable for their lengths,
+    // as `slice` needs.
     unsafe {
         output(out, || {
             compression::heckel_fit_height(
@@ -229,7 +238,9 @@ pub(crate) unsafe fn kawakita_fit_height<T: CPrecision>(
     p_max: T,
     out: *mut KawakitaFit<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `pressure`, `height` NULL (with length 0) or readable for their lengths,
+    // as `slice` needs.
     unsafe {
         output(out, || {
             compression::kawakita_fit_height(
@@ -274,7 +285,9 @@ pub(crate) unsafe fn kawakita_fit_density<T: CPrecision>(
     p_max: T,
     out: *mut KawakitaFit<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `pressure`, `relative_density` NULL (with length 0) or readable for their
+    // lengths, as `slice` needs.
     unsafe {
         output(out, || {
             compression::kawakita_fit_density(

@@ -27,7 +27,8 @@ pub(crate) unsafe fn hertz_max_overlap<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             timestep::hertz_max_overlap(
@@ -57,7 +58,8 @@ pub(crate) unsafe fn hertz_contact_duration<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             timestep::hertz_contact_duration(
@@ -89,7 +91,8 @@ pub(crate) unsafe fn timestep_hertz_impact<T: CPrecision>(
     fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             timestep::hertz_impact(
@@ -126,7 +129,8 @@ pub(crate) unsafe fn timestep_hertz_local<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             timestep::hertz_local(

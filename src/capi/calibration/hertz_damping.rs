@@ -40,7 +40,8 @@ pub(crate) unsafe fn hertz_restitution<T: CPrecision>(
     clamp: u32,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             restitution::hertz(damping_fraction, clamp_flag(clamp)?)
@@ -68,7 +69,8 @@ pub(crate) unsafe fn hertz_damping_fraction_from_restitution<T: CPrecision>(
     clamp: u32,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             restitution::hertz_damping_fraction(restitution, clamp_flag(clamp)?)
@@ -93,6 +95,7 @@ pub(crate) unsafe fn hertz_tsuji_alpha_from_restitution<T: CPrecision>(
     restitution: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe { output(out, || restitution::hertz_tsuji_alpha(restitution)) }
 }

@@ -21,7 +21,8 @@ pub(crate) unsafe fn restitution_from_damping_fraction<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             crate::damping::restitution_from_damping_fraction(damping_fraction)
@@ -44,7 +45,8 @@ pub(crate) unsafe fn damping_fraction_from_restitution<T: CPrecision>(
     restitution: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             crate::damping::damping_fraction_from_restitution(restitution)
@@ -71,7 +73,8 @@ pub(crate) unsafe fn linear_contact_duration<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             crate::damping::linear_contact_duration(stiffness, effective_mass, damping_fraction)
@@ -96,7 +99,8 @@ pub(crate) unsafe fn timestep_cundall_strack<T: CPrecision>(
     stiffness: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             crate::calibration::timestep::cundall_strack(mass, stiffness)
@@ -117,7 +121,8 @@ pub(crate) unsafe fn timestep_cundall_strack<T: CPrecision>(
 /// `out` is NULL or valid for writes.
 #[doc(alias = "dc_timestep_tsuji")]
 pub(crate) unsafe fn timestep_tsuji<T: CPrecision>(mass: T, stiffness: T, out: *mut T) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe { output(out, || crate::calibration::timestep::tsuji(mass, stiffness)) }
 }
 
@@ -143,7 +148,8 @@ pub(crate) unsafe fn timestep_rayleigh<T: CPrecision>(
     poisson_ratio: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             crate::calibration::timestep::rayleigh(radius, density, youngs_modulus, poisson_ratio)

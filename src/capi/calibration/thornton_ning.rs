@@ -28,7 +28,8 @@ pub(crate) unsafe fn thornton_ning_yield_velocity<T: CPrecision>(
     effective_mass: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             restitution::thornton_ning_yield_velocity(
@@ -65,7 +66,8 @@ pub(crate) unsafe fn thornton_ning_restitution<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             restitution::thornton_ning(
@@ -92,7 +94,8 @@ pub(crate) unsafe fn thornton_ning_restitution_from_speed_ratio<T: CPrecision>(
     speed_ratio: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             restitution::thornton_ning_from_speed_ratio(speed_ratio)
@@ -119,7 +122,8 @@ pub(crate) unsafe fn thornton_ning_speed_ratio_from_restitution<T: CPrecision>(
     restitution: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe { output(out, || restitution::thornton_ning_speed_ratio(restitution)) }
 }
 
@@ -148,7 +152,8 @@ pub(crate) unsafe fn thornton_ning_yield_pressure_from_restitution<T: CPrecision
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             restitution::thornton_ning_yield_pressure(
@@ -184,7 +189,8 @@ pub(crate) unsafe fn thornton_ning_max_overlap<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             timestep::thornton_ning_max_overlap(
@@ -222,7 +228,8 @@ pub(crate) unsafe fn timestep_thornton_ning_impact<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             timestep::thornton_ning_impact(

@@ -34,7 +34,8 @@ pub(crate) unsafe fn packing_from_counts<T: CPrecision>(
     radius: T,
     out: *mut Packing<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             Packing::from_counts(contacts, particles, volume, radius)
@@ -67,7 +68,8 @@ pub(crate) unsafe fn voigt_moduli<T: CPrecision>(
     tangential_stiffness: T,
     out: *mut ElasticModuli<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `packing` NULL or valid and aligned, as `read` needs.
     unsafe {
         output(out, || {
             voigt::moduli(&read(packing)?, normal_stiffness, tangential_stiffness)
@@ -101,7 +103,8 @@ pub(crate) unsafe fn voigt_stiffness_from_youngs_poisson<T: CPrecision>(
     poisson_ratio: T,
     out: *mut ContactStiffness<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `packing` NULL or valid and aligned, as `read` needs.
     unsafe {
         output(out, || {
             voigt::stiffness_from_youngs_poisson(&read(packing)?, youngs_modulus, poisson_ratio)
@@ -134,7 +137,8 @@ pub(crate) unsafe fn voigt_stiffness_from_bulk_shear<T: CPrecision>(
     shear_modulus: T,
     out: *mut ContactStiffness<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `packing` NULL or valid and aligned, as `read` needs.
     unsafe {
         output(out, || {
             voigt::stiffness_from_bulk_shear(&read(packing)?, bulk_modulus, shear_modulus)
@@ -164,7 +168,8 @@ pub(crate) unsafe fn voigt_dimensionless_groups<T: CPrecision>(
     moduli: *const ElasticModuli<T>,
     out: *mut DimensionlessGroups<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs; `packing`, `moduli` NULL or valid and aligned, as `read` needs.
     unsafe {
         output(out, || {
             voigt::dimensionless_groups(&read(packing)?, normal_stiffness, &read(moduli)?)
@@ -188,7 +193,8 @@ pub(crate) unsafe fn voigt_predicted_groups<T: CPrecision>(
     stiffness_ratio: T,
     out: *mut DimensionlessGroups<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe { output(out, || voigt::predicted_groups(stiffness_ratio)) }
 }
 
@@ -212,7 +218,8 @@ pub(crate) unsafe fn timestep_linear_critical<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
+    // `output` needs.
     unsafe {
         output(out, || {
             timestep::linear_critical(effective_mass, stiffness, damping_fraction)
