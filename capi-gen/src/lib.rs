@@ -1,4 +1,4 @@
-//! `capi-gen`: the generator of the C ABI's exports file (`src/capi/exports.rs`): the
+//! `capi-gen`: the generator of the C ABI's exports file (`capi/src/exports/`): the
 //! `extern "C"` entry points of both precisions and the methods of the
 //! `CPrecision` trait that call them, written from ONE generic body per
 //! entry point.

@@ -1,4 +1,4 @@
-//! The committed exports of the C ABI (`src/capi/exports/`: every
+//! The committed exports of the C ABI (`capi/src/exports/`: every
 //! `extern "C"` entry point in both precisions and the methods of
 //! `CPrecision`) are what `capi_gen` generates from the generic bodies.
 //! Regenerate after changing a body or its docs:

@@ -4,7 +4,7 @@
 //! `CPrecision`.
 #![no_main]
 
-use demcontact::capi::{CPrecision, Status};
+use demcontact_ffi::{CPrecision, Status};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
 use demcontact_fuzz::*;

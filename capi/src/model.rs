@@ -1,0 +1,1157 @@
+//! C ABI: the contact model descriptor (`dc_model_*`).
+//!
+//! A C host describes its scene once in a `dc_model_spec` (which law in each
+//! of the four slots, and each chosen law's parameters), calls
+//! `dc_model_prepare` to validate it and compute the derived constants, and
+//! then evaluates contacts with the prepared `dc_model`, which it owns (a
+//! plain value: no allocation, no free, copy it freely, share it between
+//! threads read-only).
+//!
+//! Per contact, evaluation dispatches once per slot on the law chosen (a
+//! well-predicted branch); it parses nothing and validates only the
+//! per-contact inputs. The model itself is checked once per call: its
+//! header (tag, precision, layout version, law codes) by every entry point,
+//! its seal over the chosen laws' parameters by all but the single-contact
+//! evaluations (`Prepared::check`).
+//!
+//! Adding a law: a kind constant, a spec struct in [`ModelSpec`], the
+//! prepared law in `Prepared` (plain numeric fields only: any bit pattern
+//! of a `dc_model` must be a valid `Prepared`), a validation arm in
+//! `prepare`, a dispatch arm in the slot's `impl`, field codes.
+
+use super::classic_laws::{
+    prepare_constant_torque, prepare_epsd, prepare_hertz, prepare_linear_adhesion, prepare_mindlin,
+    prepare_thornton_ning, ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec,
+    MindlinSpec, ThorntonNingSpec, DC_ADHESION_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING,
+    DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
+};
+use super::geometry::check_contact;
+use super::{all_finite, mix, non_null, read, write, CPrecision, Status, LAYOUT_VERSION};
+use crate::Error;
+use demcontact::adhesion::linear::LinearAdhesion;
+use demcontact::contact::{
+    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+};
+use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use demcontact::normal::hertz::Hertz;
+use demcontact::normal::linear::LinearSpringDashpot;
+use demcontact::normal::thornton_ning::ThorntonNing;
+use demcontact::real::Real;
+use demcontact::rolling::constant_torque::ConstantTorque;
+use demcontact::rolling::epsd::Epsd;
+use demcontact::tangential::mindlin::Mindlin;
+use demcontact::tangential::spring::CoulombSpring;
+use demcontact::vector::Vec3;
+
+/// The exports of this family (generated from the bodies below).
+pub use super::exports::model::*;
+
+/// Normal slot: no normal force.
+pub const DC_NORMAL_NONE: u32 = 0;
+/// Normal slot: linear spring-dashpot (`dc_model_spec.linear_normal`).
+pub const DC_NORMAL_LINEAR: u32 = 1;
+/// Tangential slot: no friction.
+pub const DC_TANGENTIAL_NONE: u32 = 0;
+/// Tangential slot: incremental linear spring with Coulomb limit
+/// (`dc_model_spec.coulomb_spring`).
+pub const DC_TANGENTIAL_LINEAR_COULOMB: u32 = 1;
+/// Rolling slot: no rolling resistance.
+pub const DC_ROLLING_NONE: u32 = 0;
+/// Adhesion slot: no adhesion.
+pub const DC_ADHESION_NONE: u32 = 0;
+
+/// Field code written to `bad_field` by `dc_model_prepare`: no field (the
+/// error is not about one parameter, or success).
+pub const DC_FIELD_NONE: u32 = 0;
+/// Field code: `normal_law`.
+pub const DC_FIELD_NORMAL_LAW: u32 = 1;
+/// Field code: `tangential_law`.
+pub const DC_FIELD_TANGENTIAL_LAW: u32 = 2;
+/// Field code: `rolling_law`.
+pub const DC_FIELD_ROLLING_LAW: u32 = 3;
+/// Field code: `adhesion_law`.
+pub const DC_FIELD_ADHESION_LAW: u32 = 4;
+/// Field code: `linear_normal.stiffness`.
+pub const DC_FIELD_LINEAR_NORMAL_STIFFNESS: u32 = 10;
+/// Field code: `linear_normal.damping_fraction`.
+pub const DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION: u32 = 11;
+/// Field code: `linear_normal.clamp`.
+pub const DC_FIELD_LINEAR_NORMAL_CLAMP: u32 = 12;
+/// Field code: `coulomb_spring.stiffness`.
+pub const DC_FIELD_COULOMB_SPRING_STIFFNESS: u32 = 20;
+/// Field code: `coulomb_spring.friction`.
+pub const DC_FIELD_COULOMB_SPRING_FRICTION: u32 = 21;
+/// Field code: `coulomb_spring.damping_fraction`.
+pub const DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION: u32 = 22;
+
+/// Parameters of the linear spring-dashpot normal law.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LinearNormalSpec<T> {
+    /// Normal stiffness k_n (N/m), >= 0.
+    pub stiffness: T,
+    /// Fraction of critical damping zeta, in [0, 1).
+    pub damping_fraction: T,
+    /// 1: clamp the total normal force at zero (never attractive); 0: do not.
+    pub clamp: u32,
+}
+
+/// Parameters of the incremental tangential spring with Coulomb limit.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CoulombSpringSpec<T> {
+    /// Tangential stiffness k_t (N/m), > 0.
+    pub stiffness: T,
+    /// Coulomb friction coefficient mu, >= 0.
+    pub friction: T,
+    /// Fraction of critical tangential damping, in [0, 1); 0 for none.
+    pub damping_fraction: T,
+}
+
+/// A scene's contact model: the law in each slot (`DC_NORMAL_*`,
+/// `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+/// the chosen laws. Parameters of laws not chosen are ignored. A zeroed
+/// spec chooses no law in any slot.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ModelSpec<T> {
+    /// Normal law: a `DC_NORMAL_*` constant.
+    pub normal_law: u32,
+    /// Tangential law: a `DC_TANGENTIAL_*` constant.
+    pub tangential_law: u32,
+    /// Rolling law: a `DC_ROLLING_*` constant.
+    pub rolling_law: u32,
+    /// Adhesion law: a `DC_ADHESION_*` constant.
+    pub adhesion_law: u32,
+    /// Used when `normal_law == DC_NORMAL_LINEAR`.
+    pub linear_normal: LinearNormalSpec<T>,
+    /// Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
+    pub coulomb_spring: CoulombSpringSpec<T>,
+    /// Used when `normal_law == DC_NORMAL_HERTZ`.
+    pub hertz: HertzSpec<T>,
+    /// Used when `normal_law == DC_NORMAL_THORNTON_NING`.
+    pub thornton_ning: ThorntonNingSpec<T>,
+    /// Used when `tangential_law == DC_TANGENTIAL_MINDLIN`.
+    pub mindlin: MindlinSpec<T>,
+    /// Used when `rolling_law == DC_ROLLING_CONSTANT_TORQUE`.
+    pub constant_torque: ConstantTorqueSpec<T>,
+    /// Used when `rolling_law == DC_ROLLING_EPSD`.
+    pub epsd: EpsdSpec<T>,
+    /// Used when `adhesion_law == DC_ADHESION_LINEAR`.
+    pub linear_adhesion: LinearAdhesionSpec<T>,
+}
+
+/// Size of a prepared model in 8-byte words (512 bytes).
+pub const DC_MODEL_WORDS: usize = 64;
+
+/// A prepared double-precision contact model, filled by `dc_model_prepare`.
+/// Its contents are private: do not write them. A plain value: copy it, put
+/// it on the stack or in shared read-only memory. Every entry point checks
+/// its header (tag, precision, layout version, law codes); `dc_model_range`
+/// and the batch calls also its seal over the chosen laws' parameters (the
+/// single-contact evaluations do not, to stay short). A value that fails
+/// gives `DC_STATUS_ERR_NOT_PREPARED`. Every byte is defined: the same
+/// spec gives the same bytes.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct ModelF64 {
+    /// Private storage.
+    pub opaque: [u64; DC_MODEL_WORDS],
+}
+
+/// A prepared single-precision contact model, filled by
+/// `dc_model_prepare_f32`. Private contents, as `dc_model`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct ModelF32 {
+    /// Private storage.
+    pub opaque: [u64; DC_MODEL_WORDS],
+}
+
+/// The prepared model inside `dc_model`: tags and prepared laws, plain
+/// numeric fields only, so that any bit pattern is a valid value.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Prepared<T> {
+    /// `CPrecision::MODEL_MAGIC`: the family and the precision.
+    magic: u32,
+    /// `LAYOUT_VERSION`.
+    version: u32,
+    normal_law: u32,
+    tangential_law: u32,
+    rolling_law: u32,
+    adhesion_law: u32,
+    /// `Prepared::seal` of the header and of the chosen laws' fields.
+    seal: u64,
+    linear: LinearSpringDashpot<T>,
+    coulomb: CoulombSpring<T>,
+    hertz: Hertz<T>,
+    thornton_ning: ThorntonNing<T>,
+    mindlin: Mindlin<T>,
+    constant_torque: ConstantTorque<T>,
+    epsd: Epsd<T>,
+    adhesion: LinearAdhesion<T>,
+}
+
+const _: () = {
+    assert!(core::mem::size_of::<Prepared<f64>>() <= core::mem::size_of::<ModelF64>());
+    assert!(core::mem::align_of::<Prepared<f64>>() <= core::mem::align_of::<ModelF64>());
+    assert!(core::mem::size_of::<Prepared<f32>>() <= core::mem::size_of::<ModelF32>());
+};
+
+/// A parameter error: the status and the field it concerns.
+pub(crate) type FieldError = (Error, u32);
+
+/// Attaches the field code `code` to an error.
+pub(crate) fn field<T>(r: Result<T, Error>, code: u32) -> Result<T, FieldError> {
+    r.map_err(|e| (e, code))
+}
+
+/// Validates a spec and prepares the laws it chooses.
+pub(crate) fn prepare<T: CPrecision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, FieldError> {
+    let mut p = Prepared::<T> {
+        magic: T::MODEL_MAGIC,
+        version: LAYOUT_VERSION,
+        normal_law: spec.normal_law,
+        tangential_law: spec.tangential_law,
+        rolling_law: spec.rolling_law,
+        adhesion_law: spec.adhesion_law,
+        ..Default::default()
+    };
+    match spec.normal_law {
+        DC_NORMAL_NONE => {}
+        DC_NORMAL_LINEAR => {
+            let s = &spec.linear_normal;
+            field(
+                crate::lift(demcontact::error::non_negative(s.stiffness)),
+                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
+            )?;
+            field(
+                crate::lift(demcontact::error::in_half_open(
+                    s.damping_fraction,
+                    T::ZERO,
+                    T::ONE,
+                )),
+                DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION,
+            )?;
+            if s.clamp > 1 {
+                return Err((Error::UnknownOption, DC_FIELD_LINEAR_NORMAL_CLAMP));
+            }
+            p.linear = field(
+                crate::lift(LinearSpringDashpot::new(
+                    s.stiffness,
+                    s.damping_fraction,
+                    s.clamp == 1,
+                )),
+                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
+            )?;
+        }
+        DC_NORMAL_HERTZ => p.hertz = prepare_hertz(&spec.hertz)?,
+        DC_NORMAL_THORNTON_NING => p.thornton_ning = prepare_thornton_ning(&spec.thornton_ning)?,
+        _ => return Err((Error::UnknownOption, DC_FIELD_NORMAL_LAW)),
+    }
+    match spec.tangential_law {
+        DC_TANGENTIAL_NONE => {}
+        DC_TANGENTIAL_LINEAR_COULOMB => {
+            let s = &spec.coulomb_spring;
+            field(
+                crate::lift(demcontact::error::positive(s.stiffness)),
+                DC_FIELD_COULOMB_SPRING_STIFFNESS,
+            )?;
+            field(
+                crate::lift(demcontact::error::non_negative(s.friction)),
+                DC_FIELD_COULOMB_SPRING_FRICTION,
+            )?;
+            field(
+                crate::lift(demcontact::error::in_half_open(
+                    s.damping_fraction,
+                    T::ZERO,
+                    T::ONE,
+                )),
+                DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION,
+            )?;
+            p.coulomb = field(
+                crate::lift(CoulombSpring::new(
+                    s.stiffness,
+                    s.friction,
+                    s.damping_fraction,
+                )),
+                DC_FIELD_COULOMB_SPRING_STIFFNESS,
+            )?;
+        }
+        DC_TANGENTIAL_MINDLIN => p.mindlin = prepare_mindlin(&spec.mindlin)?,
+        _ => return Err((Error::UnknownOption, DC_FIELD_TANGENTIAL_LAW)),
+    }
+    match spec.rolling_law {
+        DC_ROLLING_NONE => {}
+        DC_ROLLING_CONSTANT_TORQUE => {
+            p.constant_torque = prepare_constant_torque(&spec.constant_torque)?
+        }
+        DC_ROLLING_EPSD => p.epsd = prepare_epsd(&spec.epsd)?,
+        _ => return Err((Error::UnknownOption, DC_FIELD_ROLLING_LAW)),
+    }
+    match spec.adhesion_law {
+        DC_ADHESION_NONE => {}
+        DC_ADHESION_LINEAR => p.adhesion = prepare_linear_adhesion(&spec.linear_adhesion)?,
+        _ => return Err((Error::UnknownOption, DC_FIELD_ADHESION_LAW)),
+    }
+    p.seal = p.seal();
+    Ok(p)
+}
+
+/// Calls `$each!(law, [real fields], [integer fields])` for every law that
+/// `$p` (a `&Prepared<T>`) chose: the one list of the fields that the seal
+/// covers and that [`store`] copies.
+macro_rules! chosen_laws {
+    ($p:expr, $each:ident) => {{
+        let p = $p;
+        match p.normal_law {
+            DC_NORMAL_LINEAR => $each!(
+                linear,
+                [stiffness, damping_fraction, damping_factor],
+                [clamp]
+            ),
+            DC_NORMAL_HERTZ => $each!(
+                hertz,
+                [
+                    effective_modulus,
+                    stiffness_factor,
+                    damping_parameter,
+                    damping_factor
+                ],
+                [damping_form, clamp]
+            ),
+            DC_NORMAL_THORNTON_NING => $each!(
+                thornton_ning,
+                [
+                    effective_modulus,
+                    yield_pressure,
+                    max_plastic_overlap,
+                    stiffness_factor,
+                    yield_strain,
+                    yield_force_factor,
+                    plastic_factor
+                ],
+                []
+            ),
+            _ => {}
+        }
+        match p.tangential_law {
+            DC_TANGENTIAL_LINEAR_COULOMB => $each!(
+                coulomb,
+                [stiffness, friction, damping_fraction, damping_factor],
+                []
+            ),
+            DC_TANGENTIAL_MINDLIN => $each!(
+                mindlin,
+                [
+                    effective_shear_modulus,
+                    friction,
+                    damping_fraction,
+                    stiffness_factor,
+                    damping_factor
+                ],
+                [reserved]
+            ),
+            _ => {}
+        }
+        match p.rolling_law {
+            DC_ROLLING_CONSTANT_TORQUE => $each!(
+                constant_torque,
+                [rolling_friction, regularisation_rate, inertia_factor],
+                [dimensionless]
+            ),
+            DC_ROLLING_EPSD => $each!(
+                epsd,
+                [
+                    rolling_friction,
+                    normal_stiffness,
+                    damping_fraction,
+                    inertia_factor,
+                    stiffness_factor,
+                    damping_factor
+                ],
+                []
+            ),
+            _ => {}
+        }
+        if p.adhesion_law == DC_ADHESION_LINEAR {
+            $each!(adhesion, [max_force, stiffness, cutoff], []);
+        }
+    }};
+}
+
+/// Stores `p` into `dst`, storage that the caller zeroed, field by field:
+/// the header and the chosen laws' fields. Padding bytes inside the laws
+/// and the fields of laws not chosen keep their zeros, so every byte of a
+/// prepared model is defined and depends only on the spec (a copy of the
+/// whole struct would carry the undefined padding of a local value).
+fn store<T: CPrecision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
+    dst.magic = p.magic;
+    dst.version = p.version;
+    dst.normal_law = p.normal_law;
+    dst.tangential_law = p.tangential_law;
+    dst.rolling_law = p.rolling_law;
+    dst.adhesion_law = p.adhesion_law;
+    dst.seal = p.seal;
+    macro_rules! copy_fields {
+        ($law:ident, [$($real:ident),*], [$($int:ident),*]) => {{
+            $( dst.$law.$real = p.$law.$real; )*
+            $( dst.$law.$int = p.$law.$int; )*
+        }};
+    }
+    chosen_laws!(p, copy_fields);
+}
+
+impl<T: CPrecision> Prepared<T> {
+    /// The seal: a hash of the tag, the layout version, the four law codes
+    /// and every field of the chosen laws (the fields of laws not chosen
+    /// are never read). Computed on every call, so it is short: per field a
+    /// rotate and an xor (`h = rotl(h, 7) ^ w`, a bijection of `h` for each
+    /// `w` and of `w` for each `h`, so a change of any one word always
+    /// changes the result), then one multiply-xor step. The result feeds
+    /// one well-predicted branch, so the evaluation does not wait for it.
+    #[inline(always)]
+    fn seal(&self) -> u64 {
+        let mut h = 0x6463_5f6d_6f64_656c_u64;
+        let mut fold = |w: u64| h = h.rotate_left(7) ^ w;
+        fold(u64::from(self.magic) | (u64::from(self.version) << 32));
+        fold(
+            u64::from(self.normal_law)
+                | (u64::from(self.tangential_law) << 16)
+                | (u64::from(self.rolling_law) << 32)
+                | (u64::from(self.adhesion_law) << 48),
+        );
+        macro_rules! seal_fields {
+            ($law:ident, [$($real:ident),*], [$($int:ident),*]) => {{
+                $( fold(self.$law.$real.to_f64().to_bits()); )*
+                $( fold(u64::from(self.$law.$int)); )*
+            }};
+        }
+        chosen_laws!(self, seal_fields);
+        mix(h, 0x6d6f_6465_6c5f_7365)
+    }
+
+    /// Checks that this value came from `prepare` for this precision and
+    /// this layout (the host may pass any memory): the header (tag with the
+    /// family and precision, the layout version, law codes that exist) and,
+    /// with `sealed`, the seal over the header and the chosen laws' fields.
+    /// Zeroed or random storage, the other precision's model, a model whose
+    /// header was copied onto other bytes, and a changed parameter of a
+    /// chosen law all fail the full check; the header check alone catches
+    /// the first two and a changed header.
+    ///
+    /// The single-contact evaluations check the header only: the seal
+    /// costs about 70 instructions per call (Hertz + Mindlin, counted with
+    /// callgrind: `dc_model_evaluate_pair` from 462 to 533 per call, +15 %,
+    /// and about as much time), while a batch pays it once per call
+    /// (+0.2 % per contact at 1024 contacts).
+    #[inline(always)]
+    fn check(&self, sealed: bool) -> Result<(), Error> {
+        if (self.magic != T::MODEL_MAGIC)
+            | (self.version != LAYOUT_VERSION)
+            | (self.normal_law > DC_NORMAL_THORNTON_NING)
+            | (self.tangential_law > DC_TANGENTIAL_MINDLIN)
+            | (self.rolling_law > DC_ROLLING_EPSD)
+            | (self.adhesion_law > DC_ADHESION_LINEAR)
+            | (sealed && self.seal != self.seal())
+        {
+            Err(Error::NotPrepared)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// The composed model, dispatching per slot on the chosen law.
+    #[inline(always)]
+    pub(crate) fn model(
+        &self,
+    ) -> Model<NormalSlot<'_, T>, TangentialSlot<'_, T>, RollingSlot<'_, T>, AdhesionSlot<'_, T>>
+    {
+        Model {
+            normal: NormalSlot(self),
+            tangential: TangentialSlot(self),
+            rolling: RollingSlot(self),
+            adhesion: AdhesionSlot(self),
+        }
+    }
+
+    /// Runs `v` on this model with its laws as concrete types: one
+    /// compiled copy of `v` per combination of normal law (none, linear,
+    /// Hertz, Thornton-Ning) and tangential law (none, Coulomb spring,
+    /// Mindlin), with the rolling and adhesion slots compiled out when both
+    /// are empty and dispatching per contact (inlined) otherwise. For the
+    /// batch loop: a scene pays, per contact, for the laws it chose and
+    /// nothing else (no test of the law in each slot, no code of the other
+    /// laws around its own). Measured with `perf-ab` (`perf/`), batch over
+    /// hand-written floor, f64 / f32: Thornton-Ning + Mindlin from
+    /// 1.18 / 1.18 to 1.02 / 1.11, Hertz + Mindlin from 1.07 / 1.09 to
+    /// 0.94 / 1.02. A model with a normal law only is the exception: it
+    /// keeps the per-contact dispatch on the normal law (one copy for all
+    /// four), because the concrete copy measured slower (Hertz alone: 0.98
+    /// / 1.20 of the floor, against 0.86 / 1.00 with the dispatch; same
+    /// instruction count, a different schedule). The single-contact entry
+    /// points keep the per-slot dispatch of [`Prepared::model`] to stay
+    /// short.
+    #[inline(always)]
+    pub(crate) fn visit<V: ModelVisitor<T>>(&self, v: V) -> V::Output {
+        if (self.tangential_law == DC_TANGENTIAL_NONE)
+            & (self.rolling_law == DC_ROLLING_NONE)
+            & (self.adhesion_law == DC_ADHESION_NONE)
+        {
+            return v.visit(&Model {
+                normal: NormalSlot(self),
+                tangential: (),
+                rolling: (),
+                adhesion: (),
+            });
+        }
+        match self.normal_law {
+            DC_NORMAL_LINEAR => self.visit_tangential(self.linear, v),
+            DC_NORMAL_HERTZ => self.visit_tangential(self.hertz, v),
+            DC_NORMAL_THORNTON_NING => self.visit_tangential(self.thornton_ning, v),
+            _ => self.visit_tangential((), v),
+        }
+    }
+
+    #[inline(always)]
+    fn visit_tangential<No: NormalLaw<T>, V: ModelVisitor<T>>(
+        &self,
+        normal: No,
+        v: V,
+    ) -> V::Output {
+        match self.tangential_law {
+            DC_TANGENTIAL_LINEAR_COULOMB => self.visit_rest(normal, self.coulomb, v),
+            DC_TANGENTIAL_MINDLIN => self.visit_rest(normal, self.mindlin, v),
+            _ => self.visit_rest(normal, (), v),
+        }
+    }
+
+    #[inline(always)]
+    fn visit_rest<No: NormalLaw<T>, Tg: TangentialLaw<T>, V: ModelVisitor<T>>(
+        &self,
+        normal: No,
+        tangential: Tg,
+        v: V,
+    ) -> V::Output {
+        if (self.rolling_law == DC_ROLLING_NONE) & (self.adhesion_law == DC_ADHESION_NONE) {
+            v.visit(&Model {
+                normal,
+                tangential,
+                rolling: (),
+                adhesion: (),
+            })
+        } else {
+            v.visit(&Model {
+                normal,
+                tangential,
+                rolling: RollingSlot::<'_, T, true>(self),
+                adhesion: AdhesionSlot(self),
+            })
+        }
+    }
+}
+
+/// A computation over a composed model whose laws are concrete types, run
+/// by [`Prepared::visit`].
+pub(crate) trait ModelVisitor<T: Real> {
+    /// What the computation returns.
+    type Output;
+    /// Runs the computation on `model`.
+    fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>) -> Self::Output
+    where
+        No: NormalLaw<T>,
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Ad: AdhesionLaw<T>;
+}
+
+/// The normal slot of a prepared model.
+pub(crate) struct NormalSlot<'a, T>(&'a Prepared<T>);
+/// The tangential slot of a prepared model, its law called out of line
+/// (see [`tangential_out_of_line`]; the batch loop uses the concrete law
+/// instead, [`Prepared::visit`]).
+pub(crate) struct TangentialSlot<'a, T>(&'a Prepared<T>);
+/// The rolling slot of a prepared model. `INLINE`: the law is inlined into
+/// the caller (the batch loop, [`Prepared::visit`]) instead of called out
+/// of line (the single-contact entry points, [`rolling_out_of_line`]).
+pub(crate) struct RollingSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
+/// The adhesion slot of a prepared model.
+pub(crate) struct AdhesionSlot<'a, T>(&'a Prepared<T>);
+
+impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
+    #[inline(always)]
+    fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> T {
+        match self.0.normal_law {
+            DC_NORMAL_LINEAR => self.0.linear.normal_force(c, state),
+            DC_NORMAL_HERTZ => self.0.hertz.normal_force(c, state),
+            DC_NORMAL_THORNTON_NING => self.0.thornton_ning.normal_force(c, state),
+            _ => T::ZERO,
+        }
+    }
+}
+
+impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
+    #[inline(always)]
+    fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+        match self.0.tangential_law {
+            DC_TANGENTIAL_LINEAR_COULOMB => tangential_out_of_line(&self.0.coulomb, c, f_n, h, dt),
+            DC_TANGENTIAL_MINDLIN => tangential_out_of_line(&self.0.mindlin, c, f_n, h, dt),
+            _ => Vec3::ZERO,
+        }
+    }
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        self.0.tangential_law != DC_TANGENTIAL_NONE
+    }
+}
+
+/// The tangential law `law`, called out of line: the laws of the slots
+/// other than the normal one are compiled once each, outside the entry
+/// points, so that the code of a model that has none of them stays short.
+/// The evaluation is bound by the latency of its square roots and
+/// divisions; the processor overlaps one contact's chain with the next
+/// contact's only when the code in between is short enough, and a slot's
+/// law inlined into every entry point, used or not, lengthens it (measured
+/// in `perf/benches/laws.rs`, group `hertz_only`). A scene that uses the law pays
+/// one call.
+#[inline(never)]
+fn tangential_out_of_line<T: Real, L: TangentialLaw<T>>(
+    law: &L,
+    c: &Contact<T>,
+    f_n: T,
+    h: &mut Vec3<T>,
+    dt: T,
+) -> Vec3<T> {
+    law.tangential_force(c, f_n, h, dt)
+}
+
+/// The rolling law `law`, called out of line (see
+/// [`tangential_out_of_line`]).
+#[inline(never)]
+fn rolling_out_of_line<T: Real, L: RollingLaw<T>>(
+    law: &L,
+    c: &Contact<T>,
+    f_n: T,
+    h: &mut Vec3<T>,
+    dt: T,
+) -> Vec3<T> {
+    law.rolling_torque(c, f_n, h, dt)
+}
+
+impl<T: Real, const INLINE: bool> RollingLaw<T> for RollingSlot<'_, T, INLINE> {
+    #[inline(always)]
+    fn rolling_torque(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+        match (self.0.rolling_law, INLINE) {
+            (DC_ROLLING_CONSTANT_TORQUE, true) => {
+                self.0.constant_torque.rolling_torque(c, f_n, h, dt)
+            }
+            (DC_ROLLING_EPSD, true) => self.0.epsd.rolling_torque(c, f_n, h, dt),
+            (DC_ROLLING_CONSTANT_TORQUE, false) => {
+                rolling_out_of_line(&self.0.constant_torque, c, f_n, h, dt)
+            }
+            (DC_ROLLING_EPSD, false) => rolling_out_of_line(&self.0.epsd, c, f_n, h, dt),
+            _ => Vec3::ZERO,
+        }
+    }
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        self.0.rolling_law != DC_ROLLING_NONE
+    }
+}
+
+impl<T: Real> AdhesionLaw<T> for AdhesionSlot<'_, T> {
+    #[inline(always)]
+    fn range(&self) -> T {
+        match self.0.adhesion_law {
+            DC_ADHESION_LINEAR => self.0.adhesion.range(),
+            _ => T::ZERO,
+        }
+    }
+    #[inline(always)]
+    fn adhesion_force(&self, c: &Contact<T>) -> T {
+        match self.0.adhesion_law {
+            DC_ADHESION_LINEAR => self.0.adhesion.adhesion_force(c),
+            _ => T::ZERO,
+        }
+    }
+}
+
+/// Reinterprets C storage as a prepared model, with the full check (header
+/// and seal).
+///
+/// # Safety
+/// `m` is NULL or points to a valid, aligned storage value.
+#[inline(always)]
+pub(crate) unsafe fn prepared<'a, T: CPrecision>(
+    m: *const T::Model,
+) -> Result<&'a Prepared<T>, Error> {
+    // SAFETY: forwarded contract.
+    unsafe { prepared_checked(m, true) }
+}
+
+/// As [`prepared`], with the seal checked only when `sealed`.
+///
+/// # Safety
+/// `m` is NULL or points to a valid, aligned storage value.
+#[inline(always)]
+unsafe fn prepared_checked<'a, T: CPrecision>(
+    m: *const T::Model,
+    sealed: bool,
+) -> Result<&'a Prepared<T>, Error> {
+    non_null(m)?;
+    // SAFETY: `Model` is at least as large and aligned as `Prepared<T>`
+    // (checked at compile time above), and `Prepared<T>` has only integer
+    // and float fields, for which every bit pattern is valid.
+    let p = unsafe { &*m.cast::<Prepared<T>>() };
+    p.check(sealed)?;
+    Ok(p)
+}
+
+/// Checks that every number of a history is finite.
+#[inline(always)]
+pub(crate) fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error> {
+    let (t, r) = (h.tangential, h.rolling);
+    crate::lift(all_finite(&[
+        t.x,
+        t.y,
+        t.z,
+        r.x,
+        r.y,
+        r.z,
+        h.normal[0],
+        h.normal[1],
+    ]))
+}
+
+/// Checks a time step: finite, >= 0.
+pub(crate) fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
+    crate::lift(demcontact::error::non_negative(dt))
+}
+
+unsafe fn prepare_c<T: CPrecision>(
+    spec: *const ModelSpec<T>,
+    out: *mut T::Model,
+    bad_field: *mut u32,
+) -> Status {
+    let result = (|| {
+        // SAFETY: forwarded contract.
+        let spec = unsafe { read(spec) }.map_err(|e| (e, DC_FIELD_NONE))?;
+        non_null(out).map_err(|e| (e, DC_FIELD_NONE))?;
+        prepare(&spec)
+    })();
+    match result {
+        Ok(p) => {
+            // SAFETY: `out` is non-NULL and valid by contract; it is large
+            // and aligned enough for `Prepared<T>` (compile-time checks), and
+            // zeroed storage is a valid `Prepared<T>` (plain numbers). The
+            // whole storage is zeroed first and then filled field by field
+            // (`store`), so no byte is left undefined.
+            unsafe {
+                core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::Model>());
+                store(&mut *out.cast::<Prepared<T>>(), &p);
+            }
+            Status::Ok
+        }
+        Err((e, code)) => {
+            if !bad_field.is_null() {
+                // SAFETY: non-NULL and valid by contract.
+                unsafe { write(bad_field, code) };
+            }
+            e.into()
+        }
+    }
+}
+
+/// A contact's kinematics computed from its inputs as read, and the
+/// verdict on those inputs. The kinematics are pure and never panic, finite
+/// or NaN for any numbers, so they may be computed before the verdict is
+/// looked at; doing so starts the longest dependency chain of an evaluation
+/// (a square root and a division, then the law's square roots) while the
+/// checks run.
+pub(crate) type Deferred<T> = (Contact<T>, Result<(), Error>);
+
+/// Evaluates with inputs checked, and writes history and output only on
+/// success.
+///
+/// Order: the NULL checks; the kinematics and the verdict on the contact's
+/// inputs ([`Deferred`]); the model (prepared for this precision); the
+/// history and `dt`. Only when everything passed do the laws run, updating
+/// the history in place (a law writes only the part it keeps), and the
+/// output is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[inline(always)]
+unsafe fn evaluate_c<T: CPrecision>(
+    model: *const T::Model,
+    contact: impl FnOnce() -> Result<Deferred<T>, Error>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    let run = || -> Result<(), Error> {
+        non_null(model)?;
+        non_null(out)?;
+        non_null(history)?;
+        let (c, inputs) = contact()?;
+        inputs?;
+        // SAFETY: forwarded contract. The header only (see
+        // `Prepared::check`).
+        let m = unsafe { prepared_checked::<T>(model, false) }?;
+        // SAFETY: non-NULL, valid by contract.
+        let h = unsafe { &mut *history };
+        check_history(h).and(check_dt(dt).map(|_| ()))?;
+        // Everything is checked: the laws update the history in place.
+        let f = m.model().evaluate(&c, h, dt);
+        // SAFETY: non-NULL (checked) and valid by contract.
+        unsafe { write(out, f) };
+        Ok(())
+    };
+    run().into()
+}
+
+/// Prepares a double-precision contact model from `spec`: validates every
+/// parameter of the chosen laws and computes their derived constants.
+///
+/// On success writes `*out` and returns `DC_STATUS_OK`; `*bad_field` is not
+/// touched. On error `*out` is untouched, and if `bad_field` is not NULL it
+/// receives the `DC_FIELD_*` code of the offending parameter
+/// (`DC_FIELD_NONE` when the error concerns no single field). Errors:
+/// `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
+/// `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+///
+/// Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
+/// 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_prepare")]
+pub(crate) unsafe fn model_prepare<T: CPrecision>(
+    spec: *const ModelSpec<T>,
+    out: *mut T::Model,
+    bad_field: *mut u32,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { prepare_c(spec, out, bad_field) }
+}
+
+/// The largest surface separation (m) at which the model interacts: the host's
+/// neighbour search must include pairs with `overlap > -range`. 0 without
+/// adhesion.
+///
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_range")]
+pub(crate) unsafe fn model_range<T: CPrecision>(model: *const T::Model, out: *mut T) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { super::output(out, || Ok(prepared::<T>(model)?.model().range())) }
+}
+
+/// Evaluates one contact whose kinematics the host computed (or got from
+/// `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`) over a step `dt`
+/// (s, >= 0): force on `i` and torques on both bodies in `*out`, history
+/// updated in place. What the evaluation does (zero forces and a reset
+/// history beyond the interaction range, the order of the slots) is in
+/// the Rust docs of `demcontact::contact`.
+///
+/// The contact must have finite fields, a unit normal (squared length
+/// within 1e-3 of 1), positive effective radius and mass, non-negative lever
+/// arms; the history finite (zero it for a new contact). On entry the normal
+/// is made exactly unit and the tangential velocity orthogonal to it (its
+/// normal component is dropped). Errors:
+/// `DC_STATUS_ERR_NULL_POINTER`, `DC_STATUS_ERR_NOT_PREPARED`,
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN` (`dt < 0`, a bad
+/// contact). On error neither `*history` nor `*out` is written.
+///
+/// Accurate domain (docs/DOMAIN.md): radii 1e-6 to 1 m, stiffness 1e2 to
+/// 1e12 N/m, overlap 1e-15 to 0.5 R, speeds 0 to 1e3 m/s, dt up to the
+/// stable step 2 sqrt(m* / k). There: finite outputs, |F_t| <= mu |F_n|
+/// (1 + 4 eps), history in the tangent plane to 32 eps, Newton's third
+/// law to 8 eps of the force terms; the `_f32` twin within 7.6e-6 of
+/// the force terms of the double result. Outside it (finite input):
+/// finite, defined results, never NaN.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_evaluate")]
+pub(crate) unsafe fn model_evaluate<T: CPrecision>(
+    model: *const T::Model,
+    contact: *const Contact<T>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<T>(model, || contact_from(contact), dt, history, out) }
+}
+
+/// Kinematics and evaluation in one call for spheres `i` and `j`: as
+/// `dc_contact_sphere_sphere` followed by `dc_model_evaluate`. Errors are
+/// those of both; on error nothing is written.
+///
+/// Accurate domain and accuracy: those of `dc_model_evaluate`, with the
+/// kinematics of `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_evaluate_pair")]
+pub(crate) unsafe fn model_evaluate_pair<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Particle<T>,
+    j: *const Particle<T>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<T>(model, || pair_from(i, j), dt, history, out) }
+}
+
+/// Kinematics and evaluation in one call for sphere `i` and a wall: as
+/// `dc_contact_sphere_wall` followed by `dc_model_evaluate`. `torque_j` is
+/// the reaction `-M_r` of the rolling torque on the wall (zero without a
+/// rolling law), which a wall that does not rotate ignores. On error nothing
+/// is written.
+///
+/// Accurate domain and accuracy: those of `dc_model_evaluate`, with the
+/// kinematics of `dc_contact_sphere_sphere` / `dc_contact_sphere_wall`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_evaluate_wall")]
+pub(crate) unsafe fn model_evaluate_wall<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Particle<T>,
+    wall: *const Wall<T>,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    unsafe { evaluate_c::<T>(model, || wall_from(i, wall), dt, history, out) }
+}
+
+/// Reads and checks a host-computed contact, then makes its normal exactly
+/// unit and its tangential velocity orthogonal to it: the check admits
+/// normals off unit length by up to 1e-3 in the square (e.g. computed in
+/// f32), and the tangential laws rely on both (an incremental history
+/// must stay in the tangent plane).
+#[inline(always)]
+unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Deferred<T>, Error> {
+    // SAFETY: forwarded contract.
+    let mut c = unsafe { read(c) }?;
+    let verdict = check_contact(&c);
+    // Past the check |n|^2 is within 1e-3 of 1, so the division is safe; a
+    // contact that fails it is never evaluated (its values may be NaN).
+    c.normal = c.normal * (T::ONE / c.normal.norm());
+    c.tangential_velocity = c.tangential_velocity.reject(c.normal);
+    Ok((c, verdict))
+}
+
+#[inline(always)]
+unsafe fn pair_from<T: Real>(
+    i: *const Particle<T>,
+    j: *const Particle<T>,
+) -> Result<Deferred<T>, Error> {
+    // SAFETY: forwarded contract.
+    let (a, b) = unsafe { (read(i)?, read(j)?) };
+    Ok(pair_deferred(&a, &b))
+}
+
+#[inline(always)]
+unsafe fn wall_from<T: Real>(
+    i: *const Particle<T>,
+    w: *const Wall<T>,
+) -> Result<Deferred<T>, Error> {
+    // SAFETY: forwarded contract.
+    let (a, w) = unsafe { (read(i)?, read(w)?) };
+    Ok(wall_deferred(&a, &w))
+}
+
+/// The kinematics of spheres `a` and `b` as given, and the verdict on them
+/// (one combined check).
+#[inline(always)]
+pub(crate) fn pair_deferred<T: Real>(a: &Particle<T>, b: &Particle<T>) -> Deferred<T> {
+    (
+        sphere_sphere(a, b),
+        crate::lift(a.validate().and(b.validate())),
+    )
+}
+
+/// The kinematics of sphere `a` against the wall `w` as the host gave it
+/// (normal not necessarily of unit length), and the verdict on both.
+#[inline(always)]
+pub(crate) fn wall_deferred<T: Real>(a: &Particle<T>, w: &Wall<T>) -> Deferred<T> {
+    let (w, wall_ok) = match super::geometry::unit_wall(w) {
+        Ok(unit) => (unit, Ok(())),
+        Err(e) => (*w, Err(e)),
+    };
+    (sphere_wall(a, &w), crate::lift(a.validate()).and(wall_ok))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec() -> ModelSpec<f64> {
+        ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: LinearNormalSpec {
+                stiffness: 1e4,
+                damping_fraction: 0.2,
+                clamp: 0,
+            },
+            coulomb_spring: CoulombSpringSpec {
+                stiffness: 5e3,
+                friction: 0.5,
+                damping_fraction: 0.0,
+            },
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn descriptor_matches_generic_model() {
+        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut bad = 77;
+        assert_eq!(
+            unsafe { dc_model_prepare(&spec(), &mut m, &mut bad) },
+            Status::Ok
+        );
+        assert_eq!(bad, 77);
+        let direct = Model {
+            normal: LinearSpringDashpot::new(1e4, 0.2, false).unwrap(),
+            tangential: CoulombSpring::new(5e3, 0.5, 0.0).unwrap(),
+            rolling: (),
+            adhesion: (),
+        };
+        let a = Particle {
+            velocity: Vec3::new(0.1, 0.2, 0.0),
+            radius: 1e-3,
+            mass: 1e-3,
+            ..Default::default()
+        };
+        let b = Particle {
+            position: Vec3::new(1.99e-3, 0.0, 0.0),
+            ..a
+        };
+        let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
+        let mut out = ContactForces::default();
+        for _ in 0..3 {
+            let s = unsafe { dc_model_evaluate_pair(&m, &a, &b, 1e-5, &mut h1, &mut out) };
+            assert_eq!(s, Status::Ok);
+            let expect = direct.evaluate(&sphere_sphere(&a, &b), &mut h2, 1e-5);
+            assert_eq!(out, expect);
+            assert_eq!(h1, h2);
+        }
+    }
+
+    #[test]
+    fn prepare_names_the_bad_field() {
+        let mut m = ModelF64 { opaque: [0; 64] };
+        type Case = (fn(&mut ModelSpec<f64>), Status, u32);
+        let cases: [Case; 6] = [
+            (
+                |s| s.normal_law = 99,
+                Status::ErrUnknownOption,
+                DC_FIELD_NORMAL_LAW,
+            ),
+            (
+                |s| s.linear_normal.stiffness = -1.0,
+                Status::ErrOutOfDomain,
+                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
+            ),
+            (
+                |s| s.linear_normal.damping_fraction = 1.0,
+                Status::ErrOutOfDomain,
+                DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION,
+            ),
+            (
+                |s| s.linear_normal.clamp = 2,
+                Status::ErrUnknownOption,
+                DC_FIELD_LINEAR_NORMAL_CLAMP,
+            ),
+            (
+                |s| s.coulomb_spring.friction = f64::NAN,
+                Status::ErrNonFinite,
+                DC_FIELD_COULOMB_SPRING_FRICTION,
+            ),
+            (
+                |s| s.rolling_law = 5,
+                Status::ErrUnknownOption,
+                DC_FIELD_ROLLING_LAW,
+            ),
+        ];
+        for (edit, status, code) in cases {
+            let mut s = spec();
+            edit(&mut s);
+            let mut bad = 0;
+            assert_eq!(unsafe { dc_model_prepare(&s, &mut m, &mut bad) }, status);
+            assert_eq!(bad, code);
+            assert_eq!(m.opaque, [0; 64]);
+        }
+    }
+
+    #[test]
+    fn host_normal_off_unit_keeps_history_tangent() {
+        // Regression: a host normal with |n|^2 = 1 - 1e-4 (accepted) made
+        // the history rotation keep a stored displacement parallel to the
+        // normal (its in-plane part is then h.n (1 - |n|^2), not noise), so
+        // the "tangential" force pointed along the normal.
+        let mut m = ModelF64 { opaque: [0; 64] };
+        assert_eq!(
+            unsafe { dc_model_prepare(&spec(), &mut m, core::ptr::null_mut()) },
+            Status::Ok
+        );
+        let s = (1.0f64 - 1e-4).sqrt();
+        let c = Contact {
+            overlap: 1e-5,
+            normal: Vec3::new(0.0, 0.0, s),
+            tangential_velocity: Vec3::new(0.0, 0.0, 0.01),
+            effective_radius: 5e-4,
+            effective_mass: 5e-4,
+            lever_i: 1e-3,
+            lever_j: 1e-3,
+            ..Default::default()
+        };
+        let mut h = ContactHistory {
+            tangential: Vec3::new(0.0, 0.0, 1e-6),
+            ..Default::default()
+        };
+        let mut out = ContactForces::default();
+        assert_eq!(
+            unsafe { dc_model_evaluate(&m, &c, 1e-6, &mut h, &mut out) },
+            Status::Ok
+        );
+        assert_eq!(out.tangential_force, Vec3::ZERO);
+        assert_eq!(h.tangential, Vec3::ZERO);
+        assert!((out.normal_force - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn unprepared_model_is_refused() {
+        let m = ModelF64 { opaque: [0; 64] };
+        let mut out = 0.0;
+        assert_eq!(
+            unsafe { dc_model_range(&m, &mut out) },
+            Status::ErrNotPrepared
+        );
+        let mut m32 = ModelF32 { opaque: [0; 64] };
+        let s32 = ModelSpec::<f32>::default();
+        assert_eq!(
+            unsafe { dc_model_prepare_f32(&s32, &mut m32, core::ptr::null_mut()) },
+            Status::Ok
+        );
+        // An f32 model is not an f64 model.
+        let m64: &ModelF64 = unsafe { &*(&m32 as *const ModelF32).cast() };
+        assert_eq!(
+            unsafe { dc_model_range(m64, &mut out) },
+            Status::ErrNotPrepared
+        );
+    }
+}
