@@ -621,7 +621,11 @@ pub fn generate(layout: &Layout) -> Result<Vec<(String, String)>, String> {
             let _ = writeln!(m, "mod {};", module.join("_"));
         }
     }
-    m.push_str("\nmod methods;\npub(crate) use methods::entry_points;\n\n");
+    m.push_str("\nmod methods;\npub(crate) use methods::entry_points;\n");
+    for module in &modules {
+        let _ = writeln!(m, "pub(crate) mod methods_{};", module.join("_"));
+    }
+    m.push('\n');
     let mut families: Vec<&str> = Vec::new();
     for module in modules.iter().filter(|x| !single(x)) {
         if !families.contains(&module[0].as_str()) {
@@ -665,70 +669,92 @@ pub fn generate(layout: &Layout) -> Result<Vec<(String, String)>, String> {
         flush(&mut word, &mut out);
         out
     };
-    let mut o = String::from(banner);
-    o.push_str("//! The methods of `CPrecision`, one per entry point.\n\n");
+    // One file of methods per family (a file per family keeps each short),
+    // and `methods.rs` with the macro expanding all of them.
+    let mut all = String::from(banner);
+    all.push_str("//! The methods of `CPrecision`, one per entry point.\n\n");
     let _ = writeln!(
-        o,
+        all,
         "/// The methods of `CPrecision`: `declare` in the trait, `f64` and `f32`\n\
-         /// in its implementations."
+         /// in its implementations (one macro per family).\n\
+         macro_rules! entry_points {{\n($arm:tt) => {{"
     );
-    o.push_str("macro_rules! entry_points {\n");
-    for (arm, t) in [("declare", ""), ("f64", "f64"), ("f32", "f32")] {
-        let _ = writeln!(o, "({arm}) => {{");
-        for e in &entries {
-            let params: Vec<String> = e
-                .params
-                .iter()
-                .map(|(n, ty)| format!("{n}: {}", qualify(&substitute(ty, "Self", &this), e)))
-                .collect();
-            let ret = qualify(&substitute(&e.ret, "Self", &this), e);
-            let unsafety = if e.is_unsafe { "unsafe " } else { "" };
-            let head = format!("{unsafety}fn {}({}) -> {ret}", e.c_name, params.join(", "));
-            if arm == "declare" {
-                let _ = writeln!(
-                    o,
-                    "/// Calls `{0}` (`Self` = `f64`) or `{0}_f32` (`Self` = `f32`).",
-                    e.c_name
-                );
-                if let Some(s) = e.doc.iter().position(|l| l == "/// # Safety") {
-                    let _ = writeln!(o, "///");
-                    for l in &e.doc[s..] {
-                        let _ = writeln!(o, "{l}");
-                    }
-                }
-                if e.params.len() > 7 {
-                    let _ = writeln!(o, "#[allow(clippy::too_many_arguments)]");
-                }
-                let _ = writeln!(o, "{head};");
-            } else {
-                let suffix = if t == "f32" { "_f32" } else { "" };
-                let args: Vec<&str> = e.params.iter().map(|(n, _)| n.as_str()).collect();
-                let call = format!(
-                    "{root_path}::exports::{}::{}{suffix}({})",
-                    e.module[0],
-                    e.c_name,
-                    args.join(", ")
-                );
-                if e.params.len() > 7 {
-                    let _ = writeln!(o, "#[allow(clippy::too_many_arguments)]");
-                }
-                let _ = writeln!(o, "#[inline]\n{head} {{");
-                if e.is_unsafe {
+    for module in &modules {
+        let fam = module.join("_");
+        let fam_path = module.join("::");
+        let _ = writeln!(
+            all,
+            "{root_path}::exports::methods_{fam}::entry_points_{fam}!($arm);"
+        );
+        let mut o = String::from(banner);
+        let _ = writeln!(
+            o,
+            "//! The methods of `CPrecision` for `{root_path}::{fam_path}`.\n"
+        );
+        let _ = writeln!(
+            o,
+            "/// The methods of `CPrecision` for `{root_path}::{fam_path}`."
+        );
+        let _ = writeln!(o, "macro_rules! entry_points_{fam} {{");
+        for (arm, t) in [("declare", ""), ("f64", "f64"), ("f32", "f32")] {
+            let _ = writeln!(o, "({arm}) => {{");
+            for e in entries.iter().filter(|e| e.module == *module) {
+                let params: Vec<String> = e
+                    .params
+                    .iter()
+                    .map(|(n, ty)| format!("{n}: {}", qualify(&substitute(ty, "Self", &this), e)))
+                    .collect();
+                let ret = qualify(&substitute(&e.ret, "Self", &this), e);
+                let unsafety = if e.is_unsafe { "unsafe " } else { "" };
+                let head = format!("{unsafety}fn {}({}) -> {ret}", e.c_name, params.join(", "));
+                if arm == "declare" {
                     let _ = writeln!(
                         o,
-                        "// SAFETY: the # Safety section of this method is the export's."
+                        "/// Calls `{0}` (`Self` = `f64`) or `{0}_f32` (`Self` = `f32`).",
+                        e.c_name
                     );
-                    let _ = writeln!(o, "unsafe {{ {call} }}");
+                    if let Some(s) = e.doc.iter().position(|l| l == "/// # Safety") {
+                        let _ = writeln!(o, "///");
+                        for l in &e.doc[s..] {
+                            let _ = writeln!(o, "{l}");
+                        }
+                    }
+                    if e.params.len() > 7 {
+                        let _ = writeln!(o, "#[allow(clippy::too_many_arguments)]");
+                    }
+                    let _ = writeln!(o, "{head};");
                 } else {
-                    let _ = writeln!(o, "{call}");
+                    let suffix = if t == "f32" { "_f32" } else { "" };
+                    let args: Vec<&str> = e.params.iter().map(|(n, _)| n.as_str()).collect();
+                    let call = format!(
+                        "{root_path}::exports::{}::{}{suffix}({})",
+                        e.module[0],
+                        e.c_name,
+                        args.join(", ")
+                    );
+                    if e.params.len() > 7 {
+                        let _ = writeln!(o, "#[allow(clippy::too_many_arguments)]");
+                    }
+                    let _ = writeln!(o, "#[inline]\n{head} {{");
+                    if e.is_unsafe {
+                        let _ = writeln!(
+                            o,
+                            "// SAFETY: the # Safety section of this method is the export's."
+                        );
+                        let _ = writeln!(o, "unsafe {{ {call} }}");
+                    } else {
+                        let _ = writeln!(o, "{call}");
+                    }
+                    let _ = writeln!(o, "}}");
                 }
-                let _ = writeln!(o, "}}");
             }
+            o.push_str("};\n");
         }
-        o.push_str("};\n");
+        let _ = writeln!(o, "}}\npub(crate) use entry_points_{fam};");
+        files.push((format!("methods_{fam}.rs"), o));
     }
-    o.push_str("}\npub(crate) use entry_points;\n");
-    files.push(("methods.rs".to_string(), o));
+    all.push_str("};\n}\npub(crate) use entry_points;\n");
+    files.push(("methods.rs".to_string(), all));
     for (name, text) in &files {
         if text.contains("MISSING_") {
             return Err(format!(

@@ -42,6 +42,17 @@ pub mod voronoi;
 
 mod methods;
 pub(crate) use methods::entry_points;
+pub(crate) mod methods_batch;
+pub(crate) mod methods_calibration_compression;
+pub(crate) mod methods_calibration_hertz;
+pub(crate) mod methods_calibration_hertz_damping;
+pub(crate) mod methods_calibration_linear;
+pub(crate) mod methods_calibration_thornton_ning;
+pub(crate) mod methods_calibration_voigt;
+pub(crate) mod methods_geometry;
+pub(crate) mod methods_model;
+pub(crate) mod methods_truncated_sphere;
+pub(crate) mod methods_voronoi;
 
 /// The exports of `crate::calibration`.
 pub mod calibration {
