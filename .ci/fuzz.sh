@@ -9,11 +9,13 @@ cd "$(dirname "$0")/../fuzz"
 total="${FUZZ_SECONDS:-60}"
 
 # Every exported C function must be called by some fuzz target: a new
-# export without fuzzing fails here (names from `fn dc_*` in capi/src/,
+# export without fuzzing fails here (names from `fn dc_*` in capi/src/ and its exports/,
 # matched as whole words in fuzz/fuzz_targets and fuzz/src).
-unfuzzed=$(grep -ho 'extern "C" fn dc_[a-z0-9_]*' ../capi/src/*.rs | sed 's/.* fn //' | sort -u |
+unfuzzed=$(grep -rho 'extern "C" fn dc_[a-z0-9_]*' ../capi/src/ | sed 's/.* fn //' | sort -u |
     while read -r f; do
-        grep -rqw "$f" fuzz_targets src || echo "$f"
+        # A call `T::dc_x(` through `CPrecision` in a target generic over the
+        # precision (run as f64 and f32) covers `dc_x` and `dc_x_f32`.
+        grep -rqw "$f" fuzz_targets src || grep -rqF "T::${f%_f32}(" fuzz_targets src || echo "$f"
     done)
 if [ -n "$unfuzzed" ]; then
     echo "fuzz: exported functions no fuzz target calls:" >&2

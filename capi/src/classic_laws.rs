@@ -596,7 +596,7 @@ mod tests {
 
     /// The restitution a prepared Hertz law delivers, by the exact map of
     /// its own (rounded) parameters, or the refusal status.
-    fn delivered<T: crate::model::Precision>(
+    fn delivered<T: crate::CPrecision>(
         form: u32,
         e: f64,
         clamp: bool,
