@@ -467,6 +467,41 @@ fn substitute(ty: &str, t: &str, assoc: &dyn Fn(&str) -> String) -> String {
     out
 }
 
+/// The text of the `# Safety` section of a doc comment (the lines after
+/// `/// # Safety` up to the next heading), joined into one paragraph.
+fn safety_text(doc: &[String]) -> Option<String> {
+    let s = doc.iter().position(|l| l == "/// # Safety")?;
+    let words: Vec<&str> = doc[s + 1..]
+        .iter()
+        .take_while(|l| !l.starts_with("/// #"))
+        .flat_map(|l| l.trim_start_matches('/').split_whitespace())
+        .collect();
+    (!words.is_empty()).then(|| words.join(" "))
+}
+
+/// `text` as `//` comment lines of at most about 80 characters of text
+/// (rustfmt indents them); "`# Safety`" is never split.
+fn comment(text: &str) -> String {
+    let mut out = String::new();
+    let mut line = String::new();
+    let text = text.replace("`# Safety`", "`#\u{1}Safety`");
+    for w in text.split_whitespace() {
+        let w = w.replace('\u{1}', " ");
+        if !line.is_empty() && line.len() + 1 + w.len() > 80 {
+            let _ = writeln!(out, "// {line}");
+            line.clear();
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(&w);
+    }
+    if !line.is_empty() {
+        let _ = writeln!(out, "// {line}");
+    }
+    out
+}
+
 /// The identifiers starting with an upper-case letter in `ty`.
 fn type_names(ty: &str) -> Vec<String> {
     ty.split(|c: char| !(c.is_alphanumeric() || c == '_'))
@@ -570,11 +605,16 @@ pub fn generate(layout: &Layout) -> Result<Vec<(String, String)>, String> {
                 );
                 let call = format!("{body_path}::<{t}>({})", args.join(", "));
                 if e.is_unsafe {
-                    let _ = writeln!(
-                        items,
-                        "// SAFETY: the # Safety section of this function is the body's, \
-                         so the caller gives the body the guarantees it needs."
-                    );
+                    let safety = safety_text(&e.doc).ok_or(format!(
+                        "{}: an `unsafe fn` body without a `# Safety` section",
+                        e.c_name
+                    ))?;
+                    items.push_str(&comment(&format!(
+                        "SAFETY: the body `{body_path}` requires its `# Safety` condition, \
+                         which capi-gen copied into the docs of `{name}` above: \"{safety}\" \
+                         The C caller of `{name}` guarantees it for the arguments, and each \
+                         argument is passed to the body unchanged."
+                    )));
                     let _ = writeln!(items, "unsafe {{ {call} }}");
                 } else {
                     let _ = writeln!(items, "{call}");
@@ -737,10 +777,19 @@ pub fn generate(layout: &Layout) -> Result<Vec<(String, String)>, String> {
                     }
                     let _ = writeln!(o, "#[inline]\n{head} {{");
                     if e.is_unsafe {
-                        let _ = writeln!(
-                            o,
-                            "// SAFETY: the # Safety section of this method is the export's."
-                        );
+                        let safety = safety_text(&e.doc).ok_or(format!(
+                            "{}: an `unsafe fn` body without a `# Safety` section",
+                            e.c_name
+                        ))?;
+                        let export = format!("{}{suffix}", e.c_name);
+                        o.push_str(&comment(&format!(
+                            "SAFETY: `{export}` requires its `# Safety` condition, which \
+                             is also that of this method's declaration in `CPrecision` \
+                             (capi-gen copies both from the body `{root_path}::{}::{}`): \
+                             \"{safety}\" The caller of `CPrecision::{}` guarantees it for \
+                             the arguments, and each argument is passed on unchanged.",
+                            fam_path, e.body, e.c_name
+                        )));
                         let _ = writeln!(o, "unsafe {{ {call} }}");
                     } else {
                         let _ = writeln!(o, "{call}");

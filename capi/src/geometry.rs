@@ -15,7 +15,11 @@ pub use super::exports::geometry::*;
 /// `p` is NULL or valid.
 #[inline(always)]
 pub(crate) unsafe fn particle<T: Real>(p: *const Particle<T>) -> Result<Particle<T>, Error> {
-    // SAFETY: forwarded contract.
+    // SAFETY: `read` needs `p` NULL or pointing to a valid, aligned
+    // `Particle<T>`: exactly this function's `# Safety` condition, which
+    // `pair` and `with_wall` pass on from the `# Safety` sections of
+    // `dc_contact_sphere_sphere` and `dc_contact_sphere_wall` (non-NULL
+    // pointers valid and aligned). `read` itself refuses NULL.
     let p = unsafe { read(p) }?;
     p.validate()?;
     Ok(p)
@@ -28,7 +32,10 @@ pub(crate) unsafe fn particle<T: Real>(p: *const Particle<T>) -> Result<Particle
 /// `w` is NULL or valid.
 #[inline(always)]
 pub(crate) unsafe fn wall<T: Real>(w: *const Wall<T>) -> Result<Wall<T>, Error> {
-    // SAFETY: forwarded contract.
+    // SAFETY: `read` needs `w` NULL or pointing to a valid, aligned
+    // `Wall<T>`: this function's `# Safety` condition, passed on by
+    // `with_wall` from the `# Safety` section of `dc_contact_sphere_wall`
+    // (non-NULL pointers valid and aligned). `read` itself refuses NULL.
     let w = unsafe { read(w) }?;
     unit_wall(&w)
 }
@@ -99,21 +106,40 @@ pub(crate) fn check_contact<T: Real>(c: &Contact<T>) -> Result<(), Error> {
     }
 }
 
+/// The body of `dc_contact_sphere_sphere` for any [`Real`].
+///
+/// # Safety
+/// `i`, `j` are NULL or point to valid, aligned particles; `out` is NULL or
+/// valid and aligned for a write of one `Contact<T>`.
 unsafe fn pair<T: Real>(
     i: *const Particle<T>,
     j: *const Particle<T>,
     out: *mut Contact<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `output` needs `out` NULL or valid for writes, `particle`
+    // needs `i` and `j` NULL or valid and aligned: the `# Safety` condition
+    // of this function, given by `contact_sphere_sphere` from the `# Safety`
+    // section of `dc_contact_sphere_sphere`. `output` tests `out` against
+    // NULL and `particle` (through `read`) tests `i` and `j`.
     unsafe { output(out, || Ok(sphere_sphere(&particle(i)?, &particle(j)?))) }
 }
 
+/// The body of `dc_contact_sphere_wall` for any [`Real`].
+///
+/// # Safety
+/// `i` is NULL or points to a valid, aligned particle, `w` to a valid,
+/// aligned wall; `out` is NULL or valid and aligned for a write of one
+/// `Contact<T>`.
 unsafe fn with_wall<T: Real>(
     i: *const Particle<T>,
     w: *const Wall<T>,
     out: *mut Contact<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `output` needs `out` NULL or valid for writes, `particle` and
+    // `wall` need `i` and `w` NULL or valid and aligned: the `# Safety`
+    // condition of this function, given by `contact_sphere_wall` from the
+    // `# Safety` section of `dc_contact_sphere_wall`. NULL is tested by
+    // `output` (for `out`) and by `read` (for `i`, `w`).
     unsafe { output(out, || Ok(sphere_wall(&particle(i)?, &wall(w)?))) }
 }
 
@@ -142,7 +168,10 @@ pub(crate) unsafe fn contact_sphere_sphere<T: CPrecision>(
     j: *const Particle<T>,
     out: *mut Contact<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `pair` needs `i`, `j` NULL or valid and aligned particles and
+    // `out` NULL or valid for a write of a `Contact<T>`; the `# Safety`
+    // section above (that of `dc_contact_sphere_sphere`, which the C caller
+    // promises) says non-NULL pointers are valid and aligned.
     unsafe { pair(i, j, out) }
 }
 
@@ -170,6 +199,9 @@ pub(crate) unsafe fn contact_sphere_wall<T: CPrecision>(
     wall: *const Wall<T>,
     out: *mut Contact<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `with_wall` needs `i` and `wall` NULL or valid and aligned,
+    // `out` NULL or valid for a write of a `Contact<T>`; the `# Safety`
+    // section above (that of `dc_contact_sphere_wall`, which the C caller
+    // promises) says non-NULL pointers are valid and aligned.
     unsafe { with_wall(i, wall, out) }
 }

@@ -33,24 +33,16 @@ extern crate std;
 // SAFETY pass pending: lint allowed until the module's rewrite lands
 #[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod batch;
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod calibration;
 // SAFETY pass pending: lint allowed until the module's rewrite lands
 #[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod classic_laws;
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod geometry;
 // SAFETY pass pending: lint allowed until the module's rewrite lands
 #[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod model;
 mod precision;
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod truncated_sphere;
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod voronoi;
 // Generated from the generic bodies (`capi-gen/src/lib.rs`); last, so that
 // cbindgen meets the exports in the order of the families above.

@@ -313,8 +313,11 @@ struct SealedState<T> {
 /// and every word of the parameters.
 fn params_seal<T: CPrecision>(p: &Params<T>) -> [u32; 2] {
     let seed = u64::from(T::TS_MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
-    // SAFETY: `Params<T>` has no padding and plain numeric fields (checked
-    // at compile time below).
+    // SAFETY: `words_of` needs a `T` without padding, of integer and float
+    // fields only, size a multiple of 4 and alignment at least 4.
+    // `Params<T>` is 23 reals and two `u32` codes (alignment 4 or 8), and
+    // the `const _` block below pins its size to the sum of those fields
+    // (23 * 8 + 2 * 4 or 23 * 4 + 2 * 4 bytes), so it has no padding.
     let h = seal_words(seed, unsafe { words_of(p) });
     [h as u32, (h >> 32) as u32]
 }
@@ -323,8 +326,11 @@ fn params_seal<T: CPrecision>(p: &Params<T>) -> [u32; 2] {
 /// every word of the state), truncated to 32 bits.
 fn state_seal<T: CPrecision>(s: &ParticleState<T>) -> u32 {
     let seed = u64::from(T::TS_STATE_MAGIC) | (u64::from(LAYOUT_VERSION) << 32);
-    // SAFETY: `ParticleState<T>` has no padding and plain numeric fields
-    // (checked at compile time below).
+    // SAFETY: `words_of` needs a `T` without padding, of integer and float
+    // fields only, size a multiple of 4 and alignment at least 4.
+    // `ParticleState<T>` is `u64` ids, reals and two `u32` counts, and the
+    // `const _` block below pins its size to the sum of those fields, so it
+    // has no padding.
     seal_words(seed, unsafe { words_of(s) }) as u32
 }
 
@@ -445,9 +451,15 @@ fn options(voronoi: u32, single_contact: u32) -> Result<Options, Error> {
 /// `p` is NULL or points to a valid, aligned storage value.
 unsafe fn prepared<T: CPrecision>(p: *const T::TsParams) -> Result<Params<T>, Error> {
     non_null(p)?;
-    // SAFETY: the storage is large and aligned enough (compile-time checks
-    // above) and `Prepared<T>` has only integer and float fields, for which
-    // every bit pattern is valid.
+    // SAFETY: `p` is non-NULL (`non_null` just above) and, by this
+    // function's `# Safety` condition (from the `# Safety` sections of
+    // `dc_ts_derived_values` and `dc_ts_particle_pass`: non-NULL pointers
+    // valid and aligned), points to a readable, aligned `T::TsParams`, an
+    // array of 32 `u64` (alignment 8). The `const _` block above checks that
+    // `Prepared<T>` fits in it and (for f64) is no more aligned; `Prepared<f32>`
+    // holds only 4-byte fields, so its alignment 4 divides 8. Its fields are
+    // integers and floats, for which every bit pattern is valid, and
+    // `read` copies without moving out of C memory.
     let p = unsafe { p.cast::<Prepared<T>>().read() };
     if p.magic != T::TS_MAGIC
         || p.version != LAYOUT_VERSION
@@ -459,9 +471,17 @@ unsafe fn prepared<T: CPrecision>(p: *const T::TsParams) -> Result<Params<T>, Er
     Ok(p.params)
 }
 
+/// The body of `dc_ts_prepare`.
+///
+/// # Safety
+/// `spec` is NULL or points to a valid, aligned `T::TsSpec`; `out` is NULL
+/// or valid and aligned for a write of one `T::TsParams`.
 unsafe fn prepare_c<T: CPrecision>(spec: *const T::TsSpec, out: *mut T::TsParams) -> Status {
     let run = || -> Result<Prepared<T>, Error> {
-        // SAFETY: forwarded contract.
+        // SAFETY: `read` needs `spec` NULL or pointing to a valid, aligned
+        // `T::TsSpec`: this function's `# Safety` condition, which
+        // `ts_prepare` passes on from the `# Safety` section of
+        // `dc_ts_prepare`. `read` refuses NULL itself.
         let spec = unsafe { read(spec) }?;
         non_null(out)?;
         let (material, voronoi, single) = T::ts_material(&spec);
@@ -476,8 +496,14 @@ unsafe fn prepare_c<T: CPrecision>(spec: *const T::TsSpec, out: *mut T::TsParams
     };
     match run() {
         Ok(p) => {
-            // SAFETY: `out` is non-NULL (checked) and valid by contract, and
-            // large and aligned enough; zeroed first so no byte is undefined.
+            // SAFETY: `run` returned `Ok` only after `non_null(out)`, so `out`
+            // is non-NULL, and by this function's `# Safety` condition (the
+            // `# Safety` section of `dc_ts_prepare`) it is valid and aligned
+            // for writes of `size_of::<T::TsParams>()` bytes. `write_bytes`
+            // fills exactly those bytes; `Prepared<T>` fits in them and is
+            // no more aligned (the `const _` block above for f64; 4-byte
+            // fields for f32 against the `u64` words), so the cast write
+            // stays inside `*out`. Zeroing first leaves no byte undefined.
             unsafe {
                 core::ptr::write_bytes(out.cast::<u8>(), 0, core::mem::size_of::<T::TsParams>());
                 out.cast::<Prepared<T>>().write(p);
@@ -488,11 +514,21 @@ unsafe fn prepare_c<T: CPrecision>(spec: *const T::TsSpec, out: *mut T::TsParams
     }
 }
 
+/// The body of `dc_ts_state_reset`.
+///
+/// # Safety
+/// `state` is NULL or valid and aligned for a write of one `T::TsState`.
 unsafe fn reset_c<T: CPrecision>(state: *mut T::TsState) -> Status {
     if state.is_null() {
         return Status::ErrNullPointer;
     }
-    // SAFETY: non-NULL, valid by contract, large and aligned enough.
+    // SAFETY: `state` is non-NULL (returned early above) and, by this
+    // function's `# Safety` condition (the `# Safety` section of
+    // `dc_ts_state_reset`), valid and aligned for writes of
+    // `size_of::<T::TsState>()` bytes, exactly what `write_bytes` fills.
+    // `SealedState<T>` fits in `T::TsState` and is no more aligned (the
+    // `const _` block above, both precisions), so the cast write stays
+    // inside `*state`.
     unsafe {
         core::ptr::write_bytes(state.cast::<u8>(), 0, core::mem::size_of::<T::TsState>());
         state
@@ -517,8 +553,12 @@ fn seal_state<T: CPrecision>(state: ParticleState<T>) -> SealedState<T> {
 /// # Safety
 /// `state` is non-NULL, valid and aligned.
 unsafe fn read_state<T: CPrecision>(state: *const T::TsState) -> Result<ParticleState<T>, Error> {
-    // SAFETY: by the caller's contract; large and aligned enough
-    // (compile-time checks), plain numbers only.
+    // SAFETY: `state` is non-NULL, valid and aligned for reads of a
+    // `T::TsState` by this function's `# Safety` condition (its one caller,
+    // `pass_c`, tests it with `non_null` and passes on the `# Safety`
+    // section of `dc_ts_particle_pass`). `SealedState<T>` fits in it and is
+    // no more aligned (the `const _` block above), and holds only integers
+    // and floats, for which every bit pattern is valid.
     let s = unsafe { state.cast::<SealedState<T>>().read() };
     if s.magic != T::TS_STATE_MAGIC || s.seal != state_seal(&s.state) || !s.state.is_consistent() {
         return Err(Error::NotPrepared);
@@ -540,12 +580,23 @@ unsafe fn copy_in<V: Copy>(src: *const V, len: usize, dst: &mut [V]) -> Result<b
         };
     }
     for (i, d) in dst.iter_mut().take(len).enumerate() {
-        // SAFETY: `i < len` and `src` is valid for `len` reads by contract.
+        // SAFETY: `src` is non-NULL (returned early above) and, by this
+        // function's `# Safety` condition, valid for `len` aligned reads
+        // (the callers in `pass_c` pass on the `# Safety` section of
+        // `dc_ts_particle_pass`: pointers valid for their stated lengths);
+        // `take(len)` keeps `i < len`, so `src.add(i)` stays in the array.
         *d = unsafe { src.add(i).read() };
     }
     Ok(true)
 }
 
+/// The body of `dc_ts_particle_pass`.
+///
+/// # Safety
+/// `params`, `state` and `out` are NULL or valid and aligned for one value
+/// of their type (`state` also for writes, `out` for writes); each buffer
+/// is NULL or valid and aligned for its stated length (`distances`, `ids`,
+/// `face_areas` for reads, `forces`, `areas` for writes).
 #[allow(clippy::too_many_arguments)]
 unsafe fn pass_c<T: CPrecision>(
     params: *const T::TsParams,
@@ -570,11 +621,18 @@ unsafe fn pass_c<T: CPrecision>(
     let mut f = [T::ZERO; CAPACITY];
     let mut a = [T::ZERO; CAPACITY];
     let mut run = || -> Result<(ParticleState<T>, ParticleOutput<T>, bool), Error> {
-        // SAFETY (whole closure): forwarded contract; every buffer is read
-        // into a local copy, so C buffers that alias each other are harmless.
+        // Every C buffer is read into a local copy, so C buffers that alias
+        // each other are harmless.
+        // SAFETY: `prepared` needs `params` NULL or pointing to a valid,
+        // aligned `T::TsParams`: this function's `# Safety` condition, from
+        // the `# Safety` section of `dc_ts_particle_pass`. `prepared` tests
+        // NULL itself.
         let p = unsafe { prepared::<T>(params) }?;
         non_null(state)?;
-        // SAFETY: non-NULL, valid and aligned by contract.
+        // SAFETY: `read_state` needs `state` non-NULL, valid and aligned:
+        // non-NULL by `non_null` just above, valid and aligned for one
+        // `T::TsState` by this function's `# Safety` condition (the
+        // `# Safety` section of `dc_ts_particle_pass`).
         let mut s = unsafe { read_state::<T>(state) }?;
         if n > CAPACITY {
             return Err(Error::Capacity);
@@ -589,7 +647,14 @@ unsafe fn pass_c<T: CPrecision>(
         if (forces.is_null() && n > 0) || (areas.is_null() && areas_len > 0) {
             return Err(Error::NullPointer);
         }
+        // SAFETY: `copy_in` needs `distances` NULL or valid for
+        // `distances_len = n` reads, which is this function's `# Safety`
+        // condition (from `dc_ts_particle_pass`); `n <= CAPACITY = r.len()`
+        // was checked above.
         unsafe { copy_in(distances, n, &mut r) }?;
+        // SAFETY: `copy_in` needs `ids` NULL or valid for `n` reads: by this
+        // function's `# Safety` condition it is valid for `ids_len` reads,
+        // and `ids_len == n` was checked above (`n <= id.len()` too).
         unsafe { copy_in(ids, n, &mut id) }?;
         // Ids identify contacts past X_c: two contacts with one id would
         // be matched to one record entry. At most 32 * 31 / 2 comparisons.
@@ -599,6 +664,10 @@ unsafe fn pass_c<T: CPrecision>(
                 return Err(Error::Inconsistent);
             }
         }
+        // SAFETY: `copy_in` needs `face_areas` NULL or valid for
+        // `face_areas_len` reads, which is this function's `# Safety`
+        // condition (from `dc_ts_particle_pass`); `face_areas_len` is 0 or
+        // `n <= CAPACITY = faces.len()` (checked above).
         let has_faces = unsafe { copy_in(face_areas, face_areas_len, &mut faces) }? && n > 0;
         let contacts = Contacts {
             distances: &r[..n],
@@ -618,7 +687,18 @@ unsafe fn pass_c<T: CPrecision>(
     };
     match run() {
         Ok((s, o, want_areas)) => {
-            // SAFETY: pointers checked above and valid by contract.
+            // SAFETY: `run` returned `Ok`, so inside it `state` passed
+            // `non_null`, `forces` is non-NULL or `n == 0`, `n <= CAPACITY`,
+            // `forces_len == n`, and `want_areas` implies `areas` non-NULL
+            // with `areas_len == n`. By this function's `# Safety` condition
+            // (the `# Safety` section of `dc_ts_particle_pass`) `state` is
+            // valid and aligned for writes of a `T::TsState`, in which
+            // `SealedState<T>` fits with no stronger alignment (the `const _`
+            // block above), and `forces`/`areas` are valid for writes of
+            // their lengths, so `add(i)` for `i < n` stays inside them.
+            // `out` is written only when non-NULL, and then it is valid and
+            // aligned for a `T::TsOutput` by the same condition, as `write`
+            // needs.
             unsafe {
                 state.cast::<SealedState<T>>().write(seal_state(s));
                 // (Zipped: n <= CAPACITY was checked inside `run`, which
@@ -665,6 +745,10 @@ fn pair_c<T: Real>(p: T, q: T, rule: u32) -> Result<T, Error> {
     ))
 }
 
+/// The body of `dc_ts_contact_distances`.
+///
+/// # Safety
+/// `r_p` and `r_q` are NULL or valid and aligned for a write of one `T`.
 unsafe fn distances_c<T: Real>(
     d: T,
     radius_p: T,
@@ -690,7 +774,11 @@ unsafe fn distances_c<T: Real>(
     };
     match run() {
         Ok((a, b)) => {
-            // SAFETY: both non-NULL (checked) and valid by contract.
+            // SAFETY: `run` returned `Ok` only after `non_null(r_p)` and
+            // `non_null(r_q)`, and by this function's `# Safety` condition
+            // (the `# Safety` section of `dc_ts_contact_distances`) each is
+            // then valid and aligned for a write of one `T`, as `write`
+            // needs.
             unsafe {
                 write(r_p, a);
                 write(r_q, b);
@@ -719,7 +807,10 @@ pub(crate) unsafe fn ts_prepare<T: CPrecision>(
     spec: *const T::TsSpec,
     out: *mut T::TsParams,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `prepare_c` needs `spec` NULL or a valid, aligned
+    // `T::TsSpec` and `out` NULL or valid for a write of a `T::TsParams`:
+    // the `# Safety` section above (that of `dc_ts_prepare`, which the C
+    // caller promises) makes every non-NULL pointer valid and aligned.
     unsafe { prepare_c::<T>(spec, out) }
 }
 
@@ -735,7 +826,11 @@ pub(crate) unsafe fn ts_derived_values<T: CPrecision>(
     params: *const T::TsParams,
     out: *mut T::TsDerived,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `output` needs `out` NULL or valid for a write of a
+    // `T::TsDerived`, `prepared` needs `params` NULL or a valid, aligned
+    // `T::TsParams`: both given by the `# Safety` section above (that of
+    // `dc_ts_derived_values`: non-NULL pointers valid and aligned). `output`
+    // and `prepared` test NULL themselves.
     unsafe { output(out, || Ok(T::ts_derived(&prepared::<T>(params)?))) }
 }
 
@@ -748,7 +843,9 @@ pub(crate) unsafe fn ts_derived_values<T: CPrecision>(
 /// `state` NULL or valid and aligned.
 #[doc(alias = "dc_ts_state_reset")]
 pub(crate) unsafe fn ts_state_reset<T: CPrecision>(state: *mut T::TsState) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `reset_c` needs `state` NULL or valid and aligned for a write
+    // of a `T::TsState`: the `# Safety` section above (that of
+    // `dc_ts_state_reset`), which the C caller promises.
     unsafe { reset_c::<T>(state) }
 }
 
@@ -806,7 +903,10 @@ pub(crate) unsafe fn ts_particle_pass<T: CPrecision>(
     areas_len: usize,
     out: *mut T::TsOutput,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `pass_c` needs every pointer NULL or valid and aligned for its
+    // type and stated length (`params`, `state`, `out` one value, each buffer
+    // its `_len`): the `# Safety` section above (that of
+    // `dc_ts_particle_pass`), which the C caller promises.
     unsafe {
         pass_c::<T>(
             params,
@@ -848,7 +948,9 @@ pub(crate) unsafe fn ts_pair_force<T: CPrecision>(
     rule: u32,
     out: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `output` needs `out` NULL or valid for a write of one `T`:
+    // the `# Safety` section above (that of `dc_ts_pair_force`), which the C
+    // caller promises. `output` tests NULL before writing.
     unsafe { output(out, || pair_c(estimate_p, estimate_q, rule)) }
 }
 
@@ -877,7 +979,9 @@ pub(crate) unsafe fn ts_contact_distances<T: CPrecision>(
     r_p: *mut T,
     r_q: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `distances_c` needs `r_p`, `r_q` NULL or valid and aligned
+    // for a write of one `T`: the `# Safety` section above (that of
+    // `dc_ts_contact_distances`), which the C caller promises.
     unsafe { distances_c(d, radius_p, radius_q, plane, r_p, r_q) }
 }
 
@@ -904,6 +1008,9 @@ mod tests {
         // radical plane overflows returned OK with r_p = inf.
         let (mut a, mut b) = (7.0, 7.0);
         let (mut a32, mut b32) = (7.0f32, 7.0f32);
+        // SAFETY: every pointer passed is a `&mut` to a local `f64`/`f32`,
+        // valid and aligned for the one write the `# Safety` section of
+        // `dc_ts_contact_distances` asks for.
         unsafe {
             assert_eq!(
                 dc_ts_contact_distances(1e-310, 1.0, 0.5, 0, &mut a, &mut b),
@@ -930,6 +1037,11 @@ mod tests {
             opaque: [7; DC_TS_STATE_WORDS],
         };
         let zero = params;
+        // SAFETY: every pointer passed is NULL (with length 0, or where
+        // NULL is the case under test) or comes from a reference to a local
+        // value or array of the stated length (`r`, `ids`, `f` hold 6
+        // elements), valid and aligned, as the `# Safety` sections of the
+        // `dc_ts_*` functions called ask.
         unsafe {
             // Not prepared, not reset.
             let mut d = dc_ts_derived::default();

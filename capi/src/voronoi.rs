@@ -459,7 +459,12 @@ impl<T: CPrecision> CellInputs<T> {
     /// # Safety
     /// As [`CellInputs::count`].
     unsafe fn compute<'a>(&self, count: usize) -> Result<Computed<'a, T>, Error> {
-        // SAFETY: NULL checked by `read`; valid and aligned by the contract.
+        // SAFETY: `read` needs `centre` NULL or a valid, aligned `Vec3<T>`:
+        // this function's `# Safety` condition, which `cell_compute` and
+        // `cell_compute_list` pass on from the `# Safety` sections of
+        // `dc_voronoi_cell_compute` and `dc_voronoi_cell_compute_list`
+        // (non-NULL pointers valid for their lengths and aligned). `read`
+        // refuses NULL itself.
         let centre = unsafe { read(self.centre) }?;
         non_negative(self.max_radius)?;
         let tessellation = if self.options & DC_VORONOI_RADICAL != 0 {
@@ -468,8 +473,15 @@ impl<T: CPrecision> CellInputs<T> {
             Tessellation::Voronoi
         };
         let indexed = self.options & DC_VORONOI_GATHERED == 0;
-        // SAFETY: the buffers hold the documented number of elements (NULL
-        // only when empty, checked in `count`).
+        // SAFETY: `slice` needs each pointer NULL with length 0 or valid for
+        // reads of its length. `count` (which the callers run first, as this
+        // function's docs require) refused a NULL pointer with a non-zero
+        // length (`buffer`) and any length above `PTRDIFF_MAX / size_of`
+        // (`count::<_>`); a non-NULL pointer is valid and aligned for its
+        // length by this function's `# Safety` condition (the `# Safety`
+        // sections of `dc_voronoi_cell_compute` and
+        // `dc_voronoi_cell_compute_list`). The C caller does not write these
+        // input arrays during the call.
         let (positions, radii, ids, walls) = unsafe {
             (
                 slice(self.positions, self.n_positions),
@@ -478,10 +490,17 @@ impl<T: CPrecision> CellInputs<T> {
                 slice(self.walls, self.n_walls),
             )
         };
-        // SAFETY: `workspace` is non-NULL (checked in `count`), valid for
-        // writes of its 64 KiB (the caller's contract), aligned for and at
-        // least as large as `Cell<T>` (compile-time checks above), and not
-        // aliased during the call; a `MaybeUninit` may hold any content.
+        // SAFETY: `workspace` is non-NULL (`non_null` in `count`, run
+        // first) and, by this function's `# Safety` condition (the `# Safety`
+        // sections of `dc_voronoi_cell_compute` and
+        // `dc_voronoi_cell_compute_list`), valid and aligned for reads and
+        // writes of one `dc_voronoi_workspace` (64 KiB, `u64` words). The
+        // `const _` block above checks that `Cell<T>` (both precisions) fits
+        // in it and is no more aligned. docs/C_API.md requires output
+        // buffers, the workspace among them, not to overlap each other or an
+        // input, so the `&mut` is unique for the call and the input slices
+        // above do not alias it. A `MaybeUninit<Cell<T>>` may hold any
+        // bytes, so the workspace's arbitrary contents are no problem.
         let slot = unsafe { &mut *(self.workspace as *mut MaybeUninit<Cell<T>>) };
         let cell = Cell::in_workspace(slot);
         let neighbour = |k: usize| {
@@ -562,11 +581,16 @@ unsafe fn cell_compute<T: CPrecision>(
     n_wall_faces: usize,
 ) -> Result<(), Error> {
     non_null(cell_out)?;
-    // SAFETY: forwarded contract.
+    // SAFETY: `CellInputs::count` needs every non-NULL pointer of `inputs`
+    // valid for its length and aligned: this function's `# Safety`
+    // condition, from the `# Safety` section of `dc_voronoi_cell_compute`
+    // (via `voronoi_cell_compute`, which builds `inputs` from its
+    // arguments).
     let count = unsafe { inputs.count() }?;
     let write_neighbours = out_buffer(neighbour_faces, n_neighbour_faces, count)?;
     let write_walls = out_buffer(wall_faces, n_wall_faces, inputs.n_walls)?;
-    // SAFETY: forwarded contract.
+    // SAFETY: `CellInputs::compute` has the condition of `count`, given as
+    // above, and is called after `count` succeeded, as it requires.
     let c = unsafe { inputs.compute(count) }?;
     // Outputs, now that nothing can fail: the faces, then the cell.
     let none = T::voronoi_face(FaceData {
@@ -575,13 +599,21 @@ unsafe fn cell_compute<T: CPrecision>(
     });
     if write_neighbours {
         for k in 0..count {
-            // SAFETY: `count` elements, checked above.
+            // SAFETY: `write_neighbours` means `out_buffer` found
+            // `neighbour_faces` non-NULL with `n_neighbour_faces == count`;
+            // by this function's `# Safety` condition (the `# Safety`
+            // section of `dc_voronoi_cell_compute`) it is then valid and
+            // aligned for `count` writes, and `k < count`.
             unsafe { write(neighbour_faces.add(k), none) };
         }
     }
     if write_walls {
         for k in 0..inputs.n_walls {
-            // SAFETY: `n_walls` elements, checked above.
+            // SAFETY: `write_walls` means `out_buffer` found `wall_faces`
+            // non-NULL with `n_wall_faces == inputs.n_walls`; by this
+            // function's `# Safety` condition (that of
+            // `dc_voronoi_cell_compute`) it is valid and aligned for that
+            // many writes, and `k < inputs.n_walls`.
             unsafe { write(wall_faces.add(k), none) };
         }
     }
@@ -592,11 +624,17 @@ unsafe fn cell_compute<T: CPrecision>(
                 FaceSource::Wall(k) if write_walls && k < inputs.n_walls => (wall_faces, k),
                 _ => continue,
             };
-            // SAFETY: k below the checked length of `out`.
+            // SAFETY: the match arms pick `neighbour_faces` only when
+            // `write_neighbours` and `k < count`, `wall_faces` only when
+            // `write_walls` and `k < inputs.n_walls`: as in the loops above,
+            // `out` is then non-NULL and valid and aligned for that many
+            // writes (the `# Safety` section of `dc_voronoi_cell_compute`).
             unsafe { write(out.add(k), c.face(&f)) };
         }
     }
-    // SAFETY: checked non-NULL; valid by the contract.
+    // SAFETY: `cell_out` passed `non_null` at the top, and by this
+    // function's `# Safety` condition (that of `dc_voronoi_cell_compute`)
+    // it is then valid and aligned for a write of a `T::VoronoiCell`.
     unsafe { write(cell_out, c.info()) };
     Ok(())
 }
@@ -614,9 +652,14 @@ unsafe fn cell_compute_list<T: CPrecision>(
     non_null(n_faces)?;
     buffer(faces, capacity)?;
     count::<T::VoronoiFaceEntry>(capacity)?;
-    // SAFETY: forwarded contract.
+    // SAFETY: `CellInputs::count` needs every non-NULL pointer of `inputs`
+    // valid for its length and aligned: this function's `# Safety`
+    // condition, from the `# Safety` section of
+    // `dc_voronoi_cell_compute_list` (via `voronoi_cell_compute_list`,
+    // which builds `inputs` from its arguments).
     let count = unsafe { inputs.count() }?;
-    // SAFETY: forwarded contract.
+    // SAFETY: `CellInputs::compute` has the condition of `count`, given as
+    // above, and is called after `count` succeeded, as it requires.
     let c = unsafe { inputs.compute(count) }?;
     let n = c.cell.face_count();
     if n > capacity {
@@ -630,8 +673,12 @@ unsafe fn cell_compute_list<T: CPrecision>(
             FaceSource::Bound => (DC_VORONOI_SOURCE_BOUND, 0),
         };
         if k < capacity {
-            // SAFETY: `k < capacity` elements; indices are below
-            // DC_VORONOI_MAX_INPUTS, so they fit in u32.
+            // SAFETY: `k < capacity`; a positive `capacity` got past
+            // `buffer(faces, capacity)`, so `faces` is non-NULL, and by this
+            // function's `# Safety` condition (that of
+            // `dc_voronoi_cell_compute_list`) valid and aligned for
+            // `capacity` writes, so `faces.add(k)` is inside it. (Indices
+            // are below DC_VORONOI_MAX_INPUTS, so `as u32` is exact.)
             unsafe {
                 write(
                     faces.add(k),
@@ -641,7 +688,10 @@ unsafe fn cell_compute_list<T: CPrecision>(
         }
         k += 1;
     }
-    // SAFETY: checked non-NULL; valid by the contract.
+    // SAFETY: `n_faces` and `cell_out` passed `non_null` at the top, and by
+    // this function's `# Safety` condition (that of
+    // `dc_voronoi_cell_compute_list`) each is then valid and aligned for a
+    // write of one `usize` / `T::VoronoiCell`.
     unsafe {
         write(n_faces, k.min(capacity));
         write(cell_out, c.info());
@@ -657,7 +707,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
     if p.is_null() || n == 0 {
         &[]
     } else {
-        // SAFETY: by the caller's contract.
+        // SAFETY: `p` is non-NULL and `n > 0` here, so by this function's
+        // `# Safety` condition `p` is valid and aligned for `n` reads; the
+        // callers (`CellInputs::compute`, `volume_linear`) checked with
+        // `count::<T>` that `n * size_of::<T>()` is at most `isize::MAX`,
+        // and the C caller does not write the array during the call.
         unsafe { core::slice::from_raw_parts(p, n) }
     }
 }
@@ -683,8 +737,14 @@ unsafe fn volume_linear<T: CPrecision>(
     error: *mut T,
 ) -> Result<(), Error> {
     non_null(volume)?;
-    // SAFETY: NULL checked by `read`; valid by the contract.
+    // SAFETY: `read` needs `cell` NULL or a valid, aligned
+    // `T::VoronoiCell`: this function's `# Safety` condition, from the
+    // `# Safety` section of `dc_voronoi_volume_linear` (non-NULL pointers
+    // valid for their lengths and aligned). `read` refuses NULL itself.
     let c = T::voronoi_read_cell(unsafe { &read(cell)? });
+    // SAFETY: as for `cell`: `particle_displacement` NULL or a valid,
+    // aligned `Vec3<T>` by the `# Safety` section of
+    // `dc_voronoi_volume_linear`; `read` refuses NULL.
     let dp = unsafe { read(particle_displacement) }?;
     buffer(neighbour_faces, n_neighbour_faces)?;
     buffer(neighbour_displacements, n_neighbour_displacements)?;
@@ -703,7 +763,12 @@ unsafe fn volume_linear<T: CPrecision>(
     {
         return Err(Error::Inconsistent);
     }
-    // SAFETY: lengths checked above.
+    // SAFETY: `slice` needs each pointer NULL with length 0 or valid for
+    // reads of its length. Just above, `buffer` refused every NULL pointer
+    // with a non-zero length and `count::<_>` every length above
+    // `PTRDIFF_MAX / size_of`; a non-NULL pointer is valid and aligned for
+    // its length by this function's `# Safety` condition (that of
+    // `dc_voronoi_volume_linear`).
     let (nf, nd, nr, wf, wd) = unsafe {
         (
             slice(neighbour_faces, n_neighbour_faces),
@@ -776,8 +841,10 @@ unsafe fn volume_linear<T: CPrecision>(
     if let Some(e) = bad.get() {
         return Err(e);
     }
-    // SAFETY: checked non-NULL (error: when not NULL); valid by the
-    // contract.
+    // SAFETY: `volume` passed `non_null` at the top and `error` is written
+    // only when non-NULL; by this function's `# Safety` condition (that of
+    // `dc_voronoi_volume_linear`) each non-NULL one is valid and aligned for
+    // a write of one `T`, as `write` needs.
     unsafe {
         write(volume, p.volume);
         if !error.is_null() {
@@ -859,7 +926,9 @@ pub(crate) unsafe fn voronoi_cell_compute<T: CPrecision>(
     wall_faces: *mut T::VoronoiFace,
     n_wall_faces: usize,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `cell_compute` needs every non-NULL pointer (in `inputs` and
+    // the outputs) valid for its length and aligned: the `# Safety` section
+    // above (that of `dc_voronoi_cell_compute`), which the C caller promises.
     unsafe {
         cell_compute::<T>(
             &CellInputs {
@@ -933,7 +1002,10 @@ pub(crate) unsafe fn voronoi_cell_compute_list<T: CPrecision>(
     capacity: usize,
     n_faces: *mut usize,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `cell_compute_list` needs every non-NULL pointer (in `inputs`
+    // and the outputs) valid for its length and aligned: the `# Safety`
+    // section above (that of `dc_voronoi_cell_compute_list`), which the C
+    // caller promises.
     unsafe {
         cell_compute_list::<T>(
             &CellInputs {
@@ -1005,7 +1077,9 @@ pub(crate) unsafe fn voronoi_volume_linear<T: CPrecision>(
     volume: *mut T,
     error: *mut T,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `volume_linear` needs every non-NULL pointer valid for its
+    // length and aligned: the `# Safety` section above (that of
+    // `dc_voronoi_volume_linear`), which the C caller promises.
     unsafe {
         volume_linear::<T>(
             cell,

@@ -26,9 +26,14 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
     if len > isize::MAX as usize / core::mem::size_of::<T>().max(1) {
         return Err(Error::OutOfDomain);
     }
-    // SAFETY: `ptr` is non-NULL (checked) and, by this function's # Safety
-    // section, points to `len` readable, aligned elements not written during
-    // the call; `len * size_of::<T>()` is at most `isize::MAX` (checked).
+    // SAFETY: `ptr` is non-NULL (returned early above) and, by this
+    // function's `# Safety` condition, points to `len` readable, aligned
+    // elements not written during the call: the four fits pass each array
+    // on from the `# Safety` sections of `dc_heckel_fit_density`,
+    // `dc_heckel_fit_height`, `dc_kawakita_fit_height` and
+    // `dc_kawakita_fit_density` (each array pointer NULL only with length 0,
+    // or pointing to that many readable elements). `len * size_of::<T>()`
+    // is at most `isize::MAX` (checked just above).
     Ok(unsafe { core::slice::from_raw_parts(ptr, len) })
 }
 
@@ -41,8 +46,9 @@ unsafe fn slice<'a, T>(ptr: *const T, len: usize) -> Result<&'a [T], Error> {
 /// `out` is NULL or valid for writes.
 #[doc(alias = "dc_heckel_transform")]
 pub(crate) unsafe fn heckel_transform<T: CPrecision>(relative_density: T, out: *mut T) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_heckel_transform` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(compression::heckel_transform(relative_density))
@@ -66,8 +72,9 @@ pub(crate) unsafe fn heckel_density<T: CPrecision>(
     pressure: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_heckel_density` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(compression::heckel_density(slope, intercept, pressure))
@@ -89,8 +96,9 @@ pub(crate) unsafe fn degree_of_compression<T: CPrecision>(
     height: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_degree_of_compression` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(compression::degree_of_compression(initial_height, height))
@@ -115,8 +123,9 @@ pub(crate) unsafe fn kawakita_compression<T: CPrecision>(
     pressure: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_kawakita_compression` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(compression::kawakita_compression(a, b, pressure))
@@ -153,9 +162,11 @@ pub(crate) unsafe fn heckel_fit_density<T: CPrecision>(
     p_max: T,
     out: *mut HeckelFit<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `pressure`, `relative_density` NULL (with length 0) or readable for their
-    // lengths, as `slice` needs.
+    // SAFETY: the `# Safety` section of `dc_heckel_fit_density` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success; `pressure`, `relative_density` NULL (with length 0) or
+    // readable for their lengths, as `slice` needs (it refuses a NULL pointer with a non-zero
+    // length).
     unsafe {
         output(out, || {
             crate::lift(compression::heckel_fit_density(
@@ -198,9 +209,10 @@ pub(crate) unsafe fn heckel_fit_height<T: CPrecision>(
     p_max: T,
     out: *mut HeckelFit<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `pressure`, `height` NULL (with length 0) or readable for their lengths,
-    // as `slice` needs.
+    // SAFETY: the `# Safety` section of `dc_heckel_fit_height` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success; `pressure`, `height` NULL (with length 0) or readable for
+    // their lengths, as `slice` needs (it refuses a NULL pointer with a non-zero length).
     unsafe {
         output(out, || {
             crate::lift(compression::heckel_fit_height(
@@ -246,9 +258,10 @@ pub(crate) unsafe fn kawakita_fit_height<T: CPrecision>(
     p_max: T,
     out: *mut KawakitaFit<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `pressure`, `height` NULL (with length 0) or readable for their lengths,
-    // as `slice` needs.
+    // SAFETY: the `# Safety` section of `dc_kawakita_fit_height` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success; `pressure`, `height` NULL (with length 0) or readable for
+    // their lengths, as `slice` needs (it refuses a NULL pointer with a non-zero length).
     unsafe {
         output(out, || {
             crate::lift(compression::kawakita_fit_height(
@@ -293,9 +306,11 @@ pub(crate) unsafe fn kawakita_fit_density<T: CPrecision>(
     p_max: T,
     out: *mut KawakitaFit<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `pressure`, `relative_density` NULL (with length 0) or readable for their
-    // lengths, as `slice` needs.
+    // SAFETY: the `# Safety` section of `dc_kawakita_fit_density` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success; `pressure`, `relative_density` NULL (with length 0) or
+    // readable for their lengths, as `slice` needs (it refuses a NULL pointer with a non-zero
+    // length).
     unsafe {
         output(out, || {
             crate::lift(compression::kawakita_fit_density(

@@ -27,8 +27,9 @@ pub(crate) unsafe fn hertz_max_overlap<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_hertz_max_overlap` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(timestep::hertz_max_overlap(
@@ -58,8 +59,9 @@ pub(crate) unsafe fn hertz_contact_duration<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_hertz_contact_duration` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(timestep::hertz_contact_duration(
@@ -91,8 +93,9 @@ pub(crate) unsafe fn timestep_hertz_impact<T: CPrecision>(
     fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_timestep_hertz_impact` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(timestep::hertz_impact(
@@ -129,8 +132,9 @@ pub(crate) unsafe fn timestep_hertz_local<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_timestep_hertz_local` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(timestep::hertz_local(

@@ -40,8 +40,9 @@ pub(crate) unsafe fn hertz_restitution<T: CPrecision>(
     clamp: u32,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_hertz_restitution` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::hertz(damping_fraction, clamp_flag(clamp)?))
@@ -69,8 +70,9 @@ pub(crate) unsafe fn hertz_damping_fraction_from_restitution<T: CPrecision>(
     clamp: u32,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_hertz_damping_fraction_from_restitution` (this body's,
+    // which its C caller promises) makes `out` NULL or valid and aligned for writes, as `output`
+    // needs; `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::hertz_damping_fraction(
@@ -98,8 +100,9 @@ pub(crate) unsafe fn hertz_tsuji_alpha_from_restitution<T: CPrecision>(
     restitution: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_hertz_tsuji_alpha_from_restitution` (this body's, which
+    // its C caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::hertz_tsuji_alpha(restitution))

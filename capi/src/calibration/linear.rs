@@ -21,8 +21,9 @@ pub(crate) unsafe fn restitution_from_damping_fraction<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_restitution_from_damping_fraction` (this body's, which
+    // its C caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(demcontact::calibration::restitution::linear(
@@ -47,8 +48,9 @@ pub(crate) unsafe fn damping_fraction_from_restitution<T: CPrecision>(
     restitution: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_damping_fraction_from_restitution` (this body's, which
+    // its C caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(demcontact::calibration::restitution::linear_damping_fraction(restitution))
@@ -75,8 +77,9 @@ pub(crate) unsafe fn linear_contact_duration<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_linear_contact_duration` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(demcontact::calibration::timestep::linear_contact_duration(
@@ -105,8 +108,9 @@ pub(crate) unsafe fn timestep_cundall_strack<T: CPrecision>(
     stiffness: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_timestep_cundall_strack` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(demcontact::calibration::timestep::cundall_strack(
@@ -129,8 +133,9 @@ pub(crate) unsafe fn timestep_cundall_strack<T: CPrecision>(
 /// `out` is NULL or valid for writes.
 #[doc(alias = "dc_timestep_tsuji")]
 pub(crate) unsafe fn timestep_tsuji<T: CPrecision>(mass: T, stiffness: T, out: *mut T) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_timestep_tsuji` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(demcontact::calibration::timestep::tsuji(mass, stiffness))
@@ -160,8 +165,9 @@ pub(crate) unsafe fn timestep_rayleigh<T: CPrecision>(
     poisson_ratio: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_timestep_rayleigh` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(demcontact::calibration::timestep::rayleigh(

@@ -28,8 +28,9 @@ pub(crate) unsafe fn thornton_ning_yield_velocity<T: CPrecision>(
     effective_mass: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_thornton_ning_yield_velocity` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::thornton_ning_yield_velocity(
@@ -66,8 +67,9 @@ pub(crate) unsafe fn thornton_ning_restitution<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_thornton_ning_restitution` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::thornton_ning(
@@ -94,8 +96,9 @@ pub(crate) unsafe fn thornton_ning_restitution_from_speed_ratio<T: CPrecision>(
     speed_ratio: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_thornton_ning_restitution_from_speed_ratio` (this
+    // body's, which its C caller promises) makes `out` NULL or valid and aligned for writes, as
+    // `output` needs; `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::thornton_ning_from_speed_ratio(speed_ratio))
@@ -122,8 +125,9 @@ pub(crate) unsafe fn thornton_ning_speed_ratio_from_restitution<T: CPrecision>(
     restitution: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_thornton_ning_speed_ratio_from_restitution` (this
+    // body's, which its C caller promises) makes `out` NULL or valid and aligned for writes, as
+    // `output` needs; `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::thornton_ning_speed_ratio(restitution))
@@ -156,8 +160,9 @@ pub(crate) unsafe fn thornton_ning_yield_pressure_from_restitution<T: CPrecision
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_thornton_ning_yield_pressure_from_restitution` (this
+    // body's, which its C caller promises) makes `out` NULL or valid and aligned for writes, as
+    // `output` needs; `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(restitution::thornton_ning_yield_pressure(
@@ -193,8 +198,9 @@ pub(crate) unsafe fn thornton_ning_max_overlap<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_thornton_ning_max_overlap` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(timestep::thornton_ning_max_overlap(
@@ -232,8 +238,9 @@ pub(crate) unsafe fn timestep_thornton_ning_impact<T: CPrecision>(
     impact_speed: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_timestep_thornton_ning_impact` (this body's, which its
+    // C caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(timestep::thornton_ning_impact(

@@ -36,8 +36,9 @@ pub(crate) unsafe fn packing_from_counts<T: CPrecision>(
     radius: T,
     out: *mut Packing<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_packing_from_counts` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(Packing::from_counts(contacts, particles, volume, radius))
@@ -70,8 +71,10 @@ pub(crate) unsafe fn voigt_moduli<T: CPrecision>(
     tangential_stiffness: T,
     out: *mut ElasticModuli<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `packing` NULL or valid and aligned, as `read` needs.
+    // SAFETY: the `# Safety` section of `dc_voigt_moduli` (this body's, which its C caller
+    // promises) makes `out` NULL or valid and aligned for writes, as `output` needs; `output` tests
+    // NULL and writes only on success; `packing` NULL or valid and aligned, as `read` needs (it
+    // refuses NULL).
     unsafe {
         output(out, || {
             crate::lift(voigt::moduli(
@@ -109,8 +112,10 @@ pub(crate) unsafe fn voigt_stiffness_from_youngs_poisson<T: CPrecision>(
     poisson_ratio: T,
     out: *mut ContactStiffness<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `packing` NULL or valid and aligned, as `read` needs.
+    // SAFETY: the `# Safety` section of `dc_voigt_stiffness_from_youngs_poisson` (this body's,
+    // which its C caller promises) makes `out` NULL or valid and aligned for writes, as `output`
+    // needs; `output` tests NULL and writes only on success; `packing` NULL or valid and aligned,
+    // as `read` needs (it refuses NULL).
     unsafe {
         output(out, || {
             crate::lift(voigt::stiffness_from_youngs_poisson(
@@ -147,8 +152,10 @@ pub(crate) unsafe fn voigt_stiffness_from_bulk_shear<T: CPrecision>(
     shear_modulus: T,
     out: *mut ContactStiffness<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `packing` NULL or valid and aligned, as `read` needs.
+    // SAFETY: the `# Safety` section of `dc_voigt_stiffness_from_bulk_shear` (this body's, which
+    // its C caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success; `packing` NULL or valid and aligned, as
+    // `read` needs (it refuses NULL).
     unsafe {
         output(out, || {
             crate::lift(voigt::stiffness_from_bulk_shear(
@@ -182,8 +189,10 @@ pub(crate) unsafe fn voigt_dimensionless_groups<T: CPrecision>(
     moduli: *const ElasticModuli<T>,
     out: *mut DimensionlessGroups<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs; `packing`, `moduli` NULL or valid and aligned, as `read` needs.
+    // SAFETY: the `# Safety` section of `dc_voigt_dimensionless_groups` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success; `packing`, `moduli` NULL or valid and
+    // aligned, as `read` needs (it refuses NULL).
     unsafe {
         output(out, || {
             crate::lift(voigt::dimensionless_groups(
@@ -211,8 +220,9 @@ pub(crate) unsafe fn voigt_predicted_groups<T: CPrecision>(
     stiffness_ratio: T,
     out: *mut DimensionlessGroups<T>,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_voigt_predicted_groups` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(voigt::predicted_groups(stiffness_ratio))
@@ -240,8 +250,9 @@ pub(crate) unsafe fn timestep_linear_critical<T: CPrecision>(
     damping_fraction: T,
     out: *mut T,
 ) -> Status {
-    // SAFETY: by the # Safety section of this function, `out` is NULL or valid for writes, as
-    // `output` needs.
+    // SAFETY: the `# Safety` section of `dc_timestep_linear_critical` (this body's, which its C
+    // caller promises) makes `out` NULL or valid and aligned for writes, as `output` needs;
+    // `output` tests NULL and writes only on success.
     unsafe {
         output(out, || {
             crate::lift(timestep::linear_critical(

@@ -46,7 +46,11 @@ pub unsafe extern "C" fn dc_model_evaluate_pairs(
     out: *mut ContactForces<f64>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::batch::model_evaluate_pairs` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_pairs`
+    // above: "Non-NULL pointers valid, aligned, for `n` elements." The C caller of
+    // `dc_model_evaluate_pairs` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::batch::model_evaluate_pairs::<f64>(model, i, j, n, dt, histories, out, bad_index)
     }
@@ -67,7 +71,11 @@ pub unsafe extern "C" fn dc_model_evaluate_pairs_f32(
     out: *mut ContactForces<f32>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::batch::model_evaluate_pairs` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_pairs_f32`
+    // above: "Non-NULL pointers valid, aligned, for `n` elements." The C caller of
+    // `dc_model_evaluate_pairs_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe {
         crate::batch::model_evaluate_pairs::<f32>(model, i, j, n, dt, histories, out, bad_index)
     }
@@ -99,7 +107,11 @@ pub unsafe extern "C" fn dc_model_evaluate_walls(
     out: *mut ContactForces<f64>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::batch::model_evaluate_walls` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_walls`
+    // above: "Non-NULL pointers valid, aligned, for `n` elements (`walls`:
+    // `n_walls`)." The C caller of `dc_model_evaluate_walls` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::batch::model_evaluate_walls::<f64>(
             model, i, walls, n_walls, n, dt, histories, out, bad_index,
@@ -123,7 +135,11 @@ pub unsafe extern "C" fn dc_model_evaluate_walls_f32(
     out: *mut ContactForces<f32>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::batch::model_evaluate_walls` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_walls_f32`
+    // above: "Non-NULL pointers valid, aligned, for `n` elements (`walls`:
+    // `n_walls`)." The C caller of `dc_model_evaluate_walls_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::batch::model_evaluate_walls::<f32>(
             model, i, walls, n_walls, n, dt, histories, out, bad_index,

@@ -16,7 +16,11 @@ use demcontact::calibration::compression::KawakitaFit;
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_heckel_transform(relative_density: f64, out: *mut f64) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_transform` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_heckel_transform` above: "`out` is NULL or valid for writes." The C caller
+    // of `dc_heckel_transform` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe { crate::calibration::compression::heckel_transform::<f64>(relative_density, out) }
 }
 
@@ -26,7 +30,11 @@ pub unsafe extern "C" fn dc_heckel_transform(relative_density: f64, out: *mut f6
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_heckel_transform_f32(relative_density: f32, out: *mut f32) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_transform` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_heckel_transform_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_heckel_transform_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe { crate::calibration::compression::heckel_transform::<f32>(relative_density, out) }
 }
 
@@ -46,7 +54,11 @@ pub unsafe extern "C" fn dc_heckel_density(
     pressure: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_density` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of `dc_heckel_density`
+    // above: "`out` is NULL or valid for writes." The C caller of `dc_heckel_density`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe {
         crate::calibration::compression::heckel_density::<f64>(slope, intercept, pressure, out)
     }
@@ -63,7 +75,11 @@ pub unsafe extern "C" fn dc_heckel_density_f32(
     pressure: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_density` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_heckel_density_f32` above: "`out` is NULL or valid for writes." The C caller
+    // of `dc_heckel_density_f32` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::compression::heckel_density::<f32>(slope, intercept, pressure, out)
     }
@@ -83,7 +99,11 @@ pub unsafe extern "C" fn dc_degree_of_compression(
     height: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::degree_of_compression`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_degree_of_compression` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_degree_of_compression` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::compression::degree_of_compression::<f64>(initial_height, height, out)
     }
@@ -99,7 +119,11 @@ pub unsafe extern "C" fn dc_degree_of_compression_f32(
     height: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::degree_of_compression`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_degree_of_compression_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_degree_of_compression_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::compression::degree_of_compression::<f32>(initial_height, height, out)
     }
@@ -122,7 +146,11 @@ pub unsafe extern "C" fn dc_kawakita_compression(
     pressure: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::kawakita_compression`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_kawakita_compression` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_kawakita_compression` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe { crate::calibration::compression::kawakita_compression::<f64>(a, b, pressure, out) }
 }
 
@@ -137,7 +165,11 @@ pub unsafe extern "C" fn dc_kawakita_compression_f32(
     pressure: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::kawakita_compression`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_kawakita_compression_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_kawakita_compression_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe { crate::calibration::compression::kawakita_compression::<f32>(a, b, pressure, out) }
 }
 
@@ -170,7 +202,13 @@ pub unsafe extern "C" fn dc_heckel_fit_density(
     p_max: f64,
     out: *mut HeckelFit<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_fit_density` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_heckel_fit_density` above: "Non-NULL pointers must be valid and aligned;
+    // each array pointer is NULL (only with length 0) or points to that many readable
+    // elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_heckel_fit_density` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::compression::heckel_fit_density::<f64>(
             pressure,
@@ -198,7 +236,13 @@ pub unsafe extern "C" fn dc_heckel_fit_density_f32(
     p_max: f32,
     out: *mut HeckelFit<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_fit_density` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_heckel_fit_density_f32` above: "Non-NULL pointers must be valid and aligned;
+    // each array pointer is NULL (only with length 0) or points to that many readable
+    // elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_heckel_fit_density_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe {
         crate::calibration::compression::heckel_fit_density::<f32>(
             pressure,
@@ -241,7 +285,13 @@ pub unsafe extern "C" fn dc_heckel_fit_height(
     p_max: f64,
     out: *mut HeckelFit<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_fit_height` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_heckel_fit_height` above: "Non-NULL pointers must be valid and aligned; each
+    // array pointer is NULL (only with length 0) or points to that many readable
+    // elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_heckel_fit_height` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::compression::heckel_fit_height::<f64>(
             pressure,
@@ -271,7 +321,13 @@ pub unsafe extern "C" fn dc_heckel_fit_height_f32(
     p_max: f32,
     out: *mut HeckelFit<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::heckel_fit_height` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_heckel_fit_height_f32` above: "Non-NULL pointers must be valid and aligned;
+    // each array pointer is NULL (only with length 0) or points to that many readable
+    // elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_heckel_fit_height_f32` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::compression::heckel_fit_height::<f32>(
             pressure,
@@ -317,7 +373,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_height(
     p_max: f64,
     out: *mut KawakitaFit<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::kawakita_fit_height` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_kawakita_fit_height` above: "Non-NULL pointers must be valid and aligned;
+    // each array pointer is NULL (only with length 0) or points to that many readable
+    // elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_kawakita_fit_height` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::compression::kawakita_fit_height::<f64>(
             pressure,
@@ -347,7 +409,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_height_f32(
     p_max: f32,
     out: *mut KawakitaFit<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::kawakita_fit_height` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_kawakita_fit_height_f32` above: "Non-NULL pointers must be valid and
+    // aligned; each array pointer is NULL (only with length 0) or points to that many
+    // readable elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_kawakita_fit_height_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe {
         crate::calibration::compression::kawakita_fit_height::<f32>(
             pressure,
@@ -392,7 +460,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_density(
     p_max: f64,
     out: *mut KawakitaFit<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::kawakita_fit_density`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_kawakita_fit_density` above: "Non-NULL pointers must be valid and aligned;
+    // each array pointer is NULL (only with length 0) or points to that many readable
+    // elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_kawakita_fit_density` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::compression::kawakita_fit_density::<f64>(
             pressure,
@@ -422,7 +496,13 @@ pub unsafe extern "C" fn dc_kawakita_fit_density_f32(
     p_max: f32,
     out: *mut KawakitaFit<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::compression::kawakita_fit_density`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_kawakita_fit_density_f32` above: "Non-NULL pointers must be valid and
+    // aligned; each array pointer is NULL (only with length 0) or points to that many
+    // readable elements; `out` is NULL or valid for writes." The C caller of
+    // `dc_kawakita_fit_density_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe {
         crate::calibration::compression::kawakita_fit_density::<f32>(
             pressure,

@@ -27,7 +27,11 @@ pub unsafe extern "C" fn dc_hertz_max_overlap(
     impact_speed: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::hertz_max_overlap` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_max_overlap` above: "`out` is NULL or valid for writes." The C caller
+    // of `dc_hertz_max_overlap` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::hertz_max_overlap::<f64>(
             effective_modulus,
@@ -51,7 +55,11 @@ pub unsafe extern "C" fn dc_hertz_max_overlap_f32(
     impact_speed: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::hertz_max_overlap` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_max_overlap_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_hertz_max_overlap_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::hertz_max_overlap::<f32>(
             effective_modulus,
@@ -80,7 +88,11 @@ pub unsafe extern "C" fn dc_hertz_contact_duration(
     impact_speed: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::hertz_contact_duration` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_contact_duration` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_hertz_contact_duration` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::hertz_contact_duration::<f64>(
             effective_modulus,
@@ -104,7 +116,11 @@ pub unsafe extern "C" fn dc_hertz_contact_duration_f32(
     impact_speed: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::hertz_contact_duration` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_contact_duration_f32` above: "`out` is NULL or valid for writes." The
+    // C caller of `dc_hertz_contact_duration_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::hertz_contact_duration::<f32>(
             effective_modulus,
@@ -135,7 +151,11 @@ pub unsafe extern "C" fn dc_timestep_hertz_impact(
     fraction: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::timestep_hertz_impact` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_hertz_impact` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_timestep_hertz_impact` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::timestep_hertz_impact::<f64>(
             effective_modulus,
@@ -161,7 +181,11 @@ pub unsafe extern "C" fn dc_timestep_hertz_impact_f32(
     fraction: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::timestep_hertz_impact` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_hertz_impact_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_timestep_hertz_impact_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::timestep_hertz_impact::<f32>(
             effective_modulus,
@@ -197,7 +221,11 @@ pub unsafe extern "C" fn dc_timestep_hertz_local(
     damping_fraction: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::timestep_hertz_local` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_hertz_local` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_timestep_hertz_local` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::timestep_hertz_local::<f64>(
             effective_modulus,
@@ -223,7 +251,11 @@ pub unsafe extern "C" fn dc_timestep_hertz_local_f32(
     damping_fraction: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz::timestep_hertz_local` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_hertz_local_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_timestep_hertz_local_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz::timestep_hertz_local::<f32>(
             effective_modulus,

@@ -28,7 +28,11 @@ pub unsafe extern "C" fn dc_hertz_restitution(
     clamp: u32,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz_damping::hertz_restitution` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_restitution` above: "`out` is NULL or valid for writes." The C caller
+    // of `dc_hertz_restitution` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::hertz_damping::hertz_restitution::<f64>(damping_fraction, clamp, out)
     }
@@ -44,7 +48,11 @@ pub unsafe extern "C" fn dc_hertz_restitution_f32(
     clamp: u32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::hertz_damping::hertz_restitution` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_restitution_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_hertz_restitution_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz_damping::hertz_restitution::<f32>(damping_fraction, clamp, out)
     }
@@ -70,7 +78,12 @@ pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution(
     clamp: u32,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::hertz_damping::hertz_damping_fraction_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_damping_fraction_from_restitution` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_hertz_damping_fraction_from_restitution` guarantees
+    // it for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz_damping::hertz_damping_fraction_from_restitution::<f64>(
             restitution,
@@ -90,7 +103,13 @@ pub unsafe extern "C" fn dc_hertz_damping_fraction_from_restitution_f32(
     clamp: u32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::hertz_damping::hertz_damping_fraction_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_damping_fraction_from_restitution_f32` above: "`out` is NULL or valid
+    // for writes." The C caller of `dc_hertz_damping_fraction_from_restitution_f32`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe {
         crate::calibration::hertz_damping::hertz_damping_fraction_from_restitution::<f32>(
             restitution,
@@ -117,7 +136,12 @@ pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution(
     restitution: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::hertz_damping::hertz_tsuji_alpha_from_restitution` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_tsuji_alpha_from_restitution` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_hertz_tsuji_alpha_from_restitution` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz_damping::hertz_tsuji_alpha_from_restitution::<f64>(
             restitution,
@@ -135,7 +159,12 @@ pub unsafe extern "C" fn dc_hertz_tsuji_alpha_from_restitution_f32(
     restitution: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::hertz_damping::hertz_tsuji_alpha_from_restitution` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_hertz_tsuji_alpha_from_restitution_f32` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_hertz_tsuji_alpha_from_restitution_f32` guarantees
+    // it for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::hertz_damping::hertz_tsuji_alpha_from_restitution::<f32>(
             restitution,

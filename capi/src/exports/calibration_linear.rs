@@ -20,7 +20,11 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction(
     damping_fraction: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::restitution_from_damping_fraction`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_restitution_from_damping_fraction` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_restitution_from_damping_fraction` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::linear::restitution_from_damping_fraction::<f64>(damping_fraction, out)
     }
@@ -35,7 +39,11 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction_f32(
     damping_fraction: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::restitution_from_damping_fraction`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_restitution_from_damping_fraction_f32` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_restitution_from_damping_fraction_f32` guarantees
+    // it for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::linear::restitution_from_damping_fraction::<f32>(damping_fraction, out)
     }
@@ -56,7 +64,11 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution(
     restitution: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::damping_fraction_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_damping_fraction_from_restitution` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_damping_fraction_from_restitution` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::linear::damping_fraction_from_restitution::<f64>(restitution, out)
     }
@@ -71,7 +83,11 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution_f32(
     restitution: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::damping_fraction_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_damping_fraction_from_restitution_f32` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_damping_fraction_from_restitution_f32` guarantees
+    // it for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::linear::damping_fraction_from_restitution::<f32>(restitution, out)
     }
@@ -96,7 +112,11 @@ pub unsafe extern "C" fn dc_linear_contact_duration(
     damping_fraction: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::linear_contact_duration` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_linear_contact_duration` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_linear_contact_duration` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::linear::linear_contact_duration::<f64>(
             stiffness,
@@ -118,7 +138,11 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
     damping_fraction: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::linear_contact_duration` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_linear_contact_duration_f32` above: "`out` is NULL or valid for writes." The
+    // C caller of `dc_linear_contact_duration_f32` guarantees it for the arguments,
+    // and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::linear::linear_contact_duration::<f32>(
             stiffness,
@@ -146,7 +170,11 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack(
     stiffness: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::timestep_cundall_strack` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_cundall_strack` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_timestep_cundall_strack` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe { crate::calibration::linear::timestep_cundall_strack::<f64>(mass, stiffness, out) }
 }
 
@@ -160,7 +188,11 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
     stiffness: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::timestep_cundall_strack` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_cundall_strack_f32` above: "`out` is NULL or valid for writes." The
+    // C caller of `dc_timestep_cundall_strack_f32` guarantees it for the arguments,
+    // and each argument is passed to the body unchanged.
     unsafe { crate::calibration::linear::timestep_cundall_strack::<f32>(mass, stiffness, out) }
 }
 
@@ -177,7 +209,11 @@ pub unsafe extern "C" fn dc_timestep_cundall_strack_f32(
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_timestep_tsuji(mass: f64, stiffness: f64, out: *mut f64) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::timestep_tsuji` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of `dc_timestep_tsuji`
+    // above: "`out` is NULL or valid for writes." The C caller of `dc_timestep_tsuji`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::calibration::linear::timestep_tsuji::<f64>(mass, stiffness, out) }
 }
 
@@ -187,7 +223,11 @@ pub unsafe extern "C" fn dc_timestep_tsuji(mass: f64, stiffness: f64, out: *mut 
 /// `out` is NULL or valid for writes.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_timestep_tsuji_f32(mass: f32, stiffness: f32, out: *mut f32) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::timestep_tsuji` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_tsuji_f32` above: "`out` is NULL or valid for writes." The C caller
+    // of `dc_timestep_tsuji_f32` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe { crate::calibration::linear::timestep_tsuji::<f32>(mass, stiffness, out) }
 }
 
@@ -213,7 +253,11 @@ pub unsafe extern "C" fn dc_timestep_rayleigh(
     poisson_ratio: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::timestep_rayleigh` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_rayleigh` above: "`out` is NULL or valid for writes." The C caller
+    // of `dc_timestep_rayleigh` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::calibration::linear::timestep_rayleigh::<f64>(
             radius,
@@ -237,7 +281,11 @@ pub unsafe extern "C" fn dc_timestep_rayleigh_f32(
     poisson_ratio: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::linear::timestep_rayleigh` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_rayleigh_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_timestep_rayleigh_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::linear::timestep_rayleigh::<f32>(
             radius,

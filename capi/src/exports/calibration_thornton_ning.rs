@@ -25,7 +25,12 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity(
     effective_mass: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_yield_velocity` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_yield_velocity` above: "`out` is NULL or valid for writes."
+    // The C caller of `dc_thornton_ning_yield_velocity` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_yield_velocity::<f64>(
             effective_modulus,
@@ -49,7 +54,12 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_velocity_f32(
     effective_mass: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_yield_velocity` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_yield_velocity_f32` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_thornton_ning_yield_velocity_f32` guarantees it for
+    // the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_yield_velocity::<f32>(
             effective_modulus,
@@ -85,7 +95,11 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution(
     impact_speed: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::thornton_ning::thornton_ning_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_restitution` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_thornton_ning_restitution` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_restitution::<f64>(
             effective_modulus,
@@ -111,7 +125,11 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_f32(
     impact_speed: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::thornton_ning::thornton_ning_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_restitution_f32` above: "`out` is NULL or valid for writes."
+    // The C caller of `dc_thornton_ning_restitution_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_restitution::<f32>(
             effective_modulus,
@@ -137,7 +155,13 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio(
     speed_ratio: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_restitution_from_speed_ratio`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_restitution_from_speed_ratio` above: "`out` is NULL or valid
+    // for writes." The C caller of `dc_thornton_ning_restitution_from_speed_ratio`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_restitution_from_speed_ratio::<f64>(
             speed_ratio,
@@ -155,7 +179,13 @@ pub unsafe extern "C" fn dc_thornton_ning_restitution_from_speed_ratio_f32(
     speed_ratio: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_restitution_from_speed_ratio`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_restitution_from_speed_ratio_f32` above: "`out` is NULL or
+    // valid for writes." The C caller of
+    // `dc_thornton_ning_restitution_from_speed_ratio_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_restitution_from_speed_ratio::<f32>(
             speed_ratio,
@@ -183,7 +213,13 @@ pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution(
     restitution: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_speed_ratio_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_speed_ratio_from_restitution` above: "`out` is NULL or valid
+    // for writes." The C caller of `dc_thornton_ning_speed_ratio_from_restitution`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_speed_ratio_from_restitution::<f64>(
             restitution,
@@ -201,7 +237,13 @@ pub unsafe extern "C" fn dc_thornton_ning_speed_ratio_from_restitution_f32(
     restitution: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_speed_ratio_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_speed_ratio_from_restitution_f32` above: "`out` is NULL or
+    // valid for writes." The C caller of
+    // `dc_thornton_ning_speed_ratio_from_restitution_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_speed_ratio_from_restitution::<f32>(
             restitution,
@@ -235,7 +277,13 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution(
     impact_speed: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_yield_pressure_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_yield_pressure_from_restitution` above: "`out` is NULL or
+    // valid for writes." The C caller of
+    // `dc_thornton_ning_yield_pressure_from_restitution` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_yield_pressure_from_restitution::<f64>(
             restitution,
@@ -261,7 +309,13 @@ pub unsafe extern "C" fn dc_thornton_ning_yield_pressure_from_restitution_f32(
     impact_speed: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::thornton_ning_yield_pressure_from_restitution`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_yield_pressure_from_restitution_f32` above: "`out` is NULL or
+    // valid for writes." The C caller of
+    // `dc_thornton_ning_yield_pressure_from_restitution_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_yield_pressure_from_restitution::<f32>(
             restitution,
@@ -296,7 +350,11 @@ pub unsafe extern "C" fn dc_thornton_ning_max_overlap(
     impact_speed: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::thornton_ning::thornton_ning_max_overlap`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_max_overlap` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_thornton_ning_max_overlap` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_max_overlap::<f64>(
             effective_modulus,
@@ -322,7 +380,11 @@ pub unsafe extern "C" fn dc_thornton_ning_max_overlap_f32(
     impact_speed: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::thornton_ning::thornton_ning_max_overlap`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_thornton_ning_max_overlap_f32` above: "`out` is NULL or valid for writes."
+    // The C caller of `dc_thornton_ning_max_overlap_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::thornton_ning_max_overlap::<f32>(
             effective_modulus,
@@ -359,7 +421,12 @@ pub unsafe extern "C" fn dc_timestep_thornton_ning_impact(
     impact_speed: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::timestep_thornton_ning_impact` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_thornton_ning_impact` above: "`out` is NULL or valid for writes."
+    // The C caller of `dc_timestep_thornton_ning_impact` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::timestep_thornton_ning_impact::<f64>(
             effective_modulus,
@@ -385,7 +452,12 @@ pub unsafe extern "C" fn dc_timestep_thornton_ning_impact_f32(
     impact_speed: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::thornton_ning::timestep_thornton_ning_impact` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_thornton_ning_impact_f32` above: "`out` is NULL or valid for
+    // writes." The C caller of `dc_timestep_thornton_ning_impact_f32` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::thornton_ning::timestep_thornton_ning_impact::<f32>(
             effective_modulus,

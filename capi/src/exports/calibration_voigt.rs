@@ -33,7 +33,11 @@ pub unsafe extern "C" fn dc_packing_from_counts(
     radius: f64,
     out: *mut Packing<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::packing_from_counts` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_packing_from_counts` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_packing_from_counts` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::packing_from_counts::<f64>(
             contacts, particles, volume, radius, out,
@@ -53,7 +57,11 @@ pub unsafe extern "C" fn dc_packing_from_counts_f32(
     radius: f32,
     out: *mut Packing<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::packing_from_counts` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_packing_from_counts_f32` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_packing_from_counts_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::packing_from_counts::<f32>(
             contacts, particles, volume, radius, out,
@@ -86,7 +94,11 @@ pub unsafe extern "C" fn dc_voigt_moduli(
     tangential_stiffness: f64,
     out: *mut ElasticModuli<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_moduli` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of `dc_voigt_moduli`
+    // above: "Non-NULL pointers must be valid and aligned; `out` is NULL or valid for
+    // writes." The C caller of `dc_voigt_moduli` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_moduli::<f64>(
             packing,
@@ -108,7 +120,11 @@ pub unsafe extern "C" fn dc_voigt_moduli_f32(
     tangential_stiffness: f32,
     out: *mut ElasticModuli<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_moduli` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_moduli_f32` above: "Non-NULL pointers must be valid and aligned; `out`
+    // is NULL or valid for writes." The C caller of `dc_voigt_moduli_f32` guarantees
+    // it for the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_moduli::<f32>(
             packing,
@@ -145,7 +161,13 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson(
     poisson_ratio: f64,
     out: *mut ContactStiffness<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::voigt::voigt_stiffness_from_youngs_poisson` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_stiffness_from_youngs_poisson` above: "Non-NULL pointers must be valid
+    // and aligned; `out` is NULL or valid for writes." The C caller of
+    // `dc_voigt_stiffness_from_youngs_poisson` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_stiffness_from_youngs_poisson::<f64>(
             packing,
@@ -167,7 +189,13 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_youngs_poisson_f32(
     poisson_ratio: f32,
     out: *mut ContactStiffness<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body
+    // `crate::calibration::voigt::voigt_stiffness_from_youngs_poisson` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_stiffness_from_youngs_poisson_f32` above: "Non-NULL pointers must be
+    // valid and aligned; `out` is NULL or valid for writes." The C caller of
+    // `dc_voigt_stiffness_from_youngs_poisson_f32` guarantees it for the arguments,
+    // and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_stiffness_from_youngs_poisson::<f32>(
             packing,
@@ -203,7 +231,12 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_bulk_shear(
     shear_modulus: f64,
     out: *mut ContactStiffness<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_stiffness_from_bulk_shear`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_stiffness_from_bulk_shear` above: "Non-NULL pointers must be valid and
+    // aligned; `out` is NULL or valid for writes." The C caller of
+    // `dc_voigt_stiffness_from_bulk_shear` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_stiffness_from_bulk_shear::<f64>(
             packing,
@@ -225,7 +258,12 @@ pub unsafe extern "C" fn dc_voigt_stiffness_from_bulk_shear_f32(
     shear_modulus: f32,
     out: *mut ContactStiffness<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_stiffness_from_bulk_shear`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_stiffness_from_bulk_shear_f32` above: "Non-NULL pointers must be valid
+    // and aligned; `out` is NULL or valid for writes." The C caller of
+    // `dc_voigt_stiffness_from_bulk_shear_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_stiffness_from_bulk_shear::<f32>(
             packing,
@@ -258,7 +296,12 @@ pub unsafe extern "C" fn dc_voigt_dimensionless_groups(
     moduli: *const ElasticModuli<f64>,
     out: *mut DimensionlessGroups<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_dimensionless_groups`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_dimensionless_groups` above: "Non-NULL pointers must be valid and
+    // aligned; `out` is NULL or valid for writes." The C caller of
+    // `dc_voigt_dimensionless_groups` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_dimensionless_groups::<f64>(
             packing,
@@ -280,7 +323,12 @@ pub unsafe extern "C" fn dc_voigt_dimensionless_groups_f32(
     moduli: *const ElasticModuli<f32>,
     out: *mut DimensionlessGroups<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_dimensionless_groups`
+    // requires its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_dimensionless_groups_f32` above: "Non-NULL pointers must be valid and
+    // aligned; `out` is NULL or valid for writes." The C caller of
+    // `dc_voigt_dimensionless_groups_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::voigt_dimensionless_groups::<f32>(
             packing,
@@ -307,7 +355,11 @@ pub unsafe extern "C" fn dc_voigt_predicted_groups(
     stiffness_ratio: f64,
     out: *mut DimensionlessGroups<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_predicted_groups` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_predicted_groups` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_voigt_predicted_groups` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe { crate::calibration::voigt::voigt_predicted_groups::<f64>(stiffness_ratio, out) }
 }
 
@@ -320,7 +372,11 @@ pub unsafe extern "C" fn dc_voigt_predicted_groups_f32(
     stiffness_ratio: f32,
     out: *mut DimensionlessGroups<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::voigt_predicted_groups` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voigt_predicted_groups_f32` above: "`out` is NULL or valid for writes." The
+    // C caller of `dc_voigt_predicted_groups_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe { crate::calibration::voigt::voigt_predicted_groups::<f32>(stiffness_ratio, out) }
 }
 
@@ -344,7 +400,11 @@ pub unsafe extern "C" fn dc_timestep_linear_critical(
     damping_fraction: f64,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::timestep_linear_critical` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_linear_critical` above: "`out` is NULL or valid for writes." The C
+    // caller of `dc_timestep_linear_critical` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::timestep_linear_critical::<f64>(
             effective_mass,
@@ -366,7 +426,11 @@ pub unsafe extern "C" fn dc_timestep_linear_critical_f32(
     damping_fraction: f32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::calibration::voigt::timestep_linear_critical` requires
+    // its `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_timestep_linear_critical_f32` above: "`out` is NULL or valid for writes."
+    // The C caller of `dc_timestep_linear_critical_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::calibration::voigt::timestep_linear_critical::<f32>(
             effective_mass,

@@ -33,7 +33,11 @@ pub unsafe extern "C" fn dc_contact_sphere_sphere(
     j: *const Particle<f64>,
     out: *mut Contact<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::geometry::contact_sphere_sphere` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_contact_sphere_sphere` above: "Non-NULL pointers must be valid and aligned."
+    // The C caller of `dc_contact_sphere_sphere` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
     unsafe { crate::geometry::contact_sphere_sphere::<f64>(i, j, out) }
 }
 
@@ -47,7 +51,11 @@ pub unsafe extern "C" fn dc_contact_sphere_sphere_f32(
     j: *const Particle<f32>,
     out: *mut Contact<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::geometry::contact_sphere_sphere` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_contact_sphere_sphere_f32` above: "Non-NULL pointers must be valid and
+    // aligned." The C caller of `dc_contact_sphere_sphere_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe { crate::geometry::contact_sphere_sphere::<f32>(i, j, out) }
 }
 
@@ -75,7 +83,11 @@ pub unsafe extern "C" fn dc_contact_sphere_wall(
     wall: *const Wall<f64>,
     out: *mut Contact<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::geometry::contact_sphere_wall` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_contact_sphere_wall`
+    // above: "Non-NULL pointers must be valid and aligned." The C caller of
+    // `dc_contact_sphere_wall` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe { crate::geometry::contact_sphere_wall::<f64>(i, wall, out) }
 }
 
@@ -89,6 +101,10 @@ pub unsafe extern "C" fn dc_contact_sphere_wall_f32(
     wall: *const Wall<f32>,
     out: *mut Contact<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::geometry::contact_sphere_wall` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_contact_sphere_wall_f32`
+    // above: "Non-NULL pointers must be valid and aligned." The C caller of
+    // `dc_contact_sphere_wall_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe { crate::geometry::contact_sphere_wall::<f32>(i, wall, out) }
 }

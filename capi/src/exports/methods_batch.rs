@@ -51,7 +51,11 @@ macro_rules! entry_points_batch {
             out: *mut demcontact::contact::ContactForces<Self>,
             bad_index: *mut usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_pairs` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::batch::model_evaluate_pairs`): "Non-NULL pointers valid,
+            // aligned, for `n` elements." The caller of `CPrecision::dc_model_evaluate_pairs`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::batch::dc_model_evaluate_pairs(
                     model, i, j, n, dt, histories, out, bad_index,
@@ -71,7 +75,12 @@ macro_rules! entry_points_batch {
             out: *mut demcontact::contact::ContactForces<Self>,
             bad_index: *mut usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_walls` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::batch::model_evaluate_walls`): "Non-NULL pointers valid,
+            // aligned, for `n` elements (`walls`: `n_walls`)." The caller of
+            // `CPrecision::dc_model_evaluate_walls` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::batch::dc_model_evaluate_walls(
                     model, i, walls, n_walls, n, dt, histories, out, bad_index,
@@ -92,7 +101,11 @@ macro_rules! entry_points_batch {
             out: *mut demcontact::contact::ContactForces<Self>,
             bad_index: *mut usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_pairs_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::batch::model_evaluate_pairs`): "Non-NULL pointers valid,
+            // aligned, for `n` elements." The caller of `CPrecision::dc_model_evaluate_pairs`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::batch::dc_model_evaluate_pairs_f32(
                     model, i, j, n, dt, histories, out, bad_index,
@@ -112,7 +125,12 @@ macro_rules! entry_points_batch {
             out: *mut demcontact::contact::ContactForces<Self>,
             bad_index: *mut usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_walls_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::batch::model_evaluate_walls`): "Non-NULL pointers valid,
+            // aligned, for `n` elements (`walls`: `n_walls`)." The caller of
+            // `CPrecision::dc_model_evaluate_walls` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::batch::dc_model_evaluate_walls_f32(
                     model, i, walls, n_walls, n, dt, histories, out, bad_index,

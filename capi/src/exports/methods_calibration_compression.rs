@@ -102,7 +102,11 @@ macro_rules! entry_points_calibration_compression {
     (f64) => {
         #[inline]
         unsafe fn dc_heckel_transform(relative_density: Self, out: *mut Self) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_transform` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::compression::heckel_transform`): "`out` is NULL or
+            // valid for writes." The caller of `CPrecision::dc_heckel_transform` guarantees it
+            // for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_heckel_transform(relative_density, out) }
         }
         #[inline]
@@ -112,7 +116,11 @@ macro_rules! entry_points_calibration_compression {
             pressure: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_density` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::compression::heckel_density`): "`out` is NULL or valid
+            // for writes." The caller of `CPrecision::dc_heckel_density` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_heckel_density(slope, intercept, pressure, out)
             }
@@ -123,7 +131,12 @@ macro_rules! entry_points_calibration_compression {
             height: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_degree_of_compression` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::degree_of_compression`): "`out`
+            // is NULL or valid for writes." The caller of
+            // `CPrecision::dc_degree_of_compression` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_degree_of_compression(initial_height, height, out)
             }
@@ -135,7 +148,12 @@ macro_rules! entry_points_calibration_compression {
             pressure: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_kawakita_compression` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::kawakita_compression`): "`out`
+            // is NULL or valid for writes." The caller of
+            // `CPrecision::dc_kawakita_compression` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_kawakita_compression(a, b, pressure, out) }
         }
         #[inline]
@@ -148,7 +166,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::HeckelFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_fit_density` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::compression::heckel_fit_density`): "Non-NULL pointers
+            // must be valid and aligned; each array pointer is NULL (only with length 0) or
+            // points to that many readable elements; `out` is NULL or valid for writes." The
+            // caller of `CPrecision::dc_heckel_fit_density` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_heckel_fit_density(
                     pressure,
@@ -173,7 +197,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::HeckelFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_fit_height` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::compression::heckel_fit_height`): "Non-NULL pointers
+            // must be valid and aligned; each array pointer is NULL (only with length 0) or
+            // points to that many readable elements; `out` is NULL or valid for writes." The
+            // caller of `CPrecision::dc_heckel_fit_height` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_heckel_fit_height(
                     pressure,
@@ -199,7 +229,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::KawakitaFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_kawakita_fit_height` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::kawakita_fit_height`): "Non-NULL
+            // pointers must be valid and aligned; each array pointer is NULL (only with length
+            // 0) or points to that many readable elements; `out` is NULL or valid for writes."
+            // The caller of `CPrecision::dc_kawakita_fit_height` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_kawakita_fit_height(
                     pressure,
@@ -225,7 +261,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::KawakitaFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_kawakita_fit_density` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::kawakita_fit_density`):
+            // "Non-NULL pointers must be valid and aligned; each array pointer is NULL (only
+            // with length 0) or points to that many readable elements; `out` is NULL or valid
+            // for writes." The caller of `CPrecision::dc_kawakita_fit_density` guarantees it
+            // for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_kawakita_fit_density(
                     pressure,
@@ -243,7 +285,11 @@ macro_rules! entry_points_calibration_compression {
     (f32) => {
         #[inline]
         unsafe fn dc_heckel_transform(relative_density: Self, out: *mut Self) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_transform_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::heckel_transform`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_heckel_transform`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_heckel_transform_f32(relative_density, out) }
         }
         #[inline]
@@ -253,7 +299,11 @@ macro_rules! entry_points_calibration_compression {
             pressure: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_density_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::compression::heckel_density`): "`out` is NULL or valid
+            // for writes." The caller of `CPrecision::dc_heckel_density` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_heckel_density_f32(slope, intercept, pressure, out)
             }
@@ -264,7 +314,12 @@ macro_rules! entry_points_calibration_compression {
             height: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_degree_of_compression_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::degree_of_compression`): "`out`
+            // is NULL or valid for writes." The caller of
+            // `CPrecision::dc_degree_of_compression` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_degree_of_compression_f32(
                     initial_height,
@@ -280,7 +335,12 @@ macro_rules! entry_points_calibration_compression {
             pressure: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_kawakita_compression_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::kawakita_compression`): "`out`
+            // is NULL or valid for writes." The caller of
+            // `CPrecision::dc_kawakita_compression` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_kawakita_compression_f32(a, b, pressure, out) }
         }
         #[inline]
@@ -293,7 +353,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::HeckelFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_fit_density_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::heckel_fit_density`): "Non-NULL
+            // pointers must be valid and aligned; each array pointer is NULL (only with length
+            // 0) or points to that many readable elements; `out` is NULL or valid for writes."
+            // The caller of `CPrecision::dc_heckel_fit_density` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_heckel_fit_density_f32(
                     pressure,
@@ -318,7 +384,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::HeckelFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_heckel_fit_height_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::heckel_fit_height`): "Non-NULL
+            // pointers must be valid and aligned; each array pointer is NULL (only with length
+            // 0) or points to that many readable elements; `out` is NULL or valid for writes."
+            // The caller of `CPrecision::dc_heckel_fit_height` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_heckel_fit_height_f32(
                     pressure,
@@ -344,7 +416,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::KawakitaFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_kawakita_fit_height_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::kawakita_fit_height`): "Non-NULL
+            // pointers must be valid and aligned; each array pointer is NULL (only with length
+            // 0) or points to that many readable elements; `out` is NULL or valid for writes."
+            // The caller of `CPrecision::dc_kawakita_fit_height` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_kawakita_fit_height_f32(
                     pressure,
@@ -370,7 +448,13 @@ macro_rules! entry_points_calibration_compression {
             p_max: Self,
             out: *mut demcontact::calibration::compression::KawakitaFit<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_kawakita_fit_density_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::compression::kawakita_fit_density`):
+            // "Non-NULL pointers must be valid and aligned; each array pointer is NULL (only
+            // with length 0) or points to that many readable elements; `out` is NULL or valid
+            // for writes." The caller of `CPrecision::dc_kawakita_fit_density` guarantees it
+            // for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_kawakita_fit_density_f32(
                     pressure,

@@ -62,7 +62,11 @@ macro_rules! entry_points_calibration_hertz {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_max_overlap` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::hertz::hertz_max_overlap`): "`out` is NULL or valid
+            // for writes." The caller of `CPrecision::dc_hertz_max_overlap` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_max_overlap(
                     effective_modulus,
@@ -81,7 +85,11 @@ macro_rules! entry_points_calibration_hertz {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_contact_duration` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz::hertz_contact_duration`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_hertz_contact_duration`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_contact_duration(
                     effective_modulus,
@@ -101,7 +109,11 @@ macro_rules! entry_points_calibration_hertz {
             fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_hertz_impact` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz::timestep_hertz_impact`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_timestep_hertz_impact`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_hertz_impact(
                     effective_modulus,
@@ -122,7 +134,11 @@ macro_rules! entry_points_calibration_hertz {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_hertz_local` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz::timestep_hertz_local`): "`out` is NULL
+            // or valid for writes." The caller of `CPrecision::dc_timestep_hertz_local`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_hertz_local(
                     effective_modulus,
@@ -144,7 +160,11 @@ macro_rules! entry_points_calibration_hertz {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_max_overlap_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz::hertz_max_overlap`): "`out` is NULL or
+            // valid for writes." The caller of `CPrecision::dc_hertz_max_overlap` guarantees
+            // it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_max_overlap_f32(
                     effective_modulus,
@@ -163,7 +183,11 @@ macro_rules! entry_points_calibration_hertz {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_contact_duration_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz::hertz_contact_duration`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_hertz_contact_duration`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_contact_duration_f32(
                     effective_modulus,
@@ -183,7 +207,11 @@ macro_rules! entry_points_calibration_hertz {
             fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_hertz_impact_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz::timestep_hertz_impact`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_timestep_hertz_impact`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_hertz_impact_f32(
                     effective_modulus,
@@ -204,7 +232,11 @@ macro_rules! entry_points_calibration_hertz {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_hertz_local_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz::timestep_hertz_local`): "`out` is NULL
+            // or valid for writes." The caller of `CPrecision::dc_timestep_hertz_local`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_hertz_local_f32(
                     effective_modulus,

@@ -40,7 +40,11 @@ macro_rules! entry_points_calibration_hertz_damping {
             clamp: u32,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_restitution` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::hertz_damping::hertz_restitution`): "`out` is NULL or
+            // valid for writes." The caller of `CPrecision::dc_hertz_restitution` guarantees
+            // it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_restitution(damping_fraction, clamp, out)
             }
@@ -51,7 +55,13 @@ macro_rules! entry_points_calibration_hertz_damping {
             clamp: u32,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_damping_fraction_from_restitution` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::hertz_damping::hertz_damping_fraction_from_restitution`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_hertz_damping_fraction_from_restitution` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_damping_fraction_from_restitution(
                     restitution,
@@ -65,7 +75,13 @@ macro_rules! entry_points_calibration_hertz_damping {
             restitution: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_tsuji_alpha_from_restitution` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::hertz_damping::hertz_tsuji_alpha_from_restitution`): "`out`
+            // is NULL or valid for writes." The caller of
+            // `CPrecision::dc_hertz_tsuji_alpha_from_restitution` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_tsuji_alpha_from_restitution(restitution, out)
             }
@@ -78,7 +94,11 @@ macro_rules! entry_points_calibration_hertz_damping {
             clamp: u32,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_restitution_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::hertz_damping::hertz_restitution`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_hertz_restitution`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_restitution_f32(damping_fraction, clamp, out)
             }
@@ -89,7 +109,13 @@ macro_rules! entry_points_calibration_hertz_damping {
             clamp: u32,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_damping_fraction_from_restitution_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::hertz_damping::hertz_damping_fraction_from_restitution`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_hertz_damping_fraction_from_restitution` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_damping_fraction_from_restitution_f32(
                     restitution,
@@ -103,7 +129,13 @@ macro_rules! entry_points_calibration_hertz_damping {
             restitution: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_hertz_tsuji_alpha_from_restitution_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::hertz_damping::hertz_tsuji_alpha_from_restitution`): "`out`
+            // is NULL or valid for writes." The caller of
+            // `CPrecision::dc_hertz_tsuji_alpha_from_restitution` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_hertz_tsuji_alpha_from_restitution_f32(
                     restitution,

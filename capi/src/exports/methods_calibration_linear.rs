@@ -64,7 +64,13 @@ macro_rules! entry_points_calibration_linear {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_restitution_from_damping_fraction` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::linear::restitution_from_damping_fraction`): "`out` is NULL
+            // or valid for writes." The caller of
+            // `CPrecision::dc_restitution_from_damping_fraction` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_restitution_from_damping_fraction(
                     damping_fraction,
@@ -77,7 +83,13 @@ macro_rules! entry_points_calibration_linear {
             restitution: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_damping_fraction_from_restitution` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::linear::damping_fraction_from_restitution`): "`out` is NULL
+            // or valid for writes." The caller of
+            // `CPrecision::dc_damping_fraction_from_restitution` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_damping_fraction_from_restitution(restitution, out)
             }
@@ -89,7 +101,12 @@ macro_rules! entry_points_calibration_linear {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_linear_contact_duration` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::linear::linear_contact_duration`): "`out` is
+            // NULL or valid for writes." The caller of
+            // `CPrecision::dc_linear_contact_duration` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_linear_contact_duration(
                     stiffness,
@@ -105,12 +122,21 @@ macro_rules! entry_points_calibration_linear {
             stiffness: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_cundall_strack` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::linear::timestep_cundall_strack`): "`out` is
+            // NULL or valid for writes." The caller of
+            // `CPrecision::dc_timestep_cundall_strack` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_timestep_cundall_strack(mass, stiffness, out) }
         }
         #[inline]
         unsafe fn dc_timestep_tsuji(mass: Self, stiffness: Self, out: *mut Self) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_tsuji` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::linear::timestep_tsuji`): "`out` is NULL or valid for
+            // writes." The caller of `CPrecision::dc_timestep_tsuji` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_timestep_tsuji(mass, stiffness, out) }
         }
         #[inline]
@@ -121,7 +147,11 @@ macro_rules! entry_points_calibration_linear {
             poisson_ratio: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_rayleigh` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::linear::timestep_rayleigh`): "`out` is NULL or valid
+            // for writes." The caller of `CPrecision::dc_timestep_rayleigh` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_rayleigh(
                     radius,
@@ -139,7 +169,13 @@ macro_rules! entry_points_calibration_linear {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_restitution_from_damping_fraction_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::linear::restitution_from_damping_fraction`): "`out` is NULL
+            // or valid for writes." The caller of
+            // `CPrecision::dc_restitution_from_damping_fraction` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_restitution_from_damping_fraction_f32(
                     damping_fraction,
@@ -152,7 +188,13 @@ macro_rules! entry_points_calibration_linear {
             restitution: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_damping_fraction_from_restitution_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::linear::damping_fraction_from_restitution`): "`out` is NULL
+            // or valid for writes." The caller of
+            // `CPrecision::dc_damping_fraction_from_restitution` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_damping_fraction_from_restitution_f32(
                     restitution,
@@ -167,7 +209,12 @@ macro_rules! entry_points_calibration_linear {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_linear_contact_duration_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::calibration::linear::linear_contact_duration`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_linear_contact_duration` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_linear_contact_duration_f32(
                     stiffness,
@@ -183,14 +230,23 @@ macro_rules! entry_points_calibration_linear {
             stiffness: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_cundall_strack_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::calibration::linear::timestep_cundall_strack`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_timestep_cundall_strack` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_cundall_strack_f32(mass, stiffness, out)
             }
         }
         #[inline]
         unsafe fn dc_timestep_tsuji(mass: Self, stiffness: Self, out: *mut Self) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_tsuji_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::linear::timestep_tsuji`): "`out` is NULL or valid for
+            // writes." The caller of `CPrecision::dc_timestep_tsuji` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_timestep_tsuji_f32(mass, stiffness, out) }
         }
         #[inline]
@@ -201,7 +257,11 @@ macro_rules! entry_points_calibration_linear {
             poisson_ratio: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_rayleigh_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::linear::timestep_rayleigh`): "`out` is NULL
+            // or valid for writes." The caller of `CPrecision::dc_timestep_rayleigh`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_rayleigh_f32(
                     radius,

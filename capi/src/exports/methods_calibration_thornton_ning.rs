@@ -91,7 +91,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             effective_mass: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_yield_velocity` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_yield_velocity`): "`out` is
+            // NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_yield_velocity` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_yield_velocity(
                     effective_modulus,
@@ -111,7 +117,12 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_restitution` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::thornton_ning::thornton_ning_restitution`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_restitution` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_restitution(
                     effective_modulus,
@@ -128,7 +139,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             speed_ratio: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_restitution_from_speed_ratio` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_restitution_from_speed_ratio`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_restitution_from_speed_ratio` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_restitution_from_speed_ratio(
                     speed_ratio,
@@ -141,7 +158,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             restitution: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_speed_ratio_from_restitution` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_speed_ratio_from_restitution`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_speed_ratio_from_restitution` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_speed_ratio_from_restitution(
                     restitution,
@@ -158,7 +181,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_yield_pressure_from_restitution` requires its
+            // `# Safety` condition, which is also that of this method's declaration in
+            // `CPrecision` (capi-gen copies both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_yield_pressure_from_restitution`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_yield_pressure_from_restitution` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_yield_pressure_from_restitution(
                     restitution,
@@ -179,7 +208,12 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_max_overlap` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::thornton_ning::thornton_ning_max_overlap`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_max_overlap` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_max_overlap(
                     effective_modulus,
@@ -200,7 +234,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_thornton_ning_impact` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body
+            // `crate::calibration::thornton_ning::timestep_thornton_ning_impact`): "`out` is
+            // NULL or valid for writes." The caller of
+            // `CPrecision::dc_timestep_thornton_ning_impact` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_thornton_ning_impact(
                     effective_modulus,
@@ -222,7 +262,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             effective_mass: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_yield_velocity_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_yield_velocity`): "`out` is
+            // NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_yield_velocity` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_yield_velocity_f32(
                     effective_modulus,
@@ -242,7 +288,12 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_restitution_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_restitution`): "`out` is NULL
+            // or valid for writes." The caller of `CPrecision::dc_thornton_ning_restitution`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_restitution_f32(
                     effective_modulus,
@@ -259,7 +310,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             speed_ratio: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_restitution_from_speed_ratio_f32` requires its
+            // `# Safety` condition, which is also that of this method's declaration in
+            // `CPrecision` (capi-gen copies both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_restitution_from_speed_ratio`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_restitution_from_speed_ratio` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_restitution_from_speed_ratio_f32(
                     speed_ratio,
@@ -272,7 +329,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             restitution: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_speed_ratio_from_restitution_f32` requires its
+            // `# Safety` condition, which is also that of this method's declaration in
+            // `CPrecision` (capi-gen copies both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_speed_ratio_from_restitution`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_speed_ratio_from_restitution` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_speed_ratio_from_restitution_f32(
                     restitution,
@@ -289,7 +352,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_yield_pressure_from_restitution_f32` requires its
+            // `# Safety` condition, which is also that of this method's declaration in
+            // `CPrecision` (capi-gen copies both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_yield_pressure_from_restitution`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_thornton_ning_yield_pressure_from_restitution` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_yield_pressure_from_restitution_f32(
                     restitution,
@@ -310,7 +379,12 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_thornton_ning_max_overlap_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body
+            // `crate::calibration::thornton_ning::thornton_ning_max_overlap`): "`out` is NULL
+            // or valid for writes." The caller of `CPrecision::dc_thornton_ning_max_overlap`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_thornton_ning_max_overlap_f32(
                     effective_modulus,
@@ -331,7 +405,13 @@ macro_rules! entry_points_calibration_thornton_ning {
             impact_speed: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_thornton_ning_impact_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::thornton_ning::timestep_thornton_ning_impact`): "`out` is
+            // NULL or valid for writes." The caller of
+            // `CPrecision::dc_timestep_thornton_ning_impact` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_thornton_ning_impact_f32(
                     effective_modulus,

@@ -85,7 +85,11 @@ macro_rules! entry_points_calibration_voigt {
             radius: Self,
             out: *mut demcontact::calibration::voigt::Packing<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_packing_from_counts` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::voigt::packing_from_counts`): "`out` is NULL
+            // or valid for writes." The caller of `CPrecision::dc_packing_from_counts`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_packing_from_counts(
                     contacts, particles, volume, radius, out,
@@ -99,7 +103,12 @@ macro_rules! entry_points_calibration_voigt {
             tangential_stiffness: Self,
             out: *mut demcontact::calibration::voigt::ElasticModuli<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_moduli` requires its `# Safety` condition, which is also that
+            // of this method's declaration in `CPrecision` (capi-gen copies both from the body
+            // `crate::calibration::voigt::voigt_moduli`): "Non-NULL pointers must be valid and
+            // aligned; `out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_voigt_moduli` guarantees it for the arguments, and each argument
+            // is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_moduli(
                     packing,
@@ -116,7 +125,13 @@ macro_rules! entry_points_calibration_voigt {
             poisson_ratio: Self,
             out: *mut demcontact::calibration::voigt::ContactStiffness<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_stiffness_from_youngs_poisson` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::voigt::voigt_stiffness_from_youngs_poisson`): "Non-NULL
+            // pointers must be valid and aligned; `out` is NULL or valid for writes." The
+            // caller of `CPrecision::dc_voigt_stiffness_from_youngs_poisson` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_stiffness_from_youngs_poisson(
                     packing,
@@ -133,7 +148,13 @@ macro_rules! entry_points_calibration_voigt {
             shear_modulus: Self,
             out: *mut demcontact::calibration::voigt::ContactStiffness<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_stiffness_from_bulk_shear` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body
+            // `crate::calibration::voigt::voigt_stiffness_from_bulk_shear`): "Non-NULL
+            // pointers must be valid and aligned; `out` is NULL or valid for writes." The
+            // caller of `CPrecision::dc_voigt_stiffness_from_bulk_shear` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_stiffness_from_bulk_shear(
                     packing,
@@ -150,7 +171,12 @@ macro_rules! entry_points_calibration_voigt {
             moduli: *const demcontact::calibration::voigt::ElasticModuli<Self>,
             out: *mut demcontact::calibration::voigt::DimensionlessGroups<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_dimensionless_groups` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::voigt::voigt_dimensionless_groups`):
+            // "Non-NULL pointers must be valid and aligned; `out` is NULL or valid for
+            // writes." The caller of `CPrecision::dc_voigt_dimensionless_groups` guarantees it
+            // for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_dimensionless_groups(
                     packing,
@@ -165,7 +191,11 @@ macro_rules! entry_points_calibration_voigt {
             stiffness_ratio: Self,
             out: *mut demcontact::calibration::voigt::DimensionlessGroups<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_predicted_groups` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::voigt::voigt_predicted_groups`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_voigt_predicted_groups`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::calibration::dc_voigt_predicted_groups(stiffness_ratio, out) }
         }
         #[inline]
@@ -175,7 +205,12 @@ macro_rules! entry_points_calibration_voigt {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_linear_critical` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::voigt::timestep_linear_critical`): "`out` is
+            // NULL or valid for writes." The caller of
+            // `CPrecision::dc_timestep_linear_critical` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_linear_critical(
                     effective_mass,
@@ -195,7 +230,11 @@ macro_rules! entry_points_calibration_voigt {
             radius: Self,
             out: *mut demcontact::calibration::voigt::Packing<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_packing_from_counts_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::voigt::packing_from_counts`): "`out` is NULL
+            // or valid for writes." The caller of `CPrecision::dc_packing_from_counts`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_packing_from_counts_f32(
                     contacts, particles, volume, radius, out,
@@ -209,7 +248,12 @@ macro_rules! entry_points_calibration_voigt {
             tangential_stiffness: Self,
             out: *mut demcontact::calibration::voigt::ElasticModuli<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_moduli_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::calibration::voigt::voigt_moduli`): "Non-NULL pointers must be
+            // valid and aligned; `out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_voigt_moduli` guarantees it for the arguments, and each argument
+            // is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_moduli_f32(
                     packing,
@@ -226,7 +270,13 @@ macro_rules! entry_points_calibration_voigt {
             poisson_ratio: Self,
             out: *mut demcontact::calibration::voigt::ContactStiffness<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_stiffness_from_youngs_poisson_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::voigt::voigt_stiffness_from_youngs_poisson`): "Non-NULL
+            // pointers must be valid and aligned; `out` is NULL or valid for writes." The
+            // caller of `CPrecision::dc_voigt_stiffness_from_youngs_poisson` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_stiffness_from_youngs_poisson_f32(
                     packing,
@@ -243,7 +293,13 @@ macro_rules! entry_points_calibration_voigt {
             shear_modulus: Self,
             out: *mut demcontact::calibration::voigt::ContactStiffness<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_stiffness_from_bulk_shear_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::calibration::voigt::voigt_stiffness_from_bulk_shear`): "Non-NULL
+            // pointers must be valid and aligned; `out` is NULL or valid for writes." The
+            // caller of `CPrecision::dc_voigt_stiffness_from_bulk_shear` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_stiffness_from_bulk_shear_f32(
                     packing,
@@ -260,7 +316,12 @@ macro_rules! entry_points_calibration_voigt {
             moduli: *const demcontact::calibration::voigt::ElasticModuli<Self>,
             out: *mut demcontact::calibration::voigt::DimensionlessGroups<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_dimensionless_groups_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::calibration::voigt::voigt_dimensionless_groups`):
+            // "Non-NULL pointers must be valid and aligned; `out` is NULL or valid for
+            // writes." The caller of `CPrecision::dc_voigt_dimensionless_groups` guarantees it
+            // for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_dimensionless_groups_f32(
                     packing,
@@ -275,7 +336,11 @@ macro_rules! entry_points_calibration_voigt {
             stiffness_ratio: Self,
             out: *mut demcontact::calibration::voigt::DimensionlessGroups<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voigt_predicted_groups_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::calibration::voigt::voigt_predicted_groups`): "`out` is
+            // NULL or valid for writes." The caller of `CPrecision::dc_voigt_predicted_groups`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_voigt_predicted_groups_f32(stiffness_ratio, out)
             }
@@ -287,7 +352,12 @@ macro_rules! entry_points_calibration_voigt {
             damping_fraction: Self,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_timestep_linear_critical_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::calibration::voigt::timestep_linear_critical`):
+            // "`out` is NULL or valid for writes." The caller of
+            // `CPrecision::dc_timestep_linear_critical` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::calibration::dc_timestep_linear_critical_f32(
                     effective_mass,

@@ -32,7 +32,11 @@ macro_rules! entry_points_geometry {
             j: *const demcontact::geometry::Particle<Self>,
             out: *mut demcontact::geometry::Contact<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_contact_sphere_sphere` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::geometry::contact_sphere_sphere`): "Non-NULL pointers must
+            // be valid and aligned." The caller of `CPrecision::dc_contact_sphere_sphere`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::geometry::dc_contact_sphere_sphere(i, j, out) }
         }
         #[inline]
@@ -41,7 +45,11 @@ macro_rules! entry_points_geometry {
             wall: *const demcontact::geometry::Wall<Self>,
             out: *mut demcontact::geometry::Contact<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_contact_sphere_wall` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::geometry::contact_sphere_wall`): "Non-NULL pointers must
+            // be valid and aligned." The caller of `CPrecision::dc_contact_sphere_wall`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::geometry::dc_contact_sphere_wall(i, wall, out) }
         }
     };
@@ -52,7 +60,11 @@ macro_rules! entry_points_geometry {
             j: *const demcontact::geometry::Particle<Self>,
             out: *mut demcontact::geometry::Contact<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_contact_sphere_sphere_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::geometry::contact_sphere_sphere`): "Non-NULL pointers must
+            // be valid and aligned." The caller of `CPrecision::dc_contact_sphere_sphere`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::geometry::dc_contact_sphere_sphere_f32(i, j, out) }
         }
         #[inline]
@@ -61,7 +73,11 @@ macro_rules! entry_points_geometry {
             wall: *const demcontact::geometry::Wall<Self>,
             out: *mut demcontact::geometry::Contact<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_contact_sphere_wall_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::geometry::contact_sphere_wall`): "Non-NULL pointers must
+            // be valid and aligned." The caller of `CPrecision::dc_contact_sphere_wall`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::geometry::dc_contact_sphere_wall_f32(i, wall, out) }
         }
     };

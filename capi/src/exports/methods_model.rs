@@ -63,12 +63,20 @@ macro_rules! entry_points_model {
             out: *mut Self::Model,
             bad_field: *mut u32,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_prepare` requires its `# Safety` condition, which is also that
+            // of this method's declaration in `CPrecision` (capi-gen copies both from the body
+            // `crate::model::model_prepare`): "Non-NULL pointers valid and aligned." The
+            // caller of `CPrecision::dc_model_prepare` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe { crate::exports::model::dc_model_prepare(spec, out, bad_field) }
         }
         #[inline]
         unsafe fn dc_model_range(model: *const Self::Model, out: *mut Self) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_range` requires its `# Safety` condition, which is also that
+            // of this method's declaration in `CPrecision` (capi-gen copies both from the body
+            // `crate::model::model_range`): "Non-NULL pointers valid and aligned." The caller
+            // of `CPrecision::dc_model_range` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe { crate::exports::model::dc_model_range(model, out) }
         }
         #[inline]
@@ -79,7 +87,11 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::model::model_evaluate`): "Non-NULL pointers valid and aligned." The
+            // caller of `CPrecision::dc_model_evaluate` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe { crate::exports::model::dc_model_evaluate(model, contact, dt, history, out) }
         }
         #[inline]
@@ -91,7 +103,11 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_pair` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::model::model_evaluate_pair`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_model_evaluate_pair` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::model::dc_model_evaluate_pair(model, i, j, dt, history, out) }
         }
         #[inline]
@@ -103,7 +119,11 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_wall` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::model::model_evaluate_wall`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_model_evaluate_wall` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::model::dc_model_evaluate_wall(model, i, wall, dt, history, out)
             }
@@ -116,12 +136,20 @@ macro_rules! entry_points_model {
             out: *mut Self::Model,
             bad_field: *mut u32,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_prepare_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::model::model_prepare`): "Non-NULL pointers valid and aligned." The
+            // caller of `CPrecision::dc_model_prepare` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe { crate::exports::model::dc_model_prepare_f32(spec, out, bad_field) }
         }
         #[inline]
         unsafe fn dc_model_range(model: *const Self::Model, out: *mut Self) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_range_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::model::model_range`): "Non-NULL pointers valid and aligned." The
+            // caller of `CPrecision::dc_model_range` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe { crate::exports::model::dc_model_range_f32(model, out) }
         }
         #[inline]
@@ -132,7 +160,11 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::model::model_evaluate`): "Non-NULL pointers valid and aligned." The
+            // caller of `CPrecision::dc_model_evaluate` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::model::dc_model_evaluate_f32(model, contact, dt, history, out)
             }
@@ -146,7 +178,11 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_pair_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::model::model_evaluate_pair`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_model_evaluate_pair` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::model::dc_model_evaluate_pair_f32(model, i, j, dt, history, out)
             }
@@ -160,7 +196,11 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_model_evaluate_wall_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::model::model_evaluate_wall`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_model_evaluate_wall` guarantees it for
+            // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::model::dc_model_evaluate_wall_f32(model, i, wall, dt, history, out)
             }

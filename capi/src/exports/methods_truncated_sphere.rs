@@ -77,7 +77,11 @@ macro_rules! entry_points_truncated_sphere {
             spec: *const Self::TsSpec,
             out: *mut Self::TsParams,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_prepare` requires its `# Safety` condition, which is also that of
+            // this method's declaration in `CPrecision` (capi-gen copies both from the body
+            // `crate::truncated_sphere::ts_prepare`): "Non-NULL pointers valid and aligned."
+            // The caller of `CPrecision::dc_ts_prepare` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe { crate::exports::truncated_sphere::dc_ts_prepare(spec, out) }
         }
         #[inline]
@@ -85,12 +89,20 @@ macro_rules! entry_points_truncated_sphere {
             params: *const Self::TsParams,
             out: *mut Self::TsDerived,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_derived_values` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::truncated_sphere::ts_derived_values`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_ts_derived_values` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::truncated_sphere::dc_ts_derived_values(params, out) }
         }
         #[inline]
         unsafe fn dc_ts_state_reset(state: *mut Self::TsState) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_state_reset` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::truncated_sphere::ts_state_reset`): "`state` NULL or valid and
+            // aligned." The caller of `CPrecision::dc_ts_state_reset` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::truncated_sphere::dc_ts_state_reset(state) }
         }
         #[allow(clippy::too_many_arguments)]
@@ -111,7 +123,12 @@ macro_rules! entry_points_truncated_sphere {
             areas_len: usize,
             out: *mut Self::TsOutput,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_particle_pass` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::truncated_sphere::ts_particle_pass`): "Non-NULL pointers valid and
+            // aligned for their stated lengths." The caller of
+            // `CPrecision::dc_ts_particle_pass` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::truncated_sphere::dc_ts_particle_pass(
                     params,
@@ -138,7 +155,11 @@ macro_rules! entry_points_truncated_sphere {
             rule: u32,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_pair_force` requires its `# Safety` condition, which is also that
+            // of this method's declaration in `CPrecision` (capi-gen copies both from the body
+            // `crate::truncated_sphere::ts_pair_force`): "`out` NULL or valid." The caller of
+            // `CPrecision::dc_ts_pair_force` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::truncated_sphere::dc_ts_pair_force(
                     estimate_p, estimate_q, rule, out,
@@ -154,7 +175,11 @@ macro_rules! entry_points_truncated_sphere {
             r_p: *mut Self,
             r_q: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_contact_distances` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::truncated_sphere::ts_contact_distances`): "Non-NULL
+            // pointers valid." The caller of `CPrecision::dc_ts_contact_distances` guarantees
+            // it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::truncated_sphere::dc_ts_contact_distances(
                     d, radius_p, radius_q, plane, r_p, r_q,
@@ -168,7 +193,11 @@ macro_rules! entry_points_truncated_sphere {
             spec: *const Self::TsSpec,
             out: *mut Self::TsParams,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_prepare_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::truncated_sphere::ts_prepare`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_ts_prepare` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::truncated_sphere::dc_ts_prepare_f32(spec, out) }
         }
         #[inline]
@@ -176,12 +205,20 @@ macro_rules! entry_points_truncated_sphere {
             params: *const Self::TsParams,
             out: *mut Self::TsDerived,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_derived_values_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::truncated_sphere::ts_derived_values`): "Non-NULL pointers
+            // valid and aligned." The caller of `CPrecision::dc_ts_derived_values` guarantees
+            // it for the arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::truncated_sphere::dc_ts_derived_values_f32(params, out) }
         }
         #[inline]
         unsafe fn dc_ts_state_reset(state: *mut Self::TsState) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_state_reset_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::truncated_sphere::ts_state_reset`): "`state` NULL or valid and
+            // aligned." The caller of `CPrecision::dc_ts_state_reset` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
             unsafe { crate::exports::truncated_sphere::dc_ts_state_reset_f32(state) }
         }
         #[allow(clippy::too_many_arguments)]
@@ -202,7 +239,12 @@ macro_rules! entry_points_truncated_sphere {
             areas_len: usize,
             out: *mut Self::TsOutput,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_particle_pass_f32` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::truncated_sphere::ts_particle_pass`): "Non-NULL pointers
+            // valid and aligned for their stated lengths." The caller of
+            // `CPrecision::dc_ts_particle_pass` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::truncated_sphere::dc_ts_particle_pass_f32(
                     params,
@@ -229,7 +271,11 @@ macro_rules! entry_points_truncated_sphere {
             rule: u32,
             out: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_pair_force_f32` requires its `# Safety` condition, which is also
+            // that of this method's declaration in `CPrecision` (capi-gen copies both from the
+            // body `crate::truncated_sphere::ts_pair_force`): "`out` NULL or valid." The
+            // caller of `CPrecision::dc_ts_pair_force` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::truncated_sphere::dc_ts_pair_force_f32(
                     estimate_p, estimate_q, rule, out,
@@ -245,7 +291,11 @@ macro_rules! entry_points_truncated_sphere {
             r_p: *mut Self,
             r_q: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_ts_contact_distances_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::truncated_sphere::ts_contact_distances`): "Non-NULL
+            // pointers valid." The caller of `CPrecision::dc_ts_contact_distances` guarantees
+            // it for the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::truncated_sphere::dc_ts_contact_distances_f32(
                     d, radius_p, radius_q, plane, r_p, r_q,

@@ -104,7 +104,12 @@ macro_rules! entry_points_voronoi {
             wall_faces: *mut Self::VoronoiFace,
             n_wall_faces: usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voronoi_cell_compute` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::voronoi::voronoi_cell_compute`): "Non-NULL pointers valid
+            // for their lengths and aligned." The caller of
+            // `CPrecision::dc_voronoi_cell_compute` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::voronoi::dc_voronoi_cell_compute(
                     workspace,
@@ -151,7 +156,12 @@ macro_rules! entry_points_voronoi {
             capacity: usize,
             n_faces: *mut usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voronoi_cell_compute_list` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::voronoi::voronoi_cell_compute_list`): "Non-NULL pointers
+            // valid for their lengths and aligned." The caller of
+            // `CPrecision::dc_voronoi_cell_compute_list` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::voronoi::dc_voronoi_cell_compute_list(
                     workspace,
@@ -194,7 +204,12 @@ macro_rules! entry_points_voronoi {
             volume: *mut Self,
             error: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voronoi_volume_linear` requires its `# Safety` condition, which is
+            // also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::voronoi::voronoi_volume_linear`): "Non-NULL pointers valid
+            // for their lengths and aligned." The caller of
+            // `CPrecision::dc_voronoi_volume_linear` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::voronoi::dc_voronoi_volume_linear(
                     cell,
@@ -240,7 +255,12 @@ macro_rules! entry_points_voronoi {
             wall_faces: *mut Self::VoronoiFace,
             n_wall_faces: usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voronoi_cell_compute_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::voronoi::voronoi_cell_compute`): "Non-NULL pointers valid
+            // for their lengths and aligned." The caller of
+            // `CPrecision::dc_voronoi_cell_compute` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::voronoi::dc_voronoi_cell_compute_f32(
                     workspace,
@@ -287,7 +307,12 @@ macro_rules! entry_points_voronoi {
             capacity: usize,
             n_faces: *mut usize,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voronoi_cell_compute_list_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::voronoi::voronoi_cell_compute_list`): "Non-NULL
+            // pointers valid for their lengths and aligned." The caller of
+            // `CPrecision::dc_voronoi_cell_compute_list` guarantees it for the arguments, and
+            // each argument is passed on unchanged.
             unsafe {
                 crate::exports::voronoi::dc_voronoi_cell_compute_list_f32(
                     workspace,
@@ -330,7 +355,12 @@ macro_rules! entry_points_voronoi {
             volume: *mut Self,
             error: *mut Self,
         ) -> crate::Status {
-            // SAFETY: the # Safety section of this method is the export's.
+            // SAFETY: `dc_voronoi_volume_linear_f32` requires its `# Safety` condition, which
+            // is also that of this method's declaration in `CPrecision` (capi-gen copies both
+            // from the body `crate::voronoi::voronoi_volume_linear`): "Non-NULL pointers valid
+            // for their lengths and aligned." The caller of
+            // `CPrecision::dc_voronoi_volume_linear` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
             unsafe {
                 crate::exports::voronoi::dc_voronoi_volume_linear_f32(
                     cell,

@@ -35,7 +35,11 @@ pub unsafe extern "C" fn dc_model_prepare(
     out: *mut ModelF64,
     bad_field: *mut u32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_prepare` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_prepare` above:
+    // "Non-NULL pointers valid and aligned." The C caller of `dc_model_prepare`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::model::model_prepare::<f64>(spec, out, bad_field) }
 }
 
@@ -49,7 +53,11 @@ pub unsafe extern "C" fn dc_model_prepare_f32(
     out: *mut ModelF32,
     bad_field: *mut u32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_prepare` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_prepare_f32` above:
+    // "Non-NULL pointers valid and aligned." The C caller of `dc_model_prepare_f32`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::model::model_prepare::<f32>(spec, out, bad_field) }
 }
 
@@ -63,7 +71,10 @@ pub unsafe extern "C" fn dc_model_prepare_f32(
 /// Non-NULL pointers valid and aligned.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_model_range(model: *const ModelF64, out: *mut f64) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_range` requires its `# Safety` condition,
+    // which capi-gen copied into the docs of `dc_model_range` above: "Non-NULL
+    // pointers valid and aligned." The C caller of `dc_model_range` guarantees it for
+    // the arguments, and each argument is passed to the body unchanged.
     unsafe { crate::model::model_range::<f64>(model, out) }
 }
 
@@ -73,7 +84,10 @@ pub unsafe extern "C" fn dc_model_range(model: *const ModelF64, out: *mut f64) -
 /// Non-NULL pointers valid and aligned.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_model_range_f32(model: *const ModelF32, out: *mut f32) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_range` requires its `# Safety` condition,
+    // which capi-gen copied into the docs of `dc_model_range_f32` above: "Non-NULL
+    // pointers valid and aligned." The C caller of `dc_model_range_f32` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
     unsafe { crate::model::model_range::<f32>(model, out) }
 }
 
@@ -111,7 +125,11 @@ pub unsafe extern "C" fn dc_model_evaluate(
     history: *mut ContactHistory<f64>,
     out: *mut ContactForces<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_evaluate` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate` above:
+    // "Non-NULL pointers valid and aligned." The C caller of `dc_model_evaluate`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::model::model_evaluate::<f64>(model, contact, dt, history, out) }
 }
 
@@ -127,7 +145,11 @@ pub unsafe extern "C" fn dc_model_evaluate_f32(
     history: *mut ContactHistory<f32>,
     out: *mut ContactForces<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_evaluate` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_f32` above:
+    // "Non-NULL pointers valid and aligned." The C caller of `dc_model_evaluate_f32`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::model::model_evaluate::<f32>(model, contact, dt, history, out) }
 }
 
@@ -149,7 +171,11 @@ pub unsafe extern "C" fn dc_model_evaluate_pair(
     history: *mut ContactHistory<f64>,
     out: *mut ContactForces<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_evaluate_pair` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_pair`
+    // above: "Non-NULL pointers valid and aligned." The C caller of
+    // `dc_model_evaluate_pair` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe { crate::model::model_evaluate_pair::<f64>(model, i, j, dt, history, out) }
 }
 
@@ -166,7 +192,11 @@ pub unsafe extern "C" fn dc_model_evaluate_pair_f32(
     history: *mut ContactHistory<f32>,
     out: *mut ContactForces<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_evaluate_pair` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_pair_f32`
+    // above: "Non-NULL pointers valid and aligned." The C caller of
+    // `dc_model_evaluate_pair_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe { crate::model::model_evaluate_pair::<f32>(model, i, j, dt, history, out) }
 }
 
@@ -190,7 +220,11 @@ pub unsafe extern "C" fn dc_model_evaluate_wall(
     history: *mut ContactHistory<f64>,
     out: *mut ContactForces<f64>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_evaluate_wall` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_wall`
+    // above: "Non-NULL pointers valid and aligned." The C caller of
+    // `dc_model_evaluate_wall` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe { crate::model::model_evaluate_wall::<f64>(model, i, wall, dt, history, out) }
 }
 
@@ -207,6 +241,10 @@ pub unsafe extern "C" fn dc_model_evaluate_wall_f32(
     history: *mut ContactHistory<f32>,
     out: *mut ContactForces<f32>,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::model::model_evaluate_wall` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_model_evaluate_wall_f32`
+    // above: "Non-NULL pointers valid and aligned." The C caller of
+    // `dc_model_evaluate_wall_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe { crate::model::model_evaluate_wall::<f32>(model, i, wall, dt, history, out) }
 }

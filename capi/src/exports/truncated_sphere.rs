@@ -28,7 +28,11 @@ use crate::Status;
 /// Non-NULL pointers valid and aligned.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_ts_prepare(spec: *const dc_ts_spec, out: *mut dc_ts_params) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_prepare` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_ts_prepare` above:
+    // "Non-NULL pointers valid and aligned." The C caller of `dc_ts_prepare`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::truncated_sphere::ts_prepare::<f64>(spec, out) }
 }
 
@@ -42,7 +46,11 @@ pub unsafe extern "C" fn dc_ts_prepare_f32(
     spec: *const dc_ts_spec_f32,
     out: *mut dc_ts_params_f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_prepare` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_ts_prepare_f32` above:
+    // "Non-NULL pointers valid and aligned." The C caller of `dc_ts_prepare_f32`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::truncated_sphere::ts_prepare::<f32>(spec, out) }
 }
 
@@ -58,7 +66,11 @@ pub unsafe extern "C" fn dc_ts_derived_values(
     params: *const dc_ts_params,
     out: *mut dc_ts_derived,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_derived_values` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_derived_values` above: "Non-NULL pointers valid and aligned." The C
+    // caller of `dc_ts_derived_values` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe { crate::truncated_sphere::ts_derived_values::<f64>(params, out) }
 }
 
@@ -71,7 +83,11 @@ pub unsafe extern "C" fn dc_ts_derived_values_f32(
     params: *const dc_ts_params_f32,
     out: *mut dc_ts_derived_f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_derived_values` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_derived_values_f32` above: "Non-NULL pointers valid and aligned." The C
+    // caller of `dc_ts_derived_values_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe { crate::truncated_sphere::ts_derived_values::<f32>(params, out) }
 }
 
@@ -84,7 +100,11 @@ pub unsafe extern "C" fn dc_ts_derived_values_f32(
 /// `state` NULL or valid and aligned.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_ts_state_reset(state: *mut dc_ts_state) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_state_reset` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of `dc_ts_state_reset`
+    // above: "`state` NULL or valid and aligned." The C caller of `dc_ts_state_reset`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe { crate::truncated_sphere::ts_state_reset::<f64>(state) }
 }
 
@@ -94,7 +114,11 @@ pub unsafe extern "C" fn dc_ts_state_reset(state: *mut dc_ts_state) -> Status {
 /// `state` NULL or valid and aligned.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dc_ts_state_reset_f32(state: *mut dc_ts_state_f32) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_state_reset` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_state_reset_f32` above: "`state` NULL or valid and aligned." The C caller
+    // of `dc_ts_state_reset_f32` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe { crate::truncated_sphere::ts_state_reset::<f32>(state) }
 }
 
@@ -151,7 +175,11 @@ pub unsafe extern "C" fn dc_ts_particle_pass(
     areas_len: usize,
     out: *mut dc_ts_output,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_particle_pass` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_particle_pass` above: "Non-NULL pointers valid and aligned for their
+    // stated lengths." The C caller of `dc_ts_particle_pass` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::truncated_sphere::ts_particle_pass::<f64>(
             params,
@@ -193,7 +221,11 @@ pub unsafe extern "C" fn dc_ts_particle_pass_f32(
     areas_len: usize,
     out: *mut dc_ts_output_f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_particle_pass` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_particle_pass_f32` above: "Non-NULL pointers valid and aligned for their
+    // stated lengths." The C caller of `dc_ts_particle_pass_f32` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::truncated_sphere::ts_particle_pass::<f32>(
             params,
@@ -235,7 +267,10 @@ pub unsafe extern "C" fn dc_ts_pair_force(
     rule: u32,
     out: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_pair_force` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of `dc_ts_pair_force`
+    // above: "`out` NULL or valid." The C caller of `dc_ts_pair_force` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
     unsafe { crate::truncated_sphere::ts_pair_force::<f64>(estimate_p, estimate_q, rule, out) }
 }
 
@@ -250,7 +285,11 @@ pub unsafe extern "C" fn dc_ts_pair_force_f32(
     rule: u32,
     out: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_pair_force` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_pair_force_f32` above: "`out` NULL or valid." The C caller of
+    // `dc_ts_pair_force_f32` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe { crate::truncated_sphere::ts_pair_force::<f32>(estimate_p, estimate_q, rule, out) }
 }
 
@@ -279,7 +318,11 @@ pub unsafe extern "C" fn dc_ts_contact_distances(
     r_p: *mut f64,
     r_q: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_contact_distances` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_contact_distances` above: "Non-NULL pointers valid." The C caller of
+    // `dc_ts_contact_distances` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::truncated_sphere::ts_contact_distances::<f64>(d, radius_p, radius_q, plane, r_p, r_q)
     }
@@ -298,7 +341,11 @@ pub unsafe extern "C" fn dc_ts_contact_distances_f32(
     r_p: *mut f32,
     r_q: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::truncated_sphere::ts_contact_distances` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_ts_contact_distances_f32` above: "Non-NULL pointers valid." The C caller of
+    // `dc_ts_contact_distances_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe {
         crate::truncated_sphere::ts_contact_distances::<f32>(d, radius_p, radius_q, plane, r_p, r_q)
     }

@@ -83,7 +83,11 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute(
     wall_faces: *mut dc_voronoi_face,
     n_wall_faces: usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::voronoi::voronoi_cell_compute` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_voronoi_cell_compute`
+    // above: "Non-NULL pointers valid for their lengths and aligned." The C caller of
+    // `dc_voronoi_cell_compute` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::voronoi::voronoi_cell_compute::<f64>(
             workspace,
@@ -136,7 +140,11 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_f32(
     wall_faces: *mut dc_voronoi_face_f32,
     n_wall_faces: usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::voronoi::voronoi_cell_compute` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_voronoi_cell_compute_f32`
+    // above: "Non-NULL pointers valid for their lengths and aligned." The C caller of
+    // `dc_voronoi_cell_compute_f32` guarantees it for the arguments, and each argument
+    // is passed to the body unchanged.
     unsafe {
         crate::voronoi::voronoi_cell_compute::<f32>(
             workspace,
@@ -204,7 +212,11 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_list(
     capacity: usize,
     n_faces: *mut usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::voronoi::voronoi_cell_compute_list` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voronoi_cell_compute_list` above: "Non-NULL pointers valid for their lengths
+    // and aligned." The C caller of `dc_voronoi_cell_compute_list` guarantees it for
+    // the arguments, and each argument is passed to the body unchanged.
     unsafe {
         crate::voronoi::voronoi_cell_compute_list::<f64>(
             workspace,
@@ -255,7 +267,12 @@ pub unsafe extern "C" fn dc_voronoi_cell_compute_list_f32(
     capacity: usize,
     n_faces: *mut usize,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::voronoi::voronoi_cell_compute_list` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_voronoi_cell_compute_list_f32` above: "Non-NULL pointers valid for their
+    // lengths and aligned." The C caller of `dc_voronoi_cell_compute_list_f32`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
     unsafe {
         crate::voronoi::voronoi_cell_compute_list::<f32>(
             workspace,
@@ -323,7 +340,11 @@ pub unsafe extern "C" fn dc_voronoi_volume_linear(
     volume: *mut f64,
     error: *mut f64,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::voronoi::voronoi_volume_linear` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_voronoi_volume_linear`
+    // above: "Non-NULL pointers valid for their lengths and aligned." The C caller of
+    // `dc_voronoi_volume_linear` guarantees it for the arguments, and each argument is
+    // passed to the body unchanged.
     unsafe {
         crate::voronoi::voronoi_volume_linear::<f64>(
             cell,
@@ -367,7 +388,11 @@ pub unsafe extern "C" fn dc_voronoi_volume_linear_f32(
     volume: *mut f32,
     error: *mut f32,
 ) -> Status {
-    // SAFETY: the # Safety section of this function is the body's, so the caller gives the body the guarantees it needs.
+    // SAFETY: the body `crate::voronoi::voronoi_volume_linear` requires its `# Safety`
+    // condition, which capi-gen copied into the docs of `dc_voronoi_volume_linear_f32`
+    // above: "Non-NULL pointers valid for their lengths and aligned." The C caller of
+    // `dc_voronoi_volume_linear_f32` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
     unsafe {
         crate::voronoi::voronoi_volume_linear::<f32>(
             cell,
