@@ -480,8 +480,9 @@ impl<T: CPrecision> CellInputs<T> {
         // (`count::<_>`); a non-NULL pointer is valid and aligned for its
         // length by this function's `# Safety` condition (the `# Safety`
         // sections of `dc_voronoi_cell_compute` and
-        // `dc_voronoi_cell_compute_list`). The C caller does not write these
-        // input arrays during the call.
+        // `dc_voronoi_cell_compute_list`). Nothing writes these inputs while
+        // the slices live: docs/C_API.md forbids output buffers (and the
+        // workspace) to overlap an input, and this call writes only those.
         let (positions, radii, ids, walls) = unsafe {
             (
                 slice(self.positions, self.n_positions),
@@ -711,7 +712,8 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
         // `# Safety` condition `p` is valid and aligned for `n` reads; the
         // callers (`CellInputs::compute`, `volume_linear`) checked with
         // `count::<T>` that `n * size_of::<T>()` is at most `isize::MAX`,
-        // and the C caller does not write the array during the call.
+        // and nothing writes the array while the slice lives (docs/C_API.md:
+        // no output buffer overlaps an input, and only outputs are written).
         unsafe { core::slice::from_raw_parts(p, n) }
     }
 }
