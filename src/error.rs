@@ -66,6 +66,53 @@ impl fmt::Display for Error {
 #[cfg(feature = "std")]
 impl core::error::Error for Error {}
 
+/// A refused law parameter: why it was refused and which parameter it is.
+///
+/// Returned by the law constructors (`Hertz::new`, `Mindlin::new`, ...),
+/// which are the one place where each parameter's domain is checked; a
+/// caller that only needs the reason converts it into an [`Error`] (`?`
+/// does so through `From`), and the C API maps the parameter to its field
+/// code. `parameter` is the name of the constructor's argument (for an
+/// argument that bundles several numbers, the name given in the
+/// constructor's docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ParamError {
+    /// Why the parameter was refused.
+    pub error: Error,
+    /// The constructor argument that was refused, e.g. `"effective_modulus"`.
+    pub parameter: &'static str,
+}
+
+impl ParamError {
+    /// The error `error` on the parameter `parameter`.
+    #[must_use]
+    pub const fn new(error: Error, parameter: &'static str) -> Self {
+        Self { error, parameter }
+    }
+}
+
+impl From<ParamError> for Error {
+    #[inline]
+    fn from(e: ParamError) -> Self {
+        e.error
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.parameter, self.error.description())
+    }
+}
+
+#[cfg(feature = "std")]
+impl core::error::Error for ParamError {}
+
+/// Names the parameter `parameter` in the error of a check.
+#[inline]
+pub(crate) fn param<T>(r: Result<T, Error>, parameter: &'static str) -> Result<T, ParamError> {
+    r.map_err(|error| ParamError { error, parameter })
+}
+
 /// Checks that `x` is finite and `x > 0`.
 #[inline]
 pub(crate) fn positive<T: crate::Real>(x: T) -> Result<T, Error> {

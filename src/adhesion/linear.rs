@@ -21,7 +21,7 @@
 //! given instead of `k_c` ([`LinearAdhesion::with_cutoff`]).
 
 use crate::contact::AdhesionLaw;
-use crate::error::{non_negative, positive, Error};
+use crate::error::{non_negative, param, positive, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 
@@ -44,13 +44,14 @@ impl<T: Real> LinearAdhesion<T> {
     ///
     /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` otherwise out of
     /// domain, and for finite inputs whose cut-off `f_0 / k_c` overflows
-    /// (a tiny `k_c`: the law would reach infinitely far).
-    pub fn new(max_force: T, stiffness: T) -> Result<Self, Error> {
-        let f0 = non_negative(max_force)?;
-        let k = positive(stiffness)?;
+    /// (a tiny `k_c`: the law would reach infinitely far). The error names
+    /// the parameter: `"max_force"`, `"stiffness"` (also for the overflow).
+    pub fn new(max_force: T, stiffness: T) -> Result<Self, ParamError> {
+        let f0 = param(non_negative(max_force), "max_force")?;
+        let k = param(positive(stiffness), "stiffness")?;
         let cutoff = f0 / k;
         if !cutoff.is_finite() {
-            return Err(Error::OutOfDomain);
+            return Err(ParamError::new(Error::OutOfDomain, "stiffness"));
         }
         Ok(Self {
             max_force: f0,
@@ -60,35 +61,49 @@ impl<T: Real> LinearAdhesion<T> {
     }
 
     /// Prepares the law from `f_0` (N, > 0) and the cut-off separation
-    /// `s_c` (m, > 0): `k_c = f_0 / s_c`. Errors as [`LinearAdhesion::new`].
-    pub fn with_cutoff(max_force: T, cutoff: T) -> Result<Self, Error> {
-        let f0 = positive(max_force)?;
-        let s = positive(cutoff)?;
+    /// `s_c` (m, > 0): `k_c = f_0 / s_c`. Errors as [`LinearAdhesion::new`],
+    /// named `"max_force"` or `"cutoff"` (also for a slope that overflows or
+    /// underflows to zero).
+    pub fn with_cutoff(max_force: T, cutoff: T) -> Result<Self, ParamError> {
+        let f0 = param(positive(max_force), "max_force")?;
+        let s = param(positive(cutoff), "cutoff")?;
         // A slope that overflows (or underflows to 0) is out of domain.
-        let law = Self::new(f0, crate::error::positive_result(f0 / s)?)?;
+        let slope = param(crate::error::positive_result(f0 / s), "cutoff")?;
+        let law = Self::new(f0, slope).map_err(|e| ParamError::new(e.error, "cutoff"))?;
         Ok(Self { cutoff: s, ..law })
     }
 
-    /// Prepares the law from the granular Bond number `Bo` (>= 0), the mass
-    /// `m` (kg, > 0) of the particle it refers to, the gravitational
-    /// acceleration `g` (m/s^2, > 0) and `k_c` (N/m, > 0):
-    /// `f_0 = Bo m g`. For unequal particles the caller chooses the
-    /// reference mass (the law's `f_0` is the same for every pair).
-    /// Errors as [`LinearAdhesion::new`].
+    /// The attraction in contact `f_0 = Bo m g` (N) from the granular Bond
+    /// number `Bo` (>= 0), the mass `m` (kg, > 0) of the particle it refers
+    /// to and the gravitational acceleration `g` (m/s^2, > 0); the Bond
+    /// number `Bo = F_c,max / (m g)` of Persson2013 sec. 3.2.1
+    /// (docs/REFERENCES.md CO). For unequal particles the caller chooses the reference mass (the law's
+    /// `f_0` is the same for every pair).
+    ///
+    /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` out of domain or
+    /// for a product that overflows; named `"bond_number"` (also for the
+    /// overflow), `"mass"`, `"gravity"`.
+    pub fn bond_force(bond_number: T, mass: T, gravity: T) -> Result<T, ParamError> {
+        let bo = param(non_negative(bond_number), "bond_number")?;
+        let m = param(positive(mass), "mass")?;
+        let g = param(positive(gravity), "gravity")?;
+        let f0 = bo * m * g;
+        if !f0.is_finite() {
+            return Err(ParamError::new(Error::OutOfDomain, "bond_number"));
+        }
+        Ok(f0)
+    }
+
+    /// Prepares the law from the granular Bond number (see
+    /// [`LinearAdhesion::bond_force`]) and `k_c` (N/m, > 0). Errors as
+    /// [`LinearAdhesion::bond_force`] and [`LinearAdhesion::new`].
     pub fn from_bond_number(
         bond_number: T,
         mass: T,
         gravity: T,
         stiffness: T,
-    ) -> Result<Self, Error> {
-        let bo = non_negative(bond_number)?;
-        let m = positive(mass)?;
-        let g = positive(gravity)?;
-        let f0 = bo * m * g;
-        if !f0.is_finite() {
-            return Err(Error::OutOfDomain);
-        }
-        Self::new(f0, stiffness)
+    ) -> Result<Self, ParamError> {
+        Self::new(Self::bond_force(bond_number, mass, gravity)?, stiffness)
     }
 
     /// Attraction magnitude (N, >= 0) at overlap `delta` (m; negative is a
@@ -140,35 +155,38 @@ mod tests {
         // Domain.
         assert_eq!(
             LinearAdhesion::new(T::ONE, T::ZERO),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "stiffness"))
         );
         assert_eq!(
             LinearAdhesion::new(T::c(-1.0), T::ONE),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "max_force"))
         );
         assert_eq!(
             LinearAdhesion::from_bond_number(T::ONE, T::ZERO, T::ONE, T::ONE),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "mass"))
         );
         assert_eq!(
             LinearAdhesion::with_cutoff(T::ONE, T::c(f64::NAN)),
-            Err(Error::NonFinite)
+            Err(ParamError::new(Error::NonFinite, "cutoff"))
         );
         // Finite inputs whose cut-off, slope or f_0 overflows: out of
         // domain, not NonFinite (they are finite).
         assert_eq!(
             LinearAdhesion::new(T::MAX, T::c(1e-3)),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "stiffness"))
         );
         let tiny = T::c(f64::from_bits(1)).max(T::MIN_POSITIVE * T::EPSILON);
-        assert_eq!(LinearAdhesion::new(T::ONE, tiny), Err(Error::OutOfDomain));
+        assert_eq!(
+            LinearAdhesion::new(T::ONE, tiny),
+            Err(ParamError::new(Error::OutOfDomain, "stiffness"))
+        );
         assert_eq!(
             LinearAdhesion::with_cutoff(T::MAX, tiny),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "cutoff"))
         );
         assert_eq!(
             LinearAdhesion::from_bond_number(T::MAX, T::MAX, T::ONE, T::ONE),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "bond_number"))
         );
     }
 

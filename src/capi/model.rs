@@ -218,8 +218,8 @@ const _: () = {
 pub(crate) type FieldError = (Error, u32);
 
 /// Attaches the field code `code` to an error.
-pub(crate) fn field<T>(r: Result<T, Error>, code: u32) -> Result<T, FieldError> {
-    r.map_err(|e| (e, code))
+pub(crate) fn field<T, E: Into<Error>>(r: Result<T, E>, code: u32) -> Result<T, FieldError> {
+    r.map_err(|e| (e.into(), code))
 }
 
 /// Validates a spec and prepares the laws it chooses.

@@ -34,7 +34,7 @@
 //! polynomial was fitted to the unclamped law.
 
 use crate::contact::NormalLaw;
-use crate::error::{non_negative, positive, Error};
+use crate::error::{non_negative, param, positive, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 
@@ -108,23 +108,29 @@ impl<T: Real> Hertz<T> {
     ///
     /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for `E* <= 0`, a
     /// negative damping parameter, or finite parameters whose precomputed
-    /// factors (`(4/3) E*`, the damping factor) overflow `T`.
-    pub fn new(effective_modulus: T, damping: HertzDamping<T>, clamp: bool) -> Result<Self, Error> {
-        let e = positive(effective_modulus)?;
+    /// factors (`(4/3) E*`, the damping factor) overflow `T`. The error
+    /// names the parameter: `"effective_modulus"` (also for an overflow of
+    /// either factor), `"damping"` (the number inside `damping`).
+    pub fn new(
+        effective_modulus: T,
+        damping: HertzDamping<T>,
+        clamp: bool,
+    ) -> Result<Self, ParamError> {
+        let e = param(positive(effective_modulus), "effective_modulus")?;
         let (parameter, factor) = match damping {
             HertzDamping::None => (T::ZERO, T::ZERO),
             HertzDamping::CriticalFraction(zeta) => {
-                let zeta = non_negative(zeta)?;
+                let zeta = param(non_negative(zeta), "damping")?;
                 (zeta, T::TWO * zeta * (T::TWO * e).sqrt())
             }
             HertzDamping::Tsuji(alpha) => {
-                let alpha = non_negative(alpha)?;
+                let alpha = param(non_negative(alpha), "damping")?;
                 (alpha, alpha * (T::c(4.0 / 3.0) * e).sqrt())
             }
         };
         let stiffness_factor = T::c(4.0 / 3.0) * e;
         if !stiffness_factor.is_finite() || !factor.is_finite() {
-            return Err(Error::OutOfDomain);
+            return Err(ParamError::new(Error::OutOfDomain, "effective_modulus"));
         }
         Ok(Self {
             effective_modulus: e,
@@ -580,11 +586,11 @@ mod tests {
         // Domain.
         assert_eq!(
             Hertz::new(T::ZERO, HertzDamping::None, false),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "effective_modulus"))
         );
         assert_eq!(
             Hertz::new(T::ONE, HertzDamping::Tsuji(T::c(-0.1)), false),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "damping"))
         );
         assert_eq!(
             Hertz::new(
@@ -592,7 +598,7 @@ mod tests {
                 HertzDamping::CriticalFraction(T::c(f64::NAN)),
                 false
             ),
-            Err(Error::NonFinite)
+            Err(ParamError::new(Error::NonFinite, "damping"))
         );
         assert_eq!(
             law.max_overlap(T::ZERO, T::ONE, T::ONE),

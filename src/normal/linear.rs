@@ -13,7 +13,7 @@
 
 use crate::contact::NormalLaw;
 use crate::damping::critical_damping;
-use crate::error::{in_half_open, non_negative, Error};
+use crate::error::{in_half_open, non_negative, param, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 
@@ -41,10 +41,14 @@ impl<T: Real> LinearSpringDashpot<T> {
     /// damping fraction `zeta` (in [0, 1)) and the clamp choice.
     ///
     /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` for a negative
-    /// stiffness or `zeta` outside [0, 1).
-    pub fn new(stiffness: T, damping_fraction: T, clamp: bool) -> Result<Self, Error> {
-        let k = non_negative(stiffness)?;
-        let zeta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
+    /// stiffness or `zeta` outside [0, 1); the error names the parameter
+    /// (`"stiffness"`, `"damping_fraction"`).
+    pub fn new(stiffness: T, damping_fraction: T, clamp: bool) -> Result<Self, ParamError> {
+        let k = param(non_negative(stiffness), "stiffness")?;
+        let zeta = param(
+            in_half_open(damping_fraction, T::ZERO, T::ONE),
+            "damping_fraction",
+        )?;
         Ok(Self {
             stiffness: k,
             damping_fraction: zeta,
@@ -98,6 +102,7 @@ impl<T: Real> NormalLaw<T> for LinearSpringDashpot<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Error;
 
     fn checks<T: Real>(tol: f64) {
         let law = LinearSpringDashpot::new(T::c(1e4), T::c(0.1), false).unwrap();
@@ -118,15 +123,15 @@ mod tests {
         assert_eq!(clamped.force(T::c(1e-7), T::c(-1.0), m), T::ZERO);
         assert_eq!(
             LinearSpringDashpot::new(T::c(-1.0), T::ZERO, false),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "stiffness"))
         );
         assert_eq!(
             LinearSpringDashpot::new(T::ONE, T::ONE, false),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "damping_fraction"))
         );
         assert_eq!(
             LinearSpringDashpot::new(T::ONE, T::c(f64::NAN), false),
-            Err(Error::NonFinite)
+            Err(ParamError::new(Error::NonFinite, "damping_fraction"))
         );
     }
 

@@ -44,7 +44,7 @@
 //! [`ThorntonNing::restitution`].
 
 use crate::contact::NormalLaw;
-use crate::error::{positive, Error};
+use crate::error::{param, positive, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 
@@ -84,11 +84,11 @@ impl<T: Real> ThorntonNing<T> {
         effective_modulus: T,
         yield_pressure: T,
         max_plastic_overlap: Option<T>,
-    ) -> Result<Self, Error> {
-        let e = positive(effective_modulus)?;
-        let p = positive(yield_pressure)?;
+    ) -> Result<Self, ParamError> {
+        let e = param(positive(effective_modulus), "effective_modulus")?;
+        let p = param(positive(yield_pressure), "yield_pressure")?;
         let limit = match max_plastic_overlap {
-            Some(d) => positive(d)?,
+            Some(d) => param(positive(d), "max_plastic_overlap")?,
             None => T::MAX,
         };
         let ys = (T::PI * p / (T::TWO * e)).sq();
@@ -327,15 +327,15 @@ mod tests {
         // Domain.
         assert_eq!(
             ThorntonNing::new(T::ZERO, T::ONE, None),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "effective_modulus"))
         );
         assert_eq!(
             ThorntonNing::new(T::ONE, T::ONE, Some(T::ZERO)),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "max_plastic_overlap"))
         );
         assert_eq!(
             ThorntonNing::new(T::ONE, T::c(f64::INFINITY), None),
-            Err(Error::NonFinite)
+            Err(ParamError::new(Error::NonFinite, "yield_pressure"))
         );
         assert_eq!(law.restitution(T::c(-1.0), rs, m), Err(Error::OutOfDomain));
     }

@@ -28,7 +28,7 @@
 //! square underflows.
 
 use crate::contact::RollingLaw;
-use crate::error::{non_negative, Error};
+use crate::error::{non_negative, param, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 use crate::vector::Vec3;
@@ -71,15 +71,16 @@ impl<T: Real> ConstantTorque<T> {
         rolling_friction: RollingFriction<T>,
         regularisation_rate: T,
         inertia_factor: T,
-    ) -> Result<Self, Error> {
+    ) -> Result<Self, ParamError> {
         let (mu, dimensionless) = match rolling_friction {
-            RollingFriction::Length(mu) => (non_negative(mu)?, 0),
-            RollingFriction::Dimensionless(mu) => (non_negative(mu)?, 1),
+            RollingFriction::Length(mu) => (mu, 0),
+            RollingFriction::Dimensionless(mu) => (mu, 1),
         };
-        let w0 = non_negative(regularisation_rate)?;
-        let kappa = non_negative(inertia_factor)?;
+        let mu = param(non_negative(mu), "rolling_friction")?;
+        let w0 = param(non_negative(regularisation_rate), "regularisation_rate")?;
+        let kappa = param(non_negative(inertia_factor), "inertia_factor")?;
         if w0 == T::ZERO && kappa == T::ZERO {
-            return Err(Error::Inconsistent);
+            return Err(ParamError::new(Error::Inconsistent, "inertia_factor"));
         }
         Ok(Self {
             rolling_friction: mu,
@@ -199,11 +200,11 @@ mod tests {
         // Domain.
         assert_eq!(
             ConstantTorque::new(RollingFriction::Length(T::ONE), T::ZERO, T::ZERO),
-            Err(Error::Inconsistent)
+            Err(ParamError::new(Error::Inconsistent, "inertia_factor"))
         );
         assert_eq!(
             ConstantTorque::new(RollingFriction::Length(T::c(-1.0)), T::ONE, T::ZERO),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "rolling_friction"))
         );
         assert_eq!(
             ConstantTorque::new(
@@ -211,7 +212,7 @@ mod tests {
                 T::ONE,
                 T::ZERO
             ),
-            Err(Error::NonFinite)
+            Err(ParamError::new(Error::NonFinite, "rolling_friction"))
         );
     }
 

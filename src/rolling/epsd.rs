@@ -30,7 +30,7 @@
 //! for a sphere on a wall.
 
 use crate::contact::RollingLaw;
-use crate::error::{in_half_open, non_negative, positive, Error};
+use crate::error::{in_half_open, non_negative, param, positive, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 use crate::tangential::{coulomb_cap, rotate_into_tangent_plane};
@@ -69,13 +69,16 @@ impl<T: Real> Epsd<T> {
         normal_stiffness: T,
         damping_fraction: T,
         inertia_factor: T,
-    ) -> Result<Self, Error> {
-        let mu = non_negative(rolling_friction)?;
-        let kn = positive(normal_stiffness)?;
-        let eta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
-        let kappa = non_negative(inertia_factor)?;
+    ) -> Result<Self, ParamError> {
+        let mu = param(non_negative(rolling_friction), "rolling_friction")?;
+        let kn = param(positive(normal_stiffness), "normal_stiffness")?;
+        let eta = param(
+            in_half_open(damping_fraction, T::ZERO, T::ONE),
+            "damping_fraction",
+        )?;
+        let kappa = param(non_negative(inertia_factor), "inertia_factor")?;
         if eta > T::ZERO && kappa == T::ZERO {
-            return Err(Error::Inconsistent);
+            return Err(ParamError::new(Error::Inconsistent, "inertia_factor"));
         }
         let sf = T::c(2.25) * kn * mu * mu;
         Ok(Self {
@@ -200,19 +203,19 @@ mod tests {
         // Domain.
         assert_eq!(
             Epsd::new(T::c(0.1), T::ZERO, T::ZERO, T::ZERO),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "normal_stiffness"))
         );
         assert_eq!(
             Epsd::new(T::c(0.1), T::ONE, T::c(0.3), T::ZERO),
-            Err(Error::Inconsistent)
+            Err(ParamError::new(Error::Inconsistent, "inertia_factor"))
         );
         assert_eq!(
             Epsd::new(T::c(0.1), T::ONE, T::ONE, T::ONE),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "damping_fraction"))
         );
         assert_eq!(
             Epsd::new(T::c(f64::NAN), T::ONE, T::ZERO, T::ZERO),
-            Err(Error::NonFinite)
+            Err(ParamError::new(Error::NonFinite, "rolling_friction"))
         );
     }
 

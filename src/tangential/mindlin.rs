@@ -48,7 +48,7 @@
 //! `sqrt(delta / delta_prev)` for `v_n < 0`, 1 otherwise.
 
 use crate::contact::TangentialLaw;
-use crate::error::{in_half_open, non_negative, positive, Error};
+use crate::error::{in_half_open, non_negative, param, positive, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 use crate::tangential::{coulomb_cap, rotate_into_tangent_plane};
@@ -86,10 +86,13 @@ impl<T: Real> Mindlin<T> {
         effective_shear_modulus: T,
         friction: T,
         damping_fraction: T,
-    ) -> Result<Self, Error> {
-        let g = positive(effective_shear_modulus)?;
-        let mu = non_negative(friction)?;
-        let zeta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
+    ) -> Result<Self, ParamError> {
+        let g = param(positive(effective_shear_modulus), "effective_shear_modulus")?;
+        let mu = param(non_negative(friction), "friction")?;
+        let zeta = param(
+            in_half_open(damping_fraction, T::ZERO, T::ONE),
+            "damping_fraction",
+        )?;
         let k = T::c(8.0) * g;
         Ok(Self {
             effective_shear_modulus: g,
@@ -158,6 +161,7 @@ impl<T: Real> TangentialLaw<T> for Mindlin<T> {
 mod tests {
     extern crate std;
     use super::*;
+    use crate::error::Error;
     use crate::material::{effective_shear_modulus, ElasticMaterial};
 
     fn rel(a: f64, b: f64) -> f64 {
@@ -221,19 +225,22 @@ mod tests {
         // Domain.
         assert_eq!(
             Mindlin::new(T::ZERO, T::ONE, T::ZERO),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(
+                Error::OutOfDomain,
+                "effective_shear_modulus"
+            ))
         );
         assert_eq!(
             Mindlin::new(T::ONE, T::c(-0.1), T::ZERO),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "friction"))
         );
         assert_eq!(
             Mindlin::new(T::ONE, T::ONE, T::ONE),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "damping_fraction"))
         );
         assert_eq!(
             Mindlin::new(T::c(f64::NAN), T::ONE, T::ZERO),
-            Err(Error::NonFinite)
+            Err(ParamError::new(Error::NonFinite, "effective_shear_modulus"))
         );
     }
 

@@ -15,7 +15,7 @@
 //! attractive unclamped dashpot force still limits friction).
 
 use crate::contact::TangentialLaw;
-use crate::error::{in_half_open, non_negative, positive, Error};
+use crate::error::{in_half_open, non_negative, param, positive, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
 use crate::tangential::{coulomb_cap, rotate_into_tangent_plane};
@@ -44,10 +44,13 @@ impl<T: Real> CoulombSpring<T> {
     /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` otherwise out of
     /// domain. (`k_t = 0` is refused: the radial return divides by it; use
     /// no tangential law instead.)
-    pub fn new(stiffness: T, friction: T, damping_fraction: T) -> Result<Self, Error> {
-        let k = positive(stiffness)?;
-        let mu = non_negative(friction)?;
-        let zeta = in_half_open(damping_fraction, T::ZERO, T::ONE)?;
+    pub fn new(stiffness: T, friction: T, damping_fraction: T) -> Result<Self, ParamError> {
+        let k = param(positive(stiffness), "stiffness")?;
+        let mu = param(non_negative(friction), "friction")?;
+        let zeta = param(
+            in_half_open(damping_fraction, T::ZERO, T::ONE),
+            "damping_fraction",
+        )?;
         Ok(Self {
             stiffness: k,
             friction: mu,
@@ -112,6 +115,7 @@ impl<T: Real> TangentialLaw<T> for CoulombSpring<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Error;
 
     fn checks<T: Real>(tol: f64) {
         // docs/REFERENCES.md C: k_t = 1e4, xi = (1e-4,0,0), mu = 0.5, F_n = 1 N, no
@@ -148,11 +152,11 @@ mod tests {
         assert!(xi.is_finite());
         assert_eq!(
             CoulombSpring::new(T::ZERO, T::ONE, T::ZERO),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "stiffness"))
         );
         assert_eq!(
             CoulombSpring::new(T::ONE, T::c(-0.1), T::ZERO),
-            Err(Error::OutOfDomain)
+            Err(ParamError::new(Error::OutOfDomain, "friction"))
         );
     }
 

@@ -468,7 +468,7 @@ fn finite_extremes<T: Real>(x: &[f64]) -> Result<(), TestCaseError> {
     ] {
         match r {
             Ok(law) => prop_assert!(law.cutoff.is_finite() && law.stiffness.is_finite()),
-            Err(e) => prop_assert_eq!(e, Error::OutOfDomain),
+            Err(e) => prop_assert_eq!(e.error, Error::OutOfDomain),
         }
     }
     Ok(())
