@@ -13,7 +13,9 @@
 
 pub mod batch;
 pub mod calibration;
-pub mod classic_laws;
+pub mod laws;
+/// The former home of the classic laws' codes and parameter structs.
+pub use laws as classic_laws;
 pub mod geometry;
 pub mod model;
 pub mod truncated_sphere;

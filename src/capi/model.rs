@@ -14,18 +14,14 @@
 //! its seal over the chosen laws' parameters by all but the single-contact
 //! evaluations (`Prepared::check`).
 //!
-//! Adding a law: a kind constant, a spec struct in [`ModelSpec`], the
-//! prepared law in `Prepared` (plain numeric fields only: any bit pattern
-//! of a `dc_model` must be a valid `Prepared`), a validation arm in
-//! `prepare`, a dispatch arm in the slot's `impl`, field codes.
+//! The laws come from the registry (`super::laws`): its tables, one per
+//! slot, are expanded here (`descriptor!`) into the storage of the prepared
+//! laws, `prepare`, the bounds of the law codes, the seal, the per-slot
+//! dispatch and the batch's per-combination dispatch. Adding a law: see
+//! `super::laws`.
 
-use super::classic_laws::{
-    prepare_constant_torque, prepare_epsd, prepare_hertz, prepare_linear_adhesion, prepare_mindlin,
-    prepare_thornton_ning, ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec,
-    MindlinSpec, ThorntonNingSpec, DC_ADHESION_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING,
-    DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
-};
 use super::geometry::check_contact;
+use super::laws::{self, FieldError};
 use super::{all_finite, mix, non_null, read, write, Status, LAYOUT_VERSION};
 use crate::adhesion::linear::LinearAdhesion;
 use crate::contact::{
@@ -43,67 +39,9 @@ use crate::tangential::mindlin::Mindlin;
 use crate::tangential::spring::CoulombSpring;
 use crate::vector::Vec3;
 
-/// Normal slot: no normal force.
-pub const DC_NORMAL_NONE: u32 = 0;
-/// Normal slot: linear spring-dashpot (`dc_model_spec.linear_normal`).
-pub const DC_NORMAL_LINEAR: u32 = 1;
-/// Tangential slot: no friction.
-pub const DC_TANGENTIAL_NONE: u32 = 0;
-/// Tangential slot: incremental linear spring with Coulomb limit
-/// (`dc_model_spec.coulomb_spring`).
-pub const DC_TANGENTIAL_LINEAR_COULOMB: u32 = 1;
-/// Rolling slot: no rolling resistance.
-pub const DC_ROLLING_NONE: u32 = 0;
-/// Adhesion slot: no adhesion.
-pub const DC_ADHESION_NONE: u32 = 0;
-
-/// Field code written to `bad_field` by `dc_model_prepare`: no field (the
-/// error is not about one parameter, or success).
-pub const DC_FIELD_NONE: u32 = 0;
-/// Field code: `normal_law`.
-pub const DC_FIELD_NORMAL_LAW: u32 = 1;
-/// Field code: `tangential_law`.
-pub const DC_FIELD_TANGENTIAL_LAW: u32 = 2;
-/// Field code: `rolling_law`.
-pub const DC_FIELD_ROLLING_LAW: u32 = 3;
-/// Field code: `adhesion_law`.
-pub const DC_FIELD_ADHESION_LAW: u32 = 4;
-/// Field code: `linear_normal.stiffness`.
-pub const DC_FIELD_LINEAR_NORMAL_STIFFNESS: u32 = 10;
-/// Field code: `linear_normal.damping_fraction`.
-pub const DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION: u32 = 11;
-/// Field code: `linear_normal.clamp`.
-pub const DC_FIELD_LINEAR_NORMAL_CLAMP: u32 = 12;
-/// Field code: `coulomb_spring.stiffness`.
-pub const DC_FIELD_COULOMB_SPRING_STIFFNESS: u32 = 20;
-/// Field code: `coulomb_spring.friction`.
-pub const DC_FIELD_COULOMB_SPRING_FRICTION: u32 = 21;
-/// Field code: `coulomb_spring.damping_fraction`.
-pub const DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION: u32 = 22;
-
-/// Parameters of the linear spring-dashpot normal law.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct LinearNormalSpec<T> {
-    /// Normal stiffness k_n (N/m), >= 0.
-    pub stiffness: T,
-    /// Fraction of critical damping zeta, in [0, 1).
-    pub damping_fraction: T,
-    /// 1: clamp the total normal force at zero (never attractive); 0: do not.
-    pub clamp: u32,
-}
-
-/// Parameters of the incremental tangential spring with Coulomb limit.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct CoulombSpringSpec<T> {
-    /// Tangential stiffness k_t (N/m), > 0.
-    pub stiffness: T,
-    /// Coulomb friction coefficient mu, >= 0.
-    pub friction: T,
-    /// Fraction of critical tangential damping, in [0, 1); 0 for none.
-    pub damping_fraction: T,
-}
+// The codes and parameter structs of the laws (`super::laws`), where the
+// descriptor's users have always found them.
+pub use super::laws::*;
 
 /// A scene's contact model: the law in each slot (`DC_NORMAL_*`,
 /// `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
@@ -165,31 +103,6 @@ pub struct ModelF32 {
     pub opaque: [u64; DC_MODEL_WORDS],
 }
 
-/// The prepared model inside `dc_model`: tags and prepared laws, plain
-/// numeric fields only, so that any bit pattern is a valid value.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct Prepared<T> {
-    /// `Precision::MAGIC`: the family and the precision.
-    magic: u32,
-    /// `LAYOUT_VERSION`.
-    version: u32,
-    normal_law: u32,
-    tangential_law: u32,
-    rolling_law: u32,
-    adhesion_law: u32,
-    /// `Prepared::seal` of the header and of the chosen laws' fields.
-    seal: u64,
-    linear: LinearSpringDashpot<T>,
-    coulomb: CoulombSpring<T>,
-    hertz: Hertz<T>,
-    thornton_ning: ThorntonNing<T>,
-    mindlin: Mindlin<T>,
-    constant_torque: ConstantTorque<T>,
-    epsd: Epsd<T>,
-    adhesion: LinearAdhesion<T>,
-}
-
 /// The precision-specific side of the descriptor.
 pub(crate) trait Precision: Real {
     /// The C storage type of a prepared model.
@@ -213,343 +126,6 @@ const _: () = {
     assert!(core::mem::align_of::<Prepared<f64>>() <= core::mem::align_of::<ModelF64>());
     assert!(core::mem::size_of::<Prepared<f32>>() <= core::mem::size_of::<ModelF32>());
 };
-
-/// A parameter error: the status and the field it concerns.
-pub(crate) type FieldError = (Error, u32);
-
-/// Attaches the field code `code` to an error.
-pub(crate) fn field<T, E: Into<Error>>(r: Result<T, E>, code: u32) -> Result<T, FieldError> {
-    r.map_err(|e| (e.into(), code))
-}
-
-/// Validates a spec and prepares the laws it chooses.
-pub(crate) fn prepare<T: Precision>(spec: &ModelSpec<T>) -> Result<Prepared<T>, FieldError> {
-    let mut p = Prepared::<T> {
-        magic: T::MAGIC,
-        version: LAYOUT_VERSION,
-        normal_law: spec.normal_law,
-        tangential_law: spec.tangential_law,
-        rolling_law: spec.rolling_law,
-        adhesion_law: spec.adhesion_law,
-        ..Default::default()
-    };
-    match spec.normal_law {
-        DC_NORMAL_NONE => {}
-        DC_NORMAL_LINEAR => {
-            let s = &spec.linear_normal;
-            field(
-                crate::error::non_negative(s.stiffness),
-                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
-            )?;
-            field(
-                crate::error::in_half_open(s.damping_fraction, T::ZERO, T::ONE),
-                DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION,
-            )?;
-            if s.clamp > 1 {
-                return Err((Error::UnknownOption, DC_FIELD_LINEAR_NORMAL_CLAMP));
-            }
-            p.linear = field(
-                LinearSpringDashpot::new(s.stiffness, s.damping_fraction, s.clamp == 1),
-                DC_FIELD_LINEAR_NORMAL_STIFFNESS,
-            )?;
-        }
-        DC_NORMAL_HERTZ => p.hertz = prepare_hertz(&spec.hertz)?,
-        DC_NORMAL_THORNTON_NING => p.thornton_ning = prepare_thornton_ning(&spec.thornton_ning)?,
-        _ => return Err((Error::UnknownOption, DC_FIELD_NORMAL_LAW)),
-    }
-    match spec.tangential_law {
-        DC_TANGENTIAL_NONE => {}
-        DC_TANGENTIAL_LINEAR_COULOMB => {
-            let s = &spec.coulomb_spring;
-            field(
-                crate::error::positive(s.stiffness),
-                DC_FIELD_COULOMB_SPRING_STIFFNESS,
-            )?;
-            field(
-                crate::error::non_negative(s.friction),
-                DC_FIELD_COULOMB_SPRING_FRICTION,
-            )?;
-            field(
-                crate::error::in_half_open(s.damping_fraction, T::ZERO, T::ONE),
-                DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION,
-            )?;
-            p.coulomb = field(
-                CoulombSpring::new(s.stiffness, s.friction, s.damping_fraction),
-                DC_FIELD_COULOMB_SPRING_STIFFNESS,
-            )?;
-        }
-        DC_TANGENTIAL_MINDLIN => p.mindlin = prepare_mindlin(&spec.mindlin)?,
-        _ => return Err((Error::UnknownOption, DC_FIELD_TANGENTIAL_LAW)),
-    }
-    match spec.rolling_law {
-        DC_ROLLING_NONE => {}
-        DC_ROLLING_CONSTANT_TORQUE => {
-            p.constant_torque = prepare_constant_torque(&spec.constant_torque)?
-        }
-        DC_ROLLING_EPSD => p.epsd = prepare_epsd(&spec.epsd)?,
-        _ => return Err((Error::UnknownOption, DC_FIELD_ROLLING_LAW)),
-    }
-    match spec.adhesion_law {
-        DC_ADHESION_NONE => {}
-        DC_ADHESION_LINEAR => p.adhesion = prepare_linear_adhesion(&spec.linear_adhesion)?,
-        _ => return Err((Error::UnknownOption, DC_FIELD_ADHESION_LAW)),
-    }
-    p.seal = p.seal();
-    Ok(p)
-}
-
-/// Calls `$each!(law, [real fields], [integer fields])` for every law that
-/// `$p` (a `&Prepared<T>`) chose: the one list of the fields that the seal
-/// covers and that [`store`] copies.
-macro_rules! chosen_laws {
-    ($p:expr, $each:ident) => {{
-        let p = $p;
-        match p.normal_law {
-            DC_NORMAL_LINEAR => $each!(
-                linear,
-                [stiffness, damping_fraction, damping_factor],
-                [clamp]
-            ),
-            DC_NORMAL_HERTZ => $each!(
-                hertz,
-                [
-                    effective_modulus,
-                    stiffness_factor,
-                    damping_parameter,
-                    damping_factor
-                ],
-                [damping_form, clamp]
-            ),
-            DC_NORMAL_THORNTON_NING => $each!(
-                thornton_ning,
-                [
-                    effective_modulus,
-                    yield_pressure,
-                    max_plastic_overlap,
-                    stiffness_factor,
-                    yield_strain,
-                    yield_force_factor,
-                    plastic_factor
-                ],
-                []
-            ),
-            _ => {}
-        }
-        match p.tangential_law {
-            DC_TANGENTIAL_LINEAR_COULOMB => $each!(
-                coulomb,
-                [stiffness, friction, damping_fraction, damping_factor],
-                []
-            ),
-            DC_TANGENTIAL_MINDLIN => $each!(
-                mindlin,
-                [
-                    effective_shear_modulus,
-                    friction,
-                    damping_fraction,
-                    stiffness_factor,
-                    damping_factor
-                ],
-                [reserved]
-            ),
-            _ => {}
-        }
-        match p.rolling_law {
-            DC_ROLLING_CONSTANT_TORQUE => $each!(
-                constant_torque,
-                [rolling_friction, regularisation_rate, inertia_factor],
-                [dimensionless]
-            ),
-            DC_ROLLING_EPSD => $each!(
-                epsd,
-                [
-                    rolling_friction,
-                    normal_stiffness,
-                    damping_fraction,
-                    inertia_factor,
-                    stiffness_factor,
-                    damping_factor
-                ],
-                []
-            ),
-            _ => {}
-        }
-        if p.adhesion_law == DC_ADHESION_LINEAR {
-            $each!(adhesion, [max_force, stiffness, cutoff], []);
-        }
-    }};
-}
-
-/// Stores `p` into `dst`, storage that the caller zeroed, field by field:
-/// the header and the chosen laws' fields. Padding bytes inside the laws
-/// and the fields of laws not chosen keep their zeros, so every byte of a
-/// prepared model is defined and depends only on the spec (a copy of the
-/// whole struct would carry the undefined padding of a local value).
-fn store<T: Precision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
-    dst.magic = p.magic;
-    dst.version = p.version;
-    dst.normal_law = p.normal_law;
-    dst.tangential_law = p.tangential_law;
-    dst.rolling_law = p.rolling_law;
-    dst.adhesion_law = p.adhesion_law;
-    dst.seal = p.seal;
-    macro_rules! copy_fields {
-        ($law:ident, [$($real:ident),*], [$($int:ident),*]) => {{
-            $( dst.$law.$real = p.$law.$real; )*
-            $( dst.$law.$int = p.$law.$int; )*
-        }};
-    }
-    chosen_laws!(p, copy_fields);
-}
-
-impl<T: Precision> Prepared<T> {
-    /// The seal: a hash of the tag, the layout version, the four law codes
-    /// and every field of the chosen laws (the fields of laws not chosen
-    /// are never read). Computed on every call, so it is short: per field a
-    /// rotate and an xor (`h = rotl(h, 7) ^ w`, a bijection of `h` for each
-    /// `w` and of `w` for each `h`, so a change of any one word always
-    /// changes the result), then one multiply-xor step. The result feeds
-    /// one well-predicted branch, so the evaluation does not wait for it.
-    #[inline(always)]
-    fn seal(&self) -> u64 {
-        let mut h = 0x6463_5f6d_6f64_656c_u64;
-        let mut fold = |w: u64| h = h.rotate_left(7) ^ w;
-        fold(u64::from(self.magic) | (u64::from(self.version) << 32));
-        fold(
-            u64::from(self.normal_law)
-                | (u64::from(self.tangential_law) << 16)
-                | (u64::from(self.rolling_law) << 32)
-                | (u64::from(self.adhesion_law) << 48),
-        );
-        macro_rules! seal_fields {
-            ($law:ident, [$($real:ident),*], [$($int:ident),*]) => {{
-                $( fold(self.$law.$real.to_f64().to_bits()); )*
-                $( fold(u64::from(self.$law.$int)); )*
-            }};
-        }
-        chosen_laws!(self, seal_fields);
-        mix(h, 0x6d6f_6465_6c5f_7365)
-    }
-
-    /// Checks that this value came from `prepare` for this precision and
-    /// this layout (the host may pass any memory): the header (tag with the
-    /// family and precision, the layout version, law codes that exist) and,
-    /// with `sealed`, the seal over the header and the chosen laws' fields.
-    /// Zeroed or random storage, the other precision's model, a model whose
-    /// header was copied onto other bytes, and a changed parameter of a
-    /// chosen law all fail the full check; the header check alone catches
-    /// the first two and a changed header.
-    ///
-    /// The single-contact evaluations check the header only: the seal
-    /// costs about 70 instructions per call (Hertz + Mindlin, counted with
-    /// callgrind: `dc_model_evaluate_pair` from 462 to 533 per call, +15 %,
-    /// and about as much time), while a batch pays it once per call
-    /// (+0.2 % per contact at 1024 contacts).
-    #[inline(always)]
-    fn check(&self, sealed: bool) -> Result<(), Error> {
-        if (self.magic != T::MAGIC)
-            | (self.version != LAYOUT_VERSION)
-            | (self.normal_law > DC_NORMAL_THORNTON_NING)
-            | (self.tangential_law > DC_TANGENTIAL_MINDLIN)
-            | (self.rolling_law > DC_ROLLING_EPSD)
-            | (self.adhesion_law > DC_ADHESION_LINEAR)
-            | (sealed && self.seal != self.seal())
-        {
-            Err(Error::NotPrepared)
-        } else {
-            Ok(())
-        }
-    }
-
-    /// The composed model, dispatching per slot on the chosen law.
-    #[inline(always)]
-    pub(crate) fn model(
-        &self,
-    ) -> Model<NormalSlot<'_, T>, TangentialSlot<'_, T>, RollingSlot<'_, T>, AdhesionSlot<'_, T>>
-    {
-        Model {
-            normal: NormalSlot(self),
-            tangential: TangentialSlot(self),
-            rolling: RollingSlot(self),
-            adhesion: AdhesionSlot(self),
-        }
-    }
-
-    /// Runs `v` on this model with its laws as concrete types: one
-    /// compiled copy of `v` per combination of normal law (none, linear,
-    /// Hertz, Thornton-Ning) and tangential law (none, Coulomb spring,
-    /// Mindlin), with the rolling and adhesion slots compiled out when both
-    /// are empty and dispatching per contact (inlined) otherwise. For the
-    /// batch loop: a scene pays, per contact, for the laws it chose and
-    /// nothing else (no test of the law in each slot, no code of the other
-    /// laws around its own). Measured with `perf-ab` (`perf/`), batch over
-    /// hand-written floor, f64 / f32: Thornton-Ning + Mindlin from
-    /// 1.18 / 1.18 to 1.02 / 1.11, Hertz + Mindlin from 1.07 / 1.09 to
-    /// 0.94 / 1.02. A model with a normal law only is the exception: it
-    /// keeps the per-contact dispatch on the normal law (one copy for all
-    /// four), because the concrete copy measured slower (Hertz alone: 0.98
-    /// / 1.20 of the floor, against 0.86 / 1.00 with the dispatch; same
-    /// instruction count, a different schedule). The single-contact entry
-    /// points keep the per-slot dispatch of [`Prepared::model`] to stay
-    /// short.
-    #[inline(always)]
-    pub(crate) fn visit<V: ModelVisitor<T>>(&self, v: V) -> V::Output {
-        if (self.tangential_law == DC_TANGENTIAL_NONE)
-            & (self.rolling_law == DC_ROLLING_NONE)
-            & (self.adhesion_law == DC_ADHESION_NONE)
-        {
-            return v.visit(&Model {
-                normal: NormalSlot(self),
-                tangential: (),
-                rolling: (),
-                adhesion: (),
-            });
-        }
-        match self.normal_law {
-            DC_NORMAL_LINEAR => self.visit_tangential(self.linear, v),
-            DC_NORMAL_HERTZ => self.visit_tangential(self.hertz, v),
-            DC_NORMAL_THORNTON_NING => self.visit_tangential(self.thornton_ning, v),
-            _ => self.visit_tangential((), v),
-        }
-    }
-
-    #[inline(always)]
-    fn visit_tangential<No: NormalLaw<T>, V: ModelVisitor<T>>(
-        &self,
-        normal: No,
-        v: V,
-    ) -> V::Output {
-        match self.tangential_law {
-            DC_TANGENTIAL_LINEAR_COULOMB => self.visit_rest(normal, self.coulomb, v),
-            DC_TANGENTIAL_MINDLIN => self.visit_rest(normal, self.mindlin, v),
-            _ => self.visit_rest(normal, (), v),
-        }
-    }
-
-    #[inline(always)]
-    fn visit_rest<No: NormalLaw<T>, Tg: TangentialLaw<T>, V: ModelVisitor<T>>(
-        &self,
-        normal: No,
-        tangential: Tg,
-        v: V,
-    ) -> V::Output {
-        if (self.rolling_law == DC_ROLLING_NONE) & (self.adhesion_law == DC_ADHESION_NONE) {
-            v.visit(&Model {
-                normal,
-                tangential,
-                rolling: (),
-                adhesion: (),
-            })
-        } else {
-            v.visit(&Model {
-                normal,
-                tangential,
-                rolling: RollingSlot::<'_, T, true>(self),
-                adhesion: AdhesionSlot(self),
-            })
-        }
-    }
-}
 
 /// A computation over a composed model whose laws are concrete types, run
 /// by [`Prepared::visit`].
@@ -577,33 +153,6 @@ pub(crate) struct TangentialSlot<'a, T>(&'a Prepared<T>);
 pub(crate) struct RollingSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
 /// The adhesion slot of a prepared model.
 pub(crate) struct AdhesionSlot<'a, T>(&'a Prepared<T>);
-
-impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
-    #[inline(always)]
-    fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> T {
-        match self.0.normal_law {
-            DC_NORMAL_LINEAR => self.0.linear.normal_force(c, state),
-            DC_NORMAL_HERTZ => self.0.hertz.normal_force(c, state),
-            DC_NORMAL_THORNTON_NING => self.0.thornton_ning.normal_force(c, state),
-            _ => T::ZERO,
-        }
-    }
-}
-
-impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
-    #[inline(always)]
-    fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
-        match self.0.tangential_law {
-            DC_TANGENTIAL_LINEAR_COULOMB => tangential_out_of_line(&self.0.coulomb, c, f_n, h, dt),
-            DC_TANGENTIAL_MINDLIN => tangential_out_of_line(&self.0.mindlin, c, f_n, h, dt),
-            _ => Vec3::ZERO,
-        }
-    }
-    #[inline(always)]
-    fn is_active(&self) -> bool {
-        self.0.tangential_law != DC_TANGENTIAL_NONE
-    }
-}
 
 /// The tangential law `law`, called out of line: the laws of the slots
 /// other than the normal one are compiled once each, outside the entry
@@ -638,40 +187,401 @@ fn rolling_out_of_line<T: Real, L: RollingLaw<T>>(
     law.rolling_torque(c, f_n, h, dt)
 }
 
-impl<T: Real, const INLINE: bool> RollingLaw<T> for RollingSlot<'_, T, INLINE> {
-    #[inline(always)]
-    fn rolling_torque(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
-        match (self.0.rolling_law, INLINE) {
-            (DC_ROLLING_CONSTANT_TORQUE, true) => {
-                self.0.constant_torque.rolling_torque(c, f_n, h, dt)
-            }
-            (DC_ROLLING_EPSD, true) => self.0.epsd.rolling_torque(c, f_n, h, dt),
-            (DC_ROLLING_CONSTANT_TORQUE, false) => {
-                rolling_out_of_line(&self.0.constant_torque, c, f_n, h, dt)
-            }
-            (DC_ROLLING_EPSD, false) => rolling_out_of_line(&self.0.epsd, c, f_n, h, dt),
-            _ => Vec3::ZERO,
+/// Expands the descriptor from the law tables ([`laws::law_table!`]): the
+/// storage of the prepared laws in [`Prepared`], [`prepare`], the bounds of
+/// the law codes ([`Prepared::check`]), the seal and the store of the
+/// chosen laws' fields, the per-slot dispatch of the single-contact entry
+/// points and the per-combination dispatch of the batch loop
+/// ([`Prepared::visit`]).
+macro_rules! descriptor {
+    (
+        normal ($n_field:ident, $n_bad:path, $n_none:path) {
+            $( $(#[$n_attr:meta])* $n_code:path => $n_law:ident : $n_ty:ty,
+               $n_spec:ident, $n_prep:path, [$($n_real:ident),*] [$($n_int:ident),*]; )*
         }
-    }
-    #[inline(always)]
-    fn is_active(&self) -> bool {
-        self.0.rolling_law != DC_ROLLING_NONE
-    }
+        tangential ($t_field:ident, $t_bad:path, $t_none:path) {
+            $( $(#[$t_attr:meta])* $t_code:path => $t_law:ident : $t_ty:ty,
+               $t_spec:ident, $t_prep:path, [$($t_real:ident),*] [$($t_int:ident),*]; )*
+        }
+        rolling ($r_field:ident, $r_bad:path, $r_none:path) {
+            $( $(#[$r_attr:meta])* $r_code:path => $r_law:ident : $r_ty:ty,
+               $r_spec:ident, $r_prep:path, [$($r_real:ident),*] [$($r_int:ident),*]; )*
+        }
+        twisting {}
+        adhesion ($a_field:ident, $a_bad:path, $a_none:path) {
+            $( $(#[$a_attr:meta])* $a_code:path => $a_law:ident : $a_ty:ty,
+               $a_spec:ident, $a_prep:path, [$($a_real:ident),*] [$($a_int:ident),*]; )*
+        }
+    ) => {
+        /// The prepared model inside `dc_model`: tags and prepared laws
+        /// (one field per row of the law tables), plain numeric fields only,
+        /// so that any bit pattern is a valid value.
+        #[repr(C)]
+        #[derive(Clone, Copy, Debug, Default)]
+        pub(crate) struct Prepared<T> {
+            /// `Precision::MAGIC`: the family and the precision.
+            magic: u32,
+            /// `LAYOUT_VERSION`.
+            version: u32,
+            $n_field: u32,
+            $t_field: u32,
+            $r_field: u32,
+            $a_field: u32,
+            /// `Prepared::seal` of the header and of the chosen laws' fields.
+            seal: u64,
+            $( $(#[$n_attr])* $n_law: $n_ty, )*
+            $( $(#[$t_attr])* $t_law: $t_ty, )*
+            $( $(#[$r_attr])* $r_law: $r_ty, )*
+            $( $(#[$a_attr])* $a_law: $a_ty, )*
+        }
+
+        /// The largest code of each slot; the codes of a slot are 0 (none),
+        /// 1, ..., this (checked here), so `code > MAX` is "no such law".
+        const NORMAL_MAX: u32 = slot_max!($n_none; $( $(#[$n_attr])* $n_code ),*);
+        const TANGENTIAL_MAX: u32 = slot_max!($t_none; $( $(#[$t_attr])* $t_code ),*);
+        const ROLLING_MAX: u32 = slot_max!($r_none; $( $(#[$r_attr])* $r_code ),*);
+        const ADHESION_MAX: u32 = slot_max!($a_none; $( $(#[$a_attr])* $a_code ),*);
+
+        /// Validates a spec and prepares the laws it chooses: per slot, the
+        /// chosen law's prepare (its spec file), or `UnknownOption` on the
+        /// slot's code field.
+        pub(crate) fn prepare<T: Precision>(
+            spec: &ModelSpec<T>,
+        ) -> Result<Prepared<T>, FieldError> {
+            let mut p = Prepared::<T> {
+                magic: T::MAGIC,
+                version: LAYOUT_VERSION,
+                $n_field: spec.$n_field,
+                $t_field: spec.$t_field,
+                $r_field: spec.$r_field,
+                $a_field: spec.$a_field,
+                ..Default::default()
+            };
+            match spec.$n_field {
+                $n_none => {}
+                $( $(#[$n_attr])* $n_code => p.$n_law = $n_prep(&spec.$n_spec)?, )*
+                _ => return Err((Error::UnknownOption, $n_bad)),
+            }
+            match spec.$t_field {
+                $t_none => {}
+                $( $(#[$t_attr])* $t_code => p.$t_law = $t_prep(&spec.$t_spec)?, )*
+                _ => return Err((Error::UnknownOption, $t_bad)),
+            }
+            match spec.$r_field {
+                $r_none => {}
+                $( $(#[$r_attr])* $r_code => p.$r_law = $r_prep(&spec.$r_spec)?, )*
+                _ => return Err((Error::UnknownOption, $r_bad)),
+            }
+            match spec.$a_field {
+                $a_none => {}
+                $( $(#[$a_attr])* $a_code => p.$a_law = $a_prep(&spec.$a_spec)?, )*
+                _ => return Err((Error::UnknownOption, $a_bad)),
+            }
+            p.seal = p.seal();
+            Ok(p)
+        }
+
+        /// Stores `p` into `dst`, storage that the caller zeroed, field by
+        /// field: the header and the chosen laws' fields (the ones the seal
+        /// covers). Padding bytes inside the laws and the fields of laws not
+        /// chosen keep their zeros, so every byte of a prepared model is
+        /// defined and depends only on the spec (a copy of the whole struct
+        /// would carry the undefined padding of a local value).
+        fn store<T: Precision>(dst: &mut Prepared<T>, p: &Prepared<T>) {
+            dst.magic = p.magic;
+            dst.version = p.version;
+            dst.$n_field = p.$n_field;
+            dst.$t_field = p.$t_field;
+            dst.$r_field = p.$r_field;
+            dst.$a_field = p.$a_field;
+            dst.seal = p.seal;
+            match p.$n_field {
+                $( $(#[$n_attr])* $n_code => {
+                    $( dst.$n_law.$n_real = p.$n_law.$n_real; )*
+                    $( dst.$n_law.$n_int = p.$n_law.$n_int; )*
+                } )*
+                _ => {}
+            }
+            match p.$t_field {
+                $( $(#[$t_attr])* $t_code => {
+                    $( dst.$t_law.$t_real = p.$t_law.$t_real; )*
+                    $( dst.$t_law.$t_int = p.$t_law.$t_int; )*
+                } )*
+                _ => {}
+            }
+            match p.$r_field {
+                $( $(#[$r_attr])* $r_code => {
+                    $( dst.$r_law.$r_real = p.$r_law.$r_real; )*
+                    $( dst.$r_law.$r_int = p.$r_law.$r_int; )*
+                } )*
+                _ => {}
+            }
+            match p.$a_field {
+                $( $(#[$a_attr])* $a_code => {
+                    $( dst.$a_law.$a_real = p.$a_law.$a_real; )*
+                    $( dst.$a_law.$a_int = p.$a_law.$a_int; )*
+                } )*
+                _ => {}
+            }
+        }
+
+        impl<T: Precision> Prepared<T> {
+            /// The seal: a hash of the tag, the layout version, the four law
+            /// codes and every field of the chosen laws (the fields of laws
+            /// not chosen are never read). Computed on every call, so it is
+            /// short: per field a rotate and an xor (`h = rotl(h, 7) ^ w`, a
+            /// bijection of `h` for each `w` and of `w` for each `h`, so a
+            /// change of any one word always changes the result), then one
+            /// multiply-xor step. The result feeds one well-predicted
+            /// branch, so the evaluation does not wait for it.
+            #[inline(always)]
+            fn seal(&self) -> u64 {
+                let mut h = 0x6463_5f6d_6f64_656c_u64;
+                let mut fold = |w: u64| h = h.rotate_left(7) ^ w;
+                fold(u64::from(self.magic) | (u64::from(self.version) << 32));
+                fold(
+                    u64::from(self.$n_field)
+                        | (u64::from(self.$t_field) << 16)
+                        | (u64::from(self.$r_field) << 32)
+                        | (u64::from(self.$a_field) << 48),
+                );
+                match self.$n_field {
+                    $( $(#[$n_attr])* $n_code => {
+                        $( fold(self.$n_law.$n_real.to_f64().to_bits()); )*
+                        $( fold(u64::from(self.$n_law.$n_int)); )*
+                    } )*
+                    _ => {}
+                }
+                match self.$t_field {
+                    $( $(#[$t_attr])* $t_code => {
+                        $( fold(self.$t_law.$t_real.to_f64().to_bits()); )*
+                        $( fold(u64::from(self.$t_law.$t_int)); )*
+                    } )*
+                    _ => {}
+                }
+                match self.$r_field {
+                    $( $(#[$r_attr])* $r_code => {
+                        $( fold(self.$r_law.$r_real.to_f64().to_bits()); )*
+                        $( fold(u64::from(self.$r_law.$r_int)); )*
+                    } )*
+                    _ => {}
+                }
+                match self.$a_field {
+                    $( $(#[$a_attr])* $a_code => {
+                        $( fold(self.$a_law.$a_real.to_f64().to_bits()); )*
+                        $( fold(u64::from(self.$a_law.$a_int)); )*
+                    } )*
+                    _ => {}
+                }
+                mix(h, 0x6d6f_6465_6c5f_7365)
+            }
+
+            /// Checks that this value came from `prepare` for this precision
+            /// and this layout (the host may pass any memory): the header
+            /// (tag with the family and precision, the layout version, law
+            /// codes that exist) and, with `sealed`, the seal over the header
+            /// and the chosen laws' fields. Zeroed or random storage, the
+            /// other precision's model, a model whose header was copied onto
+            /// other bytes, and a changed parameter of a chosen law all fail
+            /// the full check; the header check alone catches the first two
+            /// and a changed header.
+            ///
+            /// The single-contact evaluations check the header only: the
+            /// seal costs about 70 instructions per call (Hertz + Mindlin,
+            /// counted with callgrind: `dc_model_evaluate_pair` from 462 to
+            /// 533 per call, +15 %, and about as much time), while a batch
+            /// pays it once per call (+0.2 % per contact at 1024 contacts).
+            #[inline(always)]
+            fn check(&self, sealed: bool) -> Result<(), Error> {
+                if (self.magic != T::MAGIC)
+                    | (self.version != LAYOUT_VERSION)
+                    | (self.$n_field > NORMAL_MAX)
+                    | (self.$t_field > TANGENTIAL_MAX)
+                    | (self.$r_field > ROLLING_MAX)
+                    | (self.$a_field > ADHESION_MAX)
+                    | (sealed && self.seal != self.seal())
+                {
+                    Err(Error::NotPrepared)
+                } else {
+                    Ok(())
+                }
+            }
+
+            /// Runs `v` on this model with its laws as concrete types: one
+            /// compiled copy of `v` per combination of normal law (none and
+            /// each row of the normal table) and tangential law (none and
+            /// each row of the tangential table), with the rolling and
+            /// adhesion slots compiled out when both are empty and
+            /// dispatching per contact (inlined) otherwise. For the batch
+            /// loop: a scene pays, per contact, for the laws it chose and
+            /// nothing else (no test of the law in each slot, no code of the
+            /// other laws around its own). Measured with `perf-ab`
+            /// (`perf/`), batch over hand-written floor, f64 / f32:
+            /// Thornton-Ning + Mindlin from 1.18 / 1.18 to 1.02 / 1.11,
+            /// Hertz + Mindlin from 1.07 / 1.09 to 0.94 / 1.02. A model with
+            /// a normal law only is the exception: it keeps the per-contact
+            /// dispatch on the normal law (one copy for all of them),
+            /// because the concrete copy measured slower (Hertz alone: 0.98
+            /// / 1.20 of the floor, against 0.86 / 1.00 with the dispatch;
+            /// same instruction count, a different schedule). The
+            /// single-contact entry points keep the per-slot dispatch of
+            /// [`Prepared::model`] to stay short.
+            #[inline(always)]
+            pub(crate) fn visit<V: ModelVisitor<T>>(&self, v: V) -> V::Output {
+                if (self.$t_field == $t_none)
+                    & (self.$r_field == $r_none)
+                    & (self.$a_field == $a_none)
+                {
+                    return v.visit(&Model {
+                        normal: NormalSlot(self),
+                        tangential: (),
+                        rolling: (),
+                        adhesion: (),
+                    });
+                }
+                match self.$n_field {
+                    $( $(#[$n_attr])* $n_code => self.visit_tangential(self.$n_law, v), )*
+                    _ => self.visit_tangential((), v),
+                }
+            }
+
+            #[inline(always)]
+            fn visit_tangential<No: NormalLaw<T>, V: ModelVisitor<T>>(
+                &self,
+                normal: No,
+                v: V,
+            ) -> V::Output {
+                match self.$t_field {
+                    $( $(#[$t_attr])* $t_code => self.visit_rest(normal, self.$t_law, v), )*
+                    _ => self.visit_rest(normal, (), v),
+                }
+            }
+
+            #[inline(always)]
+            fn visit_rest<No: NormalLaw<T>, Tg: TangentialLaw<T>, V: ModelVisitor<T>>(
+                &self,
+                normal: No,
+                tangential: Tg,
+                v: V,
+            ) -> V::Output {
+                if (self.$r_field == $r_none) & (self.$a_field == $a_none) {
+                    v.visit(&Model {
+                        normal,
+                        tangential,
+                        rolling: (),
+                        adhesion: (),
+                    })
+                } else {
+                    v.visit(&Model {
+                        normal,
+                        tangential,
+                        rolling: RollingSlot::<'_, T, true>(self),
+                        adhesion: AdhesionSlot(self),
+                    })
+                }
+            }
+        }
+
+        impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
+            #[inline(always)]
+            fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> T {
+                match self.0.$n_field {
+                    $( $(#[$n_attr])* $n_code => self.0.$n_law.normal_force(c, state), )*
+                    _ => T::ZERO,
+                }
+            }
+        }
+
+        impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
+            #[inline(always)]
+            fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+                match self.0.$t_field {
+                    $( $(#[$t_attr])* $t_code => {
+                        tangential_out_of_line(&self.0.$t_law, c, f_n, h, dt)
+                    } )*
+                    _ => Vec3::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn is_active(&self) -> bool {
+                self.0.$t_field != $t_none
+            }
+        }
+
+        impl<T: Real, const INLINE: bool> RollingLaw<T> for RollingSlot<'_, T, INLINE> {
+            #[inline(always)]
+            fn rolling_torque(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+                match (self.0.$r_field, INLINE) {
+                    $( $(#[$r_attr])* ($r_code, true) => {
+                        self.0.$r_law.rolling_torque(c, f_n, h, dt)
+                    } )*
+                    $( $(#[$r_attr])* ($r_code, false) => {
+                        rolling_out_of_line(&self.0.$r_law, c, f_n, h, dt)
+                    } )*
+                    _ => Vec3::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn is_active(&self) -> bool {
+                self.0.$r_field != $r_none
+            }
+        }
+
+        impl<T: Real> AdhesionLaw<T> for AdhesionSlot<'_, T> {
+            #[inline(always)]
+            fn range(&self) -> T {
+                match self.0.$a_field {
+                    $( $(#[$a_attr])* $a_code => self.0.$a_law.range(), )*
+                    _ => T::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn adhesion_force(&self, c: &Contact<T>) -> T {
+                match self.0.$a_field {
+                    $( $(#[$a_attr])* $a_code => self.0.$a_law.adhesion_force(c), )*
+                    _ => T::ZERO,
+                }
+            }
+        }
+    };
 }
 
-impl<T: Real> AdhesionLaw<T> for AdhesionSlot<'_, T> {
+/// The largest code of a slot, from its "none" code and its laws' codes,
+/// with a compile-time check that they are exactly 0, 1, ..., N (each
+/// once), so that `code > N` means "no such law".
+macro_rules! slot_max {
+    ($none:path; $( $(#[$attr:meta])* $code:path ),*) => {{
+        let (mask, max, count) = (1u64 << $none, $none, 1u32);
+        $(
+            $(#[$attr])*
+            let (mask, max, count) = (
+                mask | (1u64 << $code),
+                if $code > max { $code } else { max },
+                count + 1,
+            );
+        )*
+        assert!(
+            $none == 0 && count == max + 1 && mask == (1u64 << count) - 1,
+            "the codes of a slot are 0 (none), 1, ..., N"
+        );
+        max
+    }};
+}
+
+laws::law_table!(descriptor);
+
+impl<T: Precision> Prepared<T> {
+    /// The composed model, dispatching per slot on the chosen law.
     #[inline(always)]
-    fn range(&self) -> T {
-        match self.0.adhesion_law {
-            DC_ADHESION_LINEAR => self.0.adhesion.range(),
-            _ => T::ZERO,
-        }
-    }
-    #[inline(always)]
-    fn adhesion_force(&self, c: &Contact<T>) -> T {
-        match self.0.adhesion_law {
-            DC_ADHESION_LINEAR => self.0.adhesion.adhesion_force(c),
-            _ => T::ZERO,
+    pub(crate) fn model(
+        &self,
+    ) -> Model<NormalSlot<'_, T>, TangentialSlot<'_, T>, RollingSlot<'_, T>, AdhesionSlot<'_, T>>
+    {
+        Model {
+            normal: NormalSlot(self),
+            tangential: TangentialSlot(self),
+            rolling: RollingSlot(self),
+            adhesion: AdhesionSlot(self),
         }
     }
 }

@@ -1,0 +1,149 @@
+//! The C codes of the descriptor: the law in each slot (`DC_NORMAL_*`,
+//! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`), the options of the
+//! laws' parameter structs, and the `DC_FIELD_*` codes that
+//! `dc_model_prepare` writes to `bad_field`.
+//!
+//! Written out here, not expanded from the law tables (`super`), because
+//! cbindgen reads the sources unexpanded; in one file, in this order,
+//! because cbindgen writes the constants in source order and the header
+//! `include/demcontact.h` keeps the order of its 0.2.0 text. The tables
+//! check at compile time that each slot's codes are 0, 1, ..., N. A law
+//! added later may keep its codes in its own spec file.
+
+/// Normal slot: Hertz (`dc_model_spec.hertz`).
+pub const DC_NORMAL_HERTZ: u32 = 2;
+/// Normal slot: Thornton-Ning truncated Hertz with maximal plastic overlap
+/// (`dc_model_spec.thornton_ning`). History: `normal[0]` the largest
+/// overlap reached, `normal[1]` the plastic overlap (m).
+pub const DC_NORMAL_THORNTON_NING: u32 = 3;
+/// Tangential slot: Mindlin-Deresiewicz, force history
+/// (`dc_model_spec.mindlin`). History: the stored tangential force (N).
+pub const DC_TANGENTIAL_MINDLIN: u32 = 2;
+/// Rolling slot: constant torque (`dc_model_spec.constant_torque`).
+pub const DC_ROLLING_CONSTANT_TORQUE: u32 = 1;
+/// Rolling slot: elastic-plastic spring-dashpot (`dc_model_spec.epsd`).
+/// History: the stored spring torque (N m) in `rolling`.
+pub const DC_ROLLING_EPSD: u32 = 2;
+/// Adhesion slot: linear reversible adhesion with cut-off
+/// (`dc_model_spec.linear_adhesion`).
+pub const DC_ADHESION_LINEAR: u32 = 1;
+
+/// Hertz damping form: none (`damping_parameter` ignored).
+pub const DC_HERTZ_DAMPING_NONE: u32 = 0;
+/// Hertz damping form: `damping_parameter` is the fraction `zeta >= 0` of
+/// the critical damping of the local stiffness `2 E* sqrt(R* delta)`.
+pub const DC_HERTZ_DAMPING_CRITICAL_FRACTION: u32 = 1;
+/// Hertz damping form: `damping_parameter` is Tsuji's `alpha >= 0`,
+/// `c_n = alpha sqrt(m* F_e / delta)`.
+pub const DC_HERTZ_DAMPING_TSUJI: u32 = 2;
+/// Hertz damping form: `damping_parameter` is the restitution `e`; the
+/// critical fraction that gives it (for the chosen `clamp`, by the exact
+/// closed form of the damped Hertz impact) is computed when the model is
+/// prepared, in microseconds. Accepted: `3e-3 <= e <= 1` unclamped,
+/// `1e-3 <= e <= 1` clamped; an integrated head-on impact then rebounds
+/// with `e` to 1e-5 relative (docs/LAWS.md). Smaller `e` (one interval):
+/// `DC_STATUS_ERR_NO_SOLUTION`.
+pub const DC_HERTZ_DAMPING_RESTITUTION: u32 = 3;
+/// Hertz damping form: `damping_parameter` is the restitution `e` in
+/// [0.1, 1], converted to Tsuji's `alpha` by Tsuji's calibration (Marshall's
+/// polynomial fit of the unclamped law; the impact then rebounds within
+/// 0.0011 of `e`). `e < 0.1` (where the fit fails):
+/// `DC_STATUS_ERR_NO_SOLUTION`; with `clamp = 1` (where the fit does not
+/// hold: 0.5 would give 0.55): `DC_STATUS_ERR_INCONSISTENT` on
+/// `DC_FIELD_HERTZ_CLAMP`. Use `DC_HERTZ_DAMPING_RESTITUTION` there.
+pub const DC_HERTZ_DAMPING_TSUJI_RESTITUTION: u32 = 4;
+
+/// Field code: `hertz.effective_modulus`.
+pub const DC_FIELD_HERTZ_EFFECTIVE_MODULUS: u32 = 30;
+/// Field code: `hertz.damping_form`.
+pub const DC_FIELD_HERTZ_DAMPING_FORM: u32 = 31;
+/// Field code: `hertz.damping_parameter`.
+pub const DC_FIELD_HERTZ_DAMPING_PARAMETER: u32 = 32;
+/// Field code: `hertz.clamp`.
+pub const DC_FIELD_HERTZ_CLAMP: u32 = 33;
+/// Field code: `thornton_ning.effective_modulus`.
+pub const DC_FIELD_THORNTON_NING_EFFECTIVE_MODULUS: u32 = 40;
+/// Field code: `thornton_ning.yield_pressure`.
+pub const DC_FIELD_THORNTON_NING_YIELD_PRESSURE: u32 = 41;
+/// Field code: `thornton_ning.max_plastic_overlap`.
+pub const DC_FIELD_THORNTON_NING_MAX_PLASTIC_OVERLAP: u32 = 42;
+/// Field code: `mindlin.effective_shear_modulus`.
+pub const DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS: u32 = 50;
+/// Field code: `mindlin.friction`.
+pub const DC_FIELD_MINDLIN_FRICTION: u32 = 51;
+/// Field code: `mindlin.damping_fraction`.
+pub const DC_FIELD_MINDLIN_DAMPING_FRACTION: u32 = 52;
+/// Field code: `mindlin.rescale`.
+pub const DC_FIELD_MINDLIN_RESCALE: u32 = 53;
+/// Field code: `constant_torque.rolling_friction`.
+pub const DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION: u32 = 60;
+/// Field code: `constant_torque.dimensionless`.
+pub const DC_FIELD_CONSTANT_TORQUE_DIMENSIONLESS: u32 = 61;
+/// Field code: `constant_torque.regularisation_rate`.
+pub const DC_FIELD_CONSTANT_TORQUE_REGULARISATION_RATE: u32 = 62;
+/// Field code: `constant_torque.inertia_factor` (also for
+/// `DC_STATUS_ERR_INCONSISTENT`: it and `regularisation_rate` both zero).
+pub const DC_FIELD_CONSTANT_TORQUE_INERTIA_FACTOR: u32 = 63;
+/// Field code: `epsd.rolling_friction`.
+pub const DC_FIELD_EPSD_ROLLING_FRICTION: u32 = 70;
+/// Field code: `epsd.normal_stiffness`.
+pub const DC_FIELD_EPSD_NORMAL_STIFFNESS: u32 = 71;
+/// Field code: `epsd.damping_fraction`.
+pub const DC_FIELD_EPSD_DAMPING_FRACTION: u32 = 72;
+/// Field code: `epsd.inertia_factor` (also for
+/// `DC_STATUS_ERR_INCONSISTENT`: zero with a non-zero damping fraction).
+pub const DC_FIELD_EPSD_INERTIA_FACTOR: u32 = 73;
+/// Field code: `linear_adhesion.max_force`.
+pub const DC_FIELD_LINEAR_ADHESION_MAX_FORCE: u32 = 80;
+/// Field code: `linear_adhesion.stiffness`.
+pub const DC_FIELD_LINEAR_ADHESION_STIFFNESS: u32 = 81;
+/// Field code: `linear_adhesion.cutoff`.
+pub const DC_FIELD_LINEAR_ADHESION_CUTOFF: u32 = 82;
+/// Field code: `linear_adhesion.bond_number`.
+pub const DC_FIELD_LINEAR_ADHESION_BOND_NUMBER: u32 = 83;
+/// Field code: `linear_adhesion.reference_mass`.
+pub const DC_FIELD_LINEAR_ADHESION_REFERENCE_MASS: u32 = 84;
+/// Field code: `linear_adhesion.gravity`.
+pub const DC_FIELD_LINEAR_ADHESION_GRAVITY: u32 = 85;
+/// Field code: `linear_adhesion.from_bond_number`.
+pub const DC_FIELD_LINEAR_ADHESION_FROM_BOND_NUMBER: u32 = 86;
+/// Field code: `linear_adhesion.from_cutoff`.
+pub const DC_FIELD_LINEAR_ADHESION_FROM_CUTOFF: u32 = 87;
+
+/// Normal slot: no normal force.
+pub const DC_NORMAL_NONE: u32 = 0;
+/// Normal slot: linear spring-dashpot (`dc_model_spec.linear_normal`).
+pub const DC_NORMAL_LINEAR: u32 = 1;
+/// Tangential slot: no friction.
+pub const DC_TANGENTIAL_NONE: u32 = 0;
+/// Tangential slot: incremental linear spring with Coulomb limit
+/// (`dc_model_spec.coulomb_spring`).
+pub const DC_TANGENTIAL_LINEAR_COULOMB: u32 = 1;
+/// Rolling slot: no rolling resistance.
+pub const DC_ROLLING_NONE: u32 = 0;
+/// Adhesion slot: no adhesion.
+pub const DC_ADHESION_NONE: u32 = 0;
+
+/// Field code written to `bad_field` by `dc_model_prepare`: no field (the
+/// error is not about one parameter, or success).
+pub const DC_FIELD_NONE: u32 = 0;
+/// Field code: `normal_law`.
+pub const DC_FIELD_NORMAL_LAW: u32 = 1;
+/// Field code: `tangential_law`.
+pub const DC_FIELD_TANGENTIAL_LAW: u32 = 2;
+/// Field code: `rolling_law`.
+pub const DC_FIELD_ROLLING_LAW: u32 = 3;
+/// Field code: `adhesion_law`.
+pub const DC_FIELD_ADHESION_LAW: u32 = 4;
+/// Field code: `linear_normal.stiffness`.
+pub const DC_FIELD_LINEAR_NORMAL_STIFFNESS: u32 = 10;
+/// Field code: `linear_normal.damping_fraction`.
+pub const DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION: u32 = 11;
+/// Field code: `linear_normal.clamp`.
+pub const DC_FIELD_LINEAR_NORMAL_CLAMP: u32 = 12;
+/// Field code: `coulomb_spring.stiffness`.
+pub const DC_FIELD_COULOMB_SPRING_STIFFNESS: u32 = 20;
+/// Field code: `coulomb_spring.friction`.
+pub const DC_FIELD_COULOMB_SPRING_FRICTION: u32 = 21;
+/// Field code: `coulomb_spring.damping_fraction`.
+pub const DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION: u32 = 22;
