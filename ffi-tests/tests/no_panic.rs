@@ -55,23 +55,12 @@ const HOT_PATHS: &[&str] = &[
 
 /// Exported functions allowed to reach a panic (or an unresolved call),
 /// with the reason. None of them is a per-contact or per-particle path.
-const ALLOWED: &[(&str, &str)] = &[
-    (
-        "dc_hertz_damping_fraction_from_restitution",
-        "prepare-time root find of the Hertz restitution map: its calls into \
-         rebound_ratio are reported as indirect by this checker (not yet resolved)",
-    ),
-    (
-        "dc_hertz_damping_fraction_from_restitution_f32",
-        "as dc_hertz_damping_fraction_from_restitution",
-    ),
-    (
-        "dc_model_prepare",
-        "reaches the Hertz restitution root find when the damping is given as a \
-         restitution; called once per scene",
-    ),
-    ("dc_model_prepare_f32", "as dc_model_prepare"),
-];
+/// Empty: the prepare-time root find of the Hertz restitution map
+/// (`dc_model_prepare`, `dc_hertz_damping_fraction_from_restitution`),
+/// listed here until its calls through a register loaded before the loop
+/// were resolved (the loop's alignment padding had been taken for an
+/// entry), is checked like every other entry point.
+const ALLOWED: &[(&str, &str)] = &[];
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -296,6 +285,11 @@ struct Ins {
     reloc: Option<Reloc>,
     jump_to: Option<u64>,
     falls_through: bool,
+    /// An alignment no-op (`nop*`, `xchg %ax,%ax`, `data16`/`cs` prefixed
+    /// `nopw`): what the assembler puts after an unconditional jump to
+    /// align the next jump target. With no predecessor it is dead padding,
+    /// not an entry.
+    padding: bool,
 }
 
 /// The predecessors of each instruction (fall-through and direct jumps
@@ -321,7 +315,9 @@ fn predecessors(insns: &[Ins]) -> Vec<Vec<usize>> {
 /// that symbol; a register copy, what the source held there (a conditional
 /// move: either). Any other write, a call on the way that overwrites a
 /// caller-saved `r`, or reaching the function's entry (a pointer from the
-/// caller) on any path makes it unknown (`None`).
+/// caller) on any path makes it unknown (`None`). Alignment padding with no
+/// predecessor (after an unconditional jump) is dead code, not an entry:
+/// the paths through it are none.
 fn pointer_in(
     insns: &[Ins],
     preds: &[Vec<usize>],
@@ -335,6 +331,9 @@ fn pointer_in(
     let mut work = vec![(at, r)];
     while let Some((i, reg)) = work.pop() {
         if preds[i].is_empty() {
+            if i > 0 && insns[i].padding {
+                continue; // dead padding: no path runs through it
+            }
             return None; // the entry: the register comes from the caller
         }
         for &p in &preds[i] {
@@ -407,12 +406,16 @@ fn parse(disassembly: &str) -> Graph {
             };
             let falls_through =
                 !matches!(mnemonic, "jmp" | "ret" | "ud2") && !mnemonic.starts_with("ret");
+            let padding = mnemonic.starts_with("nop")
+                || matches!(mnemonic, "data16" | "cs") && text.contains("nop")
+                || text.split_whitespace().collect::<Vec<_>>() == ["xchg", "%ax,%ax"];
             f.1.push(Ins {
                 addr,
                 insn: classify(text),
                 reloc: None,
                 jump_to,
                 falls_through,
+                padding,
             });
         }
     }
