@@ -213,6 +213,39 @@ macro_rules! descriptor {
                $a_spec:ident, $a_prep:path, [$($a_real:ident),*] [$($a_int:ident),*]; )*
         }
     ) => {
+        /// Calls `$real!(law.field)` for every real and `$int!(law.field)`
+        /// for every integer field of the laws that `$p` (a `&Prepared<T>`)
+        /// chose: the fields that the seal covers and that `store` copies.
+        macro_rules! chosen_laws {
+            ($p:expr, $real:ident, $int:ident) => {{
+                let p = $p;
+                match p.$n_field {
+                    $( $(#[$n_attr])* $n_code => {
+                        $( $real!($n_law.$n_real); )* $( $int!($n_law.$n_int); )*
+                    } )*
+                    _ => {}
+                }
+                match p.$t_field {
+                    $( $(#[$t_attr])* $t_code => {
+                        $( $real!($t_law.$t_real); )* $( $int!($t_law.$t_int); )*
+                    } )*
+                    _ => {}
+                }
+                match p.$r_field {
+                    $( $(#[$r_attr])* $r_code => {
+                        $( $real!($r_law.$r_real); )* $( $int!($r_law.$r_int); )*
+                    } )*
+                    _ => {}
+                }
+                match p.$a_field {
+                    $( $(#[$a_attr])* $a_code => {
+                        $( $real!($a_law.$a_real); )* $( $int!($a_law.$a_int); )*
+                    } )*
+                    _ => {}
+                }
+            }};
+        }
+
         /// The prepared model inside `dc_model`: tags and prepared laws
         /// (one field per row of the law tables), plain numeric fields only,
         /// so that any bit pattern is a valid value.
@@ -295,34 +328,12 @@ macro_rules! descriptor {
             dst.$r_field = p.$r_field;
             dst.$a_field = p.$a_field;
             dst.seal = p.seal;
-            match p.$n_field {
-                $( $(#[$n_attr])* $n_code => {
-                    $( dst.$n_law.$n_real = p.$n_law.$n_real; )*
-                    $( dst.$n_law.$n_int = p.$n_law.$n_int; )*
-                } )*
-                _ => {}
+            macro_rules! copy_field {
+                ($law:ident . $f:ident) => {
+                    dst.$law.$f = p.$law.$f
+                };
             }
-            match p.$t_field {
-                $( $(#[$t_attr])* $t_code => {
-                    $( dst.$t_law.$t_real = p.$t_law.$t_real; )*
-                    $( dst.$t_law.$t_int = p.$t_law.$t_int; )*
-                } )*
-                _ => {}
-            }
-            match p.$r_field {
-                $( $(#[$r_attr])* $r_code => {
-                    $( dst.$r_law.$r_real = p.$r_law.$r_real; )*
-                    $( dst.$r_law.$r_int = p.$r_law.$r_int; )*
-                } )*
-                _ => {}
-            }
-            match p.$a_field {
-                $( $(#[$a_attr])* $a_code => {
-                    $( dst.$a_law.$a_real = p.$a_law.$a_real; )*
-                    $( dst.$a_law.$a_int = p.$a_law.$a_int; )*
-                } )*
-                _ => {}
-            }
+            chosen_laws!(p, copy_field, copy_field);
         }
 
         impl<T: Precision> Prepared<T> {
@@ -345,34 +356,17 @@ macro_rules! descriptor {
                         | (u64::from(self.$r_field) << 32)
                         | (u64::from(self.$a_field) << 48),
                 );
-                match self.$n_field {
-                    $( $(#[$n_attr])* $n_code => {
-                        $( fold(self.$n_law.$n_real.to_f64().to_bits()); )*
-                        $( fold(u64::from(self.$n_law.$n_int)); )*
-                    } )*
-                    _ => {}
+                macro_rules! fold_real {
+                    ($law:ident . $f:ident) => {
+                        fold(self.$law.$f.to_f64().to_bits())
+                    };
                 }
-                match self.$t_field {
-                    $( $(#[$t_attr])* $t_code => {
-                        $( fold(self.$t_law.$t_real.to_f64().to_bits()); )*
-                        $( fold(u64::from(self.$t_law.$t_int)); )*
-                    } )*
-                    _ => {}
+                macro_rules! fold_int {
+                    ($law:ident . $f:ident) => {
+                        fold(u64::from(self.$law.$f))
+                    };
                 }
-                match self.$r_field {
-                    $( $(#[$r_attr])* $r_code => {
-                        $( fold(self.$r_law.$r_real.to_f64().to_bits()); )*
-                        $( fold(u64::from(self.$r_law.$r_int)); )*
-                    } )*
-                    _ => {}
-                }
-                match self.$a_field {
-                    $( $(#[$a_attr])* $a_code => {
-                        $( fold(self.$a_law.$a_real.to_f64().to_bits()); )*
-                        $( fold(u64::from(self.$a_law.$a_int)); )*
-                    } )*
-                    _ => {}
-                }
+                chosen_laws!(self, fold_real, fold_int);
                 mix(h, 0x6d6f_6465_6c5f_7365)
             }
 
