@@ -1032,7 +1032,7 @@ mod tests {
     fn prepare_names_the_bad_field() {
         let mut m = ModelF64 { opaque: [0; 64] };
         type Case = (fn(&mut ModelSpec<f64>), Status, u32);
-        let cases: [Case; 6] = [
+        let cases: [Case; 8] = [
             (
                 |s| s.normal_law = 99,
                 Status::ErrUnknownOption,
@@ -1057,6 +1057,16 @@ mod tests {
                 |s| s.coulomb_spring.friction = f64::NAN,
                 Status::ErrNonFinite,
                 DC_FIELD_COULOMB_SPRING_FRICTION,
+            ),
+            (
+                |s| s.coulomb_spring.stiffness = 0.0,
+                Status::ErrOutOfDomain,
+                DC_FIELD_COULOMB_SPRING_STIFFNESS,
+            ),
+            (
+                |s| s.coulomb_spring.damping_fraction = 1.0,
+                Status::ErrOutOfDomain,
+                DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION,
             ),
             (
                 |s| s.rolling_law = 5,
