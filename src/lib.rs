@@ -12,8 +12,8 @@
 //! - [`geometry`]: pair and wall kinematics (overlap, normal, approach rate,
 //!   tangential velocity, relative rotation, effective radius and mass).
 //! - [`material`]: elastic constants and the effective moduli `E*`, `G*`.
-//! - [`normal`], [`tangential`], [`rolling`], [`adhesion`]: the pair laws.
-//! - [`damping`]: critical damping and restitution maps.
+//! - [`normal`], [`tangential`], [`rolling`], [`adhesion`]: the pair laws;
+//!   they use the modules above and the law traits of [`contact`] only.
 //! - [`contact`]: composition of laws into a model, per-contact history.
 //! - [`truncated_sphere`]: the extended truncated-sphere model with Voronoi
 //!   extension for confined compression at high relative density (Persson2015):
@@ -21,7 +21,9 @@
 //! - [`voronoi`]: one particle's Voronoi or radical (power) cell by plane
 //!   clipping, with walls, and the linearised volume update.
 //! - [`calibration`]: time-step estimates, restitution maps for every normal
-//!   law, Voigt micro-macro relations, Heckel and Kawakita fits.
+//!   law and their inverses (with the laws' own impact figures, such as
+//!   [`normal::hertz::Hertz::restitution`]), Voigt micro-macro relations,
+//!   Heckel and Kawakita fits. It builds on the laws; no law imports it.
 //!
 //! The C ABI declared in `include/demcontact.h` is not part of this crate:
 //! it is the crate `demcontact-ffi` (`capi/`), built into the C libraries by
@@ -56,6 +58,11 @@
 //!
 #![no_std]
 #![deny(missing_docs)]
+// Every `unsafe` block with a `// SAFETY:` comment, and no implicit unsafe
+// block in an `unsafe fn` (the workspace's `[workspace.lints]`, set here for
+// the library only: see the root Cargo.toml).
+#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(clippy::undocumented_unsafe_blocks)]
 
 // Unit tests only (they use `std::vec!`). Not for the `std` feature: with
 // `std` loaded, a math method called on a concrete `f64` would resolve to
@@ -66,7 +73,6 @@ extern crate std;
 pub mod adhesion;
 pub mod calibration;
 pub mod contact;
-pub mod damping;
 pub mod error;
 pub mod geometry;
 pub mod material;
@@ -79,6 +85,8 @@ pub mod rolling;
 pub mod tangential;
 pub mod truncated_sphere;
 pub mod vector;
+// SAFETY pass pending: lint allowed until the module's rewrite lands
+#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod voronoi;
 
 // The README's Rust example, compiled and run as a doctest.

@@ -1,6 +1,5 @@
 //! C ABI: damping maps, time-step estimates, Voigt micro-macro relations,
-//! compression analysis and restitution maps (`demcontact::calibration`,
-//! `demcontact::damping`).
+//! compression analysis and restitution maps (`demcontact::calibration`).
 //!
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
@@ -62,13 +61,7 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction(
     out: *mut f64,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        output(out, || {
-            crate::lift(demcontact::damping::restitution_from_damping_fraction(
-                damping_fraction,
-            ))
-        })
-    }
+    unsafe { output(out, || crate::lift(restitution::linear(damping_fraction))) }
 }
 
 /// Single-precision twin of `dc_restitution_from_damping_fraction`.
@@ -81,13 +74,7 @@ pub unsafe extern "C" fn dc_restitution_from_damping_fraction_f32(
     out: *mut f32,
 ) -> Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        output(out, || {
-            crate::lift(demcontact::damping::restitution_from_damping_fraction(
-                damping_fraction,
-            ))
-        })
-    }
+    unsafe { output(out, || crate::lift(restitution::linear(damping_fraction))) }
 }
 
 /// Damping fraction `zeta = -ln e / sqrt(pi^2 + ln^2 e)` that gives restitution `e` with the unclamped linear spring-dashpot.
@@ -108,9 +95,7 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::lift(demcontact::damping::damping_fraction_from_restitution(
-                restitution,
-            ))
+            crate::lift(restitution::linear_damping_fraction(restitution))
         })
     }
 }
@@ -127,9 +112,7 @@ pub unsafe extern "C" fn dc_damping_fraction_from_restitution_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::lift(demcontact::damping::damping_fraction_from_restitution(
-                restitution,
-            ))
+            crate::lift(restitution::linear_damping_fraction(restitution))
         })
     }
 }
@@ -156,7 +139,7 @@ pub unsafe extern "C" fn dc_linear_contact_duration(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::lift(demcontact::damping::linear_contact_duration(
+            crate::lift(timestep::linear_contact_duration(
                 stiffness,
                 effective_mass,
                 damping_fraction,
@@ -179,7 +162,7 @@ pub unsafe extern "C" fn dc_linear_contact_duration_f32(
     // SAFETY: forwarded contract.
     unsafe {
         output(out, || {
-            crate::lift(demcontact::damping::linear_contact_duration(
+            crate::lift(timestep::linear_contact_duration(
                 stiffness,
                 effective_mass,
                 damping_fraction,

@@ -16,11 +16,34 @@ pub const N: usize = 1024;
 /// Time step (s).
 pub const DT: f64 = 1e-6;
 
+/// The next number of a splitmix64 sequence (Steele, Lea and Flood 2014,
+/// "Fast splittable pseudorandom number generators", OOPSLA) in [0, 1),
+/// 53 random bits: the one random source of the perf scenes, seeded per
+/// scene so that every run builds the same one.
+pub fn uniform(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// Masses (kg) of the two spheres of [`bench_pairs`]: radii 1 and 1.5 mm at
+/// 2500 kg/m^3.
+pub const BENCH_MASSES: [f64; 2] = [1.047e-5, 3.534e-5];
+
 /// `n` unequal pairs (radii 1 and 1.5 mm, density 2500 kg/m^3), overlaps
 /// from 1e-6 to 1e-5 m (0.17 % to 1.7 % of the effective radius), sliding
 /// at up to 0.2 m/s and rolling: every pair touches.
 #[must_use]
 pub fn bench_pairs<T: Real>(n: usize) -> Vec<(Particle<T>, Particle<T>)> {
+    unequal_pairs(n, BENCH_MASSES)
+}
+
+/// The pairs of [`bench_pairs`] with the masses `[m_i, m_j]` (kg) instead
+/// (the law benchmarks, `benches/laws.rs`, use `[1e-5, 3.4e-5]`).
+#[must_use]
+pub fn unequal_pairs<T: Real>(n: usize, masses: [f64; 2]) -> Vec<(Particle<T>, Particle<T>)> {
     (0..n)
         .map(|k| {
             let s = k as f64 / n as f64;
@@ -30,14 +53,40 @@ pub fn bench_pairs<T: Real>(n: usize) -> Vec<(Particle<T>, Particle<T>)> {
                 velocity: Vec3::new(c(0.1 * s), c(-0.05), c(0.02)),
                 angular_velocity: Vec3::new(c(2.0), c(3.0 * s), c(-1.0)),
                 radius: c(1e-3),
-                mass: c(1.047e-5),
+                mass: c(masses[0]),
             };
             let j = Particle {
                 position: Vec3::new(c(2.5e-3 - 1e-6 * (1.0 + 9.0 * s)), c(1e-5 * s), c(0.0)),
                 velocity: Vec3::new(c(-0.1), c(0.0), c(0.01 * s)),
                 angular_velocity: Vec3::new(c(-1.0), c(0.5), c(2.0 * s)),
                 radius: c(1.5e-3),
-                mass: c(3.534e-5),
+                mass: c(masses[1]),
+            };
+            (i, j)
+        })
+        .collect()
+}
+
+/// `n` equal pairs (radius 1 mm, mass 4e-6 kg), centres along `x` with
+/// overlaps from 2e-6 to 4e-6 m (0.4 % to 0.8 % of the effective radius),
+/// sliding and spinning `i` (`benches/contact.rs`).
+#[must_use]
+pub fn equal_pairs<T: Real>(n: usize) -> Vec<(Particle<T>, Particle<T>)> {
+    (0..n)
+        .map(|k| {
+            let s = k as f64 / n as f64;
+            let c = |x: f64| T::c(x);
+            let i = Particle {
+                position: Vec3::new(c(0.0), c(0.0), c(0.0)),
+                velocity: Vec3::new(c(0.1 * s), c(-0.05), c(0.02)),
+                angular_velocity: Vec3::new(c(0.0), c(3.0 * s), c(-1.0)),
+                radius: c(1e-3),
+                mass: c(4e-6),
+            };
+            let j = Particle {
+                position: Vec3::new(c(2e-3 * (0.999 - 0.001 * s)), c(1e-5 * s), c(0.0)),
+                velocity: Vec3::new(c(-0.1), c(0.0), c(0.01 * s)),
+                ..i
             };
             (i, j)
         })
@@ -191,7 +240,12 @@ impl<T: Precision> Set<T> {
             .zip(self.histories.iter_mut())
             .zip(self.out.iter_mut())
         {
-            // SAFETY: valid references.
+            // SAFETY: every pointer comes from a reference: `m` the prepared
+            // model, `&p.0` and `&p.1` the two particles of this pair, `h`
+            // and `o` this contact's elements of `self.histories` and
+            // `self.out` (from `iter_mut`, so distinct and exclusive); each
+            // is non-NULL, aligned and valid for one value, the condition of
+            // `Precision::call`.
             let s = unsafe { T::call(m, &p.0, &p.1, dt, h, o) };
             failed += usize::from(s != Status::Ok);
         }
@@ -203,7 +257,13 @@ impl<T: Precision> Set<T> {
     pub fn c_batch(&mut self, m: &T::Prepared, dt: T) -> Status {
         let (i, j) = (self.i.view(), self.j.view());
         let mut bad = usize::MAX;
-        // SAFETY: every array holds `len()` elements.
+        // SAFETY: `m` and `&mut bad` are references. `i` and `j` are views
+        // of `self.i` and `self.j`, whose five `Vec`s each hold `len()`
+        // elements (`Soa::new` maps the `len()` pairs), borrowed by `self`
+        // for the call; `self.histories` and `self.out` hold `len()`
+        // elements too (`Set::new`), are separate allocations, so they
+        // overlap nothing, and are borrowed mutably through `&mut self`:
+        // the condition of `Precision::batch` with `n = len()`.
         unsafe {
             T::batch(
                 m,
@@ -222,7 +282,12 @@ impl<T: Precision> Set<T> {
     #[inline]
     pub fn floor(&mut self, f: FloorFn<T>, p: &FloorParams<T>, dt: T) -> usize {
         let (i, j) = (self.i.view(), self.j.view());
-        // SAFETY: every array holds `len()` elements.
+        // SAFETY: a floor (perf/c/floor.h) reads `*p`, elements `0..n` of
+        // the five arrays of `*i` and `*j` and of the histories, and writes
+        // elements `0..n` of the histories and `out`. `p` is a reference;
+        // the arrays of `self.i`, `self.j`, `self.histories` and `self.out`
+        // each hold `len()` elements (`Set::new`), the last two separate
+        // allocations borrowed mutably through `&mut self`; `n = len()`.
         unsafe {
             f(
                 p,

@@ -5,7 +5,7 @@
 //! gather into structure-of-arrays chunks, one batch call per chunk,
 //! scatter of forces and torques to both spheres.
 
-use crate::data::Soa;
+use crate::data::{uniform, Soa};
 use crate::floor::{FloorFn, FloorParams};
 use crate::laws::Precision;
 use demcontact::contact::{ContactForces, ContactHistory};
@@ -32,14 +32,6 @@ pub struct Packing<T> {
     gi: Soa<T>,
     gj: Soa<T>,
     out: Vec<ContactForces<T>>,
-}
-
-fn uniform(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
 }
 
 impl<T: Precision> Packing<T> {
@@ -221,15 +213,28 @@ impl<T: Precision> Packing<T> {
     pub fn step_kernel(&mut self, m: &T::Prepared, dt: T) -> bool {
         self.step(|i, j, n, h, o| {
             let mut bad = 0;
-            // SAFETY: the chunk arrays hold at least `n` elements.
+            // SAFETY: `step` passes `i` and `j` views of `self.gi` and
+            // `self.gj` (five `Vec`s of `CHUNK` elements each, built in
+            // `new`), `h` the chunk of `self.histories` and `o` the start of
+            // `self.out` (`CHUNK` elements), with `n` the chunk's length, at
+            // most `CHUNK` and equal to the histories chunk's length; `out`
+            // and the histories are separate allocations from each other
+            // and from the gathered arrays. `m` and `&mut bad` are
+            // references. That is the condition of `Precision::batch`.
             unsafe { T::batch(m, i, j, n, dt, h, o, &mut bad) == Status::Ok }
         })
     }
 
     /// One host step with a hand-written floor.
     pub fn step_floor(&mut self, f: FloorFn<T>, p: &FloorParams<T>, dt: T) -> bool {
-        // SAFETY: the chunk arrays hold at least `n` elements.
-        self.step(|i, j, n, h, o| unsafe { f(p, i, j, n, dt, h, o) == n })
+        self.step(|i, j, n, h, o| {
+            // SAFETY: as in `step_kernel`: `i` and `j` view arrays of
+            // `CHUNK >= n` elements, `h` holds the chunk's `n` histories and
+            // `o` `CHUNK` outputs, none overlapping; `p` is a reference. A
+            // floor (perf/c/floor.h) reads `*p` and elements `0..n` of the
+            // arrays and writes elements `0..n` of `h` and `o`.
+            unsafe { f(p, i, j, n, dt, h, o) == n }
+        })
     }
 }
 

@@ -4,9 +4,8 @@
 use super::codes::*;
 use super::{field, flag, named, FieldError};
 use crate::Error;
-use demcontact::normal::hertz::{
-    damping_fraction_from_restitution, tsuji_alpha_from_restitution, Hertz, HertzDamping,
-};
+use demcontact::calibration::restitution::{hertz_damping_fraction, hertz_tsuji_alpha};
+use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::real::Real;
 
 /// Parameters of the Hertz normal law
@@ -36,11 +35,11 @@ pub(crate) fn prepare<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, FieldError>
         DC_HERTZ_DAMPING_CRITICAL_FRACTION => HertzDamping::CriticalFraction(s.damping_parameter),
         DC_HERTZ_DAMPING_TSUJI => HertzDamping::Tsuji(s.damping_parameter),
         DC_HERTZ_DAMPING_RESTITUTION => HertzDamping::CriticalFraction(field(
-            damping_fraction_from_restitution(s.damping_parameter, clamp),
+            hertz_damping_fraction(s.damping_parameter, clamp),
             p,
         )?),
         DC_HERTZ_DAMPING_TSUJI_RESTITUTION => {
-            let alpha = field(tsuji_alpha_from_restitution(s.damping_parameter), p)?;
+            let alpha = field(hertz_tsuji_alpha(s.damping_parameter), p)?;
             // Tsuji's fit is of the unclamped law: clamped it would deliver
             // another restitution.
             if clamp {

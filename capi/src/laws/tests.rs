@@ -8,9 +8,10 @@ use crate::model::{
 };
 use crate::Status;
 use demcontact::adhesion::linear::LinearAdhesion;
+use demcontact::calibration::restitution::hertz_damping_fraction;
 use demcontact::contact::{ContactForces, ContactHistory, Model};
 use demcontact::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
-use demcontact::normal::hertz::{damping_fraction_from_restitution, Hertz, HertzDamping};
+use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::rolling::constant_torque::{ConstantTorque, RollingFriction};
 use demcontact::rolling::epsd::Epsd;
@@ -181,7 +182,7 @@ fn delivered<T: crate::model::Precision>(
 fn restitution_form_acceptance_is_one_interval_and_delivers() {
     let no = Err((Status::ErrNoSolution, DC_FIELD_HERTZ_DAMPING_PARAMETER));
     for clamp in [false, true] {
-        let e_min = demcontact::normal::hertz::restitution_min(clamp);
+        let e_min = demcontact::calibration::restitution::hertz_restitution_min(clamp);
         // Below the lower end, every e is refused (1e-9 used to be
         // accepted, 1e-8..1e-6 refused).
         for k in 0..=300 {
@@ -258,7 +259,7 @@ fn restitution_forms_prepare_the_mapped_law() {
         unsafe { dc_model_prepare(&s, &mut m, core::ptr::null_mut()) },
         Status::Ok
     );
-    let zeta: f64 = damping_fraction_from_restitution(0.6, true).unwrap();
+    let zeta: f64 = hertz_damping_fraction(0.6, true).unwrap();
     let law = Hertz::new(1e8, HertzDamping::CriticalFraction(zeta), true).unwrap();
     assert!((law.restitution() - 0.6).abs() < 1e-9);
     let (a, b) = particles();
