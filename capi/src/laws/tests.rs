@@ -161,11 +161,7 @@ fn descriptor_matches_generic_models() {
 
 /// The restitution a prepared Hertz law delivers, by the exact map of
 /// its own (rounded) parameters, or the refusal status.
-fn delivered<T: crate::model::Precision>(
-    form: u32,
-    e: f64,
-    clamp: bool,
-) -> Result<f64, (Status, u32)> {
+fn delivered<T: crate::CPrecision>(form: u32, e: f64, clamp: bool) -> Result<f64, (Status, u32)> {
     let spec = HertzSpec::<T> {
         effective_modulus: T::c(1e8),
         damping_form: form,
