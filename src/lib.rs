@@ -85,8 +85,6 @@ pub mod rolling;
 pub mod tangential;
 pub mod truncated_sphere;
 pub mod vector;
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod voronoi;
 
 // The README's Rust example, compiled and run as a doctest.

@@ -30,18 +30,12 @@
 #[cfg(test)]
 extern crate std;
 
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod batch;
 pub mod calibration;
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod laws;
 /// The former home of the classic laws' codes and parameter structs.
 pub use laws as classic_laws;
 pub mod geometry;
-// SAFETY pass pending: lint allowed until the module's rewrite lands
-#[allow(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 pub mod model;
 mod precision;
 pub mod truncated_sphere;
