@@ -85,7 +85,12 @@ impl<T: Real> Bodies<T> {
     /// Every array has more than `k` elements.
     #[inline(always)]
     unsafe fn particle(&self, k: usize) -> Particle<T> {
-        // SAFETY: by the caller's contract.
+        // SAFETY: every array has more than `k` elements (this function's
+        // `# Safety` condition), so each `add(k)` stays inside its array and
+        // reads an initialised element. The arrays are non-NULL
+        // (`Bodies::check`, run by `bodies` on every `Bodies` a batch reads)
+        // and valid and aligned for their length by the `# Safety` sections
+        // of `dc_model_evaluate_pairs` / `dc_model_evaluate_walls`.
         unsafe {
             Particle {
                 position: *self.position.add(k),
@@ -116,7 +121,10 @@ struct Pairs<T> {
 impl<T: Real> Contacts<T> for Pairs<T> {
     #[inline(always)]
     unsafe fn contact(&self, k: usize) -> Deferred<T> {
-        // SAFETY: forwarded contract.
+        // SAFETY: `Bodies::particle` needs every array of `i` and `j` longer
+        // than `k`: this function's `# Safety` condition (`k` below the
+        // arrays' length), which `each` meets with `k < n` for the arrays of
+        // `n` elements of `dc_model_evaluate_pairs` (its `# Safety` section).
         let (a, b) = unsafe { (self.i.particle(k), self.j.particle(k)) };
         pair_deferred(&a, &b)
     }
@@ -133,11 +141,20 @@ struct Walls<T> {
 impl<T: Real> Contacts<T> for Walls<T> {
     #[inline(always)]
     unsafe fn contact(&self, k: usize) -> Deferred<T> {
-        // SAFETY: forwarded contract.
+        // SAFETY: `Bodies::particle` needs every array of `i` longer than
+        // `k`: this function's `# Safety` condition (`k` below the arrays'
+        // length), which `each` meets with `k < n` for the arrays of `n`
+        // elements of `dc_model_evaluate_walls` (its `# Safety` section).
         let a = unsafe { self.i.particle(k) };
         match self.shared {
             Some(w) => (sphere_wall(&a, &w), crate::lift(a.validate())),
-            // SAFETY: forwarded contract (`n` walls).
+            // SAFETY: `shared` is `None` only for `n_walls != 1`, and `run`
+            // calls the `check` of `walls` (which builds `self`) only after
+            // the counts' verdict refused `n_walls` other than 1 or `n`: so
+            // `n_walls == n`. `walls` passed `non_null` in that `check` and is
+            // valid and aligned for `n_walls` reads (the `# Safety` section
+            // of `dc_model_evaluate_walls`); `k < n` by this function's
+            // `# Safety` condition.
             None => wall_deferred(&a, unsafe { &*self.walls.add(k) }),
         }
     }
@@ -164,7 +181,11 @@ unsafe fn run<T: CPrecision, S: Contacts<T>>(
     check: impl FnOnce() -> Result<S, Error>,
 ) -> Status {
     let setup = || -> Result<_, Error> {
-        // SAFETY: forwarded contract.
+        // SAFETY: `prepared` needs `model` NULL or pointing to a valid,
+        // aligned `T::Model`: this function's `# Safety` condition, which
+        // `pairs` / `walls` pass on from the `# Safety` sections of
+        // `dc_model_evaluate_pairs` / `dc_model_evaluate_walls`. `prepared`
+        // refuses NULL itself.
         let m = unsafe { prepared::<T>(model) }?;
         let dt = check_dt(dt)?;
         // No C array holds more than PTRDIFF_MAX bytes: a larger `n` is a
@@ -224,8 +245,12 @@ impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
         Ro: RollingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
-        // SAFETY: `Each` is built only in `run`, whose contract is that of
-        // `each` (arrays of `n` elements, `bad_index` NULL or valid).
+        // SAFETY: `Each` is built only in `run`, after its `setup` found
+        // `histories` and `out` non-NULL for `n > 0`; `run`'s `# Safety`
+        // condition (from the `# Safety` sections of
+        // `dc_model_evaluate_pairs` / `dc_model_evaluate_walls`) makes them,
+        // and the arrays `contacts` reads, valid and aligned for `n`
+        // elements, and `bad_index` NULL or valid: the condition of `each`.
         unsafe {
             each(
                 model,
@@ -262,21 +287,32 @@ where
     Ad: AdhesionLaw<T>,
 {
     for k in 0..n {
-        // SAFETY: `k < n`, and every array holds `n` elements (the contract
-        // of the entry points).
+        // SAFETY: `Contacts::contact` needs `k` below the arrays' length:
+        // `k < n`, and every array holds `n` elements (this function's
+        // `# Safety` condition, from those of `dc_model_evaluate_pairs` /
+        // `dc_model_evaluate_walls` via `run`).
         let (c, inputs) = unsafe { contacts.contact(k) };
-        // SAFETY: as above.
+        // SAFETY: `histories` holds `n` elements, valid and aligned (this
+        // function's `# Safety` condition), and `k < n`. The whole-call
+        // checks of `run` (and of its `check`) refused `histories`
+        // overlapping `out` or an input array, so this is the only reference
+        // to element `k` while it lives.
         let h = unsafe { &mut *histories.add(k) };
         if let Err(e) = inputs.and(check_history(h)) {
             if !bad_index.is_null() {
-                // SAFETY: non-NULL and valid by contract.
+                // SAFETY: `bad_index` is non-NULL (tested just above) and then
+                // valid and aligned for a write of a `usize` by this
+                // function's `# Safety` condition (the `# Safety` sections of
+                // `dc_model_evaluate_pairs` / `dc_model_evaluate_walls`).
                 unsafe { bad_index.write(k) };
             }
             return e.into();
         }
         // Everything is checked: the laws update the history in place.
         let f = model.evaluate(&c, h, dt);
-        // SAFETY: as above.
+        // SAFETY: `out` holds `n` elements, valid and aligned for writes
+        // (this function's `# Safety` condition), and `k < n`; `h` is not an
+        // element of `out` (`run` refused the two overlapping).
         unsafe { out.add(k).write(f) };
     }
     Status::Ok
@@ -287,12 +323,21 @@ where
 /// # Safety
 /// `b` is NULL or valid.
 unsafe fn bodies<T: Real>(b: *const Bodies<T>) -> Result<Bodies<T>, Error> {
-    // SAFETY: forwarded contract.
+    // SAFETY: `read` needs `b` NULL or pointing to a valid, aligned
+    // `Bodies<T>`: this function's `# Safety` condition, which `pairs` /
+    // `walls` pass on from the `# Safety` sections of
+    // `dc_model_evaluate_pairs` / `dc_model_evaluate_walls` (`i`, `j`).
+    // `read` refuses NULL itself.
     let b = unsafe { super::read(b) }?;
     b.check()?;
     Ok(b)
 }
 
+/// The body of `dc_model_evaluate_pairs`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements (the `# Safety`
+/// section of `dc_model_evaluate_pairs`).
 #[allow(clippy::too_many_arguments)]
 unsafe fn pairs<T: CPrecision>(
     model: *const T::Model,
@@ -304,7 +349,13 @@ unsafe fn pairs<T: CPrecision>(
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: forwarded contract; the source reads element k < n.
+    // SAFETY: `run` needs its non-NULL pointers valid for `n` elements and
+    // a source that reads only element `k < n` of arrays of `n`: `model`,
+    // `histories`, `out`, `bad_index` and, inside the closure, `i`, `j` (as
+    // `bodies` needs: NULL or valid) and their arrays are so by this
+    // function's `# Safety` condition (that of `dc_model_evaluate_pairs`);
+    // `Pairs::contact` reads element `k` of the arrays of `i` and `j`, and
+    // `each` asks only for `k < n`.
     unsafe {
         run(model, n, dt, histories, out, bad_index, Ok(()), || {
             let (i, j) = (bodies(i)?, bodies(j)?);
@@ -320,6 +371,11 @@ unsafe fn pairs<T: CPrecision>(
     }
 }
 
+/// The body of `dc_model_evaluate_walls`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements, `walls` for
+/// `n_walls` (the `# Safety` section of `dc_model_evaluate_walls`).
 #[allow(clippy::too_many_arguments)]
 unsafe fn walls<T: CPrecision>(
     model: *const T::Model,
@@ -333,7 +389,9 @@ unsafe fn walls<T: CPrecision>(
     bad_index: *mut usize,
 ) -> Status {
     let check = || -> Result<_, Error> {
-        // SAFETY: forwarded contract.
+        // SAFETY: `bodies` needs `i` NULL or valid and aligned: this
+        // function's `# Safety` condition (that of
+        // `dc_model_evaluate_walls`).
         let bi = unsafe { bodies(i) }?;
         super::non_null(walls)?;
         if bi.overlaps(n, histories, n)
@@ -346,7 +404,10 @@ unsafe fn walls<T: CPrecision>(
         // One shared wall is validated once; a bad shared wall is a
         // whole-call error.
         let shared = if n_walls == 1 {
-            // SAFETY: non-NULL, one element.
+            // SAFETY: `walls` passed `non_null` above and `n_walls == 1`;
+            // by this function's `# Safety` condition (that of
+            // `dc_model_evaluate_walls`) it is valid and aligned for
+            // `n_walls` reads.
             let w = unsafe { *walls };
             Some(super::geometry::unit_wall(&w)?)
         } else {
@@ -364,7 +425,13 @@ unsafe fn walls<T: CPrecision>(
     } else {
         count::<Wall<T>>(n_walls).map(|_| ())
     };
-    // SAFETY: forwarded contract; the source reads element k < n.
+    // SAFETY: `run` needs its non-NULL pointers valid for `n` elements and
+    // a source that reads only element `k < n`: `model`, `histories`,
+    // `out`, `bad_index`, `i` and its arrays are so by this function's
+    // `# Safety` condition (that of `dc_model_evaluate_walls`).
+    // `Walls::contact` reads element `k` of the arrays of `i` and, without
+    // a shared wall, `walls[k]` with `n_walls == n` (the counts' verdict,
+    // which `run` looks at before it calls `check`).
     unsafe { run(model, n, dt, histories, out, bad_index, counts, check) }
 }
 
@@ -404,7 +471,10 @@ pub(crate) unsafe fn model_evaluate_pairs<T: CPrecision>(
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `pairs` has the condition of this body's `# Safety` section
+    // (non-NULL pointers valid, aligned, for `n` elements), which the C
+    // caller of `dc_model_evaluate_pairs` guarantees; the arguments are
+    // passed on unchanged.
     unsafe { pairs(model, i, j, n, dt, histories, out, bad_index) }
 }
 
@@ -435,7 +505,10 @@ pub(crate) unsafe fn model_evaluate_walls<T: CPrecision>(
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `walls` has the condition of this body's `# Safety` section
+    // (non-NULL pointers valid, aligned, for `n` elements, `walls` for
+    // `n_walls`), which the C caller of `dc_model_evaluate_walls`
+    // guarantees; the arguments are passed on unchanged.
     unsafe { self::walls(model, i, walls, n_walls, n, dt, histories, out, bad_index) }
 }
 
@@ -531,6 +604,9 @@ mod tests {
         let n = 8;
         let mut m = ModelF64 { opaque: [0; 64] };
         assert_eq!(
+            // SAFETY: `spec()` (a temporary) and `m` are live and aligned for the call and
+            // `bad_field` is NULL, which `dc_model_prepare` accepts: its `# Safety` section asks
+            // only that non-NULL pointers be valid and aligned.
             unsafe { dc_model_prepare(&spec(), &mut m, core::ptr::null_mut()) },
             Status::Ok
         );
@@ -541,6 +617,10 @@ mod tests {
         let mut hist1 = hist.clone();
         let mut bad = 99usize;
         for _ in 0..3 {
+            // SAFETY: `m` and `bad` are live locals; the arrays behind each `dc_bodies` view
+            // (`Soa`, `n` elements each, or NULL, which is checked) and `hist`, `out` (`n`
+            // elements) outlive the call and do not overlap: the `# Safety` section of
+            // `dc_model_evaluate_pairs`.
             let s = unsafe {
                 dc_model_evaluate_pairs(
                     &m,
@@ -556,6 +636,9 @@ mod tests {
             assert_eq!(s, Status::Ok);
             for k in 0..n {
                 let mut o = ContactForces::default();
+                // SAFETY: `m` was prepared above; `pi[k]`, `pj[k]`, `hist1[k]` (`k < n`) and `o`
+                // are live, aligned values, as the `# Safety` section of `dc_model_evaluate_pair`
+                // requires.
                 let s = unsafe {
                     dc_model_evaluate_pair(&m, &pi[k], &pj[k], 1e-5, &mut hist1[k], &mut o)
                 };
@@ -570,6 +653,9 @@ mod tests {
         let sj = Soa::new(&pj);
         let before = hist.clone();
         let mut out2 = vec![ContactForces::default(); n];
+        // SAFETY: `m` and `bad` are live locals; the arrays behind each `dc_bodies` view (`Soa`,
+        // `n` elements each, or NULL, which is checked) and `hist`, `out` (`n` elements) outlive
+        // the call and do not overlap: the `# Safety` section of `dc_model_evaluate_pairs`.
         let s = unsafe {
             dc_model_evaluate_pairs(
                 &m,
@@ -592,6 +678,9 @@ mod tests {
         pj[5].radius = 1.5e-3;
         let sj = Soa::new(&pj);
         hist[2].tangential.x = f64::NAN;
+        // SAFETY: `m` and `bad` are live locals; the arrays behind each `dc_bodies` view (`Soa`,
+        // `n` elements each, or NULL, which is checked) and `hist`, `out` (`n` elements) outlive
+        // the call and do not overlap: the `# Safety` section of `dc_model_evaluate_pairs`.
         let s = unsafe {
             dc_model_evaluate_pairs(
                 &m,
@@ -613,6 +702,10 @@ mod tests {
         view.mass = core::ptr::null();
         let cases = [
             (
+                // SAFETY: `m` and `bad` are live locals; the arrays behind each `dc_bodies` view
+                // (`Soa`, `n` elements each, or NULL, which is checked) and `hist`, `out` (`n`
+                // elements) outlive the call and do not overlap: the `# Safety` section of
+                // `dc_model_evaluate_pairs`.
                 unsafe {
                     dc_model_evaluate_pairs(
                         &m,
@@ -628,6 +721,10 @@ mod tests {
                 Status::ErrNullPointer,
             ),
             (
+                // SAFETY: `m` and `bad` are live locals; the arrays behind each `dc_bodies` view
+                // (`Soa`, `n` elements each, or NULL, which is checked) and `hist`, `out` (`n`
+                // elements) outlive the call and do not overlap: the `# Safety` section of
+                // `dc_model_evaluate_pairs`.
                 unsafe {
                     dc_model_evaluate_pairs(
                         &m,
@@ -643,6 +740,8 @@ mod tests {
                 Status::ErrOutOfDomain,
             ),
             (
+                // SAFETY: as the calls above; the model is a zeroed `ModelF64` temporary, valid
+                // storage that `dc_model_evaluate_pairs` refuses as not prepared.
                 unsafe {
                     dc_model_evaluate_pairs(
                         &ModelF64 { opaque: [0; 64] },
@@ -658,6 +757,8 @@ mod tests {
                 Status::ErrNotPrepared,
             ),
             (
+                // SAFETY: as the calls above; `histories` is NULL, which `dc_model_evaluate_pairs`
+                // refuses before reading anything.
                 unsafe {
                     dc_model_evaluate_pairs(
                         &m,
@@ -679,6 +780,8 @@ mod tests {
         assert_eq!(bad, 77);
         assert_eq!(hist, snapshot);
         // An empty batch with NULL arrays is fine.
+        // SAFETY: `m` is a live local and every other pointer is NULL with `n == 0`, which
+        // `dc_model_evaluate_pairs` accepts without reading or writing an element.
         let s = unsafe {
             dc_model_evaluate_pairs(
                 &m,
@@ -699,6 +802,9 @@ mod tests {
         let n = 5;
         let mut m = ModelF32 { opaque: [0; 64] };
         assert_eq!(
+            // SAFETY: `spec()` (a temporary) and `m` are live and aligned for the call and
+            // `bad_field` is NULL, which `dc_model_prepare_f32` accepts: its `# Safety` section
+            // asks only that non-NULL pointers be valid and aligned.
             unsafe { dc_model_prepare_f32(&spec(), &mut m, core::ptr::null_mut()) },
             Status::Ok
         );
@@ -718,6 +824,9 @@ mod tests {
         let mut out_shared = vec![ContactForces::default(); n];
         let mut out_each = out_shared.clone();
         let mut bad = 0usize;
+        // SAFETY: `m` and the arrays of `si` (`n` elements each) are live; each caller passes `h`,
+        // `o` of `n` elements and `walls` of `walls.len()` elements, distinct from each other, and
+        // `bad` a live local: the `# Safety` section of `dc_model_evaluate_walls_f32`.
         let call = |walls: &[Wall<f32>],
                     h: &mut [ContactHistory<f32>],
                     o: &mut [ContactForces<f32>],
@@ -745,6 +854,8 @@ mod tests {
         assert_eq!(out_shared, out_each);
         let mut h1 = ContactHistory::default();
         let mut o1 = ContactForces::default();
+        // SAFETY: `m` was prepared above; `pi[3]`, `wall`, `h1` and `o1` are live, aligned values
+        // (the `# Safety` section of `dc_model_evaluate_wall_f32`).
         let s = unsafe {
             crate::model::dc_model_evaluate_wall_f32(&m, &pi[3], &wall, 1e-5, &mut h1, &mut o1)
         };

@@ -574,7 +574,9 @@ impl<T: CPrecision> Prepared<T> {
 pub(crate) unsafe fn prepared<'a, T: CPrecision>(
     m: *const T::Model,
 ) -> Result<&'a Prepared<T>, Error> {
-    // SAFETY: forwarded contract.
+    // SAFETY: `prepared_checked` has this function's `# Safety` condition
+    // (`m` NULL or pointing to a valid, aligned storage value), passed on
+    // unchanged.
     unsafe { prepared_checked(m, true) }
 }
 
@@ -617,20 +619,30 @@ pub(crate) fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
     crate::lift(demcontact::error::non_negative(dt))
 }
 
+/// The body of `dc_model_prepare`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned (the `# Safety` section of
+/// `dc_model_prepare`).
 unsafe fn prepare_c<T: CPrecision>(
     spec: *const ModelSpec<T>,
     out: *mut T::Model,
     bad_field: *mut u32,
 ) -> Status {
     let result = (|| {
-        // SAFETY: forwarded contract.
+        // SAFETY: `read` needs `spec` NULL or pointing to a valid, aligned
+        // `ModelSpec<T>`: this function's `# Safety` condition (that of
+        // `dc_model_prepare`). `read` refuses NULL itself.
         let spec = unsafe { read(spec) }.map_err(|e| (e, DC_FIELD_NONE))?;
         non_null(out).map_err(|e| (e, DC_FIELD_NONE))?;
         prepare(&spec)
     })();
     match result {
         Ok(p) => {
-            // SAFETY: `out` is non-NULL and valid by contract; it is large
+            // SAFETY: `out` passed `non_null` in the closure above and is
+            // then valid and aligned for writes of a `T::Model` by this
+            // function's `# Safety` condition (that of `dc_model_prepare`);
+            // it is large
             // and aligned enough for `Prepared<T>` (compile-time checks), and
             // zeroed storage is a valid `Prepared<T>` (plain numbers). The
             // whole storage is zeroed first and then filled field by field
@@ -643,7 +655,10 @@ unsafe fn prepare_c<T: CPrecision>(
         }
         Err((e, code)) => {
             if !bad_field.is_null() {
-                // SAFETY: non-NULL and valid by contract.
+                // SAFETY: `bad_field` is non-NULL (tested just above) and
+                // then valid and aligned for a write of a `u32` by this
+                // function's `# Safety` condition (that of
+                // `dc_model_prepare`).
                 unsafe { write(bad_field, code) };
             }
             e.into()
@@ -684,15 +699,24 @@ unsafe fn evaluate_c<T: CPrecision>(
         non_null(history)?;
         let (c, inputs) = contact()?;
         inputs?;
-        // SAFETY: forwarded contract. The header only (see
-        // `Prepared::check`).
+        // SAFETY: `prepared_checked` needs `model` NULL or pointing to a
+        // valid, aligned `T::Model`: this function's `# Safety` condition,
+        // from the `# Safety` sections of `dc_model_evaluate`,
+        // `dc_model_evaluate_pair` and `dc_model_evaluate_wall`. The header
+        // only (see `Prepared::check`).
         let m = unsafe { prepared_checked::<T>(model, false) }?;
-        // SAFETY: non-NULL, valid by contract.
+        // SAFETY: `history` passed `non_null` above and is then valid and
+        // aligned for reads and writes of a `ContactHistory<T>` by this
+        // function's `# Safety` condition (that of the calling entry point);
+        // docs/C_API.md forbids outputs to overlap an input or each other,
+        // so this is the only reference to it while it lives.
         let h = unsafe { &mut *history };
         check_history(h).and(check_dt(dt).map(|_| ()))?;
         // Everything is checked: the laws update the history in place.
         let f = m.model().evaluate(&c, h, dt);
-        // SAFETY: non-NULL (checked) and valid by contract.
+        // SAFETY: `out` passed `non_null` above and is then valid and
+        // aligned for a write of a `ContactForces<T>` by this function's
+        // `# Safety` condition (that of the calling entry point).
         unsafe { write(out, f) };
         Ok(())
     };
@@ -721,7 +745,9 @@ pub(crate) unsafe fn model_prepare<T: CPrecision>(
     out: *mut T::Model,
     bad_field: *mut u32,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `prepare_c` has the condition of this body's `# Safety`
+    // section (non-NULL pointers valid and aligned), which the C caller of
+    // `dc_model_prepare` guarantees; the arguments are passed on unchanged.
     unsafe { prepare_c(spec, out, bad_field) }
 }
 
@@ -735,7 +761,10 @@ pub(crate) unsafe fn model_prepare<T: CPrecision>(
 /// Non-NULL pointers valid and aligned.
 #[doc(alias = "dc_model_range")]
 pub(crate) unsafe fn model_range<T: CPrecision>(model: *const T::Model, out: *mut T) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `output` needs `out` NULL or valid for writes, and `prepared`
+    // `model` NULL or pointing to a valid, aligned `T::Model`: both from
+    // this body's `# Safety` section, which the C caller of `dc_model_range`
+    // guarantees. Both refuse NULL themselves.
     unsafe { super::output(out, || Ok(prepared::<T>(model)?.model().range())) }
 }
 
@@ -773,7 +802,10 @@ pub(crate) unsafe fn model_evaluate<T: CPrecision>(
     history: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `evaluate_c` needs its non-NULL pointers valid and aligned,
+    // and `contact_from` needs `contact` NULL or valid and aligned:
+    // this body's `# Safety` section, which the C caller of
+    // `dc_model_evaluate` guarantees; the pointers are passed on unchanged.
     unsafe { evaluate_c::<T>(model, || contact_from(contact), dt, history, out) }
 }
 
@@ -795,7 +827,10 @@ pub(crate) unsafe fn model_evaluate_pair<T: CPrecision>(
     history: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `evaluate_c` needs its non-NULL pointers valid and aligned,
+    // and `pair_from` needs `i`, `j` NULL or valid and aligned:
+    // this body's `# Safety` section, which the C caller of
+    // `dc_model_evaluate_pair` guarantees; the pointers are passed on unchanged.
     unsafe { evaluate_c::<T>(model, || pair_from(i, j), dt, history, out) }
 }
 
@@ -819,7 +854,10 @@ pub(crate) unsafe fn model_evaluate_wall<T: CPrecision>(
     history: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
 ) -> Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: `evaluate_c` needs its non-NULL pointers valid and aligned,
+    // and `wall_from` needs `i`, `wall` NULL or valid and aligned:
+    // this body's `# Safety` section, which the C caller of
+    // `dc_model_evaluate_wall` guarantees; the pointers are passed on unchanged.
     unsafe { evaluate_c::<T>(model, || wall_from(i, wall), dt, history, out) }
 }
 
@@ -828,9 +866,15 @@ pub(crate) unsafe fn model_evaluate_wall<T: CPrecision>(
 /// normals off unit length by up to 1e-3 in the square (e.g. computed in
 /// f32), and the tangential laws rely on both (an incremental history
 /// must stay in the tangent plane).
+///
+/// # Safety
+/// `c` is NULL or points to a valid, aligned `Contact<T>` (the `# Safety`
+/// section of `dc_model_evaluate`).
 #[inline(always)]
 unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Deferred<T>, Error> {
-    // SAFETY: forwarded contract.
+    // SAFETY: `read` needs `c` NULL or pointing to a valid, aligned
+    // `Contact<T>`: this function's `# Safety` condition. `read` refuses
+    // NULL itself.
     let mut c = unsafe { read(c) }?;
     let verdict = check_contact(&c);
     // Past the check |n|^2 is within 1e-3 of 1, so the division is safe; a
@@ -840,22 +884,37 @@ unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Deferred<T>, Err
     Ok((c, verdict))
 }
 
+/// Reads spheres `i` and `j` and defers their verdict ([`pair_deferred`]).
+///
+/// # Safety
+/// `i`, `j` are NULL or point to valid, aligned `Particle<T>` (the
+/// `# Safety` section of `dc_model_evaluate_pair`).
 #[inline(always)]
 unsafe fn pair_from<T: Real>(
     i: *const Particle<T>,
     j: *const Particle<T>,
 ) -> Result<Deferred<T>, Error> {
-    // SAFETY: forwarded contract.
+    // SAFETY: `read` needs each pointer NULL or pointing to a valid,
+    // aligned `Particle<T>`: this function's `# Safety` condition. `read`
+    // refuses NULL itself.
     let (a, b) = unsafe { (read(i)?, read(j)?) };
     Ok(pair_deferred(&a, &b))
 }
 
+/// Reads sphere `i` and wall `w` and defers their verdict
+/// ([`wall_deferred`]).
+///
+/// # Safety
+/// `i` and `w` are NULL or point to a valid, aligned `Particle<T>` /
+/// `Wall<T>` (the `# Safety` section of `dc_model_evaluate_wall`).
 #[inline(always)]
 unsafe fn wall_from<T: Real>(
     i: *const Particle<T>,
     w: *const Wall<T>,
 ) -> Result<Deferred<T>, Error> {
-    // SAFETY: forwarded contract.
+    // SAFETY: `read` needs `i` and `w` NULL or pointing to a valid, aligned
+    // `Particle<T>` / `Wall<T>`: this function's `# Safety` condition.
+    // `read` refuses NULL itself.
     let (a, w) = unsafe { (read(i)?, read(w)?) };
     Ok(wall_deferred(&a, &w))
 }
@@ -908,6 +967,8 @@ mod tests {
         let mut m = ModelF64 { opaque: [0; 64] };
         let mut bad = 77;
         assert_eq!(
+            // SAFETY: `spec()` (a temporary), `m` and `bad` are live, aligned locals, as the
+            // `# Safety` section of `dc_model_prepare` requires of non-NULL pointers.
             unsafe { dc_model_prepare(&spec(), &mut m, &mut bad) },
             Status::Ok
         );
@@ -931,6 +992,8 @@ mod tests {
         let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
         let mut out = ContactForces::default();
         for _ in 0..3 {
+            // SAFETY: `m` was prepared above; `a`, `b`, `h1` and `out` are live, aligned locals
+            // (the `# Safety` section of `dc_model_evaluate_pair`).
             let s = unsafe { dc_model_evaluate_pair(&m, &a, &b, 1e-5, &mut h1, &mut out) };
             assert_eq!(s, Status::Ok);
             let expect = direct.evaluate(&sphere_sphere(&a, &b), &mut h2, 1e-5);
@@ -989,6 +1052,8 @@ mod tests {
             let mut s = spec();
             edit(&mut s);
             let mut bad = 0;
+            // SAFETY: `s`, `m` and `bad` are live, aligned locals (the `# Safety` section of
+            // `dc_model_prepare`).
             assert_eq!(unsafe { dc_model_prepare(&s, &mut m, &mut bad) }, status);
             assert_eq!(bad, code);
             assert_eq!(m.opaque, [0; 64]);
@@ -1003,6 +1068,9 @@ mod tests {
         // the "tangential" force pointed along the normal.
         let mut m = ModelF64 { opaque: [0; 64] };
         assert_eq!(
+            // SAFETY: `spec()` (a temporary) and `m` are live and aligned and `bad_field` is NULL,
+            // which `dc_model_prepare` accepts (its `# Safety` section asks only that non-NULL
+            // pointers be valid and aligned).
             unsafe { dc_model_prepare(&spec(), &mut m, core::ptr::null_mut()) },
             Status::Ok
         );
@@ -1023,6 +1091,8 @@ mod tests {
         };
         let mut out = ContactForces::default();
         assert_eq!(
+            // SAFETY: `m` was prepared above; `c`, `h` and `out` are live, aligned locals (the
+            // `# Safety` section of `dc_model_evaluate`).
             unsafe { dc_model_evaluate(&m, &c, 1e-6, &mut h, &mut out) },
             Status::Ok
         );
@@ -1036,18 +1106,28 @@ mod tests {
         let m = ModelF64 { opaque: [0; 64] };
         let mut out = 0.0;
         assert_eq!(
+            // SAFETY: `m` (zeroed storage, refused as not prepared) and `out` are live, aligned
+            // locals (the `# Safety` section of `dc_model_range`).
             unsafe { dc_model_range(&m, &mut out) },
             Status::ErrNotPrepared
         );
         let mut m32 = ModelF32 { opaque: [0; 64] };
         let s32 = ModelSpec::<f32>::default();
         assert_eq!(
+            // SAFETY: `s32` and `m32` are live and aligned and `bad_field` is NULL, which
+            // `dc_model_prepare_f32` accepts (its `# Safety` section asks only that non-NULL
+            // pointers be valid and aligned).
             unsafe { dc_model_prepare_f32(&s32, &mut m32, core::ptr::null_mut()) },
             Status::Ok
         );
         // An f32 model is not an f64 model.
+        // SAFETY: `ModelF32` and `ModelF64` are both `#[repr(C)]` around `[u64; DC_MODEL_WORDS]`
+        // (same size and alignment, every bit pattern valid), and the reference borrows the live
+        // `m32`, which nothing writes while `m64` lives.
         let m64: &ModelF64 = unsafe { &*(&m32 as *const ModelF32).cast() };
         assert_eq!(
+            // SAFETY: `m64` points to the live `m32` (a valid `ModelF64` bit pattern, see above)
+            // and `out` is a live local (the `# Safety` section of `dc_model_range`).
             unsafe { dc_model_range(m64, &mut out) },
             Status::ErrNotPrepared
         );

@@ -118,10 +118,14 @@ mod tests {
             let mut m = ModelF64 { opaque: [0; 64] };
             let mut bad = 0;
             assert_eq!(
+                // SAFETY: `spec(tangential)` (a temporary), `m` and `bad` are live, aligned locals,
+                // as the `# Safety` section of `dc_model_prepare` requires of non-NULL pointers.
                 unsafe { dc_model_prepare(&spec(tangential), &mut m, &mut bad) },
                 Status::Ok
             );
             let mut range = -1.0;
+            // SAFETY: `m` (prepared above) and `range` are live, aligned locals (the `# Safety`
+            // section of `dc_model_range`).
             assert_eq!(unsafe { dc_model_range(&m, &mut range) }, Status::Ok);
             assert_eq!(range, 0.0);
             let direct = Model {
@@ -135,6 +139,8 @@ mod tests {
             let mut singles = Vec::new();
             for k in 0..n {
                 let (mut h, mut out) = (ContactHistory::default(), ContactForces::default());
+                // SAFETY: `m` was prepared above; `pi[k]`, `pj[k]` (`k < n`), `h` and `out` are
+                // live, aligned values (the `# Safety` section of `dc_model_evaluate_pair`).
                 let s =
                     unsafe { dc_model_evaluate_pair(&m, &pi[k], &pj[k], 1e-5, &mut h, &mut out) };
                 assert_eq!(s, Status::Ok);
@@ -169,6 +175,10 @@ mod tests {
             let mut hist = vec![ContactHistory::default(); n];
             let mut out = vec![ContactForces::default(); n];
             let mut bad_index = 99;
+            // SAFETY: `m` was prepared above; each `view` points to five arrays of `n` elements
+            // (`a`, `b`) and `hist`, `out` hold `n` elements, all live for the call and not
+            // overlapping; `bad_index` is a live local: the `# Safety` section of
+            // `dc_model_evaluate_pairs`.
             let s = unsafe {
                 dc_model_evaluate_pairs(
                     &m,
@@ -193,6 +203,8 @@ mod tests {
             s.linear_normal.stiffness = f;
             let mut m = ModelF64 { opaque: [0; 64] };
             let mut bad = 0;
+            // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
+            // `dc_model_prepare` requires of non-NULL pointers.
             assert_eq!(unsafe { dc_model_prepare(&s, &mut m, &mut bad) }, status);
             assert_eq!(bad, DC_FIELD_LINEAR_NORMAL_STIFFNESS);
         }
@@ -202,6 +214,8 @@ mod tests {
         let mut m = ModelF64 { opaque: [0; 64] };
         let mut bad = 0;
         assert_eq!(
+            // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
+            // `dc_model_prepare` requires of non-NULL pointers.
             unsafe { dc_model_prepare(&s, &mut m, &mut bad) },
             Status::ErrUnknownOption
         );

@@ -77,6 +77,9 @@ fn particles() -> (Particle<f64>, Particle<f64>) {
 fn descriptor_matches_generic_models() {
     let mut m = ModelF64 { opaque: [0; 64] };
     assert_eq!(
+        // SAFETY: `spec()` (a temporary) and `m` are live, aligned locals and `bad_field` is NULL,
+        // which `dc_model_prepare` accepts (its `# Safety` section asks only that non-NULL pointers
+        // be valid and aligned).
         unsafe { dc_model_prepare(&spec(), &mut m, core::ptr::null_mut()) },
         Status::Ok
     );
@@ -87,13 +90,18 @@ fn descriptor_matches_generic_models() {
         adhesion: LinearAdhesion::with_cutoff(10.0 * 1e-6 * 9.81, 1e-5).unwrap(),
     };
     let mut range = 0.0;
+    // SAFETY: `m` (prepared above) and `range` are live, aligned locals (the `# Safety` section of
+    // `dc_model_range`).
     assert_eq!(unsafe { dc_model_range(&m, &mut range) }, Status::Ok);
     assert_eq!(range, 1e-5);
     let (a, mut b) = particles();
     let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
     let mut out = ContactForces::default();
     for k in 0..6 {
-        b.position.x = 2.48e-3 + 5e-6 * k as f64; // into the adhesion gap
+        // Into the adhesion gap.
+        b.position.x = 2.48e-3 + 5e-6 * k as f64;
+        // SAFETY: `m` was prepared above; `a`, `b`, `h1` and `out` are live, aligned locals
+        // (the `# Safety` section of `dc_model_evaluate_pair`).
         let s = unsafe { dc_model_evaluate_pair(&m, &a, &b, 1e-5, &mut h1, &mut out) };
         assert_eq!(s, Status::Ok);
         let expect = direct.evaluate(&sphere_sphere(&a, &b), &mut h2, 1e-5);
@@ -120,6 +128,9 @@ fn descriptor_matches_generic_models() {
         ..spec()
     };
     assert_eq!(
+        // SAFETY: `s` and `m` are live, aligned locals and `bad_field` is NULL, which
+        // `dc_model_prepare` accepts (its `# Safety` section asks only that non-NULL pointers be
+        // valid and aligned).
         unsafe { dc_model_prepare(&s, &mut m, core::ptr::null_mut()) },
         Status::Ok
     );
@@ -134,6 +145,8 @@ fn descriptor_matches_generic_models() {
     let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
     for k in 0..6 {
         p.position.z = 0.97e-3 + 4e-6 * k as f64;
+        // SAFETY: `m` was prepared above; `p`, `wall`, `h1` and `out` are live, aligned locals (the
+        // `# Safety` section of `dc_model_evaluate_wall`).
         let s = unsafe { dc_model_evaluate_wall(&m, &p, &wall, 1e-5, &mut h1, &mut out) };
         assert_eq!(s, Status::Ok);
         let expect = direct.evaluate(&sphere_wall(&p, &wall), &mut h2, 1e-5);
@@ -154,6 +167,9 @@ fn descriptor_matches_generic_models() {
         ..Default::default()
     };
     assert_eq!(
+        // SAFETY: `s32` and `m32` are live, aligned locals and `bad_field` is NULL, which
+        // `dc_model_prepare_f32` accepts (its `# Safety` section asks only that non-NULL pointers
+        // be valid and aligned).
         unsafe { dc_model_prepare_f32(&s32, &mut m32, core::ptr::null_mut()) },
         Status::Ok
     );
@@ -252,6 +268,9 @@ fn restitution_forms_prepare_the_mapped_law() {
         ..Default::default()
     };
     assert_eq!(
+        // SAFETY: `s` and `m` are live, aligned locals and `bad_field` is NULL, which
+        // `dc_model_prepare` accepts (its `# Safety` section asks only that non-NULL pointers be
+        // valid and aligned).
         unsafe { dc_model_prepare(&s, &mut m, core::ptr::null_mut()) },
         Status::Ok
     );
@@ -261,6 +280,8 @@ fn restitution_forms_prepare_the_mapped_law() {
     let (a, b) = particles();
     let mut h = ContactHistory::default();
     let mut out = ContactForces::default();
+    // SAFETY: `m` was prepared above; `a`, `b`, `h` and `out` are live, aligned locals (the
+    // `# Safety` section of `dc_model_evaluate_pair`).
     let st = unsafe { dc_model_evaluate_pair(&m, &a, &b, 1e-5, &mut h, &mut out) };
     assert_eq!(st, Status::Ok);
     let expect = Model {
@@ -275,6 +296,8 @@ fn restitution_forms_prepare_the_mapped_law() {
     s.hertz.damping_parameter = 1e-9;
     let mut bad = 0;
     assert_eq!(
+        // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
+        // `dc_model_prepare` requires of non-NULL pointers.
         unsafe { dc_model_prepare(&s, &mut m, &mut bad) },
         Status::ErrNoSolution
     );
@@ -505,6 +528,8 @@ fn prepare_names_every_bad_field() {
         let mut m = ModelF64 { opaque: [0; 64] };
         let mut bad = 0;
         assert_eq!(
+            // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
+            // `dc_model_prepare` requires of non-NULL pointers.
             unsafe { dc_model_prepare(&s, &mut m, &mut bad) },
             status,
             "case {k}"
@@ -518,6 +543,8 @@ fn prepare_names_every_bad_field() {
     let mut bad = 0;
     let mut m = ModelF64 { opaque: [0; 64] };
     assert_eq!(
+        // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
+        // `dc_model_prepare` requires of non-NULL pointers.
         unsafe { dc_model_prepare(&s, &mut m, &mut bad) },
         Status::ErrUnknownOption
     );
