@@ -4,9 +4,9 @@
 //! `CPrecision`.
 #![no_main]
 
-use demcontact_ffi::{CPrecision, Status};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
+use demcontact_ffi::{CPrecision, Status};
 use demcontact_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 

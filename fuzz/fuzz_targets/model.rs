@@ -9,290 +9,258 @@
 //! must be refused (`DC_STATUS_ERR_NOT_PREPARED`).
 #![no_main]
 
-use demcontact_ffi::classic_laws::*;
-use demcontact_ffi::model::*;
-use demcontact_ffi::Status;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
+use demcontact_ffi::classic_laws::*;
+use demcontact_ffi::model::*;
+use demcontact_ffi::{CPrecision, Status};
 use demcontact_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
-/// The tags `Prepared` starts with (first 32 bits of the storage), so that
-/// garbage models can get past the tag check.
-const MAGIC_F64: u64 = 0x6463_6d64;
-const MAGIC_F32: u64 = 0x6463_6d66;
-
-/// A prepared single-precision model's storage (to pass as a `dc_model`).
-fn f32_model_words() -> [u64; DC_MODEL_WORDS] {
-    let spec = ModelSpec::<f32> {
+/// A prepared model's storage of precision `U` (to pass as a model of the
+/// other precision).
+fn prepared_words<U: CPrecision>() -> [u64; DC_MODEL_WORDS] {
+    let spec = ModelSpec::<U> {
         normal_law: DC_NORMAL_LINEAR,
         ..Default::default()
     };
-    let mut m = ModelF32 {
-        opaque: [0; DC_MODEL_WORDS],
-    };
+    let mut m: U::Model = filled(0);
     assert_eq!(
-        unsafe { dc_model_prepare_f32(&spec, &mut m, core::ptr::null_mut()) },
+        unsafe { U::dc_model_prepare(&spec, &mut m, core::ptr::null_mut()) },
         Status::Ok
     );
-    m.opaque
+    words(&m)
 }
 
-/// A prepared double-precision model's storage (to pass as a `dc_model_f32`).
-fn f64_model_words() -> [u64; DC_MODEL_WORDS] {
-    let spec = ModelSpec::<f64> {
-        normal_law: DC_NORMAL_LINEAR,
-        ..Default::default()
+/// The storage of a prepared model of the precision other than `T`.
+fn other_words<T: CPrecision>() -> [u64; DC_MODEL_WORDS] {
+    if T::MODEL_MAGIC == <f64 as CPrecision>::MODEL_MAGIC {
+        prepared_words::<f32>()
+    } else {
+        prepared_words::<f64>()
+    }
+}
+
+fn v3<T: CPrecision>(a: [f64; 3]) -> Vec3<T> {
+    Vec3::new(T::c(a[0]), T::c(a[1]), T::c(a[2]))
+}
+
+fn run<T: CPrecision>(inp: &mut Input) {
+    // The spec: every field of every law the descriptor knows.
+    let mut spec = ModelSpec::<T>::default();
+    spec.normal_law = inp.option(DC_NORMAL_THORNTON_NING + 1);
+    spec.tangential_law = inp.option(DC_TANGENTIAL_MINDLIN + 1);
+    spec.rolling_law = inp.option(DC_ROLLING_EPSD + 1);
+    spec.adhesion_law = inp.option(DC_ADHESION_LINEAR + 1);
+    let modulus = inp.real(1e5, 1e12);
+    spec.hertz.effective_modulus = T::c(modulus);
+    spec.hertz.damping_form = inp.option(DC_HERTZ_DAMPING_TSUJI + 1);
+    spec.hertz.damping_parameter = T::c(inp.real(0.0, 0.99));
+    spec.hertz.clamp = inp.option(2);
+    spec.thornton_ning.effective_modulus = T::c(modulus);
+    spec.thornton_ning.yield_pressure = T::c(modulus * inp.real(1e-4, 1e-1));
+    spec.thornton_ning.max_plastic_overlap = T::c(inp.real(0.0, 1e-2));
+    spec.mindlin.effective_shear_modulus = T::c(modulus / 2.5);
+    spec.mindlin.friction = T::c(inp.real(0.0, 10.0));
+    spec.mindlin.damping_fraction = T::c(inp.real(0.0, 0.99));
+    spec.mindlin.rescale = inp.option(2);
+    spec.constant_torque.rolling_friction = T::c(inp.real(0.0, 0.1));
+    spec.constant_torque.dimensionless = inp.option(2);
+    spec.constant_torque.regularisation_rate = T::c(inp.real(0.0, 10.0));
+    spec.constant_torque.inertia_factor = T::c(inp.real(0.0, 1.0));
+    spec.epsd.rolling_friction = T::c(inp.real(0.0, 0.1));
+    spec.epsd.normal_stiffness = T::c(inp.real(1e2, 1e12));
+    spec.epsd.damping_fraction = T::c(inp.real(0.0, 0.99));
+    spec.epsd.inertia_factor = T::c(inp.real(0.0, 6.0));
+    spec.linear_adhesion.max_force = T::c(inp.real(0.0, 1.0));
+    spec.linear_adhesion.stiffness = T::c(inp.real(1e-3, 1e6));
+    spec.linear_adhesion.cutoff = T::c(inp.real(1e-9, 1e-2));
+    spec.linear_adhesion.bond_number = T::c(inp.real(0.0, 100.0));
+    spec.linear_adhesion.reference_mass = T::c(inp.real(1e-15, 1e5));
+    spec.linear_adhesion.gravity = T::c(inp.real(1.0, 10.0));
+    spec.linear_adhesion.from_bond_number = inp.option(2);
+    spec.linear_adhesion.from_cutoff = inp.option(2);
+    spec.linear_normal.stiffness = T::c(inp.real(1e2, 1e12));
+    spec.linear_normal.damping_fraction = T::c(inp.real(0.0, 0.99));
+    spec.linear_normal.clamp = inp.option(2);
+    spec.coulomb_spring.stiffness = T::c(inp.real(1e2, 1e12));
+    spec.coulomb_spring.friction = T::c(inp.real(0.0, 10.0));
+    spec.coulomb_spring.damping_fraction = T::c(inp.real(0.0, 0.99));
+    let spec_ok = inp.in_domain;
+
+    let nulls = inp.u32();
+    let mut prepared: T::Model = filled(0x3c);
+    let mut bad_field: u32 = 0xdead_beef;
+    let before = Snapshot::new(vec![bytes_of(&prepared)]);
+    let s = unsafe {
+        T::dc_model_prepare(
+            ptr_or_null(&spec, nulls & 1 != 0),
+            mut_or_null(&mut prepared, nulls & 2 != 0),
+            mut_or_null(&mut bad_field, nulls & 4 != 0),
+        )
     };
-    let mut m = ModelF64 {
-        opaque: [0; DC_MODEL_WORDS],
+    before.check("dc_model_prepare", s, vec![bytes_of(&prepared)]);
+    if s == Status::Ok {
+        assert_eq!(bad_field, 0xdead_beef, "bad_field written on success");
+    } else if nulls & 4 == 0 {
+        assert!(bad_field < 100, "bad_field {bad_field} is no field code");
+    }
+
+    // Which model to evaluate with.
+    let good = s == Status::Ok;
+    // 0: no check; 1: must be refused; 2: refused unless equal to the
+    // prepared model.
+    let mut must_refuse = 0;
+    let model: T::Model = match inp.u8() % 8 {
+        5 if good => {
+            // The prepared header (tag, version, law codes, seal) on
+            // zeroed storage.
+            let mut m = [0u64; DC_MODEL_WORDS];
+            m[..4].copy_from_slice(&words::<T::Model, DC_MODEL_WORDS>(&prepared)[..4]);
+            must_refuse = 2;
+            from_words::<T::Model, DC_MODEL_WORDS>(m)
+        }
+        6 if good => {
+            // One changed bit in the header or in a non-zero word.
+            let mut m = words::<T::Model, DC_MODEL_WORDS>(&prepared);
+            let k = usize::from(inp.u8()) % DC_MODEL_WORDS;
+            let bit = inp.u8() % 64;
+            m[k] ^= 1 << bit;
+            if k < 4 {
+                must_refuse = 1;
+            }
+            from_words::<T::Model, DC_MODEL_WORDS>(m)
+        }
+        0..=2 if good => prepared,
+        3 => {
+            let mut m = [0u64; DC_MODEL_WORDS];
+            for w in m.iter_mut() {
+                *w = inp.u64();
+            }
+            if inp.one_in(2) {
+                m[0] = (m[0] & !0xffff_ffff) | u64::from(T::MODEL_MAGIC);
+            }
+            from_words::<T::Model, DC_MODEL_WORDS>(m)
+        }
+        4 => from_words::<T::Model, DC_MODEL_WORDS>(other_words::<T>()),
+        _ => filled(0),
     };
-    assert_eq!(
-        unsafe { dc_model_prepare(&spec, &mut m, core::ptr::null_mut()) },
-        Status::Ok
-    );
-    m.opaque
-}
+    let trusted = good && bytes_of(&model) == bytes_of(&prepared);
+    if must_refuse == 1 || (must_refuse == 2 && !trusted) {
+        let mut r = T::c(0.0);
+        let s = unsafe { T::dc_model_range(&model, &mut r) };
+        assert_eq!(s, Status::ErrNotPrepared, "a changed model accepted");
+    }
 
-macro_rules! v3 {
-    ($t:ty, $a:expr) => {{
-        let a = $a;
-        Vec3::new(a[0] as $t, a[1] as $t, a[2] as $t)
-    }};
-}
+    // range
+    let mut range: T = filled(0xa5);
+    let before = Snapshot::new(vec![bytes_of(&range)]);
+    let s = unsafe {
+        T::dc_model_range(
+            ptr_or_null(&model, nulls & 8 != 0),
+            mut_or_null(&mut range, nulls & 16 != 0),
+        )
+    };
+    before.check("dc_model_range", s, vec![bytes_of(&range)]);
 
-macro_rules! run {
-    ($t:ty, $model:ty, $other_words:ident, $magic:expr, $prep:ident, $range:ident, $eval:ident,
-     $pair:ident, $wall:ident, $inp:expr) => {{
-        let inp = &mut $inp;
-        // The spec: every field of every law the descriptor knows.
-        let mut spec = ModelSpec::<$t>::default();
-        spec.normal_law = inp.option(DC_NORMAL_THORNTON_NING + 1);
-        spec.tangential_law = inp.option(DC_TANGENTIAL_MINDLIN + 1);
-        spec.rolling_law = inp.option(DC_ROLLING_EPSD + 1);
-        spec.adhesion_law = inp.option(DC_ADHESION_LINEAR + 1);
-        let modulus = inp.real(1e5, 1e12);
-        spec.hertz.effective_modulus = modulus as $t;
-        spec.hertz.damping_form = inp.option(DC_HERTZ_DAMPING_TSUJI + 1);
-        spec.hertz.damping_parameter = inp.real(0.0, 0.99) as $t;
-        spec.hertz.clamp = inp.option(2);
-        spec.thornton_ning.effective_modulus = modulus as $t;
-        spec.thornton_ning.yield_pressure = (modulus * inp.real(1e-4, 1e-1)) as $t;
-        spec.thornton_ning.max_plastic_overlap = inp.real(0.0, 1e-2) as $t;
-        spec.mindlin.effective_shear_modulus = (modulus / 2.5) as $t;
-        spec.mindlin.friction = inp.real(0.0, 10.0) as $t;
-        spec.mindlin.damping_fraction = inp.real(0.0, 0.99) as $t;
-        spec.mindlin.rescale = inp.option(2);
-        spec.constant_torque.rolling_friction = inp.real(0.0, 0.1) as $t;
-        spec.constant_torque.dimensionless = inp.option(2);
-        spec.constant_torque.regularisation_rate = inp.real(0.0, 10.0) as $t;
-        spec.constant_torque.inertia_factor = inp.real(0.0, 1.0) as $t;
-        spec.epsd.rolling_friction = inp.real(0.0, 0.1) as $t;
-        spec.epsd.normal_stiffness = inp.real(1e2, 1e12) as $t;
-        spec.epsd.damping_fraction = inp.real(0.0, 0.99) as $t;
-        spec.epsd.inertia_factor = inp.real(0.0, 6.0) as $t;
-        spec.linear_adhesion.max_force = inp.real(0.0, 1.0) as $t;
-        spec.linear_adhesion.stiffness = inp.real(1e-3, 1e6) as $t;
-        spec.linear_adhesion.cutoff = inp.real(1e-9, 1e-2) as $t;
-        spec.linear_adhesion.bond_number = inp.real(0.0, 100.0) as $t;
-        spec.linear_adhesion.reference_mass = inp.real(1e-15, 1e5) as $t;
-        spec.linear_adhesion.gravity = inp.real(1.0, 10.0) as $t;
-        spec.linear_adhesion.from_bond_number = inp.option(2);
-        spec.linear_adhesion.from_cutoff = inp.option(2);
-        spec.linear_normal.stiffness = inp.real(1e2, 1e12) as $t;
-        spec.linear_normal.damping_fraction = inp.real(0.0, 0.99) as $t;
-        spec.linear_normal.clamp = inp.option(2);
-        spec.coulomb_spring.stiffness = inp.real(1e2, 1e12) as $t;
-        spec.coulomb_spring.friction = inp.real(0.0, 10.0) as $t;
-        spec.coulomb_spring.damping_fraction = inp.real(0.0, 0.99) as $t;
-        let spec_ok = inp.in_domain;
+    // A contact, two particles, a wall, a history, a time step.
+    let radius = inp.real(1e-6, 1.0);
+    let pi = Particle::<T> {
+        position: v3::<T>(inp.vector(10.0)),
+        velocity: v3::<T>(inp.vector(1e3)),
+        angular_velocity: v3::<T>(inp.vector(1e3 / radius.abs().max(1e-6))),
+        radius: T::c(radius),
+        mass: T::c(inp.real(1e-15, 1e5)),
+    };
+    let mut pj = pi;
+    let d = inp.vector(2.0 * radius.abs().min(1.0));
+    pj.position = pi.position + v3::<T>(d);
+    pj.radius = T::c(inp.real(1e-6, 1.0));
+    pj.velocity = v3::<T>(inp.vector(1e3));
+    let wall = Wall::<T> {
+        point: pj.position,
+        normal: v3::<T>(inp.vector(1.0)),
+        velocity: v3::<T>(inp.vector(1e3)),
+    };
+    let n = inp.vector(1.0);
+    let c = Contact::<T> {
+        overlap: T::c(inp.real(1e-15, 0.5) * radius * if inp.one_in(3) { -1.0 } else { 1.0 }),
+        normal: v3::<T>(n),
+        approach_rate: T::c(inp.real(0.0, 1e3)),
+        tangential_velocity: v3::<T>(inp.vector(1e3)),
+        relative_rotation: v3::<T>(inp.vector(1e3)),
+        effective_radius: T::c(inp.real(1e-6, 1.0)),
+        effective_mass: T::c(inp.real(1e-15, 1e5)),
+        lever_i: T::c(inp.real(1e-6, 1.0)),
+        lever_j: T::c(inp.real(1e-6, 1.0)),
+    };
+    let h0 = ContactHistory::<T> {
+        tangential: v3::<T>(inp.vector(1e-3)),
+        rolling: v3::<T>(inp.vector(1e-3)),
+        normal: [T::c(0.0), T::c(0.0)],
+    };
+    // A normal-law state the kernel did not produce (e.g. a Thornton-Ning
+    // maximal overlap with no plastic state): accepted if finite, but
+    // not required to give finite forces (see docs/DOMAIN.md).
+    let mut h0 = h0;
+    if inp.one_in(4) {
+        h0.normal = [T::c(inp.real(0.0, 1e-3)), T::c(inp.real(0.0, 1e-3))];
+        inp.in_domain = false;
+    }
+    let dt = T::c(inp.real(0.0, 1e-3));
+    let in_domain = inp.in_domain;
 
-        let nulls = inp.u32();
-        let mut prepared: $model = filled(0x3c);
-        let mut bad_field: u32 = 0xdead_beef;
-        let before = Snapshot::new(vec![bytes_of(&prepared)]);
+    for which in 0..3 {
+        let mut h = h0;
+        let mut out: ContactForces<T> = filled(0x5a);
+        let before = Snapshot::new(vec![bytes_of(&h), bytes_of(&out)]);
+        let m = ptr_or_null(&model, nulls & (32 << which) != 0);
+        let hp = mut_or_null(&mut h, nulls & (256 << which) != 0);
+        let op = mut_or_null(&mut out, nulls & (2048 << which) != 0);
+        let a = ptr_or_null(&pi, nulls & (16384 << which) != 0);
         let s = unsafe {
-            $prep(
-                ptr_or_null(&spec, nulls & 1 != 0),
-                mut_or_null(&mut prepared, nulls & 2 != 0),
-                mut_or_null(&mut bad_field, nulls & 4 != 0),
-            )
+            match which {
+                0 => T::dc_model_evaluate(m, ptr_or_null(&c, nulls & (1 << 20) != 0), dt, hp, op),
+                1 => T::dc_model_evaluate_pair(
+                    m,
+                    a,
+                    ptr_or_null(&pj, nulls & (1 << 21) != 0),
+                    dt,
+                    hp,
+                    op,
+                ),
+                _ => T::dc_model_evaluate_wall(
+                    m,
+                    a,
+                    ptr_or_null(&wall, nulls & (1 << 22) != 0),
+                    dt,
+                    hp,
+                    op,
+                ),
+            }
         };
-        before.check(stringify!($prep), s, vec![bytes_of(&prepared)]);
-        if s == Status::Ok {
-            assert_eq!(bad_field, 0xdead_beef, "bad_field written on success");
-        } else if nulls & 4 == 0 {
-            assert!(bad_field < 100, "bad_field {bad_field} is no field code");
+        before.check("dc_model_evaluate", s, vec![bytes_of(&h), bytes_of(&out)]);
+        if s == Status::Ok && trusted && in_domain && spec_ok {
+            assert!(
+                finite!(
+                    out.force,
+                    out.torque_i,
+                    out.torque_j,
+                    out.normal_force,
+                    h.tangential
+                ),
+                "non-finite output {out:?} {h:?} on in-domain input"
+            );
         }
-
-        // Which model to evaluate with.
-        let good = s == Status::Ok;
-        // 0: no check; 1: must be refused; 2: refused unless equal to the
-        // prepared model.
-        let mut must_refuse = 0;
-        let model: $model = match inp.u8() % 8 {
-            5 if good => {
-                // The prepared header (tag, version, law codes, seal) on
-                // zeroed storage.
-                let mut m: $model = filled(0);
-                m.opaque[..4].copy_from_slice(&prepared.opaque[..4]);
-                must_refuse = 2;
-                m
-            }
-            6 if good => {
-                // One changed bit in the header or in a non-zero word.
-                let mut m = prepared;
-                let k = usize::from(inp.u8()) % DC_MODEL_WORDS;
-                let bit = inp.u8() % 64;
-                m.opaque[k] ^= 1 << bit;
-                if k < 4 {
-                    must_refuse = 1;
-                }
-                m
-            }
-            0..=2 if good => prepared,
-            3 => {
-                let mut m: $model = filled(0);
-                for w in m.opaque.iter_mut() {
-                    *w = inp.u64();
-                }
-                if inp.one_in(2) {
-                    m.opaque[0] = (m.opaque[0] & !0xffff_ffff) | $magic;
-                }
-                m
-            }
-            4 => {
-                let mut m: $model = filled(0);
-                m.opaque = $other_words();
-                m
-            }
-            _ => filled(0),
-        };
-        let trusted = good && bytes_of(&model) == bytes_of(&prepared);
-        if must_refuse == 1 || (must_refuse == 2 && !trusted) {
-            let mut r: $t = 0.0;
-            let s = unsafe { $range(&model, &mut r) };
-            assert_eq!(s, Status::ErrNotPrepared, "a changed model accepted");
-        }
-
-        // range
-        let mut range: $t = filled(0xa5);
-        let before = Snapshot::new(vec![bytes_of(&range)]);
-        let s = unsafe {
-            $range(
-                ptr_or_null(&model, nulls & 8 != 0),
-                mut_or_null(&mut range, nulls & 16 != 0),
-            )
-        };
-        before.check(stringify!($range), s, vec![bytes_of(&range)]);
-
-        // A contact, two particles, a wall, a history, a time step.
-        let radius = inp.real(1e-6, 1.0);
-        let pi = Particle::<$t> {
-            position: v3!($t, inp.vector(10.0)),
-            velocity: v3!($t, inp.vector(1e3)),
-            angular_velocity: v3!($t, inp.vector(1e3 / radius.abs().max(1e-6))),
-            radius: radius as $t,
-            mass: inp.real(1e-15, 1e5) as $t,
-        };
-        let mut pj = pi;
-        let d = inp.vector(2.0 * radius.abs().min(1.0));
-        pj.position = pi.position + v3!($t, d);
-        pj.radius = inp.real(1e-6, 1.0) as $t;
-        pj.velocity = v3!($t, inp.vector(1e3));
-        let wall = Wall::<$t> {
-            point: pj.position,
-            normal: v3!($t, inp.vector(1.0)),
-            velocity: v3!($t, inp.vector(1e3)),
-        };
-        let n = inp.vector(1.0);
-        let c = Contact::<$t> {
-            overlap: (inp.real(1e-15, 0.5) * radius * if inp.one_in(3) { -1.0 } else { 1.0 }) as $t,
-            normal: v3!($t, n),
-            approach_rate: inp.real(0.0, 1e3) as $t,
-            tangential_velocity: v3!($t, inp.vector(1e3)),
-            relative_rotation: v3!($t, inp.vector(1e3)),
-            effective_radius: inp.real(1e-6, 1.0) as $t,
-            effective_mass: inp.real(1e-15, 1e5) as $t,
-            lever_i: inp.real(1e-6, 1.0) as $t,
-            lever_j: inp.real(1e-6, 1.0) as $t,
-        };
-        let h0 = ContactHistory::<$t> {
-            tangential: v3!($t, inp.vector(1e-3)),
-            rolling: v3!($t, inp.vector(1e-3)),
-            normal: [0.0, 0.0],
-        };
-        // A normal-law state the kernel did not produce (e.g. a Thornton-Ning
-        // maximal overlap with no plastic state): accepted if finite, but
-        // not required to give finite forces (see docs/DOMAIN.md).
-        let mut h0 = h0;
-        if inp.one_in(4) {
-            h0.normal = [inp.real(0.0, 1e-3) as $t, inp.real(0.0, 1e-3) as $t];
-            inp.in_domain = false;
-        }
-        let dt = inp.real(0.0, 1e-3) as $t;
-        let in_domain = inp.in_domain;
-
-        for which in 0..3 {
-            let mut h = h0;
-            let mut out: ContactForces<$t> = filled(0x5a);
-            let before = Snapshot::new(vec![bytes_of(&h), bytes_of(&out)]);
-            let m = ptr_or_null(&model, nulls & (32 << which) != 0);
-            let hp = mut_or_null(&mut h, nulls & (256 << which) != 0);
-            let op = mut_or_null(&mut out, nulls & (2048 << which) != 0);
-            let a = ptr_or_null(&pi, nulls & (16384 << which) != 0);
-            let s = unsafe {
-                match which {
-                    0 => $eval(m, ptr_or_null(&c, nulls & (1 << 20) != 0), dt, hp, op),
-                    1 => $pair(m, a, ptr_or_null(&pj, nulls & (1 << 21) != 0), dt, hp, op),
-                    _ => $wall(m, a, ptr_or_null(&wall, nulls & (1 << 22) != 0), dt, hp, op),
-                }
-            };
-            before.check(stringify!($eval), s, vec![bytes_of(&h), bytes_of(&out)]);
-            if s == Status::Ok && trusted && in_domain && spec_ok {
-                assert!(
-                    finite!(
-                        out.force,
-                        out.torque_i,
-                        out.torque_j,
-                        out.normal_force,
-                        h.tangential
-                    ),
-                    "non-finite output {out:?} {h:?} on in-domain input"
-                );
-            }
-        }
-    }};
+    }
 }
 
 fuzz_target!(|data: &[u8]| {
     let mut inp = Input::new(data);
     if inp.one_in(2) {
-        run!(
-            f64,
-            ModelF64,
-            f32_model_words,
-            MAGIC_F64,
-            dc_model_prepare,
-            dc_model_range,
-            dc_model_evaluate,
-            dc_model_evaluate_pair,
-            dc_model_evaluate_wall,
-            inp
-        );
+        run::<f64>(&mut inp);
     } else {
-        run!(
-            f32,
-            ModelF32,
-            f64_model_words,
-            MAGIC_F32,
-            dc_model_prepare_f32,
-            dc_model_range_f32,
-            dc_model_evaluate_f32,
-            dc_model_evaluate_pair_f32,
-            dc_model_evaluate_wall_f32,
-            inp
-        );
+        run::<f32>(&mut inp);
     }
 });

@@ -24,10 +24,10 @@
 //! capacity below the face count) where the per-neighbour call succeeded.
 #![no_main]
 
-use demcontact_ffi::voronoi::*;
-use demcontact_ffi::Status;
 use demcontact::geometry::Wall;
 use demcontact::Vec3;
+use demcontact_ffi::voronoi::*;
+use demcontact_ffi::Status;
 use demcontact_fuzz::*;
 use libfuzzer_sys::fuzz_target;
 
@@ -628,10 +628,11 @@ macro_rules! run {
                                     * (f64::from(f.distance).abs() + f64::from(f.extent))
                             })
                             .sum();
-                        let floor = f64::from(eps)
-                            * (32.0 * size + 4.0 * f64::from(lin_cell.volume).abs());
+                        let floor =
+                            f64::from(eps) * (32.0 * size + 4.0 * f64::from(lin_cell.volume).abs());
                         assert!(
-                            f64::from(error) <= floor * (1.0 + 1e-3) + f64::from(<$t>::MIN_POSITIVE),
+                            f64::from(error)
+                                <= floor * (1.0 + 1e-3) + f64::from(<$t>::MIN_POSITIVE),
                             "{what}: error {error} at rest, floor {floor}"
                         );
                     }

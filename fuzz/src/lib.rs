@@ -160,7 +160,7 @@ impl Snapshot {
 }
 
 /// Fills a value's bytes with a pattern (so that an unwanted write shows).
-pub fn filled<T: Copy>(byte: u8) -> T {
+pub fn filled<T>(byte: u8) -> T {
     let mut v = core::mem::MaybeUninit::<T>::uninit();
     // SAFETY: T is a plain C struct or number: any byte pattern is a value.
     unsafe {
@@ -257,4 +257,27 @@ pub fn slice_or_null<T>(v: &[T], null: bool) -> *const T {
 /// from `0.0` included).
 pub fn same<T: core::fmt::Debug>(a: &T, b: &T) -> bool {
     bytes_of(a) == bytes_of(b) || format!("{a:?}") == format!("{b:?}")
+}
+
+/// The `N` 64-bit words of an opaque C storage (`dc_model`, `dc_ts_params`,
+/// `dc_ts_state` and their `_f32` twins: `#[repr(C)]` around `[u64; N]`),
+/// for a target generic over the precision, which sees only `T::Model` etc.
+pub fn words<S: Copy, const N: usize>(s: &S) -> [u64; N] {
+    assert_eq!(core::mem::size_of::<S>(), core::mem::size_of::<[u64; N]>());
+    // SAFETY: `S` is `N` words (size checked above); the read is unaligned.
+    unsafe { core::ptr::read_unaligned((s as *const S).cast()) }
+}
+
+/// The opaque C storage `S` whose words are `w` (see [`words`]).
+pub fn from_words<S: Copy, const N: usize>(w: [u64; N]) -> S {
+    assert_eq!(core::mem::size_of::<S>(), core::mem::size_of::<[u64; N]>());
+    let mut s: S = filled(0);
+    // SAFETY: `S` is `N` words (size checked above), any pattern a value.
+    unsafe { core::ptr::write_unaligned((&mut s as *mut S).cast(), w) };
+    s
+}
+
+/// The bytes of a slice's elements, in order (for [`Snapshot`]).
+pub fn slice_bytes<T>(v: &[T]) -> Vec<u8> {
+    v.iter().flat_map(bytes_of).collect()
 }
