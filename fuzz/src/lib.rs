@@ -281,3 +281,109 @@ pub fn from_words<S: Copy, const N: usize>(w: [u64; N]) -> S {
 pub fn slice_bytes<T>(v: &[T]) -> Vec<u8> {
     v.iter().flat_map(bytes_of).collect()
 }
+
+/// The fields of a Voronoi cell (`dc_voronoi_cell`, `dc_voronoi_cell_f32`)
+/// in a target generic over the precision (a copy; see [`VoronoiFields`]).
+#[derive(Clone, Copy, Debug)]
+pub struct CellView<T> {
+    pub volume: T,
+    pub surface_area: T,
+    pub max_vertex_distance: T,
+    pub security_distance: T,
+    pub dvolume_dposition: demcontact::Vec3<T>,
+    pub dvolume_dradius: T,
+    pub faces: u32,
+    pub complete: u32,
+    pub empty: u32,
+    pub error_weights: u32,
+}
+
+/// The fields of a Voronoi face (`dc_voronoi_face`, `dc_voronoi_face_f32`),
+/// a copy.
+#[derive(Clone, Copy, Debug)]
+pub struct FaceView<T> {
+    pub area: T,
+    pub distance: T,
+    pub centroid: demcontact::Vec3<T>,
+    pub normal: demcontact::Vec3<T>,
+    pub dvolume_dposition: demcontact::Vec3<T>,
+    pub dvolume_dradius: T,
+    pub centre_distance: T,
+    pub edge_weight: T,
+    pub extent: T,
+    pub shared: u32,
+    pub vertices: u32,
+}
+
+/// Field access to the Voronoi C structs of a precision, which
+/// `CPrecision` leaves opaque to generic code: views of cells, faces and
+/// face entries, and the fields the Voronoi target overwrites.
+pub trait VoronoiFields:
+    demcontact_ffi::CPrecision<
+    VoronoiCell: core::fmt::Debug,
+    VoronoiFace: core::fmt::Debug,
+    VoronoiFaceEntry: core::fmt::Debug,
+>
+{
+    fn cell_view(c: &Self::VoronoiCell) -> CellView<Self>;
+    fn face_view(f: &Self::VoronoiFace) -> FaceView<Self>;
+    /// The kind, index and face of a face-list entry.
+    fn entry_view(e: &Self::VoronoiFaceEntry) -> (u32, u32, &Self::VoronoiFace);
+    fn cell_volume_mut(c: &mut Self::VoronoiCell) -> &mut Self;
+    fn cell_error_weights_mut(c: &mut Self::VoronoiCell) -> &mut u32;
+    fn face_area_mut(f: &mut Self::VoronoiFace) -> &mut Self;
+    fn face_shared_mut(f: &mut Self::VoronoiFace) -> &mut u32;
+}
+
+macro_rules! voronoi_fields {
+    ($t:ty) => {
+        impl VoronoiFields for $t {
+            fn cell_view(c: &Self::VoronoiCell) -> CellView<Self> {
+                CellView {
+                    volume: c.volume,
+                    surface_area: c.surface_area,
+                    max_vertex_distance: c.max_vertex_distance,
+                    security_distance: c.security_distance,
+                    dvolume_dposition: c.dvolume_dposition,
+                    dvolume_dradius: c.dvolume_dradius,
+                    faces: c.faces,
+                    complete: c.complete,
+                    empty: c.empty,
+                    error_weights: c.error_weights,
+                }
+            }
+            fn face_view(f: &Self::VoronoiFace) -> FaceView<Self> {
+                FaceView {
+                    area: f.area,
+                    distance: f.distance,
+                    centroid: f.centroid,
+                    normal: f.normal,
+                    dvolume_dposition: f.dvolume_dposition,
+                    dvolume_dradius: f.dvolume_dradius,
+                    centre_distance: f.centre_distance,
+                    edge_weight: f.edge_weight,
+                    extent: f.extent,
+                    shared: f.shared,
+                    vertices: f.vertices,
+                }
+            }
+            fn entry_view(e: &Self::VoronoiFaceEntry) -> (u32, u32, &Self::VoronoiFace) {
+                (e.kind, e.index, &e.face)
+            }
+            fn cell_volume_mut(c: &mut Self::VoronoiCell) -> &mut Self {
+                &mut c.volume
+            }
+            fn cell_error_weights_mut(c: &mut Self::VoronoiCell) -> &mut u32 {
+                &mut c.error_weights
+            }
+            fn face_area_mut(f: &mut Self::VoronoiFace) -> &mut Self {
+                &mut f.area
+            }
+            fn face_shared_mut(f: &mut Self::VoronoiFace) -> &mut u32 {
+                &mut f.shared
+            }
+        }
+    };
+}
+voronoi_fields!(f64);
+voronoi_fields!(f32);
