@@ -232,7 +232,7 @@ impl<T: Precision> Set<T> {
     /// C ABI, one `dc_model_evaluate_pair` call per contact. Returns the
     /// number of failed calls (0).
     #[inline]
-    pub fn c_call(&mut self, m: &T::Prepared, dt: T) -> usize {
+    pub fn c_call(&mut self, m: &T::Model, dt: T) -> usize {
         let mut failed = 0;
         for ((p, h), o) in self
             .pairs
@@ -245,8 +245,9 @@ impl<T: Precision> Set<T> {
             // and `o` this contact's elements of `self.histories` and
             // `self.out` (from `iter_mut`, so distinct and exclusive); each
             // is non-NULL, aligned and valid for one value, the condition of
-            // `Precision::call`.
-            let s = unsafe { T::call(m, &p.0, &p.1, dt, h, o) };
+            // `dc_model_evaluate_pair` (include/demcontact.h), which
+            // `T::dc_model_evaluate_pair` calls unchanged.
+            let s = unsafe { T::dc_model_evaluate_pair(m, &p.0, &p.1, dt, h, o) };
             failed += usize::from(s != Status::Ok);
         }
         failed
@@ -254,7 +255,7 @@ impl<T: Precision> Set<T> {
 
     /// C ABI batch, `dc_model_evaluate_pairs` over the whole set.
     #[inline]
-    pub fn c_batch(&mut self, m: &T::Prepared, dt: T) -> Status {
+    pub fn c_batch(&mut self, m: &T::Model, dt: T) -> Status {
         let (i, j) = (self.i.view(), self.j.view());
         let mut bad = usize::MAX;
         // SAFETY: `m` and `&mut bad` are references. `i` and `j` are views
@@ -263,9 +264,10 @@ impl<T: Precision> Set<T> {
         // for the call; `self.histories` and `self.out` hold `len()`
         // elements too (`Set::new`), are separate allocations, so they
         // overlap nothing, and are borrowed mutably through `&mut self`:
-        // the condition of `Precision::batch` with `n = len()`.
+        // the condition of `dc_model_evaluate_pairs` (include/demcontact.h,
+        // called unchanged by `T::dc_model_evaluate_pairs`) with `n = len()`.
         unsafe {
-            T::batch(
+            T::dc_model_evaluate_pairs(
                 m,
                 &i,
                 &j,

@@ -3,11 +3,9 @@
 //! per contact, batch), the hand-written C floor.
 
 use crate::floor::{self, FloorFn, FloorParams};
+use core::mem::MaybeUninit;
 use demcontact::adhesion::linear::LinearAdhesion;
-use demcontact::contact::{
-    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
-};
-use demcontact::geometry::Particle;
+use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw};
 use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::normal::thornton_ning::ThorntonNing;
@@ -16,18 +14,15 @@ use demcontact::rolling::epsd::Epsd;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::Real;
-use demcontact_ffi::batch::{dc_model_evaluate_pairs, dc_model_evaluate_pairs_f32, Bodies};
 use demcontact_ffi::classic_laws::{
     ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec, MindlinSpec, ThorntonNingSpec,
     DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_EPSD,
     DC_TANGENTIAL_MINDLIN,
 };
 use demcontact_ffi::model::{
-    dc_model_evaluate_pair, dc_model_evaluate_pair_f32, dc_model_prepare, dc_model_prepare_f32,
-    CoulombSpringSpec, LinearNormalSpec, ModelF32, ModelF64, ModelSpec, DC_NORMAL_LINEAR,
-    DC_TANGENTIAL_LINEAR_COULOMB,
+    CoulombSpringSpec, LinearNormalSpec, ModelSpec, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
 };
-use demcontact_ffi::Status;
+use demcontact_ffi::{CPrecision, Status};
 
 /// A law combination of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -345,92 +340,36 @@ pub fn rust_model<T: Real, F: WithModel<T>>(law: Law, f: F) -> F::Out {
     }
 }
 
-/// The precision-specific entry points.
-pub trait Precision: Real {
-    /// `dc_model` or `dc_model_f32`.
-    type Prepared: Copy + 'static;
+/// What the report needs of a precision beyond the C ABI's own
+/// [`CPrecision`] (whose methods `T::dc_model_prepare`,
+/// `T::dc_model_evaluate_pair`, `T::dc_model_evaluate_pairs` and type
+/// `T::Model` the benchmarks call): its name and its hand-written C floors.
+pub trait Precision: CPrecision {
     /// "f64" or "f32".
     const NAME: &'static str;
-    /// `dc_model_prepare[_f32]`; panics on a bad spec.
-    fn prepare(spec: &ModelSpec<Self>) -> Self::Prepared;
-    /// `dc_model_evaluate_pair[_f32]`.
-    ///
-    /// # Safety
-    /// As the C function: each pointer NULL or valid and aligned for one
-    /// value.
-    unsafe fn call(
-        m: *const Self::Prepared,
-        i: *const Particle<Self>,
-        j: *const Particle<Self>,
-        dt: Self,
-        h: *mut ContactHistory<Self>,
-        out: *mut ContactForces<Self>,
-    ) -> Status;
-    /// `dc_model_evaluate_pairs[_f32]`.
-    ///
-    /// # Safety
-    /// As the C function: `m`, `i`, `j`, `bad` NULL or valid for one value;
-    /// the arrays of `*i` and `*j`, `h` and `out` valid for `n` elements,
-    /// `h` and `out` overlapping neither each other nor an input.
-    #[allow(clippy::too_many_arguments)]
-    unsafe fn batch(
-        m: *const Self::Prepared,
-        i: *const Bodies<Self>,
-        j: *const Bodies<Self>,
-        n: usize,
-        dt: Self,
-        h: *mut ContactHistory<Self>,
-        out: *mut ContactForces<Self>,
-        bad: *mut usize,
-    ) -> Status;
     /// The floor of a law, plain or with the kernel's checks.
     fn floor_fn(law: Law, checked: bool) -> FloorFn<Self>;
+
+    /// `dc_model_prepare[_f32]` of `spec` (`Self::dc_model_prepare`);
+    /// panics on a bad spec (the report's specs are fixed and valid).
+    #[must_use]
+    fn prepare(spec: &ModelSpec<Self>) -> Self::Model {
+        let mut m = MaybeUninit::<Self::Model>::zeroed();
+        // SAFETY: `spec` is a reference (a valid, aligned `dc_model_spec`),
+        // `m.as_mut_ptr()` local model storage the call may overwrite, and
+        // `bad_field` NULL, which `dc_model_prepare` accepts (written only
+        // "if `bad_field` is not NULL", include/demcontact.h).
+        let s = unsafe { Self::dc_model_prepare(spec, m.as_mut_ptr(), core::ptr::null_mut()) };
+        assert_eq!(s, Status::Ok);
+        // SAFETY: on `DC_STATUS_OK`, `dc_model_prepare` has written the
+        // whole model (every byte defined: `dc_model` in
+        // include/demcontact.h), and the storage was zeroed before the call.
+        unsafe { m.assume_init() }
+    }
 }
 
 impl Precision for f64 {
-    type Prepared = ModelF64;
     const NAME: &'static str = "f64";
-    fn prepare(spec: &ModelSpec<f64>) -> ModelF64 {
-        let mut m = ModelF64 { opaque: [0; 64] };
-        // SAFETY: `spec` is a reference (valid, aligned `dc_model_spec`),
-        // `&mut m` a local `dc_model` the call may overwrite, and
-        // `bad_field` NULL, which `dc_model_prepare` accepts (the header:
-        // written only "if `bad_field` is not NULL").
-        let s = unsafe { dc_model_prepare(spec, &mut m, core::ptr::null_mut()) };
-        assert_eq!(s, Status::Ok);
-        m
-    }
-    unsafe fn call(
-        m: *const ModelF64,
-        i: *const Particle<f64>,
-        j: *const Particle<f64>,
-        dt: f64,
-        h: *mut ContactHistory<f64>,
-        out: *mut ContactForces<f64>,
-    ) -> Status {
-        // SAFETY: `m`, `i`, `j`, `h` and `out` are NULL or valid and aligned
-        // for one value each: the `# Safety` condition of `Precision::call`,
-        // which is `dc_model_evaluate_pair`'s own (include/demcontact.h),
-        // so it holds for this call; the function checks NULL itself.
-        unsafe { dc_model_evaluate_pair(m, i, j, dt, h, out) }
-    }
-    unsafe fn batch(
-        m: *const ModelF64,
-        i: *const Bodies<f64>,
-        j: *const Bodies<f64>,
-        n: usize,
-        dt: f64,
-        h: *mut ContactHistory<f64>,
-        out: *mut ContactForces<f64>,
-        bad: *mut usize,
-    ) -> Status {
-        // SAFETY: `m`, `i`, `j` and `bad` NULL or valid for one value, and
-        // the five arrays of `*i` and `*j`, `h` and `out` valid for `n`
-        // elements, `h` and `out` not overlapping the rest: the `# Safety`
-        // condition of `Precision::batch`, which is
-        // `dc_model_evaluate_pairs`'s own (include/demcontact.h).
-        unsafe { dc_model_evaluate_pairs(m, i, j, n, dt, h, out, bad) }
-    }
     fn floor_fn(law: Law, checked: bool) -> FloorFn<f64> {
         match (law, checked) {
             (Law::Hertz, false) => floor::floor_hertz_f64,
@@ -448,45 +387,7 @@ impl Precision for f64 {
 }
 
 impl Precision for f32 {
-    type Prepared = ModelF32;
     const NAME: &'static str = "f32";
-    fn prepare(spec: &ModelSpec<f32>) -> ModelF32 {
-        let mut m = ModelF32 { opaque: [0; 64] };
-        // SAFETY: as for f64: `spec` a reference, `&mut m` a local
-        // `dc_model_f32`, `bad_field` NULL, accepted by
-        // `dc_model_prepare_f32`.
-        let s = unsafe { dc_model_prepare_f32(spec, &mut m, core::ptr::null_mut()) };
-        assert_eq!(s, Status::Ok);
-        m
-    }
-    unsafe fn call(
-        m: *const ModelF32,
-        i: *const Particle<f32>,
-        j: *const Particle<f32>,
-        dt: f32,
-        h: *mut ContactHistory<f32>,
-        out: *mut ContactForces<f32>,
-    ) -> Status {
-        // SAFETY: `m`, `i`, `j`, `h` and `out` are NULL or valid and aligned
-        // for one value each: the `# Safety` condition of `Precision::call`,
-        // which is `dc_model_evaluate_pair_f32`'s own.
-        unsafe { dc_model_evaluate_pair_f32(m, i, j, dt, h, out) }
-    }
-    unsafe fn batch(
-        m: *const ModelF32,
-        i: *const Bodies<f32>,
-        j: *const Bodies<f32>,
-        n: usize,
-        dt: f32,
-        h: *mut ContactHistory<f32>,
-        out: *mut ContactForces<f32>,
-        bad: *mut usize,
-    ) -> Status {
-        // SAFETY: as for f64: the pointers and `n`-element arrays that the
-        // `# Safety` condition of `Precision::batch` promises are what
-        // `dc_model_evaluate_pairs_f32` requires.
-        unsafe { dc_model_evaluate_pairs_f32(m, i, j, n, dt, h, out, bad) }
-    }
     fn floor_fn(law: Law, checked: bool) -> FloorFn<f32> {
         match (law, checked) {
             (Law::Hertz, false) => floor::floor_hertz_f32,

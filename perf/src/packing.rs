@@ -210,7 +210,7 @@ impl<T: Precision> Packing<T> {
     }
 
     /// One host step with the kernel's batch entry point.
-    pub fn step_kernel(&mut self, m: &T::Prepared, dt: T) -> bool {
+    pub fn step_kernel(&mut self, m: &T::Model, dt: T) -> bool {
         self.step(|i, j, n, h, o| {
             let mut bad = 0;
             // SAFETY: `step` passes `i` and `j` views of `self.gi` and
@@ -220,8 +220,9 @@ impl<T: Precision> Packing<T> {
             // most `CHUNK` and equal to the histories chunk's length; `out`
             // and the histories are separate allocations from each other
             // and from the gathered arrays. `m` and `&mut bad` are
-            // references. That is the condition of `Precision::batch`.
-            unsafe { T::batch(m, i, j, n, dt, h, o, &mut bad) == Status::Ok }
+            // references. That is the condition of `dc_model_evaluate_pairs`
+            // (include/demcontact.h), called by `T::dc_model_evaluate_pairs`.
+            unsafe { T::dc_model_evaluate_pairs(m, i, j, n, dt, h, o, &mut bad) == Status::Ok }
         })
     }
 
