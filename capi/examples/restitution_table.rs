@@ -24,7 +24,7 @@ use demcontact::geometry::{sphere_sphere, Contact, Particle};
 use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::{Error, Vec3};
-use demcontact_ffi::classic_laws::{DC_HERTZ_DAMPING_RESTITUTION, DC_NORMAL_HERTZ};
+use demcontact_ffi::laws::{DC_HERTZ_DAMPING_RESTITUTION, DC_NORMAL_HERTZ};
 use demcontact_ffi::model::{dc_model_evaluate, dc_model_prepare, ModelF64, ModelSpec};
 use demcontact_ffi::Status;
 

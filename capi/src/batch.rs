@@ -515,7 +515,7 @@ pub(crate) unsafe fn model_evaluate_walls<T: CPrecision>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::classic_laws::{
+    use crate::laws::{
         HertzSpec, MindlinSpec, DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ,
         DC_TANGENTIAL_MINDLIN,
     };

@@ -32,10 +32,8 @@ extern crate std;
 
 pub mod batch;
 pub mod calibration;
-pub mod laws;
-/// The former home of the classic laws' codes and parameter structs.
-pub use laws as classic_laws;
 pub mod geometry;
+pub mod laws;
 pub mod model;
 mod precision;
 pub mod truncated_sphere;

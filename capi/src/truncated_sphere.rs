@@ -410,6 +410,7 @@ const _: () = {
     assert!(size_of::<Prepared<f64>>() <= size_of::<dc_ts_params>());
     assert!(size_of::<Prepared<f32>>() <= size_of::<dc_ts_params_f32>());
     assert!(align_of::<Prepared<f64>>() <= align_of::<dc_ts_params>());
+    assert!(align_of::<Prepared<f32>>() <= align_of::<dc_ts_params_f32>());
     assert!(size_of::<SealedState<f64>>() <= size_of::<dc_ts_state>());
     assert!(size_of::<SealedState<f32>>() <= size_of::<dc_ts_state_f32>());
     assert!(align_of::<SealedState<f64>>() <= align_of::<dc_ts_state>());

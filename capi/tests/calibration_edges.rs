@@ -5,7 +5,7 @@
 //! damping fraction.
 
 use demcontact_ffi::calibration::*;
-use demcontact_ffi::classic_laws::{DC_ADHESION_LINEAR, DC_NORMAL_HERTZ};
+use demcontact_ffi::laws::{DC_ADHESION_LINEAR, DC_NORMAL_HERTZ};
 use demcontact_ffi::model::{
     dc_model_prepare, dc_model_prepare_f32, ModelF32, ModelF64, ModelSpec,
 };

@@ -432,7 +432,7 @@ impl NormalLaw<f64> for Prepared {
 /// A Hertz model (E* = 1e9 Pa) prepared through the C ABI with the damping
 /// form `form` and parameter `p`: the status and the model.
 fn prepare_hertz_c(form: u32, p: f64, clamp: bool) -> (demcontact_ffi::Status, Prepared) {
-    use demcontact_ffi::classic_laws::DC_NORMAL_HERTZ;
+    use demcontact_ffi::laws::DC_NORMAL_HERTZ;
     use demcontact_ffi::model::{dc_model_prepare, ModelF64, ModelSpec};
     let mut spec = ModelSpec::<f64> {
         normal_law: DC_NORMAL_HERTZ,
@@ -480,7 +480,7 @@ fn delivered<N: NormalLaw<f64>>(law: N, steps: f64) -> f64 {
 /// accepted and then delivered 7.6e-6 unclamped, 2.5e-3 clamped).
 #[test]
 fn hertz_restitution_form_delivers_the_request() {
-    use demcontact_ffi::classic_laws::DC_HERTZ_DAMPING_RESTITUTION;
+    use demcontact_ffi::laws::DC_HERTZ_DAMPING_RESTITUTION;
     use demcontact_ffi::Status;
     for &clamp in &[false, true] {
         for &e in &[0.9, 0.3, 0.01] {

@@ -12,7 +12,7 @@
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
-use demcontact_ffi::classic_laws::*;
+use demcontact_ffi::laws::*;
 use demcontact_ffi::model::*;
 use demcontact_ffi::{CPrecision, Status};
 use demcontact_fuzz::*;

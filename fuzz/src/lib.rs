@@ -199,7 +199,7 @@ macro_rules! finite {
 /// by [`Input::real`] / [`Input::option`] over the documented domain (as
 /// the `model` target draws it, in one place for the other targets).
 pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model::ModelSpec<T> {
-    use demcontact_ffi::classic_laws::*;
+    use demcontact_ffi::laws::*;
     use demcontact_ffi::model::*;
     let c = T::c;
     let mut spec = ModelSpec::<T> {

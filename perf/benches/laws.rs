@@ -35,7 +35,7 @@ use demcontact::geometry::{sphere_sphere, Particle};
 use demcontact::normal::hertz::Hertz;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact_ffi::batch::Bodies;
-use demcontact_ffi::classic_laws::{
+use demcontact_ffi::laws::{
     DC_ADHESION_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_CONSTANT_TORQUE,
     DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
 };

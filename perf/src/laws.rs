@@ -14,7 +14,7 @@ use demcontact::rolling::epsd::Epsd;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::Real;
-use demcontact_ffi::classic_laws::{
+use demcontact_ffi::laws::{
     ConstantTorqueSpec, EpsdSpec, HertzSpec, LinearAdhesionSpec, MindlinSpec, ThorntonNingSpec,
     DC_HERTZ_DAMPING_CRITICAL_FRACTION, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING, DC_ROLLING_EPSD,
     DC_TANGENTIAL_MINDLIN,

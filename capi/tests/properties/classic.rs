@@ -13,7 +13,7 @@ use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{sphere_sphere, Contact};
 use demcontact::{Real, Vec3};
 use demcontact_ffi::batch::*;
-use demcontact_ffi::classic_laws::*;
+use demcontact_ffi::laws::*;
 use demcontact_ffi::model::*;
 use demcontact_ffi::{CPrecision, Status};
 use proptest::prelude::*;

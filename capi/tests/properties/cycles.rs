@@ -51,7 +51,7 @@ use crate::gen::*;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::Contact;
 use demcontact::Vec3;
-use demcontact_ffi::classic_laws::*;
+use demcontact_ffi::laws::*;
 use demcontact_ffi::model::*;
 use demcontact_ffi::{CPrecision, Status};
 use proptest::prelude::*;
