@@ -1,0 +1,825 @@
+//! Cross-check against LAMMPS `pair_style granular` and `fix wall/gran
+//! granular`: the installed Debian `lmp` (LAMMPS 29 Sep 2021) runs a small
+//! scene (two unequal spheres in an oblique spinning impact,
+//! `lammps/two_spheres.in`; one sphere against the plane `z = 0`,
+//! `lammps/sphere_wall.in`) for each case of [`CASES`] and dumps every step
+//! with 17 significant digits; the same scene is then replayed through the
+//! kernel's C ABI (`dc_model_prepare`, `dc_model_evaluate` on a contact built
+//! with LAMMPS's kinematics) with an integrator equal to LAMMPS's
+//! `fix nve/sphere`, and the trajectories are compared.
+//!
+//! A missing or broken `lmp` fails the test (no skip): the cross-check is a
+//! measurement of the kernel, not an optional extra.
+//!
+//! **Error measure.** For each quantity `q` of x (as the displacement from
+//! the atom's position at step 0), v, omega, f and torque: `max |a - b| /
+//! max |b|`, both maxima over all atoms, components and dumped steps (steps
+//! 0 to N), `a` the kernel's replay and `b` LAMMPS's dump. Asserted: at most
+//! [`TOLERANCE`] = 1e-12 for each of the five quantities.
+//!
+//! **Integrator** (LAMMPS `fix nve/sphere`, `src/fix_nve_sphere.cpp`, the
+//! manual's "fix nve/sphere" page): with `dtf = 0.5 dt` (`units si`:
+//! `ftm2v = 1`) and `dtfrotate = dtf / 0.4`, per step: `v += (dtf / m) f`,
+//! `x += dt v`, `omega += dtfrotate / (r r m) torque` (initial integrate),
+//! forces, then `v += (dtf / m) f`, `omega += dtfrotate / (r r m) torque`
+//! (final integrate), the same operations in the same order, so that the
+//! rounding is LAMMPS's wherever the kernel's is.
+//!
+//! **Kinematics** (`src/GRANULAR/pair_granular.cpp` and
+//! `src/GRANULAR/fix_wall_gran.cpp` of that release; docs/LAMMPS_KEYWORDS.md):
+//! LAMMPS's normal `n = (x_i - x_j)/r` points from `j` to `i`, the kernel's
+//! from `i` to `j` (its negative); the overlap is `r_i + r_j - r`, the
+//! approach rate `-(v_i - v_j) . n`; the contact-point velocity uses the
+//! full radii, `v_t - (r_i w_i + r_j w_j) x n`, while the torque arms are
+//! `r_i - delta/2` and `r_j - delta/2`. The wall (2021) uses the radius for
+//! both: `v_t - r_i w_i x n` and the arm `r_i` (measured: with the
+//! `r_i w_i / |d|` of the older source, `|d|` the centre-wall distance, the
+//! wall cases differ by 0.2 in v). `R* = r_i r_j/(r_i + r_j)`,
+//! `m* = m_i m_j/(m_i + m_j)` (wall: `r_i`, `m_i`).
+//!
+//! **Adding a case.** A case is the LAMMPS model text (the arguments of
+//! `pair_coeff * *`, or of `fix wall/gran granular` before the wall
+//! geometry) and a function building the kernel's `dc_model_spec` from the
+//! pair's `m*` and `R*`, with the conversion stated in its comment; push it
+//! onto [`CASES`]. Cases that need kernel options not built yet are listed
+//! in [`PENDING`] (checked only for being valid LAMMPS input): move one to
+//! [`CASES`] when its option lands.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use demcontact::contact::{ContactForces, ContactHistory};
+use demcontact::geometry::Contact;
+use demcontact::Vec3;
+use demcontact_ffi::model::{
+    CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
+    DC_MODEL_WORDS, DC_NORMAL_HERTZ, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
+};
+use demcontact_ffi::{CPrecision, Status};
+
+/// The largest accepted error (see the module docs for the measure).
+const TOLERANCE: f64 = 1e-12;
+
+/// Steps run by LAMMPS and by the replay (contact from about step 95 to
+/// 190 for the two spheres, 100 to 190 for the wall).
+const STEPS: usize = 300;
+
+/// Time step (s); equal to `timestep` of both templates.
+const DT: f64 = 1e-6;
+
+/// Moment of inertia prefactor of a solid sphere, `I = 0.4 m r^2`
+/// (LAMMPS `fix nve/sphere`, `INERTIA`).
+const INERTIA: f64 = 0.4;
+
+/// Which scene a case runs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Scene {
+    /// `lammps/two_spheres.in`: two spheres, `pair_style granular`.
+    TwoSpheres,
+    /// `lammps/sphere_wall.in`: one sphere, `fix wall/gran granular` on
+    /// the plane `z = 0` (`zplane 0.0 NULL`), normal `+z` into the sphere.
+    Wall,
+}
+
+impl Scene {
+    fn template(self) -> &'static str {
+        match self {
+            Scene::TwoSpheres => "two_spheres.in",
+            Scene::Wall => "sphere_wall.in",
+        }
+    }
+}
+
+/// What the spec builder of a case is given: the contact's constants, as
+/// LAMMPS computes them.
+#[derive(Clone, Copy, Debug)]
+struct Pair {
+    /// `m* = m_i m_j / (m_i + m_j)` (wall: `m_i`) (kg).
+    effective_mass: f64,
+    /// `R* = r_i r_j / (r_i + r_j)` (wall: `r_i`) (m).
+    effective_radius: f64,
+}
+
+/// One cross-check case.
+struct Case {
+    /// Name in the report.
+    name: &'static str,
+    scene: Scene,
+    /// LAMMPS model text: `pair_coeff * * <model>` or
+    /// `fix wall all wall/gran granular <model> zplane 0.0 NULL`.
+    lammps: &'static str,
+    /// The kernel's model for this scene's pair.
+    spec: fn(&Pair) -> ModelSpec<f64>,
+    /// Friction coefficient of the case (for the check that the scene
+    /// slides).
+    friction: f64,
+}
+
+/// LAMMPS's Tsuji coefficient `alpha(e)` (pair_granular manual, "damping
+/// tsuji": the polynomial fit of Tsuji et al. 1992 that LAMMPS evaluates in
+/// `pair_coeff` from the `damp` argument `e`), in the monomial order LAMMPS
+/// evaluates it.
+fn lammps_tsuji_alpha(e: f64) -> f64 {
+    let e2 = e * e;
+    let e3 = e2 * e;
+    let e4 = e2 * e2;
+    let e5 = e4 * e;
+    let e6 = e3 * e3;
+    1.2728 - 4.2783 * e + 11.087 * e2 - 22.348 * e3 + 27.467 * e4 - 18.022 * e5 + 4.8218 * e6
+}
+
+/// The kernel's fraction of critical damping `zeta` that gives the
+/// dashpot coefficient `eta` (kg/s) on stiffness `k` (N/m) and mass `m*`:
+/// the kernel's `c = 2 zeta sqrt(m* k)`.
+fn fraction_of(eta: f64, k: f64, effective_mass: f64) -> f64 {
+    eta / (2.0 * (k * effective_mass).sqrt())
+}
+
+fn linear(k: f64, zeta: f64, clamp: bool) -> LinearNormalSpec<f64> {
+    LinearNormalSpec {
+        stiffness: k,
+        damping_fraction: zeta,
+        clamp: u32::from(clamp),
+    }
+}
+
+fn spring(k: f64, mu: f64, zeta: f64) -> CoulombSpringSpec<f64> {
+    CoulombSpringSpec {
+        stiffness: k,
+        friction: mu,
+        damping_fraction: zeta,
+    }
+}
+
+fn hertz_tsuji(effective_modulus: f64, alpha: f64) -> HertzSpec<f64> {
+    HertzSpec {
+        effective_modulus,
+        damping_form: DC_HERTZ_DAMPING_TSUJI,
+        damping_parameter: alpha,
+        clamp: 0,
+    }
+}
+
+/// The cases that match today, to [`TOLERANCE`].
+const CASES: &[Case] = &[
+    Case {
+        // hooke kn damp, damping velocity: eta_n = damp (kg/s), so
+        // zeta_n = damp / (2 sqrt(m* kn)); linear_history kt xgammat mu:
+        // eta_t = xgammat eta_n, zeta_t = xgammat damp / (2 sqrt(m* kt)).
+        name: "hooke-velocity-linear_history",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear(1e4, fraction_of(0.1, 1e4, p.effective_mass), false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(1.0 * 0.1, 8e3, p.effective_mass)),
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+    },
+    Case {
+        // damping mass_velocity: eta_n = damp m*; limit_damping: the total
+        // normal force is never attractive (the kernel's clamp = 1), and
+        // the Coulomb limit uses the limited force (both codes).
+        name: "hooke-mass_velocity-limit_damping",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 2.0e4 tangential linear_history 8e3 0.5 0.3 damping mass_velocity limit_damping",
+        spec: |p| {
+            let eta_n = 2.0e4 * p.effective_mass;
+            ModelSpec {
+                normal_law: DC_NORMAL_LINEAR,
+                tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+                linear_normal: linear(1e4, fraction_of(eta_n, 1e4, p.effective_mass), true),
+                coulomb_spring: spring(8e3, 0.3, fraction_of(0.5 * eta_n, 8e3, p.effective_mass)),
+                ..ModelSpec::default()
+            }
+        },
+        friction: 0.3,
+    },
+    Case {
+        // damping tsuji with hooke: LAMMPS turns damp = e into alpha(e)
+        // and uses eta_n = alpha sqrt(m* kn), so zeta_n = alpha / 2
+        // exactly; eta_t = xgammat alpha sqrt(m* kn).
+        name: "hooke-tsuji-linear_history",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.5 tangential linear_history 8e3 0.4 0.3 damping tsuji",
+        spec: |p| {
+            let alpha = lammps_tsuji_alpha(0.5);
+            let eta_n = alpha * (p.effective_mass * 1e4).sqrt();
+            ModelSpec {
+                normal_law: DC_NORMAL_LINEAR,
+                tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+                linear_normal: linear(1e4, alpha / 2.0, false),
+                coulomb_spring: spring(8e3, 0.3, fraction_of(0.4 * eta_n, 8e3, p.effective_mass)),
+                ..ModelSpec::default()
+            }
+        },
+        friction: 0.3,
+    },
+    Case {
+        // hertz kn damp: F_e = kn a delta, a = sqrt(R* delta), so the
+        // kernel's E* = 3 kn / 4; damping tsuji: eta_n = alpha sqrt(m* kn
+        // a) = alpha sqrt(m* F_e / delta), the kernel's Tsuji form with
+        // LAMMPS's alpha(e). xgammat 0: no tangential dashpot (a nonzero one,
+        // xgammat eta_n, varies with a: pending).
+        name: "hertz-tsuji-linear_history",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.0 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_tsuji(0.75 * 5e7, lammps_tsuji_alpha(0.3)),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+    },
+    Case {
+        // hertz/material E damp nu (one atom type): LAMMPS's normal
+        // coefficient is (4/3) E* with E* = 1 / (2 (1 - nu^2) / E), the
+        // kernel takes E* itself.
+        name: "hertz_material-tsuji-linear_history",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.6 0.3 tangential linear_history 8e3 0.0 0.4 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_tsuji(
+                1.0 / (2.0 * (1.0 - 0.3 * 0.3) / 1e8),
+                lammps_tsuji_alpha(0.6),
+            ),
+            coulomb_spring: spring(8e3, 0.4, 0.0),
+            ..ModelSpec::default()
+        },
+        friction: 0.4,
+    },
+    Case {
+        // The wall: m* = m_i, same conversions as the pair.
+        name: "wall-hooke-velocity-linear_history",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear(1e4, fraction_of(0.1, 1e4, p.effective_mass), false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(1.0 * 0.1, 8e3, p.effective_mass)),
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+    },
+    Case {
+        name: "wall-hooke-tsuji-linear_history",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 0.5 tangential linear_history 8e3 0.4 0.25 damping tsuji",
+        spec: |p| {
+            let alpha = lammps_tsuji_alpha(0.5);
+            let eta_n = alpha * (p.effective_mass * 1e4).sqrt();
+            ModelSpec {
+                normal_law: DC_NORMAL_LINEAR,
+                tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+                linear_normal: linear(1e4, alpha / 2.0, false),
+                coulomb_spring: spring(8e3, 0.25, fraction_of(0.4 * eta_n, 8e3, p.effective_mass)),
+                ..ModelSpec::default()
+            }
+        },
+        friction: 0.25,
+    },
+];
+
+/// A LAMMPS setting that has no kernel equivalent yet: the option it needs
+/// and the part of the work that builds it (docs/LAMMPS_KEYWORDS.md).
+struct Pending {
+    scene: Scene,
+    lammps: &'static str,
+    needs: &'static str,
+}
+
+/// Expected to be added (not passing tests): each is checked to be valid
+/// input for the installed LAMMPS, so that the text can be moved to
+/// [`CASES`] as it is.
+const PENDING: &[Pending] = &[
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 1e8 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        needs: "damping: eta_n = damp a m* on the linear law (LAMMPS damping models)",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.05 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        needs: "damping: absolute eta_n on the Hertz law",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        needs: "damping: viscoelastic eta_n = damp a m* on the Hertz law",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.5 0.3 damping tsuji",
+        needs: "damping: tangential dashpot xgammat eta_n",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 2.0 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        needs: "damping: overdamped dashpots (fraction >= 1) as LAMMPS allows",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
+        needs: "mindlin: displacement form F = -k_t(a) xi",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin/force NULL 0.0 0.3 damping tsuji",
+        needs: "mindlin: LAMMPS's incremental force form",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale NULL 0.0 0.3 damping tsuji",
+        needs: "mindlin: rescale by a / a_prev with a_prev stored",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
+        needs: "mindlin: force form rescaled by the stored a_prev",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity rolling sds 2e-3 1e-6 0.05",
+        needs: "rolltwist: rolling sds (k_roll, rotated displacement, dashpot inside the cap)",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity twisting sds 2e-3 1e-6 0.05",
+        needs: "rolltwist: twisting sds",
+    },
+    Pending {
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity twisting marshall",
+        needs: "rolltwist: twisting marshall",
+    },
+    Pending {
+        scene: Scene::Wall,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
+        needs: "mindlin: wall/gran 2021 material conversions (E/(2(1-nu)), k_t/a = E(2-nu)(1+nu)/4)",
+    },
+];
+
+/// One atom at one dumped step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Atom {
+    x: [f64; 3],
+    v: [f64; 3],
+    omega: [f64; 3],
+    f: [f64; 3],
+    torque: [f64; 3],
+    radius: f64,
+    mass: f64,
+}
+
+fn manifest() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Writes the input of `scene` with `model` into the test's temporary
+/// directory under `tag` and runs `lmp` on it; returns the dump path.
+fn run_lammps(scene: Scene, model: &str, tag: &str, steps: usize) -> PathBuf {
+    let template = manifest().join("lammps").join(scene.template());
+    let text = std::fs::read_to_string(&template)
+        .unwrap_or_else(|e| panic!("read {}: {e}", template.display()));
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("lammps_granular");
+    std::fs::create_dir_all(&dir).unwrap();
+    let dump = dir.join(format!("{tag}.dump"));
+    let _ = std::fs::remove_file(&dump);
+    let input = dir.join(format!("{tag}.in"));
+    let text = text
+        .replace("@MODEL@", model)
+        .replace("@DUMP@", &dump.display().to_string())
+        .replace("@STEPS@", &steps.to_string());
+    assert!(
+        !text.contains('@'),
+        "unreplaced placeholder in {template:?}"
+    );
+    std::fs::write(&input, text).unwrap();
+    let out = Command::new("lmp")
+        .arg("-in")
+        .arg(&input)
+        .args(["-log", "none", "-nocite"])
+        .current_dir(&dir)
+        .output()
+        .unwrap_or_else(|e| {
+            panic!(
+                "cannot run `lmp` ({e}): LAMMPS is required for this test \
+                 (Debian: apt-get install lammps)"
+            )
+        });
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && !stdout.contains("ERROR"),
+        "lmp failed on {tag} ({model}): status {:?}\n{stdout}\n{}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    dump
+}
+
+/// Reads a `dump custom` file: for every step, the atoms sorted by id.
+fn read_dump(path: &Path) -> Vec<Vec<Atom>> {
+    let text =
+        std::fs::read_to_string(path).unwrap_or_else(|e| panic!("read {}: {e}", path.display()));
+    let mut lines = text.lines();
+    let mut steps = Vec::new();
+    while let Some(line) = lines.next() {
+        assert_eq!(line, "ITEM: TIMESTEP", "unexpected dump line");
+        let step: usize = lines.next().unwrap().trim().parse().unwrap();
+        assert_eq!(step, steps.len(), "dump steps not consecutive");
+        assert_eq!(lines.next(), Some("ITEM: NUMBER OF ATOMS"));
+        let n: usize = lines.next().unwrap().trim().parse().unwrap();
+        assert!(lines.next().unwrap().starts_with("ITEM: BOX BOUNDS"));
+        for _ in 0..3 {
+            lines.next().unwrap();
+        }
+        let header: Vec<&str> = lines
+            .next()
+            .unwrap()
+            .strip_prefix("ITEM: ATOMS ")
+            .expect("atoms header")
+            .split_whitespace()
+            .collect();
+        let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+        let cols = [
+            col("x"),
+            col("y"),
+            col("z"),
+            col("vx"),
+            col("vy"),
+            col("vz"),
+            col("omegax"),
+            col("omegay"),
+            col("omegaz"),
+            col("fx"),
+            col("fy"),
+            col("fz"),
+            col("tqx"),
+            col("tqy"),
+            col("tqz"),
+            col("radius"),
+            col("mass"),
+        ];
+        let id = col("id");
+        let mut atoms = vec![Atom::default(); n];
+        for (k, atom) in atoms.iter_mut().enumerate() {
+            let w: Vec<&str> = lines.next().unwrap().split_whitespace().collect();
+            let i: usize = w[id].parse().unwrap();
+            assert_eq!(i, k + 1, "dump not sorted by id");
+            let val = |c: usize| -> f64 { w[cols[c]].parse().unwrap() };
+            *atom = Atom {
+                x: [val(0), val(1), val(2)],
+                v: [val(3), val(4), val(5)],
+                omega: [val(6), val(7), val(8)],
+                f: [val(9), val(10), val(11)],
+                torque: [val(12), val(13), val(14)],
+                radius: val(15),
+                mass: val(16),
+            };
+        }
+        steps.push(atoms);
+    }
+    steps
+}
+
+fn v3(a: [f64; 3]) -> Vec3<f64> {
+    Vec3::new(a[0], a[1], a[2])
+}
+
+fn arr(a: Vec3<f64>) -> [f64; 3] {
+    [a.x, a.y, a.z]
+}
+
+/// `a x b` in LAMMPS's component order.
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The contact of atoms `i` and `j` as `pair_granular.cpp` (2021) builds
+/// it, in the kernel's convention (normal from `i` to `j`), or `None` when
+/// they do not touch (`rsq >= (r_i + r_j)^2`).
+fn pair_contact(i: &Atom, j: &Atom, pair: &Pair) -> Option<Contact<f64>> {
+    let del = [i.x[0] - j.x[0], i.x[1] - j.x[1], i.x[2] - j.x[2]];
+    let rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+    let radsum = i.radius + j.radius;
+    if rsq >= radsum * radsum {
+        return None;
+    }
+    let r = rsq.sqrt();
+    let rinv = 1.0 / r;
+    let n = [del[0] * rinv, del[1] * rinv, del[2] * rinv];
+    let vr = [i.v[0] - j.v[0], i.v[1] - j.v[1], i.v[2] - j.v[2]];
+    let vnnr = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    let vt = [
+        vr[0] - n[0] * vnnr,
+        vr[1] - n[1] * vnnr,
+        vr[2] - n[2] * vnnr,
+    ];
+    let wr = [
+        i.radius * i.omega[0] + j.radius * j.omega[0],
+        i.radius * i.omega[1] + j.radius * j.omega[1],
+        i.radius * i.omega[2] + j.radius * j.omega[2],
+    ];
+    let wn = cross(wr, n);
+    let delta = radsum - r;
+    Some(Contact {
+        overlap: delta,
+        normal: Vec3::new(-n[0], -n[1], -n[2]),
+        approach_rate: -vnnr,
+        tangential_velocity: Vec3::new(vt[0] - wn[0], vt[1] - wn[1], vt[2] - wn[2]),
+        relative_rotation: Vec3::new(
+            i.omega[0] - j.omega[0],
+            i.omega[1] - j.omega[1],
+            i.omega[2] - j.omega[2],
+        ),
+        effective_radius: pair.effective_radius,
+        effective_mass: pair.effective_mass,
+        lever_i: i.radius - 0.5 * delta,
+        lever_j: j.radius - 0.5 * delta,
+    })
+}
+
+/// The contact of atom `i` with the plane `z = 0` as `fix_wall_gran.cpp`
+/// (2021, `zplane`, `granular`) builds it, or `None` when
+/// `rsq > r_i^2`.
+fn wall_contact(i: &Atom, pair: &Pair) -> Option<Contact<f64>> {
+    let dz = i.x[2] - 0.0;
+    let rsq = dz * dz;
+    if rsq > i.radius * i.radius {
+        return None;
+    }
+    let r = rsq.sqrt();
+    let rinv = 1.0 / r;
+    let n = [0.0 * rinv, 0.0 * rinv, dz * rinv];
+    let vr = i.v;
+    let vnnr = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    let vt = [
+        vr[0] - n[0] * vnnr,
+        vr[1] - n[1] * vnnr,
+        vr[2] - n[2] * vnnr,
+    ];
+    let wr = [
+        i.radius * i.omega[0],
+        i.radius * i.omega[1],
+        i.radius * i.omega[2],
+    ];
+    let wn = cross(wr, n);
+    let delta = i.radius - r;
+    Some(Contact {
+        overlap: delta,
+        normal: Vec3::new(-n[0], -n[1], -n[2]),
+        approach_rate: -vnnr,
+        tangential_velocity: Vec3::new(vt[0] - wn[0], vt[1] - wn[1], vt[2] - wn[2]),
+        relative_rotation: v3(i.omega),
+        effective_radius: pair.effective_radius,
+        effective_mass: pair.effective_mass,
+        lever_i: i.radius,
+        lever_j: 0.0,
+    })
+}
+
+fn prepare(spec: &ModelSpec<f64>) -> ModelF64 {
+    let mut model = ModelF64 {
+        opaque: [0; DC_MODEL_WORDS],
+    };
+    let mut bad = 0u32;
+    // SAFETY: all three pointers come from references to live values of
+    // the types the entry point documents.
+    let st = unsafe { f64::dc_model_prepare(spec, &mut model, &mut bad) };
+    assert_eq!(st, Status::Ok, "dc_model_prepare refused field {bad}");
+    model
+}
+
+fn evaluate(
+    model: &ModelF64,
+    c: &Contact<f64>,
+    history: &mut ContactHistory<f64>,
+) -> ContactForces<f64> {
+    let mut out = ContactForces::default();
+    // SAFETY: pointers from references to live values of the documented
+    // types; `out` and `history` do not alias.
+    let st = unsafe { f64::dc_model_evaluate(model, c, DT, history, &mut out) };
+    assert_eq!(st, Status::Ok, "dc_model_evaluate");
+    out
+}
+
+/// What the replay saw besides the trajectory.
+#[derive(Debug, Default)]
+struct Seen {
+    contact_steps: usize,
+    /// Steps at which |F_t| reached mu |F_n| (sliding).
+    sliding_steps: usize,
+    /// Steps in contact below the Coulomb limit (sticking).
+    sticking_steps: usize,
+    /// Touching at the last step.
+    touching_at_end: bool,
+}
+
+/// Replays the dumped scene through the kernel: initial state from step 0,
+/// then `fix nve/sphere` with the kernel's forces.
+fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
+    let mut atoms = lammps[0].clone();
+    let pair = match case.scene {
+        Scene::TwoSpheres => {
+            let (a, b) = (&atoms[0], &atoms[1]);
+            Pair {
+                effective_mass: a.mass * b.mass / (a.mass + b.mass),
+                effective_radius: a.radius * b.radius / (a.radius + b.radius),
+            }
+        }
+        Scene::Wall => Pair {
+            effective_mass: atoms[0].mass,
+            effective_radius: atoms[0].radius,
+        },
+    };
+    let model = prepare(&(case.spec)(&pair));
+    let mut history = ContactHistory::default();
+    let mut seen = Seen::default();
+    // The scenes start apart: LAMMPS's set-up forces are zero, which the
+    // replay takes as its own.
+    for a in &atoms {
+        assert!(
+            a.f == [0.0; 3] && a.torque == [0.0; 3],
+            "scene starts in contact"
+        );
+    }
+    let dtf = 0.5 * DT;
+    let dtfrotate = dtf / INERTIA;
+    let mut out = vec![atoms.clone()];
+    for _ in 0..STEPS {
+        for a in atoms.iter_mut() {
+            let dtfm = dtf / a.mass;
+            for k in 0..3 {
+                a.v[k] += dtfm * a.f[k];
+            }
+            for k in 0..3 {
+                a.x[k] += DT * a.v[k];
+            }
+            let dtirotate = dtfrotate / (a.radius * a.radius * a.mass);
+            for k in 0..3 {
+                a.omega[k] += dtirotate * a.torque[k];
+            }
+        }
+        for a in atoms.iter_mut() {
+            a.f = [0.0; 3];
+            a.torque = [0.0; 3];
+        }
+        let contact = match case.scene {
+            Scene::TwoSpheres => pair_contact(&atoms[0], &atoms[1], &pair),
+            Scene::Wall => wall_contact(&atoms[0], &pair),
+        };
+        seen.touching_at_end = contact.is_some();
+        match contact {
+            None => history = ContactHistory::default(),
+            Some(c) => {
+                let r = evaluate(&model, &c, &mut history);
+                seen.contact_steps += 1;
+                let limit = case.friction * r.normal_force.abs();
+                if r.tangential_force.norm() >= limit * (1.0 - 1e-12) {
+                    seen.sliding_steps += 1;
+                } else {
+                    seen.sticking_steps += 1;
+                }
+                let (f, ti, tj) = (arr(r.force), arr(r.torque_i), arr(r.torque_j));
+                for k in 0..3 {
+                    atoms[0].f[k] += f[k];
+                    atoms[0].torque[k] += ti[k];
+                }
+                if case.scene == Scene::TwoSpheres {
+                    for k in 0..3 {
+                        atoms[1].f[k] -= f[k];
+                        atoms[1].torque[k] += tj[k];
+                    }
+                }
+            }
+        }
+        for a in atoms.iter_mut() {
+            let dtfm = dtf / a.mass;
+            for k in 0..3 {
+                a.v[k] += dtfm * a.f[k];
+            }
+            let dtirotate = dtfrotate / (a.radius * a.radius * a.mass);
+            for k in 0..3 {
+                a.omega[k] += dtirotate * a.torque[k];
+            }
+        }
+        out.push(atoms.clone());
+    }
+    (out, seen)
+}
+
+/// The five errors `[x, v, omega, f, torque]` of the module docs.
+fn errors(ours: &[Vec<Atom>], theirs: &[Vec<Atom>]) -> [f64; 5] {
+    assert_eq!(ours.len(), theirs.len(), "step counts differ");
+    let pick = |a: &Atom, a0: &Atom, q: usize| -> [f64; 3] {
+        match q {
+            0 => [a.x[0] - a0.x[0], a.x[1] - a0.x[1], a.x[2] - a0.x[2]],
+            1 => a.v,
+            2 => a.omega,
+            3 => a.f,
+            _ => a.torque,
+        }
+    };
+    let mut result = [0.0; 5];
+    for (q, r) in result.iter_mut().enumerate() {
+        let (mut diff, mut scale) = (0.0f64, 0.0f64);
+        for (so, st) in ours.iter().zip(theirs) {
+            for (k, (ao, at)) in so.iter().zip(st).enumerate() {
+                let (po, pt) = (pick(ao, &ours[0][k], q), pick(at, &theirs[0][k], q));
+                for c in 0..3 {
+                    diff = diff.max((po[c] - pt[c]).abs());
+                    scale = scale.max(pt[c].abs());
+                }
+            }
+        }
+        assert!(scale > 0.0, "quantity {q} is zero throughout");
+        *r = diff / scale;
+    }
+    result
+}
+
+/// Every case of [`CASES`]: LAMMPS against the kernel's replay, to
+/// [`TOLERANCE`] in x, v, omega, f and torque; each scene must have touched,
+/// slid and separated.
+#[test]
+fn trajectories_match_lammps() {
+    let mut failures = Vec::new();
+    for (n, case) in CASES.iter().enumerate() {
+        let dump = run_lammps(case.scene, case.lammps, &format!("case{n}"), STEPS);
+        let lammps = read_dump(&dump);
+        assert_eq!(lammps.len(), STEPS + 1, "{}: dump length", case.name);
+        let (ours, seen) = replay(case, &lammps);
+        let e = errors(&ours, &lammps);
+        println!(
+            "{:40} x {:.1e}  v {:.1e}  omega {:.1e}  f {:.1e}  torque {:.1e}  \
+             (contact {} steps: sliding {}, sticking {})",
+            case.name,
+            e[0],
+            e[1],
+            e[2],
+            e[3],
+            e[4],
+            seen.contact_steps,
+            seen.sliding_steps,
+            seen.sticking_steps
+        );
+        assert!(
+            seen.contact_steps > 20 && seen.sliding_steps > 0 && !seen.touching_at_end,
+            "{}: the scene must touch, slide and separate: {seen:?}",
+            case.name
+        );
+        if e.iter().any(|x| x.is_nan() || *x > TOLERANCE) {
+            failures.push(format!("{}: {e:?}", case.name));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "errors above {TOLERANCE:e} ([x, v, omega, f, torque]):\n{}",
+        failures.join("\n")
+    );
+}
+
+/// The pending settings are valid input for the installed LAMMPS (run for
+/// a few steps), so that each can become a case without changing its text.
+#[test]
+fn pending_settings_run_in_lammps() {
+    for (n, p) in PENDING.iter().enumerate() {
+        assert!(!p.needs.is_empty());
+        let dump = run_lammps(p.scene, p.lammps, &format!("pending{n}"), 2);
+        assert_eq!(read_dump(&dump).len(), 3, "{}", p.lammps);
+    }
+}
+
+/// The measure can fail: a replay with a 1 % stiffer normal spring than
+/// LAMMPS's differs far beyond the tolerance.
+#[test]
+fn a_wrong_conversion_is_detected() {
+    let case = &CASES[0];
+    let dump = run_lammps(case.scene, case.lammps, "detect", STEPS);
+    let lammps = read_dump(&dump);
+    let wrong = Case {
+        name: "stiffer",
+        scene: case.scene,
+        lammps: case.lammps,
+        spec: |p| {
+            let mut s = (CASES[0].spec)(p);
+            s.linear_normal.stiffness *= 1.01;
+            s
+        },
+        friction: case.friction,
+    };
+    let (ours, _) = replay(&wrong, &lammps);
+    let e = errors(&ours, &lammps);
+    assert!(e[1] > 1e-4 && e[2] > 1e-4, "not detected: {e:?}");
+}
