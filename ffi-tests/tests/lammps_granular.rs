@@ -255,6 +255,24 @@ const CASES: &[Case] = &[
         friction: 0.4,
     },
     Case {
+        // limit_damping with hertz: the kernel's Hertz clamp = 1. `cutoff`
+        // only widens the neighbour list: no effect on the forces.
+        name: "hertz-tsuji-limit_damping-cutoff",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.2 tangential linear_history 8e3 0.0 0.3 damping tsuji limit_damping cutoff 0.004",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: HertzSpec {
+                clamp: 1,
+                ..hertz_tsuji(0.75 * 5e7, lammps_tsuji_alpha(0.2))
+            },
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+    },
+    Case {
         // The wall: m* = m_i, same conversions as the pair.
         name: "wall-hooke-velocity-linear_history",
         scene: Scene::Wall,
@@ -284,6 +302,41 @@ const CASES: &[Case] = &[
             }
         },
         friction: 0.25,
+    },
+    Case {
+        // The wall with mass_velocity: eta_n = damp m_i.
+        name: "wall-hooke-mass_velocity-linear_history",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 1.5e4 tangential linear_history 8e3 0.7 0.3 damping mass_velocity",
+        spec: |p| {
+            let eta_n = 1.5e4 * p.effective_mass;
+            ModelSpec {
+                normal_law: DC_NORMAL_LINEAR,
+                tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+                linear_normal: linear(1e4, fraction_of(eta_n, 1e4, p.effective_mass), false),
+                coulomb_spring: spring(8e3, 0.3, fraction_of(0.7 * eta_n, 8e3, p.effective_mass)),
+                ..ModelSpec::default()
+            }
+        },
+        friction: 0.3,
+    },
+    Case {
+        // The wall with hertz: a = sqrt(r_i delta), E* = 3 kn / 4, Tsuji
+        // form as for the pair; limit_damping: clamp = 1.
+        name: "wall-hertz-tsuji-limit_damping",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 0.2 tangential linear_history 8e3 0.0 0.3 damping tsuji limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: HertzSpec {
+                clamp: 1,
+                ..hertz_tsuji(0.75 * 5e7, lammps_tsuji_alpha(0.2))
+            },
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
     },
 ];
 
