@@ -41,7 +41,8 @@
 //! `pair_coeff * *`, or of `fix wall/gran granular` before the wall
 //! geometry) and a function building the kernel's `dc_model_spec` from the
 //! pair's `m*` and `R*`, with the conversion stated in its comment; push it
-//! onto [`CASES`]. Cases that need kernel options not built yet are listed
+//! onto [`CASES`], with the kernel entry it goes through ([`Entry`]).
+//! Cases that need kernel options not built yet are listed
 //! in [`PENDING`] (checked only for being valid LAMMPS input): move one to
 //! [`CASES`] when its option lands.
 
@@ -49,7 +50,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use demcontact::contact::{ContactForces, ContactHistory};
-use demcontact::geometry::Contact;
+use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
 use demcontact_ffi::model::{
     CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
@@ -113,6 +114,25 @@ struct Case {
     /// Friction coefficient of the case (for the check that the scene
     /// slides).
     friction: f64,
+    /// How the replay reaches the kernel.
+    entry: Entry,
+}
+
+/// The kernel entry a replay calls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Entry {
+    /// `dc_model_evaluate` on a `dc_contact` that the harness builds with
+    /// LAMMPS's kinematics ([`pair_contact`], [`wall_contact`]).
+    Contact,
+    /// `dc_model_evaluate_pair` / `dc_model_evaluate_wall` on the particles
+    /// (and the wall `z = 0`): the kernel builds the contact with its own
+    /// kinematics, which a model option must make LAMMPS's (the
+    /// contact-point velocity with the full radii; the wall's arm `r_i`).
+    /// With today's default (the contact lever for both) every case of
+    /// [`CASES`] differs from LAMMPS by 1.2e-4 to 6.5e-3 in x and 1.4e-3 to
+    /// 1.6e-2 in omega, so no case uses it yet.
+    #[allow(dead_code)]
+    Particles,
 }
 
 /// LAMMPS's Tsuji coefficient `alpha(e)` (pair_granular manual, "damping
@@ -177,6 +197,7 @@ const CASES: &[Case] = &[
             ..ModelSpec::default()
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
     Case {
         // damping mass_velocity: eta_n = damp m*; limit_damping: the total
@@ -196,6 +217,7 @@ const CASES: &[Case] = &[
             }
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
     Case {
         // damping tsuji with hooke: LAMMPS turns damp = e into alpha(e)
@@ -216,6 +238,7 @@ const CASES: &[Case] = &[
             }
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
     Case {
         // hertz kn damp: F_e = kn a delta, a = sqrt(R* delta), so the
@@ -234,6 +257,7 @@ const CASES: &[Case] = &[
             ..ModelSpec::default()
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
     Case {
         // hertz/material E damp nu (one atom type): LAMMPS's normal
@@ -253,6 +277,7 @@ const CASES: &[Case] = &[
             ..ModelSpec::default()
         },
         friction: 0.4,
+        entry: Entry::Contact,
     },
     Case {
         // limit_damping with hertz: the kernel's Hertz clamp = 1. `cutoff`
@@ -271,6 +296,7 @@ const CASES: &[Case] = &[
             ..ModelSpec::default()
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
     Case {
         // The wall: m* = m_i, same conversions as the pair.
@@ -285,6 +311,7 @@ const CASES: &[Case] = &[
             ..ModelSpec::default()
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
     Case {
         name: "wall-hooke-tsuji-linear_history",
@@ -302,6 +329,7 @@ const CASES: &[Case] = &[
             }
         },
         friction: 0.25,
+        entry: Entry::Contact,
     },
     Case {
         // The wall with mass_velocity: eta_n = damp m_i.
@@ -319,6 +347,7 @@ const CASES: &[Case] = &[
             }
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
     Case {
         // The wall with hertz: a = sqrt(r_i delta), E* = 3 kn / 4, Tsuji
@@ -337,6 +366,7 @@ const CASES: &[Case] = &[
             ..ModelSpec::default()
         },
         friction: 0.3,
+        entry: Entry::Contact,
     },
 ];
 
@@ -667,6 +697,47 @@ fn evaluate(
     out
 }
 
+fn particle(a: &Atom) -> Particle<f64> {
+    Particle {
+        position: v3(a.x),
+        velocity: v3(a.v),
+        angular_velocity: v3(a.omega),
+        radius: a.radius,
+        mass: a.mass,
+    }
+}
+
+/// [`Entry::Particles`]: the kernel's own contact builder (called only
+/// where LAMMPS sees a contact, so that both reset the history alike).
+fn evaluate_particles(
+    model: &ModelF64,
+    scene: Scene,
+    atoms: &[Atom],
+    history: &mut ContactHistory<f64>,
+) -> ContactForces<f64> {
+    let mut out = ContactForces::default();
+    let i = particle(&atoms[0]);
+    let st = match scene {
+        Scene::TwoSpheres => {
+            let j = particle(&atoms[1]);
+            // SAFETY: pointers from references to live values of the
+            // documented types; `out` and `history` do not alias.
+            unsafe { f64::dc_model_evaluate_pair(model, &i, &j, DT, history, &mut out) }
+        }
+        Scene::Wall => {
+            let wall = Wall {
+                point: Vec3::ZERO,
+                normal: Vec3::new(0.0, 0.0, 1.0),
+                velocity: Vec3::ZERO,
+            };
+            // SAFETY: as above.
+            unsafe { f64::dc_model_evaluate_wall(model, &i, &wall, DT, history, &mut out) }
+        }
+    };
+    assert_eq!(st, Status::Ok, "dc_model_evaluate_pair / _wall");
+    out
+}
+
 /// What the replay saw besides the trajectory.
 #[derive(Debug, Default)]
 struct Seen {
@@ -736,7 +807,12 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
         match contact {
             None => history = ContactHistory::default(),
             Some(c) => {
-                let r = evaluate(&model, &c, &mut history);
+                let r = match case.entry {
+                    Entry::Contact => evaluate(&model, &c, &mut history),
+                    Entry::Particles => {
+                        evaluate_particles(&model, case.scene, &atoms, &mut history)
+                    }
+                };
                 seen.contact_steps += 1;
                 let limit = case.friction * r.normal_force.abs();
                 if r.tangential_force.norm() >= limit * (1.0 - 1e-12) {
@@ -871,6 +947,7 @@ fn a_wrong_conversion_is_detected() {
             s
         },
         friction: case.friction,
+        entry: case.entry,
     };
     let (ours, _) = replay(&wrong, &lammps);
     let e = errors(&ours, &lammps);
