@@ -465,6 +465,13 @@ fn manifest() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The LAMMPS program: `lmp` from `PATH` (the Debian 29 Sep 2021 build the
+/// cases are measured with), or the program named by `DC_LAMMPS_LMP` (to
+/// measure another release; docs/LAMMPS_KEYWORDS.md).
+fn lmp() -> String {
+    std::env::var("DC_LAMMPS_LMP").unwrap_or_else(|_| "lmp".to_string())
+}
+
 /// Writes the input of `scene` with `model` into the test's temporary
 /// directory under `tag` and runs `lmp` on it; returns the dump path.
 fn run_lammps(scene: Scene, model: &str, tag: &str, steps: usize) -> PathBuf {
@@ -485,7 +492,7 @@ fn run_lammps(scene: Scene, model: &str, tag: &str, steps: usize) -> PathBuf {
         "unreplaced placeholder in {template:?}"
     );
     std::fs::write(&input, text).unwrap();
-    let out = Command::new("lmp")
+    let out = Command::new(lmp())
         .arg("-in")
         .arg(&input)
         .args(["-log", "none", "-nocite"])
@@ -493,8 +500,9 @@ fn run_lammps(scene: Scene, model: &str, tag: &str, steps: usize) -> PathBuf {
         .output()
         .unwrap_or_else(|e| {
             panic!(
-                "cannot run `lmp` ({e}): LAMMPS is required for this test \
-                 (Debian: apt-get install lammps)"
+                "cannot run `{}` ({e}): LAMMPS is required for this test \
+                 (Debian: apt-get install lammps)",
+                lmp()
             )
         });
     let stdout = String::from_utf8_lossy(&out.stdout);
