@@ -80,6 +80,10 @@ enum Scene {
     /// `lammps/sphere_wall.in`: one sphere, `fix wall/gran granular` on
     /// the plane `z = 0` (`zplane 0.0 NULL`), normal `+z` into the sphere.
     Wall,
+    /// `lammps/two_types.in`: the two spheres as atom types 1 and 2; the
+    /// case's text is `<1 1 model> | <2 2 model>` and LAMMPS mixes the
+    /// 1-2 coefficients (the kernel's spec gets the mixed values).
+    TwoTypes,
 }
 
 impl Scene {
@@ -87,7 +91,13 @@ impl Scene {
         match self {
             Scene::TwoSpheres => "two_spheres.in",
             Scene::Wall => "sphere_wall.in",
+            Scene::TwoTypes => "two_types.in",
         }
+    }
+
+    /// Two spheres (not a wall).
+    fn is_pair(self) -> bool {
+        self != Scene::Wall
     }
 }
 
@@ -299,6 +309,35 @@ const CASES: &[Case] = &[
         entry: Entry::Contact,
     },
     Case {
+        // Two atom types, 1-2 mixed by LAMMPS by geometric means
+        // (pair_granular manual, "Mixing"): kn, damp, kt, xgammat, mu.
+        // (hertz/material is not mixed here: the 2021 release mixes E into
+        // a force about 2e3 times too large, docs/LAMMPS_KEYWORDS.md.)
+        name: "two_types-hooke-velocity-mixed",
+        scene: Scene::TwoTypes,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
+                 | hooke 2e4 0.05 tangential linear_history 6e3 0.5 0.5 damping velocity",
+        spec: |p| {
+            let kn = (1e4f64 * 2e4).sqrt();
+            let kt = (8e3f64 * 6e3).sqrt();
+            let eta_n = (0.1f64 * 0.05).sqrt();
+            let xgammat = (1.0f64 * 0.5).sqrt();
+            ModelSpec {
+                normal_law: DC_NORMAL_LINEAR,
+                tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+                linear_normal: linear(kn, fraction_of(eta_n, kn, p.effective_mass), false),
+                coulomb_spring: spring(
+                    kt,
+                    (0.3f64 * 0.5).sqrt(),
+                    fraction_of(xgammat * eta_n, kt, p.effective_mass),
+                ),
+                ..ModelSpec::default()
+            }
+        },
+        friction: 0.387_298_334_620_741_7,
+        entry: Entry::Contact,
+    },
+    Case {
         // The wall: m* = m_i, same conversions as the pair.
         name: "wall-hooke-velocity-linear_history",
         scene: Scene::Wall,
@@ -483,7 +522,13 @@ fn run_lammps(scene: Scene, model: &str, tag: &str, steps: usize) -> PathBuf {
     let dump = dir.join(format!("{tag}.dump"));
     let _ = std::fs::remove_file(&dump);
     let input = dir.join(format!("{tag}.in"));
+    let (model, model2) = match scene {
+        Scene::TwoTypes => model.split_once(" | ").expect("`<1 1> | <2 2>`"),
+        _ => (model, ""),
+    };
+    assert!(!model.contains('|') && !model2.contains('|'), "{model}");
     let text = text
+        .replace("@MODEL2@", model2)
         .replace("@MODEL@", model)
         .replace("@DUMP@", &dump.display().to_string())
         .replace("@STEPS@", &steps.to_string());
@@ -726,7 +771,7 @@ fn evaluate_particles(
     let mut out = ContactForces::default();
     let i = particle(&atoms[0]);
     let st = match scene {
-        Scene::TwoSpheres => {
+        Scene::TwoSpheres | Scene::TwoTypes => {
             let j = particle(&atoms[1]);
             // SAFETY: pointers from references to live values of the
             // documented types; `out` and `history` do not alias.
@@ -763,7 +808,7 @@ struct Seen {
 fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
     let mut atoms = lammps[0].clone();
     let pair = match case.scene {
-        Scene::TwoSpheres => {
+        Scene::TwoSpheres | Scene::TwoTypes => {
             let (a, b) = (&atoms[0], &atoms[1]);
             Pair {
                 effective_mass: a.mass * b.mass / (a.mass + b.mass),
@@ -808,7 +853,7 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
             a.torque = [0.0; 3];
         }
         let contact = match case.scene {
-            Scene::TwoSpheres => pair_contact(&atoms[0], &atoms[1], &pair),
+            Scene::TwoSpheres | Scene::TwoTypes => pair_contact(&atoms[0], &atoms[1], &pair),
             Scene::Wall => wall_contact(&atoms[0], &pair),
         };
         seen.touching_at_end = contact.is_some();
@@ -833,7 +878,7 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
                     atoms[0].f[k] += f[k];
                     atoms[0].torque[k] += ti[k];
                 }
-                if case.scene == Scene::TwoSpheres {
+                if case.scene.is_pair() {
                     for k in 0..3 {
                         atoms[1].f[k] -= f[k];
                         atoms[1].torque[k] += tj[k];
