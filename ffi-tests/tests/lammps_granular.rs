@@ -1,15 +1,18 @@
 //! Cross-check against LAMMPS `pair_style granular` and `fix wall/gran
 //! granular`: the installed Debian `lmp` (LAMMPS 29 Sep 2021) runs a small
 //! scene (two unequal spheres in an oblique spinning impact,
-//! `lammps/two_spheres.in`; one sphere against the plane `z = 0`,
-//! `lammps/sphere_wall.in`) for each case of [`CASES`] and dumps every step
+//! `lammps/two_spheres.in`, also as two atom types, `lammps/two_types.in`;
+//! one sphere against the plane `z = 0`, `lammps/sphere_wall.in`) for each
+//! case of [`CASES`] and dumps every step
 //! with 17 significant digits; the same scene is then replayed through the
 //! kernel's C ABI (`dc_model_prepare`, `dc_model_evaluate` on a contact built
 //! with LAMMPS's kinematics) with an integrator equal to LAMMPS's
 //! `fix nve/sphere`, and the trajectories are compared.
 //!
 //! A missing or broken `lmp` fails the test (no skip): the cross-check is a
-//! measurement of the kernel, not an optional extra.
+//! measurement of the kernel, not an optional extra. `DC_LAMMPS_LMP=PROGRAM`
+//! runs another LAMMPS instead (every case also passes against 22 Jul 2025
+//! update 4).
 //!
 //! **Error measure.** For each quantity `q` of x (as the displacement from
 //! the atom's position at step 0), v, omega, f and torque: `max |a - b| /
