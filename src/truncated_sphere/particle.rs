@@ -525,12 +525,28 @@ fn truncated_sphere_radius<T: Real>(
 /// the previous pass did not list is taken at the previous radius (its
 /// plane did not cut the sphere yet), or at its current distance if that
 /// is larger; so for a new or reset state (previous radius `R_p0`, no
-/// contacts) the path starts at the undeformed sphere. `s` is found by
-/// bisection on `X(s) - X_c` to the last bit (`X(0) >= X_c` gives `s = 0`).
-/// Exact when the distances do move linearly (a constant strain rate over
-/// the step), with an error of second order in the step otherwise; the
-/// anchoring at the first step past `X_c` it replaces was off by the
-/// overshoot of that step (first order).
+/// contacts) the path starts at the undeformed sphere.
+///
+/// The crossing is the **last** one of the step: `s = sup {s : X(s) <
+/// X_c}` (0 if `X(s) >= X_c` on the whole path). Along a path whose `X`
+/// rises through `X_c` once (monotonic loading) that is the only
+/// crossing. When some contacts load and others unload within the step,
+/// `X(s)` need not be monotonic: it can start at or above `X_c` (new
+/// contacts starting at the previous radius raise `X` at `s = 0` without
+/// moving `R`), fall below it and rise again. Taking the first point
+/// with `X >= X_c` then made the anchor jump when `X(0)` passed `X_c` (a
+/// change of `X(0)` by 1e-7 moved `A_c` by 7 % and the forces by up to
+/// 23 %); the last crossing does not depend on the sign of `X(0) - X_c`,
+/// and it is the valid point nearest the end of the step, where Eq. 13
+/// (a first-order expansion about it) is evaluated. It is found exactly
+/// on the monotone pieces of `g(s) = 54 m^2 B(s) - X_c A(s)^3` (same sign
+/// as `X - X_c`; `A` is linear and `B` cubic in `s`, so `g'` is a
+/// quadratic, with at most two roots in (0, 1)): the last piece end with
+/// `X < X_c` starts a bisection on `X(s) - X_c` to the last bit. Exact when
+/// the distances do move linearly (a constant strain rate over the step),
+/// with an error of second order in the step otherwise; the anchoring at
+/// the first step past `X_c` it replaces was off by the overshoot of that
+/// step (first order).
 fn crossing<T: Real>(
     params: &Params<T>,
     state: &ParticleState<T>,
@@ -585,22 +601,94 @@ fn crossing<T: Real>(
         let b = T::c(4.0) + params.b_factor * s3;
         cubic_parameter(excess, a, b) < params.x_c
     };
-    if !below(T::ZERO) {
+    // The last end of a monotone piece of g with X < X_c: g >= 0 on the
+    // rest of the path, so every crossing beyond it lies in its piece.
+    let last_below = monotone_pieces(params, excess, start, end)
+        .into_iter()
+        .flatten()
+        .rev()
+        .find(|&s| below(s));
+    let Some(last_below) = last_below else {
         return a_at(T::ZERO);
-    }
+    };
+    // Bisection on [0, 1] for the predicate "s <= last_below or X(s) <
+    // X_c": its transitions all lie beyond `last_below`, in the last piece
+    // below X_c. Where X rises through X_c once, the predicate is `below`
+    // itself and the search is the same as a bisection of `below` on
+    // [0, 1].
     let (mut lo, mut hi) = (T::ZERO, T::ONE);
     for _ in 0..128 {
         let mid = T::HALF * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
         }
-        if below(mid) {
+        if mid <= last_below || below(mid) {
             lo = mid;
         } else {
             hi = mid;
         }
     }
     a_at(hi)
+}
+
+/// The ends of the monotone pieces of `g(s) = 54 m^2 B(s) - X_c A(s)^3`
+/// on [0, 1] for the linear path from `start` to `end` (units of `R_p0`,
+/// `excess = m = n_c - 2`), in increasing order: 0, the roots of `g'` in
+/// (0, 1) (at most two), 1; `None` marks an unused slot.
+///
+/// With `d_i = end_i - start_i`, `A(s) = a_0 + a_1 s`, `a_1 = (3 + lambda)
+/// sum d_i`, and `B'(s) = 3 (1 + lambda) sum d_i (start_i + s d_i)^2`:
+/// `g'(s) / 3 = c_0 + c_1 s + c_2 s^2` with
+/// `c_0 = k S_0 - X_c a_1 a_0^2`, `c_1 = 2 (k S_1 - X_c a_1^2 a_0)`,
+/// `c_2 = k S_2 - X_c a_1^3`, `k = 54 m^2 (1 + lambda)`,
+/// `S_j = sum d_i^(j+1) start_i^(2-j)`. The roots come from the
+/// cancellation-free form of the quadratic formula; a rounding error in
+/// them can only hide a dip of `X` below `X_c` that is itself within
+/// rounding of `X_c`.
+fn monotone_pieces<T: Real>(
+    params: &Params<T>,
+    excess: T,
+    start: &[T],
+    end: &[T],
+) -> [Option<T>; 4] {
+    let (mut sum_p, mut sum_d) = (T::ZERO, T::ZERO);
+    let (mut s0, mut s1, mut s2) = (T::ZERO, T::ZERO, T::ZERO);
+    for (&p, &r) in start.iter().zip(end) {
+        let d = r - p;
+        sum_p += p;
+        sum_d += d;
+        s0 += d * p * p;
+        s1 += d * d * p;
+        s2 += d * d * d;
+    }
+    let a0 = params.a_factor * sum_p;
+    let a1 = params.a_factor * sum_d;
+    let k = T::c(54.0) * excess * excess * (T::ONE + params.lambda);
+    let x_c = params.x_c;
+    let c0 = k * s0 - x_c * a1 * a0 * a0;
+    let c1 = T::TWO * (k * s1 - x_c * a1 * a1 * a0);
+    let c2 = k * s2 - x_c * a1 * a1 * a1;
+    let mut roots = [None, None];
+    if c2 != T::ZERO {
+        let disc = c1 * c1 - T::c(4.0) * c2 * c0;
+        if disc >= T::ZERO {
+            let root = disc.sqrt();
+            let q = -T::HALF * if c1 < T::ZERO { c1 - root } else { c1 + root };
+            roots = [Some(q / c2), if q != T::ZERO { Some(c0 / q) } else { None }];
+        }
+    } else if c1 != T::ZERO {
+        roots[0] = Some(-c0 / c1);
+    }
+    let inside = |r: Option<T>| r.filter(|&s| s.is_finite() && s > T::ZERO && s < T::ONE);
+    let (mut r1, mut r2) = (inside(roots[0]), inside(roots[1]));
+    if let (Some(a), Some(b)) = (r1, r2) {
+        if b < a {
+            (r1, r2) = (Some(b), Some(a));
+        }
+    } else if r1.is_none() {
+        (r1, r2) = (r2, None);
+    }
+    [Some(T::ZERO), r1, r2, Some(T::ONE)]
 }
 
 /// Writes the `X_c` record: the contacts in `mask` and the Eq. 13 base at

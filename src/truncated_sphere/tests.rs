@@ -841,3 +841,118 @@ fn extrapolation_is_anchored_at_the_crossing_for_any_step() {
         }
     }
 }
+
+/// Contact distances (units of `R_p0`, ids 0, 1, ...) of two passes of one
+/// particle: the second lists five new contacts and moves some old ones
+/// outwards, so that along its path (docs/TRUNCATED_SPHERE.md, "`X_c`")
+/// `X` starts near `X_c` for `lambda` near 1.048e-3 (the new contacts
+/// start at the previous radius, which raises `X` without moving `R`),
+/// falls below it and rises through it again about half-way.
+const MIXED_FIRST: [f64; 6] = [
+    1.0954905, 0.7649635, 0.9681387, 0.5232966, 0.7871518, 1.0997335,
+];
+const MIXED_SECOND: [f64; 11] = [
+    1.0285922, 1.0752054, 0.8802949, 0.9034292, 1.0973935, 0.6068887, 0.6382988, 0.6702952,
+    0.9873436, 0.7160899, 0.8419446,
+];
+
+/// `(A, X)` at the fraction `s` of the second pass's path of
+/// [`MIXED_SECOND`], computed here independently of the pass: the six old
+/// contacts from their first-pass distances, the new ones from the
+/// first-pass radius `r1` (units of `R_p0`).
+fn mixed_path(lambda: f64, r1: f64, s: f64) -> (f64, f64) {
+    let start = MIXED_FIRST
+        .iter()
+        .copied()
+        .chain(MIXED_SECOND[6..].iter().map(|&r| r.max(r1)));
+    let (s1, s3) = start
+        .zip(MIXED_SECOND)
+        .map(|(p, r)| p + s * (r - p))
+        .fold((0.0, 0.0), |(a, b), r| (a + r, b + r * r * r));
+    let (a, b) = ((3.0 + lambda) * s1, 4.0 + (1.0 + lambda) * s3);
+    (a, 54.0 * 81.0 * b / (a * a * a))
+}
+
+/// Runs the two passes of [`MIXED_FIRST`], [`MIXED_SECOND`] for `R_p0 =
+/// 1`, no porosity, `lambda = H / kappa`, the Voronoi extension off (`P =
+/// H`). Returns the first-pass radius (units of `R_p0`), the second-pass
+/// forces and the state after it.
+fn mixed_step<T: Real>(lambda: f64) -> (f64, Vec<f64>, ParticleState<T>) {
+    let h = 1e5;
+    let material = Material::new(T::ONE, T::ZERO, T::c(h), T::c(h / lambda));
+    let options = Options {
+        voronoi: VoronoiExtension::Off,
+        ..Options::default()
+    };
+    let p = Params::new(material, options).unwrap();
+    let mut state = ParticleState::<T>::new();
+    let mut pass = |rho: &[f64]| {
+        let r: Vec<T> = rho.iter().map(|&x| T::c(x)).collect();
+        let ids: Vec<u64> = (0..r.len() as u64).collect();
+        let mut forces = std::vec![T::ZERO; r.len()];
+        let contacts = Contacts {
+            distances: &r,
+            ids: &ids,
+            face_areas: None,
+        };
+        let out = particle_pass(&p, &mut state, contacts, T::ONE, &mut forces, None).unwrap();
+        (out, forces.iter().map(|f| f.to_f64()).collect::<Vec<_>>())
+    };
+    let (first, _) = pass(&MIXED_FIRST);
+    assert_eq!(first.counted, 6);
+    assert_eq!(first.regime, RadiusRegime::TruncatedSphere);
+    let (second, forces) = pass(&MIXED_SECOND);
+    assert_eq!(second.regime, RadiusRegime::Extrapolated);
+    (first.radius.to_f64(), forces, state)
+}
+
+#[test]
+fn crossing_anchor_is_continuous_when_x_dips_within_the_step() {
+    // Regression (property f32_matches_f64): the anchor was the first
+    // point of the step's path with X >= X_c, so as X(0) passed X_c the
+    // anchor jumped from s = 0 to the crossing half-way: A_c by 7 %, the
+    // forces by up to 23 % (f32 318699.66 N against f64 412033.89 N for the
+    // first contact, the f64 X(0) being 6.5e-8 above X_c and the f32 one
+    // below). Now it is the last crossing of the step on both sides.
+    let lambdas = [1.048e-3 - 1e-5, 1.048e-3 + 1e-5];
+    let mut forces = std::vec![];
+    for lambda in lambdas {
+        let (r1, f, state) = mixed_step::<f64>(lambda);
+        let x_c = validity_limit(lambda);
+        // The anchor is the last crossing of the path, found here by
+        // bisection over the second half of the step.
+        assert!(mixed_path(lambda, r1, 0.25).1 < x_c && mixed_path(lambda, r1, 1.0).1 > x_c);
+        let (mut lo, mut hi) = (0.25, 1.0);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if mixed_path(lambda, r1, mid).1 < x_c {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        assert!(hi > 0.4 && hi < 0.6, "crossing at s = {hi}");
+        let (a_c, want) = (
+            state.extrapolation().unwrap().a_c,
+            mixed_path(lambda, r1, hi).0,
+        );
+        assert!((a_c - want).abs() < 1e-9, "A_c {a_c} vs {want}");
+        forces.push((mixed_path(lambda, r1, 0.0).1 - x_c, f));
+    }
+    // The two materials put X(0) on either side of X_c ...
+    let (above, below) = (forces[0].0, forces[1].0);
+    assert!(
+        above > 1e-7 && below < -1e-7,
+        "X(0) - X_c: {above:e}, {below:e}"
+    );
+    // ... and the forces stay close (lambda changes by 2 %).
+    for (a, b) in forces[0].1.iter().zip(&forces[1].1) {
+        assert!((a - b).abs() <= 1e-3 * b, "{a} vs {b}");
+    }
+    // f32 on the same case, at the lambda of the property case.
+    let (_, f64s, _) = mixed_step::<f64>(1.048e-3);
+    let (_, f32s, _) = mixed_step::<f32>(1.048e-3);
+    for (a, b) in f32s.iter().zip(&f64s) {
+        assert!((a - b).abs() <= 1e-4 * b, "f32 {a} vs f64 {b}");
+    }
+}
