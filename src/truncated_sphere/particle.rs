@@ -237,8 +237,9 @@ pub struct ParticleOutput<T> {
 ///    contacts, those contacts are recorded (ids and distances) and `R`
 ///    follows Eq. 13 from then on, with `A` and `B` over the recorded
 ///    contacts only. The base point of Eq. 13 is the crossing of `X = X_c`
-///    itself, interpolated linearly in the distances between the previous
-///    pass and this one (`docs/TRUNCATED_SPHERE.md`, "`X_c`"), so the
+///    itself (the last one within the step), interpolated linearly in the
+///    distances between the previous pass and this one
+///    (`docs/TRUNCATED_SPHERE.md`, "`X_c`"), so the
 ///    extrapolated branch does not depend on how far the step overshoots
 ///    `X_c`. A recorded contact the host no longer lists keeps its
 ///    last distance; a recorded contact's distance enters `A` and `B`
