@@ -234,7 +234,9 @@ pub struct ParticleOutput<T> {
 ///    so onset is continuous. `R` is `R_p0` (or Eq. 7, by option) for one
 ///    contact, Eq. 10 for two, Eq. 11 for three or more.
 /// 2. The first time `X >= X_c` (Eq. 12) with at least three counted
-///    contacts, those contacts are recorded (ids and distances) and `R`
+///    contacts (the set completed as in 1, with the extrapolated radius:
+///    the contacts it reaches are counted too), those contacts are
+///    recorded (ids and distances) and `R`
 ///    follows Eq. 13 from then on, with `A` and `B` over the recorded
 ///    contacts only. The base point of Eq. 13 is the crossing of `X = X_c`
 ///    itself (the last one within the step), interpolated linearly in the
@@ -469,12 +471,18 @@ fn truncated_sphere_radius<T: Real>(
     let mut gap = T::ZERO;
     let mut x = T::ZERO;
     let mut counted = 0;
-    // Each round adds at least one contact, so at most n + 1 rounds.
+    // The switch to Eq. 13 for the contacts of `mask`: (n_c - 2, A_c).
+    let mut switch = None;
+    // Each round adds at least one contact, so at most n + 1 rounds. The
+    // regime is decided on the complete set: past X_c too, the contacts
+    // the extrapolated radius reaches join the set (and the record)
+    // before it is recorded.
     for _ in 0..=d.rho.len() {
         let sums = masked_sums(params, d, mask);
         let (a, b) = (sums.a, sums.b);
         counted = sums.count;
         x = T::ZERO;
+        switch = None;
         let radius = match sums.count {
             0 => None,
             1 => match params.single_contact() {
@@ -487,19 +495,36 @@ fn truncated_sphere_radius<T: Real>(
                 x = cubic_parameter(excess, a, b);
                 if x >= params.x_c {
                     let a_c = crossing(params, state, d.rho, ids, mask, excess);
-                    record(params, state, d.rho, ids, mask, excess, a_c);
-                    return extrapolated_radius(params, state, d, ids);
+                    switch = Some((excess, a_c));
+                    None
+                } else {
+                    Some(radius_closed_form(excess, a, b))
                 }
-                Some(radius_closed_form(excess, a, b))
             }
         };
-        // R = R_p0 exactly (gap 0) without contacts or by Persson2015's rule.
-        gap = radius.map_or(T::ZERO, |r| polish(&sums, r));
+        gap = match switch {
+            Some((excess, a_c)) => {
+                let base = Extrapolation::at_limit(excess, a_c, params.x_c, params.t_c);
+                let masked = d
+                    .rho
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, _)| mask & (1 << i) != 0)
+                    .map(|(_, &r)| r);
+                eq13_radius(params, &base, masked).0 - T::ONE
+            }
+            // R = R_p0 exactly (gap 0) without contacts or by Persson2015's rule.
+            None => radius.map_or(T::ZERO, |r| polish(&sums, r)),
+        };
         let added = inside(d, gap) & !mask;
         if added == 0 {
             break;
         }
         mask |= added;
+    }
+    if let Some((excess, a_c)) = switch {
+        record(params, state, d.rho, ids, mask, excess, a_c);
+        return extrapolated_radius(params, state, d, ids);
     }
     // Keep this pass's contacts for the interpolation of the crossing.
     // (Zipped copies: at most CAPACITY entries, no index to check.)
@@ -738,22 +763,35 @@ fn extrapolated_radius<T: Real>(
         }
     }
     let e = state.extrapolation;
+    let distances = state.recorded_distances[..recorded].iter().copied();
+    let (radius, a, b) = eq13_radius(params, &e, distances);
+    let excess = T::from_usize(recorded.max(3) - 2);
+    (
+        radius - T::ONE,
+        cubic_parameter(excess, a, b),
+        recorded as u32,
+    )
+}
+
+/// Eq. 13 from the base `e` over the given contact distances (units of
+/// `R_p0`), each entering `A` and `B` capped at `R_c`; `R` clamped at 0.
+/// Returns `(R, A, B)`.
+#[inline]
+fn eq13_radius<T: Real>(
+    params: &Params<T>,
+    e: &Extrapolation<T>,
+    distances: impl Iterator<Item = T>,
+) -> (T, T, T) {
     let mut s1 = T::ZERO;
     let mut s3 = T::ZERO;
-    for &r in &state.recorded_distances[..recorded] {
+    for r in distances {
         let r = r.min(e.radius_c);
         s1 += r;
         s3 += r * r * r;
     }
     let a = params.a_factor * s1;
     let b = T::c(4.0) + params.b_factor * s3;
-    let excess = T::from_usize(recorded.max(3) - 2);
-    let radius = e.radius(a, b).max(T::ZERO);
-    (
-        radius - T::ONE,
-        cubic_parameter(excess, a, b),
-        recorded as u32,
-    )
+    (e.radius(a, b).max(T::ZERO), a, b)
 }
 
 /// How the two estimates of one contact become one pair force (a **design

@@ -956,3 +956,69 @@ fn crossing_anchor_is_continuous_when_x_dips_within_the_step() {
         assert!((a - b).abs() <= 1e-4 * b, "f32 {a} vs f64 {b}");
     }
 }
+
+/// One pass of a new particle (`R_p0 = 1`, no porosity, `lambda = H /
+/// kappa`, the Voronoi extension off) with five contacts inside the
+/// undeformed sphere and a sixth at 1.067, which the radius of the five
+/// reaches. Returns `X - X_c` of the five alone, the output and forces.
+fn late_contact<T: Real>(lambda: f64) -> (f64, ParticleOutput<T>, Vec<f64>, ParticleState<T>) {
+    const RHO: [f64; 6] = [
+        0.6565502, 0.9185447, 0.8258554, 0.636414, 0.8321989, 1.0673288,
+    ];
+    let h = 1e5;
+    let material = Material::new(T::ONE, T::ZERO, T::c(h), T::c(h / lambda));
+    let options = Options {
+        voronoi: VoronoiExtension::Off,
+        ..Options::default()
+    };
+    let p = Params::new(material, options).unwrap();
+    let mut state = ParticleState::<T>::new();
+    let r: Vec<T> = RHO.iter().map(|&x| T::c(x)).collect();
+    let mut forces = [T::ZERO; 6];
+    let contacts = Contacts {
+        distances: &r,
+        ids: &[10, 11, 12, 13, 14, 15],
+        face_areas: None,
+    };
+    let out = particle_pass(&p, &mut state, contacts, T::ONE, &mut forces, None).unwrap();
+    let (s1, s3) = RHO[..5]
+        .iter()
+        .fold((0.0, 0.0), |(a, b), r| (a + r, b + r * r * r));
+    let (a, b) = ((3.0 + lambda) * s1, 4.0 + (1.0 + lambda) * s3);
+    let x5 = 54.0 * 9.0 * b / (a * a * a) - validity_limit(lambda);
+    (x5, out, forces.iter().map(|f| f.to_f64()).collect(), state)
+}
+
+#[test]
+fn switch_pass_counts_the_contacts_its_radius_reaches() {
+    // Regression (property f32_matches_f64): when the contacts inside the
+    // previous sphere alone reached X_c, the pass switched to Eq. 13 with
+    // them only, and a contact the new radius reached in the same pass
+    // never entered A and B. Just below X_c that contact was added first,
+    // so the record and the forces jumped (3 %; f32 0.18832 N against f64
+    // 0.19442 N for the first contact, lambda = 0.02395, X of the five 1.3e-7
+    // below X_c in f64 and above in f32). Now the set is completed first.
+    let mut results = std::vec![];
+    for lambda in [0.02393, 0.02397] {
+        let (x5, out, forces, state) = late_contact::<f64>(lambda);
+        assert_eq!(out.regime, RadiusRegime::Extrapolated);
+        assert_eq!(out.counted, 6, "lambda {lambda}: {out:?}");
+        assert_eq!(state.recorded_ids(), &[10, 11, 12, 13, 14, 15]);
+        // Every recorded contact is inside the final sphere.
+        assert!(out.radius > 1.0673288);
+        results.push((x5, forces));
+    }
+    // X of the five alone is on either side of X_c ...
+    assert!(results[0].0 > 1e-5 && results[1].0 < -1e-5, "{results:?}");
+    // ... and the forces stay close (lambda changes by 0.17 %).
+    for (a, b) in results[0].1.iter().zip(&results[1].1) {
+        assert!((a - b).abs() <= 1e-3 * b, "{a} vs {b}");
+    }
+    // f32 at the lambda of the property case.
+    let (_, _, f64s, _) = late_contact::<f64>(0.02395216);
+    let (_, out, f32s, _) = late_contact::<f32>(0.02395216);
+    assert_eq!(out.counted, 6);
+    for (a, b) in f32s.iter().zip(&f64s) {
+        assert!((a - b).abs() <= 1e-4 * b, "f32 {a} vs f64 {b}");
+    }
+}
