@@ -140,6 +140,19 @@ module demcontact
   integer(c_int), parameter, public :: DC_ROLLING_NONE = 0
   ! Adhesion slot: no adhesion.
   integer(c_int), parameter, public :: DC_ADHESION_NONE = 0
+  ! Twisting slot (`dc_model_spec.twisting_law`): no twisting resistance.
+  integer(c_int), parameter, public :: DC_TWISTING_NONE = 0
+  ! Bit of `dc_forces.flags`: the surfaces touch (`overlap > 0`).
+  integer(c_int), parameter, public :: DC_CONTACT_TOUCHING = 1
+  ! Bit of `dc_forces.flags`: the tangential force is on the Coulomb limit
+  ! (the contact slides).
+  integer(c_int), parameter, public :: DC_CONTACT_SLIDING = 2
+  ! Bit of `dc_forces.flags`: the rolling torque is on the rolling law's
+  ! limit (full mobilisation).
+  integer(c_int), parameter, public :: DC_CONTACT_ROLLING_CAPPED = 4
+  ! Bit of `dc_forces.flags`: the twisting torque is on the twisting law's
+  ! limit.
+  integer(c_int), parameter, public :: DC_CONTACT_TWISTING_CAPPED = 8
   ! Field code written to `bad_field` by `dc_model_prepare`: no field (the
   ! error is not about one parameter, or success).
   integer(c_int), parameter, public :: DC_FIELD_NONE = 0
@@ -151,6 +164,8 @@ module demcontact
   integer(c_int), parameter, public :: DC_FIELD_ROLLING_LAW = 3
   ! Field code: `adhesion_law`.
   integer(c_int), parameter, public :: DC_FIELD_ADHESION_LAW = 4
+  ! Field code: `twisting_law`.
+  integer(c_int), parameter, public :: DC_FIELD_TWISTING_LAW = 5
   ! Field code: `linear_normal.stiffness`.
   integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_STIFFNESS = 10
   ! Field code: `linear_normal.damping_fraction`.
@@ -311,7 +326,8 @@ module demcontact
   ! What the host stores per contact pair and passes back each step.
   !
   ! Start a new contact with the zero value (`Default`, or zeroed memory in
-  ! C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+  ! C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
+  ! 10 numbers (80 bytes in f64, 40 in f32).
   type, bind(C), public :: dc_history
     ! Tangential history: the spring displacement (m) for
     ! the Coulomb-limited spring (`CoulombSpring`), or the stored force (N)
@@ -323,11 +339,20 @@ module demcontact
     ! The normal law's state (e.g. the largest overlap reached, m); zero
     ! for memoryless laws.
     real(c_double) :: normal(2)
+    ! Twisting history (e.g. the twist angle, rad, or a stored torque,
+    ! N m) of twisting laws that have one; zero otherwise.
+    real(c_double) :: twisting
+    ! The contact radius (m) stored by tangential laws that rescale their
+    ! history when it changes (the `contact_radius` of the tangential
+    ! history a tangential law receives); zero otherwise.
+    real(c_double) :: contact_radius
   end type dc_history
 
-  ! Forces and torques of one contact.
+  ! Forces and torques of one contact, and what the host may want to know
+  ! about it.
   !
-  ! Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+  ! Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C: 18 numbers
+  ! and two `u32`, no padding (152 bytes in f64, 80 in f32).
   type, bind(C), public :: dc_forces
     ! Force on `i` (N); `j` (not a wall) receives `-force`.
     type(dc_vec3) :: force
@@ -342,6 +367,26 @@ module demcontact
     ! Signed normal force (N), positive repulsive: `force . n = -normal_force`
     ! up to the tangential part.
     real(c_double) :: normal_force
+    ! The resistance torque on `i` (N m): the rolling torque `M_r` plus
+    ! the twisting torque, already inside `torque_i` (and, negated, inside
+    ! `torque_j`); `torque_i - rolling_torque` is the lever-arm torque
+    ! `(l_i n) x F_t`. Zero without rolling and twisting laws.
+    type(dc_vec3) :: rolling_torque
+    ! `|tangential_force|` (N, >= 0).
+    real(c_double) :: tangential_magnitude
+    ! The energy (J) stored in the contact after the step: the elastic
+    ! energies of the normal, tangential, rolling and twisting springs
+    ! where the laws define them, plus the (non-positive) potential of the
+    ! adhesion law. Zero apart.
+    real(c_double) :: elastic_energy
+    ! Bits `DC_CONTACT_TOUCHING` (1), `DC_CONTACT_SLIDING` (2),
+    ! `DC_CONTACT_ROLLING_CAPPED` (4), `DC_CONTACT_TWISTING_CAPPED` (8)
+    ! (Rust: `demcontact::contact::CONTACT_TOUCHING` and the others).
+    integer(c_int32_t) :: flags
+    ! Always 0: makes the size a multiple of the alignment without
+    ! padding, so that every byte of an output is written (outputs compare
+    ! with `memcmp`).
+    integer(c_int32_t) :: reserved
   end type dc_forces
 
   ! A prepared single-precision contact model, filled by
@@ -381,7 +426,8 @@ module demcontact
   ! What the host stores per contact pair and passes back each step.
   !
   ! Start a new contact with the zero value (`Default`, or zeroed memory in
-  ! C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+  ! C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
+  ! 10 numbers (80 bytes in f64, 40 in f32).
   type, bind(C), public :: dc_history_f32
     ! Tangential history: the spring displacement (m) for
     ! the Coulomb-limited spring (`CoulombSpring`), or the stored force (N)
@@ -393,11 +439,20 @@ module demcontact
     ! The normal law's state (e.g. the largest overlap reached, m); zero
     ! for memoryless laws.
     real(c_float) :: normal(2)
+    ! Twisting history (e.g. the twist angle, rad, or a stored torque,
+    ! N m) of twisting laws that have one; zero otherwise.
+    real(c_float) :: twisting
+    ! The contact radius (m) stored by tangential laws that rescale their
+    ! history when it changes (the `contact_radius` of the tangential
+    ! history a tangential law receives); zero otherwise.
+    real(c_float) :: contact_radius
   end type dc_history_f32
 
-  ! Forces and torques of one contact.
+  ! Forces and torques of one contact, and what the host may want to know
+  ! about it.
   !
-  ! Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+  ! Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C: 18 numbers
+  ! and two `u32`, no padding (152 bytes in f64, 80 in f32).
   type, bind(C), public :: dc_forces_f32
     ! Force on `i` (N); `j` (not a wall) receives `-force`.
     type(dc_vec3_f32) :: force
@@ -412,6 +467,26 @@ module demcontact
     ! Signed normal force (N), positive repulsive: `force . n = -normal_force`
     ! up to the tangential part.
     real(c_float) :: normal_force
+    ! The resistance torque on `i` (N m): the rolling torque `M_r` plus
+    ! the twisting torque, already inside `torque_i` (and, negated, inside
+    ! `torque_j`); `torque_i - rolling_torque` is the lever-arm torque
+    ! `(l_i n) x F_t`. Zero without rolling and twisting laws.
+    type(dc_vec3_f32) :: rolling_torque
+    ! `|tangential_force|` (N, >= 0).
+    real(c_float) :: tangential_magnitude
+    ! The energy (J) stored in the contact after the step: the elastic
+    ! energies of the normal, tangential, rolling and twisting springs
+    ! where the laws define them, plus the (non-positive) potential of the
+    ! adhesion law. Zero apart.
+    real(c_float) :: elastic_energy
+    ! Bits `DC_CONTACT_TOUCHING` (1), `DC_CONTACT_SLIDING` (2),
+    ! `DC_CONTACT_ROLLING_CAPPED` (4), `DC_CONTACT_TWISTING_CAPPED` (8)
+    ! (Rust: `demcontact::contact::CONTACT_TOUCHING` and the others).
+    integer(c_int32_t) :: flags
+    ! Always 0: makes the size a multiple of the alignment without
+    ! padding, so that every byte of an output is written (outputs compare
+    ! with `memcmp`).
+    integer(c_int32_t) :: reserved
   end type dc_forces_f32
 
   ! A plane wall: the particle side is the half-space the normal points into.
@@ -847,7 +922,8 @@ module demcontact
   end type dc_linear_adhesion_spec
 
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
-  ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+  ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
+  ! the parameters of
   ! the chosen laws. Parameters of laws not chosen are ignored. A zeroed
   ! spec chooses no law in any slot.
   type, bind(C), public :: dc_model_spec
@@ -859,6 +935,9 @@ module demcontact
     integer(c_int32_t) :: rolling_law
     ! Adhesion law: a `DC_ADHESION_*` constant.
     integer(c_int32_t) :: adhesion_law
+    ! Twisting law: a `DC_TWISTING_*` constant (`DC_TWISTING_NONE`, 0,
+    ! for none).
+    integer(c_int32_t) :: twisting_law
     ! Used when `normal_law == DC_NORMAL_LINEAR`.
     type(dc_linear_normal_spec) :: linear_normal
     ! Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
@@ -992,7 +1071,8 @@ module demcontact
   end type dc_linear_adhesion_spec_f32
 
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
-  ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+  ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
+  ! the parameters of
   ! the chosen laws. Parameters of laws not chosen are ignored. A zeroed
   ! spec chooses no law in any slot.
   type, bind(C), public :: dc_model_spec_f32
@@ -1004,6 +1084,9 @@ module demcontact
     integer(c_int32_t) :: rolling_law
     ! Adhesion law: a `DC_ADHESION_*` constant.
     integer(c_int32_t) :: adhesion_law
+    ! Twisting law: a `DC_TWISTING_*` constant (`DC_TWISTING_NONE`, 0,
+    ! for none).
+    integer(c_int32_t) :: twisting_law
     ! Used when `normal_law == DC_NORMAL_LINEAR`.
     type(dc_linear_normal_spec_f32) :: linear_normal
     ! Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.

@@ -275,6 +275,34 @@ extern "C" {
 #define DC_ADHESION_NONE 0
 
 /**
+ * Twisting slot (`dc_model_spec.twisting_law`): no twisting resistance.
+ */
+#define DC_TWISTING_NONE 0
+
+/**
+ * Bit of `dc_forces.flags`: the surfaces touch (`overlap > 0`).
+ */
+#define DC_CONTACT_TOUCHING 1
+
+/**
+ * Bit of `dc_forces.flags`: the tangential force is on the Coulomb limit
+ * (the contact slides).
+ */
+#define DC_CONTACT_SLIDING 2
+
+/**
+ * Bit of `dc_forces.flags`: the rolling torque is on the rolling law's
+ * limit (full mobilisation).
+ */
+#define DC_CONTACT_ROLLING_CAPPED 4
+
+/**
+ * Bit of `dc_forces.flags`: the twisting torque is on the twisting law's
+ * limit.
+ */
+#define DC_CONTACT_TWISTING_CAPPED 8
+
+/**
  * Field code written to `bad_field` by `dc_model_prepare`: no field (the
  * error is not about one parameter, or success).
  */
@@ -299,6 +327,11 @@ extern "C" {
  * Field code: `adhesion_law`.
  */
 #define DC_FIELD_ADHESION_LAW 4
+
+/**
+ * Field code: `twisting_law`.
+ */
+#define DC_FIELD_TWISTING_LAW 5
 
 /**
  * Field code: `linear_normal.stiffness`.
@@ -620,7 +653,8 @@ typedef struct dc_bodies {
  * What the host stores per contact pair and passes back each step.
  *
  * Start a new contact with the zero value (`Default`, or zeroed memory in
- * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+ * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
+ * 10 numbers (80 bytes in f64, 40 in f32).
  */
 typedef struct dc_history {
   /**
@@ -639,12 +673,25 @@ typedef struct dc_history {
    * for memoryless laws.
    */
   double normal[2];
+  /**
+   * Twisting history (e.g. the twist angle, rad, or a stored torque,
+   * N m) of twisting laws that have one; zero otherwise.
+   */
+  double twisting;
+  /**
+   * The contact radius (m) stored by tangential laws that rescale their
+   * history when it changes (the `contact_radius` of the tangential
+   * history a tangential law receives); zero otherwise.
+   */
+  double contact_radius;
 } dc_history;
 
 /**
- * Forces and torques of one contact.
+ * Forces and torques of one contact, and what the host may want to know
+ * about it.
  *
- * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+ * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C: 18 numbers
+ * and two `u32`, no padding (152 bytes in f64, 80 in f32).
  */
 typedef struct dc_forces {
   /**
@@ -670,6 +717,36 @@ typedef struct dc_forces {
    * up to the tangential part.
    */
   double normal_force;
+  /**
+   * The resistance torque on `i` (N m): the rolling torque `M_r` plus
+   * the twisting torque, already inside `torque_i` (and, negated, inside
+   * `torque_j`); `torque_i - rolling_torque` is the lever-arm torque
+   * `(l_i n) x F_t`. Zero without rolling and twisting laws.
+   */
+  struct dc_vec3 rolling_torque;
+  /**
+   * `|tangential_force|` (N, >= 0).
+   */
+  double tangential_magnitude;
+  /**
+   * The energy (J) stored in the contact after the step: the elastic
+   * energies of the normal, tangential, rolling and twisting springs
+   * where the laws define them, plus the (non-positive) potential of the
+   * adhesion law. Zero apart.
+   */
+  double elastic_energy;
+  /**
+   * Bits `DC_CONTACT_TOUCHING` (1), `DC_CONTACT_SLIDING` (2),
+   * `DC_CONTACT_ROLLING_CAPPED` (4), `DC_CONTACT_TWISTING_CAPPED` (8)
+   * (Rust: `demcontact::contact::CONTACT_TOUCHING` and the others).
+   */
+  uint32_t flags;
+  /**
+   * Always 0: makes the size a multiple of the alignment without
+   * padding, so that every byte of an output is written (outputs compare
+   * with `memcmp`).
+   */
+  uint32_t reserved;
 } dc_forces;
 
 /**
@@ -734,7 +811,8 @@ typedef struct dc_bodies_f32 {
  * What the host stores per contact pair and passes back each step.
  *
  * Start a new contact with the zero value (`Default`, or zeroed memory in
- * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+ * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
+ * 10 numbers (80 bytes in f64, 40 in f32).
  */
 typedef struct dc_history_f32 {
   /**
@@ -753,12 +831,25 @@ typedef struct dc_history_f32 {
    * for memoryless laws.
    */
   float normal[2];
+  /**
+   * Twisting history (e.g. the twist angle, rad, or a stored torque,
+   * N m) of twisting laws that have one; zero otherwise.
+   */
+  float twisting;
+  /**
+   * The contact radius (m) stored by tangential laws that rescale their
+   * history when it changes (the `contact_radius` of the tangential
+   * history a tangential law receives); zero otherwise.
+   */
+  float contact_radius;
 } dc_history_f32;
 
 /**
- * Forces and torques of one contact.
+ * Forces and torques of one contact, and what the host may want to know
+ * about it.
  *
- * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+ * Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C: 18 numbers
+ * and two `u32`, no padding (152 bytes in f64, 80 in f32).
  */
 typedef struct dc_forces_f32 {
   /**
@@ -784,6 +875,36 @@ typedef struct dc_forces_f32 {
    * up to the tangential part.
    */
   float normal_force;
+  /**
+   * The resistance torque on `i` (N m): the rolling torque `M_r` plus
+   * the twisting torque, already inside `torque_i` (and, negated, inside
+   * `torque_j`); `torque_i - rolling_torque` is the lever-arm torque
+   * `(l_i n) x F_t`. Zero without rolling and twisting laws.
+   */
+  struct dc_vec3_f32 rolling_torque;
+  /**
+   * `|tangential_force|` (N, >= 0).
+   */
+  float tangential_magnitude;
+  /**
+   * The energy (J) stored in the contact after the step: the elastic
+   * energies of the normal, tangential, rolling and twisting springs
+   * where the laws define them, plus the (non-positive) potential of the
+   * adhesion law. Zero apart.
+   */
+  float elastic_energy;
+  /**
+   * Bits `DC_CONTACT_TOUCHING` (1), `DC_CONTACT_SLIDING` (2),
+   * `DC_CONTACT_ROLLING_CAPPED` (4), `DC_CONTACT_TWISTING_CAPPED` (8)
+   * (Rust: `demcontact::contact::CONTACT_TOUCHING` and the others).
+   */
+  uint32_t flags;
+  /**
+   * Always 0: makes the size a multiple of the alignment without
+   * padding, so that every byte of an output is written (outputs compare
+   * with `memcmp`).
+   */
+  uint32_t reserved;
 } dc_forces_f32;
 
 /**
@@ -1530,7 +1651,8 @@ typedef struct dc_linear_adhesion_spec {
 
 /**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
- * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+ * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
+ * the parameters of
  * the chosen laws. Parameters of laws not chosen are ignored. A zeroed
  * spec chooses no law in any slot.
  */
@@ -1551,6 +1673,11 @@ typedef struct dc_model_spec {
    * Adhesion law: a `DC_ADHESION_*` constant.
    */
   uint32_t adhesion_law;
+  /**
+   * Twisting law: a `DC_TWISTING_*` constant (`DC_TWISTING_NONE`, 0,
+   * for none).
+   */
+  uint32_t twisting_law;
   /**
    * Used when `normal_law == DC_NORMAL_LINEAR`.
    */
@@ -1783,7 +1910,8 @@ typedef struct dc_linear_adhesion_spec_f32 {
 
 /**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
- * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+ * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
+ * the parameters of
  * the chosen laws. Parameters of laws not chosen are ignored. A zeroed
  * spec chooses no law in any slot.
  */
@@ -1804,6 +1932,11 @@ typedef struct dc_model_spec_f32 {
    * Adhesion law: a `DC_ADHESION_*` constant.
    */
   uint32_t adhesion_law;
+  /**
+   * Twisting law: a `DC_TWISTING_*` constant (`DC_TWISTING_NONE`, 0,
+   * for none).
+   */
+  uint32_t twisting_law;
   /**
    * Used when `normal_law == DC_NORMAL_LINEAR`.
    */
@@ -2441,6 +2574,10 @@ typedef struct dc_voronoi_face_entry_f32 {
    */
   struct dc_voronoi_face_f32 face;
 } dc_voronoi_face_entry_f32;
+
+
+
+
 
 /**
  * Version of the linked library: `major * 10000 + minor * 100 + patch`.

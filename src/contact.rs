@@ -1,7 +1,8 @@
 //! Composition of laws into a contact model, the per-contact history, and
 //! the forces and torques of one contact.
 //!
-//! A [`Model`] has four slots: normal, tangential, rolling and adhesion. Each
+//! A [`Model`] has five slots: normal, tangential, rolling, twisting and
+//! adhesion. Each
 //! slot is a type implementing the slot's trait; `()` is "none" in every
 //! slot and compiles to nothing, so a scene pays only for the laws it uses:
 //!
@@ -16,6 +17,7 @@
 //!     normal: LinearSpringDashpot::new(1.0e4, 0.2, false)?,
 //!     tangential: CoulombSpring::new(5.0e3, 0.5, 0.0)?,
 //!     rolling: (),
+//!     twisting: (),
 //!     adhesion: (),
 //! };
 //! let a = Particle { radius: 1e-3, mass: 4e-6, ..Default::default() };
@@ -32,11 +34,16 @@
 //!    (`overlap <= -range`, range 0 without adhesion), the contact does not
 //!    interact: forces and torques are zero and the history is reset to zero
 //!    (a later contact of the same pair starts afresh).
-//! 2. Otherwise the normal law gives `F_n` (N, positive repulsive) and may
-//!    update its state; the adhesion law subtracts its attraction.
-//! 3. While the surfaces touch (`overlap > 0`), the tangential and rolling
-//!    laws update their histories; when apart (inside the adhesion range)
-//!    they act not and their histories are reset.
+//! 2. Otherwise the normal law gives its response ([`NormalResponse`]: the
+//!    force `F_contact`, N, positive repulsive, its dashpot coefficient,
+//!    the contact radius, the local stiffness, the stored energy) and may
+//!    update its state; the adhesion law subtracts its attraction:
+//!    `F_n = F_contact - F_adh`. ([`Model::evaluate_given_normal`] takes
+//!    the response from the caller instead.)
+//! 3. While the surfaces touch (`overlap > 0`), the tangential, rolling
+//!    and twisting laws update their histories; when apart (inside the
+//!    adhesion range) they act not and their histories (with the stored
+//!    contact radius) are reset.
 //!
 //!    **The normal force they see** (Coulomb limit `mu |F|`, rolling limit
 //!    `mu_r |F|`) is the normal law's contact force `F_contact`, before the
@@ -46,40 +53,165 @@
 //!    that sets the friction limit, as in the DMT picture; the net force
 //!    `F_contact - F_adh` can vanish or turn negative while the surfaces are
 //!    firmly stuck.
-//! 4. Force on `i` is `-F n + F_t`; `j` receives the opposite. Torques:
-//!    `T_i = (l_i n) x F_t + M_r`, `T_j = (l_j n) x F_t - M_r`.
+//! 4. Force on `i` is `-F_n n + F_t`; `j` receives the opposite. Torques:
+//!    `T_i = (l_i n) x F_t + M_r`, `T_j = (l_j n) x F_t - M_r`, with `M_r`
+//!    the rolling torque plus the twisting torque
+//!    ([`ContactForces::rolling_torque`]).
+//! 5. The outputs for the host: `|F_t|`, the stored energy (the sum of the
+//!    slots' elastic energies and the adhesion potential) and the flags
+//!    ([`CONTACT_TOUCHING`], [`CONTACT_SLIDING`],
+//!    [`CONTACT_ROLLING_CAPPED`], [`CONTACT_TWISTING_CAPPED`]).
 //!
-//! When neither the tangential nor the rolling slot holds a law (their
-//! `is_active` is `false`, as for `()`), steps 3 and 4 reduce to the force
-//! `-F n` with zero tangential force and torques, and the arithmetic of the
-//! torques is skipped: a model with a normal law only costs what that law
-//! costs.
+//! When neither the tangential, rolling nor twisting slot holds a law
+//! (their `is_active` is `false`, as for `()`), steps 3 and 4 reduce to the
+//! force `-F_n n` with zero tangential force and torques, and the
+//! arithmetic of the torques is skipped: a model with a normal law only
+//! costs what that law costs.
 
 use crate::geometry::Contact;
 use crate::real::Real;
 use crate::vector::Vec3;
 
+/// Flag of [`ContactForces::flags`]: the surfaces touch (`overlap > 0`).
+/// C: `DC_CONTACT_TOUCHING`.
+pub const CONTACT_TOUCHING: u32 = 1;
+/// Flag of [`ContactForces::flags`]: the tangential force is on the
+/// Coulomb limit (the contact slides). C: `DC_CONTACT_SLIDING`.
+pub const CONTACT_SLIDING: u32 = 2;
+/// Flag of [`ContactForces::flags`]: the rolling torque is on its limit
+/// (full mobilisation of a capped rolling law). C:
+/// `DC_CONTACT_ROLLING_CAPPED`.
+pub const CONTACT_ROLLING_CAPPED: u32 = 4;
+/// Flag of [`ContactForces::flags`]: the twisting torque is on its limit.
+/// C: `DC_CONTACT_TWISTING_CAPPED`.
+pub const CONTACT_TWISTING_CAPPED: u32 = 8;
+
+/// What the normal law reports to the other slots and to the host, for one
+/// contact at one step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NormalResponse<T> {
+    /// The contact force `F_contact` (N), positive repulsive, the normal
+    /// law's dashpot included, before the adhesion is subtracted: the force
+    /// that sets the Coulomb and rolling limits (module docs).
+    pub force: T,
+    /// The normal dashpot coefficient `eta_n` (kg/s, >= 0) of this contact
+    /// at this step; 0 for an undamped law. Laws of the other slots may
+    /// scale their own dashpot from it (LAMMPS `xgammat`).
+    pub damping: T,
+    /// The contact radius `a` (m, >= 0) as the normal law defines it: for
+    /// the Hertz family `sqrt(R* delta)` (Johnson 1985, *Contact
+    /// Mechanics*, ch. 4), on an unloading curve of a plastic law that of
+    /// the curve; for laws that define none (linear), also
+    /// `sqrt(R* delta)`, the geometric radius of the overlap; 0 when the
+    /// surfaces do not touch.
+    pub contact_radius: T,
+    /// The local stiffness `dF_e / d delta` (N/m, >= 0) of the law's
+    /// elastic part at this overlap; for a law with plastic loading, that
+    /// of the elastic unloading curve through the present state. 0 apart.
+    pub stiffness: T,
+    /// Elastic energy (J, >= 0) stored in the normal spring: the work that
+    /// the elastic force gives back if the contact unloads along its
+    /// present unloading curve to zero force. 0 where the law defines
+    /// none.
+    pub elastic_energy: T,
+}
+
+impl<T: Real> NormalResponse<T> {
+    /// The response of no contact: every field zero.
+    pub const ZERO: Self = Self {
+        force: T::ZERO,
+        damping: T::ZERO,
+        contact_radius: T::ZERO,
+        stiffness: T::ZERO,
+        elastic_energy: T::ZERO,
+    };
+}
+
+/// The output of a tangential, rolling or twisting law for one contact at
+/// one step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SlotOutput<T> {
+    /// The force on `i` (N, tangential slot) or torque on `i` (N m,
+    /// rolling and twisting slots).
+    pub value: Vec3<T>,
+    /// `true` when the value is on the law's limit (Coulomb cap: sliding;
+    /// rolling or twisting cap: full mobilisation).
+    pub capped: bool,
+    /// Elastic energy (J, >= 0) stored in the law's spring after the step;
+    /// 0 for a law without one.
+    pub elastic_energy: T,
+}
+
+impl<T: Real> SlotOutput<T> {
+    /// No force or torque, not capped, no energy.
+    pub const ZERO: Self = Self {
+        value: Vec3::ZERO,
+        capped: false,
+        elastic_energy: T::ZERO,
+    };
+}
+
+/// The part of [`ContactHistory`] that a tangential law keeps.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TangentialHistory<T> {
+    /// The stored tangential vector ([`ContactHistory::tangential`]): a
+    /// spring displacement (m) or a stored force (N), in the current
+    /// tangent plane after each step.
+    pub displacement: Vec3<T>,
+    /// The contact radius (m) of the step that stored `displacement`
+    /// ([`ContactHistory::contact_radius`]), for laws that rescale their
+    /// history by `a / a_prev` (LAMMPS `mindlin_rescale`); laws that do
+    /// not use it leave it untouched (0).
+    pub contact_radius: T,
+}
+
+/// The tangential law's coefficients at one contact, for laws of other
+/// slots that scale from them (Marshall's twisting law, Marshall 2009,
+/// J. Comput. Phys. 228, 1541, sec. 3.3: `k_tw = k_t a^2 / 2`,
+/// `eta_tw = eta_t a^2 / 2`, `mu_tw = 2 mu a / 3`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TangentialCoefficients<T> {
+    /// Tangential stiffness `k_t` (N/m, >= 0) at this contact.
+    pub stiffness: T,
+    /// Tangential dashpot coefficient `eta_t` (kg/s, >= 0) at this contact.
+    pub damping: T,
+    /// Coulomb friction coefficient `mu` (>= 0).
+    pub friction: T,
+}
+
 /// A normal law: the force along the normal.
 pub trait NormalLaw<T: Real> {
-    /// Normal force (N), positive repulsive, for a contact with
-    /// `overlap > -range` of the model. `state` is the law's part of the
-    /// history ([`ContactHistory::normal`]), which it may update. Must be
+    /// The normal response ([`NormalResponse`]: force in N positive
+    /// repulsive, dashpot coefficient, contact radius, local stiffness,
+    /// elastic energy) for a contact with `overlap > -range` of the model.
+    /// `state` is the law's part of the history
+    /// ([`ContactHistory::normal`]), which it may update. The force must be
     /// zero for `overlap <= 0` unless the law is itself cohesive.
-    fn normal_force(&self, contact: &Contact<T>, state: &mut [T; 2]) -> T;
+    fn normal_force(&self, contact: &Contact<T>, state: &mut [T; 2]) -> NormalResponse<T>;
 }
 
 /// A tangential law: the friction force.
 pub trait TangentialLaw<T: Real> {
     /// Tangential force on `i` (N) for a touching contact, given the normal
-    /// force `normal_force` (N) of the normal law. Updates `history`
-    /// ([`ContactHistory::tangential`]) over the step `dt` (s).
+    /// response `normal` of the normal law (its `force` sets the Coulomb
+    /// limit). Updates `history` over the step `dt` (s). `capped`: the
+    /// force is on the Coulomb limit (sliding).
     fn tangential_force(
         &self,
         contact: &Contact<T>,
-        normal_force: T,
-        history: &mut Vec3<T>,
+        normal: &NormalResponse<T>,
+        history: &mut TangentialHistory<T>,
         dt: T,
-    ) -> Vec3<T>;
+    ) -> SlotOutput<T>;
+
+    /// The law's stiffness, dashpot coefficient and friction coefficient
+    /// at this contact ([`TangentialCoefficients`]), for laws of other
+    /// slots that derive theirs from them. Zero for "none".
+    fn coefficients(
+        &self,
+        contact: &Contact<T>,
+        normal: &NormalResponse<T>,
+    ) -> TangentialCoefficients<T>;
 
     /// `false` when the law is "none" and its force is always zero: the
     /// model then skips the tangential force, the torques and this slot's
@@ -94,15 +226,40 @@ pub trait TangentialLaw<T: Real> {
 /// A rolling-resistance law: a torque opposing relative rotation.
 pub trait RollingLaw<T: Real> {
     /// Rolling torque on `i` (N m) for a touching contact (`j` receives the
-    /// opposite), given the normal force (N). Updates `history`
-    /// ([`ContactHistory::rolling`]) over the step `dt` (s).
+    /// opposite), given the normal response. Updates `history`
+    /// ([`ContactHistory::rolling`]) over the step `dt` (s). `capped`: the
+    /// torque is on the law's limit.
     fn rolling_torque(
         &self,
         contact: &Contact<T>,
-        normal_force: T,
+        normal: &NormalResponse<T>,
         history: &mut Vec3<T>,
         dt: T,
-    ) -> Vec3<T>;
+    ) -> SlotOutput<T>;
+
+    /// `false` when the law is "none" (see [`TangentialLaw::is_active`]).
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        true
+    }
+}
+
+/// A twisting-resistance law: a torque along the normal opposing the
+/// relative rotation about it.
+pub trait TwistingLaw<T: Real> {
+    /// Twisting torque on `i` (N m, along the normal; `j` receives the
+    /// opposite) for a touching contact, given the normal response and the
+    /// model's tangential law (whose [`TangentialLaw::coefficients`] a law
+    /// may scale from). Updates `history` ([`ContactHistory::twisting`])
+    /// over the step `dt` (s). `capped`: the torque is on the law's limit.
+    fn twisting_torque<Tg: TangentialLaw<T>>(
+        &self,
+        contact: &Contact<T>,
+        normal: &NormalResponse<T>,
+        tangential: &Tg,
+        history: &mut T,
+        dt: T,
+    ) -> SlotOutput<T>;
 
     /// `false` when the law is "none" (see [`TangentialLaw::is_active`]).
     #[inline(always)]
@@ -119,19 +276,34 @@ pub trait AdhesionLaw<T: Real> {
     fn range(&self) -> T;
     /// The attractive force magnitude (N, >= 0) at this contact.
     fn adhesion_force(&self, contact: &Contact<T>) -> T;
+    /// The potential energy (J, <= 0) of the attraction at this contact,
+    /// zero beyond the range: minus the work the attraction does when the
+    /// surfaces are pulled apart to the range. 0 for a law that defines
+    /// none.
+    fn energy(&self, contact: &Contact<T>) -> T;
 }
 
 impl<T: Real> NormalLaw<T> for () {
     #[inline(always)]
-    fn normal_force(&self, _: &Contact<T>, _: &mut [T; 2]) -> T {
-        T::ZERO
+    fn normal_force(&self, _: &Contact<T>, _: &mut [T; 2]) -> NormalResponse<T> {
+        NormalResponse::ZERO
     }
 }
 
 impl<T: Real> TangentialLaw<T> for () {
     #[inline(always)]
-    fn tangential_force(&self, _: &Contact<T>, _: T, _: &mut Vec3<T>, _: T) -> Vec3<T> {
-        Vec3::ZERO
+    fn tangential_force(
+        &self,
+        _: &Contact<T>,
+        _: &NormalResponse<T>,
+        _: &mut TangentialHistory<T>,
+        _: T,
+    ) -> SlotOutput<T> {
+        SlotOutput::ZERO
+    }
+    #[inline(always)]
+    fn coefficients(&self, _: &Contact<T>, _: &NormalResponse<T>) -> TangentialCoefficients<T> {
+        TangentialCoefficients::default()
     }
     #[inline(always)]
     fn is_active(&self) -> bool {
@@ -141,8 +313,32 @@ impl<T: Real> TangentialLaw<T> for () {
 
 impl<T: Real> RollingLaw<T> for () {
     #[inline(always)]
-    fn rolling_torque(&self, _: &Contact<T>, _: T, _: &mut Vec3<T>, _: T) -> Vec3<T> {
-        Vec3::ZERO
+    fn rolling_torque(
+        &self,
+        _: &Contact<T>,
+        _: &NormalResponse<T>,
+        _: &mut Vec3<T>,
+        _: T,
+    ) -> SlotOutput<T> {
+        SlotOutput::ZERO
+    }
+    #[inline(always)]
+    fn is_active(&self) -> bool {
+        false
+    }
+}
+
+impl<T: Real> TwistingLaw<T> for () {
+    #[inline(always)]
+    fn twisting_torque<Tg: TangentialLaw<T>>(
+        &self,
+        _: &Contact<T>,
+        _: &NormalResponse<T>,
+        _: &Tg,
+        _: &mut T,
+        _: T,
+    ) -> SlotOutput<T> {
+        SlotOutput::ZERO
     }
     #[inline(always)]
     fn is_active(&self) -> bool {
@@ -159,12 +355,17 @@ impl<T: Real> AdhesionLaw<T> for () {
     fn adhesion_force(&self, _: &Contact<T>) -> T {
         T::ZERO
     }
+    #[inline(always)]
+    fn energy(&self, _: &Contact<T>) -> T {
+        T::ZERO
+    }
 }
 
 /// What the host stores per contact pair and passes back each step.
 ///
 /// Start a new contact with the zero value (`Default`, or zeroed memory in
-/// C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C.
+/// C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
+/// 10 numbers (80 bytes in f64, 40 in f32).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ContactHistory<T> {
@@ -178,11 +379,20 @@ pub struct ContactHistory<T> {
     /// The normal law's state (e.g. the largest overlap reached, m); zero
     /// for memoryless laws.
     pub normal: [T; 2],
+    /// Twisting history (e.g. the twist angle, rad, or a stored torque,
+    /// N m) of twisting laws that have one; zero otherwise.
+    pub twisting: T,
+    /// The contact radius (m) stored by tangential laws that rescale their
+    /// history when it changes (the `contact_radius` of the tangential
+    /// history a tangential law receives); zero otherwise.
+    pub contact_radius: T,
 }
 
-/// Forces and torques of one contact.
+/// Forces and torques of one contact, and what the host may want to know
+/// about it.
 ///
-/// Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C.
+/// Layout: `#[repr(C)]`, `dc_forces` / `dc_forces_f32` in C: 18 numbers
+/// and two `u32`, no padding (152 bytes in f64, 80 in f32).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ContactForces<T> {
@@ -199,22 +409,44 @@ pub struct ContactForces<T> {
     /// Signed normal force (N), positive repulsive: `force . n = -normal_force`
     /// up to the tangential part.
     pub normal_force: T,
+    /// The resistance torque on `i` (N m): the rolling torque `M_r` plus
+    /// the twisting torque, already inside `torque_i` (and, negated, inside
+    /// `torque_j`); `torque_i - rolling_torque` is the lever-arm torque
+    /// `(l_i n) x F_t`. Zero without rolling and twisting laws.
+    pub rolling_torque: Vec3<T>,
+    /// `|tangential_force|` (N, >= 0).
+    pub tangential_magnitude: T,
+    /// The energy (J) stored in the contact after the step: the elastic
+    /// energies of the normal, tangential, rolling and twisting springs
+    /// where the laws define them, plus the (non-positive) potential of the
+    /// adhesion law. Zero apart.
+    pub elastic_energy: T,
+    /// Bits `DC_CONTACT_TOUCHING` (1), `DC_CONTACT_SLIDING` (2),
+    /// `DC_CONTACT_ROLLING_CAPPED` (4), `DC_CONTACT_TWISTING_CAPPED` (8)
+    /// (Rust: `demcontact::contact::CONTACT_TOUCHING` and the others).
+    pub flags: u32,
+    /// Always 0: makes the size a multiple of the alignment without
+    /// padding, so that every byte of an output is written (outputs compare
+    /// with `memcmp`).
+    pub reserved: u32,
 }
 
-/// A contact model: one law in each of four slots (`()` for none).
+/// A contact model: one law in each of five slots (`()` for none).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Model<N, Tg, Ro, Ad> {
+pub struct Model<N, Tg, Ro, Tw, Ad> {
     /// Normal law.
     pub normal: N,
     /// Tangential law.
     pub tangential: Tg,
     /// Rolling law.
     pub rolling: Ro,
+    /// Twisting law.
+    pub twisting: Tw,
     /// Adhesion law.
     pub adhesion: Ad,
 }
 
-impl<N, Tg, Ro, Ad> Model<N, Tg, Ro, Ad> {
+impl<N, Tg, Ro, Tw, Ad> Model<N, Tg, Ro, Tw, Ad> {
     /// The largest surface separation (m) at which the model interacts (the
     /// adhesion law's range; 0 without adhesion).
     #[inline(always)]
@@ -241,48 +473,128 @@ impl<N, Tg, Ro, Ad> Model<N, Tg, Ro, Ad> {
         N: NormalLaw<T>,
         Tg: TangentialLaw<T>,
         Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
         if c.overlap <= -self.adhesion.range() {
             *history = ContactHistory::default();
             return ContactForces::default();
         }
-        let f_contact = self.normal.normal_force(c, &mut history.normal);
-        let f_n = f_contact - self.adhesion.adhesion_force(c);
-        if !(self.tangential.is_active() || self.rolling.is_active()) {
+        let n = self.normal.normal_force(c, &mut history.normal);
+        self.compose(c, &n, history, dt)
+    }
+
+    /// Evaluates one contact whose normal response `n` was computed
+    /// elsewhere (by the host, or by [`Model::evaluate`] from the normal
+    /// law): the adhesion, tangential, rolling and twisting laws applied to
+    /// it, exactly as in [`Model::evaluate`] past its normal law. The
+    /// normal law of the model and `history.normal` are not used. Domain:
+    /// that of [`Model::evaluate`], and `n` with finite fields.
+    #[inline(always)]
+    #[must_use]
+    pub fn evaluate_given_normal<T: Real>(
+        &self,
+        c: &Contact<T>,
+        n: &NormalResponse<T>,
+        history: &mut ContactHistory<T>,
+        dt: T,
+    ) -> ContactForces<T>
+    where
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
+        Ad: AdhesionLaw<T>,
+    {
+        if c.overlap <= -self.adhesion.range() {
+            *history = ContactHistory::default();
+            return ContactForces::default();
+        }
+        self.compose(c, n, history, dt)
+    }
+
+    /// Steps 2-4 of the module docs past the normal law.
+    #[inline(always)]
+    fn compose<T: Real>(
+        &self,
+        c: &Contact<T>,
+        n: &NormalResponse<T>,
+        history: &mut ContactHistory<T>,
+        dt: T,
+    ) -> ContactForces<T>
+    where
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
+        Ad: AdhesionLaw<T>,
+    {
+        let f_n = n.force - self.adhesion.adhesion_force(c);
+        let energy = n.elastic_energy + self.adhesion.energy(c);
+        let touching = c.overlap > T::ZERO;
+        if !(self.tangential.is_active() || self.rolling.is_active() || self.twisting.is_active()) {
             // A normal force only: no tangential force, no torques.
-            if c.overlap <= T::ZERO {
-                history.tangential = Vec3::ZERO;
-                history.rolling = Vec3::ZERO;
+            if !touching {
+                reset_contact_histories(history);
             }
             return ContactForces {
                 force: c.normal * (-f_n),
                 normal_force: f_n,
+                elastic_energy: energy,
+                flags: if touching { CONTACT_TOUCHING } else { 0 },
                 ..Default::default()
             };
         }
-        let (f_t, m_r) = if c.overlap > T::ZERO {
-            (
-                self.tangential
-                    .tangential_force(c, f_contact, &mut history.tangential, dt),
-                self.rolling
-                    .rolling_torque(c, f_contact, &mut history.rolling, dt),
-            )
+        let (t, r, w) = if touching {
+            let mut th = TangentialHistory {
+                displacement: history.tangential,
+                contact_radius: history.contact_radius,
+            };
+            let t = self.tangential.tangential_force(c, n, &mut th, dt);
+            history.tangential = th.displacement;
+            history.contact_radius = th.contact_radius;
+            let r = self.rolling.rolling_torque(c, n, &mut history.rolling, dt);
+            let w =
+                self.twisting
+                    .twisting_torque(c, n, &self.tangential, &mut history.twisting, dt);
+            (t, r, w)
         } else {
-            history.tangential = Vec3::ZERO;
-            history.rolling = Vec3::ZERO;
-            (Vec3::ZERO, Vec3::ZERO)
+            reset_contact_histories(history);
+            (SlotOutput::ZERO, SlotOutput::ZERO, SlotOutput::ZERO)
+        };
+        let f_t = t.value;
+        let m_r = if self.twisting.is_active() {
+            r.value + w.value
+        } else {
+            r.value
         };
         let arm_i = c.normal * c.lever_i;
         let arm_j = c.normal * c.lever_j;
+        let flags = (if touching { CONTACT_TOUCHING } else { 0 })
+            | (if t.capped { CONTACT_SLIDING } else { 0 })
+            | (if r.capped { CONTACT_ROLLING_CAPPED } else { 0 })
+            | (if w.capped { CONTACT_TWISTING_CAPPED } else { 0 });
         ContactForces {
             force: f_t - c.normal * f_n,
             torque_i: arm_i.cross(f_t) + m_r,
             torque_j: arm_j.cross(f_t) - m_r,
             tangential_force: f_t,
             normal_force: f_n,
+            rolling_torque: m_r,
+            tangential_magnitude: f_t.norm(),
+            elastic_energy: energy + t.elastic_energy + r.elastic_energy + w.elastic_energy,
+            flags,
+            reserved: 0,
         }
     }
+}
+
+/// Zeroes the histories of the tangential, rolling and twisting slots (and
+/// the stored contact radius), as when the surfaces separate.
+#[inline(always)]
+fn reset_contact_histories<T: Real>(history: &mut ContactHistory<T>) {
+    history.tangential = Vec3::ZERO;
+    history.rolling = Vec3::ZERO;
+    history.twisting = T::ZERO;
+    history.contact_radius = T::ZERO;
 }
 
 #[cfg(test)]
@@ -292,11 +604,12 @@ mod tests {
     use crate::normal::linear::LinearSpringDashpot;
     use crate::tangential::spring::CoulombSpring;
 
-    fn model<T: Real>() -> Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), ()> {
+    fn model<T: Real>() -> Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), (), ()> {
         Model {
             normal: LinearSpringDashpot::new(T::c(1e4), T::c(0.2), false).unwrap(),
             tangential: CoulombSpring::new(T::c(5e3), T::c(0.5), T::ZERO).unwrap(),
             rolling: (),
+            twisting: (),
             adhesion: (),
         }
     }
@@ -392,12 +705,14 @@ mod tests {
             normal: LinearSpringDashpot::new(1e4, 0.2, false).unwrap(),
             tangential: CoulombSpring::new(5e3, 0.0, 0.0).unwrap(),
             rolling: (),
+            twisting: (),
             adhesion: (),
         };
         let shortcut = Model {
             normal: general.normal,
             tangential: (),
             rolling: (),
+            twisting: (),
             adhesion: (),
         };
         assert!(general.tangential.is_active());
@@ -426,13 +741,24 @@ mod tests {
 
     #[test]
     fn none_model_is_free() {
-        let m: Model<(), (), (), ()> = Model::default();
+        let m: Model<(), (), (), (), ()> = Model::default();
         let c = Contact::<f64> {
             overlap: 1e-4,
             ..Default::default()
         };
         let mut h = ContactHistory::default();
-        assert_eq!(m.evaluate(&c, &mut h, 1.0), ContactForces::default());
+        let out = m.evaluate(&c, &mut h, 1.0);
+        // Touching (overlap > 0), with no force of any law.
+        assert_eq!(out.flags, CONTACT_TOUCHING);
+        assert_eq!(
+            out,
+            ContactForces {
+                force: out.force,
+                flags: CONTACT_TOUCHING,
+                ..Default::default()
+            }
+        );
+        assert_eq!(out.force.norm(), 0.0);
         assert_eq!(core::mem::size_of_val(&m), 0);
     }
 }

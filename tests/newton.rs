@@ -6,7 +6,8 @@
 
 use demcontact::adhesion::linear::LinearAdhesion;
 use demcontact::contact::{
-    AdhesionLaw, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    AdhesionLaw, ContactHistory, Model, NormalLaw, NormalResponse, RollingLaw, TangentialLaw,
+    TwistingLaw,
 };
 use demcontact::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
 use demcontact::normal::hertz::{Hertz, HertzDamping};
@@ -25,11 +26,12 @@ fn v<T: Real>(x: f64, y: f64, z: f64) -> Vec3<T> {
 /// Steps a pair through compression, unloading and (for adhesive models)
 /// a gap, with a slowly turning line of centres, evaluating the contact both
 /// ways round each step.
-fn pair_symmetry<T: Real, N, Tg, Ro, Ad>(model: &Model<N, Tg, Ro, Ad>, tol: f64, gap: bool)
+fn pair_symmetry<T: Real, N, Tg, Ro, Tw, Ad>(model: &Model<N, Tg, Ro, Tw, Ad>, tol: f64, gap: bool)
 where
     N: NormalLaw<T>,
     Tg: TangentialLaw<T>,
     Ro: RollingLaw<T>,
+    Tw: TwistingLaw<T>,
     Ad: AdhesionLaw<T>,
 {
     let a = Particle {
@@ -88,11 +90,12 @@ where
 /// precision), for a particle without spin; with spin, the torque on the
 /// particle is the friction's moment plus the rolling law's torque at
 /// `R* = R_i`, `m* = m_i`, and the wall takes its reaction.
-fn wall_limit<N, Tg, Ro, Ad>(model: &Model<N, Tg, Ro, Ad>, rolling: &Ro)
+fn wall_limit<N, Tg, Ro, Tw, Ad>(model: &Model<N, Tg, Ro, Tw, Ad>, rolling: &Ro)
 where
     N: NormalLaw<f64>,
     Tg: TangentialLaw<f64>,
     Ro: RollingLaw<f64>,
+    Tw: TwistingLaw<f64>,
     Ad: AdhesionLaw<f64>,
 {
     let wall = Wall::new(Vec3::ZERO, v(0.0, 0.0, 1.0), v(0.01, 0.0, 0.0)).unwrap();
@@ -133,7 +136,13 @@ where
     let mut h = h_w;
     let mut hr = h_w.rolling;
     let f = model.evaluate(&c, &mut h, 1e-5);
-    let m_r = rolling.rolling_torque(&c, f.normal_force + adhesion_of(model, &c), &mut hr, 1e-5);
+    let n = NormalResponse {
+        force: f.normal_force + adhesion_of(model, &c),
+        ..NormalResponse::ZERO
+    };
+    let m_r = rolling.rolling_torque(&c, &n, &mut hr, 1e-5).value;
+    // The rolling torque is reported apart from the lever-arm torque.
+    assert_eq!(f.rolling_torque, m_r);
     let expect = (c.normal * c.lever_i).cross(f.tangential_force) + m_r;
     assert!((f.torque_i - expect).norm() <= 1e-12 * f.force.norm() * 1e-3);
     // The wall takes the friction at the contact point and the reaction of
@@ -142,44 +151,48 @@ where
 }
 
 /// The adhesion the model subtracted from the contact force.
-fn adhesion_of<N, Tg, Ro, Ad: AdhesionLaw<f64>>(
-    model: &Model<N, Tg, Ro, Ad>,
+fn adhesion_of<N, Tg, Ro, Tw, Ad: AdhesionLaw<f64>>(
+    model: &Model<N, Tg, Ro, Tw, Ad>,
     c: &demcontact::geometry::Contact<f64>,
 ) -> f64 {
     model.adhesion.adhesion_force(c)
 }
 
 fn hertz_mindlin_torque_cohesion<T: Real>(
-) -> Model<Hertz<T>, Mindlin<T>, ConstantTorque<T>, LinearAdhesion<T>> {
+) -> Model<Hertz<T>, Mindlin<T>, ConstantTorque<T>, (), LinearAdhesion<T>> {
     Model {
         normal: Hertz::new(T::c(1e8), HertzDamping::CriticalFraction(T::c(0.2)), false).unwrap(),
         tangential: Mindlin::new(T::c(4e7), T::c(0.4), T::ZERO).unwrap(),
         rolling: ConstantTorque::new(RollingFriction::Length(T::c(2e-5)), T::c(1.0), T::c(0.4))
             .unwrap(),
+        twisting: (),
         adhesion: LinearAdhesion::new(T::c(1e-3), T::c(50.0)).unwrap(),
     }
 }
 
-fn thornton_ning_mindlin_epsd<T: Real>() -> Model<ThorntonNing<T>, Mindlin<T>, Epsd<T>, ()> {
+fn thornton_ning_mindlin_epsd<T: Real>() -> Model<ThorntonNing<T>, Mindlin<T>, Epsd<T>, (), ()> {
     Model {
         normal: ThorntonNing::new(T::c(1e8), T::c(2e6), Some(T::c(5e-6))).unwrap(),
         tangential: Mindlin::new(T::c(4e7), T::c(0.5), T::c(0.2)).unwrap(),
         rolling: Epsd::new(T::c(0.1), T::c(1e4), T::c(0.3), T::c(5.6)).unwrap(),
+        twisting: (),
         adhesion: (),
     }
 }
 
-fn tsuji_spring_epsd<T: Real>() -> Model<Hertz<T>, CoulombSpring<T>, Epsd<T>, LinearAdhesion<T>> {
+fn tsuji_spring_epsd<T: Real>() -> Model<Hertz<T>, CoulombSpring<T>, Epsd<T>, (), LinearAdhesion<T>>
+{
     Model {
         normal: Hertz::new(T::c(1e8), HertzDamping::Tsuji(T::c(0.5)), true).unwrap(),
         tangential: CoulombSpring::new(T::c(2e3), T::c(0.3), T::c(0.1)).unwrap(),
         rolling: Epsd::new(T::c(0.05), T::c(1e4), T::ZERO, T::ZERO).unwrap(),
+        twisting: (),
         adhesion: LinearAdhesion::with_cutoff(T::c(5e-4), T::c(1e-5)).unwrap(),
     }
 }
 
 fn linear_mindlin_dimensionless<T: Real>(
-) -> Model<LinearSpringDashpot<T>, Mindlin<T>, ConstantTorque<T>, ()> {
+) -> Model<LinearSpringDashpot<T>, Mindlin<T>, ConstantTorque<T>, (), ()> {
     Model {
         normal: LinearSpringDashpot::new(T::c(1e4), T::c(0.3), false).unwrap(),
         tangential: Mindlin::new(T::c(4e7), T::c(0.5), T::ZERO).unwrap(),
@@ -189,6 +202,7 @@ fn linear_mindlin_dimensionless<T: Real>(
             T::c(0.4),
         )
         .unwrap(),
+        twisting: (),
         adhesion: (),
     }
 }

@@ -19,7 +19,7 @@
 
 use demcontact::calibration::restitution::{hertz_restitution_min, linear as linear_restitution};
 use demcontact::calibration::timestep::linear_contact_duration;
-use demcontact::contact::{ContactForces, ContactHistory, Model, NormalLaw};
+use demcontact::contact::{ContactForces, ContactHistory, Model, NormalLaw, NormalResponse};
 use demcontact::geometry::{sphere_sphere, Contact, Particle};
 use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
@@ -36,6 +36,7 @@ fn collide<N: NormalLaw<f64>>(law: N, mass: f64, v0: f64, dt: f64) -> Result<(f6
         normal: law,
         tangential: (),
         rolling: (),
+        twisting: (),
         adhesion: (),
     };
     let radius = 1e-3;
@@ -106,7 +107,7 @@ fn collide<N: NormalLaw<f64>>(law: N, mass: f64, v0: f64, dt: f64) -> Result<(f6
 struct Prepared(ModelF64);
 
 impl NormalLaw<f64> for Prepared {
-    fn normal_force(&self, c: &Contact<f64>, state: &mut [f64; 2]) -> f64 {
+    fn normal_force(&self, c: &Contact<f64>, state: &mut [f64; 2]) -> NormalResponse<f64> {
         let mut h = ContactHistory::<f64> {
             normal: *state,
             ..Default::default()
@@ -116,7 +117,10 @@ impl NormalLaw<f64> for Prepared {
         let s = unsafe { dc_model_evaluate(&self.0, c, 0.0, &mut h, &mut out) };
         assert_eq!(s, Status::Ok);
         *state = h.normal;
-        out.normal_force
+        NormalResponse {
+            force: out.normal_force,
+            ..NormalResponse::ZERO
+        }
     }
 }
 

@@ -29,6 +29,7 @@ use super::{count, overlaps, Status};
 use crate::Error;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    TwistingLaw,
 };
 use demcontact::geometry::{sphere_wall, Particle, Wall};
 use demcontact::real::Real;
@@ -238,11 +239,12 @@ struct Each<'a, T, S> {
 impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
     type Output = Status;
     #[inline(always)]
-    fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>) -> Status
+    fn visit<No, Tg, Ro, Tw, Ad>(self, model: &Model<No, Tg, Ro, Tw, Ad>) -> Status
     where
         No: NormalLaw<T>,
         Tg: TangentialLaw<T>,
         Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
         // SAFETY: `Each` is built only in `run`, after its `setup` found
@@ -271,8 +273,8 @@ impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
 /// # Safety
 /// Every array holds `n` elements; `bad_index` is NULL or valid.
 #[inline(never)]
-unsafe fn each<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Ad>(
-    model: &Model<No, Tg, Ro, Ad>,
+unsafe fn each<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Tw, Ad>(
+    model: &Model<No, Tg, Ro, Tw, Ad>,
     contacts: &S,
     n: usize,
     dt: T,
@@ -284,6 +286,7 @@ where
     No: NormalLaw<T>,
     Tg: TangentialLaw<T>,
     Ro: RollingLaw<T>,
+    Tw: TwistingLaw<T>,
     Ad: AdhesionLaw<T>,
 {
     for k in 0..n {

@@ -26,7 +26,8 @@ use super::{all_finite, mix, non_null, read, write, CPrecision, Status, LAYOUT_V
 use crate::Error;
 use demcontact::adhesion::linear::LinearAdhesion;
 use demcontact::contact::{
-    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, NormalResponse, RollingLaw,
+    SlotOutput, TangentialCoefficients, TangentialHistory, TangentialLaw, TwistingLaw,
 };
 use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use demcontact::normal::hertz::Hertz;
@@ -47,7 +48,8 @@ pub use super::exports::model::*;
 pub use super::laws::*;
 
 /// A scene's contact model: the law in each slot (`DC_NORMAL_*`,
-/// `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
+/// `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
+/// the parameters of
 /// the chosen laws. Parameters of laws not chosen are ignored. A zeroed
 /// spec chooses no law in any slot.
 #[repr(C)]
@@ -61,6 +63,9 @@ pub struct ModelSpec<T> {
     pub rolling_law: u32,
     /// Adhesion law: a `DC_ADHESION_*` constant.
     pub adhesion_law: u32,
+    /// Twisting law: a `DC_TWISTING_*` constant (`DC_TWISTING_NONE`, 0,
+    /// for none).
+    pub twisting_law: u32,
     /// Used when `normal_law == DC_NORMAL_LINEAR`.
     pub linear_normal: LinearNormalSpec<T>,
     /// Used when `tangential_law == DC_TANGENTIAL_LINEAR_COULOMB`.
@@ -118,11 +123,12 @@ pub(crate) trait ModelVisitor<T: Real> {
     /// What the computation returns.
     type Output;
     /// Runs the computation on `model`.
-    fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>) -> Self::Output
+    fn visit<No, Tg, Ro, Tw, Ad>(self, model: &Model<No, Tg, Ro, Tw, Ad>) -> Self::Output
     where
         No: NormalLaw<T>,
         Tg: TangentialLaw<T>,
         Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>;
 }
 
@@ -136,6 +142,9 @@ pub(crate) struct TangentialSlot<'a, T>(&'a Prepared<T>);
 /// the caller (the batch loop, [`Prepared::visit`]) instead of called out
 /// of line (the single-contact entry points, [`rolling_out_of_line`]).
 pub(crate) struct RollingSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
+/// The twisting slot of a prepared model (`INLINE` as for
+/// [`RollingSlot`]).
+pub(crate) struct TwistingSlot<'a, T, const INLINE: bool = false>(&'a Prepared<T>);
 /// The adhesion slot of a prepared model.
 pub(crate) struct AdhesionSlot<'a, T>(&'a Prepared<T>);
 
@@ -152,11 +161,11 @@ pub(crate) struct AdhesionSlot<'a, T>(&'a Prepared<T>);
 fn tangential_out_of_line<T: Real, L: TangentialLaw<T>>(
     law: &L,
     c: &Contact<T>,
-    f_n: T,
-    h: &mut Vec3<T>,
+    n: &NormalResponse<T>,
+    h: &mut TangentialHistory<T>,
     dt: T,
-) -> Vec3<T> {
-    law.tangential_force(c, f_n, h, dt)
+) -> SlotOutput<T> {
+    law.tangential_force(c, n, h, dt)
 }
 
 /// The rolling law `law`, called out of line (see
@@ -165,11 +174,26 @@ fn tangential_out_of_line<T: Real, L: TangentialLaw<T>>(
 fn rolling_out_of_line<T: Real, L: RollingLaw<T>>(
     law: &L,
     c: &Contact<T>,
-    f_n: T,
+    n: &NormalResponse<T>,
     h: &mut Vec3<T>,
     dt: T,
-) -> Vec3<T> {
-    law.rolling_torque(c, f_n, h, dt)
+) -> SlotOutput<T> {
+    law.rolling_torque(c, n, h, dt)
+}
+
+/// The twisting law `law`, called out of line (see
+/// [`tangential_out_of_line`]).
+#[inline(never)]
+#[allow(dead_code)] // Until the twisting table has a row.
+fn twisting_out_of_line<T: Real, L: TwistingLaw<T>, Tg: TangentialLaw<T>>(
+    law: &L,
+    c: &Contact<T>,
+    n: &NormalResponse<T>,
+    tangential: &Tg,
+    h: &mut T,
+    dt: T,
+) -> SlotOutput<T> {
+    law.twisting_torque(c, n, tangential, h, dt)
 }
 
 /// Expands the descriptor from the law tables ([`laws::law_table!`]): the
@@ -192,7 +216,10 @@ macro_rules! descriptor {
             $( $(#[$r_attr:meta])* $r_code:path => $r_law:ident : $r_ty:ty,
                $r_spec:ident, $r_prep:path, [$($r_real:ident),*] [$($r_int:ident),*]; )*
         }
-        twisting {}
+        twisting ($w_field:ident, $w_bad:path, $w_none:path) {
+            $( $(#[$w_attr:meta])* $w_code:path => $w_law:ident : $w_ty:ty,
+               $w_spec:ident, $w_prep:path, [$($w_real:ident),*] [$($w_int:ident),*]; )*
+        }
         adhesion ($a_field:ident, $a_bad:path, $a_none:path) {
             $( $(#[$a_attr:meta])* $a_code:path => $a_law:ident : $a_ty:ty,
                $a_spec:ident, $a_prep:path, [$($a_real:ident),*] [$($a_int:ident),*]; )*
@@ -222,6 +249,12 @@ macro_rules! descriptor {
                     } )*
                     _ => {}
                 }
+                match p.$w_field {
+                    $( $(#[$w_attr])* $w_code => {
+                        $( $real!($w_law.$w_real); )* $( $int!($w_law.$w_int); )*
+                    } )*
+                    _ => {}
+                }
                 match p.$a_field {
                     $( $(#[$a_attr])* $a_code => {
                         $( $real!($a_law.$a_real); )* $( $int!($a_law.$a_int); )*
@@ -245,11 +278,13 @@ macro_rules! descriptor {
             $t_field: u32,
             $r_field: u32,
             $a_field: u32,
+            $w_field: u32,
             /// `Prepared::seal` of the header and of the chosen laws' fields.
             seal: u64,
             $( $(#[$n_attr])* $n_law: $n_ty, )*
             $( $(#[$t_attr])* $t_law: $t_ty, )*
             $( $(#[$r_attr])* $r_law: $r_ty, )*
+            $( $(#[$w_attr])* $w_law: $w_ty, )*
             $( $(#[$a_attr])* $a_law: $a_ty, )*
         }
 
@@ -259,6 +294,7 @@ macro_rules! descriptor {
         const TANGENTIAL_MAX: u32 = slot_max!($t_none; $( $(#[$t_attr])* $t_code ),*);
         const ROLLING_MAX: u32 = slot_max!($r_none; $( $(#[$r_attr])* $r_code ),*);
         const ADHESION_MAX: u32 = slot_max!($a_none; $( $(#[$a_attr])* $a_code ),*);
+        const TWISTING_MAX: u32 = slot_max!($w_none; $( $(#[$w_attr])* $w_code ),*);
 
         /// Validates a spec and prepares the laws it chooses: per slot, the
         /// chosen law's prepare (its spec file), or `UnknownOption` on the
@@ -290,6 +326,11 @@ macro_rules! descriptor {
                 $( $(#[$r_attr])* $r_code => p.$r_law = $r_prep(&spec.$r_spec)?, )*
                 _ => return Err((Error::UnknownOption, $r_bad)),
             }
+            match spec.$w_field {
+                $w_none => {}
+                $( $(#[$w_attr])* $w_code => p.$w_law = $w_prep(&spec.$w_spec)?, )*
+                _ => return Err((Error::UnknownOption, $w_bad)),
+            }
             match spec.$a_field {
                 $a_none => {}
                 $( $(#[$a_attr])* $a_code => p.$a_law = $a_prep(&spec.$a_spec)?, )*
@@ -312,6 +353,7 @@ macro_rules! descriptor {
             dst.$t_field = p.$t_field;
             dst.$r_field = p.$r_field;
             dst.$a_field = p.$a_field;
+            dst.$w_field = p.$w_field;
             dst.seal = p.seal;
             macro_rules! copy_field {
                 ($law:ident . $f:ident) => {
@@ -341,6 +383,11 @@ macro_rules! descriptor {
                         | (u64::from(self.$r_field) << 32)
                         | (u64::from(self.$a_field) << 48),
                 );
+                if self.$w_field != $w_none {
+                    // Folded only when chosen: the seal of a model without
+                    // a twisting law is what it was before the slot.
+                    fold(u64::from(self.$w_field));
+                }
                 macro_rules! fold_real {
                     ($law:ident . $f:ident) => {
                         fold(self.$law.$f.to_f64().to_bits())
@@ -378,6 +425,7 @@ macro_rules! descriptor {
                     | (self.$t_field > TANGENTIAL_MAX)
                     | (self.$r_field > ROLLING_MAX)
                     | (self.$a_field > ADHESION_MAX)
+                    | (self.$w_field > TWISTING_MAX)
                     | (sealed && self.seal != self.seal())
                 {
                     Err(Error::NotPrepared)
@@ -409,12 +457,14 @@ macro_rules! descriptor {
             pub(crate) fn visit<V: ModelVisitor<T>>(&self, v: V) -> V::Output {
                 if (self.$t_field == $t_none)
                     & (self.$r_field == $r_none)
+                    & (self.$w_field == $w_none)
                     & (self.$a_field == $a_none)
                 {
                     return v.visit(&Model {
                         normal: NormalSlot(self),
                         tangential: (),
                         rolling: (),
+                        twisting: (),
                         adhesion: (),
                     });
                 }
@@ -443,18 +493,31 @@ macro_rules! descriptor {
                 tangential: Tg,
                 v: V,
             ) -> V::Output {
-                if (self.$r_field == $r_none) & (self.$a_field == $a_none) {
+                if (self.$r_field == $r_none)
+                    & (self.$w_field == $w_none)
+                    & (self.$a_field == $a_none)
+                {
                     v.visit(&Model {
                         normal,
                         tangential,
                         rolling: (),
+                        twisting: (),
                         adhesion: (),
+                    })
+                } else if self.$w_field == $w_none {
+                    v.visit(&Model {
+                        normal,
+                        tangential,
+                        rolling: RollingSlot::<'_, T, true>(self),
+                        twisting: (),
+                        adhesion: AdhesionSlot(self),
                     })
                 } else {
                     v.visit(&Model {
                         normal,
                         tangential,
                         rolling: RollingSlot::<'_, T, true>(self),
+                        twisting: TwistingSlot::<'_, T, true>(self),
                         adhesion: AdhesionSlot(self),
                     })
                 }
@@ -463,22 +526,39 @@ macro_rules! descriptor {
 
         impl<T: Real> NormalLaw<T> for NormalSlot<'_, T> {
             #[inline(always)]
-            fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> T {
+            fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> NormalResponse<T> {
                 match self.0.$n_field {
                     $( $(#[$n_attr])* $n_code => self.0.$n_law.normal_force(c, state), )*
-                    _ => T::ZERO,
+                    _ => NormalResponse::ZERO,
                 }
             }
         }
 
         impl<T: Real> TangentialLaw<T> for TangentialSlot<'_, T> {
             #[inline(always)]
-            fn tangential_force(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+            fn tangential_force(
+                &self,
+                c: &Contact<T>,
+                n: &NormalResponse<T>,
+                h: &mut TangentialHistory<T>,
+                dt: T,
+            ) -> SlotOutput<T> {
                 match self.0.$t_field {
                     $( $(#[$t_attr])* $t_code => {
-                        tangential_out_of_line(&self.0.$t_law, c, f_n, h, dt)
+                        tangential_out_of_line(&self.0.$t_law, c, n, h, dt)
                     } )*
-                    _ => Vec3::ZERO,
+                    _ => SlotOutput::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn coefficients(
+                &self,
+                c: &Contact<T>,
+                n: &NormalResponse<T>,
+            ) -> TangentialCoefficients<T> {
+                match self.0.$t_field {
+                    $( $(#[$t_attr])* $t_code => self.0.$t_law.coefficients(c, n), )*
+                    _ => TangentialCoefficients::default(),
                 }
             }
             #[inline(always)]
@@ -489,20 +569,53 @@ macro_rules! descriptor {
 
         impl<T: Real, const INLINE: bool> RollingLaw<T> for RollingSlot<'_, T, INLINE> {
             #[inline(always)]
-            fn rolling_torque(&self, c: &Contact<T>, f_n: T, h: &mut Vec3<T>, dt: T) -> Vec3<T> {
+            fn rolling_torque(
+                &self,
+                c: &Contact<T>,
+                n: &NormalResponse<T>,
+                h: &mut Vec3<T>,
+                dt: T,
+            ) -> SlotOutput<T> {
                 match (self.0.$r_field, INLINE) {
                     $( $(#[$r_attr])* ($r_code, true) => {
-                        self.0.$r_law.rolling_torque(c, f_n, h, dt)
+                        self.0.$r_law.rolling_torque(c, n, h, dt)
                     } )*
                     $( $(#[$r_attr])* ($r_code, false) => {
-                        rolling_out_of_line(&self.0.$r_law, c, f_n, h, dt)
+                        rolling_out_of_line(&self.0.$r_law, c, n, h, dt)
                     } )*
-                    _ => Vec3::ZERO,
+                    _ => SlotOutput::ZERO,
                 }
             }
             #[inline(always)]
             fn is_active(&self) -> bool {
                 self.0.$r_field != $r_none
+            }
+        }
+
+        impl<T: Real, const INLINE: bool> TwistingLaw<T> for TwistingSlot<'_, T, INLINE> {
+            #[inline(always)]
+            fn twisting_torque<Tg: TangentialLaw<T>>(
+                &self,
+                c: &Contact<T>,
+                n: &NormalResponse<T>,
+                tangential: &Tg,
+                h: &mut T,
+                dt: T,
+            ) -> SlotOutput<T> {
+                let _ = (c, n, tangential, &h, dt);
+                match (self.0.$w_field, INLINE) {
+                    $( $(#[$w_attr])* ($w_code, true) => {
+                        self.0.$w_law.twisting_torque(c, n, tangential, h, dt)
+                    } )*
+                    $( $(#[$w_attr])* ($w_code, false) => {
+                        twisting_out_of_line(&self.0.$w_law, c, n, tangential, h, dt)
+                    } )*
+                    _ => SlotOutput::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn is_active(&self) -> bool {
+                self.0.$w_field != $w_none
             }
         }
 
@@ -518,6 +631,13 @@ macro_rules! descriptor {
             fn adhesion_force(&self, c: &Contact<T>) -> T {
                 match self.0.$a_field {
                     $( $(#[$a_attr])* $a_code => self.0.$a_law.adhesion_force(c), )*
+                    _ => T::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn energy(&self, c: &Contact<T>) -> T {
+                match self.0.$a_field {
+                    $( $(#[$a_attr])* $a_code => AdhesionLaw::energy(&self.0.$a_law, c), )*
                     _ => T::ZERO,
                 }
             }
@@ -549,17 +669,25 @@ macro_rules! slot_max {
 
 laws::law_table!(descriptor);
 
+/// The composed model of a prepared model, dispatching per slot on the
+/// chosen law ([`Prepared::model`]).
+pub(crate) type SlotModel<'a, T> = Model<
+    NormalSlot<'a, T>,
+    TangentialSlot<'a, T>,
+    RollingSlot<'a, T>,
+    TwistingSlot<'a, T>,
+    AdhesionSlot<'a, T>,
+>;
+
 impl<T: CPrecision> Prepared<T> {
     /// The composed model, dispatching per slot on the chosen law.
     #[inline(always)]
-    pub(crate) fn model(
-        &self,
-    ) -> Model<NormalSlot<'_, T>, TangentialSlot<'_, T>, RollingSlot<'_, T>, AdhesionSlot<'_, T>>
-    {
+    pub(crate) fn model(&self) -> SlotModel<'_, T> {
         Model {
             normal: NormalSlot(self),
             tangential: TangentialSlot(self),
             rolling: RollingSlot(self),
+            twisting: TwistingSlot(self),
             adhesion: AdhesionSlot(self),
         }
     }
@@ -611,6 +739,8 @@ pub(crate) fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error>
         r.z,
         h.normal[0],
         h.normal[1],
+        h.twisting,
+        h.contact_radius,
     ]))
 }
 
@@ -977,6 +1107,7 @@ mod tests {
             normal: LinearSpringDashpot::new(1e4, 0.2, false).unwrap(),
             tangential: CoulombSpring::new(5e3, 0.5, 0.0).unwrap(),
             rolling: (),
+            twisting: (),
             adhesion: (),
         };
         let a = Particle {

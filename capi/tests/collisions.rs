@@ -6,6 +6,7 @@
 use demcontact::calibration::restitution::hertz_from_alpha as restitution_from_alpha;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    TwistingLaw,
 };
 use demcontact::geometry::{sphere_sphere, sphere_wall, Particle, Wall};
 use demcontact::normal::hertz::{Hertz, HertzDamping};
@@ -66,8 +67,8 @@ struct Outcome {
 /// Integrates `a` against `b` (or the wall) with kick-drift-kick velocity
 /// Verlet until the surfaces separate. The contact is evaluated with the
 /// drifted positions and half-step velocities.
-fn collide<N, Tg, Ro, Ad>(
-    model: &Model<N, Tg, Ro, Ad>,
+fn collide<N, Tg, Ro, Tw, Ad>(
+    model: &Model<N, Tg, Ro, Tw, Ad>,
     mut a: Body,
     mut b: Option<Body>,
     wall: Option<Wall<f64>>,
@@ -78,6 +79,7 @@ where
     N: NormalLaw<f64>,
     Tg: TangentialLaw<f64>,
     Ro: RollingLaw<f64>,
+    Tw: TwistingLaw<f64>,
     Ad: AdhesionLaw<f64>,
 {
     let mut h = ContactHistory::default();
@@ -141,11 +143,12 @@ fn head_on(v: f64, r_a: f64, r_b: f64, density: f64) -> (Body, Body) {
     (a, b)
 }
 
-fn hertz_only(law: Hertz<f64>) -> Model<Hertz<f64>, (), (), ()> {
+fn hertz_only(law: Hertz<f64>) -> Model<Hertz<f64>, (), (), (), ()> {
     Model {
         normal: law,
         tangential: (),
         rolling: (),
+        twisting: (),
         adhesion: (),
     }
 }
@@ -211,6 +214,7 @@ fn thornton_ning_head_on_restitution() {
         normal: law,
         tangential: (),
         rolling: (),
+        twisting: (),
         adhesion: (),
     };
     let (r_a, r_b, density) = (1e-3, 0.7e-3, 1500.0);
@@ -314,11 +318,12 @@ fn thornton_ning_cycle() {
     }
 }
 
-fn hertz_mindlin(e_star: f64, g_star: f64, mu: f64) -> Model<Hertz<f64>, Mindlin<f64>, (), ()> {
+fn hertz_mindlin(e_star: f64, g_star: f64, mu: f64) -> Model<Hertz<f64>, Mindlin<f64>, (), (), ()> {
     Model {
         normal: Hertz::new(e_star, HertzDamping::None, false).unwrap(),
         tangential: Mindlin::new(g_star, mu, 0.0).unwrap(),
         rolling: (),
+        twisting: (),
         adhesion: (),
     }
 }
@@ -414,7 +419,11 @@ fn mindlin_oblique_impact_sticking_limit() {
 struct Prepared(demcontact_ffi::model::ModelF64);
 
 impl NormalLaw<f64> for Prepared {
-    fn normal_force(&self, c: &demcontact::geometry::Contact<f64>, state: &mut [f64; 2]) -> f64 {
+    fn normal_force(
+        &self,
+        c: &demcontact::geometry::Contact<f64>,
+        state: &mut [f64; 2],
+    ) -> demcontact::contact::NormalResponse<f64> {
         let mut h = ContactHistory::<f64> {
             normal: *state,
             ..Default::default()
@@ -425,7 +434,10 @@ impl NormalLaw<f64> for Prepared {
             unsafe { demcontact_ffi::model::dc_model_evaluate(&self.0, c, 0.0, &mut h, &mut out) };
         assert_eq!(s, demcontact_ffi::Status::Ok);
         *state = h.normal;
-        out.normal_force
+        demcontact::contact::NormalResponse {
+            force: out.normal_force,
+            ..demcontact::contact::NormalResponse::ZERO
+        }
     }
 }
 
@@ -466,6 +478,7 @@ fn delivered<N: NormalLaw<f64>>(law: N, steps: f64) -> f64 {
         normal: law,
         tangential: (),
         rolling: (),
+        twisting: (),
         adhesion: (),
     };
     let out = collide(&model, a, Some(b), None, tc / steps, 0.0);

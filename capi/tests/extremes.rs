@@ -37,13 +37,14 @@ macro_rules! extreme {
     };
 }
 
-type Linear<T> = Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), ()>;
+type Linear<T> = Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), (), ()>;
 
 fn model<T: Real>(kn: f64, zeta: f64, clamp: bool, kt: f64, mu: f64) -> Linear<T> {
     Model {
         normal: LinearSpringDashpot::new(T::c(kn), T::c(zeta), clamp).unwrap(),
         tangential: CoulombSpring::new(T::c(kt), T::c(mu), T::c(zeta)).unwrap(),
         rolling: (),
+        twisting: (),
         adhesion: (),
     }
 }

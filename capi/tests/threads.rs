@@ -81,6 +81,7 @@ fn linear<T: Real>() {
         normal: LinearSpringDashpot::new(T::c(1e5), T::c(0.2), false).unwrap(),
         tangential: CoulombSpring::new(T::c(4e4), T::c(0.4), T::c(0.05)).unwrap(),
         rolling: (),
+        twisting: (),
         adhesion: (),
     };
     let init: Vec<Slot<T>> = vec![Default::default(); pairs.len()];

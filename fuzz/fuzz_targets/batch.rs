@@ -82,6 +82,7 @@ fn run<T: CPrecision>(inp: &mut Input) {
             tangential: v3::<T>(inp.vector(1e-3)),
             rolling: v3::<T>(inp.vector(1e-3)),
             normal: [T::c(0.0), T::c(0.0)],
+            ..Default::default()
         });
         let length = match inp.u8() % 16 {
             0 => 1e-30,

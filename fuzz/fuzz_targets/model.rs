@@ -199,6 +199,7 @@ fn run<T: CPrecision>(inp: &mut Input) {
         tangential: v3::<T>(inp.vector(1e-3)),
         rolling: v3::<T>(inp.vector(1e-3)),
         normal: [T::c(0.0), T::c(0.0)],
+        ..Default::default()
     };
     // A normal-law state the kernel did not produce (e.g. a Thornton-Ning
     // maximal overlap with no plastic state): accepted if finite, but
@@ -248,6 +249,9 @@ fn run<T: CPrecision>(inp: &mut Input) {
                     out.torque_i,
                     out.torque_j,
                     out.normal_force,
+                    out.rolling_torque,
+                    out.tangential_magnitude,
+                    out.elastic_energy,
                     h.tangential
                 ),
                 "non-finite output {out:?} {h:?} on in-domain input"

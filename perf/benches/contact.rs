@@ -32,11 +32,12 @@ fn spec<T: Precision>() -> ModelSpec<T> {
     s
 }
 
-fn rust_model<T: Precision>() -> Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), ()> {
+fn rust_model<T: Precision>() -> Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), (), ()> {
     Model {
         normal: linear::<T>(),
         tangential: CoulombSpring::new(T::c(params::SPRING_K), T::c(MU), T::ZERO).unwrap(),
         rolling: (),
+        twisting: (),
         adhesion: (),
     }
 }

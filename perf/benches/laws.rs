@@ -30,6 +30,7 @@
 use criterion::{black_box, Criterion, Throughput};
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    TwistingLaw,
 };
 use demcontact::geometry::{sphere_sphere, Particle};
 use demcontact::normal::hertz::Hertz;
@@ -89,14 +90,15 @@ fn add(cases: &mut Vec<Case>, group: &'static str, id: String, run: impl FnMut()
     });
 }
 
-fn rust_case<T: Precision, No, Tg, Ro, Ad>(
+fn rust_case<T: Precision, No, Tg, Ro, Tw, Ad>(
     cases: &mut Vec<Case>,
     group: &'static str,
-    model: Model<No, Tg, Ro, Ad>,
+    model: Model<No, Tg, Ro, Tw, Ad>,
 ) where
     No: NormalLaw<T> + 'static,
     Tg: TangentialLaw<T> + 'static,
     Ro: RollingLaw<T> + 'static,
+    Tw: TwistingLaw<T> + 'static,
     Ad: AdhesionLaw<T> + 'static,
 {
     let pairs = pairs::<T>();
@@ -126,15 +128,16 @@ fn c_cases<T: Precision>(cases: &mut Vec<Case>, group: &'static str, spec: Model
     });
 }
 
-fn all_paths<T: Precision, No, Tg, Ro, Ad>(
+fn all_paths<T: Precision, No, Tg, Ro, Tw, Ad>(
     c: &mut Vec<Case>,
     group: &'static str,
-    model: Model<No, Tg, Ro, Ad>,
+    model: Model<No, Tg, Ro, Tw, Ad>,
     spec: ModelSpec<T>,
 ) where
     No: NormalLaw<T> + 'static,
     Tg: TangentialLaw<T> + 'static,
     Ro: RollingLaw<T> + 'static,
+    Tw: TwistingLaw<T> + 'static,
     Ad: AdhesionLaw<T> + 'static,
 {
     rust_case(c, group, model);
@@ -150,6 +153,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: hertz::<T>(),
             tangential: none(),
             rolling: none(),
+            twisting: (),
             adhesion: none(),
         },
         spec::<T>(DC_NORMAL_HERTZ, 0, 0, 0),
@@ -161,6 +165,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: thornton_ning::<T>(),
             tangential: none(),
             rolling: none(),
+            twisting: (),
             adhesion: none(),
         },
         spec::<T>(DC_NORMAL_THORNTON_NING, 0, 0, 0),
@@ -172,6 +177,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: hertz::<T>(),
             tangential: mindlin::<T>(),
             rolling: none(),
+            twisting: (),
             adhesion: none(),
         },
         spec::<T>(DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, 0, 0),
@@ -183,6 +189,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: hertz::<T>(),
             tangential: mindlin::<T>(),
             rolling: constant_torque::<T>(),
+            twisting: (),
             adhesion: none(),
         },
         spec::<T>(
@@ -199,6 +206,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: hertz::<T>(),
             tangential: mindlin::<T>(),
             rolling: epsd::<T>(),
+            twisting: (),
             adhesion: none(),
         },
         spec::<T>(DC_NORMAL_HERTZ, DC_TANGENTIAL_MINDLIN, DC_ROLLING_EPSD, 0),
@@ -210,6 +218,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: hertz::<T>(),
             tangential: none(),
             rolling: none(),
+            twisting: (),
             adhesion: adhesion::<T>(),
         },
         spec::<T>(DC_NORMAL_HERTZ, 0, 0, DC_ADHESION_LINEAR),
@@ -221,6 +230,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: thornton_ning::<T>(),
             tangential: mindlin::<T>(),
             rolling: none(),
+            twisting: (),
             adhesion: none(),
         },
         spec::<T>(DC_NORMAL_THORNTON_NING, DC_TANGENTIAL_MINDLIN, 0, 0),
@@ -232,6 +242,7 @@ fn combinations<T: Precision>(c: &mut Vec<Case>) {
             normal: hertz::<T>(),
             tangential: mindlin::<T>(),
             rolling: constant_torque::<T>(),
+            twisting: (),
             adhesion: adhesion::<T>(),
         },
         spec::<T>(

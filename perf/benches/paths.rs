@@ -15,7 +15,7 @@
 //! the cost per contact.
 
 use criterion::{black_box, BenchmarkId, Criterion, Throughput};
-use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw};
+use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw, TwistingLaw};
 use demcontact::truncated_sphere::{
     particle_pass, radius_closed_form, radius_newton, Contacts, ParticleState,
 };
@@ -31,11 +31,12 @@ struct RustBench<'a, 'c> {
 
 impl<T: Precision> WithModel<T> for RustBench<'_, '_> {
     type Out = ();
-    fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>)
+    fn with<No, Tg, Ro, Tw, Ad>(self, model: Model<No, Tg, Ro, Tw, Ad>)
     where
         No: NormalLaw<T> + 'static,
         Tg: TangentialLaw<T> + 'static,
         Ro: RollingLaw<T> + 'static,
+        Tw: TwistingLaw<T> + 'static,
         Ad: AdhesionLaw<T> + 'static,
     {
         let mut set = Set::<T>::new(bench_pairs::<T>(N));

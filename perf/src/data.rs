@@ -5,6 +5,7 @@ use crate::floor::{FloorFn, FloorParams};
 use crate::laws::Precision;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    TwistingLaw,
 };
 use demcontact::geometry::{sphere_sphere, Particle};
 use demcontact::{Real, Vec3};
@@ -177,11 +178,12 @@ impl<T: Precision> Set<T> {
 
     /// Rust, generic model, inlined: kinematics and evaluation per pair.
     #[inline]
-    pub fn rust<No, Tg, Ro, Ad>(&mut self, model: &Model<No, Tg, Ro, Ad>, dt: T)
+    pub fn rust<No, Tg, Ro, Tw, Ad>(&mut self, model: &Model<No, Tg, Ro, Tw, Ad>, dt: T)
     where
         No: NormalLaw<T>,
         Tg: TangentialLaw<T>,
         Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
         for ((p, h), o) in self
@@ -200,11 +202,16 @@ impl<T: Precision> Set<T> {
     /// radius and mass, the history and `dt` finite): the part of the C
     /// call's cost that is its checks. Returns the number of contacts that
     /// failed them (0).
-    pub fn rust_checked<No, Tg, Ro, Ad>(&mut self, model: &Model<No, Tg, Ro, Ad>, dt: T) -> usize
+    pub fn rust_checked<No, Tg, Ro, Tw, Ad>(
+        &mut self,
+        model: &Model<No, Tg, Ro, Tw, Ad>,
+        dt: T,
+    ) -> usize
     where
         No: NormalLaw<T>,
         Tg: TangentialLaw<T>,
         Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
         let mut failed = 0;

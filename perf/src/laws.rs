@@ -5,7 +5,7 @@
 use crate::floor::{self, FloorFn, FloorParams};
 use core::mem::MaybeUninit;
 use demcontact::adhesion::linear::LinearAdhesion;
-use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw};
+use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw, TwistingLaw};
 use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::normal::thornton_ning::ThorntonNing;
@@ -296,11 +296,12 @@ pub trait WithModel<T: Real> {
     /// The result.
     type Out;
     /// Uses the model.
-    fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>) -> Self::Out
+    fn with<No, Tg, Ro, Tw, Ad>(self, model: Model<No, Tg, Ro, Tw, Ad>) -> Self::Out
     where
         No: NormalLaw<T> + 'static,
         Tg: TangentialLaw<T> + 'static,
         Ro: RollingLaw<T> + 'static,
+        Tw: TwistingLaw<T> + 'static,
         Ad: AdhesionLaw<T> + 'static;
 }
 
@@ -311,30 +312,35 @@ pub fn rust_model<T: Real, F: WithModel<T>>(law: Law, f: F) -> F::Out {
             normal: hertz::<T>(),
             tangential: (),
             rolling: (),
+            twisting: (),
             adhesion: (),
         }),
         Law::LinearCoulomb => f.with(Model {
             normal: linear::<T>(),
             tangential: spring::<T>(),
             rolling: (),
+            twisting: (),
             adhesion: (),
         }),
         Law::HertzMindlin => f.with(Model {
             normal: hertz::<T>(),
             tangential: mindlin::<T>(),
             rolling: (),
+            twisting: (),
             adhesion: (),
         }),
         Law::HertzMindlinRolling => f.with(Model {
             normal: hertz::<T>(),
             tangential: mindlin::<T>(),
             rolling: epsd::<T>(),
+            twisting: (),
             adhesion: (),
         }),
         Law::ThorntonNingMindlin => f.with(Model {
             normal: thornton_ning::<T>(),
             tangential: mindlin::<T>(),
             rolling: (),
+            twisting: (),
             adhesion: (),
         }),
     }

@@ -6,7 +6,7 @@ use crate::data::{bench_pairs, Set, DT};
 use crate::errors::sweep_pairs;
 use crate::laws::{floor_params, rust_model, spec, Law, Precision, WithModel};
 use demcontact::contact::{
-    AdhesionLaw, ContactForces, Model, NormalLaw, RollingLaw, TangentialLaw,
+    AdhesionLaw, ContactForces, Model, NormalLaw, RollingLaw, TangentialLaw, TwistingLaw,
 };
 use demcontact::geometry::Particle;
 use demcontact::{Real, Vec3};
@@ -61,11 +61,12 @@ struct Rust<'a, T: Precision>(&'a mut Set<T>, bool);
 
 impl<T: Precision> WithModel<T> for Rust<'_, T> {
     type Out = ();
-    fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>)
+    fn with<No, Tg, Ro, Tw, Ad>(self, model: Model<No, Tg, Ro, Tw, Ad>)
     where
         No: NormalLaw<T> + 'static,
         Tg: TangentialLaw<T> + 'static,
         Ro: RollingLaw<T> + 'static,
+        Tw: TwistingLaw<T> + 'static,
         Ad: AdhesionLaw<T> + 'static,
     {
         if self.1 {

@@ -119,6 +119,26 @@ impl<T: Real> LinearAdhesion<T> {
     }
 }
 
+impl<T: Real> LinearAdhesion<T> {
+    /// The potential energy (J, <= 0) of the attraction at overlap `delta`
+    /// (m), zero at and beyond the cut-off: `U = -int F_adh ds` from the
+    /// present separation to the cut-off, so that `F_adh = -dU/d delta`
+    /// (the law of the module docs integrated):
+    /// `U = -(f_0 - k_c s)^2 / (2 k_c) = -F_adh (s_c + delta) / 2` in the
+    /// gap (`s = -delta`), `U = -f_0 (s_c / 2 + delta)` in contact. Never
+    /// panics.
+    #[inline(always)]
+    #[must_use]
+    pub fn energy(&self, overlap: T) -> T {
+        if overlap > T::ZERO {
+            -(self.max_force * (T::HALF * self.cutoff + overlap))
+        } else {
+            let f = self.force(overlap);
+            -(T::HALF * f * (self.cutoff + overlap).max(T::ZERO))
+        }
+    }
+}
+
 impl<T: Real> AdhesionLaw<T> for LinearAdhesion<T> {
     #[inline(always)]
     fn range(&self) -> T {
@@ -127,6 +147,10 @@ impl<T: Real> AdhesionLaw<T> for LinearAdhesion<T> {
     #[inline(always)]
     fn adhesion_force(&self, c: &Contact<T>) -> T {
         self.force(c.overlap)
+    }
+    #[inline(always)]
+    fn energy(&self, c: &Contact<T>) -> T {
+        self.energy(c.overlap)
     }
 }
 

@@ -37,7 +37,7 @@
 //! zero. The restitution maps take the same choice as an argument; Tsuji's
 //! polynomial was fitted to the unclamped law.
 
-use crate::contact::NormalLaw;
+use crate::contact::{NormalLaw, NormalResponse};
 use crate::error::{non_negative, param, positive, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -192,13 +192,26 @@ impl<T: Real> Hertz<T> {
 
 impl<T: Real> NormalLaw<T> for Hertz<T> {
     #[inline(always)]
-    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> T {
-        self.force(
-            c.overlap,
-            c.approach_rate,
-            c.effective_radius,
-            c.effective_mass,
-        )
+    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> NormalResponse<T> {
+        if c.overlap <= T::ZERO {
+            return NormalResponse::ZERO;
+        }
+        // The arithmetic of `Hertz::force`, in the same order (the force is
+        // bit-identical), with its intermediate values reported.
+        let a = (c.effective_radius * c.overlap).sqrt();
+        let elastic = self.stiffness_factor * a * c.overlap;
+        let damping = self.damping_factor * (c.effective_mass * a).sqrt();
+        let f = elastic + damping * c.approach_rate;
+        NormalResponse {
+            force: if self.clamp != 0 { f.max(T::ZERO) } else { f },
+            damping,
+            contact_radius: a,
+            stiffness: T::TWO * self.effective_modulus * a,
+            // (8/15) E* sqrt(R*) delta^(5/2) = (2/5) F_e delta: the integral
+            // of F_e over the overlap (Johnson 1985, Contact Mechanics,
+            // ch. 4, the Hertz force-approach relation integrated).
+            elastic_energy: T::c(0.4) * elastic * c.overlap,
+        }
     }
 }
 

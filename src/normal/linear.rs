@@ -12,7 +12,7 @@
 //! higher than the closed form, and the contact ends when the force reaches
 //! zero, before the overlap does).
 
-use crate::contact::NormalLaw;
+use crate::contact::{NormalLaw, NormalResponse};
 use crate::error::{in_half_open, non_negative, param, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -105,8 +105,21 @@ impl<T: Real> LinearSpringDashpot<T> {
 
 impl<T: Real> NormalLaw<T> for LinearSpringDashpot<T> {
     #[inline(always)]
-    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> T {
-        self.force(c.overlap, c.approach_rate, c.effective_mass)
+    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> NormalResponse<T> {
+        let force = self.force(c.overlap, c.approach_rate, c.effective_mass);
+        if c.overlap <= T::ZERO {
+            return NormalResponse::ZERO;
+        }
+        NormalResponse {
+            force,
+            damping: self.damping_coefficient(c.effective_mass),
+            // The geometric radius of the overlap, sqrt(R* delta), as
+            // LAMMPS's granular models define it for `hooke`.
+            contact_radius: (c.effective_radius * c.overlap).sqrt(),
+            stiffness: self.stiffness,
+            // Energy of a linear spring: k_n delta^2 / 2.
+            elastic_energy: T::HALF * self.stiffness * c.overlap * c.overlap,
+        }
     }
 }
 

@@ -46,7 +46,7 @@
 //! `calibration::restitution`, next to the closed forms they call, so that
 //! this module depends on the math modules only.
 
-use crate::contact::NormalLaw;
+use crate::contact::{NormalLaw, NormalResponse};
 use crate::error::{param, positive, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -204,10 +204,52 @@ impl<T: Real> ThorntonNing<T> {
     }
 }
 
+impl<T: Real> ThorntonNing<T> {
+    /// The normal response at overlap `delta` (m) and effective radius
+    /// `R*` (m) of the force `force` (N) that [`ThorntonNing::force`]
+    /// returned with the updated history `state = [delta_max, delta_p]`.
+    /// Every state lies on an elastic Hertz curve, the unloading curve
+    /// through it (module docs): with `s = delta - delta_p` (`delta_p = 0`
+    /// for an elastic history), the response is that curve's contact
+    /// radius `a = 3 F / (4 E* s)` (`sqrt(R* delta)` for an elastic
+    /// history), its stiffness `2 E* a` and the energy it gives back when
+    /// unloaded to zero force, `(2/5) F s` (the integral of
+    /// `F (x / s)^(3/2)` over `x` from 0 to `s`; Thornton & Ning 1998). Zero
+    /// where the force is zero. Undamped: `damping` is 0.
+    #[inline(always)]
+    #[must_use]
+    pub fn response(
+        &self,
+        force: T,
+        overlap: T,
+        effective_radius: T,
+        state: &[T; 2],
+    ) -> NormalResponse<T> {
+        if force <= T::ZERO {
+            return NormalResponse::ZERO;
+        }
+        let [dm, dp] = *state;
+        let (a, span) = if dm <= self.yield_overlap(effective_radius) {
+            ((effective_radius * overlap).sqrt(), overlap)
+        } else {
+            let span = (overlap - dp).max(T::MIN_POSITIVE);
+            (T::c(0.75) * force / (self.effective_modulus * span), span)
+        };
+        NormalResponse {
+            force,
+            damping: T::ZERO,
+            contact_radius: a,
+            stiffness: T::TWO * self.effective_modulus * a,
+            elastic_energy: T::c(0.4) * force * span,
+        }
+    }
+}
+
 impl<T: Real> NormalLaw<T> for ThorntonNing<T> {
     #[inline(always)]
-    fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> T {
-        self.force(c.overlap, c.effective_radius, state)
+    fn normal_force(&self, c: &Contact<T>, state: &mut [T; 2]) -> NormalResponse<T> {
+        let force = self.force(c.overlap, c.effective_radius, state);
+        self.response(force, c.overlap, c.effective_radius, state)
     }
 }
 

@@ -27,7 +27,7 @@
 //! The torque is exactly zero for a zero rolling rate, and for a rate whose
 //! square underflows.
 
-use crate::contact::RollingLaw;
+use crate::contact::{NormalResponse, RollingLaw, SlotOutput};
 use crate::error::{non_negative, param, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -115,12 +115,31 @@ impl<T: Real> ConstantTorque<T> {
         effective_mass: T,
         dt: T,
     ) -> Vec3<T> {
+        self.torque_capped(rolling_rate, f_n, effective_radius, effective_mass, dt)
+            .0
+    }
+
+    /// [`ConstantTorque::torque`], also telling whether the torque is the
+    /// full `mu_r |F_n|` (neither the smooth ramp nor the sign-safe cap
+    /// lowered it, and the rolling rate is not zero): the rolling
+    /// resistance is fully mobilised.
+    #[inline(always)]
+    #[must_use]
+    pub fn torque_capped(
+        &self,
+        rolling_rate: Vec3<T>,
+        f_n: T,
+        effective_radius: T,
+        effective_mass: T,
+        dt: T,
+    ) -> (Vec3<T>, bool) {
         let w2 = rolling_rate.norm_squared();
         if w2 < T::MIN_POSITIVE {
-            return Vec3::ZERO;
+            return (Vec3::ZERO, false);
         }
         let w = w2.sqrt();
-        let mut magnitude = self.lever_arm(effective_radius) * f_n.abs();
+        let full = self.lever_arm(effective_radius) * f_n.abs();
+        let mut magnitude = full;
         if w < self.regularisation_rate {
             magnitude *= w / self.regularisation_rate;
         }
@@ -130,7 +149,7 @@ impl<T: Real> ConstantTorque<T> {
             magnitude = magnitude.min(stop);
         }
         // w >= sqrt(MIN_POSITIVE): 1 / w is finite.
-        -(rolling_rate * (magnitude / w))
+        (-(rolling_rate * (magnitude / w)), magnitude >= full)
     }
 }
 
@@ -139,17 +158,23 @@ impl<T: Real> RollingLaw<T> for ConstantTorque<T> {
     fn rolling_torque(
         &self,
         c: &Contact<T>,
-        normal_force: T,
+        normal: &NormalResponse<T>,
         _history: &mut Vec3<T>,
         dt: T,
-    ) -> Vec3<T> {
-        self.torque(
+    ) -> SlotOutput<T> {
+        let (value, capped) = self.torque_capped(
             super::rolling_rate(c.relative_rotation, c.normal),
-            normal_force,
+            normal.force,
             c.effective_radius,
             c.effective_mass,
             dt,
-        )
+        );
+        // No spring: no stored energy.
+        SlotOutput {
+            value,
+            capped,
+            elastic_energy: T::ZERO,
+        }
     }
 }
 
@@ -175,8 +200,13 @@ mod tests {
             ..Default::default()
         };
         let mut h = Vec3::ZERO;
-        let m2 = law.rolling_torque(&c, T::c(10.0), &mut h, T::c(1e-6));
-        assert_eq!(m2, m);
+        let n = NormalResponse {
+            force: T::c(10.0),
+            ..NormalResponse::ZERO
+        };
+        let m2 = law.rolling_torque(&c, &n, &mut h, T::c(1e-6));
+        assert_eq!(m2.value, m);
+        assert_eq!(m2.elastic_energy, T::ZERO);
         // Dimensionless: mu_r' = 0.01 with R* = 1e-3 is the same arm.
         let dimless =
             ConstantTorque::new(RollingFriction::Dimensionless(T::c(0.01)), T::ONE, T::ZERO)

@@ -29,7 +29,7 @@
 //! spheres that is `kappa = 28/5` for two equal spheres and `kappa = 7/5`
 //! for a sphere on a wall.
 
-use crate::contact::RollingLaw;
+use crate::contact::{NormalResponse, RollingLaw, SlotOutput};
 use crate::error::{in_half_open, non_negative, param, positive, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -118,6 +118,33 @@ impl<T: Real> Epsd<T> {
         effective_mass: T,
         dt: T,
     ) -> Vec3<T> {
+        self.step_capped(
+            spring,
+            normal,
+            relative_rotation,
+            f_n,
+            effective_radius,
+            effective_mass,
+            dt,
+        )
+        .0
+    }
+
+    /// [`Epsd::step`], also telling whether the spring torque was capped
+    /// (full mobilisation).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    #[must_use]
+    pub fn step_capped(
+        &self,
+        spring: &mut Vec3<T>,
+        normal: Vec3<T>,
+        relative_rotation: Vec3<T>,
+        f_n: T,
+        effective_radius: T,
+        effective_mass: T,
+        dt: T,
+    ) -> (Vec3<T>, bool) {
         let w = super::rolling_rate(relative_rotation, normal);
         let r2 = effective_radius * effective_radius;
         let trial =
@@ -126,9 +153,12 @@ impl<T: Real> Epsd<T> {
         let (mk, capped) = coulomb_cap(trial, limit);
         *spring = mk;
         if capped {
-            mk
+            (mk, true)
         } else {
-            mk - w * (self.damping_factor * effective_mass.sqrt() * r2)
+            (
+                mk - w * (self.damping_factor * effective_mass.sqrt() * r2),
+                false,
+            )
         }
     }
 }
@@ -138,19 +168,33 @@ impl<T: Real> RollingLaw<T> for Epsd<T> {
     fn rolling_torque(
         &self,
         c: &Contact<T>,
-        normal_force: T,
+        normal: &NormalResponse<T>,
         history: &mut Vec3<T>,
         dt: T,
-    ) -> Vec3<T> {
-        self.step(
+    ) -> SlotOutput<T> {
+        let (value, capped) = self.step_capped(
             history,
             c.normal,
             c.relative_rotation,
-            normal_force,
+            normal.force,
             c.effective_radius,
             c.effective_mass,
             dt,
-        )
+        );
+        // Energy of the rotational spring: k_r theta^2 / 2 = |M_k|^2 /
+        // (2 k_r) for the stored torque M_k = k_r theta (Ai et al. 2011);
+        // 0 for k_r = 0 (then M_k = 0).
+        let k = self.stiffness(c.effective_radius);
+        let energy = if k > T::ZERO {
+            history.norm_squared() / (T::TWO * k)
+        } else {
+            T::ZERO
+        };
+        SlotOutput {
+            value,
+            capped,
+            elastic_energy: energy,
+        }
     }
 }
 

@@ -47,7 +47,9 @@
 //! with the half-step velocities), and the factor is
 //! `sqrt(delta / delta_prev)` for `v_n < 0`, 1 otherwise.
 
-use crate::contact::TangentialLaw;
+use crate::contact::{
+    NormalResponse, SlotOutput, TangentialCoefficients, TangentialHistory, TangentialLaw,
+};
 use crate::error::{in_half_open, non_negative, param, positive, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -126,6 +128,20 @@ impl<T: Real> Mindlin<T> {
     #[inline(always)]
     #[must_use]
     pub fn step(&self, c: &Contact<T>, f_n: T, force: &mut Vec3<T>, dt: T) -> Vec3<T> {
+        self.step_capped(c, f_n, force, dt).0
+    }
+
+    /// [`Mindlin::step`], also telling whether the force was capped (the
+    /// contact slides).
+    #[inline(always)]
+    #[must_use]
+    pub fn step_capped(
+        &self,
+        c: &Contact<T>,
+        f_n: T,
+        force: &mut Vec3<T>,
+        dt: T,
+    ) -> (Vec3<T>, bool) {
         let delta = c.overlap.max(T::ZERO);
         let a = (c.effective_radius * delta).sqrt();
         let mut f = rotate_into_tangent_plane(*force, c.normal);
@@ -140,7 +156,7 @@ impl<T: Real> Mindlin<T> {
         let viscous = c.tangential_velocity * (self.damping_factor * (c.effective_mass * a).sqrt());
         let (capped, was_capped) = coulomb_cap(f - viscous, self.friction * f_n.abs());
         *force = if was_capped { capped + viscous } else { f };
-        capped
+        (capped, was_capped)
     }
 }
 
@@ -149,11 +165,34 @@ impl<T: Real> TangentialLaw<T> for Mindlin<T> {
     fn tangential_force(
         &self,
         c: &Contact<T>,
-        normal_force: T,
-        history: &mut Vec3<T>,
+        normal: &NormalResponse<T>,
+        history: &mut TangentialHistory<T>,
         dt: T,
-    ) -> Vec3<T> {
-        self.step(c, normal_force, history, dt)
+    ) -> SlotOutput<T> {
+        let (value, capped) = self.step_capped(c, normal.force, &mut history.displacement, dt);
+        // Energy of the stored elastic force F in the spring k_t:
+        // |F|^2 / (2 k_t) (0 where k_t underflows to 0).
+        let k = self.stiffness(c.overlap, c.effective_radius);
+        let energy = if k > T::ZERO {
+            history.displacement.norm_squared() / (T::TWO * k)
+        } else {
+            T::ZERO
+        };
+        SlotOutput {
+            value,
+            capped,
+            elastic_energy: energy,
+        }
+    }
+
+    #[inline(always)]
+    fn coefficients(&self, c: &Contact<T>, _: &NormalResponse<T>) -> TangentialCoefficients<T> {
+        let a = (c.effective_radius * c.overlap.max(T::ZERO)).sqrt();
+        TangentialCoefficients {
+            stiffness: self.stiffness_factor * a,
+            damping: self.damping_factor * (c.effective_mass * a).sqrt(),
+            friction: self.friction,
+        }
     }
 }
 

@@ -14,7 +14,9 @@
 //! `F_n` is the normal force the normal law returned (its magnitude, so an
 //! attractive unclamped dashpot force still limits friction).
 
-use crate::contact::TangentialLaw;
+use crate::contact::{
+    NormalResponse, SlotOutput, TangentialCoefficients, TangentialHistory, TangentialLaw,
+};
 use crate::error::{in_half_open, non_negative, param, positive, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -78,6 +80,22 @@ impl<T: Real> CoulombSpring<T> {
         f_n: T,
         effective_mass: T,
     ) -> Vec3<T> {
+        self.step_capped(xi, n, v_t, dt, f_n, effective_mass).0
+    }
+
+    /// [`CoulombSpring::step`], also telling whether the force was capped
+    /// (the contact slides).
+    #[inline(always)]
+    #[must_use]
+    pub fn step_capped(
+        &self,
+        xi: &mut Vec3<T>,
+        n: Vec3<T>,
+        v_t: Vec3<T>,
+        dt: T,
+        f_n: T,
+        effective_mass: T,
+    ) -> (Vec3<T>, bool) {
         let damping = self.damping_factor * effective_mass.sqrt();
         let x = rotate_into_tangent_plane(*xi, n) + v_t * dt;
         let viscous = v_t * damping;
@@ -88,7 +106,7 @@ impl<T: Real> CoulombSpring<T> {
         } else {
             x
         };
-        f
+        (f, capped)
     }
 }
 
@@ -97,18 +115,35 @@ impl<T: Real> TangentialLaw<T> for CoulombSpring<T> {
     fn tangential_force(
         &self,
         c: &Contact<T>,
-        normal_force: T,
-        xi: &mut Vec3<T>,
+        normal: &NormalResponse<T>,
+        history: &mut TangentialHistory<T>,
         dt: T,
-    ) -> Vec3<T> {
-        self.step(
+    ) -> SlotOutput<T> {
+        let xi = &mut history.displacement;
+        let (value, capped) = self.step_capped(
             xi,
             c.normal,
             c.tangential_velocity,
             dt,
-            normal_force,
+            normal.force,
             c.effective_mass,
-        )
+        );
+        SlotOutput {
+            value,
+            capped,
+            // Energy of the linear spring at its stored displacement:
+            // k_t |xi|^2 / 2.
+            elastic_energy: T::HALF * self.stiffness * xi.norm_squared(),
+        }
+    }
+
+    #[inline(always)]
+    fn coefficients(&self, c: &Contact<T>, _: &NormalResponse<T>) -> TangentialCoefficients<T> {
+        TangentialCoefficients {
+            stiffness: self.stiffness,
+            damping: self.damping_factor * c.effective_mass.sqrt(),
+            friction: self.friction,
+        }
     }
 }
 

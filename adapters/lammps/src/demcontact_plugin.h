@@ -23,8 +23,11 @@ extern "C" {
 namespace LAMMPS_NS {
 
 /* Values stored per contact and atom: the partner's tag and the kernel's
- * dc_history (tangential 3, rolling 3, normal 2). */
-constexpr int DCP_HIST = 8;
+ * dc_history (tangential 3, rolling 3, normal 2, twisting 1, contact
+ * radius 1), all of it. */
+constexpr int DCP_HIST = static_cast<int>(sizeof(dc_history) / sizeof(double));
+static_assert(sizeof(dc_history) == DCP_HIST * sizeof(double),
+              "dc_history is a whole number of doubles");
 constexpr int DCP_SLOT = 1 + DCP_HIST;
 
 /* Per-atom contact history: for each owned atom, up to `maxpartners`

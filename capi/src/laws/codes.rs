@@ -123,6 +123,27 @@ pub const DC_TANGENTIAL_LINEAR_COULOMB: u32 = 1;
 pub const DC_ROLLING_NONE: u32 = 0;
 /// Adhesion slot: no adhesion.
 pub const DC_ADHESION_NONE: u32 = 0;
+/// Twisting slot (`dc_model_spec.twisting_law`): no twisting resistance.
+pub const DC_TWISTING_NONE: u32 = 0;
+
+/// Bit of `dc_forces.flags`: the surfaces touch (`overlap > 0`).
+pub const DC_CONTACT_TOUCHING: u32 = 1;
+/// Bit of `dc_forces.flags`: the tangential force is on the Coulomb limit
+/// (the contact slides).
+pub const DC_CONTACT_SLIDING: u32 = 2;
+/// Bit of `dc_forces.flags`: the rolling torque is on the rolling law's
+/// limit (full mobilisation).
+pub const DC_CONTACT_ROLLING_CAPPED: u32 = 4;
+/// Bit of `dc_forces.flags`: the twisting torque is on the twisting law's
+/// limit.
+pub const DC_CONTACT_TWISTING_CAPPED: u32 = 8;
+const _: () = {
+    use demcontact::contact as k;
+    assert!(DC_CONTACT_TOUCHING == k::CONTACT_TOUCHING);
+    assert!(DC_CONTACT_SLIDING == k::CONTACT_SLIDING);
+    assert!(DC_CONTACT_ROLLING_CAPPED == k::CONTACT_ROLLING_CAPPED);
+    assert!(DC_CONTACT_TWISTING_CAPPED == k::CONTACT_TWISTING_CAPPED);
+};
 
 /// Field code written to `bad_field` by `dc_model_prepare`: no field (the
 /// error is not about one parameter, or success).
@@ -135,6 +156,8 @@ pub const DC_FIELD_TANGENTIAL_LAW: u32 = 2;
 pub const DC_FIELD_ROLLING_LAW: u32 = 3;
 /// Field code: `adhesion_law`.
 pub const DC_FIELD_ADHESION_LAW: u32 = 4;
+/// Field code: `twisting_law`.
+pub const DC_FIELD_TWISTING_LAW: u32 = 5;
 /// Field code: `linear_normal.stiffness`.
 pub const DC_FIELD_LINEAR_NORMAL_STIFFNESS: u32 = 10;
 /// Field code: `linear_normal.damping_fraction`.

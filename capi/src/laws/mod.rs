@@ -25,9 +25,9 @@
 //! test-only law [`test_law`] shows that this is all it takes: it is
 //! prepared, evaluated and batched through the same expansion.
 //!
-//! The twisting slot has no law yet: its table is empty, and the slot
-//! itself (a `twisting_law` member of `dc_model_spec`, a slot of
-//! [`demcontact::contact::Model`]) comes with its first law.
+//! The twisting slot (`dc_model_spec.twisting_law`, the `twisting` slot of
+//! [`demcontact::contact::Model`]) has no law yet: its table is empty, so
+//! only `DC_TWISTING_NONE` is accepted.
 
 use crate::Error;
 use demcontact::error::ParamError;
@@ -100,7 +100,7 @@ macro_rules! law_table {
                     [rolling_friction, normal_stiffness, damping_fraction, inertia_factor,
                      stiffness_factor, damping_factor] [];
             }
-            twisting {}
+            twisting (twisting_law, DC_FIELD_TWISTING_LAW, DC_TWISTING_NONE) {}
             adhesion (adhesion_law, DC_FIELD_ADHESION_LAW, DC_ADHESION_NONE) {
                 DC_ADHESION_LINEAR => adhesion: LinearAdhesion<T>,
                     linear_adhesion, laws::linear_adhesion::prepare,

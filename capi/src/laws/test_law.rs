@@ -11,7 +11,7 @@
 
 use super::codes::DC_FIELD_LINEAR_NORMAL_STIFFNESS;
 use super::{named, FieldError, LinearNormalSpec};
-use demcontact::contact::NormalLaw;
+use demcontact::contact::{NormalLaw, NormalResponse};
 use demcontact::error::{Error, ParamError};
 use demcontact::geometry::Contact;
 use demcontact::real::Real;
@@ -42,11 +42,14 @@ impl<T: Real> ConstantForce<T> {
 
 impl<T: Real> NormalLaw<T> for ConstantForce<T> {
     #[inline(always)]
-    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> T {
-        if c.overlap > T::ZERO {
-            self.force
-        } else {
-            T::ZERO
+    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> NormalResponse<T> {
+        NormalResponse {
+            force: if c.overlap > T::ZERO {
+                self.force
+            } else {
+                T::ZERO
+            },
+            ..NormalResponse::ZERO
         }
     }
 }
@@ -132,6 +135,7 @@ mod tests {
                 normal: ConstantForce::new(0.25).unwrap(),
                 tangential: CoulombSpring::new(5e3, 0.5, 0.0).unwrap(),
                 rolling: (),
+                twisting: (),
                 adhesion: (),
             };
             let n = 6;

@@ -87,6 +87,7 @@ fn descriptor_matches_generic_models() {
         normal: Hertz::new(1e8, HertzDamping::CriticalFraction(0.2), false).unwrap(),
         tangential: Mindlin::new(4e7, 0.4, 0.1).unwrap(),
         rolling: ConstantTorque::new(RollingFriction::Dimensionless(0.02), 1.0, 0.4).unwrap(),
+        twisting: (),
         adhesion: LinearAdhesion::with_cutoff(10.0 * 1e-6 * 9.81, 1e-5).unwrap(),
     };
     let mut range = 0.0;
@@ -138,6 +139,7 @@ fn descriptor_matches_generic_models() {
         normal: ThorntonNing::new(1e8, 2e6, Some(2e-5)).unwrap(),
         tangential: Mindlin::new(4e7, 0.4, 0.1).unwrap(),
         rolling: Epsd::new(0.1, 1e4, 0.3, 1.4).unwrap(),
+        twisting: (),
         adhesion: (),
     };
     let wall = Wall::new(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0), Vec3::ZERO).unwrap();
@@ -288,6 +290,7 @@ fn restitution_forms_prepare_the_mapped_law() {
         normal: law,
         tangential: (),
         rolling: (),
+        twisting: (),
         adhesion: (),
     }
     .evaluate(&sphere_sphere(&a, &b), &mut ContactHistory::default(), 1e-5);

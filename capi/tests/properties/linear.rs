@@ -13,7 +13,7 @@ use demcontact::Real;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
-pub type LinearModel<T> = Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), ()>;
+pub type LinearModel<T> = Model<LinearSpringDashpot<T>, CoulombSpring<T>, (), (), ()>;
 
 /// The model of `p` in `T`.
 pub fn model<T: Real>(p: &LinearParams) -> LinearModel<T> {
@@ -21,6 +21,7 @@ pub fn model<T: Real>(p: &LinearParams) -> LinearModel<T> {
         normal: LinearSpringDashpot::new(T::c(p.kn), T::c(p.zeta), p.clamp).unwrap(),
         tangential: CoulombSpring::new(T::c(p.kt), T::c(p.mu), T::c(p.zeta_t)).unwrap(),
         rolling: (),
+        twisting: (),
         adhesion: (),
     }
 }
@@ -114,6 +115,8 @@ fn zero_when_apart<T: Real>(k: &Case) -> Result<(), TestCaseError> {
         tangential: v3(k.history),
         normal: [T::ONE, T::ONE],
         rolling: v3(k.history),
+        twisting: T::ONE,
+        contact_radius: T::ONE,
     };
     let out = m.evaluate(&c, &mut h, T::c(k.params.dt(k.pair.effective_mass())));
     if c.overlap <= T::ZERO {

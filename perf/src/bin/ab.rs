@@ -9,7 +9,7 @@
 //! `ab <law> <prec> <A> <B> <median ratio> <q25 ratio> <q75 ratio>
 //! <median difference ns> <median A ns> <median B ns>`.
 
-use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw};
+use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw, TwistingLaw};
 use demcontact_perf::data::{bench_pairs, Set, DT, N};
 use demcontact_perf::laws::{floor_params, rust_model, spec, Law, Precision, WithModel};
 use std::hint::black_box;
@@ -23,11 +23,12 @@ struct Rust<T: Precision>(Set<T>, bool);
 
 impl<T: Precision> WithModel<T> for Rust<T> {
     type Out = Runner<'static>;
-    fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>) -> Runner<'static>
+    fn with<No, Tg, Ro, Tw, Ad>(self, model: Model<No, Tg, Ro, Tw, Ad>) -> Runner<'static>
     where
         No: NormalLaw<T> + 'static,
         Tg: TangentialLaw<T> + 'static,
         Ro: RollingLaw<T> + 'static,
+        Tw: TwistingLaw<T> + 'static,
         Ad: AdhesionLaw<T> + 'static,
     {
         let mut set = self.0;

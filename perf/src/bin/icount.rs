@@ -7,7 +7,7 @@
 //! Usage: `perf-icount <law id | host_loop> <path> <f64|f32> <reps>`; prints
 //! `contacts <n>` (contacts per repetition).
 
-use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw};
+use demcontact::contact::{AdhesionLaw, Model, NormalLaw, RollingLaw, TangentialLaw, TwistingLaw};
 use demcontact_perf::data::{bench_pairs, Set, DT, N};
 use demcontact_perf::laws::{floor_params, rust_model, spec, Law, Precision, WithModel};
 use demcontact_perf::packing::Packing;
@@ -27,11 +27,12 @@ struct Rust<'a, T: Precision>(&'a mut Set<T>, usize, bool);
 
 impl<T: Precision> WithModel<T> for Rust<'_, T> {
     type Out = ();
-    fn with<No, Tg, Ro, Ad>(self, model: Model<No, Tg, Ro, Ad>)
+    fn with<No, Tg, Ro, Tw, Ad>(self, model: Model<No, Tg, Ro, Tw, Ad>)
     where
         No: NormalLaw<T> + 'static,
         Tg: TangentialLaw<T> + 'static,
         Ro: RollingLaw<T> + 'static,
+        Tw: TwistingLaw<T> + 'static,
         Ad: AdhesionLaw<T> + 'static,
     {
         let set = self.0;

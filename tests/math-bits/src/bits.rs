@@ -209,12 +209,14 @@ fn contacts<T: Real>(p: &str, out: &mut Vec<Entry>) {
         normal: hertz,
         tangential: mindlin,
         rolling: epsd,
+        twisting: (),
         adhesion: (),
     };
     let b = Model {
         normal: tn,
         tangential: mindlin,
         rolling: epsd,
+        twisting: (),
         adhesion: (),
     };
     let (mut ha, mut hb) = (ContactHistory::default(), ContactHistory::default());
