@@ -1365,6 +1365,7 @@ module demcontact
   public :: dc_version
   public :: dc_version_string
   public :: dc_status_description
+  public :: dc_field_name
   public :: dc_model_evaluate_pairs
   public :: dc_model_evaluate_pairs_f32
   public :: dc_model_evaluate_walls
@@ -1439,10 +1440,32 @@ module demcontact
   public :: dc_hertz_damping_fraction_from_restitution_f32
   public :: dc_hertz_tsuji_alpha_from_restitution
   public :: dc_hertz_tsuji_alpha_from_restitution_f32
+  public :: dc_effective_youngs_modulus
+  public :: dc_effective_youngs_modulus_f32
+  public :: dc_effective_youngs_modulus_rigid
+  public :: dc_effective_youngs_modulus_rigid_f32
+  public :: dc_effective_shear_modulus
+  public :: dc_effective_shear_modulus_f32
+  public :: dc_effective_shear_modulus_rigid
+  public :: dc_effective_shear_modulus_rigid_f32
+  public :: dc_effective_radius
+  public :: dc_effective_radius_f32
+  public :: dc_effective_mass
+  public :: dc_effective_mass_f32
+  public :: dc_hertz_force_coefficient
+  public :: dc_hertz_force_coefficient_f32
+  public :: dc_hertz_normal_stiffness
+  public :: dc_hertz_normal_stiffness_f32
+  public :: dc_mindlin_tangential_stiffness
+  public :: dc_mindlin_tangential_stiffness_f32
+  public :: dc_epsd_normal_stiffness
+  public :: dc_epsd_normal_stiffness_f32
   public :: dc_contact_sphere_sphere
   public :: dc_contact_sphere_sphere_f32
   public :: dc_contact_sphere_wall
   public :: dc_contact_sphere_wall_f32
+  public :: dc_history_swap
+  public :: dc_history_swap_f32
   public :: dc_model_prepare
   public :: dc_model_prepare_f32
   public :: dc_model_range
@@ -1498,6 +1521,19 @@ module demcontact
       integer(c_int32_t), value :: status
       type(c_ptr) :: dc_status_description
     end function dc_status_description
+
+    ! The name of a `DC_FIELD_*` code as it is written in the spec (a static,
+    ! NUL-terminated string, never to be freed), for a host's error message:
+    ! `"hertz.effective_modulus"` for `DC_FIELD_HERTZ_EFFECTIVE_MODULUS`,
+    ! `"tangential_law"` for `DC_FIELD_TANGENTIAL_LAW`. `DC_FIELD_NONE` gives
+    ! `"(no field)"` and a number that is no field code `"(unknown field)"`:
+    ! never NULL, so the result can be printed directly.
+    function dc_field_name(field) bind(C, name="dc_field_name")
+      import
+      implicit none
+      integer(c_int32_t), value :: field
+      type(c_ptr) :: dc_field_name
+    end function dc_field_name
 
     ! Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
     ! step `dt` (s, >= 0): contact `k` is between body `k` of `i` and body `k`
@@ -3014,6 +3050,384 @@ module demcontact
       integer(c_int) :: dc_hertz_tsuji_alpha_from_restitution_f32
     end function dc_hertz_tsuji_alpha_from_restitution_f32
 
+    ! Effective Young's modulus of two bodies,
+    ! `E* = 1 / ((1 - nu_i^2) / E_i + (1 - nu_j^2) / E_j)` ([Persson2013]
+    ! Eq. 5; docs/REFERENCES.md Notation): the `effective_modulus` of
+    ! `dc_hertz_spec` and `dc_thornton_ning_spec`.
+    !
+    ! - `youngs_modulus_i`, `youngs_modulus_j`: E (Pa), > 0.
+    ! - `poisson_ratio_i`, `poisson_ratio_j`: nu, in (-1, 0.5].
+    ! - `out`: E* (Pa).
+    !
+    ! A rigid wall: `dc_effective_youngs_modulus_rigid`.
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_youngs_modulus(youngs_modulus_i, poisson_ratio_i, youngs_modulus_j, &
+        poisson_ratio_j, out) bind(C, name="dc_effective_youngs_modulus")
+      import
+      implicit none
+      real(c_double), value :: youngs_modulus_i
+      real(c_double), value :: poisson_ratio_i
+      real(c_double), value :: youngs_modulus_j
+      real(c_double), value :: poisson_ratio_j
+      real(c_double) :: out
+      integer(c_int) :: dc_effective_youngs_modulus
+    end function dc_effective_youngs_modulus
+
+    ! Single-precision twin of `dc_effective_youngs_modulus`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_youngs_modulus_f32(youngs_modulus_i, poisson_ratio_i, youngs_modulus_j, &
+        poisson_ratio_j, out) bind(C, name="dc_effective_youngs_modulus_f32")
+      import
+      implicit none
+      real(c_float), value :: youngs_modulus_i
+      real(c_float), value :: poisson_ratio_i
+      real(c_float), value :: youngs_modulus_j
+      real(c_float), value :: poisson_ratio_j
+      real(c_float) :: out
+      integer(c_int) :: dc_effective_youngs_modulus_f32
+    end function dc_effective_youngs_modulus_f32
+
+    ! Effective Young's modulus of a body against a rigid wall,
+    ! `E* = E / (1 - nu^2)` (the limit `E_j -> infinity` of
+    ! `dc_effective_youngs_modulus`).
+    !
+    ! - `youngs_modulus`: E (Pa), > 0.
+    ! - `poisson_ratio`: nu, in (-1, 0.5].
+    ! - `out`: E* (Pa).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_youngs_modulus_rigid(youngs_modulus, poisson_ratio, out) &
+        bind(C, name="dc_effective_youngs_modulus_rigid")
+      import
+      implicit none
+      real(c_double), value :: youngs_modulus
+      real(c_double), value :: poisson_ratio
+      real(c_double) :: out
+      integer(c_int) :: dc_effective_youngs_modulus_rigid
+    end function dc_effective_youngs_modulus_rigid
+
+    ! Single-precision twin of `dc_effective_youngs_modulus_rigid`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_youngs_modulus_rigid_f32(youngs_modulus, poisson_ratio, out) &
+        bind(C, name="dc_effective_youngs_modulus_rigid_f32")
+      import
+      implicit none
+      real(c_float), value :: youngs_modulus
+      real(c_float), value :: poisson_ratio
+      real(c_float) :: out
+      integer(c_int) :: dc_effective_youngs_modulus_rigid_f32
+    end function dc_effective_youngs_modulus_rigid_f32
+
+    ! Effective shear modulus of two bodies,
+    ! `G* = 1 / ((2 - nu_i) / G_i + (2 - nu_j) / G_j)` with
+    ! `G = E / (2 (1 + nu))` ([Persson2013] Eq. 8; docs/REFERENCES.md
+    ! Notation): the `effective_shear_modulus` of `dc_mindlin_spec`.
+    !
+    ! - Arguments as in `dc_effective_youngs_modulus`.
+    ! - `out`: G* (Pa).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_shear_modulus(youngs_modulus_i, poisson_ratio_i, youngs_modulus_j, &
+        poisson_ratio_j, out) bind(C, name="dc_effective_shear_modulus")
+      import
+      implicit none
+      real(c_double), value :: youngs_modulus_i
+      real(c_double), value :: poisson_ratio_i
+      real(c_double), value :: youngs_modulus_j
+      real(c_double), value :: poisson_ratio_j
+      real(c_double) :: out
+      integer(c_int) :: dc_effective_shear_modulus
+    end function dc_effective_shear_modulus
+
+    ! Single-precision twin of `dc_effective_shear_modulus`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_shear_modulus_f32(youngs_modulus_i, poisson_ratio_i, youngs_modulus_j, &
+        poisson_ratio_j, out) bind(C, name="dc_effective_shear_modulus_f32")
+      import
+      implicit none
+      real(c_float), value :: youngs_modulus_i
+      real(c_float), value :: poisson_ratio_i
+      real(c_float), value :: youngs_modulus_j
+      real(c_float), value :: poisson_ratio_j
+      real(c_float) :: out
+      integer(c_int) :: dc_effective_shear_modulus_f32
+    end function dc_effective_shear_modulus_f32
+
+    ! Effective shear modulus of a body against a rigid wall,
+    ! `G* = G / (2 - nu)` (the limit of `dc_effective_shear_modulus`).
+    !
+    ! - Arguments as in `dc_effective_youngs_modulus_rigid`.
+    ! - `out`: G* (Pa).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_shear_modulus_rigid(youngs_modulus, poisson_ratio, out) &
+        bind(C, name="dc_effective_shear_modulus_rigid")
+      import
+      implicit none
+      real(c_double), value :: youngs_modulus
+      real(c_double), value :: poisson_ratio
+      real(c_double) :: out
+      integer(c_int) :: dc_effective_shear_modulus_rigid
+    end function dc_effective_shear_modulus_rigid
+
+    ! Single-precision twin of `dc_effective_shear_modulus_rigid`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_shear_modulus_rigid_f32(youngs_modulus, poisson_ratio, out) &
+        bind(C, name="dc_effective_shear_modulus_rigid_f32")
+      import
+      implicit none
+      real(c_float), value :: youngs_modulus
+      real(c_float), value :: poisson_ratio
+      real(c_float) :: out
+      integer(c_int) :: dc_effective_shear_modulus_rigid_f32
+    end function dc_effective_shear_modulus_rigid_f32
+
+    ! Effective radius of two spheres, `R* = R_i R_j / (R_i + R_j)`
+    ! (docs/REFERENCES.md Notation), computed without intermediate overflow.
+    ! A sphere on a flat wall: `R* = R_i` (no call needed).
+    !
+    ! - `radius_i`, `radius_j`: R (m), > 0.
+    ! - `out`: R* (m).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_radius(radius_i, radius_j, out) bind(C, name="dc_effective_radius")
+      import
+      implicit none
+      real(c_double), value :: radius_i
+      real(c_double), value :: radius_j
+      real(c_double) :: out
+      integer(c_int) :: dc_effective_radius
+    end function dc_effective_radius
+
+    ! Single-precision twin of `dc_effective_radius`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_radius_f32(radius_i, radius_j, out) &
+        bind(C, name="dc_effective_radius_f32")
+      import
+      implicit none
+      real(c_float), value :: radius_i
+      real(c_float), value :: radius_j
+      real(c_float) :: out
+      integer(c_int) :: dc_effective_radius_f32
+    end function dc_effective_radius_f32
+
+    ! Effective mass of two bodies, `m* = m_i m_j / (m_i + m_j)`
+    ! (docs/REFERENCES.md Notation). A body on a fixed wall: `m* = m_i`.
+    !
+    ! - `mass_i`, `mass_j`: m (kg), > 0.
+    ! - `out`: m* (kg).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_mass(mass_i, mass_j, out) bind(C, name="dc_effective_mass")
+      import
+      implicit none
+      real(c_double), value :: mass_i
+      real(c_double), value :: mass_j
+      real(c_double) :: out
+      integer(c_int) :: dc_effective_mass
+    end function dc_effective_mass
+
+    ! Single-precision twin of `dc_effective_mass`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_effective_mass_f32(mass_i, mass_j, out) bind(C, name="dc_effective_mass_f32")
+      import
+      implicit none
+      real(c_float), value :: mass_i
+      real(c_float), value :: mass_j
+      real(c_float) :: out
+      integer(c_int) :: dc_effective_mass_f32
+    end function dc_effective_mass_f32
+
+    ! Hertz force coefficient `K = (4/3) E* sqrt(R*)` (N/m^1.5) of
+    ! `F = K delta^(3/2)` ([Hertz1882]; [Persson2013] Eq. 5;
+    ! docs/REFERENCES.md H).
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `out`: K (N/m^1.5).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_force_coefficient(effective_modulus, effective_radius, out) &
+        bind(C, name="dc_hertz_force_coefficient")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: effective_radius
+      real(c_double) :: out
+      integer(c_int) :: dc_hertz_force_coefficient
+    end function dc_hertz_force_coefficient
+
+    ! Single-precision twin of `dc_hertz_force_coefficient`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_force_coefficient_f32(effective_modulus, effective_radius, out) &
+        bind(C, name="dc_hertz_force_coefficient_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: effective_radius
+      real(c_float) :: out
+      integer(c_int) :: dc_hertz_force_coefficient_f32
+    end function dc_hertz_force_coefficient_f32
+
+    ! Local normal stiffness of a Hertz contact,
+    ! `k_n = dF/d(delta) = 2 E* a` with the contact radius
+    ! `a = sqrt(R* delta)` (N/m; the derivative of [Persson2013] Eq. 5;
+    ! docs/REFERENCES.md H). Use it for a time step
+    ! (`dc_timestep_linear_critical`) or as the `normal_stiffness` of a law
+    ! that takes a representative one.
+    !
+    ! - `effective_modulus`: E* (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `overlap`: delta (m), > 0.
+    ! - `out`: k_n (N/m).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_normal_stiffness(effective_modulus, effective_radius, overlap, out) &
+        bind(C, name="dc_hertz_normal_stiffness")
+      import
+      implicit none
+      real(c_double), value :: effective_modulus
+      real(c_double), value :: effective_radius
+      real(c_double), value :: overlap
+      real(c_double) :: out
+      integer(c_int) :: dc_hertz_normal_stiffness
+    end function dc_hertz_normal_stiffness
+
+    ! Single-precision twin of `dc_hertz_normal_stiffness`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_hertz_normal_stiffness_f32(effective_modulus, effective_radius, overlap, out) &
+        bind(C, name="dc_hertz_normal_stiffness_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_modulus
+      real(c_float), value :: effective_radius
+      real(c_float), value :: overlap
+      real(c_float) :: out
+      integer(c_int) :: dc_hertz_normal_stiffness_f32
+    end function dc_hertz_normal_stiffness_f32
+
+    ! Tangential stiffness of the Mindlin law, `k_t = 8 G* a` with
+    ! `a = sqrt(R* delta)` (N/m; [MindlinDeresiewicz1953] in the form of
+    ! [DiRenzoDiMaio2004]; [Persson2013] Eq. 8; docs/REFERENCES.md M).
+    !
+    ! - `effective_shear_modulus`: G* (Pa), > 0.
+    ! - `effective_radius`: R* (m), > 0.
+    ! - `overlap`: delta (m), > 0.
+    ! - `out`: k_t (N/m).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_mindlin_tangential_stiffness(effective_shear_modulus, effective_radius, overlap, &
+        out) bind(C, name="dc_mindlin_tangential_stiffness")
+      import
+      implicit none
+      real(c_double), value :: effective_shear_modulus
+      real(c_double), value :: effective_radius
+      real(c_double), value :: overlap
+      real(c_double) :: out
+      integer(c_int) :: dc_mindlin_tangential_stiffness
+    end function dc_mindlin_tangential_stiffness
+
+    ! Single-precision twin of `dc_mindlin_tangential_stiffness`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_mindlin_tangential_stiffness_f32(effective_shear_modulus, effective_radius, &
+        overlap, out) bind(C, name="dc_mindlin_tangential_stiffness_f32")
+      import
+      implicit none
+      real(c_float), value :: effective_shear_modulus
+      real(c_float), value :: effective_radius
+      real(c_float), value :: overlap
+      real(c_float) :: out
+      integer(c_int) :: dc_mindlin_tangential_stiffness_f32
+    end function dc_mindlin_tangential_stiffness_f32
+
+    ! The `normal_stiffness` of `dc_epsd_spec` that gives the rolling
+    ! stiffness `k_r` at the effective radius `R*`: the inverse of
+    ! `k_r = 2.25 k_n mu_r'^2 R*^2` ([Ai2011] model type C;
+    ! docs/REFERENCES.md RF), `k_n = k_r / (2.25 (mu_r' R*)^2)`.
+    !
+    ! - `rolling_stiffness`: the target k_r (N m / rad), > 0.
+    ! - `rolling_friction`: `dc_epsd_spec.rolling_friction`, mu_r' = mu_r / R*,
+    ! > 0 (at 0 the law has no stiffness to match).
+    ! - `effective_radius`: R* (m), > 0; for a polydisperse scene, the R* at
+    ! which k_r is wanted (k_r scales as R*^2).
+    ! - `out`: k_n (N/m).
+    !
+    ! Accuracy: a few ulps.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_epsd_normal_stiffness(rolling_stiffness, rolling_friction, effective_radius, out) &
+        bind(C, name="dc_epsd_normal_stiffness")
+      import
+      implicit none
+      real(c_double), value :: rolling_stiffness
+      real(c_double), value :: rolling_friction
+      real(c_double), value :: effective_radius
+      real(c_double) :: out
+      integer(c_int) :: dc_epsd_normal_stiffness
+    end function dc_epsd_normal_stiffness
+
+    ! Single-precision twin of `dc_epsd_normal_stiffness`.
+    !
+    ! # Safety
+    ! `out` is NULL or valid for writes.
+    function dc_epsd_normal_stiffness_f32(rolling_stiffness, rolling_friction, effective_radius, &
+        out) bind(C, name="dc_epsd_normal_stiffness_f32")
+      import
+      implicit none
+      real(c_float), value :: rolling_stiffness
+      real(c_float), value :: rolling_friction
+      real(c_float), value :: effective_radius
+      real(c_float) :: out
+      integer(c_int) :: dc_epsd_normal_stiffness_f32
+    end function dc_epsd_normal_stiffness_f32
+
     ! Kinematics of the contact between spheres `i` and `j` (unequal radii
     ! allowed): overlap (m, negative when apart), unit normal from `i` to `j`,
     ! approach rate (m/s), tangential relative velocity at the contact point
@@ -3095,6 +3509,44 @@ module demcontact
       integer(c_int) :: dc_contact_sphere_wall_f32
     end function dc_contact_sphere_wall_f32
 
+    ! Turns, in place, the history of the pair `(i, j)` into the history of
+    ! the same contact evaluated as `(j, i)`, for a host that meets a pair in
+    ! the other order than the one its history was written in (a rebuilt
+    ! neighbour list, a parallel decomposition that orders pairs by owner).
+    ! Evaluating `(j, i)` with the swapped history gives the mirrored forces
+    ! and torques of evaluating `(i, j)` with the original one (force
+    ! `-force`, `torque_i` and `torque_j` exchanged), to rounding, and leaves
+    ! the swap of the history that `(i, j)` would have left.
+    !
+    ! What changes: `tangential` and `rolling` change sign (a displacement of
+    ! `i` relative to `j`, or a force or torque on `i`); `normal` is kept (an
+    ! overlap), and so is any scalar stored along the normal. Exact, and its
+    ! own inverse: swapping twice gives back the same bytes.
+    !
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
+    ! member is NaN or infinite (what every evaluation refuses). `*history` is
+    ! untouched on error.
+    !
+    ! # Safety
+    ! `history` is NULL or valid for reads and writes.
+    function dc_history_swap(history) bind(C, name="dc_history_swap")
+      import
+      implicit none
+      type(dc_history) :: history
+      integer(c_int) :: dc_history_swap
+    end function dc_history_swap
+
+    ! Single-precision twin of `dc_history_swap`.
+    !
+    ! # Safety
+    ! `history` is NULL or valid for reads and writes.
+    function dc_history_swap_f32(history) bind(C, name="dc_history_swap_f32")
+      import
+      implicit none
+      type(dc_history_f32) :: history
+      integer(c_int) :: dc_history_swap_f32
+    end function dc_history_swap_f32
+
     ! Prepares a double-precision contact model from `spec`: validates every
     ! parameter of the chosen laws and computes their derived constants.
     !
@@ -3104,7 +3556,13 @@ module demcontact
     ! (`DC_FIELD_NONE` when the error concerns no single field). Errors:
     ! `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
     ! `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
-    ! `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+    ! `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`, and
+    ! `DC_STATUS_ERR_INCONSISTENT` for laws that contradict each other, each
+    ! valid alone, naming the slot that needs what is missing: a tangential
+    ! law without a normal law (`DC_FIELD_TANGENTIAL_LAW`), a rolling law
+    ! without a normal law (`DC_FIELD_ROLLING_LAW`); these are checked after
+    ! the parameters of every chosen law. `dc_field_name` gives a field
+    ! code's name for a message.
     !
     ! Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
     ! 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.

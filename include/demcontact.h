@@ -2462,6 +2462,16 @@ const char *dc_version_string(void);
 const char *dc_status_description(uint32_t status);
 
 /**
+ * The name of a `DC_FIELD_*` code as it is written in the spec (a static,
+ * NUL-terminated string, never to be freed), for a host's error message:
+ * `"hertz.effective_modulus"` for `DC_FIELD_HERTZ_EFFECTIVE_MODULUS`,
+ * `"tangential_law"` for `DC_FIELD_TANGENTIAL_LAW`. `DC_FIELD_NONE` gives
+ * `"(no field)"` and a number that is no field code `"(unknown field)"`:
+ * never NULL, so the result can be printed directly.
+ */
+const char *dc_field_name(uint32_t field);
+
+/**
  * Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
  * step `dt` (s, >= 0): contact `k` is between body `k` of `i` and body `k`
  * of `j`, with history `histories[k]` (updated in place) and result
@@ -3415,6 +3425,253 @@ enum dc_status dc_hertz_tsuji_alpha_from_restitution(double restitution, double 
 enum dc_status dc_hertz_tsuji_alpha_from_restitution_f32(float restitution, float *out);
 
 /**
+ * Effective Young's modulus of two bodies,
+ * `E* = 1 / ((1 - nu_i^2) / E_i + (1 - nu_j^2) / E_j)` ([Persson2013]
+ * Eq. 5; docs/REFERENCES.md Notation): the `effective_modulus` of
+ * `dc_hertz_spec` and `dc_thornton_ning_spec`.
+ *
+ * - `youngs_modulus_i`, `youngs_modulus_j`: E (Pa), > 0.
+ * - `poisson_ratio_i`, `poisson_ratio_j`: nu, in (-1, 0.5].
+ * - `out`: E* (Pa).
+ *
+ * A rigid wall: `dc_effective_youngs_modulus_rigid`.
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus(double youngs_modulus_i, double poisson_ratio_i, double youngs_modulus_j, double poisson_ratio_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_youngs_modulus`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus_f32(float youngs_modulus_i, float poisson_ratio_i, float youngs_modulus_j, float poisson_ratio_j, float *out);
+
+/**
+ * Effective Young's modulus of a body against a rigid wall,
+ * `E* = E / (1 - nu^2)` (the limit `E_j -> infinity` of
+ * `dc_effective_youngs_modulus`).
+ *
+ * - `youngs_modulus`: E (Pa), > 0.
+ * - `poisson_ratio`: nu, in (-1, 0.5].
+ * - `out`: E* (Pa).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus_rigid(double youngs_modulus, double poisson_ratio, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_youngs_modulus_rigid`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus_rigid_f32(float youngs_modulus, float poisson_ratio, float *out);
+
+/**
+ * Effective shear modulus of two bodies,
+ * `G* = 1 / ((2 - nu_i) / G_i + (2 - nu_j) / G_j)` with
+ * `G = E / (2 (1 + nu))` ([Persson2013] Eq. 8; docs/REFERENCES.md
+ * Notation): the `effective_shear_modulus` of `dc_mindlin_spec`.
+ *
+ * - Arguments as in `dc_effective_youngs_modulus`.
+ * - `out`: G* (Pa).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus(double youngs_modulus_i, double poisson_ratio_i, double youngs_modulus_j, double poisson_ratio_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_shear_modulus`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus_f32(float youngs_modulus_i, float poisson_ratio_i, float youngs_modulus_j, float poisson_ratio_j, float *out);
+
+/**
+ * Effective shear modulus of a body against a rigid wall,
+ * `G* = G / (2 - nu)` (the limit of `dc_effective_shear_modulus`).
+ *
+ * - Arguments as in `dc_effective_youngs_modulus_rigid`.
+ * - `out`: G* (Pa).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus_rigid(double youngs_modulus, double poisson_ratio, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_shear_modulus_rigid`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus_rigid_f32(float youngs_modulus, float poisson_ratio, float *out);
+
+/**
+ * Effective radius of two spheres, `R* = R_i R_j / (R_i + R_j)`
+ * (docs/REFERENCES.md Notation), computed without intermediate overflow.
+ * A sphere on a flat wall: `R* = R_i` (no call needed).
+ *
+ * - `radius_i`, `radius_j`: R (m), > 0.
+ * - `out`: R* (m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_radius(double radius_i, double radius_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_radius`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_radius_f32(float radius_i, float radius_j, float *out);
+
+/**
+ * Effective mass of two bodies, `m* = m_i m_j / (m_i + m_j)`
+ * (docs/REFERENCES.md Notation). A body on a fixed wall: `m* = m_i`.
+ *
+ * - `mass_i`, `mass_j`: m (kg), > 0.
+ * - `out`: m* (kg).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_mass(double mass_i, double mass_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_mass`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_mass_f32(float mass_i, float mass_j, float *out);
+
+/**
+ * Hertz force coefficient `K = (4/3) E* sqrt(R*)` (N/m^1.5) of
+ * `F = K delta^(3/2)` ([Hertz1882]; [Persson2013] Eq. 5;
+ * docs/REFERENCES.md H).
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `out`: K (N/m^1.5).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_force_coefficient(double effective_modulus, double effective_radius, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_force_coefficient`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_force_coefficient_f32(float effective_modulus, float effective_radius, float *out);
+
+/**
+ * Local normal stiffness of a Hertz contact,
+ * `k_n = dF/d(delta) = 2 E* a` with the contact radius
+ * `a = sqrt(R* delta)` (N/m; the derivative of [Persson2013] Eq. 5;
+ * docs/REFERENCES.md H). Use it for a time step
+ * (`dc_timestep_linear_critical`) or as the `normal_stiffness` of a law
+ * that takes a representative one.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `overlap`: delta (m), > 0.
+ * - `out`: k_n (N/m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_normal_stiffness(double effective_modulus, double effective_radius, double overlap, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_normal_stiffness`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_normal_stiffness_f32(float effective_modulus, float effective_radius, float overlap, float *out);
+
+/**
+ * Tangential stiffness of the Mindlin law, `k_t = 8 G* a` with
+ * `a = sqrt(R* delta)` (N/m; [MindlinDeresiewicz1953] in the form of
+ * [DiRenzoDiMaio2004]; [Persson2013] Eq. 8; docs/REFERENCES.md M).
+ *
+ * - `effective_shear_modulus`: G* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `overlap`: delta (m), > 0.
+ * - `out`: k_t (N/m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_mindlin_tangential_stiffness(double effective_shear_modulus, double effective_radius, double overlap, double *out);
+
+/**
+ * Single-precision twin of `dc_mindlin_tangential_stiffness`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_mindlin_tangential_stiffness_f32(float effective_shear_modulus, float effective_radius, float overlap, float *out);
+
+/**
+ * The `normal_stiffness` of `dc_epsd_spec` that gives the rolling
+ * stiffness `k_r` at the effective radius `R*`: the inverse of
+ * `k_r = 2.25 k_n mu_r'^2 R*^2` ([Ai2011] model type C;
+ * docs/REFERENCES.md RF), `k_n = k_r / (2.25 (mu_r' R*)^2)`.
+ *
+ * - `rolling_stiffness`: the target k_r (N m / rad), > 0.
+ * - `rolling_friction`: `dc_epsd_spec.rolling_friction`, mu_r' = mu_r / R*,
+ *   > 0 (at 0 the law has no stiffness to match).
+ * - `effective_radius`: R* (m), > 0; for a polydisperse scene, the R* at
+ *   which k_r is wanted (k_r scales as R*^2).
+ * - `out`: k_n (N/m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_epsd_normal_stiffness(double rolling_stiffness, double rolling_friction, double effective_radius, double *out);
+
+/**
+ * Single-precision twin of `dc_epsd_normal_stiffness`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_epsd_normal_stiffness_f32(float rolling_stiffness, float rolling_friction, float effective_radius, float *out);
+
+/**
  * Kinematics of the contact between spheres `i` and `j` (unequal radii
  * allowed): overlap (m, negative when apart), unit normal from `i` to `j`,
  * approach rate (m/s), tangential relative velocity at the contact point
@@ -3476,6 +3733,38 @@ enum dc_status dc_contact_sphere_wall(const struct dc_particle *i, const struct 
 enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const struct dc_wall_f32 *wall, struct dc_contact_f32 *out);
 
 /**
+ * Turns, in place, the history of the pair `(i, j)` into the history of
+ * the same contact evaluated as `(j, i)`, for a host that meets a pair in
+ * the other order than the one its history was written in (a rebuilt
+ * neighbour list, a parallel decomposition that orders pairs by owner).
+ * Evaluating `(j, i)` with the swapped history gives the mirrored forces
+ * and torques of evaluating `(i, j)` with the original one (force
+ * `-force`, `torque_i` and `torque_j` exchanged), to rounding, and leaves
+ * the swap of the history that `(i, j)` would have left.
+ *
+ * What changes: `tangential` and `rolling` change sign (a displacement of
+ * `i` relative to `j`, or a force or torque on `i`); `normal` is kept (an
+ * overlap), and so is any scalar stored along the normal. Exact, and its
+ * own inverse: swapping twice gives back the same bytes.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
+ * member is NaN or infinite (what every evaluation refuses). `*history` is
+ * untouched on error.
+ *
+ * # Safety
+ * `history` is NULL or valid for reads and writes.
+ */
+enum dc_status dc_history_swap(struct dc_history *history);
+
+/**
+ * Single-precision twin of `dc_history_swap`.
+ *
+ * # Safety
+ * `history` is NULL or valid for reads and writes.
+ */
+enum dc_status dc_history_swap_f32(struct dc_history_f32 *history);
+
+/**
  * Prepares a double-precision contact model from `spec`: validates every
  * parameter of the chosen laws and computes their derived constants.
  *
@@ -3485,7 +3774,13 @@ enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const
  * (`DC_FIELD_NONE` when the error concerns no single field). Errors:
  * `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
  * `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
- * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`, and
+ * `DC_STATUS_ERR_INCONSISTENT` for laws that contradict each other, each
+ * valid alone, naming the slot that needs what is missing: a tangential
+ * law without a normal law (`DC_FIELD_TANGENTIAL_LAW`), a rolling law
+ * without a normal law (`DC_FIELD_ROLLING_LAW`); these are checked after
+ * the parameters of every chosen law. `dc_field_name` gives a field
+ * code's name for a message.
  *
  * Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
  * 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.

@@ -619,6 +619,30 @@ pub(crate) fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
     crate::lift(demcontact::error::non_negative(dt))
 }
 
+/// Refuses a spec whose slots contradict each other, each law valid on its
+/// own: `DC_STATUS_ERR_INCONSISTENT` naming the slot that needs what is
+/// absent. Checked after every law's own parameters, so a spec with a bad
+/// parameter reports that parameter first.
+///
+/// - A tangential law without a normal law (`DC_FIELD_TANGENTIAL_LAW`): its
+///   Coulomb limit `mu F_n` is zero without a normal force, so the law could
+///   never act (and Mindlin's stiffness follows the normal contact).
+/// - A rolling law without a normal law (`DC_FIELD_ROLLING_LAW`): both
+///   rolling laws cap the torque at `mu_r' R* F_n`, zero without one.
+///
+/// An adhesion law without a normal law is allowed: a pure attraction is a
+/// model (of a bond or a capillary bridge), not a contradiction.
+pub(crate) fn refuse_contradictions<T>(spec: &ModelSpec<T>) -> Result<(), FieldError> {
+    let no_normal = spec.normal_law == DC_NORMAL_NONE;
+    if no_normal && spec.tangential_law != DC_TANGENTIAL_NONE {
+        return Err((Error::Inconsistent, DC_FIELD_TANGENTIAL_LAW));
+    }
+    if no_normal && spec.rolling_law != DC_ROLLING_NONE {
+        return Err((Error::Inconsistent, DC_FIELD_ROLLING_LAW));
+    }
+    Ok(())
+}
+
 /// The body of `dc_model_prepare`.
 ///
 /// # Safety
@@ -635,7 +659,9 @@ unsafe fn prepare_c<T: CPrecision>(
         // `dc_model_prepare`). `read` refuses NULL itself.
         let spec = unsafe { read(spec) }.map_err(|e| (e, DC_FIELD_NONE))?;
         non_null(out).map_err(|e| (e, DC_FIELD_NONE))?;
-        prepare(&spec)
+        let p = prepare(&spec)?;
+        refuse_contradictions(&spec)?;
+        Ok(p)
     })();
     match result {
         Ok(p) => {
@@ -732,7 +758,13 @@ unsafe fn evaluate_c<T: CPrecision>(
 /// (`DC_FIELD_NONE` when the error concerns no single field). Errors:
 /// `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
 /// `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
-/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`, and
+/// `DC_STATUS_ERR_INCONSISTENT` for laws that contradict each other, each
+/// valid alone, naming the slot that needs what is missing: a tangential
+/// law without a normal law (`DC_FIELD_TANGENTIAL_LAW`), a rolling law
+/// without a normal law (`DC_FIELD_ROLLING_LAW`); these are checked after
+/// the parameters of every chosen law. `dc_field_name` gives a field
+/// code's name for a message.
 ///
 /// Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
 /// 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.
@@ -1058,6 +1090,77 @@ mod tests {
             assert_eq!(bad, code);
             assert_eq!(m.opaque, [0; 64]);
         }
+    }
+
+    #[test]
+    fn prepare_refuses_contradicting_slots() {
+        let mut m = ModelF64 { opaque: [0; 64] };
+        let epsd = EpsdSpec {
+            rolling_friction: 0.1,
+            normal_stiffness: 1e4,
+            damping_fraction: 0.0,
+            inertia_factor: 1.4,
+        };
+        type Case = (fn(&mut ModelSpec<f64>), Status, u32);
+        let cases: [Case; 5] = [
+            // Tangential law, no normal law.
+            (
+                |s| s.normal_law = DC_NORMAL_NONE,
+                Status::ErrInconsistent,
+                DC_FIELD_TANGENTIAL_LAW,
+            ),
+            // Rolling law, no normal law (no tangential law either).
+            (
+                |s| {
+                    s.normal_law = DC_NORMAL_NONE;
+                    s.tangential_law = DC_TANGENTIAL_NONE;
+                },
+                Status::ErrInconsistent,
+                DC_FIELD_ROLLING_LAW,
+            ),
+            // A bad parameter is reported before the contradiction.
+            (
+                |s| {
+                    s.normal_law = DC_NORMAL_NONE;
+                    s.coulomb_spring.friction = -1.0;
+                },
+                Status::ErrOutOfDomain,
+                DC_FIELD_COULOMB_SPRING_FRICTION,
+            ),
+            // Consistent: every slot with its normal law, and a normal law alone.
+            (|_| {}, Status::Ok, 12345),
+            (
+                |s| {
+                    s.tangential_law = DC_TANGENTIAL_NONE;
+                    s.rolling_law = DC_ROLLING_NONE;
+                },
+                Status::Ok,
+                12345,
+            ),
+        ];
+        for (edit, status, code) in cases {
+            let mut s = spec();
+            s.rolling_law = DC_ROLLING_EPSD;
+            s.epsd = epsd;
+            edit(&mut s);
+            let mut bad = 12345;
+            m.opaque = [0; 64];
+            // SAFETY: `s`, `m` and `bad` are live, aligned locals (the `# Safety` section of
+            // `dc_model_prepare`).
+            assert_eq!(unsafe { dc_model_prepare(&s, &mut m, &mut bad) }, status);
+            assert_eq!(bad, code);
+            assert_eq!(m.opaque == [0; 64], status != Status::Ok);
+        }
+        // An adhesion law alone is a model (a pure attraction), not a contradiction.
+        let mut s = ModelSpec::<f64> {
+            adhesion_law: DC_ADHESION_LINEAR,
+            ..Default::default()
+        };
+        s.linear_adhesion.max_force = 1e-3;
+        s.linear_adhesion.stiffness = 10.0;
+        // SAFETY: `s` and `m` are live, aligned locals; `bad_field` may be NULL.
+        let st = unsafe { dc_model_prepare(&s, &mut m, core::ptr::null_mut()) };
+        assert_eq!(st, Status::Ok);
     }
 
     #[test]

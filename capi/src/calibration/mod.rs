@@ -1,5 +1,6 @@
 //! C ABI: damping maps, time-step estimates, Voigt micro-macro relations,
-//! compression analysis and restitution maps (`demcontact::calibration`).
+//! compression analysis, restitution maps (`demcontact::calibration`) and
+//! material and parameter helpers (`demcontact::material`).
 //!
 //! Each function returns `dc_status` and writes its result to `*out` only
 //! on success: `DC_STATUS_ERR_NULL_POINTER` for a NULL `out` (or another
@@ -37,5 +38,9 @@ pub(crate) mod thornton_ning;
 
 /// Restitution maps of the damped Hertz law.
 pub(crate) mod hertz_damping;
+
+/// Material and parameter helpers: effective moduli, radius and mass,
+/// Hertz and Mindlin stiffnesses, the EPSD rolling stiffness.
+pub(crate) mod material;
 
 pub use super::exports::calibration::*;

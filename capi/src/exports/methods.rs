@@ -20,7 +20,9 @@ macro_rules! entry_points {
         crate::exports::methods_calibration_hertz_damping::entry_points_calibration_hertz_damping!(
             $arm
         );
+        crate::exports::methods_calibration_material::entry_points_calibration_material!($arm);
         crate::exports::methods_geometry::entry_points_geometry!($arm);
+        crate::exports::methods_history::entry_points_history!($arm);
         crate::exports::methods_model::entry_points_model!($arm);
         crate::exports::methods_truncated_sphere::entry_points_truncated_sphere!($arm);
         crate::exports::methods_voronoi::entry_points_voronoi!($arm);

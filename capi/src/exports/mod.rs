@@ -28,8 +28,14 @@ mod calibration_thornton_ning;
 /// Exports of `crate::calibration::hertz_damping`.
 mod calibration_hertz_damping;
 
+/// Exports of `crate::calibration::material`.
+mod calibration_material;
+
 /// Exports of `crate::geometry`.
 pub mod geometry;
+
+/// Exports of `crate::history`.
+pub mod history;
 
 /// Exports of `crate::model`.
 pub mod model;
@@ -47,9 +53,11 @@ pub(crate) mod methods_calibration_compression;
 pub(crate) mod methods_calibration_hertz;
 pub(crate) mod methods_calibration_hertz_damping;
 pub(crate) mod methods_calibration_linear;
+pub(crate) mod methods_calibration_material;
 pub(crate) mod methods_calibration_thornton_ning;
 pub(crate) mod methods_calibration_voigt;
 pub(crate) mod methods_geometry;
+pub(crate) mod methods_history;
 pub(crate) mod methods_model;
 pub(crate) mod methods_truncated_sphere;
 pub(crate) mod methods_voronoi;
@@ -60,6 +68,7 @@ pub mod calibration {
     pub use super::calibration_hertz::*;
     pub use super::calibration_hertz_damping::*;
     pub use super::calibration_linear::*;
+    pub use super::calibration_material::*;
     pub use super::calibration_thornton_ning::*;
     pub use super::calibration_voigt::*;
 }

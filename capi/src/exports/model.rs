@@ -22,7 +22,13 @@ use demcontact::geometry::Wall;
 /// (`DC_FIELD_NONE` when the error concerns no single field). Errors:
 /// `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
 /// `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
-/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+/// `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`, and
+/// `DC_STATUS_ERR_INCONSISTENT` for laws that contradict each other, each
+/// valid alone, naming the slot that needs what is missing: a tangential
+/// law without a normal law (`DC_FIELD_TANGENTIAL_LAW`), a rolling law
+/// without a normal law (`DC_FIELD_ROLLING_LAW`); these are checked after
+/// the parameters of every chosen law. `dc_field_name` gives a field
+/// code's name for a message.
 ///
 /// Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
 /// 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.

@@ -147,3 +147,98 @@ pub const DC_FIELD_COULOMB_SPRING_STIFFNESS: u32 = 20;
 pub const DC_FIELD_COULOMB_SPRING_FRICTION: u32 = 21;
 /// Field code: `coulomb_spring.damping_fraction`.
 pub const DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION: u32 = 22;
+
+/// The name of a `DC_FIELD_*` code as it is written in the spec (a static,
+/// NUL-terminated string, never to be freed), for a host's error message:
+/// `"hertz.effective_modulus"` for `DC_FIELD_HERTZ_EFFECTIVE_MODULUS`,
+/// `"tangential_law"` for `DC_FIELD_TANGENTIAL_LAW`. `DC_FIELD_NONE` gives
+/// `"(no field)"` and a number that is no field code `"(unknown field)"`:
+/// never NULL, so the result can be printed directly.
+#[unsafe(no_mangle)]
+pub extern "C" fn dc_field_name(field: u32) -> *const core::ffi::c_char {
+    field_name(field).as_ptr().cast()
+}
+
+/// The NUL-terminated name of `dc_field_name`.
+pub(crate) const fn field_name(field: u32) -> &'static [u8] {
+    match field {
+        DC_FIELD_NONE => b"(no field)\0",
+        DC_FIELD_HERTZ_EFFECTIVE_MODULUS => b"hertz.effective_modulus\0",
+        DC_FIELD_HERTZ_DAMPING_FORM => b"hertz.damping_form\0",
+        DC_FIELD_HERTZ_DAMPING_PARAMETER => b"hertz.damping_parameter\0",
+        DC_FIELD_HERTZ_CLAMP => b"hertz.clamp\0",
+        DC_FIELD_THORNTON_NING_EFFECTIVE_MODULUS => b"thornton_ning.effective_modulus\0",
+        DC_FIELD_THORNTON_NING_YIELD_PRESSURE => b"thornton_ning.yield_pressure\0",
+        DC_FIELD_THORNTON_NING_MAX_PLASTIC_OVERLAP => b"thornton_ning.max_plastic_overlap\0",
+        DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS => b"mindlin.effective_shear_modulus\0",
+        DC_FIELD_MINDLIN_FRICTION => b"mindlin.friction\0",
+        DC_FIELD_MINDLIN_DAMPING_FRACTION => b"mindlin.damping_fraction\0",
+        DC_FIELD_MINDLIN_RESCALE => b"mindlin.rescale\0",
+        DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION => b"constant_torque.rolling_friction\0",
+        DC_FIELD_CONSTANT_TORQUE_DIMENSIONLESS => b"constant_torque.dimensionless\0",
+        DC_FIELD_CONSTANT_TORQUE_REGULARISATION_RATE => b"constant_torque.regularisation_rate\0",
+        DC_FIELD_CONSTANT_TORQUE_INERTIA_FACTOR => b"constant_torque.inertia_factor\0",
+        DC_FIELD_EPSD_ROLLING_FRICTION => b"epsd.rolling_friction\0",
+        DC_FIELD_EPSD_NORMAL_STIFFNESS => b"epsd.normal_stiffness\0",
+        DC_FIELD_EPSD_DAMPING_FRACTION => b"epsd.damping_fraction\0",
+        DC_FIELD_EPSD_INERTIA_FACTOR => b"epsd.inertia_factor\0",
+        DC_FIELD_LINEAR_ADHESION_MAX_FORCE => b"linear_adhesion.max_force\0",
+        DC_FIELD_LINEAR_ADHESION_STIFFNESS => b"linear_adhesion.stiffness\0",
+        DC_FIELD_LINEAR_ADHESION_CUTOFF => b"linear_adhesion.cutoff\0",
+        DC_FIELD_LINEAR_ADHESION_BOND_NUMBER => b"linear_adhesion.bond_number\0",
+        DC_FIELD_LINEAR_ADHESION_REFERENCE_MASS => b"linear_adhesion.reference_mass\0",
+        DC_FIELD_LINEAR_ADHESION_GRAVITY => b"linear_adhesion.gravity\0",
+        DC_FIELD_LINEAR_ADHESION_FROM_BOND_NUMBER => b"linear_adhesion.from_bond_number\0",
+        DC_FIELD_LINEAR_ADHESION_FROM_CUTOFF => b"linear_adhesion.from_cutoff\0",
+        DC_FIELD_NORMAL_LAW => b"normal_law\0",
+        DC_FIELD_TANGENTIAL_LAW => b"tangential_law\0",
+        DC_FIELD_ROLLING_LAW => b"rolling_law\0",
+        DC_FIELD_ADHESION_LAW => b"adhesion_law\0",
+        DC_FIELD_LINEAR_NORMAL_STIFFNESS => b"linear_normal.stiffness\0",
+        DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION => b"linear_normal.damping_fraction\0",
+        DC_FIELD_LINEAR_NORMAL_CLAMP => b"linear_normal.clamp\0",
+        DC_FIELD_COULOMB_SPRING_STIFFNESS => b"coulomb_spring.stiffness\0",
+        DC_FIELD_COULOMB_SPRING_FRICTION => b"coulomb_spring.friction\0",
+        DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION => b"coulomb_spring.damping_fraction\0",
+        _ => b"(unknown field)\0",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every field code of this file has the name its doc comment gives
+    /// (the `Field code: \`name\`` line), so a field added without a name
+    /// fails here; and no two codes share a number.
+    #[test]
+    fn every_field_code_has_its_documented_name() {
+        let src = include_str!("codes.rs");
+        let mut doc: Option<&str> = None;
+        let mut seen = std::vec::Vec::new();
+        for line in src.lines() {
+            if let Some(rest) = line.strip_prefix("/// Field code") {
+                doc = rest.split('`').nth(1);
+            }
+            if let Some(rest) = line.strip_prefix("pub const DC_FIELD_") {
+                let (_, value) = rest.split_once(": u32 = ").unwrap();
+                let code: u32 = value.trim_end_matches(';').parse().unwrap();
+                // SAFETY: `dc_field_name` returns a static NUL-terminated string.
+                let name = unsafe { core::ffi::CStr::from_ptr(dc_field_name(code)) };
+                let name = name.to_str().unwrap();
+                if code == DC_FIELD_NONE {
+                    assert_eq!(name, "(no field)");
+                } else {
+                    assert_eq!(Some(name), doc, "DC_FIELD_{rest}");
+                }
+                assert!(!seen.contains(&code), "two fields share the code {code}");
+                seen.push(code);
+                doc = None;
+            }
+        }
+        assert!(seen.len() > 30, "the field codes were not found");
+        // SAFETY: as above.
+        let unknown = unsafe { core::ffi::CStr::from_ptr(dc_field_name(9999)) };
+        assert_eq!(unknown.to_str().unwrap(), "(unknown field)");
+    }
+}
