@@ -12,7 +12,9 @@
 //! 4. two canaries (`canary/*.c`, a heap overflow and a signed overflow)
 //!    with the sanitizer flags, which the tests require to be caught;
 //! 5. the die-compaction demo host `demo/die_compaction.c` (plain and
-//!    sanitized), which `tests/die_compaction.rs` runs on a small case.
+//!    sanitized), which `tests/die_compaction.rs` runs on a small case;
+//! 6. the pour example `examples/c/pour.c` (plain and sanitized) against a
+//!    release build of the library, which `tests/pour.rs` runs.
 //!
 //! `tests/fortran.rs` compiles its Fortran programs itself (gfortran) and
 //! links them against the same library, whose path it gets as
@@ -132,6 +134,18 @@ fn main() {
         link_program(&demo, &exe, sanitize, &include, &lib);
         println!("cargo:rustc-env={var}={}", exe.display());
     }
+
+    // The pour example `examples/c/pour.c` (plain and sanitized), linked
+    // against the release library so that its 1000 spheres settle in a few
+    // seconds; tests/pour.rs runs it.
+    println!("cargo:rerun-if-changed=../examples/c");
+    let release_lib = build_library_profile(&root, &out, true);
+    let pour = root.join("examples").join("c").join("pour.c");
+    for (sanitize, var) in [(false, "DC_POUR"), (true, "DC_POUR_SANITIZED")] {
+        let exe = bin.join(if sanitize { "pour_sanitized" } else { "pour" });
+        link_program(&pour, &exe, sanitize, &include, &release_lib);
+        println!("cargo:rustc-env={var}={}", exe.display());
+    }
 }
 
 /// Extracts the first ```c block of README.md into `OUT_DIR`.
@@ -146,18 +160,29 @@ fn readme_example(root: &Path, out: &Path) -> PathBuf {
 
 /// Builds `libdemcontact.a` with a nested cargo and returns its path.
 fn build_library(root: &Path, out: &Path) -> PathBuf {
+    build_library_profile(root, out, false)
+}
+
+/// Builds `libdemcontact.a` (`release`: with `--release`) with a nested
+/// cargo and returns its path.
+fn build_library_profile(root: &Path, out: &Path, release: bool) -> PathBuf {
     let cargo = env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let target_dir = out.join("lib-target");
     let mut cmd = Command::new(cargo);
     cmd.current_dir(root)
         .args(["build", "--quiet", "-p", "demcontact-capi", "--target-dir"])
         .arg(&target_dir);
+    if release {
+        cmd.arg("--release");
+    }
     // Under `cargo clippy`, do not lint the nested build.
     cmd.env_remove("RUSTC_WORKSPACE_WRAPPER")
         .env_remove("CLIPPY_ARGS");
     let status = cmd.status().expect("run cargo for libdemcontact.a");
     assert!(status.success(), "building libdemcontact.a failed");
-    let lib = target_dir.join("debug").join("libdemcontact.a");
+    let lib = target_dir
+        .join(if release { "release" } else { "debug" })
+        .join("libdemcontact.a");
     assert!(lib.exists(), "missing {}", lib.display());
     lib
 }
