@@ -1333,6 +1333,76 @@ typedef struct dc_contact_f32 {
 } dc_contact_f32;
 
 /**
+ * The host's particle arrays, read in place: particle `p` has its position
+ * at `position[3 p .. 3 p + 3]` (x, y, z), and so on. Every array pointer
+ * may be NULL only when `count == 0`.
+ *
+ * In C: `dc_particle_arrays a = { nall, x[0], v[0], omega[0], radius,
+ * rmass };` for LAMMPS's arrays (`nall` = local + ghost atoms).
+ */
+typedef struct dc_particle_arrays {
+  /**
+   * Number of particles `N`: every pair index is below it.
+   */
+  size_t count;
+  /**
+   * Centre positions (m), `3 N` numbers: `double[N][3]`.
+   */
+  const double *position;
+  /**
+   * Centre velocities (m/s), `3 N` numbers: `double[N][3]`.
+   */
+  const double *velocity;
+  /**
+   * Angular velocities (rad/s), `3 N` numbers: `double[N][3]`.
+   */
+  const double *angular_velocity;
+  /**
+   * Radii (m), `N` numbers, each > 0.
+   */
+  const double *radius;
+  /**
+   * Masses (kg), `N` numbers, each > 0 (not inverse masses).
+   */
+  const double *mass;
+} dc_particle_arrays;
+
+/**
+ * The host's particle arrays, read in place: particle `p` has its position
+ * at `position[3 p .. 3 p + 3]` (x, y, z), and so on. Every array pointer
+ * may be NULL only when `count == 0`.
+ *
+ * In C: `dc_particle_arrays a = { nall, x[0], v[0], omega[0], radius,
+ * rmass };` for LAMMPS's arrays (`nall` = local + ghost atoms).
+ */
+typedef struct dc_particle_arrays_f32 {
+  /**
+   * Number of particles `N`: every pair index is below it.
+   */
+  size_t count;
+  /**
+   * Centre positions (m), `3 N` numbers: `double[N][3]`.
+   */
+  const float *position;
+  /**
+   * Centre velocities (m/s), `3 N` numbers: `double[N][3]`.
+   */
+  const float *velocity;
+  /**
+   * Angular velocities (rad/s), `3 N` numbers: `double[N][3]`.
+   */
+  const float *angular_velocity;
+  /**
+   * Radii (m), `N` numbers, each > 0.
+   */
+  const float *radius;
+  /**
+   * Masses (kg), `N` numbers, each > 0 (not inverse masses).
+   */
+  const float *mass;
+} dc_particle_arrays_f32;
+
+/**
  * Parameters of the linear spring-dashpot normal law.
  */
 typedef struct dc_linear_normal_spec {
@@ -3474,6 +3544,91 @@ enum dc_status dc_contact_sphere_wall(const struct dc_particle *i, const struct 
  * Non-NULL pointers must be valid and aligned.
  */
 enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const struct dc_wall_f32 *wall, struct dc_contact_f32 *out);
+
+/**
+ * Evaluates `n_pairs` sphere-sphere contacts read in place from the host's
+ * particle arrays over the step `dt` (s, >= 0). Pair `k` is between
+ * particles `i = pairs[2 k]` and `j = pairs[2 k + 1]` of `*particles`
+ * (`uint32_t pairs[n_pairs][2]`), with `j` at its position plus the image
+ * shift `shifts[3 k .. 3 k + 3]` (m; `double shifts[n_pairs][3]`, or NULL
+ * for no shifts) and the history `histories[k]` (updated in place). Each
+ * pair gives exactly what `dc_model_evaluate_pair` gives on particle `i`
+ * and the shifted particle `j` (bit for bit).
+ *
+ * Outputs, each optional (NULL = not wanted): `out[k]` receives the result
+ * of pair `k` (`n_pairs` elements); `force` and `torque` (`double[N][3]`,
+ * `N = particles->count`, LAMMPS's `f[0]` and `torque[0]`) are added to,
+ * never zeroed: `force[i] += F`, `force[j] -= F`, `torque[i] += T_i`,
+ * `torque[j] += T_j`, in pair order. `histories` and `pairs` are required
+ * for `n_pairs > 0`. No output array may overlap another array of the call
+ * (checked: `DC_STATUS_ERR_INCONSISTENT`). `bad_index` may be NULL.
+ *
+ * Threads: one call runs on the calling thread and accumulates in pair
+ * order (results reproducible bit for bit). Concurrent calls may share the
+ * model and every input array, but not a history, an `out` element or a
+ * `force` / `torque` row: calls whose pairs touch the same particle need
+ * separate force and torque arrays (summed by the host afterwards).
+ *
+ * Errors write nothing at all (no history, output, force or torque).
+ * Whole-call errors leave `*bad_index` untouched:
+ * `DC_STATUS_ERR_NULL_POINTER` (`model`; with `n_pairs > 0`: `particles`,
+ * `pairs`, `histories`, an array of `particles` with `count > 0`),
+ * `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY`
+ * (`n_pairs` or `count` above `PTRDIFF_MAX / sizeof` of an element),
+ * `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then every pair is
+ * checked in order, and the first bad pair `k` gives its status and
+ * `*bad_index = k`: `DC_STATUS_ERR_OUT_OF_DOMAIN` (an index `>= count`, a
+ * radius or mass <= 0), `DC_STATUS_ERR_INCONSISTENT` (`i == j` with a zero
+ * or no shift), `DC_STATUS_ERR_NON_FINITE` (a particle, the shifted
+ * position or the history). Particles that no pair reads are not checked.
+ * `n_pairs == 0` is a valid empty batch (nothing is read but the model).
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above.
+ */
+enum dc_status dc_model_evaluate_indexed(const struct dc_model *model, const struct dc_particle_arrays *particles, const uint32_t *pairs, const double *shifts, size_t n_pairs, double dt, struct dc_history *histories, struct dc_forces *out, double *force, double *torque, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_indexed`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above.
+ */
+enum dc_status dc_model_evaluate_indexed_f32(const struct dc_model_f32 *model, const struct dc_particle_arrays_f32 *particles, const uint32_t *pairs, const float *shifts, size_t n_pairs, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, float *force, float *torque, size_t *bad_index);
+
+/**
+ * Evaluates `n` sphere-wall contacts read in place from the host's
+ * particle arrays over the step `dt` (s, >= 0): contact `k` is between
+ * particle `indices[k]` of `*particles` and the wall `walls[k]`
+ * (`n_walls == n`) or the one wall `walls[0]` (`n_walls == 1`, validated
+ * once: a bad shared wall is a whole-call error), with the history
+ * `histories[k]`. Each contact gives exactly what `dc_model_evaluate_wall`
+ * gives (bit for bit). Wall normals may have any finite non-zero length.
+ *
+ * Outputs, threads and errors as `dc_model_evaluate_indexed`, with
+ * `indices` (`n` elements) for `pairs` and no shifts: `force[i] += F` and
+ * `torque[i] += T_i` (the wall's reaction is not accumulated; it is in
+ * `out`). Any `n_walls` other than 1 or `n` gives
+ * `DC_STATUS_ERR_INCONSISTENT` (a whole-call error, also with `n == 0`,
+ * where 0 is allowed too). A bad per-contact wall is reported by its index
+ * (`DC_STATUS_ERR_OUT_OF_DOMAIN` for a zero normal,
+ * `DC_STATUS_ERR_NON_FINITE`).
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above (`walls`:
+ * `n_walls`).
+ */
+enum dc_status dc_model_evaluate_indexed_walls(const struct dc_model *model, const struct dc_particle_arrays *particles, const uint32_t *indices, const struct dc_wall *walls, size_t n_walls, size_t n, double dt, struct dc_history *histories, struct dc_forces *out, double *force, double *torque, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_indexed_walls`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above (`walls`:
+ * `n_walls`).
+ */
+enum dc_status dc_model_evaluate_indexed_walls_f32(const struct dc_model_f32 *model, const struct dc_particle_arrays_f32 *particles, const uint32_t *indices, const struct dc_wall_f32 *walls, size_t n_walls, size_t n, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, float *force, float *torque, size_t *bad_index);
 
 /**
  * Prepares a double-precision contact model from `spec`: validates every

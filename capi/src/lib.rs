@@ -33,6 +33,7 @@ extern crate std;
 pub mod batch;
 pub mod calibration;
 pub mod geometry;
+pub mod indexed;
 pub mod laws;
 pub mod model;
 mod precision;

@@ -45,6 +45,8 @@ const HOT_PATHS: &[&str] = &[
     "dc_model_evaluate_wall",
     "dc_model_evaluate_pairs",
     "dc_model_evaluate_walls",
+    "dc_model_evaluate_indexed",
+    "dc_model_evaluate_indexed_walls",
     "dc_ts_particle_pass",
     "dc_voronoi_cell_compute",
     "dc_voronoi_cell_compute_list",

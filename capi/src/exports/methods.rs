@@ -21,6 +21,7 @@ macro_rules! entry_points {
             $arm
         );
         crate::exports::methods_geometry::entry_points_geometry!($arm);
+        crate::exports::methods_indexed::entry_points_indexed!($arm);
         crate::exports::methods_model::entry_points_model!($arm);
         crate::exports::methods_truncated_sphere::entry_points_truncated_sphere!($arm);
         crate::exports::methods_voronoi::entry_points_voronoi!($arm);

@@ -31,6 +31,9 @@ mod calibration_hertz_damping;
 /// Exports of `crate::geometry`.
 pub mod geometry;
 
+/// Exports of `crate::indexed`.
+pub mod indexed;
+
 /// Exports of `crate::model`.
 pub mod model;
 
@@ -50,6 +53,7 @@ pub(crate) mod methods_calibration_linear;
 pub(crate) mod methods_calibration_thornton_ning;
 pub(crate) mod methods_calibration_voigt;
 pub(crate) mod methods_geometry;
+pub(crate) mod methods_indexed;
 pub(crate) mod methods_model;
 pub(crate) mod methods_truncated_sphere;
 pub(crate) mod methods_voronoi;
