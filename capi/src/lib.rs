@@ -34,6 +34,7 @@ pub mod batch;
 pub mod calibration;
 pub mod geometry;
 pub mod history;
+pub mod indexed;
 pub mod laws;
 pub mod model;
 mod precision;

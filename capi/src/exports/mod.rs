@@ -37,6 +37,9 @@ pub mod geometry;
 /// Exports of `crate::history`.
 pub mod history;
 
+/// Exports of `crate::indexed`.
+pub mod indexed;
+
 /// Exports of `crate::model`.
 pub mod model;
 
@@ -58,6 +61,7 @@ pub(crate) mod methods_calibration_thornton_ning;
 pub(crate) mod methods_calibration_voigt;
 pub(crate) mod methods_geometry;
 pub(crate) mod methods_history;
+pub(crate) mod methods_indexed;
 pub(crate) mod methods_model;
 pub(crate) mod methods_truncated_sphere;
 pub(crate) mod methods_voronoi;
