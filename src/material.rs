@@ -165,7 +165,7 @@ pub fn effective_shear_modulus_rigid_of<T: Real>(e_i: T, nu_i: T) -> Result<T, E
 }
 
 /// The Hertz force coefficient `K = (4/3) E* sqrt(R*)` (N/m^1.5) of
-/// `F = K delta^(3/2)` ([Hertz1882]; [Persson2013] Eq. 5; docs/REFERENCES.md H; LAMMPS
+/// `F = K delta^(3/2)` (Hertz1882; Persson2013 Eq. 5; docs/REFERENCES.md H; LAMMPS
 /// `hertz/material` writes it as `k_n a` with `k_n = (4/3) E*`).
 /// `E*` (Pa) and `R*` (m) > 0.
 ///
@@ -183,7 +183,7 @@ pub fn hertz_force_coefficient<T: Real>(
 /// The local normal stiffness of a Hertz contact at overlap `delta`,
 /// `k_n = dF/d(delta) = 2 E* a` with the contact radius `a = sqrt(R* delta)`
 /// (N/m;
-/// the derivative of [Persson2013] Eq. 5; docs/REFERENCES.md H). `E*` (Pa), `R*` (m), `delta` (m) > 0.
+/// the derivative of Persson2013 Eq. 5; docs/REFERENCES.md H). `E*` (Pa), `R*` (m), `delta` (m) > 0.
 ///
 /// Errors as [`hertz_force_coefficient`].
 pub fn hertz_normal_stiffness<T: Real>(
@@ -197,8 +197,8 @@ pub fn hertz_normal_stiffness<T: Real>(
 }
 
 /// The Mindlin tangential stiffness at overlap `delta`, `k_t = 8 G* a` with
-/// `a = sqrt(R* delta)` (N/m; [MindlinDeresiewicz1953] in the form of
-/// [DiRenzoDiMaio2004]; [Persson2013] Eq. 8; docs/REFERENCES.md M; the
+/// `a = sqrt(R* delta)` (N/m; MindlinDeresiewicz1953 in the form of
+/// DiRenzoDiMaio2004; Persson2013 Eq. 8; docs/REFERENCES.md M; the
 /// stiffness of [`crate::tangential::mindlin`]). `G*` (Pa), `R*` (m),
 /// `delta` (m) > 0.
 ///
@@ -223,7 +223,7 @@ fn contact_radius<T: Real>(effective_radius: T, overlap: T) -> Result<T, Error> 
 /// The `normal_stiffness` parameter `k_n` (N/m) of the elastic-plastic
 /// spring-dashpot rolling law that gives the rolling stiffness `k_r`
 /// (N m / rad) at the effective radius `R*`: the inverse of
-/// `k_r = 2.25 k_n mu_r'^2 R*^2` ([Ai2011] model type C; docs/REFERENCES.md RF;
+/// `k_r = 2.25 k_n mu_r'^2 R*^2` (Ai2011 model type C; docs/REFERENCES.md RF;
 /// [`crate::rolling::epsd`]), `k_n = k_r / (2.25 (mu_r' R*)^2)`.
 /// `k_r` > 0, the dimensionless rolling friction `mu_r'` (= `mu_r / R*`)
 /// > 0 (at 0 the law has no stiffness to match), `R*` (m) > 0.

@@ -9,8 +9,9 @@
  *   3. one contact history per pair, carried across rebuilds by the pair's
  *      identity and swapped (dc_history_swap) when the rebuilt list sees the
  *      pair as (j, i) instead of (i, j); a new pair starts from zero;
- *   4. the pair forces from the particle arrays in place, the wall forces,
- *      and a semi-implicit Euler step.
+ *   4. the pair and wall forces from the particle arrays in place (the
+ *      indexed batch: one call per list, forces and torques accumulated
+ *      into the host's arrays), and a semi-implicit Euler step.
  * Laws: Hertz (restitution 0.1) + Mindlin (mu 0.5) + EPSD rolling resistance.
  *
  * Build: cc -std=c99 -O2 pour.c -I include libdemcontact.a -lm -lpthread -ldl
@@ -178,47 +179,62 @@ static void carry_histories(const pair_list *old, pair_list *now, size_t *carrie
     free(order);
 }
 
-static dc_particle particle(int i) {
-    dc_particle p;
-    p.position = (dc_vec3){x[i][0], x[i][1], x[i][2]};
-    p.velocity = (dc_vec3){v[i][0], v[i][1], v[i][2]};
-    p.angular_velocity = (dc_vec3){w[i][0], w[i][1], w[i][2]};
-    p.radius = radius[i];
-    p.mass = mass[i];
-    return p;
+/* The particle arrays as the kernel reads them, in place (no copy). */
+static dc_particle_arrays arrays(void) {
+    dc_particle_arrays a = {N_PARTICLES, x[0], v[0], w[0], radius, mass};
+    return a;
 }
 
-/* Pair forces of the list, accumulated into f and t. */
+/* Pair forces of the whole list in one call, added into f and t. */
 static void pair_forces(const dc_model *model, pair_list *l, double dt) {
-    for (size_t k = 0; k < l->n; k++) {
-        uint32_t i = l->pairs[k][0], j = l->pairs[k][1];
-        dc_particle a = particle((int)i), b = particle((int)j);
-        dc_forces out;
-        TRY(dc_model_evaluate_pair(model, &a, &b, dt, &l->hist[k], &out));
-        f[i][0] += out.force.x; f[i][1] += out.force.y; f[i][2] += out.force.z;
-        f[j][0] -= out.force.x; f[j][1] -= out.force.y; f[j][2] -= out.force.z;
-        t[i][0] += out.torque_i.x; t[i][1] += out.torque_i.y; t[i][2] += out.torque_i.z;
-        t[j][0] += out.torque_j.x; t[j][1] += out.torque_j.y; t[j][2] += out.torque_j.z;
+    dc_particle_arrays a = arrays();
+    size_t bad = 0;
+    enum dc_status s = dc_model_evaluate_indexed(model, &a, (const uint32_t *)l->pairs, NULL, l->n, dt, l->hist,
+                                                 NULL, f[0], t[0], &bad);
+    if (s != DC_STATUS_OK) {
+        fprintf(stderr, "pair %zu: %s\n", bad, dc_status_description((uint32_t)s));
+        exit(2);
     }
 }
 
-/* Wall forces; returns the vertical load the walls carry (N). A particle
- * more than the skin away from a wall is not evaluated: its history with
- * that wall is zero (the kernel reset it when it left). */
-static double wall_forces(const dc_model *model, double dt) {
-    double load = 0;
+/* Wall contacts: per wall, the particles within the skin of it at the last
+ * rebuild (no other can reach it before the next one), their histories
+ * kept per (wall, particle) in wall_hist and gathered for the call. */
+static uint32_t near_wall[N_WALLS][N_PARTICLES];
+static size_t n_near[N_WALLS];
+
+static void build_wall_lists(void) {
     for (int k = 0; k < N_WALLS; k++) {
+        const dc_wall *wl = &walls[k];
+        n_near[k] = 0;
         for (int i = 0; i < N_PARTICLES; i++) {
-            const dc_wall *wl = &walls[k];
             double gap = (x[i][0] - wl->point.x) * wl->normal.x + (x[i][1] - wl->point.y) * wl->normal.y +
                          (x[i][2] - wl->point.z) * wl->normal.z - radius[i];
-            if (gap > SKIN) continue;
-            dc_particle p = particle(i);
-            dc_forces out;
-            TRY(dc_model_evaluate_wall(model, &p, wl, dt, &wall_hist[k][i], &out));
-            f[i][0] += out.force.x; f[i][1] += out.force.y; f[i][2] += out.force.z;
-            t[i][0] += out.torque_i.x; t[i][1] += out.torque_i.y; t[i][2] += out.torque_i.z;
-            load += out.force.z; /* the vertical load the wall carries */
+            if (gap < SKIN) near_wall[k][n_near[k]++] = (uint32_t)i;
+            else memset(&wall_hist[k][i], 0, sizeof wall_hist[k][i]); /* apart: zero */
+        }
+    }
+}
+
+/* Wall forces, added into f and t; returns the vertical load the walls
+ * carry (N): the sum of the vertical forces they exert on the particles. */
+static double wall_forces(const dc_model *model, double dt) {
+    static dc_history hist[N_PARTICLES];
+    static dc_forces out[N_PARTICLES];
+    dc_particle_arrays a = arrays();
+    double load = 0;
+    for (int k = 0; k < N_WALLS; k++) {
+        size_t n = n_near[k], bad = 0;
+        for (size_t c = 0; c < n; c++) hist[c] = wall_hist[k][near_wall[k][c]];
+        enum dc_status s = dc_model_evaluate_indexed_walls(model, &a, near_wall[k], &walls[k], 1, n, dt,
+                                                           hist, out, f[0], t[0], &bad);
+        if (s != DC_STATUS_OK) {
+            fprintf(stderr, "wall %d, contact %zu: %s\n", k, bad, dc_status_description((uint32_t)s));
+            exit(2);
+        }
+        for (size_t c = 0; c < n; c++) {
+            wall_hist[k][near_wall[k][c]] = hist[c];
+            load += out[c].force.z;
         }
     }
     return load;
@@ -314,6 +330,7 @@ int main(int argc, char **argv) {
 
     pair_list now = {0, 0, NULL, NULL}, old = {0, 0, NULL, NULL};
     build_pairs(&now, 2 * R_MAX + SKIN);
+    build_wall_lists();
     size_t rebuilds = 1, carried = 0, flipped = 0, escaped = 0;
     double ke_max = 0, ke = 0, load = 0, load_sum = 0;
     long load_count = 0;
@@ -329,6 +346,7 @@ int main(int argc, char **argv) {
             pair_list tmp = old; old = now; now = tmp;
             build_pairs(&now, 2 * R_MAX + SKIN);
             carry_histories(&old, &now, &carried, &flipped);
+            build_wall_lists();
             rebuilds++;
         }
         memset(f, 0, sizeof f);

@@ -14,7 +14,7 @@ use super::super::{CPrecision, Status};
 use demcontact::material;
 
 /// Effective Young's modulus of two bodies,
-/// `E* = 1 / ((1 - nu_i^2) / E_i + (1 - nu_j^2) / E_j)` ([Persson2013]
+/// `E* = 1 / ((1 - nu_i^2) / E_i + (1 - nu_j^2) / E_j)` (Persson2013
 /// Eq. 5; docs/REFERENCES.md Notation): the `effective_modulus` of
 /// `dc_hertz_spec` and `dc_thornton_ning_spec`.
 ///
@@ -84,7 +84,7 @@ pub(crate) unsafe fn effective_youngs_modulus_rigid<T: CPrecision>(
 
 /// Effective shear modulus of two bodies,
 /// `G* = 1 / ((2 - nu_i) / G_i + (2 - nu_j) / G_j)` with
-/// `G = E / (2 (1 + nu))` ([Persson2013] Eq. 8; docs/REFERENCES.md
+/// `G = E / (2 (1 + nu))` (Persson2013 Eq. 8; docs/REFERENCES.md
 /// Notation): the `effective_shear_modulus` of `dc_mindlin_spec`.
 ///
 /// - Arguments as in `dc_effective_youngs_modulus`.
@@ -196,7 +196,7 @@ pub(crate) unsafe fn effective_mass<T: CPrecision>(mass_i: T, mass_j: T, out: *m
 }
 
 /// Hertz force coefficient `K = (4/3) E* sqrt(R*)` (N/m^1.5) of
-/// `F = K delta^(3/2)` ([Hertz1882]; [Persson2013] Eq. 5;
+/// `F = K delta^(3/2)` (Hertz1882; Persson2013 Eq. 5;
 /// docs/REFERENCES.md H).
 ///
 /// - `effective_modulus`: E* (Pa), > 0.
@@ -228,7 +228,7 @@ pub(crate) unsafe fn hertz_force_coefficient<T: CPrecision>(
 
 /// Local normal stiffness of a Hertz contact,
 /// `k_n = dF/d(delta) = 2 E* a` with the contact radius
-/// `a = sqrt(R* delta)` (N/m; the derivative of [Persson2013] Eq. 5;
+/// `a = sqrt(R* delta)` (N/m; the derivative of Persson2013 Eq. 5;
 /// docs/REFERENCES.md H). Use it for a time step
 /// (`dc_timestep_linear_critical`) or as the `normal_stiffness` of a law
 /// that takes a representative one.
@@ -264,8 +264,8 @@ pub(crate) unsafe fn hertz_normal_stiffness<T: CPrecision>(
 }
 
 /// Tangential stiffness of the Mindlin law, `k_t = 8 G* a` with
-/// `a = sqrt(R* delta)` (N/m; [MindlinDeresiewicz1953] in the form of
-/// [DiRenzoDiMaio2004]; [Persson2013] Eq. 8; docs/REFERENCES.md M).
+/// `a = sqrt(R* delta)` (N/m; MindlinDeresiewicz1953 in the form of
+/// DiRenzoDiMaio2004; Persson2013 Eq. 8; docs/REFERENCES.md M).
 ///
 /// - `effective_shear_modulus`: G* (Pa), > 0.
 /// - `effective_radius`: R* (m), > 0.
@@ -299,7 +299,7 @@ pub(crate) unsafe fn mindlin_tangential_stiffness<T: CPrecision>(
 
 /// The `normal_stiffness` of `dc_epsd_spec` that gives the rolling
 /// stiffness `k_r` at the effective radius `R*`: the inverse of
-/// `k_r = 2.25 k_n mu_r'^2 R*^2` ([Ai2011] model type C;
+/// `k_r = 2.25 k_n mu_r'^2 R*^2` (Ai2011 model type C;
 /// docs/REFERENCES.md RF), `k_n = k_r / (2.25 (mu_r' R*)^2)`.
 ///
 /// - `rolling_stiffness`: the target k_r (N m / rad), > 0.
