@@ -137,12 +137,81 @@ static int F(bad_input_suite)(void) {
                  DC_FIELD_COULOMB_SPRING_FRICTION);
         BAD_SPEC(bad_spec.coulomb_spring.damping_fraction = 2, DC_STATUS_ERR_OUT_OF_DOMAIN,
                  DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION);
+        /* Slots that contradict each other, each law valid alone: the
+         * field of the slot that needs the missing law. */
+        BAD_SPEC(bad_spec.normal_law = DC_NORMAL_NONE, DC_STATUS_ERR_INCONSISTENT,
+                 DC_FIELD_TANGENTIAL_LAW);
+        BAD_SPEC((bad_spec.normal_law = DC_NORMAL_NONE, bad_spec.tangential_law = DC_TANGENTIAL_NONE,
+                  bad_spec.rolling_law = DC_ROLLING_CONSTANT_TORQUE,
+                  bad_spec.constant_torque.rolling_friction = (REAL)1e-4,
+                  bad_spec.constant_torque.regularisation_rate = 1),
+                 DC_STATUS_ERR_INCONSISTENT, DC_FIELD_ROLLING_LAW);
 #undef BAD_SPEC
+        /* The field names, for messages. */
+        CHECK(strcmp(dc_field_name(DC_FIELD_TANGENTIAL_LAW), "tangential_law") == 0);
+        CHECK(strcmp(dc_field_name(DC_FIELD_HERTZ_EFFECTIVE_MODULUS), "hertz.effective_modulus") == 0);
+        CHECK(strcmp(dc_field_name(DC_FIELD_NONE), "(no field)") == 0);
+        CHECK(strcmp(dc_field_name(12345u), "(unknown field)") == 0);
         /* Parameters of laws not chosen are ignored. */
         bad_spec = spec;
         bad_spec.tangential_law = DC_TANGENTIAL_NONE;
         bad_spec.coulomb_spring.stiffness = nan_;
         CHECK_STATUS(F(dc_model_prepare)(&bad_spec, &o, NULL), DC_STATUS_OK);
+    }
+
+    /* Material and parameter helpers: every argument refused, *out untouched. */
+    {
+        const REAL big = (REAL)(sizeof(REAL) == 4 ? 3e38 : 1e300);
+        const REAL nu = (REAL)0.3;
+        UNTOUCHED(F(dc_effective_youngs_modulus)(nan_, nu, 1, nu, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        UNTOUCHED(F(dc_effective_youngs_modulus)(1, (REAL)0.6, 1, nu, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_effective_youngs_modulus)(1, nu, 0, nu, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_effective_youngs_modulus)(1, nu, 1, inf_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        CHECK_STATUS(F(dc_effective_youngs_modulus)(1, nu, 1, nu, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_effective_youngs_modulus_rigid)(-1, nu, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_effective_youngs_modulus_rigid)(1, -1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        CHECK_STATUS(F(dc_effective_youngs_modulus_rigid)(1, nu, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_effective_shear_modulus)(1, nu, inf_, nu, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        UNTOUCHED(F(dc_effective_shear_modulus)(1, (REAL)-1.5, 1, nu, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        CHECK_STATUS(F(dc_effective_shear_modulus)(1, nu, 1, nu, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_effective_shear_modulus_rigid)(nan_, nu, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        UNTOUCHED(F(dc_effective_shear_modulus_rigid)(1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        CHECK_STATUS(F(dc_effective_shear_modulus_rigid)(1, nu, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_effective_radius)(0, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_effective_radius)(1, nan_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        CHECK_STATUS(F(dc_effective_radius)(1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_effective_mass)(-1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_effective_mass)(inf_, 1, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        CHECK_STATUS(F(dc_effective_mass)(1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_hertz_force_coefficient)(0, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_hertz_force_coefficient)(1, inf_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        UNTOUCHED(F(dc_hertz_force_coefficient)(big, big, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        CHECK_STATUS(F(dc_hertz_force_coefficient)(1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_hertz_normal_stiffness)(1, 1, 0, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_hertz_normal_stiffness)(nan_, 1, 1, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        CHECK_STATUS(F(dc_hertz_normal_stiffness)(1, 1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_mindlin_tangential_stiffness)(1, -1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_mindlin_tangential_stiffness)(1, 1, inf_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        CHECK_STATUS(F(dc_mindlin_tangential_stiffness)(1, 1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_epsd_normal_stiffness)(1, 0, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_epsd_normal_stiffness)(0, 1, 1, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        UNTOUCHED(F(dc_epsd_normal_stiffness)(1, 1, nan_, &x), DC_STATUS_ERR_NON_FINITE, &x);
+        UNTOUCHED(F(dc_epsd_normal_stiffness)(big, 1 / big, 1 / big, &x), DC_STATUS_ERR_OUT_OF_DOMAIN, &x);
+        CHECK_STATUS(F(dc_epsd_normal_stiffness)(1, 1, 1, NULL), DC_STATUS_ERR_NULL_POINTER);
+    }
+
+    /* dc_history_swap: NULL, a non-finite member; untouched on error. */
+    {
+        F(dc_history) h = hist;
+        CHECK_STATUS(F(dc_history_swap)(NULL), DC_STATUS_ERR_NULL_POINTER);
+        h.normal[0] = nan_;
+        UNTOUCHED(F(dc_history_swap)(&h), DC_STATUS_ERR_NON_FINITE, &h);
+        h = hist;
+        h.rolling.z = -inf_;
+        UNTOUCHED(F(dc_history_swap)(&h), DC_STATUS_ERR_NON_FINITE, &h);
+        h = hist;
+        CHECK_STATUS(F(dc_history_swap)(&h), DC_STATUS_OK);
+        CHECK(h.tangential.y == -hist.tangential.y && h.normal[1] == hist.normal[1]);
     }
 
     /* dc_model_range */

@@ -29,7 +29,9 @@ fn run(exe: &str, sanitized: bool) -> Run {
         cmd.env("ASAN_OPTIONS", "abort_on_error=1:detect_leaks=1")
             .env("UBSAN_OPTIONS", "print_stacktrace=1:halt_on_error=1");
     }
-    let out = cmd.output().unwrap_or_else(|e| panic!("cannot run {exe}: {e}"));
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {exe}: {e}"));
     let stdout = String::from_utf8_lossy(&out.stdout).to_string();
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     print!("{stdout}");
@@ -64,16 +66,28 @@ fn check(exe: &str, sanitized: bool) {
         "wall load {load} N against the weight {weight} N"
     );
     let (ke_max, ke_end) = (get("ke_max"), get("ke_end"));
-    assert!(ke_max > 0.0 && ke_end < 1e-2 * ke_max, "kinetic energy {ke_end} J of {ke_max} J");
+    assert!(
+        ke_max > 0.0 && ke_end < 1e-2 * ke_max,
+        "kinetic energy {ke_end} J of {ke_max} J"
+    );
     assert_eq!(r.kinetic.len(), 10, "ten progress lines");
     assert!(
         r.kinetic[9] < r.kinetic[4] && r.kinetic[4] < r.kinetic[1],
         "kinetic energy does not decay: {:?}",
         r.kinetic
     );
-    assert!(get("rebuilds") > 1.0, "the neighbour list was never rebuilt");
-    assert!(get("carried") > 0.0, "no history was carried across a rebuild");
-    assert!(get("flipped") > 0.0, "no pair flipped order: dc_history_swap never ran");
+    assert!(
+        get("rebuilds") > 1.0,
+        "the neighbour list was never rebuilt"
+    );
+    assert!(
+        get("carried") > 0.0,
+        "no history was carried across a rebuild"
+    );
+    assert!(
+        get("flipped") > 0.0,
+        "no pair flipped order: dc_history_swap never ran"
+    );
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! Every calibration entry point (damping maps, time steps, Hertz and
 //! Thornton-Ning impact helpers, the Hertz restitution maps, Voigt
-//! relations, compression transforms and fits; `_f32` twins),
+//! relations, compression transforms and fits, the material and parameter
+//! helpers; `_f32` twins),
 //! `dc_status_description`, `dc_version` and `dc_version_string`, on any
 //! numbers, option values,
 //! NULL pointers and array lengths: a documented status, outputs untouched
@@ -75,6 +76,23 @@ fn run_more<T: CPrecision>(inp: &mut Input) {
     let rest = inp.real(1e-3, 1.0);
     let ratio = inp.real(1e-3, 10.0);
     call!(inp, T::dc_timestep_linear_critical(m, k, zeta));
+    // Material and parameter helpers.
+    let (e2, r2, m2) = (
+        inp.real(1e5, 1e12),
+        inp.real(1e-6, 1.0),
+        inp.real(1e-15, 1e5),
+    );
+    let (nu, nu2) = (inp.real(1e-3, 0.5), inp.real(1e-3, 0.5));
+    call!(inp, T::dc_effective_youngs_modulus(e, nu, e2, nu2));
+    call!(inp, T::dc_effective_youngs_modulus_rigid(e, nu));
+    call!(inp, T::dc_effective_shear_modulus(e, nu, e2, nu2));
+    call!(inp, T::dc_effective_shear_modulus_rigid(e, nu));
+    call!(inp, T::dc_effective_radius(r, r2));
+    call!(inp, T::dc_effective_mass(m, m2));
+    call!(inp, T::dc_hertz_force_coefficient(e, r));
+    call!(inp, T::dc_hertz_normal_stiffness(e, r, d));
+    call!(inp, T::dc_mindlin_tangential_stiffness(e, r, d));
+    call!(inp, T::dc_epsd_normal_stiffness(k, inp.real(1e-3, 1.0), r));
     call!(inp, T::dc_hertz_max_overlap(e, r, m, v));
     call!(inp, T::dc_hertz_contact_duration(e, r, m, v));
     call!(inp, T::dc_timestep_hertz_impact(e, r, m, v, frac));

@@ -1,6 +1,6 @@
 //! The model descriptor: `dc_model_prepare`, `dc_model_range`,
-//! `dc_model_evaluate`, `dc_model_evaluate_pair`, `dc_model_evaluate_wall`
-//! and their `_f32` twins, on decoded specs (any law constant, any
+//! `dc_model_evaluate`, `dc_model_evaluate_pair`, `dc_model_evaluate_wall`,
+//! `dc_history_swap` and their `_f32` twins, and `dc_field_name`, on decoded specs (any law constant, any
 //! parameter), on the prepared model or on garbage (random bytes, with or
 //! without the right tag, zeroed, the other precision's model, the prepared
 //! header on zeroed storage, the prepared model with one changed word),
@@ -105,7 +105,16 @@ fn run<T: CPrecision>(inp: &mut Input) {
         assert_eq!(bad_field, 0xdead_beef, "bad_field written on success");
     } else if nulls & 4 == 0 {
         assert!(bad_field < 100, "bad_field {bad_field} is no field code");
+        // Every code prepare writes has a name (not the placeholder).
+        let name = unsafe { core::ffi::CStr::from_ptr(dc_field_name(bad_field)) };
+        assert!(
+            name.to_str().is_ok_and(|n| n != "(unknown field)"),
+            "{bad_field}"
+        );
     }
+    // dc_field_name on any number: a static string, never NULL.
+    let any = inp.u32();
+    assert!(!dc_field_name(any).is_null());
 
     // Which model to evaluate with.
     let good = s == Status::Ok;
@@ -253,6 +262,22 @@ fn run<T: CPrecision>(inp: &mut Input) {
                 "non-finite output {out:?} {h:?} on in-domain input"
             );
         }
+    }
+
+    // dc_history_swap: on any history (NaN/inf one time in eight), a
+    // documented status, the history untouched on error, and on success
+    // its own inverse (the same bytes after two swaps).
+    let mut h = h0;
+    if inp.one_in(8) {
+        h.rolling.y = T::c(inp.real(0.0, 1.0) / 0.0);
+    }
+    let h_in = bytes_of(&h);
+    let before = Snapshot::new(vec![bytes_of(&h)]);
+    let s = unsafe { T::dc_history_swap(mut_or_null(&mut h, inp.one_in(16))) };
+    before.check("dc_history_swap", s, vec![bytes_of(&h)]);
+    if s == Status::Ok {
+        assert_eq!(unsafe { T::dc_history_swap(&mut h) }, Status::Ok);
+        assert_eq!(bytes_of(&h), h_in, "dc_history_swap is not an involution");
     }
 }
 
