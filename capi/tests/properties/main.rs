@@ -79,6 +79,7 @@ mod gen;
 mod geometry;
 mod helpers;
 mod linear;
+mod material;
 mod truncated_sphere;
 mod voronoi;
 
