@@ -9,7 +9,6 @@ use crate::eps;
 use crate::gen::*;
 use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::rolling::epsd::Epsd;
-use demcontact::Real;
 use demcontact_ffi::model::*;
 use demcontact_ffi::{CPrecision, Status};
 use proptest::prelude::*;
@@ -182,6 +181,8 @@ property!(
 /// with the original one (Hertz + Mindlin + EPSD), and the history it
 /// leaves is the swap of the one `(i, j)` leaves; two swaps are the
 /// identity (bit for bit).
+// The members not set keep their zeros, whatever members the history has.
+#[allow(clippy::field_reassign_with_default)]
 fn swap_mirrors<T: CPrecision>(x: &(Pair, [f64; 3], [f64; 3])) -> Result<(), TestCaseError> {
     let (p, ht, hr) = x;
     let c = T::c;
