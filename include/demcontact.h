@@ -655,6 +655,18 @@ typedef struct dc_bodies {
  * Start a new contact with the zero value (`Default`, or zeroed memory in
  * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
  * 10 numbers (80 bytes in f64, 40 in f32).
+ *
+ * The contract (docs/C_API.md, "The contact history"): the host keeps one
+ * history per pair `(i, j)` (and per particle-wall pair), zero when the
+ * pair is first seen; the evaluation updates it in place and resets it to
+ * zero itself when the surfaces are apart by the model's range or more
+ * (the tangential and rolling parts as soon as they stop touching); across
+ * neighbour-list rebuilds the host carries it by the pair's identity, not
+ * by list position. It is written as seen from `i` (the normal points from
+ * `i` to `j`): a host that meets the pair as `(j, i)` calls
+ * `dc_history_swap` first (`tangential` and `rolling` change sign, the
+ * other members are kept), or keeps a canonical order (LAMMPS-style: the
+ * lower tag is always `i`).
  */
 typedef struct dc_history {
   /**
@@ -813,6 +825,18 @@ typedef struct dc_bodies_f32 {
  * Start a new contact with the zero value (`Default`, or zeroed memory in
  * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
  * 10 numbers (80 bytes in f64, 40 in f32).
+ *
+ * The contract (docs/C_API.md, "The contact history"): the host keeps one
+ * history per pair `(i, j)` (and per particle-wall pair), zero when the
+ * pair is first seen; the evaluation updates it in place and resets it to
+ * zero itself when the surfaces are apart by the model's range or more
+ * (the tangential and rolling parts as soon as they stop touching); across
+ * neighbour-list rebuilds the host carries it by the pair's identity, not
+ * by list position. It is written as seen from `i` (the normal points from
+ * `i` to `j`): a host that meets the pair as `(j, i)` calls
+ * `dc_history_swap` first (`tangential` and `rolling` change sign, the
+ * other members are kept), or keeps a canonical order (LAMMPS-style: the
+ * lower tag is always `i`).
  */
 typedef struct dc_history_f32 {
   /**
@@ -3950,9 +3974,10 @@ enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const
  * the swap of the history that `(i, j)` would have left.
  *
  * What changes: `tangential` and `rolling` change sign (a displacement of
- * `i` relative to `j`, or a force or torque on `i`); `normal` is kept (an
- * overlap), and so is any scalar stored along the normal. Exact, and its
- * own inverse: swapping twice gives back the same bytes.
+ * `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+ * `twisting` (a scalar along the normal, which flips with the relative
+ * rotation) and `contact_radius` are kept. Exact, and its own inverse:
+ * swapping twice gives back the same bytes.
  *
  * Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
  * member is NaN or infinite (what every evaluation refuses). `*history` is

@@ -366,6 +366,18 @@ impl<T: Real> AdhesionLaw<T> for () {
 /// Start a new contact with the zero value (`Default`, or zeroed memory in
 /// C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
 /// 10 numbers (80 bytes in f64, 40 in f32).
+///
+/// The contract (docs/C_API.md, "The contact history"): the host keeps one
+/// history per pair `(i, j)` (and per particle-wall pair), zero when the
+/// pair is first seen; the evaluation updates it in place and resets it to
+/// zero itself when the surfaces are apart by the model's range or more
+/// (the tangential and rolling parts as soon as they stop touching); across
+/// neighbour-list rebuilds the host carries it by the pair's identity, not
+/// by list position. It is written as seen from `i` (the normal points from
+/// `i` to `j`): a host that meets the pair as `(j, i)` calls
+/// `dc_history_swap` first (`tangential` and `rolling` change sign, the
+/// other members are kept), or keeps a canonical order (LAMMPS-style: the
+/// lower tag is always `i`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ContactHistory<T> {

@@ -16,12 +16,14 @@
 //!   sees the opposite, so it changes sign;
 //! - `rolling`: the spring torque on `i` (N m): `j` receives the opposite,
 //!   so it changes sign;
-//! - `normal`: overlaps (m), the same seen from either body: kept.
+//! - `normal`: overlaps (m), the same seen from either body: kept;
+//! - `twisting`: a scalar along the normal (a twist angle
+//!   `int (w_i - w_j).n dt`, or a torque `M` with `M n` on `i`): both the
+//!   relative rotation and the normal change sign, so it is the same for
+//!   both orders: kept;
+//! - `contact_radius`: a length, kept.
 //!
-//! A scalar stored along the normal (a twist angle `int (w_i - w_j).n dt`,
-//! a contact radius) is the same for both orders, since both the relative
-//! rotation and the normal change sign: kept (the members the swap does not
-//! name are copied unchanged).
+//! Members the swap does not name are copied unchanged.
 
 use super::model::check_history;
 use super::{CPrecision, Status};
@@ -55,9 +57,10 @@ pub fn swapped<T: Real>(h: &ContactHistory<T>) -> ContactHistory<T> {
 /// the swap of the history that `(i, j)` would have left.
 ///
 /// What changes: `tangential` and `rolling` change sign (a displacement of
-/// `i` relative to `j`, or a force or torque on `i`); `normal` is kept (an
-/// overlap), and so is any scalar stored along the normal. Exact, and its
-/// own inverse: swapping twice gives back the same bytes.
+/// `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+/// `twisting` (a scalar along the normal, which flips with the relative
+/// rotation) and `contact_radius` are kept. Exact, and its own inverse:
+/// swapping twice gives back the same bytes.
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
 /// member is NaN or infinite (what every evaluation refuses). `*history` is

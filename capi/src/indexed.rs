@@ -33,6 +33,7 @@ use super::{count, overlaps, Status};
 use crate::Error;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    TwistingLaw,
 };
 use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use demcontact::real::Real;
@@ -334,11 +335,12 @@ struct Compute<T, S> {
 impl<T: CPrecision, S: Source<T>> ModelVisitor<T> for Compute<T, S> {
     type Output = ();
     #[inline(always)]
-    fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>)
+    fn visit<No, Tg, Ro, Tw, Ad>(self, model: &Model<No, Tg, Ro, Tw, Ad>)
     where
         No: NormalLaw<T>,
         Tg: TangentialLaw<T>,
         Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
         // SAFETY: `Compute` is built only in `run`, after every whole-call
@@ -356,8 +358,8 @@ impl<T: CPrecision, S: Source<T>> ModelVisitor<T> for Compute<T, S> {
 /// Every contact passed [`Source::check`]; the arrays are valid for their
 /// checked lengths and the outputs overlap nothing else.
 #[inline(never)]
-unsafe fn compute<T: CPrecision, S: Source<T>, No, Tg, Ro, Ad>(
-    model: &Model<No, Tg, Ro, Ad>,
+unsafe fn compute<T: CPrecision, S: Source<T>, No, Tg, Ro, Tw, Ad>(
+    model: &Model<No, Tg, Ro, Tw, Ad>,
     a: &Arrays<T>,
     source: &S,
     dt: T,
@@ -365,6 +367,7 @@ unsafe fn compute<T: CPrecision, S: Source<T>, No, Tg, Ro, Ad>(
     No: NormalLaw<T>,
     Tg: TangentialLaw<T>,
     Ro: RollingLaw<T>,
+    Tw: TwistingLaw<T>,
     Ad: AdhesionLaw<T>,
 {
     for k in 0..a.n {

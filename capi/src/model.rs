@@ -759,6 +759,8 @@ pub(crate) fn check_dt<T: Real>(dt: T) -> Result<T, Error> {
 ///   never act (and Mindlin's stiffness follows the normal contact).
 /// - A rolling law without a normal law (`DC_FIELD_ROLLING_LAW`): both
 ///   rolling laws cap the torque at `mu_r' R* F_n`, zero without one.
+/// - A twisting law without a normal law (`DC_FIELD_TWISTING_LAW`): a
+///   twisting resistance is limited by the normal force too.
 ///
 /// An adhesion law without a normal law is allowed: a pure attraction is a
 /// model (of a bond or a capillary bridge), not a contradiction.
@@ -769,6 +771,9 @@ pub(crate) fn refuse_contradictions<T>(spec: &ModelSpec<T>) -> Result<(), FieldE
     }
     if no_normal && spec.rolling_law != DC_ROLLING_NONE {
         return Err((Error::Inconsistent, DC_FIELD_ROLLING_LAW));
+    }
+    if no_normal && spec.twisting_law != DC_TWISTING_NONE {
+        return Err((Error::Inconsistent, DC_FIELD_TWISTING_LAW));
     }
     Ok(())
 }

@@ -16,9 +16,10 @@ use demcontact::contact::ContactHistory;
 /// the swap of the history that `(i, j)` would have left.
 ///
 /// What changes: `tangential` and `rolling` change sign (a displacement of
-/// `i` relative to `j`, or a force or torque on `i`); `normal` is kept (an
-/// overlap), and so is any scalar stored along the normal. Exact, and its
-/// own inverse: swapping twice gives back the same bytes.
+/// `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+/// `twisting` (a scalar along the normal, which flips with the relative
+/// rotation) and `contact_radius` are kept. Exact, and its own inverse:
+/// swapping twice gives back the same bytes.
 ///
 /// Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
 /// member is NaN or infinite (what every evaluation refuses). `*history` is

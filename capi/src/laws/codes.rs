@@ -217,6 +217,7 @@ pub(crate) const fn field_name(field: u32) -> &'static [u8] {
         DC_FIELD_TANGENTIAL_LAW => b"tangential_law\0",
         DC_FIELD_ROLLING_LAW => b"rolling_law\0",
         DC_FIELD_ADHESION_LAW => b"adhesion_law\0",
+        DC_FIELD_TWISTING_LAW => b"twisting_law\0",
         DC_FIELD_LINEAR_NORMAL_STIFFNESS => b"linear_normal.stiffness\0",
         DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION => b"linear_normal.damping_fraction\0",
         DC_FIELD_LINEAR_NORMAL_CLAMP => b"linear_normal.clamp\0",
