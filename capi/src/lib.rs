@@ -33,6 +33,8 @@ extern crate std;
 pub mod batch;
 pub mod calibration;
 pub mod geometry;
+pub mod history;
+pub mod indexed;
 pub mod laws;
 pub mod model;
 mod precision;
