@@ -40,7 +40,7 @@ static const double SPACING = 2.45e-3;     /* lattice spacing in a layer (m) */
 static const double LAYER = 2.0e-3;        /* distance between layers (m) */
 static const double SKIN = 0.3e-3;         /* neighbour-list skin (m) */
 
-/* Stops on any status other than OK, with the field name when there is one. */
+/* Stops on any status other than OK, naming the call and the status. */
 #define TRY(call)                                                             \
     do {                                                                      \
         enum dc_status s_ = (call);                                           \
