@@ -84,6 +84,7 @@ pub mod real;
 pub mod rolling;
 pub mod tangential;
 pub mod truncated_sphere;
+pub mod twisting;
 pub mod vector;
 pub mod voronoi;
 

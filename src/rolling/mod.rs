@@ -11,10 +11,14 @@
 //!   `mu_r |F_n|` against the rolling direction, regularised at zero.
 //! - [`epsd`]: the elastic-plastic spring-dashpot with a stored spring
 //!   torque, capped at the same limit.
+//! - [`sds`]: LAMMPS's spring-dashpot-slider (`rolling sds`), with a stored
+//!   rolling displacement, the rolling stiffness given directly and the
+//!   spring and dashpot capped together.
 //!
 //! Every law implements [`crate::contact::RollingLaw`].
 pub mod constant_torque;
 pub mod epsd;
+pub mod sds;
 
 use crate::real::Real;
 use crate::vector::Vec3;
