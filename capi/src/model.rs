@@ -35,6 +35,7 @@ use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::real::Real;
 use demcontact::rolling::constant_torque::ConstantTorque;
 use demcontact::rolling::epsd::Epsd;
+use demcontact::rolling::sds::RollingSds;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::vector::Vec3;
@@ -77,6 +78,8 @@ pub struct ModelSpec<T> {
     pub epsd: EpsdSpec<T>,
     /// Used when `adhesion_law == DC_ADHESION_LINEAR`.
     pub linear_adhesion: LinearAdhesionSpec<T>,
+    /// Used when `rolling_law == DC_ROLLING_SDS`.
+    pub rolling_sds: RollingSdsSpec<T>,
 }
 
 /// Size of a prepared model in 8-byte words (512 bytes).

@@ -1,7 +1,7 @@
 //! Rolling-resistance laws: a torque opposing the relative rolling of two
 //! bodies in contact (Persson2013 Eq. 10; docs/REFERENCES.md RF).
 //!
-//! Both laws act on the rolling part of the relative rotation rate, its
+//! Constant torque and EPSD act on the rolling part of the relative rotation rate, its
 //! projection on the tangent plane `w_r = w_rel - (w_rel . n) n`
 //! (`w_rel = w_i - w_j`, [`crate::geometry::Contact::relative_rotation`]);
 //! the twisting part along the normal is left alone. The torque returned

@@ -147,3 +147,31 @@ pub const DC_FIELD_COULOMB_SPRING_STIFFNESS: u32 = 20;
 pub const DC_FIELD_COULOMB_SPRING_FRICTION: u32 = 21;
 /// Field code: `coulomb_spring.damping_fraction`.
 pub const DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION: u32 = 22;
+
+/// Rolling slot: LAMMPS's spring-dashpot-slider `rolling sds`
+/// (`dc_model_spec.rolling_sds`). History: the rolling displacement (m) in
+/// `rolling`, the same vector seen from either particle.
+pub const DC_ROLLING_SDS: u32 = 3;
+/// Twisting slot: LAMMPS's spring-dashpot-slider `twisting sds`
+/// (`dc_model_spec.twisting_sds`). History: the twist angle (rad) in
+/// `twisting`, the same seen from either particle.
+pub const DC_TWISTING_SDS: u32 = 1;
+/// Twisting slot: Marshall's twisting resistance, LAMMPS `twisting
+/// marshall` (`dc_model_spec.twisting_marshall`): stiffness, damping and
+/// limit from the tangential law at the contact. History as
+/// `DC_TWISTING_SDS`.
+pub const DC_TWISTING_MARSHALL: u32 = 2;
+/// Field code: `rolling_sds.stiffness`.
+pub const DC_FIELD_ROLLING_SDS_STIFFNESS: u32 = 90;
+/// Field code: `rolling_sds.damping`.
+pub const DC_FIELD_ROLLING_SDS_DAMPING: u32 = 91;
+/// Field code: `rolling_sds.friction`.
+pub const DC_FIELD_ROLLING_SDS_FRICTION: u32 = 92;
+/// Field code: `twisting_sds.stiffness`.
+pub const DC_FIELD_TWISTING_SDS_STIFFNESS: u32 = 100;
+/// Field code: `twisting_sds.damping`.
+pub const DC_FIELD_TWISTING_SDS_DAMPING: u32 = 101;
+/// Field code: `twisting_sds.friction`.
+pub const DC_FIELD_TWISTING_SDS_FRICTION: u32 = 102;
+/// Field code: `twisting_marshall.reserved` (must be 0).
+pub const DC_FIELD_TWISTING_MARSHALL_RESERVED: u32 = 103;

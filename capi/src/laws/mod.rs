@@ -40,8 +40,11 @@ pub(crate) mod hertz;
 pub(crate) mod linear_adhesion;
 pub(crate) mod linear_normal;
 pub(crate) mod mindlin;
+pub(crate) mod rolling_sds;
 pub(crate) mod thornton_ning;
 
+#[cfg(test)]
+mod resistance_tests;
 #[cfg(test)]
 pub(crate) mod test_law;
 #[cfg(test)]
@@ -55,6 +58,7 @@ pub use hertz::HertzSpec;
 pub use linear_adhesion::LinearAdhesionSpec;
 pub use linear_normal::LinearNormalSpec;
 pub use mindlin::MindlinSpec;
+pub use rolling_sds::RollingSdsSpec;
 pub use thornton_ning::ThorntonNingSpec;
 
 /// The law tables, passed to `$expand!` (`super::model`). Per slot:
@@ -99,6 +103,9 @@ macro_rules! law_table {
                     epsd, laws::epsd::prepare,
                     [rolling_friction, normal_stiffness, damping_fraction, inertia_factor,
                      stiffness_factor, damping_factor] [];
+                DC_ROLLING_SDS => rolling_sds: RollingSds<T>,
+                    rolling_sds, laws::rolling_sds::prepare,
+                    [stiffness, damping, friction] [];
             }
             twisting {}
             adhesion (adhesion_law, DC_FIELD_ADHESION_LAW, DC_ADHESION_NONE) {
