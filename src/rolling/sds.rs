@@ -1,8 +1,9 @@
 //! Spring-dashpot-slider (SDS) rolling resistance as LAMMPS `pair_style
 //! granular` defines it (`rolling sds k_roll gamma_roll mu_roll`;
-//! [LAMMPSGranular] "Rolling resistance"; Luding 2008, Granular Matter 10,
-//! 235, the rolling spring of Sec. 2.4; the rolling velocity of Wang, Yu,
-//! Bin, Ji, Chen & Chen 2015, Particuology 23, 49, Eq. 31).
+//! [LAMMPSGranular] "Rolling resistance"; the rolling spring with a
+//! Coulomb-type limit of Luding 2008, Granular Matter 10, 235; the rolling
+//! velocity of Wang, Alonso-Marroquin & Guo 2015, Particuology 23, 49,
+//! Eq. 31; docs/REFERENCES.md).
 //!
 //! The history is a rolling *displacement* `xi` (m), kept by the host per
 //! contact ([`crate::contact::ContactHistory::rolling`]). With the unit
