@@ -55,6 +55,7 @@ use demcontact_ffi::model::{
     CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
     DC_MODEL_WORDS, DC_NORMAL_HERTZ, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
 };
+use demcontact_ffi::model::{RollingSdsSpec, DC_ROLLING_SDS};
 use demcontact_ffi::{CPrecision, Status};
 
 /// The largest accepted error (see the module docs for the measure).
@@ -396,11 +397,6 @@ const PENDING: &[Pending] = &[
         scene: Scene::TwoSpheres,
         lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
         needs: "mindlin: force form rescaled by the stored a_prev",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity rolling sds 2e-3 1e-6 0.05",
-        needs: "rolltwist: rolling sds (k_roll, rotated displacement, dashpot inside the cap)",
     },
     Pending {
         scene: Scene::TwoSpheres,
@@ -875,4 +871,132 @@ fn a_wrong_conversion_is_detected() {
     let (ours, _) = replay(&wrong, &lammps);
     let e = errors(&ours, &lammps);
     assert!(e[1] > 1e-4 && e[2] > 1e-4, "not detected: {e:?}");
+}
+
+// ---------------------------------------------------------------------------
+// Rolling and twisting resistance (`rolling sds`, `twisting sds`,
+// `twisting marshall`): the kernel's laws take LAMMPS's coefficients as they
+// are (docs/LAWS.md), so the spec of each case below is the LAMMPS text's
+// numbers; the normal and tangential parts are converted as in the
+// `hooke-velocity-linear_history` case. Each case must not only match but
+// also exercise the law: the resistance cap is reached on some steps
+// (checked along LAMMPS's own trajectory), and a 1 % change of the
+// resistance's friction coefficient moves the replay far beyond the
+// tolerance.
+
+/// The normal and tangential part shared by the resistance cases: `hooke
+/// 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity`.
+fn hooke_history(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        normal_law: DC_NORMAL_LINEAR,
+        tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+        linear_normal: linear(1e4, fraction_of(0.1, 1e4, p.effective_mass), false),
+        coulomb_spring: spring(8e3, 0.3, fraction_of(1.0 * 0.1, 8e3, p.effective_mass)),
+        ..ModelSpec::default()
+    }
+}
+
+/// `rolling sds k_roll gamma_roll mu_roll` as it is.
+fn rolling_sds(k: f64, gamma: f64, mu: f64) -> RollingSdsSpec<f64> {
+    RollingSdsSpec {
+        stiffness: k,
+        damping: gamma,
+        friction: mu,
+    }
+}
+
+/// The resistance cases, with the perturbation of the sensitivity check.
+struct ResistanceCase {
+    case: Case,
+    /// The same spec with the resistance's friction coefficient 1 % higher.
+    perturbed: fn(&Pair) -> ModelSpec<f64>,
+}
+
+const RESISTANCE_CASES: &[ResistanceCase] = &[
+    ResistanceCase {
+        case: Case {
+            name: "hooke-linear_history-rolling_sds",
+            scene: Scene::TwoSpheres,
+            lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
+                     rolling sds 1e3 0.01 0.05",
+            spec: |p| ModelSpec {
+                rolling_law: DC_ROLLING_SDS,
+                rolling_sds: rolling_sds(1e3, 0.01, 0.05),
+                ..hooke_history(p)
+            },
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            rolling_law: DC_ROLLING_SDS,
+            rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
+            ..hooke_history(p)
+        },
+    },
+    ResistanceCase {
+        case: Case {
+            name: "wall-hooke-linear_history-rolling_sds",
+            scene: Scene::Wall,
+            lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
+                     rolling sds 1e3 0.01 0.05",
+            spec: |p| ModelSpec {
+                rolling_law: DC_ROLLING_SDS,
+                rolling_sds: rolling_sds(1e3, 0.01, 0.05),
+                ..hooke_history(p)
+            },
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            rolling_law: DC_ROLLING_SDS,
+            rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
+            ..hooke_history(p)
+        },
+    },
+];
+
+/// The resistance cases: LAMMPS against the kernel's replay to
+/// [`TOLERANCE`]; the scene touches, and a 1 % higher resistance friction
+/// differs by more than 1e3 times the tolerance (the cap is active).
+#[test]
+fn resistance_trajectories_match_lammps() {
+    let mut failures = Vec::new();
+    for (n, rc) in RESISTANCE_CASES.iter().enumerate() {
+        let case = &rc.case;
+        let dump = run_lammps(case.scene, case.lammps, &format!("resistance{n}"), STEPS);
+        let lammps = read_dump(&dump);
+        assert_eq!(lammps.len(), STEPS + 1, "{}: dump length", case.name);
+        let (ours, seen) = replay(case, &lammps);
+        let e = errors(&ours, &lammps);
+        let perturbed = Case {
+            name: "perturbed",
+            scene: case.scene,
+            lammps: case.lammps,
+            spec: rc.perturbed,
+            friction: case.friction,
+        };
+        let (theirs, _) = replay(&perturbed, &lammps);
+        let p = errors(&theirs, &lammps);
+        println!(
+            "{:40} x {:.1e}  v {:.1e}  omega {:.1e}  f {:.1e}  torque {:.1e}  \
+             (contact {} steps; mu +1 %: omega {:.1e}, torque {:.1e})",
+            case.name, e[0], e[1], e[2], e[3], e[4], seen.contact_steps, p[2], p[4]
+        );
+        assert!(
+            seen.contact_steps > 20 && !seen.touching_at_end,
+            "{}: the scene must touch and separate: {seen:?}",
+            case.name
+        );
+        assert!(
+            p[2] > 1e3 * TOLERANCE && p[4] > 1e3 * TOLERANCE,
+            "{}: the resistance's cap does not act: {p:?}",
+            case.name
+        );
+        if e.iter().any(|x| !(*x <= TOLERANCE)) {
+            failures.push(format!("{}: {e:?}", case.name));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "errors above {TOLERANCE:e} ([x, v, omega, f, torque]):\n{}",
+        failures.join("\n")
+    );
 }
