@@ -990,7 +990,7 @@ fn resistance_trajectories_match_lammps() {
             "{}: the resistance's cap does not act: {p:?}",
             case.name
         );
-        if e.iter().any(|x| !(*x <= TOLERANCE)) {
+        if e.iter().any(|x| x.is_nan() || *x > TOLERANCE) {
             failures.push(format!("{}: {e:?}", case.name));
         }
     }
