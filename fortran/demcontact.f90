@@ -163,6 +163,33 @@ module demcontact
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_FRICTION = 21
   ! Field code: `coulomb_spring.damping_fraction`.
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION = 22
+  ! Rolling slot: LAMMPS's spring-dashpot-slider `rolling sds`
+  ! (`dc_model_spec.rolling_sds`). History: the rolling displacement (m) in
+  ! `rolling`, the same vector seen from either particle.
+  integer(c_int), parameter, public :: DC_ROLLING_SDS = 3
+  ! Twisting slot: LAMMPS's spring-dashpot-slider `twisting sds`
+  ! (`dc_model_spec.twisting_sds`). History: the twist angle (rad) in
+  ! `twisting`, the same seen from either particle.
+  integer(c_int), parameter, public :: DC_TWISTING_SDS = 1
+  ! Twisting slot: Marshall's twisting resistance, LAMMPS `twisting
+  ! marshall` (`dc_model_spec.twisting_marshall`): stiffness, damping and
+  ! limit from the tangential law at the contact. History as
+  ! `DC_TWISTING_SDS`.
+  integer(c_int), parameter, public :: DC_TWISTING_MARSHALL = 2
+  ! Field code: `rolling_sds.stiffness`.
+  integer(c_int), parameter, public :: DC_FIELD_ROLLING_SDS_STIFFNESS = 90
+  ! Field code: `rolling_sds.damping`.
+  integer(c_int), parameter, public :: DC_FIELD_ROLLING_SDS_DAMPING = 91
+  ! Field code: `rolling_sds.friction`.
+  integer(c_int), parameter, public :: DC_FIELD_ROLLING_SDS_FRICTION = 92
+  ! Field code: `twisting_sds.stiffness`.
+  integer(c_int), parameter, public :: DC_FIELD_TWISTING_SDS_STIFFNESS = 100
+  ! Field code: `twisting_sds.damping`.
+  integer(c_int), parameter, public :: DC_FIELD_TWISTING_SDS_DAMPING = 101
+  ! Field code: `twisting_sds.friction`.
+  integer(c_int), parameter, public :: DC_FIELD_TWISTING_SDS_FRICTION = 102
+  ! Field code: `twisting_marshall.reserved` (must be 0).
+  integer(c_int), parameter, public :: DC_FIELD_TWISTING_MARSHALL_RESERVED = 103
   ! Size of a prepared model in 8-byte words (512 bytes).
   integer(c_int), parameter, public :: DC_MODEL_WORDS = 64
   ! Most contacts per particle in one `dc_ts_particle_pass` (and in the
@@ -846,6 +873,19 @@ module demcontact
     integer(c_int32_t) :: from_cutoff
   end type dc_linear_adhesion_spec
 
+  ! Parameters of the LAMMPS `rolling sds` law, given as LAMMPS takes them.
+  type, bind(C), public :: dc_rolling_sds_spec
+    ! Rolling stiffness k_roll (N/m), > 0, on the rolling displacement
+    ! (m): the torque is R* n x (-k_roll xi - gamma_roll v_r).
+    real(c_double) :: stiffness
+    ! Rolling damping gamma_roll (kg/s), >= 0, on the rolling velocity
+    ! v_r = R* (w_rel x n) (m/s).
+    real(c_double) :: damping
+    ! Rolling friction mu_roll (dimensionless), >= 0: spring + dashpot
+    ! capped at mu_roll |F_n|.
+    real(c_double) :: friction
+  end type dc_rolling_sds_spec
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
   ! the chosen laws. Parameters of laws not chosen are ignored. A zeroed
@@ -875,6 +915,8 @@ module demcontact
     type(dc_epsd_spec) :: epsd
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec) :: linear_adhesion
+    ! Used when `rolling_law == DC_ROLLING_SDS`.
+    type(dc_rolling_sds_spec) :: rolling_sds
   end type dc_model_spec
 
   ! Parameters of the linear spring-dashpot normal law.
@@ -991,6 +1033,19 @@ module demcontact
     integer(c_int32_t) :: from_cutoff
   end type dc_linear_adhesion_spec_f32
 
+  ! Parameters of the LAMMPS `rolling sds` law, given as LAMMPS takes them.
+  type, bind(C), public :: dc_rolling_sds_spec_f32
+    ! Rolling stiffness k_roll (N/m), > 0, on the rolling displacement
+    ! (m): the torque is R* n x (-k_roll xi - gamma_roll v_r).
+    real(c_float) :: stiffness
+    ! Rolling damping gamma_roll (kg/s), >= 0, on the rolling velocity
+    ! v_r = R* (w_rel x n) (m/s).
+    real(c_float) :: damping
+    ! Rolling friction mu_roll (dimensionless), >= 0: spring + dashpot
+    ! capped at mu_roll |F_n|.
+    real(c_float) :: friction
+  end type dc_rolling_sds_spec_f32
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
   ! the chosen laws. Parameters of laws not chosen are ignored. A zeroed
@@ -1020,6 +1075,8 @@ module demcontact
     type(dc_epsd_spec_f32) :: epsd
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec_f32) :: linear_adhesion
+    ! Used when `rolling_law == DC_ROLLING_SDS`.
+    type(dc_rolling_sds_spec_f32) :: rolling_sds
   end type dc_model_spec_f32
 
   ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that

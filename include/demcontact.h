@@ -331,6 +331,63 @@ extern "C" {
 #define DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION 22
 
 /**
+ * Rolling slot: LAMMPS's spring-dashpot-slider `rolling sds`
+ * (`dc_model_spec.rolling_sds`). History: the rolling displacement (m) in
+ * `rolling`, the same vector seen from either particle.
+ */
+#define DC_ROLLING_SDS 3
+
+/**
+ * Twisting slot: LAMMPS's spring-dashpot-slider `twisting sds`
+ * (`dc_model_spec.twisting_sds`). History: the twist angle (rad) in
+ * `twisting`, the same seen from either particle.
+ */
+#define DC_TWISTING_SDS 1
+
+/**
+ * Twisting slot: Marshall's twisting resistance, LAMMPS `twisting
+ * marshall` (`dc_model_spec.twisting_marshall`): stiffness, damping and
+ * limit from the tangential law at the contact. History as
+ * `DC_TWISTING_SDS`.
+ */
+#define DC_TWISTING_MARSHALL 2
+
+/**
+ * Field code: `rolling_sds.stiffness`.
+ */
+#define DC_FIELD_ROLLING_SDS_STIFFNESS 90
+
+/**
+ * Field code: `rolling_sds.damping`.
+ */
+#define DC_FIELD_ROLLING_SDS_DAMPING 91
+
+/**
+ * Field code: `rolling_sds.friction`.
+ */
+#define DC_FIELD_ROLLING_SDS_FRICTION 92
+
+/**
+ * Field code: `twisting_sds.stiffness`.
+ */
+#define DC_FIELD_TWISTING_SDS_STIFFNESS 100
+
+/**
+ * Field code: `twisting_sds.damping`.
+ */
+#define DC_FIELD_TWISTING_SDS_DAMPING 101
+
+/**
+ * Field code: `twisting_sds.friction`.
+ */
+#define DC_FIELD_TWISTING_SDS_FRICTION 102
+
+/**
+ * Field code: `twisting_marshall.reserved` (must be 0).
+ */
+#define DC_FIELD_TWISTING_MARSHALL_RESERVED 103
+
+/**
  * Size of a prepared model in 8-byte words (512 bytes).
  */
 #define DC_MODEL_WORDS 64
@@ -1529,6 +1586,27 @@ typedef struct dc_linear_adhesion_spec {
 } dc_linear_adhesion_spec;
 
 /**
+ * Parameters of the LAMMPS `rolling sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_rolling_sds_spec {
+  /**
+   * Rolling stiffness k_roll (N/m), > 0, on the rolling displacement
+   * (m): the torque is R* n x (-k_roll xi - gamma_roll v_r).
+   */
+  double stiffness;
+  /**
+   * Rolling damping gamma_roll (kg/s), >= 0, on the rolling velocity
+   * v_r = R* (w_rel x n) (m/s).
+   */
+  double damping;
+  /**
+   * Rolling friction mu_roll (dimensionless), >= 0: spring + dashpot
+   * capped at mu_roll |F_n|.
+   */
+  double friction;
+} dc_rolling_sds_spec;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
  * the chosen laws. Parameters of laws not chosen are ignored. A zeroed
@@ -1583,6 +1661,10 @@ typedef struct dc_model_spec {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec linear_adhesion;
+  /**
+   * Used when `rolling_law == DC_ROLLING_SDS`.
+   */
+  struct dc_rolling_sds_spec rolling_sds;
 } dc_model_spec;
 
 /**
@@ -1782,6 +1864,27 @@ typedef struct dc_linear_adhesion_spec_f32 {
 } dc_linear_adhesion_spec_f32;
 
 /**
+ * Parameters of the LAMMPS `rolling sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_rolling_sds_spec_f32 {
+  /**
+   * Rolling stiffness k_roll (N/m), > 0, on the rolling displacement
+   * (m): the torque is R* n x (-k_roll xi - gamma_roll v_r).
+   */
+  float stiffness;
+  /**
+   * Rolling damping gamma_roll (kg/s), >= 0, on the rolling velocity
+   * v_r = R* (w_rel x n) (m/s).
+   */
+  float damping;
+  /**
+   * Rolling friction mu_roll (dimensionless), >= 0: spring + dashpot
+   * capped at mu_roll |F_n|.
+   */
+  float friction;
+} dc_rolling_sds_spec_f32;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`) and the parameters of
  * the chosen laws. Parameters of laws not chosen are ignored. A zeroed
@@ -1836,6 +1939,10 @@ typedef struct dc_model_spec_f32 {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec_f32 linear_adhesion;
+  /**
+   * Used when `rolling_law == DC_ROLLING_SDS`.
+   */
+  struct dc_rolling_sds_spec_f32 rolling_sds;
 } dc_model_spec_f32;
 
 /**
