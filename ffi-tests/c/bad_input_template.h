@@ -115,7 +115,7 @@ static int F(bad_input_suite)(void) {
         BAD_SPEC(bad_spec.normal_law = 77, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_NORMAL_LAW);
         BAD_SPEC(bad_spec.tangential_law = 0xffffffffu, DC_STATUS_ERR_UNKNOWN_OPTION,
                  DC_FIELD_TANGENTIAL_LAW);
-        BAD_SPEC(bad_spec.rolling_law = 3, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_ROLLING_LAW);
+        BAD_SPEC(bad_spec.rolling_law = DC_ROLLING_SDS + 1, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_ROLLING_LAW);
         BAD_SPEC(bad_spec.adhesion_law = 9, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_ADHESION_LAW);
         BAD_SPEC(bad_spec.linear_normal.stiffness = nan_, DC_STATUS_ERR_NON_FINITE,
                  DC_FIELD_LINEAR_NORMAL_STIFFNESS);

@@ -272,7 +272,16 @@ static int G(cl_suite)(double tol) {
     BAD_FIELD((bad_spec.rolling_law = DC_ROLLING_EPSD, bad_spec.epsd.normal_stiffness = 1,
                bad_spec.epsd.damping_fraction = (REAL)0.5),
               DC_STATUS_ERR_INCONSISTENT, DC_FIELD_EPSD_INERTIA_FACTOR);
-    BAD_FIELD(bad_spec.rolling_law = 3, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_ROLLING_LAW);
+    BAD_FIELD((bad_spec.rolling_law = DC_ROLLING_SDS, bad_spec.rolling_sds.stiffness = 0),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, DC_FIELD_ROLLING_SDS_STIFFNESS);
+    BAD_FIELD((bad_spec.rolling_law = DC_ROLLING_SDS, bad_spec.rolling_sds.stiffness = 1,
+               bad_spec.rolling_sds.damping = (REAL)NAN),
+              DC_STATUS_ERR_NON_FINITE, DC_FIELD_ROLLING_SDS_DAMPING);
+    BAD_FIELD((bad_spec.rolling_law = DC_ROLLING_SDS, bad_spec.rolling_sds.stiffness = 1,
+               bad_spec.rolling_sds.friction = -1),
+              DC_STATUS_ERR_OUT_OF_DOMAIN, DC_FIELD_ROLLING_SDS_FRICTION);
+    BAD_FIELD(bad_spec.rolling_law = DC_ROLLING_SDS + 1, DC_STATUS_ERR_UNKNOWN_OPTION,
+              DC_FIELD_ROLLING_LAW);
     BAD_FIELD(bad_spec.adhesion_law = 2, DC_STATUS_ERR_UNKNOWN_OPTION, DC_FIELD_ADHESION_LAW);
     BAD_FIELD(bad_spec.linear_adhesion.max_force = -1, DC_STATUS_ERR_OUT_OF_DOMAIN,
               DC_FIELD_LINEAR_ADHESION_MAX_FORCE);
