@@ -51,7 +51,7 @@ fn run<T: CPrecision>(inp: &mut Input) {
     let mut spec = ModelSpec::<T>::default();
     spec.normal_law = inp.option(DC_NORMAL_THORNTON_NING + 1);
     spec.tangential_law = inp.option(DC_TANGENTIAL_MINDLIN + 1);
-    spec.rolling_law = inp.option(DC_ROLLING_EPSD + 1);
+    spec.rolling_law = inp.option(DC_ROLLING_SDS + 1);
     spec.adhesion_law = inp.option(DC_ADHESION_LINEAR + 1);
     let modulus = inp.real(1e5, 1e12);
     spec.hertz.effective_modulus = T::c(modulus);
@@ -73,6 +73,9 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.epsd.normal_stiffness = T::c(inp.real(1e2, 1e12));
     spec.epsd.damping_fraction = T::c(inp.real(0.0, 0.99));
     spec.epsd.inertia_factor = T::c(inp.real(0.0, 6.0));
+    spec.rolling_sds.stiffness = T::c(inp.real(1e-3, 1e9));
+    spec.rolling_sds.damping = T::c(inp.real(0.0, 1e3));
+    spec.rolling_sds.friction = T::c(inp.real(0.0, 1.0));
     spec.linear_adhesion.max_force = T::c(inp.real(0.0, 1.0));
     spec.linear_adhesion.stiffness = T::c(inp.real(1e-3, 1e6));
     spec.linear_adhesion.cutoff = T::c(inp.real(1e-9, 1e-2));

@@ -205,7 +205,7 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     let mut spec = ModelSpec::<T> {
         normal_law: inp.option(DC_NORMAL_THORNTON_NING + 1),
         tangential_law: inp.option(DC_TANGENTIAL_MINDLIN + 1),
-        rolling_law: inp.option(DC_ROLLING_EPSD + 1),
+        rolling_law: inp.option(DC_ROLLING_SDS + 1),
         adhesion_law: inp.option(DC_ADHESION_LINEAR + 1),
         ..Default::default()
     };
@@ -229,6 +229,9 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     spec.epsd.normal_stiffness = c(inp.real(1e2, 1e12));
     spec.epsd.damping_fraction = c(inp.real(0.0, 0.99));
     spec.epsd.inertia_factor = c(inp.real(0.0, 6.0));
+    spec.rolling_sds.stiffness = c(inp.real(1e-3, 1e9));
+    spec.rolling_sds.damping = c(inp.real(0.0, 1e3));
+    spec.rolling_sds.friction = c(inp.real(0.0, 1.0));
     spec.linear_adhesion.max_force = c(inp.real(0.0, 1.0));
     spec.linear_adhesion.stiffness = c(inp.real(1e-3, 1e6));
     spec.linear_adhesion.cutoff = c(inp.real(1e-9, 1e-2));
