@@ -39,6 +39,8 @@ use demcontact::rolling::epsd::Epsd;
 use demcontact::rolling::sds::RollingSds;
 use demcontact::tangential::mindlin::Mindlin;
 use demcontact::tangential::spring::CoulombSpring;
+use demcontact::twisting::marshall::TwistingMarshall;
+use demcontact::twisting::sds::TwistingSds;
 use demcontact::vector::Vec3;
 
 /// The exports of this family (generated from the bodies below).
@@ -85,6 +87,10 @@ pub struct ModelSpec<T> {
     pub linear_adhesion: LinearAdhesionSpec<T>,
     /// Used when `rolling_law == DC_ROLLING_SDS`.
     pub rolling_sds: RollingSdsSpec<T>,
+    /// Used when `twisting_law == DC_TWISTING_SDS`.
+    pub twisting_sds: TwistingSdsSpec<T>,
+    /// Used when `twisting_law == DC_TWISTING_MARSHALL`.
+    pub twisting_marshall: TwistingMarshallSpec,
 }
 
 /// Size of a prepared model in 8-byte words (512 bytes).
@@ -187,7 +193,6 @@ fn rolling_out_of_line<T: Real, L: RollingLaw<T>>(
 /// The twisting law `law`, called out of line (see
 /// [`tangential_out_of_line`]).
 #[inline(never)]
-#[allow(dead_code)] // Until the twisting table has a row.
 fn twisting_out_of_line<T: Real, L: TwistingLaw<T>, Tg: TangentialLaw<T>>(
     law: &L,
     c: &Contact<T>,
@@ -312,6 +317,7 @@ macro_rules! descriptor {
                 $t_field: spec.$t_field,
                 $r_field: spec.$r_field,
                 $a_field: spec.$a_field,
+                $w_field: spec.$w_field,
                 ..Default::default()
             };
             match spec.$n_field {

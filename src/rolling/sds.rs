@@ -38,7 +38,7 @@
 //! stores `k_r |xi|^2 / 2` (the elastic energy reported) and the dashpot and
 //! the cap dissipate.
 
-use crate::contact::RollingLaw;
+use crate::contact::{NormalResponse, RollingLaw, SlotOutput};
 use crate::error::{non_negative, param, positive, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -62,19 +62,6 @@ pub struct RollingSds<T> {
     /// Rolling friction coefficient `mu_r` (dimensionless), >= 0 (LAMMPS
     /// `mu_roll`): the cap `|f_r| <= mu_r |F_n|`.
     pub friction: T,
-}
-
-/// The result of one step of a resistance law with a cap: the torque on `i`
-/// (N m), whether the cap was reached, and the energy (J) stored in the
-/// spring after the step.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct CappedTorque<T> {
-    /// Torque on `i` (N m); `j` receives the opposite.
-    pub torque: Vec3<T>,
-    /// `true` when the spring + dashpot exceeded the limit and was capped.
-    pub capped: bool,
-    /// Energy stored in the spring after the step (J), >= 0.
-    pub elastic_energy: T,
 }
 
 impl<T: Real> RollingSds<T> {
@@ -101,8 +88,8 @@ impl<T: Real> RollingSds<T> {
     }
 
     /// One step (1-6 of the module docs): updates the rolling displacement
-    /// `xi` (m) and returns the torque on `i`, the cap flag and the stored
-    /// energy `k_r |xi|^2 / 2`.
+    /// `xi` (m) and returns the torque on `i` (N m, `value`), the cap flag
+    /// and the stored energy `k_r |xi|^2 / 2` (J).
     ///
     /// Inputs: unit normal `n`, relative rotation rate `w_rel` (rad/s),
     /// normal force `f_n` (N; its magnitude sets the cap), effective radius
@@ -117,7 +104,7 @@ impl<T: Real> RollingSds<T> {
         f_n: T,
         effective_radius: T,
         dt: T,
-    ) -> CappedTorque<T> {
+    ) -> SlotOutput<T> {
         let k = self.stiffness;
         let gamma = self.damping;
         let limit = self.friction * f_n.abs();
@@ -148,8 +135,8 @@ impl<T: Real> RollingSds<T> {
             }
         }
         *xi = h;
-        CappedTorque {
-            torque: normal.cross(f) * effective_radius,
+        SlotOutput {
+            value: normal.cross(f) * effective_radius,
             capped,
             elastic_energy: T::HALF * k * h.norm_squared(),
         }
@@ -161,19 +148,18 @@ impl<T: Real> RollingLaw<T> for RollingSds<T> {
     fn rolling_torque(
         &self,
         c: &Contact<T>,
-        normal_force: T,
+        normal: &NormalResponse<T>,
         history: &mut Vec3<T>,
         dt: T,
-    ) -> Vec3<T> {
+    ) -> SlotOutput<T> {
         self.step(
             history,
             c.normal,
             c.relative_rotation,
-            normal_force,
+            normal.force,
             c.effective_radius,
             dt,
         )
-        .torque
     }
 }
 
@@ -205,8 +191,8 @@ mod tests {
         assert!(!out.capped);
         assert!(close(xi.y.to_f64(), 2e-7, tol), "{xi:?}");
         assert_eq!((xi.x, xi.z), (T::ZERO, T::ZERO));
-        assert!(close(out.torque.z.to_f64(), -1.2e-6, tol), "{out:?}");
-        assert_eq!((out.torque.x, out.torque.y), (T::ZERO, T::ZERO));
+        assert!(close(out.value.z.to_f64(), -1.2e-6, tol), "{out:?}");
+        assert_eq!((out.value.x, out.value.y), (T::ZERO, T::ZERO));
         assert!(close(out.elastic_energy.to_f64(), 0.5 * 1e3 * 4e-14, tol));
         // Cap: limit mu_r |F_n| = 0.1 * 5e-3 = 5e-4 N < 1.2e-3 N (the
         // dashpot alone exceeds it). f_r -> -5e-4 (y), the torque -5e-7 (z),
@@ -214,7 +200,7 @@ mod tests {
         let mut xi = Vec3::ZERO;
         let out = law.step(&mut xi, n, w, T::c(-5e-3), r, dt);
         assert!(out.capped);
-        assert!(close(out.torque.z.to_f64(), -5e-7, tol), "{out:?}");
+        assert!(close(out.value.z.to_f64(), -5e-7, tol), "{out:?}");
         assert!(close(xi.y.to_f64(), -5e-7, tol), "{xi:?}");
         // The next step at the same rate: xi = -5e-7 + 2e-7 = -3e-7, trial
         // f_r = 3e-4 - 1e-3 = -7e-4: capped again at -5e-4, same reset.
@@ -235,7 +221,7 @@ mod tests {
         assert!(!out.capped);
         // f_r = -k xi = (0.8, 0, -0.6)e-3; M = R* n x f_r: n x (0.8,0,-0.6) =
         // (0*-0.6 - 0.8*0, 0.8*0.8 - 0.6*-0.6, 0) = (0, 1, 0).
-        assert!(close(out.torque.y.to_f64(), 1e-6, tol), "{out:?}");
+        assert!(close(out.value.y.to_f64(), 1e-6, tol), "{out:?}");
         // Below LAMMPS's threshold the out-of-plane part stays.
         let mut xi = v::<T>(1e-30, 1e-6, 0.0);
         let _ = law.step(&mut xi, n, Vec3::ZERO, T::c(1.0), r, dt);
@@ -247,7 +233,7 @@ mod tests {
         let mut xi = Vec3::ZERO;
         let out = law.step(&mut xi, n, w, T::ZERO, r, T::ZERO);
         assert!(out.capped);
-        assert_eq!(out.torque, Vec3::ZERO);
+        assert_eq!(out.value, Vec3::ZERO);
         assert_eq!(xi, Vec3::ZERO);
     }
 
@@ -300,7 +286,7 @@ mod tests {
             capped |= out.capped;
             // Work over the step at the end-of-step torque (the kernel's
             // explicit update): M . w dt.
-            work += out.torque.dot(w).to_f64() * dt.to_f64();
+            work += out.value.dot(w).to_f64() * dt.to_f64();
             assert!(out.elastic_energy.to_f64() >= 0.0);
             assert!(
                 work <= -out.elastic_energy.to_f64() * (1.0 - tol) + tol * 1e-9,

@@ -18,8 +18,11 @@
 //! This law follows LAMMPS 2021, the version the cross-check runs.
 
 use super::{twisting_rate, twisting_step};
+use crate::contact::{
+    NormalResponse, SlotOutput, TangentialCoefficients, TangentialLaw, TwistingLaw,
+};
+use crate::geometry::Contact;
 use crate::real::Real;
-use crate::rolling::sds::CappedTorque;
 use crate::vector::Vec3;
 
 /// Marshall's twisting law (LAMMPS `twisting marshall`): no parameters of
@@ -27,19 +30,6 @@ use crate::vector::Vec3;
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TwistingMarshall;
-
-/// The tangential law's coefficients at one contact that Marshall's law
-/// scales: stiffness `k_s` (N/m, >= 0), dashpot `gamma_s` (kg/s, >= 0),
-/// friction coefficient `mu_s` (>= 0).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct TangentialCoefficients<T> {
-    /// Tangential stiffness at this contact (N/m).
-    pub stiffness: T,
-    /// Tangential dashpot coefficient at this contact (kg/s).
-    pub damping: T,
-    /// Sliding friction coefficient (dimensionless).
-    pub friction: T,
-}
 
 impl TwistingMarshall {
     /// Marshall's `(k_t, gamma_t, mu_t)` (N m/rad, N m s/rad, m) from the
@@ -71,15 +61,40 @@ impl TwistingMarshall {
         contact_radius: T,
         tangential: &TangentialCoefficients<T>,
         dt: T,
-    ) -> CappedTorque<T> {
+    ) -> SlotOutput<T> {
         let (k, gamma, mu) = Self::coefficients(tangential, contact_radius);
         let rate = twisting_rate(relative_rotation, normal);
         let (m, capped) = twisting_step(k, gamma, mu, theta, rate, f_n, dt);
-        CappedTorque {
-            torque: normal * m,
+        SlotOutput {
+            value: normal * m,
             capped,
             elastic_energy: T::HALF * k * *theta * *theta,
         }
+    }
+}
+
+impl<T: Real> TwistingLaw<T> for TwistingMarshall {
+    /// The tangential law's [`TangentialLaw::coefficients`] at this contact
+    /// and the normal law's contact radius give `k_t`, `gamma_t`, `mu_t`.
+    #[inline(always)]
+    fn twisting_torque<Tg: TangentialLaw<T>>(
+        &self,
+        c: &Contact<T>,
+        normal: &NormalResponse<T>,
+        tangential: &Tg,
+        history: &mut T,
+        dt: T,
+    ) -> SlotOutput<T> {
+        let coefficients = tangential.coefficients(c, normal);
+        self.step(
+            history,
+            c.normal,
+            c.relative_rotation,
+            normal.force,
+            normal.contact_radius,
+            &coefficients,
+            dt,
+        )
     }
 }
 
@@ -113,14 +128,14 @@ mod tests {
         let mut theta = T::ZERO;
         let out = TwistingMarshall.step(&mut theta, n, w, T::ONE, a, &tc, dt);
         assert!(!out.capped);
-        assert!(close(out.torque.z.to_f64(), 3e-8, tol), "{out:?}");
+        assert!(close(out.value.z.to_f64(), 3e-8, tol), "{out:?}");
         assert!(close(out.elastic_energy.to_f64(), 0.5 * 2e-4 * 1e-8, tol));
         // Capped with F_n = 6e-4 N: limit 2e-8 < 3e-8: M = -2e-8,
         // theta = (2e-8 - 1e-8) / 2e-4 = 5e-5.
         let mut theta = T::ZERO;
         let out = TwistingMarshall.step(&mut theta, n, w, T::c(6e-4), a, &tc, dt);
         assert!(out.capped);
-        assert!(close(out.torque.z.to_f64(), 2e-8, tol), "{out:?}");
+        assert!(close(out.value.z.to_f64(), 2e-8, tol), "{out:?}");
         assert!(close(theta.to_f64(), 5e-5, tol), "{theta:?}");
         // A vanishing tangential stiffness: no spring, no NaN.
         let soft = TangentialCoefficients {
@@ -131,7 +146,7 @@ mod tests {
         let out = TwistingMarshall.step(&mut theta, n, w, T::c(1e-6), a, &soft, dt);
         assert!(out.capped);
         assert_eq!(theta, T::ZERO);
-        assert!(out.torque.is_finite());
+        assert!(out.value.is_finite());
     }
 
     #[test]

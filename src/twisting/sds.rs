@@ -3,9 +3,10 @@
 //! "Twisting resistance"; the step is [`super::twisting_step`]).
 
 use super::{twisting_rate, twisting_step};
+use crate::contact::{NormalResponse, SlotOutput, TangentialLaw, TwistingLaw};
 use crate::error::{non_negative, param, positive, ParamError};
+use crate::geometry::Contact;
 use crate::real::Real;
-use crate::rolling::sds::CappedTorque;
 use crate::vector::Vec3;
 
 /// A prepared SDS twisting law (LAMMPS `twisting sds`).
@@ -50,7 +51,7 @@ impl<T: Real> TwistingSds<T> {
         relative_rotation: Vec3<T>,
         f_n: T,
         dt: T,
-    ) -> CappedTorque<T> {
+    ) -> SlotOutput<T> {
         let rate = twisting_rate(relative_rotation, normal);
         let (m, capped) = twisting_step(
             self.stiffness,
@@ -61,11 +62,25 @@ impl<T: Real> TwistingSds<T> {
             f_n,
             dt,
         );
-        CappedTorque {
-            torque: normal * m,
+        SlotOutput {
+            value: normal * m,
             capped,
             elastic_energy: T::HALF * self.stiffness * *theta * *theta,
         }
+    }
+}
+
+impl<T: Real> TwistingLaw<T> for TwistingSds<T> {
+    #[inline(always)]
+    fn twisting_torque<Tg: TangentialLaw<T>>(
+        &self,
+        c: &Contact<T>,
+        normal: &NormalResponse<T>,
+        _tangential: &Tg,
+        history: &mut T,
+        dt: T,
+    ) -> SlotOutput<T> {
+        self.step(history, c.normal, c.relative_rotation, normal.force, dt)
     }
 }
 
@@ -90,15 +105,15 @@ mod tests {
         let out = law.step(&mut theta, n, w, T::c(0.1), dt);
         assert!(!out.capped);
         assert!(close(theta.to_f64(), 3e-4, tol));
-        assert!(close(out.torque.y.to_f64(), -3.6e-6, tol), "{out:?}");
-        assert_eq!((out.torque.x, out.torque.z), (T::ZERO, T::ZERO));
+        assert!(close(out.value.y.to_f64(), -3.6e-6, tol), "{out:?}");
+        assert_eq!((out.value.x, out.value.z), (T::ZERO, T::ZERO));
         assert!(close(out.elastic_energy.to_f64(), 0.5 * 2e-3 * 9e-8, tol));
         // Capped: limit 1e-4 * 0.01 = 1e-6 < 3.6e-6: M = -1e-6,
         // theta = (1e-6 - 3e-6) / 2e-3 = -1e-3.
         let mut theta = T::ZERO;
         let out = law.step(&mut theta, n, w, T::c(-0.01), dt);
         assert!(out.capped);
-        assert!(close(out.torque.y.to_f64(), -1e-6, tol), "{out:?}");
+        assert!(close(out.value.y.to_f64(), -1e-6, tol), "{out:?}");
         assert!(close(theta.to_f64(), -1e-3, tol), "{theta:?}");
         // The sign is the rate's (LAMMPS): a spring wound to +1e-2 rad,
         // unwinding at w_t = -1 with a limit below its torque: M = +limit.
@@ -106,14 +121,14 @@ mod tests {
         let w = Vec3::new(T::ZERO, -T::ONE, T::ZERO);
         let out = law.step(&mut theta, n, w, T::c(0.1), dt);
         assert!(out.capped);
-        assert!(close(out.torque.y.to_f64(), 1e-5, tol), "{out:?}");
+        assert!(close(out.value.y.to_f64(), 1e-5, tol), "{out:?}");
         // theta = (1e-5 * -1 - 1e-6 * -1) / 2e-3 = -4.5e-3.
         assert!(close(theta.to_f64(), -4.5e-3, tol), "{theta:?}");
         // Zero rate at the cap: zero torque, spring emptied.
         let mut theta = T::c(1e-2);
         let out = law.step(&mut theta, n, Vec3::ZERO, T::c(0.1), dt);
         assert!(out.capped);
-        assert_eq!(out.torque, Vec3::ZERO);
+        assert_eq!(out.value, Vec3::ZERO);
         assert_eq!(theta, T::ZERO);
     }
 
@@ -161,7 +176,7 @@ mod tests {
             let w = Vec3::new(T::c(0.3), T::ZERO, T::c(rate));
             let out = law.step(&mut theta, n, w, T::c(1.0), dt);
             capped |= out.capped;
-            work += out.torque.dot(w).to_f64() * dt.to_f64();
+            work += out.value.dot(w).to_f64() * dt.to_f64();
             assert!(
                 work <= -out.elastic_energy.to_f64() * (1.0 - tol),
                 "step {step}: work {work} energy {:?}",

@@ -26,8 +26,9 @@
 //! prepared, evaluated and batched through the same expansion.
 //!
 //! The twisting slot (`dc_model_spec.twisting_law`, the `twisting` slot of
-//! [`demcontact::contact::Model`]) has no law yet: its table is empty, so
-//! only `DC_TWISTING_NONE` is accepted.
+//! [`demcontact::contact::Model`]) holds LAMMPS's `twisting sds` and
+//! `twisting marshall`; Marshall's law has no parameters of its own (its
+//! prepared value is empty, its spec a reserved word).
 
 use crate::Error;
 use demcontact::error::ParamError;
@@ -42,6 +43,8 @@ pub(crate) mod linear_normal;
 pub(crate) mod mindlin;
 pub(crate) mod rolling_sds;
 pub(crate) mod thornton_ning;
+pub(crate) mod twisting_marshall;
+pub(crate) mod twisting_sds;
 
 #[cfg(test)]
 mod resistance_tests;
@@ -60,6 +63,8 @@ pub use linear_normal::LinearNormalSpec;
 pub use mindlin::MindlinSpec;
 pub use rolling_sds::RollingSdsSpec;
 pub use thornton_ning::ThorntonNingSpec;
+pub use twisting_marshall::TwistingMarshallSpec;
+pub use twisting_sds::TwistingSdsSpec;
 
 /// The law tables, passed to `$expand!` (`super::model`). Per slot:
 /// `slot (code field of the spec and model, DC_FIELD_* of that field, the
@@ -107,7 +112,14 @@ macro_rules! law_table {
                     rolling_sds, laws::rolling_sds::prepare,
                     [stiffness, damping, friction] [];
             }
-            twisting (twisting_law, DC_FIELD_TWISTING_LAW, DC_TWISTING_NONE) {}
+            twisting (twisting_law, DC_FIELD_TWISTING_LAW, DC_TWISTING_NONE) {
+                DC_TWISTING_SDS => twisting_sds: TwistingSds<T>,
+                    twisting_sds, laws::twisting_sds::prepare,
+                    [stiffness, damping, friction] [];
+                DC_TWISTING_MARSHALL => twisting_marshall: TwistingMarshall,
+                    twisting_marshall, laws::twisting_marshall::prepare,
+                    [] [];
+            }
             adhesion (adhesion_law, DC_FIELD_ADHESION_LAW, DC_ADHESION_NONE) {
                 DC_ADHESION_LINEAR => adhesion: LinearAdhesion<T>,
                     linear_adhesion, laws::linear_adhesion::prepare,

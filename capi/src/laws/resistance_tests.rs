@@ -14,6 +14,8 @@ use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::real::Real;
 use demcontact::rolling::sds::RollingSds;
 use demcontact::tangential::spring::CoulombSpring;
+use demcontact::twisting::marshall::TwistingMarshall;
+use demcontact::twisting::sds::TwistingSds;
 use demcontact::vector::Vec3;
 
 fn spec<T: Real>() -> ModelSpec<T> {
@@ -81,7 +83,7 @@ macro_rules! check_against {
             let s = unsafe { $pair(&m, &a, &b, <$t>::c(1e-5), &mut h1, &mut out) };
             assert_eq!(s, Status::Ok);
             let expect = direct.evaluate(&sphere_sphere(&a, &b), &mut h2, <$t>::c(1e-5));
-            assert_eq!(out, expect);
+            assert_eq!(out, expect, "pair step {k}: {h1:?} {h2:?}");
             assert_eq!(h1, h2);
             touched |= h1.rolling != Vec3::ZERO;
         }
@@ -126,19 +128,46 @@ impl Zeroed for ModelF32 {
     }
 }
 
-fn rolling_model<T: Real>() -> Model<LinearSpringDashpot<T>, CoulombSpring<T>, RollingSds<T>, ()> {
+fn model<T: Real, Tw>(
+    twisting: Tw,
+) -> Model<LinearSpringDashpot<T>, CoulombSpring<T>, RollingSds<T>, Tw, ()> {
     Model {
         normal: LinearSpringDashpot::new(T::c(1e4), T::c(0.2), false).unwrap(),
         tangential: CoulombSpring::new(T::c(8e3), T::c(0.3), T::c(0.1)).unwrap(),
         rolling: RollingSds::new(T::c(2e3), T::c(0.05), T::c(0.1)).unwrap(),
+        twisting,
         adhesion: (),
     }
 }
 
-/// The descriptor's `DC_ROLLING_SDS` gives bit for bit what the generic
-/// model gives, pairs and walls, f64 and f32.
+fn twisting_sds_spec<T: Real>() -> ModelSpec<T> {
+    ModelSpec {
+        twisting_law: DC_TWISTING_SDS,
+        twisting_sds: TwistingSdsSpec {
+            stiffness: T::c(1e-3),
+            damping: T::c(1e-8),
+            friction: T::c(1e-4),
+        },
+        ..spec()
+    }
+}
+
+fn twisting_sds<T: Real>() -> TwistingSds<T> {
+    TwistingSds::new(T::c(1e-3), T::c(1e-8), T::c(1e-4)).unwrap()
+}
+
+fn marshall_spec<T: Real>() -> ModelSpec<T> {
+    ModelSpec {
+        twisting_law: DC_TWISTING_MARSHALL,
+        ..spec()
+    }
+}
+
+/// The descriptor's `DC_ROLLING_SDS`, `DC_TWISTING_SDS` and
+/// `DC_TWISTING_MARSHALL` give bit for bit what the generic model gives,
+/// pairs and walls, f64 and f32.
 #[test]
-fn rolling_sds_descriptor_matches_the_generic_model() {
+fn rolling_and_twisting_descriptor_match_the_generic_model() {
     check_against!(
         ModelF64,
         dc_model_prepare,
@@ -146,7 +175,7 @@ fn rolling_sds_descriptor_matches_the_generic_model() {
         dc_model_evaluate_wall,
         f64,
         spec(),
-        rolling_model::<f64>()
+        model::<f64, ()>(())
     );
     check_against!(
         ModelF32,
@@ -155,14 +184,87 @@ fn rolling_sds_descriptor_matches_the_generic_model() {
         dc_model_evaluate_wall_f32,
         f32,
         spec(),
-        rolling_model::<f32>()
+        model::<f32, ()>(())
+    );
+    check_against!(
+        ModelF64,
+        dc_model_prepare,
+        dc_model_evaluate_pair,
+        dc_model_evaluate_wall,
+        f64,
+        twisting_sds_spec(),
+        model::<f64, _>(twisting_sds::<f64>())
+    );
+    check_against!(
+        ModelF32,
+        dc_model_prepare_f32,
+        dc_model_evaluate_pair_f32,
+        dc_model_evaluate_wall_f32,
+        f32,
+        twisting_sds_spec(),
+        model::<f32, _>(twisting_sds::<f32>())
+    );
+    check_against!(
+        ModelF64,
+        dc_model_prepare,
+        dc_model_evaluate_pair,
+        dc_model_evaluate_wall,
+        f64,
+        marshall_spec(),
+        model::<f64, _>(TwistingMarshall)
+    );
+    check_against!(
+        ModelF32,
+        dc_model_prepare_f32,
+        dc_model_evaluate_pair_f32,
+        dc_model_evaluate_wall_f32,
+        f32,
+        marshall_spec(),
+        model::<f32, _>(TwistingMarshall)
     );
 }
 
 #[test]
 fn rolling_and_twisting_prepare_names_every_bad_field() {
     type Case = (fn(&mut ModelSpec<f64>), Status, u32);
-    let cases: [Case; 6] = [
+    let cases: [Case; 11] = [
+        (
+            |s| {
+                *s = twisting_sds_spec();
+                s.twisting_sds.stiffness = 0.0
+            },
+            Status::ErrOutOfDomain,
+            DC_FIELD_TWISTING_SDS_STIFFNESS,
+        ),
+        (
+            |s| {
+                *s = twisting_sds_spec();
+                s.twisting_sds.damping = f64::NAN
+            },
+            Status::ErrNonFinite,
+            DC_FIELD_TWISTING_SDS_DAMPING,
+        ),
+        (
+            |s| {
+                *s = twisting_sds_spec();
+                s.twisting_sds.friction = -1e-4
+            },
+            Status::ErrOutOfDomain,
+            DC_FIELD_TWISTING_SDS_FRICTION,
+        ),
+        (
+            |s| {
+                *s = marshall_spec();
+                s.twisting_marshall.reserved = 1
+            },
+            Status::ErrUnknownOption,
+            DC_FIELD_TWISTING_MARSHALL_RESERVED,
+        ),
+        (
+            |s| s.twisting_law = DC_TWISTING_MARSHALL + 1,
+            Status::ErrUnknownOption,
+            DC_FIELD_TWISTING_LAW,
+        ),
         (
             |s| s.rolling_sds.stiffness = 0.0,
             Status::ErrOutOfDomain,
