@@ -49,13 +49,16 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use demcontact::contact::{ContactForces, ContactHistory};
+use demcontact::contact::{CONTACT_ROLLING_CAPPED, CONTACT_TWISTING_CAPPED};
 use demcontact::geometry::Contact;
 use demcontact::Vec3;
 use demcontact_ffi::model::{
     CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
     DC_MODEL_WORDS, DC_NORMAL_HERTZ, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
 };
-use demcontact_ffi::model::{RollingSdsSpec, DC_ROLLING_SDS};
+use demcontact_ffi::model::{
+    RollingSdsSpec, TwistingSdsSpec, DC_ROLLING_SDS, DC_TWISTING_MARSHALL, DC_TWISTING_SDS,
+};
 use demcontact_ffi::{CPrecision, Status};
 
 /// The largest accepted error (see the module docs for the measure).
@@ -365,7 +368,8 @@ const PENDING: &[Pending] = &[
     },
     Pending {
         scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        lammps:
+            "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
         needs: "damping: viscoelastic eta_n = damp a m* on the Hertz law",
     },
     Pending {
@@ -395,23 +399,15 @@ const PENDING: &[Pending] = &[
     },
     Pending {
         scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
+        lammps:
+            "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
         needs: "mindlin: force form rescaled by the stored a_prev",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity twisting sds 2e-3 1e-6 0.05",
-        needs: "rolltwist: twisting sds",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity twisting marshall",
-        needs: "rolltwist: twisting marshall",
     },
     Pending {
         scene: Scene::Wall,
         lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: wall/gran 2021 material conversions (E/(2(1-nu)), k_t/a = E(2-nu)(1+nu)/4)",
+        needs:
+            "mindlin: wall/gran 2021 material conversions (E/(2(1-nu)), k_t/a = E(2-nu)(1+nu)/4)",
     },
 ];
 
@@ -673,6 +669,10 @@ struct Seen {
     sticking_steps: usize,
     /// Touching at the last step.
     touching_at_end: bool,
+    /// Steps with the rolling / twisting torque on its cap (the flags
+    /// `DC_CONTACT_ROLLING_CAPPED`, `DC_CONTACT_TWISTING_CAPPED`).
+    rolling_capped_steps: usize,
+    twisting_capped_steps: usize,
 }
 
 /// Replays the dumped scene through the kernel: initial state from step 0,
@@ -734,6 +734,8 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
             Some(c) => {
                 let r = evaluate(&model, &c, &mut history);
                 seen.contact_steps += 1;
+                seen.rolling_capped_steps += usize::from(r.flags & CONTACT_ROLLING_CAPPED != 0);
+                seen.twisting_capped_steps += usize::from(r.flags & CONTACT_TWISTING_CAPPED != 0);
                 let limit = case.friction * r.normal_force.abs();
                 if r.tangential_force.norm() >= limit * (1.0 - 1e-12) {
                     seen.sliding_steps += 1;
@@ -905,51 +907,143 @@ fn rolling_sds(k: f64, gamma: f64, mu: f64) -> RollingSdsSpec<f64> {
     }
 }
 
-/// The resistance cases, with the perturbation of the sensitivity check.
+/// `twisting sds k_twist gamma_twist mu_twist` as it is.
+fn twisting_sds(k: f64, gamma: f64, mu: f64) -> TwistingSdsSpec<f64> {
+    TwistingSdsSpec {
+        stiffness: k,
+        damping: gamma,
+        friction: mu,
+    }
+}
+
+/// `rolling sds 1e3 0.01 0.05` on [`hooke_history`].
+fn with_rolling(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        rolling_law: DC_ROLLING_SDS,
+        rolling_sds: rolling_sds(1e3, 0.01, 0.05),
+        ..hooke_history(p)
+    }
+}
+
+/// `... twisting sds 1e-2 1e-8 1e-4` on [`with_rolling`].
+fn with_twisting_sds(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        twisting_law: DC_TWISTING_SDS,
+        twisting_sds: twisting_sds(1e-2, 1e-8, 1e-4),
+        ..with_rolling(p)
+    }
+}
+
+/// `... twisting marshall` on [`with_rolling`].
+fn with_marshall(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        twisting_law: DC_TWISTING_MARSHALL,
+        ..with_rolling(p)
+    }
+}
+
+/// A resistance case: the case, a perturbation of the resistance that must
+/// move the replay far beyond the tolerance, and which caps must be reached.
 struct ResistanceCase {
     case: Case,
-    /// The same spec with the resistance's friction coefficient 1 % higher.
+    /// The same spec with the resistance changed (1 % higher friction
+    /// coefficient, or the twisting law removed).
     perturbed: fn(&Pair) -> ModelSpec<f64>,
+    rolling_caps: bool,
+    twisting_caps: bool,
 }
+
+const ROLLING: &str = "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
+                       rolling sds 1e3 0.01 0.05";
+const TWISTING_SDS: &str = "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
+                            rolling sds 1e3 0.01 0.05 twisting sds 1e-2 1e-8 1e-4";
+const TWISTING_MARSHALL: &str = "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 \
+                                 damping velocity rolling sds 1e3 0.01 0.05 twisting marshall";
 
 const RESISTANCE_CASES: &[ResistanceCase] = &[
     ResistanceCase {
         case: Case {
             name: "hooke-linear_history-rolling_sds",
             scene: Scene::TwoSpheres,
-            lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
-                     rolling sds 1e3 0.01 0.05",
-            spec: |p| ModelSpec {
-                rolling_law: DC_ROLLING_SDS,
-                rolling_sds: rolling_sds(1e3, 0.01, 0.05),
-                ..hooke_history(p)
-            },
+            lammps: ROLLING,
+            spec: with_rolling,
             friction: 0.3,
         },
         perturbed: |p| ModelSpec {
-            rolling_law: DC_ROLLING_SDS,
             rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
-            ..hooke_history(p)
+            ..with_rolling(p)
         },
+        rolling_caps: true,
+        twisting_caps: false,
     },
     ResistanceCase {
         case: Case {
             name: "wall-hooke-linear_history-rolling_sds",
             scene: Scene::Wall,
-            lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
-                     rolling sds 1e3 0.01 0.05",
-            spec: |p| ModelSpec {
-                rolling_law: DC_ROLLING_SDS,
-                rolling_sds: rolling_sds(1e3, 0.01, 0.05),
-                ..hooke_history(p)
-            },
+            lammps: ROLLING,
+            spec: with_rolling,
             friction: 0.3,
         },
         perturbed: |p| ModelSpec {
-            rolling_law: DC_ROLLING_SDS,
             rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
-            ..hooke_history(p)
+            ..with_rolling(p)
         },
+        rolling_caps: true,
+        twisting_caps: false,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "rolling_sds-twisting_sds",
+            scene: Scene::TwoSpheres,
+            lammps: TWISTING_SDS,
+            spec: with_twisting_sds,
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            twisting_sds: twisting_sds(1e-2, 1e-8, 1.01e-4),
+            ..with_twisting_sds(p)
+        },
+        rolling_caps: true,
+        twisting_caps: true,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "wall-rolling_sds-twisting_sds",
+            scene: Scene::Wall,
+            lammps: TWISTING_SDS,
+            spec: with_twisting_sds,
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            twisting_sds: twisting_sds(1e-2, 1e-8, 1.01e-4),
+            ..with_twisting_sds(p)
+        },
+        rolling_caps: true,
+        twisting_caps: true,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "rolling_sds-twisting_marshall",
+            scene: Scene::TwoSpheres,
+            lammps: TWISTING_MARSHALL,
+            spec: with_marshall,
+            friction: 0.3,
+        },
+        perturbed: with_rolling,
+        rolling_caps: true,
+        twisting_caps: true,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "wall-rolling_sds-twisting_marshall",
+            scene: Scene::Wall,
+            lammps: TWISTING_MARSHALL,
+            spec: with_marshall,
+            friction: 0.3,
+        },
+        perturbed: with_rolling,
+        rolling_caps: true,
+        twisting_caps: true,
     },
 ];
 
@@ -977,8 +1071,28 @@ fn resistance_trajectories_match_lammps() {
         let p = errors(&theirs, &lammps);
         println!(
             "{:40} x {:.1e}  v {:.1e}  omega {:.1e}  f {:.1e}  torque {:.1e}  \
-             (contact {} steps; mu +1 %: omega {:.1e}, torque {:.1e})",
-            case.name, e[0], e[1], e[2], e[3], e[4], seen.contact_steps, p[2], p[4]
+             (contact {} steps, rolling capped {}, twisting capped {}; \
+             perturbed: omega {:.1e}, torque {:.1e})",
+            case.name,
+            e[0],
+            e[1],
+            e[2],
+            e[3],
+            e[4],
+            seen.contact_steps,
+            seen.rolling_capped_steps,
+            seen.twisting_capped_steps,
+            p[2],
+            p[4]
+        );
+        assert_eq!(
+            (
+                seen.rolling_capped_steps > 0,
+                seen.twisting_capped_steps > 0
+            ),
+            (rc.rolling_caps, rc.twisting_caps),
+            "{}: caps reached (rolling, twisting)",
+            case.name
         );
         assert!(
             seen.contact_steps > 20 && !seen.touching_at_end,
