@@ -961,6 +961,25 @@ module demcontact
     real(c_double) :: friction
   end type dc_rolling_sds_spec
 
+  ! Parameters of the LAMMPS `twisting sds` law, given as LAMMPS takes them.
+  type, bind(C), public :: dc_twisting_sds_spec
+    ! Twisting stiffness k_twist (N m/rad), > 0.
+    real(c_double) :: stiffness
+    ! Twisting damping gamma_twist (N m s/rad), >= 0.
+    real(c_double) :: damping
+    ! Twisting friction mu_twist (m), >= 0: spring + dashpot capped at
+    ! mu_twist |F_n|.
+    real(c_double) :: friction
+  end type dc_twisting_sds_spec
+
+  ! Options of Marshall's twisting law: none yet. Its stiffness, damping and
+  ! limit come from the tangential law at the contact
+  ! (`k_t = k_s a^2 / 2`, `gamma_t = gamma_s a^2 / 2`, `mu_t = 2 mu_s a / 3`).
+  type, bind(C), public :: dc_twisting_marshall_spec
+    ! Must be 0 (room for an option without a layout change).
+    integer(c_int32_t) :: reserved
+  end type dc_twisting_marshall_spec
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -996,6 +1015,10 @@ module demcontact
     type(dc_linear_adhesion_spec) :: linear_adhesion
     ! Used when `rolling_law == DC_ROLLING_SDS`.
     type(dc_rolling_sds_spec) :: rolling_sds
+    ! Used when `twisting_law == DC_TWISTING_SDS`.
+    type(dc_twisting_sds_spec) :: twisting_sds
+    ! Used when `twisting_law == DC_TWISTING_MARSHALL`.
+    type(dc_twisting_marshall_spec) :: twisting_marshall
   end type dc_model_spec
 
   ! Parameters of the linear spring-dashpot normal law.
@@ -1125,6 +1148,17 @@ module demcontact
     real(c_float) :: friction
   end type dc_rolling_sds_spec_f32
 
+  ! Parameters of the LAMMPS `twisting sds` law, given as LAMMPS takes them.
+  type, bind(C), public :: dc_twisting_sds_spec_f32
+    ! Twisting stiffness k_twist (N m/rad), > 0.
+    real(c_float) :: stiffness
+    ! Twisting damping gamma_twist (N m s/rad), >= 0.
+    real(c_float) :: damping
+    ! Twisting friction mu_twist (m), >= 0: spring + dashpot capped at
+    ! mu_twist |F_n|.
+    real(c_float) :: friction
+  end type dc_twisting_sds_spec_f32
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -1160,6 +1194,10 @@ module demcontact
     type(dc_linear_adhesion_spec_f32) :: linear_adhesion
     ! Used when `rolling_law == DC_ROLLING_SDS`.
     type(dc_rolling_sds_spec_f32) :: rolling_sds
+    ! Used when `twisting_law == DC_TWISTING_SDS`.
+    type(dc_twisting_sds_spec_f32) :: twisting_sds
+    ! Used when `twisting_law == DC_TWISTING_MARSHALL`.
+    type(dc_twisting_marshall_spec) :: twisting_marshall
   end type dc_model_spec_f32
 
   ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that

@@ -1728,6 +1728,37 @@ typedef struct dc_rolling_sds_spec {
 } dc_rolling_sds_spec;
 
 /**
+ * Parameters of the LAMMPS `twisting sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_twisting_sds_spec {
+  /**
+   * Twisting stiffness k_twist (N m/rad), > 0.
+   */
+  double stiffness;
+  /**
+   * Twisting damping gamma_twist (N m s/rad), >= 0.
+   */
+  double damping;
+  /**
+   * Twisting friction mu_twist (m), >= 0: spring + dashpot capped at
+   * mu_twist |F_n|.
+   */
+  double friction;
+} dc_twisting_sds_spec;
+
+/**
+ * Options of Marshall's twisting law: none yet. Its stiffness, damping and
+ * limit come from the tangential law at the contact
+ * (`k_t = k_s a^2 / 2`, `gamma_t = gamma_s a^2 / 2`, `mu_t = 2 mu_s a / 3`).
+ */
+typedef struct dc_twisting_marshall_spec {
+  /**
+   * Must be 0 (room for an option without a layout change).
+   */
+  uint32_t reserved;
+} dc_twisting_marshall_spec;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
  * the parameters of
@@ -1792,6 +1823,14 @@ typedef struct dc_model_spec {
    * Used when `rolling_law == DC_ROLLING_SDS`.
    */
   struct dc_rolling_sds_spec rolling_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_SDS`.
+   */
+  struct dc_twisting_sds_spec twisting_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_MARSHALL`.
+   */
+  struct dc_twisting_marshall_spec twisting_marshall;
 } dc_model_spec;
 
 /**
@@ -2012,6 +2051,25 @@ typedef struct dc_rolling_sds_spec_f32 {
 } dc_rolling_sds_spec_f32;
 
 /**
+ * Parameters of the LAMMPS `twisting sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_twisting_sds_spec_f32 {
+  /**
+   * Twisting stiffness k_twist (N m/rad), > 0.
+   */
+  float stiffness;
+  /**
+   * Twisting damping gamma_twist (N m s/rad), >= 0.
+   */
+  float damping;
+  /**
+   * Twisting friction mu_twist (m), >= 0: spring + dashpot capped at
+   * mu_twist |F_n|.
+   */
+  float friction;
+} dc_twisting_sds_spec_f32;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
  * the parameters of
@@ -2076,6 +2134,14 @@ typedef struct dc_model_spec_f32 {
    * Used when `rolling_law == DC_ROLLING_SDS`.
    */
   struct dc_rolling_sds_spec_f32 rolling_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_SDS`.
+   */
+  struct dc_twisting_sds_spec_f32 twisting_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_MARSHALL`.
+   */
+  struct dc_twisting_marshall_spec twisting_marshall;
 } dc_model_spec_f32;
 
 /**
