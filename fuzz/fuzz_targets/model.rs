@@ -52,6 +52,7 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.normal_law = inp.option(DC_NORMAL_THORNTON_NING + 1);
     spec.tangential_law = inp.option(DC_TANGENTIAL_MINDLIN + 1);
     spec.rolling_law = inp.option(DC_ROLLING_SDS + 1);
+    spec.twisting_law = inp.option(DC_TWISTING_MARSHALL + 1);
     spec.adhesion_law = inp.option(DC_ADHESION_LINEAR + 1);
     let modulus = inp.real(1e5, 1e12);
     spec.hertz.effective_modulus = T::c(modulus);
@@ -76,6 +77,10 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.rolling_sds.stiffness = T::c(inp.real(1e-3, 1e9));
     spec.rolling_sds.damping = T::c(inp.real(0.0, 1e3));
     spec.rolling_sds.friction = T::c(inp.real(0.0, 1.0));
+    spec.twisting_sds.stiffness = T::c(inp.real(1e-9, 1e3));
+    spec.twisting_sds.damping = T::c(inp.real(0.0, 1.0));
+    spec.twisting_sds.friction = T::c(inp.real(0.0, 1e-2));
+    spec.twisting_marshall.reserved = inp.option(1);
     spec.linear_adhesion.max_force = T::c(inp.real(0.0, 1.0));
     spec.linear_adhesion.stiffness = T::c(inp.real(1e-3, 1e6));
     spec.linear_adhesion.cutoff = T::c(inp.real(1e-9, 1e-2));

@@ -206,6 +206,7 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
         normal_law: inp.option(DC_NORMAL_THORNTON_NING + 1),
         tangential_law: inp.option(DC_TANGENTIAL_MINDLIN + 1),
         rolling_law: inp.option(DC_ROLLING_SDS + 1),
+        twisting_law: inp.option(DC_TWISTING_MARSHALL + 1),
         adhesion_law: inp.option(DC_ADHESION_LINEAR + 1),
         ..Default::default()
     };
@@ -232,6 +233,10 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     spec.rolling_sds.stiffness = c(inp.real(1e-3, 1e9));
     spec.rolling_sds.damping = c(inp.real(0.0, 1e3));
     spec.rolling_sds.friction = c(inp.real(0.0, 1.0));
+    spec.twisting_sds.stiffness = c(inp.real(1e-9, 1e3));
+    spec.twisting_sds.damping = c(inp.real(0.0, 1.0));
+    spec.twisting_sds.friction = c(inp.real(0.0, 1e-2));
+    spec.twisting_marshall.reserved = inp.option(1);
     spec.linear_adhesion.max_force = c(inp.real(0.0, 1.0));
     spec.linear_adhesion.stiffness = c(inp.real(1e-3, 1e6));
     spec.linear_adhesion.cutoff = c(inp.real(1e-9, 1e-2));
