@@ -79,6 +79,7 @@ mod gen;
 mod geometry;
 mod helpers;
 mod linear;
+mod resistance;
 mod truncated_sphere;
 mod voronoi;
 
