@@ -53,11 +53,15 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use demcontact::contact::{ContactForces, ContactHistory};
+use demcontact::contact::{CONTACT_ROLLING_CAPPED, CONTACT_TWISTING_CAPPED};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
 use demcontact_ffi::model::{
     CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
     DC_MODEL_WORDS, DC_NORMAL_HERTZ, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
+};
+use demcontact_ffi::model::{
+    RollingSdsSpec, TwistingSdsSpec, DC_ROLLING_SDS, DC_TWISTING_MARSHALL, DC_TWISTING_SDS,
 };
 use demcontact_ffi::{CPrecision, Status};
 
@@ -436,7 +440,8 @@ const PENDING: &[Pending] = &[
     },
     Pending {
         scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        lammps:
+            "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
         needs: "damping: viscoelastic eta_n = damp a m* on the Hertz law",
     },
     Pending {
@@ -466,28 +471,15 @@ const PENDING: &[Pending] = &[
     },
     Pending {
         scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
+        lammps:
+            "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
         needs: "mindlin: force form rescaled by the stored a_prev",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity rolling sds 2e-3 1e-6 0.05",
-        needs: "rolltwist: rolling sds (k_roll, rotated displacement, dashpot inside the cap)",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity twisting sds 2e-3 1e-6 0.05",
-        needs: "rolltwist: twisting sds",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity twisting marshall",
-        needs: "rolltwist: twisting marshall",
     },
     Pending {
         scene: Scene::Wall,
         lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: wall/gran 2021 material conversions (E/(2(1-nu)), k_t/a = E(2-nu)(1+nu)/4)",
+        needs:
+            "mindlin: wall/gran 2021 material conversions (E/(2(1-nu)), k_t/a = E(2-nu)(1+nu)/4)",
     },
 ];
 
@@ -804,6 +796,10 @@ struct Seen {
     sticking_steps: usize,
     /// Touching at the last step.
     touching_at_end: bool,
+    /// Steps with the rolling / twisting torque on its cap (the flags
+    /// `DC_CONTACT_ROLLING_CAPPED`, `DC_CONTACT_TWISTING_CAPPED`).
+    rolling_capped_steps: usize,
+    twisting_capped_steps: usize,
 }
 
 /// Replays the dumped scene through the kernel: initial state from step 0,
@@ -870,6 +866,8 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
                     }
                 };
                 seen.contact_steps += 1;
+                seen.rolling_capped_steps += usize::from(r.flags & CONTACT_ROLLING_CAPPED != 0);
+                seen.twisting_capped_steps += usize::from(r.flags & CONTACT_TWISTING_CAPPED != 0);
                 let limit = case.friction * r.normal_force.abs();
                 if r.tangential_force.norm() >= limit * (1.0 - 1e-12) {
                     seen.sliding_steps += 1;
@@ -1008,4 +1006,244 @@ fn a_wrong_conversion_is_detected() {
     let (ours, _) = replay(&wrong, &lammps);
     let e = errors(&ours, &lammps);
     assert!(e[1] > 1e-4 && e[2] > 1e-4, "not detected: {e:?}");
+}
+
+// ---------------------------------------------------------------------------
+// Rolling and twisting resistance (`rolling sds`, `twisting sds`,
+// `twisting marshall`): the kernel's laws take LAMMPS's coefficients as they
+// are (docs/LAWS.md), so the spec of each case below is the LAMMPS text's
+// numbers; the normal and tangential parts are converted as in the
+// `hooke-velocity-linear_history` case. Each case must not only match but
+// also exercise the law: the resistance cap is reached on some steps
+// (checked along LAMMPS's own trajectory), and a 1 % change of the
+// resistance's friction coefficient moves the replay far beyond the
+// tolerance.
+
+/// The normal and tangential part shared by the resistance cases: `hooke
+/// 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity`.
+fn hooke_history(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        normal_law: DC_NORMAL_LINEAR,
+        tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+        linear_normal: linear(1e4, fraction_of(0.1, 1e4, p.effective_mass), false),
+        coulomb_spring: spring(8e3, 0.3, fraction_of(1.0 * 0.1, 8e3, p.effective_mass)),
+        ..ModelSpec::default()
+    }
+}
+
+/// `rolling sds k_roll gamma_roll mu_roll` as it is.
+fn rolling_sds(k: f64, gamma: f64, mu: f64) -> RollingSdsSpec<f64> {
+    RollingSdsSpec {
+        stiffness: k,
+        damping: gamma,
+        friction: mu,
+    }
+}
+
+/// `twisting sds k_twist gamma_twist mu_twist` as it is.
+fn twisting_sds(k: f64, gamma: f64, mu: f64) -> TwistingSdsSpec<f64> {
+    TwistingSdsSpec {
+        stiffness: k,
+        damping: gamma,
+        friction: mu,
+    }
+}
+
+/// `rolling sds 1e3 0.01 0.05` on [`hooke_history`].
+fn with_rolling(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        rolling_law: DC_ROLLING_SDS,
+        rolling_sds: rolling_sds(1e3, 0.01, 0.05),
+        ..hooke_history(p)
+    }
+}
+
+/// `... twisting sds 1e-2 1e-8 1e-4` on [`with_rolling`].
+fn with_twisting_sds(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        twisting_law: DC_TWISTING_SDS,
+        twisting_sds: twisting_sds(1e-2, 1e-8, 1e-4),
+        ..with_rolling(p)
+    }
+}
+
+/// `... twisting marshall` on [`with_rolling`].
+fn with_marshall(p: &Pair) -> ModelSpec<f64> {
+    ModelSpec {
+        twisting_law: DC_TWISTING_MARSHALL,
+        ..with_rolling(p)
+    }
+}
+
+/// A resistance case: the case, a perturbation of the resistance that must
+/// move the replay far beyond the tolerance, and which caps must be reached.
+struct ResistanceCase {
+    case: Case,
+    /// The same spec with the resistance changed (1 % higher friction
+    /// coefficient, or the twisting law removed).
+    perturbed: fn(&Pair) -> ModelSpec<f64>,
+    rolling_caps: bool,
+    twisting_caps: bool,
+}
+
+const ROLLING: &str = "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
+                       rolling sds 1e3 0.01 0.05";
+const TWISTING_SDS: &str = "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity \
+                            rolling sds 1e3 0.01 0.05 twisting sds 1e-2 1e-8 1e-4";
+const TWISTING_MARSHALL: &str = "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 \
+                                 damping velocity rolling sds 1e3 0.01 0.05 twisting marshall";
+
+const RESISTANCE_CASES: &[ResistanceCase] = &[
+    ResistanceCase {
+        case: Case {
+            name: "hooke-linear_history-rolling_sds",
+            scene: Scene::TwoSpheres,
+            lammps: ROLLING,
+            spec: with_rolling,
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
+            ..with_rolling(p)
+        },
+        rolling_caps: true,
+        twisting_caps: false,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "wall-hooke-linear_history-rolling_sds",
+            scene: Scene::Wall,
+            lammps: ROLLING,
+            spec: with_rolling,
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
+            ..with_rolling(p)
+        },
+        rolling_caps: true,
+        twisting_caps: false,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "rolling_sds-twisting_sds",
+            scene: Scene::TwoSpheres,
+            lammps: TWISTING_SDS,
+            spec: with_twisting_sds,
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            twisting_sds: twisting_sds(1e-2, 1e-8, 1.01e-4),
+            ..with_twisting_sds(p)
+        },
+        rolling_caps: true,
+        twisting_caps: true,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "wall-rolling_sds-twisting_sds",
+            scene: Scene::Wall,
+            lammps: TWISTING_SDS,
+            spec: with_twisting_sds,
+            friction: 0.3,
+        },
+        perturbed: |p| ModelSpec {
+            twisting_sds: twisting_sds(1e-2, 1e-8, 1.01e-4),
+            ..with_twisting_sds(p)
+        },
+        rolling_caps: true,
+        twisting_caps: true,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "rolling_sds-twisting_marshall",
+            scene: Scene::TwoSpheres,
+            lammps: TWISTING_MARSHALL,
+            spec: with_marshall,
+            friction: 0.3,
+        },
+        perturbed: with_rolling,
+        rolling_caps: true,
+        twisting_caps: true,
+    },
+    ResistanceCase {
+        case: Case {
+            name: "wall-rolling_sds-twisting_marshall",
+            scene: Scene::Wall,
+            lammps: TWISTING_MARSHALL,
+            spec: with_marshall,
+            friction: 0.3,
+        },
+        perturbed: with_rolling,
+        rolling_caps: true,
+        twisting_caps: true,
+    },
+];
+
+/// The resistance cases: LAMMPS against the kernel's replay to
+/// [`TOLERANCE`]; the scene touches, and a 1 % higher resistance friction
+/// differs by more than 1e3 times the tolerance (the cap is active).
+#[test]
+fn resistance_trajectories_match_lammps() {
+    let mut failures = Vec::new();
+    for (n, rc) in RESISTANCE_CASES.iter().enumerate() {
+        let case = &rc.case;
+        let dump = run_lammps(case.scene, case.lammps, &format!("resistance{n}"), STEPS);
+        let lammps = read_dump(&dump);
+        assert_eq!(lammps.len(), STEPS + 1, "{}: dump length", case.name);
+        let (ours, seen) = replay(case, &lammps);
+        let e = errors(&ours, &lammps);
+        let perturbed = Case {
+            name: "perturbed",
+            scene: case.scene,
+            lammps: case.lammps,
+            spec: rc.perturbed,
+            friction: case.friction,
+        };
+        let (theirs, _) = replay(&perturbed, &lammps);
+        let p = errors(&theirs, &lammps);
+        println!(
+            "{:40} x {:.1e}  v {:.1e}  omega {:.1e}  f {:.1e}  torque {:.1e}  \
+             (contact {} steps, rolling capped {}, twisting capped {}; \
+             perturbed: omega {:.1e}, torque {:.1e})",
+            case.name,
+            e[0],
+            e[1],
+            e[2],
+            e[3],
+            e[4],
+            seen.contact_steps,
+            seen.rolling_capped_steps,
+            seen.twisting_capped_steps,
+            p[2],
+            p[4]
+        );
+        assert_eq!(
+            (
+                seen.rolling_capped_steps > 0,
+                seen.twisting_capped_steps > 0
+            ),
+            (rc.rolling_caps, rc.twisting_caps),
+            "{}: caps reached (rolling, twisting)",
+            case.name
+        );
+        assert!(
+            seen.contact_steps > 20 && !seen.touching_at_end,
+            "{}: the scene must touch and separate: {seen:?}",
+            case.name
+        );
+        assert!(
+            p[2] > 1e3 * TOLERANCE && p[4] > 1e3 * TOLERANCE,
+            "{}: the resistance's cap does not act: {p:?}",
+            case.name
+        );
+        if e.iter().any(|x| x.is_nan() || *x > TOLERANCE) {
+            failures.push(format!("{}: {e:?}", case.name));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "errors above {TOLERANCE:e} ([x, v, omega, f, torque]):\n{}",
+        failures.join("\n")
+    );
 }

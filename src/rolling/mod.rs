@@ -1,7 +1,7 @@
 //! Rolling-resistance laws: a torque opposing the relative rolling of two
 //! bodies in contact (Persson2013 Eq. 10; docs/REFERENCES.md RF).
 //!
-//! Both laws act on the rolling part of the relative rotation rate, its
+//! Constant torque and EPSD act on the rolling part of the relative rotation rate, its
 //! projection on the tangent plane `w_r = w_rel - (w_rel . n) n`
 //! (`w_rel = w_i - w_j`, [`crate::geometry::Contact::relative_rotation`]);
 //! the twisting part along the normal is left alone. The torque returned
@@ -11,10 +11,14 @@
 //!   `mu_r |F_n|` against the rolling direction, regularised at zero.
 //! - [`epsd`]: the elastic-plastic spring-dashpot with a stored spring
 //!   torque, capped at the same limit.
+//! - [`sds`]: LAMMPS's spring-dashpot-slider (`rolling sds`), with a stored
+//!   rolling displacement, the rolling stiffness given directly and the
+//!   spring and dashpot capped together.
 //!
 //! Every law implements [`crate::contact::RollingLaw`].
 pub mod constant_torque;
 pub mod epsd;
+pub mod sds;
 
 use crate::real::Real;
 use crate::vector::Vec3;

@@ -26,8 +26,9 @@
 //! prepared, evaluated and batched through the same expansion.
 //!
 //! The twisting slot (`dc_model_spec.twisting_law`, the `twisting` slot of
-//! [`demcontact::contact::Model`]) has no law yet: its table is empty, so
-//! only `DC_TWISTING_NONE` is accepted.
+//! [`demcontact::contact::Model`]) holds LAMMPS's `twisting sds` and
+//! `twisting marshall`; Marshall's law has no parameters of its own (its
+//! prepared value is empty, its spec a reserved word).
 
 use crate::Error;
 use demcontact::error::ParamError;
@@ -40,8 +41,13 @@ pub(crate) mod hertz;
 pub(crate) mod linear_adhesion;
 pub(crate) mod linear_normal;
 pub(crate) mod mindlin;
+pub(crate) mod rolling_sds;
 pub(crate) mod thornton_ning;
+pub(crate) mod twisting_marshall;
+pub(crate) mod twisting_sds;
 
+#[cfg(test)]
+mod resistance_tests;
 #[cfg(test)]
 pub(crate) mod test_law;
 #[cfg(test)]
@@ -55,7 +61,10 @@ pub use hertz::HertzSpec;
 pub use linear_adhesion::LinearAdhesionSpec;
 pub use linear_normal::LinearNormalSpec;
 pub use mindlin::MindlinSpec;
+pub use rolling_sds::RollingSdsSpec;
 pub use thornton_ning::ThorntonNingSpec;
+pub use twisting_marshall::TwistingMarshallSpec;
+pub use twisting_sds::TwistingSdsSpec;
 
 /// The law tables, passed to `$expand!` (`super::model`). Per slot:
 /// `slot (code field of the spec and model, DC_FIELD_* of that field, the
@@ -99,8 +108,18 @@ macro_rules! law_table {
                     epsd, laws::epsd::prepare,
                     [rolling_friction, normal_stiffness, damping_fraction, inertia_factor,
                      stiffness_factor, damping_factor] [];
+                DC_ROLLING_SDS => rolling_sds: RollingSds<T>,
+                    rolling_sds, laws::rolling_sds::prepare,
+                    [stiffness, damping, friction] [];
             }
-            twisting (twisting_law, DC_FIELD_TWISTING_LAW, DC_TWISTING_NONE) {}
+            twisting (twisting_law, DC_FIELD_TWISTING_LAW, DC_TWISTING_NONE) {
+                DC_TWISTING_SDS => twisting_sds: TwistingSds<T>,
+                    twisting_sds, laws::twisting_sds::prepare,
+                    [stiffness, damping, friction] [];
+                DC_TWISTING_MARSHALL => twisting_marshall: TwistingMarshall,
+                    twisting_marshall, laws::twisting_marshall::prepare,
+                    [] [];
+            }
             adhesion (adhesion_law, DC_FIELD_ADHESION_LAW, DC_ADHESION_NONE) {
                 DC_ADHESION_LINEAR => adhesion: LinearAdhesion<T>,
                     linear_adhesion, laws::linear_adhesion::prepare,

@@ -80,6 +80,7 @@ mod geometry;
 mod helpers;
 mod linear;
 mod material;
+mod resistance;
 mod truncated_sphere;
 mod voronoi;
 
