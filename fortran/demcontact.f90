@@ -71,6 +71,66 @@ module demcontact
   ! hold: 0.5 would give 0.55): `DC_STATUS_ERR_INCONSISTENT` on
   ! `DC_FIELD_HERTZ_CLAMP`. Use `DC_HERTZ_DAMPING_RESTITUTION` there.
   integer(c_int), parameter, public :: DC_HERTZ_DAMPING_TSUJI_RESTITUTION = 4
+  ! Hertz damping form: `damping_parameter` is an absolute dashpot
+  ! coefficient `c >= 0` (kg/s): `c_n = c` (LAMMPS `damping velocity`).
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_VELOCITY = 5
+  ! Hertz damping form: `damping_parameter` is a rate `c >= 0` (1/s):
+  ! `c_n = c m*` (LAMMPS `damping mass_velocity`).
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_MASS_VELOCITY = 6
+  ! Hertz damping form: `damping_parameter` is `c >= 0` (1/(m s)):
+  ! `c_n = c m* a`, `a = sqrt(R* delta)` (LAMMPS `damping viscoelastic`).
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_VISCOELASTIC = 7
+  ! Hertz damping form: `damping_parameter` is LAMMPS's `e` in [0, 1] of
+  ! `damping tsuji`: the Tsuji form with LAMMPS's polynomial `alpha(e)`
+  ! (Marshall 2009 Eq. 53 on the effective mass, `sqrt(2)` below
+  ! `DC_HERTZ_DAMPING_TSUJI_RESTITUTION`'s; the impact rebounds with more
+  ! than `e`: 0.5 gives 0.616). Clamp allowed.
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_LAMMPS_TSUJI = 8
+  ! Hertz damping form: `damping_parameter` is LAMMPS's `e` in (0, 1] of
+  ! `damping coeff_restitution` (LAMMPS 2025): the Tsuji form with
+  ! `alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e)`, a linearised estimate
+  ! (the impact does not rebound with exactly `e`; use
+  ! `DC_HERTZ_DAMPING_RESTITUTION` for that).
+  integer(c_int), parameter, public :: DC_HERTZ_DAMPING_COEFF_RESTITUTION = 9
+  ! Linear damping form: `damping_fraction` is the fraction `zeta >= 0` of
+  ! the critical damping `2 sqrt(m* k_n)` (`zeta >= 1` is over-damped).
+  integer(c_int), parameter, public :: DC_LINEAR_DAMPING_CRITICAL_FRACTION = 0
+  ! Linear damping form: `damping_parameter` is an absolute coefficient
+  ! `c >= 0` (kg/s): `eta_n = c` (LAMMPS `hooke` with `damping velocity`).
+  integer(c_int), parameter, public :: DC_LINEAR_DAMPING_VELOCITY = 1
+  ! Linear damping form: `damping_parameter` is a rate `c >= 0` (1/s):
+  ! `eta_n = c m*` (LAMMPS `damping mass_velocity`).
+  integer(c_int), parameter, public :: DC_LINEAR_DAMPING_MASS_VELOCITY = 2
+  ! Linear damping form: `damping_parameter` is `c >= 0` (1/(m s)):
+  ! `eta_n = c m* sqrt(R* delta)` (LAMMPS `damping viscoelastic`).
+  integer(c_int), parameter, public :: DC_LINEAR_DAMPING_VISCOELASTIC = 3
+  ! Linear damping form: `damping_parameter` is `alpha >= 0`:
+  ! `eta_n = alpha sqrt(m* k_n)`.
+  integer(c_int), parameter, public :: DC_LINEAR_DAMPING_TSUJI = 4
+  ! Linear damping form: `damping_parameter` is LAMMPS's `e` in [0, 1] of
+  ! `damping tsuji`: `alpha` from LAMMPS's polynomial.
+  integer(c_int), parameter, public :: DC_LINEAR_DAMPING_LAMMPS_TSUJI = 5
+  ! Linear damping form: `damping_parameter` is the restitution `e` in
+  ! (0, 1] (LAMMPS 2025 `damping coeff_restitution`):
+  ! `alpha = -2 ln e / sqrt(pi^2 + ln^2 e)`, exact for the unclamped law.
+  integer(c_int), parameter, public :: DC_LINEAR_DAMPING_COEFF_RESTITUTION = 6
+  ! Tangential damping form of `coulomb_spring`: `damping_fraction` is the
+  ! fraction in [0, 1) of the critical damping `2 sqrt(m* k_t)`.
+  integer(c_int), parameter, public :: DC_TANGENTIAL_DAMPING_CRITICAL_FRACTION = 0
+  ! Tangential damping form of `coulomb_spring`: `damping_scale` is
+  ! `x_t >= 0` and the tangential dashpot is `x_t eta_n`, `eta_n` the normal
+  ! law's dashpot coefficient at the contact (LAMMPS `x_gammat`).
+  integer(c_int), parameter, public :: DC_TANGENTIAL_DAMPING_NORMAL_SCALED = 1
+  ! Kinematics (`dc_model_spec.kinematics`): the kernel's contact lever
+  ! `R - delta/2` (wall: the distance to the plane) for the contact-point
+  ! velocity and the torque arm.
+  integer(c_int), parameter, public :: DC_KINEMATICS_CONTACT_LEVER = 0
+  ! Kinematics: the contact-point velocity with the full radii, the torque
+  ! arm the contact lever (LAMMPS `pair_style granular`).
+  integer(c_int), parameter, public :: DC_KINEMATICS_RADIUS_VELOCITY = 1
+  ! Kinematics: the full radius for both the contact-point velocity and the
+  ! torque arm (LAMMPS 2021 `fix wall/gran`).
+  integer(c_int), parameter, public :: DC_KINEMATICS_RADIUS = 2
   ! Field code: `hertz.effective_modulus`.
   integer(c_int), parameter, public :: DC_FIELD_HERTZ_EFFECTIVE_MODULUS = 30
   ! Field code: `hertz.damping_form`.
@@ -157,12 +217,22 @@ module demcontact
   integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION = 11
   ! Field code: `linear_normal.clamp`.
   integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_CLAMP = 12
+  ! Field code: `linear_normal.damping_form`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_DAMPING_FORM = 13
+  ! Field code: `linear_normal.damping_parameter`.
+  integer(c_int), parameter, public :: DC_FIELD_LINEAR_NORMAL_DAMPING_PARAMETER = 14
   ! Field code: `coulomb_spring.stiffness`.
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_STIFFNESS = 20
   ! Field code: `coulomb_spring.friction`.
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_FRICTION = 21
   ! Field code: `coulomb_spring.damping_fraction`.
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION = 22
+  ! Field code: `coulomb_spring.damping_form`.
+  integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_DAMPING_FORM = 23
+  ! Field code: `coulomb_spring.damping_scale`.
+  integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_DAMPING_SCALE = 24
+  ! Field code: `kinematics`.
+  integer(c_int), parameter, public :: DC_FIELD_KINEMATICS = 8
   ! Size of a prepared model in 8-byte words (512 bytes).
   integer(c_int), parameter, public :: DC_MODEL_WORDS = 64
   ! Most contacts per particle in one `dc_ts_particle_pass` (and in the
@@ -732,14 +802,23 @@ module demcontact
     real(c_float) :: lever_j
   end type dc_contact_f32
 
-  ! Parameters of the linear spring-dashpot normal law.
+  ! Parameters of the linear spring-dashpot normal law
+  ! `F = k_n delta + eta_n v_n`.
   type, bind(C), public :: dc_linear_normal_spec
     ! Normal stiffness k_n (N/m), >= 0.
     real(c_double) :: stiffness
-    ! Fraction of critical damping zeta, in [0, 1).
+    ! Fraction of critical damping zeta, >= 0 (>= 1 is over-damped); read
+    ! when `damping_form` is `DC_LINEAR_DAMPING_CRITICAL_FRACTION` (0).
     real(c_double) :: damping_fraction
-    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    ! 1: clamp the total normal force at zero (never attractive; LAMMPS
+    ! `limit_damping`); 0: do not.
     integer(c_int32_t) :: clamp
+    ! A `DC_LINEAR_DAMPING_*` constant; 0 (the fraction of critical in
+    ! `damping_fraction`) when zeroed.
+    integer(c_int32_t) :: damping_form
+    ! The parameter of the other damping forms (`c`, `alpha` or `e`, as
+    ! `damping_form` says); ignored by `DC_LINEAR_DAMPING_CRITICAL_FRACTION`.
+    real(c_double) :: damping_parameter
   end type dc_linear_normal_spec
 
   ! Parameters of the incremental tangential spring with Coulomb limit.
@@ -748,8 +827,16 @@ module demcontact
     real(c_double) :: stiffness
     ! Coulomb friction coefficient mu, >= 0.
     real(c_double) :: friction
-    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    ! Fraction of critical tangential damping, in [0, 1); 0 for none. Read
+    ! when `damping_form` is `DC_TANGENTIAL_DAMPING_CRITICAL_FRACTION` (0).
     real(c_double) :: damping_fraction
+    ! A `DC_TANGENTIAL_DAMPING_*` constant; 0 (the fraction of critical in
+    ! `damping_fraction`) when zeroed.
+    integer(c_int32_t) :: damping_form
+    ! `x_t >= 0` of `DC_TANGENTIAL_DAMPING_NORMAL_SCALED`: the tangential
+    ! dashpot is `x_t` times the normal law's dashpot coefficient at the
+    ! contact (LAMMPS `linear_history k_t x_gammat mu`).
+    real(c_double) :: damping_scale
   end type dc_coulomb_spring_spec
 
   ! Parameters of the Hertz normal law
@@ -759,9 +846,10 @@ module demcontact
     real(c_double) :: effective_modulus
     ! A `DC_HERTZ_DAMPING_*` constant.
     integer(c_int32_t) :: damping_form
-    ! zeta, alpha or e, as `damping_form` says.
+    ! zeta, alpha, c or e, as `damping_form` says.
     real(c_double) :: damping_parameter
-    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    ! 1: clamp the total normal force at zero (never attractive; LAMMPS
+    ! `limit_damping`); 0: do not.
     integer(c_int32_t) :: clamp
   end type dc_hertz_spec
 
@@ -877,14 +965,23 @@ module demcontact
     type(dc_linear_adhesion_spec) :: linear_adhesion
   end type dc_model_spec
 
-  ! Parameters of the linear spring-dashpot normal law.
+  ! Parameters of the linear spring-dashpot normal law
+  ! `F = k_n delta + eta_n v_n`.
   type, bind(C), public :: dc_linear_normal_spec_f32
     ! Normal stiffness k_n (N/m), >= 0.
     real(c_float) :: stiffness
-    ! Fraction of critical damping zeta, in [0, 1).
+    ! Fraction of critical damping zeta, >= 0 (>= 1 is over-damped); read
+    ! when `damping_form` is `DC_LINEAR_DAMPING_CRITICAL_FRACTION` (0).
     real(c_float) :: damping_fraction
-    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    ! 1: clamp the total normal force at zero (never attractive; LAMMPS
+    ! `limit_damping`); 0: do not.
     integer(c_int32_t) :: clamp
+    ! A `DC_LINEAR_DAMPING_*` constant; 0 (the fraction of critical in
+    ! `damping_fraction`) when zeroed.
+    integer(c_int32_t) :: damping_form
+    ! The parameter of the other damping forms (`c`, `alpha` or `e`, as
+    ! `damping_form` says); ignored by `DC_LINEAR_DAMPING_CRITICAL_FRACTION`.
+    real(c_float) :: damping_parameter
   end type dc_linear_normal_spec_f32
 
   ! Parameters of the incremental tangential spring with Coulomb limit.
@@ -893,8 +990,16 @@ module demcontact
     real(c_float) :: stiffness
     ! Coulomb friction coefficient mu, >= 0.
     real(c_float) :: friction
-    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    ! Fraction of critical tangential damping, in [0, 1); 0 for none. Read
+    ! when `damping_form` is `DC_TANGENTIAL_DAMPING_CRITICAL_FRACTION` (0).
     real(c_float) :: damping_fraction
+    ! A `DC_TANGENTIAL_DAMPING_*` constant; 0 (the fraction of critical in
+    ! `damping_fraction`) when zeroed.
+    integer(c_int32_t) :: damping_form
+    ! `x_t >= 0` of `DC_TANGENTIAL_DAMPING_NORMAL_SCALED`: the tangential
+    ! dashpot is `x_t` times the normal law's dashpot coefficient at the
+    ! contact (LAMMPS `linear_history k_t x_gammat mu`).
+    real(c_float) :: damping_scale
   end type dc_coulomb_spring_spec_f32
 
   ! Parameters of the Hertz normal law
@@ -904,9 +1009,10 @@ module demcontact
     real(c_float) :: effective_modulus
     ! A `DC_HERTZ_DAMPING_*` constant.
     integer(c_int32_t) :: damping_form
-    ! zeta, alpha or e, as `damping_form` says.
+    ! zeta, alpha, c or e, as `damping_form` says.
     real(c_float) :: damping_parameter
-    ! 1: clamp the total normal force at zero (never attractive); 0: do not.
+    ! 1: clamp the total normal force at zero (never attractive; LAMMPS
+    ! `limit_damping`); 0: do not.
     integer(c_int32_t) :: clamp
   end type dc_hertz_spec_f32
 

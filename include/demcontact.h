@@ -107,6 +107,117 @@ extern "C" {
 #define DC_HERTZ_DAMPING_TSUJI_RESTITUTION 4
 
 /**
+ * Hertz damping form: `damping_parameter` is an absolute dashpot
+ * coefficient `c >= 0` (kg/s): `c_n = c` (LAMMPS `damping velocity`).
+ */
+#define DC_HERTZ_DAMPING_VELOCITY 5
+
+/**
+ * Hertz damping form: `damping_parameter` is a rate `c >= 0` (1/s):
+ * `c_n = c m*` (LAMMPS `damping mass_velocity`).
+ */
+#define DC_HERTZ_DAMPING_MASS_VELOCITY 6
+
+/**
+ * Hertz damping form: `damping_parameter` is `c >= 0` (1/(m s)):
+ * `c_n = c m* a`, `a = sqrt(R* delta)` (LAMMPS `damping viscoelastic`).
+ */
+#define DC_HERTZ_DAMPING_VISCOELASTIC 7
+
+/**
+ * Hertz damping form: `damping_parameter` is LAMMPS's `e` in [0, 1] of
+ * `damping tsuji`: the Tsuji form with LAMMPS's polynomial `alpha(e)`
+ * (Marshall 2009 Eq. 53 on the effective mass, `sqrt(2)` below
+ * `DC_HERTZ_DAMPING_TSUJI_RESTITUTION`'s; the impact rebounds with more
+ * than `e`: 0.5 gives 0.616). Clamp allowed.
+ */
+#define DC_HERTZ_DAMPING_LAMMPS_TSUJI 8
+
+/**
+ * Hertz damping form: `damping_parameter` is LAMMPS's `e` in (0, 1] of
+ * `damping coeff_restitution` (LAMMPS 2025): the Tsuji form with
+ * `alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e)`, a linearised estimate
+ * (the impact does not rebound with exactly `e`; use
+ * `DC_HERTZ_DAMPING_RESTITUTION` for that).
+ */
+#define DC_HERTZ_DAMPING_COEFF_RESTITUTION 9
+
+/**
+ * Linear damping form: `damping_fraction` is the fraction `zeta >= 0` of
+ * the critical damping `2 sqrt(m* k_n)` (`zeta >= 1` is over-damped).
+ */
+#define DC_LINEAR_DAMPING_CRITICAL_FRACTION 0
+
+/**
+ * Linear damping form: `damping_parameter` is an absolute coefficient
+ * `c >= 0` (kg/s): `eta_n = c` (LAMMPS `hooke` with `damping velocity`).
+ */
+#define DC_LINEAR_DAMPING_VELOCITY 1
+
+/**
+ * Linear damping form: `damping_parameter` is a rate `c >= 0` (1/s):
+ * `eta_n = c m*` (LAMMPS `damping mass_velocity`).
+ */
+#define DC_LINEAR_DAMPING_MASS_VELOCITY 2
+
+/**
+ * Linear damping form: `damping_parameter` is `c >= 0` (1/(m s)):
+ * `eta_n = c m* sqrt(R* delta)` (LAMMPS `damping viscoelastic`).
+ */
+#define DC_LINEAR_DAMPING_VISCOELASTIC 3
+
+/**
+ * Linear damping form: `damping_parameter` is `alpha >= 0`:
+ * `eta_n = alpha sqrt(m* k_n)`.
+ */
+#define DC_LINEAR_DAMPING_TSUJI 4
+
+/**
+ * Linear damping form: `damping_parameter` is LAMMPS's `e` in [0, 1] of
+ * `damping tsuji`: `alpha` from LAMMPS's polynomial.
+ */
+#define DC_LINEAR_DAMPING_LAMMPS_TSUJI 5
+
+/**
+ * Linear damping form: `damping_parameter` is the restitution `e` in
+ * (0, 1] (LAMMPS 2025 `damping coeff_restitution`):
+ * `alpha = -2 ln e / sqrt(pi^2 + ln^2 e)`, exact for the unclamped law.
+ */
+#define DC_LINEAR_DAMPING_COEFF_RESTITUTION 6
+
+/**
+ * Tangential damping form of `coulomb_spring`: `damping_fraction` is the
+ * fraction in [0, 1) of the critical damping `2 sqrt(m* k_t)`.
+ */
+#define DC_TANGENTIAL_DAMPING_CRITICAL_FRACTION 0
+
+/**
+ * Tangential damping form of `coulomb_spring`: `damping_scale` is
+ * `x_t >= 0` and the tangential dashpot is `x_t eta_n`, `eta_n` the normal
+ * law's dashpot coefficient at the contact (LAMMPS `x_gammat`).
+ */
+#define DC_TANGENTIAL_DAMPING_NORMAL_SCALED 1
+
+/**
+ * Kinematics (`dc_model_spec.kinematics`): the kernel's contact lever
+ * `R - delta/2` (wall: the distance to the plane) for the contact-point
+ * velocity and the torque arm.
+ */
+#define DC_KINEMATICS_CONTACT_LEVER 0
+
+/**
+ * Kinematics: the contact-point velocity with the full radii, the torque
+ * arm the contact lever (LAMMPS `pair_style granular`).
+ */
+#define DC_KINEMATICS_RADIUS_VELOCITY 1
+
+/**
+ * Kinematics: the full radius for both the contact-point velocity and the
+ * torque arm (LAMMPS 2021 `fix wall/gran`).
+ */
+#define DC_KINEMATICS_RADIUS 2
+
+/**
  * Field code: `hertz.effective_modulus`.
  */
 #define DC_FIELD_HERTZ_EFFECTIVE_MODULUS 30
@@ -316,6 +427,16 @@ extern "C" {
 #define DC_FIELD_LINEAR_NORMAL_CLAMP 12
 
 /**
+ * Field code: `linear_normal.damping_form`.
+ */
+#define DC_FIELD_LINEAR_NORMAL_DAMPING_FORM 13
+
+/**
+ * Field code: `linear_normal.damping_parameter`.
+ */
+#define DC_FIELD_LINEAR_NORMAL_DAMPING_PARAMETER 14
+
+/**
  * Field code: `coulomb_spring.stiffness`.
  */
 #define DC_FIELD_COULOMB_SPRING_STIFFNESS 20
@@ -329,6 +450,21 @@ extern "C" {
  * Field code: `coulomb_spring.damping_fraction`.
  */
 #define DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION 22
+
+/**
+ * Field code: `coulomb_spring.damping_form`.
+ */
+#define DC_FIELD_COULOMB_SPRING_DAMPING_FORM 23
+
+/**
+ * Field code: `coulomb_spring.damping_scale`.
+ */
+#define DC_FIELD_COULOMB_SPRING_DAMPING_SCALE 24
+
+/**
+ * Field code: `kinematics`.
+ */
+#define DC_FIELD_KINEMATICS 8
 
 /**
  * Size of a prepared model in 8-byte words (512 bytes).
@@ -1333,7 +1469,8 @@ typedef struct dc_contact_f32 {
 } dc_contact_f32;
 
 /**
- * Parameters of the linear spring-dashpot normal law.
+ * Parameters of the linear spring-dashpot normal law
+ * `F = k_n delta + eta_n v_n`.
  */
 typedef struct dc_linear_normal_spec {
   /**
@@ -1341,13 +1478,25 @@ typedef struct dc_linear_normal_spec {
    */
   double stiffness;
   /**
-   * Fraction of critical damping zeta, in [0, 1).
+   * Fraction of critical damping zeta, >= 0 (>= 1 is over-damped); read
+   * when `damping_form` is `DC_LINEAR_DAMPING_CRITICAL_FRACTION` (0).
    */
   double damping_fraction;
   /**
-   * 1: clamp the total normal force at zero (never attractive); 0: do not.
+   * 1: clamp the total normal force at zero (never attractive; LAMMPS
+   * `limit_damping`); 0: do not.
    */
   uint32_t clamp;
+  /**
+   * A `DC_LINEAR_DAMPING_*` constant; 0 (the fraction of critical in
+   * `damping_fraction`) when zeroed.
+   */
+  uint32_t damping_form;
+  /**
+   * The parameter of the other damping forms (`c`, `alpha` or `e`, as
+   * `damping_form` says); ignored by `DC_LINEAR_DAMPING_CRITICAL_FRACTION`.
+   */
+  double damping_parameter;
 } dc_linear_normal_spec;
 
 /**
@@ -1363,9 +1512,21 @@ typedef struct dc_coulomb_spring_spec {
    */
   double friction;
   /**
-   * Fraction of critical tangential damping, in [0, 1); 0 for none.
+   * Fraction of critical tangential damping, in [0, 1); 0 for none. Read
+   * when `damping_form` is `DC_TANGENTIAL_DAMPING_CRITICAL_FRACTION` (0).
    */
   double damping_fraction;
+  /**
+   * A `DC_TANGENTIAL_DAMPING_*` constant; 0 (the fraction of critical in
+   * `damping_fraction`) when zeroed.
+   */
+  uint32_t damping_form;
+  /**
+   * `x_t >= 0` of `DC_TANGENTIAL_DAMPING_NORMAL_SCALED`: the tangential
+   * dashpot is `x_t` times the normal law's dashpot coefficient at the
+   * contact (LAMMPS `linear_history k_t x_gammat mu`).
+   */
+  double damping_scale;
 } dc_coulomb_spring_spec;
 
 /**
@@ -1382,11 +1543,12 @@ typedef struct dc_hertz_spec {
    */
   uint32_t damping_form;
   /**
-   * zeta, alpha or e, as `damping_form` says.
+   * zeta, alpha, c or e, as `damping_form` says.
    */
   double damping_parameter;
   /**
-   * 1: clamp the total normal force at zero (never attractive); 0: do not.
+   * 1: clamp the total normal force at zero (never attractive; LAMMPS
+   * `limit_damping`); 0: do not.
    */
   uint32_t clamp;
 } dc_hertz_spec;
@@ -1586,7 +1748,8 @@ typedef struct dc_model_spec {
 } dc_model_spec;
 
 /**
- * Parameters of the linear spring-dashpot normal law.
+ * Parameters of the linear spring-dashpot normal law
+ * `F = k_n delta + eta_n v_n`.
  */
 typedef struct dc_linear_normal_spec_f32 {
   /**
@@ -1594,13 +1757,25 @@ typedef struct dc_linear_normal_spec_f32 {
    */
   float stiffness;
   /**
-   * Fraction of critical damping zeta, in [0, 1).
+   * Fraction of critical damping zeta, >= 0 (>= 1 is over-damped); read
+   * when `damping_form` is `DC_LINEAR_DAMPING_CRITICAL_FRACTION` (0).
    */
   float damping_fraction;
   /**
-   * 1: clamp the total normal force at zero (never attractive); 0: do not.
+   * 1: clamp the total normal force at zero (never attractive; LAMMPS
+   * `limit_damping`); 0: do not.
    */
   uint32_t clamp;
+  /**
+   * A `DC_LINEAR_DAMPING_*` constant; 0 (the fraction of critical in
+   * `damping_fraction`) when zeroed.
+   */
+  uint32_t damping_form;
+  /**
+   * The parameter of the other damping forms (`c`, `alpha` or `e`, as
+   * `damping_form` says); ignored by `DC_LINEAR_DAMPING_CRITICAL_FRACTION`.
+   */
+  float damping_parameter;
 } dc_linear_normal_spec_f32;
 
 /**
@@ -1616,9 +1791,21 @@ typedef struct dc_coulomb_spring_spec_f32 {
    */
   float friction;
   /**
-   * Fraction of critical tangential damping, in [0, 1); 0 for none.
+   * Fraction of critical tangential damping, in [0, 1); 0 for none. Read
+   * when `damping_form` is `DC_TANGENTIAL_DAMPING_CRITICAL_FRACTION` (0).
    */
   float damping_fraction;
+  /**
+   * A `DC_TANGENTIAL_DAMPING_*` constant; 0 (the fraction of critical in
+   * `damping_fraction`) when zeroed.
+   */
+  uint32_t damping_form;
+  /**
+   * `x_t >= 0` of `DC_TANGENTIAL_DAMPING_NORMAL_SCALED`: the tangential
+   * dashpot is `x_t` times the normal law's dashpot coefficient at the
+   * contact (LAMMPS `linear_history k_t x_gammat mu`).
+   */
+  float damping_scale;
 } dc_coulomb_spring_spec_f32;
 
 /**
@@ -1635,11 +1822,12 @@ typedef struct dc_hertz_spec_f32 {
    */
   uint32_t damping_form;
   /**
-   * zeta, alpha or e, as `damping_form` says.
+   * zeta, alpha, c or e, as `damping_form` says.
    */
   float damping_parameter;
   /**
-   * 1: clamp the total normal force at zero (never attractive); 0: do not.
+   * 1: clamp the total normal force at zero (never attractive; LAMMPS
+   * `limit_damping`); 0: do not.
    */
   uint32_t clamp;
 } dc_hertz_spec_f32;

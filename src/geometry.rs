@@ -23,6 +23,12 @@
 //!   overlap grows, i.e. `v_n = d delta / dt`), its tangential part
 //!   `v_t = v_rel - v_n n`.
 //! - The relative rotation rate is `w_i - w_j` (wall: `w_i`).
+//! - **Peer conventions** ([`kinematics`], [`sphere_sphere_with`],
+//!   [`sphere_wall_with`]): LAMMPS's `pair_style granular` computes the
+//!   contact-point velocity with the full radii (`R_i w_i`, `R_j w_j`)
+//!   while its torque arm is the lever `R_i - delta/2` above; LAMMPS 2021
+//!   `fix wall/gran` uses the radius for both. The default stays the
+//!   lever for both.
 //!
 //! ## Degenerate input
 //!
@@ -181,7 +187,37 @@ pub fn effective_mass<T: Real>(m_i: T, m_j: T) -> T {
     m_i / (T::ONE + m_i / m_j)
 }
 
-/// Kinematics of the contact between spheres `i` and `j` (unequal radii
+/// The lever arms a contact is built with: the stable codes of the
+/// `kinematics` option (C: `DC_KINEMATICS_*`).
+pub mod kinematics {
+    /// The kernel's default: the contact-point velocity and the torque arm
+    /// both use the lever `R - delta/2` (wall: the distance to the plane).
+    pub const CONTACT_LEVER: u32 = 0;
+    /// LAMMPS `pair_style granular` (2021 `pair_granular.cpp`, 2025
+    /// `granular_model.cpp`): the contact-point velocity uses the full radii
+    /// (`w_i x (R_i n)`, `w_j x (-R_j n)`), the torque arm stays the lever.
+    pub const RADIUS_VELOCITY: u32 = 1;
+    /// LAMMPS 2021 `fix wall/gran`: the full radius for both the
+    /// contact-point velocity and the torque arm (`lever_i = R_i`,
+    /// `lever_j = R_j`).
+    pub const RADIUS: u32 = 2;
+    /// The largest code.
+    pub const MAX: u32 = RADIUS;
+}
+
+/// The velocity levers and the torque arms of `kinematics` (a
+/// [`kinematics`] code; any code above the largest is read as
+/// [`kinematics::RADIUS`]) from the levers and the radii.
+#[inline(always)]
+fn arms<T: Real>(kind: u32, lever: (T, T), radius: (T, T)) -> ((T, T), (T, T)) {
+    match kind {
+        kinematics::CONTACT_LEVER => (lever, lever),
+        kinematics::RADIUS_VELOCITY => (radius, lever),
+        _ => (radius, radius),
+    }
+}
+
+/// Kinematics of the contact between spheres `i` and `j` (unequal radii/// Kinematics of the contact between spheres `i` and `j` (unequal radii
 /// allowed). See the module docs for conventions and the coincident-centre
 /// fallback.
 ///
@@ -190,6 +226,18 @@ pub fn effective_mass<T: Real>(m_i: T, m_j: T) -> T {
 #[inline(always)]
 #[must_use]
 pub fn sphere_sphere<T: Real>(i: &Particle<T>, j: &Particle<T>) -> Contact<T> {
+    sphere_sphere_with(i, j, kinematics::CONTACT_LEVER)
+}
+
+/// [`sphere_sphere`] with the lever arms of `kind` (a [`kinematics`] code):
+/// the contact-point velocity with the full radii for
+/// [`kinematics::RADIUS_VELOCITY`] (LAMMPS `pair_style granular`), and the
+/// torque arms `lever_i`, `lever_j` the radii too for [`kinematics::RADIUS`].
+/// Same domain; [`kinematics::CONTACT_LEVER`] is [`sphere_sphere`], bit for
+/// bit.
+#[inline(always)]
+#[must_use]
+pub fn sphere_sphere_with<T: Real>(i: &Particle<T>, j: &Particle<T>, kind: u32) -> Contact<T> {
     let dx = j.position - i.position;
     let d2 = dx.norm_squared();
     let (normal, distance) = if d2 >= T::MIN_POSITIVE {
@@ -200,10 +248,13 @@ pub fn sphere_sphere<T: Real>(i: &Particle<T>, j: &Particle<T>) -> Contact<T> {
     };
     let overlap = i.radius + j.radius - distance;
     let half = overlap * T::HALF;
-    let lever_i = (i.radius - half).max(T::ZERO);
-    let lever_j = (j.radius - half).max(T::ZERO);
-    let v_rel = (i.velocity + i.angular_velocity.cross(normal * lever_i))
-        - (j.velocity + j.angular_velocity.cross(normal * (-lever_j)));
+    let lever = (
+        (i.radius - half).max(T::ZERO),
+        (j.radius - half).max(T::ZERO),
+    );
+    let ((vel_i, vel_j), (lever_i, lever_j)) = arms(kind, lever, (i.radius, j.radius));
+    let v_rel = (i.velocity + i.angular_velocity.cross(normal * vel_i))
+        - (j.velocity + j.angular_velocity.cross(normal * (-vel_j)));
     let approach_rate = v_rel.dot(normal);
     Contact {
         overlap,
@@ -228,11 +279,22 @@ pub fn sphere_sphere<T: Real>(i: &Particle<T>, j: &Particle<T>) -> Contact<T> {
 #[inline(always)]
 #[must_use]
 pub fn sphere_wall<T: Real>(i: &Particle<T>, wall: &Wall<T>) -> Contact<T> {
+    sphere_wall_with(i, wall, kinematics::CONTACT_LEVER)
+}
+
+/// [`sphere_wall`] with the lever arms of `kind` (a [`kinematics`] code):
+/// the contact-point velocity with the radius `R_i` for
+/// [`kinematics::RADIUS_VELOCITY`], and the torque arm `lever_i = R_i` too
+/// for [`kinematics::RADIUS`] (LAMMPS 2021 `fix wall/gran`). `lever_j`
+/// stays 0. [`kinematics::CONTACT_LEVER`] is [`sphere_wall`], bit for bit.
+#[inline(always)]
+#[must_use]
+pub fn sphere_wall_with<T: Real>(i: &Particle<T>, wall: &Wall<T>, kind: u32) -> Contact<T> {
     let s = (i.position - wall.point).dot(wall.normal);
     let normal = -wall.normal;
     let overlap = i.radius - s;
-    let lever_i = s.max(T::ZERO);
-    let v_rel = i.velocity + i.angular_velocity.cross(normal * lever_i) - wall.velocity;
+    let ((vel_i, _), (lever_i, _)) = arms(kind, (s.max(T::ZERO), T::ZERO), (i.radius, T::ZERO));
+    let v_rel = i.velocity + i.angular_velocity.cross(normal * vel_i) - wall.velocity;
     let approach_rate = v_rel.dot(normal);
     Contact {
         overlap,
@@ -352,6 +414,50 @@ mod tests {
             Wall::new(Vec3::ZERO, Vec3::new(f64::NAN, 0.0, 1.0), Vec3::ZERO),
             Err(Error::NonFinite)
         );
+    }
+
+    /// The LAMMPS conventions, evaluated by hand: `pair_granular.cpp`
+    /// (2021) has `vtr = vt + n_ji x (R_i w_i + R_j w_j)` with `n_ji` from
+    /// `j` to `i`, and the torque arm `R_i - delta/2`; `fix wall/gran` has
+    /// the radius for both.
+    #[test]
+    fn lammps_lever_options() {
+        let i = particle::<f64>([0.0; 3], [1.0, 0.5, 0.0], [0.0, 0.0, 10.0], 2e-3, 3e-3);
+        let j = particle::<f64>(
+            [2.9e-3, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 0.0, -20.0],
+            1e-3,
+            1e-3,
+        );
+        let base = sphere_sphere(&i, &j);
+        assert_eq!(sphere_sphere_with(&i, &j, kinematics::CONTACT_LEVER), base);
+        let c = sphere_sphere_with(&i, &j, kinematics::RADIUS_VELOCITY);
+        // n_ji = -x; R_i w_i + R_j w_j = (0, 0, 2e-2 - 2e-2) = 0: vt = 0.5 y.
+        let wr = [0.0, 0.0, 2e-3 * 10.0 + 1e-3 * -20.0];
+        let n_ji = [-1.0, 0.0, 0.0];
+        let vt_y = 0.5 + (n_ji[2] * wr[0] - n_ji[0] * wr[2]);
+        assert!((c.tangential_velocity.y - vt_y).abs() < 1e-15);
+        assert_eq!((c.lever_i, c.lever_j), (base.lever_i, base.lever_j));
+        assert_eq!(c.approach_rate, base.approach_rate);
+        assert_eq!(c.overlap, base.overlap);
+        let r = sphere_sphere_with(&i, &j, kinematics::RADIUS);
+        assert_eq!((r.lever_i, r.lever_j), (2e-3, 1e-3));
+        assert_eq!(r.tangential_velocity, c.tangential_velocity);
+
+        let wall = Wall::new(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0), Vec3::ZERO).unwrap();
+        let p = particle::<f64>([0.0, 0.0, 0.9e-3], [0.0; 3], [0.0, 2.0, 0.0], 1e-3, 2e-3);
+        assert_eq!(
+            sphere_wall_with(&p, &wall, kinematics::CONTACT_LEVER),
+            sphere_wall(&p, &wall)
+        );
+        // w x (R n) = (0,2,0) x (0,0,-1e-3) = (-2e-3, 0, 0).
+        let cv = sphere_wall_with(&p, &wall, kinematics::RADIUS_VELOCITY);
+        assert!((cv.tangential_velocity.x + 2e-3).abs() < 1e-18);
+        assert!((cv.lever_i - 0.9e-3).abs() < 1e-18);
+        let cr = sphere_wall_with(&p, &wall, kinematics::RADIUS);
+        assert_eq!((cr.lever_i, cr.lever_j), (1e-3, 0.0));
+        assert_eq!(cr.tangential_velocity, cv.tangential_velocity);
     }
 
     #[test]

@@ -952,11 +952,13 @@ mod tests {
                 stiffness: 1e4,
                 damping_fraction: 0.2,
                 clamp: 0,
+                ..Default::default()
             },
             coulomb_spring: CoulombSpringSpec {
                 stiffness: 5e3,
                 friction: 0.5,
                 damping_fraction: 0.0,
+                ..Default::default()
             },
             ..Default::default()
         }

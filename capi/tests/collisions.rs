@@ -185,8 +185,8 @@ fn hertz_damped_restitution_matches_the_map() {
             (HertzDamping::Tsuji(0.8), "alpha 0.8"),
         ] {
             let law = Hertz::new(1e9, damping, clamp).unwrap();
-            let expect = restitution_from_alpha(damping.alpha(), clamp).unwrap();
-            assert!((law.restitution() - expect).abs() < 1e-12);
+            let expect = restitution_from_alpha(damping.alpha().unwrap(), clamp).unwrap();
+            assert!((law.restitution().unwrap() - expect).abs() < 1e-12);
             // Restitution does not depend on the speed: two speeds.
             for &v in &[0.1, 2.0] {
                 let (a, b) = head_on(v, 1e-3, 2e-3, 2500.0);

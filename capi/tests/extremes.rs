@@ -84,7 +84,11 @@ fn check_pair<T: Real>(r: f64, fraction: f64, v: f64, kn: f64, zeta: f64, tol: f
     let g = m.evaluate(&sphere_sphere(&b, &a), &mut h2, dt);
     assert!(finite(&f, &h1), "{f:?} {h1:?}");
     let delta = c.overlap.to_f64();
-    let viscous = (m.normal.damping_coefficient(c.effective_mass) * c.approach_rate).to_f64();
+    let viscous = (m
+        .normal
+        .damping_coefficient(c.overlap, c.effective_radius, c.effective_mass)
+        * c.approach_rate)
+        .to_f64();
     let expect = kn * delta + viscous;
     let scale = kn * delta + viscous.abs();
     assert!(
@@ -163,7 +167,9 @@ fn overlap_1e_minus_15<T: Real>() {
     let (r, k) = (1e-3, 1e6);
     let law = LinearSpringDashpot::new(T::c(k), T::c(0.3), true).unwrap();
     let delta = OVERLAP_FRACTION.0 * r;
-    let f = law.force(T::c(delta), T::ZERO, T::c(1e-6)).to_f64();
+    let f = law
+        .force(T::c(delta), T::ZERO, T::c(r), T::c(1e-6))
+        .to_f64();
     assert!((f - k * delta).abs() <= 4.0 * eps::<T>() * k * delta, "{f}");
     let m = model::<T>(k, 0.3, true, k, 0.5);
     let (a, b) = pair::<T>(r, OVERLAP_FRACTION.0, 0.0);
@@ -282,11 +288,13 @@ fn coincident_centres_through_the_c_abi() {
             stiffness: 1e6,
             damping_fraction: 0.3,
             clamp: 0,
+            ..Default::default()
         },
         coulomb_spring: CoulombSpringSpec {
             stiffness: 1e6,
             friction: 0.5,
             damping_fraction: 0.0,
+            ..Default::default()
         },
         ..Default::default()
     };

@@ -111,11 +111,13 @@ fn c_descriptor_from_threads() {
             stiffness: 1e5,
             damping_fraction: 0.2,
             clamp: 1,
+            ..Default::default()
         },
         coulomb_spring: CoulombSpringSpec {
             stiffness: 4e4,
             friction: 0.4,
             damping_fraction: 0.05,
+            ..Default::default()
         },
         ..Default::default()
     };

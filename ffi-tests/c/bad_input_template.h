@@ -123,8 +123,13 @@ static int F(bad_input_suite)(void) {
                  DC_FIELD_LINEAR_NORMAL_STIFFNESS);
         BAD_SPEC(bad_spec.linear_normal.stiffness = inf_, DC_STATUS_ERR_NON_FINITE,
                  DC_FIELD_LINEAR_NORMAL_STIFFNESS);
-        BAD_SPEC(bad_spec.linear_normal.damping_fraction = 1, DC_STATUS_ERR_OUT_OF_DOMAIN,
+        BAD_SPEC(bad_spec.linear_normal.damping_fraction = inf_, DC_STATUS_ERR_NON_FINITE,
                  DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION);
+        BAD_SPEC(bad_spec.linear_normal.damping_form = 7, DC_STATUS_ERR_UNKNOWN_OPTION,
+                 DC_FIELD_LINEAR_NORMAL_DAMPING_FORM);
+        BAD_SPEC((bad_spec.linear_normal.damping_form = DC_LINEAR_DAMPING_VELOCITY,
+                  bad_spec.linear_normal.damping_parameter = -1),
+                 DC_STATUS_ERR_OUT_OF_DOMAIN, DC_FIELD_LINEAR_NORMAL_DAMPING_PARAMETER);
         BAD_SPEC(bad_spec.linear_normal.damping_fraction = (REAL)-0.01,
                  DC_STATUS_ERR_OUT_OF_DOMAIN, DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION);
         BAD_SPEC(bad_spec.linear_normal.clamp = 2, DC_STATUS_ERR_UNKNOWN_OPTION,
@@ -137,6 +142,11 @@ static int F(bad_input_suite)(void) {
                  DC_FIELD_COULOMB_SPRING_FRICTION);
         BAD_SPEC(bad_spec.coulomb_spring.damping_fraction = 2, DC_STATUS_ERR_OUT_OF_DOMAIN,
                  DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION);
+        BAD_SPEC(bad_spec.coulomb_spring.damping_form = 2, DC_STATUS_ERR_UNKNOWN_OPTION,
+                 DC_FIELD_COULOMB_SPRING_DAMPING_FORM);
+        BAD_SPEC((bad_spec.coulomb_spring.damping_form = DC_TANGENTIAL_DAMPING_NORMAL_SCALED,
+                  bad_spec.coulomb_spring.damping_scale = -1),
+                 DC_STATUS_ERR_OUT_OF_DOMAIN, DC_FIELD_COULOMB_SPRING_DAMPING_SCALE);
 #undef BAD_SPEC
         /* Parameters of laws not chosen are ignored. */
         bad_spec = spec;

@@ -207,11 +207,13 @@ pub fn slots_spec<T: Real>(
             stiffness: T::c(params::LINEAR_K),
             damping_fraction: T::c(params::NORMAL_ZETA),
             clamp: 0,
+            ..Default::default()
         },
         coulomb_spring: CoulombSpringSpec {
             stiffness: T::c(params::SPRING_K),
             friction: T::c(params::MU),
             damping_fraction: T::c(params::TANGENTIAL_ZETA),
+            ..Default::default()
         },
         hertz: HertzSpec {
             effective_modulus: T::c(params::E_STAR),

@@ -343,9 +343,13 @@ impl<T: Real> Hertz<T> {
     /// Coefficient of restitution of a head-on impact with this law (exact
     /// closed form for the law as prepared, clamp included; independent of
     /// speed, radius and mass). 1 without damping. See
-    /// [`hertz_from_alpha`].
-    #[must_use]
-    pub fn restitution(&self) -> T {
+    /// [`hertz_from_alpha`]. `Err(Inconsistent)` for the LAMMPS damping
+    /// forms `velocity`, `mass_velocity`, `viscoelastic`, whose restitution
+    /// depends on the impact ([`Hertz::speed_independent_damping`]).
+    pub fn restitution(&self) -> Result<T, Error> {
+        if !self.speed_independent_damping() {
+            return Err(Error::Inconsistent);
+        }
         // In f64: the f32 quotient could overflow.
         let e = self.effective_modulus.to_f64();
         let alpha = if e > 0.0 {
@@ -353,7 +357,7 @@ impl<T: Real> Hertz<T> {
         } else {
             0.0
         };
-        T::c(rebound_ratio(alpha, self.clamp != 0))
+        Ok(T::c(rebound_ratio(alpha, self.clamp != 0)))
     }
 }
 
@@ -809,7 +813,7 @@ mod tests {
             assert!((rebound_ratio(0.0, false) - 1.0).abs() < 1e-9);
             assert!((rebound_ratio(0.0, true) - 1.0).abs() < 1e-9);
             let law = Hertz::new(1e9, HertzDamping::None, false).unwrap();
-            assert!((law.restitution() - 1.0).abs() < 1e-9);
+            assert!((law.restitution().unwrap() - 1.0).abs() < 1e-9);
         }
 
         #[test]
@@ -926,7 +930,7 @@ mod tests {
                         clamp,
                     )
                     .unwrap();
-                    assert!((law.restitution() - e).abs() < 1e-8);
+                    assert!((law.restitution().unwrap() - e).abs() < 1e-8);
                 }
             }
             // Monotone: more damping, less rebound.

@@ -17,7 +17,14 @@
 //!   Eq. 53), written for the effective mass, is
 //!   `calibration::restitution::hertz_tsuji_alpha`.
 //!
-//! Both damped forms have `c_n` proportional to `delta^(1/4)`, so the
+//! - **LAMMPS** `velocity`, `mass_velocity`, `viscoelastic` (`pair_style
+//!   granular`, [`super::damping`]): `c_n = c`, `c m*`, `c m* a`. Their
+//!   restitution depends on the impact speed; LAMMPS's `tsuji` and
+//!   `coeff_restitution` are the Tsuji form with `alpha` from
+//!   [`super::damping::lammps_tsuji_alpha`] and
+//!   [`super::damping::lammps_restitution_factor`].
+//!
+//! The critical fraction and Tsuji forms have `c_n` proportional to `delta^(1/4)`, so the
 //! coefficient of restitution of a head-on impact does not depend on the
 //! impact speed, and the two forms are the same family: the critical
 //! fraction `zeta` equals Tsuji's `alpha = sqrt(6) zeta`. They differ in the
@@ -37,6 +44,7 @@
 //! zero. The restitution maps take the same choice as an argument; Tsuji's
 //! polynomial was fitted to the unclamped law.
 
+use super::damping::{form, lammps_coefficient};
 use crate::contact::NormalLaw;
 use crate::error::{non_negative, param, positive, Error, ParamError};
 use crate::geometry::Contact;
@@ -44,7 +52,9 @@ use crate::real::Real;
 
 /// The damping of a Hertz contact, with its parameter. C:
 /// `DC_HERTZ_DAMPING_NONE`, `DC_HERTZ_DAMPING_CRITICAL_FRACTION`,
-/// `DC_HERTZ_DAMPING_TSUJI`.
+/// `DC_HERTZ_DAMPING_TSUJI`, `DC_HERTZ_DAMPING_VELOCITY`,
+/// `DC_HERTZ_DAMPING_MASS_VELOCITY`, `DC_HERTZ_DAMPING_VISCOELASTIC` (and
+/// the forms that the C descriptor converts from a restitution).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum HertzDamping<T> {
     /// No damping.
@@ -56,27 +66,43 @@ pub enum HertzDamping<T> {
     CriticalFraction(T),
     /// Tsuji's `alpha >= 0`: `c_n = alpha sqrt(m* F_e / delta)`.
     Tsuji(T),
+    /// An absolute coefficient `c >= 0` (kg/s): `c_n = c` (LAMMPS
+    /// `velocity`).
+    Velocity(T),
+    /// A rate `c >= 0` (1/s): `c_n = c m*` (LAMMPS `mass_velocity`).
+    MassVelocity(T),
+    /// `c >= 0` (1/(m s)): `c_n = c m* a`, `a = sqrt(R* delta)` (LAMMPS
+    /// `viscoelastic`).
+    Viscoelastic(T),
 }
 
 impl<T: Real> HertzDamping<T> {
-    /// The stable number of the form: 0 none, 1 critical fraction, 2 Tsuji.
+    /// The stable number of the form ([`super::damping::form`]): 0 none,
+    /// 1 critical fraction, 2 Tsuji, 3 velocity, 4 mass velocity, 5
+    /// viscoelastic.
     #[must_use]
     pub fn kind(&self) -> u32 {
         match self {
-            HertzDamping::None => 0,
-            HertzDamping::CriticalFraction(_) => 1,
-            HertzDamping::Tsuji(_) => 2,
+            HertzDamping::None => form::NONE,
+            HertzDamping::CriticalFraction(_) => form::CRITICAL_FRACTION,
+            HertzDamping::Tsuji(_) => form::TSUJI,
+            HertzDamping::Velocity(_) => form::VELOCITY,
+            HertzDamping::MassVelocity(_) => form::MASS_VELOCITY,
+            HertzDamping::Viscoelastic(_) => form::VISCOELASTIC,
         }
     }
 
     /// Tsuji's `alpha` equivalent to this damping (`sqrt(6) zeta` for the
-    /// critical fraction, 0 without damping).
+    /// critical fraction, 0 without damping); `None` for the LAMMPS forms
+    /// `velocity`, `mass_velocity`, `viscoelastic`, which have no such
+    /// equivalent (their `c_n` does not scale as `delta^(1/4)`).
     #[must_use]
-    pub fn alpha(&self) -> T {
+    pub fn alpha(&self) -> Option<T> {
         match *self {
-            HertzDamping::None => T::ZERO,
-            HertzDamping::CriticalFraction(zeta) => T::c(6.0).sqrt() * zeta,
-            HertzDamping::Tsuji(alpha) => alpha,
+            HertzDamping::None => Some(T::ZERO),
+            HertzDamping::CriticalFraction(zeta) => Some(T::c(6.0).sqrt() * zeta),
+            HertzDamping::Tsuji(alpha) => Some(alpha),
+            _ => None,
         }
     }
 }
@@ -93,13 +119,15 @@ pub struct Hertz<T> {
     /// Precomputed `(4/3) E*` (Pa): `F_e` is this times `a delta`.
     pub stiffness_factor: T,
     /// The damping parameter as given: `zeta` (critical fraction), `alpha`
-    /// (Tsuji), 0 (none).
+    /// (Tsuji), `c` (the LAMMPS forms), 0 (none).
     pub damping_parameter: T,
-    /// Precomputed factor `f` (sqrt(Pa)): `c_n = f sqrt(m* a)`;
-    /// `2 zeta sqrt(2 E*)` or `alpha sqrt(4 E* / 3)`.
+    /// Precomputed factor `f`: `c_n = f sqrt(m* a)` (sqrt(Pa)) for the
+    /// kernel's forms, `2 zeta sqrt(2 E*)` or `alpha sqrt(4 E* / 3)`; the
+    /// coefficient `c` of the LAMMPS forms (`c_n = f`, `f m*`, `f m* a`).
     pub damping_factor: T,
-    /// The damping form, [`HertzDamping::kind`]. Informational: the force
-    /// uses `damping_factor` only.
+    /// The damping form, [`HertzDamping::kind`]: it selects how
+    /// `damping_factor` gives `c_n`; a number that is none of the LAMMPS
+    /// forms (3, 4, 5) is read as `f sqrt(m* a)`.
     pub damping_form: u32,
     /// 1: the total normal force is clamped at zero (never attractive);
     /// 0: unclamped. Any other value is treated as 1.
@@ -130,6 +158,12 @@ impl<T: Real> Hertz<T> {
             HertzDamping::Tsuji(alpha) => {
                 let alpha = param(non_negative(alpha), "damping")?;
                 (alpha, alpha * (T::c(4.0 / 3.0) * e).sqrt())
+            }
+            HertzDamping::Velocity(c)
+            | HertzDamping::MassVelocity(c)
+            | HertzDamping::Viscoelastic(c) => {
+                let c = param(non_negative(c), "damping")?;
+                (c, c)
             }
         };
         let stiffness_factor = T::c(4.0 / 3.0) * e;
@@ -170,12 +204,36 @@ impl<T: Real> Hertz<T> {
         }
         let a = (effective_radius * overlap).sqrt();
         let f = self.stiffness_factor * a * overlap
-            + self.damping_factor * (effective_mass * a).sqrt() * approach_rate;
+            + self.damping_coefficient_at(a, effective_mass) * approach_rate;
         if self.clamp != 0 {
             f.max(T::ZERO)
         } else {
             f
         }
+    }
+
+    /// Dashpot coefficient `c_n` (kg/s, >= 0) at contact radius
+    /// `a = sqrt(R* delta)` (m) and effective mass `m*` (kg).
+    #[inline(always)]
+    #[must_use]
+    pub fn damping_coefficient_at(&self, contact_radius: T, effective_mass: T) -> T {
+        match lammps_coefficient(
+            self.damping_form,
+            self.damping_factor,
+            effective_mass,
+            || contact_radius,
+        ) {
+            Some(c) => c,
+            None => self.damping_factor * (effective_mass * contact_radius).sqrt(),
+        }
+    }
+
+    /// `true` for the damping forms whose head-on restitution does not
+    /// depend on the impact (none, critical fraction, Tsuji): the figures of
+    /// `calibration::restitution` apply to them only.
+    #[must_use]
+    pub fn speed_independent_damping(&self) -> bool {
+        self.damping_form <= form::TSUJI
     }
 
     /// Local (tangent) stiffness `dF_e / d delta = 2 E* sqrt(R* delta)`
@@ -299,6 +357,110 @@ mod tests {
             law.contact_duration(T::ONE, T::ONE, T::ZERO),
             Err(Error::OutOfDomain)
         );
+    }
+
+    /// Each LAMMPS damping model of `hertz` / `hertz/material` against its
+    /// formula evaluated by hand (LAMMPS 2021 `pair_granular.cpp`:
+    /// `knfac = k_n a`, `Fdamp = -gamma_n d vnnr` with `d` = 1, `meff`,
+    /// `a meff`, `sqrt(meff knfac)`; `hertz/material` has
+    /// `k_n = (4/3) E*`).
+    fn lammps_models<T: Real>(tol: f64) {
+        let (e_star, r, m, delta, v) = (3e8, 1.5e-3, 2e-3, 4e-6, 0.7);
+        let a = (r * delta).sqrt();
+        let kn = 4.0 / 3.0 * e_star;
+        let fe = kn * a * delta;
+        let alpha = crate::normal::damping::lammps_tsuji_alpha(0.5).unwrap();
+        let cases = [
+            (HertzDamping::Velocity(T::c(3.0)), 3.0),
+            (HertzDamping::MassVelocity(T::c(50.0)), 50.0 * m),
+            (HertzDamping::Viscoelastic(T::c(2e5)), 2e5 * m * a),
+            (
+                HertzDamping::Tsuji(T::c(alpha)),
+                alpha * (m * kn * a).sqrt(),
+            ),
+        ];
+        for (damping, eta) in cases {
+            let law = Hertz::new(T::c(e_star), damping, false).unwrap();
+            let got = law.damping_coefficient_at(T::c(a), T::c(m)).to_f64();
+            assert!((got - eta).abs() <= tol * eta, "{damping:?}: {got} {eta}");
+            let f = law.force(T::c(delta), T::c(v), T::c(r), T::c(m)).to_f64();
+            let expect = fe + eta * v;
+            assert!(rel(f, expect) <= tol, "{damping:?}: {f} {expect}");
+            let clamped = Hertz::new(T::c(e_star), damping, true).unwrap();
+            assert!(law.force(T::c(1e-9), T::c(-1e3), T::c(r), T::c(m)) < T::ZERO);
+            assert_eq!(
+                clamped.force(T::c(1e-9), T::c(-1e3), T::c(r), T::c(m)),
+                T::ZERO
+            );
+            assert_eq!(law.damping_form, damping.kind());
+            // The restitution maps hold for the delta^(1/4) forms only.
+            assert_eq!(
+                law.restitution().is_ok(),
+                matches!(damping, HertzDamping::Tsuji(_))
+            );
+        }
+        for bad in [
+            HertzDamping::Velocity(T::c(-1.0)),
+            HertzDamping::MassVelocity(T::c(-1.0)),
+            HertzDamping::Viscoelastic(T::c(-1.0)),
+        ] {
+            assert_eq!(
+                Hertz::new(T::ONE, bad, false),
+                Err(ParamError::new(Error::OutOfDomain, "damping"))
+            );
+            assert_eq!(bad.alpha(), None);
+        }
+    }
+
+    #[test]
+    fn lammps_models_f64() {
+        lammps_models::<f64>(1e-14);
+    }
+
+    #[test]
+    fn lammps_models_f32() {
+        lammps_models::<f32>(2e-6);
+    }
+
+    /// No form creates energy: an integrated head-on impact never rebounds
+    /// with more energy than it had, and the dashpot part of the force
+    /// always opposes the overlap rate (over-damped settings included).
+    #[test]
+    fn dashpot_only_dissipates() {
+        let (e_star, r, m) = (1e8, 1e-3, 1e-3);
+        let forms = [
+            HertzDamping::None,
+            HertzDamping::CriticalFraction(3.0),
+            HertzDamping::Tsuji(0.3),
+            HertzDamping::Velocity(5.0),
+            HertzDamping::MassVelocity(2e4),
+            HertzDamping::Viscoelastic(1e8),
+        ];
+        for damping in forms {
+            for clamp in [false, true] {
+                let law = Hertz::new(e_star, damping, clamp).unwrap();
+                let (mut x, mut v, dt) = (0.0f64, 1.0f64, 1e-8);
+                let e0 = 0.5 * m * v * v;
+                let mut steps = 0;
+                loop {
+                    let f = law.force(x, v, r, m);
+                    assert!((f - law.elastic_force(x, r)) * v >= 0.0, "{damping:?}");
+                    v -= f / m * dt;
+                    x += v * dt;
+                    steps += 1;
+                    if x <= 0.0 || steps > 1_000_000 {
+                        break;
+                    }
+                }
+                let stored = if x > 0.0 {
+                    0.4 * law.elastic_force(x, r) * x
+                } else {
+                    0.0
+                };
+                let e1 = 0.5 * m * v * v + stored;
+                assert!(e1 <= e0 * (1.0 + 1e-6), "{damping:?} {clamp}: {e1} > {e0}");
+            }
+        }
     }
 
     #[test]

@@ -9,10 +9,13 @@
 //! builds on them in `calibration`.
 //!
 //! - [`linear`]: linear spring-dashpot.
-//! - [`hertz`]: Hertz, with two damping forms (their restitution maps are in
+//! - [`damping`]: the normal dashpot models of LAMMPS, for the linear and
+//!   Hertz laws.
+//! - [`hertz`]: Hertz, with its damping forms (their restitution maps are in
 //!   `calibration::restitution`).
 //! - [`thornton_ning`]: truncated Hertz for elastic-perfectly plastic
 //!   spheres, with a maximal plastic overlap.
+pub mod damping;
 pub mod hertz;
 pub mod linear;
 pub mod thornton_ning;

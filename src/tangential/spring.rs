@@ -5,8 +5,13 @@
 //! kept by the host per contact. Each step:
 //! 1. rotate `xi` into the current tangent plane, keeping its length;
 //! 2. `xi <- xi + v_t dt`;
-//! 3. trial force on `i`: `F_t = -k_t xi - c_t v_t`, with
-//!    `c_t = zeta_t 2 sqrt(m* k_t)` (optional tangential damping);
+//! 3. trial force on `i`: `F_t = -k_t xi - c_t v_t`, with the tangential
+//!    dashpot `c_t` (kg/s) either `zeta_t 2 sqrt(m* k_t)` (a fraction of
+//!    critical, the default) or `x_t eta_n`, a multiple of the normal law's
+//!    dashpot coefficient `eta_n` at this contact (LAMMPS `pair_style
+//!    granular` `tangential linear_history k_t x_gammat mu`: LAMMPS
+//!    2021 `pair_granular.cpp`, `damp_tangential = x_gammat *
+//!    damp_normal_prefactor`);
 //! 4. if `|F_t| > mu |F_n|`: scale `F_t` to length `mu |F_n|` and set
 //!    `xi = -(F_t + c_t v_t) / k_t`, the displacement that reproduces the
 //!    capped force (radial return).
@@ -33,8 +38,27 @@ pub struct CoulombSpring<T> {
     pub friction: T,
     /// Fraction of critical tangential damping `zeta_t`, in [0, 1).
     pub damping_fraction: T,
-    /// Precomputed `2 zeta_t sqrt(k_t)`: `c_t` is this times `sqrt(m*)`.
+    /// Precomputed `2 zeta_t sqrt(k_t)`: `c_t` is this times `sqrt(m*)`
+    /// (fraction form).
     pub damping_factor: T,
+    /// `x_t >= 0` of the scaled form: `c_t = x_t eta_n` (0 in the fraction
+    /// form).
+    pub damping_scale: T,
+    /// 0: `c_t` is the fraction `zeta_t` of critical; 1: `c_t = x_t eta_n`.
+    /// Any other value is read as 1.
+    pub damping_form: u32,
+}
+
+/// The tangential dashpot of [`CoulombSpring`]. C: the
+/// `DC_TANGENTIAL_DAMPING_*` forms of `dc_coulomb_spring_spec`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TangentialDamping<T> {
+    /// A fraction `zeta_t` in [0, 1) of the critical damping
+    /// `2 sqrt(m* k_t)` of the tangential spring.
+    CriticalFraction(T),
+    /// `x_t >= 0` (any size): `c_t = x_t eta_n`, the normal dashpot
+    /// coefficient (kg/s) of the same contact scaled (LAMMPS `x_gammat`).
+    NormalScaled(T),
 }
 
 impl<T: Real> CoulombSpring<T> {
@@ -45,18 +69,58 @@ impl<T: Real> CoulombSpring<T> {
     /// domain. (`k_t = 0` is refused: the radial return divides by it; use
     /// no tangential law instead.)
     pub fn new(stiffness: T, friction: T, damping_fraction: T) -> Result<Self, ParamError> {
+        Self::with_damping(
+            stiffness,
+            friction,
+            TangentialDamping::CriticalFraction(damping_fraction),
+        )
+    }
+
+    /// Prepares the law from `k_t` (N/m, > 0), `mu` (>= 0) and the
+    /// tangential dashpot: a fraction of critical in [0, 1), or the scale
+    /// `x_t >= 0` of the normal dashpot (any size, as LAMMPS allows).
+    ///
+    /// `Err(NonFinite)` for NaN/inf, `Err(OutOfDomain)` otherwise out of
+    /// domain; the error names `"stiffness"`, `"friction"`,
+    /// `"damping_fraction"` or `"damping_scale"`.
+    pub fn with_damping(
+        stiffness: T,
+        friction: T,
+        damping: TangentialDamping<T>,
+    ) -> Result<Self, ParamError> {
         let k = param(positive(stiffness), "stiffness")?;
         let mu = param(non_negative(friction), "friction")?;
-        let zeta = param(
-            in_half_open(damping_fraction, T::ZERO, T::ONE),
-            "damping_fraction",
-        )?;
+        let (zeta, scale, form) = match damping {
+            TangentialDamping::CriticalFraction(z) => (
+                param(in_half_open(z, T::ZERO, T::ONE), "damping_fraction")?,
+                T::ZERO,
+                0,
+            ),
+            TangentialDamping::NormalScaled(x) => {
+                (T::ZERO, param(non_negative(x), "damping_scale")?, 1)
+            }
+        };
         Ok(Self {
             stiffness: k,
             friction: mu,
             damping_fraction: zeta,
             damping_factor: T::TWO * zeta * k.sqrt(),
+            damping_scale: scale,
+            damping_form: form,
         })
+    }
+
+    /// The tangential dashpot coefficient `c_t` (kg/s, >= 0) at a contact
+    /// of effective mass `m*` (kg) whose normal law's dashpot coefficient
+    /// is `eta_n` (kg/s, >= 0).
+    #[inline(always)]
+    #[must_use]
+    pub fn damping_coefficient(&self, effective_mass: T, normal_damping: T) -> T {
+        if self.damping_form == 0 {
+            self.damping_factor * effective_mass.sqrt()
+        } else {
+            self.damping_scale * normal_damping
+        }
     }
 
     /// One step of the spring (steps 1-4 of the module docs): updates the
@@ -65,8 +129,10 @@ impl<T: Real> CoulombSpring<T> {
     ///
     /// Inputs: unit normal `n`, tangential relative velocity `v_t` (m/s, as
     /// in [`Contact::tangential_velocity`]), time step `dt` (s, >= 0),
-    /// normal force `f_n` (N), effective mass `m*` (kg, > 0). Never panics;
-    /// finite for finite input.
+    /// normal force `f_n` (N), effective mass `m*` (kg, > 0), and the
+    /// normal law's dashpot coefficient `eta_n` (kg/s, >= 0; read by the
+    /// scaled form only). Never panics; finite for finite input.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     #[must_use]
     pub fn step(
@@ -77,8 +143,9 @@ impl<T: Real> CoulombSpring<T> {
         dt: T,
         f_n: T,
         effective_mass: T,
+        normal_damping: T,
     ) -> Vec3<T> {
-        let damping = self.damping_factor * effective_mass.sqrt();
+        let damping = self.damping_coefficient(effective_mass, normal_damping);
         let x = rotate_into_tangent_plane(*xi, n) + v_t * dt;
         let viscous = v_t * damping;
         let trial = -(x * self.stiffness) - viscous;
@@ -108,6 +175,7 @@ impl<T: Real> TangentialLaw<T> for CoulombSpring<T> {
             dt,
             normal_force,
             c.effective_mass,
+            T::ZERO,
         )
     }
 }
@@ -123,21 +191,21 @@ mod tests {
         let law = CoulombSpring::new(T::c(1e4), T::c(0.5), T::ZERO).unwrap();
         let n = Vec3::new(T::ZERO, T::ZERO, T::ONE);
         let mut xi = Vec3::new(T::c(1e-4), T::ZERO, T::ZERO);
-        let f = law.step(&mut xi, n, Vec3::ZERO, T::ZERO, T::ONE, T::c(1e-3));
+        let f = law.step(&mut xi, n, Vec3::ZERO, T::ZERO, T::ONE, T::c(1e-3), T::ZERO);
         assert!((f.x.to_f64() + 0.5).abs() < tol && f.y == T::ZERO && f.z == T::ZERO);
         assert!((xi.x.to_f64() - 5e-5).abs() < tol * 5e-5);
         // Below the cap: pure spring, history accumulates v_t dt.
         let mut xi = Vec3::ZERO;
         let v = Vec3::new(T::ZERO, T::c(1e-3), T::ZERO);
         for _ in 0..10 {
-            let _ = law.step(&mut xi, n, v, T::c(1e-3), T::ONE, T::c(1e-3));
+            let _ = law.step(&mut xi, n, v, T::c(1e-3), T::ONE, T::c(1e-3), T::ZERO);
         }
         assert!((xi.y.to_f64() - 1e-5).abs() < 1e3 * tol * 1e-5);
         // With damping and a cap, the stored xi reproduces the capped force.
         let damped = CoulombSpring::new(T::c(1e4), T::c(0.5), T::c(0.3)).unwrap();
         let mut xi = Vec3::new(T::c(2e-4), T::ZERO, T::ZERO);
         let v = Vec3::new(T::c(0.1), T::ZERO, T::ZERO);
-        let f = damped.step(&mut xi, n, v, T::c(1e-6), T::ONE, T::c(1e-3));
+        let f = damped.step(&mut xi, n, v, T::c(1e-6), T::ONE, T::c(1e-3), T::ZERO);
         assert!((f.norm().to_f64() - 0.5).abs() < tol);
         let c = damped.damping_factor * T::c(1e-3).sqrt();
         let rebuilt = -(xi * damped.stiffness) - v * c;
@@ -146,7 +214,7 @@ mod tests {
         let free = CoulombSpring::new(T::c(1e4), T::ZERO, T::ZERO).unwrap();
         let mut xi = Vec3::new(T::c(1e-4), T::ZERO, T::ZERO);
         assert_eq!(
-            free.step(&mut xi, n, v, T::c(1e-6), T::ONE, T::ONE),
+            free.step(&mut xi, n, v, T::c(1e-6), T::ONE, T::ONE, T::ZERO),
             Vec3::ZERO
         );
         assert!(xi.is_finite());
@@ -158,6 +226,79 @@ mod tests {
             CoulombSpring::new(T::ONE, T::c(-0.1), T::ZERO),
             Err(ParamError::new(Error::OutOfDomain, "friction"))
         );
+    }
+
+    /// LAMMPS `linear_history k_t x_gammat mu` (2021 `pair_granular.cpp`):
+    /// `F_t = -k_t xi - x_gammat eta_n v_t`, and on sliding the history
+    /// `xi = -(F_cap + x_gammat eta_n v_t) / k_t`; evaluated by hand here.
+    fn scaled_by_normal<T: Real>(tol: f64) {
+        let (k, mu, x, eta_n) = (4e3, 0.4, 0.7, 0.25);
+        let law = CoulombSpring::with_damping(
+            T::c(k),
+            T::c(mu),
+            TangentialDamping::NormalScaled(T::c(x)),
+        )
+        .unwrap();
+        let n = Vec3::new(T::ZERO, T::ZERO, T::ONE);
+        let v = Vec3::new(T::c(0.02), T::ZERO, T::ZERO);
+        let dt = 1e-5;
+        // Sticking: xi = v dt, F = -k v dt - x eta_n v.
+        let mut xi = Vec3::ZERO;
+        let f = law.step(&mut xi, n, v, T::c(dt), T::c(10.0), T::c(1e-3), T::c(eta_n));
+        let expect = -k * 0.02 * dt - x * eta_n * 0.02;
+        assert!(
+            (f.x.to_f64() - expect).abs() <= tol * expect.abs(),
+            "{f:?} {expect}"
+        );
+        // The mass plays no part, the normal dashpot does.
+        let mut xi2 = Vec3::ZERO;
+        let g = law.step(&mut xi2, n, v, T::c(dt), T::c(10.0), T::c(7.0), T::c(eta_n));
+        assert_eq!(f, g);
+        assert_eq!(
+            law.damping_coefficient(T::c(1e-3), T::c(eta_n)).to_f64(),
+            (T::c(x) * T::c(eta_n)).to_f64()
+        );
+        // Sliding: |F| = mu F_n and the stored xi reproduces it.
+        let mut xi = Vec3::new(T::c(1e-3), T::ZERO, T::ZERO);
+        let fs = law.step(&mut xi, n, v, T::c(dt), T::c(1.0), T::c(1e-3), T::c(eta_n));
+        assert!((fs.x.to_f64() + mu).abs() <= tol * mu);
+        let xi_expect = -(-mu + x * eta_n * 0.02) / k;
+        assert!((xi.x.to_f64() - xi_expect).abs() <= tol * xi_expect.abs());
+        // Any scale >= 0 is allowed; negative ones are not.
+        assert!(CoulombSpring::with_damping(
+            T::ONE,
+            T::ONE,
+            TangentialDamping::NormalScaled(T::c(50.0))
+        )
+        .is_ok());
+        assert_eq!(
+            CoulombSpring::with_damping(
+                T::ONE,
+                T::ONE,
+                TangentialDamping::NormalScaled(T::c(-1.0))
+            ),
+            Err(ParamError::new(Error::OutOfDomain, "damping_scale"))
+        );
+        assert_eq!(
+            CoulombSpring::new(T::ONE, T::ONE, T::ONE),
+            Err(ParamError::new(Error::OutOfDomain, "damping_fraction"))
+        );
+        // The fraction form ignores eta_n.
+        let frac = CoulombSpring::new(T::c(k), T::c(mu), T::c(0.2)).unwrap();
+        assert_eq!(
+            frac.damping_coefficient(T::c(1e-3), T::c(9.0)),
+            frac.damping_factor * T::c(1e-3).sqrt()
+        );
+    }
+
+    #[test]
+    fn scaled_by_normal_f64() {
+        scaled_by_normal::<f64>(1e-12);
+    }
+
+    #[test]
+    fn scaled_by_normal_f32() {
+        scaled_by_normal::<f32>(1e-5);
     }
 
     #[test]

@@ -53,6 +53,70 @@ pub const DC_HERTZ_DAMPING_RESTITUTION: u32 = 3;
 /// `DC_FIELD_HERTZ_CLAMP`. Use `DC_HERTZ_DAMPING_RESTITUTION` there.
 pub const DC_HERTZ_DAMPING_TSUJI_RESTITUTION: u32 = 4;
 
+/// Hertz damping form: `damping_parameter` is an absolute dashpot
+/// coefficient `c >= 0` (kg/s): `c_n = c` (LAMMPS `damping velocity`).
+pub const DC_HERTZ_DAMPING_VELOCITY: u32 = 5;
+/// Hertz damping form: `damping_parameter` is a rate `c >= 0` (1/s):
+/// `c_n = c m*` (LAMMPS `damping mass_velocity`).
+pub const DC_HERTZ_DAMPING_MASS_VELOCITY: u32 = 6;
+/// Hertz damping form: `damping_parameter` is `c >= 0` (1/(m s)):
+/// `c_n = c m* a`, `a = sqrt(R* delta)` (LAMMPS `damping viscoelastic`).
+pub const DC_HERTZ_DAMPING_VISCOELASTIC: u32 = 7;
+/// Hertz damping form: `damping_parameter` is LAMMPS's `e` in [0, 1] of
+/// `damping tsuji`: the Tsuji form with LAMMPS's polynomial `alpha(e)`
+/// (Marshall 2009 Eq. 53 on the effective mass, `sqrt(2)` below
+/// `DC_HERTZ_DAMPING_TSUJI_RESTITUTION`'s; the impact rebounds with more
+/// than `e`: 0.5 gives 0.616). Clamp allowed.
+pub const DC_HERTZ_DAMPING_LAMMPS_TSUJI: u32 = 8;
+/// Hertz damping form: `damping_parameter` is LAMMPS's `e` in (0, 1] of
+/// `damping coeff_restitution` (LAMMPS 2025): the Tsuji form with
+/// `alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e)`, a linearised estimate
+/// (the impact does not rebound with exactly `e`; use
+/// `DC_HERTZ_DAMPING_RESTITUTION` for that).
+pub const DC_HERTZ_DAMPING_COEFF_RESTITUTION: u32 = 9;
+
+/// Linear damping form: `damping_fraction` is the fraction `zeta >= 0` of
+/// the critical damping `2 sqrt(m* k_n)` (`zeta >= 1` is over-damped).
+pub const DC_LINEAR_DAMPING_CRITICAL_FRACTION: u32 = 0;
+/// Linear damping form: `damping_parameter` is an absolute coefficient
+/// `c >= 0` (kg/s): `eta_n = c` (LAMMPS `hooke` with `damping velocity`).
+pub const DC_LINEAR_DAMPING_VELOCITY: u32 = 1;
+/// Linear damping form: `damping_parameter` is a rate `c >= 0` (1/s):
+/// `eta_n = c m*` (LAMMPS `damping mass_velocity`).
+pub const DC_LINEAR_DAMPING_MASS_VELOCITY: u32 = 2;
+/// Linear damping form: `damping_parameter` is `c >= 0` (1/(m s)):
+/// `eta_n = c m* sqrt(R* delta)` (LAMMPS `damping viscoelastic`).
+pub const DC_LINEAR_DAMPING_VISCOELASTIC: u32 = 3;
+/// Linear damping form: `damping_parameter` is `alpha >= 0`:
+/// `eta_n = alpha sqrt(m* k_n)`.
+pub const DC_LINEAR_DAMPING_TSUJI: u32 = 4;
+/// Linear damping form: `damping_parameter` is LAMMPS's `e` in [0, 1] of
+/// `damping tsuji`: `alpha` from LAMMPS's polynomial.
+pub const DC_LINEAR_DAMPING_LAMMPS_TSUJI: u32 = 5;
+/// Linear damping form: `damping_parameter` is the restitution `e` in
+/// (0, 1] (LAMMPS 2025 `damping coeff_restitution`):
+/// `alpha = -2 ln e / sqrt(pi^2 + ln^2 e)`, exact for the unclamped law.
+pub const DC_LINEAR_DAMPING_COEFF_RESTITUTION: u32 = 6;
+
+/// Tangential damping form of `coulomb_spring`: `damping_fraction` is the
+/// fraction in [0, 1) of the critical damping `2 sqrt(m* k_t)`.
+pub const DC_TANGENTIAL_DAMPING_CRITICAL_FRACTION: u32 = 0;
+/// Tangential damping form of `coulomb_spring`: `damping_scale` is
+/// `x_t >= 0` and the tangential dashpot is `x_t eta_n`, `eta_n` the normal
+/// law's dashpot coefficient at the contact (LAMMPS `x_gammat`).
+pub const DC_TANGENTIAL_DAMPING_NORMAL_SCALED: u32 = 1;
+
+/// Kinematics (`dc_model_spec.kinematics`): the kernel's contact lever
+/// `R - delta/2` (wall: the distance to the plane) for the contact-point
+/// velocity and the torque arm.
+pub const DC_KINEMATICS_CONTACT_LEVER: u32 = 0;
+/// Kinematics: the contact-point velocity with the full radii, the torque
+/// arm the contact lever (LAMMPS `pair_style granular`).
+pub const DC_KINEMATICS_RADIUS_VELOCITY: u32 = 1;
+/// Kinematics: the full radius for both the contact-point velocity and the
+/// torque arm (LAMMPS 2021 `fix wall/gran`).
+pub const DC_KINEMATICS_RADIUS: u32 = 2;
+
 /// Field code: `hertz.effective_modulus`.
 pub const DC_FIELD_HERTZ_EFFECTIVE_MODULUS: u32 = 30;
 /// Field code: `hertz.damping_form`.
@@ -141,9 +205,19 @@ pub const DC_FIELD_LINEAR_NORMAL_STIFFNESS: u32 = 10;
 pub const DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION: u32 = 11;
 /// Field code: `linear_normal.clamp`.
 pub const DC_FIELD_LINEAR_NORMAL_CLAMP: u32 = 12;
+/// Field code: `linear_normal.damping_form`.
+pub const DC_FIELD_LINEAR_NORMAL_DAMPING_FORM: u32 = 13;
+/// Field code: `linear_normal.damping_parameter`.
+pub const DC_FIELD_LINEAR_NORMAL_DAMPING_PARAMETER: u32 = 14;
 /// Field code: `coulomb_spring.stiffness`.
 pub const DC_FIELD_COULOMB_SPRING_STIFFNESS: u32 = 20;
 /// Field code: `coulomb_spring.friction`.
 pub const DC_FIELD_COULOMB_SPRING_FRICTION: u32 = 21;
 /// Field code: `coulomb_spring.damping_fraction`.
 pub const DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION: u32 = 22;
+/// Field code: `coulomb_spring.damping_form`.
+pub const DC_FIELD_COULOMB_SPRING_DAMPING_FORM: u32 = 23;
+/// Field code: `coulomb_spring.damping_scale`.
+pub const DC_FIELD_COULOMB_SPRING_DAMPING_SCALE: u32 = 24;
+/// Field code: `kinematics`.
+pub const DC_FIELD_KINEMATICS: u32 = 8;

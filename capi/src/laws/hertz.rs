@@ -5,6 +5,7 @@ use super::codes::*;
 use super::{field, flag, named, FieldError};
 use crate::Error;
 use demcontact::calibration::restitution::{hertz_damping_fraction, hertz_tsuji_alpha};
+use demcontact::normal::damping::{lammps_restitution_factor, lammps_tsuji_alpha};
 use demcontact::normal::hertz::{Hertz, HertzDamping};
 use demcontact::real::Real;
 
@@ -17,9 +18,10 @@ pub struct HertzSpec<T> {
     pub effective_modulus: T,
     /// A `DC_HERTZ_DAMPING_*` constant.
     pub damping_form: u32,
-    /// zeta, alpha or e, as `damping_form` says.
+    /// zeta, alpha, c or e, as `damping_form` says.
     pub damping_parameter: T,
-    /// 1: clamp the total normal force at zero (never attractive); 0: do not.
+    /// 1: clamp the total normal force at zero (never attractive; LAMMPS
+    /// `limit_damping`); 0: do not.
     pub clamp: u32,
 }
 
@@ -47,6 +49,16 @@ pub(crate) fn prepare<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, FieldError>
             }
             HertzDamping::Tsuji(alpha)
         }
+        DC_HERTZ_DAMPING_VELOCITY => HertzDamping::Velocity(s.damping_parameter),
+        DC_HERTZ_DAMPING_MASS_VELOCITY => HertzDamping::MassVelocity(s.damping_parameter),
+        DC_HERTZ_DAMPING_VISCOELASTIC => HertzDamping::Viscoelastic(s.damping_parameter),
+        DC_HERTZ_DAMPING_LAMMPS_TSUJI => {
+            HertzDamping::Tsuji(field(lammps_tsuji_alpha(s.damping_parameter), p)?)
+        }
+        DC_HERTZ_DAMPING_COEFF_RESTITUTION => HertzDamping::Tsuji(field(
+            lammps_restitution_factor(s.damping_parameter, true),
+            p,
+        )?),
         _ => return Err((Error::UnknownOption, DC_FIELD_HERTZ_DAMPING_FORM)),
     };
     named(
@@ -56,4 +68,74 @@ pub(crate) fn prepare<T: Real>(s: &HertzSpec<T>) -> Result<Hertz<T>, FieldError>
             ("damping", p),
         ],
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(form: u32, p: f64, clamp: u32) -> HertzSpec<f64> {
+        HertzSpec {
+            effective_modulus: 3e8,
+            damping_form: form,
+            damping_parameter: p,
+            clamp,
+        }
+    }
+
+    /// The LAMMPS forms give the kernel law of their model.
+    #[test]
+    fn lammps_forms() {
+        let e = 3e8;
+        let cases = [
+            (DC_HERTZ_DAMPING_VELOCITY, 2.0, HertzDamping::Velocity(2.0)),
+            (
+                DC_HERTZ_DAMPING_MASS_VELOCITY,
+                2.0,
+                HertzDamping::MassVelocity(2.0),
+            ),
+            (
+                DC_HERTZ_DAMPING_VISCOELASTIC,
+                2.0,
+                HertzDamping::Viscoelastic(2.0),
+            ),
+            (
+                DC_HERTZ_DAMPING_LAMMPS_TSUJI,
+                0.5,
+                HertzDamping::Tsuji(lammps_tsuji_alpha(0.5).unwrap()),
+            ),
+            (
+                DC_HERTZ_DAMPING_COEFF_RESTITUTION,
+                0.5,
+                HertzDamping::Tsuji(lammps_restitution_factor(0.5, true).unwrap()),
+            ),
+        ];
+        for clamp in [0, 1] {
+            for (form, p, damping) in cases {
+                assert_eq!(
+                    prepare(&spec(form, p, clamp)).unwrap(),
+                    Hertz::new(e, damping, clamp == 1).unwrap()
+                );
+            }
+        }
+        // LAMMPS's tsuji rebounds with more than e (LAMMPS.md: 0.616 for 0.5).
+        let law = prepare(&spec(DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.5, 0)).unwrap();
+        let r = law.restitution().unwrap();
+        assert!((r - 0.616).abs() < 1e-3, "{r}");
+        for (form, p, err) in [
+            (DC_HERTZ_DAMPING_VELOCITY, -1.0, Error::OutOfDomain),
+            (
+                DC_HERTZ_DAMPING_VISCOELASTIC,
+                f64::INFINITY,
+                Error::NonFinite,
+            ),
+            (DC_HERTZ_DAMPING_LAMMPS_TSUJI, 1.5, Error::OutOfDomain),
+            (DC_HERTZ_DAMPING_COEFF_RESTITUTION, 0.0, Error::OutOfDomain),
+        ] {
+            assert_eq!(
+                prepare(&spec(form, p, 0)),
+                Err((err, DC_FIELD_HERTZ_DAMPING_PARAMETER))
+            );
+        }
+    }
 }

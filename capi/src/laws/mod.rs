@@ -68,7 +68,7 @@ macro_rules! law_table {
             normal (normal_law, DC_FIELD_NORMAL_LAW, DC_NORMAL_NONE) {
                 DC_NORMAL_LINEAR => linear: LinearSpringDashpot<T>,
                     linear_normal, laws::linear_normal::prepare,
-                    [stiffness, damping_fraction, damping_factor] [clamp];
+                    [stiffness, damping_parameter, damping_factor] [clamp, damping_form];
                 DC_NORMAL_HERTZ => hertz: Hertz<T>,
                     hertz, laws::hertz::prepare,
                     [effective_modulus, stiffness_factor, damping_parameter, damping_factor]
@@ -85,7 +85,8 @@ macro_rules! law_table {
             tangential (tangential_law, DC_FIELD_TANGENTIAL_LAW, DC_TANGENTIAL_NONE) {
                 DC_TANGENTIAL_LINEAR_COULOMB => coulomb: CoulombSpring<T>,
                     coulomb_spring, laws::coulomb_spring::prepare,
-                    [stiffness, friction, damping_fraction, damping_factor] [];
+                    [stiffness, friction, damping_fraction, damping_factor, damping_scale]
+                    [damping_form];
                 DC_TANGENTIAL_MINDLIN => mindlin: Mindlin<T>,
                     mindlin, laws::mindlin::prepare,
                     [effective_shear_modulus, friction, damping_fraction, stiffness_factor,

@@ -185,7 +185,7 @@ fn delivered<T: crate::CPrecision>(form: u32, e: f64, clamp: bool) -> Result<f64
         clamp: u32::from(clamp),
     };
     match hertz::prepare(&spec) {
-        Ok(law) => Ok(law.restitution().to_f64()),
+        Ok(law) => Ok(law.restitution().unwrap().to_f64()),
         Err((err, code)) => Err((Status::from(err), code)),
     }
 }
@@ -276,7 +276,7 @@ fn restitution_forms_prepare_the_mapped_law() {
     );
     let zeta: f64 = hertz_damping_fraction(0.6, true).unwrap();
     let law = Hertz::new(1e8, HertzDamping::CriticalFraction(zeta), true).unwrap();
-    assert!((law.restitution() - 0.6).abs() < 1e-9);
+    assert!((law.restitution().unwrap() - 0.6).abs() < 1e-9);
     let (a, b) = particles();
     let mut h = ContactHistory::default();
     let mut out = ContactForces::default();
@@ -343,7 +343,7 @@ fn prepare_names_every_bad_field() {
             DC_FIELD_HERTZ_EFFECTIVE_MODULUS,
         ),
         (
-            |s| s.hertz.damping_form = 5,
+            |s| s.hertz.damping_form = 10,
             Status::ErrUnknownOption,
             DC_FIELD_HERTZ_DAMPING_FORM,
         ),

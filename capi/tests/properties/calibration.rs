@@ -389,7 +389,7 @@ fn hertz_inverse<T: Real>(x: &(f64, bool)) -> Result<(), TestCaseError> {
     }
     let zeta = r.map_err(|err| TestCaseError::fail(format!("{e:?}: {err:?}")))?;
     let law = Hertz::new(T::c(1e9), HertzDamping::CriticalFraction(zeta), clamp).unwrap();
-    let d = law.restitution().to_f64();
+    let d = law.restitution().unwrap().to_f64();
     let tol = if eps::<T>() > 1e-10 { 1e-5 } else { 1e-12 };
     prop_assert!(
         ((d - e.to_f64()) / e.to_f64()).abs() < tol,

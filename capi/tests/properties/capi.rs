@@ -33,11 +33,13 @@ pub fn linear_spec<T: Real>(k: &Case) -> ModelSpec<T> {
             stiffness: T::c(k.params.kn),
             damping_fraction: T::c(k.params.zeta),
             clamp: u32::from(k.params.clamp),
+            ..Default::default()
         },
         coulomb_spring: CoulombSpringSpec {
             stiffness: T::c(k.params.kt),
             friction: T::c(k.params.mu),
             damping_fraction: T::c(k.params.zeta_t),
+            ..Default::default()
         },
         ..Default::default()
     }

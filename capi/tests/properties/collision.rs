@@ -60,16 +60,16 @@ fn cycle() -> impl Strategy<Value = Cycle> {
 /// elastic parts cancel to rounding and what remains is the dashpot's.
 fn cycle_absorbs_energy<T: Real>(c: &Cycle) -> Result<(), TestCaseError> {
     let law = model::<T>(&c.params).normal;
-    let (m, v) = (T::c(c.mass), T::c(c.speed));
+    let (m, v, r) = (T::c(c.mass), T::c(c.speed), T::c(c.radius));
     let d_max = c.max_fraction * c.radius;
     let at = |s: usize| T::c(d_max * s as f64 / c.steps as f64);
     let (mut load, mut unload, mut elastic) = (0.0, 0.0, 0.0);
     for s in 0..c.steps {
         let (a, b) = (at(s), at(s + 1));
         let dd = (b - a).to_f64();
-        load += 0.5 * (law.force(a, v, m) + law.force(b, v, m)).to_f64() * dd;
-        unload += 0.5 * (law.force(a, -v, m) + law.force(b, -v, m)).to_f64() * dd;
-        elastic += 0.5 * (law.force(a, T::ZERO, m) + law.force(b, T::ZERO, m)).to_f64() * dd;
+        load += 0.5 * (law.force(a, v, r, m) + law.force(b, v, r, m)).to_f64() * dd;
+        unload += 0.5 * (law.force(a, -v, r, m) + law.force(b, -v, r, m)).to_f64() * dd;
+        elastic += 0.5 * (law.force(a, T::ZERO, r, m) + law.force(b, T::ZERO, r, m)).to_f64() * dd;
     }
     let absorbed = load - unload;
     let tol = 16.0 * T::EPSILON.to_f64() * (load.abs() + unload.abs() + elastic.abs());

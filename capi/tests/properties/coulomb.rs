@@ -121,6 +121,7 @@ fn cap_is_continuous<T: Real>(k: &CapCase) -> Result<(), TestCaseError> {
             T::ZERO,
             T::c(k.normal_force),
             T::ONE,
+            T::ZERO,
         )
     };
     let (below, above) = (force(1.0 - k.h), force(1.0 + k.h));

@@ -81,7 +81,9 @@ fn third_law<T: Real>(k: &Case) -> Result<(), TestCaseError> {
     let c = sphere_sphere(&a, &b);
     let terms = if c.touching() {
         let n = (m.normal.stiffness * c.overlap).to_f64()
-            + (m.normal.damping_coefficient(c.effective_mass) * c.approach_rate)
+            + (m.normal
+                .damping_coefficient(c.overlap, c.effective_radius, c.effective_mass)
+                * c.approach_rate)
                 .to_f64()
                 .abs();
         let ct = (m.tangential.damping_factor * c.effective_mass.sqrt()).to_f64();
@@ -167,16 +169,17 @@ fn loading_is_monotone<T: Real>(l: &Loading) -> Result<(), TestCaseError> {
     };
     let (d1, d2) = (T::c(lo * l.radius), T::c(hi * l.radius));
     let (v, m) = (T::c(l.approach_rate), T::c(l.mass));
-    let (f1, f2) = (law.force(d1, v, m), law.force(d2, v, m));
+    let r = T::c(l.radius);
+    let (f1, f2) = (law.force(d1, v, r, m), law.force(d2, v, r, m));
     prop_assert!(f1.is_finite() && f2.is_finite());
     prop_assert!(f1 <= f2, "F({d1:?}) = {f1:?} > F({d2:?}) = {f2:?}");
     let mut other = l.params.clone();
     other.clamp = !other.clamp;
-    let alt = model::<T>(&other).normal.force(d1, v, m);
+    let alt = model::<T>(&other).normal.force(d1, v, r, m);
     let (clamped, unclamped) = if l.params.clamp { (f1, alt) } else { (alt, f1) };
     prop_assert!(clamped >= T::ZERO);
     prop_assert_eq!(clamped, unclamped.max(T::ZERO));
-    let viscous = (law.damping_coefficient(m) * v).to_f64();
+    let viscous = (law.damping_coefficient(d1, r, m) * v).to_f64();
     let elastic = (law.stiffness * d1).to_f64();
     let e = 4.0 * eps::<T>() * (elastic + viscous.abs());
     prop_assert!((unclamped.to_f64() - viscous).abs() <= elastic + e);
@@ -223,7 +226,11 @@ fn f32_accuracy(k: &Case) -> Result<(), TestCaseError> {
     let o32 = m32.evaluate(&c32, &mut hist32, dt32);
     let o64 = m64.evaluate(&c64, &mut hist64, dt32 as f64);
     let n_scale = m64.normal.stiffness * c64.overlap
-        + (m64.normal.damping_coefficient(c64.effective_mass) * c64.approach_rate).abs();
+        + (m64
+            .normal
+            .damping_coefficient(c64.overlap, c64.effective_radius, c64.effective_mass)
+            * c64.approach_rate)
+            .abs();
     // The f32 tangential velocity is v_rel - n (v_rel . n) to the rounding
     // of v_rel: its error scales with the whole relative speed.
     let vt = c64.tangential_velocity.norm() + c64.approach_rate.abs();
