@@ -963,6 +963,11 @@ module demcontact
     type(dc_epsd_spec) :: epsd
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec) :: linear_adhesion
+    ! The lever arms of the contacts that the model's entry points build
+    ! from particles and walls: a `DC_KINEMATICS_*` constant; 0 (the
+    ! kernel's contact lever) when zeroed. `dc_model_evaluate` takes the
+    ! host's contact as given.
+    integer(c_int32_t) :: kinematics
   end type dc_model_spec
 
   ! Parameters of the linear spring-dashpot normal law
@@ -1126,6 +1131,11 @@ module demcontact
     type(dc_epsd_spec_f32) :: epsd
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec_f32) :: linear_adhesion
+    ! The lever arms of the contacts that the model's entry points build
+    ! from particles and walls: a `DC_KINEMATICS_*` constant; 0 (the
+    ! kernel's contact lever) when zeroed. `dc_model_evaluate` takes the
+    ! host's contact as given.
+    integer(c_int32_t) :: kinematics
   end type dc_model_spec_f32
 
   ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that

@@ -1745,6 +1745,13 @@ typedef struct dc_model_spec {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec linear_adhesion;
+  /**
+   * The lever arms of the contacts that the model's entry points build
+   * from particles and walls: a `DC_KINEMATICS_*` constant; 0 (the
+   * kernel's contact lever) when zeroed. `dc_model_evaluate` takes the
+   * host's contact as given.
+   */
+  uint32_t kinematics;
 } dc_model_spec;
 
 /**
@@ -2024,6 +2031,13 @@ typedef struct dc_model_spec_f32 {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec_f32 linear_adhesion;
+  /**
+   * The lever arms of the contacts that the model's entry points build
+   * from particles and walls: a `DC_KINEMATICS_*` constant; 0 (the
+   * kernel's contact lever) when zeroed. `dc_model_evaluate` takes the
+   * host's contact as given.
+   */
+  uint32_t kinematics;
 } dc_model_spec_f32;
 
 /**

@@ -30,7 +30,7 @@ use crate::Error;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
-use demcontact::geometry::{sphere_wall, Particle, Wall};
+use demcontact::geometry::{sphere_wall_with, Particle, Wall};
 use demcontact::real::Real;
 use demcontact::vector::Vec3;
 
@@ -105,11 +105,12 @@ impl<T: Real> Bodies<T> {
 
 /// Where the contacts of a batch come from.
 trait Contacts<T> {
-    /// Contact `k`: its kinematics and the verdict on its inputs.
+    /// Contact `k`: its kinematics, with the lever arms of the
+    /// `DC_KINEMATICS_*` code `kind`, and the verdict on its inputs.
     ///
     /// # Safety
     /// `k` is below the arrays' length.
-    unsafe fn contact(&self, k: usize) -> Deferred<T>;
+    unsafe fn contact(&self, k: usize, kind: u32) -> Deferred<T>;
 }
 
 /// Pairs: body `k` of `i` against body `k` of `j`.
@@ -120,13 +121,13 @@ struct Pairs<T> {
 
 impl<T: Real> Contacts<T> for Pairs<T> {
     #[inline(always)]
-    unsafe fn contact(&self, k: usize) -> Deferred<T> {
+    unsafe fn contact(&self, k: usize, kind: u32) -> Deferred<T> {
         // SAFETY: `Bodies::particle` needs every array of `i` and `j` longer
         // than `k`: this function's `# Safety` condition (`k` below the
         // arrays' length), which `each` meets with `k < n` for the arrays of
         // `n` elements of `dc_model_evaluate_pairs` (its `# Safety` section).
         let (a, b) = unsafe { (self.i.particle(k), self.j.particle(k)) };
-        pair_deferred(&a, &b)
+        pair_deferred(&a, &b, kind)
     }
 }
 
@@ -140,14 +141,14 @@ struct Walls<T> {
 
 impl<T: Real> Contacts<T> for Walls<T> {
     #[inline(always)]
-    unsafe fn contact(&self, k: usize) -> Deferred<T> {
+    unsafe fn contact(&self, k: usize, kind: u32) -> Deferred<T> {
         // SAFETY: `Bodies::particle` needs every array of `i` longer than
         // `k`: this function's `# Safety` condition (`k` below the arrays'
         // length), which `each` meets with `k < n` for the arrays of `n`
         // elements of `dc_model_evaluate_walls` (its `# Safety` section).
         let a = unsafe { self.i.particle(k) };
         match self.shared {
-            Some(w) => (sphere_wall(&a, &w), crate::lift(a.validate())),
+            Some(w) => (sphere_wall_with(&a, &w, kind), crate::lift(a.validate())),
             // SAFETY: `shared` is `None` only for `n_walls != 1`, and `run`
             // calls the `check` of `walls` (which builds `self`) only after
             // the counts' verdict refused `n_walls` other than 1 or `n`: so
@@ -155,7 +156,7 @@ impl<T: Real> Contacts<T> for Walls<T> {
             // valid and aligned for `n_walls` reads (the `# Safety` section
             // of `dc_model_evaluate_walls`); `k < n` by this function's
             // `# Safety` condition.
-            None => wall_deferred(&a, unsafe { &*self.walls.add(k) }),
+            None => wall_deferred(&a, unsafe { &*self.walls.add(k) }, kind),
         }
     }
 }
@@ -216,6 +217,7 @@ unsafe fn run<T: CPrecision, S: Contacts<T>>(
     // One copy of the loop per combination of laws (`Prepared::visit`).
     m.visit(Each {
         contacts: &contacts,
+        kind: m.kinematics(),
         n,
         dt,
         histories,
@@ -228,6 +230,7 @@ unsafe fn run<T: CPrecision, S: Contacts<T>>(
 /// only in [`run`], from pointers that satisfy [`each`]'s contract.
 struct Each<'a, T, S> {
     contacts: &'a S,
+    kind: u32,
     n: usize,
     dt: T,
     histories: *mut ContactHistory<T>,
@@ -255,6 +258,7 @@ impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
             each(
                 model,
                 self.contacts,
+                self.kind,
                 self.n,
                 self.dt,
                 self.histories,
@@ -274,6 +278,7 @@ impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
 unsafe fn each<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Ad>(
     model: &Model<No, Tg, Ro, Ad>,
     contacts: &S,
+    kind: u32,
     n: usize,
     dt: T,
     histories: *mut ContactHistory<T>,
@@ -291,7 +296,7 @@ where
         // `k < n`, and every array holds `n` elements (this function's
         // `# Safety` condition, from those of `dc_model_evaluate_pairs` /
         // `dc_model_evaluate_walls` via `run`).
-        let (c, inputs) = unsafe { contacts.contact(k) };
+        let (c, inputs) = unsafe { contacts.contact(k, kind) };
         // SAFETY: `histories` holds `n` elements, valid and aligned (this
         // function's `# Safety` condition), and `k < n`. The whole-call
         // checks of `run` (and of its `check`) refused `histories`

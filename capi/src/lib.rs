@@ -231,7 +231,7 @@ pub extern "C" fn dc_status_description(status: u32) -> *const core::ffi::c_char
 /// value written by a library with another layout is refused
 /// (`DC_STATUS_ERR_NOT_PREPARED`) rather than misread. Bumped whenever the
 /// private contents change meaning.
-pub(crate) const LAYOUT_VERSION: u32 = 2;
+pub(crate) const LAYOUT_VERSION: u32 = 3;
 
 /// One step of the seal of a prepared value: mixes the word `w` into `h`
 /// (a multiply-xor-rotate step with the 64-bit golden-ratio constant, as in

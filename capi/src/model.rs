@@ -28,7 +28,9 @@ use demcontact::adhesion::linear::LinearAdhesion;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
 };
-use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use demcontact::geometry::{
+    kinematics, sphere_sphere_with, sphere_wall_with, Contact, Particle, Wall,
+};
 use demcontact::normal::hertz::Hertz;
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::normal::thornton_ning::ThorntonNing;
@@ -77,6 +79,11 @@ pub struct ModelSpec<T> {
     pub epsd: EpsdSpec<T>,
     /// Used when `adhesion_law == DC_ADHESION_LINEAR`.
     pub linear_adhesion: LinearAdhesionSpec<T>,
+    /// The lever arms of the contacts that the model's entry points build
+    /// from particles and walls: a `DC_KINEMATICS_*` constant; 0 (the
+    /// kernel's contact lever) when zeroed. `dc_model_evaluate` takes the
+    /// host's contact as given.
+    pub kinematics: u32,
 }
 
 /// Size of a prepared model in 8-byte words (512 bytes).
@@ -245,6 +252,10 @@ macro_rules! descriptor {
             $t_field: u32,
             $r_field: u32,
             $a_field: u32,
+            /// The `DC_KINEMATICS_*` code of the spec.
+            kinematics: u32,
+            /// Always 0 (checked): the header has no undefined word.
+            reserved: u32,
             /// `Prepared::seal` of the header and of the chosen laws' fields.
             seal: u64,
             $( $(#[$n_attr])* $n_law: $n_ty, )*
@@ -273,8 +284,12 @@ macro_rules! descriptor {
                 $t_field: spec.$t_field,
                 $r_field: spec.$r_field,
                 $a_field: spec.$a_field,
+                kinematics: spec.kinematics,
                 ..Default::default()
             };
+            if spec.kinematics > kinematics::MAX {
+                return Err((Error::UnknownOption, DC_FIELD_KINEMATICS));
+            }
             match spec.$n_field {
                 $n_none => {}
                 $( $(#[$n_attr])* $n_code => p.$n_law = $n_prep(&spec.$n_spec)?, )*
@@ -312,6 +327,8 @@ macro_rules! descriptor {
             dst.$t_field = p.$t_field;
             dst.$r_field = p.$r_field;
             dst.$a_field = p.$a_field;
+            dst.kinematics = p.kinematics;
+            dst.reserved = p.reserved;
             dst.seal = p.seal;
             macro_rules! copy_field {
                 ($law:ident . $f:ident) => {
@@ -341,6 +358,7 @@ macro_rules! descriptor {
                         | (u64::from(self.$r_field) << 32)
                         | (u64::from(self.$a_field) << 48),
                 );
+                fold(u64::from(self.kinematics) | (u64::from(self.reserved) << 32));
                 macro_rules! fold_real {
                     ($law:ident . $f:ident) => {
                         fold(self.$law.$f.to_f64().to_bits())
@@ -378,6 +396,8 @@ macro_rules! descriptor {
                     | (self.$t_field > TANGENTIAL_MAX)
                     | (self.$r_field > ROLLING_MAX)
                     | (self.$a_field > ADHESION_MAX)
+                    | (self.kinematics > kinematics::MAX)
+                    | (self.reserved != 0)
                     | (sealed && self.seal != self.seal())
                 {
                     Err(Error::NotPrepared)
@@ -565,6 +585,14 @@ impl<T: CPrecision> Prepared<T> {
     }
 }
 
+impl<T> Prepared<T> {
+    /// The `DC_KINEMATICS_*` code the entry points build contacts with.
+    #[inline(always)]
+    pub(crate) fn kinematics(&self) -> u32 {
+        self.kinematics
+    }
+}
+
 /// Reinterprets C storage as a prepared model, with the full check (header
 /// and seal).
 ///
@@ -688,7 +716,7 @@ pub(crate) type Deferred<T> = (Contact<T>, Result<(), Error>);
 #[inline(always)]
 unsafe fn evaluate_c<T: CPrecision>(
     model: *const T::Model,
-    contact: impl FnOnce() -> Result<Deferred<T>, Error>,
+    contact: impl FnOnce(u32) -> Result<Deferred<T>, Error>,
     dt: T,
     history: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
@@ -697,7 +725,15 @@ unsafe fn evaluate_c<T: CPrecision>(
         non_null(model)?;
         non_null(out)?;
         non_null(history)?;
-        let (c, inputs) = contact()?;
+        // SAFETY: `model` passed `non_null` and points to a valid, aligned
+        // `T::Model` (this function's `# Safety` condition), at least as
+        // large and aligned as `Prepared<T>`, whose fields take any bit
+        // pattern. The code is read before the model is checked so that the
+        // kinematics start the evaluation; any code gives defined
+        // kinematics, and a model that fails its check is refused below
+        // before they are used.
+        let kind = unsafe { (*model.cast::<Prepared<T>>()).kinematics };
+        let (c, inputs) = contact(kind)?;
         inputs?;
         // SAFETY: `prepared_checked` needs `model` NULL or pointing to a
         // valid, aligned `T::Model`: this function's `# Safety` condition,
@@ -806,7 +842,7 @@ pub(crate) unsafe fn model_evaluate<T: CPrecision>(
     // and `contact_from` needs `contact` NULL or valid and aligned:
     // this body's `# Safety` section, which the C caller of
     // `dc_model_evaluate` guarantees; the pointers are passed on unchanged.
-    unsafe { evaluate_c::<T>(model, || contact_from(contact), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, |_| contact_from(contact), dt, history, out) }
 }
 
 /// Kinematics and evaluation in one call for spheres `i` and `j`: as
@@ -831,7 +867,7 @@ pub(crate) unsafe fn model_evaluate_pair<T: CPrecision>(
     // and `pair_from` needs `i`, `j` NULL or valid and aligned:
     // this body's `# Safety` section, which the C caller of
     // `dc_model_evaluate_pair` guarantees; the pointers are passed on unchanged.
-    unsafe { evaluate_c::<T>(model, || pair_from(i, j), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, |k| pair_from(i, j, k), dt, history, out) }
 }
 
 /// Kinematics and evaluation in one call for sphere `i` and a wall: as
@@ -858,7 +894,7 @@ pub(crate) unsafe fn model_evaluate_wall<T: CPrecision>(
     // and `wall_from` needs `i`, `wall` NULL or valid and aligned:
     // this body's `# Safety` section, which the C caller of
     // `dc_model_evaluate_wall` guarantees; the pointers are passed on unchanged.
-    unsafe { evaluate_c::<T>(model, || wall_from(i, wall), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, |k| wall_from(i, wall, k), dt, history, out) }
 }
 
 /// Reads and checks a host-computed contact, then makes its normal exactly
@@ -893,12 +929,13 @@ unsafe fn contact_from<T: Real>(c: *const Contact<T>) -> Result<Deferred<T>, Err
 unsafe fn pair_from<T: Real>(
     i: *const Particle<T>,
     j: *const Particle<T>,
+    kind: u32,
 ) -> Result<Deferred<T>, Error> {
     // SAFETY: `read` needs each pointer NULL or pointing to a valid,
     // aligned `Particle<T>`: this function's `# Safety` condition. `read`
     // refuses NULL itself.
     let (a, b) = unsafe { (read(i)?, read(j)?) };
-    Ok(pair_deferred(&a, &b))
+    Ok(pair_deferred(&a, &b, kind))
 }
 
 /// Reads sphere `i` and wall `w` and defers their verdict
@@ -911,38 +948,45 @@ unsafe fn pair_from<T: Real>(
 unsafe fn wall_from<T: Real>(
     i: *const Particle<T>,
     w: *const Wall<T>,
+    kind: u32,
 ) -> Result<Deferred<T>, Error> {
     // SAFETY: `read` needs `i` and `w` NULL or pointing to a valid, aligned
     // `Particle<T>` / `Wall<T>`: this function's `# Safety` condition.
     // `read` refuses NULL itself.
     let (a, w) = unsafe { (read(i)?, read(w)?) };
-    Ok(wall_deferred(&a, &w))
+    Ok(wall_deferred(&a, &w, kind))
 }
 
-/// The kinematics of spheres `a` and `b` as given, and the verdict on them
-/// (one combined check).
+/// The kinematics of spheres `a` and `b` as given, with the lever arms of
+/// the `DC_KINEMATICS_*` code `kind`, and the verdict on them (one combined
+/// check).
 #[inline(always)]
-pub(crate) fn pair_deferred<T: Real>(a: &Particle<T>, b: &Particle<T>) -> Deferred<T> {
+pub(crate) fn pair_deferred<T: Real>(a: &Particle<T>, b: &Particle<T>, kind: u32) -> Deferred<T> {
     (
-        sphere_sphere(a, b),
+        sphere_sphere_with(a, b, kind),
         crate::lift(a.validate().and(b.validate())),
     )
 }
 
 /// The kinematics of sphere `a` against the wall `w` as the host gave it
-/// (normal not necessarily of unit length), and the verdict on both.
+/// (normal not necessarily of unit length), with the lever arms of the
+/// `DC_KINEMATICS_*` code `kind`, and the verdict on both.
 #[inline(always)]
-pub(crate) fn wall_deferred<T: Real>(a: &Particle<T>, w: &Wall<T>) -> Deferred<T> {
+pub(crate) fn wall_deferred<T: Real>(a: &Particle<T>, w: &Wall<T>, kind: u32) -> Deferred<T> {
     let (w, wall_ok) = match super::geometry::unit_wall(w) {
         Ok(unit) => (unit, Ok(())),
         Err(e) => (*w, Err(e)),
     };
-    (sphere_wall(a, &w), crate::lift(a.validate()).and(wall_ok))
+    (
+        sphere_wall_with(a, &w, kind),
+        crate::lift(a.validate()).and(wall_ok),
+    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use demcontact::geometry::sphere_sphere;
 
     fn spec() -> ModelSpec<f64> {
         ModelSpec {
@@ -1020,7 +1064,7 @@ mod tests {
                 DC_FIELD_LINEAR_NORMAL_STIFFNESS,
             ),
             (
-                |s| s.linear_normal.damping_fraction = 1.0,
+                |s| s.linear_normal.damping_fraction = -1.0,
                 Status::ErrOutOfDomain,
                 DC_FIELD_LINEAR_NORMAL_DAMPING_FRACTION,
             ),

@@ -55,8 +55,6 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.adhesion_law = inp.option(DC_ADHESION_LINEAR + 1);
     let modulus = inp.real(1e5, 1e12);
     spec.hertz.effective_modulus = T::c(modulus);
-    spec.hertz.damping_form = inp.option(DC_HERTZ_DAMPING_TSUJI + 1);
-    spec.hertz.damping_parameter = T::c(inp.real(0.0, 0.99));
     spec.hertz.clamp = inp.option(2);
     spec.thornton_ning.effective_modulus = T::c(modulus);
     spec.thornton_ning.yield_pressure = T::c(modulus * inp.real(1e-4, 1e-1));
@@ -87,6 +85,27 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.coulomb_spring.stiffness = T::c(inp.real(1e2, 1e12));
     spec.coulomb_spring.friction = T::c(inp.real(0.0, 10.0));
     spec.coulomb_spring.damping_fraction = T::c(inp.real(0.0, 0.99));
+    // The damping forms (LAMMPS models included) and the kinematics
+    // option: each drawn over its codes, the parameter over a domain every
+    // form of that code accepts.
+    const HERTZ_FORMS: [u32; 8] = [
+        DC_HERTZ_DAMPING_NONE,
+        DC_HERTZ_DAMPING_CRITICAL_FRACTION,
+        DC_HERTZ_DAMPING_TSUJI,
+        DC_HERTZ_DAMPING_VELOCITY,
+        DC_HERTZ_DAMPING_MASS_VELOCITY,
+        DC_HERTZ_DAMPING_VISCOELASTIC,
+        DC_HERTZ_DAMPING_LAMMPS_TSUJI,
+        DC_HERTZ_DAMPING_COEFF_RESTITUTION,
+    ];
+    let k = inp.option(HERTZ_FORMS.len() as u32);
+    spec.hertz.damping_form = HERTZ_FORMS.get(k as usize).copied().unwrap_or(k);
+    spec.hertz.damping_parameter = T::c(inp.real(1e-3, 0.99));
+    spec.linear_normal.damping_form = inp.option(DC_LINEAR_DAMPING_COEFF_RESTITUTION + 1);
+    spec.linear_normal.damping_parameter = T::c(inp.real(1e-3, 0.99));
+    spec.coulomb_spring.damping_form = inp.option(DC_TANGENTIAL_DAMPING_NORMAL_SCALED + 1);
+    spec.coulomb_spring.damping_scale = T::c(inp.real(0.0, 10.0));
+    spec.kinematics = inp.option(DC_KINEMATICS_RADIUS + 1);
     let spec_ok = inp.in_domain;
 
     let nulls = inp.u32();
@@ -117,7 +136,7 @@ fn run<T: CPrecision>(inp: &mut Input) {
             // The prepared header (tag, version, law codes, seal) on
             // zeroed storage.
             let mut m = [0u64; DC_MODEL_WORDS];
-            m[..4].copy_from_slice(&words::<T::Model, DC_MODEL_WORDS>(&prepared)[..4]);
+            m[..5].copy_from_slice(&words::<T::Model, DC_MODEL_WORDS>(&prepared)[..5]);
             must_refuse = 2;
             from_words::<T::Model, DC_MODEL_WORDS>(m)
         }
@@ -127,7 +146,7 @@ fn run<T: CPrecision>(inp: &mut Input) {
             let k = usize::from(inp.u8()) % DC_MODEL_WORDS;
             let bit = inp.u8() % 64;
             m[k] ^= 1 << bit;
-            if k < 4 {
+            if k < 5 {
                 must_refuse = 1;
             }
             from_words::<T::Model, DC_MODEL_WORDS>(m)

@@ -211,8 +211,6 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     };
     let modulus = inp.real(1e5, 1e12);
     spec.hertz.effective_modulus = c(modulus);
-    spec.hertz.damping_form = inp.option(DC_HERTZ_DAMPING_TSUJI + 1);
-    spec.hertz.damping_parameter = c(inp.real(0.0, 0.99));
     spec.hertz.clamp = inp.option(2);
     spec.thornton_ning.effective_modulus = c(modulus);
     spec.thornton_ning.yield_pressure = c(modulus * inp.real(1e-4, 1e-1));
@@ -239,6 +237,27 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     spec.coulomb_spring.stiffness = c(inp.real(1e2, 1e12));
     spec.coulomb_spring.friction = c(inp.real(0.0, 10.0));
     spec.coulomb_spring.damping_fraction = c(inp.real(0.0, 0.99));
+    // The damping forms (LAMMPS models included) and the kinematics
+    // option: each drawn over its codes, the parameter over a domain every
+    // form of that code accepts.
+    const HERTZ_FORMS: [u32; 8] = [
+        DC_HERTZ_DAMPING_NONE,
+        DC_HERTZ_DAMPING_CRITICAL_FRACTION,
+        DC_HERTZ_DAMPING_TSUJI,
+        DC_HERTZ_DAMPING_VELOCITY,
+        DC_HERTZ_DAMPING_MASS_VELOCITY,
+        DC_HERTZ_DAMPING_VISCOELASTIC,
+        DC_HERTZ_DAMPING_LAMMPS_TSUJI,
+        DC_HERTZ_DAMPING_COEFF_RESTITUTION,
+    ];
+    let k = inp.option(HERTZ_FORMS.len() as u32);
+    spec.hertz.damping_form = HERTZ_FORMS.get(k as usize).copied().unwrap_or(k);
+    spec.hertz.damping_parameter = c(inp.real(1e-3, 0.99));
+    spec.linear_normal.damping_form = inp.option(DC_LINEAR_DAMPING_COEFF_RESTITUTION + 1);
+    spec.linear_normal.damping_parameter = c(inp.real(1e-3, 0.99));
+    spec.coulomb_spring.damping_form = inp.option(DC_TANGENTIAL_DAMPING_NORMAL_SCALED + 1);
+    spec.coulomb_spring.damping_scale = c(inp.real(0.0, 10.0));
+    spec.kinematics = inp.option(DC_KINEMATICS_RADIUS + 1);
     spec
 }
 
