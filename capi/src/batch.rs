@@ -275,6 +275,7 @@ impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
 /// # Safety
 /// Every array holds `n` elements; `bad_index` is NULL or valid.
 #[inline(never)]
+#[allow(clippy::too_many_arguments)]
 unsafe fn each<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Ad>(
     model: &Model<No, Tg, Ro, Ad>,
     contacts: &S,
