@@ -95,11 +95,12 @@ pub fn lammps_tsuji_alpha<T: Real>(restitution: T) -> Result<T, Error> {
 /// `beta = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e)` for the Hertz laws (LAMMPS
 /// writes `sqrt(3/2) 2 sqrt(5/6)`).
 ///
-/// For the linear law (`hertz = false`) this is the exact critical damping
-/// `2 zeta` of the unclamped spring-dashpot with restitution `e`; for Hertz
-/// it is the linearised estimate (Tsuji et al. 1992's form with the local
-/// stiffness `(3/2) k_e`), and the impact rebounds with another `e`
-/// (`calibration::restitution::hertz_from_alpha` gives it).
+/// Both are exact for the unclamped laws: for the linear law (`hertz =
+/// false`) `beta = 2 zeta`, the critical damping of the spring-dashpot with
+/// restitution `e`; for Hertz `beta` is the Tsuji `alpha` of the closed form
+/// of Antypov & Elliott (2011, EPL 94, 50004), the kernel's
+/// `calibration::restitution::hertz_alpha` unclamped. With the clamp
+/// (`limit_damping`) the impact rebounds with more than `e`.
 ///
 /// Domain: `0 < e <= 1` (`Err(OutOfDomain)` / `Err(NonFinite)` otherwise).
 pub fn lammps_restitution_factor<T: Real>(restitution: T, hertz: bool) -> Result<T, Error> {

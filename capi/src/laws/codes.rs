@@ -70,9 +70,9 @@ pub const DC_HERTZ_DAMPING_VISCOELASTIC: u32 = 7;
 pub const DC_HERTZ_DAMPING_LAMMPS_TSUJI: u32 = 8;
 /// Hertz damping form: `damping_parameter` is LAMMPS's `e` in (0, 1] of
 /// `damping coeff_restitution` (LAMMPS 2025): the Tsuji form with
-/// `alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e)`, a linearised estimate
-/// (the impact does not rebound with exactly `e`; use
-/// `DC_HERTZ_DAMPING_RESTITUTION` for that).
+/// `alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e)`: exactly `e` for the
+/// unclamped law (as `DC_HERTZ_DAMPING_RESTITUTION`, to rounding); clamped
+/// it rebounds with more (use `DC_HERTZ_DAMPING_RESTITUTION` there).
 pub const DC_HERTZ_DAMPING_COEFF_RESTITUTION: u32 = 9;
 
 /// Linear damping form: `damping_fraction` is the fraction `zeta >= 0` of

@@ -122,6 +122,14 @@ mod tests {
         let law = prepare(&spec(DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.5, 0)).unwrap();
         let r = law.restitution().unwrap();
         assert!((r - 0.616).abs() < 1e-3, "{r}");
+        // coeff_restitution is the exact unclamped map.
+        for e0 in [0.1, 0.5, 0.9] {
+            let law = prepare(&spec(DC_HERTZ_DAMPING_COEFF_RESTITUTION, e0, 0)).unwrap();
+            let r = law.restitution().unwrap();
+            assert!((r - e0).abs() < 1e-12, "{e0}: {r}");
+            let clamped = prepare(&spec(DC_HERTZ_DAMPING_COEFF_RESTITUTION, e0, 1)).unwrap();
+            assert!(clamped.restitution().unwrap() > e0);
+        }
         for (form, p, err) in [
             (DC_HERTZ_DAMPING_VELOCITY, -1.0, Error::OutOfDomain),
             (
