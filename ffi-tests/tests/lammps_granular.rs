@@ -56,8 +56,12 @@ use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
 use demcontact_ffi::model::{
-    CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
-    DC_MODEL_WORDS, DC_NORMAL_HERTZ, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
+    CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec,
+    DC_HERTZ_DAMPING_LAMMPS_TSUJI, DC_HERTZ_DAMPING_MASS_VELOCITY, DC_HERTZ_DAMPING_TSUJI,
+    DC_HERTZ_DAMPING_VELOCITY, DC_HERTZ_DAMPING_VISCOELASTIC, DC_KINEMATICS_RADIUS,
+    DC_KINEMATICS_RADIUS_VELOCITY, DC_LINEAR_DAMPING_LAMMPS_TSUJI, DC_LINEAR_DAMPING_MASS_VELOCITY,
+    DC_LINEAR_DAMPING_VELOCITY, DC_LINEAR_DAMPING_VISCOELASTIC, DC_MODEL_WORDS, DC_NORMAL_HERTZ,
+    DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
 };
 use demcontact_ffi::{CPrecision, Status};
 
@@ -173,6 +177,7 @@ fn linear(k: f64, zeta: f64, clamp: bool) -> LinearNormalSpec<f64> {
         stiffness: k,
         damping_fraction: zeta,
         clamp: u32::from(clamp),
+        ..Default::default()
     }
 }
 
@@ -181,6 +186,30 @@ fn spring(k: f64, mu: f64, zeta: f64) -> CoulombSpringSpec<f64> {
         stiffness: k,
         friction: mu,
         damping_fraction: zeta,
+        ..Default::default()
+    }
+}
+
+/// The linear law with one of the LAMMPS damping forms
+/// (`DC_LINEAR_DAMPING_*`), its parameter as LAMMPS's `damp`.
+fn linear_form(k: f64, form: u32, damp: f64, clamp: bool) -> LinearNormalSpec<f64> {
+    LinearNormalSpec {
+        stiffness: k,
+        clamp: u32::from(clamp),
+        damping_form: form,
+        damping_parameter: damp,
+        ..Default::default()
+    }
+}
+
+/// The Hertz law with one of the LAMMPS damping forms
+/// (`DC_HERTZ_DAMPING_*`), its parameter as LAMMPS's `damp`.
+fn hertz_form(effective_modulus: f64, form: u32, damp: f64, clamp: bool) -> HertzSpec<f64> {
+    HertzSpec {
+        effective_modulus,
+        damping_form: form,
+        damping_parameter: damp,
+        clamp: u32::from(clamp),
     }
 }
 
@@ -409,6 +438,247 @@ const CASES: &[Case] = &[
         },
         friction: 0.3,
         entry: Entry::Contact,
+    },
+    // The LAMMPS damping models as the laws' own forms, the LAMMPS
+    // kinematics as the model's option: every case below goes through
+    // dc_model_evaluate_pair / _wall, which build the contact themselves
+    // (pairs: DC_KINEMATICS_RADIUS_VELOCITY; fix wall/gran 2021:
+    // DC_KINEMATICS_RADIUS). The LAMMPS `damp` is passed as it is.
+    Case {
+        // damping velocity: eta_n = damp, the absolute coefficient.
+        // xgammat 1 with a constant eta_n: eta_t = 0.1, a fraction of the
+        // tangential critical damping.
+        name: "particles-hooke-velocity",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.1, false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(0.1, 8e3, p.effective_mass)),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // damping mass_velocity (eta_n = damp m*) with limit_damping.
+        name: "particles-hooke-mass_velocity-limit_damping",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 2.0e4 tangential linear_history 8e3 0.0 0.3 damping mass_velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_MASS_VELOCITY, 2.0e4, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // damping viscoelastic with hooke: eta_n = damp m* a, a = sqrt(R*
+        // delta) (LAMMPS computes a for hooke too).
+        name: "particles-hooke-viscoelastic",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 1e8 tangential linear_history 8e3 0.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 1e8, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // damping tsuji with hooke: the law converts e by LAMMPS's
+        // polynomial.
+        name: "particles-hooke-tsuji",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.5 tangential linear_history 8e3 0.0 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_LAMMPS_TSUJI, 0.5, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // Over-damped: eta_n = 0.7 kg/s is 1.27 times the critical damping
+        // 2 sqrt(m* kn) of this pair; the kernel accepts it as LAMMPS does.
+        // With limit_damping the pair separates (unclamped, the overlap
+        // decays and the scene stays in contact).
+        name: "particles-hooke-velocity-overdamped-limit_damping",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.7 tangential linear_history 8e3 0.0 0.3 damping velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.7, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz kn damp with damping velocity: E* = 3 kn / 4, eta_n = damp.
+        name: "particles-hertz-velocity",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.05 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_VELOCITY, 0.05, false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(0.05, 8e3, p.effective_mass)),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz with damping mass_velocity and limit_damping.
+        name: "particles-hertz-mass_velocity-limit_damping",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 5e3 tangential linear_history 8e3 0.0 0.3 damping mass_velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_MASS_VELOCITY, 5e3, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz/material E damp nu with damping viscoelastic: E* = E / (2
+        // (1 - nu^2)) for one material, eta_n = damp m* a.
+        name: "particles-hertz_material-viscoelastic",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 0.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(
+                1.0 / (2.0 * (1.0 - 0.3 * 0.3) / 1e8),
+                DC_HERTZ_DAMPING_VISCOELASTIC,
+                1e8,
+                false,
+            ),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz with damping tsuji: LAMMPS's polynomial inside the law.
+        name: "particles-hertz-tsuji",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.0 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.3, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // fix wall/gran 2021: the radius as velocity lever and torque arm.
+        name: "particles-wall-hooke-velocity",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.1, false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(0.1, 8e3, p.effective_mass)),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // Over-damped over most of the impact: eta_n = damp m a exceeds the
+        // critical 2 sqrt(m kn) = 0.65 kg/s once delta > 3.8e-6 m;
+        // separating thanks to limit_damping.
+        name: "particles-wall-hooke-viscoelastic-overdamped-limit_damping",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 1e9 tangential linear_history 8e3 0.0 0.3 damping viscoelastic limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 1e9, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-mass_velocity-limit_damping",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 5e3 tangential linear_history 8e3 0.0 0.3 damping mass_velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_MASS_VELOCITY, 5e3, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-tsuji",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 0.4 tangential linear_history 8e3 0.0 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.4, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-viscoelastic",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 2e8 tangential linear_history 8e3 0.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_VISCOELASTIC, 2e8, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
     },
 ];
 
