@@ -29,6 +29,7 @@ use super::{count, overlaps, Status};
 use crate::Error;
 use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
+    TwistingLaw,
 };
 use demcontact::geometry::{sphere_wall_with, Particle, Wall};
 use demcontact::real::Real;
@@ -241,11 +242,12 @@ struct Each<'a, T, S> {
 impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
     type Output = Status;
     #[inline(always)]
-    fn visit<No, Tg, Ro, Ad>(self, model: &Model<No, Tg, Ro, Ad>) -> Status
+    fn visit<No, Tg, Ro, Tw, Ad>(self, model: &Model<No, Tg, Ro, Tw, Ad>) -> Status
     where
         No: NormalLaw<T>,
         Tg: TangentialLaw<T>,
         Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
         // SAFETY: `Each` is built only in `run`, after its `setup` found
@@ -276,8 +278,8 @@ impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
 /// Every array holds `n` elements; `bad_index` is NULL or valid.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn each<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Ad>(
-    model: &Model<No, Tg, Ro, Ad>,
+unsafe fn each<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Tw, Ad>(
+    model: &Model<No, Tg, Ro, Tw, Ad>,
     contacts: &S,
     kind: u32,
     n: usize,
@@ -290,6 +292,7 @@ where
     No: NormalLaw<T>,
     Tg: TangentialLaw<T>,
     Ro: RollingLaw<T>,
+    Tw: TwistingLaw<T>,
     Ad: AdhesionLaw<T>,
 {
     for k in 0..n {

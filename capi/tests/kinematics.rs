@@ -36,13 +36,14 @@ fn spec(kind: u32) -> ModelSpec<f64> {
     }
 }
 
-fn kernel() -> Model<LinearSpringDashpot<f64>, CoulombSpring<f64>, (), ()> {
+fn kernel() -> Model<LinearSpringDashpot<f64>, CoulombSpring<f64>, (), (), ()> {
     Model {
         normal: LinearSpringDashpot::with_damping(1e4, LinearDamping::MassVelocity(300.0), false)
             .unwrap(),
         tangential: CoulombSpring::with_damping(4e3, 0.5, TangentialDamping::NormalScaled(0.5))
             .unwrap(),
         rolling: (),
+        twisting: (),
         adhesion: (),
     }
 }

@@ -25,7 +25,7 @@
 //! `zeta < 1`, refuse such a law.
 
 use super::damping::{form, lammps_coefficient};
-use crate::contact::NormalLaw;
+use crate::contact::{NormalLaw, NormalResponse};
 use crate::error::{non_negative, param, Error, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -224,13 +224,22 @@ impl<T: Real> LinearSpringDashpot<T> {
 
 impl<T: Real> NormalLaw<T> for LinearSpringDashpot<T> {
     #[inline(always)]
-    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> T {
-        self.force(
-            c.overlap,
-            c.approach_rate,
-            c.effective_radius,
-            c.effective_mass,
-        )
+    fn normal_force(&self, c: &Contact<T>, _state: &mut [T; 2]) -> NormalResponse<T> {
+        if c.overlap <= T::ZERO {
+            return NormalResponse::ZERO;
+        }
+        let damping = self.damping_coefficient(c.overlap, c.effective_radius, c.effective_mass);
+        let f = self.stiffness * c.overlap + damping * c.approach_rate;
+        NormalResponse {
+            force: if self.clamp != 0 { f.max(T::ZERO) } else { f },
+            damping,
+            // The geometric radius of the overlap, sqrt(R* delta), as
+            // LAMMPS's granular models define it for `hooke`.
+            contact_radius: (c.effective_radius * c.overlap).sqrt(),
+            stiffness: self.stiffness,
+            // Energy of a linear spring: k_n delta^2 / 2.
+            elastic_energy: T::HALF * self.stiffness * c.overlap * c.overlap,
+        }
     }
 }
 
