@@ -61,7 +61,7 @@ use demcontact_ffi::model::{
     DC_HERTZ_DAMPING_VELOCITY, DC_HERTZ_DAMPING_VISCOELASTIC, DC_KINEMATICS_RADIUS,
     DC_KINEMATICS_RADIUS_VELOCITY, DC_LINEAR_DAMPING_LAMMPS_TSUJI, DC_LINEAR_DAMPING_MASS_VELOCITY,
     DC_LINEAR_DAMPING_VELOCITY, DC_LINEAR_DAMPING_VISCOELASTIC, DC_MODEL_WORDS, DC_NORMAL_HERTZ,
-    DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
+    DC_NORMAL_LINEAR, DC_TANGENTIAL_DAMPING_NORMAL_SCALED, DC_TANGENTIAL_LINEAR_COULOMB,
 };
 use demcontact_ffi::{CPrecision, Status};
 
@@ -142,13 +142,12 @@ enum Entry {
     /// LAMMPS's kinematics ([`pair_contact`], [`wall_contact`]).
     Contact,
     /// `dc_model_evaluate_pair` / `dc_model_evaluate_wall` on the particles
-    /// (and the wall `z = 0`): the kernel builds the contact with its own
-    /// kinematics, which a model option must make LAMMPS's (the
-    /// contact-point velocity with the full radii; the wall's arm `r_i`).
-    /// With today's default (the contact lever for both) every case of
-    /// [`CASES`] differs from LAMMPS by 1.2e-4 to 6.5e-3 in x and 1.4e-3 to
-    /// 1.6e-2 in omega, so no case uses it yet.
-    #[allow(dead_code)]
+    /// (and the wall `z = 0`): the kernel builds the contact with the lever
+    /// arms of the model's `kinematics` option, `DC_KINEMATICS_RADIUS_VELOCITY`
+    /// for the pairs (the contact-point velocity with the full radii) and
+    /// `DC_KINEMATICS_RADIUS` for `fix wall/gran` (the wall's arm `r_i`).
+    /// With the default (the contact lever for both) the cases differ from
+    /// LAMMPS by 1.2e-4 to 6.5e-3 in x and 1.4e-3 to 1.6e-2 in omega.
     Particles,
 }
 
@@ -186,6 +185,17 @@ fn spring(k: f64, mu: f64, zeta: f64) -> CoulombSpringSpec<f64> {
         stiffness: k,
         friction: mu,
         damping_fraction: zeta,
+        ..Default::default()
+    }
+}
+
+/// The Coulomb spring with LAMMPS's tangential dashpot `xgammat eta_n`.
+fn scaled_spring(k: f64, mu: f64, xgammat: f64) -> CoulombSpringSpec<f64> {
+    CoulombSpringSpec {
+        stiffness: k,
+        friction: mu,
+        damping_form: DC_TANGENTIAL_DAMPING_NORMAL_SCALED,
+        damping_scale: xgammat,
         ..Default::default()
     }
 }
@@ -680,6 +690,108 @@ const CASES: &[Case] = &[
         friction: 0.3,
         entry: Entry::Particles,
     },
+    // The tangential dashpot as LAMMPS's xgammat times the normal dashpot
+    // of the contact (the Coulomb spring's scaled form, which reads the
+    // normal law's NormalResponse::damping), with dashpots that vary
+    // along the impact.
+    Case {
+        name: "particles-hertz-tsuji-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.5 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.3, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 0.5),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-hooke-viscoelastic-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 1e8 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 1e8, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 1.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-hertz_material-viscoelastic-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(
+                1.0 / (2.0 * (1.0 - 0.3 * 0.3) / 1e8),
+                DC_HERTZ_DAMPING_VISCOELASTIC,
+                1e8,
+                false,
+            ),
+            coulomb_spring: scaled_spring(8e3, 0.3, 1.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // Over-damped in both directions: eta_n = 0.7 kg/s (1.27 times
+        // critical), eta_t = 2 eta_n = 1.4 kg/s (2.8 times the tangential
+        // spring's critical 2 sqrt(m* kt)).
+        name: "particles-hooke-velocity-overdamped-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.7 tangential linear_history 8e3 2.0 0.3 damping velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.7, true),
+            coulomb_spring: scaled_spring(8e3, 0.3, 2.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-tsuji-xgammat",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 0.4 tangential linear_history 8e3 0.7 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.4, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 0.7),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hooke-viscoelastic-xgammat",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 2e8 tangential linear_history 8e3 1.5 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 2e8, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 1.5),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
 ];
 
 /// A LAMMPS setting that has no kernel equivalent yet: the option it needs
@@ -694,31 +806,6 @@ struct Pending {
 /// input for the installed LAMMPS, so that the text can be moved to
 /// [`CASES`] as it is.
 const PENDING: &[Pending] = &[
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 1e8 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
-        needs: "damping: eta_n = damp a m* on the linear law (LAMMPS damping models)",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz 5e7 0.05 tangential linear_history 8e3 1.0 0.3 damping velocity",
-        needs: "damping: absolute eta_n on the Hertz law",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
-        needs: "damping: viscoelastic eta_n = damp a m* on the Hertz law",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.5 0.3 damping tsuji",
-        needs: "damping: tangential dashpot xgammat eta_n",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 2.0 tangential linear_history 8e3 1.0 0.3 damping velocity",
-        needs: "damping: overdamped dashpots (fraction >= 1) as LAMMPS allows",
-    },
     Pending {
         scene: Scene::TwoSpheres,
         lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
