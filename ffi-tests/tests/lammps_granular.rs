@@ -57,8 +57,12 @@ use demcontact::contact::{CONTACT_ROLLING_CAPPED, CONTACT_TWISTING_CAPPED};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
 use demcontact_ffi::model::{
-    CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
-    DC_MODEL_WORDS, DC_NORMAL_HERTZ, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
+    CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec,
+    DC_HERTZ_DAMPING_LAMMPS_TSUJI, DC_HERTZ_DAMPING_MASS_VELOCITY, DC_HERTZ_DAMPING_TSUJI,
+    DC_HERTZ_DAMPING_VELOCITY, DC_HERTZ_DAMPING_VISCOELASTIC, DC_KINEMATICS_RADIUS,
+    DC_KINEMATICS_RADIUS_VELOCITY, DC_LINEAR_DAMPING_LAMMPS_TSUJI, DC_LINEAR_DAMPING_MASS_VELOCITY,
+    DC_LINEAR_DAMPING_VELOCITY, DC_LINEAR_DAMPING_VISCOELASTIC, DC_MODEL_WORDS, DC_NORMAL_HERTZ,
+    DC_NORMAL_LINEAR, DC_TANGENTIAL_DAMPING_NORMAL_SCALED, DC_TANGENTIAL_LINEAR_COULOMB,
 };
 use demcontact_ffi::model::{
     RollingSdsSpec, TwistingSdsSpec, DC_ROLLING_SDS, DC_TWISTING_MARSHALL, DC_TWISTING_SDS,
@@ -142,13 +146,12 @@ enum Entry {
     /// LAMMPS's kinematics ([`pair_contact`], [`wall_contact`]).
     Contact,
     /// `dc_model_evaluate_pair` / `dc_model_evaluate_wall` on the particles
-    /// (and the wall `z = 0`): the kernel builds the contact with its own
-    /// kinematics, which a model option must make LAMMPS's (the
-    /// contact-point velocity with the full radii; the wall's arm `r_i`).
-    /// With today's default (the contact lever for both) every case of
-    /// [`CASES`] differs from LAMMPS by 1.2e-4 to 6.5e-3 in x and 1.4e-3 to
-    /// 1.6e-2 in omega, so no case uses it yet.
-    #[allow(dead_code)]
+    /// (and the wall `z = 0`): the kernel builds the contact with the lever
+    /// arms of the model's `kinematics` option, `DC_KINEMATICS_RADIUS_VELOCITY`
+    /// for the pairs (the contact-point velocity with the full radii) and
+    /// `DC_KINEMATICS_RADIUS` for `fix wall/gran` (the wall's arm `r_i`).
+    /// With the default (the contact lever for both) the cases differ from
+    /// LAMMPS by 1.2e-4 to 6.5e-3 in x and 1.4e-3 to 1.6e-2 in omega.
     Particles,
 }
 
@@ -177,6 +180,7 @@ fn linear(k: f64, zeta: f64, clamp: bool) -> LinearNormalSpec<f64> {
         stiffness: k,
         damping_fraction: zeta,
         clamp: u32::from(clamp),
+        ..Default::default()
     }
 }
 
@@ -185,6 +189,41 @@ fn spring(k: f64, mu: f64, zeta: f64) -> CoulombSpringSpec<f64> {
         stiffness: k,
         friction: mu,
         damping_fraction: zeta,
+        ..Default::default()
+    }
+}
+
+/// The Coulomb spring with LAMMPS's tangential dashpot `xgammat eta_n`.
+fn scaled_spring(k: f64, mu: f64, xgammat: f64) -> CoulombSpringSpec<f64> {
+    CoulombSpringSpec {
+        stiffness: k,
+        friction: mu,
+        damping_form: DC_TANGENTIAL_DAMPING_NORMAL_SCALED,
+        damping_scale: xgammat,
+        ..Default::default()
+    }
+}
+
+/// The linear law with one of the LAMMPS damping forms
+/// (`DC_LINEAR_DAMPING_*`), its parameter as LAMMPS's `damp`.
+fn linear_form(k: f64, form: u32, damp: f64, clamp: bool) -> LinearNormalSpec<f64> {
+    LinearNormalSpec {
+        stiffness: k,
+        clamp: u32::from(clamp),
+        damping_form: form,
+        damping_parameter: damp,
+        ..Default::default()
+    }
+}
+
+/// The Hertz law with one of the LAMMPS damping forms
+/// (`DC_HERTZ_DAMPING_*`), its parameter as LAMMPS's `damp`.
+fn hertz_form(effective_modulus: f64, form: u32, damp: f64, clamp: bool) -> HertzSpec<f64> {
+    HertzSpec {
+        effective_modulus,
+        damping_form: form,
+        damping_parameter: damp,
+        clamp: u32::from(clamp),
     }
 }
 
@@ -414,6 +453,349 @@ const CASES: &[Case] = &[
         friction: 0.3,
         entry: Entry::Contact,
     },
+    // The LAMMPS damping models as the laws' own forms, the LAMMPS
+    // kinematics as the model's option: every case below goes through
+    // dc_model_evaluate_pair / _wall, which build the contact themselves
+    // (pairs: DC_KINEMATICS_RADIUS_VELOCITY; fix wall/gran 2021:
+    // DC_KINEMATICS_RADIUS). The LAMMPS `damp` is passed as it is.
+    Case {
+        // damping velocity: eta_n = damp, the absolute coefficient.
+        // xgammat 1 with a constant eta_n: eta_t = 0.1, a fraction of the
+        // tangential critical damping.
+        name: "particles-hooke-velocity",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.1, false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(0.1, 8e3, p.effective_mass)),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // damping mass_velocity (eta_n = damp m*) with limit_damping.
+        name: "particles-hooke-mass_velocity-limit_damping",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 2.0e4 tangential linear_history 8e3 0.0 0.3 damping mass_velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_MASS_VELOCITY, 2.0e4, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // damping viscoelastic with hooke: eta_n = damp m* a, a = sqrt(R*
+        // delta) (LAMMPS computes a for hooke too).
+        name: "particles-hooke-viscoelastic",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 1e8 tangential linear_history 8e3 0.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 1e8, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // damping tsuji with hooke: the law converts e by LAMMPS's
+        // polynomial.
+        name: "particles-hooke-tsuji",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.5 tangential linear_history 8e3 0.0 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_LAMMPS_TSUJI, 0.5, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // Over-damped: eta_n = 0.7 kg/s is 1.27 times the critical damping
+        // 2 sqrt(m* kn) of this pair; the kernel accepts it as LAMMPS does.
+        // With limit_damping the pair separates (unclamped, the overlap
+        // decays and the scene stays in contact).
+        name: "particles-hooke-velocity-overdamped-limit_damping",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.7 tangential linear_history 8e3 0.0 0.3 damping velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.7, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz kn damp with damping velocity: E* = 3 kn / 4, eta_n = damp.
+        name: "particles-hertz-velocity",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.05 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_VELOCITY, 0.05, false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(0.05, 8e3, p.effective_mass)),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz with damping mass_velocity and limit_damping.
+        name: "particles-hertz-mass_velocity-limit_damping",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 5e3 tangential linear_history 8e3 0.0 0.3 damping mass_velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_MASS_VELOCITY, 5e3, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz/material E damp nu with damping viscoelastic: E* = E / (2
+        // (1 - nu^2)) for one material, eta_n = damp m* a.
+        name: "particles-hertz_material-viscoelastic",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 0.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(
+                1.0 / (2.0 * (1.0 - 0.3 * 0.3) / 1e8),
+                DC_HERTZ_DAMPING_VISCOELASTIC,
+                1e8,
+                false,
+            ),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // hertz with damping tsuji: LAMMPS's polynomial inside the law.
+        name: "particles-hertz-tsuji",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.0 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.3, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // fix wall/gran 2021: the radius as velocity lever and torque arm.
+        name: "particles-wall-hooke-velocity",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity",
+        spec: |p| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.1, false),
+            coulomb_spring: spring(8e3, 0.3, fraction_of(0.1, 8e3, p.effective_mass)),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // Over-damped over most of the impact: eta_n = damp m a exceeds the
+        // critical 2 sqrt(m kn) = 0.65 kg/s once delta > 3.8e-6 m;
+        // separating thanks to limit_damping.
+        name: "particles-wall-hooke-viscoelastic-overdamped-limit_damping",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 1e9 tangential linear_history 8e3 0.0 0.3 damping viscoelastic limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 1e9, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-mass_velocity-limit_damping",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 5e3 tangential linear_history 8e3 0.0 0.3 damping mass_velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_MASS_VELOCITY, 5e3, true),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-tsuji",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 0.4 tangential linear_history 8e3 0.0 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.4, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-viscoelastic",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 2e8 tangential linear_history 8e3 0.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_VISCOELASTIC, 2e8, false),
+            coulomb_spring: spring(8e3, 0.3, 0.0),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    // The tangential dashpot as LAMMPS's xgammat times the normal dashpot
+    // of the contact (the Coulomb spring's scaled form, which reads the
+    // normal law's NormalResponse::damping), with dashpots that vary
+    // along the impact.
+    Case {
+        name: "particles-hertz-tsuji-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.5 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.3, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 0.5),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-hooke-viscoelastic-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 1e8 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 1e8, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 1.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-hertz_material-viscoelastic-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(
+                1.0 / (2.0 * (1.0 - 0.3 * 0.3) / 1e8),
+                DC_HERTZ_DAMPING_VISCOELASTIC,
+                1e8,
+                false,
+            ),
+            coulomb_spring: scaled_spring(8e3, 0.3, 1.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        // Over-damped in both directions: eta_n = 0.7 kg/s (1.27 times
+        // critical), eta_t = 2 eta_n = 1.4 kg/s (2.8 times the tangential
+        // spring's critical 2 sqrt(m* kt)).
+        name: "particles-hooke-velocity-overdamped-xgammat",
+        scene: Scene::TwoSpheres,
+        lammps: "hooke 1e4 0.7 tangential linear_history 8e3 2.0 0.3 damping velocity limit_damping",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VELOCITY, 0.7, true),
+            coulomb_spring: scaled_spring(8e3, 0.3, 2.0),
+            kinematics: DC_KINEMATICS_RADIUS_VELOCITY,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hertz-tsuji-xgammat",
+        scene: Scene::Wall,
+        lammps: "hertz 5e7 0.4 tangential linear_history 8e3 0.7 0.3 damping tsuji",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_HERTZ,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            hertz: hertz_form(0.75 * 5e7, DC_HERTZ_DAMPING_LAMMPS_TSUJI, 0.4, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 0.7),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
+    Case {
+        name: "particles-wall-hooke-viscoelastic-xgammat",
+        scene: Scene::Wall,
+        lammps: "hooke 1e4 2e8 tangential linear_history 8e3 1.5 0.3 damping viscoelastic",
+        spec: |_| ModelSpec {
+            normal_law: DC_NORMAL_LINEAR,
+            tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+            linear_normal: linear_form(1e4, DC_LINEAR_DAMPING_VISCOELASTIC, 2e8, false),
+            coulomb_spring: scaled_spring(8e3, 0.3, 1.5),
+            kinematics: DC_KINEMATICS_RADIUS,
+            ..ModelSpec::default()
+        },
+        friction: 0.3,
+        entry: Entry::Particles,
+    },
 ];
 
 /// A LAMMPS setting that has no kernel equivalent yet: the option it needs
@@ -428,32 +810,6 @@ struct Pending {
 /// input for the installed LAMMPS, so that the text can be moved to
 /// [`CASES`] as it is.
 const PENDING: &[Pending] = &[
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 1e8 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
-        needs: "damping: eta_n = damp a m* on the linear law (LAMMPS damping models)",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz 5e7 0.05 tangential linear_history 8e3 1.0 0.3 damping velocity",
-        needs: "damping: absolute eta_n on the Hertz law",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps:
-            "hertz/material 1e8 1e8 0.3 tangential linear_history 8e3 1.0 0.3 damping viscoelastic",
-        needs: "damping: viscoelastic eta_n = damp a m* on the Hertz law",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz 5e7 0.3 tangential linear_history 8e3 0.5 0.3 damping tsuji",
-        needs: "damping: tangential dashpot xgammat eta_n",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hooke 1e4 2.0 tangential linear_history 8e3 1.0 0.3 damping velocity",
-        needs: "damping: overdamped dashpots (fraction >= 1) as LAMMPS allows",
-    },
     Pending {
         scene: Scene::TwoSpheres,
         lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
