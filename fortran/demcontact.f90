@@ -36,8 +36,11 @@ module demcontact
   ! (`dc_model_spec.thornton_ning`). History: `normal[0]` the largest
   ! overlap reached, `normal[1]` the plastic overlap (m).
   integer(c_int), parameter, public :: DC_NORMAL_THORNTON_NING = 3
-  ! Tangential slot: Mindlin-Deresiewicz, force history
-  ! (`dc_model_spec.mindlin`). History: the stored tangential force (N).
+  ! Tangential slot: Mindlin-Deresiewicz (`dc_model_spec.mindlin`).
+  ! History: the stored tangential force (N), or for the displacement forms
+  ! (`DC_MINDLIN_FORM_DISPLACEMENT*`) the tangential displacement (m); the
+  ! rescale forms keep the contact radius of the last step in
+  ! `contact_radius` (m).
   integer(c_int), parameter, public :: DC_TANGENTIAL_MINDLIN = 2
   ! Rolling slot: constant torque (`dc_model_spec.constant_torque`).
   integer(c_int), parameter, public :: DC_ROLLING_CONSTANT_TORQUE = 1
@@ -47,6 +50,23 @@ module demcontact
   ! Adhesion slot: linear reversible adhesion with cut-off
   ! (`dc_model_spec.linear_adhesion`).
   integer(c_int), parameter, public :: DC_ADHESION_LINEAR = 1
+  ! Mindlin form (`dc_mindlin_spec.form`): the kernel's, stored force
+  ! rescaled by `a / a_prev` while unloading, `a_prev` from the approach
+  ! rate; creates no energy (docs/LAWS.md).
+  integer(c_int), parameter, public :: DC_MINDLIN_FORM_KERNEL = 0
+  ! Mindlin form: LAMMPS `mindlin`, stored displacement `xi` (m),
+  ! `F = -k_t xi` (LAMMPS `pair_granular.cpp`, 29 Sep 2021).
+  integer(c_int), parameter, public :: DC_MINDLIN_FORM_DISPLACEMENT = 1
+  ! Mindlin form: LAMMPS `mindlin/force`, stored force incremented by
+  ! `-k_t v_t dt`.
+  integer(c_int), parameter, public :: DC_MINDLIN_FORM_FORCE = 2
+  ! Mindlin form: LAMMPS `mindlin_rescale`, the displacement scaled by
+  ! `a / a_prev` while the contact radius shrinks (`a_prev` in the
+  ! history's `contact_radius`).
+  integer(c_int), parameter, public :: DC_MINDLIN_FORM_DISPLACEMENT_RESCALE = 3
+  ! Mindlin form: LAMMPS `mindlin_rescale/force`, the force scaled by
+  ! `a / a_prev` while the contact radius shrinks.
+  integer(c_int), parameter, public :: DC_MINDLIN_FORM_FORCE_RESCALE = 4
   ! Hertz damping form: none (`damping_parameter` ignored).
   integer(c_int), parameter, public :: DC_HERTZ_DAMPING_NONE = 0
   ! Hertz damping form: `damping_parameter` is the fraction `zeta >= 0` of
@@ -93,6 +113,12 @@ module demcontact
   integer(c_int), parameter, public :: DC_FIELD_MINDLIN_DAMPING_FRACTION = 52
   ! Field code: `mindlin.rescale`.
   integer(c_int), parameter, public :: DC_FIELD_MINDLIN_RESCALE = 53
+  ! Field code: `mindlin.form`.
+  integer(c_int), parameter, public :: DC_FIELD_MINDLIN_FORM = 54
+  ! Field code: `mindlin.stiffness_per_radius`.
+  integer(c_int), parameter, public :: DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS = 55
+  ! Field code: `mindlin.damping_scale`.
+  integer(c_int), parameter, public :: DC_FIELD_MINDLIN_DAMPING_SCALE = 56
   ! Field code: `constant_torque.rolling_friction`.
   integer(c_int), parameter, public :: DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION = 60
   ! Field code: `constant_torque.dimensionless`.
@@ -777,22 +803,48 @@ module demcontact
   end type dc_thornton_ning_spec
 
   ! Parameters of the Mindlin-Deresiewicz tangential law
-  ! (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+  ! (`k_t = 8 G* a` or `k_t = kt a`, `a` the contact radius, Coulomb limit).
+  !
+  ! The stiffness comes from exactly one of `effective_shear_modulus` and
+  ! `stiffness_per_radius` (the other 0); the dashpot from at most one of
+  ! `damping_fraction` and `damping_scale`. A zeroed spec but for
+  ! `effective_shear_modulus` and `friction` is the kernel's form, as in
+  ! earlier 0.2.0 headers.
   type, bind(C), public :: dc_mindlin_spec
-    ! Effective shear modulus G* (Pa), > 0.
+    ! Effective shear modulus G* (Pa), > 0: `k_t = 8 G* a` (LAMMPS
+    ! `kt NULL`, from the materials). 0 when `stiffness_per_radius` is
+    ! given.
     real(c_double) :: effective_shear_modulus
     ! Coulomb friction coefficient mu, >= 0.
     real(c_double) :: friction
-    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    ! Fraction of critical tangential damping zeta_t, in [0, 1):
+    ! `c_t = 2 zeta_t sqrt(m* k_t)`; 0 for none or with `damping_scale`.
     real(c_double) :: damping_fraction
-    ! 0 or 1, both selecting the one form: the stored tangential force is
-    ! scaled by `a / a_prev` (the stiffness ratio) whenever the contact
-    ! radius `a` shrinks, so that the law creates no energy (LAMMPS
-    ! `mindlin_rescale/force`; docs/LAWS.md). Changed semantics: 0, what
-    ! a zeroed spec gives, used to keep the stored force while unloading,
-    ! a form that gained energy over load cycles and is no longer
-    ! offered. Other values: `DC_STATUS_ERR_UNKNOWN_OPTION`.
+    ! 0 or 1 (other values: `DC_STATUS_ERR_UNKNOWN_OPTION`), both
+    ! selecting, with `form = DC_MINDLIN_FORM_KERNEL`, the kernel's form:
+    ! the stored tangential force is scaled by `a / a_prev` (the
+    ! stiffness ratio) whenever the contact radius `a` shrinks, so that
+    ! the law creates no energy (LAMMPS `mindlin_rescale/force`, with
+    ! `a_prev` from the approach rate; docs/LAWS.md). Changed semantics:
+    ! 0, what a zeroed spec gives, used to keep the stored force while
+    ! unloading, a form that gained energy over load cycles. With another
+    ! `form` it must be 0 (`DC_STATUS_ERR_INCONSISTENT`).
     integer(c_int32_t) :: rescale
+    ! A `DC_MINDLIN_FORM_*` constant: the kernel's form (0) or one of the
+    ! LAMMPS `pair_style granular` forms `mindlin`, `mindlin/force`,
+    ! `mindlin_rescale`, `mindlin_rescale/force` (1 to 4). Other values:
+    ! `DC_STATUS_ERR_UNKNOWN_OPTION`.
+    integer(c_int32_t) :: form
+    ! LAMMPS `kt` (Pa = N/m per m of contact radius), > 0:
+    ! `k_t = kt a`; 0 to take `8 G*` from `effective_shear_modulus`.
+    ! Both non-zero: `DC_STATUS_ERR_INCONSISTENT` naming this field.
+    real(c_double) :: stiffness_per_radius
+    ! LAMMPS `xgammat` (>= 0, overdamped values allowed): the tangential
+    ! dashpot `c_t = xgammat eta_n`, with `eta_n` the dashpot coefficient
+    ! of the normal law at the same contact; 0 for the fraction of
+    ! critical damping. Both non-zero: `DC_STATUS_ERR_INCONSISTENT`
+    ! naming this field.
+    real(c_double) :: damping_scale
   end type dc_mindlin_spec
 
   ! Parameters of the constant-torque rolling law
@@ -922,22 +974,48 @@ module demcontact
   end type dc_thornton_ning_spec_f32
 
   ! Parameters of the Mindlin-Deresiewicz tangential law
-  ! (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+  ! (`k_t = 8 G* a` or `k_t = kt a`, `a` the contact radius, Coulomb limit).
+  !
+  ! The stiffness comes from exactly one of `effective_shear_modulus` and
+  ! `stiffness_per_radius` (the other 0); the dashpot from at most one of
+  ! `damping_fraction` and `damping_scale`. A zeroed spec but for
+  ! `effective_shear_modulus` and `friction` is the kernel's form, as in
+  ! earlier 0.2.0 headers.
   type, bind(C), public :: dc_mindlin_spec_f32
-    ! Effective shear modulus G* (Pa), > 0.
+    ! Effective shear modulus G* (Pa), > 0: `k_t = 8 G* a` (LAMMPS
+    ! `kt NULL`, from the materials). 0 when `stiffness_per_radius` is
+    ! given.
     real(c_float) :: effective_shear_modulus
     ! Coulomb friction coefficient mu, >= 0.
     real(c_float) :: friction
-    ! Fraction of critical tangential damping, in [0, 1); 0 for none.
+    ! Fraction of critical tangential damping zeta_t, in [0, 1):
+    ! `c_t = 2 zeta_t sqrt(m* k_t)`; 0 for none or with `damping_scale`.
     real(c_float) :: damping_fraction
-    ! 0 or 1, both selecting the one form: the stored tangential force is
-    ! scaled by `a / a_prev` (the stiffness ratio) whenever the contact
-    ! radius `a` shrinks, so that the law creates no energy (LAMMPS
-    ! `mindlin_rescale/force`; docs/LAWS.md). Changed semantics: 0, what
-    ! a zeroed spec gives, used to keep the stored force while unloading,
-    ! a form that gained energy over load cycles and is no longer
-    ! offered. Other values: `DC_STATUS_ERR_UNKNOWN_OPTION`.
+    ! 0 or 1 (other values: `DC_STATUS_ERR_UNKNOWN_OPTION`), both
+    ! selecting, with `form = DC_MINDLIN_FORM_KERNEL`, the kernel's form:
+    ! the stored tangential force is scaled by `a / a_prev` (the
+    ! stiffness ratio) whenever the contact radius `a` shrinks, so that
+    ! the law creates no energy (LAMMPS `mindlin_rescale/force`, with
+    ! `a_prev` from the approach rate; docs/LAWS.md). Changed semantics:
+    ! 0, what a zeroed spec gives, used to keep the stored force while
+    ! unloading, a form that gained energy over load cycles. With another
+    ! `form` it must be 0 (`DC_STATUS_ERR_INCONSISTENT`).
     integer(c_int32_t) :: rescale
+    ! A `DC_MINDLIN_FORM_*` constant: the kernel's form (0) or one of the
+    ! LAMMPS `pair_style granular` forms `mindlin`, `mindlin/force`,
+    ! `mindlin_rescale`, `mindlin_rescale/force` (1 to 4). Other values:
+    ! `DC_STATUS_ERR_UNKNOWN_OPTION`.
+    integer(c_int32_t) :: form
+    ! LAMMPS `kt` (Pa = N/m per m of contact radius), > 0:
+    ! `k_t = kt a`; 0 to take `8 G*` from `effective_shear_modulus`.
+    ! Both non-zero: `DC_STATUS_ERR_INCONSISTENT` naming this field.
+    real(c_float) :: stiffness_per_radius
+    ! LAMMPS `xgammat` (>= 0, overdamped values allowed): the tangential
+    ! dashpot `c_t = xgammat eta_n`, with `eta_n` the dashpot coefficient
+    ! of the normal law at the same contact; 0 for the fraction of
+    ! critical damping. Both non-zero: `DC_STATUS_ERR_INCONSISTENT`
+    ! naming this field.
+    real(c_float) :: damping_scale
   end type dc_mindlin_spec_f32
 
   ! Parameters of the constant-torque rolling law

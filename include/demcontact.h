@@ -45,8 +45,11 @@ extern "C" {
 #define DC_NORMAL_THORNTON_NING 3
 
 /**
- * Tangential slot: Mindlin-Deresiewicz, force history
- * (`dc_model_spec.mindlin`). History: the stored tangential force (N).
+ * Tangential slot: Mindlin-Deresiewicz (`dc_model_spec.mindlin`).
+ * History: the stored tangential force (N), or for the displacement forms
+ * (`DC_MINDLIN_FORM_DISPLACEMENT*`) the tangential displacement (m); the
+ * rescale forms keep the contact radius of the last step in
+ * `contact_radius` (m).
  */
 #define DC_TANGENTIAL_MINDLIN 2
 
@@ -66,6 +69,38 @@ extern "C" {
  * (`dc_model_spec.linear_adhesion`).
  */
 #define DC_ADHESION_LINEAR 1
+
+/**
+ * Mindlin form (`dc_mindlin_spec.form`): the kernel's, stored force
+ * rescaled by `a / a_prev` while unloading, `a_prev` from the approach
+ * rate; creates no energy (docs/LAWS.md).
+ */
+#define DC_MINDLIN_FORM_KERNEL 0
+
+/**
+ * Mindlin form: LAMMPS `mindlin`, stored displacement `xi` (m),
+ * `F = -k_t xi` (LAMMPS `pair_granular.cpp`, 29 Sep 2021).
+ */
+#define DC_MINDLIN_FORM_DISPLACEMENT 1
+
+/**
+ * Mindlin form: LAMMPS `mindlin/force`, stored force incremented by
+ * `-k_t v_t dt`.
+ */
+#define DC_MINDLIN_FORM_FORCE 2
+
+/**
+ * Mindlin form: LAMMPS `mindlin_rescale`, the displacement scaled by
+ * `a / a_prev` while the contact radius shrinks (`a_prev` in the
+ * history's `contact_radius`).
+ */
+#define DC_MINDLIN_FORM_DISPLACEMENT_RESCALE 3
+
+/**
+ * Mindlin form: LAMMPS `mindlin_rescale/force`, the force scaled by
+ * `a / a_prev` while the contact radius shrinks.
+ */
+#define DC_MINDLIN_FORM_FORCE_RESCALE 4
 
 /**
  * Hertz damping form: none (`damping_parameter` ignored).
@@ -160,6 +195,21 @@ extern "C" {
  * Field code: `mindlin.rescale`.
  */
 #define DC_FIELD_MINDLIN_RESCALE 53
+
+/**
+ * Field code: `mindlin.form`.
+ */
+#define DC_FIELD_MINDLIN_FORM 54
+
+/**
+ * Field code: `mindlin.stiffness_per_radius`.
+ */
+#define DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS 55
+
+/**
+ * Field code: `mindlin.damping_scale`.
+ */
+#define DC_FIELD_MINDLIN_DAMPING_SCALE 56
 
 /**
  * Field code: `constant_torque.rolling_friction`.
@@ -1412,11 +1462,19 @@ typedef struct dc_thornton_ning_spec {
 
 /**
  * Parameters of the Mindlin-Deresiewicz tangential law
- * (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+ * (`k_t = 8 G* a` or `k_t = kt a`, `a` the contact radius, Coulomb limit).
+ *
+ * The stiffness comes from exactly one of `effective_shear_modulus` and
+ * `stiffness_per_radius` (the other 0); the dashpot from at most one of
+ * `damping_fraction` and `damping_scale`. A zeroed spec but for
+ * `effective_shear_modulus` and `friction` is the kernel's form, as in
+ * earlier 0.2.0 headers.
  */
 typedef struct dc_mindlin_spec {
   /**
-   * Effective shear modulus G* (Pa), > 0.
+   * Effective shear modulus G* (Pa), > 0: `k_t = 8 G* a` (LAMMPS
+   * `kt NULL`, from the materials). 0 when `stiffness_per_radius` is
+   * given.
    */
   double effective_shear_modulus;
   /**
@@ -1424,19 +1482,43 @@ typedef struct dc_mindlin_spec {
    */
   double friction;
   /**
-   * Fraction of critical tangential damping, in [0, 1); 0 for none.
+   * Fraction of critical tangential damping zeta_t, in [0, 1):
+   * `c_t = 2 zeta_t sqrt(m* k_t)`; 0 for none or with `damping_scale`.
    */
   double damping_fraction;
   /**
-   * 0 or 1, both selecting the one form: the stored tangential force is
-   * scaled by `a / a_prev` (the stiffness ratio) whenever the contact
-   * radius `a` shrinks, so that the law creates no energy (LAMMPS
-   * `mindlin_rescale/force`; docs/LAWS.md). Changed semantics: 0, what
-   * a zeroed spec gives, used to keep the stored force while unloading,
-   * a form that gained energy over load cycles and is no longer
-   * offered. Other values: `DC_STATUS_ERR_UNKNOWN_OPTION`.
+   * 0 or 1 (other values: `DC_STATUS_ERR_UNKNOWN_OPTION`), both
+   * selecting, with `form = DC_MINDLIN_FORM_KERNEL`, the kernel's form:
+   * the stored tangential force is scaled by `a / a_prev` (the
+   * stiffness ratio) whenever the contact radius `a` shrinks, so that
+   * the law creates no energy (LAMMPS `mindlin_rescale/force`, with
+   * `a_prev` from the approach rate; docs/LAWS.md). Changed semantics:
+   * 0, what a zeroed spec gives, used to keep the stored force while
+   * unloading, a form that gained energy over load cycles. With another
+   * `form` it must be 0 (`DC_STATUS_ERR_INCONSISTENT`).
    */
   uint32_t rescale;
+  /**
+   * A `DC_MINDLIN_FORM_*` constant: the kernel's form (0) or one of the
+   * LAMMPS `pair_style granular` forms `mindlin`, `mindlin/force`,
+   * `mindlin_rescale`, `mindlin_rescale/force` (1 to 4). Other values:
+   * `DC_STATUS_ERR_UNKNOWN_OPTION`.
+   */
+  uint32_t form;
+  /**
+   * LAMMPS `kt` (Pa = N/m per m of contact radius), > 0:
+   * `k_t = kt a`; 0 to take `8 G*` from `effective_shear_modulus`.
+   * Both non-zero: `DC_STATUS_ERR_INCONSISTENT` naming this field.
+   */
+  double stiffness_per_radius;
+  /**
+   * LAMMPS `xgammat` (>= 0, overdamped values allowed): the tangential
+   * dashpot `c_t = xgammat eta_n`, with `eta_n` the dashpot coefficient
+   * of the normal law at the same contact; 0 for the fraction of
+   * critical damping. Both non-zero: `DC_STATUS_ERR_INCONSISTENT`
+   * naming this field.
+   */
+  double damping_scale;
 } dc_mindlin_spec;
 
 /**
@@ -1665,11 +1747,19 @@ typedef struct dc_thornton_ning_spec_f32 {
 
 /**
  * Parameters of the Mindlin-Deresiewicz tangential law
- * (`k_t = 8 G* sqrt(R* delta)`, Coulomb limit).
+ * (`k_t = 8 G* a` or `k_t = kt a`, `a` the contact radius, Coulomb limit).
+ *
+ * The stiffness comes from exactly one of `effective_shear_modulus` and
+ * `stiffness_per_radius` (the other 0); the dashpot from at most one of
+ * `damping_fraction` and `damping_scale`. A zeroed spec but for
+ * `effective_shear_modulus` and `friction` is the kernel's form, as in
+ * earlier 0.2.0 headers.
  */
 typedef struct dc_mindlin_spec_f32 {
   /**
-   * Effective shear modulus G* (Pa), > 0.
+   * Effective shear modulus G* (Pa), > 0: `k_t = 8 G* a` (LAMMPS
+   * `kt NULL`, from the materials). 0 when `stiffness_per_radius` is
+   * given.
    */
   float effective_shear_modulus;
   /**
@@ -1677,19 +1767,43 @@ typedef struct dc_mindlin_spec_f32 {
    */
   float friction;
   /**
-   * Fraction of critical tangential damping, in [0, 1); 0 for none.
+   * Fraction of critical tangential damping zeta_t, in [0, 1):
+   * `c_t = 2 zeta_t sqrt(m* k_t)`; 0 for none or with `damping_scale`.
    */
   float damping_fraction;
   /**
-   * 0 or 1, both selecting the one form: the stored tangential force is
-   * scaled by `a / a_prev` (the stiffness ratio) whenever the contact
-   * radius `a` shrinks, so that the law creates no energy (LAMMPS
-   * `mindlin_rescale/force`; docs/LAWS.md). Changed semantics: 0, what
-   * a zeroed spec gives, used to keep the stored force while unloading,
-   * a form that gained energy over load cycles and is no longer
-   * offered. Other values: `DC_STATUS_ERR_UNKNOWN_OPTION`.
+   * 0 or 1 (other values: `DC_STATUS_ERR_UNKNOWN_OPTION`), both
+   * selecting, with `form = DC_MINDLIN_FORM_KERNEL`, the kernel's form:
+   * the stored tangential force is scaled by `a / a_prev` (the
+   * stiffness ratio) whenever the contact radius `a` shrinks, so that
+   * the law creates no energy (LAMMPS `mindlin_rescale/force`, with
+   * `a_prev` from the approach rate; docs/LAWS.md). Changed semantics:
+   * 0, what a zeroed spec gives, used to keep the stored force while
+   * unloading, a form that gained energy over load cycles. With another
+   * `form` it must be 0 (`DC_STATUS_ERR_INCONSISTENT`).
    */
   uint32_t rescale;
+  /**
+   * A `DC_MINDLIN_FORM_*` constant: the kernel's form (0) or one of the
+   * LAMMPS `pair_style granular` forms `mindlin`, `mindlin/force`,
+   * `mindlin_rescale`, `mindlin_rescale/force` (1 to 4). Other values:
+   * `DC_STATUS_ERR_UNKNOWN_OPTION`.
+   */
+  uint32_t form;
+  /**
+   * LAMMPS `kt` (Pa = N/m per m of contact radius), > 0:
+   * `k_t = kt a`; 0 to take `8 G*` from `effective_shear_modulus`.
+   * Both non-zero: `DC_STATUS_ERR_INCONSISTENT` naming this field.
+   */
+  float stiffness_per_radius;
+  /**
+   * LAMMPS `xgammat` (>= 0, overdamped values allowed): the tangential
+   * dashpot `c_t = xgammat eta_n`, with `eta_n` the dashpot coefficient
+   * of the normal law at the same contact; 0 for the fraction of
+   * critical damping. Both non-zero: `DC_STATUS_ERR_INCONSISTENT`
+   * naming this field.
+   */
+  float damping_scale;
 } dc_mindlin_spec_f32;
 
 /**

@@ -541,6 +541,7 @@ mod tests {
                 friction: T::c(0.5),
                 damping_fraction: T::ZERO,
                 rescale: 0,
+                ..Default::default()
             },
             ..Default::default()
         }

@@ -32,6 +32,7 @@ fn hertz_spec() -> ModelSpec<f64> {
             friction: 0.5,
             damping_fraction: 0.0,
             rescale: 0,
+            ..Default::default()
         },
         ..Default::default()
     }

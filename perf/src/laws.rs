@@ -229,6 +229,7 @@ pub fn slots_spec<T: Real>(
             friction: T::c(params::MU),
             damping_fraction: T::c(params::TANGENTIAL_ZETA),
             rescale: 0,
+            ..Default::default()
         },
         epsd: EpsdSpec {
             rolling_friction: T::c(mu_r),

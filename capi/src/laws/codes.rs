@@ -16,8 +16,11 @@ pub const DC_NORMAL_HERTZ: u32 = 2;
 /// (`dc_model_spec.thornton_ning`). History: `normal[0]` the largest
 /// overlap reached, `normal[1]` the plastic overlap (m).
 pub const DC_NORMAL_THORNTON_NING: u32 = 3;
-/// Tangential slot: Mindlin-Deresiewicz, force history
-/// (`dc_model_spec.mindlin`). History: the stored tangential force (N).
+/// Tangential slot: Mindlin-Deresiewicz (`dc_model_spec.mindlin`).
+/// History: the stored tangential force (N), or for the displacement forms
+/// (`DC_MINDLIN_FORM_DISPLACEMENT*`) the tangential displacement (m); the
+/// rescale forms keep the contact radius of the last step in
+/// `contact_radius` (m).
 pub const DC_TANGENTIAL_MINDLIN: u32 = 2;
 /// Rolling slot: constant torque (`dc_model_spec.constant_torque`).
 pub const DC_ROLLING_CONSTANT_TORQUE: u32 = 1;
@@ -27,6 +30,24 @@ pub const DC_ROLLING_EPSD: u32 = 2;
 /// Adhesion slot: linear reversible adhesion with cut-off
 /// (`dc_model_spec.linear_adhesion`).
 pub const DC_ADHESION_LINEAR: u32 = 1;
+
+/// Mindlin form (`dc_mindlin_spec.form`): the kernel's, stored force
+/// rescaled by `a / a_prev` while unloading, `a_prev` from the approach
+/// rate; creates no energy (docs/LAWS.md).
+pub const DC_MINDLIN_FORM_KERNEL: u32 = 0;
+/// Mindlin form: LAMMPS `mindlin`, stored displacement `xi` (m),
+/// `F = -k_t xi` (LAMMPS `pair_granular.cpp`, 29 Sep 2021).
+pub const DC_MINDLIN_FORM_DISPLACEMENT: u32 = 1;
+/// Mindlin form: LAMMPS `mindlin/force`, stored force incremented by
+/// `-k_t v_t dt`.
+pub const DC_MINDLIN_FORM_FORCE: u32 = 2;
+/// Mindlin form: LAMMPS `mindlin_rescale`, the displacement scaled by
+/// `a / a_prev` while the contact radius shrinks (`a_prev` in the
+/// history's `contact_radius`).
+pub const DC_MINDLIN_FORM_DISPLACEMENT_RESCALE: u32 = 3;
+/// Mindlin form: LAMMPS `mindlin_rescale/force`, the force scaled by
+/// `a / a_prev` while the contact radius shrinks.
+pub const DC_MINDLIN_FORM_FORCE_RESCALE: u32 = 4;
 
 /// Hertz damping form: none (`damping_parameter` ignored).
 pub const DC_HERTZ_DAMPING_NONE: u32 = 0;
@@ -75,6 +96,12 @@ pub const DC_FIELD_MINDLIN_FRICTION: u32 = 51;
 pub const DC_FIELD_MINDLIN_DAMPING_FRACTION: u32 = 52;
 /// Field code: `mindlin.rescale`.
 pub const DC_FIELD_MINDLIN_RESCALE: u32 = 53;
+/// Field code: `mindlin.form`.
+pub const DC_FIELD_MINDLIN_FORM: u32 = 54;
+/// Field code: `mindlin.stiffness_per_radius`.
+pub const DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS: u32 = 55;
+/// Field code: `mindlin.damping_scale`.
+pub const DC_FIELD_MINDLIN_DAMPING_SCALE: u32 = 56;
 /// Field code: `constant_torque.rolling_friction`.
 pub const DC_FIELD_CONSTANT_TORQUE_ROLLING_FRICTION: u32 = 60;
 /// Field code: `constant_torque.dimensionless`.

@@ -89,7 +89,7 @@ macro_rules! law_table {
                 DC_TANGENTIAL_MINDLIN => mindlin: Mindlin<T>,
                     mindlin, laws::mindlin::prepare,
                     [effective_shear_modulus, friction, damping_fraction, stiffness_factor,
-                     damping_factor] [reserved];
+                     damping_factor, damping_scale] [form];
             }
             rolling (rolling_law, DC_FIELD_ROLLING_LAW, DC_ROLLING_NONE) {
                 DC_ROLLING_CONSTANT_TORQUE => constant_torque: ConstantTorque<T>,

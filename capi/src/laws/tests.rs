@@ -35,6 +35,7 @@ fn spec() -> ModelSpec<f64> {
             friction: 0.4,
             damping_fraction: 0.1,
             rescale: 1,
+            ..Default::default()
         },
         constant_torque: ConstantTorqueSpec {
             rolling_friction: 0.02,
@@ -331,7 +332,7 @@ fn prepare_names_every_bad_field() {
             ..Default::default()
         };
     }
-    let cases: [Case; 30] = [
+    let cases: [Case; 39] = [
         (
             |s| s.hertz.effective_modulus = 0.0,
             Status::ErrOutOfDomain,
@@ -424,6 +425,68 @@ fn prepare_names_every_bad_field() {
             |s| s.mindlin.rescale = 7,
             Status::ErrUnknownOption,
             DC_FIELD_MINDLIN_RESCALE,
+        ),
+        (
+            |s| s.mindlin.form = 5,
+            Status::ErrUnknownOption,
+            DC_FIELD_MINDLIN_FORM,
+        ),
+        (
+            |s| s.mindlin.form = DC_MINDLIN_FORM_DISPLACEMENT,
+            Status::ErrInconsistent,
+            DC_FIELD_MINDLIN_RESCALE,
+        ),
+        (
+            |s| s.mindlin.stiffness_per_radius = 3.2e8,
+            Status::ErrInconsistent,
+            DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS,
+        ),
+        (
+            |s| {
+                s.mindlin.effective_shear_modulus = 0.0;
+                s.mindlin.stiffness_per_radius = -1.0
+            },
+            Status::ErrOutOfDomain,
+            DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS,
+        ),
+        (
+            |s| {
+                s.mindlin.effective_shear_modulus = 0.0;
+                s.mindlin.stiffness_per_radius = f64::NAN
+            },
+            Status::ErrNonFinite,
+            DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS,
+        ),
+        (
+            |s| s.mindlin.damping_scale = 0.5,
+            Status::ErrInconsistent,
+            DC_FIELD_MINDLIN_DAMPING_SCALE,
+        ),
+        (
+            |s| {
+                s.mindlin.damping_fraction = 0.0;
+                s.mindlin.damping_scale = -0.5
+            },
+            Status::ErrOutOfDomain,
+            DC_FIELD_MINDLIN_DAMPING_SCALE,
+        ),
+        (
+            |s| {
+                s.mindlin.rescale = 0;
+                s.mindlin.form = DC_MINDLIN_FORM_FORCE_RESCALE;
+                s.mindlin.effective_shear_modulus = 0.0
+            },
+            Status::ErrOutOfDomain,
+            DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS,
+        ),
+        (
+            |s| {
+                s.mindlin.rescale = 0;
+                s.mindlin.form = DC_MINDLIN_FORM_FORCE;
+                s.mindlin.effective_shear_modulus = f64::MAX
+            },
+            Status::ErrNonFinite,
+            DC_FIELD_MINDLIN_EFFECTIVE_SHEAR_MODULUS,
         ),
         (
             |s| s.constant_torque.rolling_friction = -1.0,
