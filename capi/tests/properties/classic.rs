@@ -36,6 +36,13 @@ pub struct Classic {
     friction: f64,
     zeta_t: f64,
     rescale: bool,
+    /// Mindlin's form (`DC_MINDLIN_FORM_*`), whether its `k` is given as
+    /// `stiffness_per_radius` (LAMMPS `kt`) rather than G*, and whether its
+    /// dashpot is LAMMPS's `xgammat eta_n` (`damping_scale = 4 zeta_t`)
+    /// rather than the fraction `zeta_t`.
+    mindlin_form: u32,
+    kt_direct: bool,
+    scaled_dashpot: bool,
     rolling: u32,
     rolling_friction: f64,
     adhesion: bool,
@@ -62,7 +69,13 @@ pub fn classic() -> impl Strategy<Value = Classic> {
             prop_oneof![Just(0.0), log_uniform(1e-3, 0.3)],
         ),
         (0u32..=2, friction(), damping_fraction(), any::<bool>()),
-        (0u32..=2, prop_oneof![Just(0.0), log_uniform(1e-4, 0.1)]),
+        (
+            0u32..=2,
+            prop_oneof![Just(0.0), log_uniform(1e-4, 0.1)],
+            0u32..=4,
+            any::<bool>(),
+            any::<bool>(),
+        ),
         (
             any::<bool>(),
             log_uniform(1e-8, 1e-3),
@@ -75,7 +88,7 @@ pub fn classic() -> impl Strategy<Value = Classic> {
                 (damping_form, damping, clamp),
                 (yield_ratio, plastic_limit),
                 (tangential, friction, zeta_t, rescale),
-                (rolling, rolling_friction),
+                (rolling, rolling_friction, mindlin_form, kt_direct, scaled_dashpot),
                 (adhesion, adhesion_force, cutoff),
             )| Classic {
                 normal,
@@ -94,6 +107,9 @@ pub fn classic() -> impl Strategy<Value = Classic> {
                 friction,
                 zeta_t,
                 rescale,
+                mindlin_form,
+                kt_direct,
+                scaled_dashpot,
                 rolling,
                 rolling_friction,
                 adhesion,
@@ -132,7 +148,16 @@ impl Classic {
         s.mindlin.effective_shear_modulus = c(self.modulus / 2.5);
         s.mindlin.friction = c(self.friction);
         s.mindlin.damping_fraction = c(self.zeta_t);
-        s.mindlin.rescale = u32::from(self.rescale);
+        s.mindlin.rescale = u32::from(self.rescale && self.mindlin_form == 0);
+        s.mindlin.form = self.mindlin_form;
+        if self.kt_direct {
+            s.mindlin.stiffness_per_radius = c(8.0 * self.modulus / 2.5);
+            s.mindlin.effective_shear_modulus = T::ZERO;
+        }
+        if self.scaled_dashpot {
+            s.mindlin.damping_scale = c(4.0 * self.zeta_t);
+            s.mindlin.damping_fraction = T::ZERO;
+        }
         s.constant_torque.rolling_friction = c(self.rolling_friction);
         s.constant_torque.dimensionless = 1;
         s.constant_torque.regularisation_rate = c(1.0);
@@ -197,9 +222,17 @@ fn pair_invariants<T: CPrecision>(k: &(Classic, Pair)) -> Result<(), TestCaseErr
     let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
     let e = eps::<T>();
     // The tangential spring term of a history (N): the stored force
-    // (Mindlin) or `k_t` times the stored displacement (Coulomb spring).
+    // (Mindlin's force forms) or `k_t` times the stored displacement
+    // (Coulomb spring; Mindlin's displacement forms, `k_t = 8 G* a`).
+    let ct0 = sphere_sphere(&a, &b);
+    let a0 = (ct0.effective_radius.to_f64() * ct0.overlap.to_f64().max(0.0)).sqrt();
     let k_t = if c.tangential == DC_TANGENTIAL_LINEAR_COULOMB {
         c.modulus * r
+    } else if matches!(
+        c.mindlin_form,
+        DC_MINDLIN_FORM_DISPLACEMENT | DC_MINDLIN_FORM_DISPLACEMENT_RESCALE
+    ) {
+        8.0 * c.modulus / 2.5 * a0
     } else {
         1.0
     };
@@ -703,6 +736,11 @@ fn history_walk<T: CPrecision>(
     let (c, r, rho, steps) = k;
     let mut c = c.clone();
     c.tangential = DC_TANGENTIAL_MINDLIN;
+    // The kernel's form: the LAMMPS forms turn the history only past their
+    // tolerance (`lammps_walk` below).
+    c.mindlin_form = DC_MINDLIN_FORM_KERNEL;
+    c.kt_direct = false;
+    c.scaled_dashpot = false;
     if c.rolling == DC_ROLLING_NONE {
         c.rolling = DC_ROLLING_EPSD;
     }
