@@ -65,6 +65,20 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.mindlin.friction = T::c(inp.real(0.0, 10.0));
     spec.mindlin.damping_fraction = T::c(inp.real(0.0, 0.99));
     spec.mindlin.rescale = inp.option(2);
+    // The forms, LAMMPS's kt given directly, the dashpot scaled from the
+    // normal one (docs/LAWS.md); `rescale` only with the kernel's form.
+    spec.mindlin.form = inp.option(DC_MINDLIN_FORM_FORCE_RESCALE + 1);
+    if spec.mindlin.form != DC_MINDLIN_FORM_KERNEL {
+        spec.mindlin.rescale = 0;
+    }
+    if inp.u8() % 2 == 1 {
+        spec.mindlin.stiffness_per_radius = T::c(8.0 * modulus / 2.5);
+        spec.mindlin.effective_shear_modulus = T::c(0.0);
+    }
+    if inp.u8() % 2 == 1 {
+        spec.mindlin.damping_scale = T::c(inp.real(0.0, 50.0));
+        spec.mindlin.damping_fraction = T::c(0.0);
+    }
     spec.constant_torque.rolling_friction = T::c(inp.real(0.0, 0.1));
     spec.constant_torque.dimensionless = inp.option(2);
     spec.constant_torque.regularisation_rate = T::c(inp.real(0.0, 10.0));
