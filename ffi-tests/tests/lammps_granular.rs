@@ -53,8 +53,10 @@ use demcontact::contact::{ContactForces, ContactHistory};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
 use demcontact_ffi::model::{
-    CoulombSpringSpec, HertzSpec, LinearNormalSpec, ModelF64, ModelSpec, DC_HERTZ_DAMPING_TSUJI,
-    DC_MODEL_WORDS, DC_NORMAL_HERTZ, DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB,
+    CoulombSpringSpec, HertzSpec, LinearNormalSpec, MindlinSpec, ModelF64, ModelSpec,
+    DC_HERTZ_DAMPING_TSUJI, DC_MINDLIN_FORM_DISPLACEMENT, DC_MINDLIN_FORM_DISPLACEMENT_RESCALE,
+    DC_MINDLIN_FORM_FORCE, DC_MINDLIN_FORM_FORCE_RESCALE, DC_MODEL_WORDS, DC_NORMAL_HERTZ,
+    DC_NORMAL_LINEAR, DC_TANGENTIAL_LINEAR_COULOMB, DC_TANGENTIAL_MINDLIN,
 };
 use demcontact_ffi::{CPrecision, Status};
 
@@ -177,6 +179,62 @@ fn hertz_tsuji(effective_modulus: f64, alpha: f64) -> HertzSpec<f64> {
         damping_form: DC_HERTZ_DAMPING_TSUJI,
         damping_parameter: alpha,
         clamp: 0,
+    }
+}
+
+/// `hertz/material E damp nu tangential <form> kt xgammat mu damping tsuji`
+/// between two spheres of one atom type: the kernel's E* is
+/// `1 / (2 (1 - nu^2) / E)` (LAMMPS's normal coefficient is (4/3) E*);
+/// `kt NULL` is `8 G*` with `G* = 1 / (2 (2 - nu)(1 + nu) / E + the same)`
+/// (LAMMPS `mix_stiffnessG`), the kernel's `effective_shear_modulus`; a
+/// given `kt` is `stiffness_per_radius`; `xgammat` is `damping_scale` (the
+/// tangential dashpot `xgammat eta_n` with the Tsuji `eta_n` of the
+/// normal law).
+fn hertz_material_mindlin(
+    youngs: f64,
+    e: f64,
+    nu: f64,
+    form: u32,
+    kt: Option<f64>,
+    xgammat: f64,
+    mu: f64,
+) -> ModelSpec<f64> {
+    let g_star =
+        1.0 / (2.0 * (2.0 - nu) * (1.0 + nu) / youngs + 2.0 * (2.0 - nu) * (1.0 + nu) / youngs);
+    ModelSpec {
+        normal_law: DC_NORMAL_HERTZ,
+        tangential_law: DC_TANGENTIAL_MINDLIN,
+        hertz: hertz_tsuji(
+            1.0 / (2.0 * (1.0 - nu * nu) / youngs),
+            lammps_tsuji_alpha(e),
+        ),
+        mindlin: mindlin(form, kt.map_or((g_star, 0.0), |k| (0.0, k)), xgammat, mu),
+        ..ModelSpec::default()
+    }
+}
+
+/// A Mindlin spec of form `form` with `(G*, kt)` (one of them 0), LAMMPS's
+/// `xgammat` and `mu`.
+fn mindlin(form: u32, (g_star, kt): (f64, f64), xgammat: f64, mu: f64) -> MindlinSpec<f64> {
+    MindlinSpec {
+        effective_shear_modulus: g_star,
+        friction: mu,
+        form,
+        stiffness_per_radius: kt,
+        damping_scale: xgammat,
+        ..MindlinSpec::default()
+    }
+}
+
+/// `hertz kn damp tangential <form> kt xgammat mu damping tsuji` on the
+/// wall: E* = 3 kn / 4, `kt` given directly.
+fn wall_hertz_mindlin(form: u32, e: f64, xgammat: f64, mu: f64) -> ModelSpec<f64> {
+    ModelSpec {
+        normal_law: DC_NORMAL_HERTZ,
+        tangential_law: DC_TANGENTIAL_MINDLIN,
+        hertz: hertz_tsuji(0.75 * 1e8, lammps_tsuji_alpha(e)),
+        mindlin: mindlin(form, (0.0, 2e8), xgammat, mu),
+        ..ModelSpec::default()
     }
 }
 
@@ -368,6 +426,133 @@ const CASES: &[Case] = &[
         friction: 0.3,
         entry: Entry::Contact,
     },
+    // Mindlin's four LAMMPS forms (`dc_mindlin_spec.form`), with the
+    // tangential dashpot xgammat eta_n (`damping_scale`), `kt NULL` (from
+    // the materials) and `kt` given directly.
+    Case {
+        name: "hertz_material-tsuji-mindlin",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(1e8, 0.3, 0.3, DC_MINDLIN_FORM_DISPLACEMENT, None, 0.5, 0.3)
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin/force-kt",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(1e8, 0.3, 0.3, DC_MINDLIN_FORM_FORCE, Some(2e8), 0.5, 0.3)
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin_rescale",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale NULL 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(
+                1e8,
+                0.3,
+                0.3,
+                DC_MINDLIN_FORM_DISPLACEMENT_RESCALE,
+                None,
+                0.5,
+                0.3,
+            )
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin_rescale/force-kt",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(
+                1e8,
+                0.3,
+                0.3,
+                DC_MINDLIN_FORM_FORCE_RESCALE,
+                Some(2e8),
+                0.5,
+                0.3,
+            )
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin_rescale/force",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.6 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(1e8, 0.6, 0.3, DC_MINDLIN_FORM_FORCE_RESCALE, None, 0.0, 0.3)
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_DISPLACEMENT, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin/force",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_FORCE, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin_rescale",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin_rescale 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_DISPLACEMENT_RESCALE, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin_rescale/force",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin_rescale/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_FORCE_RESCALE, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        // fix wall/gran 2021 with hertz/material and `kt NULL` (measured):
+        // the normal coefficient is (4/3) E / (2 (1 - nu)) and the Mindlin
+        // k_t / a is E (2 - nu)(1 + nu) / 4, which the kernel takes as E*
+        // and as `stiffness_per_radius`.
+        name: "wall-hertz_material-tsuji-mindlin",
+        scene: Scene::Wall,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.5 0.3 damping tsuji",
+        spec: |_| {
+            let (youngs, nu) = (1e8, 0.3);
+            ModelSpec {
+                normal_law: DC_NORMAL_HERTZ,
+                tangential_law: DC_TANGENTIAL_MINDLIN,
+                hertz: hertz_tsuji(youngs / (2.0 * (1.0 - nu)), lammps_tsuji_alpha(0.3)),
+                mindlin: mindlin(
+                    DC_MINDLIN_FORM_DISPLACEMENT,
+                    (0.0, youngs * (2.0 - nu) * (1.0 + nu) / 4.0),
+                    0.5,
+                    0.3,
+                ),
+                ..ModelSpec::default()
+            }
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
 ];
 
 /// A LAMMPS setting that has no kernel equivalent yet: the option it needs
@@ -409,26 +594,6 @@ const PENDING: &[Pending] = &[
     },
     Pending {
         scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: displacement form F = -k_t(a) xi",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin/force NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: LAMMPS's incremental force form",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: rescale by a / a_prev with a_prev stored",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: force form rescaled by the stored a_prev",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
         lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity rolling sds 2e-3 1e-6 0.05",
         needs: "rolltwist: rolling sds (k_roll, rotated displacement, dashpot inside the cap)",
     },
@@ -441,11 +606,6 @@ const PENDING: &[Pending] = &[
         scene: Scene::TwoSpheres,
         lammps: "hooke 1e4 0.1 tangential linear_history 8e3 1.0 0.3 damping velocity twisting marshall",
         needs: "rolltwist: twisting marshall",
-    },
-    Pending {
-        scene: Scene::Wall,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: wall/gran 2021 material conversions (E/(2(1-nu)), k_t/a = E(2-nu)(1+nu)/4)",
     },
 ];
 
