@@ -723,9 +723,13 @@ fn turn(x: Vec3<f64>, axis: [f64; 3], angle: f64) -> Vec3<f64> {
 ///   of the plane, capped at `1 / sqrt(eps)` by the drop of nearly parallel
 ///   histories; the force after; the increment `k_t |v_t| dt` and the
 ///   viscous part `c_t |v_t|`), as for the Coulomb spring
-///   (`coulomb.rs`), which checks one step, not walks;
+///   (`coulomb.rs`), which checks one step, not walks; in every form
+///   (`DC_MINDLIN_FORM_*`: the LAMMPS forms' history is a force or a
+///   displacement, and they leave it off the plane up to LAMMPS's
+///   tolerance, `|h . n| k_t <= 1e-10 mu |F_n|`, added to the bound);
 /// - its Coulomb cap: `|F_t| <= mu |F_n|`, and without tangential damping
-///   the stored force itself `|F| <= mu |F_n|` (to 16 eps);
+///   the stored elastic force itself (`k_t |xi|` for a displacement)
+///   `<= mu |F_n|` (to 16 eps);
 /// - EPSD's stored spring torque lies in the tangent plane (the same bound
 ///   with the increment `k_r |w| dt`: the rolling part of `w` is in the
 ///   plane to `eps |w|`) and never exceeds its cap
@@ -736,11 +740,6 @@ fn history_walk<T: CPrecision>(
     let (c, r, rho, steps) = k;
     let mut c = c.clone();
     c.tangential = DC_TANGENTIAL_MINDLIN;
-    // The kernel's form: the LAMMPS forms turn the history only past their
-    // tolerance (`lammps_walk` below).
-    c.mindlin_form = DC_MINDLIN_FORM_KERNEL;
-    c.kt_direct = false;
-    c.scaled_dashpot = false;
     if c.rolling == DC_ROLLING_NONE {
         c.rolling = DC_ROLLING_EPSD;
     }
@@ -783,8 +782,21 @@ fn history_walk<T: CPrecision>(
         let ft = wide(out.tangential_force).norm();
         prop_assert!(ft <= cap, "|F_t| {ft} > mu |F_n| = {cap}");
         let xi = wide(h.tangential);
-        if c.zeta_t == 0.0 {
-            prop_assert!(xi.norm() <= cap, "stored |F| {} > {cap}", xi.norm());
+        let a = (rs * delta.max(0.0)).sqrt();
+        let kt = 8.0 * c.modulus / 2.5 * a;
+        // The elastic force the history holds (N): the stored force, or
+        // `-k_t xi` for the displacement forms.
+        let displacement = matches!(
+            c.mindlin_form,
+            DC_MINDLIN_FORM_DISPLACEMENT | DC_MINDLIN_FORM_DISPLACEMENT_RESCALE
+        );
+        let scale = if displacement { kt } else { 1.0 };
+        if c.zeta_t == 0.0 && delta > 0.0 {
+            let stored = scale * xi.norm();
+            prop_assert!(
+                stored <= cap * (1.0 + 16.0 * e),
+                "stored |F| {stored} > {cap}"
+            );
         }
         // The rounding budget of the tangent-plane test (see above).
         let tilted = |old: Vec3<f64>, new: Vec3<f64>| {
@@ -792,12 +804,28 @@ fn history_walk<T: CPrecision>(
             let tilt = if plane > 0.0 { old.norm() / plane } else { 1.0 };
             (old.norm() + new.norm()) * tilt.min(1.0 / e.sqrt())
         };
-        let a = (rs * delta.max(0.0)).sqrt();
-        let kt = 8.0 * c.modulus / 2.5 * a;
         let ct = 2.0 * c.zeta_t * (kt * ms).sqrt();
-        let size = tilted(wide(before.tangential), xi) + vt.norm() * (kt * dt + ct);
+        // The LAMMPS forms turn the history only when it is off the plane
+        // by more than LAMMPS's tolerance, `1e-10 mu |F_n|` in force
+        // (docs/LAWS.md); their dashpot may scale the normal one
+        // (`4 zeta_t eta_n`).
+        let (tolerance, ct) = if c.mindlin_form == DC_MINDLIN_FORM_KERNEL {
+            (0.0, ct)
+        } else {
+            // A bound of the normal dashpot of every damping form drawn
+            // (fractions and Tsuji's alpha below 1): 4 sqrt(m* 2 E* a).
+            let eta_n = 4.0 * (ms * 2.0 * c.modulus * a).sqrt();
+            let ct = if c.scaled_dashpot {
+                4.0 * c.zeta_t * eta_n
+            } else {
+                ct
+            };
+            (1e-10 * c.friction * fn_abs / scale.max(1e-300), ct)
+        };
+        let size = tilted(wide(before.tangential), xi)
+            + vt.norm() * (if displacement { dt } else { kt * dt } + ct / scale.max(1e-300));
         prop_assert!(
-            xi.dot(n).abs() <= 32.0 * e * size,
+            xi.dot(n).abs() <= 32.0 * e * size + tolerance * (1.0 + 1e-6),
             "stored force off the tangent plane: F . n = {} of {size}",
             xi.dot(n)
         );
