@@ -97,7 +97,9 @@
 //! `-k_t xi`: for the displacement forms exactly `k_t |xi|^2 / 2`), the
 //! energy of a linear spring of the present stiffness.
 
-use crate::contact::TangentialLaw;
+use crate::contact::{
+    NormalResponse, SlotOutput, TangentialCoefficients, TangentialHistory, TangentialLaw,
+};
 use crate::error::{in_half_open, non_negative, param, positive, ParamError};
 use crate::geometry::Contact;
 use crate::real::Real;
@@ -299,10 +301,24 @@ impl<T: Real> Mindlin<T> {
     #[inline(always)]
     #[must_use]
     pub fn step(&self, c: &Contact<T>, f_n: T, force: &mut Vec3<T>, dt: T) -> Vec3<T> {
+        self.step_capped(c, f_n, force, dt).0
+    }
+
+    /// [`Mindlin::step`], also telling whether the force was capped (the
+    /// contact slides).
+    #[inline(always)]
+    #[must_use]
+    pub fn step_capped(
+        &self,
+        c: &Contact<T>,
+        f_n: T,
+        force: &mut Vec3<T>,
+        dt: T,
+    ) -> (Vec3<T>, bool) {
         let delta = c.overlap.max(T::ZERO);
         let a = (c.effective_radius * delta).sqrt();
         let viscous = self.damping_factor * (c.effective_mass * a).sqrt();
-        self.kernel_step(c, f_n, viscous, force, dt).0
+        self.kernel_step(c, f_n, viscous, force, dt)
     }
 
     /// The kernel's form with the dashpot coefficient `c_t` given: the
@@ -480,11 +496,43 @@ impl<T: Real> TangentialLaw<T> for Mindlin<T> {
     fn tangential_force(
         &self,
         c: &Contact<T>,
-        normal_force: T,
-        history: &mut Vec3<T>,
+        normal: &NormalResponse<T>,
+        history: &mut TangentialHistory<T>,
         dt: T,
-    ) -> Vec3<T> {
-        self.step(c, normal_force, history, dt)
+    ) -> SlotOutput<T> {
+        let (value, capped, elastic_energy) = self.step_full(
+            c,
+            normal.force,
+            normal.damping,
+            normal.contact_radius,
+            &mut history.displacement,
+            &mut history.contact_radius,
+            dt,
+        );
+        SlotOutput {
+            value,
+            capped,
+            elastic_energy,
+        }
+    }
+
+    #[inline(always)]
+    fn coefficients(
+        &self,
+        c: &Contact<T>,
+        normal: &NormalResponse<T>,
+    ) -> TangentialCoefficients<T> {
+        // The contact radius each form uses (module docs).
+        let a = if self.form() == MindlinForm::Kernel {
+            (c.effective_radius * c.overlap.max(T::ZERO)).sqrt()
+        } else {
+            normal.contact_radius
+        };
+        TangentialCoefficients {
+            stiffness: self.stiffness_factor * a,
+            damping: self.dashpot(a, c.effective_mass, normal.damping),
+            friction: self.friction,
+        }
     }
 }
 

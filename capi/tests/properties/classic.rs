@@ -740,6 +740,12 @@ fn history_walk<T: CPrecision>(
     let (c, r, rho, steps) = k;
     let mut c = c.clone();
     c.tangential = DC_TANGENTIAL_MINDLIN;
+    if c.mindlin_form != DC_MINDLIN_FORM_KERNEL {
+        // The LAMMPS forms take `k_t = k a` with the normal law's contact
+        // radius: with Hertz it is the `sqrt(R* delta)` the bounds below
+        // use (Thornton-Ning's grows with the plastic flattening).
+        c.normal = DC_NORMAL_HERTZ;
+    }
     if c.rolling == DC_ROLLING_NONE {
         c.rolling = DC_ROLLING_EPSD;
     }

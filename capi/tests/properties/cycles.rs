@@ -10,7 +10,9 @@
 //! a harmonic `h` of the normal cycle. The normal law is Hertz without
 //! damping (its force only sets the Coulomb and rolling limits); the
 //! tangential law is the Coulomb spring or Mindlin with the spec's
-//! `rescale` at 0 (the zeroed spec) and at 1; the rolling law constant
+//! `rescale` at 0 (the zeroed spec) and at 1, or in LAMMPS's
+//! `mindlin_rescale/force` form (the LAMMPS forms that may create energy
+//! are not drawn: docs/LAWS.md); the rolling law constant
 //! torque or EPSD; no tangential or rolling damping (damping is dissipative
 //! by construction and its discrete work mixes the rates of two steps).
 //!
@@ -63,7 +65,9 @@ use std::f64::consts::PI;
 pub struct Cycle {
     /// `DC_TANGENTIAL_LINEAR_COULOMB` or `DC_TANGENTIAL_MINDLIN`.
     tangential: u32,
-    /// Mindlin's `rescale` field (0 or 1).
+    /// Mindlin's `rescale` field (0 or 1), or 2 for the form
+    /// `DC_MINDLIN_FORM_FORCE_RESCALE` (LAMMPS `mindlin_rescale/force`,
+    /// the other energy-safe form).
     rescale: u32,
     /// `DC_ROLLING_CONSTANT_TORQUE` or `DC_ROLLING_EPSD`.
     rolling: u32,
@@ -102,6 +106,7 @@ fn cycle() -> impl Strategy<Value = Cycle> {
                 Just((DC_TANGENTIAL_LINEAR_COULOMB, 0)),
                 Just((DC_TANGENTIAL_MINDLIN, 0)),
                 Just((DC_TANGENTIAL_MINDLIN, 1)),
+                Just((DC_TANGENTIAL_MINDLIN, 2)),
             ],
             prop_oneof![Just(DC_ROLLING_CONSTANT_TORQUE), Just(DC_ROLLING_EPSD)],
             in_range(YOUNGS_MODULUS),
@@ -177,7 +182,12 @@ impl Cycle {
         s.coulomb_spring.friction = c(self.friction);
         s.mindlin.effective_shear_modulus = c(self.modulus / 2.5);
         s.mindlin.friction = c(self.friction);
-        s.mindlin.rescale = self.rescale;
+        if self.rescale == 2 {
+            // LAMMPS `mindlin_rescale/force`: a_prev stored in the history.
+            s.mindlin.form = DC_MINDLIN_FORM_FORCE_RESCALE;
+        } else {
+            s.mindlin.rescale = self.rescale;
+        }
         s.constant_torque.rolling_friction = c(self.rolling_friction);
         s.constant_torque.dimensionless = 1;
         s.constant_torque.regularisation_rate = c(self.regularisation_rate);
