@@ -15,7 +15,7 @@ use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::rolling::constant_torque::{ConstantTorque, RollingFriction};
 use demcontact::rolling::epsd::Epsd;
-use demcontact::tangential::mindlin::Mindlin;
+use demcontact::tangential::mindlin::{Mindlin, MindlinDamping, MindlinForm};
 use demcontact::tangential::spring::CoulombSpring;
 use demcontact::{Real, Vec3};
 
@@ -234,4 +234,39 @@ fn walls_are_huge_spheres() {
     wall_limit(&m, &m.rolling);
     let m = linear_mindlin_dimensionless::<f64>();
     wall_limit(&m, &m.rolling);
+}
+
+/// Hertz (Tsuji damping) with Mindlin in LAMMPS form `form`: `kt` given
+/// directly and the tangential dashpot `xgammat eta_n` (docs/LAWS.md).
+fn hertz_mindlin_lammps<T: Real>(form: MindlinForm) -> Model<Hertz<T>, Mindlin<T>, (), (), ()> {
+    Model {
+        normal: Hertz::new(T::c(1e8), HertzDamping::Tsuji(T::c(0.5)), false).unwrap(),
+        tangential: Mindlin::with_options(
+            T::c(3.2e8),
+            T::c(0.4),
+            MindlinDamping::NormalScale(T::c(0.5)),
+            form,
+        )
+        .unwrap(),
+        rolling: (),
+        twisting: (),
+        adhesion: (),
+    }
+}
+
+const LAMMPS_FORMS: [MindlinForm; 4] = [
+    MindlinForm::Displacement,
+    MindlinForm::Force,
+    MindlinForm::DisplacementRescale,
+    MindlinForm::ForceRescale,
+];
+
+#[test]
+fn third_law_mindlin_lammps_forms() {
+    for form in LAMMPS_FORMS {
+        pair_symmetry(&hertz_mindlin_lammps::<f64>(form), 1e-12, false);
+        pair_symmetry(&hertz_mindlin_lammps::<f32>(form), 2e-5, false);
+        let m = hertz_mindlin_lammps::<f64>(form);
+        wall_limit(&m, &m.rolling);
+    }
 }
