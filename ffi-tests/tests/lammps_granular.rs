@@ -62,7 +62,7 @@ use demcontact_ffi::model::{
     DC_HERTZ_DAMPING_VELOCITY, DC_HERTZ_DAMPING_VISCOELASTIC, DC_KINEMATICS_RADIUS,
     DC_KINEMATICS_RADIUS_VELOCITY, DC_LINEAR_DAMPING_LAMMPS_TSUJI, DC_LINEAR_DAMPING_MASS_VELOCITY,
     DC_LINEAR_DAMPING_VELOCITY, DC_LINEAR_DAMPING_VISCOELASTIC, DC_MODEL_WORDS, DC_NORMAL_HERTZ,
-    DC_NORMAL_LINEAR, DC_TANGENTIAL_DAMPING_NORMAL_SCALED, DC_TANGENTIAL_LINEAR_COULOMB,
+    DC_NORMAL_LINEAR, DC_TANGENTIAL_DAMPING_NORMAL_SCALED, DC_TANGENTIAL_LINEAR_COULOMB, DC_MINDLIN_FORM_DISPLACEMENT, DC_MINDLIN_FORM_DISPLACEMENT_RESCALE, DC_MINDLIN_FORM_FORCE, DC_MINDLIN_FORM_FORCE_RESCALE, DC_TANGENTIAL_MINDLIN, MindlinSpec,
 };
 use demcontact_ffi::model::{
     RollingSdsSpec, TwistingSdsSpec, DC_ROLLING_SDS, DC_TWISTING_MARSHALL, DC_TWISTING_SDS,
@@ -233,6 +233,62 @@ fn hertz_tsuji(effective_modulus: f64, alpha: f64) -> HertzSpec<f64> {
         damping_form: DC_HERTZ_DAMPING_TSUJI,
         damping_parameter: alpha,
         clamp: 0,
+    }
+}
+
+/// `hertz/material E damp nu tangential <form> kt xgammat mu damping tsuji`
+/// between two spheres of one atom type: the kernel's E* is
+/// `1 / (2 (1 - nu^2) / E)` (LAMMPS's normal coefficient is (4/3) E*);
+/// `kt NULL` is `8 G*` with `G* = 1 / (2 (2 - nu)(1 + nu) / E + the same)`
+/// (LAMMPS `mix_stiffnessG`), the kernel's `effective_shear_modulus`; a
+/// given `kt` is `stiffness_per_radius`; `xgammat` is `damping_scale` (the
+/// tangential dashpot `xgammat eta_n` with the Tsuji `eta_n` of the
+/// normal law).
+fn hertz_material_mindlin(
+    youngs: f64,
+    e: f64,
+    nu: f64,
+    form: u32,
+    kt: Option<f64>,
+    xgammat: f64,
+    mu: f64,
+) -> ModelSpec<f64> {
+    let g_star =
+        1.0 / (2.0 * (2.0 - nu) * (1.0 + nu) / youngs + 2.0 * (2.0 - nu) * (1.0 + nu) / youngs);
+    ModelSpec {
+        normal_law: DC_NORMAL_HERTZ,
+        tangential_law: DC_TANGENTIAL_MINDLIN,
+        hertz: hertz_tsuji(
+            1.0 / (2.0 * (1.0 - nu * nu) / youngs),
+            lammps_tsuji_alpha(e),
+        ),
+        mindlin: mindlin(form, kt.map_or((g_star, 0.0), |k| (0.0, k)), xgammat, mu),
+        ..ModelSpec::default()
+    }
+}
+
+/// A Mindlin spec of form `form` with `(G*, kt)` (one of them 0), LAMMPS's
+/// `xgammat` and `mu`.
+fn mindlin(form: u32, (g_star, kt): (f64, f64), xgammat: f64, mu: f64) -> MindlinSpec<f64> {
+    MindlinSpec {
+        effective_shear_modulus: g_star,
+        friction: mu,
+        form,
+        stiffness_per_radius: kt,
+        damping_scale: xgammat,
+        ..MindlinSpec::default()
+    }
+}
+
+/// `hertz kn damp tangential <form> kt xgammat mu damping tsuji` on the
+/// wall: E* = 3 kn / 4, `kt` given directly.
+fn wall_hertz_mindlin(form: u32, e: f64, xgammat: f64, mu: f64) -> ModelSpec<f64> {
+    ModelSpec {
+        normal_law: DC_NORMAL_HERTZ,
+        tangential_law: DC_TANGENTIAL_MINDLIN,
+        hertz: hertz_tsuji(0.75 * 1e8, lammps_tsuji_alpha(e)),
+        mindlin: mindlin(form, (0.0, 2e8), xgammat, mu),
+        ..ModelSpec::default()
     }
 }
 
@@ -796,6 +852,133 @@ const CASES: &[Case] = &[
         friction: 0.3,
         entry: Entry::Particles,
     },
+    // Mindlin's four LAMMPS forms (`dc_mindlin_spec.form`), with the
+    // tangential dashpot xgammat eta_n (`damping_scale`), `kt NULL` (from
+    // the materials) and `kt` given directly.
+    Case {
+        name: "hertz_material-tsuji-mindlin",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(1e8, 0.3, 0.3, DC_MINDLIN_FORM_DISPLACEMENT, None, 0.5, 0.3)
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin/force-kt",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(1e8, 0.3, 0.3, DC_MINDLIN_FORM_FORCE, Some(2e8), 0.5, 0.3)
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin_rescale",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale NULL 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(
+                1e8,
+                0.3,
+                0.3,
+                DC_MINDLIN_FORM_DISPLACEMENT_RESCALE,
+                None,
+                0.5,
+                0.3,
+            )
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin_rescale/force-kt",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(
+                1e8,
+                0.3,
+                0.3,
+                DC_MINDLIN_FORM_FORCE_RESCALE,
+                Some(2e8),
+                0.5,
+                0.3,
+            )
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "hertz_material-tsuji-mindlin_rescale/force",
+        scene: Scene::TwoSpheres,
+        lammps: "hertz/material 1e8 0.6 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
+        spec: |_| {
+            hertz_material_mindlin(1e8, 0.6, 0.3, DC_MINDLIN_FORM_FORCE_RESCALE, None, 0.0, 0.3)
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_DISPLACEMENT, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin/force",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_FORCE, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin_rescale",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin_rescale 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_DISPLACEMENT_RESCALE, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "wall-hertz-tsuji-mindlin_rescale/force",
+        scene: Scene::Wall,
+        lammps: "hertz 1e8 0.3 tangential mindlin_rescale/force 2e8 0.5 0.3 damping tsuji",
+        spec: |_| wall_hertz_mindlin(DC_MINDLIN_FORM_FORCE_RESCALE, 0.3, 0.5, 0.3),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        // fix wall/gran 2021 with hertz/material and `kt NULL` (measured):
+        // the normal coefficient is (4/3) E / (2 (1 - nu)) and the Mindlin
+        // k_t / a is E (2 - nu)(1 + nu) / 4, which the kernel takes as E*
+        // and as `stiffness_per_radius`.
+        name: "wall-hertz_material-tsuji-mindlin",
+        scene: Scene::Wall,
+        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.5 0.3 damping tsuji",
+        spec: |_| {
+            let (youngs, nu) = (1e8, 0.3);
+            ModelSpec {
+                normal_law: DC_NORMAL_HERTZ,
+                tangential_law: DC_TANGENTIAL_MINDLIN,
+                hertz: hertz_tsuji(youngs / (2.0 * (1.0 - nu)), lammps_tsuji_alpha(0.3)),
+                mindlin: mindlin(
+                    DC_MINDLIN_FORM_DISPLACEMENT,
+                    (0.0, youngs * (2.0 - nu) * (1.0 + nu) / 4.0),
+                    0.5,
+                    0.3,
+                ),
+                ..ModelSpec::default()
+            }
+        },
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
 ];
 
 /// A LAMMPS setting that has no kernel equivalent yet: the option it needs
@@ -809,35 +992,7 @@ struct Pending {
 /// Expected to be added (not passing tests): each is checked to be valid
 /// input for the installed LAMMPS, so that the text can be moved to
 /// [`CASES`] as it is.
-const PENDING: &[Pending] = &[
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: displacement form F = -k_t(a) xi",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin/force NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: LAMMPS's incremental force form",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: rescale by a / a_prev with a_prev stored",
-    },
-    Pending {
-        scene: Scene::TwoSpheres,
-        lammps:
-            "hertz/material 1e8 0.3 0.3 tangential mindlin_rescale/force NULL 0.0 0.3 damping tsuji",
-        needs: "mindlin: force form rescaled by the stored a_prev",
-    },
-    Pending {
-        scene: Scene::Wall,
-        lammps: "hertz/material 1e8 0.3 0.3 tangential mindlin NULL 0.0 0.3 damping tsuji",
-        needs:
-            "mindlin: wall/gran 2021 material conversions (E/(2(1-nu)), k_t/a = E(2-nu)(1+nu)/4)",
-    },
-];
+const PENDING: &[Pending] = &[];
 
 /// One atom at one dumped step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -36,6 +36,13 @@ pub struct Classic {
     friction: f64,
     zeta_t: f64,
     rescale: bool,
+    /// Mindlin's form (`DC_MINDLIN_FORM_*`), whether its `k` is given as
+    /// `stiffness_per_radius` (LAMMPS `kt`) rather than G*, and whether its
+    /// dashpot is LAMMPS's `xgammat eta_n` (`damping_scale = 4 zeta_t`)
+    /// rather than the fraction `zeta_t`.
+    mindlin_form: u32,
+    kt_direct: bool,
+    scaled_dashpot: bool,
     rolling: u32,
     rolling_friction: f64,
     adhesion: bool,
@@ -62,7 +69,13 @@ pub fn classic() -> impl Strategy<Value = Classic> {
             prop_oneof![Just(0.0), log_uniform(1e-3, 0.3)],
         ),
         (0u32..=2, friction(), damping_fraction(), any::<bool>()),
-        (0u32..=2, prop_oneof![Just(0.0), log_uniform(1e-4, 0.1)]),
+        (
+            0u32..=2,
+            prop_oneof![Just(0.0), log_uniform(1e-4, 0.1)],
+            0u32..=4,
+            any::<bool>(),
+            any::<bool>(),
+        ),
         (
             any::<bool>(),
             log_uniform(1e-8, 1e-3),
@@ -75,7 +88,7 @@ pub fn classic() -> impl Strategy<Value = Classic> {
                 (damping_form, damping, clamp),
                 (yield_ratio, plastic_limit),
                 (tangential, friction, zeta_t, rescale),
-                (rolling, rolling_friction),
+                (rolling, rolling_friction, mindlin_form, kt_direct, scaled_dashpot),
                 (adhesion, adhesion_force, cutoff),
             )| Classic {
                 normal,
@@ -94,6 +107,9 @@ pub fn classic() -> impl Strategy<Value = Classic> {
                 friction,
                 zeta_t,
                 rescale,
+                mindlin_form,
+                kt_direct,
+                scaled_dashpot,
                 rolling,
                 rolling_friction,
                 adhesion,
@@ -132,7 +148,16 @@ impl Classic {
         s.mindlin.effective_shear_modulus = c(self.modulus / 2.5);
         s.mindlin.friction = c(self.friction);
         s.mindlin.damping_fraction = c(self.zeta_t);
-        s.mindlin.rescale = u32::from(self.rescale);
+        s.mindlin.rescale = u32::from(self.rescale && self.mindlin_form == 0);
+        s.mindlin.form = self.mindlin_form;
+        if self.kt_direct {
+            s.mindlin.stiffness_per_radius = c(8.0 * self.modulus / 2.5);
+            s.mindlin.effective_shear_modulus = T::ZERO;
+        }
+        if self.scaled_dashpot {
+            s.mindlin.damping_scale = c(4.0 * self.zeta_t);
+            s.mindlin.damping_fraction = T::ZERO;
+        }
         s.constant_torque.rolling_friction = c(self.rolling_friction);
         s.constant_torque.dimensionless = 1;
         s.constant_torque.regularisation_rate = c(1.0);
@@ -197,9 +222,17 @@ fn pair_invariants<T: CPrecision>(k: &(Classic, Pair)) -> Result<(), TestCaseErr
     let (mut h1, mut h2) = (ContactHistory::default(), ContactHistory::default());
     let e = eps::<T>();
     // The tangential spring term of a history (N): the stored force
-    // (Mindlin) or `k_t` times the stored displacement (Coulomb spring).
+    // (Mindlin's force forms) or `k_t` times the stored displacement
+    // (Coulomb spring; Mindlin's displacement forms, `k_t = 8 G* a`).
+    let ct0 = sphere_sphere(&a, &b);
+    let a0 = (ct0.effective_radius.to_f64() * ct0.overlap.to_f64().max(0.0)).sqrt();
     let k_t = if c.tangential == DC_TANGENTIAL_LINEAR_COULOMB {
         c.modulus * r
+    } else if matches!(
+        c.mindlin_form,
+        DC_MINDLIN_FORM_DISPLACEMENT | DC_MINDLIN_FORM_DISPLACEMENT_RESCALE
+    ) {
+        8.0 * c.modulus / 2.5 * a0
     } else {
         1.0
     };
@@ -690,9 +723,13 @@ fn turn(x: Vec3<f64>, axis: [f64; 3], angle: f64) -> Vec3<f64> {
 ///   of the plane, capped at `1 / sqrt(eps)` by the drop of nearly parallel
 ///   histories; the force after; the increment `k_t |v_t| dt` and the
 ///   viscous part `c_t |v_t|`), as for the Coulomb spring
-///   (`coulomb.rs`), which checks one step, not walks;
+///   (`coulomb.rs`), which checks one step, not walks; in every form
+///   (`DC_MINDLIN_FORM_*`: the LAMMPS forms' history is a force or a
+///   displacement, and they leave it off the plane up to LAMMPS's
+///   tolerance, `|h . n| k_t <= 1e-10 mu |F_n|`, added to the bound);
 /// - its Coulomb cap: `|F_t| <= mu |F_n|`, and without tangential damping
-///   the stored force itself `|F| <= mu |F_n|` (to 16 eps);
+///   the stored elastic force itself (`k_t |xi|` for a displacement)
+///   `<= mu |F_n|` (to 16 eps);
 /// - EPSD's stored spring torque lies in the tangent plane (the same bound
 ///   with the increment `k_r |w| dt`: the rolling part of `w` is in the
 ///   plane to `eps |w|`) and never exceeds its cap
@@ -703,6 +740,12 @@ fn history_walk<T: CPrecision>(
     let (c, r, rho, steps) = k;
     let mut c = c.clone();
     c.tangential = DC_TANGENTIAL_MINDLIN;
+    if c.mindlin_form != DC_MINDLIN_FORM_KERNEL {
+        // The LAMMPS forms take `k_t = k a` with the normal law's contact
+        // radius: with Hertz it is the `sqrt(R* delta)` the bounds below
+        // use (Thornton-Ning's grows with the plastic flattening).
+        c.normal = DC_NORMAL_HERTZ;
+    }
     if c.rolling == DC_ROLLING_NONE {
         c.rolling = DC_ROLLING_EPSD;
     }
@@ -745,8 +788,21 @@ fn history_walk<T: CPrecision>(
         let ft = wide(out.tangential_force).norm();
         prop_assert!(ft <= cap, "|F_t| {ft} > mu |F_n| = {cap}");
         let xi = wide(h.tangential);
-        if c.zeta_t == 0.0 {
-            prop_assert!(xi.norm() <= cap, "stored |F| {} > {cap}", xi.norm());
+        let a = (rs * delta.max(0.0)).sqrt();
+        let kt = 8.0 * c.modulus / 2.5 * a;
+        // The elastic force the history holds (N): the stored force, or
+        // `-k_t xi` for the displacement forms.
+        let displacement = matches!(
+            c.mindlin_form,
+            DC_MINDLIN_FORM_DISPLACEMENT | DC_MINDLIN_FORM_DISPLACEMENT_RESCALE
+        );
+        let scale = if displacement { kt } else { 1.0 };
+        if c.zeta_t == 0.0 && delta > 0.0 {
+            let stored = scale * xi.norm();
+            prop_assert!(
+                stored <= cap * (1.0 + 16.0 * e),
+                "stored |F| {stored} > {cap}"
+            );
         }
         // The rounding budget of the tangent-plane test (see above).
         let tilted = |old: Vec3<f64>, new: Vec3<f64>| {
@@ -754,12 +810,28 @@ fn history_walk<T: CPrecision>(
             let tilt = if plane > 0.0 { old.norm() / plane } else { 1.0 };
             (old.norm() + new.norm()) * tilt.min(1.0 / e.sqrt())
         };
-        let a = (rs * delta.max(0.0)).sqrt();
-        let kt = 8.0 * c.modulus / 2.5 * a;
         let ct = 2.0 * c.zeta_t * (kt * ms).sqrt();
-        let size = tilted(wide(before.tangential), xi) + vt.norm() * (kt * dt + ct);
+        // The LAMMPS forms turn the history only when it is off the plane
+        // by more than LAMMPS's tolerance, `1e-10 mu |F_n|` in force
+        // (docs/LAWS.md); their dashpot may scale the normal one
+        // (`4 zeta_t eta_n`).
+        let (tolerance, ct) = if c.mindlin_form == DC_MINDLIN_FORM_KERNEL {
+            (0.0, ct)
+        } else {
+            // A bound of the normal dashpot of every damping form drawn
+            // (fractions and Tsuji's alpha below 1): 4 sqrt(m* 2 E* a).
+            let eta_n = 4.0 * (ms * 2.0 * c.modulus * a).sqrt();
+            let ct = if c.scaled_dashpot {
+                4.0 * c.zeta_t * eta_n
+            } else {
+                ct
+            };
+            (1e-10 * c.friction * fn_abs / scale.max(1e-300), ct)
+        };
+        let size = tilted(wide(before.tangential), xi)
+            + vt.norm() * (if displacement { dt } else { kt * dt } + ct / scale.max(1e-300));
         prop_assert!(
-            xi.dot(n).abs() <= 32.0 * e * size,
+            xi.dot(n).abs() <= 32.0 * e * size + tolerance * (1.0 + 1e-6),
             "stored force off the tangent plane: F . n = {} of {size}",
             xi.dot(n)
         );
