@@ -87,6 +87,15 @@ unsafe fn vec3<T: Real>(a: *const T, k: usize) -> Vec3<T> {
     unsafe { Vec3::new(*a.add(3 * k), *a.add(3 * k + 1), *a.add(3 * k + 2)) }
 }
 
+/// Whether every component of `v` is at most a quarter of the largest
+/// finite number in magnitude (false for NaN): the sum of two such vectors
+/// is finite.
+#[inline(always)]
+fn bounded<T: Real>(v: Vec3<T>) -> bool {
+    let b = T::MAX * T::c(0.25);
+    (v.x.abs() <= b) & (v.y.abs() <= b) & (v.z.abs() <= b)
+}
+
 /// Adds `v` to the 3-vector at `a[3 k .. 3 k + 3]`.
 ///
 /// # Safety
@@ -125,8 +134,8 @@ impl<T: Real> Arrays<T> {
         }
     }
 
-    /// Whether every particle is valid ([`Particle::validate`]): one
-    /// branch-free pass.
+    /// Whether every particle is valid ([`Particle::validate`]) with its
+    /// position [`bounded`]: one branch-free pass.
     ///
     /// # Safety
     /// The arrays of `self.p` are valid for `count` particles.
@@ -134,7 +143,8 @@ impl<T: Real> Arrays<T> {
         let mut ok = true;
         for q in 0..self.p.count {
             // SAFETY: `q < count`.
-            ok &= unsafe { self.particle(q) }.validate().is_ok();
+            let a = unsafe { self.particle(q) };
+            ok &= a.validate().is_ok() & bounded(a.position);
         }
         ok
     }
@@ -174,6 +184,15 @@ trait Source<T: Real> {
     /// # Safety
     /// `k < a.n`, and the arrays are valid for their checked lengths.
     unsafe fn check(&self, a: &Arrays<T>, k: usize, particles_valid: bool) -> Result<(), Error>;
+
+    /// Whether every contact passes [`Source::check`], for particles all
+    /// valid and bounded: a branch-free pass that may say `false` where the
+    /// exact check passes (a shift near the largest number), never `true`
+    /// where it fails.
+    ///
+    /// # Safety
+    /// The arrays are valid for their checked lengths.
+    unsafe fn all_pass(&self, a: &Arrays<T>) -> bool;
 
     /// The kinematics of contact `k` and its particles `i`, `j` (`j`
     /// unused without `PAIR`).
@@ -251,6 +270,21 @@ impl<T: Real> Source<T> for Pairs<T> {
         }
     }
 
+    unsafe fn all_pass(&self, a: &Arrays<T>) -> bool {
+        let mut ok = true;
+        for k in 0..a.n {
+            // SAFETY: `k < n`.
+            let ((i, j), s, h) = unsafe { (self.pair(k), self.shift(k), &*a.histories.add(k)) };
+            // `x_j + s` is finite for a bounded `x_j` and a bounded `s`.
+            ok &= (i < a.p.count)
+                & (j < a.p.count)
+                & !((i == j) & (s == Vec3::ZERO))
+                & bounded(s)
+                & check_history(h).is_ok();
+        }
+        ok
+    }
+
     #[inline(always)]
     unsafe fn contact(&self, a: &Arrays<T>, k: usize) -> (Contact<T>, usize, usize) {
         // SAFETY: contact `k` passed `check`: `k < n` and `i, j < count`.
@@ -305,6 +339,19 @@ impl<T: Real> Source<T> for Walls<T> {
             }
             a.history(k)
         }
+    }
+
+    unsafe fn all_pass(&self, a: &Arrays<T>) -> bool {
+        if self.shared.is_none() {
+            return false;
+        }
+        let mut ok = true;
+        for k in 0..a.n {
+            // SAFETY: `k < n`.
+            let (i, h) = unsafe { (self.index(k), &*a.histories.add(k)) };
+            ok &= (i < a.p.count) & check_history(h).is_ok();
+        }
+        ok
     }
 
     #[inline(always)]
@@ -492,19 +539,25 @@ unsafe fn run<T: CPrecision, S: Source<T>>(
         Ok(None) => return Status::Ok,
         Err(e) => return e.into(),
     };
-    // Every contact before anything is written.
-    // SAFETY: the arrays of `a.p` hold `count` particles (this function's
-    // `# Safety` condition), non-NULL when `count > 0` (checked above).
+    // Every contact before anything is written: the fast pass, and only if
+    // it does not vouch for every contact the exact one, in order, which
+    // finds the first bad contact.
+    // SAFETY: the arrays of `a.p` hold `count` particles and the others their
+    // checked lengths (this function's `# Safety` condition), non-NULL when
+    // not empty (checked above).
     let valid = unsafe { a.all_particles_valid() };
-    for k in 0..n {
-        // SAFETY: `k < n`; the arrays are valid for their lengths.
-        if let Err(e) = unsafe { source.check(&a, k, valid) } {
-            if !bad_index.is_null() {
-                // SAFETY: `bad_index` is non-NULL, hence valid (this
-                // function's `# Safety` condition).
-                unsafe { bad_index.write(k) };
+    // SAFETY: as above.
+    if !(valid && unsafe { source.all_pass(&a) }) {
+        for k in 0..n {
+            // SAFETY: `k < n`; the arrays are valid for their lengths.
+            if let Err(e) = unsafe { source.check(&a, k, valid) } {
+                if !bad_index.is_null() {
+                    // SAFETY: `bad_index` is non-NULL, hence valid (this
+                    // function's `# Safety` condition).
+                    unsafe { bad_index.write(k) };
+                }
+                return e.into();
             }
-            return e.into();
         }
     }
     m.visit(Compute { a, source, dt });

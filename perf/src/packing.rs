@@ -3,7 +3,9 @@
 //! nearest neighbours 0.995 mm apart, periodic box), its half neighbour list
 //! (12 contacts per sphere), and a host's pair loop around the batch call:
 //! gather into structure-of-arrays chunks, one batch call per chunk,
-//! scatter of forces and torques to both spheres.
+//! scatter of forces and torques to both spheres; and the same step with
+//! the indexed batch (`dc_model_evaluate_indexed`), which reads the spheres'
+//! arrays in place and accumulates the forces and torques itself.
 
 use crate::data::{uniform, Soa};
 use crate::floor::{FloorFn, FloorParams};
@@ -32,6 +34,13 @@ pub struct Packing<T> {
     gi: Soa<T>,
     gj: Soa<T>,
     out: Vec<ContactForces<T>>,
+    /// The spheres as a host keeps them, one array per quantity
+    /// (`double[N][3]` for the vectors), for the indexed batch.
+    arrays: Soa<T>,
+    /// The pairs' indices, `(i, j)` per contact.
+    indices: Vec<u32>,
+    /// The pairs' image shifts.
+    shifts: Vec<Vec3<T>>,
 }
 
 impl<T: Precision> Packing<T> {
@@ -134,6 +143,15 @@ impl<T: Precision> Packing<T> {
         }
         let np = particles.len();
         let nc = pairs.len();
+        let arrays = Soa {
+            x: particles.iter().map(|p| p.position).collect(),
+            v: particles.iter().map(|p| p.velocity).collect(),
+            w: particles.iter().map(|p| p.angular_velocity).collect(),
+            r: particles.iter().map(|p| p.radius).collect(),
+            m: particles.iter().map(|p| p.mass).collect(),
+        };
+        let indices = pairs.iter().flat_map(|&(i, j, _)| [i, j]).collect();
+        let shifts = pairs.iter().map(|&(_, _, s)| s).collect();
         let empty = Soa {
             x: vec![Vec3::ZERO; CHUNK],
             v: vec![Vec3::ZERO; CHUNK],
@@ -150,6 +168,9 @@ impl<T: Precision> Packing<T> {
             gi: empty.clone(),
             gj: empty,
             out: vec![ContactForces::default(); CHUNK],
+            arrays,
+            indices,
+            shifts,
         }
     }
 
@@ -226,6 +247,48 @@ impl<T: Precision> Packing<T> {
         })
     }
 
+    /// One host step with the indexed batch: zero the accumulators, one
+    /// `dc_model_evaluate_indexed` call over every pair that reads the
+    /// spheres' arrays in place and adds into `force` and `torque` (no
+    /// per-contact outputs).
+    pub fn step_indexed(&mut self, m: &T::Model, dt: T) -> bool {
+        self.force.iter_mut().for_each(|f| *f = Vec3::ZERO);
+        self.torque.iter_mut().for_each(|t| *t = Vec3::ZERO);
+        let a = &self.arrays;
+        let arrays = demcontact_ffi::indexed::ParticleArrays {
+            count: a.r.len(),
+            position: a.x.as_ptr().cast::<T>(),
+            velocity: a.v.as_ptr().cast::<T>(),
+            angular_velocity: a.w.as_ptr().cast::<T>(),
+            radius: a.r.as_ptr(),
+            mass: a.m.as_ptr(),
+        };
+        let mut bad = 0;
+        // SAFETY: `Vec3<T>` is `#[repr(C)]` of three `T`, so each vector
+        // array is `T[count][3]`; `r` and `m` hold `count` elements (all
+        // five built in `lammps` from the same spheres); `indices` holds
+        // `2 n`, `shifts` and `histories` `n` (one per pair), `force` and
+        // `torque` `count` vectors; the outputs are separate allocations
+        // from each other and from the inputs; `out` is NULL (none wanted).
+        // That is the condition of `dc_model_evaluate_indexed`
+        // (include/demcontact.h), called by `T::dc_model_evaluate_indexed`.
+        unsafe {
+            T::dc_model_evaluate_indexed(
+                m,
+                &arrays,
+                self.indices.as_ptr(),
+                self.shifts.as_ptr().cast::<T>(),
+                self.pairs.len(),
+                dt,
+                self.histories.as_mut_ptr(),
+                core::ptr::null_mut(),
+                self.force.as_mut_ptr().cast::<T>(),
+                self.torque.as_mut_ptr().cast::<T>(),
+                &mut bad,
+            ) == Status::Ok
+        }
+    }
+
     /// One host step with a hand-written floor.
     pub fn step_floor(&mut self, f: FloorFn<T>, p: &FloorParams<T>, dt: T) -> bool {
         self.step(|i, j, n, h, o| {
@@ -257,5 +320,28 @@ mod tests {
         let scale = p.force.iter().map(|f| f.norm()).fold(0.0, f64::max);
         assert!(scale > 0.0 && total.norm() < 1e-9 * scale * 10192.0);
         assert!(p.histories.iter().all(|h| h.tangential.norm() > 0.0));
+    }
+
+    /// The indexed batch gives the gather-then-batch loop's forces, torques
+    /// and histories bit for bit (same order of the sums), in both
+    /// precisions.
+    fn indexed_equals_gather<T: Precision>() {
+        let m = T::prepare(&spec::<T>(Law::HertzMindlinRolling));
+        let mut a = Packing::<T>::lammps();
+        let mut b = a.clone();
+        for _ in 0..3 {
+            assert!(a.step_kernel(&m, T::c(1e-8)));
+            assert!(b.step_indexed(&m, T::c(1e-8)));
+            assert_eq!(a.force, b.force);
+            assert_eq!(a.torque, b.torque);
+            assert_eq!(a.histories, b.histories);
+        }
+        assert!(b.force.iter().all(|f| f.norm() > T::ZERO));
+    }
+
+    #[test]
+    fn indexed_step_equals_gather_step() {
+        indexed_equals_gather::<f64>();
+        indexed_equals_gather::<f32>();
     }
 }

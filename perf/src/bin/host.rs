@@ -3,7 +3,7 @@
 //! contacts and steps. `perf/report.sh` runs it right after each LAMMPS
 //! run, so that the two see about the same load on a shared machine.
 //!
-//! Usage: `perf-host <law> <kernel_batch|c_floor> <steps>`; prints
+//! Usage: `perf-host <law> <kernel_batch|kernel_indexed|c_floor> <steps>`; prints
 //! `host <law> <path> <ns per contact per step> <contacts> <steps>`.
 
 use demcontact_perf::laws::{floor_params, spec, Law, Precision};
@@ -14,7 +14,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     assert!(
         args.len() == 4,
-        "usage: perf-host <law> <kernel_batch|c_floor> <steps>"
+        "usage: perf-host <law> <kernel_batch|kernel_indexed|c_floor> <steps>"
     );
     let law = *Law::ALL
         .iter()
@@ -26,6 +26,7 @@ fn main() {
     let (f, fp) = (f64::floor_fn(law, false), floor_params::<f64>());
     let step = |p: &mut Packing<f64>| match args[2].as_str() {
         "kernel_batch" => p.step_kernel(&m, 1e-8),
+        "kernel_indexed" => p.step_indexed(&m, 1e-8),
         "c_floor" => p.step_floor(f, &fp, 1e-8),
         other => panic!("unknown path {other}"),
     };

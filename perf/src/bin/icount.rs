@@ -56,6 +56,10 @@ fn run<T: Precision>(law: &str, path: &str, reps: usize) -> usize {
                 let m = T::prepare(&spec::<T>(l));
                 perf_measured_region(&mut || assert!(p.step_kernel(&m, T::c(1e-8))), reps);
             }
+            "kernel_indexed" => {
+                let m = T::prepare(&spec::<T>(l));
+                perf_measured_region(&mut || assert!(p.step_indexed(&m, T::c(1e-8))), reps);
+            }
             "c_floor" => {
                 let (f, fp) = (T::floor_fn(l, false), floor_params::<T>());
                 perf_measured_region(&mut || assert!(p.step_floor(f, &fp, T::c(1e-8))), reps);
