@@ -149,13 +149,13 @@ impl Classic {
 
     /// A stable step for contacts of effective mass `m` and radius `r`:
     /// 2 % of `2 sqrt(m / k)` with the Hertz tangent at 0.5 R.
-    fn dt(&self, m: f64, r: f64) -> f64 {
+    pub(crate) fn dt(&self, m: f64, r: f64) -> f64 {
         let k = 2.0 * self.modulus * (r * 0.5 * r).sqrt();
         0.02 * stable_step(m, k)
     }
 }
 
-fn prepared<T: CPrecision>(c: &Classic, r: f64) -> Result<T::Model, TestCaseError> {
+pub(crate) fn prepared<T: CPrecision>(c: &Classic, r: f64) -> Result<T::Model, TestCaseError> {
     let (s, m) = prepare::<T>(&c.spec::<T>(r));
     // Refused restitution targets are documented: skip those (below the
     // served range: no solution; Tsuji's fit with the clamp: inconsistent).

@@ -78,6 +78,7 @@ mod cycles;
 mod gen;
 mod geometry;
 mod helpers;
+mod indexed;
 mod linear;
 mod truncated_sphere;
 mod voronoi;
