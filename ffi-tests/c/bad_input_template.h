@@ -412,6 +412,132 @@ static int F(bad_input_suite)(void) {
         CHECK(c.normal.z == -1);
     }
 
+    /* Indexed batches: every error writes nothing (histories, results,
+     * force and torque rows); a contact error names the first bad contact. */
+    {
+        REAL ix[9], iv[9], iw[9], ir[3], im[3], ishift[6];
+        uint32_t ip[4];
+        F(dc_particle_arrays) pa, pbad;
+        F(dc_wall) iwalls[2];
+        struct {
+            F(dc_history) h[2];
+            F(dc_forces) o[2];
+            REAL f[9];
+            REAL t[9];
+        } io, io0;
+        size_t ibad = 77;
+        int k;
+        memset(ix, 0, sizeof ix);
+        memset(iv, 0, sizeof iv);
+        memset(iw, 0, sizeof iw);
+        memset(ishift, 0, sizeof ishift);
+        for (k = 0; k < 3; k++) {
+            ix[3 * k] = (REAL)(1.9e-3 * k);
+            ir[k] = (REAL)1e-3;
+            im[k] = (REAL)1e-3;
+        }
+        ip[0] = 0; ip[1] = 1; ip[2] = 1; ip[3] = 2;
+        pa.count = 3;
+        pa.position = ix; pa.velocity = iv; pa.angular_velocity = iw;
+        pa.radius = ir; pa.mass = im;
+        iwalls[0] = w; iwalls[1] = w;
+        memset(&io, 0, sizeof io);
+        io.h[1].tangential.y = (REAL)1e-7;
+        memset(io.o, 0x5a, sizeof io.o);
+        io.f[4] = 1; io.t[5] = 2;
+        io0 = io;
+#define IDX(call, status, expect_bad)                                        \
+    do {                                                                     \
+        ibad = 77;                                                           \
+        UNTOUCHED(call, status, &io);                                        \
+        CHECK(ibad == (size_t)(expect_bad));                                 \
+    } while (0)
+#define PAIRS(m_, p_, pairs_, shifts_, n_, dt_, h_, o_, f_, t_)              \
+    F(dc_model_evaluate_indexed)(m_, p_, pairs_, shifts_, n_, dt_, h_, o_, f_, t_, &ibad)
+#define WALLS(p_, idx_, walls_, nw_, n_)                                     \
+    F(dc_model_evaluate_indexed_walls)(&model, p_, idx_, walls_, nw_, n_, (REAL)1e-6, io.h,  \
+                                       io.o, io.f, io.t, &ibad)
+        /* Whole-call errors: *bad_index untouched. */
+        IDX(PAIRS(NULL, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NULL_POINTER, 77);
+        IDX(PAIRS(&unprepared, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NOT_PREPARED, 77);
+        IDX(PAIRS(&model, NULL, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NULL_POINTER, 77);
+        pbad = pa; pbad.mass = NULL;
+        IDX(PAIRS(&model, &pbad, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NULL_POINTER, 77);
+        IDX(PAIRS(&model, &pa, NULL, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NULL_POINTER, 77);
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, NULL, io.o, io.f, io.t),
+            DC_STATUS_ERR_NULL_POINTER, 77);
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, nan_, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NON_FINITE, 77);
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)-1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_OUT_OF_DOMAIN, 77);
+        IDX(PAIRS(&model, &pa, ip, NULL, SIZE_MAX, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_CAPACITY, 77);
+        pbad = pa; pbad.count = SIZE_MAX;
+        IDX(PAIRS(&model, &pbad, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_CAPACITY, 77);
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, ix, io.t),
+            DC_STATUS_ERR_INCONSISTENT, 77);
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.f),
+            DC_STATUS_ERR_INCONSISTENT, 77);
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, io.h, (F(dc_forces) *)(void *)io.h,
+                  NULL, NULL),
+            DC_STATUS_ERR_INCONSISTENT, 77);
+        IDX(WALLS(&pa, ip, iwalls, 5, 2), DC_STATUS_ERR_INCONSISTENT, 77);
+        iwalls[0].normal.z = 0;
+        IDX(WALLS(&pa, ip, iwalls, 1, 2), DC_STATUS_ERR_OUT_OF_DOMAIN, 77);
+        /* Contact errors: *bad_index is the first bad contact. */
+        IDX(WALLS(&pa, ip, iwalls, 2, 2), DC_STATUS_ERR_OUT_OF_DOMAIN, 0);
+        iwalls[0] = w;
+        iwalls[1].point.x = inf_;
+        IDX(WALLS(&pa, ip, iwalls, 2, 2), DC_STATUS_ERR_NON_FINITE, 1);
+        iwalls[1] = w;
+        ip[0] = 9;
+        IDX(WALLS(&pa, ip, iwalls, 1, 2), DC_STATUS_ERR_OUT_OF_DOMAIN, 0);
+        ip[0] = 0; ip[3] = 3;
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_OUT_OF_DOMAIN, 1);
+        ip[3] = 1;
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_INCONSISTENT, 1);
+        IDX(PAIRS(&model, &pa, ip, ishift, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_INCONSISTENT, 1);
+        ip[3] = 2;
+        ir[2] = -1;
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_OUT_OF_DOMAIN, 1);
+        ir[2] = (REAL)1e-3;
+        iv[1] = nan_;
+        IDX(PAIRS(&model, &pa, ip, NULL, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NON_FINITE, 0);
+        iv[1] = 0;
+        ishift[4] = inf_;
+        IDX(PAIRS(&model, &pa, ip, ishift, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NON_FINITE, 1);
+        ishift[4] = 0;
+        io.h[1].rolling.x = nan_;
+        io0 = io;
+        IDX(PAIRS(&model, &pa, ip, ishift, 2, (REAL)1e-6, io.h, io.o, io.f, io.t),
+            DC_STATUS_ERR_NON_FINITE, 1);
+        io.h[1].rolling.x = 0;
+        /* A bad particle that no contact reads is no error. */
+        ip[0] = 1; ip[1] = 2; ip[2] = 2; ip[3] = 1;
+        ishift[3] = (REAL)1e-3;
+        ix[0] = nan_;
+        ibad = 77;
+        CHECK_STATUS(PAIRS(&model, &pa, ip + 2, ishift + 3, 1, (REAL)1e-6, io.h, io.o, io.f,
+                           io.t),
+                     DC_STATUS_OK);
+        CHECK(ibad == 77 && io.f[3] != io0.f[3]);
+#undef WALLS
+#undef PAIRS
+#undef IDX
+    }
+
     /* Voronoi: counts beyond one C array; every byte of the cell written. */
     {
         dc_voronoi_workspace *ws = (dc_voronoi_workspace *)malloc(sizeof *ws);
