@@ -80,6 +80,7 @@ mod geometry;
 mod helpers;
 mod indexed;
 mod linear;
+mod material;
 mod truncated_sphere;
 mod voronoi;
 
