@@ -535,6 +535,63 @@ extern "C" {
 #define DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION 22
 
 /**
+ * Rolling slot: LAMMPS's spring-dashpot-slider `rolling sds`
+ * (`dc_model_spec.rolling_sds`). History: the rolling displacement (m) in
+ * `rolling`, the same vector seen from either particle.
+ */
+#define DC_ROLLING_SDS 3
+
+/**
+ * Twisting slot: LAMMPS's spring-dashpot-slider `twisting sds`
+ * (`dc_model_spec.twisting_sds`). History: the twist angle (rad) in
+ * `twisting`, the same seen from either particle.
+ */
+#define DC_TWISTING_SDS 1
+
+/**
+ * Twisting slot: Marshall's twisting resistance, LAMMPS `twisting
+ * marshall` (`dc_model_spec.twisting_marshall`): stiffness, damping and
+ * limit from the tangential law at the contact. History as
+ * `DC_TWISTING_SDS`.
+ */
+#define DC_TWISTING_MARSHALL 2
+
+/**
+ * Field code: `rolling_sds.stiffness`.
+ */
+#define DC_FIELD_ROLLING_SDS_STIFFNESS 90
+
+/**
+ * Field code: `rolling_sds.damping`.
+ */
+#define DC_FIELD_ROLLING_SDS_DAMPING 91
+
+/**
+ * Field code: `rolling_sds.friction`.
+ */
+#define DC_FIELD_ROLLING_SDS_FRICTION 92
+
+/**
+ * Field code: `twisting_sds.stiffness`.
+ */
+#define DC_FIELD_TWISTING_SDS_STIFFNESS 100
+
+/**
+ * Field code: `twisting_sds.damping`.
+ */
+#define DC_FIELD_TWISTING_SDS_DAMPING 101
+
+/**
+ * Field code: `twisting_sds.friction`.
+ */
+#define DC_FIELD_TWISTING_SDS_FRICTION 102
+
+/**
+ * Field code: `twisting_marshall.reserved` (must be 0).
+ */
+#define DC_FIELD_TWISTING_MARSHALL_RESERVED 103
+
+/**
  * Field code: `coulomb_spring.damping_form`.
  */
 #define DC_FIELD_COULOMB_SPRING_DAMPING_FORM 23
@@ -841,6 +898,18 @@ typedef struct dc_bodies {
  * Start a new contact with the zero value (`Default`, or zeroed memory in
  * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
  * 10 numbers (80 bytes in f64, 40 in f32).
+ *
+ * The contract (docs/C_API.md, "The contact history"): the host keeps one
+ * history per pair `(i, j)` (and per particle-wall pair), zero when the
+ * pair is first seen; the evaluation updates it in place and resets it to
+ * zero itself when the surfaces are apart by the model's range or more
+ * (the tangential and rolling parts as soon as they stop touching); across
+ * neighbour-list rebuilds the host carries it by the pair's identity, not
+ * by list position. It is written as seen from `i` (the normal points from
+ * `i` to `j`): a host that meets the pair as `(j, i)` calls
+ * `dc_history_swap` first (`tangential` and `rolling` change sign, the
+ * other members are kept), or keeps a canonical order (LAMMPS-style: the
+ * lower tag is always `i`).
  */
 typedef struct dc_history {
   /**
@@ -999,6 +1068,18 @@ typedef struct dc_bodies_f32 {
  * Start a new contact with the zero value (`Default`, or zeroed memory in
  * C). The layout is `#[repr(C)]`: `dc_history` / `dc_history_f32` in C,
  * 10 numbers (80 bytes in f64, 40 in f32).
+ *
+ * The contract (docs/C_API.md, "The contact history"): the host keeps one
+ * history per pair `(i, j)` (and per particle-wall pair), zero when the
+ * pair is first seen; the evaluation updates it in place and resets it to
+ * zero itself when the surfaces are apart by the model's range or more
+ * (the tangential and rolling parts as soon as they stop touching); across
+ * neighbour-list rebuilds the host carries it by the pair's identity, not
+ * by list position. It is written as seen from `i` (the normal points from
+ * `i` to `j`): a host that meets the pair as `(j, i)` calls
+ * `dc_history_swap` first (`tangential` and `rolling` change sign, the
+ * other members are kept), or keeps a canonical order (LAMMPS-style: the
+ * lower tag is always `i`).
  */
 typedef struct dc_history_f32 {
   /**
@@ -1640,6 +1721,76 @@ typedef struct dc_contact_f32 {
 } dc_contact_f32;
 
 /**
+ * The host's particle arrays, read in place: particle `p` has its position
+ * at `position[3 p .. 3 p + 3]` (x, y, z), and so on. Every array pointer
+ * may be NULL only when `count == 0`.
+ *
+ * In C: `dc_particle_arrays a = { nall, x[0], v[0], omega[0], radius,
+ * rmass };` for LAMMPS's arrays (`nall` = local + ghost atoms).
+ */
+typedef struct dc_particle_arrays {
+  /**
+   * Number of particles `N`: every pair index is below it.
+   */
+  size_t count;
+  /**
+   * Centre positions (m), `3 N` numbers: `double[N][3]`.
+   */
+  const double *position;
+  /**
+   * Centre velocities (m/s), `3 N` numbers: `double[N][3]`.
+   */
+  const double *velocity;
+  /**
+   * Angular velocities (rad/s), `3 N` numbers: `double[N][3]`.
+   */
+  const double *angular_velocity;
+  /**
+   * Radii (m), `N` numbers, each > 0.
+   */
+  const double *radius;
+  /**
+   * Masses (kg), `N` numbers, each > 0 (not inverse masses).
+   */
+  const double *mass;
+} dc_particle_arrays;
+
+/**
+ * The host's particle arrays, read in place: particle `p` has its position
+ * at `position[3 p .. 3 p + 3]` (x, y, z), and so on. Every array pointer
+ * may be NULL only when `count == 0`.
+ *
+ * In C: `dc_particle_arrays a = { nall, x[0], v[0], omega[0], radius,
+ * rmass };` for LAMMPS's arrays (`nall` = local + ghost atoms).
+ */
+typedef struct dc_particle_arrays_f32 {
+  /**
+   * Number of particles `N`: every pair index is below it.
+   */
+  size_t count;
+  /**
+   * Centre positions (m), `3 N` numbers: `double[N][3]`.
+   */
+  const float *position;
+  /**
+   * Centre velocities (m/s), `3 N` numbers: `double[N][3]`.
+   */
+  const float *velocity;
+  /**
+   * Angular velocities (rad/s), `3 N` numbers: `double[N][3]`.
+   */
+  const float *angular_velocity;
+  /**
+   * Radii (m), `N` numbers, each > 0.
+   */
+  const float *radius;
+  /**
+   * Masses (kg), `N` numbers, each > 0 (not inverse masses).
+   */
+  const float *mass;
+} dc_particle_arrays_f32;
+
+/**
  * Parameters of the linear spring-dashpot normal law
  * `F = k_n delta + eta_n v_n`.
  */
@@ -1894,6 +2045,58 @@ typedef struct dc_linear_adhesion_spec {
 } dc_linear_adhesion_spec;
 
 /**
+ * Parameters of the LAMMPS `rolling sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_rolling_sds_spec {
+  /**
+   * Rolling stiffness k_roll (N/m), > 0, on the rolling displacement
+   * (m): the torque is R* n x (-k_roll xi - gamma_roll v_r).
+   */
+  double stiffness;
+  /**
+   * Rolling damping gamma_roll (kg/s), >= 0, on the rolling velocity
+   * v_r = R* (w_rel x n) (m/s).
+   */
+  double damping;
+  /**
+   * Rolling friction mu_roll (dimensionless), >= 0: spring + dashpot
+   * capped at mu_roll |F_n|.
+   */
+  double friction;
+} dc_rolling_sds_spec;
+
+/**
+ * Parameters of the LAMMPS `twisting sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_twisting_sds_spec {
+  /**
+   * Twisting stiffness k_twist (N m/rad), > 0.
+   */
+  double stiffness;
+  /**
+   * Twisting damping gamma_twist (N m s/rad), >= 0.
+   */
+  double damping;
+  /**
+   * Twisting friction mu_twist (m), >= 0: spring + dashpot capped at
+   * mu_twist |F_n|.
+   */
+  double friction;
+} dc_twisting_sds_spec;
+
+/**
+ * Options of Marshall's twisting law: none yet. Its stiffness, damping and
+ * limit come from the tangential law at the contact
+ * (`k_t = k_s a^2 / 2`, `gamma_t = gamma_s a^2 / 2`, `mu_t = 2 mu_s a / 3`).
+ */
+typedef struct dc_twisting_marshall_spec {
+  /**
+   * Must be 0 (room for an option without a layout change).
+   */
+  uint32_t reserved;
+} dc_twisting_marshall_spec;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
  * the parameters of
@@ -1961,6 +2164,18 @@ typedef struct dc_model_spec {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec linear_adhesion;
+  /**
+   * Used when `rolling_law == DC_ROLLING_SDS`.
+   */
+  struct dc_rolling_sds_spec rolling_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_SDS`.
+   */
+  struct dc_twisting_sds_spec twisting_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_MARSHALL`.
+   */
+  struct dc_twisting_marshall_spec twisting_marshall;
 } dc_model_spec;
 
 /**
@@ -2218,6 +2433,46 @@ typedef struct dc_linear_adhesion_spec_f32 {
 } dc_linear_adhesion_spec_f32;
 
 /**
+ * Parameters of the LAMMPS `rolling sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_rolling_sds_spec_f32 {
+  /**
+   * Rolling stiffness k_roll (N/m), > 0, on the rolling displacement
+   * (m): the torque is R* n x (-k_roll xi - gamma_roll v_r).
+   */
+  float stiffness;
+  /**
+   * Rolling damping gamma_roll (kg/s), >= 0, on the rolling velocity
+   * v_r = R* (w_rel x n) (m/s).
+   */
+  float damping;
+  /**
+   * Rolling friction mu_roll (dimensionless), >= 0: spring + dashpot
+   * capped at mu_roll |F_n|.
+   */
+  float friction;
+} dc_rolling_sds_spec_f32;
+
+/**
+ * Parameters of the LAMMPS `twisting sds` law, given as LAMMPS takes them.
+ */
+typedef struct dc_twisting_sds_spec_f32 {
+  /**
+   * Twisting stiffness k_twist (N m/rad), > 0.
+   */
+  float stiffness;
+  /**
+   * Twisting damping gamma_twist (N m s/rad), >= 0.
+   */
+  float damping;
+  /**
+   * Twisting friction mu_twist (m), >= 0: spring + dashpot capped at
+   * mu_twist |F_n|.
+   */
+  float friction;
+} dc_twisting_sds_spec_f32;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
  * the parameters of
@@ -2285,6 +2540,18 @@ typedef struct dc_model_spec_f32 {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec_f32 linear_adhesion;
+  /**
+   * Used when `rolling_law == DC_ROLLING_SDS`.
+   */
+  struct dc_rolling_sds_spec_f32 rolling_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_SDS`.
+   */
+  struct dc_twisting_sds_spec_f32 twisting_sds;
+  /**
+   * Used when `twisting_law == DC_TWISTING_MARSHALL`.
+   */
+  struct dc_twisting_marshall_spec twisting_marshall;
 } dc_model_spec_f32;
 
 /**
@@ -2913,6 +3180,16 @@ const char *dc_version_string(void);
  * accepted; unknown values give "unknown status". Never NULL.
  */
 const char *dc_status_description(uint32_t status);
+
+/**
+ * The name of a `DC_FIELD_*` code as it is written in the spec (a static,
+ * NUL-terminated string, never to be freed), for a host's error message:
+ * `"hertz.effective_modulus"` for `DC_FIELD_HERTZ_EFFECTIVE_MODULUS`,
+ * `"tangential_law"` for `DC_FIELD_TANGENTIAL_LAW`. `DC_FIELD_NONE` gives
+ * `"(no field)"` and a number that is no field code `"(unknown field)"`:
+ * never NULL, so the result can be printed directly.
+ */
+const char *dc_field_name(uint32_t field);
 
 /**
  * Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
@@ -3868,6 +4145,253 @@ enum dc_status dc_hertz_tsuji_alpha_from_restitution(double restitution, double 
 enum dc_status dc_hertz_tsuji_alpha_from_restitution_f32(float restitution, float *out);
 
 /**
+ * Effective Young's modulus of two bodies,
+ * `E* = 1 / ((1 - nu_i^2) / E_i + (1 - nu_j^2) / E_j)` (Persson2013
+ * Eq. 5; docs/REFERENCES.md Notation): the `effective_modulus` of
+ * `dc_hertz_spec` and `dc_thornton_ning_spec`.
+ *
+ * - `youngs_modulus_i`, `youngs_modulus_j`: E (Pa), > 0.
+ * - `poisson_ratio_i`, `poisson_ratio_j`: nu, in (-1, 0.5].
+ * - `out`: E* (Pa).
+ *
+ * A rigid wall: `dc_effective_youngs_modulus_rigid`.
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus(double youngs_modulus_i, double poisson_ratio_i, double youngs_modulus_j, double poisson_ratio_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_youngs_modulus`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus_f32(float youngs_modulus_i, float poisson_ratio_i, float youngs_modulus_j, float poisson_ratio_j, float *out);
+
+/**
+ * Effective Young's modulus of a body against a rigid wall,
+ * `E* = E / (1 - nu^2)` (the limit `E_j -> infinity` of
+ * `dc_effective_youngs_modulus`).
+ *
+ * - `youngs_modulus`: E (Pa), > 0.
+ * - `poisson_ratio`: nu, in (-1, 0.5].
+ * - `out`: E* (Pa).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus_rigid(double youngs_modulus, double poisson_ratio, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_youngs_modulus_rigid`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_youngs_modulus_rigid_f32(float youngs_modulus, float poisson_ratio, float *out);
+
+/**
+ * Effective shear modulus of two bodies,
+ * `G* = 1 / ((2 - nu_i) / G_i + (2 - nu_j) / G_j)` with
+ * `G = E / (2 (1 + nu))` (Persson2013 Eq. 8; docs/REFERENCES.md
+ * Notation): the `effective_shear_modulus` of `dc_mindlin_spec`.
+ *
+ * - Arguments as in `dc_effective_youngs_modulus`.
+ * - `out`: G* (Pa).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus(double youngs_modulus_i, double poisson_ratio_i, double youngs_modulus_j, double poisson_ratio_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_shear_modulus`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus_f32(float youngs_modulus_i, float poisson_ratio_i, float youngs_modulus_j, float poisson_ratio_j, float *out);
+
+/**
+ * Effective shear modulus of a body against a rigid wall,
+ * `G* = G / (2 - nu)` (the limit of `dc_effective_shear_modulus`).
+ *
+ * - Arguments as in `dc_effective_youngs_modulus_rigid`.
+ * - `out`: G* (Pa).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus_rigid(double youngs_modulus, double poisson_ratio, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_shear_modulus_rigid`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_shear_modulus_rigid_f32(float youngs_modulus, float poisson_ratio, float *out);
+
+/**
+ * Effective radius of two spheres, `R* = R_i R_j / (R_i + R_j)`
+ * (docs/REFERENCES.md Notation), computed without intermediate overflow.
+ * A sphere on a flat wall: `R* = R_i` (no call needed).
+ *
+ * - `radius_i`, `radius_j`: R (m), > 0.
+ * - `out`: R* (m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_radius(double radius_i, double radius_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_radius`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_radius_f32(float radius_i, float radius_j, float *out);
+
+/**
+ * Effective mass of two bodies, `m* = m_i m_j / (m_i + m_j)`
+ * (docs/REFERENCES.md Notation). A body on a fixed wall: `m* = m_i`.
+ *
+ * - `mass_i`, `mass_j`: m (kg), > 0.
+ * - `out`: m* (kg).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_mass(double mass_i, double mass_j, double *out);
+
+/**
+ * Single-precision twin of `dc_effective_mass`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_effective_mass_f32(float mass_i, float mass_j, float *out);
+
+/**
+ * Hertz force coefficient `K = (4/3) E* sqrt(R*)` (N/m^1.5) of
+ * `F = K delta^(3/2)` (Hertz1882; Persson2013 Eq. 5;
+ * docs/REFERENCES.md H).
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `out`: K (N/m^1.5).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_force_coefficient(double effective_modulus, double effective_radius, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_force_coefficient`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_force_coefficient_f32(float effective_modulus, float effective_radius, float *out);
+
+/**
+ * Local normal stiffness of a Hertz contact,
+ * `k_n = dF/d(delta) = 2 E* a` with the contact radius
+ * `a = sqrt(R* delta)` (N/m; the derivative of Persson2013 Eq. 5;
+ * docs/REFERENCES.md H). Use it for a time step
+ * (`dc_timestep_linear_critical`) or as the `normal_stiffness` of a law
+ * that takes a representative one.
+ *
+ * - `effective_modulus`: E* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `overlap`: delta (m), > 0.
+ * - `out`: k_n (N/m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_normal_stiffness(double effective_modulus, double effective_radius, double overlap, double *out);
+
+/**
+ * Single-precision twin of `dc_hertz_normal_stiffness`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_hertz_normal_stiffness_f32(float effective_modulus, float effective_radius, float overlap, float *out);
+
+/**
+ * Tangential stiffness of the Mindlin law, `k_t = 8 G* a` with
+ * `a = sqrt(R* delta)` (N/m; MindlinDeresiewicz1953 in the form of
+ * DiRenzoDiMaio2004; Persson2013 Eq. 8; docs/REFERENCES.md M).
+ *
+ * - `effective_shear_modulus`: G* (Pa), > 0.
+ * - `effective_radius`: R* (m), > 0.
+ * - `overlap`: delta (m), > 0.
+ * - `out`: k_t (N/m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_mindlin_tangential_stiffness(double effective_shear_modulus, double effective_radius, double overlap, double *out);
+
+/**
+ * Single-precision twin of `dc_mindlin_tangential_stiffness`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_mindlin_tangential_stiffness_f32(float effective_shear_modulus, float effective_radius, float overlap, float *out);
+
+/**
+ * The `normal_stiffness` of `dc_epsd_spec` that gives the rolling
+ * stiffness `k_r` at the effective radius `R*`: the inverse of
+ * `k_r = 2.25 k_n mu_r'^2 R*^2` (Ai2011 model type C;
+ * docs/REFERENCES.md RF), `k_n = k_r / (2.25 (mu_r' R*)^2)`.
+ *
+ * - `rolling_stiffness`: the target k_r (N m / rad), > 0.
+ * - `rolling_friction`: `dc_epsd_spec.rolling_friction`, mu_r' = mu_r / R*,
+ *   > 0 (at 0 the law has no stiffness to match).
+ * - `effective_radius`: R* (m), > 0; for a polydisperse scene, the R* at
+ *   which k_r is wanted (k_r scales as R*^2).
+ * - `out`: k_n (N/m).
+ *
+ * Accuracy: a few ulps.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_epsd_normal_stiffness(double rolling_stiffness, double rolling_friction, double effective_radius, double *out);
+
+/**
+ * Single-precision twin of `dc_epsd_normal_stiffness`.
+ *
+ * # Safety
+ * `out` is NULL or valid for writes.
+ */
+enum dc_status dc_epsd_normal_stiffness_f32(float rolling_stiffness, float rolling_friction, float effective_radius, float *out);
+
+/**
  * Kinematics of the contact between spheres `i` and `j` (unequal radii
  * allowed): overlap (m, negative when apart), unit normal from `i` to `j`,
  * approach rate (m/s), tangential relative velocity at the contact point
@@ -3929,6 +4453,124 @@ enum dc_status dc_contact_sphere_wall(const struct dc_particle *i, const struct 
 enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const struct dc_wall_f32 *wall, struct dc_contact_f32 *out);
 
 /**
+ * Turns, in place, the history of the pair `(i, j)` into the history of
+ * the same contact evaluated as `(j, i)`, for a host that meets a pair in
+ * the other order than the one its history was written in (a rebuilt
+ * neighbour list, a parallel decomposition that orders pairs by owner).
+ * Evaluating `(j, i)` with the swapped history gives the mirrored forces
+ * and torques of evaluating `(i, j)` with the original one (force
+ * `-force`, `torque_i` and `torque_j` exchanged), to rounding, and leaves
+ * the swap of the history that `(i, j)` would have left.
+ *
+ * What changes: `tangential` and `rolling` change sign (a displacement of
+ * `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+ * `twisting` (a scalar along the normal, which flips with the relative
+ * rotation) and `contact_radius` are kept. Exact, and its own inverse:
+ * swapping twice gives back the same bytes.
+ *
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
+ * member is NaN or infinite (what every evaluation refuses). `*history` is
+ * untouched on error.
+ *
+ * # Safety
+ * `history` is NULL or valid for reads and writes.
+ */
+enum dc_status dc_history_swap(struct dc_history *history);
+
+/**
+ * Single-precision twin of `dc_history_swap`.
+ *
+ * # Safety
+ * `history` is NULL or valid for reads and writes.
+ */
+enum dc_status dc_history_swap_f32(struct dc_history_f32 *history);
+
+/**
+ * Evaluates `n_pairs` sphere-sphere contacts read in place from the host's
+ * particle arrays over the step `dt` (s, >= 0). Pair `k` is between
+ * particles `i = pairs[2 k]` and `j = pairs[2 k + 1]` of `*particles`
+ * (`uint32_t pairs[n_pairs][2]`), with `j` at its position plus the image
+ * shift `shifts[3 k .. 3 k + 3]` (m; `double shifts[n_pairs][3]`, or NULL
+ * for no shifts) and the history `histories[k]` (updated in place). Each
+ * pair gives exactly what `dc_model_evaluate_pair` gives on particle `i`
+ * and the shifted particle `j` (bit for bit).
+ *
+ * Outputs, each optional (NULL = not wanted): `out[k]` receives the result
+ * of pair `k` (`n_pairs` elements); `force` and `torque` (`double[N][3]`,
+ * `N = particles->count`, LAMMPS's `f[0]` and `torque[0]`) are added to,
+ * never zeroed: `force[i] += F`, `force[j] -= F`, `torque[i] += T_i`,
+ * `torque[j] += T_j`, in pair order. `histories` and `pairs` are required
+ * for `n_pairs > 0`. No output array may overlap another array of the call
+ * (checked: `DC_STATUS_ERR_INCONSISTENT`). `bad_index` may be NULL.
+ *
+ * Threads: one call runs on the calling thread and accumulates in pair
+ * order (results reproducible bit for bit). Concurrent calls may share the
+ * model and every input array, but not a history, an `out` element or a
+ * `force` / `torque` row: calls whose pairs touch the same particle need
+ * separate force and torque arrays (summed by the host afterwards).
+ *
+ * Errors write nothing at all (no history, output, force or torque).
+ * Whole-call errors leave `*bad_index` untouched:
+ * `DC_STATUS_ERR_NULL_POINTER` (`model`; with `n_pairs > 0`: `particles`,
+ * `pairs`, `histories`, an array of `particles` with `count > 0`),
+ * `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
+ * `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY`
+ * (`n_pairs` or `count` above `PTRDIFF_MAX / sizeof` of an element),
+ * `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then every pair is
+ * checked in order, and the first bad pair `k` gives its status and
+ * `*bad_index = k`: `DC_STATUS_ERR_OUT_OF_DOMAIN` (an index `>= count`, a
+ * radius or mass <= 0), `DC_STATUS_ERR_INCONSISTENT` (`i == j` with a zero
+ * or no shift), `DC_STATUS_ERR_NON_FINITE` (a particle, the shifted
+ * position or the history). Particles that no pair reads are not checked.
+ * `n_pairs == 0` is a valid empty batch (nothing is read but the model).
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above.
+ */
+enum dc_status dc_model_evaluate_indexed(const struct dc_model *model, const struct dc_particle_arrays *particles, const uint32_t *pairs, const double *shifts, size_t n_pairs, double dt, struct dc_history *histories, struct dc_forces *out, double *force, double *torque, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_indexed`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above.
+ */
+enum dc_status dc_model_evaluate_indexed_f32(const struct dc_model_f32 *model, const struct dc_particle_arrays_f32 *particles, const uint32_t *pairs, const float *shifts, size_t n_pairs, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, float *force, float *torque, size_t *bad_index);
+
+/**
+ * Evaluates `n` sphere-wall contacts read in place from the host's
+ * particle arrays over the step `dt` (s, >= 0): contact `k` is between
+ * particle `indices[k]` of `*particles` and the wall `walls[k]`
+ * (`n_walls == n`) or the one wall `walls[0]` (`n_walls == 1`, validated
+ * once: a bad shared wall is a whole-call error), with the history
+ * `histories[k]`. Each contact gives exactly what `dc_model_evaluate_wall`
+ * gives (bit for bit). Wall normals may have any finite non-zero length.
+ *
+ * Outputs, threads and errors as `dc_model_evaluate_indexed`, with
+ * `indices` (`n` elements) for `pairs` and no shifts: `force[i] += F` and
+ * `torque[i] += T_i` (the wall's reaction is not accumulated; it is in
+ * `out`). Any `n_walls` other than 1 or `n` gives
+ * `DC_STATUS_ERR_INCONSISTENT` (a whole-call error, also with `n == 0`,
+ * where 0 is allowed too). A bad per-contact wall is reported by its index
+ * (`DC_STATUS_ERR_OUT_OF_DOMAIN` for a zero normal,
+ * `DC_STATUS_ERR_NON_FINITE`).
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above (`walls`:
+ * `n_walls`).
+ */
+enum dc_status dc_model_evaluate_indexed_walls(const struct dc_model *model, const struct dc_particle_arrays *particles, const uint32_t *indices, const struct dc_wall *walls, size_t n_walls, size_t n, double dt, struct dc_history *histories, struct dc_forces *out, double *force, double *torque, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_indexed_walls`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned for the lengths above (`walls`:
+ * `n_walls`).
+ */
+enum dc_status dc_model_evaluate_indexed_walls_f32(const struct dc_model_f32 *model, const struct dc_particle_arrays_f32 *particles, const uint32_t *indices, const struct dc_wall_f32 *walls, size_t n_walls, size_t n, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, float *force, float *torque, size_t *bad_index);
+
+/**
  * Prepares a double-precision contact model from `spec`: validates every
  * parameter of the chosen laws and computes their derived constants.
  *
@@ -3938,7 +4580,13 @@ enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const
  * (`DC_FIELD_NONE` when the error concerns no single field). Errors:
  * `DC_STATUS_ERR_NULL_POINTER` (`spec` or `out`),
  * `DC_STATUS_ERR_UNKNOWN_OPTION` (a law constant or `clamp` not documented),
- * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`.
+ * `DC_STATUS_ERR_NON_FINITE`, `DC_STATUS_ERR_OUT_OF_DOMAIN`, and
+ * `DC_STATUS_ERR_INCONSISTENT` for laws that contradict each other, each
+ * valid alone, naming the slot that needs what is missing: a tangential
+ * law without a normal law (`DC_FIELD_TANGENTIAL_LAW`), a rolling law
+ * without a normal law (`DC_FIELD_ROLLING_LAW`); these are checked after
+ * the parameters of every chosen law. `dc_field_name` gives a field
+ * code's name for a message.
  *
  * Accurate domain of the parameters (docs/DOMAIN.md): stiffness 1e2 to
  * 1e12 N/m, damping fractions 0 to 0.99, friction 0 to 10.

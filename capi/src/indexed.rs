@@ -35,7 +35,7 @@ use demcontact::contact::{
     AdhesionLaw, ContactForces, ContactHistory, Model, NormalLaw, RollingLaw, TangentialLaw,
     TwistingLaw,
 };
-use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
+use demcontact::geometry::{sphere_sphere_with, sphere_wall_with, Contact, Particle, Wall};
 use demcontact::real::Real;
 use demcontact::vector::Vec3;
 
@@ -75,6 +75,8 @@ struct Arrays<T> {
     out: *mut ContactForces<T>,
     force: *mut T,
     torque: *mut T,
+    /// The model's `DC_KINEMATICS_*` code (the lever arms of the contact).
+    kind: u32,
 }
 
 /// The 3-vector at `a[3 k .. 3 k + 3]`.
@@ -265,7 +267,7 @@ impl<T: Real> Source<T> for Pairs<T> {
             } else {
                 let (pi, mut pj) = (a.particle(i), a.particle(j));
                 pj.position += s;
-                pair_deferred(&pi, &pj).1?;
+                pair_deferred(&pi, &pj, a.kind).1?;
             }
             a.history(k)
         }
@@ -294,7 +296,7 @@ impl<T: Real> Source<T> for Pairs<T> {
             let pi = a.particle(i);
             let mut pj = a.particle(j);
             pj.position += self.shift(k);
-            (sphere_sphere(&pi, &pj), i, j)
+            (sphere_sphere_with(&pi, &pj, a.kind), i, j)
         }
     }
 }
@@ -336,7 +338,7 @@ impl<T: Real> Source<T> for Walls<T> {
             match self.shared {
                 Some(_) if particles_valid => {}
                 Some(_) => crate::lift(a.particle(i).validate())?,
-                None => wall_deferred(&a.particle(i), &*self.walls.add(k)).1?,
+                None => wall_deferred(&a.particle(i), &*self.walls.add(k), a.kind).1?,
             }
             a.history(k)
         }
@@ -363,8 +365,8 @@ impl<T: Real> Source<T> for Walls<T> {
             let i = self.index(k);
             let pi = a.particle(i);
             let c = match self.shared {
-                Some(w) => sphere_wall(&pi, &w),
-                None => wall_deferred(&pi, &*self.walls.add(k)).0,
+                Some(w) => sphere_wall_with(&pi, &w, a.kind),
+                None => wall_deferred(&pi, &*self.walls.add(k), a.kind).0,
             };
             (c, i, 0)
         }
@@ -534,6 +536,7 @@ unsafe fn run<T: CPrecision, S: Source<T>>(
             out,
             force,
             torque,
+            kind: m.kinematics(),
         };
         Ok(Some((m, dt, a, source)))
     };
