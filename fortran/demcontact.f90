@@ -3960,21 +3960,27 @@ module demcontact
     ! `-force`, `torque_i` and `torque_j` exchanged), to rounding, and leaves
     ! the swap of the history that `(i, j)` would have left.
     !
-    ! What changes: `tangential` and `rolling` change sign (a displacement of
-    ! `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+    ! What changes depends on the laws of `model` (the model the pair is
+    ! evaluated with): `tangential` changes sign (a displacement of `i`
+    ! relative to `j`, or a force on `i`); `rolling` changes sign under
+    ! `DC_ROLLING_EPSD` (a torque on `i`) and is kept under `DC_ROLLING_SDS`
+    ! (a rolling displacement, the same from both bodies); `normal` (overlaps),
     ! `twisting` (a scalar along the normal, which flips with the relative
     ! rotation) and `contact_radius` are kept. Exact, and its own inverse:
     ! swapping twice gives back the same bytes.
     !
-    ! Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
-    ! member is NaN or infinite (what every evaluation refuses). `*history` is
-    ! untouched on error.
+    ! Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NOT_PREPARED` for a
+    ! model that `dc_model_prepare` did not write; `DC_STATUS_ERR_NON_FINITE`
+    ! if a member is NaN or infinite (what every evaluation refuses).
+    ! `*history` is untouched on error.
     !
     ! # Safety
-    ! `history` is NULL or valid for reads and writes.
-    function dc_history_swap(history) bind(C, name="dc_history_swap")
+    ! `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+    ! NULL or valid for reads and writes.
+    function dc_history_swap(model, history) bind(C, name="dc_history_swap")
       import
       implicit none
+      type(dc_model), intent(in) :: model
       type(dc_history) :: history
       integer(c_int) :: dc_history_swap
     end function dc_history_swap
@@ -3982,10 +3988,12 @@ module demcontact
     ! Single-precision twin of `dc_history_swap`.
     !
     ! # Safety
-    ! `history` is NULL or valid for reads and writes.
-    function dc_history_swap_f32(history) bind(C, name="dc_history_swap_f32")
+    ! `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+    ! NULL or valid for reads and writes.
+    function dc_history_swap_f32(model, history) bind(C, name="dc_history_swap_f32")
       import
       implicit none
+      type(dc_model_f32), intent(in) :: model
       type(dc_history_f32) :: history
       integer(c_int) :: dc_history_swap_f32
     end function dc_history_swap_f32

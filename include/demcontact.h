@@ -4462,28 +4462,34 @@ enum dc_status dc_contact_sphere_wall_f32(const struct dc_particle_f32 *i, const
  * `-force`, `torque_i` and `torque_j` exchanged), to rounding, and leaves
  * the swap of the history that `(i, j)` would have left.
  *
- * What changes: `tangential` and `rolling` change sign (a displacement of
- * `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+ * What changes depends on the laws of `model` (the model the pair is
+ * evaluated with): `tangential` changes sign (a displacement of `i`
+ * relative to `j`, or a force on `i`); `rolling` changes sign under
+ * `DC_ROLLING_EPSD` (a torque on `i`) and is kept under `DC_ROLLING_SDS`
+ * (a rolling displacement, the same from both bodies); `normal` (overlaps),
  * `twisting` (a scalar along the normal, which flips with the relative
  * rotation) and `contact_radius` are kept. Exact, and its own inverse:
  * swapping twice gives back the same bytes.
  *
- * Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
- * member is NaN or infinite (what every evaluation refuses). `*history` is
- * untouched on error.
+ * Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NOT_PREPARED` for a
+ * model that `dc_model_prepare` did not write; `DC_STATUS_ERR_NON_FINITE`
+ * if a member is NaN or infinite (what every evaluation refuses).
+ * `*history` is untouched on error.
  *
  * # Safety
- * `history` is NULL or valid for reads and writes.
+ * `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+ * NULL or valid for reads and writes.
  */
-enum dc_status dc_history_swap(struct dc_history *history);
+enum dc_status dc_history_swap(const struct dc_model *model, struct dc_history *history);
 
 /**
  * Single-precision twin of `dc_history_swap`.
  *
  * # Safety
- * `history` is NULL or valid for reads and writes.
+ * `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+ * NULL or valid for reads and writes.
  */
-enum dc_status dc_history_swap_f32(struct dc_history_f32 *history);
+enum dc_status dc_history_swap_f32(const struct dc_model_f32 *model, struct dc_history_f32 *history);
 
 /**
  * Evaluates `n_pairs` sphere-sphere contacts read in place from the host's

@@ -14,8 +14,11 @@
 //! - `tangential`: a displacement of `i` relative to `j` or the force on
 //!   `i` (m or N), a vector in the tangent plane: under the swap `(j, i)`
 //!   sees the opposite, so it changes sign;
-//! - `rolling`: the spring torque on `i` (N m): `j` receives the opposite,
-//!   so it changes sign;
+//! - `rolling`: for `DC_ROLLING_EPSD` the spring torque on `i` (N m): `j`
+//!   receives the opposite, so it changes sign; for `DC_ROLLING_SDS` the
+//!   rolling displacement `R* (w_i - w_j) x n` integrated (m), in which the
+//!   relative rotation and the normal both change sign: kept (so the swap
+//!   needs the model);
 //! - `normal`: overlaps (m), the same seen from either body: kept;
 //! - `twisting`: a scalar along the normal (a twist angle
 //!   `int (w_i - w_j).n dt`, or a torque `M` with `M n` on `i`): both the
@@ -34,15 +37,23 @@ use demcontact::real::Real;
 /// The exports of this family (generated from the bodies below).
 pub use super::exports::history::*;
 
-/// The history of the pair `(j, i)` from the history `h` of `(i, j)`: the
-/// tangential and rolling members negated, every other member kept (see
-/// the module docs for why). Exact (a sign change), and its own inverse.
+/// The history of the pair `(j, i)` from the history `h` of `(i, j)` under
+/// the rolling law `rolling_law` (a `DC_ROLLING_*` code): the tangential
+/// member negated, the rolling member negated unless the law stores a
+/// quantity that reads the same from both bodies (`DC_ROLLING_SDS`), every
+/// other member kept (see the module docs for why). Exact (sign changes),
+/// and its own inverse.
 #[inline]
 #[must_use]
-pub fn swapped<T: Real>(h: &ContactHistory<T>) -> ContactHistory<T> {
+pub fn swapped<T: Real>(h: &ContactHistory<T>, rolling_law: u32) -> ContactHistory<T> {
+    let rolling = if rolling_law == crate::laws::DC_ROLLING_SDS {
+        h.rolling
+    } else {
+        -h.rolling
+    };
     ContactHistory {
         tangential: -h.tangential,
-        rolling: -h.rolling,
+        rolling,
         ..*h
     }
 }
@@ -56,21 +67,31 @@ pub fn swapped<T: Real>(h: &ContactHistory<T>) -> ContactHistory<T> {
 /// `-force`, `torque_i` and `torque_j` exchanged), to rounding, and leaves
 /// the swap of the history that `(i, j)` would have left.
 ///
-/// What changes: `tangential` and `rolling` change sign (a displacement of
-/// `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+/// What changes depends on the laws of `model` (the model the pair is
+/// evaluated with): `tangential` changes sign (a displacement of `i`
+/// relative to `j`, or a force on `i`); `rolling` changes sign under
+/// `DC_ROLLING_EPSD` (a torque on `i`) and is kept under `DC_ROLLING_SDS`
+/// (a rolling displacement, the same from both bodies); `normal` (overlaps),
 /// `twisting` (a scalar along the normal, which flips with the relative
 /// rotation) and `contact_radius` are kept. Exact, and its own inverse:
 /// swapping twice gives back the same bytes.
 ///
-/// Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
-/// member is NaN or infinite (what every evaluation refuses). `*history` is
-/// untouched on error.
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NOT_PREPARED` for a
+/// model that `dc_model_prepare` did not write; `DC_STATUS_ERR_NON_FINITE`
+/// if a member is NaN or infinite (what every evaluation refuses).
+/// `*history` is untouched on error.
 ///
 /// # Safety
-/// `history` is NULL or valid for reads and writes.
+/// `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+/// NULL or valid for reads and writes.
 #[doc(alias = "dc_history_swap")]
-pub(crate) unsafe fn history_swap<T: CPrecision>(history: *mut ContactHistory<T>) -> Status {
+pub(crate) unsafe fn history_swap<T: CPrecision>(
+    model: *const T::Model,
+    history: *mut ContactHistory<T>,
+) -> Status {
     let run = || -> Result<(), Error> {
+        // SAFETY: `model` is NULL or valid (this body's `# Safety`).
+        let m = unsafe { super::model::prepared::<T>(model) }?;
         if history.is_null() {
             return Err(Error::NullPointer);
         }
@@ -80,7 +101,7 @@ pub(crate) unsafe fn history_swap<T: CPrecision>(history: *mut ContactHistory<T>
         // caller promises); no other reference to it lives here.
         let h = unsafe { &mut *history };
         check_history(h)?;
-        *h = swapped(h);
+        *h = swapped(h, m.rolling_law());
         Ok(())
     };
     run().into()
@@ -103,7 +124,12 @@ mod tests {
         let mut out = Vec::new();
         for normal in [DC_NORMAL_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_THORNTON_NING] {
             for tangential in [DC_TANGENTIAL_LINEAR_COULOMB, DC_TANGENTIAL_MINDLIN] {
-                for rolling in [DC_ROLLING_NONE, DC_ROLLING_CONSTANT_TORQUE, DC_ROLLING_EPSD] {
+                for rolling in [
+                    DC_ROLLING_NONE,
+                    DC_ROLLING_CONSTANT_TORQUE,
+                    DC_ROLLING_EPSD,
+                    DC_ROLLING_SDS,
+                ] {
                     let mut s = ModelSpec::<T> {
                         normal_law: normal,
                         tangential_law: tangential,
@@ -113,7 +139,7 @@ mod tests {
                     s.linear_normal = LinearNormalSpec {
                         stiffness: c(1e5),
                         damping_fraction: c(0.1),
-                        clamp: 0,
+                        ..Default::default()
                     };
                     s.hertz.effective_modulus = c(1e8);
                     s.hertz.damping_form = DC_HERTZ_DAMPING_CRITICAL_FRACTION;
@@ -124,6 +150,7 @@ mod tests {
                         stiffness: c(5e4),
                         friction: c(0.5),
                         damping_fraction: c(0.1),
+                        ..Default::default()
                     };
                     s.mindlin.effective_shear_modulus = c(4e7);
                     s.mindlin.friction = c(0.5);
@@ -136,6 +163,11 @@ mod tests {
                         normal_stiffness: c(1e5),
                         damping_fraction: c(0.2),
                         inertia_factor: c(5.6),
+                    };
+                    s.rolling_sds = RollingSdsSpec {
+                        stiffness: c(2e-3),
+                        damping: c(1e-6),
+                        friction: c(0.3),
                     };
                     out.push(s);
                 }
@@ -211,7 +243,7 @@ mod tests {
             } else {
                 if step == 3 && swap {
                     // SAFETY: `h` is a live, aligned local.
-                    assert_eq!(unsafe { T::dc_history_swap(&mut h) }, Status::Ok);
+                    assert_eq!(unsafe { T::dc_history_swap(&m, &mut h) }, Status::Ok);
                 }
                 let o = evaluate::<T>(&m, &b, &a, &mut h);
                 let d = |x: Vec3<T>, y: Vec3<T>| (x - y).norm().to_f64();
@@ -220,7 +252,7 @@ mod tests {
                     .max(d(o.torque_i, r.torque_j) / t_scale)
                     .max(d(o.torque_j, r.torque_i) / t_scale);
                 // The history (j, i) left is the swap of the one (i, j) left.
-                let back = swapped(&h);
+                let back = swapped(&h, spec.rolling_law);
                 let hs = (h_ref.tangential.norm().to_f64()).max(1e-300);
                 worst = worst.max(d(back.tangential, h_ref.tangential) / hs);
                 let hr = h_ref.rolling.norm().to_f64();
@@ -268,30 +300,61 @@ mod tests {
         h0.tangential = Vec3::new(c(1e-6), c(-2e-6), c(0.5e-6));
         h0.rolling = Vec3::new(c(-3e-9), c(0.0), c(1e-9));
         h0.normal = [c(2e-5), c(1e-6)];
-        let mut h = h0;
-        // SAFETY: `h` is a live, aligned local.
-        assert_eq!(unsafe { T::dc_history_swap(&mut h) }, Status::Ok);
-        assert_eq!(h.tangential, -h0.tangential);
-        assert_eq!(h.rolling, -h0.rolling);
-        assert_eq!(h.normal, h0.normal);
-        assert_eq!(h, swapped(&h0));
-        // SAFETY: as above.
-        assert_eq!(unsafe { T::dc_history_swap(&mut h) }, Status::Ok);
-        assert_eq!(h, h0, "the swap is its own inverse");
-        // Errors leave the history untouched.
-        // SAFETY: NULL is refused before any access.
-        let s = unsafe { T::dc_history_swap(core::ptr::null_mut()) };
-        assert_eq!(s, Status::ErrNullPointer);
-        let mut bad = h0;
-        bad.normal[1] = c(f64::NAN);
-        let before = bad;
-        assert_eq!(
-            // SAFETY: `bad` is a live, aligned local.
-            unsafe { T::dc_history_swap(&mut bad) },
-            Status::ErrNonFinite
-        );
-        assert_eq!(bad.tangential, before.tangential);
-        assert!(!bad.normal[1].is_finite());
+        h0.twisting = c(1e-3);
+        h0.contact_radius = c(1e-4);
+        for rolling in [DC_ROLLING_EPSD, DC_ROLLING_SDS] {
+            let spec = specs::<T>()
+                .into_iter()
+                .find(|s| s.rolling_law == rolling)
+                .unwrap();
+            // SAFETY: the model storage is an array of integer words, for
+            // which all zeros is a valid (unprepared) value.
+            let mut m: T::Model = unsafe { core::mem::zeroed() };
+            // SAFETY: `spec` and `m` are live, aligned; `bad_field` may be NULL.
+            let s = unsafe { T::dc_model_prepare(&spec, &mut m, core::ptr::null_mut()) };
+            assert_eq!(s, Status::Ok);
+            let mut h = h0;
+            // SAFETY: `m` and `h` are live, aligned locals.
+            assert_eq!(unsafe { T::dc_history_swap(&m, &mut h) }, Status::Ok);
+            assert_eq!(h.tangential, -h0.tangential);
+            if rolling == DC_ROLLING_SDS {
+                assert_eq!(h.rolling, h0.rolling, "a rolling displacement is kept");
+            } else {
+                assert_eq!(h.rolling, -h0.rolling, "a rolling torque changes sign");
+            }
+            assert_eq!(h.normal, h0.normal);
+            assert_eq!(h.twisting, h0.twisting);
+            assert_eq!(h.contact_radius, h0.contact_radius);
+            assert_eq!(h, swapped(&h0, rolling));
+            // SAFETY: as above.
+            assert_eq!(unsafe { T::dc_history_swap(&m, &mut h) }, Status::Ok);
+            assert_eq!(h, h0, "the swap is its own inverse");
+            // Errors leave the history untouched.
+            // SAFETY: NULL is refused before any access.
+            let s = unsafe { T::dc_history_swap(&m, core::ptr::null_mut()) };
+            assert_eq!(s, Status::ErrNullPointer);
+            let mut h = h0;
+            // SAFETY: a NULL model is refused before any access.
+            let s = unsafe { T::dc_history_swap(core::ptr::null(), &mut h) };
+            assert_eq!(s, Status::ErrNullPointer);
+            assert_eq!(h, h0);
+            // SAFETY: an all-zero storage is a valid, unprepared model.
+            let blank: T::Model = unsafe { core::mem::zeroed() };
+            // SAFETY: `blank` and `h` are live, aligned locals.
+            let s = unsafe { T::dc_history_swap(&blank, &mut h) };
+            assert_eq!(s, Status::ErrNotPrepared);
+            assert_eq!(h, h0);
+            let mut bad = h0;
+            bad.normal[1] = c(f64::NAN);
+            let before = bad;
+            assert_eq!(
+                // SAFETY: `m` and `bad` are live, aligned locals.
+                unsafe { T::dc_history_swap(&m, &mut bad) },
+                Status::ErrNonFinite
+            );
+            assert_eq!(bad.tangential, before.tangential);
+            assert!(!bad.normal[1].is_finite());
+        }
     }
 
     #[test]

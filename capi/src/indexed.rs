@@ -753,6 +753,7 @@ mod tests {
                 friction: T::c(0.5),
                 damping_fraction: T::ZERO,
                 rescale: 0,
+                ..Default::default()
             },
             epsd: EpsdSpec {
                 rolling_friction: T::c(0.1),

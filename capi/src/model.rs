@@ -724,6 +724,13 @@ impl<T> Prepared<T> {
     pub(crate) fn kinematics(&self) -> u32 {
         self.kinematics
     }
+
+    /// The `DC_ROLLING_*` code of the rolling law (what `dc_history_swap`
+    /// needs to know of the model).
+    #[inline(always)]
+    pub(crate) fn rolling_law(&self) -> u32 {
+        self.rolling_law
+    }
 }
 
 /// Reinterprets C storage as a prepared model, with the full check (header

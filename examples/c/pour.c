@@ -153,7 +153,8 @@ static int by_key(const void *a, const void *b) {
  * that was not listed starts from zero (set by push). A pair dropped from
  * the list is apart by more than the skin: the kernel had already reset its
  * history to zero (it does so whenever the surfaces separate). */
-static void carry_histories(const pair_list *old, pair_list *now, size_t *carried, size_t *flipped) {
+static void carry_histories(const dc_model *model, const pair_list *old, pair_list *now,
+                            size_t *carried, size_t *flipped) {
     size_t *order = malloc((old->n + 1) * sizeof *order);
     if (!order) { fprintf(stderr, "out of memory\n"); exit(2); }
     for (size_t k = 0; k < old->n; k++) order[k] = k;
@@ -172,7 +173,7 @@ static void carry_histories(const pair_list *old, pair_list *now, size_t *carrie
         now->hist[k] = old->hist[order[lo]];
         ++*carried;
         if (old->pairs[order[lo]][0] != now->pairs[k][0]) { /* seen as (j, i) now */
-            TRY(dc_history_swap(&now->hist[k]));
+            TRY(dc_history_swap(model, &now->hist[k]));
             ++*flipped;
         }
     }
@@ -345,7 +346,7 @@ int main(int argc, char **argv) {
         if (moved2 > 0.25 * SKIN * SKIN) {
             pair_list tmp = old; old = now; now = tmp;
             build_pairs(&now, 2 * R_MAX + SKIN);
-            carry_histories(&old, &now, &carried, &flipped);
+            carry_histories(&pair_model, &old, &now, &carried, &flipped);
             build_wall_lists();
             rebuilds++;
         }

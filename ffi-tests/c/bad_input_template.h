@@ -213,14 +213,16 @@ static int F(bad_input_suite)(void) {
     /* dc_history_swap: NULL, a non-finite member; untouched on error. */
     {
         F(dc_history) h = hist;
-        CHECK_STATUS(F(dc_history_swap)(NULL), DC_STATUS_ERR_NULL_POINTER);
+        CHECK_STATUS(F(dc_history_swap)(&model, NULL), DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_history_swap)(NULL, &h), DC_STATUS_ERR_NULL_POINTER, &h);
+        UNTOUCHED(F(dc_history_swap)(&unprepared, &h), DC_STATUS_ERR_NOT_PREPARED, &h);
         h.normal[0] = nan_;
-        UNTOUCHED(F(dc_history_swap)(&h), DC_STATUS_ERR_NON_FINITE, &h);
+        UNTOUCHED(F(dc_history_swap)(&model, &h), DC_STATUS_ERR_NON_FINITE, &h);
         h = hist;
         h.rolling.z = -inf_;
-        UNTOUCHED(F(dc_history_swap)(&h), DC_STATUS_ERR_NON_FINITE, &h);
+        UNTOUCHED(F(dc_history_swap)(&model, &h), DC_STATUS_ERR_NON_FINITE, &h);
         h = hist;
-        CHECK_STATUS(F(dc_history_swap)(&h), DC_STATUS_OK);
+        CHECK_STATUS(F(dc_history_swap)(&model, &h), DC_STATUS_OK);
         CHECK(h.tangential.y == -hist.tangential.y && h.normal[1] == hist.normal[1]);
     }
 

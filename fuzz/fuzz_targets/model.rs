@@ -318,10 +318,15 @@ fn run<T: CPrecision>(inp: &mut Input) {
     }
     let h_in = bytes_of(&h);
     let before = Snapshot::new(vec![bytes_of(&h)]);
-    let s = unsafe { T::dc_history_swap(mut_or_null(&mut h, inp.one_in(16))) };
+    let s = unsafe {
+        T::dc_history_swap(
+            ptr_or_null(&model, inp.one_in(16)),
+            mut_or_null(&mut h, inp.one_in(16)),
+        )
+    };
     before.check("dc_history_swap", s, vec![bytes_of(&h)]);
     if s == Status::Ok {
-        assert_eq!(unsafe { T::dc_history_swap(&mut h) }, Status::Ok);
+        assert_eq!(unsafe { T::dc_history_swap(&model, &mut h) }, Status::Ok);
         assert_eq!(bytes_of(&h), h_in, "dc_history_swap is not an involution");
     }
 }

@@ -3,6 +3,8 @@
 
 //! The `extern "C"` exports of the bodies in `crate::history`.
 
+use crate::model::ModelF32;
+use crate::model::ModelF64;
 use crate::Status;
 use demcontact::contact::ContactHistory;
 
@@ -15,38 +17,50 @@ use demcontact::contact::ContactHistory;
 /// `-force`, `torque_i` and `torque_j` exchanged), to rounding, and leaves
 /// the swap of the history that `(i, j)` would have left.
 ///
-/// What changes: `tangential` and `rolling` change sign (a displacement of
-/// `i` relative to `j`, or a force or torque on `i`); `normal` (overlaps),
+/// What changes depends on the laws of `model` (the model the pair is
+/// evaluated with): `tangential` changes sign (a displacement of `i`
+/// relative to `j`, or a force on `i`); `rolling` changes sign under
+/// `DC_ROLLING_EPSD` (a torque on `i`) and is kept under `DC_ROLLING_SDS`
+/// (a rolling displacement, the same from both bodies); `normal` (overlaps),
 /// `twisting` (a scalar along the normal, which flips with the relative
 /// rotation) and `contact_radius` are kept. Exact, and its own inverse:
 /// swapping twice gives back the same bytes.
 ///
-/// Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NON_FINITE` if a
-/// member is NaN or infinite (what every evaluation refuses). `*history` is
-/// untouched on error.
+/// Errors: `DC_STATUS_ERR_NULL_POINTER`; `DC_STATUS_ERR_NOT_PREPARED` for a
+/// model that `dc_model_prepare` did not write; `DC_STATUS_ERR_NON_FINITE`
+/// if a member is NaN or infinite (what every evaluation refuses).
+/// `*history` is untouched on error.
 ///
 /// # Safety
-/// `history` is NULL or valid for reads and writes.
+/// `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+/// NULL or valid for reads and writes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_history_swap(history: *mut ContactHistory<f64>) -> Status {
+pub unsafe extern "C" fn dc_history_swap(
+    model: *const ModelF64,
+    history: *mut ContactHistory<f64>,
+) -> Status {
     // SAFETY: the body `crate::history::history_swap` requires its `# Safety`
     // condition, which capi-gen copied into the docs of `dc_history_swap` above:
-    // "`history` is NULL or valid for reads and writes." The C caller of
-    // `dc_history_swap` guarantees it for the arguments, and each argument is passed
-    // to the body unchanged.
-    unsafe { crate::history::history_swap::<f64>(history) }
+    // "`model` is NULL or points to a valid, aligned `dc_model`; `history` is NULL or
+    // valid for reads and writes." The C caller of `dc_history_swap` guarantees it for
+    // the arguments, and each argument is passed to the body unchanged.
+    unsafe { crate::history::history_swap::<f64>(model, history) }
 }
 
 /// Single-precision twin of `dc_history_swap`.
 ///
 /// # Safety
-/// `history` is NULL or valid for reads and writes.
+/// `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+/// NULL or valid for reads and writes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn dc_history_swap_f32(history: *mut ContactHistory<f32>) -> Status {
+pub unsafe extern "C" fn dc_history_swap_f32(
+    model: *const ModelF32,
+    history: *mut ContactHistory<f32>,
+) -> Status {
     // SAFETY: the body `crate::history::history_swap` requires its `# Safety`
     // condition, which capi-gen copied into the docs of `dc_history_swap_f32` above:
-    // "`history` is NULL or valid for reads and writes." The C caller of
-    // `dc_history_swap_f32` guarantees it for the arguments, and each argument is
-    // passed to the body unchanged.
-    unsafe { crate::history::history_swap::<f32>(history) }
+    // "`model` is NULL or points to a valid, aligned `dc_model`; `history` is NULL or
+    // valid for reads and writes." The C caller of `dc_history_swap_f32` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
+    unsafe { crate::history::history_swap::<f32>(model, history) }
 }

@@ -9,35 +9,41 @@ macro_rules! entry_points_history {
         /// Calls `dc_history_swap` (`Self` = `f64`) or `dc_history_swap_f32` (`Self` = `f32`).
         ///
         /// # Safety
-        /// `history` is NULL or valid for reads and writes.
+        /// `model` is NULL or points to a valid, aligned `dc_model`; `history` is
+        /// NULL or valid for reads and writes.
         unsafe fn dc_history_swap(
+            model: *const Self::Model,
             history: *mut demcontact::contact::ContactHistory<Self>,
         ) -> crate::Status;
     };
     (f64) => {
         #[inline]
         unsafe fn dc_history_swap(
+            model: *const Self::Model,
             history: *mut demcontact::contact::ContactHistory<Self>,
         ) -> crate::Status {
             // SAFETY: `dc_history_swap` requires its `# Safety` condition, which is also that
             // of this method's declaration in `CPrecision` (capi-gen copies both from the body
-            // `crate::history::history_swap`): "`history` is NULL or valid for reads and
-            // writes." The caller of `CPrecision::dc_history_swap` guarantees it for the
-            // arguments, and each argument is passed on unchanged.
-            unsafe { crate::exports::history::dc_history_swap(history) }
+            // `crate::history::history_swap`): "`model` is NULL or points to a valid, aligned
+            // `dc_model`; `history` is NULL or valid for reads and writes." The caller of
+            // `CPrecision::dc_history_swap` guarantees it for the arguments, and each argument
+            // is passed on unchanged.
+            unsafe { crate::exports::history::dc_history_swap(model, history) }
         }
     };
     (f32) => {
         #[inline]
         unsafe fn dc_history_swap(
+            model: *const Self::Model,
             history: *mut demcontact::contact::ContactHistory<Self>,
         ) -> crate::Status {
             // SAFETY: `dc_history_swap_f32` requires its `# Safety` condition, which is also
             // that of this method's declaration in `CPrecision` (capi-gen copies both from the
-            // body `crate::history::history_swap`): "`history` is NULL or valid for reads and
-            // writes." The caller of `CPrecision::dc_history_swap` guarantees it for the
-            // arguments, and each argument is passed on unchanged.
-            unsafe { crate::exports::history::dc_history_swap_f32(history) }
+            // body `crate::history::history_swap`): "`model` is NULL or points to a valid,
+            // aligned `dc_model`; `history` is NULL or valid for reads and writes." The caller
+            // of `CPrecision::dc_history_swap` guarantees it for the arguments, and each
+            // argument is passed on unchanged.
+            unsafe { crate::exports::history::dc_history_swap_f32(model, history) }
         }
     };
 }

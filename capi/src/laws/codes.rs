@@ -359,6 +359,9 @@ pub(crate) const fn field_name(field: u32) -> &'static [u8] {
         DC_FIELD_COULOMB_SPRING_DAMPING_FORM => b"coulomb_spring.damping_form\0",
         DC_FIELD_COULOMB_SPRING_DAMPING_SCALE => b"coulomb_spring.damping_scale\0",
         DC_FIELD_KINEMATICS => b"kinematics\0",
+        DC_FIELD_MINDLIN_FORM => b"mindlin.form\0",
+        DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS => b"mindlin.stiffness_per_radius\0",
+        DC_FIELD_MINDLIN_DAMPING_SCALE => b"mindlin.damping_scale\0",
         _ => b"(unknown field)\0",
     }
 }

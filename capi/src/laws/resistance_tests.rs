@@ -26,12 +26,13 @@ fn spec<T: Real>() -> ModelSpec<T> {
         linear_normal: LinearNormalSpec {
             stiffness: T::c(1e4),
             damping_fraction: T::c(0.2),
-            clamp: 0,
+            ..Default::default()
         },
         coulomb_spring: CoulombSpringSpec {
             stiffness: T::c(8e3),
             friction: T::c(0.3),
             damping_fraction: T::c(0.1),
+            ..Default::default()
         },
         rolling_sds: RollingSdsSpec {
             stiffness: T::c(2e3),

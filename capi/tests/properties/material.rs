@@ -219,7 +219,7 @@ fn swap_mirrors<T: CPrecision>(x: &(Pair, [f64; 3], [f64; 3])) -> Result<(), Tes
     let s1 = unsafe { T::dc_model_evaluate_pair(&m, &a, &b, dt, &mut h_ij, &mut f_ij) };
     let mut h_ji = h0;
     // SAFETY: as above.
-    prop_assert_eq!(unsafe { T::dc_history_swap(&mut h_ji) }, Status::Ok);
+    prop_assert_eq!(unsafe { T::dc_history_swap(&m, &mut h_ji) }, Status::Ok);
     // SAFETY: as above.
     let s2 = unsafe { T::dc_model_evaluate_pair(&m, &b, &a, dt, &mut h_ji, &mut f_ji) };
     prop_assert_eq!(s1, Status::Ok);
@@ -242,7 +242,7 @@ fn swap_mirrors<T: CPrecision>(x: &(Pair, [f64; 3], [f64; 3])) -> Result<(), Tes
         d(f_ji.torque_j, f_ij.torque_i) <= tol * ts,
         "{f_ij:?} {f_ji:?}"
     );
-    let back = demcontact_ffi::history::swapped(&h_ji);
+    let back = demcontact_ffi::history::swapped(&h_ji, spec.rolling_law);
     // The stored spring force is a small remainder of the total tangential
     // force at high speed (the dashpot dominates): compared on that scale.
     let hs = h_ij
@@ -259,8 +259,8 @@ fn swap_mirrors<T: CPrecision>(x: &(Pair, [f64; 3], [f64; 3])) -> Result<(), Tes
     let mut twice = h0;
     // SAFETY: as above.
     unsafe {
-        T::dc_history_swap(&mut twice);
-        T::dc_history_swap(&mut twice);
+        T::dc_history_swap(&m, &mut twice);
+        T::dc_history_swap(&m, &mut twice);
     }
     prop_assert_eq!(twice, h0);
     Ok(())
