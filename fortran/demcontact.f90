@@ -178,6 +178,17 @@ module demcontact
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_FRICTION = 21
   ! Field code: `coulomb_spring.damping_fraction`.
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION = 22
+  ! Normal slot: the normal force is given by the host per contact
+  ! (`dc_model_evaluate_given_normal`, `dc_model_evaluate_pairs_given_normal`,
+  ! `dc_model_evaluate_walls_given_normal`), with the dashpot
+  ! `zeta 2 sqrt(m* k)` on the stiffness `k` the host gives
+  ! (`dc_model_spec.host_normal`). The other entry points refuse such a
+  ! model (`DC_STATUS_ERR_INCONSISTENT`).
+  integer(c_int), parameter, public :: DC_NORMAL_HOST = 4
+  ! Field code: `host_normal.damping_fraction`.
+  integer(c_int), parameter, public :: DC_FIELD_HOST_NORMAL_DAMPING_FRACTION = 90
+  ! Field code: `host_normal.clamp`.
+  integer(c_int), parameter, public :: DC_FIELD_HOST_NORMAL_CLAMP = 91
   ! Size of a prepared model in 8-byte words (512 bytes).
   integer(c_int), parameter, public :: DC_MODEL_WORDS = 64
   ! Most contacts per particle in one `dc_ts_particle_pass` (and in the
@@ -921,6 +932,17 @@ module demcontact
     integer(c_int32_t) :: from_cutoff
   end type dc_linear_adhesion_spec
 
+  ! Parameters of the normal slot "force given by the host".
+  type, bind(C), public :: HostNormalSpec_f64
+    ! Fraction of critical damping zeta, in [0, 1), of the stiffness the
+    ! host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
+    ! dashpot.
+    real(c_double) :: damping_fraction
+    ! 1: clamp the total normal force (host force plus dashpot) at zero;
+    ! 0: do not.
+    integer(c_int32_t) :: clamp
+  end type HostNormalSpec_f64
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -954,6 +976,8 @@ module demcontact
     type(dc_epsd_spec) :: epsd
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec) :: linear_adhesion
+    ! Used when `normal_law == DC_NORMAL_HOST`.
+    type(HostNormalSpec_f64) :: host_normal
   end type dc_model_spec
 
   ! Parameters of the linear spring-dashpot normal law.
@@ -1070,6 +1094,17 @@ module demcontact
     integer(c_int32_t) :: from_cutoff
   end type dc_linear_adhesion_spec_f32
 
+  ! Parameters of the normal slot "force given by the host".
+  type, bind(C), public :: HostNormalSpec_f32
+    ! Fraction of critical damping zeta, in [0, 1), of the stiffness the
+    ! host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
+    ! dashpot.
+    real(c_float) :: damping_fraction
+    ! 1: clamp the total normal force (host force plus dashpot) at zero;
+    ! 0: do not.
+    integer(c_int32_t) :: clamp
+  end type HostNormalSpec_f32
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -1103,6 +1138,8 @@ module demcontact
     type(dc_epsd_spec_f32) :: epsd
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec_f32) :: linear_adhesion
+    ! Used when `normal_law == DC_NORMAL_HOST`.
+    type(HostNormalSpec_f32) :: host_normal
   end type dc_model_spec_f32
 
   ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that
@@ -1452,6 +1489,10 @@ module demcontact
   public :: dc_model_evaluate_pairs_f32
   public :: dc_model_evaluate_walls
   public :: dc_model_evaluate_walls_f32
+  public :: dc_model_evaluate_pairs_given_normal
+  public :: dc_model_evaluate_pairs_given_normal_f32
+  public :: dc_model_evaluate_walls_given_normal
+  public :: dc_model_evaluate_walls_given_normal_f32
   public :: dc_restitution_from_damping_fraction
   public :: dc_restitution_from_damping_fraction_f32
   public :: dc_damping_fraction_from_restitution
@@ -1536,6 +1577,8 @@ module demcontact
   public :: dc_model_evaluate_pair_f32
   public :: dc_model_evaluate_wall
   public :: dc_model_evaluate_wall_f32
+  public :: dc_model_evaluate_given_normal
+  public :: dc_model_evaluate_given_normal_f32
   public :: dc_ts_prepare
   public :: dc_ts_prepare_f32
   public :: dc_ts_derived_values
@@ -1689,6 +1732,111 @@ module demcontact
       integer(c_size_t) :: bad_index
       integer(c_int) :: dc_model_evaluate_walls_f32
     end function dc_model_evaluate_walls_f32
+
+    ! As `dc_model_evaluate_pairs`, with the normal force of contact `k`
+    ! given by the host: `normal_force[k]` (N, positive repulsive, finite) and
+    ! the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
+    ! `dc_model_evaluate_given_normal` (identical to `n` calls of it with the
+    ! contacts of `dc_contact_sphere_sphere`). `stiffness` may be NULL: no
+    ! dashpot (every stiffness 0). The model's normal slot must be
+    ! `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
+    ! error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
+    ! `n > 0`) and `stiffness` must not overlap `histories` or `out`
+    ! (`DC_STATUS_ERR_INCONSISTENT`). A non-finite force or stiffness, or a
+    ! negative stiffness, is a bad input of its contact
+    ! (`DC_STATUS_ERR_NON_FINITE` / `DC_STATUS_ERR_OUT_OF_DOMAIN` with its
+    ! index). Otherwise as `dc_model_evaluate_pairs`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements.
+    function dc_model_evaluate_pairs_given_normal(model, i, j, n, normal_force, stiffness, dt, &
+        histories, out, bad_index) bind(C, name="dc_model_evaluate_pairs_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_bodies), intent(in) :: i
+      type(dc_bodies), intent(in) :: j
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), dimension(*) :: normal_force
+      real(c_double), intent(in), dimension(*) :: stiffness
+      real(c_double), value :: dt
+      type(dc_history), dimension(*) :: histories
+      type(dc_forces), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_pairs_given_normal
+    end function dc_model_evaluate_pairs_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_pairs_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements.
+    function dc_model_evaluate_pairs_given_normal_f32(model, i, j, n, normal_force, stiffness, dt, &
+        histories, out, bad_index) bind(C, name="dc_model_evaluate_pairs_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_bodies_f32), intent(in) :: i
+      type(dc_bodies_f32), intent(in) :: j
+      integer(c_size_t), value :: n
+      real(c_float), intent(in), dimension(*) :: normal_force
+      real(c_float), intent(in), dimension(*) :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32), dimension(*) :: histories
+      type(dc_forces_f32), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_pairs_given_normal_f32
+    end function dc_model_evaluate_pairs_given_normal_f32
+
+    ! As `dc_model_evaluate_walls`, with the normal force of contact `k`
+    ! given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
+    ! `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
+    ! `DC_NORMAL_HOST`. Identical to `n` calls of
+    ! `dc_model_evaluate_given_normal` with the contacts of
+    ! `dc_contact_sphere_wall`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+    function dc_model_evaluate_walls_given_normal(model, i, walls, n_walls, n, normal_force, &
+        stiffness, dt, histories, out, bad_index) &
+        bind(C, name="dc_model_evaluate_walls_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_bodies), intent(in) :: i
+      type(dc_wall), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), dimension(*) :: normal_force
+      real(c_double), intent(in), dimension(*) :: stiffness
+      real(c_double), value :: dt
+      type(dc_history), dimension(*) :: histories
+      type(dc_forces), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_walls_given_normal
+    end function dc_model_evaluate_walls_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_walls_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+    function dc_model_evaluate_walls_given_normal_f32(model, i, walls, n_walls, n, normal_force, &
+        stiffness, dt, histories, out, bad_index) &
+        bind(C, name="dc_model_evaluate_walls_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_bodies_f32), intent(in) :: i
+      type(dc_wall_f32), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      integer(c_size_t), value :: n
+      real(c_float), intent(in), dimension(*) :: normal_force
+      real(c_float), intent(in), dimension(*) :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32), dimension(*) :: histories
+      type(dc_forces_f32), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_walls_given_normal_f32
+    end function dc_model_evaluate_walls_given_normal_f32
 
     ! Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (TriaxialVoigt Eq. 7).
     !
@@ -3376,6 +3524,61 @@ module demcontact
       type(dc_forces_f32) :: out
       integer(c_int) :: dc_model_evaluate_wall_f32
     end function dc_model_evaluate_wall_f32
+
+    ! Evaluates one contact whose normal force the host computed with its own
+    ! model (e.g. the truncated-sphere pair force): as `dc_model_evaluate`,
+    ! with the normal force `normal_force` (N, positive repulsive, finite)
+    ! instead of a normal law's. The model's normal slot must be
+    ! `DC_NORMAL_HOST`; its dashpot `zeta 2 sqrt(m* k)` acts on the host's
+    ! stiffness `stiffness` (N/m, finite, >= 0; 0: no dashpot) while the
+    ! surfaces touch, and its clamp applies to the sum
+    ! (docs/C_API.md, "Normal force given by the host"). The force is
+    ! applied whatever the overlap (the host decided that the pair
+    ! interacts); the tangential, rolling and twisting laws act while
+    ! `contact->overlap > 0` and see the force plus dashpot as their normal
+    ! force; the adhesion law subtracts its attraction as usual.
+    ! `out->elastic_energy` has no normal part (the kernel does not know the
+    ! host model's energy); `history->normal` is not used.
+    !
+    ! Errors: those of `dc_model_evaluate`; `DC_STATUS_ERR_INCONSISTENT` for
+    ! a model whose normal slot is not `DC_NORMAL_HOST`;
+    ! `DC_STATUS_ERR_NON_FINITE` for a non-finite `normal_force` or
+    ! `stiffness`, `DC_STATUS_ERR_OUT_OF_DOMAIN` for `stiffness < 0`. On error
+    ! neither `*history` nor `*out` is written.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_given_normal(model, contact, normal_force, stiffness, dt, history, &
+        out) bind(C, name="dc_model_evaluate_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_contact), intent(in) :: contact
+      real(c_double), value :: normal_force
+      real(c_double), value :: stiffness
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_given_normal
+    end function dc_model_evaluate_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_given_normal_f32(model, contact, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_contact_f32), intent(in) :: contact
+      real(c_float), value :: normal_force
+      real(c_float), value :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_given_normal_f32
+    end function dc_model_evaluate_given_normal_f32
 
     ! Validates `spec` and prepares the truncated-sphere parameters of one
     ! particle type (every derived value of Persson2015 computed once).

@@ -364,6 +364,26 @@ extern "C" {
 #define DC_FIELD_COULOMB_SPRING_DAMPING_FRACTION 22
 
 /**
+ * Normal slot: the normal force is given by the host per contact
+ * (`dc_model_evaluate_given_normal`, `dc_model_evaluate_pairs_given_normal`,
+ * `dc_model_evaluate_walls_given_normal`), with the dashpot
+ * `zeta 2 sqrt(m* k)` on the stiffness `k` the host gives
+ * (`dc_model_spec.host_normal`). The other entry points refuse such a
+ * model (`DC_STATUS_ERR_INCONSISTENT`).
+ */
+#define DC_NORMAL_HOST 4
+
+/**
+ * Field code: `host_normal.damping_fraction`.
+ */
+#define DC_FIELD_HOST_NORMAL_DAMPING_FRACTION 90
+
+/**
+ * Field code: `host_normal.clamp`.
+ */
+#define DC_FIELD_HOST_NORMAL_CLAMP 91
+
+/**
  * Size of a prepared model in 8-byte words (512 bytes).
  */
 #define DC_MODEL_WORDS 64
@@ -1650,6 +1670,23 @@ typedef struct dc_linear_adhesion_spec {
 } dc_linear_adhesion_spec;
 
 /**
+ * Parameters of the normal slot "force given by the host".
+ */
+typedef struct HostNormalSpec_f64 {
+  /**
+   * Fraction of critical damping zeta, in [0, 1), of the stiffness the
+   * host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
+   * dashpot.
+   */
+  double damping_fraction;
+  /**
+   * 1: clamp the total normal force (host force plus dashpot) at zero;
+   * 0: do not.
+   */
+  uint32_t clamp;
+} HostNormalSpec_f64;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
  * the parameters of
@@ -1710,6 +1747,10 @@ typedef struct dc_model_spec {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec linear_adhesion;
+  /**
+   * Used when `normal_law == DC_NORMAL_HOST`.
+   */
+  struct HostNormalSpec_f64 host_normal;
 } dc_model_spec;
 
 /**
@@ -1909,6 +1950,23 @@ typedef struct dc_linear_adhesion_spec_f32 {
 } dc_linear_adhesion_spec_f32;
 
 /**
+ * Parameters of the normal slot "force given by the host".
+ */
+typedef struct HostNormalSpec_f32 {
+  /**
+   * Fraction of critical damping zeta, in [0, 1), of the stiffness the
+   * host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
+   * dashpot.
+   */
+  float damping_fraction;
+  /**
+   * 1: clamp the total normal force (host force plus dashpot) at zero;
+   * 0: do not.
+   */
+  uint32_t clamp;
+} HostNormalSpec_f32;
+
+/**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
  * `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
  * the parameters of
@@ -1969,6 +2027,10 @@ typedef struct dc_model_spec_f32 {
    * Used when `adhesion_law == DC_ADHESION_LINEAR`.
    */
   struct dc_linear_adhesion_spec_f32 linear_adhesion;
+  /**
+   * Used when `normal_law == DC_NORMAL_HOST`.
+   */
+  struct HostNormalSpec_f32 host_normal;
 } dc_model_spec_f32;
 
 /**
@@ -2659,6 +2721,55 @@ enum dc_status dc_model_evaluate_walls(const struct dc_model *model, const struc
  * Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
  */
 enum dc_status dc_model_evaluate_walls_f32(const struct dc_model_f32 *model, const struct dc_bodies_f32 *i, const struct dc_wall_f32 *walls, size_t n_walls, size_t n, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, size_t *bad_index);
+
+/**
+ * As `dc_model_evaluate_pairs`, with the normal force of contact `k`
+ * given by the host: `normal_force[k]` (N, positive repulsive, finite) and
+ * the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
+ * `dc_model_evaluate_given_normal` (identical to `n` calls of it with the
+ * contacts of `dc_contact_sphere_sphere`). `stiffness` may be NULL: no
+ * dashpot (every stiffness 0). The model's normal slot must be
+ * `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
+ * error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
+ * `n > 0`) and `stiffness` must not overlap `histories` or `out`
+ * (`DC_STATUS_ERR_INCONSISTENT`). A non-finite force or stiffness, or a
+ * negative stiffness, is a bad input of its contact
+ * (`DC_STATUS_ERR_NON_FINITE` / `DC_STATUS_ERR_OUT_OF_DOMAIN` with its
+ * index). Otherwise as `dc_model_evaluate_pairs`.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements.
+ */
+enum dc_status dc_model_evaluate_pairs_given_normal(const struct dc_model *model, const struct dc_bodies *i, const struct dc_bodies *j, size_t n, const double *normal_force, const double *stiffness, double dt, struct dc_history *histories, struct dc_forces *out, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_pairs_given_normal`.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements.
+ */
+enum dc_status dc_model_evaluate_pairs_given_normal_f32(const struct dc_model_f32 *model, const struct dc_bodies_f32 *i, const struct dc_bodies_f32 *j, size_t n, const float *normal_force, const float *stiffness, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, size_t *bad_index);
+
+/**
+ * As `dc_model_evaluate_walls`, with the normal force of contact `k`
+ * given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
+ * `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
+ * `DC_NORMAL_HOST`. Identical to `n` calls of
+ * `dc_model_evaluate_given_normal` with the contacts of
+ * `dc_contact_sphere_wall`.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+ */
+enum dc_status dc_model_evaluate_walls_given_normal(const struct dc_model *model, const struct dc_bodies *i, const struct dc_wall *walls, size_t n_walls, size_t n, const double *normal_force, const double *stiffness, double dt, struct dc_history *histories, struct dc_forces *out, size_t *bad_index);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_walls_given_normal`.
+ *
+ * # Safety
+ * Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+ */
+enum dc_status dc_model_evaluate_walls_given_normal_f32(const struct dc_model_f32 *model, const struct dc_bodies_f32 *i, const struct dc_wall_f32 *walls, size_t n_walls, size_t n, const float *normal_force, const float *stiffness, float dt, struct dc_history_f32 *histories, struct dc_forces_f32 *out, size_t *bad_index);
 
 /**
  * Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (TriaxialVoigt Eq. 7).
@@ -3741,6 +3852,41 @@ enum dc_status dc_model_evaluate_wall(const struct dc_model *model, const struct
  * Non-NULL pointers valid and aligned.
  */
 enum dc_status dc_model_evaluate_wall_f32(const struct dc_model_f32 *model, const struct dc_particle_f32 *i, const struct dc_wall_f32 *wall, float dt, struct dc_history_f32 *history, struct dc_forces_f32 *out);
+
+/**
+ * Evaluates one contact whose normal force the host computed with its own
+ * model (e.g. the truncated-sphere pair force): as `dc_model_evaluate`,
+ * with the normal force `normal_force` (N, positive repulsive, finite)
+ * instead of a normal law's. The model's normal slot must be
+ * `DC_NORMAL_HOST`; its dashpot `zeta 2 sqrt(m* k)` acts on the host's
+ * stiffness `stiffness` (N/m, finite, >= 0; 0: no dashpot) while the
+ * surfaces touch, and its clamp applies to the sum
+ * (docs/C_API.md, "Normal force given by the host"). The force is
+ * applied whatever the overlap (the host decided that the pair
+ * interacts); the tangential, rolling and twisting laws act while
+ * `contact->overlap > 0` and see the force plus dashpot as their normal
+ * force; the adhesion law subtracts its attraction as usual.
+ * `out->elastic_energy` has no normal part (the kernel does not know the
+ * host model's energy); `history->normal` is not used.
+ *
+ * Errors: those of `dc_model_evaluate`; `DC_STATUS_ERR_INCONSISTENT` for
+ * a model whose normal slot is not `DC_NORMAL_HOST`;
+ * `DC_STATUS_ERR_NON_FINITE` for a non-finite `normal_force` or
+ * `stiffness`, `DC_STATUS_ERR_OUT_OF_DOMAIN` for `stiffness < 0`. On error
+ * neither `*history` nor `*out` is written.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_model_evaluate_given_normal(const struct dc_model *model, const struct dc_contact *contact, double normal_force, double stiffness, double dt, struct dc_history *history, struct dc_forces *out);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_given_normal`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_model_evaluate_given_normal_f32(const struct dc_model_f32 *model, const struct dc_contact_f32 *contact, float normal_force, float stiffness, float dt, struct dc_history_f32 *history, struct dc_forces_f32 *out);
 
 /**
  * Validates `spec` and prepares the truncated-sphere parameters of one

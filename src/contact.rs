@@ -485,11 +485,17 @@ impl<N, Tg, Ro, Tw, Ad> Model<N, Tg, Ro, Tw, Ad> {
     }
 
     /// Evaluates one contact whose normal response `n` was computed
-    /// elsewhere (by the host, or by [`Model::evaluate`] from the normal
-    /// law): the adhesion, tangential, rolling and twisting laws applied to
-    /// it, exactly as in [`Model::evaluate`] past its normal law. The
-    /// normal law of the model and `history.normal` are not used. Domain:
-    /// that of [`Model::evaluate`], and `n` with finite fields.
+    /// elsewhere (by the host's own normal model, e.g. through
+    /// [`crate::normal::host::HostNormal::response`]): the adhesion,
+    /// tangential, rolling and twisting laws applied to it, exactly as in
+    /// [`Model::evaluate`] past its normal law (steps 2-5 of the module
+    /// docs). The normal law of the model and `history.normal` are not
+    /// used. There is no range test: the force `n.force` is applied as
+    /// given, also when the surfaces do not touch (the caller decided that
+    /// the pair interacts); the tangential, rolling and twisting laws act
+    /// while `overlap > 0`, as always, and their histories are reset
+    /// otherwise. Domain: that of [`Model::evaluate`], and `n` with finite
+    /// fields.
     #[inline(always)]
     #[must_use]
     pub fn evaluate_given_normal<T: Real>(
@@ -505,10 +511,6 @@ impl<N, Tg, Ro, Tw, Ad> Model<N, Tg, Ro, Tw, Ad> {
         Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
-        if c.overlap <= -self.adhesion.range() {
-            *history = ContactHistory::default();
-            return ContactForces::default();
-        }
         self.compose(c, n, history, dt)
     }
 

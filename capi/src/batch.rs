@@ -22,7 +22,8 @@
 //! `*bad_index` is untouched.
 
 use super::model::{
-    check_dt, check_history, pair_deferred, prepared, wall_deferred, Deferred, ModelVisitor,
+    check_dt, check_given_normal, check_history, pair_deferred, prepared, wall_deferred, Deferred,
+    ModelVisitor,
 };
 use super::CPrecision;
 use super::{count, overlaps, Status};
@@ -32,6 +33,7 @@ use demcontact::contact::{
     TwistingLaw,
 };
 use demcontact::geometry::{sphere_wall, Particle, Wall};
+use demcontact::normal::host::HostNormal;
 use demcontact::real::Real;
 use demcontact::vector::Vec3;
 
@@ -161,6 +163,14 @@ impl<T: Real> Contacts<T> for Walls<T> {
     }
 }
 
+/// The host's normal inputs of a given-normal batch: `n` normal forces
+/// (N) and `n` stiffnesses (N/m), or NULL for no dashpot (stiffness 0).
+#[derive(Clone, Copy)]
+struct Given<T> {
+    force: *const T,
+    stiffness: *const T,
+}
+
 /// The shared loop: whole-call checks (`counts`, the counts' verdict, for
 /// any `n`; `check`, only for `n > 0`, returns the contacts' source and
 /// checks that no input array overlaps the outputs), then contact by
@@ -179,6 +189,7 @@ unsafe fn run<T: CPrecision, S: Contacts<T>>(
     out: *mut ContactForces<T>,
     bad_index: *mut usize,
     counts: Result<(), Error>,
+    given: Option<Given<T>>,
     check: impl FnOnce() -> Result<S, Error>,
 ) -> Status {
     let setup = || -> Result<_, Error> {
@@ -188,6 +199,15 @@ unsafe fn run<T: CPrecision, S: Contacts<T>>(
         // `dc_model_evaluate_pairs` / `dc_model_evaluate_walls`. `prepared`
         // refuses NULL itself.
         let m = unsafe { prepared::<T>(model) }?;
+        // A given-normal batch needs a host-normal model, the others a
+        // model with a normal law of its own.
+        let host = match given {
+            None => {
+                m.own_normal()?;
+                None
+            }
+            Some(_) => Some(m.host_normal()?),
+        };
         let dt = check_dt(dt)?;
         // No C array holds more than PTRDIFF_MAX bytes: a larger `n` is a
         // host error, reported before any element is read.
@@ -207,22 +227,48 @@ unsafe fn run<T: CPrecision, S: Contacts<T>>(
         if overlaps(histories, n, out, n) {
             return Err(Error::Inconsistent);
         }
-        Ok(Some((m, dt, check()?)))
+        if let Some(g) = given {
+            if g.force.is_null() {
+                return Err(Error::NullPointer);
+            }
+            if overlaps(g.force, n, histories, n)
+                | overlaps(g.force, n, out, n)
+                | overlaps(g.stiffness, n, histories, n)
+                | overlaps(g.stiffness, n, out, n)
+            {
+                return Err(Error::Inconsistent);
+            }
+        }
+        Ok(Some((m, dt, host, check()?)))
     };
-    let (m, dt, contacts) = match setup() {
+    let (m, dt, host, contacts) = match setup() {
         Ok(Some(v)) => v,
         Ok(None) => return Status::Ok,
         Err(e) => return e.into(),
     };
-    // One copy of the loop per combination of laws (`Prepared::visit`).
-    m.visit(Each {
-        contacts: &contacts,
-        n,
-        dt,
-        histories,
-        out,
-        bad_index,
-    })
+    match (given, host) {
+        // One copy of the loop per combination of laws (`Prepared::visit`).
+        (Some(g), Some(law)) => m.visit_given_normal(EachGiven {
+            each: Each {
+                contacts: &contacts,
+                n,
+                dt,
+                histories,
+                out,
+                bad_index,
+            },
+            given: g,
+            law,
+        }),
+        _ => m.visit(Each {
+            contacts: &contacts,
+            n,
+            dt,
+            histories,
+            out,
+            bad_index,
+        }),
+    }
 }
 
 /// The arguments of [`each`], to run it through [`Prepared::visit`]. Built
@@ -265,6 +311,118 @@ impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for Each<'_, T, S> {
             )
         }
     }
+}
+
+/// The arguments of [`each_given`]: those of [`each`], the host's normal
+/// inputs and the model's host-normal law. Built only in [`run`].
+struct EachGiven<'a, T, S> {
+    each: Each<'a, T, S>,
+    given: Given<T>,
+    law: HostNormal<T>,
+}
+
+impl<T: CPrecision, S: Contacts<T>> ModelVisitor<T> for EachGiven<'_, T, S> {
+    type Output = Status;
+    #[inline(always)]
+    fn visit<No, Tg, Ro, Tw, Ad>(self, model: &Model<No, Tg, Ro, Tw, Ad>) -> Status
+    where
+        No: NormalLaw<T>,
+        Tg: TangentialLaw<T>,
+        Ro: RollingLaw<T>,
+        Tw: TwistingLaw<T>,
+        Ad: AdhesionLaw<T>,
+    {
+        let e = self.each;
+        // SAFETY: `EachGiven` is built only in `run`, after its `setup`
+        // found `histories`, `out` and `given.force` non-NULL for `n > 0`;
+        // `run`'s `# Safety` condition (from the `# Safety` sections of the
+        // given-normal batch entry points) makes them, `given.stiffness`
+        // when not NULL, and the arrays `contacts` reads, valid and aligned
+        // for `n` elements, and `bad_index` NULL or valid: the condition of
+        // `each_given`.
+        unsafe {
+            each_given(
+                model,
+                e.contacts,
+                e.n,
+                e.dt,
+                self.given,
+                &self.law,
+                e.histories,
+                e.out,
+                e.bad_index,
+            )
+        }
+    }
+}
+
+/// As [`each`], with the normal response of contact `k` built from the
+/// host's `given.force[k]` and `given.stiffness[k]` (0 for a NULL array) by
+/// the host-normal law, and checked with the contact's other inputs.
+///
+/// # Safety
+/// Every array holds `n` elements (`given.stiffness` may be NULL);
+/// `bad_index` is NULL or valid.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn each_given<T: CPrecision, S: Contacts<T>, No, Tg, Ro, Tw, Ad>(
+    model: &Model<No, Tg, Ro, Tw, Ad>,
+    contacts: &S,
+    n: usize,
+    dt: T,
+    given: Given<T>,
+    law: &HostNormal<T>,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+) -> Status
+where
+    No: NormalLaw<T>,
+    Tg: TangentialLaw<T>,
+    Ro: RollingLaw<T>,
+    Tw: TwistingLaw<T>,
+    Ad: AdhesionLaw<T>,
+{
+    for k in 0..n {
+        // SAFETY: as in `each`: `k < n` and every array holds `n` elements
+        // (this function's `# Safety` condition).
+        let (c, inputs) = unsafe { contacts.contact(k) };
+        // SAFETY: `given.force` holds `n` elements, and `given.stiffness`
+        // too when it is not NULL (this function's `# Safety` condition);
+        // `k < n`.
+        let (force, stiffness) = unsafe {
+            (
+                *given.force.add(k),
+                if given.stiffness.is_null() {
+                    T::ZERO
+                } else {
+                    *given.stiffness.add(k)
+                },
+            )
+        };
+        // SAFETY: as in `each`: element `k < n` of `histories`, which `run`
+        // refused to overlap `out` or an input array.
+        let h = unsafe { &mut *histories.add(k) };
+        if let Err(e) = inputs
+            .and(check_given_normal(force, stiffness))
+            .and(check_history(h))
+        {
+            if !bad_index.is_null() {
+                // SAFETY: `bad_index` is non-NULL (tested just above) and
+                // then valid and aligned for a write of a `usize` by this
+                // function's `# Safety` condition.
+                unsafe { bad_index.write(k) };
+            }
+            return e.into();
+        }
+        let normal = law.response(&c, force, stiffness);
+        let f = model.evaluate_given_normal(&c, &normal, h, dt);
+        // SAFETY: `out` holds `n` elements, valid and aligned for writes
+        // (this function's `# Safety` condition), and `k < n`; `h` is not an
+        // element of `out` (`run` refused the two overlapping).
+        unsafe { out.add(k).write(f) };
+    }
+    Status::Ok
 }
 
 /// Evaluates contacts `0..n` in order, stopping at the first bad one (its
@@ -347,6 +505,7 @@ unsafe fn pairs<T: CPrecision>(
     i: *const Bodies<T>,
     j: *const Bodies<T>,
     n: usize,
+    given: Option<Given<T>>,
     dt: T,
     histories: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
@@ -360,17 +519,27 @@ unsafe fn pairs<T: CPrecision>(
     // `Pairs::contact` reads element `k` of the arrays of `i` and `j`, and
     // `each` asks only for `k < n`.
     unsafe {
-        run(model, n, dt, histories, out, bad_index, Ok(()), || {
-            let (i, j) = (bodies(i)?, bodies(j)?);
-            if i.overlaps(n, histories, n)
-                | i.overlaps(n, out, n)
-                | j.overlaps(n, histories, n)
-                | j.overlaps(n, out, n)
-            {
-                return Err(Error::Inconsistent);
-            }
-            Ok(Pairs { i, j })
-        })
+        run(
+            model,
+            n,
+            dt,
+            histories,
+            out,
+            bad_index,
+            Ok(()),
+            given,
+            || {
+                let (i, j) = (bodies(i)?, bodies(j)?);
+                if i.overlaps(n, histories, n)
+                    | i.overlaps(n, out, n)
+                    | j.overlaps(n, histories, n)
+                    | j.overlaps(n, out, n)
+                {
+                    return Err(Error::Inconsistent);
+                }
+                Ok(Pairs { i, j })
+            },
+        )
     }
 }
 
@@ -386,6 +555,7 @@ unsafe fn walls<T: CPrecision>(
     walls: *const Wall<T>,
     n_walls: usize,
     n: usize,
+    given: Option<Given<T>>,
     dt: T,
     histories: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
@@ -435,7 +605,11 @@ unsafe fn walls<T: CPrecision>(
     // `Walls::contact` reads element `k` of the arrays of `i` and, without
     // a shared wall, `walls[k]` with `n_walls == n` (the counts' verdict,
     // which `run` looks at before it calls `check`).
-    unsafe { run(model, n, dt, histories, out, bad_index, counts, check) }
+    unsafe {
+        run(
+            model, n, dt, histories, out, bad_index, counts, given, check,
+        )
+    }
 }
 
 /// Evaluates `n` sphere-sphere contacts (unequal radii allowed) over the
@@ -478,7 +652,7 @@ pub(crate) unsafe fn model_evaluate_pairs<T: CPrecision>(
     // (non-NULL pointers valid, aligned, for `n` elements), which the C
     // caller of `dc_model_evaluate_pairs` guarantees; the arguments are
     // passed on unchanged.
-    unsafe { pairs(model, i, j, n, dt, histories, out, bad_index) }
+    unsafe { pairs(model, i, j, n, None, dt, histories, out, bad_index) }
 }
 
 /// Evaluates `n` sphere-wall contacts over the step `dt` (s, >= 0):
@@ -512,7 +686,91 @@ pub(crate) unsafe fn model_evaluate_walls<T: CPrecision>(
     // (non-NULL pointers valid, aligned, for `n` elements, `walls` for
     // `n_walls`), which the C caller of `dc_model_evaluate_walls`
     // guarantees; the arguments are passed on unchanged.
-    unsafe { self::walls(model, i, walls, n_walls, n, dt, histories, out, bad_index) }
+    unsafe {
+        self::walls(
+            model, i, walls, n_walls, n, None, dt, histories, out, bad_index,
+        )
+    }
+}
+
+/// As `dc_model_evaluate_pairs`, with the normal force of contact `k`
+/// given by the host: `normal_force[k]` (N, positive repulsive, finite) and
+/// the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
+/// `dc_model_evaluate_given_normal` (identical to `n` calls of it with the
+/// contacts of `dc_contact_sphere_sphere`). `stiffness` may be NULL: no
+/// dashpot (every stiffness 0). The model's normal slot must be
+/// `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
+/// error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
+/// `n > 0`) and `stiffness` must not overlap `histories` or `out`
+/// (`DC_STATUS_ERR_INCONSISTENT`). A non-finite force or stiffness, or a
+/// negative stiffness, is a bad input of its contact
+/// (`DC_STATUS_ERR_NON_FINITE` / `DC_STATUS_ERR_OUT_OF_DOMAIN` with its
+/// index). Otherwise as `dc_model_evaluate_pairs`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements.
+#[doc(alias = "dc_model_evaluate_pairs_given_normal")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn model_evaluate_pairs_given_normal<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Bodies<T>,
+    j: *const Bodies<T>,
+    n: usize,
+    normal_force: *const T,
+    stiffness: *const T,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+) -> Status {
+    let given = Some(Given {
+        force: normal_force,
+        stiffness,
+    });
+    // SAFETY: `pairs` has the condition of this body's `# Safety` section
+    // (non-NULL pointers valid, aligned, for `n` elements: also
+    // `normal_force` and `stiffness`, read at `k < n` only), which the C
+    // caller guarantees; the arguments are passed on unchanged.
+    unsafe { pairs(model, i, j, n, given, dt, histories, out, bad_index) }
+}
+
+/// As `dc_model_evaluate_walls`, with the normal force of contact `k`
+/// given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
+/// `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
+/// `DC_NORMAL_HOST`. Identical to `n` calls of
+/// `dc_model_evaluate_given_normal` with the contacts of
+/// `dc_contact_sphere_wall`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+#[doc(alias = "dc_model_evaluate_walls_given_normal")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn model_evaluate_walls_given_normal<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Bodies<T>,
+    walls: *const Wall<T>,
+    n_walls: usize,
+    n: usize,
+    normal_force: *const T,
+    stiffness: *const T,
+    dt: T,
+    histories: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+    bad_index: *mut usize,
+) -> Status {
+    let given = Some(Given {
+        force: normal_force,
+        stiffness,
+    });
+    // SAFETY: `walls` has the condition of this body's `# Safety` section
+    // (non-NULL pointers valid, aligned, for `n` elements, `walls` for
+    // `n_walls`; `normal_force` and `stiffness` read at `k < n` only),
+    // which the C caller guarantees; the arguments are passed on unchanged.
+    unsafe {
+        self::walls(
+            model, i, walls, n_walls, n, given, dt, histories, out, bad_index,
+        )
+    }
 }
 
 #[cfg(test)]

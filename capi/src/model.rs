@@ -31,6 +31,7 @@ use demcontact::contact::{
 };
 use demcontact::geometry::{sphere_sphere, sphere_wall, Contact, Particle, Wall};
 use demcontact::normal::hertz::Hertz;
+use demcontact::normal::host::HostNormal;
 use demcontact::normal::linear::LinearSpringDashpot;
 use demcontact::normal::thornton_ning::ThorntonNing;
 use demcontact::real::Real;
@@ -82,6 +83,8 @@ pub struct ModelSpec<T> {
     pub epsd: EpsdSpec<T>,
     /// Used when `adhesion_law == DC_ADHESION_LINEAR`.
     pub linear_adhesion: LinearAdhesionSpec<T>,
+    /// Used when `normal_law == DC_NORMAL_HOST`.
+    pub host_normal: HostNormalSpec<T>,
 }
 
 /// Size of a prepared model in 8-byte words (512 bytes).
@@ -474,6 +477,28 @@ macro_rules! descriptor {
                 }
             }
 
+            /// As [`Prepared::visit`], for evaluations whose normal
+            /// response the caller gives
+            /// ([`Model::evaluate_given_normal`]): the normal slot is `()`,
+            /// one compiled copy per combination of the other slots.
+            #[inline(always)]
+            pub(crate) fn visit_given_normal<V: ModelVisitor<T>>(&self, v: V) -> V::Output {
+                if (self.$t_field == $t_none)
+                    & (self.$r_field == $r_none)
+                    & (self.$w_field == $w_none)
+                    & (self.$a_field == $a_none)
+                {
+                    return v.visit(&Model {
+                        normal: (),
+                        tangential: (),
+                        rolling: (),
+                        twisting: (),
+                        adhesion: (),
+                    });
+                }
+                self.visit_tangential((), v)
+            }
+
             #[inline(always)]
             fn visit_tangential<No: NormalLaw<T>, V: ModelVisitor<T>>(
                 &self,
@@ -680,6 +705,30 @@ pub(crate) type SlotModel<'a, T> = Model<
 >;
 
 impl<T: CPrecision> Prepared<T> {
+    /// The host-normal law of a model whose normal slot is
+    /// `DC_NORMAL_HOST`; `Inconsistent` for any other normal slot (the
+    /// given-normal entry points need it).
+    #[inline(always)]
+    pub(crate) fn host_normal(&self) -> Result<HostNormal<T>, Error> {
+        if self.normal_law == DC_NORMAL_HOST {
+            Ok(self.host)
+        } else {
+            Err(Error::Inconsistent)
+        }
+    }
+
+    /// `Inconsistent` for a model whose normal slot is `DC_NORMAL_HOST`:
+    /// the entry points that compute the normal force refuse it (it has
+    /// no force of its own).
+    #[inline(always)]
+    pub(crate) fn own_normal(&self) -> Result<(), Error> {
+        if self.normal_law == DC_NORMAL_HOST {
+            Err(Error::Inconsistent)
+        } else {
+            Ok(())
+        }
+    }
+
     /// The composed model, dispatching per slot on the chosen law.
     #[inline(always)]
     pub(crate) fn model(&self) -> SlotModel<'_, T> {
@@ -742,6 +791,18 @@ pub(crate) fn check_history<T: Real>(h: &ContactHistory<T>) -> Result<(), Error>
         h.twisting,
         h.contact_radius,
     ]))
+}
+
+/// Checks a host's normal input: the force (N) finite, the stiffness
+/// (N/m) finite and >= 0.
+#[inline(always)]
+pub(crate) fn check_given_normal<T: Real>(force: T, stiffness: T) -> Result<(), Error> {
+    crate::lift(all_finite(&[force, stiffness]))?;
+    if stiffness < T::ZERO {
+        Err(Error::OutOfDomain)
+    } else {
+        Ok(())
+    }
 }
 
 /// Checks a time step: finite, >= 0.
@@ -819,6 +880,7 @@ pub(crate) type Deferred<T> = (Contact<T>, Result<(), Error>);
 unsafe fn evaluate_c<T: CPrecision>(
     model: *const T::Model,
     contact: impl FnOnce() -> Result<Deferred<T>, Error>,
+    given: Option<(T, T)>,
     dt: T,
     history: *mut ContactHistory<T>,
     out: *mut ContactForces<T>,
@@ -835,6 +897,20 @@ unsafe fn evaluate_c<T: CPrecision>(
         // `dc_model_evaluate_pair` and `dc_model_evaluate_wall`. The header
         // only (see `Prepared::check`).
         let m = unsafe { prepared_checked::<T>(model, false) }?;
+        // The normal response given by the host, or none (the model's own
+        // normal law); each kind of entry point refuses the other kind of
+        // model.
+        let given = match given {
+            None => {
+                m.own_normal()?;
+                None
+            }
+            Some((force, stiffness)) => {
+                let law = m.host_normal()?;
+                check_given_normal(force, stiffness)?;
+                Some(law.response(&c, force, stiffness))
+            }
+        };
         // SAFETY: `history` passed `non_null` above and is then valid and
         // aligned for reads and writes of a `ContactHistory<T>` by this
         // function's `# Safety` condition (that of the calling entry point);
@@ -843,7 +919,10 @@ unsafe fn evaluate_c<T: CPrecision>(
         let h = unsafe { &mut *history };
         check_history(h).and(check_dt(dt).map(|_| ()))?;
         // Everything is checked: the laws update the history in place.
-        let f = m.model().evaluate(&c, h, dt);
+        let f = match given {
+            None => m.model().evaluate(&c, h, dt),
+            Some(n) => m.model().evaluate_given_normal(&c, &n, h, dt),
+        };
         // SAFETY: `out` passed `non_null` above and is then valid and
         // aligned for a write of a `ContactForces<T>` by this function's
         // `# Safety` condition (that of the calling entry point).
@@ -936,7 +1015,7 @@ pub(crate) unsafe fn model_evaluate<T: CPrecision>(
     // and `contact_from` needs `contact` NULL or valid and aligned:
     // this body's `# Safety` section, which the C caller of
     // `dc_model_evaluate` guarantees; the pointers are passed on unchanged.
-    unsafe { evaluate_c::<T>(model, || contact_from(contact), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, || contact_from(contact), None, dt, history, out) }
 }
 
 /// Kinematics and evaluation in one call for spheres `i` and `j`: as
@@ -961,7 +1040,7 @@ pub(crate) unsafe fn model_evaluate_pair<T: CPrecision>(
     // and `pair_from` needs `i`, `j` NULL or valid and aligned:
     // this body's `# Safety` section, which the C caller of
     // `dc_model_evaluate_pair` guarantees; the pointers are passed on unchanged.
-    unsafe { evaluate_c::<T>(model, || pair_from(i, j), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, || pair_from(i, j), None, dt, history, out) }
 }
 
 /// Kinematics and evaluation in one call for sphere `i` and a wall: as
@@ -988,7 +1067,49 @@ pub(crate) unsafe fn model_evaluate_wall<T: CPrecision>(
     // and `wall_from` needs `i`, `wall` NULL or valid and aligned:
     // this body's `# Safety` section, which the C caller of
     // `dc_model_evaluate_wall` guarantees; the pointers are passed on unchanged.
-    unsafe { evaluate_c::<T>(model, || wall_from(i, wall), dt, history, out) }
+    unsafe { evaluate_c::<T>(model, || wall_from(i, wall), None, dt, history, out) }
+}
+
+/// Evaluates one contact whose normal force the host computed with its own
+/// model (e.g. the truncated-sphere pair force): as `dc_model_evaluate`,
+/// with the normal force `normal_force` (N, positive repulsive, finite)
+/// instead of a normal law's. The model's normal slot must be
+/// `DC_NORMAL_HOST`; its dashpot `zeta 2 sqrt(m* k)` acts on the host's
+/// stiffness `stiffness` (N/m, finite, >= 0; 0: no dashpot) while the
+/// surfaces touch, and its clamp applies to the sum
+/// (docs/C_API.md, "Normal force given by the host"). The force is
+/// applied whatever the overlap (the host decided that the pair
+/// interacts); the tangential, rolling and twisting laws act while
+/// `contact->overlap > 0` and see the force plus dashpot as their normal
+/// force; the adhesion law subtracts its attraction as usual.
+/// `out->elastic_energy` has no normal part (the kernel does not know the
+/// host model's energy); `history->normal` is not used.
+///
+/// Errors: those of `dc_model_evaluate`; `DC_STATUS_ERR_INCONSISTENT` for
+/// a model whose normal slot is not `DC_NORMAL_HOST`;
+/// `DC_STATUS_ERR_NON_FINITE` for a non-finite `normal_force` or
+/// `stiffness`, `DC_STATUS_ERR_OUT_OF_DOMAIN` for `stiffness < 0`. On error
+/// neither `*history` nor `*out` is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_evaluate_given_normal")]
+pub(crate) unsafe fn model_evaluate_given_normal<T: CPrecision>(
+    model: *const T::Model,
+    contact: *const Contact<T>,
+    normal_force: T,
+    stiffness: T,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    let given = Some((normal_force, stiffness));
+    // SAFETY: `evaluate_c` needs its non-NULL pointers valid and aligned,
+    // and `contact_from` needs `contact` NULL or valid and aligned:
+    // this body's `# Safety` section, which the C caller of
+    // `dc_model_evaluate_given_normal` guarantees; the pointers are passed
+    // on unchanged.
+    unsafe { evaluate_c::<T>(model, || contact_from(contact), given, dt, history, out) }
 }
 
 /// Reads and checks a host-computed contact, then makes its normal exactly

@@ -13,6 +13,9 @@
 //!   `calibration::restitution`).
 //! - [`thornton_ning`]: truncated Hertz for elastic-perfectly plastic
 //!   spheres, with a maximal plastic overlap.
+//! - [`host`]: a normal force given by the host, with the linear law's
+//!   dashpot on a stiffness the host gives.
 pub mod hertz;
+pub mod host;
 pub mod linear;
 pub mod thornton_ning;

@@ -146,3 +146,180 @@ pub unsafe extern "C" fn dc_model_evaluate_walls_f32(
         )
     }
 }
+
+/// As `dc_model_evaluate_pairs`, with the normal force of contact `k`
+/// given by the host: `normal_force[k]` (N, positive repulsive, finite) and
+/// the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
+/// `dc_model_evaluate_given_normal` (identical to `n` calls of it with the
+/// contacts of `dc_contact_sphere_sphere`). `stiffness` may be NULL: no
+/// dashpot (every stiffness 0). The model's normal slot must be
+/// `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
+/// error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
+/// `n > 0`) and `stiffness` must not overlap `histories` or `out`
+/// (`DC_STATUS_ERR_INCONSISTENT`). A non-finite force or stiffness, or a
+/// negative stiffness, is a bad input of its contact
+/// (`DC_STATUS_ERR_NON_FINITE` / `DC_STATUS_ERR_OUT_OF_DOMAIN` with its
+/// index). Otherwise as `dc_model_evaluate_pairs`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pairs_given_normal(
+    model: *const ModelF64,
+    i: *const Bodies<f64>,
+    j: *const Bodies<f64>,
+    n: usize,
+    normal_force: *const f64,
+    stiffness: *const f64,
+    dt: f64,
+    histories: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: the body `crate::batch::model_evaluate_pairs_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_pairs_given_normal` above: "Non-NULL pointers valid, aligned,
+    // for `n` elements." The C caller of `dc_model_evaluate_pairs_given_normal`
+    // guarantees it for the arguments, and each argument is passed to the body
+    // unchanged.
+    unsafe {
+        crate::batch::model_evaluate_pairs_given_normal::<f64>(
+            model,
+            i,
+            j,
+            n,
+            normal_force,
+            stiffness,
+            dt,
+            histories,
+            out,
+            bad_index,
+        )
+    }
+}
+
+/// Single-precision twin of `dc_model_evaluate_pairs_given_normal`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pairs_given_normal_f32(
+    model: *const ModelF32,
+    i: *const Bodies<f32>,
+    j: *const Bodies<f32>,
+    n: usize,
+    normal_force: *const f32,
+    stiffness: *const f32,
+    dt: f32,
+    histories: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: the body `crate::batch::model_evaluate_pairs_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_pairs_given_normal_f32` above: "Non-NULL pointers valid,
+    // aligned, for `n` elements." The C caller of
+    // `dc_model_evaluate_pairs_given_normal_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
+    unsafe {
+        crate::batch::model_evaluate_pairs_given_normal::<f32>(
+            model,
+            i,
+            j,
+            n,
+            normal_force,
+            stiffness,
+            dt,
+            histories,
+            out,
+            bad_index,
+        )
+    }
+}
+
+/// As `dc_model_evaluate_walls`, with the normal force of contact `k`
+/// given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
+/// `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
+/// `DC_NORMAL_HOST`. Identical to `n` calls of
+/// `dc_model_evaluate_given_normal` with the contacts of
+/// `dc_contact_sphere_wall`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_walls_given_normal(
+    model: *const ModelF64,
+    i: *const Bodies<f64>,
+    walls: *const Wall<f64>,
+    n_walls: usize,
+    n: usize,
+    normal_force: *const f64,
+    stiffness: *const f64,
+    dt: f64,
+    histories: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: the body `crate::batch::model_evaluate_walls_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_walls_given_normal` above: "Non-NULL pointers valid, aligned,
+    // for `n` elements (`walls`: `n_walls`)." The C caller of
+    // `dc_model_evaluate_walls_given_normal` guarantees it for the arguments, and each
+    // argument is passed to the body unchanged.
+    unsafe {
+        crate::batch::model_evaluate_walls_given_normal::<f64>(
+            model,
+            i,
+            walls,
+            n_walls,
+            n,
+            normal_force,
+            stiffness,
+            dt,
+            histories,
+            out,
+            bad_index,
+        )
+    }
+}
+
+/// Single-precision twin of `dc_model_evaluate_walls_given_normal`.
+///
+/// # Safety
+/// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_walls_given_normal_f32(
+    model: *const ModelF32,
+    i: *const Bodies<f32>,
+    walls: *const Wall<f32>,
+    n_walls: usize,
+    n: usize,
+    normal_force: *const f32,
+    stiffness: *const f32,
+    dt: f32,
+    histories: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+    bad_index: *mut usize,
+) -> Status {
+    // SAFETY: the body `crate::batch::model_evaluate_walls_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_walls_given_normal_f32` above: "Non-NULL pointers valid,
+    // aligned, for `n` elements (`walls`: `n_walls`)." The C caller of
+    // `dc_model_evaluate_walls_given_normal_f32` guarantees it for the arguments, and
+    // each argument is passed to the body unchanged.
+    unsafe {
+        crate::batch::model_evaluate_walls_given_normal::<f32>(
+            model,
+            i,
+            walls,
+            n_walls,
+            n,
+            normal_force,
+            stiffness,
+            dt,
+            histories,
+            out,
+            bad_index,
+        )
+    }
+}

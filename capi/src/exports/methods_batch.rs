@@ -37,6 +37,41 @@ macro_rules! entry_points_batch {
             out: *mut demcontact::contact::ContactForces<Self>,
             bad_index: *mut usize,
         ) -> crate::Status;
+        /// Calls `dc_model_evaluate_pairs_given_normal` (`Self` = `f64`) or `dc_model_evaluate_pairs_given_normal_f32` (`Self` = `f32`).
+        ///
+        /// # Safety
+        /// Non-NULL pointers valid, aligned, for `n` elements.
+        #[allow(clippy::too_many_arguments)]
+        unsafe fn dc_model_evaluate_pairs_given_normal(
+            model: *const Self::Model,
+            i: *const crate::batch::Bodies<Self>,
+            j: *const crate::batch::Bodies<Self>,
+            n: usize,
+            normal_force: *const Self,
+            stiffness: *const Self,
+            dt: Self,
+            histories: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+            bad_index: *mut usize,
+        ) -> crate::Status;
+        /// Calls `dc_model_evaluate_walls_given_normal` (`Self` = `f64`) or `dc_model_evaluate_walls_given_normal_f32` (`Self` = `f32`).
+        ///
+        /// # Safety
+        /// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+        #[allow(clippy::too_many_arguments)]
+        unsafe fn dc_model_evaluate_walls_given_normal(
+            model: *const Self::Model,
+            i: *const crate::batch::Bodies<Self>,
+            walls: *const demcontact::geometry::Wall<Self>,
+            n_walls: usize,
+            n: usize,
+            normal_force: *const Self,
+            stiffness: *const Self,
+            dt: Self,
+            histories: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+            bad_index: *mut usize,
+        ) -> crate::Status;
     };
     (f64) => {
         #[allow(clippy::too_many_arguments)]
@@ -87,6 +122,80 @@ macro_rules! entry_points_batch {
                 )
             }
         }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_pairs_given_normal(
+            model: *const Self::Model,
+            i: *const crate::batch::Bodies<Self>,
+            j: *const crate::batch::Bodies<Self>,
+            n: usize,
+            normal_force: *const Self,
+            stiffness: *const Self,
+            dt: Self,
+            histories: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+            bad_index: *mut usize,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_pairs_given_normal` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::batch::model_evaluate_pairs_given_normal`): "Non-NULL pointers valid,
+            // aligned, for `n` elements." The caller of
+            // `CPrecision::dc_model_evaluate_pairs_given_normal` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::batch::dc_model_evaluate_pairs_given_normal(
+                    model,
+                    i,
+                    j,
+                    n,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    histories,
+                    out,
+                    bad_index,
+                )
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_walls_given_normal(
+            model: *const Self::Model,
+            i: *const crate::batch::Bodies<Self>,
+            walls: *const demcontact::geometry::Wall<Self>,
+            n_walls: usize,
+            n: usize,
+            normal_force: *const Self,
+            stiffness: *const Self,
+            dt: Self,
+            histories: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+            bad_index: *mut usize,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_walls_given_normal` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::batch::model_evaluate_walls_given_normal`): "Non-NULL pointers valid,
+            // aligned, for `n` elements (`walls`: `n_walls`)." The caller of
+            // `CPrecision::dc_model_evaluate_walls_given_normal` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::batch::dc_model_evaluate_walls_given_normal(
+                    model,
+                    i,
+                    walls,
+                    n_walls,
+                    n,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    histories,
+                    out,
+                    bad_index,
+                )
+            }
+        }
     };
     (f32) => {
         #[allow(clippy::too_many_arguments)]
@@ -134,6 +243,80 @@ macro_rules! entry_points_batch {
             unsafe {
                 crate::exports::batch::dc_model_evaluate_walls_f32(
                     model, i, walls, n_walls, n, dt, histories, out, bad_index,
+                )
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_pairs_given_normal(
+            model: *const Self::Model,
+            i: *const crate::batch::Bodies<Self>,
+            j: *const crate::batch::Bodies<Self>,
+            n: usize,
+            normal_force: *const Self,
+            stiffness: *const Self,
+            dt: Self,
+            histories: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+            bad_index: *mut usize,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_pairs_given_normal_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::batch::model_evaluate_pairs_given_normal`): "Non-NULL pointers valid,
+            // aligned, for `n` elements." The caller of
+            // `CPrecision::dc_model_evaluate_pairs_given_normal` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::batch::dc_model_evaluate_pairs_given_normal_f32(
+                    model,
+                    i,
+                    j,
+                    n,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    histories,
+                    out,
+                    bad_index,
+                )
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_walls_given_normal(
+            model: *const Self::Model,
+            i: *const crate::batch::Bodies<Self>,
+            walls: *const demcontact::geometry::Wall<Self>,
+            n_walls: usize,
+            n: usize,
+            normal_force: *const Self,
+            stiffness: *const Self,
+            dt: Self,
+            histories: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+            bad_index: *mut usize,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_walls_given_normal_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::batch::model_evaluate_walls_given_normal`): "Non-NULL pointers valid,
+            // aligned, for `n` elements (`walls`: `n_walls`)." The caller of
+            // `CPrecision::dc_model_evaluate_walls_given_normal` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::batch::dc_model_evaluate_walls_given_normal_f32(
+                    model,
+                    i,
+                    walls,
+                    n_walls,
+                    n,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    histories,
+                    out,
+                    bad_index,
                 )
             }
         }

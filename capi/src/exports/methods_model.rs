@@ -55,6 +55,19 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status;
+        /// Calls `dc_model_evaluate_given_normal` (`Self` = `f64`) or `dc_model_evaluate_given_normal_f32` (`Self` = `f32`).
+        ///
+        /// # Safety
+        /// Non-NULL pointers valid and aligned.
+        unsafe fn dc_model_evaluate_given_normal(
+            model: *const Self::Model,
+            contact: *const demcontact::geometry::Contact<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status;
     };
     (f64) => {
         #[inline]
@@ -126,6 +139,34 @@ macro_rules! entry_points_model {
             // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::model::dc_model_evaluate_wall(model, i, wall, dt, history, out)
+            }
+        }
+        #[inline]
+        unsafe fn dc_model_evaluate_given_normal(
+            model: *const Self::Model,
+            contact: *const demcontact::geometry::Contact<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_given_normal` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::model::model_evaluate_given_normal`): "Non-NULL
+            // pointers valid and aligned." The caller of
+            // `CPrecision::dc_model_evaluate_given_normal` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::model::dc_model_evaluate_given_normal(
+                    model,
+                    contact,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    history,
+                    out,
+                )
             }
         }
     };
@@ -203,6 +244,34 @@ macro_rules! entry_points_model {
             // the arguments, and each argument is passed on unchanged.
             unsafe {
                 crate::exports::model::dc_model_evaluate_wall_f32(model, i, wall, dt, history, out)
+            }
+        }
+        #[inline]
+        unsafe fn dc_model_evaluate_given_normal(
+            model: *const Self::Model,
+            contact: *const demcontact::geometry::Contact<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_given_normal_f32` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::model::model_evaluate_given_normal`): "Non-NULL
+            // pointers valid and aligned." The caller of
+            // `CPrecision::dc_model_evaluate_given_normal` guarantees it for the arguments,
+            // and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::model::dc_model_evaluate_given_normal_f32(
+                    model,
+                    contact,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    history,
+                    out,
+                )
             }
         }
     };

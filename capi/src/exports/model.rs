@@ -248,3 +248,86 @@ pub unsafe extern "C" fn dc_model_evaluate_wall_f32(
     // is passed to the body unchanged.
     unsafe { crate::model::model_evaluate_wall::<f32>(model, i, wall, dt, history, out) }
 }
+
+/// Evaluates one contact whose normal force the host computed with its own
+/// model (e.g. the truncated-sphere pair force): as `dc_model_evaluate`,
+/// with the normal force `normal_force` (N, positive repulsive, finite)
+/// instead of a normal law's. The model's normal slot must be
+/// `DC_NORMAL_HOST`; its dashpot `zeta 2 sqrt(m* k)` acts on the host's
+/// stiffness `stiffness` (N/m, finite, >= 0; 0: no dashpot) while the
+/// surfaces touch, and its clamp applies to the sum
+/// (docs/C_API.md, "Normal force given by the host"). The force is
+/// applied whatever the overlap (the host decided that the pair
+/// interacts); the tangential, rolling and twisting laws act while
+/// `contact->overlap > 0` and see the force plus dashpot as their normal
+/// force; the adhesion law subtracts its attraction as usual.
+/// `out->elastic_energy` has no normal part (the kernel does not know the
+/// host model's energy); `history->normal` is not used.
+///
+/// Errors: those of `dc_model_evaluate`; `DC_STATUS_ERR_INCONSISTENT` for
+/// a model whose normal slot is not `DC_NORMAL_HOST`;
+/// `DC_STATUS_ERR_NON_FINITE` for a non-finite `normal_force` or
+/// `stiffness`, `DC_STATUS_ERR_OUT_OF_DOMAIN` for `stiffness < 0`. On error
+/// neither `*history` nor `*out` is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_given_normal(
+    model: *const ModelF64,
+    contact: *const Contact<f64>,
+    normal_force: f64,
+    stiffness: f64,
+    dt: f64,
+    history: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+) -> Status {
+    // SAFETY: the body `crate::model::model_evaluate_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_given_normal` above: "Non-NULL pointers valid and aligned."
+    // The C caller of `dc_model_evaluate_given_normal` guarantees it for the
+    // arguments, and each argument is passed to the body unchanged.
+    unsafe {
+        crate::model::model_evaluate_given_normal::<f64>(
+            model,
+            contact,
+            normal_force,
+            stiffness,
+            dt,
+            history,
+            out,
+        )
+    }
+}
+
+/// Single-precision twin of `dc_model_evaluate_given_normal`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_given_normal_f32(
+    model: *const ModelF32,
+    contact: *const Contact<f32>,
+    normal_force: f32,
+    stiffness: f32,
+    dt: f32,
+    history: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+) -> Status {
+    // SAFETY: the body `crate::model::model_evaluate_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_given_normal_f32` above: "Non-NULL pointers valid and
+    // aligned." The C caller of `dc_model_evaluate_given_normal_f32` guarantees it for
+    // the arguments, and each argument is passed to the body unchanged.
+    unsafe {
+        crate::model::model_evaluate_given_normal::<f32>(
+            model,
+            contact,
+            normal_force,
+            stiffness,
+            dt,
+            history,
+            out,
+        )
+    }
+}

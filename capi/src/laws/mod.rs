@@ -37,6 +37,7 @@ pub(crate) mod constant_torque;
 pub(crate) mod coulomb_spring;
 pub(crate) mod epsd;
 pub(crate) mod hertz;
+pub(crate) mod host_normal;
 pub(crate) mod linear_adhesion;
 pub(crate) mod linear_normal;
 pub(crate) mod mindlin;
@@ -52,6 +53,10 @@ pub use constant_torque::ConstantTorqueSpec;
 pub use coulomb_spring::CoulombSpringSpec;
 pub use epsd::EpsdSpec;
 pub use hertz::HertzSpec;
+pub use host_normal::{
+    HostNormalSpec, DC_FIELD_HOST_NORMAL_CLAMP, DC_FIELD_HOST_NORMAL_DAMPING_FRACTION,
+    DC_NORMAL_HOST,
+};
 pub use linear_adhesion::LinearAdhesionSpec;
 pub use linear_normal::LinearNormalSpec;
 pub use mindlin::MindlinSpec;
@@ -77,6 +82,9 @@ macro_rules! law_table {
                     thornton_ning, laws::thornton_ning::prepare,
                     [effective_modulus, yield_pressure, max_plastic_overlap, stiffness_factor,
                      yield_strain, yield_force_factor, plastic_factor] [];
+                DC_NORMAL_HOST => host: HostNormal<T>,
+                    host_normal, laws::host_normal::prepare,
+                    [damping_fraction, damping_factor] [clamp];
                 #[cfg(test)]
                 laws::test_law::DC_NORMAL_TEST_CONSTANT => test_constant: laws::test_law::ConstantForce<T>,
                     linear_normal, laws::test_law::prepare,

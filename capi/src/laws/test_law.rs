@@ -17,7 +17,7 @@ use demcontact::geometry::Contact;
 use demcontact::real::Real;
 
 /// Normal slot code of the test law (the next free code).
-pub(crate) const DC_NORMAL_TEST_CONSTANT: u32 = 4;
+pub(crate) const DC_NORMAL_TEST_CONSTANT: u32 = 5;
 
 /// The prepared test law: the force `f` (N, > 0).
 #[repr(C)]

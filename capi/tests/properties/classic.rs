@@ -10,7 +10,7 @@ use crate::common::{v3, wide};
 use crate::eps;
 use crate::gen::*;
 use demcontact::contact::{ContactForces, ContactHistory};
-use demcontact::geometry::{sphere_sphere, Contact};
+use demcontact::geometry::{sphere_sphere, Contact, Wall};
 use demcontact::{Real, Vec3};
 use demcontact_ffi::batch::*;
 use demcontact_ffi::laws::*;
@@ -384,18 +384,15 @@ property!(
     batch_equals_single
 );
 
-/// `dc_model_evaluate_pairs` of precision `T` (through `CPrecision`) on
-/// arrays of particles.
-fn evaluate_pairs<T: CPrecision>(
-    m: &T::Model,
+/// Calls `f` with the structures of arrays of the `i` and `j` sides of
+/// `parts`.
+fn with_bodies<T: Real, R>(
     parts: &[(
         demcontact::geometry::Particle<T>,
         demcontact::geometry::Particle<T>,
     )],
-    dt: T,
-    h: &mut [ContactHistory<T>],
-    out: &mut [ContactForces<T>],
-) -> Status {
+    f: impl FnOnce(&Bodies<T>, &Bodies<T>) -> R,
+) -> R {
     let col =
         |f: fn(&demcontact::geometry::Particle<T>) -> Vec3<T>, second: bool| -> Vec<Vec3<T>> {
             parts
@@ -439,22 +436,322 @@ fn evaluate_pairs<T: CPrecision>(
         radius: rj.as_ptr(),
         mass: mj.as_ptr(),
     };
+    f(&bi, &bj)
+}
+
+/// `dc_model_evaluate_pairs` of precision `T` (through `CPrecision`) on
+/// arrays of particles.
+fn evaluate_pairs<T: CPrecision>(
+    m: &T::Model,
+    parts: &[(
+        demcontact::geometry::Particle<T>,
+        demcontact::geometry::Particle<T>,
+    )],
+    dt: T,
+    h: &mut [ContactHistory<T>],
+    out: &mut [ContactForces<T>],
+) -> Status {
     let mut bad = usize::MAX;
-    // SAFETY: every array has `parts.len()` elements (the columns are built
-    // from `parts`; `h` and `out` as long, checked by the caller).
-    unsafe {
-        T::dc_model_evaluate_pairs(
-            m,
-            &bi,
-            &bj,
-            parts.len(),
-            dt,
-            h.as_mut_ptr(),
-            out.as_mut_ptr(),
-            &mut bad,
-        )
+    with_bodies(parts, |bi, bj| {
+        // SAFETY: every array has `parts.len()` elements (the columns are
+        // built from `parts`; `h` and `out` as long, checked by the caller).
+        unsafe {
+            T::dc_model_evaluate_pairs(
+                m,
+                bi,
+                bj,
+                parts.len(),
+                dt,
+                h.as_mut_ptr(),
+                out.as_mut_ptr(),
+                &mut bad,
+            )
+        }
+    })
+}
+
+/// The spec of `c` with the linear normal law (`k = E* r`, `zeta_n =
+/// zeta_t`, the case's clamp) and the same spec with the normal force given
+/// by the host (same `zeta_n` and clamp), other slots unchanged.
+fn linear_and_host<T: Real>(c: &Classic, r: f64) -> (ModelSpec<T>, ModelSpec<T>, T) {
+    let k = T::c(c.modulus * r);
+    let mut lin = c.spec::<T>(r);
+    lin.normal_law = DC_NORMAL_LINEAR;
+    lin.linear_normal = LinearNormalSpec {
+        stiffness: k,
+        damping_fraction: T::c(c.zeta_t),
+        clamp: u32::from(c.clamp),
+    };
+    let mut host = lin;
+    host.normal_law = DC_NORMAL_HOST;
+    host.host_normal = HostNormalSpec {
+        damping_fraction: T::c(c.zeta_t),
+        clamp: u32::from(c.clamp),
+    };
+    (lin, host, k)
+}
+
+/// The linear law's elastic force `k delta` (0 apart), which a host with a
+/// linear normal model gives.
+fn linear_force<T: Real>(k: T, overlap: T) -> T {
+    if overlap > T::ZERO {
+        k * overlap
+    } else {
+        T::ZERO
     }
 }
+
+/// Every output but the energy equal (`==`: a zero may differ in sign),
+/// the histories equal, and the energies differing by the linear spring's
+/// `k delta^2 / 2` (the given-normal evaluation has no normal energy).
+fn same_but_normal_energy<T: Real>(
+    lin: (&ContactForces<T>, &ContactHistory<T>),
+    host: (&ContactForces<T>, &ContactHistory<T>),
+    k: T,
+    overlap: T,
+) -> Result<(), TestCaseError> {
+    let (a, b) = (lin.0, host.0);
+    prop_assert!(
+        a.force == b.force
+            && a.torque_i == b.torque_i
+            && a.torque_j == b.torque_j
+            && a.tangential_force == b.tangential_force
+            && a.normal_force == b.normal_force
+            && a.rolling_torque == b.rolling_torque
+            && a.tangential_magnitude == b.tangential_magnitude
+            && a.flags == b.flags,
+        "{:?}\n{:?}",
+        a,
+        b
+    );
+    prop_assert_eq!(lin.1, host.1);
+    let e_n = if overlap > T::ZERO {
+        (T::HALF * k * overlap * overlap).to_f64()
+    } else {
+        0.0
+    };
+    let (ea, eb) = (a.elastic_energy.to_f64(), b.elastic_energy.to_f64());
+    let tol = 8.0 * eps::<T>() * (ea.abs() + eb.abs() + e_n);
+    prop_assert!((ea - eb - e_n).abs() <= tol, "{} {} {}", ea, eb, e_n);
+    Ok(())
+}
+
+/// A host giving the linear law's force `k delta` and stiffness `k` to the
+/// host-normal slot gets what the linear law gives, for every tangential,
+/// rolling and adhesion law: single contacts (`dc_model_evaluate` against
+/// `dc_model_evaluate_given_normal`, a few steps) and the pair and wall
+/// batches (against `dc_model_evaluate_pairs` / `_walls`).
+fn host_normal_as_linear<T: CPrecision>(k: &(Classic, Vec<Pair>)) -> Result<(), TestCaseError> {
+    let (c, pairs) = k;
+    let r = pairs.iter().map(|p| p.ri.min(p.rj)).fold(1.0, f64::min);
+    let (ls, hs, kn) = linear_and_host::<T>(c, r);
+    let (s1, ml) = prepare::<T>(&ls);
+    let (s2, mh) = prepare::<T>(&hs);
+    prop_assert_eq!((s1, s2), (Status::Ok, Status::Ok));
+    let dt = T::c(c.dt(
+        pairs.iter().map(|p| p.effective_mass()).fold(1e9, f64::min),
+        r,
+    ));
+    let parts: Vec<_> = pairs.iter().map(|p| p.particles::<T>()).collect();
+    let n = parts.len();
+    // Single contacts, three steps each.
+    for (a, b) in &parts {
+        let mut cc = Contact::default();
+        prop_assert_eq!(
+            unsafe { T::dc_contact_sphere_sphere(a, b, &mut cc) },
+            Status::Ok
+        );
+        let (mut hl, mut hh) = (ContactHistory::default(), ContactHistory::default());
+        for _ in 0..3 {
+            let (mut ol, mut oh) = (ContactForces::default(), ContactForces::default());
+            let f = linear_force(kn, cc.overlap);
+            let sl = unsafe { T::dc_model_evaluate(&ml, &cc, dt, &mut hl, &mut ol) };
+            let sh =
+                unsafe { T::dc_model_evaluate_given_normal(&mh, &cc, f, kn, dt, &mut hh, &mut oh) };
+            prop_assert_eq!((sl, sh), (Status::Ok, Status::Ok));
+            same_but_normal_energy((&ol, &hl), (&oh, &hh), kn, cc.overlap)?;
+        }
+    }
+    // The pair batch.
+    let overlaps: Vec<T> = parts
+        .iter()
+        .map(|(a, b)| sphere_sphere(a, b).overlap)
+        .collect();
+    let forces: Vec<T> = overlaps.iter().map(|&d| linear_force(kn, d)).collect();
+    let stiff = vec![kn; n];
+    let (mut hl, mut hh) = (
+        vec![ContactHistory::default(); n],
+        vec![ContactHistory::default(); n],
+    );
+    let (mut ol, mut oh) = (
+        vec![ContactForces::default(); n],
+        vec![ContactForces::default(); n],
+    );
+    let sl = evaluate_pairs::<T>(&ml, &parts, dt, &mut hl, &mut ol);
+    let sh = with_bodies(&parts, |bi, bj| {
+        let mut bad = usize::MAX;
+        unsafe {
+            T::dc_model_evaluate_pairs_given_normal(
+                &mh,
+                bi,
+                bj,
+                n,
+                forces.as_ptr(),
+                stiff.as_ptr(),
+                dt,
+                hh.as_mut_ptr(),
+                oh.as_mut_ptr(),
+                &mut bad,
+            )
+        }
+    });
+    prop_assert_eq!((sl, sh), (Status::Ok, Status::Ok));
+    for q in 0..n {
+        same_but_normal_energy((&ol[q], &hl[q]), (&oh[q], &hh[q]), kn, overlaps[q])?;
+    }
+    // The wall batch: body i of each pair against a wall through j's
+    // centre, facing i.
+    let walls: Vec<Wall<T>> = parts
+        .iter()
+        .map(|(a, b)| Wall {
+            point: b.position,
+            normal: a.position - b.position,
+            velocity: b.velocity,
+        })
+        .collect();
+    if walls
+        .iter()
+        .all(|w| w.normal.norm_squared() > T::MIN_POSITIVE)
+    {
+        let units: Vec<Wall<T>> = walls
+            .iter()
+            .map(|w| Wall::new(w.point, w.normal, w.velocity).unwrap())
+            .collect();
+        let overlaps: Vec<T> = parts
+            .iter()
+            .zip(&units)
+            .map(|((a, _), w)| demcontact::geometry::sphere_wall(a, w).overlap)
+            .collect();
+        let forces: Vec<T> = overlaps.iter().map(|&d| linear_force(kn, d)).collect();
+        let (mut hl, mut hh) = (
+            vec![ContactHistory::default(); n],
+            vec![ContactHistory::default(); n],
+        );
+        let (mut ol, mut oh) = (
+            vec![ContactForces::default(); n],
+            vec![ContactForces::default(); n],
+        );
+        let (sl, sh) = with_bodies(&parts, |bi, _| {
+            let mut bad = usize::MAX;
+            unsafe {
+                (
+                    T::dc_model_evaluate_walls(
+                        &ml,
+                        bi,
+                        walls.as_ptr(),
+                        n,
+                        n,
+                        dt,
+                        hl.as_mut_ptr(),
+                        ol.as_mut_ptr(),
+                        &mut bad,
+                    ),
+                    T::dc_model_evaluate_walls_given_normal(
+                        &mh,
+                        bi,
+                        walls.as_ptr(),
+                        n,
+                        n,
+                        forces.as_ptr(),
+                        stiff.as_ptr(),
+                        dt,
+                        hh.as_mut_ptr(),
+                        oh.as_mut_ptr(),
+                        &mut bad,
+                    ),
+                )
+            }
+        });
+        if sl == Status::Ok {
+            prop_assert_eq!(sh, Status::Ok);
+            for q in 0..n {
+                same_but_normal_energy((&ol[q], &hl[q]), (&oh[q], &hh[q]), kn, overlaps[q])?;
+            }
+        }
+    }
+    Ok(())
+}
+property!(
+    host_normal_equals_linear_law,
+    (classic(), prop::collection::vec(pair(Gap::Any), 1..6)),
+    host_normal_as_linear
+);
+
+/// Each entry point refuses the other kind of model: a host-normal model
+/// in `dc_model_evaluate*` and the plain batches, a model with its own
+/// normal law in the given-normal entry points
+/// (`DC_STATUS_ERR_INCONSISTENT`), nothing written.
+fn wrong_kind_refused<T: CPrecision>(k: &(Classic, Pair)) -> Result<(), TestCaseError> {
+    let (c, p) = k;
+    let r = p.ri.min(p.rj);
+    let (ls, hs, kn) = linear_and_host::<T>(c, r);
+    let ((_, ml), (_, mh)) = (prepare::<T>(&ls), prepare::<T>(&hs));
+    let (a, b) = p.particles::<T>();
+    let cc = sphere_sphere(&a, &b);
+    let dt = T::c(c.dt(p.effective_mass(), r));
+    let h0 = ContactHistory::default();
+    let o0 = ContactForces::default();
+    let (mut h, mut o) = (h0, o0);
+    let s = unsafe { T::dc_model_evaluate(&mh, &cc, dt, &mut h, &mut o) };
+    prop_assert_eq!(s, Status::ErrInconsistent);
+    let s = unsafe { T::dc_model_evaluate_pair(&mh, &a, &b, dt, &mut h, &mut o) };
+    prop_assert_eq!(s, Status::ErrInconsistent);
+    let s = unsafe { T::dc_model_evaluate_given_normal(&ml, &cc, kn, kn, dt, &mut h, &mut o) };
+    prop_assert_eq!(s, Status::ErrInconsistent);
+    let parts = [(a, b)];
+    let s = evaluate_pairs::<T>(
+        &mh,
+        &parts,
+        dt,
+        core::slice::from_mut(&mut h),
+        core::slice::from_mut(&mut o),
+    );
+    prop_assert_eq!(s, Status::ErrInconsistent);
+    let f = [kn];
+    let s = with_bodies(&parts, |bi, bj| unsafe {
+        T::dc_model_evaluate_pairs_given_normal(
+            &ml,
+            bi,
+            bj,
+            1,
+            f.as_ptr(),
+            core::ptr::null(),
+            dt,
+            &mut h,
+            &mut o,
+            core::ptr::null_mut(),
+        )
+    });
+    prop_assert_eq!(s, Status::ErrInconsistent);
+    // Bad host inputs: a non-finite force, a negative stiffness.
+    for (force, stiffness, status) in [
+        (T::c(f64::NAN), kn, Status::ErrNonFinite),
+        (kn, T::c(f64::INFINITY), Status::ErrNonFinite),
+        (kn, -kn, Status::ErrOutOfDomain),
+    ] {
+        let s = unsafe {
+            T::dc_model_evaluate_given_normal(&mh, &cc, force, stiffness, dt, &mut h, &mut o)
+        };
+        prop_assert_eq!(s, status);
+    }
+    prop_assert!(h == h0 && o == o0);
+    Ok(())
+}
+property!(
+    given_normal_refuses_the_other_kind,
+    (classic(), pair(Gap::Any)),
+    wrong_kind_refused
+);
 
 /// Adhesion: zero force beyond the cut-off, exactly; the force is
 /// continuous in the overlap through contact and through the cut-off
