@@ -933,7 +933,7 @@ module demcontact
   end type dc_linear_adhesion_spec
 
   ! Parameters of the normal slot "force given by the host".
-  type, bind(C), public :: HostNormalSpec_f64
+  type, bind(C), public :: dc_host_normal_spec
     ! Fraction of critical damping zeta, in [0, 1), of the stiffness the
     ! host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
     ! dashpot.
@@ -941,7 +941,7 @@ module demcontact
     ! 1: clamp the total normal force (host force plus dashpot) at zero;
     ! 0: do not.
     integer(c_int32_t) :: clamp
-  end type HostNormalSpec_f64
+  end type dc_host_normal_spec
 
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
@@ -977,7 +977,7 @@ module demcontact
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec) :: linear_adhesion
     ! Used when `normal_law == DC_NORMAL_HOST`.
-    type(HostNormalSpec_f64) :: host_normal
+    type(dc_host_normal_spec) :: host_normal
   end type dc_model_spec
 
   ! Parameters of the linear spring-dashpot normal law.
@@ -1095,7 +1095,7 @@ module demcontact
   end type dc_linear_adhesion_spec_f32
 
   ! Parameters of the normal slot "force given by the host".
-  type, bind(C), public :: HostNormalSpec_f32
+  type, bind(C), public :: dc_host_normal_spec_f32
     ! Fraction of critical damping zeta, in [0, 1), of the stiffness the
     ! host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
     ! dashpot.
@@ -1103,7 +1103,7 @@ module demcontact
     ! 1: clamp the total normal force (host force plus dashpot) at zero;
     ! 0: do not.
     integer(c_int32_t) :: clamp
-  end type HostNormalSpec_f32
+  end type dc_host_normal_spec_f32
 
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
@@ -1139,7 +1139,7 @@ module demcontact
     ! Used when `adhesion_law == DC_ADHESION_LINEAR`.
     type(dc_linear_adhesion_spec_f32) :: linear_adhesion
     ! Used when `normal_law == DC_NORMAL_HOST`.
-    type(HostNormalSpec_f32) :: host_normal
+    type(dc_host_normal_spec_f32) :: host_normal
   end type dc_model_spec_f32
 
   ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that

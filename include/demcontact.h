@@ -1672,7 +1672,7 @@ typedef struct dc_linear_adhesion_spec {
 /**
  * Parameters of the normal slot "force given by the host".
  */
-typedef struct HostNormalSpec_f64 {
+typedef struct dc_host_normal_spec {
   /**
    * Fraction of critical damping zeta, in [0, 1), of the stiffness the
    * host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
@@ -1684,7 +1684,7 @@ typedef struct HostNormalSpec_f64 {
    * 0: do not.
    */
   uint32_t clamp;
-} HostNormalSpec_f64;
+} dc_host_normal_spec;
 
 /**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
@@ -1750,7 +1750,7 @@ typedef struct dc_model_spec {
   /**
    * Used when `normal_law == DC_NORMAL_HOST`.
    */
-  struct HostNormalSpec_f64 host_normal;
+  struct dc_host_normal_spec host_normal;
 } dc_model_spec;
 
 /**
@@ -1952,7 +1952,7 @@ typedef struct dc_linear_adhesion_spec_f32 {
 /**
  * Parameters of the normal slot "force given by the host".
  */
-typedef struct HostNormalSpec_f32 {
+typedef struct dc_host_normal_spec_f32 {
   /**
    * Fraction of critical damping zeta, in [0, 1), of the stiffness the
    * host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
@@ -1964,7 +1964,7 @@ typedef struct HostNormalSpec_f32 {
    * 0: do not.
    */
   uint32_t clamp;
-} HostNormalSpec_f32;
+} dc_host_normal_spec_f32;
 
 /**
  * A scene's contact model: the law in each slot (`DC_NORMAL_*`,
@@ -2030,7 +2030,7 @@ typedef struct dc_model_spec_f32 {
   /**
    * Used when `normal_law == DC_NORMAL_HOST`.
    */
-  struct HostNormalSpec_f32 host_normal;
+  struct dc_host_normal_spec_f32 host_normal;
 } dc_model_spec_f32;
 
 /**
