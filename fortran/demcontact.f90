@@ -1579,6 +1579,10 @@ module demcontact
   public :: dc_model_evaluate_wall_f32
   public :: dc_model_evaluate_given_normal
   public :: dc_model_evaluate_given_normal_f32
+  public :: dc_model_evaluate_pair_given_normal
+  public :: dc_model_evaluate_pair_given_normal_f32
+  public :: dc_model_evaluate_wall_given_normal
+  public :: dc_model_evaluate_wall_given_normal_f32
   public :: dc_ts_prepare
   public :: dc_ts_prepare_f32
   public :: dc_ts_derived_values
@@ -1736,8 +1740,8 @@ module demcontact
     ! As `dc_model_evaluate_pairs`, with the normal force of contact `k`
     ! given by the host: `normal_force[k]` (N, positive repulsive, finite) and
     ! the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
-    ! `dc_model_evaluate_given_normal` (identical to `n` calls of it with the
-    ! contacts of `dc_contact_sphere_sphere`). `stiffness` may be NULL: no
+    ! `dc_model_evaluate_given_normal` (identical to `n` calls of
+    ! `dc_model_evaluate_pair_given_normal`). `stiffness` may be NULL: no
     ! dashpot (every stiffness 0). The model's normal slot must be
     ! `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
     ! error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
@@ -1791,8 +1795,7 @@ module demcontact
     ! given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
     ! `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
     ! `DC_NORMAL_HOST`. Identical to `n` calls of
-    ! `dc_model_evaluate_given_normal` with the contacts of
-    ! `dc_contact_sphere_wall`.
+    ! `dc_model_evaluate_wall_given_normal`.
     !
     ! # Safety
     ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
@@ -3579,6 +3582,89 @@ module demcontact
       type(dc_forces_f32) :: out
       integer(c_int) :: dc_model_evaluate_given_normal_f32
     end function dc_model_evaluate_given_normal_f32
+
+    ! Kinematics and evaluation with the host's normal force in one call for
+    ! spheres `i` and `j`: as `dc_contact_sphere_sphere` followed by
+    ! `dc_model_evaluate_given_normal` (the kernel's kinematics, used as they
+    ! are, like `dc_model_evaluate_pair`). Errors are those of both; on error
+    ! nothing is written.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_pair_given_normal(model, i, j, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_pair_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_particle), intent(in) :: i
+      type(dc_particle), intent(in) :: j
+      real(c_double), value :: normal_force
+      real(c_double), value :: stiffness
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_pair_given_normal
+    end function dc_model_evaluate_pair_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_pair_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_pair_given_normal_f32(model, i, j, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_pair_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_particle_f32), intent(in) :: j
+      real(c_float), value :: normal_force
+      real(c_float), value :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_pair_given_normal_f32
+    end function dc_model_evaluate_pair_given_normal_f32
+
+    ! Kinematics and evaluation with the host's normal force in one call for
+    ! sphere `i` and a wall: as `dc_contact_sphere_wall` followed by
+    ! `dc_model_evaluate_given_normal` (kinematics as in
+    ! `dc_model_evaluate_wall`). On error nothing is written.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_wall_given_normal(model, i, wall, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_wall_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_particle), intent(in) :: i
+      type(dc_wall), intent(in) :: wall
+      real(c_double), value :: normal_force
+      real(c_double), value :: stiffness
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_wall_given_normal
+    end function dc_model_evaluate_wall_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_wall_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_wall_given_normal_f32(model, i, wall, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_wall_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_wall_f32), intent(in) :: wall
+      real(c_float), value :: normal_force
+      real(c_float), value :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_wall_given_normal_f32
+    end function dc_model_evaluate_wall_given_normal_f32
 
     ! Validates `spec` and prepares the truncated-sphere parameters of one
     ! particle type (every derived value of Persson2015 computed once).

@@ -2726,8 +2726,8 @@ enum dc_status dc_model_evaluate_walls_f32(const struct dc_model_f32 *model, con
  * As `dc_model_evaluate_pairs`, with the normal force of contact `k`
  * given by the host: `normal_force[k]` (N, positive repulsive, finite) and
  * the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
- * `dc_model_evaluate_given_normal` (identical to `n` calls of it with the
- * contacts of `dc_contact_sphere_sphere`). `stiffness` may be NULL: no
+ * `dc_model_evaluate_given_normal` (identical to `n` calls of
+ * `dc_model_evaluate_pair_given_normal`). `stiffness` may be NULL: no
  * dashpot (every stiffness 0). The model's normal slot must be
  * `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
  * error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
@@ -2755,8 +2755,7 @@ enum dc_status dc_model_evaluate_pairs_given_normal_f32(const struct dc_model_f3
  * given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
  * `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
  * `DC_NORMAL_HOST`. Identical to `n` calls of
- * `dc_model_evaluate_given_normal` with the contacts of
- * `dc_contact_sphere_wall`.
+ * `dc_model_evaluate_wall_given_normal`.
  *
  * # Safety
  * Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
@@ -3887,6 +3886,45 @@ enum dc_status dc_model_evaluate_given_normal(const struct dc_model *model, cons
  * Non-NULL pointers valid and aligned.
  */
 enum dc_status dc_model_evaluate_given_normal_f32(const struct dc_model_f32 *model, const struct dc_contact_f32 *contact, float normal_force, float stiffness, float dt, struct dc_history_f32 *history, struct dc_forces_f32 *out);
+
+/**
+ * Kinematics and evaluation with the host's normal force in one call for
+ * spheres `i` and `j`: as `dc_contact_sphere_sphere` followed by
+ * `dc_model_evaluate_given_normal` (the kernel's kinematics, used as they
+ * are, like `dc_model_evaluate_pair`). Errors are those of both; on error
+ * nothing is written.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_model_evaluate_pair_given_normal(const struct dc_model *model, const struct dc_particle *i, const struct dc_particle *j, double normal_force, double stiffness, double dt, struct dc_history *history, struct dc_forces *out);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_pair_given_normal`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_model_evaluate_pair_given_normal_f32(const struct dc_model_f32 *model, const struct dc_particle_f32 *i, const struct dc_particle_f32 *j, float normal_force, float stiffness, float dt, struct dc_history_f32 *history, struct dc_forces_f32 *out);
+
+/**
+ * Kinematics and evaluation with the host's normal force in one call for
+ * sphere `i` and a wall: as `dc_contact_sphere_wall` followed by
+ * `dc_model_evaluate_given_normal` (kinematics as in
+ * `dc_model_evaluate_wall`). On error nothing is written.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_model_evaluate_wall_given_normal(const struct dc_model *model, const struct dc_particle *i, const struct dc_wall *wall, double normal_force, double stiffness, double dt, struct dc_history *history, struct dc_forces *out);
+
+/**
+ * Single-precision twin of `dc_model_evaluate_wall_given_normal`.
+ *
+ * # Safety
+ * Non-NULL pointers valid and aligned.
+ */
+enum dc_status dc_model_evaluate_wall_given_normal_f32(const struct dc_model_f32 *model, const struct dc_particle_f32 *i, const struct dc_wall_f32 *wall, float normal_force, float stiffness, float dt, struct dc_history_f32 *history, struct dc_forces_f32 *out);
 
 /**
  * Validates `spec` and prepares the truncated-sphere parameters of one

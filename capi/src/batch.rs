@@ -696,8 +696,8 @@ pub(crate) unsafe fn model_evaluate_walls<T: CPrecision>(
 /// As `dc_model_evaluate_pairs`, with the normal force of contact `k`
 /// given by the host: `normal_force[k]` (N, positive repulsive, finite) and
 /// the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
-/// `dc_model_evaluate_given_normal` (identical to `n` calls of it with the
-/// contacts of `dc_contact_sphere_sphere`). `stiffness` may be NULL: no
+/// `dc_model_evaluate_given_normal` (identical to `n` calls of
+/// `dc_model_evaluate_pair_given_normal`). `stiffness` may be NULL: no
 /// dashpot (every stiffness 0). The model's normal slot must be
 /// `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
 /// error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
@@ -738,8 +738,7 @@ pub(crate) unsafe fn model_evaluate_pairs_given_normal<T: CPrecision>(
 /// given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
 /// `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
 /// `DC_NORMAL_HOST`. Identical to `n` calls of
-/// `dc_model_evaluate_given_normal` with the contacts of
-/// `dc_contact_sphere_wall`.
+/// `dc_model_evaluate_wall_given_normal`.
 ///
 /// # Safety
 /// Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).

@@ -1112,6 +1112,63 @@ pub(crate) unsafe fn model_evaluate_given_normal<T: CPrecision>(
     unsafe { evaluate_c::<T>(model, || contact_from(contact), given, dt, history, out) }
 }
 
+/// Kinematics and evaluation with the host's normal force in one call for
+/// spheres `i` and `j`: as `dc_contact_sphere_sphere` followed by
+/// `dc_model_evaluate_given_normal` (the kernel's kinematics, used as they
+/// are, like `dc_model_evaluate_pair`). Errors are those of both; on error
+/// nothing is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_evaluate_pair_given_normal")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn model_evaluate_pair_given_normal<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Particle<T>,
+    j: *const Particle<T>,
+    normal_force: T,
+    stiffness: T,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    let given = Some((normal_force, stiffness));
+    // SAFETY: `evaluate_c` needs its non-NULL pointers valid and aligned,
+    // and `pair_from` needs `i`, `j` NULL or valid and aligned: this
+    // body's `# Safety` section, which the C caller of
+    // `dc_model_evaluate_pair_given_normal` guarantees; the pointers are
+    // passed on unchanged.
+    unsafe { evaluate_c::<T>(model, || pair_from(i, j), given, dt, history, out) }
+}
+
+/// Kinematics and evaluation with the host's normal force in one call for
+/// sphere `i` and a wall: as `dc_contact_sphere_wall` followed by
+/// `dc_model_evaluate_given_normal` (kinematics as in
+/// `dc_model_evaluate_wall`). On error nothing is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[doc(alias = "dc_model_evaluate_wall_given_normal")]
+#[allow(clippy::too_many_arguments)] // the C signature
+pub(crate) unsafe fn model_evaluate_wall_given_normal<T: CPrecision>(
+    model: *const T::Model,
+    i: *const Particle<T>,
+    wall: *const Wall<T>,
+    normal_force: T,
+    stiffness: T,
+    dt: T,
+    history: *mut ContactHistory<T>,
+    out: *mut ContactForces<T>,
+) -> Status {
+    let given = Some((normal_force, stiffness));
+    // SAFETY: `evaluate_c` needs its non-NULL pointers valid and aligned,
+    // and `wall_from` needs `i`, `wall` NULL or valid and aligned: this
+    // body's `# Safety` section, which the C caller of
+    // `dc_model_evaluate_wall_given_normal` guarantees; the pointers are
+    // passed on unchanged.
+    unsafe { evaluate_c::<T>(model, || wall_from(i, wall), given, dt, history, out) }
+}
+
 /// Reads and checks a host-computed contact, then makes its normal exactly
 /// unit and its tangential velocity orthogonal to it: the check admits
 /// normals off unit length by up to 1e-3 in the square (e.g. computed in

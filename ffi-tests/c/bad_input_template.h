@@ -412,6 +412,135 @@ static int F(bad_input_suite)(void) {
         CHECK(c.normal.z == -1);
     }
 
+    /* Normal force given by the host: the wrong kind of model, NULL
+     * pointers, bad host forces and stiffnesses; nothing written. */
+    {
+        F(dc_model_spec) hspec = spec;
+        F(dc_model) hmodel;
+        F(dc_history) h2 = hist;
+        F(dc_vec3) xi[2], xj[2], v[2];
+        REAL r[2], m[2], fn[2], kn[2];
+        F(dc_bodies) bi, bj;
+        F(dc_history) hs[2];
+        F(dc_forces) fs[2];
+        F(dc_wall) walls[2];
+        size_t bad_index = 77;
+        int k;
+        hspec.normal_law = DC_NORMAL_HOST;
+        hspec.host_normal.damping_fraction = (REAL)0.1;
+        hspec.host_normal.clamp = 2;
+        CHECK_STATUS(F(dc_model_prepare)(&hspec, &hmodel, &field), DC_STATUS_ERR_UNKNOWN_OPTION);
+        CHECK(field == DC_FIELD_HOST_NORMAL_CLAMP);
+        hspec.host_normal.clamp = 0;
+        hspec.host_normal.damping_fraction = 1;
+        CHECK_STATUS(F(dc_model_prepare)(&hspec, &hmodel, &field), DC_STATUS_ERR_OUT_OF_DOMAIN);
+        CHECK(field == DC_FIELD_HOST_NORMAL_DAMPING_FRACTION);
+        hspec.host_normal.damping_fraction = (REAL)0.1;
+        CHECK_STATUS(F(dc_model_prepare)(&hspec, &hmodel, NULL), DC_STATUS_OK);
+        memset(&out, 0x5a, sizeof out);
+        /* The entry points with a normal law of their own refuse it. */
+        UNTOUCHED(F(dc_model_evaluate)(&hmodel, &c, (REAL)1e-6, &h2, &out), DC_STATUS_ERR_INCONSISTENT, &out);
+        UNTOUCHED(F(dc_model_evaluate_pair)(&hmodel, &a, &b, (REAL)1e-6, &h2, &out), DC_STATUS_ERR_INCONSISTENT, &out);
+        UNTOUCHED(F(dc_model_evaluate_wall)(&hmodel, &a, &w, (REAL)1e-6, &h2, &out), DC_STATUS_ERR_INCONSISTENT, &out);
+        /* The given-normal entry point refuses any other model. */
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&model, &c, 1, 1e3, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_INCONSISTENT, &out);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&unprepared, &c, 1, 1e3, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_NOT_PREPARED, &out);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(NULL, &c, 1, 1e3, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &out);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, NULL, 1, 1e3, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &out);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, &c, 1, 1e3, (REAL)1e-6, NULL, &out),
+                  DC_STATUS_ERR_NULL_POINTER, &out);
+        CHECK_STATUS(F(dc_model_evaluate_given_normal)(&hmodel, &c, 1, 1e3, (REAL)1e-6, &h2, NULL),
+                     DC_STATUS_ERR_NULL_POINTER);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, &c, nan_, 1e3, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_NON_FINITE, &out);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, &c, 1, inf_, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_NON_FINITE, &out);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, &c, 1, -1, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_OUT_OF_DOMAIN, &out);
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, &c, 1, 1e3, (REAL)-1e-6, &h2, &out),
+                  DC_STATUS_ERR_OUT_OF_DOMAIN, &out);
+        bad_c = c;
+        bad_c.overlap = nan_;
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, &bad_c, 1, 1e3, (REAL)1e-6, &h2, &out),
+                  DC_STATUS_ERR_NON_FINITE, &out);
+        bad_hist = hist;
+        bad_hist.contact_radius = nan_;
+        UNTOUCHED(F(dc_model_evaluate_given_normal)(&hmodel, &c, 1, 1e3, (REAL)1e-6, &bad_hist, &out),
+                  DC_STATUS_ERR_NON_FINITE, &out);
+        CHECK(memcmp(&h2, &hist, sizeof h2) == 0);
+        /* A good call works. */
+        CHECK_STATUS(F(dc_model_evaluate_given_normal)(&hmodel, &c, 1, 1e3, (REAL)1e-6, &h2, &out), DC_STATUS_OK);
+        CHECK(out.normal_force > 0 && (out.flags & DC_CONTACT_TOUCHING) != 0);
+
+        /* Batches. */
+        for (k = 0; k < 2; k++) {
+            xi[k] = a.position;
+            xj[k] = b.position;
+            memset(&v[k], 0, sizeof v[k]);
+            r[k] = a.radius;
+            m[k] = a.mass;
+            fn[k] = 1;
+            kn[k] = (REAL)1e3;
+            walls[k] = w;
+        }
+        bi.position = xi; bi.velocity = v; bi.angular_velocity = v; bi.radius = r; bi.mass = m;
+        bj = bi;
+        bj.position = xj;
+        memset(hs, 0, sizeof hs);
+        memset(fs, 0x5a, sizeof fs);
+        UNTOUCHED(F(dc_model_evaluate_pairs)(&hmodel, &bi, &bj, 2, (REAL)1e-6, hs, fs, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &fs);
+        UNTOUCHED(F(dc_model_evaluate_walls)(&hmodel, &bi, walls, 2, 2, (REAL)1e-6, hs, fs, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &fs);
+        UNTOUCHED(F(dc_model_evaluate_pairs_given_normal)(&model, &bi, &bj, 2, fn, kn, (REAL)1e-6, hs, fs,
+                                                          &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &fs);
+        UNTOUCHED(F(dc_model_evaluate_walls_given_normal)(&model, &bi, walls, 2, 2, fn, kn, (REAL)1e-6, hs,
+                                                          fs, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &fs);
+        UNTOUCHED(F(dc_model_evaluate_pairs_given_normal)(&hmodel, &bi, &bj, 2, NULL, kn, (REAL)1e-6, hs,
+                                                          fs, &bad_index),
+                  DC_STATUS_ERR_NULL_POINTER, &fs);
+        UNTOUCHED(F(dc_model_evaluate_walls_given_normal)(&hmodel, &bi, walls, 2, 2, NULL, kn, (REAL)1e-6,
+                                                          hs, fs, &bad_index),
+                  DC_STATUS_ERR_NULL_POINTER, &fs);
+        UNTOUCHED(F(dc_model_evaluate_walls_given_normal)(&hmodel, &bi, walls, 3, 2, fn, kn, (REAL)1e-6,
+                                                          hs, fs, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &fs);
+        UNTOUCHED(F(dc_model_evaluate_pairs_given_normal)(&hmodel, &bi, &bj, 2, (REAL *)(void *)fs, kn,
+                                                          (REAL)1e-6, hs, fs, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &fs);
+        UNTOUCHED(F(dc_model_evaluate_pairs_given_normal)(&hmodel, &bi, &bj, 2, fn, (REAL *)(void *)hs,
+                                                          (REAL)1e-6, hs, fs, &bad_index),
+                  DC_STATUS_ERR_INCONSISTENT, &hs);
+        CHECK(bad_index == 77);
+        /* A bad host input of contact 1: contact 0 evaluated, 1 untouched. */
+        fn[1] = nan_;
+        {
+            F(dc_forces) keep = fs[1];
+            CHECK_STATUS(F(dc_model_evaluate_pairs_given_normal)(&hmodel, &bi, &bj, 2, fn, kn, (REAL)1e-6, hs,
+                                                                 fs, &bad_index),
+                         DC_STATUS_ERR_NON_FINITE);
+            CHECK(bad_index == 1 && memcmp(&keep, &fs[1], sizeof keep) == 0);
+            fn[1] = 1;
+            kn[1] = -1;
+            bad_index = 77;
+            CHECK_STATUS(F(dc_model_evaluate_walls_given_normal)(&hmodel, &bi, walls, 2, 2, fn, kn, (REAL)1e-6,
+                                                                 hs, fs, &bad_index),
+                         DC_STATUS_ERR_OUT_OF_DOMAIN);
+            CHECK(bad_index == 1 && memcmp(&keep, &fs[1], sizeof keep) == 0);
+        }
+        /* NULL stiffness: no dashpot, accepted. */
+        CHECK_STATUS(F(dc_model_evaluate_pairs_given_normal)(&hmodel, &bi, &bj, 2, fn, NULL, (REAL)1e-6, hs, fs,
+                                                             &bad_index),
+                     DC_STATUS_OK);
+        CHECK(fs[0].normal_force == 1 && fs[1].normal_force == 1);
+    }
+
     /* Voronoi: counts beyond one C array; every byte of the cell written. */
     {
         dc_voronoi_workspace *ws = (dc_voronoi_workspace *)malloc(sizeof *ws);

@@ -157,8 +157,17 @@ fn run<T: CPrecision>(inp: &mut Input) {
     };
     // The wall pointer reads at most max(n, n_walls) <= len.max(1) walls.
     let n_walls = n_walls.min(len.max(1));
+    // The host's normal forces and stiffnesses (given-normal batches).
+    let forces: Vec<T> = (0..len.max(1))
+        .map(|_| T::c(inp.real(1e-12, 1e3) * if inp.one_in(4) { -1.0 } else { 1.0 }))
+        .collect();
+    let stiffnesses: Vec<T> = (0..len.max(1)).map(|_| T::c(inp.real(1e2, 1e12))).collect();
+    let null_stiffness = inp.one_in(4);
+    let in_domain = in_domain && inp.in_domain;
 
-    for which in 0..2 {
+    // 0: pairs, 1: walls, 2: pairs with the host's normal force, 3: walls
+    // with it.
+    for which in 0..4 {
         let mut h = hist.clone();
         let mut out: Vec<ContactForces<T>> = vec![filled(0x5a); len.max(1)];
         let mut bad_index: usize = UNSET;
@@ -182,9 +191,11 @@ fn run<T: CPrecision>(inp: &mut Input) {
             out.as_mut_ptr()
         };
         let bp = mut_or_null(&mut bad_index, null_bad);
+        let fp = ptr_or_null(&forces[0], null(16));
+        let kp = ptr_or_null(&stiffnesses[0], null_stiffness);
         let s = unsafe {
-            if which == 0 {
-                T::dc_model_evaluate_pairs(
+            match which {
+                0 => T::dc_model_evaluate_pairs(
                     mp,
                     ptr_or_null(&bodies_i, null_i),
                     ptr_or_null(&bodies_j, null_j),
@@ -193,9 +204,8 @@ fn run<T: CPrecision>(inp: &mut Input) {
                     hp,
                     op,
                     bp,
-                )
-            } else {
-                T::dc_model_evaluate_walls(
+                ),
+                1 => T::dc_model_evaluate_walls(
                     mp,
                     ptr_or_null(&bodies_i, null_i),
                     ptr_or_null(&wl[0], null_walls),
@@ -205,16 +215,43 @@ fn run<T: CPrecision>(inp: &mut Input) {
                     hp,
                     op,
                     bp,
-                )
+                ),
+                2 => T::dc_model_evaluate_pairs_given_normal(
+                    mp,
+                    ptr_or_null(&bodies_i, null_i),
+                    ptr_or_null(&bodies_j, null_j),
+                    n,
+                    fp,
+                    kp,
+                    dt,
+                    hp,
+                    op,
+                    bp,
+                ),
+                _ => T::dc_model_evaluate_walls_given_normal(
+                    mp,
+                    ptr_or_null(&bodies_i, null_i),
+                    ptr_or_null(&wl[0], null_walls),
+                    n_walls,
+                    n,
+                    fp,
+                    kp,
+                    dt,
+                    hp,
+                    op,
+                    bp,
+                ),
             }
         };
-        let what = if which == 0 {
-            "dc_model_evaluate_pairs"
-        } else {
-            "dc_model_evaluate_walls"
-        };
+        let what = [
+            "dc_model_evaluate_pairs",
+            "dc_model_evaluate_walls",
+            "dc_model_evaluate_pairs_given_normal",
+            "dc_model_evaluate_walls_given_normal",
+        ][which];
+        let walls_call = which % 2 == 1;
         assert!((s as u32) <= 8, "{what}: undocumented status {}", s as u32);
-        if which == 1 && n_walls != 1 && n_walls != n {
+        if walls_call && n_walls != 1 && n_walls != n {
             assert!(
                 s != Status::Ok,
                 "{what}: {n_walls} walls for {n} contacts accepted"
@@ -234,9 +271,10 @@ fn run<T: CPrecision>(inp: &mut Input) {
             && (null_h
                 || null_o
                 || null_i
-                || (which == 0 && null_j)
-                || (which == 1 && null_walls)
-                || arrays_null_for(which, &null));
+                || (!walls_call && null_j)
+                || (walls_call && null_walls)
+                || (which >= 2 && null(16))
+                || arrays_null_for(which % 2, &null));
         if whole_call_null {
             assert!(s != Status::Ok, "{what}: NULL array accepted with n = {n}");
         }
@@ -259,11 +297,37 @@ fn run<T: CPrecision>(inp: &mut Input) {
             let mut hk = hist[k];
             let mut ok_out: ContactForces<T> = filled(0x5a);
             let w = if n_walls == 1 { &wl[0] } else { &wl[k] };
+            let kk = if null_stiffness {
+                T::c(0.0)
+            } else {
+                stiffnesses[k]
+            };
             let sk = unsafe {
-                if which == 0 {
-                    T::dc_model_evaluate_pair(&model, &bi[k], &bj[k], dt, &mut hk, &mut ok_out)
-                } else {
-                    T::dc_model_evaluate_wall(&model, &bi[k], w, dt, &mut hk, &mut ok_out)
+                match which {
+                    0 => {
+                        T::dc_model_evaluate_pair(&model, &bi[k], &bj[k], dt, &mut hk, &mut ok_out)
+                    }
+                    1 => T::dc_model_evaluate_wall(&model, &bi[k], w, dt, &mut hk, &mut ok_out),
+                    2 => T::dc_model_evaluate_pair_given_normal(
+                        &model,
+                        &bi[k],
+                        &bj[k],
+                        forces[k],
+                        kk,
+                        dt,
+                        &mut hk,
+                        &mut ok_out,
+                    ),
+                    _ => T::dc_model_evaluate_wall_given_normal(
+                        &model,
+                        &bi[k],
+                        w,
+                        forces[k],
+                        kk,
+                        dt,
+                        &mut hk,
+                        &mut ok_out,
+                    ),
                 }
             };
             if sk != Status::Ok {
@@ -412,7 +476,7 @@ fn run<T: CPrecision>(inp: &mut Input) {
 
 /// Whether any body array of the bodies used by entry point `which` is
 /// NULL (`null(bit)`: bits 0-4 the arrays of `i`, 5-9 those of `j`).
-fn arrays_null_for(which: i32, null: &dyn Fn(u32) -> bool) -> bool {
+fn arrays_null_for(which: usize, null: &dyn Fn(u32) -> bool) -> bool {
     (0..5).any(null) || (which == 0 && (5..10).any(null))
 }
 

@@ -1,6 +1,6 @@
 //! The model descriptor: `dc_model_prepare`, `dc_model_range`,
-//! `dc_model_evaluate`, `dc_model_evaluate_pair`, `dc_model_evaluate_wall`
-//! and their `_f32` twins, on decoded specs (any law constant, any
+//! `dc_model_evaluate`, `dc_model_evaluate_pair`, `dc_model_evaluate_wall`,
+//! `dc_model_evaluate_given_normal` and their `_f32` twins, on decoded specs (any law constant, any
 //! parameter), on the prepared model or on garbage (random bytes, with or
 //! without the right tag, zeroed, the other precision's model, the prepared
 //! header on zeroed storage, the prepared model with one changed word),
@@ -49,7 +49,7 @@ fn v3<T: CPrecision>(a: [f64; 3]) -> Vec3<T> {
 fn run<T: CPrecision>(inp: &mut Input) {
     // The spec: every field of every law the descriptor knows.
     let mut spec = ModelSpec::<T>::default();
-    spec.normal_law = inp.option(DC_NORMAL_THORNTON_NING + 1);
+    spec.normal_law = inp.option(DC_NORMAL_HOST + 1);
     spec.tangential_law = inp.option(DC_TANGENTIAL_MINDLIN + 1);
     spec.rolling_law = inp.option(DC_ROLLING_EPSD + 1);
     spec.adhesion_law = inp.option(DC_ADHESION_LINEAR + 1);
@@ -87,6 +87,9 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.coulomb_spring.stiffness = T::c(inp.real(1e2, 1e12));
     spec.coulomb_spring.friction = T::c(inp.real(0.0, 10.0));
     spec.coulomb_spring.damping_fraction = T::c(inp.real(0.0, 0.99));
+    spec.twisting_law = inp.option(DC_TWISTING_NONE + 1);
+    spec.host_normal.damping_fraction = T::c(inp.real(0.0, 0.99));
+    spec.host_normal.clamp = inp.option(2);
     let spec_ok = inp.in_domain;
 
     let nulls = inp.u32();
@@ -251,6 +254,52 @@ fn run<T: CPrecision>(inp: &mut Input) {
                     out.normal_force,
                     out.rolling_torque,
                     out.tangential_magnitude,
+                    out.elastic_energy,
+                    h.tangential
+                ),
+                "non-finite output {out:?} {h:?} on in-domain input"
+            );
+        }
+    }
+
+    // The normal force given by the host (refused unless the model's
+    // normal slot is DC_NORMAL_HOST).
+    let force = T::c(inp.real(1e-12, 1e3) * if inp.one_in(4) { -1.0 } else { 1.0 });
+    let stiffness = T::c(if inp.one_in(8) {
+        0.0
+    } else {
+        inp.real(1e2, 1e12)
+    });
+    let in_domain = inp.in_domain;
+    let mut h = h0;
+    let mut out: ContactForces<T> = filled(0x5a);
+    let before = Snapshot::new(vec![bytes_of(&h), bytes_of(&out)]);
+    let s = unsafe {
+        T::dc_model_evaluate_given_normal(
+            ptr_or_null(&model, nulls & (1 << 23) != 0),
+            ptr_or_null(&c, nulls & (1 << 24) != 0),
+            force,
+            stiffness,
+            dt,
+            mut_or_null(&mut h, nulls & (1 << 25) != 0),
+            mut_or_null(&mut out, nulls & (1 << 26) != 0),
+        )
+    };
+    before.check(
+        "dc_model_evaluate_given_normal",
+        s,
+        vec![bytes_of(&h), bytes_of(&out)],
+    );
+    if s == Status::Ok && trusted {
+        assert_eq!(spec.normal_law, DC_NORMAL_HOST, "given normal accepted");
+        if in_domain && spec_ok {
+            assert!(
+                finite!(
+                    out.force,
+                    out.torque_i,
+                    out.torque_j,
+                    out.normal_force,
+                    out.rolling_torque,
                     out.elastic_energy,
                     h.tangential
                 ),

@@ -203,7 +203,7 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     use demcontact_ffi::model::*;
     let c = T::c;
     let mut spec = ModelSpec::<T> {
-        normal_law: inp.option(DC_NORMAL_THORNTON_NING + 1),
+        normal_law: inp.option(DC_NORMAL_HOST + 1),
         tangential_law: inp.option(DC_TANGENTIAL_MINDLIN + 1),
         rolling_law: inp.option(DC_ROLLING_EPSD + 1),
         adhesion_law: inp.option(DC_ADHESION_LINEAR + 1),
@@ -239,6 +239,9 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     spec.coulomb_spring.stiffness = c(inp.real(1e2, 1e12));
     spec.coulomb_spring.friction = c(inp.real(0.0, 10.0));
     spec.coulomb_spring.damping_fraction = c(inp.real(0.0, 0.99));
+    spec.twisting_law = inp.option(DC_TWISTING_NONE + 1);
+    spec.host_normal.damping_fraction = c(inp.real(0.0, 0.99));
+    spec.host_normal.clamp = inp.option(2);
     spec
 }
 

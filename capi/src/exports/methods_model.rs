@@ -68,6 +68,36 @@ macro_rules! entry_points_model {
             history: *mut demcontact::contact::ContactHistory<Self>,
             out: *mut demcontact::contact::ContactForces<Self>,
         ) -> crate::Status;
+        /// Calls `dc_model_evaluate_pair_given_normal` (`Self` = `f64`) or `dc_model_evaluate_pair_given_normal_f32` (`Self` = `f32`).
+        ///
+        /// # Safety
+        /// Non-NULL pointers valid and aligned.
+        #[allow(clippy::too_many_arguments)]
+        unsafe fn dc_model_evaluate_pair_given_normal(
+            model: *const Self::Model,
+            i: *const demcontact::geometry::Particle<Self>,
+            j: *const demcontact::geometry::Particle<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status;
+        /// Calls `dc_model_evaluate_wall_given_normal` (`Self` = `f64`) or `dc_model_evaluate_wall_given_normal_f32` (`Self` = `f32`).
+        ///
+        /// # Safety
+        /// Non-NULL pointers valid and aligned.
+        #[allow(clippy::too_many_arguments)]
+        unsafe fn dc_model_evaluate_wall_given_normal(
+            model: *const Self::Model,
+            i: *const demcontact::geometry::Particle<Self>,
+            wall: *const demcontact::geometry::Wall<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status;
     };
     (f64) => {
         #[inline]
@@ -161,6 +191,68 @@ macro_rules! entry_points_model {
                 crate::exports::model::dc_model_evaluate_given_normal(
                     model,
                     contact,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    history,
+                    out,
+                )
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_pair_given_normal(
+            model: *const Self::Model,
+            i: *const demcontact::geometry::Particle<Self>,
+            j: *const demcontact::geometry::Particle<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_pair_given_normal` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::model::model_evaluate_pair_given_normal`): "Non-NULL
+            // pointers valid and aligned." The caller of
+            // `CPrecision::dc_model_evaluate_pair_given_normal` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::model::dc_model_evaluate_pair_given_normal(
+                    model,
+                    i,
+                    j,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    history,
+                    out,
+                )
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_wall_given_normal(
+            model: *const Self::Model,
+            i: *const demcontact::geometry::Particle<Self>,
+            wall: *const demcontact::geometry::Wall<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_wall_given_normal` requires its `# Safety` condition,
+            // which is also that of this method's declaration in `CPrecision` (capi-gen copies
+            // both from the body `crate::model::model_evaluate_wall_given_normal`): "Non-NULL
+            // pointers valid and aligned." The caller of
+            // `CPrecision::dc_model_evaluate_wall_given_normal` guarantees it for the
+            // arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::model::dc_model_evaluate_wall_given_normal(
+                    model,
+                    i,
+                    wall,
                     normal_force,
                     stiffness,
                     dt,
@@ -266,6 +358,68 @@ macro_rules! entry_points_model {
                 crate::exports::model::dc_model_evaluate_given_normal_f32(
                     model,
                     contact,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    history,
+                    out,
+                )
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_pair_given_normal(
+            model: *const Self::Model,
+            i: *const demcontact::geometry::Particle<Self>,
+            j: *const demcontact::geometry::Particle<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_pair_given_normal_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::model::model_evaluate_pair_given_normal`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_model_evaluate_pair_given_normal`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::model::dc_model_evaluate_pair_given_normal_f32(
+                    model,
+                    i,
+                    j,
+                    normal_force,
+                    stiffness,
+                    dt,
+                    history,
+                    out,
+                )
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        #[inline]
+        unsafe fn dc_model_evaluate_wall_given_normal(
+            model: *const Self::Model,
+            i: *const demcontact::geometry::Particle<Self>,
+            wall: *const demcontact::geometry::Wall<Self>,
+            normal_force: Self,
+            stiffness: Self,
+            dt: Self,
+            history: *mut demcontact::contact::ContactHistory<Self>,
+            out: *mut demcontact::contact::ContactForces<Self>,
+        ) -> crate::Status {
+            // SAFETY: `dc_model_evaluate_wall_given_normal_f32` requires its `# Safety`
+            // condition, which is also that of this method's declaration in `CPrecision`
+            // (capi-gen copies both from the body
+            // `crate::model::model_evaluate_wall_given_normal`): "Non-NULL pointers valid and
+            // aligned." The caller of `CPrecision::dc_model_evaluate_wall_given_normal`
+            // guarantees it for the arguments, and each argument is passed on unchanged.
+            unsafe {
+                crate::exports::model::dc_model_evaluate_wall_given_normal_f32(
+                    model,
+                    i,
+                    wall,
                     normal_force,
                     stiffness,
                     dt,

@@ -331,3 +331,146 @@ pub unsafe extern "C" fn dc_model_evaluate_given_normal_f32(
         )
     }
 }
+
+/// Kinematics and evaluation with the host's normal force in one call for
+/// spheres `i` and `j`: as `dc_contact_sphere_sphere` followed by
+/// `dc_model_evaluate_given_normal` (the kernel's kinematics, used as they
+/// are, like `dc_model_evaluate_pair`). Errors are those of both; on error
+/// nothing is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pair_given_normal(
+    model: *const ModelF64,
+    i: *const Particle<f64>,
+    j: *const Particle<f64>,
+    normal_force: f64,
+    stiffness: f64,
+    dt: f64,
+    history: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+) -> Status {
+    // SAFETY: the body `crate::model::model_evaluate_pair_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_pair_given_normal` above: "Non-NULL pointers valid and
+    // aligned." The C caller of `dc_model_evaluate_pair_given_normal` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
+    unsafe {
+        crate::model::model_evaluate_pair_given_normal::<f64>(
+            model,
+            i,
+            j,
+            normal_force,
+            stiffness,
+            dt,
+            history,
+            out,
+        )
+    }
+}
+
+/// Single-precision twin of `dc_model_evaluate_pair_given_normal`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_pair_given_normal_f32(
+    model: *const ModelF32,
+    i: *const Particle<f32>,
+    j: *const Particle<f32>,
+    normal_force: f32,
+    stiffness: f32,
+    dt: f32,
+    history: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+) -> Status {
+    // SAFETY: the body `crate::model::model_evaluate_pair_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_pair_given_normal_f32` above: "Non-NULL pointers valid and
+    // aligned." The C caller of `dc_model_evaluate_pair_given_normal_f32` guarantees
+    // it for the arguments, and each argument is passed to the body unchanged.
+    unsafe {
+        crate::model::model_evaluate_pair_given_normal::<f32>(
+            model,
+            i,
+            j,
+            normal_force,
+            stiffness,
+            dt,
+            history,
+            out,
+        )
+    }
+}
+
+/// Kinematics and evaluation with the host's normal force in one call for
+/// sphere `i` and a wall: as `dc_contact_sphere_wall` followed by
+/// `dc_model_evaluate_given_normal` (kinematics as in
+/// `dc_model_evaluate_wall`). On error nothing is written.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_wall_given_normal(
+    model: *const ModelF64,
+    i: *const Particle<f64>,
+    wall: *const Wall<f64>,
+    normal_force: f64,
+    stiffness: f64,
+    dt: f64,
+    history: *mut ContactHistory<f64>,
+    out: *mut ContactForces<f64>,
+) -> Status {
+    // SAFETY: the body `crate::model::model_evaluate_wall_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_wall_given_normal` above: "Non-NULL pointers valid and
+    // aligned." The C caller of `dc_model_evaluate_wall_given_normal` guarantees it
+    // for the arguments, and each argument is passed to the body unchanged.
+    unsafe {
+        crate::model::model_evaluate_wall_given_normal::<f64>(
+            model,
+            i,
+            wall,
+            normal_force,
+            stiffness,
+            dt,
+            history,
+            out,
+        )
+    }
+}
+
+/// Single-precision twin of `dc_model_evaluate_wall_given_normal`.
+///
+/// # Safety
+/// Non-NULL pointers valid and aligned.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dc_model_evaluate_wall_given_normal_f32(
+    model: *const ModelF32,
+    i: *const Particle<f32>,
+    wall: *const Wall<f32>,
+    normal_force: f32,
+    stiffness: f32,
+    dt: f32,
+    history: *mut ContactHistory<f32>,
+    out: *mut ContactForces<f32>,
+) -> Status {
+    // SAFETY: the body `crate::model::model_evaluate_wall_given_normal` requires its
+    // `# Safety` condition, which capi-gen copied into the docs of
+    // `dc_model_evaluate_wall_given_normal_f32` above: "Non-NULL pointers valid and
+    // aligned." The C caller of `dc_model_evaluate_wall_given_normal_f32` guarantees
+    // it for the arguments, and each argument is passed to the body unchanged.
+    unsafe {
+        crate::model::model_evaluate_wall_given_normal::<f32>(
+            model,
+            i,
+            wall,
+            normal_force,
+            stiffness,
+            dt,
+            history,
+            out,
+        )
+    }
+}
