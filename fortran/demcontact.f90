@@ -301,6 +301,17 @@ module demcontact
   integer(c_int), parameter, public :: DC_FIELD_COULOMB_SPRING_DAMPING_SCALE = 24
   ! Field code: `kinematics`.
   integer(c_int), parameter, public :: DC_FIELD_KINEMATICS = 8
+  ! Normal slot: the normal force is given by the host per contact
+  ! (`dc_model_evaluate_given_normal`, `dc_model_evaluate_pairs_given_normal`,
+  ! `dc_model_evaluate_walls_given_normal`), with the dashpot
+  ! `zeta 2 sqrt(m* k)` on the stiffness `k` the host gives
+  ! (`dc_model_spec.host_normal`). The other entry points refuse such a
+  ! model (`DC_STATUS_ERR_INCONSISTENT`).
+  integer(c_int), parameter, public :: DC_NORMAL_HOST = 4
+  ! Field code: `host_normal.damping_fraction`.
+  integer(c_int), parameter, public :: DC_FIELD_HOST_NORMAL_DAMPING_FRACTION = 110
+  ! Field code: `host_normal.clamp`.
+  integer(c_int), parameter, public :: DC_FIELD_HOST_NORMAL_CLAMP = 111
   ! Size of a prepared model in 8-byte words (512 bytes).
   integer(c_int), parameter, public :: DC_MODEL_WORDS = 64
   ! Most contacts per particle in one `dc_ts_particle_pass` (and in the
@@ -1186,6 +1197,17 @@ module demcontact
     integer(c_int32_t) :: reserved
   end type dc_twisting_marshall_spec
 
+  ! Parameters of the normal slot "force given by the host".
+  type, bind(C), public :: dc_host_normal_spec
+    ! Fraction of critical damping zeta, in [0, 1), of the stiffness the
+    ! host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
+    ! dashpot.
+    real(c_double) :: damping_fraction
+    ! 1: clamp the total normal force (host force plus dashpot) at zero;
+    ! 0: do not.
+    integer(c_int32_t) :: clamp
+  end type dc_host_normal_spec
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -1230,6 +1252,8 @@ module demcontact
     type(dc_twisting_sds_spec) :: twisting_sds
     ! Used when `twisting_law == DC_TWISTING_MARSHALL`.
     type(dc_twisting_marshall_spec) :: twisting_marshall
+    ! Used when `normal_law == DC_NORMAL_HOST`.
+    type(dc_host_normal_spec) :: host_normal
   end type dc_model_spec
 
   ! Parameters of the linear spring-dashpot normal law
@@ -1414,6 +1438,17 @@ module demcontact
     real(c_float) :: friction
   end type dc_twisting_sds_spec_f32
 
+  ! Parameters of the normal slot "force given by the host".
+  type, bind(C), public :: dc_host_normal_spec_f32
+    ! Fraction of critical damping zeta, in [0, 1), of the stiffness the
+    ! host gives per contact: c_n = zeta 2 sqrt(m* k) (N s/m); 0 for no
+    ! dashpot.
+    real(c_float) :: damping_fraction
+    ! 1: clamp the total normal force (host force plus dashpot) at zero;
+    ! 0: do not.
+    integer(c_int32_t) :: clamp
+  end type dc_host_normal_spec_f32
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -1458,6 +1493,8 @@ module demcontact
     type(dc_twisting_sds_spec_f32) :: twisting_sds
     ! Used when `twisting_law == DC_TWISTING_MARSHALL`.
     type(dc_twisting_marshall_spec) :: twisting_marshall
+    ! Used when `normal_law == DC_NORMAL_HOST`.
+    type(dc_host_normal_spec_f32) :: host_normal
   end type dc_model_spec_f32
 
   ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that
@@ -1808,6 +1845,10 @@ module demcontact
   public :: dc_model_evaluate_pairs_f32
   public :: dc_model_evaluate_walls
   public :: dc_model_evaluate_walls_f32
+  public :: dc_model_evaluate_pairs_given_normal
+  public :: dc_model_evaluate_pairs_given_normal_f32
+  public :: dc_model_evaluate_walls_given_normal
+  public :: dc_model_evaluate_walls_given_normal_f32
   public :: dc_restitution_from_damping_fraction
   public :: dc_restitution_from_damping_fraction_f32
   public :: dc_damping_fraction_from_restitution
@@ -1918,6 +1959,12 @@ module demcontact
   public :: dc_model_evaluate_pair_f32
   public :: dc_model_evaluate_wall
   public :: dc_model_evaluate_wall_f32
+  public :: dc_model_evaluate_given_normal
+  public :: dc_model_evaluate_given_normal_f32
+  public :: dc_model_evaluate_pair_given_normal
+  public :: dc_model_evaluate_pair_given_normal_f32
+  public :: dc_model_evaluate_wall_given_normal
+  public :: dc_model_evaluate_wall_given_normal_f32
   public :: dc_ts_prepare
   public :: dc_ts_prepare_f32
   public :: dc_ts_derived_values
@@ -2084,6 +2131,110 @@ module demcontact
       integer(c_size_t) :: bad_index
       integer(c_int) :: dc_model_evaluate_walls_f32
     end function dc_model_evaluate_walls_f32
+
+    ! As `dc_model_evaluate_pairs`, with the normal force of contact `k`
+    ! given by the host: `normal_force[k]` (N, positive repulsive, finite) and
+    ! the stiffness `stiffness[k]` (N/m, finite, >= 0) of the dashpot, as in
+    ! `dc_model_evaluate_given_normal` (identical to `n` calls of
+    ! `dc_model_evaluate_pair_given_normal`). `stiffness` may be NULL: no
+    ! dashpot (every stiffness 0). The model's normal slot must be
+    ! `DC_NORMAL_HOST` (else `DC_STATUS_ERR_INCONSISTENT`, a whole-call
+    ! error). `normal_force` (`DC_STATUS_ERR_NULL_POINTER` if NULL with
+    ! `n > 0`) and `stiffness` must not overlap `histories` or `out`
+    ! (`DC_STATUS_ERR_INCONSISTENT`). A non-finite force or stiffness, or a
+    ! negative stiffness, is a bad input of its contact
+    ! (`DC_STATUS_ERR_NON_FINITE` / `DC_STATUS_ERR_OUT_OF_DOMAIN` with its
+    ! index). Otherwise as `dc_model_evaluate_pairs`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements.
+    function dc_model_evaluate_pairs_given_normal(model, i, j, n, normal_force, stiffness, dt, &
+        histories, out, bad_index) bind(C, name="dc_model_evaluate_pairs_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_bodies), intent(in) :: i
+      type(dc_bodies), intent(in) :: j
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), dimension(*) :: normal_force
+      real(c_double), intent(in), dimension(*) :: stiffness
+      real(c_double), value :: dt
+      type(dc_history), dimension(*) :: histories
+      type(dc_forces), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_pairs_given_normal
+    end function dc_model_evaluate_pairs_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_pairs_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements.
+    function dc_model_evaluate_pairs_given_normal_f32(model, i, j, n, normal_force, stiffness, dt, &
+        histories, out, bad_index) bind(C, name="dc_model_evaluate_pairs_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_bodies_f32), intent(in) :: i
+      type(dc_bodies_f32), intent(in) :: j
+      integer(c_size_t), value :: n
+      real(c_float), intent(in), dimension(*) :: normal_force
+      real(c_float), intent(in), dimension(*) :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32), dimension(*) :: histories
+      type(dc_forces_f32), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_pairs_given_normal_f32
+    end function dc_model_evaluate_pairs_given_normal_f32
+
+    ! As `dc_model_evaluate_walls`, with the normal force of contact `k`
+    ! given by the host (`normal_force[k]`, `stiffness[k]` or NULL), as in
+    ! `dc_model_evaluate_pairs_given_normal`; the model's normal slot must be
+    ! `DC_NORMAL_HOST`. Identical to `n` calls of
+    ! `dc_model_evaluate_wall_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+    function dc_model_evaluate_walls_given_normal(model, i, walls, n_walls, n, normal_force, &
+        stiffness, dt, histories, out, bad_index) &
+        bind(C, name="dc_model_evaluate_walls_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_bodies), intent(in) :: i
+      type(dc_wall), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      integer(c_size_t), value :: n
+      real(c_double), intent(in), dimension(*) :: normal_force
+      real(c_double), intent(in), dimension(*) :: stiffness
+      real(c_double), value :: dt
+      type(dc_history), dimension(*) :: histories
+      type(dc_forces), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_walls_given_normal
+    end function dc_model_evaluate_walls_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_walls_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid, aligned, for `n` elements (`walls`: `n_walls`).
+    function dc_model_evaluate_walls_given_normal_f32(model, i, walls, n_walls, n, normal_force, &
+        stiffness, dt, histories, out, bad_index) &
+        bind(C, name="dc_model_evaluate_walls_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_bodies_f32), intent(in) :: i
+      type(dc_wall_f32), intent(in), dimension(*) :: walls
+      integer(c_size_t), value :: n_walls
+      integer(c_size_t), value :: n
+      real(c_float), intent(in), dimension(*) :: normal_force
+      real(c_float), intent(in), dimension(*) :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32), dimension(*) :: histories
+      type(dc_forces_f32), dimension(*) :: out
+      integer(c_size_t) :: bad_index
+      integer(c_int) :: dc_model_evaluate_walls_given_normal_f32
+    end function dc_model_evaluate_walls_given_normal_f32
 
     ! Coefficient of restitution `e = exp(-pi zeta / sqrt(1 - zeta^2))` of the unclamped linear spring-dashpot (TriaxialVoigt Eq. 7).
     !
@@ -4028,7 +4179,8 @@ module demcontact
     ! `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
     ! `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY`
     ! (`n_pairs` or `count` above `PTRDIFF_MAX / sizeof` of an element),
-    ! `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then every pair is
+    ! `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs; a model whose normal
+    ! slot is `DC_NORMAL_HOST`). Then every pair is
     ! checked in order, and the first bad pair `k` gives its status and
     ! `*bad_index = k`: `DC_STATUS_ERR_OUT_OF_DOMAIN` (an index `>= count`, a
     ! radius or mass <= 0), `DC_STATUS_ERR_INCONSISTENT` (`i == j` with a zero
@@ -4346,6 +4498,144 @@ module demcontact
       type(dc_forces_f32) :: out
       integer(c_int) :: dc_model_evaluate_wall_f32
     end function dc_model_evaluate_wall_f32
+
+    ! Evaluates one contact whose normal force the host computed with its own
+    ! model (e.g. the truncated-sphere pair force): as `dc_model_evaluate`,
+    ! with the normal force `normal_force` (N, positive repulsive, finite)
+    ! instead of a normal law's. The model's normal slot must be
+    ! `DC_NORMAL_HOST`; its dashpot `zeta 2 sqrt(m* k)` acts on the host's
+    ! stiffness `stiffness` (N/m, finite, >= 0; 0: no dashpot) while the
+    ! surfaces touch, and its clamp applies to the sum
+    ! (docs/C_API.md, "Normal force given by the host"). The force is
+    ! applied whatever the overlap (the host decided that the pair
+    ! interacts); the tangential, rolling and twisting laws act while
+    ! `contact->overlap > 0` and see the force plus dashpot as their normal
+    ! force; the adhesion law subtracts its attraction as usual.
+    ! `out->elastic_energy` has no normal part (the kernel does not know the
+    ! host model's energy); `history->normal` is not used.
+    !
+    ! Errors: those of `dc_model_evaluate`; `DC_STATUS_ERR_INCONSISTENT` for
+    ! a model whose normal slot is not `DC_NORMAL_HOST`;
+    ! `DC_STATUS_ERR_NON_FINITE` for a non-finite `normal_force` or
+    ! `stiffness`, `DC_STATUS_ERR_OUT_OF_DOMAIN` for `stiffness < 0`. On error
+    ! neither `*history` nor `*out` is written.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_given_normal(model, contact, normal_force, stiffness, dt, history, &
+        out) bind(C, name="dc_model_evaluate_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_contact), intent(in) :: contact
+      real(c_double), value :: normal_force
+      real(c_double), value :: stiffness
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_given_normal
+    end function dc_model_evaluate_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_given_normal_f32(model, contact, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_contact_f32), intent(in) :: contact
+      real(c_float), value :: normal_force
+      real(c_float), value :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_given_normal_f32
+    end function dc_model_evaluate_given_normal_f32
+
+    ! Kinematics and evaluation with the host's normal force in one call for
+    ! spheres `i` and `j`: as `dc_contact_sphere_sphere` followed by
+    ! `dc_model_evaluate_given_normal` (the kernel's kinematics, used as they
+    ! are, like `dc_model_evaluate_pair`). Errors are those of both; on error
+    ! nothing is written.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_pair_given_normal(model, i, j, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_pair_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_particle), intent(in) :: i
+      type(dc_particle), intent(in) :: j
+      real(c_double), value :: normal_force
+      real(c_double), value :: stiffness
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_pair_given_normal
+    end function dc_model_evaluate_pair_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_pair_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_pair_given_normal_f32(model, i, j, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_pair_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_particle_f32), intent(in) :: j
+      real(c_float), value :: normal_force
+      real(c_float), value :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_pair_given_normal_f32
+    end function dc_model_evaluate_pair_given_normal_f32
+
+    ! Kinematics and evaluation with the host's normal force in one call for
+    ! sphere `i` and a wall: as `dc_contact_sphere_wall` followed by
+    ! `dc_model_evaluate_given_normal` (kinematics as in
+    ! `dc_model_evaluate_wall`). On error nothing is written.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_wall_given_normal(model, i, wall, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_wall_given_normal")
+      import
+      implicit none
+      type(dc_model), intent(in) :: model
+      type(dc_particle), intent(in) :: i
+      type(dc_wall), intent(in) :: wall
+      real(c_double), value :: normal_force
+      real(c_double), value :: stiffness
+      real(c_double), value :: dt
+      type(dc_history) :: history
+      type(dc_forces) :: out
+      integer(c_int) :: dc_model_evaluate_wall_given_normal
+    end function dc_model_evaluate_wall_given_normal
+
+    ! Single-precision twin of `dc_model_evaluate_wall_given_normal`.
+    !
+    ! # Safety
+    ! Non-NULL pointers valid and aligned.
+    function dc_model_evaluate_wall_given_normal_f32(model, i, wall, normal_force, stiffness, dt, &
+        history, out) bind(C, name="dc_model_evaluate_wall_given_normal_f32")
+      import
+      implicit none
+      type(dc_model_f32), intent(in) :: model
+      type(dc_particle_f32), intent(in) :: i
+      type(dc_wall_f32), intent(in) :: wall
+      real(c_float), value :: normal_force
+      real(c_float), value :: stiffness
+      real(c_float), value :: dt
+      type(dc_history_f32) :: history
+      type(dc_forces_f32) :: out
+      integer(c_int) :: dc_model_evaluate_wall_given_normal_f32
+    end function dc_model_evaluate_wall_given_normal_f32
 
     ! Validates `spec` and prepares the truncated-sphere parameters of one
     ! particle type (every derived value of Persson2015 computed once).

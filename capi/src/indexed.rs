@@ -480,6 +480,9 @@ unsafe fn run<T: CPrecision, S: Source<T>>(
     let setup = || -> Result<_, Error> {
         // SAFETY: `model` is NULL or valid (this function's `# Safety`).
         let m = unsafe { prepared::<T>(model) }?;
+        // A model whose normal force comes from the host has its own
+        // entry points (the `_given_normal` batches).
+        m.own_normal()?;
         let dt = check_dt(dt)?;
         count::<ContactHistory<T>>(n)?;
         count::<ContactForces<T>>(n)?;
@@ -600,7 +603,8 @@ unsafe fn run<T: CPrecision, S: Source<T>>(
 /// `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY`
 /// (`n_pairs` or `count` above `PTRDIFF_MAX / sizeof` of an element),
-/// `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then every pair is
+/// `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs; a model whose normal
+/// slot is `DC_NORMAL_HOST`). Then every pair is
 /// checked in order, and the first bad pair `k` gives its status and
 /// `*bad_index = k`: `DC_STATUS_ERR_OUT_OF_DOMAIN` (an index `>= count`, a
 /// radius or mass <= 0), `DC_STATUS_ERR_INCONSISTENT` (`i == j` with a zero

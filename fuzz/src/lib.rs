@@ -203,7 +203,7 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     use demcontact_ffi::model::*;
     let c = T::c;
     let mut spec = ModelSpec::<T> {
-        normal_law: inp.option(DC_NORMAL_THORNTON_NING + 1),
+        normal_law: inp.option(DC_NORMAL_HOST + 1),
         tangential_law: inp.option(DC_TANGENTIAL_MINDLIN + 1),
         rolling_law: inp.option(DC_ROLLING_SDS + 1),
         twisting_law: inp.option(DC_TWISTING_MARSHALL + 1),
@@ -280,6 +280,8 @@ pub fn model_spec<T: demcontact::Real>(inp: &mut Input) -> demcontact_ffi::model
     spec.coulomb_spring.damping_form = inp.option(DC_TANGENTIAL_DAMPING_NORMAL_SCALED + 1);
     spec.coulomb_spring.damping_scale = c(inp.real(0.0, 10.0));
     spec.kinematics = inp.option(DC_KINEMATICS_RADIUS + 1);
+    spec.host_normal.damping_fraction = c(inp.real(0.0, 0.99));
+    spec.host_normal.clamp = inp.option(2);
     spec
 }
 

@@ -41,7 +41,8 @@ use demcontact::geometry::Wall;
 /// `DC_STATUS_ERR_NOT_PREPARED`, `DC_STATUS_ERR_NON_FINITE` /
 /// `DC_STATUS_ERR_OUT_OF_DOMAIN` for `dt`, `DC_STATUS_ERR_CAPACITY`
 /// (`n_pairs` or `count` above `PTRDIFF_MAX / sizeof` of an element),
-/// `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs). Then every pair is
+/// `DC_STATUS_ERR_INCONSISTENT` (overlapping outputs; a model whose normal
+/// slot is `DC_NORMAL_HOST`). Then every pair is
 /// checked in order, and the first bad pair `k` gives its status and
 /// `*bad_index = k`: `DC_STATUS_ERR_OUT_OF_DOMAIN` (an index `>= count`, a
 /// radius or mass <= 0), `DC_STATUS_ERR_INCONSISTENT` (`i == j` with a zero

@@ -294,6 +294,13 @@ pub const DC_FIELD_TWISTING_SDS_FRICTION: u32 = 102;
 /// Field code: `twisting_marshall.reserved` (must be 0).
 pub const DC_FIELD_TWISTING_MARSHALL_RESERVED: u32 = 103;
 
+/// Field code: `coulomb_spring.damping_form`.
+pub const DC_FIELD_COULOMB_SPRING_DAMPING_FORM: u32 = 23;
+/// Field code: `coulomb_spring.damping_scale`.
+pub const DC_FIELD_COULOMB_SPRING_DAMPING_SCALE: u32 = 24;
+/// Field code: `kinematics`.
+pub const DC_FIELD_KINEMATICS: u32 = 8;
+
 /// The name of a `DC_FIELD_*` code as it is written in the spec (a static,
 /// NUL-terminated string, never to be freed), for a host's error message:
 /// `"hertz.effective_modulus"` for `DC_FIELD_HERTZ_EFFECTIVE_MODULUS`,
@@ -362,6 +369,10 @@ pub(crate) const fn field_name(field: u32) -> &'static [u8] {
         DC_FIELD_MINDLIN_FORM => b"mindlin.form\0",
         DC_FIELD_MINDLIN_STIFFNESS_PER_RADIUS => b"mindlin.stiffness_per_radius\0",
         DC_FIELD_MINDLIN_DAMPING_SCALE => b"mindlin.damping_scale\0",
+        super::host_normal::DC_FIELD_HOST_NORMAL_DAMPING_FRACTION => {
+            b"host_normal.damping_fraction\0"
+        }
+        super::host_normal::DC_FIELD_HOST_NORMAL_CLAMP => b"host_normal.clamp\0",
         _ => b"(unknown field)\0",
     }
 }
@@ -404,9 +415,3 @@ mod tests {
         assert_eq!(unknown.to_str().unwrap(), "(unknown field)");
     }
 }
-/// Field code: `coulomb_spring.damping_form`.
-pub const DC_FIELD_COULOMB_SPRING_DAMPING_FORM: u32 = 23;
-/// Field code: `coulomb_spring.damping_scale`.
-pub const DC_FIELD_COULOMB_SPRING_DAMPING_SCALE: u32 = 24;
-/// Field code: `kinematics`.
-pub const DC_FIELD_KINEMATICS: u32 = 8;
