@@ -1614,6 +1614,7 @@ const RESISTANCE_CASES: &[ResistanceCase] = &[
             lammps: ROLLING,
             spec: with_rolling,
             friction: 0.3,
+            entry: Entry::Contact,
         },
         perturbed: |p| ModelSpec {
             rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
@@ -1629,6 +1630,7 @@ const RESISTANCE_CASES: &[ResistanceCase] = &[
             lammps: ROLLING,
             spec: with_rolling,
             friction: 0.3,
+            entry: Entry::Contact,
         },
         perturbed: |p| ModelSpec {
             rolling_sds: rolling_sds(1e3, 0.01, 0.0505),
@@ -1644,6 +1646,7 @@ const RESISTANCE_CASES: &[ResistanceCase] = &[
             lammps: TWISTING_SDS,
             spec: with_twisting_sds,
             friction: 0.3,
+            entry: Entry::Contact,
         },
         perturbed: |p| ModelSpec {
             twisting_sds: twisting_sds(1e-2, 1e-8, 1.01e-4),
@@ -1659,6 +1662,7 @@ const RESISTANCE_CASES: &[ResistanceCase] = &[
             lammps: TWISTING_SDS,
             spec: with_twisting_sds,
             friction: 0.3,
+            entry: Entry::Contact,
         },
         perturbed: |p| ModelSpec {
             twisting_sds: twisting_sds(1e-2, 1e-8, 1.01e-4),
@@ -1674,6 +1678,7 @@ const RESISTANCE_CASES: &[ResistanceCase] = &[
             lammps: TWISTING_MARSHALL,
             spec: with_marshall,
             friction: 0.3,
+            entry: Entry::Contact,
         },
         perturbed: with_rolling,
         rolling_caps: true,
@@ -1686,6 +1691,7 @@ const RESISTANCE_CASES: &[ResistanceCase] = &[
             lammps: TWISTING_MARSHALL,
             spec: with_marshall,
             friction: 0.3,
+            entry: Entry::Contact,
         },
         perturbed: with_rolling,
         rolling_caps: true,
@@ -1712,6 +1718,7 @@ fn resistance_trajectories_match_lammps() {
             lammps: case.lammps,
             spec: rc.perturbed,
             friction: case.friction,
+            entry: case.entry,
         };
         let (theirs, _) = replay(&perturbed, &lammps);
         let p = errors(&theirs, &lammps);

@@ -514,6 +514,7 @@ fn linear_and_host<T: Real>(c: &Classic, r: f64) -> (ModelSpec<T>, ModelSpec<T>,
         stiffness: k,
         damping_fraction: T::c(c.zeta_t),
         clamp: u32::from(c.clamp),
+        ..Default::default()
     };
     let mut host = lin;
     host.normal_law = DC_NORMAL_HOST;

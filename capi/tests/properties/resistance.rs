@@ -102,11 +102,13 @@ impl Resistance {
                 stiffness: c(l.kn),
                 damping_fraction: c(l.zeta),
                 clamp: u32::from(l.clamp),
+                ..Default::default()
             },
             coulomb_spring: CoulombSpringSpec {
                 stiffness: c(l.kt),
                 friction: c(l.mu),
                 damping_fraction: c(l.zeta_t),
+                ..Default::default()
             },
             rolling_sds: RollingSdsSpec {
                 stiffness: c(kr),
