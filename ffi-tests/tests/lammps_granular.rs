@@ -45,9 +45,6 @@
 //! geometry) and a function building the kernel's `dc_model_spec` from the
 //! pair's `m*` and `R*`, with the conversion stated in its comment; push it
 //! onto [`CASES`], with the kernel entry it goes through ([`Entry`]).
-//! Cases that need kernel options not built yet are listed
-//! in [`PENDING`] (checked only for being valid LAMMPS input): move one to
-//! [`CASES`] when its option lands.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -983,19 +980,6 @@ const CASES: &[Case] = &[
     },
 ];
 
-/// A LAMMPS setting that has no kernel equivalent yet: the option it needs
-/// and the part of the work that builds it (docs/LAMMPS_KEYWORDS.md).
-struct Pending {
-    scene: Scene,
-    lammps: &'static str,
-    needs: &'static str,
-}
-
-/// Expected to be added (not passing tests): each is checked to be valid
-/// input for the installed LAMMPS, so that the text can be moved to
-/// [`CASES`] as it is.
-const PENDING: &[Pending] = &[];
-
 /// One atom at one dumped step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Atom {
@@ -1484,17 +1468,6 @@ fn trajectories_match_lammps() {
         "errors above {TOLERANCE:e} ([x, v, omega, f, torque]):\n{}",
         failures.join("\n")
     );
-}
-
-/// The pending settings are valid input for the installed LAMMPS (run for
-/// a few steps), so that each can become a case without changing its text.
-#[test]
-fn pending_settings_run_in_lammps() {
-    for (n, p) in PENDING.iter().enumerate() {
-        assert!(!p.needs.is_empty());
-        let dump = run_lammps(p.scene, p.lammps, &format!("pending{n}"), 2);
-        assert_eq!(read_dump(&dump).len(), 3, "{}", p.lammps);
-    }
 }
 
 /// The measure can fail: a replay with a 1 % stiffer normal spring than

@@ -18,10 +18,19 @@
         const floor_vec3##S *position, *velocity, *angular_velocity;                   \
         const REAL *radius, *mass;                                                     \
     } floor_bodies##S;                                                                 \
-    typedef struct { floor_vec3##S tangential, rolling; REAL normal[2]; } floor_history##S; \
+    typedef struct {                                                                   \
+        floor_vec3##S tangential, rolling;                                             \
+        REAL normal[2], twisting, contact_radius;                                      \
+    } floor_history##S;                                                                \
+    /* The floors write the forces and torques; the host outputs after       */       \
+    /* `normal_force` (rolling torque, magnitude, energy, flags) are left 0: */       \
+    /* a floor does less than the kernel, never more.                        */       \
     typedef struct {                                                                   \
         floor_vec3##S force, torque_i, torque_j, tangential_force;                     \
         REAL normal_force;                                                             \
+        floor_vec3##S rolling_torque;                                                  \
+        REAL tangential_magnitude, elastic_energy;                                     \
+        uint32_t flags, reserved;                                                      \
     } floor_forces##S;                                                                 \
     /* The prepared constants of every law (the kernel's precomputed fields). */       \
     typedef struct {                                                                   \

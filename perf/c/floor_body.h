@@ -245,9 +245,9 @@ static inline int H_(ok)(const B *bi, const B *bj, const H *h, size_t k) {
         H_(kin) c = H_(kinematics)(bi, bj, k);                                         \
         H *hk = &h[k];                                                                 \
         F o;                                                                           \
+        memset(&o, 0, sizeof o);                                                       \
         if (c.overlap <= (R)0) {                                                       \
             memset(hk, 0, sizeof *hk);                                                 \
-            memset(&o, 0, sizeof o);                                                   \
             out[k] = o;                                                                \
             continue;                                                                  \
         }                                                                              \

@@ -565,7 +565,10 @@ fn same_but_normal_energy<T: Real>(
         0.0
     };
     let (ea, eb) = (a.elastic_energy.to_f64(), b.elastic_energy.to_f64());
-    let tol = 8.0 * eps::<T>() * (ea.abs() + eb.abs() + e_n);
+    // Each energy is a sum of up to five slot terms, each a product of a
+    // few rounded factors, summed in the kernel's order: 32 roundings of
+    // the operands' scale bound the difference of the two sums.
+    let tol = 32.0 * eps::<T>() * (ea.abs() + eb.abs() + e_n);
     prop_assert!((ea - eb - e_n).abs() <= tol, "{} {} {}", ea, eb, e_n);
     Ok(())
 }
