@@ -873,18 +873,24 @@ fn mixed_path(lambda: f64, r1: f64, s: f64) -> (f64, f64) {
     (a, 54.0 * 81.0 * b / (a * a * a))
 }
 
-/// Runs the two passes of [`MIXED_FIRST`], [`MIXED_SECOND`] for `R_p0 =
-/// 1`, no porosity, `lambda = H / kappa`, the Voronoi extension off (`P =
-/// H`). Returns the first-pass radius (units of `R_p0`), the second-pass
-/// forces and the state after it.
-fn mixed_step<T: Real>(lambda: f64) -> (f64, Vec<f64>, ParticleState<T>) {
+/// `R_p0 = 1`, no porosity, `H = 1e5`, `kappa = H / lambda`, the Voronoi
+/// extension off (`P = H`): the material of the two mixed-step tests.
+fn dense_params<T: Real>(lambda: f64) -> Params<T> {
     let h = 1e5;
     let material = Material::new(T::ONE, T::ZERO, T::c(h), T::c(h / lambda));
     let options = Options {
         voronoi: VoronoiExtension::Off,
         ..Options::default()
     };
-    let p = Params::new(material, options).unwrap();
+    Params::new(material, options).unwrap()
+}
+
+/// Runs the two passes of [`MIXED_FIRST`], [`MIXED_SECOND`] for `R_p0 =
+/// 1`, no porosity, `lambda = H / kappa`, the Voronoi extension off (`P =
+/// H`). Returns the first-pass radius (units of `R_p0`), the second-pass
+/// forces and the state after it.
+fn mixed_step<T: Real>(lambda: f64) -> (f64, Vec<f64>, ParticleState<T>) {
+    let p = dense_params::<T>(lambda);
     let mut state = ParticleState::<T>::new();
     let mut pass = |rho: &[f64]| {
         let r: Vec<T> = rho.iter().map(|&x| T::c(x)).collect();
@@ -965,13 +971,7 @@ fn late_contact<T: Real>(lambda: f64) -> (f64, ParticleOutput<T>, Vec<f64>, Part
     const RHO: [f64; 6] = [
         0.6565502, 0.9185447, 0.8258554, 0.636414, 0.8321989, 1.0673288,
     ];
-    let h = 1e5;
-    let material = Material::new(T::ONE, T::ZERO, T::c(h), T::c(h / lambda));
-    let options = Options {
-        voronoi: VoronoiExtension::Off,
-        ..Options::default()
-    };
-    let p = Params::new(material, options).unwrap();
+    let p = dense_params::<T>(lambda);
     let mut state = ParticleState::<T>::new();
     let r: Vec<T> = RHO.iter().map(|&x| T::c(x)).collect();
     let mut forces = [T::ZERO; 6];
