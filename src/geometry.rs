@@ -169,22 +169,34 @@ impl<T: Real> Contact<T> {
 
 /// Effective radius `R* = R_i R_j / (R_i + R_j)` (m) of two spheres.
 ///
-/// Domain: `R_i, R_j > 0`. Written as `R_i / (1 + R_i / R_j)`, finite for
-/// radii of any magnitude.
+/// Domain: `R_i, R_j > 0`. Written as `lo / (1 + lo / hi)` (`lo <= hi`
+/// the two radii), finite for radii of any magnitude and symmetric in its
+/// arguments to the last bit.
 #[inline(always)]
 #[must_use]
 pub fn effective_radius<T: Real>(r_i: T, r_j: T) -> T {
-    r_i / (T::ONE + r_i / r_j)
+    harmonic_half(r_i, r_j)
 }
 
 /// Effective mass `m* = m_i m_j / (m_i + m_j)` (kg) of two bodies.
 ///
-/// Domain: `m_i, m_j > 0`. Written as `m_i / (1 + m_i / m_j)`, which does not
-/// overflow in f32 for masses in SI units.
+/// Domain: `m_i, m_j > 0`. Written as `lo / (1 + lo / hi)` (`lo <= hi`
+/// the two masses), which does not overflow and is symmetric in its
+/// arguments to the last bit.
 #[inline(always)]
 #[must_use]
 pub fn effective_mass<T: Real>(m_i: T, m_j: T) -> T {
-    m_i / (T::ONE + m_i / m_j)
+    harmonic_half(m_i, m_j)
+}
+
+/// `a b / (a + b)` as `lo / (1 + lo / hi)` with `lo <= hi` the two
+/// arguments in order: no intermediate overflows (`lo / hi <= 1`), and the
+/// result is the same bits for `(a, b)` and `(b, a)`, so that a pair
+/// evaluated as `(j, i)` mirrors `(i, j)` to the last bit of `R*` and `m*`.
+#[inline(always)]
+fn harmonic_half<T: Real>(a: T, b: T) -> T {
+    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+    lo / (T::ONE + lo / hi)
 }
 
 /// The lever arms a contact is built with: the stable codes of the

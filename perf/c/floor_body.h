@@ -69,8 +69,13 @@ static inline H_(kin) H_(kinematics)(const B *bi, const B *bj, size_t k) {
     c.vn = H_(v_dot)(vrel, n);
     c.vt = H_(v_sub)(vrel, H_(v_mul)(n, c.vn));
     c.wrel = H_(v_sub)(wi, wj);
-    c.reff = ri / ((R)1 + ri / rj);
-    c.meff = mi / ((R)1 + mi / mj);
+    {
+        /* src/geometry.rs harmonic_half: lo / (1 + lo / hi). */
+        R rlo = ri <= rj ? ri : rj, rhi = ri <= rj ? rj : ri;
+        R mlo = mi <= mj ? mi : mj, mhi = mi <= mj ? mj : mi;
+        c.reff = rlo / ((R)1 + rlo / rhi);
+        c.meff = mlo / ((R)1 + mlo / mhi);
+    }
     return c;
 }
 

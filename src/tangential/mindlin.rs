@@ -424,15 +424,18 @@ impl<T: Real> Mindlin<T> {
             h - v * c_t
         };
         // 4. Coulomb limit, history reset from the capped force.
-        let size = trial.norm();
+        let size = magnitude(trial);
         let mut f = trial;
         let sliding = size > limit;
         if sliding {
             if h != Vec3::ZERO {
+                // `limit / size` first: the product `limit * trial` of two
+                // micro forces would underflow in f32.
+                let ratio = limit / size;
                 let back = Vec3::new(
-                    limit * trial.x / size + c_t * v.x,
-                    limit * trial.y / size + c_t * v.y,
-                    limit * trial.z / size + c_t * v.z,
+                    ratio * trial.x + c_t * v.x,
+                    ratio * trial.y + c_t * v.y,
+                    ratio * trial.z + c_t * v.z,
                 );
                 h = if displacement {
                     if k_t > T::ZERO {
@@ -456,6 +459,21 @@ impl<T: Real> Mindlin<T> {
         };
         (f, sliding, energy)
     }
+}
+
+/// `|v|`, also where `|v|^2` is below the smallest normal number (f32
+/// forces under about 1e-19 N, whose squares would lose their digits to
+/// underflow): then taken at unit scale, `s |v / s|` with `s` the largest
+/// component's magnitude. Rare, but inlined (see [`super::coulomb_cap`]).
+#[inline(always)]
+fn magnitude<T: Real>(v: Vec3<T>) -> T {
+    let v2 = v.norm_squared();
+    if v2 >= T::MIN_POSITIVE || v == Vec3::ZERO {
+        return v2.sqrt();
+    }
+    let s = v.x.abs().max(v.y.abs()).max(v.z.abs());
+    // s > 0 (v is not zero).
+    Vec3::new(v.x / s, v.y / s, v.z / s).norm() * s
 }
 
 /// `|F|^2 / (2 k)` (J) for `|F|^2` (N^2) and `k` (N/m); 0 for `k <= 0`.
@@ -908,6 +926,35 @@ mod tests {
         assert!(Mindlin::with_options(T::ONE, T::ONE, x(50.0), MindlinForm::Kernel).is_ok());
         assert_eq!(MindlinForm::from_code(5), None);
         assert_eq!(MindlinForm::from_code(4), Some(MindlinForm::ForceRescale));
+    }
+
+    #[test]
+    fn lammps_forms_cap_micro_forces_in_f32() {
+        // F_n = 1e-20 N, mu = 0.02: the limit 2e-22 N and a trial force of
+        // about 1e-21 N have squares below f32's smallest normal number
+        // (1.2e-38). The capped force and the stored elastic force are the
+        // limit to f32 rounding, as for forces of any size (the squared
+        // norm alone loses about 1e-3 here).
+        for form in [MindlinForm::Displacement, MindlinForm::Force] {
+            let law = lammps::<f32>(form, 0.02);
+            let c = contact::<f32>(1e-5, 0.0, [1e-21, 0.0, 0.0]);
+            let mut h = if form == MindlinForm::Displacement {
+                Vec3::new(-3e-25f32, 4e-25, 0.0)
+            } else {
+                Vec3::new(3e-21f32, -4e-21, 0.0)
+            };
+            let (f, capped, _) =
+                law.step_full(&c, 1e-20, 0.0, 1e-4, &mut h, &mut zero::<f32>(), 1e-4);
+            let size = f64::from(f.x).hypot(f64::from(f.y));
+            let stored = if form == MindlinForm::Displacement {
+                1e4 * f64::from(h.x).hypot(f64::from(h.y))
+            } else {
+                f64::from(h.x).hypot(f64::from(h.y))
+            };
+            assert!(capped, "{form:?}");
+            assert!((size / 2e-22 - 1.0).abs() < 1e-6, "{form:?} {size}");
+            assert!((stored / 2e-22 - 1.0).abs() < 1e-6, "{form:?} {stored}");
+        }
     }
 
     #[test]

@@ -100,7 +100,10 @@ pub fn classic() -> impl Strategy<Value = Classic> {
                 } else {
                     damping
                 },
-                clamp,
+                // Tsuji's restitution fit is of the unclamped law, and the
+                // clamped spec is refused (a unit test of the C layer):
+                // drawn unclamped, so that no case is lost to rejection.
+                clamp: clamp && damping_form != DC_HERTZ_DAMPING_TSUJI_RESTITUTION,
                 yield_ratio,
                 plastic_limit,
                 tangential,
@@ -183,15 +186,9 @@ impl Classic {
 pub(crate) fn prepared<T: CPrecision>(c: &Classic, r: f64) -> Result<T::Model, TestCaseError> {
     let (s, m) = prepare::<T>(&c.spec::<T>(r));
     // Refused restitution targets are documented: skip those (below the
-    // served range: no solution; Tsuji's fit with the clamp: inconsistent).
+    // served range: no solution).
     if s == Status::ErrNoSolution {
         return Err(TestCaseError::reject("restitution unattainable"));
-    }
-    if s == Status::ErrInconsistent
-        && c.damping_form == DC_HERTZ_DAMPING_TSUJI_RESTITUTION
-        && c.clamp
-    {
-        return Err(TestCaseError::reject("Tsuji's fit is of the unclamped law"));
     }
     prop_assert_eq!(s, Status::Ok, "{:?}", c);
     Ok(m)
@@ -538,7 +535,12 @@ fn linear_force<T: Real>(k: T, overlap: T) -> T {
 /// Every output but the energy equal (`==`: a zero may differ in sign),
 /// the histories equal, and the energies differing by the linear spring's
 /// `k delta^2 / 2` (the given-normal evaluation has no normal energy).
+///
+/// `spec` (the linear one) bounds the adhesion energy, `f_0 (s_c / 2 +
+/// delta)`: a slot term that may nearly cancel the tangential one, so that
+/// the sums' rounding is on the scale of the terms, not of the sums.
 fn same_but_normal_energy<T: Real>(
+    spec: &ModelSpec<T>,
     lin: (&ContactForces<T>, &ContactHistory<T>),
     host: (&ContactForces<T>, &ContactHistory<T>),
     k: T,
@@ -568,7 +570,13 @@ fn same_but_normal_energy<T: Real>(
     // Each energy is a sum of up to five slot terms, each a product of a
     // few rounded factors, summed in the kernel's order: 32 roundings of
     // the operands' scale bound the difference of the two sums.
-    let tol = 32.0 * eps::<T>() * (ea.abs() + eb.abs() + e_n);
+    let u_adh = if spec.adhesion_law == DC_ADHESION_LINEAR {
+        let a = &spec.linear_adhesion;
+        a.max_force.to_f64() * (0.5 * a.cutoff.to_f64() + overlap.to_f64().max(0.0))
+    } else {
+        0.0
+    };
+    let tol = 32.0 * eps::<T>() * (ea.abs() + eb.abs() + e_n + 2.0 * u_adh);
     prop_assert!((ea - eb - e_n).abs() <= tol, "{} {} {}", ea, eb, e_n);
     Ok(())
 }
@@ -606,7 +614,7 @@ fn host_normal_as_linear<T: CPrecision>(k: &(Classic, Vec<Pair>)) -> Result<(), 
             let sh =
                 unsafe { T::dc_model_evaluate_given_normal(&mh, &cc, f, kn, dt, &mut hh, &mut oh) };
             prop_assert_eq!((sl, sh), (Status::Ok, Status::Ok));
-            same_but_normal_energy((&ol, &hl), (&oh, &hh), kn, cc.overlap)?;
+            same_but_normal_energy(&ls, (&ol, &hl), (&oh, &hh), kn, cc.overlap)?;
         }
     }
     // The pair batch.
@@ -644,7 +652,7 @@ fn host_normal_as_linear<T: CPrecision>(k: &(Classic, Vec<Pair>)) -> Result<(), 
     });
     prop_assert_eq!((sl, sh), (Status::Ok, Status::Ok));
     for q in 0..n {
-        same_but_normal_energy((&ol[q], &hl[q]), (&oh[q], &hh[q]), kn, overlaps[q])?;
+        same_but_normal_energy(&ls, (&ol[q], &hl[q]), (&oh[q], &hh[q]), kn, overlaps[q])?;
     }
     // The wall batch: body i of each pair against a wall through j's
     // centre, facing i.
@@ -712,7 +720,7 @@ fn host_normal_as_linear<T: CPrecision>(k: &(Classic, Vec<Pair>)) -> Result<(), 
         if sl == Status::Ok {
             prop_assert_eq!(sh, Status::Ok);
             for q in 0..n {
-                same_but_normal_energy((&ol[q], &hl[q]), (&oh[q], &hh[q]), kn, overlaps[q])?;
+                same_but_normal_energy(&ls, (&ol[q], &hl[q]), (&oh[q], &hh[q]), kn, overlaps[q])?;
             }
         }
     }
