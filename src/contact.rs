@@ -33,14 +33,18 @@
 //! 1. If the surfaces are apart by more than the adhesion range
 //!    (`overlap <= -range`, range 0 without adhesion), the contact does not
 //!    interact: forces and torques are zero and the history is reset to zero
-//!    (a later contact of the same pair starts afresh).
+//!    (a later contact of the same pair starts afresh), unless the normal
+//!    law still holds the contact there ([`NormalLaw::reaches`]: a JKR
+//!    contact in tension, to its pull-off separation).
 //! 2. Otherwise the normal law gives its response ([`NormalResponse`]: the
 //!    force `F_contact`, N, positive repulsive, its dashpot coefficient,
 //!    the contact radius, the local stiffness, the stored energy) and may
 //!    update its state; the adhesion law subtracts its attraction:
 //!    `F_n = F_contact - F_adh`. ([`Model::evaluate_given_normal`] takes
 //!    the response from the caller instead.)
-//! 3. While the surfaces touch (`overlap > 0`), the tangential, rolling
+//! 3. While the surfaces touch (`overlap > 0`, or as the normal law says:
+//!    [`NormalLaw::in_contact`], a JKR contact until it breaks), the
+//!    tangential, rolling
 //!    and twisting laws update their histories; when apart (inside the
 //!    adhesion range) they act not and their histories (with the stored
 //!    contact radius) are reset.
@@ -52,7 +56,8 @@
 //!    elastic repulsion balances load plus adhesion), so it is the force
 //!    that sets the friction limit, as in the DMT picture; the net force
 //!    `F_contact - F_adh` can vanish or turn negative while the surfaces are
-//!    firmly stuck.
+//!    firmly stuck. The adhesive normal laws (JKR, DMT) pass LAMMPS's
+//!    load `|F_e + 2 F_pulloff|` instead ([`NormalLaw::friction_load`]).
 //! 4. Force on `i` is `-F_n n + F_t`; `j` receives the opposite. Torques:
 //!    `T_i = (l_i n) x F_t + M_r`, `T_j = (l_j n) x F_t - M_r`, with `M_r`
 //!    the rolling torque plus the twisting torque
@@ -188,6 +193,40 @@ pub trait NormalLaw<T: Real> {
     /// ([`ContactHistory::normal`]), which it may update. The force must be
     /// zero for `overlap <= 0` unless the law is itself cohesive.
     fn normal_force(&self, contact: &Contact<T>, state: &mut [T; 2]) -> NormalResponse<T>;
+
+    /// `true` when the law still acts at this contact although the surfaces
+    /// are apart by the model's range or more (`overlap <= -range`), given
+    /// its state before the step: a cohesive law whose contact persists in
+    /// tension (JKR, to its pull-off separation,
+    /// [`crate::normal::adhesive::Jkr`]). `false` by default: the model
+    /// then skips the contact there and resets its history.
+    #[inline(always)]
+    fn reaches(&self, contact: &Contact<T>, state: &[T; 2]) -> bool {
+        let _ = (contact, state);
+        false
+    }
+
+    /// `true` when the surfaces are in contact after the step, given the
+    /// law's state after [`NormalLaw::normal_force`]: the tangential,
+    /// rolling and twisting laws act then, and the flag
+    /// [`CONTACT_TOUCHING`] is set. By default `overlap > 0`; a JKR contact
+    /// holds in tension until it breaks.
+    #[inline(always)]
+    fn in_contact(&self, contact: &Contact<T>, state: &[T; 2]) -> bool {
+        let _ = state;
+        contact.overlap > T::ZERO
+    }
+
+    /// The normal load (N) that sets the friction limits of the other slots
+    /// (Coulomb `mu |F|`, rolling, twisting): the `force` they see in the
+    /// response. By default the response's force; the adhesive laws give
+    /// LAMMPS's `Fncrit`, `|F_e + 2 F_pulloff|` (`pair_granular.cpp`,
+    /// 29 Sep 2021).
+    #[inline(always)]
+    fn friction_load(&self, contact: &Contact<T>, response: &NormalResponse<T>) -> T {
+        let _ = contact;
+        response.force
+    }
 }
 
 /// A tangential law: the friction force.
@@ -488,12 +527,14 @@ impl<N, Tg, Ro, Tw, Ad> Model<N, Tg, Ro, Tw, Ad> {
         Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
-        if c.overlap <= -self.adhesion.range() {
+        if c.overlap <= -self.adhesion.range() && !self.normal.reaches(c, &history.normal) {
             *history = ContactHistory::default();
             return ContactForces::default();
         }
         let n = self.normal.normal_force(c, &mut history.normal);
-        self.compose(c, &n, history, dt)
+        let touching = self.normal.in_contact(c, &history.normal);
+        let load = self.normal.friction_load(c, &n);
+        self.compose(c, &n, load, touching, history, dt)
     }
 
     /// Evaluates one contact whose normal response `n` was computed
@@ -523,15 +564,19 @@ impl<N, Tg, Ro, Tw, Ad> Model<N, Tg, Ro, Tw, Ad> {
         Tw: TwistingLaw<T>,
         Ad: AdhesionLaw<T>,
     {
-        self.compose(c, n, history, dt)
+        self.compose(c, n, n.force, c.overlap > T::ZERO, history, dt)
     }
 
-    /// Steps 2-4 of the module docs past the normal law.
+    /// Steps 2-4 of the module docs past the normal law; `load` is the
+    /// force the other slots' limits see ([`NormalLaw::friction_load`]),
+    /// `touching` whether they act ([`NormalLaw::in_contact`]).
     #[inline(always)]
     fn compose<T: Real>(
         &self,
         c: &Contact<T>,
         n: &NormalResponse<T>,
+        load: T,
+        touching: bool,
         history: &mut ContactHistory<T>,
         dt: T,
     ) -> ContactForces<T>
@@ -543,7 +588,6 @@ impl<N, Tg, Ro, Tw, Ad> Model<N, Tg, Ro, Tw, Ad> {
     {
         let f_n = n.force - self.adhesion.adhesion_force(c);
         let energy = n.elastic_energy + self.adhesion.energy(c);
-        let touching = c.overlap > T::ZERO;
         if !(self.tangential.is_active() || self.rolling.is_active() || self.twisting.is_active()) {
             // A normal force only: no tangential force, no torques.
             if !touching {
@@ -558,6 +602,7 @@ impl<N, Tg, Ro, Tw, Ad> Model<N, Tg, Ro, Tw, Ad> {
             };
         }
         let (t, r, w) = if touching {
+            let n = &NormalResponse { force: load, ..*n };
             let mut th = TangentialHistory {
                 displacement: history.tangential,
                 contact_radius: history.contact_radius,

@@ -17,7 +17,10 @@
 //!   spheres, with a maximal plastic overlap.
 //! - [`host`]: a normal force given by the host, with the linear law's
 //!   dashpot on a stiffness the host gives.
+//! - [`adhesive`]: the adhesive elastic laws JKR (with its hysteresis) and
+//!   DMT.
 
+pub mod adhesive;
 pub mod damping;
 pub mod hertz;
 pub mod host;
