@@ -312,8 +312,35 @@ module demcontact
   integer(c_int), parameter, public :: DC_FIELD_HOST_NORMAL_DAMPING_FRACTION = 110
   ! Field code: `host_normal.clamp`.
   integer(c_int), parameter, public :: DC_FIELD_HOST_NORMAL_CLAMP = 111
-  ! Size of a prepared model in 8-byte words (512 bytes).
-  integer(c_int), parameter, public :: DC_MODEL_WORDS = 64
+  ! Normal slot: JKR adhesive elastic contact with hysteresis
+  ! (`dc_model_spec.jkr`; LAMMPS `pair_style granular` `jkr`). The contact
+  ! forms at zero overlap and holds in tension to the pull-off overlap
+  ! `-a_c^2 / (3 R*)`, `a_c = (9 pi w R*^2 / (8 E*))^(1/3)`, `w = 2 gamma`:
+  ! the host's neighbour search must reach that separation (beyond
+  ! `dc_model_range`; `dc_jkr_pulloff_overlap`). History: `normal[0]` is 1 while
+  ! the contact holds, 0 otherwise.
+  integer(c_int), parameter, public :: DC_NORMAL_JKR = 5
+  ! Normal slot: DMT, Hertz with the constant attraction `2 pi w R*`
+  ! while the surfaces touch (`dc_model_spec.dmt`; LAMMPS `dmt`).
+  integer(c_int), parameter, public :: DC_NORMAL_DMT = 6
+  ! Field code: `jkr.effective_modulus`.
+  integer(c_int), parameter, public :: DC_FIELD_JKR_EFFECTIVE_MODULUS = 120
+  ! Field code: `jkr.surface_energy`.
+  integer(c_int), parameter, public :: DC_FIELD_JKR_SURFACE_ENERGY = 121
+  ! Field code: `jkr.damping_form`.
+  integer(c_int), parameter, public :: DC_FIELD_JKR_DAMPING_FORM = 122
+  ! Field code: `jkr.damping_parameter`.
+  integer(c_int), parameter, public :: DC_FIELD_JKR_DAMPING_PARAMETER = 123
+  ! Field code: `dmt.effective_modulus`.
+  integer(c_int), parameter, public :: DC_FIELD_DMT_EFFECTIVE_MODULUS = 130
+  ! Field code: `dmt.surface_energy`.
+  integer(c_int), parameter, public :: DC_FIELD_DMT_SURFACE_ENERGY = 131
+  ! Field code: `dmt.damping_form`.
+  integer(c_int), parameter, public :: DC_FIELD_DMT_DAMPING_FORM = 132
+  ! Field code: `dmt.damping_parameter`.
+  integer(c_int), parameter, public :: DC_FIELD_DMT_DAMPING_PARAMETER = 133
+  ! Size of a prepared model in 8-byte words (768 bytes).
+  integer(c_int), parameter, public :: DC_MODEL_WORDS = 96
   ! Most contacts per particle in one `dc_ts_particle_pass` (and in the
   ! `X_c` record); more gives `DC_STATUS_ERR_CAPACITY`.
   integer(c_int), parameter, public :: DC_TS_CAPACITY = 32
@@ -1208,6 +1235,27 @@ module demcontact
     integer(c_int32_t) :: clamp
   end type dc_host_normal_spec
 
+  ! Parameters of the JKR and DMT normal laws (docs/LAWS.md, "Adhesive
+  ! elastic contact"). LAMMPS `jkr E damp nu gamma` / `dmt E damp nu
+  ! gamma`: `effective_modulus` is LAMMPS's mixed `E*`
+  ! (`dc_effective_youngs_modulus` of E and nu for both bodies).
+  type, bind(C), public :: dc_adhesive_elastic_spec
+    ! Effective Young's modulus E* (Pa), > 0.
+    real(c_double) :: effective_modulus
+    ! Surface energy gamma (J/m^2), LAMMPS's `jkr` / `dmt` parameter: the
+    ! work of adhesion is w = 2 gamma. JKR: > 0; DMT: >= 0.
+    real(c_double) :: surface_energy
+    ! A `DC_HERTZ_DAMPING_*` form among those LAMMPS allows with `jkr`
+    ! and `dmt` (`NONE`, `VELOCITY`, `MASS_VELOCITY`, `VISCOELASTIC`,
+    ! `LAMMPS_TSUJI`) and the kernel's `CRITICAL_FRACTION` and `TSUJI`,
+    ! on the law's contact radius; the restitution forms are refused
+    ! (`DC_STATUS_ERR_UNKNOWN_OPTION`: no restitution map for these laws).
+    ! No clamp (LAMMPS refuses `limit_damping` with them).
+    integer(c_int32_t) :: damping_form
+    ! zeta, alpha, c or e, as `damping_form` says.
+    real(c_double) :: damping_parameter
+  end type dc_adhesive_elastic_spec
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -1254,6 +1302,10 @@ module demcontact
     type(dc_twisting_marshall_spec) :: twisting_marshall
     ! Used when `normal_law == DC_NORMAL_HOST`.
     type(dc_host_normal_spec) :: host_normal
+    ! Used when `normal_law == DC_NORMAL_JKR`.
+    type(dc_adhesive_elastic_spec) :: jkr
+    ! Used when `normal_law == DC_NORMAL_DMT`.
+    type(dc_adhesive_elastic_spec) :: dmt
   end type dc_model_spec
 
   ! Parameters of the linear spring-dashpot normal law
@@ -1449,6 +1501,27 @@ module demcontact
     integer(c_int32_t) :: clamp
   end type dc_host_normal_spec_f32
 
+  ! Parameters of the JKR and DMT normal laws (docs/LAWS.md, "Adhesive
+  ! elastic contact"). LAMMPS `jkr E damp nu gamma` / `dmt E damp nu
+  ! gamma`: `effective_modulus` is LAMMPS's mixed `E*`
+  ! (`dc_effective_youngs_modulus` of E and nu for both bodies).
+  type, bind(C), public :: dc_adhesive_elastic_spec_f32
+    ! Effective Young's modulus E* (Pa), > 0.
+    real(c_float) :: effective_modulus
+    ! Surface energy gamma (J/m^2), LAMMPS's `jkr` / `dmt` parameter: the
+    ! work of adhesion is w = 2 gamma. JKR: > 0; DMT: >= 0.
+    real(c_float) :: surface_energy
+    ! A `DC_HERTZ_DAMPING_*` form among those LAMMPS allows with `jkr`
+    ! and `dmt` (`NONE`, `VELOCITY`, `MASS_VELOCITY`, `VISCOELASTIC`,
+    ! `LAMMPS_TSUJI`) and the kernel's `CRITICAL_FRACTION` and `TSUJI`,
+    ! on the law's contact radius; the restitution forms are refused
+    ! (`DC_STATUS_ERR_UNKNOWN_OPTION`: no restitution map for these laws).
+    ! No clamp (LAMMPS refuses `limit_damping` with them).
+    integer(c_int32_t) :: damping_form
+    ! zeta, alpha, c or e, as `damping_form` says.
+    real(c_float) :: damping_parameter
+  end type dc_adhesive_elastic_spec_f32
+
   ! A scene's contact model: the law in each slot (`DC_NORMAL_*`,
   ! `DC_TANGENTIAL_*`, `DC_ROLLING_*`, `DC_ADHESION_*`, `DC_TWISTING_*`) and
   ! the parameters of
@@ -1495,6 +1568,10 @@ module demcontact
     type(dc_twisting_marshall_spec) :: twisting_marshall
     ! Used when `normal_law == DC_NORMAL_HOST`.
     type(dc_host_normal_spec_f32) :: host_normal
+    ! Used when `normal_law == DC_NORMAL_JKR`.
+    type(dc_adhesive_elastic_spec_f32) :: jkr
+    ! Used when `normal_law == DC_NORMAL_DMT`.
+    type(dc_adhesive_elastic_spec_f32) :: dmt
   end type dc_model_spec_f32
 
   ! Inputs of one particle type (SI). Domain: `radius > 0` (and such that

@@ -136,7 +136,9 @@ fn prepare_restitution(modulus: f64, e: f64, clamp: bool) -> (Status, Prepared, 
     spec.hertz.damping_form = DC_HERTZ_DAMPING_RESTITUTION;
     spec.hertz.damping_parameter = e;
     spec.hertz.clamp = u32::from(clamp);
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; demcontact_ffi::model::DC_MODEL_WORDS],
+    };
     let mut field = 0u32;
     let start = std::time::Instant::now();
     // SAFETY: valid pointers to live locals.

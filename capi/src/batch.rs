@@ -872,7 +872,9 @@ mod tests {
     #[test]
     fn batch_equals_single_calls_and_stops_at_the_bad_contact() {
         let n = 8;
-        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         assert_eq!(
             // SAFETY: `spec()` (a temporary) and `m` are live and aligned for the call and
             // `bad_field` is NULL, which `dc_model_prepare` accepts: its `# Safety` section asks
@@ -1014,7 +1016,9 @@ mod tests {
                 // storage that `dc_model_evaluate_pairs` refuses as not prepared.
                 unsafe {
                     dc_model_evaluate_pairs(
-                        &ModelF64 { opaque: [0; 64] },
+                        &ModelF64 {
+                            opaque: [0; crate::model::DC_MODEL_WORDS],
+                        },
                         &si.view(),
                         &sj.view(),
                         n,
@@ -1070,7 +1074,9 @@ mod tests {
     #[test]
     fn wall_batch_shared_and_per_contact() {
         let n = 5;
-        let mut m = ModelF32 { opaque: [0; 64] };
+        let mut m = ModelF32 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         assert_eq!(
             // SAFETY: `spec()` (a temporary) and `m` are live and aligned for the call and
             // `bad_field` is NULL, which `dc_model_prepare_f32` accepts: its `# Safety` section

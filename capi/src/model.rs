@@ -32,6 +32,7 @@ use demcontact::contact::{
 use demcontact::geometry::{
     kinematics, sphere_sphere_with, sphere_wall_with, Contact, Particle, Wall,
 };
+use demcontact::normal::adhesive::{Dmt, Jkr};
 use demcontact::normal::hertz::Hertz;
 use demcontact::normal::host::HostNormal;
 use demcontact::normal::linear::LinearSpringDashpot;
@@ -101,10 +102,14 @@ pub struct ModelSpec<T> {
     pub twisting_marshall: TwistingMarshallSpec,
     /// Used when `normal_law == DC_NORMAL_HOST`.
     pub host_normal: HostNormalSpec<T>,
+    /// Used when `normal_law == DC_NORMAL_JKR`.
+    pub jkr: AdhesiveElasticSpec<T>,
+    /// Used when `normal_law == DC_NORMAL_DMT`.
+    pub dmt: AdhesiveElasticSpec<T>,
 }
 
-/// Size of a prepared model in 8-byte words (512 bytes).
-pub const DC_MODEL_WORDS: usize = 64;
+/// Size of a prepared model in 8-byte words (768 bytes).
+pub const DC_MODEL_WORDS: usize = 96;
 
 /// A prepared double-precision contact model, filled by `dc_model_prepare`.
 /// Its contents are private: do not write them. A plain value: copy it, put
@@ -580,6 +585,27 @@ macro_rules! descriptor {
                 match self.0.$n_field {
                     $( $(#[$n_attr])* $n_code => self.0.$n_law.normal_force(c, state), )*
                     _ => NormalResponse::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn reaches(&self, c: &Contact<T>, state: &[T; 2]) -> bool {
+                match self.0.$n_field {
+                    $( $(#[$n_attr])* $n_code => self.0.$n_law.reaches(c, state), )*
+                    _ => false,
+                }
+            }
+            #[inline(always)]
+            fn in_contact(&self, c: &Contact<T>, state: &[T; 2]) -> bool {
+                match self.0.$n_field {
+                    $( $(#[$n_attr])* $n_code => self.0.$n_law.in_contact(c, state), )*
+                    _ => c.overlap > T::ZERO,
+                }
+            }
+            #[inline(always)]
+            fn friction_load(&self, c: &Contact<T>, n: &NormalResponse<T>) -> T {
+                match self.0.$n_field {
+                    $( $(#[$n_attr])* $n_code => self.0.$n_law.friction_load(c, n), )*
+                    _ => n.force,
                 }
             }
         }
@@ -1367,7 +1393,9 @@ mod tests {
 
     #[test]
     fn descriptor_matches_generic_model() {
-        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         let mut bad = 77;
         assert_eq!(
             // SAFETY: `spec()` (a temporary), `m` and `bad` are live, aligned locals, as the
@@ -1408,7 +1436,9 @@ mod tests {
 
     #[test]
     fn prepare_names_the_bad_field() {
-        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         type Case = (fn(&mut ModelSpec<f64>), Status, u32);
         let cases: [Case; 8] = [
             (
@@ -1460,13 +1490,15 @@ mod tests {
             // `dc_model_prepare`).
             assert_eq!(unsafe { dc_model_prepare(&s, &mut m, &mut bad) }, status);
             assert_eq!(bad, code);
-            assert_eq!(m.opaque, [0; 64]);
+            assert_eq!(m.opaque, [0; crate::model::DC_MODEL_WORDS]);
         }
     }
 
     #[test]
     fn prepare_refuses_contradicting_slots() {
-        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         let epsd = EpsdSpec {
             rolling_friction: 0.1,
             normal_stiffness: 1e4,
@@ -1516,12 +1548,15 @@ mod tests {
             s.epsd = epsd;
             edit(&mut s);
             let mut bad = 12345;
-            m.opaque = [0; 64];
+            m.opaque = [0; crate::model::DC_MODEL_WORDS];
             // SAFETY: `s`, `m` and `bad` are live, aligned locals (the `# Safety` section of
             // `dc_model_prepare`).
             assert_eq!(unsafe { dc_model_prepare(&s, &mut m, &mut bad) }, status);
             assert_eq!(bad, code);
-            assert_eq!(m.opaque == [0; 64], status != Status::Ok);
+            assert_eq!(
+                m.opaque == [0; crate::model::DC_MODEL_WORDS],
+                status != Status::Ok
+            );
         }
         // An adhesion law alone is a model (a pure attraction), not a contradiction.
         let mut s = ModelSpec::<f64> {
@@ -1541,7 +1576,9 @@ mod tests {
         // the history rotation keep a stored displacement parallel to the
         // normal (its in-plane part is then h.n (1 - |n|^2), not noise), so
         // the "tangential" force pointed along the normal.
-        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         assert_eq!(
             // SAFETY: `spec()` (a temporary) and `m` are live and aligned and `bad_field` is NULL,
             // which `dc_model_prepare` accepts (its `# Safety` section asks only that non-NULL
@@ -1578,7 +1615,9 @@ mod tests {
 
     #[test]
     fn unprepared_model_is_refused() {
-        let m = ModelF64 { opaque: [0; 64] };
+        let m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         let mut out = 0.0;
         assert_eq!(
             // SAFETY: `m` (zeroed storage, refused as not prepared) and `out` are live, aligned
@@ -1586,7 +1625,9 @@ mod tests {
             unsafe { dc_model_range(&m, &mut out) },
             Status::ErrNotPrepared
         );
-        let mut m32 = ModelF32 { opaque: [0; 64] };
+        let mut m32 = ModelF32 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         let s32 = ModelSpec::<f32>::default();
         assert_eq!(
             // SAFETY: `s32` and `m32` are live and aligned and `bad_field` is NULL, which

@@ -145,7 +145,9 @@ fn tiny_or_huge_finite_parameters_are_out_of_domain_not_non_finite() {
     };
     spec.linear_adhesion.max_force = 1e-3;
     spec.linear_adhesion.stiffness = f64::from_bits(1);
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; demcontact_ffi::model::DC_MODEL_WORDS],
+    };
     let mut field = 0;
     assert_eq!(
         unsafe { dc_model_prepare(&spec, &mut m, &mut field) },
@@ -159,7 +161,9 @@ fn tiny_or_huge_finite_parameters_are_out_of_domain_not_non_finite() {
     spec.hertz.effective_modulus = 1e9;
     spec.hertz.damping_form = 1;
     spec.hertz.damping_parameter = 3e38;
-    let mut m = ModelF32 { opaque: [0; 64] };
+    let mut m = ModelF32 {
+        opaque: [0; demcontact_ffi::model::DC_MODEL_WORDS],
+    };
     assert_eq!(
         unsafe { dc_model_prepare_f32(&spec, &mut m, &mut field) },
         Status::ErrOutOfDomain

@@ -454,7 +454,9 @@ fn prepare_hertz_c(form: u32, p: f64, clamp: bool) -> (demcontact_ffi::Status, P
     spec.hertz.damping_form = form;
     spec.hertz.damping_parameter = p;
     spec.hertz.clamp = u32::from(clamp);
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; demcontact_ffi::model::DC_MODEL_WORDS],
+    };
     let mut field = 0u32;
     // SAFETY: valid pointers to live locals.
     let s = unsafe { dc_model_prepare(&spec, &mut m, &mut field) };

@@ -49,7 +49,9 @@ fn kernel() -> Model<LinearSpringDashpot<f64>, CoulombSpring<f64>, (), (), ()> {
 }
 
 fn prepared(kind: u32) -> ModelF64 {
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; demcontact_ffi::model::DC_MODEL_WORDS],
+    };
     // SAFETY: live, aligned locals.
     let s = unsafe { dc_model_prepare(&spec(kind), &mut m, core::ptr::null_mut()) };
     assert_eq!(s, Status::Ok);
@@ -199,13 +201,15 @@ fn every_entry_builds_with_the_models_levers() {
 
 #[test]
 fn unknown_kinematics_is_refused() {
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; demcontact_ffi::model::DC_MODEL_WORDS],
+    };
     let mut bad = 0;
     // SAFETY: live, aligned locals.
     let s = unsafe { dc_model_prepare(&spec(3), &mut m, &mut bad) };
     assert_eq!(s, Status::ErrUnknownOption);
     assert_eq!(bad, DC_FIELD_KINEMATICS);
-    assert_eq!(m.opaque, [0; 64]);
+    assert_eq!(m.opaque, [0; demcontact_ffi::model::DC_MODEL_WORDS]);
     // A prepared model whose code was changed afterwards fails its check.
     let mut m = prepared(kinematics::RADIUS);
     let (a, b) = pair();

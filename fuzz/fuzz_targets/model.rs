@@ -50,7 +50,7 @@ fn v3<T: CPrecision>(a: [f64; 3]) -> Vec3<T> {
 fn run<T: CPrecision>(inp: &mut Input) {
     // The spec: every field of every law the descriptor knows.
     let mut spec = ModelSpec::<T>::default();
-    spec.normal_law = inp.option(DC_NORMAL_HOST + 1);
+    spec.normal_law = inp.option(DC_NORMAL_DMT + 1);
     spec.tangential_law = inp.option(DC_TANGENTIAL_MINDLIN + 1);
     spec.rolling_law = inp.option(DC_ROLLING_SDS + 1);
     spec.twisting_law = inp.option(DC_TWISTING_MARSHALL + 1);
@@ -131,6 +131,29 @@ fn run<T: CPrecision>(inp: &mut Input) {
     spec.kinematics = inp.option(DC_KINEMATICS_RADIUS + 1);
     spec.host_normal.damping_fraction = T::c(inp.real(0.0, 0.99));
     spec.host_normal.clamp = inp.option(2);
+    // JKR and DMT: surface energies from tiny to huge, the damping forms
+    // LAMMPS allows with them (and codes beyond).
+    for (law, gamma) in [
+        (&mut spec.jkr, inp.real(1e-12, 1e4)),
+        (&mut spec.dmt, inp.real(0.0, 1e4)),
+    ] {
+        law.effective_modulus = T::c(modulus);
+        law.surface_energy = T::c(gamma);
+    }
+    const ADHESIVE_FORMS: [u32; 7] = [
+        DC_HERTZ_DAMPING_NONE,
+        DC_HERTZ_DAMPING_CRITICAL_FRACTION,
+        DC_HERTZ_DAMPING_TSUJI,
+        DC_HERTZ_DAMPING_VELOCITY,
+        DC_HERTZ_DAMPING_MASS_VELOCITY,
+        DC_HERTZ_DAMPING_VISCOELASTIC,
+        DC_HERTZ_DAMPING_LAMMPS_TSUJI,
+    ];
+    let k = inp.option(ADHESIVE_FORMS.len() as u32);
+    spec.jkr.damping_form = ADHESIVE_FORMS.get(k as usize).copied().unwrap_or(k);
+    spec.jkr.damping_parameter = T::c(inp.real(1e-3, 0.99));
+    spec.dmt.damping_form = spec.jkr.damping_form;
+    spec.dmt.damping_parameter = spec.jkr.damping_parameter;
     let spec_ok = inp.in_domain;
 
     let nulls = inp.u32();

@@ -373,6 +373,14 @@ pub(crate) const fn field_name(field: u32) -> &'static [u8] {
             b"host_normal.damping_fraction\0"
         }
         super::host_normal::DC_FIELD_HOST_NORMAL_CLAMP => b"host_normal.clamp\0",
+        super::adhesive_elastic::DC_FIELD_JKR_EFFECTIVE_MODULUS => b"jkr.effective_modulus\0",
+        super::adhesive_elastic::DC_FIELD_JKR_SURFACE_ENERGY => b"jkr.surface_energy\0",
+        super::adhesive_elastic::DC_FIELD_JKR_DAMPING_FORM => b"jkr.damping_form\0",
+        super::adhesive_elastic::DC_FIELD_JKR_DAMPING_PARAMETER => b"jkr.damping_parameter\0",
+        super::adhesive_elastic::DC_FIELD_DMT_EFFECTIVE_MODULUS => b"dmt.effective_modulus\0",
+        super::adhesive_elastic::DC_FIELD_DMT_SURFACE_ENERGY => b"dmt.surface_energy\0",
+        super::adhesive_elastic::DC_FIELD_DMT_DAMPING_FORM => b"dmt.damping_form\0",
+        super::adhesive_elastic::DC_FIELD_DMT_DAMPING_PARAMETER => b"dmt.damping_parameter\0",
         _ => b"(unknown field)\0",
     }
 }

@@ -47,6 +47,9 @@ pub(crate) mod thornton_ning;
 pub(crate) mod twisting_marshall;
 pub(crate) mod twisting_sds;
 
+// After the others: cbindgen writes its constants after theirs.
+pub(crate) mod adhesive_elastic;
+
 #[cfg(test)]
 mod resistance_tests;
 #[cfg(test)]
@@ -54,6 +57,12 @@ pub(crate) mod test_law;
 #[cfg(test)]
 mod tests;
 
+pub use adhesive_elastic::{
+    AdhesiveElasticSpec, DC_FIELD_DMT_DAMPING_FORM, DC_FIELD_DMT_DAMPING_PARAMETER,
+    DC_FIELD_DMT_EFFECTIVE_MODULUS, DC_FIELD_DMT_SURFACE_ENERGY, DC_FIELD_JKR_DAMPING_FORM,
+    DC_FIELD_JKR_DAMPING_PARAMETER, DC_FIELD_JKR_EFFECTIVE_MODULUS, DC_FIELD_JKR_SURFACE_ENERGY,
+    DC_NORMAL_DMT, DC_NORMAL_JKR,
+};
 pub use codes::*;
 pub use constant_torque::ConstantTorqueSpec;
 pub use coulomb_spring::CoulombSpringSpec;
@@ -94,6 +103,14 @@ macro_rules! law_table {
                 DC_NORMAL_HOST => host: HostNormal<T>,
                     host_normal, laws::host_normal::prepare,
                     [damping_fraction, damping_factor] [clamp];
+                DC_NORMAL_JKR => jkr: Jkr<T>,
+                    jkr, laws::adhesive_elastic::prepare_jkr,
+                    [effective_modulus, stiffness_factor, surface_energy, length_factor,
+                     pulloff_factor, damping_parameter, damping_factor] [damping_form, reserved];
+                DC_NORMAL_DMT => dmt: Dmt<T>,
+                    dmt, laws::adhesive_elastic::prepare_dmt,
+                    [effective_modulus, stiffness_factor, surface_energy, pulloff_factor,
+                     damping_parameter, damping_factor] [damping_form, reserved];
                 #[cfg(test)]
                 laws::test_law::DC_NORMAL_TEST_CONSTANT => test_constant: laws::test_law::ConstantForce<T>,
                     linear_normal, laws::test_law::prepare,

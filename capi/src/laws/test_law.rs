@@ -17,7 +17,7 @@ use demcontact::geometry::Contact;
 use demcontact::real::Real;
 
 /// Normal slot code of the test law (the next free code).
-pub(crate) const DC_NORMAL_TEST_CONSTANT: u32 = 5;
+pub(crate) const DC_NORMAL_TEST_CONSTANT: u32 = 7;
 
 /// The prepared test law: the force `f` (N, > 0).
 #[repr(C)]
@@ -118,7 +118,9 @@ mod tests {
     #[test]
     fn a_law_added_by_one_row_is_prepared_evaluated_and_batched() {
         for tangential in [false, true] {
-            let mut m = ModelF64 { opaque: [0; 64] };
+            let mut m = ModelF64 {
+                opaque: [0; crate::model::DC_MODEL_WORDS],
+            };
             let mut bad = 0;
             assert_eq!(
                 // SAFETY: `spec(tangential)` (a temporary), `m` and `bad` are live, aligned locals,
@@ -205,7 +207,9 @@ mod tests {
         ] {
             let mut s = spec(false);
             s.linear_normal.stiffness = f;
-            let mut m = ModelF64 { opaque: [0; 64] };
+            let mut m = ModelF64 {
+                opaque: [0; crate::model::DC_MODEL_WORDS],
+            };
             let mut bad = 0;
             // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
             // `dc_model_prepare` requires of non-NULL pointers.
@@ -215,7 +219,9 @@ mod tests {
         // The next code is still no law.
         let mut s = spec(false);
         s.normal_law = DC_NORMAL_TEST_CONSTANT + 1;
-        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         let mut bad = 0;
         assert_eq!(
             // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of

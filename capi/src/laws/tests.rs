@@ -76,7 +76,9 @@ fn particles() -> (Particle<f64>, Particle<f64>) {
 /// The descriptor gives bit for bit what the generic model gives.
 #[test]
 fn descriptor_matches_generic_models() {
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; crate::model::DC_MODEL_WORDS],
+    };
     assert_eq!(
         // SAFETY: `spec()` (a temporary) and `m` are live, aligned locals and `bad_field` is NULL,
         // which `dc_model_prepare` accepts (its `# Safety` section asks only that non-NULL pointers
@@ -158,7 +160,9 @@ fn descriptor_matches_generic_models() {
     }
     assert!(h1.normal[0] > 0.0 && h1.normal[1] > 0.0, "{h1:?}");
     // f32 prepares too.
-    let mut m32 = ModelF32 { opaque: [0; 64] };
+    let mut m32 = ModelF32 {
+        opaque: [0; crate::model::DC_MODEL_WORDS],
+    };
     let s32 = ModelSpec::<f32> {
         normal_law: DC_NORMAL_HERTZ,
         hertz: HertzSpec {
@@ -259,7 +263,9 @@ fn tsuji_restitution_form_refuses_where_the_fit_does_not_hold() {
 
 #[test]
 fn restitution_forms_prepare_the_mapped_law() {
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; crate::model::DC_MODEL_WORDS],
+    };
     let mut s = ModelSpec {
         normal_law: DC_NORMAL_HERTZ,
         hertz: HertzSpec {
@@ -591,7 +597,9 @@ fn prepare_names_every_bad_field() {
     for (k, (edit, status, code)) in cases.into_iter().enumerate() {
         let mut s = spec();
         edit(&mut s);
-        let mut m = ModelF64 { opaque: [0; 64] };
+        let mut m = ModelF64 {
+            opaque: [0; crate::model::DC_MODEL_WORDS],
+        };
         let mut bad = 0;
         assert_eq!(
             // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
@@ -601,13 +609,15 @@ fn prepare_names_every_bad_field() {
             "case {k}"
         );
         assert_eq!(bad, code, "case {k}");
-        assert_eq!(m.opaque, [0; 64], "case {k}");
+        assert_eq!(m.opaque, [0; crate::model::DC_MODEL_WORDS], "case {k}");
     }
     // The flag of the Bond number form.
     let mut s = spec();
     s.linear_adhesion.from_bond_number = 9;
     let mut bad = 0;
-    let mut m = ModelF64 { opaque: [0; 64] };
+    let mut m = ModelF64 {
+        opaque: [0; crate::model::DC_MODEL_WORDS],
+    };
     assert_eq!(
         // SAFETY: `s`, `m` and `bad` are live, aligned locals, as the `# Safety` section of
         // `dc_model_prepare` requires of non-NULL pointers.
