@@ -57,7 +57,7 @@
 //!    that sets the friction limit, as in the DMT picture; the net force
 //!    `F_contact - F_adh` can vanish or turn negative while the surfaces are
 //!    firmly stuck. The adhesive normal laws (JKR, DMT) pass LAMMPS's
-//!    load `|F_e + 2 F_pulloff|` instead ([`NormalLaw::friction_load`]).
+//!    load instead ([`NormalLaw::friction_load`]).
 //! 4. Force on `i` is `-F_n n + F_t`; `j` receives the opposite. Torques:
 //!    `T_i = (l_i n) x F_t + M_r`, `T_j = (l_j n) x F_t - M_r`, with `M_r`
 //!    the rolling torque plus the twisting torque
@@ -220,8 +220,8 @@ pub trait NormalLaw<T: Real> {
     /// The normal load (N) that sets the friction limits of the other slots
     /// (Coulomb `mu |F|`, rolling, twisting): the `force` they see in the
     /// response. By default the response's force; the adhesive laws give
-    /// LAMMPS's `Fncrit`, `|F_e + 2 F_pulloff|` (`pair_granular.cpp`,
-    /// 29 Sep 2021).
+    /// LAMMPS's `Fncrit` (`pair_granular.cpp`, 29 Sep 2021): JKR
+    /// `|F_e + 2 F_pulloff|`, DMT `|F_e|`.
     #[inline(always)]
     fn friction_load(&self, contact: &Contact<T>, response: &NormalResponse<T>) -> T {
         let _ = contact;

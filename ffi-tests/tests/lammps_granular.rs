@@ -50,9 +50,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use demcontact::contact::{ContactForces, ContactHistory};
-use demcontact::contact::{CONTACT_ROLLING_CAPPED, CONTACT_TWISTING_CAPPED};
+use demcontact::contact::{CONTACT_ROLLING_CAPPED, CONTACT_TOUCHING, CONTACT_TWISTING_CAPPED};
 use demcontact::geometry::{Contact, Particle, Wall};
 use demcontact::Vec3;
+use demcontact_ffi::model::{AdhesiveElasticSpec, DC_NORMAL_DMT, DC_NORMAL_JKR};
 use demcontact_ffi::model::{
     CoulombSpringSpec, HertzSpec, LinearNormalSpec, MindlinSpec, ModelF64, ModelSpec,
     DC_HERTZ_DAMPING_LAMMPS_TSUJI, DC_HERTZ_DAMPING_MASS_VELOCITY, DC_HERTZ_DAMPING_TSUJI,
@@ -1137,11 +1138,11 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 /// The contact of atoms `i` and `j` as `pair_granular.cpp` (2021) builds
 /// it, in the kernel's convention (normal from `i` to `j`), or `None` when
 /// they do not touch (`rsq >= (r_i + r_j)^2`).
-fn pair_contact(i: &Atom, j: &Atom, pair: &Pair) -> Option<Contact<f64>> {
+fn pair_contact(i: &Atom, j: &Atom, pair: &Pair, beyond: bool) -> Option<Contact<f64>> {
     let del = [i.x[0] - j.x[0], i.x[1] - j.x[1], i.x[2] - j.x[2]];
     let rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
     let radsum = i.radius + j.radius;
-    if rsq >= radsum * radsum {
+    if !beyond && rsq >= radsum * radsum {
         return None;
     }
     let r = rsq.sqrt();
@@ -1181,10 +1182,10 @@ fn pair_contact(i: &Atom, j: &Atom, pair: &Pair) -> Option<Contact<f64>> {
 /// The contact of atom `i` with the plane `z = 0` as `fix_wall_gran.cpp`
 /// (2021, `zplane`, `granular`) builds it, or `None` when
 /// `rsq > r_i^2`.
-fn wall_contact(i: &Atom, pair: &Pair) -> Option<Contact<f64>> {
+fn wall_contact(i: &Atom, pair: &Pair, beyond: bool) -> Option<Contact<f64>> {
     let dz = i.x[2] - 0.0;
     let rsq = dz * dz;
-    if rsq > i.radius * i.radius {
+    if !beyond && rsq > i.radius * i.radius {
         return None;
     }
     let r = rsq.sqrt();
@@ -1297,6 +1298,23 @@ struct Seen {
     /// `DC_CONTACT_ROLLING_CAPPED`, `DC_CONTACT_TWISTING_CAPPED`).
     rolling_capped_steps: usize,
     twisting_capped_steps: usize,
+    /// Steps of a JKR contact held at a negative overlap (in tension).
+    tension_steps: usize,
+}
+
+/// The final half-step of `fix nve/sphere` (as at the end of each step of
+/// [`replay`]).
+fn continue_after_forces(atoms: &mut [Atom], dtf: f64, dtfrotate: f64) {
+    for a in atoms.iter_mut() {
+        let dtfm = dtf / a.mass;
+        for k in 0..3 {
+            a.v[k] += dtfm * a.f[k];
+        }
+        let dtirotate = dtfrotate / (a.radius * a.radius * a.mass);
+        for k in 0..3 {
+            a.omega[k] += dtirotate * a.torque[k];
+        }
+    }
 }
 
 /// Replays the dumped scene through the kernel: initial state from step 0,
@@ -1348,9 +1366,14 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
             a.f = [0.0; 3];
             a.torque = [0.0; 3];
         }
+        // JKR holds contacts in tension: every step goes to the kernel,
+        // whose normal law decides whether the pair interacts.
+        let beyond = case.lammps.starts_with("jkr ");
         let contact = match case.scene {
-            Scene::TwoSpheres | Scene::TwoTypes => pair_contact(&atoms[0], &atoms[1], &pair),
-            Scene::Wall => wall_contact(&atoms[0], &pair),
+            Scene::TwoSpheres | Scene::TwoTypes => {
+                pair_contact(&atoms[0], &atoms[1], &pair, beyond)
+            }
+            Scene::Wall => wall_contact(&atoms[0], &pair, beyond),
         };
         seen.touching_at_end = contact.is_some();
         match contact {
@@ -1362,6 +1385,17 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
                         evaluate_particles(&model, case.scene, &atoms, &mut history)
                     }
                 };
+                if beyond {
+                    let touching = r.flags & CONTACT_TOUCHING != 0;
+                    seen.touching_at_end = touching;
+                    seen.tension_steps += usize::from(touching && c.overlap < 0.0);
+                    if !touching {
+                        assert_eq!(r, ContactForces::default());
+                        continue_after_forces(&mut atoms, dtf, dtfrotate);
+                        out.push(atoms.clone());
+                        continue;
+                    }
+                }
                 seen.contact_steps += 1;
                 seen.rolling_capped_steps += usize::from(r.flags & CONTACT_ROLLING_CAPPED != 0);
                 seen.twisting_capped_steps += usize::from(r.flags & CONTACT_TWISTING_CAPPED != 0);
@@ -1384,16 +1418,7 @@ fn replay(case: &Case, lammps: &[Vec<Atom>]) -> (Vec<Vec<Atom>>, Seen) {
                 }
             }
         }
-        for a in atoms.iter_mut() {
-            let dtfm = dtf / a.mass;
-            for k in 0..3 {
-                a.v[k] += dtfm * a.f[k];
-            }
-            let dtirotate = dtfrotate / (a.radius * a.radius * a.mass);
-            for k in 0..3 {
-                a.omega[k] += dtirotate * a.torque[k];
-            }
-        }
+        continue_after_forces(&mut atoms, dtf, dtfrotate);
         out.push(atoms.clone());
     }
     (out, seen)
@@ -1434,9 +1459,15 @@ fn errors(ours: &[Vec<Atom>], theirs: &[Vec<Atom>]) -> [f64; 5] {
 /// slid and separated.
 #[test]
 fn trajectories_match_lammps() {
+    check_cases(CASES, "case");
+}
+
+/// Runs `cases` (dump files tagged `tag<n>`) as the module docs say, with
+/// the checks of [`trajectories_match_lammps`].
+fn check_cases(cases: &[Case], tag: &str) {
     let mut failures = Vec::new();
-    for (n, case) in CASES.iter().enumerate() {
-        let dump = run_lammps(case.scene, case.lammps, &format!("case{n}"), STEPS);
+    for (n, case) in cases.iter().enumerate() {
+        let dump = run_lammps(case.scene, case.lammps, &format!("{tag}{n}"), STEPS);
         let lammps = read_dump(&dump);
         assert_eq!(lammps.len(), STEPS + 1, "{}: dump length", case.name);
         let (ours, seen) = replay(case, &lammps);
@@ -1457,6 +1488,11 @@ fn trajectories_match_lammps() {
         assert!(
             seen.contact_steps > 20 && seen.sliding_steps > 0 && !seen.touching_at_end,
             "{}: the scene must touch, slide and separate: {seen:?}",
+            case.name
+        );
+        assert!(
+            !case.lammps.starts_with("jkr ") || seen.tension_steps > 0,
+            "{}: a JKR scene must hold in tension before it breaks: {seen:?}",
             case.name
         );
         if e.iter().any(|x| x.is_nan() || *x > TOLERANCE) {
@@ -1739,4 +1775,58 @@ fn resistance_trajectories_match_lammps() {
         "errors above {TOLERANCE:e} ([x, v, omega, f, torque]):\n{}",
         failures.join("\n")
     );
+}
+
+/// `jkr E damp nu gamma` / `dmt E damp nu gamma` with `damping velocity`
+/// and `tangential linear_history kt xgammat mu` between two spheres of one
+/// atom type: the kernel's E* is `1 / (2 (1 - nu^2) / E)` (LAMMPS's
+/// `mix_stiffnessE`; its normal coefficient is (4/3) E*, and its `jkr`
+/// works with `E = (3/4)` of that), `gamma` is LAMMPS's `cohesion`
+/// (the surface energy; work of adhesion `2 gamma`) as given, `damp` the
+/// dashpot coefficient (kg/s), the tangential dashpot `xgammat eta_n`.
+fn adhesive_velocity(law: u32, youngs: f64, damp: f64, nu: f64, gamma: f64) -> ModelSpec<f64> {
+    let a = AdhesiveElasticSpec {
+        effective_modulus: 1.0 / (2.0 * (1.0 - nu * nu) / youngs),
+        surface_energy: gamma,
+        damping_form: DC_HERTZ_DAMPING_VELOCITY,
+        damping_parameter: damp,
+    };
+    ModelSpec {
+        normal_law: law,
+        tangential_law: DC_TANGENTIAL_LINEAR_COULOMB,
+        jkr: a,
+        dmt: a,
+        coulomb_spring: scaled_spring(8e3, 0.3, 0.5),
+        ..ModelSpec::default()
+    }
+}
+
+/// The adhesive cases: LAMMPS `jkr` and `dmt` in the two-sphere scene
+/// (approach, contact with the JKR snap at zero overlap, the contact held
+/// in tension to the pull-off separation, the break).
+const ADHESIVE_CASES: &[Case] = &[
+    Case {
+        name: "jkr-velocity-linear_history",
+        scene: Scene::TwoSpheres,
+        lammps: "jkr 1e8 0.05 0.3 10 tangential linear_history 8e3 0.5 0.3 damping velocity",
+        spec: |_| adhesive_velocity(DC_NORMAL_JKR, 1e8, 0.05, 0.3, 10.0),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+    Case {
+        name: "dmt-velocity-linear_history",
+        scene: Scene::TwoSpheres,
+        lammps: "dmt 1e8 0.05 0.3 10 tangential linear_history 8e3 0.5 0.3 damping velocity",
+        spec: |_| adhesive_velocity(DC_NORMAL_DMT, 1e8, 0.05, 0.3, 10.0),
+        friction: 0.3,
+        entry: Entry::Contact,
+    },
+];
+
+/// LAMMPS's `jkr` and `dmt` against the kernel's JKR and DMT laws, to
+/// [`TOLERANCE`] (the checks of [`trajectories_match_lammps`]; JKR must
+/// also hold in tension).
+#[test]
+fn adhesive_trajectories_match_lammps() {
+    check_cases(ADHESIVE_CASES, "adhesive");
 }

@@ -7,10 +7,13 @@
 //! - [`restitution`]: restitution of a head-on impact for the normal laws
 //!   and the inverse maps to their dissipation parameters;
 //! - [`compression`]: Heckel and Kawakita analysis of a compression curve
-//!   (Persson2013 Eqs. 11-13).
+//!   (Persson2013 Eqs. 11-13);
+//! - [`adhesion`]: pull-off force and separation of the adhesive laws, and
+//!   the Tabor parameter (JKR or DMT).
 //!
 //! `docs/CALIBRATION.md` describes them together, with their domains and
 //! what each assumes.
+pub mod adhesion;
 pub mod compression;
 pub mod restitution;
 pub mod timestep;

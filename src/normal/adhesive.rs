@@ -60,9 +60,13 @@
 //! radius `a` for JKR (LAMMPS: `a` and `k_n a`, `k_n = (4/3) E*`, in its
 //! damping models); LAMMPS allows no `limit_damping` with `jkr` or `dmt`,
 //! and neither law clamps. The friction limits (Coulomb, rolling, twisting)
-//! see, as in LAMMPS (`Fncrit`), the load `|F_e + 2 F_p|`, `F_e` the elastic
-//! force above and `F_p` the pull-off force magnitude: `(3/2) pi w R*` for
-//! JKR, `2 pi w R*` for DMT ([`crate::contact::NormalLaw::friction_load`]).
+//! see, as LAMMPS 29 Sep 2021 computes its `Fncrit`, for JKR the load
+//! `|F_e + 2 F_p|`, `F_e` the elastic force above and `F_p = (3/2) pi w R*`
+//! the pull-off force magnitude, and for DMT `|F_e|` (= `|F_Hertz - 2 pi w
+//! R*|`: LAMMPS's source adds `2 F_p` for `dmt` too, but with the surface
+//! energy variable that only its `jkr` branch sets, so the term is zero;
+//! measured against the installed `lmp`, where `|F_e + 2 F_p|` differs by
+//! 2.6e-2 in x) ([`crate::contact::NormalLaw::friction_load`]).
 
 use super::damping::lammps_coefficient;
 use super::hertz::{Hertz, HertzDamping};
@@ -468,11 +472,10 @@ impl<T: Real> NormalLaw<T> for Dmt<T> {
 
     #[inline(always)]
     fn friction_load(&self, c: &Contact<T>, n: &NormalResponse<T>) -> T {
-        // LAMMPS Fncrit: |F_e + 2 F_p| = F_Hertz + F_p.
+        // LAMMPS 2021 Fncrit for dmt: |F_e| (module docs), the dashpot
+        // excluded.
         let hertz = self.stiffness_factor * n.contact_radius * c.overlap;
-        ((hertz - self.pulloff_force(c.effective_radius))
-            + T::TWO * self.pulloff_force(c.effective_radius))
-        .abs()
+        (hertz - self.pulloff_force(c.effective_radius)).abs()
     }
 }
 
