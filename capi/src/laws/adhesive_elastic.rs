@@ -16,7 +16,7 @@ use demcontact::real::Real;
 /// forms at zero overlap and holds in tension to the pull-off overlap
 /// `-a_c^2 / (3 R*)`, `a_c = (9 pi w R*^2 / (8 E*))^(1/3)`, `w = 2 gamma`:
 /// the host's neighbour search must reach that separation (beyond
-/// `dc_model_range`; `dc_jkr_pulloff_overlap`). History: `normal[0]` is 1 while
+/// `dc_model_range`; Rust `calibration::adhesion::jkr_pulloff_overlap`). History: `normal[0]` is 1 while
 /// the contact holds, 0 otherwise.
 pub const DC_NORMAL_JKR: u32 = 5;
 /// Normal slot: DMT, Hertz with the constant attraction `2 pi w R*`
