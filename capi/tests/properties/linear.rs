@@ -77,7 +77,7 @@ fn third_law<T: Real>(k: &Case) -> Result<(), TestCaseError> {
     prop_assert!(all_finite(&ab, &h_ab), "{ab:?} {h_ab:?}");
     prop_assert!(all_finite(&ba, &h_ba), "{ba:?} {h_ba:?}");
     // Rounding is relative to the size of the terms (k delta and c v_n may
-    // cancel), and m* = m_i / (1 + m_i / m_j) rounds differently for (j, i).
+    // cancel; R* and m* are the same bits for (j, i)).
     let e = eps::<T>();
     let c = sphere_sphere(&a, &b);
     let terms = if c.touching() {
