@@ -11,10 +11,12 @@
  * bed until the punch pressure reaches a limit.
  *
  * Who does what:
- *   kernel  contact kinematics (dc_contact_sphere_sphere / _wall); the
- *           tangential spring with Coulomb limit and the damping
- *           (dc_model_evaluate); the truncated-sphere normal force
- *           (dc_ts_particle_pass per particle, dc_ts_pair_force per pair);
+ *   kernel  the truncated-sphere normal force (dc_ts_particle_pass per
+ *           particle, dc_ts_pair_force per pair); composed with it, the
+ *           contact kinematics, the tangential spring with Coulomb limit,
+ *           the rolling resistance and the damping, for all contacts of a
+ *           step in two batch calls (dc_model_evaluate_pairs_given_normal,
+ *           dc_model_evaluate_walls_given_normal);
  *           the Voronoi cells (dc_voronoi_cell_compute) and their
  *           linearised volumes (dc_voronoi_volume_linear);
  *   host    particles, neighbour lists (cell grid, Verlet skin), contact
@@ -28,8 +30,9 @@
  *      exceeds the tolerance or a new contact has no face yet;
  *   3. per-particle pass: distances, ids and face areas of the particle's
  *      contacts (neighbours and walls) -> one force estimate per contact;
- *   4. per-pair step: the two estimates -> the normal force; with the
- *      kinematics -> friction, damping, torques (dc_model_evaluate);
+ *   4. per-pair step: the two estimates -> the normal force, gathered with
+ *      the bodies of every contact; one batch call for the pairs and one
+ *      for the walls -> friction, damping, torques;
  *   5. integration (semi-implicit Euler) and the punch.
  *
  * SI units throughout. Usage: die_compaction --help.
@@ -163,6 +166,22 @@ typedef struct {
     dc_history history; /* the pair's contact history; kept in the i < j entry */
 } entry;
 
+/* The contacts of one step, gathered for a batch call: contact k between
+ * body i (xi[k], vi[k], wi[k]) and body j (xj[k], ...; a wall: wall[k]),
+ * both of radius radius[k] and mass mass[k]; the truncated-sphere force
+ * force[k] and the dashpot's stiffness stiffness[k]; the contact history,
+ * copied from and back to *home[k] (the host's storage), and the result
+ * out[k]. */
+typedef struct {
+    size_t n, cap;
+    dc_vec3 *xi, *vi, *wi, *xj, *vj, *wj;
+    dc_wall *wall;
+    double *radius, *mass, *force, *stiffness;
+    dc_history *history, **home;
+    dc_forces *out;
+    int *i, *j; /* particle indices (j: the wall for a wall contact) */
+} batch;
+
 typedef struct {
     int n;
     double R, m_real, m, inertia, weight; /* m, inertia: scaled; weight: gravity force (N) */
@@ -177,7 +196,8 @@ typedef struct {
     dc_ts_output *out;
     double *reach;      /* per particle: REACH max(R_p0, R) */
     dc_model pp, pw;    /* friction, rolling, damping: particle-particle, -wall */
-    double k_pp, k_pw;  /* stiffness of their normal slots (see make_models) */
+    double k_pp, k_pw;  /* the dashpots' stiffness (see make_models) */
+    batch pairs, walls; /* the contacts of one step (see contact_forces) */
 
     /* Die and punches. */
     double Rd, h, vh; /* die radius, upper punch height and velocity */
@@ -244,42 +264,38 @@ static void make_models(scene *s, const material *mt) {
     DC(dc_ts_prepare(&ts, &s->ts_plain));
 
     /* The model descriptor gives friction (tangential spring, Coulomb
-     * limit), rolling resistance (constant torque mu_r |F_n|) and damping. Its normal slot carries the truncated-sphere
-     * force F: a linear slot of stiffness k fed the overlap F / k returns
-     * F + c v_n (clamped at 0), c = 2 zeta sqrt(m* k), and the Coulomb
-     * limit and the rolling torque see that force. k sets the damping only: the truncated
-     * sphere's small-strain stiffness, pi H R_p0 for a pair (S = pi R_p0
-     * delta) and 2 pi H R_p0 for a wall (S = 2 pi R_p0 delta). */
+     * limit), rolling resistance (constant torque mu_r |F_n|) and damping
+     * around the truncated-sphere force F, which the host computes and
+     * passes per contact (normal slot DC_NORMAL_HOST, entries *_given_normal):
+     * the normal force is F + c v_n, clamped at 0, with the dashpot
+     * c = 2 zeta sqrt(m* k), and the Coulomb limit and the rolling torque
+     * see that force.
+     * The dashpot's stiffness k is the truncated sphere's own stiffness
+     * dF/d delta at small strain, where P = H: a pair's contact area is
+     * S = pi R_p0 delta (two caps of height delta / 2), so k = pi H R_p0;
+     * a wall's is S = 2 pi R_p0 delta, so k = 2 pi H R_p0. The kernel does
+     * not give the model's tangent stiffness at larger strain (it grows with
+     * P and with the cells' response), so zeta = 0.3 is the fraction of
+     * critical damping at small strain and less where the contacts
+     * stiffen; the time step (stable_step) is built on the same stiffness. */
     s->k_pp = PI * mt->hardness * mt->radius;
     s->k_pw = 2.0 * PI * mt->hardness * mt->radius;
     memset(&spec, 0, sizeof spec);
-    spec.normal_law = DC_NORMAL_LINEAR;
-    spec.linear_normal.damping_fraction = DAMPING_FRACTION;
-    spec.linear_normal.clamp = 1;
+    spec.normal_law = DC_NORMAL_HOST;
+    spec.host_normal.damping_fraction = DAMPING_FRACTION;
+    spec.host_normal.clamp = 1;
     spec.tangential_law = DC_TANGENTIAL_LINEAR_COULOMB;
     spec.coulomb_spring.stiffness = TANGENTIAL_STIFFNESS;
     spec.coulomb_spring.damping_fraction = DAMPING_FRACTION;
     spec.rolling_law = DC_ROLLING_CONSTANT_TORQUE;
     spec.constant_torque.dimensionless = 0;
     spec.constant_torque.inertia_factor = 0.4; /* never reverses the rolling within a step */
-    spec.linear_normal.stiffness = s->k_pp;
     spec.coulomb_spring.friction = FRICTION_PP;
     spec.constant_torque.rolling_friction = ROLLING_PP;
     DC(dc_model_prepare(&spec, &s->pp, &bad)); /* on error, bad names the field */
-    spec.linear_normal.stiffness = s->k_pw;
     spec.coulomb_spring.friction = FRICTION_PW;
     spec.constant_torque.rolling_friction = ROLLING_PW;
     DC(dc_model_prepare(&spec, &s->pw, &bad));
-}
-
-static dc_particle particle(const scene *s, int i) {
-    dc_particle p;
-    p.position = s->x[i];
-    p.velocity = s->v[i];
-    p.angular_velocity = s->w[i];
-    p.radius = s->R;
-    p.mass = s->m;
-    return p;
 }
 
 /* The wall of a contact: a punch, or the die's tangent plane at the point
@@ -595,57 +611,142 @@ typedef struct {
     int pairs, wall_contacts;
 } step_stats;
 
-/* Per-pair step: the normal force from the two estimates, then
- * kinematics, friction, damping and torques from the model descriptor. */
+/* Room for n contacts in b (the contents are not kept). */
+static void batch_reserve(batch *b, size_t n) {
+    if (n <= b->cap) return;
+    b->cap = n + n / 2;
+#define REALLOC(p) (free(p), ALLOC(p, b->cap))
+    REALLOC(b->xi), REALLOC(b->vi), REALLOC(b->wi), REALLOC(b->xj), REALLOC(b->vj), REALLOC(b->wj);
+    REALLOC(b->wall), REALLOC(b->radius), REALLOC(b->mass), REALLOC(b->force), REALLOC(b->stiffness);
+    REALLOC(b->history), REALLOC(b->home), REALLOC(b->out), REALLOC(b->i), REALLOC(b->j);
+#undef REALLOC
+}
+
+/* Appends a contact of particle i to b: its body, the force F (N), the
+ * dashpot's stiffness k (N/m) and the history at *home; returns its index.
+ * The bodies of a contact have the truncated-sphere radius (set by the
+ * caller), not R_p0: see contact_forces. */
+static size_t batch_add(batch *b, const scene *s, int i, double F, double k, dc_history *home) {
+    const size_t q = b->n++;
+    b->xi[q] = s->x[i];
+    b->vi[q] = s->v[i];
+    b->wi[q] = s->w[i];
+    b->mass[q] = s->m;
+    b->force[q] = F;
+    b->stiffness[q] = k;
+    b->history[q] = *home;
+    b->home[q] = home;
+    b->i[q] = i;
+    return q;
+}
+
+/* The batch's bodies: body i of every contact, and body j (NULL for walls). */
+static dc_bodies bodies_i(const batch *b) {
+    dc_bodies d;
+    d.position = b->xi;
+    d.velocity = b->vi;
+    d.angular_velocity = b->wi;
+    d.radius = b->radius;
+    d.mass = b->mass;
+    return d;
+}
+static dc_bodies bodies_j(const batch *b) {
+    dc_bodies d = bodies_i(b);
+    d.position = b->xj;
+    d.velocity = b->vj;
+    d.angular_velocity = b->wj;
+    return d;
+}
+
+/* Per-pair step: the normal force of every contact from the estimates,
+ * gathered with the bodies; one batch call for the pairs and one for the
+ * walls composes it with friction, rolling resistance and the dashpot.
+ *
+ * The bodies handed to the kernel are spheres of the truncated-sphere
+ * radius R (out[i].radius; for a pair the larger of the two), not R_p0.
+ * The kernel applies friction, rolling resistance and the dashpot only
+ * while its overlap is positive, and the model makes contacts before the
+ * undeformed spheres touch (R grows past R_p0 as caps are cut off): with
+ * R the kernel's overlap, 2 R - d for a pair and R - s for a wall, is
+ * positive exactly when one of the spheres reaches the contact plane,
+ * i.e. when F > 0. With equal radii the lever arms are d / 2, the
+ * distance to the model's contact plane (the radical plane), whatever R;
+ * for a wall the lever is s, the distance to the wall. R also sets the
+ * effective radius R* of the rolling law's sign-safe cap (R / 2 for a
+ * pair, R for a wall). */
 static void contact_forces(scene *s, double dt, step_stats *st) {
+    batch *pb = &s->pairs, *wb = &s->walls;
+    dc_bodies bi, bj;
+    size_t q, bad = 0;
     int i, k, w;
+
+    /* Gather. */
+    batch_reserve(pb, (size_t)s->start[s->n]);
+    batch_reserve(wb, (size_t)s->n * N_WALLS);
+    pb->n = wb->n = 0;
     for (i = 0; i < s->n; i++) {
-        dc_particle a = particle(s, i);
         for (k = s->start[i]; k < s->start[i + 1]; k++) {
             entry *e = &s->list[k];
             const double back = s->list[e->rev].est;
-            int j = (int)e->j;
+            const int j = (int)e->j;
             double F;
-            dc_particle b;
-            dc_contact c;
-            dc_forces fo;
             if (j < i) continue; /* each pair once: the i < j entry */
             if (e->est <= 0.0 && back <= 0.0) {
                 memset(&e->history, 0, sizeof e->history); /* no contact: start afresh */
                 continue;
             }
             DC(dc_ts_pair_force(e->est, back, DC_TS_COMBINE_MEAN, &F));
-            b = particle(s, j);
-            DC(dc_contact_sphere_sphere(&a, &b, &c));
-            c.overlap = F / s->k_pp; /* the normal slot returns F (+ damping) */
-            DC(dc_model_evaluate(&s->pp, &c, dt, &e->history, &fo));
-            s->f[i] = add(s->f[i], fo.force);
-            s->f[j] = sub(s->f[j], fo.force);
-            s->t[i] = add(s->t[i], fo.torque_i);
-            s->t[j] = add(s->t[j], fo.torque_j);
-            st->pairs++;
+            q = batch_add(pb, s, i, F, s->k_pp, &e->history);
+            pb->xj[q] = s->x[j];
+            pb->vj[q] = s->v[j];
+            pb->wj[q] = s->w[j];
+            pb->radius[q] = max2(s->out[i].radius, s->out[j].radius);
+            pb->j[q] = j;
         }
         for (w = 0; w < N_WALLS; w++) {
             const double F = s->wall_est[i * N_WALLS + w]; /* a wall's estimate is its force */
             dc_history *hist = &s->wall_history[i * N_WALLS + w];
-            dc_wall wall;
-            dc_contact c;
-            dc_forces fo;
             if (F <= 0.0) {
                 memset(hist, 0, sizeof *hist);
                 continue;
             }
-            wall = contact_wall(s, i, w);
-            DC(dc_contact_sphere_wall(&a, &wall, &c));
-            c.overlap = F / s->k_pw;
-            DC(dc_model_evaluate(&s->pw, &c, dt, hist, &fo));
-            s->f[i] = add(s->f[i], fo.force);
-            s->t[i] = add(s->t[i], fo.torque_i);
-            if (w == UPPER) st->upper -= fo.force.z;
-            if (w == LOWER) st->lower += fo.force.z;
-            st->wall_contacts++;
+            q = batch_add(wb, s, i, F, s->k_pw, hist);
+            wb->wall[q] = contact_wall(s, i, w);
+            wb->radius[q] = s->out[i].radius;
+            wb->j[q] = w;
         }
     }
+
+    /* Evaluate: one call per kind of contact. */
+    bi = bodies_i(pb);
+    bj = bodies_j(pb);
+    DC(dc_model_evaluate_pairs_given_normal(&s->pp, &bi, &bj, pb->n, pb->force, pb->stiffness, dt, pb->history,
+                                            pb->out, &bad));
+    bi = bodies_i(wb);
+    DC(dc_model_evaluate_walls_given_normal(&s->pw, &bi, wb->wall, wb->n, wb->n, wb->force, wb->stiffness, dt,
+                                            wb->history, wb->out, &bad));
+
+    /* Scatter: forces, torques and histories back to the host's arrays. */
+    for (q = 0; q < pb->n; q++) {
+        const dc_forces *fo = &pb->out[q];
+        const int a = pb->i[q], b = pb->j[q];
+        s->f[a] = add(s->f[a], fo->force);
+        s->f[b] = sub(s->f[b], fo->force);
+        s->t[a] = add(s->t[a], fo->torque_i);
+        s->t[b] = add(s->t[b], fo->torque_j);
+        *pb->home[q] = pb->history[q];
+    }
+    for (q = 0; q < wb->n; q++) {
+        const dc_forces *fo = &wb->out[q];
+        const int a = wb->i[q];
+        s->f[a] = add(s->f[a], fo->force);
+        s->t[a] = add(s->t[a], fo->torque_i);
+        if (wb->j[q] == UPPER) st->upper -= fo->force.z;
+        if (wb->j[q] == LOWER) st->lower += fo->force.z;
+        *wb->home[q] = wb->history[q];
+    }
+    st->pairs = (int)pb->n;
+    st->wall_contacts = (int)wb->n;
 }
 
 static void step(scene *s, const options *o, double dt, step_stats *st) {
