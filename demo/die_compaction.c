@@ -289,12 +289,20 @@ static void make_models(scene *s, const material *mt) {
     spec.coulomb_spring.damping_fraction = DAMPING_FRACTION;
     spec.rolling_law = DC_ROLLING_CONSTANT_TORQUE;
     spec.constant_torque.dimensionless = 0;
-    spec.constant_torque.inertia_factor = 0.4; /* never reverses the rolling within a step */
+    /* The sign-safe cap kappa m* R*^2 |w_r| / dt never reverses the
+     * rolling within a step while kappa m* R*^2 is at most the inertia of
+     * the relative rotation, I / 2 for a pair and I for a wall
+     * (I = 0.4 m R_p0^2). The bodies have the truncated-sphere radius
+     * R (see contact_forces): R* = R / 2 for a pair, R for a wall,
+     * so kappa = 0.4 for pairs and 0.1 for walls keep the cap below the
+     * inertia while R < 2 R_p0 (main checks that under --check). */
+    spec.constant_torque.inertia_factor = 0.4;
     spec.coulomb_spring.friction = FRICTION_PP;
     spec.constant_torque.rolling_friction = ROLLING_PP;
     DC(dc_model_prepare(&spec, &s->pp, &bad)); /* on error, bad names the field */
     spec.coulomb_spring.friction = FRICTION_PW;
     spec.constant_torque.rolling_friction = ROLLING_PW;
+    spec.constant_torque.inertia_factor = 0.1;
     DC(dc_model_prepare(&spec, &s->pw, &bad));
 }
 
@@ -1143,5 +1151,6 @@ int main(int argc, char **argv) {
            kinetic_energy(s) / s->work, settle_cpu, (double)clock() / CLOCKS_PER_SEC - t0);
     printf("wrote %s\n", csv_name);
     if (s->escaped || !complete || fabs(vsum / (prism * s->h) - 1.0) > 1e-9) failures++;
+    if (s->max_radius_ratio >= 2.0) failures++; /* the rolling caps' bound (make_models) */
     return o.check && failures ? 1 : 0;
 }
