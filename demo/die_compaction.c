@@ -621,7 +621,7 @@ typedef struct {
 
 /* Room for n contacts in b (the contents are not kept). */
 static void batch_reserve(batch *b, size_t n) {
-    if (n <= b->cap) return;
+    if (b->cap && n <= b->cap) return; /* also allocates when empty: the kernel gets valid pointers */
     b->cap = n + n / 2;
 #define REALLOC(p) (free(p), ALLOC(p, b->cap))
     REALLOC(b->xi), REALLOC(b->vi), REALLOC(b->wi), REALLOC(b->xj), REALLOC(b->vj), REALLOC(b->wj);
@@ -648,7 +648,7 @@ static size_t batch_add(batch *b, const scene *s, int i, double F, double k, dc_
     return q;
 }
 
-/* The batch's bodies: body i of every contact, and body j (NULL for walls). */
+/* The batch's bodies: body i of every contact, and body j (pairs only). */
 static dc_bodies bodies_i(const batch *b) {
     dc_bodies d;
     d.position = b->xi;
