@@ -49,7 +49,8 @@ echo "build.sh: $CXX -> $out"
   -D_GLIBCXX_USE_CXX11_ABI=1 -DLAMMPS_SMALLBIG ${DCP_CXXFLAGS:-} \
   -I"$venv/include" -I"$inc" -I"$root/include" -I"$here/src" \
   "$here/src/plugin_init.cpp" "$here/src/pair_demcontact.cpp" \
-  "$here/src/fix_demcontact_history.cpp" \
+  "$here/src/fix_demcontact_history.cpp" "$here/src/fix_wall_demcontact.cpp" \
+  "$here/src/model_keywords.cpp" \
   -o "$out" \
   "$lib" -Wl,--exclude-libs,ALL \
   -L"$site" -l:liblammps.so.0 -L"$venv/lib" -lmpi \

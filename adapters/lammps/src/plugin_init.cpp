@@ -67,6 +67,11 @@ void *fix_creator(void *lmp, int argc, char **argv)
   return new FixDemcontactHistory(static_cast<LAMMPS *>(lmp), argc, argv);
 }
 
+void *wall_creator(void *lmp, int argc, char **argv)
+{
+  return new FixWallDemcontact(static_cast<LAMMPS *>(lmp), argc, argv);
+}
+
 // Resolved at run time so that the check itself works on any release.
 typedef int (*version_fn)(void *);
 typedef void (*error_fn)(void *, int, const char *);
@@ -127,5 +132,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "demcontact/history";
   plugin.info = "per-atom contact history of pair_style demcontact";
   plugin.creator.v2 = &fix_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "wall/demcontact";
+  plugin.info = "plane and cylinder walls by the demcontact kernel, pair_coeff keywords";
+  plugin.creator.v2 = &wall_creator;
   reg(&plugin, lmp);
 }
