@@ -306,6 +306,11 @@ const char *LAMMPS_NS::dcp_field_keyword(uint32_t f)
 void LAMMPS_NS::dcp_setup_quirks(const DcpCoeff &c, const dc_history &h, const dc_vec3 &n,
                                  dc_forces &out)
 {
+#ifdef DCP_NO_SETUP_QUIRKS
+  // a copy built to measure what the set-up handling changes (README)
+  (void) c, (void) h, (void) n, (void) out;
+  return;
+#endif
   auto zero = [](const dc_vec3 &v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; };
   const dc_vec3 &m = out.rolling_torque;
   // lever-arm torques and the resistance torque (rolling + twisting)
@@ -337,6 +342,10 @@ void LAMMPS_NS::dcp_setup_quirks(const DcpCoeff &c, const dc_history &h, const d
 dc_history LAMMPS_NS::dcp_setup_history(const DcpCoeff &c, const dc_history &h,
                                         const dc_history &hn, uint32_t flags)
 {
+#ifdef DCP_NO_SETUP_QUIRKS
+  (void) c, (void) flags;
+  return hn;
+#endif
   auto zero = [](const dc_vec3 &v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; };
   dc_history keep = h;
   if ((flags & DC_CONTACT_SLIDING) && !zero(h.tangential)) keep.tangential = hn.tangential;

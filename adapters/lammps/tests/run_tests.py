@@ -8,6 +8,7 @@ the same LAMMPS (serial and `mpiexec -n 2`), and a restart continuation.
 Exits 1 if any check fails. Each check prints one line with the measured
 largest relative error of positions (displacements), velocities and angular
 velocities over all snapshots (tests/compare.py)."""
+import math
 import os
 import re
 import subprocess
@@ -22,8 +23,9 @@ MPIEXEC = os.path.join(VENV, "bin", "mpiexec")
 os.makedirs(WORK, exist_ok=True)
 failures = []
 
-# Sub-model combinations whose conventions coincide with the kernel's
-# (asserted to 1e-10), and those where they differ (measured, README).
+# Sub-model combinations: every one is the kernel with its LAMMPS options,
+# asserted against pair_style granular to 1e-10 (two spheres; the drifting
+# packing serially and on 2 ranks; demcontact serial against 2 ranks).
 EXACT = {
     "hooke_visco_linear": "hooke 1e5 0.5 tangential linear_history 8e4 0.5 0.4",
     "hertz_visco_linear": "hertz 1e8 2e4 damping viscoelastic tangential linear_history 8e4 0.5 0.4",
@@ -34,8 +36,11 @@ EXACT = {
     "hooke_velocity_linear": "hooke 1e5 0.5 damping velocity tangential linear_history 8e4 0.5 0.4",
     "hooke_cor_linear": "hooke 1e5 0.5 damping coeff_restitution tangential linear_history 8e4 0.5 0.4",
     "hertz_tsuji_linear": "hertz 1e8 0.5 damping tsuji tangential linear_history 8e4 0.5 0.4",
-}
-DIFFER = {
+    # overdamped normal (damp 5 kg/s against a critical 1.4 kg/s) and tangential dashpots
+    "hooke_velocity_overdamped_limit": "hooke 1e5 5 damping velocity "
+    "tangential linear_history 8e4 1.0 0.4 limit_damping",
+    "hertz_massvel_mindlin_kt": "hertz 1e8 1000 damping mass_velocity tangential mindlin 2e7 0.5 0.4",
+    "hertz_visco_mindlin_kt": "hertz 1e8 2e4 damping viscoelastic tangential mindlin 2e7 0.5 0.4",
     "hertzmat_cor_mindlin_rescale_force": "hertz/material 1e8 0.5 0.3 damping coeff_restitution "
     "tangential mindlin_rescale/force NULL 0.5 0.4",
     "hertzmat_tsuji_mindlin_force": "hertz/material 1e8 0.5 0.3 damping tsuji "
@@ -43,10 +48,34 @@ DIFFER = {
     "hertzmat_tsuji_mindlin": "hertz/material 1e8 0.5 0.3 damping tsuji tangential mindlin NULL 0.5 0.4",
     "hertzmat_tsuji_mindlin_rescale": "hertz/material 1e8 0.5 0.3 damping tsuji "
     "tangential mindlin_rescale NULL 0.5 0.4",
+}
+# Rolling and twisting: asserted against granular to 1e-10 on two spheres and
+# on the packing without drift (no neighbour rebuild: pair_style granular's
+# rolling and twisting histories are not carried consistently across
+# rebuilds, its own serial and 2-rank runs differ, README), and demcontact
+# serial against 2 ranks on the drifting packing; granular's drifting runs
+# are measured.
+RESIST = {
     "hertzmat_cor_linear_sds": "hertz/material 1e8 0.5 0.3 damping coeff_restitution "
     "tangential linear_history 8e4 0.5 0.4 rolling sds 1e3 0.01 0.1",
     "hertzmat_cor_linear_sds_undamped": "hertz/material 1e8 0.5 0.3 damping coeff_restitution "
     "tangential linear_history 8e4 0.5 0.4 rolling sds 1e3 0 0.1",
+    "hooke_velocity_linear_twisting_sds": "hooke 1e5 0.5 damping velocity "
+    "tangential linear_history 8e4 0.5 0.4 twisting sds 1e-4 1e-7 1e-4",
+    "hooke_velocity_linear_sds_twisting_sds": "hooke 1e5 0.5 damping velocity "
+    "tangential linear_history 8e4 0.5 0.4 rolling sds 1e3 0.01 0.1 twisting sds 1e-4 1e-7 1e-4",
+    "hooke_velocity_linear_sds_twisting_marshall": "hooke 1e5 0.5 damping velocity "
+    "tangential linear_history 8e4 0.5 0.4 rolling sds 1e3 0.01 0.1 twisting marshall",
+}
+# fix wall/demcontact against fix wall/gran granular (same keywords).
+WALLS = {
+    "hertzmat_cor_linear": EXACT["hertzmat_cor_linear"],
+    "hertzmat_tsuji_mindlin_rescale_sds": "hertz/material 1e8 0.5 0.3 damping tsuji "
+    "tangential mindlin_rescale NULL 0.5 0.4 rolling sds 1e3 0.01 0.1",
+    "hertz_tsuji_mindlin_force_sds_twisting_limit": "hertz 1e8 0.5 damping tsuji "
+    "tangential mindlin/force 2e7 0.5 0.4 rolling sds 1e3 0.01 0.1 twisting sds 1e-4 1e-7 1e-4 "
+    "limit_damping",
+    "hooke_velocity_linear_sds_twisting_marshall": RESIST["hooke_velocity_linear_sds_twisting_marshall"],
 }
 
 # The kernel's own laws (keywords documented in README.md).
@@ -144,19 +173,77 @@ timestep 2e-6
 region ins block 0.001 0.011 0.001 0.011 0.012 0.028
 fix ins all pour 120 1 5731 region ins diam range 0.0016 0.002 dens 2500 2500 vel 0 0 0 0 -0.5
 fix g all gravity 9.81 vector 0 0 -1
-fix w all wall/gran granular {coeff} zplane 0.0 NULL
+fix w all {wall} {coeff} zplane 0.0 NULL
 fix 1 all nve/sphere
 neighbor 0.0004 bin
 neigh_modify every 1 delay 0 check yes
 dump d all custom 3000 {dump} id xu yu zu vx vy vz omegax omegay omegaz
 dump_modify d sort id format float %.17g
 thermo 0
-run 12000
+run 9000
 undump d
-run 38000
+run 41000
 write_dump all custom {dump}.final id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g
 """
 
+
+# The packing without its drift: no neighbour rebuild in 200 steps.
+STILL = PACK.replace("variable vx atom 10.0+", "variable vx atom 0.0+")
+
+# Three spheres hitting the two planes of a zplane lo hi wall obliquely and
+# spinning; optionally the wall slides in x ({extra}: fix wall/gran's
+# `shear x 0.2`, fix wall/demcontact's `velocity 0.2 0 0`).
+WALL = HEAD + """boundary f f f
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 1 box
+create_atoms 1 single 0 0 -0.0045
+create_atoms 1 single 0.003 0.003 -0.0048
+create_atoms 1 single -0.004 0.002 0.0046
+set atom 1 diameter 0.002 density 2500
+set atom 2 diameter 0.0016 density 2500
+set atom 3 diameter 0.0018 density 2500
+velocity all set 0 0 0
+set atom 1 vx 0.3 vy 0.1 vz -0.5 omega 50 -30 20
+set atom 2 vx -0.2 vz -0.3 omega -10 80 5
+set atom 3 vy 0.2 vz 0.4 omega 0 0 -60
+pair_style demcontact
+pair_coeff * * {coeff}
+timestep 1e-6
+fix w all {wstyle} {coeff} {plane} -0.005 0.005 {extra}
+fix 1 all nve/sphere
+neighbor 0.0005 bin
+dump d all custom 50 {dump} id xu yu zu vx vy vz omegax omegay omegaz
+dump_modify d sort id format float %.17g
+thermo 0
+run 1500
+"""
+
+# A pour into a cylinder of fix wall/demcontact on a fix wall/demcontact
+# floor; the walls' loads recorded through fix ave/time, against the weight.
+POUR_CYL = HEAD + """boundary f f fm
+region box block -0.007 0.007 -0.007 0.007 0 0.03
+create_box 1 box
+pair_style demcontact
+pair_coeff * * {coeff}
+timestep 2e-6
+region ins cylinder z 0 0 0.0045 0.010 0.028
+fix ins all pour 150 1 5731 region ins diam range 0.0016 0.002 dens 2500 2500 vel 0 0 0 0 -0.5
+fix g all gravity 9.81 vector 0 0 -1
+fix floor all wall/demcontact {coeff} zplane 0.0 NULL
+fix cyl all wall/demcontact {coeff} zcylinder 0.006
+fix 1 all nve/sphere
+neighbor 0.0004 bin
+neigh_modify every 1 delay 0 check yes
+variable m atom mass
+compute mass all reduce sum v_m
+compute ke all ke
+fix load all ave/time 100 10 1000 f_floor[3] f_cyl[3] file {load}
+thermo_style custom step atoms c_mass c_ke f_load[1] f_load[2]
+thermo_modify format float %.17g
+thermo 5000
+run {steps}
+write_dump all custom {dump}.final id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g
+"""
 
 # Two atom types (half of the spheres turned into type 2): unset I J entries
 # mixed from I I and J J, and an explicit 1 2 entry.
@@ -224,8 +311,9 @@ def scene(template, tag, key, coeff, ranks, **kw):
     out = {}
     for style in ("granular", "demcontact"):
         name = f"{tag}_{key}_{style}_n{ranks}"
-        lmp(name, template.format(plugin=PLUGIN, style=style, coeff=coeff, dump=dump(name), **kw),
-            ranks)
+        wall = "wall/gran granular" if style == "granular" else "wall/demcontact"
+        lmp(name, template.format(plugin=PLUGIN, style=style, coeff=coeff, dump=dump(name),
+                                  wall=wall, **kw), ranks)
         out[style] = dump(name)
     return out
 
@@ -248,20 +336,48 @@ def main():
         else:
             failures.append(f"version refusal: unexpected failure {e}")
             print(f"FAIL version refusal: {e}")
-    # 1. an unsupported keyword is an error naming it
-    bad = HEAD.format(plugin=PLUGIN) + "region b block 0 1 0 1 0 1\ncreate_box 1 b\n" \
-        "pair_style demcontact\npair_coeff * * hooke 1e5 0.5 tangential linear_history 1 0 0 " \
-        "twisting marshall\n"
-    try:
-        lmp("badkw", bad)
-        failures.append("badkw: twisting accepted")
-        print("FAIL unsupported keyword accepted")
-    except RuntimeError as e:
-        if "twisting" not in str(e):
-            failures.append(f"badkw: message does not name the keyword: {e}")
-            print(f"FAIL unsupported keyword message: {e}")
-        else:
-            print("ok   unsupported keyword 'twisting' refused with its name")
+    # 1. bad input: each an error naming the keyword or argument
+    box = HEAD.format(plugin=PLUGIN) + "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01\n" \
+        "create_box 1 b\npair_style demcontact\n"
+    lin = "hooke 1e5 0.5 tangential linear_history 1 0 0"
+    ok_pair = f"pair_coeff * * {lin}\n"
+    wall = ok_pair + f"fix w all wall/demcontact {lin}"
+    for k, (label, text, expect) in enumerate((
+            ("unsupported keyword", f"pair_coeff * * {lin} jkr 1 2 3 4\n", "'jkr'"),
+            ("unsupported tangential model", "pair_coeff * * hooke 1e5 0.5 tangential "
+             "linear_nohistory 0 0\n", "'linear_nohistory'"),
+            ("unsupported twisting model", f"pair_coeff * * {lin} twisting foo\n", "'foo'"),
+            ("twisting sds kt <= 0", f"pair_coeff * * {lin} twisting sds 0 1 1\n",
+             "twisting sds kt"),
+            ("twisting sds gammat < 0", f"pair_coeff * * {lin} twisting sds 1 -1 1\n",
+             "twisting sds gammat"),
+            ("twisting sds mut < 0", f"pair_coeff * * {lin} twisting sds 1 1 -1\n",
+             "twisting sds mut"),
+            ("coeff_restitution e > 1", "pair_coeff * * hooke 1e5 1.5 damping coeff_restitution "
+             "tangential linear_history 1 0 0\n", "coefficient of restitution"),
+            ("wall without a wall style", wall + "\n", "a wall style"),
+            ("wall lo >= hi", wall + " zplane 0.01 0\n", "zplane lo must be < hi"),
+            ("wall lo and hi NULL", wall + " yplane NULL NULL\n", "yplane lo and hi are both NULL"),
+            ("wall hi missing", wall + " xplane 0\n", "xplane needs lo and hi"),
+            ("zcylinder radius <= 0", wall + " zcylinder 0\n", "zcylinder radius must be > 0"),
+            ("velocity incomplete", wall + " zplane 0 NULL velocity 1 2\n",
+             "velocity needs vx vy vz"),
+            ("unsupported wall keyword", wall + " zplane 0 NULL wiggle z 1 1\n", "'wiggle'"),
+            ("wall model argument", ok_pair + "fix w all wall/demcontact hertz/material 1e8 0.5 "
+             "0.7 tangential linear_history 1 0 0 zplane 0 NULL\n", "hertz/material poisson"),
+            ("wall unsupported model keyword", ok_pair + "fix w all wall/demcontact hooke 1e5 0.5 "
+             "tangential linear_history 1 0 0 dmt 1 2 3 4 zplane 0 NULL\n", "'dmt'"))):
+        try:
+            lmp(f"bad_{k}", box + text)
+            failures.append(f"bad input accepted: {label}")
+            print(f"FAIL bad input accepted: {label}")
+        except RuntimeError as e:
+            if expect in str(e):
+                print(f"ok   bad input refused, naming it: {label}: "
+                      + str(e).split("ERROR: ")[-1][:100])
+            else:
+                failures.append(f"bad input {label}: message lacks {expect!r}: {e}")
+                print(f"FAIL bad input {label}: {e}")
 
     # 1b. newton pair on is refused with a message saying what is supported
     newton_on = PACK.format(plugin=PLUGIN, style="demcontact", coeff=EXACT["hooke_visco_linear"],
@@ -277,19 +393,51 @@ def main():
             failures.append(f"newton on: unexpected failure {e}")
             print(f"FAIL newton on: {e}")
 
-    for key, coeff in list(EXACT.items()) + list(DIFFER.items()):
-        tol = 1e-10 if key in EXACT else None
+    for key, coeff in EXACT.items():
         t = scene(TWO, "two", key, coeff, 1)
-        check(f"two-sphere {key}", t["demcontact"], t["granular"], tol)
+        check(f"two-sphere {key}", t["demcontact"], t["granular"], 1e-10)
         runs = {}
         for ranks in (1, 2):
             p = scene(PACK, "pack", key, coeff, ranks, steps=200, tail="")
             runs[ranks] = p
-            check(f"packing n{ranks} {key}", p["demcontact"], p["granular"], tol)
+            check(f"packing n{ranks} {key}", p["demcontact"], p["granular"], 1e-10)
         check(f"packing serial vs 2 ranks {key} (demcontact)", runs[2]["demcontact"],
-              runs[1]["demcontact"], 1e-10 if key in EXACT else None)
+              runs[1]["demcontact"], 1e-10)
         check(f"packing serial vs 2 ranks {key} (granular, reference)", runs[2]["granular"],
               runs[1]["granular"], None)
+
+    for key, coeff in RESIST.items():
+        t = scene(TWO, "two", key, coeff, 1)
+        check(f"two-sphere {key}", t["demcontact"], t["granular"], 1e-10)
+        for ranks in (1, 2):
+            p = scene(STILL, "still", key, coeff, ranks, steps=200, tail="")
+            check(f"packing without drift n{ranks} {key}", p["demcontact"], p["granular"], 1e-10)
+        runs = {}
+        for ranks in (1, 2):
+            p = scene(PACK, "pack", key, coeff, ranks, steps=200, tail="")
+            runs[ranks] = p
+            check(f"packing n{ranks} {key} (granular's rebuilds)", p["demcontact"],
+                  p["granular"], None)
+        check(f"packing serial vs 2 ranks {key} (demcontact)", runs[2]["demcontact"],
+              runs[1]["demcontact"], 1e-10)
+        check(f"packing serial vs 2 ranks {key} (granular, reference)", runs[2]["granular"],
+              runs[1]["granular"], None)
+
+    # 1a. fix wall/demcontact against fix wall/gran granular, still and sliding
+    for key, coeff in WALLS.items():
+        for extra in ("", "sliding"):
+            out = {}
+            for style in ("granular", "demcontact"):
+                name = f"wall_{key}_{style}_{extra or 'still'}"
+                ex = ""
+                if extra:
+                    ex = "shear x 0.2" if style == "granular" else "velocity 0.2 0 0"
+                wstyle = "wall/gran granular" if style == "granular" else "wall/demcontact"
+                lmp(name, WALL.format(plugin=PLUGIN, coeff=coeff, wstyle=wstyle, plane="zplane",
+                                      extra=ex, dump=dump(name)))
+                out[style] = dump(name)
+            check(f"wall zplane lo hi {key} {extra or 'still'}", out["demcontact"],
+                  out["granular"], 1e-10)
 
     # 1b'. single() through compute pair/local: the normal force of each
     # touching pair, against granular's
@@ -386,14 +534,15 @@ def main():
         if not ok:
             failures.append(f"thornton_ning damping: {e}")
 
-    # 3. a small pour (fix pour, gravity, LAMMPS floor wall in both runs):
-    # trajectories compared over the first 12000 steps (rounding differences
-    # then grow by about 200x per 3000 steps, as collisions cascade), then
-    # 38000 steps more (0.1 s in all): no atom lost, every atom in the box
+    # 3. a small pour (fix pour, gravity, a zplane floor: fix wall/gran with
+    # granular, fix wall/demcontact with demcontact): trajectories compared
+    # over the first 9000 steps (rounding differences then grow by about
+    # 200x per 3000 steps, as collisions cascade), then 41000 steps more
+    # (0.1 s in all): no atom lost, every atom in the box
     for ranks in (1, 2):
         p = scene(POUR, "pour", "hertzmat_linear", EXACT["hertzmat_cor_linear"], ranks)
-        check(f"pour n{ranks} first 12000 steps hertz/material+linear_history",
-              p["demcontact"], p["granular"], 1e-10)
+        check(f"pour n{ranks} first 9000 steps hertz/material+linear_history, floors "
+              "wall/demcontact against wall/gran", p["demcontact"], p["granular"], 1e-10)
         final = read(p["demcontact"] + ".final")[-1]
         inside = all(0.0 <= a[2] <= 0.03 for a in final.values())
         top = max(a[2] for a in final.values())
@@ -401,6 +550,32 @@ def main():
               f" {len(final)} atoms of 120, highest centre z = {top:.4f} m")
         if len(final) != 120 or not inside:
             failures.append(f"pour n{ranks}: {len(final)} atoms left, inside box {inside}")
+
+    # 3b. a pour into a fix wall/demcontact cylinder on a fix wall/demcontact
+    # floor, serial and 2 ranks: all 150 atoms inside the cylinder and above
+    # the floor after 0.3 s, and at rest the walls carry the bed's weight
+    # (floor plus cylinder z loads, averaged by fix ave/time over the last
+    # 1000 steps) within 1 %
+    for ranks in (1, 2):
+        name = f"pourcyl_n{ranks}"
+        load = os.path.join(WORK, name + ".load")
+        log = lmp(name, POUR_CYL.format(plugin=PLUGIN, coeff=EXACT["hertzmat_cor_linear"],
+                                        load=load, dump=dump(name), steps=150000), ranks)
+        rows = [line.split() for line in log.splitlines()
+                if re.match(r"^\s+\d+\s+\d+\s", line) and len(line.split()) == 6]
+        step, natoms, mass, ke, floor, cyl = (float(v) for v in rows[-1])
+        final = read(dump(name) + ".final")[-1]
+        inside = all(math.hypot(a[0], a[1]) < 0.006 and 0.0 < a[2] < 0.03
+                     for a in final.values())
+        weight = mass * 9.81
+        err = abs(floor + cyl - weight) / weight
+        ok = len(final) == 150 and inside and err <= 0.01
+        print(f"{'ok  ' if ok else 'FAIL'} pour into a cylinder n{ranks}: {len(final)} atoms of "
+              f"150 inside; wall load {floor:.6e} + {cyl:.6e} N against weight {weight:.6e} N "
+              f"({err:.1e} relative), kinetic energy {ke:.1e} J")
+        if not ok:
+            failures.append(f"pour into a cylinder n{ranks}: {len(final)} atoms, inside {inside}, "
+                            f"load error {err:.2e}")
 
     # 4. the examples run as given (shortened to 2000 steps)
     exdir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples")

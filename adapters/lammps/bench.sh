@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-2.0-or-later
+#
+# Pair time per contact per step of `pair_style granular` and
+# `pair_style demcontact` in the same LAMMPS, back to back, on the fcc
+# benchmark of perf/lammps/in.granular (10192 spheres, 12 contacts each,
+# 61152 contacts) with `newton off` for both (demcontact needs it), for
+# the laws of perf/lammps/run.sh. Prints one line per round, law and style:
+# `<round> <law> <style> <ns per contact per step> <contacts> <steps>`.
+#
+#   adapters/lammps/bench.sh [VENV] [steps] [rounds]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+venv="$(cd "${1:-$here/build/venv}" && pwd)"
+steps=${2:-400}
+rounds=${3:-2}
+plugin="$here/build/demcontactplugin.so"
+[ -f "$plugin" ] || { echo "bench.sh: $plugin missing (run build.sh)" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# the benchmark input with the pair style as a variable, the plugin loaded
+# and newton off
+{
+  echo "plugin load $plugin"
+  echo "newton off"
+  sed -e 's/^pair_style granular$/pair_style ${style}/' "$root/perf/lammps/in.granular"
+} > "$work/in.fcc"
+grep -q '^pair_style ${style}$' "$work/in.fcc" || { echo "bench.sh: pair_style line not found" >&2; exit 1; }
+run() {
+  local round=$1 name=$2 style=$3 law=$4
+  (cd "$work" && "$venv/bin/lmp" -in in.fcc -var style "$style" -var law "$law" \
+     -var steps "$steps" -log "log.$name.$style" -screen none)
+  local pair contacts
+  pair=$(grep -E '^Pair +\|' "$work/log.$name.$style" | tail -1 | awk '{print $3}')
+  contacts=$(awk '/^ +'"$steps"' +[0-9]+ *$/ {print $2 / 2}' "$work/log.$name.$style" | tail -1)
+  awk -v r="$round" -v p="$pair" -v c="$contacts" -v s="$steps" -v n="$name" -v y="$style" \
+    'BEGIN { printf "%s %s %s %.3f %d %d\n", r, n, y, p * 1e9 / (c * s), c, s }'
+}
+for round in $(seq 1 "$rounds"); do
+  for style in granular demcontact; do
+    run "$round" linear_coulomb "$style" "hooke 1e4 0.5 tangential linear_history 5e3 0.5 0.5"
+    run "$round" hertz_mindlin_rolling "$style" \
+      "hertz/material 1e9 0.5 0.3 tangential mindlin NULL 1.0 0.5 rolling sds 1e3 50 0.1"
+  done
+done
