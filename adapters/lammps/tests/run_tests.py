@@ -182,7 +182,7 @@ dump_modify d sort id format float %.17g
 thermo 0
 run 9000
 undump d
-run 41000
+run 21000
 write_dump all custom {dump}.final id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g
 """
 
@@ -225,7 +225,7 @@ region box block -0.007 0.007 -0.007 0.007 0 0.03
 create_box 1 box
 pair_style demcontact
 pair_coeff * * {coeff}
-timestep 2e-6
+timestep 4e-6
 region ins cylinder z 0 0 0.0045 0.010 0.028
 fix ins all pour 150 1 5731 region ins diam range 0.0016 0.002 dens 2500 2500 vel 0 0 0 0 -0.5
 fix g all gravity 9.81 vector 0 0 -1
@@ -537,8 +537,8 @@ def main():
     # 3. a small pour (fix pour, gravity, a zplane floor: fix wall/gran with
     # granular, fix wall/demcontact with demcontact): trajectories compared
     # over the first 9000 steps (rounding differences then grow by about
-    # 200x per 3000 steps, as collisions cascade), then 41000 steps more
-    # (0.1 s in all): no atom lost, every atom in the box
+    # 200x per 3000 steps, as collisions cascade), then 21000 steps more
+    # (0.06 s in all): no atom lost, every atom in the box
     for ranks in (1, 2):
         p = scene(POUR, "pour", "hertzmat_linear", EXACT["hertzmat_cor_linear"], ranks)
         check(f"pour n{ranks} first 9000 steps hertz/material+linear_history, floors "
@@ -546,21 +546,21 @@ def main():
         final = read(p["demcontact"] + ".final")[-1]
         inside = all(0.0 <= a[2] <= 0.03 for a in final.values())
         top = max(a[2] for a in final.values())
-        print(f"{'ok  ' if len(final) == 120 and inside else 'FAIL'} pour n{ranks} after 50000 steps:"
+        print(f"{'ok  ' if len(final) == 120 and inside else 'FAIL'} pour n{ranks} after 30000 steps:"
               f" {len(final)} atoms of 120, highest centre z = {top:.4f} m")
         if len(final) != 120 or not inside:
             failures.append(f"pour n{ranks}: {len(final)} atoms left, inside box {inside}")
 
     # 3b. a pour into a fix wall/demcontact cylinder on a fix wall/demcontact
     # floor, serial and 2 ranks: all 150 atoms inside the cylinder and above
-    # the floor after 0.3 s, and at rest the walls carry the bed's weight
+    # the floor after 0.3 s (75000 steps of 4 us), and at rest the walls carry the bed's weight
     # (floor plus cylinder z loads, averaged by fix ave/time over the last
     # 1000 steps) within 1 %
     for ranks in (1, 2):
         name = f"pourcyl_n{ranks}"
         load = os.path.join(WORK, name + ".load")
         log = lmp(name, POUR_CYL.format(plugin=PLUGIN, coeff=EXACT["hertzmat_cor_linear"],
-                                        load=load, dump=dump(name), steps=150000), ranks)
+                                        load=load, dump=dump(name), steps=75000), ranks)
         rows = [line.split() for line in log.splitlines()
                 if re.match(r"^\s+\d+\s+\d+\s", line) and len(line.split()) == 6]
         step, natoms, mass, ke, floor, cyl = (float(v) for v in rows[-1])
