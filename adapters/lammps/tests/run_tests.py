@@ -191,21 +191,29 @@ write_dump all custom {dump}.final id xu yu zu vx vy vz omegax omegay omegaz mod
 STILL = PACK.replace("variable vx atom 10.0+", "variable vx atom 0.0+")
 
 # Three spheres hitting the two planes of a zplane lo hi wall obliquely and
-# spinning; optionally the wall slides in x ({extra}: fix wall/gran's
+# spinning (wall_scene: the same along x or y); optionally the wall slides in x ({extra}: fix wall/gran's
 # `shear x 0.2`, fix wall/demcontact's `velocity 0.2 0 0`).
-WALL = HEAD + """boundary f f f
+def wall_scene(axis):
+    """WALL with the wall normal along `axis` (0 x, 1 y, 2 z): the z scene's
+    coordinates, velocities and spins cyclically permuted."""
+    def perm(v):
+        return [v[(k + 2 - axis) % 3] for k in range(3)] if axis != 2 else list(v)
+    at = [((0, 0, -0.0045), (0.3, 0.1, -0.5), (50, -30, 20), 0.002),
+          ((0.003, 0.003, -0.0048), (-0.2, 0, -0.3), (-10, 80, 5), 0.0016),
+          ((-0.004, 0.002, 0.0046), (0, 0.2, 0.4), (0, 0, -60), 0.0018)]
+    lines = []
+    for x, v, w, d in at:
+        lines.append("create_atoms 1 single {} {} {}".format(*perm(x)))
+    for k, (x, v, w, d) in enumerate(at):
+        lines.append(f"set atom {k + 1} diameter {d} density 2500")
+    lines.append("velocity all set 0 0 0")
+    for k, (x, v, w, d) in enumerate(at):
+        lines.append("set atom {} vx {} vy {} vz {} omega {} {} {}".format(k + 1, *perm(v),
+                                                                          *perm(w)))
+    return HEAD + """boundary f f f
 region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
 create_box 1 box
-create_atoms 1 single 0 0 -0.0045
-create_atoms 1 single 0.003 0.003 -0.0048
-create_atoms 1 single -0.004 0.002 0.0046
-set atom 1 diameter 0.002 density 2500
-set atom 2 diameter 0.0016 density 2500
-set atom 3 diameter 0.0018 density 2500
-velocity all set 0 0 0
-set atom 1 vx 0.3 vy 0.1 vz -0.5 omega 50 -30 20
-set atom 2 vx -0.2 vz -0.3 omega -10 80 5
-set atom 3 vy 0.2 vz 0.4 omega 0 0 -60
+""" + "\n".join(lines).replace("{", "{{").replace("}", "}}") + """
 pair_style demcontact
 pair_coeff * * {coeff}
 timestep 1e-6
@@ -217,6 +225,9 @@ dump_modify d sort id format float %.17g
 thermo 0
 run 1500
 """
+
+
+WALL = wall_scene(2)
 
 # A pour into a cylinder of fix wall/demcontact on a fix wall/demcontact
 # floor; the walls' loads recorded through fix ave/time, against the weight.
@@ -438,6 +449,17 @@ def main():
                 out[style] = dump(name)
             check(f"wall zplane lo hi {key} {extra or 'still'}", out["demcontact"],
                   out["granular"], 1e-10)
+    for axis, plane in ((0, "xplane"), (1, "yplane")):
+        key = "hertz_tsuji_mindlin_force_sds_twisting_limit"
+        out = {}
+        for style in ("granular", "demcontact"):
+            name = f"wall_{plane}_{style}"
+            ex = "shear z 0.2" if style == "granular" else "velocity 0 0 0.2"
+            wstyle = "wall/gran granular" if style == "granular" else "wall/demcontact"
+            lmp(name, wall_scene(axis).format(plugin=PLUGIN, coeff=WALLS[key], wstyle=wstyle,
+                                              plane=plane, extra=ex, dump=dump(name)))
+            out[style] = dump(name)
+        check(f"wall {plane} lo hi {key} sliding in z", out["demcontact"], out["granular"], 1e-10)
 
     # 1b'. single() through compute pair/local: the normal force of each
     # touching pair, against granular's
