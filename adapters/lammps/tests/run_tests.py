@@ -461,6 +461,41 @@ def main():
             out[style] = dump(name)
         check(f"wall {plane} lo hi {key} sliding in z", out["demcontact"], out["granular"], 1e-10)
 
+    # 1a'. a floor moving along its normal (velocity 0 0 0.1) lifts a sphere
+    # under gravity: at steady state the sphere moves with the floor and the
+    # fix's global vector (z) carries its weight
+    lift = HEAD.format(plugin=PLUGIN) + """atom_modify map array
+boundary f f f
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 1 box
+create_atoms 1 single 0 0 0.001
+set atom 1 diameter 0.002 density 2500
+pair_style demcontact
+pair_coeff * * hooke 1e5 0.5 damping velocity tangential linear_history 8e4 0.5 0.4
+timestep 1e-6
+fix g all gravity 9.81 vector 0 0 -1
+fix w all wall/demcontact hooke 1e5 0.5 damping velocity tangential linear_history 8e4 0.5 0.4 zplane 0.0 NULL velocity 0 0 0.1
+fix 1 all nve/sphere
+variable m equal mass[1]
+variable vz equal vz[1]
+variable z equal z[1]
+thermo_style custom step v_m v_vz v_z f_w[3]
+thermo_modify format float %.17g
+thermo 5000
+run 20000
+"""
+    log = lmp("lift", lift)
+    rows = [line.split() for line in log.splitlines() if re.match(r"^\s+20000\s", line)]
+    m, vz, z, fz = (float(v) for v in rows[-1][1:5])
+    r = 0.001
+    gap = r - (z - 0.1 * 20000 * 1e-6)    # overlap with the moved floor
+    errs = (abs(vz - 0.1) / 0.1, abs(fz - m * 9.81) / (m * 9.81), abs(gap - m * 9.81 / 1e5) / (m * 9.81 / 1e5))
+    ok = max(errs) <= 1e-6
+    print(f"{'ok  ' if ok else 'FAIL'} floor moving up at 0.1 m/s lifts a sphere: v_z, wall load "
+          f"against m g, overlap against m g / k: {errs[0]:.1e} {errs[1]:.1e} {errs[2]:.1e}")
+    if not ok:
+        failures.append(f"moving floor: {errs}")
+
     # 1b'. single() through compute pair/local: the normal force of each
     # touching pair, against granular's
     tpl = TWO.replace("dump d all custom 50 {dump} id xu yu zu vx vy vz omegax omegay omegaz\n"
