@@ -329,6 +329,40 @@ def scene(template, tag, key, coeff, ranks, **kw):
     return out
 
 
+def wall_restart_checks():
+    """fix wall/demcontact through write_restart / read_restart (moving,
+    sliding wall; contacts alive at the restart step): the continuation is
+    bit-identical to an uninterrupted run, serially and on 2 ranks; the same
+    with the fix given a new ID (its history and the wall's time origin not
+    restored) must differ."""
+    coeff = WALLS["hertz_tsuji_mindlin_force_sds_twisting_limit"]
+    move = "velocity 0.2 0 0.05"
+    fmt = (" id xu yu zu vx vy vz omegax omegay omegaz modify sort id format float %.17g\n")
+    for ranks in (1, 2):
+        base = wall_scene(2).format(plugin=PLUGIN, coeff=coeff, wstyle="wall/demcontact",
+                                    plane="zplane", extra=move,
+                                    dump=dump(f"wallrst_traj_n{ranks}")).replace("run 1500\n", "")
+        rst = os.path.join(WORK, f"wall_n{ranks}.restart")
+        lmp(f"wallrst_a_n{ranks}", base + f"run 250\nwrite_restart {rst}\n", ranks)
+        lmp(f"wallrst_c_n{ranks}", base + "run 250\nrun 300\nwrite_dump all custom "
+            + dump(f"wallrst_c_n{ranks}") + fmt, ranks)
+        out = {}
+        for fid in ("w", "w2"):
+            name = f"wallrst_b_{fid}_n{ranks}"
+            lmp(name, HEAD.format(plugin=PLUGIN) + f"read_restart {rst}\npair_style demcontact\n"
+                f"pair_coeff * * {coeff}\nfix {fid} all wall/demcontact {coeff} zplane -0.005 0.005 "
+                f"{move}\nfix 1 all nve/sphere\nneighbor 0.0005 bin\nrun 300\n"
+                "write_dump all custom " + dump(name) + fmt, ranks)
+            out[fid] = dump(name)
+        check(f"wall restart continuation n{ranks} (moving wall, contacts at the restart)",
+              out["w"], dump(f"wallrst_c_n{ranks}"), 0.0)
+        w = check(f"wall restart n{ranks} with a new fix ID (nothing restored): must differ",
+                  out["w2"], dump(f"wallrst_c_n{ranks}"), None)
+        if w is None or max(w[1], w[2]) < 1e-6:
+            failures.append(f"wall restart n{ranks}: the control without restored data agrees")
+            print(f"FAIL wall restart n{ranks}: the control without restored data agrees")
+
+
 def main():
     # 0. the plugin is there and refuses nothing on this LAMMPS
     log = lmp("load", f"plugin load {PLUGIN}\nplugin list\n")
@@ -569,6 +603,8 @@ run 20000
                                " id xu yu zu vx vy vz omegax omegay omegaz modify sort id "
                                "format float %.17g"), ranks)
             check(f"restart continuation n{ranks} {label}", dump(b), dump(c), 0.0)
+
+    wall_restart_checks()
 
     # 2b. the kernel's own laws: serial against 2 ranks
     for key, coeff in KERNEL.items():
