@@ -173,6 +173,31 @@ impl<T: Real> Arrays<T> {
     }
 }
 
+/// Whether every number of the `n` histories at `h` is finite (what
+/// [`check_history`] checks), as one flat pass over their `10 n` numbers.
+///
+/// # Safety
+/// `h` is valid and aligned for `n` reads of `ContactHistory<T>`, which
+/// nothing writes during the call.
+#[allow(clippy::eq_op)] // `x - x` is the finiteness test, not a mistake
+unsafe fn histories_finite<T: Real>(h: *const ContactHistory<T>, n: usize) -> bool {
+    // `ContactHistory<T>` is `#[repr(C)]` with ten fields of `T` (two
+    // `Vec3<T>`, `[T; 2]`, two `T`), hence ten `T` without padding.
+    const {
+        assert!(core::mem::size_of::<ContactHistory<T>>() == 10 * core::mem::size_of::<T>());
+        assert!(core::mem::align_of::<ContactHistory<T>>() == core::mem::align_of::<T>());
+    }
+    // SAFETY: the `n` histories are `10 n` initialised numbers of `T`,
+    // contiguous (the layout above) and valid for reads (this function's
+    // `# Safety` condition).
+    let x = unsafe { core::slice::from_raw_parts(h.cast::<T>(), 10 * n) };
+    // `x - x` is 0 for a finite `x`, NaN otherwise; eight lanes so that
+    // the compiler keeps several comparisons in flight.
+    x.chunks(8).fold(true, |ok, c| {
+        c.iter().fold(ok, |ok, &v| ok & ((v - v) == T::ZERO))
+    })
+}
+
 /// Where the contacts come from: pairs of particles or particle-wall
 /// contacts.
 trait Source<T: Real> {
@@ -274,18 +299,41 @@ impl<T: Real> Source<T> for Pairs<T> {
     }
 
     unsafe fn all_pass(&self, a: &Arrays<T>) -> bool {
-        let mut ok = true;
-        for k in 0..a.n {
-            // SAFETY: `k < n`.
-            let ((i, j), s, h) = unsafe { (self.pair(k), self.shift(k), &*a.histories.add(k)) };
-            // `x_j + s` is finite for a bounded `x_j` and a bounded `s`.
-            ok &= (i < a.p.count)
-                & (j < a.p.count)
-                & !((i == j) & (s == Vec3::ZERO))
-                & bounded(s)
-                & check_history(h).is_ok();
-        }
-        ok
+        // Flat passes over each array, without early exit, that the
+        // compiler vectorises: the indices, the shifts with the pairs they
+        // belong to, the histories.
+        // SAFETY: `pairs` holds `2 n` indices and `shifts`, when not NULL,
+        // `3 n` numbers (the entry point's `# Safety` section); nothing
+        // writes them during the call.
+        let (ij, s) = unsafe {
+            (
+                core::slice::from_raw_parts(self.pairs, 2 * a.n),
+                (!self.shifts.is_null()).then(|| core::slice::from_raw_parts(self.shifts, 3 * a.n)),
+            )
+        };
+        let c = a.p.count;
+        let mut ok = ij.iter().fold(true, |ok, &q| ok & ((q as usize) < c));
+        ok &= match s {
+            // `x_j + s` is finite for a bounded `x_j` and a bounded `s`; a
+            // pair of a particle with itself needs a non-zero shift.
+            Some(s) => ij
+                .chunks_exact(2)
+                .zip(s.chunks_exact(3))
+                .fold(true, |ok, (p, s)| {
+                    let b = T::MAX * T::c(0.25);
+                    ok & (s[0].abs() <= b)
+                        & (s[1].abs() <= b)
+                        & (s[2].abs() <= b)
+                        & ((p[0] != p[1])
+                            | (s[0] != T::ZERO)
+                            | (s[1] != T::ZERO)
+                            | (s[2] != T::ZERO))
+                }),
+            None => ij.chunks_exact(2).fold(true, |ok, p| ok & (p[0] != p[1])),
+        };
+        // SAFETY: `histories` holds `n` elements (the entry point's
+        // `# Safety` section), not written before this pass returns.
+        ok & unsafe { histories_finite(a.histories, a.n) }
     }
 
     #[inline(always)]
@@ -348,13 +396,14 @@ impl<T: Real> Source<T> for Walls<T> {
         if self.shared.is_none() {
             return false;
         }
-        let mut ok = true;
-        for k in 0..a.n {
-            // SAFETY: `k < n`.
-            let (i, h) = unsafe { (self.index(k), &*a.histories.add(k)) };
-            ok &= (i < a.p.count) & check_history(h).is_ok();
-        }
-        ok
+        // SAFETY: `indices` holds `n` indices (the entry point's
+        // `# Safety` section); nothing writes them during the call.
+        let idx = unsafe { core::slice::from_raw_parts(self.indices, a.n) };
+        let c = a.p.count;
+        let ok = idx.iter().fold(true, |ok, &q| ok & ((q as usize) < c));
+        // SAFETY: `histories` holds `n` elements, not written before this
+        // pass returns.
+        ok & unsafe { histories_finite(a.histories, a.n) }
     }
 
     #[inline(always)]
@@ -394,20 +443,30 @@ impl<T: CPrecision, S: Source<T>> ModelVisitor<T> for Compute<T, S> {
     {
         // SAFETY: `Compute` is built only in `run`, after every whole-call
         // check and after every contact passed `Source::check`: the
-        // condition of `compute`.
-        unsafe { compute(model, &self.a, &self.source, self.dt) }
+        // condition of `compute`. Without per-contact outputs the copy of
+        // `compute` that writes none of them is called: the compiler drops
+        // what only they need (the tangential magnitude, the energies, the
+        // flags).
+        unsafe {
+            if self.a.out.is_null() {
+                compute::<T, S, No, Tg, Ro, Tw, Ad, false>(model, &self.a, &self.source, self.dt);
+            } else {
+                compute::<T, S, No, Tg, Ro, Tw, Ad, true>(model, &self.a, &self.source, self.dt);
+            }
+        }
     }
 }
 
 /// Evaluates contacts `0..n` in order, all of them checked, and writes the
-/// histories, the outputs and the accumulations. One function per
-/// combination of laws.
+/// histories, the outputs (`OUT`: `a.out` is not NULL) and the
+/// accumulations. One function per combination of laws and `OUT`.
 ///
 /// # Safety
 /// Every contact passed [`Source::check`]; the arrays are valid for their
-/// checked lengths and the outputs overlap nothing else.
+/// checked lengths and the outputs overlap nothing else; `a.out` is not
+/// NULL if `OUT`.
 #[inline(never)]
-unsafe fn compute<T: CPrecision, S: Source<T>, No, Tg, Ro, Tw, Ad>(
+unsafe fn compute<T: CPrecision, S: Source<T>, No, Tg, Ro, Tw, Ad, const OUT: bool>(
     model: &Model<No, Tg, Ro, Tw, Ad>,
     a: &Arrays<T>,
     source: &S,
@@ -422,8 +481,8 @@ unsafe fn compute<T: CPrecision, S: Source<T>, No, Tg, Ro, Tw, Ad>(
     for k in 0..a.n {
         // SAFETY: `k < n` and contact `k` passed `check`, so its indices are
         // below `count`; `histories` holds `n` elements that overlap no other
-        // array, so `h` is the only reference to element `k`; `out` (if not
-        // NULL) holds `n` elements and `force`, `torque` (if not NULL)
+        // array, so `h` is the only reference to element `k`; `out` (if
+        // `OUT`) holds `n` elements and `force`, `torque` (if not NULL)
         // `3 count` numbers, none overlapping another array (the whole-call
         // checks of `run`).
         unsafe {
@@ -442,7 +501,7 @@ unsafe fn compute<T: CPrecision, S: Source<T>, No, Tg, Ro, Tw, Ad>(
                     add3(a.torque, j, f.torque_j);
                 }
             }
-            if !a.out.is_null() {
+            if OUT {
                 a.out.add(k).write(f);
             }
         }
@@ -738,6 +797,7 @@ mod tests {
         DC_ROLLING_EPSD, DC_TANGENTIAL_MINDLIN,
     };
     use crate::model::ModelSpec;
+    use std::format;
     use std::vec;
     use std::vec::Vec;
 
@@ -936,6 +996,25 @@ mod tests {
             Status::Ok
         );
         assert_eq!(h2, h3);
+        // Accumulation alone (the copy of the loop that writes no
+        // per-contact output) adds what the copy with outputs adds.
+        let (mut fa, mut ta) = (f.clone(), t.clone());
+        let (mut fb, mut tb) = (f.clone(), t.clone());
+        let mut ha = h.clone();
+        let mut hb = h.clone();
+        let s = sc.call(&m, true, &mut ha, None, Some((&mut fa, &mut ta)), &mut bad);
+        assert_eq!(s, Status::Ok);
+        let s = sc.call(
+            &m,
+            true,
+            &mut hb,
+            Some(&mut out),
+            Some((&mut fb, &mut tb)),
+            &mut bad,
+        );
+        assert_eq!(s, Status::Ok);
+        assert_eq!((&fa, &ta, &ha), (&fb, &tb, &hb));
+        assert_ne!(fa, f, "the step added forces");
     }
 
     #[test]
@@ -956,7 +1035,7 @@ mod tests {
         let np = sc.r.len();
         let h0 = vec![ContactHistory::default(); n];
         type Edit = (fn(&mut Scene<f64>), bool, Status, usize);
-        let edits: [Edit; 6] = [
+        let edits: [Edit; 7] = [
             (|s| s.pairs[7] = 6, true, Status::ErrOutOfDomain, 3),
             (|s| s.r[4] = 0.0, true, Status::ErrOutOfDomain, 3),
             (|s| s.v[3 * 2 + 1] = f64::NAN, true, Status::ErrNonFinite, 1),
@@ -969,6 +1048,8 @@ mod tests {
             // A particle against itself, without shifts or with a zero one.
             (|s| s.pairs[11] = 5, false, Status::ErrInconsistent, 5),
             (|s| s.pairs[9] = 4, true, Status::ErrInconsistent, 4),
+            // An index beyond the particles in the last pair only.
+            (|s| s.pairs[10] = 1000, true, Status::ErrOutOfDomain, 5),
         ];
         for (e, (edit, shifts, status, at)) in edits.into_iter().enumerate() {
             let mut s = Scene::<f64>::new(6);
@@ -990,6 +1071,44 @@ mod tests {
             assert!(out.iter().all(|o| *o == ContactForces::default()), "{e}");
             assert!(f.iter().all(|&x| x == 1.0) && t.iter().all(|&x| x == 2.0));
         }
+        // A non-finite history: its pair is the bad one (the histories are
+        // checked by the flat pass over their numbers, then pair by pair).
+        for (k, field) in [(0, 0), (2, 9), (5, 4)] {
+            let mut h = h0.clone();
+            let v = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY][k % 3];
+            match field {
+                0 => h[k].tangential.x = v,
+                4 => h[k].rolling.y = v,
+                _ => h[k].contact_radius = v,
+            }
+            let hb = h.clone();
+            let (mut f, mut t) = (vec![1.0; 3 * np], vec![2.0; 3 * np]);
+            let mut bad = 99;
+            let got = sc.call(&m, true, &mut h, None, Some((&mut f, &mut t)), &mut bad);
+            assert_eq!((got, bad), (Status::ErrNonFinite, k), "history {k}");
+            // Unchanged to the bit (NaN included: compared as printed).
+            assert_eq!(format!("{h:?}"), format!("{hb:?}"));
+            assert!(f.iter().all(|&x| x == 1.0) && t.iter().all(|&x| x == 2.0));
+        }
+        // A shift beyond a quarter of the largest number: the fast pass
+        // does not vouch for it, the exact check finds the shifted position
+        // finite (a valid pair, far apart).
+        let mut s = Scene::<f64>::new(6);
+        s.shifts[3 * 5 + 1] = 0.3 * f64::MAX;
+        let mut h = h0.clone();
+        let mut bad = 99;
+        assert_eq!(s.call(&m, true, &mut h, None, None, &mut bad), Status::Ok);
+        assert_eq!((bad, h[5]), (99, ContactHistory::default()));
+        assert_ne!(h[4], ContactHistory::default());
+        // A particle against its own periodic image (non-zero shift) is a
+        // valid pair.
+        let mut s = Scene::<f64>::new(6);
+        s.pairs[10] = 5;
+        s.pairs[11] = 5;
+        let mut h = h0.clone();
+        let mut bad = 99;
+        assert_eq!(s.call(&m, true, &mut h, None, None, &mut bad), Status::Ok);
+        assert_eq!(bad, 99);
         // A bad particle that no pair reads is not an error.
         let mut s = Scene::<f64>::new(6);
         s.r.push(-1.0);

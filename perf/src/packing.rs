@@ -199,18 +199,21 @@ impl<T: Precision> Packing<T> {
             .enumerate()
         {
             let _ = c;
+            // Gathered from the host's per-quantity arrays, the arrays the
+            // indexed batch reads in place.
+            let a = &self.arrays;
             for (k, &(i, j, shift)) in pairs.iter().enumerate() {
-                let (a, b) = (&self.particles[i as usize], &self.particles[j as usize]);
-                self.gi.x[k] = a.position;
-                self.gi.v[k] = a.velocity;
-                self.gi.w[k] = a.angular_velocity;
-                self.gi.r[k] = a.radius;
-                self.gi.m[k] = a.mass;
-                self.gj.x[k] = b.position + shift;
-                self.gj.v[k] = b.velocity;
-                self.gj.w[k] = b.angular_velocity;
-                self.gj.r[k] = b.radius;
-                self.gj.m[k] = b.mass;
+                let (i, j) = (i as usize, j as usize);
+                self.gi.x[k] = a.x[i];
+                self.gi.v[k] = a.v[i];
+                self.gi.w[k] = a.w[i];
+                self.gi.r[k] = a.r[i];
+                self.gi.m[k] = a.m[i];
+                self.gj.x[k] = a.x[j] + shift;
+                self.gj.v[k] = a.v[j];
+                self.gj.w[k] = a.w[j];
+                self.gj.r[k] = a.r[j];
+                self.gj.m[k] = a.m[j];
             }
             ok &= evaluate(
                 &bi,

@@ -5,10 +5,62 @@
 //!
 //! Usage: `perf-host <law> <kernel_batch|kernel_indexed|c_floor> <steps>`; prints
 //! `host <law> <path> <ns per contact per step> <contacts> <steps>`.
+//!
+//! `perf-host <law> ab_indexed_f64|ab_indexed_f32 <rounds>`: the
+//! gather-then-batch step and the indexed step in alternation (each on its
+//! own copy of the packing, the order swapped every round), so that both
+//! see the same load; prints `ab <law> <precision> <median gather ns>
+//! <median indexed ns> <median ratio gather / indexed> <quartiles of the
+//! ratio> <rounds>` (ns per contact per step).
 
 use demcontact_perf::laws::{floor_params, spec, Law, Precision};
 use demcontact_perf::packing::Packing;
 use std::time::Instant;
+
+/// The interleaved comparison of the gather-then-batch step and the
+/// indexed step over `rounds` rounds (after 5 steps of each).
+fn ab<T: Precision>(law: Law, id: &str, rounds: usize) {
+    let m = T::prepare(&spec::<T>(law));
+    let mut a = Packing::<T>::lammps();
+    let mut b = a.clone();
+    let dt = T::c(1e-8);
+    for _ in 0..5 {
+        assert!(a.step_kernel(&m, dt) && b.step_indexed(&m, dt));
+    }
+    let n = a.pairs.len() as f64;
+    let (mut ga, mut ix, mut r) = (Vec::new(), Vec::new(), Vec::new());
+    for round in 0..rounds {
+        let time = |f: &mut dyn FnMut() -> bool| {
+            let t = Instant::now();
+            assert!(f());
+            t.elapsed().as_secs_f64() * 1e9 / n
+        };
+        let (tg, ti) = if round % 2 == 0 {
+            let tg = time(&mut || a.step_kernel(&m, dt));
+            (tg, time(&mut || b.step_indexed(&m, dt)))
+        } else {
+            let ti = time(&mut || b.step_indexed(&m, dt));
+            (time(&mut || a.step_kernel(&m, dt)), ti)
+        };
+        ga.push(tg);
+        ix.push(ti);
+        r.push(tg / ti);
+    }
+    assert_eq!(a.force, b.force, "the two steps agree");
+    let q = |v: &mut Vec<f64>, f: f64| {
+        v.sort_by(f64::total_cmp);
+        v[((v.len() - 1) as f64 * f).round() as usize]
+    };
+    println!(
+        "ab {id} {} {:.3} {:.3} {:.4} {:.4} {:.4} {rounds}",
+        T::NAME,
+        q(&mut ga, 0.5),
+        q(&mut ix, 0.5),
+        q(&mut r, 0.5),
+        q(&mut r, 0.25),
+        q(&mut r, 0.75),
+    );
+}
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -21,6 +73,11 @@ fn main() {
         .find(|l| l.id() == args[1])
         .unwrap_or_else(|| panic!("unknown law {}", args[1]));
     let steps: usize = args[3].parse().expect("steps");
+    match args[2].as_str() {
+        "ab_indexed_f64" => return ab::<f64>(law, &args[1], steps),
+        "ab_indexed_f32" => return ab::<f32>(law, &args[1], steps),
+        _ => {}
+    }
     let mut p = Packing::<f64>::lammps();
     let m = f64::prepare(&spec::<f64>(law));
     let (f, fp) = (f64::floor_fn(law, false), floor_params::<f64>());

@@ -598,6 +598,9 @@ fn main() {
     }
 
     // ---- accuracy ----
+    let _ = writeln!(w, "## The indexed batch\n");
+    let _ = writeln!(w, "{}\n", include_str!("../../notes/indexed.md").trim());
+
     let _ = writeln!(w, "## Accuracy: f32 against f64\n");
     let _ = writeln!(
         w,
