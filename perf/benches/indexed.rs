@@ -3,7 +3,8 @@
 //! periodic image shifts), Hertz + Mindlin + rolling (EPSD), f64 and f32.
 //!
 //! - `gather_batch`: the host loop of `perf-host`: per chunk of 256
-//!   contacts, gather the 22 numbers of each contact into `dc_bodies`
+//!   contacts, gather the 22 numbers of each contact from the particle
+//!   arrays that `indexed` reads into `dc_bodies`
 //!   arrays, one `dc_model_evaluate_pairs` call, scatter the forces and
 //!   torques to both spheres.
 //! - `indexed`: one `dc_model_evaluate_indexed` call over every contact,
