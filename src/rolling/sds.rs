@@ -18,7 +18,10 @@
 //!    is, exactly as LAMMPS does;
 //! 3. `xi <- xi + v_r dt`;
 //! 4. the rolling "force" `f_r = -k_r xi - gamma_r v_r` (N), spring and
-//!    dashpot together;
+//!    dashpot together, with its component along `n` removed (both terms
+//!    lie in the tangent plane: that component is their rounding, which the
+//!    torque `n x f_r` would drop after the cap had counted it; LAMMPS
+//!    keeps it, a difference at the rounding of the two terms);
 //! 5. if `|f_r| > mu_r |F_n|` (F_n the normal law's contact force, dashpot
 //!    included, LAMMPS's `Fncrit` of the non-adhesive models), `f_r` is
 //!    scaled onto the limit and the displacement reset to the one that gives
@@ -124,6 +127,11 @@ impl<T: Real> RollingSds<T> {
         }
         h += v * dt;
         let mut f = -(h * k) - v * gamma;
+        // `h` and `v` lie in the tangent plane; where their terms nearly
+        // cancel (a capped dashpot), `f` keeps their rounding along `n`,
+        // which the torque `n x f` drops: removed first, so that a capped
+        // torque is the cap to rounding (f32: by up to 1e-3 before).
+        f -= normal * f.dot(normal);
         let magnitude = f.norm();
         let capped = magnitude > limit;
         if capped {
