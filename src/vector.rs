@@ -89,6 +89,23 @@ impl<T: Real> Vec3<T> {
         self.norm_squared().sqrt()
     }
 
+    /// Euclidean length, also where the squared length is below the
+    /// smallest normal number (f32 vectors under about 1e-19, f64 under
+    /// about 1e-154, whose squares lose their digits to underflow): then
+    /// taken at unit scale, `s |self / s|` with `s` the largest component's
+    /// magnitude. Same result as [`Vec3::norm`] otherwise. Finite input.
+    #[inline(always)]
+    #[must_use]
+    pub fn norm_robust(self) -> T {
+        let v2 = self.norm_squared();
+        if v2 >= T::MIN_POSITIVE || self == Self::ZERO {
+            return v2.sqrt();
+        }
+        let s = self.x.abs().max(self.y.abs()).max(self.z.abs());
+        // s > 0 (self is not zero).
+        Vec3::new(self.x / s, self.y / s, self.z / s).norm() * s
+    }
+
     /// `true` if every component is finite.
     #[inline(always)]
     #[must_use]

@@ -132,10 +132,11 @@ impl<T: Real> RollingSds<T> {
         // which the torque `n x f` drops: removed first, so that a capped
         // torque is the cap to rounding (f32: by up to 1e-3 before).
         f -= normal * f.dot(normal);
-        let magnitude = f.norm();
+        // Micro torques (f32): a length whose square would underflow.
+        let magnitude = f.norm_robust();
         let capped = magnitude > limit;
         if capped {
-            if h.norm() != T::ZERO {
+            if h != Vec3::ZERO {
                 h = (f * (limit / magnitude) + v * gamma) * (-T::ONE / k);
                 f = f * (limit / magnitude);
             } else {

@@ -424,7 +424,7 @@ impl<T: Real> Mindlin<T> {
             h - v * c_t
         };
         // 4. Coulomb limit, history reset from the capped force.
-        let size = magnitude(trial);
+        let size = trial.norm_robust();
         let mut f = trial;
         let sliding = size > limit;
         if sliding {
@@ -459,21 +459,6 @@ impl<T: Real> Mindlin<T> {
         };
         (f, sliding, energy)
     }
-}
-
-/// `|v|`, also where `|v|^2` is below the smallest normal number (f32
-/// forces under about 1e-19 N, whose squares would lose their digits to
-/// underflow): then taken at unit scale, `s |v / s|` with `s` the largest
-/// component's magnitude. Rare, but inlined (see [`super::coulomb_cap`]).
-#[inline(always)]
-fn magnitude<T: Real>(v: Vec3<T>) -> T {
-    let v2 = v.norm_squared();
-    if v2 >= T::MIN_POSITIVE || v == Vec3::ZERO {
-        return v2.sqrt();
-    }
-    let s = v.x.abs().max(v.y.abs()).max(v.z.abs());
-    // s > 0 (v is not zero).
-    Vec3::new(v.x / s, v.y / s, v.z / s).norm() * s
 }
 
 /// `|F|^2 / (2 k)` (J) for `|F|^2` (N^2) and `k` (N/m); 0 for `k <= 0`.
